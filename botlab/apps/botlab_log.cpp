@@ -51,7 +51,7 @@ int main(int argc, char** argv) {
   info->add_flag("--json", as_json, "Print JSON instead of a table");
 
   std::string channel, csv_path;
-  auto* exp = app.add_subcommand("export", "Write one channel as CSV (poses, odometry, encoders, IMU, motor commands, lidar)");
+  auto* exp = app.add_subcommand("export", "Write one channel as CSV (poses, odometry, encoders, IMU, motor commands, lidar, paths, particles)");
   exp->add_option("log", log_path, "LCM log file")->required()->check(CLI::ExistingFile);
   exp->add_option("--channel", channel, "Channel to export")->required();
   exp->add_option("--csv", csv_path, "Output CSV file ('-' for standard output)")->required();

@@ -1,13 +1,112 @@
-// botlab-map: inspect and render BotLab .map files.
+// botlab-map: inspect and render BotLab .map files, and write their obstacle distance grids.
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "botlab/common/grid_image.hpp"
 #include "botlab/common/map_file.hpp"
+#include "botlab/common/text_scan.hpp"
+#include "botlab/planning/distance_grid.hpp"
 #include "botlab/slam/map_agreement.hpp"
+
+namespace {
+
+namespace planning = botlab::planning;
+
+// A distance [m] to 6 significant digits (micrometres for distances under 1 m), "inf" for a
+// cell with no obstacle anywhere.
+std::string distance_text(float d) {
+  if (std::isinf(d)) return "inf";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", static_cast<double>(d));
+  return buf;
+}
+
+// The grid as CSV, one row per cell, row y = 0 first (the .map's order): cell indices, the cell
+// centre in the map frame [m] (shortest exact text), the map's log-odds and the distance [m]
+// from the cell centre to the nearest obstacle cell's centre (0 on obstacles, inf when the map
+// has none).
+void write_distance_csv(const botlab::OccupancyGrid& map, const planning::DistanceGrid& grid,
+                        const std::string& path) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error(path + ": cannot open for writing");
+  out << "cell_x,cell_y,x_m,y_m,log_odds,distance_m\n";
+  for (int y = 0; y < grid.height(); ++y) {
+    for (int x = 0; x < grid.width(); ++x) {
+      const botlab::CellIndex c{x, y};
+      const botlab::Point2 centre = grid.cell_center(c);
+      out << x << ',' << y << ',' << botlab::format_shortest(centre.x) << ','
+          << botlab::format_shortest(centre.y) << ',' << static_cast<int>(map.cells()[grid.index(c)]) << ','
+          << distance_text(grid.distance_m(c)) << '\n';
+    }
+  }
+  if (!out.flush()) throw std::runtime_error(path + ": write failed");
+}
+
+// Largest finite distance [m] of the grid; 0 when there is none.
+float max_finite_distance_m(const planning::DistanceGrid& grid) {
+  float max_m = 0.0f;
+  for (float d : grid.distances_m()) {
+    if (std::isfinite(d)) max_m = std::max(max_m, d);
+  }
+  return max_m;
+}
+
+// The distances as a picture: viridis from 0 m (dark blue) to the largest distance (yellow),
+// obstacle cells black, +y up as in render_grid; a colour bar on the right labelled in metres.
+cv::Mat render_distances(const planning::DistanceGrid& grid, int pixels_per_cell) {
+  const float max_m = max_finite_distance_m(grid);
+  cv::Mat level(grid.height(), grid.width(), CV_8UC1);
+  cv::Mat obstacle(grid.height(), grid.width(), CV_8UC1);
+  for (int y = 0; y < grid.height(); ++y) {
+    const int row = grid.height() - 1 - y;
+    for (int x = 0; x < grid.width(); ++x) {
+      const float d = grid.distance_m({x, y});
+      const float fraction = max_m > 0 && std::isfinite(d) ? d / max_m : 1.0f;
+      level.at<uint8_t>(row, x) = static_cast<uint8_t>(std::lround(255.0f * fraction));
+      obstacle.at<uint8_t>(row, x) = grid.is_obstacle({x, y}) ? 255 : 0;
+    }
+  }
+  cv::Mat colour;
+  cv::applyColorMap(level, colour, cv::COLORMAP_VIRIDIS);
+  colour.setTo(cv::Scalar(0, 0, 0), obstacle);
+  cv::Mat map_image;
+  cv::resize(colour, map_image, cv::Size(), pixels_per_cell, pixels_per_cell, cv::INTER_NEAREST);
+
+  // Colour bar: 16 px wide, full height, with the two end values and the middle one.
+  const int bar_width = 16, label_width = 70, margin = 8;
+  const int height = std::max(map_image.rows, 120);
+  cv::Mat image(height, map_image.cols + margin + bar_width + label_width, CV_8UC3, cv::Scalar(255, 255, 255));
+  map_image.copyTo(image(cv::Rect(0, 0, map_image.cols, map_image.rows)));
+  const int bar_x = map_image.cols + margin, bar_top = 6, bar_bottom = height - 6;
+  cv::Mat bar_level(bar_bottom - bar_top, 1, CV_8UC1);
+  for (int r = 0; r < bar_level.rows; ++r) {
+    bar_level.at<uint8_t>(r, 0) = static_cast<uint8_t>(std::lround(255.0 * (bar_level.rows - 1 - r) /
+                                                                    std::max(1, bar_level.rows - 1)));
+  }
+  cv::Mat bar, wide_bar;
+  cv::applyColorMap(bar_level, bar, cv::COLORMAP_VIRIDIS);
+  cv::resize(bar, wide_bar, cv::Size(bar_width, bar.rows), 0, 0, cv::INTER_NEAREST);
+  wide_bar.copyTo(image(cv::Rect(bar_x, bar_top, bar_width, wide_bar.rows)));
+  const auto label = [&](double value_m, int y) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.2f m", value_m);
+    cv::putText(image, text, {bar_x + bar_width + 4, y}, cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(0, 0, 0), 1,
+                cv::LINE_AA);
+  };
+  label(max_m, bar_top + 10);
+  label(max_m / 2.0, (bar_top + bar_bottom) / 2 + 4);
+  label(0.0, bar_bottom);
+  return image;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"botlab-map: inspect and render BotLab .map occupancy grids"};
@@ -31,10 +130,40 @@ int main(int argc, char** argv) {
   compare->add_option("map", map_path, "First .map file")->required();
   compare->add_option("other", other_path, "Second .map file")->required();
 
+  std::string csv_path, distance_png;
+  planning::DistanceGridOptions distance_options;
+  auto* distances = app.add_subcommand(
+      "distances", "Write the planner's obstacle distance grid: metres from each cell to the nearest obstacle");
+  distances->add_option("map", map_path, ".map file")->required();
+  distances->add_option("--csv", csv_path,
+                        "Output CSV: cell_x,cell_y,x_m,y_m,log_odds,distance_m per cell, row y = 0 first")
+      ->required();
+  distances->add_option("--png", distance_png, "Also write the distances as a colour image with a colour bar");
+  distances->add_option("--obstacle-min-log-odds", distance_options.obstacle_min_log_odds,
+                        "Cells with log-odds >= this are obstacles (0: occupied and unknown, BotLab's rule; "
+                        "1: unknown is free)")
+      ->check(CLI::Range(-127, 128))
+      ->capture_default_str();
+  distances->add_option("--pixels-per-cell", pixels_per_cell, "PNG scale")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 16));
+
   CLI11_PARSE(app, argc, argv);
   try {
     const botlab::OccupancyGrid grid = botlab::read_map_file(map_path);
-    if (*compare) {
+    if (*distances) {
+      const planning::DistanceGrid distance_grid(grid, distance_options);
+      write_distance_csv(grid, distance_grid, csv_path);
+      std::size_t obstacles = 0;
+      for (int64_t k : distance_grid.all_squared_cells()) obstacles += k == 0;
+      std::printf("%s: %d x %d cells, %zu obstacles (log-odds >= %d), largest distance %.3f m -> %s\n",
+                  map_path.c_str(), grid.width(), grid.height(), obstacles, distance_options.obstacle_min_log_odds,
+                  max_finite_distance_m(distance_grid), csv_path.c_str());
+      if (!distance_png.empty()) {
+        botlab::write_png(render_distances(distance_grid, pixels_per_cell), distance_png);
+        std::printf("  -> %s\n", distance_png.c_str());
+      }
+    } else if (*compare) {
       std::cout << botlab::slam::describe(botlab::slam::compare_maps(grid, botlab::read_map_file(other_path)));
     } else if (*info) {
       std::size_t occupied = 0, free_cells = 0;
@@ -60,7 +189,7 @@ int main(int argc, char** argv) {
                     grid.width() * grid.meters_per_cell(), grid.height() * grid.meters_per_cell(),
                     grid.origin().x, grid.origin().y, occupied, free_cells, unknown);
       }
-    } else {
+    } else if (*render) {
       botlab::write_png(botlab::render_grid(grid, {pixels_per_cell}), png_path);
       std::printf("%s -> %s\n", map_path.c_str(), png_path.c_str());
     }

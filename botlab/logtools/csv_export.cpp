@@ -5,22 +5,44 @@
 #include <map>
 
 #include "botlab/common/input_error.hpp"
+#include "botlab/common/text_scan.hpp"
 #include "botlab/messages/message_types.hpp"
 #include "lcmtypes/lidar_t.hpp"
 #include "lcmtypes/mbot_encoder_t.hpp"
 #include "lcmtypes/mbot_imu_t.hpp"
 #include "lcmtypes/mbot_motor_command_t.hpp"
+#include "lcmtypes/particles_t.hpp"
 #include "lcmtypes/pose_xyt_t.hpp"
+#include "lcmtypes/robot_path_t.hpp"
 #include "lcmtypes/timestamp_t.hpp"
 
 namespace botlab {
 namespace {
 
-// Shortest text that reads back as the same float.
+// Shortest text that reads back as the same float (doubles: format_shortest).
 std::string num(float v) {
   char buf[32];
   auto [ptr, ec] = std::to_chars(buf, buf + sizeof(buf), v);
   return ec == std::errc() ? std::string(buf, ptr) : "nan";
+}
+
+// Rows of a message holding a variable-length array (one row per element, after the message's
+// own fields `prefix`; the element's fields, index first, are `element_fields` columns). A message
+// with no elements still gets one row with those columns empty, so every message appears in the
+// CSV: an empty CONTROLLER_PATH is BotLab's "stop", not nothing. Returns the rows written.
+template <class Element, class WriteElement>
+int64_t array_rows(const std::string& prefix, const std::vector<Element>& elements, std::size_t element_fields,
+                   std::ostream& out, WriteElement write_element) {
+  if (elements.empty()) {
+    out << prefix << std::string(element_fields, ',') << '\n';
+    return 1;
+  }
+  for (std::size_t i = 0; i < elements.size(); ++i) {
+    out << prefix << ',' << i;
+    write_element(elements[i]);
+    out << '\n';
+  }
+  return static_cast<int64_t>(elements.size());
 }
 
 struct Exporter {
@@ -86,6 +108,28 @@ const std::map<std::string, Exporter>& exporters() {
                 << num(m.thetas[k]) << ',' << m.times[k] << ',' << num(m.intensities[k]) << '\n';
           }
           return int64_t{m.num_ranges};
+        });
+    // One row per waypoint: `index` is its place in the path (0 = first); `pose_utime` the
+    // waypoint's own utime. The message's utime and path_length repeat on each of its rows.
+    t["robot_path_t"] = make<lcmtypes::robot_path_t>(
+        "utime,path_length,index,x,y,theta,pose_utime",
+        [](const lcmtypes::robot_path_t& m, const std::string& ts, std::ostream& out) {
+          const std::string prefix = ts + ',' + std::to_string(m.utime) + ',' + std::to_string(m.path_length);
+          return array_rows(prefix, m.path, 5, out, [&out](const lcmtypes::pose_xyt_t& p) {
+            out << ',' << num(p.x) << ',' << num(p.y) << ',' << num(p.theta) << ',' << p.utime;
+          });
+        });
+    // One row per particle: `index` is its place in the message; pose and parent pose (the
+    // particle's pose at the previous update), weight. The poses' own utimes are not written.
+    t["particles_t"] = make<lcmtypes::particles_t>(
+        "utime,num_particles,index,x,y,theta,parent_x,parent_y,parent_theta,weight",
+        [](const lcmtypes::particles_t& m, const std::string& ts, std::ostream& out) {
+          const std::string prefix = ts + ',' + std::to_string(m.utime) + ',' + std::to_string(m.num_particles);
+          return array_rows(prefix, m.particles, 8, out, [&out](const lcmtypes::particle_t& p) {
+            out << ',' << num(p.pose.x) << ',' << num(p.pose.y) << ',' << num(p.pose.theta) << ','
+                << num(p.parent_pose.x) << ',' << num(p.parent_pose.y) << ',' << num(p.parent_pose.theta) << ','
+                << format_shortest(p.weight);
+          });
         });
     return t;
   }();

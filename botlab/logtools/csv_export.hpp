@@ -1,5 +1,7 @@
 #pragma once
-// `botlab-log export`: one channel of a log as CSV, one row per message (one per ray for lidar).
+// `botlab-log export`: one channel of a log as CSV, one row per message (one per ray for lidar,
+// per waypoint for robot_path_t, per particle for particles_t; a path or particle set with no
+// elements gets one row with the element columns empty).
 #include <cstdint>
 #include <ostream>
 #include <string>
@@ -17,7 +19,8 @@ struct CsvExportResult {
   std::vector<LogProblem> problems;
 };
 
-// Types export supports (poses, odometry, encoders, IMU, motor commands, lidar, timesync).
+// Types export supports (poses, odometry, encoders, IMU, motor commands, lidar, timesync, paths,
+// particles).
 std::vector<std::string> exportable_types();
 
 // Writes `channel` of the log to `out`. Throws InputError when the channel is absent or its

@@ -16,7 +16,7 @@ namespace botlab {
 // completely.
 template <class Message>
 std::optional<Message> decode_message(const std::vector<uint8_t>& data) {
-  Message msg;
+  Message msg{};  // value-initialised: GCC 12 cannot always see that decode() sets every field
   if (data.size() < 8 || data.size() > static_cast<std::size_t>(INT32_MAX)) return std::nullopt;
   const int used = msg.decode(data.data(), 0, static_cast<int>(data.size()));
   if (used < 0 || static_cast<std::size_t>(used) != data.size()) return std::nullopt;
