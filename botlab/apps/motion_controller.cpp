@@ -1,4 +1,7 @@
 // motion_controller: follows CONTROLLER_PATH with the rotate-translate-rotate controller.
+// Default (fused, BotLab's method): ODOMETRY at 100 Hz moved into the map frame by SLAM_POSE
+// (PathFollowerNode); until the first SLAM_POSE the odometry frame is the map frame, so a robot
+// without SLAM drives on odometry. --pose-channel follows one pose channel instead.
 #include <csignal>
 #include <cstdio>
 #include <iostream>
@@ -6,6 +9,8 @@
 #include <CLI/CLI.hpp>
 #include <lcm/lcm-cpp.hpp>
 
+#include "botlab/explore/node/lcm_node_adapter.hpp"
+#include "botlab/explore/node/path_follower_node.hpp"
 #include "botlab/nodes/motion_controller_node.hpp"
 
 namespace {
@@ -20,7 +25,10 @@ int main(int argc, char** argv) {
   app.set_config("--config", "", "TOML/INI file with any of these options; unknown keys are errors");
   app.allow_config_extras(CLI::config_extras_mode::error);
   app.add_option("--lcm-url", lcm_url, "LCM URL (default: LCM's own default, udpm multicast)");
-  app.add_option("--pose-channel", o.pose_channel, "Pose source: ODOMETRY or SLAM_POSE")->capture_default_str();
+  std::string pose_channel;
+  app.add_option("--pose-channel", pose_channel,
+                 "Follow this one pose channel (ODOMETRY: odometry_t, or a pose_xyt_t channel such as "
+                 "SLAM_POSE) instead of ODOMETRY moved into the map frame by SLAM_POSE");
   app.add_option("--kw", o.rtr.kw, "Turn gain [rad/s per rad]")->capture_default_str();
   app.add_option("--kd", o.rtr.kd, "Drive gain [m/s per m]")->capture_default_str();
   app.add_option("--distance-threshold", o.rtr.distance_threshold_m, "Waypoint reached within [m]")->capture_default_str();
@@ -36,23 +44,60 @@ int main(int argc, char** argv) {
   try {
     lcm::LCM lcm(lcm_url);
     if (!lcm.good()) throw std::runtime_error("cannot open LCM at '" + lcm_url + "'");
-    botlab::MotionControllerNode node(lcm, o);
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
-    std::fprintf(stderr, "motion_controller: following %s with poses from %s\n", o.path_channel.c_str(), o.pose_channel.c_str());
-    botlab::RtrPhase shown = node.phase();
+    if (!pose_channel.empty()) {
+      o.pose_channel = pose_channel;
+      botlab::MotionControllerNode node(lcm, o);
+      std::fprintf(stderr, "motion_controller: following %s with poses from %s\n", o.path_channel.c_str(),
+                   o.pose_channel.c_str());
+      botlab::RtrPhase shown = node.phase();
+      while (!g_stop) {
+        if (lcm.handleTimeout(200) < 0) break;
+        if (node.phase() != shown) {
+          shown = node.phase();
+          std::fprintf(stderr, "motion_controller: %s (waypoint %zu of %zu)\n", botlab::to_string(shown),
+                       node.controller().target_index() + 1, node.controller().num_waypoints());
+        }
+      }
+      const auto& s = node.stats();
+      std::fprintf(stderr, "motion_controller: %llu poses, %llu paths (%llu rejected), %llu commands\n",
+                   static_cast<unsigned long long>(s.poses), static_cast<unsigned long long>(s.paths),
+                   static_cast<unsigned long long>(s.rejected_paths), static_cast<unsigned long long>(s.commands));
+      return 0;
+    }
+    botlab::PathFollowerNodeOptions fused;
+    fused.path_channel = o.path_channel;
+    fused.command_channel = o.command_channel;
+    fused.confirm_channel = o.confirm_channel;
+    fused.max_dt_s = o.max_dt_s;
+    fused.rtr = o.rtr;
+    fused.final_distance_threshold_m = o.rtr.distance_threshold_m;
+    fused.odometry_frame_until_map_pose = true;
+    botlab::LcmNodeAdapter<botlab::PathFollowerNode> node(lcm, fused);
+    std::fprintf(stderr, "motion_controller: following %s with %s moved into the map frame by %s\n",
+                 fused.path_channel.c_str(), fused.odometry_channel.c_str(), fused.map_pose_channel.c_str());
+    botlab::RtrPhase shown = node.node().controller().phase();
+    bool corrected = false;
     while (!g_stop) {
       if (lcm.handleTimeout(200) < 0) break;
-      if (node.phase() != shown) {
-        shown = node.phase();
+      const botlab::RtrController& c = node.node().controller();
+      if (c.phase() != shown) {
+        shown = c.phase();
         std::fprintf(stderr, "motion_controller: %s (waypoint %zu of %zu)\n", botlab::to_string(shown),
-                     node.controller().target_index() + 1, node.controller().num_waypoints());
+                     c.target_index() + 1, c.num_waypoints());
+      }
+      if (!corrected && node.node().frame().has_correction()) {
+        corrected = true;
+        std::fprintf(stderr, "motion_controller: first %s: following in the map frame\n",
+                     fused.map_pose_channel.c_str());
       }
     }
-    const auto& s = node.stats();
-    std::fprintf(stderr, "motion_controller: %llu poses, %llu paths (%llu rejected), %llu commands\n",
-                 static_cast<unsigned long long>(s.poses), static_cast<unsigned long long>(s.paths),
-                 static_cast<unsigned long long>(s.rejected_paths), static_cast<unsigned long long>(s.commands));
+    const botlab::PathFollowerCounters& s = node.node().counters();
+    std::fprintf(stderr, "motion_controller: %llu odometry, %llu map poses, %llu paths, %llu rejected, %llu commands\n",
+                 static_cast<unsigned long long>(s.odometry), static_cast<unsigned long long>(s.map_poses),
+                 static_cast<unsigned long long>(s.paths), static_cast<unsigned long long>(s.rejected),
+                 static_cast<unsigned long long>(s.commands));
   } catch (const std::exception& e) {
     std::cerr << "motion_controller: error: " << e.what() << "\n";
     return 1;

@@ -14,7 +14,6 @@ target_link_libraries(botlab_explore PUBLIC botlab_planning)
 # LCM at the edge: the exploration node (messages <-> Explorer), its live-LCM adapter, and the
 # map-frame path follower the in-process runner drives the simulator with.
 add_library(botlab_explore_node STATIC
-  node/exploration_lcm.cpp
   node/exploration_node.cpp
   node/path_follower_node.cpp)
 target_link_libraries(botlab_explore_node PUBLIC botlab_explore botlab_control botlab_messages)

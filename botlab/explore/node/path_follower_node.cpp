@@ -67,6 +67,7 @@ std::vector<NodeMessage> PathFollowerNode::handle(const std::string& channel, co
     if (last_odometry_us_) dt_s = std::min(options_.max_dt_s, us_to_seconds(msg->utime - *last_odometry_us_));
     last_odometry_us_ = msg->utime;
     map_pose_ = frame_.to_map({msg->x, msg->y, msg->theta});
+    if (!map_pose_ && options_.odometry_frame_until_map_pose) map_pose_ = Pose2{msg->x, msg->y, msg->theta};
     if (dt_s <= 0.0) return out;
     VelocityCommand cmd;
     if (map_pose_) {

@@ -1,11 +1,12 @@
 #pragma once
-// The in-process runner's motion control: the rotate-translate-rotate controller (RtrController,
-// botlab/control) following CONTROLLER_PATH (map frame) with ODOMETRY moved into the map frame
-// by SLAM_POSE (MapFrameCorrection), a command on MBOT_MOTOR_COMMAND for every odometry message,
-// as BotLab's motion controller does. The project's `motion_controller` program follows a single
-// pose channel instead (ODOMETRY or SLAM_POSE); over LCM, `motion_controller --pose-channel
-// SLAM_POSE` does the same job at the SLAM rate. Until the first SLAM pose, and without a path,
-// the command is zero.
+// Map-frame motion control, as BotLab's motion controller does it: the rotate-translate-rotate
+// controller (RtrController, botlab/control) following CONTROLLER_PATH (map frame) with ODOMETRY
+// moved into the map frame by SLAM_POSE (MapFrameCorrection), a command on MBOT_MOTOR_COMMAND for
+// every odometry message (100 Hz control on SLAM's accuracy). Used by the in-process runner of
+// `botlab explore` and, over LCM (LcmNodeAdapter), by the `motion_controller` program's default
+// fused mode. Without a path the command is zero; until the first SLAM pose it is zero too,
+// unless `odometry_frame_until_map_pose` takes the odometry frame as the map frame until then
+// (a robot without SLAM drives on odometry alone).
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -28,6 +29,7 @@ struct PathFollowerNodeOptions {
   double history_s = 3.0; // odometry kept to meet late SLAM poses
   RtrOptions rtr;         // intermediate waypoints
   double final_distance_threshold_m = 0.01;  // the last waypoint [m]
+  bool odometry_frame_until_map_pose = false;
 };
 
 struct PathFollowerCounters {

@@ -48,7 +48,7 @@ TEST(ExploreOverLcm, SeparateNodesOnMemqExploreTheSmallMazeAndComeHome) {
   slam_node.publish_particles = false;
   LiveSlam slam(lcm, slam_node, slam_options, std::nullopt);
   // exploration --lcm-url
-  LcmExploration exploration(lcm, {}, {});
+  LcmExploration exploration(lcm, ExplorationNodeOptions{}, explore::ExplorerOptions{});
   // motion_controller --pose-channel SLAM_POSE (its default gains suit the 10 Hz pose; a waypoint
   // tolerance under the 0.05 m home tolerance)
   MotionControllerNodeOptions mc;
