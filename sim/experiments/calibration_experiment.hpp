@@ -4,13 +4,12 @@
 // RP2040 runs) on the simulated robot, and its fits against the simulator's true motor fits
 // (MotorOptions, in the firmware's units: angular speed x the nominal radius).
 //
-// Two sweeps: the firmware's own parameters (0.05 duty steps, 0.2 s settle, 0.2 s measure) and
-// the experiment's (0.025 steps, 0.6 s settle, 4.0 s measure). With the simulated motors' 0.1 s
-// lag the firmware's 0.2 s settle leaves the speed short of steady state when a sample's window
-// opens, and each sample follows one of the opposite sign, so its fits are biased low; the
-// longer settle removes the bias and the longer windows average the 2% motor noise down (the
+// Two sweeps: the firmware's own parameters (0.05 duty steps, 0.6 s settle, 0.5 s measure) and
+// the experiment's (0.025 steps, 0.6 s settle, 4.0 s measure). Each sample follows one of the
+// opposite sign, so the settle must cover the motors' 0.1 s lag several times over (a 0.2 s
+// settle left fits ~11% low); the longer windows average the 2% motor noise down (the
 // intercepts, ~7% of full speed, are what the noise limits: 4 s windows keep them within 2%
-// on 7 of seeds 1-8, 1 s windows on fewer).
+// on 7 of seeds 1-8, the firmware's 0.5 s windows within 5%).
 #include <string>
 #include <vector>
 

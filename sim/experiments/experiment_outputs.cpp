@@ -204,7 +204,9 @@ ExperimentOutput gyrodometry_output(const RunSetup& setup) {
                       run.gyro_bump_error_rad, run.ratio,
                       static_cast<unsigned long long>(run.gyro_updates),
                       run.plain_final_error_rad, run.gyro_final_error_rad);
-    if (run.ratio >= 5.0) out.claims_hold = true;
+    if (run.threshold_rad == MBOT_GYRODOMETRY_THRESHOLD_RAD && run.ratio >= 5.0) {
+      out.claims_hold = true;
+    }
     CsvTable t({"t_s", "true_heading_rad", "odometry_heading_rad", "gyrodometry_heading_rad",
                 "gyro_used"});
     const GyrodometrySeries& s = run.series;
@@ -215,8 +217,7 @@ ExperimentOutput gyrodometry_output(const RunSetup& setup) {
     out.tables.emplace_back("_" + key, t);
   }
   out.numbers["claim_holds"] = out.claims_hold;
-  summary += format("claim (>= 5x at some threshold): %s; the firmware's default threshold (the "
-                    "report's 0.109 rad) %s",
+  summary += format("claim (>= 5x at the firmware's default threshold): %s; the report's threshold (0.109 rad) %s",
                     out.claims_hold ? "holds" : "FAILS",
                     r.runs.front().gyro_updates == 0 ? "never fires at 100 Hz" : "fires");
   out.summary = summary;

@@ -11,9 +11,9 @@
 // What a bump does per update decides the threshold: at 100 Hz a wheel spinning free at
 // 0.25 m/s adds 2.5 mm per update, 16 mrad of heading difference, while normal driving differs
 // by at most ~2.3 mrad per update (1-2 encoder ticks of quantisation, 1.1 mrad each; measured up
-// to 0.8 m/s and pi rad/s). The report's 0.109 rad, the firmware's default, was for a slower
-// update and at 100 Hz would need 1.7 m/s of slip: it never fires. So the experiment runs the
-// firmware's default and a 100 Hz threshold of 5 mrad.
+// to 0.8 m/s and pi rad/s). The report's 0.109 rad was for a slower update and at 100 Hz
+// would need 1.7 m/s of slip: it never fires. So the experiment runs the report's threshold and
+// the firmware's default, 5 mrad per update (chosen from this experiment).
 //
 // Heading errors are against the truth. The measure is each bump's share: the change of the
 // heading error from 0.1 s before the bump to 0.3 s after it, summed in magnitude over the
@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "mbot_core/params.h"
 #include "sim/experiments/experiment_support.hpp"
 #include "sim/lib/slip_model.hpp"
 
@@ -32,7 +33,8 @@ struct GyrodometryOptions {
   double duration_s = 10.0;
   std::vector<SlipEvent> bumps = {
       {2.0037, 0.05, 1.0, 0.0}, {4.5071, 0.05, 1.0, 0.0}, {7.0113, 0.05, 1.0, 0.0}};
-  std::vector<float> thresholds_rad = {0.109f, 0.005f};  // the firmware's default, 100 Hz
+  std::vector<float> thresholds_rad = {MBOT_GYRODOMETRY_REPORT_THRESHOLD_RAD,
+                                       MBOT_GYRODOMETRY_THRESHOLD_RAD};  // report, firmware default
 };
 
 struct GyrodometrySeries {

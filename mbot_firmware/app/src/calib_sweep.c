@@ -6,8 +6,8 @@ mbot_calib_sweep_params_t mbot_calib_sweep_default_params(void) {
   mbot_calib_sweep_params_t p;
   p.duty_step = 0.05f;
   p.max_duty = 0.8f;
-  p.settle_s = 0.2f;
-  p.measure_s = 0.2f;
+  p.settle_s = 0.6f;
+  p.measure_s = 0.5f;
   return p;
 }
 

@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include "mbot_core/gyrodometry.h"
 #include "sim/experiments/body_step_experiment.hpp"
 #include "sim/experiments/calibration_experiment.hpp"
 #include "sim/experiments/gyrodometry_experiment.hpp"
@@ -32,9 +33,15 @@ TEST(CalibrationExperiment, TheLongSweepRecoversEveryTrueFitWithin2Percent) {
     const CalibrationResult r = run_calibration_experiment(setup);
     EXPECT_LT(r.experiment.worst_error, 0.02) << "seed " << seed;
     EXPECT_EQ(r.experiment.duty.size(), 64u);
-    // The firmware's own 0.2 s settle is too short for a 0.1 s motor lag: biased ~11% low.
-    EXPECT_LT(r.firmware.left_forward.slope_error, -0.05) << "seed " << seed;
-    EXPECT_LT(r.firmware.right_forward.slope_error, -0.05) << "seed " << seed;
+    // The firmware's own sweep (0.6 s settle: 6 motor time constants, 0.5 s windows, 36 s):
+    // slopes within 1%, intercepts within 5% (the 2% motor noise on a 0.07 m/s intercept;
+    // seeds 1-8 measured 2.1-5.0% worst). A 0.2 s settle was biased ~11% low.
+    for (const FitComparison* f : {&r.firmware.left_forward, &r.firmware.left_backward,
+                                   &r.firmware.right_forward, &r.firmware.right_backward}) {
+      EXPECT_LT(std::abs(f->slope_error), 0.015) << "seed " << seed;
+    }
+    EXPECT_LT(r.firmware.worst_error, 0.06) << "seed " << seed;
+    EXPECT_NEAR(r.firmware.duration_s, 36.0, 0.5) << "seed " << seed;
   }
   // Without noise the sweep is exact to the firmware's float arithmetic and tick quantum.
   RunSetup ideal;
@@ -78,7 +85,7 @@ TEST(OdometryRectangleExperiment, OdometryClosesTheRectangleAndTheTruthIsCentime
   EXPECT_LT(run_odometry_rectangle_experiment(ideal).run.errors.max_position_m, 0.002);
 }
 
-TEST(GyrodometryExperiment, BumpHeadingErrorIsAtLeast5xSmallerWithThe100HzThreshold) {
+TEST(GyrodometryExperiment, BumpHeadingErrorIsAtLeast5xSmallerWithTheFirmwareDefault) {
   for (uint64_t seed : {1, 2, 3}) {
     RunSetup setup;
     setup.seed = seed;
@@ -86,6 +93,7 @@ TEST(GyrodometryExperiment, BumpHeadingErrorIsAtLeast5xSmallerWithThe100HzThresh
     ASSERT_EQ(r.runs.size(), 2u);
     const GyrodometryRun& report = r.runs[0];
     const GyrodometryRun& tuned = r.runs[1];
+    ASSERT_EQ(tuned.threshold_rad, mbot_gyrodometry_default_params().threshold_rad);
     // 3 bumps of 12.5 mm phantom travel: 3 x 80 mrad that odometry misses.
     EXPECT_NEAR(report.plain_bump_error_rad, 0.24, 0.03) << seed;
     // The report's 0.109 rad per update never fires at 100 Hz.

@@ -237,7 +237,7 @@ TEST_F(FirmwareTest, CalibrationModeSweepsFitsStoresAndReports) {
   EXPECT_NE(board().left_duty, 0.0f);
   send(velocity(0.5f, 0.0f));  // ignored while calibrating
   EXPECT_EQ(fw_.ignored_commands, 1u);
-  run_for(14000000u);
+  run_for(36000000u);  // the default sweep: 32 samples x (0.6 s settle + 0.5 s measure)
   EXPECT_EQ(board().left_duty, 0.0f);
   const auto reply = of_topic(take_frames(), MBOT_TOPIC_CALIB_DATA);
   ASSERT_EQ(reply.size(), 1u);

@@ -163,7 +163,7 @@ TEST(Gyrodometry, ThresholdIsOnThePerUpdateDifference) {
             MBOT_OK);
   EXPECT_EQ(src, MBOT_HEADING_FROM_GYRO);
   EXPECT_EQ(out, 1.1f * p.threshold_rad);
-  EXPECT_FLOAT_EQ(p.threshold_rad, 0.109f);
+  EXPECT_FLOAT_EQ(p.threshold_rad, 0.005f);
 }
 
 TEST(Gyrodometry, RefusesNonFiniteInputAndBadParams) {

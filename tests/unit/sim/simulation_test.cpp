@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "mbot_core/gyrodometry.h"
 #include "sim/lib/scripts.hpp"
 #include "sim/lib/world_builder.hpp"
 #include "sim_test_support.hpp"
@@ -154,7 +155,12 @@ TEST(Simulation, DiagonalIntoAWallSlidesAlongIt) {
   EXPECT_GT(sim.true_pose().y, y_at_hit + 0.3);  // kept moving along the wall
 }
 
-TEST(Simulation, SlipCorruptsOdometryButNotTheGyro) {
+// Drives 5 s at 0.3 m/s with the left wheel at half grip for 0.5 s; returns (true heading, IMU
+// yaw, ODOMETRY heading) at the end.
+struct SlipHeadings {
+  double truth = 0.0, imu_yaw = 0.0, odometry = 0.0;
+};
+SlipHeadings drive_with_slip(float gyrodometry_threshold_rad) {
   const World room = testing::square_room(5.0);
   CommandList commands(constant_script(0.3, 0.0, 4.0, 20.0));
   SimOptions o;
@@ -162,24 +168,32 @@ TEST(Simulation, SlipCorruptsOdometryButNotTheGyro) {
   o.start_pose = {-3.0, 0.0, 0.0};
   o.imu.gyro_bias_std_radps = 0.0;
   o.slip.events.push_back({1.0, 0.5, 0.5, 0.0});  // left wheel loses half its grip for 0.5 s
+  o.firmware.drive.gyrodometry.threshold_rad = gyrodometry_threshold_rad;
   Simulation sim(room, o, commands);
-  Pose2 odometry;
-  double imu_yaw = 0.0;
+  SlipHeadings h;
   struct Last : SimObserver {
-    Pose2* odometry;
-    double* yaw;
-    void on_odometry(TimestampUs, const Pose2& p) override { *odometry = p; }
-    void on_imu(const ImuReading& r) override { *yaw = r.yaw_rad; }
+    SlipHeadings* h;
+    void on_odometry(TimestampUs, const Pose2& p) override { h->odometry = p.theta; }
+    void on_imu(const ImuReading& r) override { h->imu_yaw = r.yaw_rad; }
   } last;
-  last.odometry = &odometry;
-  last.yaw = &imu_yaw;
+  last.h = &h;
   sim.add_observer(last);
   sim.run_until(5000000);
-  const double true_turn = sim.true_pose().theta;
-  EXPECT_GT(true_turn, 0.2);                  // the slipping left wheel turned the robot left
-  EXPECT_NEAR(imu_yaw, true_turn, 0.01);      // the gyro saw it
-  EXPECT_LT(std::abs(odometry.theta), 0.05);  // wheel odometry did not (below the gyrodometry
-                                              // threshold per tick, so it trusts the wheels)
+  h.truth = sim.true_pose().theta;
+  return h;
+}
+
+TEST(Simulation, SlipCorruptsWheelOdometryButNotTheGyro) {
+  // Gyrodometry off (a threshold no update reaches): ODOMETRY is the wheels' alone.
+  const SlipHeadings wheels = drive_with_slip(10.0f);
+  EXPECT_GT(wheels.truth, 0.2);                    // the slipping left wheel turned the robot left
+  EXPECT_NEAR(wheels.imu_yaw, wheels.truth, 0.01);  // the gyro saw it
+  EXPECT_LT(std::abs(wheels.odometry), 0.05);      // the wheels did not
+  // The firmware's default threshold (5 mrad per update; half grip at 0.3 m/s differs by
+  // ~9.6 mrad per update): gyrodometry takes the gyro's heading while the wheel slips.
+  const SlipHeadings fused = drive_with_slip(mbot_gyrodometry_default_params().threshold_rad);
+  EXPECT_NEAR(fused.truth, wheels.truth, 1e-9);     // same run otherwise
+  EXPECT_NEAR(fused.odometry, fused.truth, 0.03);
 }
 
 TEST(Simulation, RejectsBadOptions) {

@@ -39,7 +39,9 @@ typedef struct mbot_calib_sweep_params {
   float measure_s;  /* > 0 */
 } mbot_calib_sweep_params_t;
 
-/* duty_step 0.05, max_duty 0.8, settle 0.2 s, measure 0.2 s: 32 samples in 12.8 s. */
+/* duty_step 0.05, max_duty 0.8, settle 0.6 s, measure 0.5 s: 32 samples in 35.2 s. The settle is
+ * ~6 motor time constants after each sign change (0.2 s left fits ~11% low in the simulator's
+ * calibration experiment; 0.6 s: slopes within 1%, intercepts within 5%). */
 mbot_calib_sweep_params_t mbot_calib_sweep_default_params(void);
 
 typedef enum mbot_calib_sweep_state {

@@ -8,7 +8,8 @@
  *            dtheta_odometry   otherwise                (gyro drift never accumulates)
  * The translation ds always comes from odometry. The paper's threshold is per sampling interval;
  * here it applies to the difference over one update (so it must be re-tuned with the update
- * rate), and the default is the report's 0.109 rad.
+ * rate). The default, 5 mrad per 10 ms update, is measured (params.h); the report's 0.109 rad
+ * never fires at 100 Hz.
  * Addition to the paper: when both wheels moved less than min_motion_m the robot is taken to be
  * stationary and odometry's dtheta (~0) is used, so gyro bias does not turn a parked robot. */
 #ifndef MBOT_CORE_GYRODOMETRY_H

@@ -59,8 +59,14 @@ extern "C" {
  * stop command ends in zero feedforward duty instead of a duty parked at the deadband edge. */
 #define MBOT_WHEEL_STOP_SNAP_MPS 0.005f
 
-/* ---- Gyrodometry (report threshold; Borenstein & Feng 1996) ---- */
-#define MBOT_GYRODOMETRY_THRESHOLD_RAD 0.109f /* per update, |gyro - odometry| heading change */
+/* ---- Gyrodometry (Borenstein & Feng 1996) ----
+ * Per update (100 Hz loop), |gyro - odometry| heading change. Chosen by measurement (simulator
+ * experiment 4, sim/experiments/gyrodometry_experiment.hpp): normal driving differs by at most
+ * ~2.3 mrad per update (encoder quantisation), a wheel spinning free at 0.25 m/s by ~16 mrad.
+ * The report's 0.109 rad would need 1.7 m/s of slip per 10 ms update and never fires at 100 Hz;
+ * it is kept as MBOT_GYRODOMETRY_REPORT_THRESHOLD_RAD for comparison. */
+#define MBOT_GYRODOMETRY_THRESHOLD_RAD 0.005f
+#define MBOT_GYRODOMETRY_REPORT_THRESHOLD_RAD 0.109f
 /* Both wheels moved less than this in an update -> stationary, gyro ignored (0.6 tick). */
 #define MBOT_GYRODOMETRY_MIN_MOTION_M 1.0e-4f
 

@@ -1,14 +1,14 @@
 // PIL scenario "calibration": calibration mode end to end on the simulated robot (blank FRAM).
 //  1. A calib-run frame (topic 303) starts the sweep: the wheels alternate direction, the robot
-//     stays within 0.5 m of its start, and within 14 s a calib_data reply with the run's
+//     stays within 1 m of its start (0.6 + 0.5 s at up to 0.8 duty each way), and within 40 s a calib_data reply with the run's
 //     request id reports "accepted".
 //  2. The fits agree with what the simulator's own calibration finds with the same firmware
 //     code and parameters (mbot-pil-sil-drive --calibrate, same models and seed): each slope
 //     within 3% and each zero-speed duty (-intercept / slope) within 0.01 of the simulator's
 //     (the two runs draw the motor noise differently). Against the motor models' true lines
 //     (the plant's hello): zero-speed duty within 0.02 (the firmware's own tolerance,
-//     MBOT_CALIB_DEADBAND_TOL_DUTY), slope within 15%: the firmware's sweep (0.2 s settle after
-//     each sign change) is biased ~10% low on the simulator's motors (0.1 s lag), as the
+//     MBOT_CALIB_DEADBAND_TOL_DUTY), slope within 3%: the firmware's sweep (0.6 s settle after
+//     each sign change, 0.5 s windows) fits the simulator's motors within ~1%, as the
 //     simulator's calibration experiment reports (sim/experiments/calibration_experiment.hpp).
 //  3. The FRAM holds the same fits in a valid record; the status says calibration valid/stored.
 import { execFileSync } from 'node:child_process';
@@ -24,7 +24,7 @@ import { Rig } from '../lib/rig.mjs';
 const START_S = 0.05;
 const SIL_SLOPE_TOLERANCE = 0.03;
 const SIL_ZERO_DUTY_TOLERANCE = 0.01;
-const TRUE_SLOPE_TOLERANCE = 0.15;
+const TRUE_SLOPE_TOLERANCE = 0.03;
 const TRUE_ZERO_DUTY_TOLERANCE = 0.02;
 
 const args = scenarioArgs();
@@ -47,7 +47,7 @@ bench.sendFrame(TOPIC.CALIB_RUN, calibRequest(77));
 let sawForward = false;
 let sawBackward = false;
 let reply = null;
-for (let i = 0; i < 1400 && reply === null; i++) {
+for (let i = 0; i < 4000 && reply === null; i++) {
   bench.run(0.01);
   const d = bench.wheelDuty();
   if (d.left > 0 && d.right > 0) sawForward = true;
@@ -59,7 +59,7 @@ const farthestM = Math.max(...coupling.truthLog.map((t) => Math.hypot(t.x, t.y))
 console.log(`sweep took ${(rig.timeS - START_S).toFixed(2)} s; the robot stayed within ${farthestM.toFixed(3)} m of its start`);
 check(sawForward && sawBackward, 'the sweep drives both wheels forward and backward');
 check(reply !== null && reply.writeResult === 'accepted', `calibration accepted (${JSON.stringify(reply)})`);
-check(farthestM < 0.5, 'the robot stays within 0.5 m of its start');
+check(farthestM < 1.0, 'the robot stays within 1 m of its start');
 if (reply) {
   const zero = (fit) => -fit.interceptMps / fit.slope;
   const pct = (x) => `${x >= 0 ? '+' : ''}${(100 * x).toFixed(2)}%`;
@@ -77,7 +77,7 @@ if (reply) {
                   `${zero(got).toFixed(4)} (simulator ${zero(ref).toFixed(4)}, true ${zero(truth).toFixed(4)})`);
       check(Math.abs(silSlope) < SIL_SLOPE_TOLERANCE, `${wheel} ${dir}: slope within 3% of the simulator's calibration`);
       check(Math.abs(silZero) < SIL_ZERO_DUTY_TOLERANCE, `${wheel} ${dir}: zero-speed duty within 0.01 of the simulator's`);
-      check(Math.abs(trueSlope) < TRUE_SLOPE_TOLERANCE, `${wheel} ${dir}: slope within 15% of the true one`);
+      check(Math.abs(trueSlope) < TRUE_SLOPE_TOLERANCE, `${wheel} ${dir}: slope within 3% of the true one`);
       check(Math.abs(trueZero) < TRUE_ZERO_DUTY_TOLERANCE, `${wheel} ${dir}: zero-speed duty within 0.02 of the true one`);
     }
   }
