@@ -1,7 +1,8 @@
 #pragma once
 // The grid cells a line segment passes through, by exact grid traversal: J. Amanatides and
 // A. Woo, "A Fast Voxel Traversal Algorithm for Ray Tracing", Eurographics 1987. The one
-// ray-stepping primitive of the project (the SLAM mapper's rays, the planner's clearance checks).
+// ray-stepping primitive of the host code (the SLAM mapper's rays, the planner's clearance
+// checks); the simulator's lidar has its own first-wall caster for speed (sim/lib/grid_ray.hpp).
 //
 // Cells are those of OccupancyGrid (cell (x, y) covers origin + [x, x+1) x [y, y+1) cells, by
 // floor division). Grid-line crossings are ordered by comparing cross products (n_x * |dy|
