@@ -1,8 +1,12 @@
 #!/usr/bin/env bash
 # The run command (README): set up a fresh Debian 12 machine, build, and run the most complete
-# job the project has, on built-in defaults and the project's own data: simulate the MBot
-# driving in a shipped world, inspect and export what it recorded, and run SLAM on it.
-# Results go to out/demo/ (override with OUT=DIR).
+# job the project has, on built-in defaults and the project's own data:
+#  1. `botlab explore` on a shipped maze: simulator + SLAM + frontier exploration + motion
+#     control on simulated time, until the maze is mapped and the robot is home
+#     (out/explore/: run.log, map.map, map.png, report.json);
+#  2. a simulated drive in a shipped room, its log inspected and exported, and offline SLAM on it
+#     (out/demo/).
+# Results go to out/ (override with OUT=DIR).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/setup.sh
@@ -10,7 +14,14 @@ cmake --preset release
 cmake --build --preset release
 
 bin=build/release
-out=${OUT:-out/demo}
+root=${OUT:-out}
+
+maze=data/worlds/mazes/maze_7x7_0p5m.map
+echo "== explore: $maze (seed 1)"
+"$bin/botlab/apps/botlab" explore --world "$maze" --seed 1 --out "$root/explore"
+"$bin/botlab/apps/botlab-log" info "$root/explore/run.log" | tee "$root/explore/log_info.txt"
+
+out=$root/demo
 world=data/worlds/room_boxes_5mx4m_5cm.map
 mkdir -p "$out"
 
@@ -35,5 +46,5 @@ echo "== SLAM on the simulated log (full SLAM from an empty map, 500 particles, 
   --map-out "$out/slam_map.map" --png "$out/slam_map.png" --report "$out/slam_report.json"
 "$bin/botlab/apps/botlab-map" compare "$out/slam_map.map" "$world" | tee "$out/slam_map_vs_world.txt"
 
-echo "== results in $out:"
-ls -1 "$out"
+echo "== results in $root:"
+ls -1 "$root/explore" "$out"
