@@ -11,7 +11,6 @@
 
 #include "botlab/common/grid_image.hpp"
 #include "botlab/common/map_file.hpp"
-#include "botlab/common/text_scan.hpp"
 #include "botlab/planning/distance_grid.hpp"
 #include "botlab/slam/map_agreement.hpp"
 
@@ -19,19 +18,18 @@ namespace {
 
 namespace planning = botlab::planning;
 
-// A distance [m] to 6 significant digits (micrometres for distances under 1 m), "inf" for a
-// cell with no obstacle anywhere.
-std::string distance_text(float d) {
-  if (std::isinf(d)) return "inf";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", static_cast<double>(d));
+// `value` [m] to `digits` significant digits ("inf" for a cell with no obstacle anywhere).
+std::string metres_text(double value, int digits) {
+  if (std::isinf(value)) return "inf";
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, value);
   return buf;
 }
 
 // The grid as CSV, one row per cell, row y = 0 first (the .map's order): cell indices, the cell
-// centre in the map frame [m] (shortest exact text), the map's log-odds and the distance [m]
-// from the cell centre to the nearest obstacle cell's centre (0 on obstacles, inf when the map
-// has none).
+// centre in the map frame [m] to 9 significant digits (-2.575, not -2.5749999999999997), the
+// map's log-odds and the distance [m] from the cell centre to the nearest obstacle cell's centre
+// to 6 significant digits (micrometres below 1 m; 0 on obstacles, inf when the map has none).
 void write_distance_csv(const botlab::OccupancyGrid& map, const planning::DistanceGrid& grid,
                         const std::string& path) {
   std::ofstream out(path);
@@ -41,9 +39,8 @@ void write_distance_csv(const botlab::OccupancyGrid& map, const planning::Distan
     for (int x = 0; x < grid.width(); ++x) {
       const botlab::CellIndex c{x, y};
       const botlab::Point2 centre = grid.cell_center(c);
-      out << x << ',' << y << ',' << botlab::format_shortest(centre.x) << ','
-          << botlab::format_shortest(centre.y) << ',' << static_cast<int>(map.cells()[grid.index(c)]) << ','
-          << distance_text(grid.distance_m(c)) << '\n';
+      out << x << ',' << y << ',' << metres_text(centre.x, 9) << ',' << metres_text(centre.y, 9) << ','
+          << static_cast<int>(map.cells()[grid.index(c)]) << ',' << metres_text(grid.distance_m(c), 6) << '\n';
     }
   }
   if (!out.flush()) throw std::runtime_error(path + ": write failed");

@@ -64,8 +64,10 @@ def wheel_steps(out, fig):
         ax.plot(s["t_s"], s["left_mean_mps"], lw=1.2, label=f"left, mean of {j['repeats']}")
         ax.plot(s["t_s"], s["right_mean_mps"], lw=1.2, label=f"right, mean of {j['repeats']}")
         settle = r["worst_settling_time_s"]
-        ax.set_title(f"{name} ({r['battery_voltage_v']} V; kp {r['kp']:g}, ki {r['ki']:g}, "
-                     f"kd {r['kd']:g}): steady-state error "
+        # ff-only runs with the feedback off: its gains are stored but unused.
+        gains = ("no feedback" if name == "ff-only"
+                 else f"kp {r['kp']:g}, ki {r['ki']:g}, kd {r['kd']:.2g}")
+        ax.set_title(f"{name} ({r['battery_voltage_v']} V; {gains}): steady-state error "
                      f"{100 * r['worst_steady_state_error']:.1f}%, overshoot "
                      f"{100 * r['worst_overshoot']:.1f}%, settling "
                      f"{'never' if settle < 0 else f'{settle:.2f} s'}", fontsize=9)
@@ -148,7 +150,7 @@ def body_steps(out, fig):
                           label=f"{r['command']:g} m/s: truth")
         ax_x.plot(s["t_s"], s["odometry_x_m"], "--", color=line.get_color(), label="odometry")
         ax_v.plot(s["t_s"], s["true_rate"], color=line.get_color(),
-                  label=f"{r['command']:g} m/s: reached {r['reached']:.3f}")
+                  label=f"{r['command']:g} m/s: reached {r['reached']:.3f} m/s")
         ax_v.plot(s["t_s"], s["command"], ":", color=line.get_color())
     for n in w_names:
         s = table(out, f"body-steps_{n}")
@@ -158,13 +160,13 @@ def body_steps(out, fig):
         ax_h.plot(s["t_s"], s["odometry_heading_rad"], "--", color=line.get_color(),
                   label="odometry (wrapped)")
         ax_w.plot(s["t_s"], s["true_rate"], color=line.get_color(),
-                  label=f"{r['command']:.3f} rad/s: reached {r['reached']:.3f}")
+                  label=f"{r['command']:.3f} rad/s: reached {r['reached']:.3f} rad/s")
         ax_w.plot(s["t_s"], s["command"], ":", color=line.get_color())
     pid = [n for n in j["runs"] if j["runs"][n]["gains"] != "report"]
     for n in pid:
         s = table(out, f"body-steps_{n}")
         ax_w.plot(s["t_s"], s["true_rate"], "k", lw=0.8,
-                  label=f"pi/8 with FF+PID: reached {j['runs'][n]['reached']:.3f}")
+                  label=f"pi/8 with FF+PID: reached {j['runs'][n]['reached']:.3f} rad/s")
     ax_x.set_ylabel("x [m] (start frame)")
     ax_v.set_ylabel("forward speed [m/s] (dotted: command)")
     ax_h.set_ylabel("heading [rad], wrapped to (-pi, pi]")
@@ -175,7 +177,9 @@ def body_steps(out, fig):
                       (ax_h, "turn steps: heading"), (ax_w, "turn steps: rate")]:
         ax.set_title(title, fontsize=9)
         ax.grid(True, alpha=0.3)
-        ax.legend(fontsize=6)
+        ax.legend(fontsize=7)
+    # Between the pi/2 and pi rad/s plateaus, clear of every line.
+    ax_w.legend(fontsize=7, loc="upper right", bbox_to_anchor=(1.0, 0.86))
     fig.suptitle("Experiment 5: robot-frame velocity steps (report's wheel gains)")
 
 

@@ -92,8 +92,8 @@ TEST(BotlabMapCli, DistancesMatchABruteForceOnAShippedMaze) {
     // Row y = 0 first, x fastest; the centre is origin + (index + 0.5) cells.
     ASSERT_EQ(c.x, static_cast<int>(i % static_cast<std::size_t>(width)));
     ASSERT_EQ(c.y, static_cast<int>(i / static_cast<std::size_t>(width)));
-    EXPECT_NEAR(c.x_m, info["origin"][0].get<double>() + (c.x + 0.5) * mpc, 1e-9);
-    EXPECT_NEAR(c.y_m, info["origin"][1].get<double>() + (c.y + 0.5) * mpc, 1e-9);
+    EXPECT_NEAR(c.x_m, info["origin"][0].get<double>() + (c.x + 0.5) * mpc, 1e-8);
+    EXPECT_NEAR(c.y_m, info["origin"][1].get<double>() + (c.y + 0.5) * mpc, 1e-8);
     if (c.log_odds >= 0) obstacles.push_back(&c);  // BotLab's rule: occupied and unknown
   }
   ASSERT_FALSE(obstacles.empty());
