@@ -57,8 +57,14 @@ add_library(botlab_sim_experiments STATIC
   experiments/wheel_step_experiment.cpp)
 target_link_libraries(botlab_sim_experiments PUBLIC botlab_sim)
 
+# Global localization on random starts (SLAM in the loop, A* routes): its own library, since it
+# needs botlab_slam and botlab_planning, which the other experiments do not.
+add_library(botlab_sim_global_localization STATIC experiments/global_localization_experiment.cpp)
+target_link_libraries(botlab_sim_global_localization
+  PUBLIC botlab_sim_experiments botlab_slam botlab_planning nlohmann_json::nlohmann_json)
+
 add_executable(botlab-sim-experiment
   experiments/botlab_sim_experiment.cpp
   experiments/experiment_outputs.cpp)
-target_link_libraries(botlab-sim-experiment PRIVATE botlab_sim_experiments botlab_sim_node
-                      CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(botlab-sim-experiment PRIVATE botlab_sim_experiments botlab_sim_global_localization
+                      botlab_sim_node CLI11::CLI11 nlohmann_json::nlohmann_json)

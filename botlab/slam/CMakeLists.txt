@@ -3,8 +3,10 @@
 add_library(botlab_slam STATIC
   action_model.cpp
   evaluation.cpp
+  global_localization.cpp
   gyro_odometry.cpp
   lidar_scan.cpp
+  localization_confidence.cpp
   map_agreement.cpp
   occupancy_mapper.cpp
   particle_filter.cpp

@@ -6,6 +6,7 @@
 #include <numeric>
 #include <stdexcept>
 #include <string>
+#include <unordered_set>
 
 namespace botlab::slam {
 
@@ -25,6 +26,28 @@ void ParticleFilterOptions::check() const {
   if (a.enabled && !(a.alpha_slow > 0.0 && a.alpha_slow < a.alpha_fast && a.alpha_fast < 1.0)) {
     throw std::invalid_argument("particle filter: augmented MCL needs 0 < alpha_slow < alpha_fast < 1");
   }
+  const KldSamplingOptions& k = kld;
+  if (k.enabled) {
+    if (k.max_particles < num_particles || k.max_particles > kMaxParticles) {
+      throw std::invalid_argument("particle filter: kld max_particles must be in num_particles.." +
+                                  std::to_string(kMaxParticles) + " (got " + std::to_string(k.max_particles) + ")");
+    }
+    if (!(k.bin_size_m > 0.0 && std::isfinite(k.bin_size_m) && k.bin_size_rad > 0.0 && std::isfinite(k.bin_size_rad))) {
+      throw std::invalid_argument("particle filter: kld bin sizes must be positive");
+    }
+    if (!(k.epsilon > 0.0 && k.epsilon < 1.0)) throw std::invalid_argument("particle filter: kld epsilon must be in (0, 1)");
+    if (!(k.z_quantile > 0.0 && std::isfinite(k.z_quantile))) {
+      throw std::invalid_argument("particle filter: kld z_quantile must be positive");
+    }
+  }
+}
+
+std::size_t kld_sample_bound(std::size_t bins, double epsilon, double z_quantile) {
+  if (bins <= 1) return 1;
+  const double k1 = static_cast<double>(bins - 1);
+  const double a = 2.0 / (9.0 * k1);
+  const double cube = 1.0 - a + std::sqrt(a) * z_quantile;
+  return static_cast<std::size_t>(std::ceil(k1 / (2.0 * epsilon) * cube * cube * cube));
 }
 
 double effective_sample_size(const std::vector<Particle>& particles) {
@@ -116,6 +139,7 @@ void ParticleFilter::initialize_gaussian(const Pose2& mean, double x_std_m, doub
     p.parent_pose = p.pose;
     p.weight = 1.0 / static_cast<double>(n);
   }
+  resampled_ = false;
   estimate_ = estimate_pose(particles_, options_.estimate_top_fraction);
 }
 
@@ -127,6 +151,19 @@ void ParticleFilter::initialize_from(const PoseSampler& sampler) {
     p.parent_pose = p.pose;
     p.weight = 1.0 / static_cast<double>(n);
   }
+  resampled_ = false;
+  estimate_ = estimate_pose(particles_, options_.estimate_top_fraction);
+}
+
+void ParticleFilter::initialize_poses(const std::vector<Pose2>& poses) {
+  if (poses.empty() || poses.size() > static_cast<std::size_t>(kMaxParticles)) {
+    throw std::invalid_argument("particle filter: initial pose count must be in 1.." + std::to_string(kMaxParticles) +
+                                " (got " + std::to_string(poses.size()) + ")");
+  }
+  particles_.assign(poses.size(), {});
+  const double w = 1.0 / static_cast<double>(poses.size());
+  for (std::size_t i = 0; i < poses.size(); ++i) particles_[i] = {poses[i], poses[i], w};
+  resampled_ = false;
   estimate_ = estimate_pose(particles_, options_.estimate_top_fraction);
 }
 
@@ -138,19 +175,66 @@ void ParticleFilter::predict(const OdometryMotion& motion, const OdometryActionM
   estimate_ = estimate_pose(particles_, options_.estimate_top_fraction);
 }
 
+namespace {
+
+// Effective sample size of the weights exp(log_prior_i + beta * log_lik_i), normalised.
+double tempered_ess(const std::vector<double>& log_prior, const std::vector<double>& log_lik, double beta) {
+  double max_a = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < log_lik.size(); ++i) {
+    const double a = log_prior[i] + beta * log_lik[i];
+    if (std::isfinite(a)) max_a = std::max(max_a, a);
+  }
+  if (!std::isfinite(max_a)) return 0.0;
+  double sum = 0.0, sum_sq = 0.0;
+  for (std::size_t i = 0; i < log_lik.size(); ++i) {
+    const double a = log_prior[i] + beta * log_lik[i];
+    if (!std::isfinite(a)) continue;
+    const double w = std::exp(a - max_a);
+    sum += w;
+    sum_sq += w * w;
+  }
+  return sum_sq > 0.0 ? sum * sum / sum_sq : 0.0;
+}
+
+}  // namespace
+
 ParticleFilter::UpdateResult ParticleFilter::update(const std::function<double(const Pose2&)>& log_weight,
                                                     double likelihood_normalizer,
-                                                    const PoseSampler* injector) {
+                                                    const PoseSampler* injector,
+                                                    const FilterUpdateControl& control) {
   UpdateResult result;
+  resampled_ = false;
+  roughen_xy_m_ = control.roughen_xy_m;
+  roughen_theta_rad_ = control.roughen_theta_rad;
   const std::size_t n = particles_.size();
-  std::vector<double> log_w(n);
-  double max_log_w = -std::numeric_limits<double>::infinity();
+  std::vector<double> log_prior(n), log_lik(n);
   double quality_sum = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     const double lw = log_weight(particles_[i].pose);
-    log_w[i] = std::log(particles_[i].weight) + lw;
-    if (std::isfinite(log_w[i])) max_log_w = std::max(max_log_w, log_w[i]);
+    log_prior[i] = std::log(particles_[i].weight);
+    log_lik[i] = lw;
     if (likelihood_normalizer > 0.0 && std::isfinite(lw)) quality_sum += std::exp(lw / likelihood_normalizer);
+  }
+  // Adaptive tempering: the largest beta in [0, 1] whose weights keep the ESS at the target
+  // (bisection; the ESS falls as beta grows for all but contrived weights).
+  double beta = 1.0;
+  if (control.min_effective_particles > 0.0) {
+    const double target = std::min(control.min_effective_particles, control.max_target_fraction * static_cast<double>(n));
+    if (tempered_ess(log_prior, log_lik, 1.0) < target) {
+      double lo = 0.0, hi = 1.0;
+      for (int k = 0; k < 40; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        (tempered_ess(log_prior, log_lik, mid) >= target ? lo : hi) = mid;
+      }
+      beta = lo;
+    }
+  }
+  result.tempering = beta;
+  std::vector<double> log_w(n);
+  double max_log_w = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < n; ++i) {
+    log_w[i] = log_prior[i] + beta * log_lik[i];
+    if (std::isfinite(log_w[i])) max_log_w = std::max(max_log_w, log_w[i]);
   }
   double total = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -179,32 +263,71 @@ ParticleFilter::UpdateResult ParticleFilter::update(const std::function<double(c
     }
     if (w_slow_ > 0.0) inject_probability = std::max(0.0, 1.0 - w_fast_ / w_slow_);
   }
-  if (inject_probability > 0.0 ||
+  // A set larger than KLD's cap (or than the fixed count, e.g. a global start) is resampled too.
+  const std::size_t cap = static_cast<std::size_t>(options_.kld.enabled ? options_.kld.max_particles
+                                                                        : options_.num_particles);
+  if (inject_probability > 0.0 || n > cap ||
       result.effective_sample_size < options_.resample_ess_fraction * static_cast<double>(n)) {
     resample(injector, inject_probability, result);
   }
   return result;
 }
 
+std::vector<std::size_t> ParticleFilter::kld_resample_indices(const std::vector<double>& weights) {
+  const KldSamplingOptions& k = options_.kld;
+  std::vector<double> cumulative(weights.size());
+  std::partial_sum(weights.begin(), weights.end(), cumulative.begin());
+  const double total = cumulative.back();
+  const double inv_m = 1.0 / k.bin_size_m, inv_rad = 1.0 / k.bin_size_rad;
+  auto bin_of = [&](const Pose2& p) {
+    // 21 bits per axis (2^21 bins of 0.2 m is 400 km): distinct keys for distinct bins.
+    const auto cell = [](double v) { return static_cast<uint64_t>(static_cast<int64_t>(std::floor(v)) & 0x1fffff); };
+    return cell(p.x * inv_m) | cell(p.y * inv_m) << 21 | cell((wrap_angle(p.theta) + kPi) * inv_rad) << 42;
+  };
+  std::unordered_set<uint64_t> bins;
+  std::vector<std::size_t> chosen;
+  const auto min_n = static_cast<std::size_t>(options_.num_particles);
+  const auto max_n = static_cast<std::size_t>(k.max_particles);
+  std::size_t target = min_n;
+  while (chosen.size() < target) {
+    const double u = rng_.uniform(0.0, total);
+    auto it = std::upper_bound(cumulative.begin(), cumulative.end(), u);
+    const auto i = static_cast<std::size_t>(std::min<std::ptrdiff_t>(it - cumulative.begin(),
+                                                                   static_cast<std::ptrdiff_t>(weights.size()) - 1));
+    chosen.push_back(i);
+    if (bins.insert(bin_of(particles_[i].pose)).second) {
+      target = std::clamp(kld_sample_bound(bins.size(), k.epsilon, k.z_quantile), min_n, max_n);
+    }
+  }
+  return chosen;
+}
+
 void ParticleFilter::resample(const PoseSampler* injector, double inject_probability, UpdateResult& result) {
   const std::size_t n = particles_.size();
   std::vector<double> weights(n);
   for (std::size_t i = 0; i < n; ++i) weights[i] = particles_[i].weight;
-  const std::vector<std::size_t> chosen = low_variance_resample(weights, n, rng_);
+  const std::vector<std::size_t> chosen =
+      options_.kld.enabled ? kld_resample_indices(weights)
+                           : low_variance_resample(weights, static_cast<std::size_t>(options_.num_particles), rng_);
   std::vector<Particle> next;
-  next.reserve(n);
-  const double uniform = 1.0 / static_cast<double>(n);
+  next.reserve(chosen.size());
+  const double uniform = 1.0 / static_cast<double>(chosen.size());
   for (std::size_t i : chosen) {
     Particle p = particles_[i];
     if (inject_probability > 0.0 && rng_.uniform01() < inject_probability) {
       p.pose = (*injector)(rng_);
       p.parent_pose = p.pose;
       ++result.injected;
+    } else if (roughen_xy_m_ > 0.0 || roughen_theta_rad_ > 0.0) {
+      p.pose = {p.pose.x + rng_.gaussian(roughen_xy_m_), p.pose.y + rng_.gaussian(roughen_xy_m_),
+                wrap_angle(p.pose.theta + rng_.gaussian(roughen_theta_rad_))};
     }
     p.weight = uniform;
     next.push_back(p);
   }
+  weighted_ = std::move(particles_);
   particles_ = std::move(next);
+  resampled_ = true;
   result.resampled = true;
 }
 

@@ -35,6 +35,8 @@ void SlamOptions::check() const {
   if (initialize_over_free_space && mode != SlamMode::kLocalizationOnly) {
     throw std::invalid_argument("slam: spreading particles over free space needs localization only");
   }
+  if (initialize_over_free_space) global.check();
+  confidence.check();
   scan.check();
   mapper.check();
   action.check();
@@ -60,6 +62,7 @@ SlamCore::SlamCore(SlamOptions options, std::optional<OccupancyGrid> prior_map)
       sensor_model_(options_.sensor),
       field_(options_.sensor),
       filter_(options_.filter, options_.seed),
+      confidence_(options_.confidence),
       odometry_(options_.odometry),
       reference_(options_.reference) {
   if (options_.mode == SlamMode::kLocalizationOnly) {
@@ -68,18 +71,30 @@ SlamCore::SlamCore(SlamOptions options, std::optional<OccupancyGrid> prior_map)
     field_.rebuild(map_);
     ++counters_.field_rebuilds;
     if (options_.filter.augmented.enabled || options_.initialize_over_free_space) {
-      injector_ = free_space_sampler(map_);
+      const FreeSpace space(map_, field_, options_.global.min_clearance_m);
+      injector_ = space.sampler();
+      if (options_.initialize_over_free_space) {
+        Rng rng(options_.seed ^ 0x676c6f62616cULL);  // its own stream: the filter's draws are unchanged
+        filter_.initialize_poses(space.spread(static_cast<std::size_t>(options_.global.initial_particles),
+                                              options_.global.stratified, rng));
+      }
     }
   } else if (options_.mode != SlamMode::kActionOnly) {
     const MapGeometry& g = options_.map;
     map_ = OccupancyGrid(g.width_cells, g.height_cells, g.meters_per_cell, g.origin);
   }
-  if (options_.initialize_over_free_space) {
-    filter_.initialize_from(*injector_);
-  } else {
+  if (!options_.initialize_over_free_space) {
     filter_.initialize_gaussian(options_.initial_pose, options_.initial_x_std_m, options_.initial_y_std_m,
                                 options_.initial_theta_std_rad);
   }
+}
+
+void use_global_localization(SlamOptions& options) {
+  options.mode = SlamMode::kLocalizationOnly;
+  options.initialize_over_free_space = true;
+  options.filter.augmented.enabled = true;
+  options.filter.kld.enabled = true;
+  options.filter.kld.max_particles = std::max(options.filter.kld.max_particles, options.global.initial_particles);
 }
 
 const PoseHistory& SlamCore::pose_source() const {
@@ -161,6 +176,7 @@ ScanOutcome SlamCore::process(LidarScan& scan) {
   counters_.rays += robot_rays.counts;
 
   Pose2 estimate = source_pose;
+  std::optional<ConfidenceStatus> confidence;
   if (options_.mode != SlamMode::kMappingOnly) {
     if (last_source_pose_) {
       filter_.predict(decompose_motion(*last_source_pose_, source_pose, options_.action.min_trans_for_heading_m),
@@ -170,13 +186,22 @@ ScanOutcome SlamCore::process(LidarScan& scan) {
     const std::vector<Point2> endpoints = has_field ? sensor_model_.select_endpoints(robot_rays) : std::vector<Point2>{};
     if (!endpoints.empty()) {
       const double normalizer = options_.sensor.log_likelihood_scale * static_cast<double>(endpoints.size());
+      FilterUpdateControl control;  // global localization, until the filter is confident
+      if (options_.initialize_over_free_space && !confidence_.status().confident) {
+        control.min_effective_particles = options_.global.min_effective_particles;
+        control.roughen_xy_m = options_.global.roughen_xy_m;
+        control.roughen_theta_rad = options_.global.roughen_theta_rad;
+      }
       const ParticleFilter::UpdateResult r = filter_.update(
           [&](const Pose2& pose) { return sensor_model_.log_weight(field_, endpoints, pose); }, normalizer,
-          injector_ ? &*injector_ : nullptr);
+          injector_ ? &*injector_ : nullptr, control);
       ++counters_.filter_updates;
       counters_.resamples += r.resampled;
       counters_.injected_particles += r.injected;
       counters_.degenerate_updates += r.degenerate;
+      if (options_.mode == SlamMode::kLocalizationOnly) {
+        confidence = confidence_.update(filter_.weighted_particles(), filter_.estimate());
+      }
     }
     estimate = filter_.estimate();
     for (const Point2& p : endpoints) {  // the scan-to-map residual, before this scan's update
@@ -199,6 +224,8 @@ ScanOutcome SlamCore::process(LidarScan& scan) {
   ScanOutcome outcome;
   outcome.utime = scan.utime;
   outcome.pose = estimate;
+  outcome.particles = options_.mode == SlamMode::kMappingOnly ? 0 : filter_.particles().size();
+  outcome.confidence = confidence;
   if (has_map() && (!last_map_utime_ || scan.utime - *last_map_utime_ >= seconds_to_us(options_.map_period_s))) {
     outcome.map_due = true;
     last_map_utime_ = scan.utime;

@@ -9,7 +9,10 @@
 //                     from an empty map at initial_pose, which defines the map frame.
 //  kMappingOnly       the map from poses given on a reference channel (no filter).
 //  kActionOnly        the particle filter with the action model only: no sensor, no map.
-//  kLocalizationOnly  the particle filter against a fixed prior map.
+//  kLocalizationOnly  the particle filter against a fixed prior map; from initial_pose, or
+//                     (global localization) spread over the map's free space. A convergence
+//                     test (localization_confidence.hpp) reports on every scan whether the
+//                     estimate can be trusted.
 //
 // Pairing: a scan waits until its pose source (odometry, or the reference poses) reaches the
 // scan's last ray time (with spread ray timing, the first scan also waits for the second, which
@@ -26,7 +29,9 @@
 #include "botlab/common/occupancy_grid.hpp"
 #include "botlab/common/pose2.hpp"
 #include "botlab/slam/action_model.hpp"
+#include "botlab/slam/global_localization.hpp"
 #include "botlab/slam/lidar_scan.hpp"
+#include "botlab/slam/localization_confidence.hpp"
 #include "botlab/slam/occupancy_mapper.hpp"
 #include "botlab/slam/particle_filter.hpp"
 #include "botlab/slam/pose_history.hpp"
@@ -56,8 +61,10 @@ struct SlamOptions {
   double initial_y_std_m = 0.0;
   double initial_theta_std_rad = 0.0;
   // Localization only: spread the particles over the prior map's free space instead (global
-  // localization; pair with filter.augmented).
+  // localization; use_global_localization() sets it with the filter options that go with it).
   bool initialize_over_free_space = false;
+  GlobalLocalizationOptions global;  // the spread, and the free space augmented MCL injects into
+  LocalizationConfidenceOptions confidence;  // localization only
   // The lidar's pose in the robot (odometry) frame: rays start from robot pose ∘ lidar_pose.
   Pose2 lidar_pose;
   ScanFilterOptions scan;
@@ -96,6 +103,9 @@ struct SlamCounters {
 struct ScanOutcome {
   TimestampUs utime = 0;       // the scan's utime, which the pose is for (robot clock)
   Pose2 pose;
+  std::size_t particles = 0;   // in the filter after the scan (0 in mapping only)
+  // Localization only, after a filter update: the convergence test's verdict on this scan.
+  std::optional<ConfidenceStatus> confidence;
   bool map_due = false;        // a map should be published with this pose
   double update_time_ms = 0.0; // processing time of this scan (measurement, not an input)
 };
@@ -116,6 +126,8 @@ class SlamCore {
   bool has_map() const { return options_.mode != SlamMode::kActionOnly; }
   const OccupancyGrid& map() const { return map_; }
   const std::vector<Particle>& particles() const { return filter_.particles(); }
+  // Localization only: the convergence test's state after the last filter update.
+  const ConfidenceStatus& confidence() const { return confidence_.status(); }
   const SlamCounters& counters() const { return counters_; }
   const PoseHistoryCounters& odometry_counters() const { return odometry_.counters(); }
   const PoseHistoryCounters& reference_counters() const { return reference_.counters(); }
@@ -132,6 +144,7 @@ class SlamCore {
   SensorModel sensor_model_;
   LikelihoodField field_;
   ParticleFilter filter_;
+  LocalizationConfidence confidence_;
   std::optional<PoseSampler> injector_;
   OccupancyGrid map_;
   PoseHistory odometry_;
@@ -148,5 +161,11 @@ class SlamCore {
 };
 
 const char* mode_name(SlamMode mode);
+
+// Turns `options` into global localization on a prior map (mode kLocalizationOnly): particles
+// spread over free space (options.global), augmented MCL (recovery from a wrong convergence:
+// PR table 8.3) and KLD-sampling (many particles while spread, few once converged; the filter's
+// num_particles becomes the least count). Other options are kept.
+void use_global_localization(SlamOptions& options);
 
 }  // namespace botlab::slam

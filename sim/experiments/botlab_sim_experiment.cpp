@@ -3,6 +3,7 @@
 // botlab-log), NAME*.csv (the series its plot shows) and NAME.json (its numbers, also printed).
 // scripts/experiments/NAME.sh runs this, then botlab-log and the plot. See sim/README.md.
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <fstream>
@@ -15,6 +16,7 @@
 
 #include "botlab/messages/log_file.hpp"
 #include "sim/experiments/experiment_outputs.hpp"
+#include "sim/experiments/global_localization_experiment.hpp"
 #include "sim/lib/noise_presets.hpp"
 #include "sim/node/message_observer.hpp"
 
@@ -25,8 +27,29 @@ using botlab::sim::experiments::RunSetup;
 
 }  // namespace
 
+// global-localization's default worlds: the BotLab arenas from the shared data (when present)
+// and two of the project's mazes, relative to the working directory (the project root).
+std::vector<std::string> default_localization_worlds() {
+  const char* env = std::getenv("BOTLAB_SHARED_DATA");
+  const std::filesystem::path shared = env ? env : "../shared/data";
+  std::vector<std::string> worlds;
+  for (const char* name : {"obstacle_slam_10mx10m_5cm.map", "convex_10mx10m_5cm.map"}) {
+    const std::filesystem::path p = shared / "botlab" / "maps" / name;
+    if (std::filesystem::exists(p)) {
+      worlds.push_back(p.string());
+    } else {
+      std::fprintf(stderr, "botlab-sim-experiment: %s not found (set BOTLAB_SHARED_DATA), skipped\n", p.c_str());
+    }
+  }
+  for (const char* p : {"data/worlds/mazes/maze_7x7_0p5m.map", "data/worlds/mazes/maze_8x6_0p45m.map"}) {
+    worlds.push_back(p);
+  }
+  return worlds;
+}
+
 int main(int argc, char** argv) {
   namespace ex = botlab::sim::experiments;
+  ex::GlobalLocalizationExperimentOptions localization = ex::default_global_localization_experiment();
   const std::map<std::string, std::function<ExperimentOutput(const RunSetup&)>> experiments = {
       {"calibration", ex::calibration_output},
       {"wheel-steps", ex::wheel_steps_output},
@@ -34,6 +57,8 @@ int main(int argc, char** argv) {
       {"gyrodometry", ex::gyrodometry_output},
       {"body-steps", ex::body_steps_output},
       {"rtr-square", ex::rtr_square_output},
+      {"global-localization",
+       [&localization](const RunSetup& s) { return ex::global_localization_output(s, localization); }},
   };
   CLI::App app{"botlab-sim-experiment: run one of the report's experiments on the simulator; "
                "writes NAME.log, NAME*.csv and NAME.json into --out-dir"};
@@ -49,8 +74,19 @@ int main(int argc, char** argv) {
   app.add_option("--noise", noise, "Noise preset (sim/lib/noise_presets.hpp)")
       ->capture_default_str()
       ->check(CLI::IsMember({"ideal", "realistic"}));
+  app.add_option("--world", localization.world_paths,
+                 "global-localization: a world .map (repeat; default: obstacle_slam and convex from the shared "
+                 "data, the 7x7 and 8x6 mazes)")
+      ->check(CLI::ExistingFile)->group("global-localization");
+  app.add_option("--trials", localization.trials_per_world, "global-localization: random starts per world")
+      ->check(CLI::PositiveNumber)->capture_default_str()->group("global-localization");
+  app.add_option("--duration", localization.duration_s, "global-localization: simulated seconds per trial")
+      ->check(CLI::PositiveNumber)->capture_default_str()->group("global-localization");
   CLI11_PARSE(app, argc, argv);
   try {
+    if (name == "global-localization" && localization.world_paths.empty()) {
+      localization.world_paths = default_localization_worlds();
+    }
     std::filesystem::create_directories(out_dir);
     const std::string stem = (std::filesystem::path(out_dir) / name).string();
     RunSetup setup;

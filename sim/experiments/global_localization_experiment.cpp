@@ -1,0 +1,438 @@
+#include "sim/experiments/global_localization_experiment.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+
+#include "botlab/common/map_file.hpp"
+#include "botlab/planning/astar.hpp"
+#include "botlab/planning/distance_grid.hpp"
+#include "botlab/slam/evaluation.hpp"
+#include "botlab/slam/random.hpp"
+#include "sim/lib/rtr_source.hpp"
+#include "sim/lib/simulation.hpp"
+
+namespace botlab::sim::experiments {
+namespace {
+
+// Cells of the known map (free, every occupied or unknown cell farther than clearance_m).
+std::vector<CellIndex> clear_cells(const planning::DistanceGrid& grid, const OccupancyGrid& map, double clearance_m) {
+  std::vector<CellIndex> cells;
+  for (int y = 0; y < map.height(); ++y) {
+    for (int x = 0; x < map.width(); ++x) {
+      const CellIndex c{x, y};
+      if (map.log_odds(c) < 0 && grid.is_clear(c, clearance_m)) cells.push_back(c);
+    }
+  }
+  return cells;
+}
+
+Point2 random_point(const std::vector<CellIndex>& cells, const OccupancyGrid& map, slam::Rng& rng) {
+  const CellIndex c = cells[rng.below(cells.size())];
+  return map.cell_center(c);
+}
+
+// A* paths to random reachable goals, one after another from `start`, until they add up to
+// length_m (or 50 goals have been tried without one found).
+std::vector<Pose2> random_route(const OccupancyGrid& map, const planning::DistanceGrid& grid,
+                                const std::vector<CellIndex>& cells, const Pose2& start, double length_m,
+                                const GlobalLocalizationExperimentOptions& o, slam::Rng& rng) {
+  planning::AstarOptions ao;
+  ao.robot_radius_m = o.plan_radius_m;
+  planning::AstarPlanner planner(ao);
+  std::vector<Point2> points{{start.x, start.y}};
+  double total = 0.0;
+  int failures = 0;
+  while (total < length_m && failures < 50) {
+    const Point2 from = points.back();
+    const Point2 goal = random_point(cells, map, rng);
+    if (std::hypot(goal.x - from.x, goal.y - from.y) < o.min_goal_distance_m) {
+      ++failures;
+      continue;
+    }
+    const planning::PlanResult plan = planner.plan(grid, from, goal);
+    if (!plan.found()) {
+      ++failures;
+      continue;
+    }
+    for (std::size_t i = 1; i < plan.waypoints.size(); ++i) {
+      const Point2& a = points.back();
+      const Point2& b = plan.waypoints[i];
+      total += std::hypot(b.x - a.x, b.y - a.y);
+      points.push_back(b);
+    }
+  }
+  // Each waypoint faces the next (RTR turns to the next one anyway); the last keeps the heading.
+  std::vector<Pose2> route;
+  for (std::size_t i = 1; i < points.size(); ++i) {
+    const Point2& b = points[i];
+    const Point2& next = i + 1 < points.size() ? points[i + 1] : b;
+    const Point2& prev = points[i - 1];
+    const double heading = i + 1 < points.size() ? std::atan2(next.y - b.y, next.x - b.x)
+                                                 : std::atan2(b.y - prev.y, b.x - prev.x);
+    route.push_back({b.x, b.y, heading});
+  }
+  return route;
+}
+
+slam::LidarScan to_slam_scan(const LidarScan& scan) {
+  slam::LidarScan s;
+  s.utime = scan.utime;
+  s.convention = slam::AngleConvention::kClockwise;
+  s.ranges_m.reserve(scan.rays.size());
+  for (const LidarRay& r : scan.rays) {
+    s.ranges_m.push_back(static_cast<float>(r.range_m));
+    s.angles_rad.push_back(static_cast<float>(r.theta_rad));
+    s.ray_times_us.push_back(r.utime);
+  }
+  return s;
+}
+
+// Feeds the simulator's outputs to SLAM and scores each processed scan against the truth.
+class LocalizationObserver : public SimObserver {
+ public:
+  LocalizationObserver(slam::SlamCore& core, const GlobalLocalizationExperimentOptions& o)
+      : core_(core), options_(o), gyro_(o.gyro_options) {}
+
+  void on_imu(const ImuReading& r) override {
+    if (options_.gyro) handle(feed(gyro_.add_gyro(r.utime, r.gyro_z_radps)));
+  }
+  void on_odometry(TimestampUs utime, const Pose2& pose) override {
+    if (options_.gyro) {
+      handle(feed(gyro_.add_odometry({utime, pose})));
+    } else {
+      handle(core_.add_odometry({utime, pose}));
+    }
+  }
+  void on_lidar(const LidarScan& scan) override { handle(core_.add_scan(to_slam_scan(scan))); }
+  void on_true_pose(const StampedPose2& p) override {
+    if (!truth_.empty()) driven_m_ += std::hypot(p.pose.x - truth_.back().pose.x, p.pose.y - truth_.back().pose.y);
+    truth_.push_back(p);
+  }
+
+  void finish() { handle(core_.finish()); }
+  std::vector<ScanRecord> records;
+  double cpu_s = 0.0;
+  double driven_m() const { return driven_m_; }
+  int confidence_losses = 0;
+  std::size_t max_particles = 0;
+
+ private:
+  std::vector<slam::ScanOutcome> feed(const std::vector<StampedPose2>& poses) {
+    std::vector<slam::ScanOutcome> out;
+    for (const StampedPose2& p : poses) {
+      std::vector<slam::ScanOutcome> more = core_.add_odometry(p);
+      out.insert(out.end(), more.begin(), more.end());
+    }
+    return out;
+  }
+  void handle(const std::vector<slam::ScanOutcome>& outcomes) {
+    for (const slam::ScanOutcome& o : outcomes) {
+      cpu_s += o.update_time_ms * 1e-3;
+      const std::optional<Pose2> truth = slam::pose_at(truth_, o.utime, 50000);
+      if (!truth) continue;  // never: the truth runs at 100 Hz from time 0
+      ScanRecord r;
+      r.scan = static_cast<int>(records.size()) + 1;
+      r.t_s = us_to_seconds(o.utime);
+      r.estimate = o.pose;
+      r.truth = *truth;
+      r.error_m = distance(o.pose, *truth);
+      r.error_rad = std::abs(angle_diff(o.pose.theta, truth->theta));
+      r.particles = o.particles;
+      max_particles = std::max(max_particles, o.particles);
+      if (o.confidence) {
+        r.confident = o.confidence->confident;
+        r.position_std_m = o.confidence->spread.position_std_m;
+        r.heading_std_rad = o.confidence->spread.heading_std_rad;
+        r.weight_near = o.confidence->spread.weight_near;
+        confidence_losses += o.confidence->lost_confidence;
+      } else if (!records.empty()) {
+        r.confident = records.back().confident;  // no update on this scan: the verdict stands
+      }
+      records.push_back(r);
+    }
+  }
+
+  slam::SlamCore& core_;
+  const GlobalLocalizationExperimentOptions& options_;
+  slam::GyroOdometry gyro_;
+  std::vector<StampedPose2> truth_;
+  double driven_m_ = 0.0;
+};
+
+double percentile(std::vector<double> v, double fraction) {
+  if (v.empty()) return -1.0;
+  std::sort(v.begin(), v.end());
+  const auto rank = static_cast<std::size_t>(std::ceil(fraction * static_cast<double>(v.size())));
+  return v[std::clamp<std::size_t>(rank, 1, v.size()) - 1];
+}
+
+std::string stem_of(const std::string& path) { return std::filesystem::path(path).stem().string(); }
+
+}  // namespace
+
+GlobalLocalizationExperimentOptions default_global_localization_experiment() {
+  GlobalLocalizationExperimentOptions o;
+  slam::use_global_localization(o.slam);
+  o.slam.ray_timing.mode = slam::RayTimingOptions::Mode::kLogged;  // the simulator stamps every ray
+  return o;
+}
+
+GlobalLocalizationTrial run_global_localization_trial(const OccupancyGrid& map, const std::string& world_name,
+                                                      int trial, uint64_t seed,
+                                                      const GlobalLocalizationExperimentOptions& o,
+                                                      const std::vector<SimObserver*>& observers,
+                                                      bool keep_records) {
+  const planning::DistanceGrid grid(map);  // unknown cells are obstacles: starts and goals are in the known map
+  const std::vector<CellIndex> cells = clear_cells(grid, map, o.start_clearance_m);
+  if (cells.empty()) {
+    throw std::invalid_argument("global localization: " + world_name + " has no free cell " +
+                                std::to_string(o.start_clearance_m) + " m clear of walls and unknown space");
+  }
+  slam::Rng rng(seed ^ 0x5354415254ULL);
+  const Point2 p = random_point(cells, map, rng);
+  GlobalLocalizationTrial t;
+  t.world = world_name;
+  t.trial = trial;
+  t.seed = seed;
+  t.start = {p.x, p.y, rng.uniform(-kPi, kPi)};
+  const double speed_mps = o.controller.limits.max_v_mps;
+  std::vector<Pose2> route = random_route(map, grid, cells, t.start, 1.5 * speed_mps * o.duration_s, o, rng);
+  if (route.empty()) route.push_back(t.start);  // no reachable goal: the robot stays
+  const Pose2 to_start = t.start.inverse();
+  for (Pose2& w : route) w = to_start.compose(w);  // RTR waypoints are in the start frame
+
+  SimOptions so;
+  apply_noise_preset(o.noise, so);
+  so.seed = seed;
+  so.start_pose = t.start;
+  RtrSourceOptions ro;
+  ro.pose_source = RtrPoseSource::kTruePose;
+  ro.start_pose = t.start;
+  ro.controller = o.controller;
+  RtrCommandSource source(route, ro);
+  const World world(map);
+  Simulation sim(world, so, source);
+  for (SimObserver* obs : observers) sim.add_observer(*obs);
+  sim.add_observer(source);
+
+  slam::SlamOptions slam_options = o.slam;
+  slam_options.seed = seed;
+  slam::SlamCore core(slam_options, map);
+  LocalizationObserver loc(core, o);
+  sim.add_observer(loc);
+  sim.run_until(seconds_to_us(o.duration_s));
+  loc.finish();
+
+  const std::vector<ScanRecord>& r = loc.records;
+  t.scans = static_cast<int>(r.size());
+  t.cpu_s = loc.cpu_s;
+  t.driven_m = loc.driven_m();
+  t.collisions = sim.stats().collisions;
+  t.max_particles = loc.max_particles;
+  t.final_particles = r.empty() ? 0 : r.back().particles;
+  t.confidence_losses = loc.confidence_losses;
+  auto within = [&](const ScanRecord& s) { return s.error_m <= o.tolerance_m && s.error_rad <= o.tolerance_rad; };
+  for (const ScanRecord& s : r) t.false_confident_scans += s.confident && !within(s);
+  for (std::size_t i = r.size(); i-- > 0;) {
+    if (!within(r[i])) break;
+    t.truth_converged_scan = r[i].scan;
+  }
+  const auto first = std::find_if(r.begin(), r.end(), [](const ScanRecord& s) { return s.confident; });
+  if (first != r.end()) {
+    t.confident_scan = first->scan;
+    t.confident_time_s = first->t_s - r.front().t_s;
+    t.error_at_confident_m = first->error_m;
+    t.error_at_confident_rad = first->error_rad;
+    t.correct_at_confident = within(*first);
+    t.stayed_correct = true;
+    double sum2 = 0.0;
+    for (auto it = first; it != r.end(); ++it) {
+      t.stayed_correct = t.stayed_correct && within(*it);
+      t.max_error_after_m = std::max(t.max_error_after_m, it->error_m);
+      t.max_error_after_rad = std::max(t.max_error_after_rad, it->error_rad);
+      sum2 += it->error_m * it->error_m;
+    }
+    t.rms_error_after_m = std::sqrt(sum2 / static_cast<double>(r.end() - first));
+    t.success = *t.confident_scan <= o.target_scans && t.stayed_correct;
+  }
+  if (keep_records) t.records = r;
+  return t;
+}
+
+GlobalLocalizationWorldSummary summarize(const std::string& world, const std::vector<GlobalLocalizationTrial>& trials,
+                                         int target_scans) {
+  GlobalLocalizationWorldSummary s;
+  s.world = world;
+  std::vector<double> scans, rms;
+  double cpu = 0.0;
+  long total_scans = 0;
+  for (const GlobalLocalizationTrial& t : trials) {
+    ++s.trials;
+    s.successes += t.success;
+    s.false_confidence_trials += t.false_confident_scans > 0;
+    cpu += t.cpu_s;
+    total_scans += t.scans;
+    if (!t.confident_scan) continue;
+    ++s.confident;
+    s.within_target += *t.confident_scan <= target_scans;
+    s.wrong_at_confidence += !t.correct_at_confident;
+    scans.push_back(*t.confident_scan);
+    rms.push_back(t.rms_error_after_m);
+  }
+  s.scans_median = percentile(scans, 0.5);
+  s.scans_p95 = percentile(scans, 0.95);
+  s.scans_max = percentile(scans, 1.0);
+  s.rms_after_median_m = percentile(rms, 0.5);
+  s.cpu_per_scan_ms = total_scans > 0 ? 1e3 * cpu / static_cast<double>(total_scans) : 0.0;
+  return s;
+}
+
+GlobalLocalizationResult run_global_localization_experiment(const RunSetup& setup,
+                                                           const GlobalLocalizationExperimentOptions& options) {
+  GlobalLocalizationResult result;
+  result.options = options;
+  result.options.noise = setup.noise;
+  for (std::size_t w = 0; w < options.world_paths.size(); ++w) {
+    const OccupancyGrid map = read_map_file(options.world_paths[w]);
+    const std::string name = stem_of(options.world_paths[w]);
+    std::vector<GlobalLocalizationTrial> trials;
+    for (int i = 0; i < options.trials_per_world; ++i) {
+      const uint64_t seed = setup.seed * 1000003ULL + w * 1000ULL + static_cast<uint64_t>(i);
+      const bool main_run = w == 0 && i == 0;
+      trials.push_back(run_global_localization_trial(map, name, i, seed, result.options,
+                                                     main_run ? setup.observers : std::vector<SimObserver*>{}, i == 0));
+    }
+    result.worlds.push_back(summarize(name, trials, options.target_scans));
+    result.trials.insert(result.trials.end(), trials.begin(), trials.end());
+  }
+  result.all = summarize("all", result.trials, options.target_scans);
+  return result;
+}
+
+namespace {
+
+nlohmann::json to_json(const GlobalLocalizationWorldSummary& s) {
+  auto rate = [&](int n) { return s.trials > 0 ? static_cast<double>(n) / s.trials : 0.0; };
+  return {{"world", s.world},
+          {"trials", s.trials},
+          {"successes", s.successes},
+          {"success_rate", rate(s.successes)},
+          {"confident", s.confident},
+          {"confident_within_target", s.within_target},
+          {"false_confidence_trials", s.false_confidence_trials},
+          {"wrong_at_confidence", s.wrong_at_confidence},
+          {"scans_to_confident", {{"median", s.scans_median}, {"p95", s.scans_p95}, {"max", s.scans_max}}},
+          {"rms_error_after_confident_median_m", s.rms_after_median_m},
+          {"slam_cpu_per_scan_ms", s.cpu_per_scan_ms}};
+}
+
+nlohmann::json to_json(const GlobalLocalizationTrial& t) {
+  auto opt = [](const std::optional<int>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
+  return {{"world", t.world},
+          {"trial", t.trial},
+          {"seed", t.seed},
+          {"start", {t.start.x, t.start.y, t.start.theta}},
+          {"scans", t.scans},
+          {"confident_scan", opt(t.confident_scan)},
+          {"confident_time_s", t.confident_time_s},
+          {"error_at_confident_m", t.error_at_confident_m},
+          {"error_at_confident_rad", t.error_at_confident_rad},
+          {"correct_at_confident", t.correct_at_confident},
+          {"stayed_correct", t.stayed_correct},
+          {"max_error_after_m", t.max_error_after_m},
+          {"max_error_after_rad", t.max_error_after_rad},
+          {"rms_error_after_m", t.rms_error_after_m},
+          {"false_confident_scans", t.false_confident_scans},
+          {"confidence_losses", t.confidence_losses},
+          {"truth_converged_scan", opt(t.truth_converged_scan)},
+          {"success", t.success},
+          {"max_particles", t.max_particles},
+          {"final_particles", t.final_particles},
+          {"driven_m", t.driven_m},
+          {"collisions", t.collisions},
+          {"slam_cpu_s", t.cpu_s}};
+}
+
+}  // namespace
+
+nlohmann::json to_json(const GlobalLocalizationResult& result) {
+  const GlobalLocalizationExperimentOptions& o = result.options;
+  nlohmann::json j;
+  j["worlds"] = nlohmann::json::array();
+  for (const auto& w : result.worlds) j["worlds"].push_back(to_json(w));
+  j["all"] = to_json(result.all);
+  j["settings"] = {{"world_paths", o.world_paths},
+                   {"trials_per_world", o.trials_per_world},
+                   {"duration_s", o.duration_s},
+                   {"target_scans", o.target_scans},
+                   {"tolerance_m", o.tolerance_m},
+                   {"tolerance_rad", o.tolerance_rad},
+                   {"start_clearance_m", o.start_clearance_m},
+                   {"initial_particles", o.slam.global.initial_particles},
+                   {"num_particles", o.slam.filter.num_particles},
+                   {"kld", o.slam.filter.kld.enabled},
+                   {"kld_max_particles", o.slam.filter.kld.max_particles},
+                   {"augmented_mcl", o.slam.filter.augmented.enabled},
+                   {"likelihood_scale", o.slam.sensor.log_likelihood_scale},
+                   {"ray_stride", o.slam.sensor.ray_stride},
+                   {"gyro", o.gyro}};
+  j["trials"] = nlohmann::json::array();
+  for (const auto& t : result.trials) j["trials"].push_back(to_json(t));
+  return j;
+}
+
+ExperimentOutput global_localization_output(const RunSetup& setup, const GlobalLocalizationExperimentOptions& options) {
+  const GlobalLocalizationResult result = run_global_localization_experiment(setup, options);
+  ExperimentOutput out;
+  out.numbers = to_json(result);
+  CsvTable trials({"world_index", "trial", "seed", "start_x", "start_y", "start_theta", "confident_scan",
+                   "error_at_confident_m", "error_at_confident_rad", "stayed_correct", "max_error_after_m",
+                   "rms_error_after_m", "false_confident_scans", "truth_converged_scan", "success", "max_particles"});
+  CsvTable first_runs({"world_index", "scan", "t_s", "error_m", "error_rad", "confident", "position_std_m",
+                       "heading_std_rad", "weight_near", "particles"});
+  std::vector<std::string> names;
+  for (const auto& w : result.worlds) names.push_back(w.world);
+  for (const GlobalLocalizationTrial& t : result.trials) {
+    const double w = static_cast<double>(std::find(names.begin(), names.end(), t.world) - names.begin());
+    trials.add({w, static_cast<double>(t.trial), static_cast<double>(t.seed), t.start.x, t.start.y, t.start.theta,
+                t.confident_scan ? *t.confident_scan : -1.0, t.error_at_confident_m, t.error_at_confident_rad,
+                t.stayed_correct ? 1.0 : 0.0, t.max_error_after_m, t.rms_error_after_m,
+                static_cast<double>(t.false_confident_scans),
+                t.truth_converged_scan ? *t.truth_converged_scan : -1.0, t.success ? 1.0 : 0.0,
+                static_cast<double>(t.max_particles)});
+    for (const ScanRecord& r : t.records) {
+      first_runs.add({w, static_cast<double>(r.scan), r.t_s, r.error_m, r.error_rad, r.confident ? 1.0 : 0.0,
+                      r.position_std_m, std::isfinite(r.heading_std_rad) ? r.heading_std_rad : -1.0, r.weight_near,
+                      static_cast<double>(r.particles)});
+    }
+  }
+  out.tables.emplace_back("-trials", std::move(trials));
+  out.tables.emplace_back("-first-runs", std::move(first_runs));
+  char line[256];
+  out.summary = "global localization, " + std::to_string(options.trials_per_world) + " random starts per world, " +
+                "success = confident within " + std::to_string(options.target_scans) + " scans and within " +
+                std::to_string(options.tolerance_m).substr(0, 4) + " m / " +
+                std::to_string(options.tolerance_rad).substr(0, 4) + " rad from then on:";
+  std::vector<GlobalLocalizationWorldSummary> rows = result.worlds;
+  rows.push_back(result.all);
+  out.claims_hold = !result.worlds.empty();
+  for (const GlobalLocalizationWorldSummary& s : rows) {
+    std::snprintf(line, sizeof line,
+                  "\n  %-28s success %3d/%-3d (%.1f%%), confident %d, false confidence %d; scans to confident "
+                  "median %.0f p95 %.0f max %.0f; RMS after %.3f m; SLAM %.2f ms/scan",
+                  s.world.c_str(), s.successes, s.trials, s.trials ? 100.0 * s.successes / s.trials : 0.0,
+                  s.confident, s.false_confidence_trials, s.scans_median, s.scans_p95, s.scans_max,
+                  s.rms_after_median_m, s.cpu_per_scan_ms);
+    out.summary += line;
+  }
+  for (const GlobalLocalizationWorldSummary& s : result.worlds) {
+    out.claims_hold = out.claims_hold && s.successes >= 0.95 * s.trials;
+  }
+  return out;
+}
+
+}  // namespace botlab::sim::experiments
+

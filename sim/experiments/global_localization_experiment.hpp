@@ -1,0 +1,146 @@
+#pragma once
+// Global localization on the simulator: the robot starts at a random pose on a known map and
+// drives; SLAM in localization-only mode starts with no idea where it is (particles spread over
+// the map's free space, slam::use_global_localization) and must find it and say so
+// (slam::LocalizationConfidence).
+//
+// One trial, for a world and a trial seed:
+//  - start: a uniformly random free cell of the world's map (log-odds < 0) whose distance to
+//    every occupied or unknown cell exceeds start_clearance_m, a uniform heading;
+//  - driving: RTR (botlab::RtrController, BotLab's gains) on TRUE_POSE along A* paths
+//    (botlab::planning, robot radius plan_radius_m) to random reachable goals drawn the same way,
+//    one after another, enough for the whole trial. The controller uses the truth so that the
+//    route does not depend on the estimate under test; the robot is moving from the first scan;
+//  - SLAM: slam::SlamCore fed the simulator's ODOMETRY with the heading from its MBOT_IMU gyro
+//    (slam::GyroOdometry, as the slam program does), and its LIDAR with the per-ray times as
+//    the simulator stamps them; realistic noise (sim/lib/noise_presets.hpp);
+//  - measured at every processed scan: the estimate's error against TRUE_POSE interpolated at
+//    the scan's utime (the simulator has one clock, the lidar sits at the rotation centre).
+// Per trial: the scan at which the test first became confident (1 = the first processed scan),
+// the error then, whether the error stayed within tolerance_m and tolerance_rad at every scan
+// from then to the end, the scans on which the test said confident while the error was
+// outside the tolerance ("false confidence"), and the first scan from which the estimate stays
+// within tolerance to the end whatever the test says. A trial succeeds when the test becomes
+// confident within target_scans, the estimate is within tolerance then, and it stays so.
+// Everything is a function of the worlds, the options and the seed.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "botlab/common/pose2.hpp"
+#include "botlab/control/rtr_controller.hpp"
+#include "botlab/slam/gyro_odometry.hpp"
+#include "botlab/slam/slam_core.hpp"
+#include "sim/experiments/experiment_outputs.hpp"
+#include "sim/experiments/experiment_support.hpp"
+
+namespace botlab::sim::experiments {
+
+struct GlobalLocalizationExperimentOptions {
+  std::vector<std::string> world_paths;  // BotLab .map files
+  int trials_per_world = 50;
+  double duration_s = 20.0;        // simulated time per trial
+  int target_scans = 20;           // the target: confident within this many scans
+  double tolerance_m = 0.1;        // a correct estimate: within this distance ...
+  double tolerance_rad = 0.1;      // ... and heading of the truth
+  double start_clearance_m = 0.2;  // start poses and goals: this clear of walls and unknown
+  double plan_radius_m = 0.17;     // A* robot radius (botlab explore's)
+  double min_goal_distance_m = 0.5;
+  NoisePreset noise = NoisePreset::kRealistic;  // run_global_localization_experiment: the setup's
+  RtrOptions controller;           // BotLab's defaults
+  slam::SlamOptions slam;          // see default_global_localization_experiment()
+  bool gyro = true;                // SLAM's heading changes from the gyro
+  slam::GyroOdometryOptions gyro_options;
+};
+
+// Global localization (slam::use_global_localization) with per-ray times as logged and the
+// library's defaults otherwise; 50 trials of 20 s per world.
+GlobalLocalizationExperimentOptions default_global_localization_experiment();
+
+struct ScanRecord {
+  int scan = 0;                  // 1-based
+  double t_s = 0.0;              // scan utime [s of simulated time]
+  Pose2 estimate;
+  Pose2 truth;
+  double error_m = 0.0;
+  double error_rad = 0.0;        // |heading difference|
+  bool confident = false;
+  double position_std_m = 0.0;   // of the weighted set
+  double heading_std_rad = 0.0;
+  double weight_near = 0.0;
+  std::size_t particles = 0;
+};
+
+struct GlobalLocalizationTrial {
+  std::string world;             // file stem
+  int trial = 0;
+  uint64_t seed = 0;
+  Pose2 start;
+  int scans = 0;                 // processed
+  std::optional<int> confident_scan;
+  double confident_time_s = -1.0;       // since the first scan
+  double error_at_confident_m = -1.0;
+  double error_at_confident_rad = -1.0;
+  bool correct_at_confident = false;    // within tolerance then
+  bool stayed_correct = false;          // within tolerance at every scan from confident_scan on
+  double max_error_after_m = 0.0;       // from confident_scan on
+  double max_error_after_rad = 0.0;
+  double rms_error_after_m = 0.0;
+  int false_confident_scans = 0;        // confident while outside the tolerance
+  int confidence_losses = 0;
+  std::optional<int> truth_converged_scan;  // first scan from which the error stays within tolerance
+  bool success = false;
+  std::size_t max_particles = 0;
+  std::size_t final_particles = 0;
+  double driven_m = 0.0;                // true path length
+  uint64_t collisions = 0;
+  double cpu_s = 0.0;                   // SLAM's processing time
+  std::vector<ScanRecord> records;      // kept for the first trial of each world only
+};
+
+struct GlobalLocalizationWorldSummary {
+  std::string world;
+  int trials = 0;
+  int successes = 0;
+  int confident = 0;                 // became confident at all
+  int within_target = 0;             // confident within target_scans
+  int false_confidence_trials = 0;   // any false-confident scan
+  int wrong_at_confidence = 0;       // outside the tolerance when it became confident
+  // Over the trials that became confident (-1 when none did).
+  double scans_median = -1.0, scans_p95 = -1.0, scans_max = -1.0;
+  double rms_after_median_m = -1.0;  // median over trials of the RMS error after convergence
+  double cpu_per_scan_ms = 0.0;
+};
+
+struct GlobalLocalizationResult {
+  GlobalLocalizationExperimentOptions options;
+  std::vector<GlobalLocalizationTrial> trials;
+  std::vector<GlobalLocalizationWorldSummary> worlds;
+  GlobalLocalizationWorldSummary all;  // every trial of every world
+};
+
+// One trial (observers: the extra SimObservers of the run, e.g. a log writer).
+GlobalLocalizationTrial run_global_localization_trial(const OccupancyGrid& map, const std::string& world_name,
+                                                      int trial, uint64_t seed,
+                                                      const GlobalLocalizationExperimentOptions& options,
+                                                      const std::vector<SimObserver*>& observers = {},
+                                                      bool keep_records = false);
+
+GlobalLocalizationWorldSummary summarize(const std::string& world, const std::vector<GlobalLocalizationTrial>& trials,
+                                         int target_scans);
+
+// Every trial of every world; the first trial of the first world goes to setup.observers.
+// Trial t of world w has seed setup.seed * 1000003 + w * 1000 + t. Throws InputError for an
+// unreadable world, std::invalid_argument when a world has no valid start.
+GlobalLocalizationResult run_global_localization_experiment(const RunSetup& setup,
+                                                           const GlobalLocalizationExperimentOptions& options);
+
+nlohmann::json to_json(const GlobalLocalizationResult& result);
+
+// For botlab-sim-experiment: claims hold when every world's success rate is at least 95%.
+ExperimentOutput global_localization_output(const RunSetup& setup, const GlobalLocalizationExperimentOptions& options);
+
+}  // namespace botlab::sim::experiments
