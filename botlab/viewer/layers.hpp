@@ -1,0 +1,60 @@
+#pragma once
+// The viewer's layers: which are drawn, their names (for --show/--hide) and their keys (for
+// the window's shortcuts and its help overlay), in one table.
+#include <array>
+#include <string>
+#include <vector>
+
+namespace botlab::viewer {
+
+enum class Layer {
+  kMap,
+  kDistances,
+  kFrontiers,
+  kGrid,
+  kLidar,
+  kParticles,
+  kTraces,
+  kPath,
+  kSlamPose,
+  kOdometryPose,
+  kTruePose,
+  kExploration,
+  kHud,
+};
+inline constexpr std::size_t kNumLayers = 13;
+
+struct LayerInfo {
+  Layer layer;
+  const char* name;         // for --show / --hide
+  char key;                 // window shortcut that toggles it
+  bool default_on;
+  const char* description;  // for --help and the help overlay
+};
+
+// Every layer, in drawing order (bottom first).
+const std::array<LayerInfo, kNumLayers>& layer_table();
+const LayerInfo& layer_info(Layer layer);
+
+class LayerVisibility {
+ public:
+  LayerVisibility();  // every layer at its default
+
+  bool shown(Layer layer) const { return on_[static_cast<std::size_t>(layer)]; }
+  void set(Layer layer, bool on) { on_[static_cast<std::size_t>(layer)] = on; }
+  void toggle(Layer layer) { set(layer, !shown(layer)); }
+  // Toggles the layer whose key this is; false when no layer has that key.
+  bool toggle_key(int key);
+
+  // Applies a comma-separated list of layer names ("lidar,distances"; "all" names every layer).
+  // Throws std::invalid_argument naming an unknown name and listing the known ones.
+  void set_named(const std::string& comma_separated, bool on);
+
+ private:
+  std::array<bool, kNumLayers> on_{};
+};
+
+// "map, distances, ..." for help texts.
+std::string layer_names();
+
+}  // namespace botlab::viewer
