@@ -92,8 +92,7 @@ void resolve(Options& o) {
     box.add(Point2{o.view[2], o.view[3]});
     h.view_box = box;
   }
-  if (!o.show.empty()) h.render.layers.set_named(o.show, true);
-  if (!o.hide.empty()) h.render.layers.set_named(o.hide, false);
+  h.render.layers.apply(o.show, o.hide);
   h.feeder.lidar_convention =
       o.lidar_convention == "clockwise" ? slam::AngleConvention::kClockwise : slam::AngleConvention::kCounterClockwise;
   h.feeder.ray_timing.mode =
@@ -193,7 +192,7 @@ std::vector<std::pair<std::string, std::string>> help_lines(const LayerVisibilit
       {"drag", "pan (left button on the map, or right button)"},
       {"wheel  +  -", "zoom (with Qt windows the wheel magnifies the picture)"},
       {"arrows", "pan"},
-      {"0", "fit the view to what is known (and keep fitting)"},
+      {"0", "back to the fitted view (or --view), refitting as the map grows"},
       {"r", "follow the robot"},
       {"x", "clear the goal"},
       {"s", "save this frame as botgui-N.png"},
@@ -216,7 +215,7 @@ class WindowApp {
  public:
   explicit WindowApp(const Options& o)
       : o_(o),
-        view_(o.headless.size),
+        view_(headless_view(o.headless, {})),
         layers_(o.headless.map_layers),
         renderer_(o.headless.render),
         planner_([&] {
@@ -253,6 +252,7 @@ class WindowApp {
       title_ = "live  " + o_.lcm_url;
     }
     const bool live = !player;
+    auto_fit_ = !o_.headless.view_box;  // --view: that rectangle, as the user asked
 
     cv::namedWindow(kWindow, cv::WINDOW_NORMAL | cv::WINDOW_KEEPRATIO | cv::WINDOW_GUI_NORMAL);
     cv::resizeWindow(kWindow, o_.headless.size.width, o_.headless.size.height);
@@ -291,7 +291,7 @@ class WindowApp {
       handle_mouse(*feeder, player.get(), lcm.get(), qt);
       const Scene& scene = feeder->scene();
       layers_.update(scene);
-      if (auto_fit_) view_ = ViewTransform::fit(content_box(scene), view_.image_size(), {}, o_.headless.min_view_extent_m);
+      if (auto_fit_) view_ = headless_view(o_.headless, content_box(scene));
       if (follow_) {
         if (const auto pose = scene.best_pose()) view_.center_on({pose->pose.x, pose->pose.y});
       }
@@ -472,7 +472,7 @@ class WindowApp {
       case '>': return seek_by(10.0);
       case '+': case '=': view_.zoom_at(centre, 1.25); auto_fit_ = false; return;
       case '-': case '_': view_.zoom_at(centre, 0.8); auto_fit_ = false; return;
-      case '0': auto_fit_ = true; follow_ = false; return;
+      case '0': auto_fit_ = true; follow_ = false; return;  // back to the fit (or --view)
       case 'r': follow_ = !follow_; if (follow_) auto_fit_ = false; return;
       case 'x': goal_.reset(); goal_path_.clear(); return;
       case 's': {
@@ -502,7 +502,7 @@ class WindowApp {
   std::vector<Pose2> goal_path_;
   std::string status_;
   Clock::time_point status_until_{};
-  bool auto_fit_ = true;
+  bool auto_fit_ = true;  // refit to the content every frame until the user pans or zooms
   bool follow_ = false;
   bool help_ = false;
   bool paused_ = false;

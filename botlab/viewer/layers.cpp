@@ -1,9 +1,24 @@
 #include "botlab/viewer/layers.hpp"
 
+#include <algorithm>
 #include <sstream>
 #include <stdexcept>
 
 namespace botlab::viewer {
+
+namespace {
+
+std::vector<std::string> split(const std::string& comma_separated) {
+  std::vector<std::string> out;
+  std::stringstream ss(comma_separated);
+  std::string name;
+  while (std::getline(ss, name, ',')) {
+    if (!name.empty()) out.push_back(name);
+  }
+  return out;
+}
+
+}  // namespace
 
 const std::array<LayerInfo, kNumLayers>& layer_table() {
   static const std::array<LayerInfo, kNumLayers> kTable = {{
@@ -41,10 +56,7 @@ bool LayerVisibility::toggle_key(int key) {
 }
 
 void LayerVisibility::set_named(const std::string& comma_separated, bool on) {
-  std::stringstream ss(comma_separated);
-  std::string name;
-  while (std::getline(ss, name, ',')) {
-    if (name.empty()) continue;
+  for (const std::string& name : split(comma_separated)) {
     bool found = false;
     for (const LayerInfo& info : layer_table()) {
       if (name == info.name || name == "all") {
@@ -53,6 +65,23 @@ void LayerVisibility::set_named(const std::string& comma_separated, bool on) {
       }
     }
     if (!found) throw std::invalid_argument("unknown layer '" + name + "' (layers: all, " + layer_names() + ")");
+  }
+}
+
+void LayerVisibility::apply(const std::string& show, const std::string& hide) {
+  const std::vector<std::string> shown_names = split(show), hidden_names = split(hide);
+  auto has = [](const std::vector<std::string>& v, const std::string& n) { return std::find(v.begin(), v.end(), n) != v.end(); };
+  if (has(shown_names, "all") && has(hidden_names, "all")) throw std::invalid_argument("'all' given to both --show and --hide");
+  for (const std::string& n : shown_names) {
+    if (n != "all" && has(hidden_names, n)) throw std::invalid_argument("layer '" + n + "' given to both --show and --hide");
+  }
+  if (has(hidden_names, "all")) set_named("all", false);
+  if (has(shown_names, "all")) set_named("all", true);
+  for (const std::string& n : shown_names) {
+    if (n != "all") set_named(n, true);
+  }
+  for (const std::string& n : hidden_names) {
+    if (n != "all") set_named(n, false);
   }
 }
 

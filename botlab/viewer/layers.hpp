@@ -49,6 +49,11 @@ class LayerVisibility {
   // Applies a comma-separated list of layer names ("lidar,distances"; "all" names every layer).
   // Throws std::invalid_argument naming an unknown name and listing the known ones.
   void set_named(const std::string& comma_separated, bool on);
+  // The command line's --show and --hide together: "all" in either applies first, then the named
+  // layers, so "--hide all --show map" shows only the map and "--show all --hide lidar" all but
+  // the lidar. Throws std::invalid_argument for unknown names, "all" in both lists, or a layer
+  // named in both.
+  void apply(const std::string& show, const std::string& hide);
 
  private:
   std::array<bool, kNumLayers> on_{};

@@ -22,10 +22,6 @@ using Clock = std::chrono::steady_clock;
 
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-ViewTransform view_for(const HeadlessOptions& o, const WorldBox& content) {
-  return ViewTransform::fit(o.view_box.value_or(content), o.size, {}, o.view_box ? 1e-3 : o.min_view_extent_m);
-}
-
 // Reads events into the feeder up to `limit_us` (inclusive); the event that passed it is kept
 // in `pending` for the next call.
 void feed_until(LogReader& reader, std::optional<LogEvent>& pending, SceneFeeder& feeder, TimestampUs limit_us) {
@@ -38,6 +34,10 @@ void feed_until(LogReader& reader, std::optional<LogEvent>& pending, SceneFeeder
 }
 
 }  // namespace
+
+ViewTransform headless_view(const HeadlessOptions& o, const WorldBox& content) {
+  return ViewTransform::fit(o.view_box.value_or(content), o.size, {}, o.view_box ? 1e-3 : o.min_view_extent_m);
+}
 
 void HeadlessOptions::check() const {
   if (size.width < 64 || size.height < 64 || size.width > 8192 || size.height > 8192) {
@@ -96,7 +96,7 @@ HeadlessReport render_log_png(const std::string& log_path, const std::string& pn
   playback.duration_s = duration;
   const Annotations a = frame_annotations(log_title(log_path, overview.start_us), playback, feeder,
                                           options.render.layers, &channels, overview.problems);
-  write_png(renderer.render(scene, layers, view_for(options, content_box(scene)), a), png_path);
+  write_png(renderer.render(scene, layers, headless_view(options, content_box(scene)), a), png_path);
 
   HeadlessReport report;
   report.frames = 1;
@@ -130,7 +130,7 @@ HeadlessReport render_log_video(const std::string& log_path, const std::string& 
   std::optional<LogEvent> pending;
   MapLayers layers(options.map_layers);
   Renderer renderer(options.render);
-  const ViewTransform view = view_for(options, overview.content);
+  const ViewTransform view = headless_view(options, overview.content);
   const std::set<std::string> channels = overview.channels();
   const std::string title = log_title(log_path, overview.start_us);
   PlaybackState playback;

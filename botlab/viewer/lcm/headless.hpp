@@ -42,6 +42,10 @@ struct HeadlessReport {
   std::vector<LogProblem> problems; // log damage (also summarised in the notes)
 };
 
+// The view of a headless frame: the options' view box when given, else a fit of `content` (at
+// least min_view_extent_m on a side), inside the HUD's margins (ViewMargins{}).
+ViewTransform headless_view(const HeadlessOptions& options, const WorldBox& content);
+
 // The fourcc for a video file name (".mp4" -> mp4v, ".avi" -> MJPG, case-insensitive); throws
 // std::invalid_argument naming the extension and the supported ones otherwise.
 int video_fourcc(const std::string& path);
