@@ -4,31 +4,39 @@
 // land on the map's walls. Skipped without ../shared/data.
 #include <gtest/gtest.h>
 
-#include <filesystem>
-
 #include "botgui_test_support.hpp"
 #include "botlab/logtools/log_map.hpp"
 
 namespace botlab::viewer::test {
 namespace {
 
-namespace fs = std::filesystem;
-
 std::string square_log() { return botlab::test::botlab_data("logs/sweep_drive_square_10mx10m_5cm.log").string(); }
 
-TEST(BotguiRealLog, EveryMapCellIsDrawnWhereTheViewPutsIt) {
-  BOTLAB_REQUIRE_SHARED_DATA();
-  const fs::path dir = botlab::test::scratch_dir("botgui_real_map");
-  const std::string png = (dir / "map.png").string();
-  const auto r = botgui("--log " + square_log() + " --png " + png + " --size 800x800 --hide all --show map");
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  const cv::Mat image = read_png(png);
-  // The view botgui fits to the log's final scene.
+// botgui's 800 x 800 PNG of the log's end with `args`, the scene it shows and the view it fits.
+struct Rendered {
+  cv::Mat image;
+  Scene scene;
+  ViewTransform view;
+};
+Rendered render_end(const std::string& name, const std::string& args) {
+  const std::string png = (botlab::test::scratch_dir(name) / "frame.png").string();
+  const auto r = botgui("--log " + square_log() + " --png " + png + " --size 800x800 " + args);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
   SceneFeeder feeder;
-  const Scene scene = final_scene(square_log(), feeder);
+  Scene scene = final_scene(square_log(), feeder);
   HeadlessOptions o;
   o.size = {800, 800};
   const ViewTransform view = headless_view(o, content_box(scene));
+  return {read_png(png), std::move(scene), view};
+}
+
+TEST(BotguiRealLog, EveryMapCellIsDrawnWhereTheViewPutsIt) {
+  BOTLAB_REQUIRE_SHARED_DATA();
+  const Rendered rendered = render_end("botgui_real_map", "--hide all --show map");
+  const cv::Mat& image = rendered.image;
+  const Scene& scene = rendered.scene;
+  const ViewTransform& view = rendered.view;
+  ASSERT_FALSE(image.empty());
   // The last map on SLAM_MAP, read by botlab-log's own extraction.
   const LoggedMap logged = extract_map(square_log(), "SLAM_MAP", std::nullopt);
   const OccupancyGrid& map = logged.grid;
@@ -49,16 +57,11 @@ TEST(BotguiRealLog, EveryMapCellIsDrawnWhereTheViewPutsIt) {
 
 TEST(BotguiRealLog, ParticlesAndPosesAreDrawnAtTheLastPoses) {
   BOTLAB_REQUIRE_SHARED_DATA();
-  const fs::path dir = botlab::test::scratch_dir("botgui_real_layers");
-  const std::string png = (dir / "layers.png").string();
-  const auto r = botgui("--log " + square_log() + " --png " + png + " --size 800x800 --hide hud,lidar");
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  const cv::Mat image = read_png(png);
-  SceneFeeder feeder;
-  const Scene scene = final_scene(square_log(), feeder);
-  HeadlessOptions o;
-  o.size = {800, 800};
-  const ViewTransform view = headless_view(o, content_box(scene));
+  const Rendered rendered = render_end("botgui_real_layers", "--hide hud,lidar");
+  const cv::Mat& image = rendered.image;
+  const Scene& scene = rendered.scene;
+  const ViewTransform& view = rendered.view;
+  ASSERT_FALSE(image.empty());
   ASSERT_TRUE(scene.particles && !scene.particles->empty());
   // Pixels of a colour within `radius` px of a point.
   auto count = [&](Point2 at, int radius, const cv::Vec3b& colour, int tolerance) {
