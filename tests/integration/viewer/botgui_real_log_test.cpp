@@ -34,7 +34,6 @@ TEST(BotguiRealLog, EveryMapCellIsDrawnWhereTheViewPutsIt) {
   BOTLAB_REQUIRE_SHARED_DATA();
   const Rendered rendered = render_end("botgui_real_map", "--hide all --show map");
   const cv::Mat& image = rendered.image;
-  const Scene& scene = rendered.scene;
   const ViewTransform& view = rendered.view;
   ASSERT_FALSE(image.empty());
   // The last map on SLAM_MAP, read by botlab-log's own extraction.
