@@ -16,6 +16,8 @@ PACKAGES=(
   libcli11-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
   # plots of the experiments and figures (run with Debian's /usr/bin/python3)
   python3 python3-numpy python3-matplotlib
+  # botgui's window-mode tests run under a virtual X server (xvfb-run)
+  xvfb xauth
   # RP2040 firmware cross build
   gcc-arm-none-eabi libnewlib-arm-none-eabi
 )
