@@ -249,7 +249,7 @@ class WindowApp {
       feeder = live_feeder.get();
       live_input.feeder = feeder;
       lcm->subscribe(".*", &LiveInput::on_message, &live_input);
-      title_ = "live  " + o_.lcm_url;
+      title_ = "LCM " + o_.lcm_url;
     }
     const bool live = !player;
     auto_fit_ = !o_.headless.view_box;  // --view: that rectangle, as the user asked
