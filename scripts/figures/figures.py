@@ -94,6 +94,13 @@ def zoom_to(ax, xs, ys, margin):
     ax.set_ylim(np.nanmin(ys) - margin, np.nanmax(ys) + margin)
 
 
+def legend_axes(fig, cell, handles, ncol=3):
+    """A legend in its own (invisible) axes, so the layout makes room for it."""
+    ax = fig.add_subplot(cell)
+    ax.axis("off")
+    ax.legend(handles=handles, loc="upper center", fontsize=7, ncol=ncol)
+
+
 def seconds(utime, t0):
     return (np.asarray(utime, dtype=float) - t0) * 1e-6
 
@@ -170,7 +177,7 @@ def particles_square(runs, fig, opts):
     grid_spec = fig.add_gridspec(2, 5, width_ratios=[2.2, 1, 1, 1, 1])
     ax = fig.add_subplot(grid_spec[:, 0])
     draw_map(ax, grid)
-    ax.plot(truth["x"], truth["y"], "k-", lw=1.0, label="true path (TRUE_POSE)")
+    ax.plot(truth["x"], truth["y"], "-", color="0.55", lw=2.5, label="true path (TRUE_POSE)")
     ax.plot(slam["x"], slam["y"], "-", color="C0", lw=0.8, label="SLAM_POSE")
     ax.plot(odo_x, odo_y, "--", color="C1", lw=0.8, label="ODOMETRY (from the true start)")
     chosen = []
@@ -292,7 +299,8 @@ def obstacle_distances(runs, fig, opts):
     extent = (d["x_m"][0] - mpc / 2, d["x_m"][0] + (w - 0.5) * mpc,
               d["y_m"][0] - mpc / 2, d["y_m"][0] + (h - 0.5) * mpc)
     free = np.where(odds < 0, dist, np.nan)
-    ax = fig.subplots()
+    grid_spec = fig.add_gridspec(2, 1, height_ratios=[1, 0.07])
+    ax = fig.add_subplot(grid_spec[0])
     image = ax.imshow(free, origin="lower", extent=extent, cmap="viridis", interpolation="nearest",
                       vmin=0.0)
     classes = np.where(odds > 0, 1.0, np.where(odds == 0, 0.0, np.nan))
@@ -303,12 +311,11 @@ def obstacle_distances(runs, fig, opts):
     contour = ax.contour(x, y, free, levels=[opts.robot_radius], colors="white", linewidths=1.0,
                          linestyles="--")
     fig.colorbar(image, ax=ax, label="distance to the nearest obstacle cell [m]")
-    ax.legend(handles=[Patch(facecolor="black", label="occupied"),
-                       Patch(facecolor="#bdbdbd", label="unknown (an obstacle to the planner)"),
-                       plt.Line2D([], [], color="white", ls="--",
-                                  label=f"{opts.robot_radius:g} m, the planner's clearance radius: "
-                                        "A* stays inside the dashed lines")],
-              fontsize=8, loc="upper left", facecolor="0.85")
+    legend_axes(fig, grid_spec[1], [
+        Patch(facecolor="black", label="occupied"),
+        Patch(facecolor="#bdbdbd", label="unknown (an obstacle to the planner)"),
+        plt.Line2D([], [], color="0.3", ls="--", label=f"{opts.robot_radius:g} m, the planner's clearance "
+                                                        "radius: A* stays inside the dashed lines")], ncol=2)
     del contour
     ax.set_xlabel("x [m] (map frame)")
     ax.set_ylabel("y [m] (map frame)")
@@ -342,7 +349,8 @@ def astar_path(runs, fig, opts):
     slam = table(explore / "slam_pose.csv")
     messages = path_lengths(paths)
     t0 = truth["log_timestamp_us"][0]
-    ax_all, ax_one = fig.subplots(1, 2)
+    grid_spec = fig.add_gridspec(2, 2, height_ratios=[1, 0.1])
+    ax_all, ax_one = fig.add_subplot(grid_spec[0, 0]), fig.add_subplot(grid_spec[0, 1])
     draw_map(ax_all, grid)
     colours = plt.get_cmap("plasma")
     sent_s = [seconds(m["stamp"], t0) for m in messages]
@@ -354,10 +362,10 @@ def astar_path(runs, fig, opts):
     ax_all.plot(truth["x"], truth["y"], "k-", lw=0.5, alpha=0.6, label="driven (TRUE_POSE)")
     ax_all.plot([], [], "-", color=colours(0.5), label="A* paths (CONTROLLER_PATH)")
     ax_all.plot(truth["x"][0], truth["y"][0], "o", color="C2", ms=7, label="start / home")
+    zoom_to_known(ax_all, grid, 0.2)
     mappable = plt.cm.ScalarMappable(cmap=colours, norm=plt.Normalize(0, t_end))
     fig.colorbar(mappable, ax=ax_all, shrink=0.8, label="time the path was sent [s]")
-    ax_all.legend(fontsize=7, loc="upper left", bbox_to_anchor=(0.0, -0.09), ncol=3,
-                  handles=ax_all.get_legend_handles_labels()[0] + MAP_LEGEND)
+    legend_axes(fig, grid_spec[1, 0], ax_all.get_legend_handles_labels()[0] + MAP_LEGEND)
     nonempty = sum(1 for m in messages if len(m["rows"]))
     ax_all.set_title(f"every path of the exploration: {len(messages)} CONTROLLER_PATH messages, "
                      f"{len(messages) - nonempty} of them empty (stop)", fontsize=9)
@@ -395,7 +403,7 @@ def astar_path(runs, fig, opts):
     ax_one.set_title(f"{what}: message {k + 1} of {len(messages)}, sent at {sent_s[k]:.1f} s, "
                      f"{m['length_m']:.2f} m;\ndriven {driven:.2f} m, ending {100 * end_error:.1f} cm "
                      f"from its goal (true pose)", fontsize=9)
-    ax_one.legend(fontsize=7, loc="upper left", bbox_to_anchor=(0.0, -0.09), ncol=3)
+    legend_axes(fig, grid_spec[1, 1], ax_one.get_legend_handles_labels()[0])
     for ax in (ax_all, ax_one):
         ax.grid(True, alpha=0.3)
     fig.suptitle("A* paths and the driven path (botlab explore, final SLAM map)")

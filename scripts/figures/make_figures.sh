@@ -20,7 +20,9 @@
 #                 distances of its final map
 # Exit status: 0 when every figure and the page were written (an experiment whose claim does not
 # hold still gets its figure; the page says so), 1 on an error.
-set -euo pipefail
+set -Eeuo pipefail
+current=""  # the command run() is running, for the error message
+trap 'echo "make_figures.sh: failed (exit $?): ${current:-$BASH_COMMAND}" >&2' ERR
 root="$(cd "$(dirname "$0")/../.." && pwd)"
 here="$root/scripts/figures"
 build="${BOTLAB_BUILD:-$root/build/release}"
@@ -84,9 +86,13 @@ commands="$runs/commands.txt"
 started=$EPOCHREALTIME
 export BOTLAB_BUILD="$build"  # for scripts/experiments
 # run CMD...: logs the command (with paths relative to the repository) and runs it.
+# Returns the command's status (so `run ... || status=$?` sees it); `current` names it for the
+# ERR trap until it has succeeded.
 run() {
-  echo "${*//$root\//}" >> "$commands"
-  "$@"
+  current="${*//$root\//}"
+  echo "$current" >> "$commands"
+  "$@" || return $?
+  current=""
 }
 
 echo "== experiments (scripts/experiments/run_all.sh, seed $seed) -> $runs/experiments"
