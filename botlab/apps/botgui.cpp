@@ -21,8 +21,8 @@
 
 #include "botlab/common/grid_image.hpp"
 #include "botlab/viewer/display_check.hpp"
-#include "botlab/viewer/goal_path.hpp"
 #include "botlab/viewer/lcm/annotate.hpp"
+#include "botlab/viewer/lcm/goal_sender.hpp"
 #include "botlab/viewer/lcm/headless.hpp"
 #include "botlab/viewer/lcm/log_playback.hpp"
 #include "botlab/viewer/lcm/scene_feeder.hpp"
@@ -361,28 +361,13 @@ class WindowApp {
   }
 
   void send_goal(Point2 goal, SceneFeeder& feeder, lcm::LCM* lcm) {
-    const Scene& scene = feeder.scene();
-    char where[64];
-    std::snprintf(where, sizeof(where), "goal (%.2f, %.2f)", goal.x, goal.y);
+    const TimestampUs now_us = std::chrono::duration_cast<std::chrono::microseconds>(
+                                   std::chrono::system_clock::now().time_since_epoch()).count();
+    const GoalOutcome outcome =
+        viewer::send_goal(feeder.scene(), layers_, planner_, goal, lcm, feeder.options().channels.path, now_us);
     goal_ = goal;
-    goal_path_.clear();
-    if (!scene.map) return set_status(std::string(where) + " ignored: no map yet");
-    const auto pose = scene.best_pose();
-    if (!pose) return set_status(std::string(where) + " ignored: no robot pose yet");
-    layers_.update(scene);
-    const GoalPlan plan = plan_goal_path(layers_.distances(), pose->pose, goal, planner_);
-    if (!plan.found()) return set_status(std::string(where) + ": no path (" + planning::to_string(plan.status) + ")");
-    goal_path_ = plan.path;
-    char what[96];
-    std::snprintf(what, sizeof(what), ": %zu waypoints, %.2f m", plan.path.size(), plan.length_m);
-    if (lcm) {
-      const auto msg = to_path_message(plan.path, std::chrono::duration_cast<std::chrono::microseconds>(
-                                                      std::chrono::system_clock::now().time_since_epoch()).count());
-      lcm->publish(feeder.options().channels.path, &msg);
-      set_status(std::string(where) + what + ", sent on " + feeder.options().channels.path);
-    } else {
-      set_status(std::string(where) + what + " (log playback: not sent)");
-    }
+    goal_path_ = outcome.path;
+    set_status(outcome.status);
   }
 
   void handle_mouse(SceneFeeder& feeder, LogPlayer* player, lcm::LCM* lcm, bool qt) {

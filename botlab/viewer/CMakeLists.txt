@@ -15,6 +15,7 @@ target_link_libraries(botlab_viewer PUBLIC botlab_explore botlab_slam opencv_cor
 
 add_library(botlab_viewer_lcm STATIC
   lcm/annotate.cpp
+  lcm/goal_sender.cpp
   lcm/headless.cpp
   lcm/log_playback.cpp
   lcm/scene_feeder.cpp)
