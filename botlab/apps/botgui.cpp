@@ -8,6 +8,7 @@
 // -> scene, log playback, headless rendering); this file is the command line and the window.
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <deque>
 #include <iostream>
@@ -569,6 +570,10 @@ int main(int argc, char** argv) {
                 << "  botgui --log FILE.log --video OUT.mp4 [--fps 10] [--speed 1]\n";
       return kExitError;
     }
+    // Debian's OpenCV draws windows with Qt, whose default platform is X11 (xcb): a Wayland-only
+    // session needs Qt's wayland platform (package qtwayland5) asked for explicitly.
+    const char* x_display = std::getenv("DISPLAY");
+    if ((!x_display || !*x_display) && !std::getenv("QT_QPA_PLATFORM")) ::setenv("QT_QPA_PLATFORM", "wayland", 0);
     WindowApp window(o);
     return window.run();
   } catch (const std::exception& e) {
