@@ -83,6 +83,8 @@ TEST(FiguresSmoke, QuickRunMakesEveryFigureAndThePageShowsEach) {
   EXPECT_EQ(shown, static_cast<int>(std::size(kFigures)));
   EXPECT_FALSE(std::regex_search(page, std::regex(R"(\b(nan|inf)\b)"))) << "a number the page could not format";
   EXPECT_EQ(page.find("{"), std::string::npos);
+  // The runs' logs are ~70 MB: kept only to look at a failure.
+  if (!HasFailure()) std::filesystem::remove_all(out);
 }
 
 TEST(FiguresSmoke, BadOptionsAreRefusedClearly) {
