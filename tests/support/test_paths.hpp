@@ -1,6 +1,8 @@
 #pragma once
 // Where tests find data. The real BotLab data lives outside the repository, in
 // ../shared/data (override with BOTLAB_SHARED_DATA); tests that need it skip when it is absent.
+#include <unistd.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -18,9 +20,11 @@ inline std::filesystem::path botlab_data(const std::string& relative) {
 
 inline std::filesystem::path source_dir() { return BOTLAB_SOURCE_DIR; }
 
-// A fresh directory for one test's outputs, removed first if it exists.
+// A fresh directory for one test's outputs, removed first if it exists. The process id keeps
+// two test runs at once (two build trees on one machine) out of each other's way.
 inline std::filesystem::path scratch_dir(const std::string& name) {
-  auto dir = std::filesystem::temp_directory_path() / ("botlab_test_" + name);
+  auto dir = std::filesystem::temp_directory_path() /
+             ("botlab_test_" + name + "_" + std::to_string(static_cast<long>(::getpid())));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;

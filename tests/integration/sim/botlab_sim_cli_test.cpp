@@ -17,6 +17,7 @@
 
 #include "botlab/messages/channels.hpp"
 #include "botlab/messages/log_file.hpp"
+#include "../../support/test_paths.hpp"
 #include "botlab/messages/message_types.hpp"
 #include "lcmtypes/mbot_motor_command_t.hpp"
 #include "lcmtypes/odometry_t.hpp"
@@ -26,7 +27,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kSharedData = BOTLAB_SHARED_DATA_DIR;
+const std::string kSharedData = botlab::test::shared_data_dir().string();  // honours BOTLAB_SHARED_DATA
 const std::string kObstacleMap = kSharedData + "/botlab/maps/obstacle_slam_10mx10m_5cm.map";
 const std::string kRealLog = kSharedData + "/botlab/logs/sweep_drive_square_10mx10m_5cm.log";
 const std::string kRoom = std::string(BOTLAB_SOURCE_DIR) + "/data/worlds/room_boxes_5mx4m_5cm.map";
