@@ -11,6 +11,7 @@ add_library(botlab_slam STATIC
   occupancy_mapper.cpp
   particle_filter.cpp
   pose_history.cpp
+  range_noise.cpp
   scan_projection.cpp
   sensor_model.cpp
   slam_core.cpp

@@ -1,5 +1,7 @@
 #include "botlab/slam/lidar_scan.hpp"
 
+#include <algorithm>
+
 namespace botlab::slam {
 
 std::optional<std::string> check_scan(const LidarScan& scan) {
@@ -13,8 +15,16 @@ std::optional<std::string> check_scan(const LidarScan& scan) {
   return std::nullopt;
 }
 
-void assign_ray_times(LidarScan& scan, const RayTimingOptions& options, TimestampUs period_us) {
-  if (options.mode == RayTimingOptions::Mode::kLogged || period_us <= 0) return;
+bool logged_ray_times_plausible(const LidarScan& scan, TimestampUs period_us) {
+  if (scan.ray_times_us.empty() || period_us <= 0) return false;
+  const auto [lo, hi] = std::minmax_element(scan.ray_times_us.begin(), scan.ray_times_us.end());
+  const double span = static_cast<double>(*hi - *lo), period = static_cast<double>(period_us);
+  return span >= RayTimingOptions::kMinLoggedSpanFraction * period && span <= 1.5 * period;
+}
+
+bool assign_ray_times(LidarScan& scan, const RayTimingOptions& options, TimestampUs period_us) {
+  if (options.mode == RayTimingOptions::Mode::kLogged || period_us <= 0) return false;
+  if (options.mode == RayTimingOptions::Mode::kAuto && logged_ray_times_plausible(scan, period_us)) return false;
   const std::size_t n = scan.ray_times_us.size();
   const TimestampUs first_us = (options.utime_marks_scan_end ? scan.utime - period_us : scan.utime) + options.time_offset_us;
   const double step_us = n > 1 ? static_cast<double>(period_us) / static_cast<double>(n - 1) : 0.0;
@@ -22,6 +32,7 @@ void assign_ray_times(LidarScan& scan, const RayTimingOptions& options, Timestam
     const std::size_t order = options.first_ray_first ? i : n - 1 - i;
     scan.ray_times_us[i] = first_us + static_cast<TimestampUs>(step_us * static_cast<double>(order) + 0.5);
   }
+  return true;
 }
 
 }  // namespace botlab::slam

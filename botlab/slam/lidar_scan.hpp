@@ -37,21 +37,33 @@ std::optional<std::string> check_scan(const LidarScan& scan);
 
 // How per-ray times are assigned. The 2017 BotLab logs stamp rays 1 us apart although a
 // revolution takes 1 / scan rate, so motion during a scan is invisible in the logged times;
-// kSpreadOverPeriod replaces them with times spread evenly over the scan period.
+// kSpreadOverPeriod replaces them with times spread evenly over the scan period. The simulator
+// (and a lidar driver that timestamps its rays) writes each ray's real time; kLogged keeps them.
+// kAuto (default) keeps the logged times of a scan whose rays span at least
+// kMinLoggedSpanFraction of the scan period (and at most 1.5 periods: anything longer is not
+// one revolution), and spreads the others, scan by scan.
 struct RayTimingOptions {
-  enum class Mode { kLogged, kSpreadOverPeriod };
-  Mode mode = Mode::kSpreadOverPeriod;  // tuned on the 2017 logs (see the slam program's docs)
-  // kSpreadOverPeriod: true when the scan's utime marks the end of the revolution (rays span
+  enum class Mode { kAuto, kLogged, kSpreadOverPeriod };
+  Mode mode = Mode::kAuto;
+  // Spread timing: true when the scan's utime marks the end of the revolution (rays span
   // [utime - period, utime]), false when it marks the start (rays span [utime, utime + period]).
   bool utime_marks_scan_end = true;
-  // kSpreadOverPeriod: true when the first array element was measured first.
+  // Spread timing: true when the first array element was measured first.
   bool first_ray_first = true;
-  // kSpreadOverPeriod: added to every ray time [us].
+  // Spread timing: added to every ray time [us].
   TimestampUs time_offset_us = 0;
+  // kAuto: the least plausible span of logged ray times, as a fraction of the scan period (the
+  // 2017 logs: 208 us of a 200 ms period, 0.001; the simulator: 99.7 of 100 ms). A constant, so
+  // that positional initialisers of this struct stay valid.
+  static constexpr double kMinLoggedSpanFraction = 0.25;
 };
 
+// True when the scan's logged ray times span a plausible part of `period_us` (kAuto's test).
+bool logged_ray_times_plausible(const LidarScan& scan, TimestampUs period_us);
+
 // Applies `options` to the scan's ray times; `period_us` is the time between consecutive scans
-// (ignored for kLogged; a non-positive period leaves the times as logged).
-void assign_ray_times(LidarScan& scan, const RayTimingOptions& options, TimestampUs period_us);
+// (ignored for kLogged; a non-positive period leaves the times as logged). Returns true when the
+// times were spread, false when they stay as logged.
+bool assign_ray_times(LidarScan& scan, const RayTimingOptions& options, TimestampUs period_us);
 
 }  // namespace botlab::slam

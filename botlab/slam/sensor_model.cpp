@@ -46,80 +46,126 @@ void LikelihoodField::rebuild(const OccupancyGrid& map) {
   height_ = map.height();
   meters_per_cell_ = map.meters_per_cell();
   origin_ = map.origin();
-  // distanceTransform measures to the nearest zero pixel: obstacles are 0, the rest 1.
-  cv::Mat free_mask(height_, width_, CV_8UC1);
-  const std::vector<CellOdds>& cells = map.cells();
-  for (std::size_t i = 0; i < cells.size(); ++i) {
-    free_mask.data[i] = cells[i] >= options_.occupied_min_log_odds ? 0 : 1;
-  }
-  cv::Mat distance_cells;
-  cv::distanceTransform(free_mask, distance_cells, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
-  const bool has_obstacle = cv::countNonZero(free_mask) < static_cast<int>(cells.size());
-  // The exact transform gives sqrt(k) for integer squared distances k [cells^2]: the per-ray
-  // log-likelihood is a table over k up to the clip distance, the far value beyond.
   const double max_cells = options_.max_distance_m / meters_per_cell_;
   const auto max_k = static_cast<std::size_t>(std::floor(max_cells * max_cells));
-  std::vector<float> log_lik_by_k(max_k + 1);
+  log_lik_by_k_.resize(max_k + 1);
   for (std::size_t k = 0; k <= max_k; ++k) {
-    log_lik_by_k[k] = static_cast<float>(endpoint_log_likelihood(options_, std::sqrt(static_cast<double>(k)) * meters_per_cell_));
+    log_lik_by_k_[k] = static_cast<float>(endpoint_log_likelihood(options_, std::sqrt(static_cast<double>(k)) * meters_per_cell_));
   }
-  const auto* d = reinterpret_cast<const float*>(distance_cells.data);
+  // distanceTransform measures to the nearest zero pixel: obstacles are 0, the rest 1. The exact
+  // transform gives sqrt(k) for integer squared distances k.
+  const std::vector<CellOdds>& cells = map.cells();
+  cv::Mat free_mask(height_, width_, CV_8UC1);
+  for (std::size_t i = 0; i < cells.size(); ++i) free_mask.data[i] = cells[i] >= options_.occupied_min_log_odds ? 0 : 1;
+  const bool has_obstacle = cv::countNonZero(free_mask) < static_cast<int>(cells.size());
+  cv::Mat centre_cells;
+  cv::distanceTransform(free_mask, centre_cells, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+  const auto* centre = reinterpret_cast<const float*>(centre_cells.data);
+  if (options_.field == LikelihoodFieldKind::kCellCentres) {
+    offset_ = 0.5;
+    fill_tables(centre, width_, height_, has_obstacle);
+    centre_distance_m_ = {};  // distance_at reads distance_m_
+    return;
+  }
+  // Corner (x, y) is the lower-left corner of cell (x, y); it lies on an observed face (0) when
+  // the up to four cells around it include an occupied one and a free one.
+  const int cols = width_ + 1, rows = height_ + 1;
+  cv::Mat corner_mask(rows, cols, CV_8UC1, cv::Scalar(1));
+  auto cell = [&](int x, int y) -> int {  // 1 occupied, -1 free, 0 unknown or beyond the grid
+    if (x < 0 || y < 0 || x >= width_ || y >= height_) return 0;
+    const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x);
+    return !free_mask.data[i] ? 1 : cells[i] < 0 ? -1 : 0;
+  };
+  for (int y = 0; y < rows; ++y) {
+    for (int x = 0; x < cols; ++x) {
+      bool occupied = false, free = false;
+      for (int dy = -1; dy <= 0; ++dy) {
+        for (int dx = -1; dx <= 0; ++dx) {
+          const int c = cell(x + dx, y + dy);
+          occupied |= c > 0;
+          free |= c < 0;
+        }
+      }
+      if (occupied && free) corner_mask.data[static_cast<std::size_t>(y) * static_cast<std::size_t>(cols) + static_cast<std::size_t>(x)] = 0;
+    }
+  }
+  const bool has_face = cv::countNonZero(corner_mask) < rows * cols;
+  cv::Mat corner_cells;
+  cv::distanceTransform(corner_mask, corner_cells, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+  offset_ = 1.0;
+  fill_tables(reinterpret_cast<const float*>(corner_cells.data), cols, rows, has_face);
+  // The centre distances alone, for distance_at.
   const std::size_t pw = static_cast<std::size_t>(width_) + 2;
-  const std::size_t padded = pw * (static_cast<std::size_t>(height_) + 2);
-  distance_m_ = {std::vector<float>(padded, static_cast<float>(options_.max_distance_m)), options_.max_distance_m};
-  log_lik_ = {std::vector<float>(padded, static_cast<float>(far_)), far_};
+  centre_distance_m_ = {std::vector<float>(pw * (static_cast<std::size_t>(height_) + 2), static_cast<float>(options_.max_distance_m)),
+                        options_.max_distance_m, width_ + 2, height_ + 2};
   for (int y = 0; y < height_; ++y) {
     for (int x = 0; x < width_; ++x) {
       const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x);
-      const std::size_t j = (static_cast<std::size_t>(y) + 1) * pw + static_cast<std::size_t>(x) + 1;
+      const double d_m = has_obstacle ? static_cast<double>(centre[i]) * meters_per_cell_ : options_.max_distance_m;
+      centre_distance_m_.values[(static_cast<std::size_t>(y) + 1) * pw + static_cast<std::size_t>(x) + 1] =
+          static_cast<float>(std::min(d_m, options_.max_distance_m));
+    }
+  }
+}
+
+void LikelihoodField::fill_tables(const float* d, int cols, int rows, bool has_obstacle) {
+  const double max_cells = options_.max_distance_m / meters_per_cell_;
+  const std::size_t max_k = log_lik_by_k_.size() - 1;
+  const int pw = cols + 2, ph = rows + 2;
+  const std::size_t padded = static_cast<std::size_t>(pw) * static_cast<std::size_t>(ph);
+  distance_m_ = {std::vector<float>(padded, static_cast<float>(options_.max_distance_m)), options_.max_distance_m, pw, ph};
+  log_lik_ = {std::vector<float>(padded, static_cast<float>(far_)), far_, pw, ph};
+  for (int y = 0; y < rows; ++y) {
+    for (int x = 0; x < cols; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(cols) + static_cast<std::size_t>(x);
+      const std::size_t j = (static_cast<std::size_t>(y) + 1) * static_cast<std::size_t>(pw) + static_cast<std::size_t>(x) + 1;
       const double d_cells = has_obstacle ? std::min(static_cast<double>(d[i]), max_cells + 1.0) : max_cells + 1.0;
       const auto k = static_cast<std::size_t>(std::lround(d_cells * d_cells));
       distance_m_.values[j] = static_cast<float>(std::min(d_cells * meters_per_cell_, options_.max_distance_m));
-      if (k <= max_k) log_lik_.values[j] = log_lik_by_k[k];
+      if (k <= max_k) log_lik_.values[j] = log_lik_by_k_[k];
     }
   }
 }
 
 double LikelihoodField::lookup(const PaddedTable& table, double u, double v) const {
-  const int pw = width_ + 2;
-  if (!options_.bilinear) {  // the cell containing the point: centres at integers
+  const int pw = table.width;
+  if (!options_.bilinear) {  // the nearest sample
     const double cu = std::floor(u + 0.5), cv = std::floor(v + 0.5);
-    if (!(cu >= 0.0 && cv >= 0.0 && cu < pw && cv < height_ + 2)) return table.outside;
+    if (!(cu >= 0.0 && cv >= 0.0 && cu < pw && cv < table.height)) return table.outside;
     return table.values[static_cast<std::size_t>(cv) * static_cast<std::size_t>(pw) + static_cast<std::size_t>(cu)];
   }
-  if (!(u >= 0.0 && v >= 0.0 && u < pw - 1 && v < height_ + 1)) return table.outside;  // also NaN
+  if (!(u >= 0.0 && v >= 0.0 && u < pw - 1 && v < table.height - 1)) return table.outside;  // also NaN
   const int x0 = static_cast<int>(u), y0 = static_cast<int>(v);
   const double ax = u - x0, ay = v - y0;
   const float* c = &table.values[static_cast<std::size_t>(y0) * static_cast<std::size_t>(pw) + static_cast<std::size_t>(x0)];
   return (1.0 - ay) * ((1.0 - ax) * c[0] + ax * c[1]) + ay * ((1.0 - ax) * c[pw] + ax * c[pw + 1]);
 }
 
-double LikelihoodField::lookup(const PaddedTable& table, Point2 world) const {
-  // Padded-cell coordinates: (world - origin) / cell - 0.5 (centres) + 1 (border).
-  return lookup(table, (world.x - origin_.x) / meters_per_cell_ + 0.5, (world.y - origin_.y) / meters_per_cell_ + 0.5);
+double LikelihoodField::lookup(const PaddedTable& table, double offset, Point2 world) const {
+  return lookup(table, (world.x - origin_.x) / meters_per_cell_ + offset, (world.y - origin_.y) / meters_per_cell_ + offset);
 }
 
 double LikelihoodField::log_likelihood_at(Point2 world) const {
-  return width_ == 0 ? far_ : lookup(log_lik_, world);
+  return width_ == 0 ? far_ : lookup(log_lik_, offset_, world);
 }
 
 double LikelihoodField::interpolated_distance_m(Point2 world) const {
-  return width_ == 0 ? options_.max_distance_m : lookup(distance_m_, world);
+  return width_ == 0 ? options_.max_distance_m : lookup(distance_m_, offset_, world);
 }
 
 double LikelihoodField::distance_at(Point2 world) const {
   const double gx = std::floor((world.x - origin_.x) / meters_per_cell_);
   const double gy = std::floor((world.y - origin_.y) / meters_per_cell_);
   if (!(gx >= 0 && gy >= 0 && gx < width_ && gy < height_)) return options_.max_distance_m;
-  return distance_m_.values[(static_cast<std::size_t>(gy) + 1) * static_cast<std::size_t>(width_ + 2) +
-                            static_cast<std::size_t>(gx) + 1];
+  const PaddedTable& centres = options_.field == LikelihoodFieldKind::kCellCentres ? distance_m_ : centre_distance_m_;
+  return centres.values[(static_cast<std::size_t>(gy) + 1) * static_cast<std::size_t>(width_ + 2) + static_cast<std::size_t>(gx) + 1];
 }
 
 double LikelihoodField::sum_log_likelihood(const std::vector<Point2>& endpoints, const Pose2& pose) const {
   if (width_ == 0) return far_ * static_cast<double>(endpoints.size());
   const double inv = 1.0 / meters_per_cell_;
   const double c = std::cos(pose.theta) * inv, s = std::sin(pose.theta) * inv;
-  const double u0 = (pose.x - origin_.x) * inv + 0.5, v0 = (pose.y - origin_.y) * inv + 0.5;
+  const double u0 = (pose.x - origin_.x) * inv + offset_, v0 = (pose.y - origin_.y) * inv + offset_;
   double sum = 0.0;
   for (const Point2& p : endpoints) sum += lookup(log_lik_, u0 + c * p.x - s * p.y, v0 + s * p.x + c * p.y);
   return sum;

@@ -8,6 +8,24 @@
 // transform of the occupied cells (botlab/planning/distance_grid.hpp, Felzenszwalb &
 // Huttenlocher 2012), recomputed only when the set of occupied cells changes.
 //
+// Where the obstacles' surface is (`field`):
+//  - kCellCentres (default, BotLab): the distance is to the nearest occupied cell's centre,
+//    sampled at cell centres. Right for a continuous world, where a wall's surface lies anywhere
+//    in its cells and a noisy lidar maps it as a band of occupied cells around it.
+//  - kObservedFaces: the distance is to the nearest observed face, a cell side between an
+//    occupied cell and a free one (log-odds < 0), inside or outside the obstacle, sampled at cell
+//    corners (a corner is on a face when its four cells include an occupied and a free one; the
+//    distance from a lattice point to the nearest face is its distance to the nearest such
+//    corner, exact by the transform) and interpolated between corners. Right for a grid world
+//    (every simulated world), whose walls' surfaces are cell sides: there the centre field's
+//    best place for an endpoint is half a cell inside the wall, and full SLAM settles with its
+//    map and trajectory half a cell off the truth, where the endpoints do land on cell centres
+//    (measured: a constant (+2.4, -2.5) cm offset in the 0.5 m maze and on obstacle_slam; README
+//    "Simulated runs"). Faces next to unknown cells (a wall's unseen back, the end of a mapped
+//    stretch) are not surfaces: a one-cell wall has one minimum, not two 5 cm apart. Pair it
+//    with the mapper's boundary margin (occupancy_mapper.hpp), which puts the hits of a face on
+//    the wall side; botlab/slam/world_model.hpp sets both.
+//
 // Neighbouring rays of one scan are far from independent, so the summed log-likelihood is
 // multiplied by log_likelihood_scale < 1 before it becomes a particle weight (the usual
 // tempering; without it one scan collapses the particle set onto a single pose).
@@ -20,6 +38,8 @@
 
 namespace botlab::slam {
 
+enum class LikelihoodFieldKind { kCellCentres, kObservedFaces };
+
 struct SensorModelOptions {
   double sigma_hit_m = 0.05;        // spread of endpoints around walls
   double z_hit = 0.9;               // weight of the Gaussian part
@@ -29,7 +49,8 @@ struct SensorModelOptions {
   int occupied_min_log_odds = 1;    // a cell with log-odds >= this is an obstacle (1..127)
   int ray_stride = 1;               // use every ray_stride-th hit ray (1 = all)
   double log_likelihood_scale = 0.1;
-  bool bilinear = true;             // interpolate the field between cell centres
+  bool bilinear = true;             // interpolate the field between its samples
+  LikelihoodFieldKind field = LikelihoodFieldKind::kCellCentres;  // see above
 
   void check() const;  // throws std::invalid_argument naming the bad value
 };
@@ -46,34 +67,46 @@ class LikelihoodField {
   double log_likelihood_at(Point2 world) const;
   // Log-likelihood of an endpoint at least max_distance_m from every obstacle.
   double far_log_likelihood() const { return far_; }
-  // Clipped distance [m] from a world point's cell to the nearest obstacle cell.
+  // Clipped distance [m] from a world point's cell to the nearest obstacle cell (centre to
+  // centre, whatever the field kind: a clearance).
   double distance_at(Point2 world) const;
-  // The same, interpolated as log_likelihood_at is (bilinear unless options say otherwise).
+  // The distance log_likelihood_at scores [m], clipped, interpolated as it is.
   double interpolated_distance_m(Point2 world) const;
   // The sum of log_likelihood_at over endpoints given in the frame of `pose` (the inner loop of
   // every particle's weight: one transform and one interpolation per endpoint).
   double sum_log_likelihood(const std::vector<Point2>& endpoints, const Pose2& pose) const;
 
  private:
-  // A per-cell table with a one-cell border of the far value, row-major, so that bilinear
-  // interpolation needs one range check: padded cell (x + 1, y + 1) is map cell (x, y).
+  // A table of samples on a lattice (cell centres or cell corners) with a one-sample border of
+  // the far value, row-major, so that bilinear interpolation needs one range check: padded
+  // sample (x + 1, y + 1) is lattice sample (x, y).
   struct PaddedTable {
     std::vector<float> values;
     double outside = 0.0;
+    int width = 0;   // padded
+    int height = 0;
   };
-  // The table at padded-cell coordinates (u, v) (cell centres at integers), interpolated as
-  // the options say.
+  // The table at padded-lattice coordinates (u, v) (samples at integers), interpolated as the
+  // options say.
   double lookup(const PaddedTable& table, double u, double v) const;
-  double lookup(const PaddedTable& table, Point2 world) const;
+  // ... at a world point; `offset` is the padded coordinate of the map's origin corner.
+  double lookup(const PaddedTable& table, double offset, Point2 world) const;
+  // Fills distance_m_ and log_lik_ from lattice distances [samples] (cols x rows).
+  void fill_tables(const float* distance_samples, int cols, int rows, bool has_obstacle);
 
   SensorModelOptions options_;
-  int width_ = 0;   // of the map; the tables are (width_ + 2) x (height_ + 2)
+  int width_ = 0;   // of the map
   int height_ = 0;
   double meters_per_cell_ = 0.05;
   Point2 origin_;
   double far_ = 0.0;
-  PaddedTable distance_m_;  // clipped to max_distance_m
+  // Padded coordinate of the map's origin corner in the scored tables: 0.5 with samples at cell
+  // centres (the centre of cell 0 is padded sample 1), 1 with samples at corners.
+  double offset_ = 0.5;
+  std::vector<float> log_lik_by_k_;  // per-ray log-likelihood at sqrt(k) samples, k up to the clip
+  PaddedTable distance_m_;  // the scored distance, clipped to max_distance_m
   PaddedTable log_lik_;
+  PaddedTable centre_distance_m_;  // kObservedFaces: centre to nearest occupied centre (distance_at)
 };
 
 class SensorModel {

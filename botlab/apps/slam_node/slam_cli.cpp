@@ -69,10 +69,47 @@ void add_slam_options(CLI::App& app, SlamProgramOptions& o) {
   app.add_option("--occupied-min-log-odds", s.sensor.occupied_min_log_odds, "Obstacle cells for the field: log-odds >= this")->capture_default_str()->group("Sensor model");
   app.add_option("--ray-stride", s.sensor.ray_stride, "Score every n-th ray")->check(CLI::PositiveNumber)->capture_default_str()->group("Sensor model");
   app.add_option("--likelihood-scale", s.sensor.log_likelihood_scale, "Tempering of the scan log-likelihood")->capture_default_str()->group("Sensor model");
-  app.add_option("--bilinear", s.sensor.bilinear, "Interpolate the field between cell centres (true/false)")->capture_default_str()->group("Sensor model");
+  app.add_option("--bilinear", s.sensor.bilinear, "Interpolate the field between its samples (true/false)")->capture_default_str()->group("Sensor model");
+  app.add_option_function<std::string>(
+         "--likelihood-field",
+         [&s](const std::string& v) {
+           s.sensor.field = v == "faces" ? slam::LikelihoodFieldKind::kObservedFaces : slam::LikelihoodFieldKind::kCellCentres;
+         },
+         "Distance the field scores: to occupied cell centres (centres, BotLab: a continuous world) or to observed "
+         "wall faces (faces: a grid world, e.g. the simulator's; see botlab/slam/world_model.hpp)")
+      ->check(CLI::IsMember({"centres", "faces"}))->default_str("centres")->group("Sensor model");
 
   app.add_option("--hit-odds", s.mapper.hit_odds, "Log-odds added to hit cells")->check(CLI::Range(1, 127))->capture_default_str()->group("Mapping");
   app.add_option("--miss-odds", s.mapper.miss_odds, "Log-odds removed from passed cells")->check(CLI::Range(1, 127))->capture_default_str()->group("Mapping");
+  app.add_option_function<std::string>(
+         "--boundary-margin",
+         [&s](const std::string& v) {
+           s.mapper.auto_boundary_margin = v == "auto";
+           if (v == "auto" || v == "off") {
+             s.mapper.boundary_margin_m = 0.0;
+             return;
+           }
+           std::size_t used = 0;
+           double m = -1.0;
+           try {
+             m = std::stod(v, &used);
+           } catch (const std::exception&) {
+           }
+           if (used != v.size() || !(m >= 0.0 && m < 1.0)) {
+             throw CLI::ValidationError("--boundary-margin", "expected off, auto or a margin in [0, 1) m, got '" + v + "'");
+           }
+           s.mapper.boundary_margin_m = m;
+         },
+         "Endpoint rule: an endpoint this close to its cell's far side [m, along the ray] hits the cell beyond; "
+         "off: its own cell (BotLab); auto: --boundary-margin-noise-factor x the range noise estimated from the scans "
+         "(a grid world, e.g. the simulator's)")
+      ->default_str("off")->group("Mapping");
+  app.add_option("--boundary-margin-noise-factor", s.mapper.boundary_margin_noise_factor,
+                 "Endpoint rule, auto margin: this many range-noise standard deviations")
+      ->check(CLI::Range(0.0, 10.0))->capture_default_str()->group("Mapping");
+  app.add_option("--boundary-margin-max-cells", s.mapper.boundary_margin_max_cells,
+                 "Endpoint rule, auto margin: at most this fraction of a cell")
+      ->check(CLI::Range(0.0, 1.0))->capture_default_str()->group("Mapping");
   app.add_option("--min-range", s.scan.min_range_m, "Shorter rays are dropped [m]")->capture_default_str()->group("Mapping");
   app.add_option("--max-range", s.scan.max_range_m, "Longer rays are not hits [m]")->capture_default_str()->group("Mapping");
   app.add_option("--clear-beyond-max-range", s.scan.clear_beyond_max_range, "Rays beyond max range clear free space up to it (true/false)")->capture_default_str()->group("Mapping");
@@ -85,8 +122,10 @@ void add_slam_options(CLI::App& app, SlamProgramOptions& o) {
       ->check(CLI::IsMember({"clockwise", "counterclockwise"}))->capture_default_str()->group("Lidar");
   app.add_option("--lidar-pose", o.lidar_pose, "Lidar pose in the robot frame: x y theta [m, m, rad] (default 0 0 0)")
       ->expected(3)->group("Lidar");
-  app.add_option("--ray-timing", o.ray_timing, "Ray times: logged, or spread over the scan period")
-      ->check(CLI::IsMember({"logged", "spread"}))->capture_default_str()->group("Lidar");
+  app.add_option("--ray-timing", o.ray_timing,
+                 "Ray times: logged, spread over the scan period, or auto (logged when they span at least a quarter "
+                 "of the period, as the simulator's do; spread otherwise, as the 2017 logs need)")
+      ->check(CLI::IsMember({"auto", "logged", "spread"}))->capture_default_str()->group("Lidar");
   app.add_option("--utime-marks", o.utime_marks, "Spread timing: the scan utime marks scan-end or scan-start")
       ->check(CLI::IsMember({"scan-end", "scan-start"}))->capture_default_str()->group("Lidar");
   app.add_option("--ray-time-offset", o.ray_time_offset_s, "Spread timing: added to every ray time [s] (the 2017 Sweep logs: -0.05)")->capture_default_str()->group("Lidar");
@@ -109,8 +148,9 @@ void resolve_slam_options(SlamProgramOptions& o) {
   o.node.lidar_convention = o.convention == "clockwise" ? slam::AngleConvention::kClockwise
                                                         : slam::AngleConvention::kCounterClockwise;
   o.node.publish_particles = !o.no_particles;
-  s.ray_timing.mode = o.ray_timing == "spread" ? slam::RayTimingOptions::Mode::kSpreadOverPeriod
-                                               : slam::RayTimingOptions::Mode::kLogged;
+  s.ray_timing.mode = o.ray_timing == "spread"   ? slam::RayTimingOptions::Mode::kSpreadOverPeriod
+                      : o.ray_timing == "logged" ? slam::RayTimingOptions::Mode::kLogged
+                                                 : slam::RayTimingOptions::Mode::kAuto;
   s.ray_timing.utime_marks_scan_end = o.utime_marks == "scan-end";
   s.ray_timing.time_offset_us = seconds_to_us(o.ray_time_offset_s);
   const bool localizing = s.mode == slam::SlamMode::kLocalizationOnly && !s.initialize_over_free_space;

@@ -27,7 +27,7 @@ struct SlamProgramOptions {
   std::string localization_map;
   std::string pose_clock = "auto";     // auto | robot | log: the clock of --pose-channel's utime
   std::string convention = "clockwise";
-  std::string ray_timing = "spread";   // logged | spread
+  std::string ray_timing = "auto";     // auto | logged | spread (slam::RayTimingOptions)
   std::string utime_marks = "scan-end";  // scan-end | scan-start (spread timing)
   std::string truth_align = "none";    // none | first-pose
   std::vector<double> initial_pose;    // x y theta

@@ -15,6 +15,7 @@
 #include "botlab/explore/runner/run_outputs.hpp"
 #include "botlab/messages/log_file.hpp"
 #include "botlab/messages/message_types.hpp"
+#include "botlab/slam/world_model.hpp"
 #include "lcmtypes/mbot_motor_command_t.hpp"
 #include "lcmtypes/pose_xyt_t.hpp"
 #include "sim/lib/collision.hpp"
@@ -82,6 +83,7 @@ ExploreRunOptions default_run_options() {
   ExploreRunOptions o;
   o.slam.mode = slam::SlamMode::kFullSlam;
   o.slam.ray_timing.mode = slam::RayTimingOptions::Mode::kLogged;
+  slam::assume_grid_world(o.slam.mapper, o.slam.sensor);  // the simulator's walls are whole cells
   o.slam.map_period_s = 0.5;
   o.slam.filter.num_particles = 300;
   o.slam.sensor.ray_stride = 2;

@@ -6,9 +6,16 @@ botlab_add_gtest(slam_unit_tests
     occupancy_mapper_test.cpp
     particle_filter_test.cpp
     pose_history_test.cpp
+    range_noise_test.cpp
     scan_projection_test.cpp
     sensor_model_test.cpp
     slam_core_test.cpp
     truth_timing_test.cpp
+  LIBS botlab_slam
+  LABELS "unit;slam")
+
+# Global localization: the convergence test, KLD-sampling, tempering, roughening, free space.
+botlab_add_gtest(slam_global_localization_unit_tests
+  SOURCES global_localization_test.cpp
   LIBS botlab_slam
   LABELS "unit;slam")

@@ -101,9 +101,42 @@ TEST(ScanTiming, SpreadOverPeriodReplacesLoggedTimes) {
   assign_ray_times(scan, timing, 200);
   EXPECT_EQ(scan.ray_times_us, (std::vector<TimestampUs>{1200, 1150, 1100, 1050, 1000}));
   timing = {};
+  timing.mode = RayTimingOptions::Mode::kSpreadOverPeriod;
   timing.time_offset_us = -50;  // measured 50 us before the spread times
   assign_ray_times(scan, timing, 200);
   EXPECT_EQ(scan.ray_times_us, (std::vector<TimestampUs>{750, 800, 850, 900, 950}));
+}
+
+// kAuto, the default: per-ray times that span a plausible part of the scan period (the
+// simulator's: ray k at k/3000 s, 99.7 ms of a 100 ms period) are kept; times 1 us apart (the
+// 2017 logs: 208 rays in 208 us of a 200 ms revolution) are spread over the period.
+TEST(ScanTiming, AutoKeepsPlausibleLoggedTimesAndSpreadsCollapsedOnes) {
+  RayTimingOptions timing;
+  ASSERT_EQ(timing.mode, RayTimingOptions::Mode::kAuto);
+  LidarScan sim = scan_of(std::vector<float>(300, 1.0f), std::vector<float>(300, 0.0f));
+  sim.utime = 5'000'000;
+  for (int k = 0; k < 300; ++k) sim.ray_times_us[static_cast<std::size_t>(k)] = sim.utime + (k * 1'000'000 + 1500) / 3000;
+  const std::vector<TimestampUs> simulated = sim.ray_times_us;
+  EXPECT_TRUE(logged_ray_times_plausible(sim, 100'000));
+  EXPECT_FALSE(assign_ray_times(sim, timing, 100'000));
+  EXPECT_EQ(sim.ray_times_us, simulated);
+
+  LidarScan real = scan_of(std::vector<float>(208, 1.0f), std::vector<float>(208, 0.0f));
+  for (int k = 0; k < 208; ++k) real.ray_times_us[static_cast<std::size_t>(k)] = real.utime + 10 + k;
+  EXPECT_FALSE(logged_ray_times_plausible(real, 200'000));
+  EXPECT_TRUE(assign_ray_times(real, timing, 200'000));
+  EXPECT_EQ(real.ray_times_us.front(), real.utime - 200'000);  // utime marks the scan's end
+  EXPECT_EQ(real.ray_times_us.back(), real.utime);
+
+  // Logged times spanning far more than a revolution are not one scan's: spread.
+  LidarScan stretched = sim;
+  for (TimestampUs& t : stretched.ray_times_us) t = sim.utime + 2 * (t - sim.utime);
+  EXPECT_FALSE(logged_ray_times_plausible(stretched, 50'000));
+  // No period (the first scan): nothing to decide with, the times stay.
+  LidarScan first = real;
+  first.ray_times_us.assign(208, first.utime);
+  EXPECT_FALSE(assign_ray_times(first, timing, 0));
+  EXPECT_EQ(first.ray_times_us, std::vector<TimestampUs>(208, first.utime));
 }
 
 TEST(ScanCheck, RejectsInconsistentArrays) {

@@ -81,6 +81,46 @@ TEST(SensorModel, RayStrideSubsamplesHits) {
   EXPECT_EQ(ends[2].x, 7.0);
 }
 
+// A wall cell at x in [0.5, 0.55) seen from the left (free cells before it, unknown behind it),
+// 5 cm cells: its observed face is x = 0.5.
+OccupancyGrid wall_seen_from_the_left() {
+  OccupancyGrid grid(40, 20, 0.05, {0.0, -0.5});
+  for (int y = 0; y < 20; ++y) {
+    for (int x = 0; x < 10; ++x) grid.set_log_odds({x, y}, -20);
+    grid.set_log_odds({10, y}, 20);
+  }
+  return grid;
+}
+
+TEST(LikelihoodField, ObservedFacesFieldIsZeroOnTheFaceAndGrowsOnBothSides) {
+  SensorModelOptions o;
+  o.field = LikelihoodFieldKind::kObservedFaces;
+  LikelihoodField field(o);
+  field.rebuild(wall_seen_from_the_left());
+  EXPECT_NEAR(field.interpolated_distance_m({0.5, 0.013}), 0.0, 1e-6);
+  EXPECT_NEAR(field.interpolated_distance_m({0.48, 0.013}), 0.02, 1e-6);   // in front
+  EXPECT_NEAR(field.interpolated_distance_m({0.52, 0.013}), 0.02, 1e-6);   // inside the wall
+  // The unseen back face (x = 0.55, unknown beyond) is no surface: behind the wall the distance
+  // keeps growing from the observed face.
+  EXPECT_NEAR(field.interpolated_distance_m({0.55, 0.013}), 0.05, 1e-6);
+  EXPECT_NEAR(field.interpolated_distance_m({0.6, 0.013}), 0.1, 1e-6);
+  // So an endpoint scores best on the face, where a range to a grid wall ends.
+  const double on_face = field.log_likelihood_at({0.5, 0.0});
+  for (const double x : {0.475, 0.49, 0.51, 0.525, 0.545}) EXPECT_GT(on_face, field.log_likelihood_at({x, 0.0})) << x;
+  // The clearance stays centre to centre.
+  EXPECT_NEAR(field.distance_at({0.325, 0.0}), 0.2, 1e-6);
+}
+
+// What the observed-faces field is for: the centre field scores an endpoint on the face worse
+// than one half a cell inside the wall, at the wall cell's centre, which pulls a grid world's
+// SLAM estimate half a cell off (README "Simulated runs").
+TEST(LikelihoodField, CentreFieldPrefersTheWallCellsCentreToItsFace) {
+  LikelihoodField field;
+  field.rebuild(wall_seen_from_the_left());
+  EXPECT_GT(field.log_likelihood_at({0.525, 0.0}), field.log_likelihood_at({0.5, 0.0}));
+  EXPECT_NEAR(field.interpolated_distance_m({0.5, 0.0}), 0.025, 1e-6);
+}
+
 TEST(SensorModel, RejectsBadOptions) {
   SensorModelOptions o;
   o.sigma_hit_m = 0.0;

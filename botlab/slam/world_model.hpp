@@ -1,0 +1,24 @@
+#pragma once
+// What the mapper and the likelihood field assume about where surfaces lie.
+//
+// Continuous world (the defaults, BotLab's): a real wall's surface lies anywhere in its cells;
+// the endpoint's cell is the hit, and the field measures to occupied cell centres.
+//
+// Grid world (every simulated world: the simulator's walls are whole cells, so every surface is
+// a cell side): the mapper's automatic boundary margin (2.5 x the estimated range noise, at most
+// half a cell) keeps the free cell in front of a wall face free, and the field measures to the
+// observed faces, so that the best place for an endpoint is the wall's face, where the
+// simulated lidar puts it, not a cell centre half a cell inside the wall. Measured in
+// botlab/slam/README.md ("Simulated runs"): full SLAM RMS on obstacle_slam (120 s, realistic
+// noise) 30-59 mm -> 2-3 mm, the 0.5 m maze 34 mm -> 1 mm.
+#include "botlab/slam/occupancy_mapper.hpp"
+#include "botlab/slam/sensor_model.hpp"
+
+namespace botlab::slam {
+
+inline void assume_grid_world(OccupancyMapperOptions& mapper, SensorModelOptions& sensor) {
+  mapper.auto_boundary_margin = true;
+  sensor.field = LikelihoodFieldKind::kObservedFaces;
+}
+
+}  // namespace botlab::slam
