@@ -90,8 +90,11 @@ def zoom_to_known(ax, grid, margin):
 
 
 def zoom_to(ax, xs, ys, margin):
-    ax.set_xlim(np.nanmin(xs) - margin, np.nanmax(xs) + margin)
-    ax.set_ylim(np.nanmin(ys) - margin, np.nanmax(ys) + margin)
+    """Square limits around the points (so a straight path does not make a thin strip)."""
+    cx, cy = (np.nanmin(xs) + np.nanmax(xs)) / 2, (np.nanmin(ys) + np.nanmax(ys)) / 2
+    half = max(np.nanmax(xs) - np.nanmin(xs), np.nanmax(ys) - np.nanmin(ys)) / 2 + margin
+    ax.set_xlim(cx - half, cx + half)
+    ax.set_ylim(cy - half, cy + half)
 
 
 def legend_axes(fig, cell, handles, ncol=3):
@@ -380,11 +383,12 @@ def astar_path(runs, fig, opts):
             last = np.flatnonzero(m["during"])[-1]
             m["end_error_m"] = float(np.hypot(truth["x"][last] - paths["x"][m["rows"][-1]],
                                               truth["y"][last] - paths["y"][m["rows"][-1]]))
-    # The longest path the robot drove to its end (within 5 cm of its goal; exploration drops a
-    # path whose frontier was seen on the way); the longest of all when none was.
+    # Of the paths the robot drove to their end (within 5 cm of the goal; exploration drops a path
+    # whose frontier was seen on the way), the one with the most waypoints (turns show how the
+    # path is followed), then the longest; of all paths when none was.
     done = [k for k, m in enumerate(messages) if m["end_error_m"] < 0.05]
     pool = done if done else range(len(messages))
-    k = max(pool, key=lambda i: messages[i]["length_m"])
+    k = max(pool, key=lambda i: (len(messages[i]["rows"]), messages[i]["length_m"]))
     m = messages[k]
     during, during_slam = m["during"], m["during_slam"]
     draw_map(ax_one, grid)
@@ -399,7 +403,8 @@ def astar_path(runs, fig, opts):
             0.35)
     driven = float(np.sum(np.hypot(np.diff(truth["x"][during]), np.diff(truth["y"][during]))))
     end_error = m["end_error_m"]
-    what = "the longest path driven to its goal" if done else "the longest path (none was driven to its goal)"
+    what = ("the path with the most waypoints driven to its goal" if done
+            else "the path with the most waypoints (none was driven to its goal)")
     ax_one.set_title(f"{what}: message {k + 1} of {len(messages)}, sent at {sent_s[k]:.1f} s, "
                      f"{m['length_m']:.2f} m;\ndriven {driven:.2f} m, ending {100 * end_error:.1f} cm "
                      f"from its goal (true pose)", fontsize=9)
@@ -407,10 +412,10 @@ def astar_path(runs, fig, opts):
     for ax in (ax_all, ax_one):
         ax.grid(True, alpha=0.3)
     fig.suptitle("A* paths and the driven path (botlab explore, final SLAM map)")
-    return {"paths": len(messages), "nonempty_paths": nonempty, "longest_path": k + 1,
-            "longest_path_sent_s": round(sent_s[k], 2), "longest_path_m": round(m["length_m"], 3),
-            "longest_path_waypoints": int(len(px)), "driven_m": round(driven, 3),
-            "end_error_m": round(end_error, 4), "longest_path_reached_goal": bool(done),
+    return {"paths": len(messages), "nonempty_paths": nonempty, "shown_path": k + 1,
+            "shown_path_sent_s": round(sent_s[k], 2), "shown_path_m": round(m["length_m"], 3),
+            "shown_path_waypoints": int(len(px)), "driven_m": round(driven, 3),
+            "end_error_m": round(end_error, 4), "shown_path_reached_goal": bool(done),
             "paths_driven_to_goal": len(done)}
 
 

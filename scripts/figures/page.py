@@ -187,11 +187,11 @@ def astar_path(report, chosen):
         f"{report['driven_m']:.1f} m driven.",
         f"{chosen['paths_driven_to_goal']} paths were driven to within 5 cm of their goal (the others were "
         "replaced on the way, e.g. when their frontier had been seen). Right: message "
-        f"{chosen['longest_path']}, the longest {'of those' if chosen['longest_path_reached_goal'] else 'path'} "
-        f"({chosen['longest_path_m']:.2f} m, {chosen['longest_path_waypoints']} waypoints, sent at "
-        f"{chosen['longest_path_sent_s']:.1f} s); the robot drove {chosen['driven_m']:.2f} m while it was "
-        f"current and ended {100 * chosen['end_error_m']:.1f} cm from its goal (true pose; the path is in the "
-        "SLAM map frame)."])
+        f"{chosen['shown_path']}, the one with the most waypoints "
+        f"{'of those' if chosen['shown_path_reached_goal'] else 'of all'} ({chosen['shown_path_waypoints']} "
+        f"waypoints, {chosen['shown_path_m']:.2f} m, sent at {chosen['shown_path_sent_s']:.1f} s); the robot "
+        f"drove {chosen['driven_m']:.2f} m while it was current and ended {100 * chosen['end_error_m']:.1f} cm "
+        "from its goal (true pose; the path is in the SLAM map frame)."])
 
 
 def explored_map(config, report):
