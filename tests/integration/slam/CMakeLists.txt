@@ -2,3 +2,9 @@ botlab_add_gtest(slam_integration_tests
   SOURCES slam_real_logs_test.cpp slam_program_test.cpp
   LIBS botlab_slam_node botlab_logtools
   LABELS "integration;slam")
+
+# Full SLAM on simulated runs (obstacle_slam, realistic noise): the issue's simulated target.
+botlab_add_gtest(slam_sim_integration_tests
+  SOURCES slam_sim_test.cpp
+  LIBS botlab_slam_node botlab_sim_node
+  LABELS "integration;slam;sim")

@@ -1,0 +1,98 @@
+// Full SLAM on simulated runs: the issue's "simulated runs on the obstacle_slam world with
+// realistic noise: full SLAM RMS at most 0.03 m" (botlab/slam/README.md, "Simulated runs").
+//
+// The simulator drives a loop around both boxes of obstacle_slam_10mx10m_5cm (the RTR controller
+// on the true pose, realistic noise) for 50 s; slam runs on the log with the grid-world settings
+// (botlab/slam/world_model.hpp: the automatic boundary margin and the observed-faces field) and
+// heading noise while translating (--rot-var-per-trans2 0.01: the simulated gyro's bias is
+// never learned, the robot never stands still). Accuracy is read on the lag-corrected clock:
+// in a simulated log every utime is simulated time and the fitted lag is 0, so that is the
+// robot clock itself (log-time and lidar-offset add the scan's 0.1 s between its first ray,
+// which SLAM_POSE is stamped with, and its delivery).
+#include <gtest/gtest.h>
+
+#include "botlab/messages/log_file.hpp"
+#include "sim/lib/noise_presets.hpp"
+#include "sim/lib/rtr_source.hpp"
+#include "sim/lib/simulation.hpp"
+#include "sim/lib/world.hpp"
+#include "sim/node/message_observer.hpp"
+#include "tests/integration/slam/slam_test_support.hpp"
+
+namespace botlab::test {
+namespace {
+
+// In the world frame, starting at (0, 0, 0) at the bottom of the arena: the outer loop around
+// both boxes, then through the gap between them (0.3 m or more from every wall on the way).
+std::vector<Pose2> obstacle_loop() {
+  const std::vector<Point2> points{{0.0, 0.4},    {0.75, 0.35}, {1.22, 0.75}, {1.22, 1.9},  {1.0, 2.15},
+                                   {0.0, 2.35},   {-1.1, 2.15}, {-1.42, 1.9}, {-1.42, 0.9}, {-1.1, 0.6},
+                                   {0.0, 0.4},    {-0.12, 0.9}, {-0.12, 2.0}, {0.0, 2.3},   {1.0, 2.15},
+                                   {1.22, 1.9},   {1.22, 0.75}, {0.75, 0.35}, {0.0, 0.4}};
+  std::vector<Pose2> out;
+  Point2 previous{0.0, 0.0};
+  for (const Point2& p : points) {
+    out.push_back({p.x, p.y, std::atan2(p.y - previous.y, p.x - previous.x)});
+    previous = p;
+  }
+  return out;
+}
+
+std::string simulate_obstacle_loop(uint64_t seed, double duration_s) {
+  const sim::World world = sim::World::from_map_file(botlab_data("maps/obstacle_slam_10mx10m_5cm.map").string());
+  sim::SimOptions options;
+  sim::apply_noise_preset(sim::NoisePreset::kRealistic, options);
+  options.seed = seed;
+  sim::RtrSourceOptions rtr;
+  rtr.pose_source = sim::RtrPoseSource::kTruePose;
+  sim::RtrCommandSource commands(obstacle_loop(), rtr);
+  sim::Simulation simulation(world, options, commands);
+  const std::string path = (scratch_dir("slam_sim") / ("obstacle_loop_" + std::to_string(seed) + ".log")).string();
+  {
+    LogWriter writer(path);
+    sim::MessageObserver log_out(sim::log_publisher(writer));
+    simulation.add_observer(log_out);
+    simulation.add_observer(commands);
+    simulation.run_until(seconds_to_us(duration_s));
+    EXPECT_EQ(simulation.stats().collisions, 0u);
+  }
+  return path;
+}
+
+double robot_clock_rms(const nlohmann::json& report) {
+  EXPECT_NEAR(report.at("truth_reference").at("constant_lag").at("lag_s").get<double>(), 0.0, 0.005);
+  return rms(report, "lag-corrected", "slam");
+}
+
+TEST(SlamSimulated, FullSlamOnObstacleSlamMeetsTheTargetWithTheGridWorldSettings) {
+  BOTLAB_REQUIRE_SHARED_DATA();
+  for (const uint64_t seed : {1u, 2u}) {
+    const std::string log = simulate_obstacle_loop(seed, 50.0);
+    const nlohmann::json grid = run_slam({"--log", log, "--boundary-margin", "auto", "--likelihood-field", "faces",
+                                          "--rot-var-per-trans2", "0.01"});
+    const nlohmann::json botlab = run_slam({"--log", log});
+    EXPECT_EQ(grid.at("scans").at("processed").get<int>(), grid.at("scans").at("received").get<int>());
+    // Measured over seeds 1-5: 2.6-2.9 mm with the grid-world settings, 25-39 mm with BotLab's
+    // (whose map and trajectory settle half a cell off the truth).
+    const double grid_rms = robot_clock_rms(grid), botlab_rms = robot_clock_rms(botlab);
+    EXPECT_LT(grid_rms, 0.01) << "seed " << seed;
+    EXPECT_LT(3.0 * grid_rms, botlab_rms) << "seed " << seed;
+  }
+}
+
+// --ray-timing auto (the default) keeps the simulator's per-ray times (ray k at k/3000 s) and
+// spreads the 2017 logs' (1 us apart) over the scan period: the same run as the explicit choice,
+// pose for pose, and a different one from the other choice.
+TEST(SlamSimulated, RayTimingAutoUsesLoggedTimesOnSimulatedLogsAndSpreadsThe2017Ones) {
+  BOTLAB_REQUIRE_SHARED_DATA();
+  auto final_pose = [](const std::vector<std::string>& args) { return run_slam(args).at("final_pose"); };
+  const std::string simulated = simulate_obstacle_loop(3, 20.0);
+  EXPECT_EQ(final_pose({"--log", simulated}), final_pose({"--log", simulated, "--ray-timing", "logged"}));
+  EXPECT_NE(final_pose({"--log", simulated}), final_pose({"--log", simulated, "--ray-timing", "spread"}));
+  const std::string real = real_log("sweep_drive_square_10mx10m_5cm");
+  EXPECT_EQ(final_pose({"--log", real}), final_pose({"--log", real, "--ray-timing", "spread"}));
+  EXPECT_NE(final_pose({"--log", real}), final_pose({"--log", real, "--ray-timing", "logged"}));
+}
+
+}  // namespace
+}  // namespace botlab::test
