@@ -1,7 +1,9 @@
 # SLAM programs. The node layer (LCM <-> slam::, offline and live runners, log evaluation) is a
 # library so the programs, botlab-log's `rms` and the tests share it.
 add_library(botlab_slam_node STATIC
+  ${CMAKE_CURRENT_LIST_DIR}/slam_node/global_localization_cli.cpp
   ${CMAKE_CURRENT_LIST_DIR}/slam_node/lidar_conversion.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/slam_node/localization_status.cpp
   ${CMAKE_CURRENT_LIST_DIR}/slam_node/pose_log_rms.cpp
   ${CMAKE_CURRENT_LIST_DIR}/slam_node/slam_cli.cpp
   ${CMAKE_CURRENT_LIST_DIR}/slam_node/slam_live.cpp

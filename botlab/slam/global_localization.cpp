@@ -14,6 +14,9 @@ void GlobalLocalizationOptions::check() const {
   if (!(min_clearance_m >= 0.0) || !std::isfinite(min_clearance_m)) {
     throw std::invalid_argument("global localization: min_clearance_m must be >= 0");
   }
+  if (!(max_ess_fraction > 0.0 && max_ess_fraction <= 1.0)) {
+    throw std::invalid_argument("global localization: max_ess_fraction must be in (0, 1]");
+  }
   if (!(min_effective_particles >= 0.0) || !std::isfinite(min_effective_particles)) {
     throw std::invalid_argument("global localization: min_effective_particles must be >= 0");
   }

@@ -28,17 +28,29 @@ namespace botlab::slam {
 struct GlobalLocalizationOptions {
   // Particles of the initial spread. With KLD-sampling on, later resamplings keep between the
   // filter's num_particles and kld.max_particles.
-  int initial_particles = 20000;
+  int initial_particles = 100000;
   // Free cells nearer an obstacle than this are not robot poses [m] (the MBot's footprint radius
   // is 0.1 m; half of it leaves room for a map drawn a little off).
   double min_clearance_m = 0.05;
   bool stratified = true;  // false: every particle an independent uniform draw over free space
   // While the filter is not confident (localization_confidence.hpp), each update tempers the
-  // scan's likelihood to keep at least this effective sample size (FilterUpdateControl; at most
-  // half the particles), and resampled particles are roughened by these standard deviations.
-  double min_effective_particles = 200.0;
+  // scan's likelihood to keep an effective sample size of at least min_effective_particles, but
+  // at most max_ess_fraction of the particles (FilterUpdateControl), and resampled particles
+  // are roughened by these standard deviations. The fraction matters once KLD-sampling has
+  // shrunk the set: holding a 500-particle cloud at an ESS of 200 would let a scan shift the
+  // weight between two modes only a little, and the filter would take tens of scans to drop a
+  // mode the scans have already ruled out.
+  double min_effective_particles = 1000.0;
+  double max_ess_fraction = 0.1;
   double roughen_xy_m = 0.02;
   double roughen_theta_rad = 0.02;
+  // When the filter loses confidence, or its cloud is tight on a pose the scans do not fit
+  // (ConfidenceStatus::mismatch), a fresh spread of initial_particles joins the particles
+  // (sensor resetting in the sense of Lenser & Veloso, "Sensor resetting localization for
+  // poorly modelled mobile robots", ICRA 2000: start again from the measurements when the
+  // belief no longer explains them; augmented MCL's injection is too slow for a wrong mode
+  // that explains the scans almost as well as the truth).
+  bool respread_when_lost = true;
 
   void check() const;  // throws std::invalid_argument naming the bad field
 };

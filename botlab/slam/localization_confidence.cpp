@@ -21,7 +21,32 @@ void LocalizationConfidenceOptions::check() const {
   require(lose_factor >= 1.0 && std::isfinite(lose_factor), "lose_factor must be >= 1");
   require(scans_to_confirm >= 1, "scans_to_confirm must be >= 1");
   require(scans_to_lose >= 1, "scans_to_lose must be >= 1");
+  require(fit_distance_m > 0.0 && std::isfinite(fit_distance_m), "fit_distance_m must be positive");
+  require(min_fit_fraction >= 0.0 && min_fit_fraction <= 1.0, "min_fit_fraction must be in [0, 1]");
+  require(min_fit_fraction_to_keep >= 0.0 && min_fit_fraction_to_keep <= min_fit_fraction,
+          "min_fit_fraction_to_keep must be in [0, min_fit_fraction]");
 }
+
+namespace {
+
+struct Moments {
+  double w = 0.0, x = 0.0, y = 0.0, s = 0.0, c = 0.0;
+  void add(double weight, const Pose2& p) {
+    w += weight;
+    x += weight * p.x;
+    y += weight * p.y;
+    s += weight * std::sin(p.theta);
+    c += weight * std::cos(p.theta);
+  }
+  Pose2 mean() const { return {x / w, y / w, std::atan2(s, c)}; }
+  double circular_std() const {
+    const double resultant = std::hypot(s, c) / w;
+    return resultant > 0.0 ? std::sqrt(-2.0 * std::log(std::min(resultant, 1.0)))
+                           : std::numeric_limits<double>::infinity();
+  }
+};
+
+}  // namespace
 
 CloudSpread measure_cloud(const std::vector<Particle>& particles, const Pose2& center, double near_radius_m,
                           double near_heading_rad) {
@@ -29,32 +54,38 @@ CloudSpread measure_cloud(const std::vector<Particle>& particles, const Pose2& c
   for (const Particle& p : particles) total += p.weight;
   const bool equal = !(total > 0.0) || !std::isfinite(total);
   auto weight = [&](const Particle& p) { return equal ? 1.0 : p.weight; };
-  if (equal) total = static_cast<double>(particles.size());
-
-  double x = 0.0, y = 0.0, s = 0.0, c = 0.0, near = 0.0;
   const double r2 = near_radius_m * near_radius_m;
-  for (const Particle& p : particles) {
-    const double w = weight(p);
-    x += w * p.pose.x;
-    y += w * p.pose.y;
-    s += w * std::sin(p.pose.theta);
-    c += w * std::cos(p.pose.theta);
+  auto near = [&](const Particle& p) {
     const double dx = p.pose.x - center.x, dy = p.pose.y - center.y;
-    if (dx * dx + dy * dy <= r2 && std::abs(angle_diff(p.pose.theta, center.theta)) <= near_heading_rad) near += w;
+    return dx * dx + dy * dy <= r2 && std::abs(angle_diff(p.pose.theta, center.theta)) <= near_heading_rad;
+  };
+  Moments all, close;
+  for (const Particle& p : particles) {
+    all.add(weight(p), p.pose);
+    if (near(p)) close.add(weight(p), p.pose);
   }
   CloudSpread out;
   out.particles = particles.size();
-  out.mean = {x / total, y / total, std::atan2(s, c)};
-  double var = 0.0;
+  out.mean = all.mean();
+  out.heading_std_rad = all.circular_std();
+  out.weight_near = close.w / all.w;
+  const Pose2 near_mean = close.w > 0.0 ? close.mean() : Pose2{};
+  double var = 0.0, near_var = 0.0;
   for (const Particle& p : particles) {
     const double dx = p.pose.x - out.mean.x, dy = p.pose.y - out.mean.y;
     var += weight(p) * (dx * dx + dy * dy);
+    if (close.w > 0.0 && near(p)) {
+      const double nx = p.pose.x - near_mean.x, ny = p.pose.y - near_mean.y;
+      near_var += weight(p) * (nx * nx + ny * ny);
+    }
   }
-  out.position_std_m = std::sqrt(var / total);
-  const double resultant = std::hypot(s, c) / total;
-  out.heading_std_rad = resultant > 0.0 ? std::sqrt(-2.0 * std::log(std::min(resultant, 1.0)))
-                                        : std::numeric_limits<double>::infinity();
-  out.weight_near = near / total;
+  out.position_std_m = std::sqrt(var / all.w);
+  if (close.w > 0.0) {
+    out.near_position_std_m = std::sqrt(near_var / close.w);
+    out.near_heading_std_rad = close.circular_std();
+  } else {
+    out.near_position_std_m = out.near_heading_std_rad = std::numeric_limits<double>::infinity();
+  }
   return out;
 }
 
@@ -62,17 +93,28 @@ LocalizationConfidence::LocalizationConfidence(LocalizationConfidenceOptions opt
   options_.check();
 }
 
-void LocalizationConfidence::reset() { status_ = ConfidenceStatus{}; }
+void LocalizationConfidence::reset() {
+  status_ = ConfidenceStatus{};
+  misfit_streak_ = 0;
+}
 
-const ConfidenceStatus& LocalizationConfidence::update(const std::vector<Particle>& weighted, const Pose2& estimate) {
+const ConfidenceStatus& LocalizationConfidence::update(const std::vector<Particle>& weighted, const Pose2& estimate,
+                                                       double fit_fraction) {
   const LocalizationConfidenceOptions& o = options_;
   ConfidenceStatus& s = status_;
-  s.became_confident = s.lost_confidence = false;
+  s.became_confident = s.lost_confidence = s.mismatch = false;
   ++s.scans;
   s.spread = measure_cloud(weighted, estimate, o.near_radius_m, o.near_heading_rad);
+  s.fit_fraction = fit_fraction;
   const CloudSpread& c = s.spread;
-  s.passed = c.position_std_m <= o.max_position_std_m && c.heading_std_rad <= o.max_heading_std_rad &&
-             c.weight_near >= o.min_weight_near;
+  const bool tight = c.near_position_std_m <= o.max_position_std_m &&
+                     c.near_heading_std_rad <= o.max_heading_std_rad && c.weight_near >= o.min_weight_near;
+  s.passed = tight && fit_fraction >= o.min_fit_fraction;
+  misfit_streak_ = tight && fit_fraction < o.min_fit_fraction_to_keep ? misfit_streak_ + 1 : 0;
+  if (misfit_streak_ >= o.scans_to_lose) {
+    s.mismatch = true;
+    misfit_streak_ = 0;
+  }
   if (!s.confident) {
     s.streak = s.passed ? s.streak + 1 : 0;
     if (s.streak >= o.scans_to_confirm) {
@@ -80,9 +122,9 @@ const ConfidenceStatus& LocalizationConfidence::update(const std::vector<Particl
       s.streak = 0;
     }
   } else {
-    const bool kept = c.position_std_m <= o.lose_factor * o.max_position_std_m &&
-                      c.heading_std_rad <= o.lose_factor * o.max_heading_std_rad &&
-                      c.weight_near >= o.min_weight_near_to_keep;
+    const bool kept = c.near_position_std_m <= o.lose_factor * o.max_position_std_m &&
+                      c.near_heading_std_rad <= o.lose_factor * o.max_heading_std_rad &&
+                      c.weight_near >= o.min_weight_near_to_keep && fit_fraction >= o.min_fit_fraction_to_keep;
     s.streak = kept ? 0 : s.streak + 1;
     if (s.streak >= o.scans_to_lose) {
       s.confident = false;

@@ -71,7 +71,8 @@ SlamCore::SlamCore(SlamOptions options, std::optional<OccupancyGrid> prior_map)
     field_.rebuild(map_);
     ++counters_.field_rebuilds;
     if (options_.filter.augmented.enabled || options_.initialize_over_free_space) {
-      const FreeSpace space(map_, field_, options_.global.min_clearance_m);
+      free_space_.emplace(map_, field_, options_.global.min_clearance_m);
+      const FreeSpace& space = *free_space_;
       injector_ = space.sampler();
       if (options_.initialize_over_free_space) {
         Rng rng(options_.seed ^ 0x676c6f62616cULL);  // its own stream: the filter's draws are unchanged
@@ -87,6 +88,20 @@ SlamCore::SlamCore(SlamOptions options, std::optional<OccupancyGrid> prior_map)
     filter_.initialize_gaussian(options_.initial_pose, options_.initial_x_std_m, options_.initial_y_std_m,
                                 options_.initial_theta_std_rad);
   }
+}
+
+void SlamCore::respread() {
+  // The current particles stay (if they were right, the next scans say so at once) beside a
+  // fresh spread, every particle with the same weight.
+  std::vector<Pose2> poses;
+  for (const Particle& p : filter_.particles()) poses.push_back(p.pose);
+  Rng rng(options_.seed ^ (0x726573707265ULL + counters_.respreads));
+  const std::vector<Pose2> fresh =
+      free_space_->spread(static_cast<std::size_t>(options_.global.initial_particles), options_.global.stratified, rng);
+  poses.insert(poses.end(), fresh.begin(), fresh.end());
+  if (poses.size() > static_cast<std::size_t>(kMaxParticles)) poses.resize(static_cast<std::size_t>(kMaxParticles));
+  filter_.initialize_poses(poses);
+  ++counters_.respreads;
 }
 
 void use_global_localization(SlamOptions& options) {
@@ -189,6 +204,7 @@ ScanOutcome SlamCore::process(LidarScan& scan) {
       FilterUpdateControl control;  // global localization, until the filter is confident
       if (options_.initialize_over_free_space && !confidence_.status().confident) {
         control.min_effective_particles = options_.global.min_effective_particles;
+        control.max_target_fraction = options_.global.max_ess_fraction;
         control.roughen_xy_m = options_.global.roughen_xy_m;
         control.roughen_theta_rad = options_.global.roughen_theta_rad;
       }
@@ -199,15 +215,22 @@ ScanOutcome SlamCore::process(LidarScan& scan) {
       counters_.resamples += r.resampled;
       counters_.injected_particles += r.injected;
       counters_.degenerate_updates += r.degenerate;
-      if (options_.mode == SlamMode::kLocalizationOnly) {
-        confidence = confidence_.update(filter_.weighted_particles(), filter_.estimate());
-      }
     }
     estimate = filter_.estimate();
+    std::size_t fitting = 0;  // endpoints within the confidence test's fit distance
     for (const Point2& p : endpoints) {  // the scan-to-map residual, before this scan's update
       const double d = field_.interpolated_distance_m(estimate.transform(p));
       counters_.residual_sum_sq_m2 += d * d;
       ++counters_.residual_rays;
+      fitting += d <= options_.confidence.fit_distance_m;
+    }
+    if (options_.mode == SlamMode::kLocalizationOnly && !endpoints.empty()) {
+      confidence = confidence_.update(filter_.weighted_particles(), estimate,
+                                      static_cast<double>(fitting) / static_cast<double>(endpoints.size()));
+      if (options_.initialize_over_free_space && options_.global.respread_when_lost &&
+          (confidence->lost_confidence || confidence->mismatch)) {
+        respread();
+      }
     }
   }
   last_source_pose_ = source_pose;

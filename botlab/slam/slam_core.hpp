@@ -92,6 +92,7 @@ struct SlamCounters {
   uint64_t resamples = 0;
   uint64_t injected_particles = 0;
   uint64_t degenerate_updates = 0;
+  uint64_t respreads = 0;            // global localization started over (see SlamOptions::global)
   uint64_t field_rebuilds = 0;
   // Scan-to-map residual: each scored endpoint, placed with the scan's estimate, against the
   // map before that scan's update (distance to the nearest obstacle, clipped at the sensor
@@ -137,6 +138,8 @@ class SlamCore {
   const PoseHistory& pose_source() const;
   std::vector<ScanOutcome> drain(bool at_end);
   ScanOutcome process(LidarScan& scan);
+  // Global localization after a lost confidence or a mismatch: a fresh spread joins the set.
+  void respread();
 
   SlamOptions options_;
   OccupancyMapper mapper_;
@@ -146,6 +149,7 @@ class SlamCore {
   ParticleFilter filter_;
   LocalizationConfidence confidence_;
   std::optional<PoseSampler> injector_;
+  std::optional<FreeSpace> free_space_;  // localization only, with augmented MCL or a global start
   OccupancyGrid map_;
   PoseHistory odometry_;
   PoseHistory reference_;

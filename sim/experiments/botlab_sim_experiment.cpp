@@ -2,6 +2,7 @@
 // --out-dir, NAME.log (the LCM log of its main run: every BotLab channel, readable by
 // botlab-log), NAME*.csv (the series its plot shows) and NAME.json (its numbers, also printed).
 // scripts/experiments/NAME.sh runs this, then botlab-log and the plot. See sim/README.md.
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -82,7 +83,23 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber)->capture_default_str()->group("global-localization");
   app.add_option("--duration", localization.duration_s, "global-localization: simulated seconds per trial")
       ->check(CLI::PositiveNumber)->capture_default_str()->group("global-localization");
+  botlab::slam::SlamOptions& gl = localization.slam;
+  app.add_option("--global-particles", gl.global.initial_particles, "global-localization: particles of the initial spread")
+      ->capture_default_str()->group("global-localization");
+  app.add_option("--num-particles", gl.filter.num_particles, "global-localization: least particles (KLD-sampling)")
+      ->capture_default_str()->group("global-localization");
+  app.add_option("--global-min-ess", gl.global.min_effective_particles, "global-localization: tempering's ESS target")
+      ->capture_default_str()->group("global-localization");
+  app.add_option("--global-max-ess-fraction", gl.global.max_ess_fraction, "global-localization: tempering's ESS cap")
+      ->capture_default_str()->group("global-localization");
+  app.add_flag("--all-records", localization.all_records, "global-localization: per-scan CSV rows of every trial")
+      ->group("global-localization");
+  app.add_option("--roughen-xy", gl.global.roughen_xy_m, "global-localization: roughening [m]")
+      ->capture_default_str()->group("global-localization");
+  app.add_option("--roughen-theta", gl.global.roughen_theta_rad, "global-localization: roughening [rad]")
+      ->capture_default_str()->group("global-localization");
   CLI11_PARSE(app, argc, argv);
+  gl.filter.kld.max_particles = std::max(gl.filter.kld.max_particles, gl.global.initial_particles);
   try {
     if (name == "global-localization" && localization.world_paths.empty()) {
       localization.world_paths = default_localization_worlds();

@@ -141,12 +141,14 @@ class LocalizationObserver : public SimObserver {
       r.error_m = distance(o.pose, *truth);
       r.error_rad = std::abs(angle_diff(o.pose.theta, truth->theta));
       r.particles = o.particles;
-      max_particles = std::max(max_particles, o.particles);
+      // The set this scan weighted (before KLD resampled it) counts too: the initial spread.
+      max_particles = std::max({max_particles, o.particles, o.confidence ? o.confidence->spread.particles : 0});
       if (o.confidence) {
         r.confident = o.confidence->confident;
-        r.position_std_m = o.confidence->spread.position_std_m;
-        r.heading_std_rad = o.confidence->spread.heading_std_rad;
+        r.position_std_m = o.confidence->spread.near_position_std_m;
+        r.heading_std_rad = o.confidence->spread.near_heading_std_rad;
         r.weight_near = o.confidence->spread.weight_near;
+        r.fit_fraction = o.confidence->fit_fraction;
         confidence_losses += o.confidence->lost_confidence;
       } else if (!records.empty()) {
         r.confident = records.back().confident;  // no update on this scan: the verdict stands
@@ -176,6 +178,10 @@ std::string stem_of(const std::string& path) { return std::filesystem::path(path
 GlobalLocalizationExperimentOptions default_global_localization_experiment() {
   GlobalLocalizationExperimentOptions o;
   slam::use_global_localization(o.slam);
+  // botlab explore's gains: BotLab's kd 0.5 / kw 0.8 suit a 10 Hz pose, and with them the robot
+  // spends its first seconds turning on the spot (here the controller runs on the 100 Hz truth).
+  o.controller.kd = 1.5;
+  o.controller.kw = 2.5;
   o.slam.ray_timing.mode = slam::RayTimingOptions::Mode::kLogged;  // the simulator stamps every ray
   return o;
 }
@@ -247,10 +253,13 @@ GlobalLocalizationTrial run_global_localization_trial(const OccupancyGrid& map, 
     t.error_at_confident_m = first->error_m;
     t.error_at_confident_rad = first->error_rad;
     t.correct_at_confident = within(*first);
+    t.fit_at_confident = first->fit_fraction;
+    t.min_fit_after = first->fit_fraction;
     t.stayed_correct = true;
     double sum2 = 0.0;
     for (auto it = first; it != r.end(); ++it) {
       t.stayed_correct = t.stayed_correct && within(*it);
+      t.min_fit_after = std::min(t.min_fit_after, it->fit_fraction);
       t.max_error_after_m = std::max(t.max_error_after_m, it->error_m);
       t.max_error_after_rad = std::max(t.max_error_after_rad, it->error_rad);
       sum2 += it->error_m * it->error_m;
@@ -303,7 +312,8 @@ GlobalLocalizationResult run_global_localization_experiment(const RunSetup& setu
       const uint64_t seed = setup.seed * 1000003ULL + w * 1000ULL + static_cast<uint64_t>(i);
       const bool main_run = w == 0 && i == 0;
       trials.push_back(run_global_localization_trial(map, name, i, seed, result.options,
-                                                     main_run ? setup.observers : std::vector<SimObserver*>{}, i == 0));
+                                                     main_run ? setup.observers : std::vector<SimObserver*>{},
+                                                     i == 0 || options.all_records));
     }
     result.worlds.push_back(summarize(name, trials, options.target_scans));
     result.trials.insert(result.trials.end(), trials.begin(), trials.end());
@@ -341,6 +351,8 @@ nlohmann::json to_json(const GlobalLocalizationTrial& t) {
           {"error_at_confident_m", t.error_at_confident_m},
           {"error_at_confident_rad", t.error_at_confident_rad},
           {"correct_at_confident", t.correct_at_confident},
+          {"fit_at_confident", t.fit_at_confident},
+          {"min_fit_after", t.min_fit_after},
           {"stayed_correct", t.stayed_correct},
           {"max_error_after_m", t.max_error_after_m},
           {"max_error_after_rad", t.max_error_after_rad},
@@ -391,8 +403,8 @@ ExperimentOutput global_localization_output(const RunSetup& setup, const GlobalL
   CsvTable trials({"world_index", "trial", "seed", "start_x", "start_y", "start_theta", "confident_scan",
                    "error_at_confident_m", "error_at_confident_rad", "stayed_correct", "max_error_after_m",
                    "rms_error_after_m", "false_confident_scans", "truth_converged_scan", "success", "max_particles"});
-  CsvTable first_runs({"world_index", "scan", "t_s", "error_m", "error_rad", "confident", "position_std_m",
-                       "heading_std_rad", "weight_near", "particles"});
+  CsvTable scans({"world_index", "trial", "scan", "t_s", "error_m", "error_rad", "confident", "near_position_std_m",
+                       "near_heading_std_rad", "weight_near", "fit_fraction", "particles"});
   std::vector<std::string> names;
   for (const auto& w : result.worlds) names.push_back(w.world);
   for (const GlobalLocalizationTrial& t : result.trials) {
@@ -404,13 +416,14 @@ ExperimentOutput global_localization_output(const RunSetup& setup, const GlobalL
                 t.truth_converged_scan ? *t.truth_converged_scan : -1.0, t.success ? 1.0 : 0.0,
                 static_cast<double>(t.max_particles)});
     for (const ScanRecord& r : t.records) {
-      first_runs.add({w, static_cast<double>(r.scan), r.t_s, r.error_m, r.error_rad, r.confident ? 1.0 : 0.0,
-                      r.position_std_m, std::isfinite(r.heading_std_rad) ? r.heading_std_rad : -1.0, r.weight_near,
-                      static_cast<double>(r.particles)});
+      scans.add({w, static_cast<double>(t.trial), static_cast<double>(r.scan), r.t_s, r.error_m, r.error_rad, r.confident ? 1.0 : 0.0,
+                      std::isfinite(r.position_std_m) ? r.position_std_m : -1.0,
+                      std::isfinite(r.heading_std_rad) ? r.heading_std_rad : -1.0, r.weight_near,
+                      r.fit_fraction, static_cast<double>(r.particles)});
     }
   }
   out.tables.emplace_back("-trials", std::move(trials));
-  out.tables.emplace_back("-first-runs", std::move(first_runs));
+  out.tables.emplace_back("-scans", std::move(scans));
   char line[256];
   out.summary = "global localization, " + std::to_string(options.trials_per_world) + " random starts per world, " +
                 "success = confident within " + std::to_string(options.target_scans) + " scans and within " +

@@ -7,7 +7,7 @@
 // One trial, for a world and a trial seed:
 //  - start: a uniformly random free cell of the world's map (log-odds < 0) whose distance to
 //    every occupied or unknown cell exceeds start_clearance_m, a uniform heading;
-//  - driving: RTR (botlab::RtrController, BotLab's gains) on TRUE_POSE along A* paths
+//  - driving: RTR (botlab::RtrController, botlab explore's gains) on TRUE_POSE along A* paths
 //    (botlab::planning, robot radius plan_radius_m) to random reachable goals drawn the same way,
 //    one after another, enough for the whole trial. The controller uses the truth so that the
 //    route does not depend on the estimate under test; the robot is moving from the first scan;
@@ -50,14 +50,16 @@ struct GlobalLocalizationExperimentOptions {
   double plan_radius_m = 0.17;     // A* robot radius (botlab explore's)
   double min_goal_distance_m = 0.5;
   NoisePreset noise = NoisePreset::kRealistic;  // run_global_localization_experiment: the setup's
-  RtrOptions controller;           // BotLab's defaults
+  RtrOptions controller;           // see default_global_localization_experiment()
   slam::SlamOptions slam;          // see default_global_localization_experiment()
   bool gyro = true;                // SLAM's heading changes from the gyro
+  bool all_records = false;        // per-scan records of every trial (default: each world's first)
   slam::GyroOdometryOptions gyro_options;
 };
 
 // Global localization (slam::use_global_localization) with per-ray times as logged and the
-// library's defaults otherwise; 50 trials of 20 s per world.
+// library's defaults otherwise; botlab explore's controller gains (kd 1.5, kw 2.5); 50 trials
+// of 20 s per world.
 GlobalLocalizationExperimentOptions default_global_localization_experiment();
 
 struct ScanRecord {
@@ -68,10 +70,11 @@ struct ScanRecord {
   double error_m = 0.0;
   double error_rad = 0.0;        // |heading difference|
   bool confident = false;
-  double position_std_m = 0.0;   // of the weighted set
+  double position_std_m = 0.0;   // of the weighted set near the estimate (CloudSpread::near_*)
   double heading_std_rad = 0.0;
   double weight_near = 0.0;
-  std::size_t particles = 0;
+  double fit_fraction = 0.0;
+  std::size_t particles = 0;     // after the scan (resampled)
 };
 
 struct GlobalLocalizationTrial {
@@ -85,6 +88,8 @@ struct GlobalLocalizationTrial {
   double error_at_confident_m = -1.0;
   double error_at_confident_rad = -1.0;
   bool correct_at_confident = false;    // within tolerance then
+  double fit_at_confident = -1.0;       // the scan's fit fraction then (LocalizationConfidence)
+  double min_fit_after = -1.0;          // the least fit fraction from then on
   bool stayed_correct = false;          // within tolerance at every scan from confident_scan on
   double max_error_after_m = 0.0;       // from confident_scan on
   double max_error_after_rad = 0.0;
@@ -93,12 +98,12 @@ struct GlobalLocalizationTrial {
   int confidence_losses = 0;
   std::optional<int> truth_converged_scan;  // first scan from which the error stays within tolerance
   bool success = false;
-  std::size_t max_particles = 0;
-  std::size_t final_particles = 0;
+  std::size_t max_particles = 0;        // the most any scan weighted (the initial spread)
+  std::size_t final_particles = 0;      // after the last scan
   double driven_m = 0.0;                // true path length
   uint64_t collisions = 0;
   double cpu_s = 0.0;                   // SLAM's processing time
-  std::vector<ScanRecord> records;      // kept for the first trial of each world only
+  std::vector<ScanRecord> records;      // each world's first trial (or all: all_records)
 };
 
 struct GlobalLocalizationWorldSummary {

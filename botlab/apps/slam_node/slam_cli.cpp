@@ -50,11 +50,12 @@ void add_slam_options(CLI::App& app, SlamProgramOptions& o) {
   app.add_flag("--augmented-mcl", s.filter.augmented.enabled, "Inject random particles when the likelihood drops (localization only)")->group("Filter");
   app.add_option("--alpha-slow", s.filter.augmented.alpha_slow, "Augmented MCL long-term rate")->capture_default_str()->group("Filter");
   app.add_option("--alpha-fast", s.filter.augmented.alpha_fast, "Augmented MCL short-term rate")->capture_default_str()->group("Filter");
-  app.add_flag("--global-localization", s.initialize_over_free_space, "Localization only: start spread over the map's free space")->group("Filter");
   app.add_option("--initial-pose", o.initial_pose, "Pose at the first scan: x y theta")->expected(3)->group("Filter");
   app.add_option("--initial-x-std", o.initial_x_std_m, "Initial spread [m] (default 0; localization only 0.05)")->group("Filter");
   app.add_option("--initial-y-std", o.initial_y_std_m, "Initial spread [m] (default 0; localization only 0.05)")->group("Filter");
   app.add_option("--initial-theta-std", o.initial_theta_std_rad, "Initial spread [rad] (default 0; localization only 0.03)")->group("Filter");
+
+  add_global_localization_options(app, s, o.global);
 
   app.add_option("--k1,--rot-var-per-rot2", s.action.rot_var_per_rot2, "Action model a1: rotation variance per rotation^2")->capture_default_str()->group("Action model");
   app.add_option("--rot-var-per-trans2", s.action.rot_var_per_trans2, "Action model a2 [rad^2/m^2]")->capture_default_str()->group("Action model");
@@ -143,6 +144,7 @@ void resolve_slam_options(SlamProgramOptions& o) {
            : o.action_only ? slam::SlamMode::kActionOnly
            : !o.localization_map.empty() ? slam::SlamMode::kLocalizationOnly
                                          : slam::SlamMode::kFullSlam;
+  resolve_global_localization(o.global, s);
   o.node.reference_on_log_clock =
       o.pose_clock == "log" || (o.pose_clock == "auto" && o.node.channels.reference == channels::kTruePose);
   o.node.lidar_convention = o.convention == "clockwise" ? slam::AngleConvention::kClockwise

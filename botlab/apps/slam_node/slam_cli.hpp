@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "botlab/apps/slam_node/global_localization_cli.hpp"
 #include "botlab/apps/slam_node/slam_offline.hpp"
 #include "botlab/apps/slam_node/slam_node.hpp"
 
@@ -38,6 +39,7 @@ struct SlamProgramOptions {
   double ray_time_offset_s = -0.05;
   // Initial particle spread; unset: 0, except in localization only (see kLocalization*).
   std::optional<double> initial_x_std_m, initial_y_std_m, initial_theta_std_rad;
+  GlobalLocalizationFlags global;
   bool no_particles = false;
   bool quiet = false;
   OfflineOptions offline;

@@ -5,8 +5,9 @@
 namespace botlab {
 
 LiveSlam::LiveSlam(lcm::LCM& lcm, SlamNodeOptions node_options, slam::SlamOptions slam_options,
-                   std::optional<OccupancyGrid> prior_map)
-    : lcm_(lcm), node_(std::move(node_options), std::move(slam_options), std::move(prior_map)) {
+                   std::optional<OccupancyGrid> prior_map, std::ostream* status)
+    : lcm_(lcm), node_(std::move(node_options), std::move(slam_options), std::move(prior_map)), status_(status) {
+  if (node_.core().options().mode == slam::SlamMode::kLocalizationOnly) confidence_.emplace(node_.core().options().confidence);
   const SlamChannels& ch = node_.options().channels;
   std::set<std::string> inputs{ch.lidar};
   inputs.insert(node_.core().options().mode == slam::SlamMode::kMappingOnly ? ch.reference : ch.odometry);
@@ -26,6 +27,7 @@ void LiveSlam::on_message(const lcm::ReceiveBuffer* buffer, const std::string& c
     lcm_.publish(m.channel, m.data.data(), static_cast<unsigned int>(m.data.size()));
     ++published_;
   }
+  if (confidence_) confidence_->observe(node_.last_outcomes(), status_);
 }
 
 }  // namespace botlab

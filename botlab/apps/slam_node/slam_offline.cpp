@@ -11,6 +11,7 @@
 
 #include "botlab/common/grid_image.hpp"
 #include "botlab/common/input_error.hpp"
+#include "botlab/apps/slam_node/localization_status.hpp"
 #include "botlab/common/map_file.hpp"
 #include "botlab/slam/map_agreement.hpp"
 
@@ -72,6 +73,30 @@ void write_picture(const OfflineOptions& options, const OccupancyGrid& grid, con
   write_png(image, options.png);
 }
 
+// Our estimates from the `scan`-th (1-based) on against the truth, on every clock, with the
+// truth as logged (an alignment fitted to these estimates would hide a wrong convergence), and
+// the error of that first estimate.
+nlohmann::json accuracy_after(const std::vector<LoggedPose>& poses, uint64_t scan, const TruthReference& reference,
+                              slam::TrajectoryAlignment alignment) {
+  const std::vector<LoggedPose> after(poses.begin() + static_cast<std::ptrdiff_t>(std::min<uint64_t>(scan - 1, poses.size())),
+                                      poses.end());
+  CompareSettings settings;
+  settings.alignment = alignment == slam::TrajectoryAlignment::kBestFit ? slam::TrajectoryAlignment::kNone : alignment;
+  nlohmann::json a = {{"from_scan", scan}, {"alignment", alignment_name(settings)}};
+  for (PoseClock clock : kPoseClocks) {
+    if (!has_clock(reference, clock) || after.empty()) continue;
+    settings.clock = clock;
+    const slam::TrajectoryErrors e = pose_errors(after, reference, settings);
+    a[clock_name(clock)] = to_json(e);
+    if (!e.residuals.empty()) {
+      const slam::PoseResidual& f = e.residuals.front();
+      a[clock_name(clock)]["first_distance_m"] = distance(f.estimate, f.truth);
+      a[clock_name(clock)]["first_heading_rad"] = std::abs(angle_diff(f.estimate.theta, f.truth.theta));
+    }
+  }
+  return a;
+}
+
 }  // namespace
 
 void check_required_channels(const std::string& log_path, const LoggedPoses& inventory, slam::SlamMode mode,
@@ -111,6 +136,9 @@ OfflineResult run_offline(const OfflineOptions& options, const SlamNodeOptions& 
   std::unique_ptr<LogWriter> writer;
   if (!options.out_log.empty()) writer = std::make_unique<LogWriter>(options.out_log);
 
+  std::optional<ConfidenceTracker> confidence;  // localization only: confident / lost lines
+  if (slam_options.mode == slam::SlamMode::kLocalizationOnly) confidence.emplace(slam_options.confidence);
+
   OfflineResult result;
   LogReader reader(options.log_path);
   std::size_t problems_reported = 0;
@@ -123,6 +151,16 @@ OfflineResult run_offline(const OfflineOptions& options, const SlamNodeOptions& 
     for (const slam::ScanOutcome& o : node.last_outcomes()) {
       result.poses.push_back({timestamp_us, o.utime, o.pose});
       result.update_time_ms.push_back(o.update_time_ms);
+    }
+    if (confidence) {
+      const std::size_t before = confidence->events().size();
+      if (options.progress && std::any_of(node.last_outcomes().begin(), node.last_outcomes().end(), [](const auto& o) {
+            return o.confidence && (o.confidence->became_confident || o.confidence->lost_confidence);
+          })) {
+        std::cerr << "\n";  // off the progress line
+      }
+      confidence->observe(node.last_outcomes(), &std::cout);
+      for (std::size_t i = before; i < confidence->events().size(); ++i) result.confidence_events.push_back(confidence->events()[i]);
     }
   };
   while (auto event = reader.next()) {
@@ -197,6 +235,7 @@ OfflineResult run_offline(const OfflineOptions& options, const SlamNodeOptions& 
   }
   r["filter"] = {{"updates", c.filter_updates}, {"resamples", c.resamples}, {"injected", c.injected_particles},
                  {"degenerate", c.degenerate_updates}, {"field_rebuilds", c.field_rebuilds}};
+  if (confidence) r["localization_confidence"] = confidence->to_json();
   if (c.residual_rays > 0) {
     r["scan_to_map_residual"] = {{"rays", c.residual_rays},
                                  {"rms_m", std::sqrt(c.residual_sum_sq_m2 / static_cast<double>(c.residual_rays))}};
@@ -239,6 +278,12 @@ OfflineResult run_offline(const OfflineOptions& options, const SlamNodeOptions& 
       return a;
     };
     r["accuracy"] = accuracy(false, options.truth_alignment);
+    if (confidence) {
+      if (const std::optional<ConfidenceEvent> first = confidence->first_confident()) {
+        r["localization_confidence"]["accuracy_after_confident"] =
+            accuracy_after(result.poses, first->scan, reference, options.truth_alignment);
+      }
+    }
     // The same with the truth moved from its tracked point to the rotation centre, aligned at
     // the first pose, and aligned by the best fit (the frame of a prior map is not the truth's).
     if (reference.tracked_point) {

@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "botlab/apps/slam_node/localization_status.hpp"
 #include "botlab/apps/slam_node/pose_log_rms.hpp"
 #include "botlab/apps/slam_node/slam_node.hpp"
 
@@ -35,6 +36,7 @@ struct OfflineOptions {
 struct OfflineResult {
   std::vector<LoggedPose> poses;        // ours; log_us is the timestamp they were written with
   std::vector<double> update_time_ms;   // per processed scan
+  std::vector<ConfidenceEvent> confidence_events;  // localization only (also printed on stdout)
   double wall_time_s = 0.0;
   nlohmann::json report;
 };
@@ -45,7 +47,10 @@ void check_required_channels(const std::string& log_path, const LoggedPoses& inv
                              const SlamChannels& channels);
 
 // Runs the node over the log and writes the requested outputs. Log damage is reported on stderr
-// as it is met, and processing continues.
+// as it is met, and processing continues. In localization only, a line on stdout each time the
+// filter becomes confident or loses confidence (localization_status.hpp); the report's
+// "localization_confidence" holds them, and with a truth channel the errors of the estimates
+// from the first confident scan on ("accuracy_after_confident", truth as logged).
 OfflineResult run_offline(const OfflineOptions& options, const SlamNodeOptions& node_options,
                           const slam::SlamOptions& slam_options, std::optional<OccupancyGrid> prior_map);
 

@@ -14,3 +14,8 @@ botlab_add_gtest(slam_unit_tests
   LIBS botlab_slam
   LABELS "unit;slam")
 
+# Global localization: the convergence test, KLD-sampling, tempering, roughening, free space.
+botlab_add_gtest(slam_global_localization_unit_tests
+  SOURCES global_localization_test.cpp
+  LIBS botlab_slam
+  LABELS "unit;slam")

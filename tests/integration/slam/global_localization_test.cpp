@@ -1,0 +1,162 @@
+// Global localization end to end: seeded random starts on the simulator (the experiment's own
+// trial, botlab-sim-experiment global-localization), and the real sweep_drive_square log on the
+// staff map, offline and live, with the lines the slam program prints.
+#include <cmath>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <lcm/lcm-cpp.hpp>
+
+#include "botlab/apps/slam_node/slam_live.hpp"
+#include "botlab/common/map_file.hpp"
+#include "botlab/messages/log_file.hpp"
+#include "botlab/messages/message_types.hpp"
+#include "lcmtypes/pose_xyt_t.hpp"
+#include "sim/experiments/global_localization_experiment.hpp"
+#include "tests/integration/slam/slam_test_support.hpp"
+
+namespace botlab::test {
+namespace {
+
+namespace ex = botlab::sim::experiments;
+
+constexpr char kSquare[] = "sweep_drive_square_10mx10m_5cm";
+constexpr char kStaffMap[] = "drive_square_10mx10m_5cm";
+
+// Each trial: confident within 20 scans (the target), within 0.1 m and 0.1 rad of the
+// truth then and at every scan after, never confident while wrong.
+void expect_trials_localize(const OccupancyGrid& map, const std::string& name, const std::vector<uint64_t>& seeds) {
+  ex::GlobalLocalizationExperimentOptions o = ex::default_global_localization_experiment();
+  o.duration_s = 6.0;
+  for (std::size_t i = 0; i < seeds.size(); ++i) {
+    const ex::GlobalLocalizationTrial t = ex::run_global_localization_trial(map, name, static_cast<int>(i), seeds[i], o);
+    SCOPED_TRACE(name + " seed " + std::to_string(seeds[i]));
+    EXPECT_GE(t.scans, 55);  // 6 s of 10 Hz scans
+    ASSERT_TRUE(t.confident_scan.has_value());
+    EXPECT_LE(*t.confident_scan, 20);
+    EXPECT_LT(t.error_at_confident_m, 0.1);
+    EXPECT_LT(t.error_at_confident_rad, 0.1);
+    EXPECT_TRUE(t.stayed_correct);
+    EXPECT_LT(t.max_error_after_m, 0.1);
+    EXPECT_EQ(t.false_confident_scans, 0);
+    EXPECT_TRUE(t.success);
+    EXPECT_GT(t.driven_m, 0.3);  // it localized while driving
+    EXPECT_EQ(t.collisions, 0u);
+    // The initial spread, then KLD-sampling's least count once converged.
+    EXPECT_EQ(t.max_particles, static_cast<std::size_t>(o.slam.global.initial_particles));
+    EXPECT_EQ(t.final_particles, static_cast<std::size_t>(o.slam.filter.num_particles));
+  }
+}
+
+TEST(GlobalLocalizationSim, SeededRandomStartsInTheBoxRoomConverge) {
+  const OccupancyGrid map = read_map_file((source_dir() / "data/worlds/room_boxes_5mx4m_5cm.map").string());
+  expect_trials_localize(map, "room_boxes", {11, 12, 13, 14});
+}
+
+TEST(GlobalLocalizationSim, SeededRandomStartsInTheObstacleArenaConverge) {
+  BOTLAB_REQUIRE_SHARED_DATA();
+  expect_trials_localize(read_map_file(real_map("obstacle_slam_10mx10m_5cm")), "obstacle_slam", {21, 22, 23});
+}
+
+TEST(GlobalLocalizationSim, ATrialIsAFunctionOfItsSeed) {
+  const OccupancyGrid map = read_map_file((source_dir() / "data/worlds/room_boxes_5mx4m_5cm.map").string());
+  ex::GlobalLocalizationExperimentOptions o = ex::default_global_localization_experiment();
+  o.duration_s = 2.0;
+  const auto a = ex::run_global_localization_trial(map, "room", 0, 5, o, {}, true);
+  const auto b = ex::run_global_localization_trial(map, "room", 0, 5, o, {}, true);
+  const auto c = ex::run_global_localization_trial(map, "room", 0, 6, o, {}, true);
+  ASSERT_EQ(a.records.size(), b.records.size());
+  ASSERT_FALSE(a.records.empty());
+  for (std::size_t i = 0; i < a.records.size(); ++i) {
+    EXPECT_EQ(a.records[i].estimate.x, b.records[i].estimate.x);
+    EXPECT_EQ(a.records[i].estimate.theta, b.records[i].estimate.theta);
+  }
+  EXPECT_NE(a.start.x, c.start.x);
+}
+
+std::vector<std::string> global_args(int seed) {
+  return {"--log", real_log(kSquare), "--localization-only", real_map(kStaffMap), "--global-localization",
+          "--seed", std::to_string(seed)};
+}
+
+// On sweep_drive_square the robot stands near the middle of the hexagon for its first 9 s; the
+// arena is nearly symmetric under a half turn (the map rotated by pi about its centre is on
+// average 3 cm from itself), so a seed may settle on the turned pose: the test cannot tell
+// that from a right one, and this one asserts that every confident estimate is either right or
+// that turned pose, and that most seeds are right.
+TEST(GlobalLocalizationRealLog, TheSquareLogFindsItselfOnTheStaffMap) {
+  BOTLAB_REQUIRE_SHARED_DATA();
+  int right = 0;
+  for (int seed = 1; seed <= 5; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const nlohmann::json r = run_slam(global_args(seed));
+    const nlohmann::json& c = r.at("localization_confidence");
+    ASSERT_FALSE(c.at("confident_at_scan").is_null());
+    EXPECT_LE(c.at("confident_at_scan").get<int>(), 40);  // 8 s at the Sweep's 5 Hz
+    EXPECT_EQ(c.at("particles").at("first").get<int>(), 100000);
+    EXPECT_EQ(c.at("particles").at("final").get<int>(), 500);
+    const nlohmann::json& after = c.at("accuracy_after_confident").at("retimed");
+    const double heading = after.at("first_heading_rad").get<double>();
+    if (heading < 0.2) {
+      ++right;
+      // As logged: the staff map's frame is ~6 cm from the truth's, the marker 4 cm from the
+      // rotation centre; localization from the known start scores 0.057 m here (README).
+      EXPECT_LT(after.at("first_distance_m").get<double>(), 0.12);
+      EXPECT_LT(after.at("rms_distance_m").get<double>(), 0.09);
+      EXPECT_LT(after.at("max_distance_m").get<double>(), 0.2);
+    } else {
+      EXPECT_GT(heading, kPi - 0.2);  // the half-turned arena, nothing else
+    }
+  }
+  EXPECT_GE(right, 4);
+}
+
+TEST(GlobalLocalizationRealLog, TheProgramSaysWhenItIsConfident) {
+  BOTLAB_REQUIRE_SHARED_DATA();
+  testing::internal::CaptureStdout();
+  const nlohmann::json r = run_slam(global_args(1));
+  const std::string out = testing::internal::GetCapturedStdout();
+  const int scan = r.at("localization_confidence").at("confident_at_scan").get<int>();
+  EXPECT_NE(out.find("slam: localization confident at scan " + std::to_string(scan) + " "), std::string::npos) << out;
+  EXPECT_EQ(r.at("localization_confidence").at("events").at(0).at("event"), "confident");
+  // Same seed, same report.
+  EXPECT_EQ(run_slam(global_args(1)).at("localization_confidence").at("events"), r.at("localization_confidence").at("events"));
+}
+
+TEST(GlobalLocalizationRealLog, LiveModeSaysSoToo) {
+  BOTLAB_REQUIRE_SHARED_DATA();
+  lcm::LCM lcm("memq://");
+  ASSERT_TRUE(lcm.good());
+  SlamProgramOptions o = parse_slam_args({"--lcm-url", "memq://", "--localization-only", real_map(kStaffMap),
+                                          "--global-localization", "--no-particles", "--seed", "1"});
+  std::ostringstream status;
+  LiveSlam live(lcm, o.node, o.slam, read_map_file(real_map(kStaffMap)), &status);
+  struct LastPose {
+    std::optional<Pose2> pose;
+    void on(const lcm::ReceiveBuffer* b, const std::string&) {
+      const auto* bytes = static_cast<const uint8_t*>(b->data);
+      const auto msg = decode_message<lcmtypes::pose_xyt_t>(std::vector<uint8_t>(bytes, bytes + b->data_size));
+      if (msg) pose = Pose2{msg->x, msg->y, msg->theta};
+    }
+  } last;
+  lcm.subscribe("SLAM_POSE", &LastPose::on, &last);
+  for (const LogEvent& e : read_log_file(real_log(kSquare))) {
+    if (e.channel != "LIDAR" && e.channel != "ODOMETRY") continue;
+    lcm.publish(e.channel, e.data.data(), static_cast<unsigned int>(e.data.size()));
+    while (lcm.handleTimeout(0) > 0) {
+    }
+  }
+  ASSERT_NE(live.confidence(), nullptr);
+  const auto first = live.confidence()->first_confident();
+  ASSERT_TRUE(first.has_value()) << status.str();
+  EXPECT_LE(first->scan, 40u);
+  EXPECT_NE(status.str().find("slam: localization confident at scan"), std::string::npos);
+  // The robot ends where it began, facing -1.69 rad (the truth's end; the staff map's frame is
+  // 0.03 rad from the truth's).
+  ASSERT_TRUE(last.pose.has_value());
+  EXPECT_LT(std::hypot(last.pose->x, last.pose->y), 0.2);
+  EXPECT_LT(std::abs(angle_diff(last.pose->theta, -1.69)), 0.2);
+}
+
+}  // namespace
+}  // namespace botlab::test
