@@ -55,16 +55,16 @@ void LikelihoodField::rebuild(const OccupancyGrid& map) {
   // distanceTransform measures to the nearest zero pixel: obstacles are 0, the rest 1. The exact
   // transform gives sqrt(k) for integer squared distances k.
   const std::vector<CellOdds>& cells = map.cells();
-  cv::Mat free_mask(height_, width_, CV_8UC1);
-  for (std::size_t i = 0; i < cells.size(); ++i) free_mask.data[i] = cells[i] >= options_.occupied_min_log_odds ? 0 : 1;
-  const bool has_obstacle = cv::countNonZero(free_mask) < static_cast<int>(cells.size());
-  cv::Mat centre_cells;
-  cv::distanceTransform(free_mask, centre_cells, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
-  const auto* centre = reinterpret_cast<const float*>(centre_cells.data);
+  free_mask_.resize(cells.size());
+  for (std::size_t i = 0; i < cells.size(); ++i) free_mask_[i] = cells[i] >= options_.occupied_min_log_odds ? 0 : 1;
+  const cv::Mat free_mask(height_, width_, CV_8UC1, free_mask_.data());
+  has_obstacle_ = cv::countNonZero(free_mask) < static_cast<int>(cells.size());
+  centre_distance_m_.values.clear();  // kObservedFaces: computed when distance_at first needs it
   if (options_.field == LikelihoodFieldKind::kCellCentres) {
+    cv::Mat centre_cells;
+    cv::distanceTransform(free_mask, centre_cells, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
     offset_ = 0.5;
-    fill_tables(centre, width_, height_, has_obstacle);
-    centre_distance_m_ = {};  // distance_at reads distance_m_
+    fill_tables(reinterpret_cast<const float*>(centre_cells.data), width_, height_, has_obstacle_);
     return;
   }
   // Corner (x, y) is the lower-left corner of cell (x, y); it lies on an observed face (0) when
@@ -74,7 +74,7 @@ void LikelihoodField::rebuild(const OccupancyGrid& map) {
   auto cell = [&](int x, int y) -> int {  // 1 occupied, -1 free, 0 unknown or beyond the grid
     if (x < 0 || y < 0 || x >= width_ || y >= height_) return 0;
     const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x);
-    return !free_mask.data[i] ? 1 : cells[i] < 0 ? -1 : 0;
+    return !free_mask_[i] ? 1 : cells[i] < 0 ? -1 : 0;
   };
   for (int y = 0; y < rows; ++y) {
     for (int x = 0; x < cols; ++x) {
@@ -94,18 +94,28 @@ void LikelihoodField::rebuild(const OccupancyGrid& map) {
   cv::distanceTransform(corner_mask, corner_cells, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
   offset_ = 1.0;
   fill_tables(reinterpret_cast<const float*>(corner_cells.data), cols, rows, has_face);
-  // The centre distances alone, for distance_at.
+}
+
+const LikelihoodField::PaddedTable& LikelihoodField::centre_distances() const {
+  if (options_.field == LikelihoodFieldKind::kCellCentres) return distance_m_;
+  if (!centre_distance_m_.values.empty()) return centre_distance_m_;
+  // The mask is not written through: distanceTransform only reads its source.
+  const cv::Mat free_mask(height_, width_, CV_8UC1, const_cast<uint8_t*>(free_mask_.data()));
+  cv::Mat centre_cells;
+  cv::distanceTransform(free_mask, centre_cells, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+  const auto* centre = reinterpret_cast<const float*>(centre_cells.data);
   const std::size_t pw = static_cast<std::size_t>(width_) + 2;
   centre_distance_m_ = {std::vector<float>(pw * (static_cast<std::size_t>(height_) + 2), static_cast<float>(options_.max_distance_m)),
                         options_.max_distance_m, width_ + 2, height_ + 2};
   for (int y = 0; y < height_; ++y) {
     for (int x = 0; x < width_; ++x) {
       const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x);
-      const double d_m = has_obstacle ? static_cast<double>(centre[i]) * meters_per_cell_ : options_.max_distance_m;
+      const double d_m = has_obstacle_ ? static_cast<double>(centre[i]) * meters_per_cell_ : options_.max_distance_m;
       centre_distance_m_.values[(static_cast<std::size_t>(y) + 1) * pw + static_cast<std::size_t>(x) + 1] =
           static_cast<float>(std::min(d_m, options_.max_distance_m));
     }
   }
+  return centre_distance_m_;
 }
 
 void LikelihoodField::fill_tables(const float* d, int cols, int rows, bool has_obstacle) {
@@ -157,8 +167,7 @@ double LikelihoodField::distance_at(Point2 world) const {
   const double gx = std::floor((world.x - origin_.x) / meters_per_cell_);
   const double gy = std::floor((world.y - origin_.y) / meters_per_cell_);
   if (!(gx >= 0 && gy >= 0 && gx < width_ && gy < height_)) return options_.max_distance_m;
-  const PaddedTable& centres = options_.field == LikelihoodFieldKind::kCellCentres ? distance_m_ : centre_distance_m_;
-  return centres.values[(static_cast<std::size_t>(gy) + 1) * static_cast<std::size_t>(width_ + 2) + static_cast<std::size_t>(gx) + 1];
+  return centre_distances().values[(static_cast<std::size_t>(gy) + 1) * static_cast<std::size_t>(width_ + 2) + static_cast<std::size_t>(gx) + 1];
 }
 
 double LikelihoodField::sum_log_likelihood(const std::vector<Point2>& endpoints, const Pose2& pose) const {

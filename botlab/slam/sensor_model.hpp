@@ -106,7 +106,11 @@ class LikelihoodField {
   std::vector<float> log_lik_by_k_;  // per-ray log-likelihood at sqrt(k) samples, k up to the clip
   PaddedTable distance_m_;  // the scored distance, clipped to max_distance_m
   PaddedTable log_lik_;
-  PaddedTable centre_distance_m_;  // kObservedFaces: centre to nearest occupied centre (distance_at)
+  // kObservedFaces: centre to nearest occupied centre (distance_at), computed on first use.
+  const PaddedTable& centre_distances() const;
+  mutable PaddedTable centre_distance_m_;
+  std::vector<uint8_t> free_mask_;  // per cell, row-major: 0 obstacle, 1 not
+  bool has_obstacle_ = false;
 };
 
 class SensorModel {

@@ -41,10 +41,10 @@ TEST(BotlabExplore, ExploresTheSmallMazeAndComesHome) {
   EXPECT_GE(report["explored_fraction"].get<double>(), 0.95);
   EXPECT_LE(report["final_distance_to_home_m"].get<double>(), 0.05);
   EXPECT_EQ(report["collisions"].get<int>(), 0);
-  // Agreement is limited by the SLAM mapper's wall thickening (a wall face on a cell boundary
-  // puts half the endpoints in the free cell before it); the 0.5 m corridors make walls a large
-  // share of the known cells. Measured ~0.89 here; see botlab/explore/README.md.
-  EXPECT_GE(report["map_agreement"].get<double>(), 0.85);
+  // SLAM maps the simulator's grid world with the grid-world settings (botlab/slam/world_model.hpp):
+  // wall faces on cell boundaries stay thin. Measured 0.994-0.996 on seeds 1-5 (0.89 before, when
+  // the mapper thickened every wall by its face cells); see botlab/explore/README.md.
+  EXPECT_GE(report["map_agreement"].get<double>(), 0.98);
   // The states BotLab's exploration goes through, in order, with non-decreasing times.
   std::vector<std::string> states;
   double last_time = 0.0;
