@@ -2,6 +2,7 @@
 // trial, botlab-sim-experiment global-localization), and the real sweep_drive_square log on the
 // staff map, offline and live, with the lines the slam program prints.
 #include <cmath>
+#include <stdexcept>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -109,6 +110,22 @@ TEST(GlobalLocalizationRealLog, TheSquareLogFindsItselfOnTheStaffMap) {
     }
   }
   EXPECT_GE(right, 4);
+}
+
+TEST(GlobalLocalizationProgram, GlobalLocalizationNeedsAMapAndSaneOptions) {
+  BOTLAB_REQUIRE_SHARED_DATA();
+  EXPECT_THROW(parse_slam_args({"--log", real_log(kSquare), "--global-localization"}), std::invalid_argument);
+  EXPECT_THROW(parse_slam_args({"--log", real_log(kSquare), "--localization-only", real_map(kStaffMap),
+                                "--global-localization", "--global-particles", "0"}),
+               CLI::ValidationError);
+  EXPECT_THROW(parse_slam_args({"--log", real_log(kSquare), "--localization-only", real_map(kStaffMap),
+                                "--global-localization", "--confidence-keep-fit", "0.99"}),
+               std::invalid_argument);  // above --confidence-min-fit
+  const SlamProgramOptions o = parse_slam_args({"--log", real_log(kSquare), "--localization-only", real_map(kStaffMap),
+                                                "--global-localization", "--no-kld"});
+  EXPECT_TRUE(o.slam.initialize_over_free_space);
+  EXPECT_TRUE(o.slam.filter.augmented.enabled);
+  EXPECT_FALSE(o.slam.filter.kld.enabled);
 }
 
 TEST(GlobalLocalizationRealLog, TheProgramSaysWhenItIsConfident) {
