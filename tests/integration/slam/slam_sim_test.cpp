@@ -1,8 +1,8 @@
 // Full SLAM on simulated runs: the issue's "simulated runs on the obstacle_slam world with
 // realistic noise: full SLAM RMS at most 0.03 m" (botlab/slam/README.md, "Simulated runs").
 //
-// The simulator drives a loop around both boxes of obstacle_slam_10mx10m_5cm (the RTR controller
-// on the true pose, realistic noise) for 50 s; slam runs on the log with the grid-world settings
+// The simulator drives the loop of obstacle_slam_loop.txt around both boxes of
+// obstacle_slam_10mx10m_5cm (the RTR controller on the true pose, realistic noise) for 50 s; slam runs on the log with the grid-world settings
 // (botlab/slam/world_model.hpp: the automatic boundary margin and the observed-faces field) and
 // heading noise while translating (--rot-var-per-trans2 0.01: the simulated gyro's bias is
 // never learned, the robot never stands still). Accuracy is read on the lag-corrected clock:
@@ -15,28 +15,13 @@
 #include "sim/lib/noise_presets.hpp"
 #include "sim/lib/rtr_source.hpp"
 #include "sim/lib/simulation.hpp"
+#include "sim/lib/waypoints_file.hpp"
 #include "sim/lib/world.hpp"
 #include "sim/node/message_observer.hpp"
 #include "tests/integration/slam/slam_test_support.hpp"
 
 namespace botlab::test {
 namespace {
-
-// In the world frame, starting at (0, 0, 0) at the bottom of the arena: the outer loop around
-// both boxes, then through the gap between them (0.3 m or more from every wall on the way).
-std::vector<Pose2> obstacle_loop() {
-  const std::vector<Point2> points{{0.0, 0.4},    {0.75, 0.35}, {1.22, 0.75}, {1.22, 1.9},  {1.0, 2.15},
-                                   {0.0, 2.35},   {-1.1, 2.15}, {-1.42, 1.9}, {-1.42, 0.9}, {-1.1, 0.6},
-                                   {0.0, 0.4},    {-0.12, 0.9}, {-0.12, 2.0}, {0.0, 2.3},   {1.0, 2.15},
-                                   {1.22, 1.9},   {1.22, 0.75}, {0.75, 0.35}, {0.0, 0.4}};
-  std::vector<Pose2> out;
-  Point2 previous{0.0, 0.0};
-  for (const Point2& p : points) {
-    out.push_back({p.x, p.y, std::atan2(p.y - previous.y, p.x - previous.x)});
-    previous = p;
-  }
-  return out;
-}
 
 std::string simulate_obstacle_loop(uint64_t seed, double duration_s) {
   const sim::World world = sim::World::from_map_file(botlab_data("maps/obstacle_slam_10mx10m_5cm.map").string());
@@ -45,7 +30,8 @@ std::string simulate_obstacle_loop(uint64_t seed, double duration_s) {
   options.seed = seed;
   sim::RtrSourceOptions rtr;
   rtr.pose_source = sim::RtrPoseSource::kTruePose;
-  sim::RtrCommandSource commands(obstacle_loop(), rtr);
+  sim::RtrCommandSource commands(
+      sim::read_waypoints_file((source_dir() / "tests/integration/slam/obstacle_slam_loop.txt").string()), rtr);
   sim::Simulation simulation(world, options, commands);
   const std::string path = (scratch_dir("slam_sim") / ("obstacle_loop_" + std::to_string(seed) + ".log")).string();
   {
