@@ -41,8 +41,8 @@ for channel in TRUE_POSE ODOMETRY MBOT_ENCODERS MBOT_IMU; do
     --csv "$out/$(echo "$channel" | tr 'A-Z' 'a-z').csv"
 done
 
-echo "== SLAM on the simulated log (full SLAM from an empty map, 500 particles, seed 1)"
-"$bin/botlab/apps/slam" --log "$out/sim_square.log" --seed 1 --out "$out/slam.log" \
+echo "== SLAM on the simulated log (full SLAM from an empty map, 500 particles, seed 1, grid-world preset)"
+"$bin/botlab/apps/slam" --log "$out/sim_square.log" --seed 1 --grid-world --out "$out/slam.log" \
   --map-out "$out/slam_map.map" --png "$out/slam_map.png" --report "$out/slam_report.json"
 "$bin/botlab/apps/botlab-map" compare "$out/slam_map.map" "$world" | tee "$out/slam_map_vs_world.txt"
 

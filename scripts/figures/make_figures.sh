@@ -119,7 +119,7 @@ run "$botlab_sim" --world "$square_world" --start "$(IFS=,; echo "${square_start
 # odometry starts at 0,0,0 in its own frame; for SLAM_POSE that moves nothing).
 run "$slam" --log "$sq/square.log" --out "$sq/slam.log" --report "$sq/report.json" \
   --map-out "$sq/map.map" --png "$sq/map.png" --seed "$seed" --num-particles "$slam_particles" \
-  --ray-timing logged --initial-pose "${square_start[@]}" --truth-align first-pose --quiet \
+  --ray-timing logged --grid-world --initial-pose "${square_start[@]}" --truth-align first-pose --quiet \
   > "$sq/slam.txt"
 for channel in TRUE_POSE SLAM_POSE ODOMETRY SLAM_PARTICLES; do
   stem=$(echo "$channel" | tr 'A-Z' 'a-z')

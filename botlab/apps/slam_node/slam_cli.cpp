@@ -2,12 +2,26 @@
 
 #include <stdexcept>
 
+#include "botlab/slam/world_model.hpp"
+
 namespace botlab {
 
 void add_slam_options(CLI::App& app, SlamProgramOptions& o) {
   app.set_config("--config", "", "Read options from an INI/TOML file (keys are the long option names)");
   app.allow_config_extras(CLI::config_extras_mode::error);
   slam::SlamOptions& s = o.slam;
+  // Defined first so that its callback runs before the options it presets: any of them given
+  // explicitly on the same command line wins.
+  app.add_flag_callback(
+         "--grid-world",
+         [&s] {
+           slam::assume_grid_world(s.mapper, s.sensor);
+           s.action.rot_var_per_trans2 = 0.01;
+         },
+         "Preset for worlds whose walls are whole cells (every simulated log): --boundary-margin auto "
+         "--likelihood-field faces --rot-var-per-trans2 0.01 (botlab/slam/world_model.hpp; measured in "
+         "botlab/slam/README.md, 'Simulated runs')")
+      ->group("Mode");
 
   auto* log = app.add_option("--log", o.log_path, "Process this LCM log offline, as fast as possible")
                   ->check(CLI::ExistingFile)->group("Input");

@@ -216,6 +216,27 @@ TEST(SlamProgram, CommandLineRefusesAbsurdParticleCountsAndUnknownConfigKeys) {
   EXPECT_THROW(parse_slam_args({"--mapping-only", "--action-only", "--lcm-url", "memq://"}), CLI::ExcludesError);
 }
 
+TEST(SlamProgram, GridWorldPresetSetsItsThreeOptionsAndExplicitOnesWin) {
+  const SlamProgramOptions plain = parse_slam_args({"--lcm-url", "memq://"});
+  EXPECT_FALSE(plain.slam.mapper.auto_boundary_margin);
+  EXPECT_EQ(plain.slam.sensor.field, slam::LikelihoodFieldKind::kCellCentres);
+  EXPECT_EQ(plain.slam.action.rot_var_per_trans2, 0.0);
+  const SlamProgramOptions grid = parse_slam_args({"--lcm-url", "memq://", "--grid-world"});
+  EXPECT_TRUE(grid.slam.mapper.auto_boundary_margin);
+  EXPECT_EQ(grid.slam.sensor.field, slam::LikelihoodFieldKind::kObservedFaces);
+  EXPECT_DOUBLE_EQ(grid.slam.action.rot_var_per_trans2, 0.01);
+  // Given before or after the preset, an explicit option overrides it.
+  for (const auto& args : {std::vector<std::string>{"--lcm-url", "memq://", "--grid-world", "--likelihood-field",
+                                                    "centres", "--rot-var-per-trans2", "0.002"},
+                           std::vector<std::string>{"--lcm-url", "memq://", "--likelihood-field", "centres",
+                                                    "--rot-var-per-trans2", "0.002", "--grid-world"}}) {
+    const SlamProgramOptions o = parse_slam_args(args);
+    EXPECT_TRUE(o.slam.mapper.auto_boundary_margin);
+    EXPECT_EQ(o.slam.sensor.field, slam::LikelihoodFieldKind::kCellCentres);
+    EXPECT_DOUBLE_EQ(o.slam.action.rot_var_per_trans2, 0.002);
+  }
+}
+
 TEST(SlamProgram, LiveModeOnMemqPublishesPosesMapsAndParticles) {
   BOTLAB_REQUIRE_SHARED_DATA();
   lcm::LCM lcm("memq://");
