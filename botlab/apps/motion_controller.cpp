@@ -16,6 +16,22 @@
 namespace {
 volatile std::sig_atomic_t g_stop = 0;
 void on_signal(int) { g_stop = 1; }
+
+// Handles LCM until SIGINT/SIGTERM, printing each change of the controller's RTR phase;
+// `controller_of` returns the controller in charge now, `each_pass` runs after every wait.
+template <class ControllerOf, class EachPass>
+void spin(lcm::LCM& lcm, ControllerOf controller_of, EachPass each_pass) {
+  botlab::RtrPhase shown = controller_of().phase();
+  while (!g_stop && lcm.handleTimeout(200) >= 0) {
+    const botlab::RtrController& c = controller_of();
+    if (c.phase() != shown) {
+      shown = c.phase();
+      std::fprintf(stderr, "motion_controller: %s (waypoint %zu of %zu)\n", botlab::to_string(shown),
+                   c.target_index() + 1, c.num_waypoints());
+    }
+    each_pass();
+  }
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -51,48 +67,25 @@ int main(int argc, char** argv) {
       botlab::MotionControllerNode node(lcm, o);
       std::fprintf(stderr, "motion_controller: following %s with poses from %s\n", o.path_channel.c_str(),
                    o.pose_channel.c_str());
-      botlab::RtrPhase shown = node.phase();
-      while (!g_stop) {
-        if (lcm.handleTimeout(200) < 0) break;
-        if (node.phase() != shown) {
-          shown = node.phase();
-          std::fprintf(stderr, "motion_controller: %s (waypoint %zu of %zu)\n", botlab::to_string(shown),
-                       node.controller().target_index() + 1, node.controller().num_waypoints());
-        }
-      }
+      spin(lcm, [&]() -> const botlab::RtrController& { return node.controller(); }, [] {});
       const auto& s = node.stats();
       std::fprintf(stderr, "motion_controller: %llu poses, %llu paths (%llu rejected), %llu commands\n",
                    static_cast<unsigned long long>(s.poses), static_cast<unsigned long long>(s.paths),
                    static_cast<unsigned long long>(s.rejected_paths), static_cast<unsigned long long>(s.commands));
       return 0;
     }
-    botlab::PathFollowerNodeOptions fused;
-    fused.path_channel = o.path_channel;
-    fused.command_channel = o.command_channel;
-    fused.confirm_channel = o.confirm_channel;
-    fused.max_dt_s = o.max_dt_s;
-    fused.rtr = o.rtr;
-    fused.final_distance_threshold_m = o.rtr.distance_threshold_m;
-    fused.odometry_frame_until_map_pose = true;
+    const botlab::PathFollowerNodeOptions fused = botlab::standalone_path_follower_options(o.rtr);
     botlab::LcmNodeAdapter<botlab::PathFollowerNode> node(lcm, fused);
     std::fprintf(stderr, "motion_controller: following %s with %s moved into the map frame by %s\n",
                  fused.path_channel.c_str(), fused.odometry_channel.c_str(), fused.map_pose_channel.c_str());
-    botlab::RtrPhase shown = node.node().controller().phase();
     bool corrected = false;
-    while (!g_stop) {
-      if (lcm.handleTimeout(200) < 0) break;
-      const botlab::RtrController& c = node.node().controller();
-      if (c.phase() != shown) {
-        shown = c.phase();
-        std::fprintf(stderr, "motion_controller: %s (waypoint %zu of %zu)\n", botlab::to_string(shown),
-                     c.target_index() + 1, c.num_waypoints());
-      }
+    spin(lcm, [&]() -> const botlab::RtrController& { return node.node().controller(); }, [&] {
       if (!corrected && node.node().frame().has_correction()) {
         corrected = true;
         std::fprintf(stderr, "motion_controller: first %s: following in the map frame\n",
                      fused.map_pose_channel.c_str());
       }
-    }
+    });
     const botlab::PathFollowerCounters& s = node.node().counters();
     std::fprintf(stderr, "motion_controller: %llu odometry, %llu map poses, %llu paths, %llu rejected, %llu commands\n",
                  static_cast<unsigned long long>(s.odometry), static_cast<unsigned long long>(s.map_poses),

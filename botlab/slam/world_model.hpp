@@ -11,6 +11,7 @@
 // simulated lidar puts it, not a cell centre half a cell inside the wall. Measured in
 // botlab/slam/README.md ("Simulated runs"): full SLAM RMS on obstacle_slam (120 s, realistic
 // noise) 30-59 mm -> 2-3 mm, the 0.5 m maze 34 mm -> 1 mm.
+#include "botlab/slam/action_model.hpp"
 #include "botlab/slam/occupancy_mapper.hpp"
 #include "botlab/slam/sensor_model.hpp"
 
@@ -19,6 +20,15 @@ namespace botlab::slam {
 inline void assume_grid_world(OccupancyMapperOptions& mapper, SensorModelOptions& sensor) {
   mapper.auto_boundary_margin = true;
   sensor.field = LikelihoodFieldKind::kObservedFaces;
+}
+
+// The simulator's robot: a grid world, and heading noise while driving (rot_var_per_trans2 0.01:
+// the simulated gyro's bias is never learned while the robot keeps moving). `slam --grid-world`
+// and `botlab explore` use this; measured in botlab/slam/README.md ("Simulated runs").
+inline void assume_simulated_robot(OccupancyMapperOptions& mapper, SensorModelOptions& sensor,
+                                   ActionModelOptions& action) {
+  assume_grid_world(mapper, sensor);
+  action.rot_var_per_trans2 = 0.01;
 }
 
 }  // namespace botlab::slam

@@ -51,3 +51,12 @@ run_experiment() {
   "$python" "$root/scripts/experiments/plot.py" "$name" "$out_dir"
   return "$status"
 }
+
+# odometry_rms NAME: the same odometry-vs-truth comparison straight from NAME.log, by botlab-log,
+# into NAME.rms.json.
+odometry_rms() {
+  local name="$1"
+  "$botlab_log" rms "$out_dir/$name.log" --channel ODOMETRY --truth TRUE_POSE --clock log-time \
+    --json > "$out_dir/$name.rms.json"
+  echo "botlab-log rms (ODOMETRY vs TRUE_POSE): $out_dir/$name.rms.json"
+}

@@ -6,8 +6,5 @@ source "$(dirname "$0")/common.sh" "$@"
 status=0
 run_experiment odometry-rectangle || status=$?
 if [[ $status -ne 0 && $status -ne 2 ]]; then exit "$status"; fi
-# The same odometry-vs-truth comparison straight from the log, by botlab-log.
-"$botlab_log" rms "$out_dir/odometry-rectangle.log" --channel ODOMETRY --truth TRUE_POSE --clock log-time \
-  --json > "$out_dir/odometry-rectangle.rms.json"
-echo "botlab-log rms (ODOMETRY vs TRUE_POSE): $out_dir/odometry-rectangle.rms.json"
+odometry_rms odometry-rectangle
 exit "$status"

@@ -6,10 +6,7 @@ source "$(dirname "$0")/common.sh" "$@"
 status=0
 run_experiment rtr-square || status=$?
 if [[ $status -ne 0 && $status -ne 2 ]]; then exit "$status"; fi
-# The same odometry-vs-truth comparison straight from the log, by botlab-log.
-"$botlab_log" rms "$out_dir/rtr-square.log" --channel ODOMETRY --truth TRUE_POSE --clock log-time \
-  --json > "$out_dir/rtr-square.rms.json"
-echo "botlab-log rms (ODOMETRY vs TRUE_POSE): $out_dir/rtr-square.rms.json"
+odometry_rms rtr-square
 # The experiment's odometry run is exactly this botlab-sim command: same log, byte for byte.
 "$botlab_sim" --world "$root/data/worlds/open_arena_12mx12m_5cm.map" --rtr-square 1 --laps 4 \
   --duration 150 --seed "$seed" --noise "$noise" --quiet --out "$out_dir/rtr-square.botlab-sim.log"

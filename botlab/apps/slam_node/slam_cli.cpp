@@ -14,10 +14,7 @@ void add_slam_options(CLI::App& app, SlamProgramOptions& o) {
   // explicitly on the same command line wins.
   app.add_flag_callback(
          "--grid-world",
-         [&s] {
-           slam::assume_grid_world(s.mapper, s.sensor);
-           s.action.rot_var_per_trans2 = 0.01;
-         },
+         [&s] { slam::assume_simulated_robot(s.mapper, s.sensor, s.action); },
          "Preset for worlds whose walls are whole cells (every simulated log): --boundary-margin auto "
          "--likelihood-field faces --rot-var-per-trans2 0.01 (botlab/slam/world_model.hpp; measured in "
          "botlab/slam/README.md, 'Simulated runs')")

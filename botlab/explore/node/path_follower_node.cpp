@@ -19,6 +19,14 @@ RtrOptions with_distance_threshold(RtrOptions o, double threshold_m) {
 }
 }  // namespace
 
+PathFollowerNodeOptions standalone_path_follower_options(const RtrOptions& rtr) {
+  PathFollowerNodeOptions o;
+  o.rtr = rtr;
+  o.final_distance_threshold_m = rtr.distance_threshold_m;
+  o.odometry_frame_until_map_pose = true;
+  return o;
+}
+
 PathFollowerNode::PathFollowerNode(PathFollowerNodeOptions options)
     : options_(std::move(options)),
       controller_(options_.rtr),

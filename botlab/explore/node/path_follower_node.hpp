@@ -32,6 +32,10 @@ struct PathFollowerNodeOptions {
   bool odometry_frame_until_map_pose = false;
 };
 
+// The `motion_controller` program's settings: `rtr` for every waypoint (the last one too), and the
+// odometry frame taken as the map frame until the first SLAM pose.
+PathFollowerNodeOptions standalone_path_follower_options(const RtrOptions& rtr);
+
 struct PathFollowerCounters {
   uint64_t odometry = 0;
   uint64_t map_poses = 0;

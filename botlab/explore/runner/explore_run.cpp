@@ -83,8 +83,7 @@ ExploreRunOptions default_run_options() {
   ExploreRunOptions o;
   o.slam.mode = slam::SlamMode::kFullSlam;
   o.slam.ray_timing.mode = slam::RayTimingOptions::Mode::kLogged;
-  slam::assume_grid_world(o.slam.mapper, o.slam.sensor);  // the simulator's walls are whole cells
-  o.slam.action.rot_var_per_trans2 = 0.01;  // heading noise while driving: the gyro's bias drifts unlearned
+  slam::assume_simulated_robot(o.slam.mapper, o.slam.sensor, o.slam.action);
   o.slam.map_period_s = 0.5;
   o.slam.filter.num_particles = 300;
   o.slam.sensor.ray_stride = 2;

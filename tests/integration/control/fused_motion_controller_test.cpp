@@ -33,13 +33,6 @@ void drain(lcm::LCM& lcm) {
   }
 }
 
-PathFollowerNodeOptions fused_options() {
-  PathFollowerNodeOptions o;
-  o.final_distance_threshold_m = o.rtr.distance_threshold_m;
-  o.odometry_frame_until_map_pose = true;
-  return o;
-}
-
 struct DriveResult {
   Pose2 map_pose;       // where the robot ended, in the map frame
   Pose2 odometry_pose;  // and what its odometry says
@@ -50,7 +43,7 @@ struct DriveResult {
 DriveResult drive(const Pose2& start, const Pose2& odom_in_map, const std::vector<Pose2>& goals, bool publish_slam) {
   lcm::LCM lcm("memq://");
   EXPECT_TRUE(lcm.good());
-  LcmNodeAdapter<PathFollowerNode> node(lcm, fused_options());
+  LcmNodeAdapter<PathFollowerNode> node(lcm, standalone_path_follower_options(RtrOptions{}));
   LastCommand last;
   lcm.subscribe(channels::kMotorCommand, &LastCommand::on_command, &last);
 

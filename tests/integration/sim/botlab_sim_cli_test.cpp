@@ -1,6 +1,5 @@
 // botlab-sim end to end: runs the command on real BotLab maps and on the project's worlds, reads
 // the logs back, and checks its handling of bad input.
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -17,6 +16,7 @@
 
 #include "botlab/messages/channels.hpp"
 #include "botlab/messages/log_file.hpp"
+#include "../../support/run_command.hpp"
 #include "../../support/test_paths.hpp"
 #include "botlab/messages/message_types.hpp"
 #include "lcmtypes/mbot_motor_command_t.hpp"
@@ -34,22 +34,9 @@ const std::string kRoom = std::string(BOTLAB_SOURCE_DIR) + "/data/worlds/room_bo
 const std::string kCorridor =
     std::string(BOTLAB_SOURCE_DIR) + "/data/worlds/corridor_loop_8mx6m_5cm.map";
 
-struct Result {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
+using Result = botlab::test::CommandResult;
 
-Result run(const std::string& args) {
-  const std::string cmd = std::string(BOTLAB_SIM_EXE) + " " + args + " 2>&1";
-  Result r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (pipe == nullptr) return r;
-  char buf[4096];
-  while (std::fgets(buf, sizeof buf, pipe) != nullptr) r.output += buf;
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+Result run(const std::string& args) { return botlab::test::run_command(BOTLAB_SIM_EXE, args); }
 
 std::string temp_path(const std::string& name) {
   return (fs::path(::testing::TempDir()) / ("botlab_sim_" + name)).string();

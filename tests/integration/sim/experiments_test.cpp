@@ -1,7 +1,6 @@
 // The report's experiments (sim/experiments, scripts/experiments): their numeric claims as
 // assertions, on the same code the experiment program runs, with fixed seeds. And the plotting
 // end to end when Debian's matplotlib is there.
-#include <sys/wait.h>
 
 #include <cmath>
 #include <cstdio>
@@ -11,6 +10,8 @@
 #include <string>
 
 #include <gtest/gtest.h>
+
+#include "../../support/run_command.hpp"
 
 #include "mbot_core/gyrodometry.h"
 #include "sim/experiments/body_step_experiment.hpp"
@@ -144,21 +145,10 @@ TEST(RtrSquareExperiment, ClosesWithinCentimetresOfItsPoseWhileDeadReckoningDrif
   EXPECT_EQ(r.on_odometry.collisions, 0u);
 }
 
-struct Command {
-  int exit_code = -1;
-  std::string output;
-};
+using Command = botlab::test::CommandResult;
 
-Command shell(const std::string& cmd) {
-  Command r;
-  FILE* pipe = popen((cmd + " 2>&1").c_str(), "r");
-  if (pipe == nullptr) return r;
-  char buf[4096];
-  while (std::fgets(buf, sizeof buf, pipe) != nullptr) r.output += buf;
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+// Runs a whole shell command line; output is stdout and stderr.
+Command shell(const std::string& cmd) { return botlab::test::run_command(cmd, ""); }
 
 fs::path scratch(const std::string& name) {
   const fs::path dir = fs::path(::testing::TempDir()) / ("botlab_experiments_" + name);
