@@ -22,6 +22,12 @@ struct CellIndex {
 
 enum class CellState { kFree, kUnknown, kOccupied };
 
+// How a grid grew: old cell (x, y) is new cell (x + shift_x, y + shift_y).
+struct GridGrowth {
+  int shift_x = 0;
+  int shift_y = 0;
+};
+
 class OccupancyGrid {
  public:
   OccupancyGrid() = default;
@@ -48,6 +54,13 @@ class OccupancyGrid {
   CellIndex world_to_cell(Point2 world) const;
   // World position of a cell's centre.
   Point2 cell_center(CellIndex c) const;
+
+  // Grows the grid where needed so that it covers the world box [lo, hi] grown by margin_m on
+  // every side; new cells are unknown and the origin moves by whole cells, so every old cell
+  // keeps its place in the world. A side grows to at most max_cells_per_side cells (the box may
+  // then stay partly outside: check contains()). Returns the growth, or nullopt when the grid
+  // already covered the box (or could not grow). Non-finite corners are ignored.
+  std::optional<GridGrowth> grow_to_contain(Point2 lo, Point2 hi, double margin_m, int max_cells_per_side);
 
   const std::vector<CellOdds>& cells() const { return cells_; }
   std::vector<CellOdds>& mutable_cells() { return cells_; }

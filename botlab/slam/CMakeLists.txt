@@ -5,6 +5,7 @@ add_library(botlab_slam STATIC
   evaluation.cpp
   global_localization.cpp
   gyro_odometry.cpp
+  improved_proposal.cpp
   lidar_scan.cpp
   localization_confidence.cpp
   map_agreement.cpp
@@ -12,8 +13,9 @@ add_library(botlab_slam STATIC
   particle_filter.cpp
   pose_history.cpp
   range_noise.cpp
+  scan_matcher.cpp
   scan_projection.cpp
   sensor_model.cpp
   slam_core.cpp
   truth_timing.cpp)
-target_link_libraries(botlab_slam PUBLIC botlab_common PRIVATE opencv_imgproc)
+target_link_libraries(botlab_slam PUBLIC botlab_common Eigen3::Eigen PRIVATE opencv_imgproc Ceres::ceres)

@@ -1,6 +1,7 @@
 #include "botlab/slam/lidar_scan.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace botlab::slam {
 
@@ -20,6 +21,55 @@ bool logged_ray_times_plausible(const LidarScan& scan, TimestampUs period_us) {
   const auto [lo, hi] = std::minmax_element(scan.ray_times_us.begin(), scan.ray_times_us.end());
   const double span = static_cast<double>(*hi - *lo), period = static_cast<double>(period_us);
   return span >= RayTimingOptions::kMinLoggedSpanFraction * period && span <= 1.5 * period;
+}
+
+ScanPeriodEstimator::ScanPeriodEstimator(std::size_t window) : window_(std::max(window, kMinGaps)) {}
+
+void ScanPeriodEstimator::add_scan(TimestampUs utime) {
+  if (last_utime_ && utime <= *last_utime_) return;
+  if (last_utime_) {
+    gaps_us_.push_back(utime - *last_utime_);
+    if (gaps_us_.size() > window_) gaps_us_.erase(gaps_us_.begin());
+  }
+  last_utime_ = utime;
+}
+
+TimestampUs ScanPeriodEstimator::median_gap_us() const {
+  if (gaps_us_.empty()) return 0;
+  std::vector<TimestampUs> sorted = gaps_us_;
+  std::sort(sorted.begin(), sorted.end());
+  return sorted[(sorted.size() - 1) / 2];  // the lower median: always one of the gaps
+}
+
+std::optional<TimestampUs> ScanPeriodEstimator::steady_period_us() const {
+  if (!decided()) return std::nullopt;
+  const TimestampUs median = median_gap_us();
+  if (median <= 0) return std::nullopt;
+  std::size_t near = 0;
+  for (TimestampUs g : gaps_us_) {
+    near += std::abs(static_cast<double>(g - median)) <= kSteadyTolerance * static_cast<double>(median);
+  }
+  if (static_cast<double>(near) < kSteadyFraction * static_cast<double>(gaps_us_.size())) return std::nullopt;
+  return median;
+}
+
+const char* ray_timing_choice_name(RayTimingChoice choice) {
+  switch (choice) {
+    case RayTimingChoice::kLogged: return "logged";
+    case RayTimingChoice::kSpread: return "spread";
+    case RayTimingChoice::kLoggedIrregular: return "logged-irregular";
+  }
+  return "unknown";
+}
+
+RayTimingChoice apply_auto_ray_timing(LidarScan& scan, const RayTimingOptions& options,
+                                      std::optional<TimestampUs> steady_period_us) {
+  if (!steady_period_us) return RayTimingChoice::kLoggedIrregular;
+  if (logged_ray_times_plausible(scan, *steady_period_us)) return RayTimingChoice::kLogged;
+  RayTimingOptions spread = options;
+  spread.mode = RayTimingOptions::Mode::kSpreadOverPeriod;
+  assign_ray_times(scan, spread, *steady_period_us);
+  return RayTimingChoice::kSpread;
 }
 
 bool assign_ray_times(LidarScan& scan, const RayTimingOptions& options, TimestampUs period_us) {

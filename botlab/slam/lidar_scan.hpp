@@ -39,9 +39,14 @@ std::optional<std::string> check_scan(const LidarScan& scan);
 // revolution takes 1 / scan rate, so motion during a scan is invisible in the logged times;
 // kSpreadOverPeriod replaces them with times spread evenly over the scan period. The simulator
 // (and a lidar driver that timestamps its rays) writes each ray's real time; kLogged keeps them.
-// kAuto (default) keeps the logged times of a scan whose rays span at least
-// kMinLoggedSpanFraction of the scan period (and at most 1.5 periods: anything longer is not
-// one revolution), and spreads the others, scan by scan.
+// kAuto (default) decides scan by scan from what the log shows (choose_ray_timing):
+//  - logged times spanning at least kMinLoggedSpanFraction of the lidar's steady sweep period
+//    (and at most 1.5 periods) are kept: the sensor timed its rays;
+//  - otherwise, when scans arrive at a steady rate (ScanPeriodEstimator), the rays are spread over
+//    that steady period, never over a longer gap (a dropped scan does not widen the sweep);
+//  - otherwise (scans arrive irregularly, seconds apart: logs that keep only some scans, such as
+//    the Radish "corrected" logs) the logged times are kept: the gap to the previous scan says
+//    nothing about how long one sweep took.
 struct RayTimingOptions {
   enum class Mode { kAuto, kLogged, kSpreadOverPeriod };
   Mode mode = Mode::kAuto;
@@ -57,6 +62,46 @@ struct RayTimingOptions {
   // that positional initialisers of this struct stay valid.
   static constexpr double kMinLoggedSpanFraction = 0.25;
 };
+
+// The lidar's sweep period, from the times its scans arrive at: the median of the last `window`
+// gaps between consecutive scans, called steady when at least kMinGaps gaps are known and at
+// least kSteadyFraction of them lie within kSteadyTolerance of that median (a lidar streaming
+// every revolution: the 2017 logs' 5 Hz and 13 Hz, the simulator's 10 Hz). Irregular arrivals
+// (a log that kept only some scans) have no steady period.
+class ScanPeriodEstimator {
+ public:
+  static constexpr std::size_t kMinGaps = 4;
+  static constexpr double kSteadyFraction = 0.75;
+  static constexpr double kSteadyTolerance = 0.25;
+
+  explicit ScanPeriodEstimator(std::size_t window = 16);
+
+  // A scan stamped `utime` arrived (times not later than the previous one are ignored).
+  void add_scan(TimestampUs utime);
+  // True once kMinGaps gaps are known: steady_period_us() has its answer.
+  bool decided() const { return gaps_us_.size() >= kMinGaps; }
+  std::optional<TimestampUs> steady_period_us() const;
+  // The median of the known gaps (0 before the first gap) [us].
+  TimestampUs median_gap_us() const;
+
+ private:
+  std::size_t window_;
+  std::vector<TimestampUs> gaps_us_;  // the newest `window_` gaps, oldest first
+  std::optional<TimestampUs> last_utime_;
+};
+
+// What kAuto did with one scan's ray times.
+enum class RayTimingChoice {
+  kLogged,           // the logged times span a plausible sweep: kept
+  kSpread,           // spread over the steady sweep period
+  kLoggedIrregular,  // scans arrive irregularly: no sweep period to spread over, logged times kept
+};
+const char* ray_timing_choice_name(RayTimingChoice choice);  // "logged", "spread", "logged-irregular"
+
+// kAuto's decision for `scan` given the lidar's steady period (nullopt: irregular arrivals), and
+// its application: spreads the times when it chooses kSpread.
+RayTimingChoice apply_auto_ray_timing(LidarScan& scan, const RayTimingOptions& options,
+                                      std::optional<TimestampUs> steady_period_us);
 
 // True when the scan's logged ray times span a plausible part of `period_us` (kAuto's test).
 bool logged_ray_times_plausible(const LidarScan& scan, TimestampUs period_us);

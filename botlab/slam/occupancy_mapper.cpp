@@ -14,6 +14,10 @@ void OccupancyMapperOptions::check() const {
     throw std::invalid_argument("mapper: hit_odds and miss_odds must be in 1..127 (got " +
                                 std::to_string(hit_odds) + ", " + std::to_string(miss_odds) + ")");
   }
+  if (obstacle_min_log_odds < 1 || obstacle_min_log_odds > 127) {
+    throw std::invalid_argument("mapper: obstacle_min_log_odds must be in 1..127 (got " +
+                                std::to_string(obstacle_min_log_odds) + ")");
+  }
   if (!(boundary_margin_m >= 0.0 && boundary_margin_m < 1.0)) {
     throw std::invalid_argument("mapper: boundary_margin_m must be in [0, 1) m (got " +
                                 std::to_string(boundary_margin_m) + ")");
@@ -82,6 +86,9 @@ MapUpdateStats OccupancyMapper::update(OccupancyGrid& grid, const std::vector<Sc
     const int after = std::clamp(before + delta, -127, 127);
     cells[i] = static_cast<CellOdds>(after);
     stats.occupied_flips += (before > 0) != (after > 0);
+    if ((before >= options_.obstacle_min_log_odds) != (after >= options_.obstacle_min_log_odds)) {
+      stats.obstacle_flips.push_back(c);
+    }
     if (delta > 0) {
       ++stats.cells_hit;
     } else {

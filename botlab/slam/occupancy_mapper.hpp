@@ -48,6 +48,9 @@ struct OccupancyMapperOptions {
   double boundary_margin_noise_factor = 2.5;
   double boundary_margin_max_cells = 0.5;
   RangeNoiseOptions range_noise;
+  // Cells whose value crosses this threshold (>= it: an obstacle to the likelihood field) are
+  // listed in MapUpdateStats::obstacle_flips, 1..127 (SlamCore sets the sensor model's).
+  int obstacle_min_log_odds = 1;
 
   // Throws std::invalid_argument for odds outside 1..127, a margin outside [0, 1) m, a factor
   // outside [0, 10], a maximum outside [0, 1] cells.
@@ -60,6 +63,9 @@ struct MapUpdateStats {
   // Cells whose occupied state (log-odds > 0) changed: a likelihood field built on the map
   // needs rebuilding only when this is non-zero.
   uint64_t occupied_flips = 0;
+  // Cells whose obstacle state (log-odds >= obstacle_min_log_odds) changed, in update order: a
+  // likelihood field needs updating around these only (LikelihoodField::update).
+  std::vector<CellIndex> obstacle_flips;
   uint64_t hits_moved_beyond = 0;  // hit rays whose hit went past their endpoint's cell
   double boundary_margin_m = 0.0;  // the margin this update used
 };

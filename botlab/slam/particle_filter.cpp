@@ -175,6 +175,20 @@ void ParticleFilter::predict(const OdometryMotion& motion, const OdometryActionM
   estimate_ = estimate_pose(particles_, options_.estimate_top_fraction);
 }
 
+void ParticleFilter::move_particles(const std::function<Pose2(const Pose2&)>& move) {
+  for (Particle& p : particles_) p.pose = move(p.pose);
+  estimate_ = estimate_pose(particles_, options_.estimate_top_fraction);
+}
+
+void ParticleFilter::transform_particles(const Pose2& correction) {
+  for (Particle& p : particles_) {
+    p.pose = correction.compose(p.pose).wrapped();
+    p.parent_pose = correction.compose(p.parent_pose).wrapped();
+  }
+  for (Particle& p : weighted_) p.pose = correction.compose(p.pose).wrapped();
+  estimate_ = correction.compose(estimate_).wrapped();
+}
+
 namespace {
 
 // Effective sample size of the weights exp(log_prior_i + beta * log_lik_i), normalised.

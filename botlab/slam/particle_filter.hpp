@@ -123,6 +123,12 @@ class ParticleFilter {
   // Moves each particle by one draw of the action model.
   void predict(const OdometryMotion& motion, const OdometryActionModel& model);
 
+  // Replaces each particle's pose by move(pose) (a proposal's move; parents and weights kept).
+  void move_particles(const std::function<Pose2(const Pose2&)>& move);
+  // Moves the whole set rigidly: every pose (and parent) p becomes correction ∘ p (a pose graph's
+  // correction of the map frame after a loop closure).
+  void transform_particles(const Pose2& correction);
+
   struct UpdateResult {
     double effective_sample_size = 0.0;  // after weighting, before any resampling
     double tempering = 1.0;              // the beta applied (1 unless FilterUpdateControl tempers)

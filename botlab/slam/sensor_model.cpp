@@ -1,5 +1,6 @@
 #include "botlab/slam/sensor_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -96,6 +97,83 @@ void LikelihoodField::rebuild(const OccupancyGrid& map) {
   fill_tables(reinterpret_cast<const float*>(corner_cells.data), cols, rows, has_face);
 }
 
+bool LikelihoodField::update(const OccupancyGrid& map, const std::vector<CellIndex>& changed) {
+  if (changed.empty() && map.width() == width_ && map.height() == height_ && width_ > 0) return false;
+  const bool same_geometry = map.width() == width_ && map.height() == height_ &&
+                             map.meters_per_cell() == meters_per_cell_ && map.origin().x == origin_.x &&
+                             map.origin().y == origin_.y && width_ > 0;
+  const int tiles_x = (width_ + kUpdateTileCells - 1) / kUpdateTileCells;
+  const int tiles_y = (height_ + kUpdateTileCells - 1) / kUpdateTileCells;
+  if (!same_geometry || options_.field != LikelihoodFieldKind::kCellCentres) {
+    rebuild(map);
+    return true;
+  }
+  std::vector<uint8_t> dirty(static_cast<std::size_t>(tiles_x) * static_cast<std::size_t>(tiles_y), 0);
+  std::size_t dirty_count = 0;
+  const std::vector<CellOdds>& cells = map.cells();
+  for (const CellIndex& c : changed) {
+    if (!map.contains(c)) continue;
+    const std::size_t i = static_cast<std::size_t>(c.y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(c.x);
+    free_mask_[i] = cells[i] >= options_.occupied_min_log_odds ? 0 : 1;
+    has_obstacle_ = has_obstacle_ || free_mask_[i] == 0;
+    uint8_t& d = dirty[static_cast<std::size_t>(c.y / kUpdateTileCells) * static_cast<std::size_t>(tiles_x) +
+                       static_cast<std::size_t>(c.x / kUpdateTileCells)];
+    dirty_count += d == 0;
+    d = 1;
+  }
+  if (2 * dirty_count > dirty.size()) {
+    rebuild(map);
+    return true;
+  }
+  const int reach = static_cast<int>(std::ceil(options_.max_distance_m / meters_per_cell_)) + 1;  // R in cells
+  std::vector<uint8_t> mask;
+  for (int ty = 0; ty < tiles_y; ++ty) {
+    for (int tx = 0; tx < tiles_x; ++tx) {
+      if (!dirty[static_cast<std::size_t>(ty) * static_cast<std::size_t>(tiles_x) + static_cast<std::size_t>(tx)]) continue;
+      // Written: the tile grown by R; computed from: the tile grown by 2R (both inside the map).
+      const int wx0 = std::max(tx * kUpdateTileCells - reach, 0), wy0 = std::max(ty * kUpdateTileCells - reach, 0);
+      const int wx1 = std::min((tx + 1) * kUpdateTileCells + reach, width_);
+      const int wy1 = std::min((ty + 1) * kUpdateTileCells + reach, height_);
+      const int sx0 = std::max(wx0 - reach, 0), sy0 = std::max(wy0 - reach, 0);
+      const int sx1 = std::min(wx1 + reach, width_), sy1 = std::min(wy1 + reach, height_);
+      const int sw = sx1 - sx0, sh = sy1 - sy0;
+      mask.resize(static_cast<std::size_t>(sw) * static_cast<std::size_t>(sh));
+      bool any_obstacle = false;
+      for (int y = 0; y < sh; ++y) {
+        const uint8_t* row = &free_mask_[static_cast<std::size_t>(sy0 + y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(sx0)];
+        std::copy(row, row + sw, &mask[static_cast<std::size_t>(y) * static_cast<std::size_t>(sw)]);
+        any_obstacle = any_obstacle || std::find(row, row + sw, uint8_t{0}) != row + sw;
+      }
+      const cv::Mat source(sh, sw, CV_8UC1, mask.data());
+      cv::Mat distances;
+      if (any_obstacle) cv::distanceTransform(source, distances, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+      write_cells(any_obstacle ? reinterpret_cast<const float*>(distances.data) : nullptr, sx0, sy0, sw, wx0, wy0, wx1,
+                  wy1, any_obstacle);
+    }
+  }
+  return false;
+}
+
+void LikelihoodField::write_cells(const float* d, int bx, int by, int stride, int x0, int y0, int x1, int y1,
+                                  bool has_obstacle) {
+  const double max_cells = options_.max_distance_m / meters_per_cell_;
+  const std::size_t max_k = log_lik_by_k_.size() - 1;
+  const auto pw = static_cast<std::size_t>(distance_m_.width);
+  for (int y = y0; y < y1; ++y) {
+    for (int x = x0; x < x1; ++x) {
+      const double d_cells =
+          has_obstacle ? std::min(static_cast<double>(d[static_cast<std::size_t>(y - by) * static_cast<std::size_t>(stride) +
+                                                      static_cast<std::size_t>(x - bx)]),
+                                  max_cells + 1.0)
+                       : max_cells + 1.0;
+      const auto k = static_cast<std::size_t>(std::lround(d_cells * d_cells));
+      const std::size_t j = (static_cast<std::size_t>(y) + 1) * pw + static_cast<std::size_t>(x) + 1;
+      distance_m_.values[j] = static_cast<float>(std::min(d_cells * meters_per_cell_, options_.max_distance_m));
+      log_lik_.values[j] = k <= max_k ? log_lik_by_k_[k] : static_cast<float>(far_);
+    }
+  }
+}
+
 const LikelihoodField::PaddedTable& LikelihoodField::centre_distances() const {
   if (options_.field == LikelihoodFieldKind::kCellCentres) return distance_m_;
   if (!centre_distance_m_.values.empty()) return centre_distance_m_;
@@ -119,22 +197,11 @@ const LikelihoodField::PaddedTable& LikelihoodField::centre_distances() const {
 }
 
 void LikelihoodField::fill_tables(const float* d, int cols, int rows, bool has_obstacle) {
-  const double max_cells = options_.max_distance_m / meters_per_cell_;
-  const std::size_t max_k = log_lik_by_k_.size() - 1;
   const int pw = cols + 2, ph = rows + 2;
   const std::size_t padded = static_cast<std::size_t>(pw) * static_cast<std::size_t>(ph);
   distance_m_ = {std::vector<float>(padded, static_cast<float>(options_.max_distance_m)), options_.max_distance_m, pw, ph};
   log_lik_ = {std::vector<float>(padded, static_cast<float>(far_)), far_, pw, ph};
-  for (int y = 0; y < rows; ++y) {
-    for (int x = 0; x < cols; ++x) {
-      const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(cols) + static_cast<std::size_t>(x);
-      const std::size_t j = (static_cast<std::size_t>(y) + 1) * static_cast<std::size_t>(pw) + static_cast<std::size_t>(x) + 1;
-      const double d_cells = has_obstacle ? std::min(static_cast<double>(d[i]), max_cells + 1.0) : max_cells + 1.0;
-      const auto k = static_cast<std::size_t>(std::lround(d_cells * d_cells));
-      distance_m_.values[j] = static_cast<float>(std::min(d_cells * meters_per_cell_, options_.max_distance_m));
-      if (k <= max_k) log_lik_.values[j] = log_lik_by_k_[k];
-    }
-  }
+  write_cells(d, 0, 0, cols, 0, 0, cols, rows, has_obstacle);
 }
 
 double LikelihoodField::lookup(const PaddedTable& table, double u, double v) const {
@@ -178,6 +245,11 @@ double LikelihoodField::sum_log_likelihood(const std::vector<Point2>& endpoints,
   double sum = 0.0;
   for (const Point2& p : endpoints) sum += lookup(log_lik_, u0 + c * p.x - s * p.y, v0 + s * p.x + c * p.y);
   return sum;
+}
+
+LikelihoodField::Lattice LikelihoodField::distance_lattice() const {
+  return {distance_m_.values.data(), distance_m_.width, distance_m_.height, offset_, meters_per_cell_, origin_,
+          distance_m_.outside};
 }
 
 SensorModel::SensorModel(SensorModelOptions options) : options_(options) { options_.check(); }

@@ -61,6 +61,17 @@ class LikelihoodField {
 
   // Recomputes the field for `map`.
   void rebuild(const OccupancyGrid& map);
+  // Brings the field up to date after the cells `changed` of `map` changed obstacle state
+  // (OccupancyMapper's obstacle_flips) since the last rebuild or update, at a cost that depends
+  // on how many tiles of kUpdateTileCells x kUpdateTileCells cells the changes touch, not on the
+  // map's size: distances are clipped at max_distance_m = R, so a change moves only the cells
+  // within R of it, and those depend only on obstacles within 2R; each touched tile is
+  // recomputed exactly from the map around it. The result equals rebuild(map). Falls back to
+  // rebuild when the map's geometry changed (it grew), for the observed-faces field (whose faces
+  // also follow free cells) and when the changes touch more than half the tiles. Returns true
+  // when it rebuilt the whole field.
+  bool update(const OccupancyGrid& map, const std::vector<CellIndex>& changed);
+  static constexpr int kUpdateTileCells = 32;
   bool empty() const { return width_ == 0; }
 
   // Per-ray log-likelihood of an endpoint at a world point (the far value outside the map).
@@ -75,6 +86,22 @@ class LikelihoodField {
   // The sum of log_likelihood_at over endpoints given in the frame of `pose` (the inner loop of
   // every particle's weight: one transform and one interpolation per endpoint).
   double sum_log_likelihood(const std::vector<Point2>& endpoints, const Pose2& pose) const;
+
+  // The scored distance table as a lattice, for interpolation elsewhere (the scan matcher's
+  // bicubic refinement): `values` is row-major, cols x rows samples including a one-sample
+  // border holding `outside` (the clip distance); sample (col, row) lies at world
+  // origin + ((col - offset), (row - offset)) * meters_per_cell. Valid until the next rebuild.
+  struct Lattice {
+    const float* values = nullptr;
+    int cols = 0;
+    int rows = 0;
+    double offset = 0.0;
+    double meters_per_cell = 0.05;
+    Point2 origin;
+    double outside = 0.0;
+  };
+  Lattice distance_lattice() const;
+  const SensorModelOptions& options() const { return options_; }
 
  private:
   // A table of samples on a lattice (cell centres or cell corners) with a one-sample border of
@@ -91,6 +118,9 @@ class LikelihoodField {
   double lookup(const PaddedTable& table, double u, double v) const;
   // ... at a world point; `offset` is the padded coordinate of the map's origin corner.
   double lookup(const PaddedTable& table, double offset, Point2 world) const;
+  // Writes the tables' samples of cells [x0, x1) x [y0, y1) from distances [cells] given for the
+  // box starting at (bx, by) with row length `stride` (kCellCentres).
+  void write_cells(const float* distances, int bx, int by, int stride, int x0, int y0, int x1, int y1, bool has_obstacle);
   // Fills distance_m_ and log_lik_ from lattice distances [samples] (cols x rows).
   void fill_tables(const float* distance_samples, int cols, int rows, bool has_obstacle);
 

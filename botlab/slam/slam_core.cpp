@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace botlab::slam {
@@ -42,14 +44,41 @@ void SlamOptions::check() const {
   action.check();
   sensor.check();
   filter.check();
+  matching.check();
+  growth.check();
   odometry.check();
   reference.check();
+}
+
+void ScanMatchingOptions::check() const {
+  matcher.check();
+  if (!(window_sigmas > 0.0) || !std::isfinite(window_sigmas)) {
+    throw std::invalid_argument("slam: matching window_sigmas must be positive");
+  }
+  if (!(prior_min_xy_std_m > 0.0) || !(prior_min_theta_std_rad > 0.0) || !std::isfinite(prior_min_xy_std_m) ||
+      !std::isfinite(prior_min_theta_std_rad)) {
+    throw std::invalid_argument("slam: matching prior floors must be positive");
+  }
+  for (double v : {prior_xy_std_per_m, prior_theta_std_per_m, prior_theta_std_per_rad}) {
+    if (!(v >= 0.0) || !std::isfinite(v)) throw std::invalid_argument("slam: matching prior_*_std_per_* must be >= 0");
+  }
+}
+
+void MapGrowthOptions::check() const {
+  if (!(min_outside_fraction >= 0.0 && min_outside_fraction < 1.0)) {
+    throw std::invalid_argument("slam: growth min_outside_fraction must be in [0, 1)");
+  }
+  if (!(margin_m >= 0.0) || !std::isfinite(margin_m)) throw std::invalid_argument("slam: growth margin_m must be >= 0");
+  if (max_cells_per_side < 1 || max_cells_per_side > 20000) {
+    throw std::invalid_argument("slam: growth max_cells_per_side must be in 1..20000");
+  }
 }
 
 namespace {
 
 SlamOptions checked(SlamOptions options) {
   options.check();
+  options.mapper.obstacle_min_log_odds = options.sensor.occupied_min_log_odds;  // the field's obstacles
   return options;
 }
 
@@ -60,6 +89,7 @@ SlamCore::SlamCore(SlamOptions options, std::optional<OccupancyGrid> prior_map)
       mapper_(options_.mapper),
       action_model_(options_.action),
       sensor_model_(options_.sensor),
+      matcher_(options_.matching.matcher),
       field_(options_.sensor),
       filter_(options_.filter, options_.seed),
       confidence_(options_.confidence),
@@ -112,6 +142,49 @@ void use_global_localization(SlamOptions& options) {
   options.filter.kld.max_particles = std::max(options.filter.kld.max_particles, options.global.initial_particles);
 }
 
+std::optional<ScanMatchedProposal> SlamCore::propose(const std::vector<Point2>& endpoints, const OdometryMotion& motion,
+                                                     ScanOutcome& outcome) {
+  const ScanMatchingOptions& o = options_.matching;
+  if (options_.mode != SlamMode::kFullSlam || !o.enabled || endpoints.empty() || field_.empty()) return std::nullopt;
+  PoseGaussian prior = particle_moments(filter_.particles(), o.prior_min_xy_std_m, o.prior_min_theta_std_rad);
+  const double trans = std::abs(motion.trans_m), turn = std::abs(motion.rot1_rad) + std::abs(motion.rot2_rad);
+  prior.covariance(0, 0) += std::pow(o.prior_xy_std_per_m * trans, 2);
+  prior.covariance(1, 1) += std::pow(o.prior_xy_std_per_m * trans, 2);
+  prior.covariance(2, 2) += std::pow(o.prior_theta_std_per_m * trans + o.prior_theta_std_per_rad * turn, 2);
+  const ScanMatchWindow window{o.window_sigmas * std::sqrt(std::max(prior.covariance(0, 0), prior.covariance(1, 1))),
+                               o.window_sigmas * std::sqrt(prior.covariance(2, 2))};
+  outcome.match = matcher_.match(field_, endpoints, prior.mean, window);
+  ++counters_.scan_matches;
+  if (!outcome.match->usable) return std::nullopt;
+  counters_.scan_matches_degenerate += outcome.match->degenerate;
+  ScanMatchedProposal proposal(prior, outcome.match->pose, outcome.match->covariance);
+  filter_.move_particles([&](const Pose2& p) { return proposal.move(p); });
+  ++counters_.scan_matches_used;
+  return proposal;
+}
+
+bool SlamCore::grow_map(const ProjectedScan& world_scan) {
+  const MapGrowthOptions& g = options_.growth;
+  if (!g.enabled || world_scan.rays.empty()) return false;
+  std::size_t hits = 0, outside = 0;
+  Point2 lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+  Point2 hi{-lo.x, -lo.y};
+  for (const ScanRay& r : world_scan.rays) {
+    for (const Point2& p : {r.origin, r.end}) {
+      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
+      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+    }
+    if (!r.hit) continue;
+    ++hits;
+    outside += !map_.contains(map_.world_to_cell(r.end));
+  }
+  if (outside == 0 || static_cast<double>(outside) <= g.min_outside_fraction * static_cast<double>(hits)) return false;
+  const bool grew = map_.grow_to_contain(lo, hi, g.margin_m, g.max_cells_per_side).has_value();
+  counters_.map_growths += grew;
+  if (!map_.contains(map_.world_to_cell(lo)) || !map_.contains(map_.world_to_cell(hi))) ++counters_.scans_beyond_map;
+  return grew;
+}
+
 const PoseHistory& SlamCore::pose_source() const {
   return options_.mode == SlamMode::kMappingOnly ? reference_ : odometry_;
 }
@@ -136,25 +209,55 @@ std::vector<ScanOutcome> SlamCore::add_scan(LidarScan scan) {
     ++counters_.scans_out_of_order;
     return {};
   }
-  // Each scan's ray times use the period before it; the first scan's, the period after it.
-  bool times_final = options_.ray_timing.mode == RayTimingOptions::Mode::kLogged;
-  if (last_scan_utime_) {
-    const TimestampUs period_us = scan.utime - *last_scan_utime_;
-    for (WaitingScan& w : waiting_) {
-      if (!w.times_final) {
-        assign_ray_times(w.scan, options_.ray_timing, period_us);
-        w.times_final = true;
-      }
-    }
-    assign_ray_times(scan, options_.ray_timing, period_us);
-    times_final = true;
-  }
+  scan_period_.add_scan(scan.utime);
+  const std::optional<TimestampUs> previous_utime = last_scan_utime_;
   last_scan_utime_ = scan.utime;
-  waiting_.push_back({std::move(scan), times_final});
+  waiting_.push_back({std::move(scan), false, previous_utime});
+  finalize_ray_times(false);
   return drain(false);
 }
 
-std::vector<ScanOutcome> SlamCore::finish() { return drain(true); }
+void SlamCore::finalize_ray_times(bool at_end) {
+  using Mode = RayTimingOptions::Mode;
+  for (WaitingScan& w : waiting_) {
+    if (w.times_final) continue;
+    switch (options_.ray_timing.mode) {
+      case Mode::kLogged:
+        w.times_final = true;
+        break;
+      case Mode::kSpreadOverPeriod: {
+        // Each scan's ray times use the period before it; the first scan's, the period after it.
+        const auto next = std::find_if(waiting_.begin(), waiting_.end(),
+                                       [&](const WaitingScan& o) { return o.scan.utime > w.scan.utime; });
+        TimestampUs period_us = 0;
+        if (w.previous_utime) {
+          period_us = w.scan.utime - *w.previous_utime;
+        } else if (next != waiting_.end()) {
+          period_us = next->scan.utime - w.scan.utime;
+        } else if (!at_end) {
+          return;  // the first scan waits for the second
+        }
+        assign_ray_times(w.scan, options_.ray_timing, period_us);
+        w.times_final = true;
+        break;
+      }
+      case Mode::kAuto: {
+        // The first scans wait until the arrival rate is known (kMinGaps gaps); at the end of
+        // the input an undecided rate counts as irregular.
+        if (!scan_period_.decided() && !at_end) return;
+        const RayTimingChoice choice = apply_auto_ray_timing(w.scan, options_.ray_timing, scan_period_.steady_period_us());
+        ++counters_.ray_timing[static_cast<std::size_t>(choice)];
+        w.times_final = true;
+        break;
+      }
+    }
+  }
+}
+
+std::vector<ScanOutcome> SlamCore::finish() {
+  finalize_ray_times(true);
+  return drain(true);
+}
 
 std::vector<ScanOutcome> SlamCore::drain(bool at_end) {
   std::vector<ScanOutcome> outcomes;
@@ -192,13 +295,18 @@ ScanOutcome SlamCore::process(LidarScan& scan) {
 
   Pose2 estimate = source_pose;
   std::optional<ConfidenceStatus> confidence;
+  std::optional<ScanMatchResult> match;
   if (options_.mode != SlamMode::kMappingOnly) {
+    OdometryMotion motion;
     if (last_source_pose_) {
-      filter_.predict(decompose_motion(*last_source_pose_, source_pose, options_.action.min_trans_for_heading_m),
-                      action_model_);
+      motion = decompose_motion(*last_source_pose_, source_pose, options_.action.min_trans_for_heading_m);
+      filter_.predict(motion, action_model_);
     }
     const bool has_field = options_.mode != SlamMode::kActionOnly && counters_.field_rebuilds > 0;
     const std::vector<Point2> endpoints = has_field ? sensor_model_.select_endpoints(robot_rays) : std::vector<Point2>{};
+    ScanOutcome proposal_outcome;
+    const std::optional<ScanMatchedProposal> proposal = propose(endpoints, motion, proposal_outcome);
+    match = proposal_outcome.match;
     if (!endpoints.empty()) {
       const double normalizer = options_.sensor.log_likelihood_scale * static_cast<double>(endpoints.size());
       FilterUpdateControl control;  // global localization, until the filter is confident
@@ -209,7 +317,11 @@ ScanOutcome SlamCore::process(LidarScan& scan) {
         control.roughen_theta_rad = options_.global.roughen_theta_rad;
       }
       const ParticleFilter::UpdateResult r = filter_.update(
-          [&](const Pose2& pose) { return sensor_model_.log_weight(field_, endpoints, pose); }, normalizer,
+          [&](const Pose2& pose) {
+            const double correction = proposal ? proposal->log_weight_correction(pose) : 0.0;
+            return sensor_model_.log_weight(field_, endpoints, pose) + correction;
+          },
+          normalizer,
           injector_ ? &*injector_ : nullptr, control);
       ++counters_.filter_updates;
       counters_.resamples += r.resampled;
@@ -236,10 +348,16 @@ ScanOutcome SlamCore::process(LidarScan& scan) {
   last_source_pose_ = source_pose;
 
   if (options_.mode == SlamMode::kFullSlam || options_.mode == SlamMode::kMappingOnly) {
-    const MapUpdateStats stats = mapper_.update(map_, transform_scan(robot_rays, estimate).rays);
-    if (options_.mode == SlamMode::kFullSlam && stats.occupied_flips > 0) {
-      field_.rebuild(map_);
-      ++counters_.field_rebuilds;
+    const ProjectedScan world_scan = transform_scan(robot_rays, estimate);
+    const bool grew = grow_map(world_scan);
+    const MapUpdateStats stats = mapper_.update(map_, world_scan.rays);
+    if (options_.mode == SlamMode::kFullSlam && (grew || !stats.obstacle_flips.empty())) {
+      if (grew || field_.update(map_, stats.obstacle_flips)) {
+        if (grew) field_.rebuild(map_);
+        ++counters_.field_rebuilds;
+      } else {
+        ++counters_.field_tile_updates;
+      }
     }
   }
   ++counters_.scans_processed;
@@ -249,6 +367,7 @@ ScanOutcome SlamCore::process(LidarScan& scan) {
   outcome.pose = estimate;
   outcome.particles = options_.mode == SlamMode::kMappingOnly ? 0 : filter_.particles().size();
   outcome.confidence = confidence;
+  outcome.match = match;
   if (has_map() && (!last_map_utime_ || scan.utime - *last_map_utime_ >= seconds_to_us(options_.map_period_s))) {
     outcome.map_due = true;
     last_map_utime_ = scan.utime;

@@ -30,11 +30,13 @@
 #include "botlab/common/pose2.hpp"
 #include "botlab/slam/action_model.hpp"
 #include "botlab/slam/global_localization.hpp"
+#include "botlab/slam/improved_proposal.hpp"
 #include "botlab/slam/lidar_scan.hpp"
 #include "botlab/slam/localization_confidence.hpp"
 #include "botlab/slam/occupancy_mapper.hpp"
 #include "botlab/slam/particle_filter.hpp"
 #include "botlab/slam/pose_history.hpp"
+#include "botlab/slam/scan_matcher.hpp"
 #include "botlab/slam/scan_projection.hpp"
 #include "botlab/slam/sensor_model.hpp"
 
@@ -49,6 +51,40 @@ struct MapGeometry {
   int height_cells = 200;
   double meters_per_cell = 0.05;
   Point2 origin{-5.0, -5.0};  // world position of cell (0, 0)'s lower-left corner [m]
+};
+
+// Full SLAM's scan-matched proposal (improved_proposal.hpp): each scan is matched to the map
+// around the predicted particles' mean, in a window of window_sigmas of their spread, and the
+// particles are moved to the product of the motion prior and the match.
+struct ScanMatchingOptions {
+  bool enabled = true;
+  ScanMatcherOptions matcher;
+  double window_sigmas = 3.0;
+  // Floors of the prior's standard deviations (a still robot's cloud has none).
+  double prior_min_xy_std_m = 0.002;
+  double prior_min_theta_std_rad = 0.001;
+  // Odometry error the action model may not cover (a heading drift while driving straight, a
+  // wheel-radius error), added to the predicted particles' covariance before it becomes the
+  // proposal's prior: standard deviations per metre travelled and per radian turned since the
+  // previous scan. The defaults cover 5 % odometry (the Radish imports' synthesized noise).
+  double prior_xy_std_per_m = 0.05;
+  double prior_theta_std_per_m = 0.05;     // [rad/m]
+  double prior_theta_std_per_rad = 0.05;
+
+  void check() const;  // throws std::invalid_argument naming the field
+};
+
+// Growing the map when the robot leaves it (full SLAM and mapping only): when more than
+// min_outside_fraction of a scan's hits end outside the map, it grows to cover the scan's rays
+// plus margin_m on each side, each side at most max_cells_per_side cells; beyond that the world
+// has left the map and SlamCounters::scans_beyond_map says so.
+struct MapGrowthOptions {
+  bool enabled = true;
+  double min_outside_fraction = 0.02;
+  double margin_m = 5.0;
+  int max_cells_per_side = 20000;
+
+  void check() const;
 };
 
 struct SlamOptions {
@@ -73,6 +109,8 @@ struct SlamOptions {
   ActionModelOptions action;
   SensorModelOptions sensor;
   ParticleFilterOptions filter;
+  ScanMatchingOptions matching;
+  MapGrowthOptions growth;
   PoseHistoryOptions odometry;   // jump repair on by default
   PoseHistoryOptions reference{0.5, false};  // logged poses are taken as they are
   double map_period_s = 1.0;     // a map is due at most this often (robot clock)
@@ -93,7 +131,15 @@ struct SlamCounters {
   uint64_t injected_particles = 0;
   uint64_t degenerate_updates = 0;
   uint64_t respreads = 0;            // global localization started over (see SlamOptions::global)
-  uint64_t field_rebuilds = 0;
+  uint64_t field_rebuilds = 0;        // whole-field recomputations
+  uint64_t field_tile_updates = 0;    // scans whose field changes were applied tile by tile
+  uint64_t scan_matches = 0;          // scans matched for the proposal
+  uint64_t scan_matches_used = 0;     // ... whose match was usable and moved the particles
+  uint64_t scan_matches_degenerate = 0;  // ... constrained along one direction only
+  uint64_t map_growths = 0;
+  uint64_t scans_beyond_map = 0;      // scans with hits outside a map that could grow no more
+  // Ray timing kAuto: scans per RayTimingChoice (logged, spread, logged-irregular).
+  uint64_t ray_timing[3] = {0, 0, 0};
   // Scan-to-map residual: each scored endpoint, placed with the scan's estimate, against the
   // map before that scan's update (distance to the nearest obstacle, clipped at the sensor
   // model's max_distance_m). A truth-free measure of how well the scans fit together.
@@ -109,6 +155,7 @@ struct ScanOutcome {
   std::optional<ConfidenceStatus> confidence;
   bool map_due = false;        // a map should be published with this pose
   double update_time_ms = 0.0; // processing time of this scan (measurement, not an input)
+  std::optional<ScanMatchResult> match;  // full SLAM: the scan match behind the proposal
 };
 
 class SlamCore {
@@ -133,6 +180,9 @@ class SlamCore {
   const PoseHistoryCounters& odometry_counters() const { return odometry_.counters(); }
   const PoseHistoryCounters& reference_counters() const { return reference_.counters(); }
   const SlamOptions& options() const { return options_; }
+  // The lidar's steady sweep period as the scans' arrivals show it (nullopt: irregular or unknown).
+  std::optional<TimestampUs> steady_scan_period_us() const { return scan_period_.steady_period_us(); }
+  TimestampUs median_scan_gap_us() const { return scan_period_.median_gap_us(); }
 
  private:
   const PoseHistory& pose_source() const;
@@ -140,11 +190,17 @@ class SlamCore {
   ScanOutcome process(LidarScan& scan);
   // Global localization after a lost confidence or a mismatch: a fresh spread joins the set.
   void respread();
+  // Full SLAM: matches the scan and moves the predicted particles into the scan-matched proposal.
+  std::optional<ScanMatchedProposal> propose(const std::vector<Point2>& endpoints, const OdometryMotion& motion,
+                                             ScanOutcome& outcome);
+  // Grows the map when the scan (world frame) leaves it; true when it grew.
+  bool grow_map(const ProjectedScan& world_scan);
 
   SlamOptions options_;
   OccupancyMapper mapper_;
   OdometryActionModel action_model_;
   SensorModel sensor_model_;
+  ScanMatcher matcher_;
   LikelihoodField field_;
   ParticleFilter filter_;
   LocalizationConfidence confidence_;
@@ -156,7 +212,11 @@ class SlamCore {
   struct WaitingScan {
     LidarScan scan;
     bool times_final = false;  // ray times assigned (spread timing needs the next scan's utime)
+    std::optional<TimestampUs> previous_utime;  // the scan received before it
   };
+  // Assigns the ray times of the waiting scans that can be decided now (RayTimingOptions).
+  void finalize_ray_times(bool at_end);
+  ScanPeriodEstimator scan_period_;
   std::deque<WaitingScan> waiting_;
   std::optional<TimestampUs> last_scan_utime_;   // newest scan received
   std::optional<Pose2> last_source_pose_;        // pose source at the last processed scan

@@ -141,6 +141,12 @@ void add_slam_options(CLI::App& app, SlamProgramOptions& o) {
   app.add_option("--utime-marks", o.utime_marks, "Spread timing: the scan utime marks scan-end or scan-start")
       ->check(CLI::IsMember({"scan-end", "scan-start"}))->capture_default_str()->group("Lidar");
   app.add_option("--ray-time-offset", o.ray_time_offset_s, "Spread timing: added to every ray time [s] (the 2017 Sweep logs: -0.05)")->capture_default_str()->group("Lidar");
+  app.add_option("--scan-matching", s.matching.enabled, "Full SLAM: scan-matched proposal (true/false)")->capture_default_str()->group("Scan matching");
+  app.add_option("--match-window-sigmas", s.matching.window_sigmas, "Search window in prior standard deviations")->capture_default_str()->group("Scan matching");
+  app.add_option("--match-correlation-inflation", s.matching.matcher.correlation_inflation, "Match covariance x this (correlated rays)")->capture_default_str()->group("Scan matching");
+  app.add_option("--match-min-inliers", s.matching.matcher.min_inlier_fraction, "A usable match needs this fraction of endpoints near walls")->capture_default_str()->group("Scan matching");
+  app.add_option("--map-growth", s.growth.enabled, "Grow the map when scans leave it (true/false)")->capture_default_str()->group("Mapping");
+  app.add_option("--map-growth-margin", s.growth.margin_m, "Room added beyond a scan that left the map [m]")->capture_default_str()->group("Mapping");
   app.add_option("--first-ray-first", s.ray_timing.first_ray_first, "Spread timing: the first array element was measured first (true/false)")
       ->capture_default_str()->group("Lidar");
   app.add_option("--gyro", o.node.use_gyro, "Take the odometry's heading changes from the MBOT_IMU gyro (true/false)")->capture_default_str()->group("Odometry");

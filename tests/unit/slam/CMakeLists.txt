@@ -19,3 +19,9 @@ botlab_add_gtest(slam_global_localization_unit_tests
   SOURCES global_localization_test.cpp
   LIBS botlab_slam
   LABELS "unit;slam")
+
+# Scan matching, the map's growth and the field's local updates.
+botlab_add_gtest(slam_matching_unit_tests
+  SOURCES scan_matcher_test.cpp
+  LIBS botlab_slam
+  LABELS "unit;slam")
