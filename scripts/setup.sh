@@ -12,6 +12,8 @@ PACKAGES=(
   liblcm-dev liblcm-bin libglib2.0-dev
   # math, vision, geometry
   libeigen3-dev libopencv-dev libccd-dev
+  # gzip-compressed input logs (botlab-log import-carmen)
+  zlib1g-dev
   # command lines, JSON, tests, benchmarks
   libcli11-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
   # plots of the experiments and figures (run with Debian's /usr/bin/python3)

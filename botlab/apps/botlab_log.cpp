@@ -3,6 +3,8 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <tuple>
+#include <utility>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -10,6 +12,7 @@
 #include "botlab/common/grid_image.hpp"
 #include "botlab/common/input_error.hpp"
 #include "botlab/common/map_file.hpp"
+#include "botlab/logtools/carmen/carmen_import.hpp"
 #include "botlab/logtools/csv_export.hpp"
 #include "botlab/logtools/log_cut.hpp"
 #include "botlab/logtools/log_map.hpp"
@@ -31,6 +34,118 @@ std::set<std::string> split_list(const std::string& csv) {
     if (!item.empty()) out.insert(item);
   }
   return out;
+}
+
+// "A,B" as two numbers, for options such as --odometry-noise TRANS,ROT.
+std::pair<double, double> parse_number_pair(const std::string& text, const std::string& option, const std::string& form) {
+  const std::size_t comma = text.find(',');
+  double a = 0.0, b = 0.0;
+  std::size_t used_a = 0, used_b = 0;
+  try {
+    if (comma == std::string::npos) throw std::invalid_argument("no comma");
+    const std::string first = text.substr(0, comma), second = text.substr(comma + 1);
+    a = std::stod(first, &used_a);
+    b = std::stod(second, &used_b);
+    if (used_a != first.size() || used_b != second.size()) throw std::invalid_argument("trailing text");
+  } catch (const std::exception&) {
+    throw std::invalid_argument(option + ": expected " + form + " (two numbers separated by a comma), got '" + text + "'");
+  }
+  return {a, b};
+}
+
+struct CarmenCommand {
+  std::string input, output;
+  std::string noise = "0.05,0.05";
+  std::string cross_noise = "0,0";
+  std::string odometry = "auto", no_return = "auto", clock = "ipc", laser = "auto", pose = "laser";
+  bool json = false;
+  std::size_t max_warnings = 20;
+  botlab::carmen::CarmenImportOptions options;
+};
+
+CLI::App* add_carmen_subcommand(CLI::App& app, CarmenCommand& c) {
+  auto* cmd = app.add_subcommand("import-carmen",
+                                 "Convert a CARMEN text log (plain or gzip; e.g. the Radish data sets) into a BotLab log: "
+                                 "LIDAR, TRUE_POSE, ODOMETRY");
+  cmd->add_option("log", c.input, "CARMEN log (.log or .log.gz)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("-o,--out", c.output, "Output LCM log")->required();
+  cmd->add_option("--odometry-noise", c.noise,
+                  "Synthesized odometry: standard deviations TRANS,ROT per metre driven and per radian turned "
+                  "(Probabilistic Robotics table 5.6)")
+      ->capture_default_str();
+  cmd->add_option("--odometry-cross-noise", c.cross_noise,
+                  "Synthesized odometry: ROT_PER_M,TRANS_PER_RAD: heading noise per metre driven [rad/m], "
+                  "translation noise per radian turned [m/rad]")
+      ->capture_default_str();
+  cmd->add_option("--min-trans-for-heading", c.options.noise.min_trans_for_heading_m,
+                  "Synthesized odometry: a move shorter than this [m] is a pure rotation")
+      ->capture_default_str();
+  cmd->add_option("--seed", c.options.seed, "Synthesized odometry's random seed")->capture_default_str();
+  cmd->add_option("--max-scans", c.options.max_scans, "Convert only the first K scans (0: all)")->capture_default_str();
+  cmd->add_option("--odometry", c.odometry,
+                  "ODOMETRY source: auto (the log's ODOM lines when they are a time series, else synthesized), "
+                  "synthesized, logged")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"auto", "synthesized", "logged"}));
+  cmd->add_option("--no-return", c.no_return,
+                  "Readings written as no return (0): auto (>= 80 m or the log's saturation value), none, or a "
+                  "range in metres (readings >= it)")
+      ->capture_default_str();
+  cmd->add_option("--clock", c.clock, "CARMEN timestamp to use: ipc (the message's) or logger")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"ipc", "logger"}));
+  cmd->add_option("--laser", c.laser, "Laser message: auto (ROBOTLASER1 when present, else FLASER), flaser, robotlaser1")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"auto", "flaser", "robotlaser1"}));
+  cmd->add_option("--pose", c.pose,
+                  "TRUE_POSE and ODOMETRY describe the laser (default: what SLAM with the lidar at the robot origin "
+                  "estimates) or the robot (then run slam --lidar-pose with the printed offset)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"laser", "robot"}));
+  cmd->add_flag("--strict", c.options.strict, "Stop at the first problem in the input instead of skipping the line");
+  cmd->add_flag("--json", c.json, "Print the summary as JSON");
+  cmd->add_option("--max-warnings", c.max_warnings, "Print at most this many problems (all are in --json)")
+      ->capture_default_str();
+  return cmd;
+}
+
+void run_carmen_command(CarmenCommand& c) {
+  using Options = botlab::carmen::CarmenImportOptions;
+  Options& o = c.options;
+  std::tie(o.noise.trans_std_per_m, o.noise.rot_std_per_rad) = parse_number_pair(c.noise, "--odometry-noise", "TRANS,ROT");
+  std::tie(o.noise.rot_std_per_m, o.noise.trans_std_per_rad) =
+      parse_number_pair(c.cross_noise, "--odometry-cross-noise", "ROT_PER_M,TRANS_PER_RAD");
+  o.odometry = c.odometry == "logged"        ? Options::OdometrySource::kLogged
+               : c.odometry == "synthesized" ? Options::OdometrySource::kSynthesized
+                                             : Options::OdometrySource::kAuto;
+  if (c.no_return == "auto") {
+    o.no_return = Options::NoReturn::kAuto;
+  } else if (c.no_return == "none") {
+    o.no_return = Options::NoReturn::kNone;
+  } else {
+    std::size_t used = 0;
+    try {
+      o.no_return_range_m = std::stod(c.no_return, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != c.no_return.size()) {
+      throw std::invalid_argument("--no-return: expected auto, none or a range in metres, got '" + c.no_return + "'");
+    }
+    o.no_return = Options::NoReturn::kFixed;
+  }
+  o.clock = c.clock == "logger" ? Options::Clock::kLogger : Options::Clock::kIpc;
+  o.laser = c.laser == "flaser"        ? Options::LaserMessage::kFlaser
+            : c.laser == "robotlaser1" ? Options::LaserMessage::kRobotLaser1
+                                       : Options::LaserMessage::kAuto;
+  o.pose = c.pose == "robot" ? Options::PoseReference::kRobot : Options::PoseReference::kLaser;
+  const auto result = botlab::carmen::import_carmen_log(c.input, c.output, o);
+  std::cerr << botlab::carmen::format_import_warnings(result.summary, c.max_warnings);
+  if (c.json) {
+    std::cout << botlab::carmen::to_json(result).dump(2) << "\n";
+  } else {
+    std::cout << botlab::carmen::format_import_summary(result);
+  }
 }
 
 std::string strip_log_suffix(const std::string& path) {
@@ -79,6 +194,9 @@ int main(int argc, char** argv) {
   botlab::RmsCommand rms_command;
   auto* rms = botlab::add_rms_subcommand(app, rms_command);
 
+  CarmenCommand carmen_command;
+  auto* import_carmen = add_carmen_subcommand(app, carmen_command);
+
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -114,6 +232,8 @@ int main(int argc, char** argv) {
                   map_channel.c_str(), logged.seconds_from_start, logged.grid.width(), logged.grid.height(),
                   logged.grid.meters_per_cell(), out_prefix.c_str(), out_prefix.c_str());
       if (logged.maps_rejected) std::cerr << "warning: " << logged.maps_rejected << " maps did not decode and were skipped\n";
+    } else if (*import_carmen) {
+      run_carmen_command(carmen_command);
     } else if (*rms) {
       botlab::run_rms_command(rms_command, std::cout, std::cerr);
     } else if (*cut) {
