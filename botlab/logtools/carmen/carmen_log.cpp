@@ -258,7 +258,10 @@ void CarmenParser::parse_line(std::string_view line, int line_number, bool unter
     ++log_.not_converted[std::string(type.substr(0, 40))];
     const std::size_t n = tokens.size();
     double ipc = 0.0, logger = 0.0;
-    if (n >= 4 && parse_double(tokens[n - 3], ipc) && parse_double(tokens[n - 1], logger)) {
+    // PARAM name value [ts] host logger_ts: older logs leave out the ts, so its value would be
+    // taken for one; only the 6-field form has a time.
+    const bool has_trailer = type == "PARAM" ? n == 6 : n >= 4;
+    if (has_trailer && parse_double(tokens[n - 3], ipc) && parse_double(tokens[n - 1], logger)) {
       log_.anchors.push_back({line_number,
                               {{ipc, printed_resolution(tokens[n - 3])}, {logger, printed_resolution(tokens[n - 1])}}});
     }

@@ -7,6 +7,13 @@ namespace botlab::carmen {
 
 namespace {
 
+// The earliest time a printed value allows: printf rounds to its last digit, so half a digit
+// earlier; a microsecond clock's value itself (half a microsecond is below our resolution).
+double earliest(const PrintedTime& t) {
+  const double half = 0.5 * t.resolution_s;
+  return half >= 1e-6 ? t.value_s - half : t.value_s;
+}
+
 double median_step(const std::vector<double>& times) {
   if (times.size() < 2) return 0.0;
   std::vector<double> steps;
@@ -44,10 +51,9 @@ TimestampRepair repair_timestamps(const std::vector<TimedReading>& readings) {
     }
     ++out.groups;
     const bool has_next = e < count;
-    const double half = 0.5 * readings[g].time.resolution_s;
-    double lo = v - half;
+    double lo = earliest(readings[g].time);
     const double bound = readings[g].lower_bound_s;
-    if (bound > lo && bound < v + half) lo = bound;
+    if (bound > lo && bound < v + 0.5 * readings[g].time.resolution_s) lo = bound;
     double step = 0.0;
     if (!has_next) {
       step = median_step(placed);
@@ -55,8 +61,7 @@ TimestampRepair repair_timestamps(const std::vector<TimedReading>& readings) {
       out.extrapolated_last_group = true;
       out.extrapolation_step_s = step;
     }
-    double hi = has_next ? readings[e].time.value_s - 0.5 * readings[e].time.resolution_s
-                         : lo + static_cast<double>(n) * step;
+    double hi = has_next ? earliest(readings[e].time) : lo + static_cast<double>(n) * step;
     const bool follows = placed.empty() || lo > placed.back();
     if (!follows || !(hi > lo)) {
       lo = v;

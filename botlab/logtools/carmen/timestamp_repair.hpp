@@ -8,7 +8,8 @@
 //    time running backwards) joins that group. Each group of n >= 2 records is spread evenly,
 //    t_k = lo + k (hi - lo) / n, over the window [lo, hi):
 //      lo = the earliest time the group's first printed value allows (value - resolution / 2,
-//           since printf rounds to its last digit), raised to the latest lower bound known
+//           since printf rounds to its last digit; the value itself when half the resolution
+//           is below a microsecond), raised to the latest lower bound known
 //           from earlier lines (another line's timestamp, when it lies within that interval);
 //      hi = the earliest time the next later record's printed value allows, or, for the last
 //           group, lo + n * (the median step between the times placed so far; 1 s if none).
