@@ -14,6 +14,8 @@ PACKAGES=(
   libeigen3-dev libopencv-dev libccd-dev
   # least squares (scan matching, pose graph) and a thread pool (particle weights)
   libceres-dev libtbb-dev
+  # gzip-compressed input logs (botlab-log import-carmen)
+  zlib1g-dev
   # command lines, JSON, tests, benchmarks
   libcli11-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
   # plots of the experiments and figures (run with Debian's /usr/bin/python3)
