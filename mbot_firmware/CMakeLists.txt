@@ -28,6 +28,9 @@ if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/protocol/CMakeLists.txt")
   add_subdirectory(protocol)
 endif()
 
+# USB device logic (descriptors, requests, bulk endpoints), shared by host tests and the RP2040.
+add_subdirectory(usb)
+
 # The RP2040 firmware image: a separate cross-compiled CMake project (rp2040/), driven from the
 # host build when arm-none-eabi-gcc is installed.
 if(NOT CMAKE_CROSSCOMPILING AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/rp2040/host.cmake")

@@ -14,3 +14,8 @@ botlab_add_gtest(fw_kinematics_test SOURCES kinematics_test.cpp
                  LIBS mbot_core LABELS "unit;firmware")
 botlab_add_gtest(fw_watchdog_test SOURCES watchdog_test.cpp
                  LIBS mbot_core LABELS "unit;firmware")
+# The USB device logic (mbot_firmware/usb): descriptors, requests, bulk endpoints, rings.
+botlab_add_gtest(fw_usb_device_test SOURCES usb_device_test.cpp
+                 LIBS mbot_usb LABELS "unit;firmware")
+botlab_add_gtest(fw_usb_bulk_ring_test SOURCES usb_bulk_ring_test.cpp
+                 LIBS mbot_usb LABELS "unit;firmware")
