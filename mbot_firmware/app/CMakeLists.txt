@@ -9,6 +9,7 @@ add_library(mbot_fw_app STATIC
   src/calib_record.c
   src/calib_store.c
   src/calib_sweep.c
+  src/console.c
   src/drive.c
   src/firmware.c
   src/led_pattern.c

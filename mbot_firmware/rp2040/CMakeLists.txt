@@ -74,6 +74,7 @@ add_executable(mbot_firmware
   src/startup.c
   src/timer.c
   src/uart.c
+  src/usb.c
   boot2/boot2_image.S)
 set_target_properties(mbot_firmware PROPERTIES SUFFIX ".elf"
   LINK_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/memmap.ld")
@@ -81,7 +82,7 @@ add_dependencies(mbot_firmware boot2_image)
 set_source_files_properties(boot2/boot2_image.S PROPERTIES
   OBJECT_DEPENDS "${BOOT2_PATCHED}"
   COMPILE_OPTIONS "-Wa,-I${CMAKE_CURRENT_BINARY_DIR}")
-target_link_libraries(mbot_firmware PRIVATE mbot_fw_app mbot_protocol mbot_core mbot_fw_codec m)
+target_link_libraries(mbot_firmware PRIVATE mbot_fw_app mbot_usb mbot_protocol mbot_core mbot_fw_codec m)
 target_link_options(mbot_firmware PRIVATE
   -T "${CMAKE_CURRENT_SOURCE_DIR}/memmap.ld"
   -Wl,-Map=${CMAKE_CURRENT_BINARY_DIR}/mbot_firmware.map

@@ -6,6 +6,7 @@
 #include "imu.h"
 #include "motors.h"
 #include "uart.h"
+#include "usb.h"
 
 void mbot_board_read_encoders(int32_t *left_ticks, int32_t *right_ticks) {
   encoders_read(left_ticks, right_ticks);
@@ -34,4 +35,9 @@ bool mbot_board_storage_write(uint16_t addr, const uint8_t *data, size_t n) {
   return fram_write(addr, data, n);
 }
 
-bool mbot_board_link_send(const uint8_t *bytes, size_t n) { return uart_write(bytes, n) == n; }
+/* Both host links (main.c): UART0 always, the USB data function while a host holds DTR. */
+bool mbot_board_link_send(const uint8_t *bytes, size_t n) {
+  const bool uart_ok = uart_write(bytes, n) == n;
+  const bool usb_ok = usb_data_write(bytes, n);
+  return uart_ok || usb_ok;
+}

@@ -14,7 +14,10 @@
  *  5. clk_sys: DIV 1, AUXSRC = clksrc_pll_sys (changed only while SRC selects clk_ref: the aux
  *     mux is not glitchless), then SRC = aux; wait SELECTED bit 1.
  *  6. clk_peri (UART): AUXSRC clk_sys, ENABLE. It has no divider: 125 MHz.
- *  7. Watchdog tick (4.7.2): CYCLES = 12 clk_ref cycles -> 1 us ticks, ENABLE; the timer (4.6)
+ *  7. PLL_USB and clk_usb (2.15.3.1, 4.1.1: the USB controller needs exactly 48 MHz): REFDIV 1,
+ *     FBDIV 100 -> VCO 1200 MHz, POSTDIV1 5, POSTDIV2 5 -> 48 MHz; clk_usb (no glitchless
+ *     mux) is disabled while its AUXSRC is set to clksrc_pll_usb, DIV 1, then enabled.
+ *  8. Watchdog tick (4.7.2): CYCLES = 12 clk_ref cycles -> 1 us ticks, ENABLE; the timer (4.6)
  *     counts these ticks, so without this step it does not count microseconds. */
 #include "clocks.h"
 
@@ -27,6 +30,9 @@
 #define PLL_SYS_FBDIV 125u   /* 12 MHz * 125 = 1500 MHz VCO */
 #define PLL_SYS_POSTDIV1 6u
 #define PLL_SYS_POSTDIV2 2u  /* 1500 MHz / (6 * 2) = 125 MHz */
+#define PLL_USB_FBDIV 100u  /* 12 MHz * 100 = 1200 MHz VCO */
+#define PLL_USB_POSTDIV1 5u
+#define PLL_USB_POSTDIV2 5u  /* 1200 MHz / 25 = 48 MHz */
 #define WATCHDOG_TICK_CYCLES (BOARD_XOSC_HZ / 1000000u)
 
 _Static_assert(BOARD_XOSC_HZ / PLL_SYS_REFDIV * PLL_SYS_FBDIV / (PLL_SYS_POSTDIV1 * PLL_SYS_POSTDIV2)
@@ -41,16 +47,25 @@ static void xosc_start(void) {
   }
 }
 
-static void pll_sys_start(void) {
-  resets_cycle(RESET_PLL_SYS);
-  REG32(PLL_SYS_CS) = PLL_SYS_REFDIV;
-  REG32(PLL_SYS_FBDIV_INT) = PLL_SYS_FBDIV;
-  REG32_CLR(PLL_SYS_PWR) = PLL_PWR_PD | PLL_PWR_VCOPD;
-  while ((REG32(PLL_SYS_CS) & PLL_CS_LOCK) == 0u) {
+_Static_assert(BOARD_XOSC_HZ * PLL_USB_FBDIV / (PLL_USB_POSTDIV1 * PLL_USB_POSTDIV2) == 48000000u,
+               "PLL_USB settings do not give 48 MHz");
+
+/* 2.18.2: reset, dividers, power up VCO and PLL, wait for lock, post dividers, power them up. */
+static void pll_start(uint32_t base, uint32_t reset_bit, uint32_t fbdiv, uint32_t postdiv1,
+                      uint32_t postdiv2) {
+  resets_cycle(reset_bit);
+  REG32(PLL_CS(base)) = 1u; /* REFDIV */
+  REG32(PLL_FBDIV_INT(base)) = fbdiv;
+  REG32_CLR(PLL_PWR(base)) = PLL_PWR_PD | PLL_PWR_VCOPD;
+  while ((REG32(PLL_CS(base)) & PLL_CS_LOCK) == 0u) {
   }
-  REG32(PLL_SYS_PRIM) = (PLL_SYS_POSTDIV1 << PLL_PRIM_POSTDIV1_LSB) |
-                        (PLL_SYS_POSTDIV2 << PLL_PRIM_POSTDIV2_LSB);
-  REG32_CLR(PLL_SYS_PWR) = PLL_PWR_POSTDIVPD;
+  REG32(PLL_PRIM(base)) = (postdiv1 << PLL_PRIM_POSTDIV1_LSB) | (postdiv2 << PLL_PRIM_POSTDIV2_LSB);
+  REG32_CLR(PLL_PWR(base)) = PLL_PWR_POSTDIVPD;
+}
+
+static void pll_sys_start(void) {
+  _Static_assert(PLL_SYS_REFDIV == 1u, "pll_start sets REFDIV 1");
+  pll_start(PLL_SYS_BASE, RESET_PLL_SYS, PLL_SYS_FBDIV, PLL_SYS_POSTDIV1, PLL_SYS_POSTDIV2);
 }
 
 void clocks_init(void) {
@@ -76,6 +91,12 @@ void clocks_init(void) {
 
   REG32(CLK_PERI_CTRL) =
       CLK_PERI_CTRL_ENABLE | (CLK_PERI_CTRL_AUXSRC_CLK_SYS << CLK_PERI_CTRL_AUXSRC_LSB);
+
+  pll_start(PLL_USB_BASE, RESET_PLL_USB, PLL_USB_FBDIV, PLL_USB_POSTDIV1, PLL_USB_POSTDIV2);
+  REG32_CLR(CLK_USB_CTRL) = CLK_USB_CTRL_ENABLE;
+  REG32(CLK_USB_DIV) = 1u << CLK_DIV_INT_LSB;
+  REG32(CLK_USB_CTRL) = CLK_USB_CTRL_AUXSRC_PLL_USB << CLK_USB_CTRL_AUXSRC_LSB;
+  REG32_SET(CLK_USB_CTRL) = CLK_USB_CTRL_ENABLE;
 
   REG32(WATCHDOG_TICK) = WATCHDOG_TICK_ENABLE | WATCHDOG_TICK_CYCLES;
 }

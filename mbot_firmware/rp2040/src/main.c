@@ -1,8 +1,11 @@
 /* MBot RP2040 firmware entry: hardware bring-up, then the event loop.
  *
  * Start-up order: clocks; motors first among the peripherals, so they are held at duty 0 before
- * anything else can fail; LED, timer, cycle counter, UART, encoders, I2C, IMU probe; then the
- * portable firmware boots (calibration load, banner). The control loop is paced by timer alarm
+ * anything else can fail; LED, timer, cycle counter, UART, USB (attaches to the host), encoders,
+ * I2C, IMU probe; then the portable firmware boots (calibration load, banner frames) and the
+ * console gets its boot text. Host links: frames go out on UART0 and, while a host holds DTR,
+ * on the USB data function; frames are accepted from either (one host at a time: the two byte
+ * streams share one parser). The control loop is paced by timer alarm
  * 0 every BOARD_LOOP_PERIOD_US (100 Hz) on absolute deadlines (mbot_app/loop_timing.h). Between
  * events the core sleeps in WFI: interrupts are masked while checking for work so that an
  * interrupt arriving just before WFI still wakes it (WFI wakes on a pending interrupt even
@@ -16,6 +19,7 @@
 #include "i2c.h"
 #include "imu.h"
 #include "led.h"
+#include "mbot_app/console.h"
 #include "mbot_app/firmware.h"
 #include "mbot_app/loop_timing.h"
 #include "motors.h"
@@ -24,13 +28,25 @@
 #include "resets.h"
 #include "timer.h"
 #include "uart.h"
+#include "usb.h"
 
 static mbot_firmware_t g_fw;
+static mbot_console_t g_console;
 
 static void receive_pending(void) {
   uint8_t buf[64];
   size_t n;
   while ((n = uart_read(buf, sizeof buf)) > 0u) mbot_fw_receive(&g_fw, buf, n, timer_now_us());
+  while ((n = usb_data_read(buf, sizeof buf)) > 0u) mbot_fw_receive(&g_fw, buf, n, timer_now_us());
+}
+
+static void console_report(uint64_t now_us) {
+  const usb_stats_t u = usb_stats();
+  const mbot_console_link_t link = {u.data_tx_no_host, u.data_tx_full + uart_tx_dropped(),
+                                    u.data_rx_lost + uart_rx_lost()};
+  char text[4u * MBOT_CONSOLE_LINE_BYTES];
+  const size_t n = mbot_console_update(&g_console, &g_fw, &link, now_us, text, sizeof text);
+  if (n > 0u) (void)usb_console_write(text, n);
 }
 
 static void run_loop_iteration(mbot_loop_schedule_t *schedule) {
@@ -41,6 +57,7 @@ static void run_loop_iteration(mbot_loop_schedule_t *schedule) {
   const uint32_t end = cycles_now();
   mbot_fw_note_loop_cycles(&g_fw, mbot_down_counter24_elapsed(start, end));
   led_set(mbot_led_is_on(mbot_fw_led_code(&g_fw), now_us));
+  console_report(now_us);
 }
 
 int main(void) {
@@ -51,12 +68,17 @@ int main(void) {
   timer_init();
   cycles_init();
   uart_init(BOARD_UART_BAUD);
+  usb_init();
   encoders_init();
   i2c_init();
   const bool imu_present = imu_init();
 
   const mbot_fw_boot_info_t info = {BOARD_LOOP_PERIOD_US, BOARD_CLK_SYS_HZ, imu_present};
   if (!mbot_fw_boot(&g_fw, &info, timer_now_us())) led_fault_blink();
+  char boot_text[8u * MBOT_CONSOLE_LINE_BYTES];
+  const size_t boot_len = mbot_console_boot(&g_console, &g_fw, timer_now_us(), boot_text,
+                                            sizeof boot_text);
+  (void)usb_console_write(boot_text, boot_len);
 
   mbot_loop_schedule_t schedule;
   (void)mbot_loop_schedule_start(&schedule, BOARD_LOOP_PERIOD_US, timer_now_us());
@@ -66,7 +88,7 @@ int main(void) {
     receive_pending();
     if (timer_take_ticks() > 0u) run_loop_iteration(&schedule);
     const uint32_t primask = irq_save();
-    if (!uart_rx_pending() && !timer_tick_pending()) cpu_wfi();
+    if (!uart_rx_pending() && !usb_data_rx_pending() && !timer_tick_pending()) cpu_wfi();
     irq_restore(primask);
   }
 }

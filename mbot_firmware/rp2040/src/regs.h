@@ -27,6 +27,7 @@
 #define PADS_BANK0_BASE 0x4001C000u
 #define XOSC_BASE 0x40024000u
 #define PLL_SYS_BASE 0x40028000u
+#define PLL_USB_BASE 0x4002C000u
 #define UART0_BASE 0x40034000u
 #define I2C0_BASE 0x40044000u
 #define PWM_BASE 0x40050000u
@@ -34,6 +35,8 @@
 #define WATCHDOG_BASE 0x40058000u
 #define XIP_SSI_BASE 0x18000000u
 #define SIO_BASE 0xD0000000u
+#define USBCTRL_DPRAM_BASE 0x50100000u
+#define USBCTRL_REGS_BASE 0x50110000u
 #define PPB_BASE 0xE0000000u
 
 /* ---- 2.14 Subsystem resets: RESETS ---- */
@@ -43,9 +46,11 @@
 #define RESET_IO_BANK0 (1u << 5)
 #define RESET_PADS_BANK0 (1u << 8)
 #define RESET_PLL_SYS (1u << 12)
+#define RESET_PLL_USB (1u << 13)
 #define RESET_PWM (1u << 14)
 #define RESET_TIMER (1u << 21)
 #define RESET_UART0 (1u << 22)
+#define RESET_USBCTRL (1u << 24)
 
 /* ---- 2.15 Clocks: CLOCKS ---- */
 #define CLK_REF_CTRL (CLOCKS_BASE + 0x30u)
@@ -56,6 +61,11 @@
 #define CLK_SYS_SELECTED (CLOCKS_BASE + 0x44u)
 #define CLK_PERI_CTRL (CLOCKS_BASE + 0x48u)
 #define CLK_SYS_RESUS_CTRL (CLOCKS_BASE + 0x78u)
+#define CLK_USB_CTRL (CLOCKS_BASE + 0x54u)
+#define CLK_USB_DIV (CLOCKS_BASE + 0x58u)
+#define CLK_USB_CTRL_ENABLE (1u << 11)
+#define CLK_USB_CTRL_AUXSRC_LSB 5u       /* 0 clksrc_pll_usb */
+#define CLK_USB_CTRL_AUXSRC_PLL_USB 0u
 #define CLK_REF_CTRL_SRC_LSB 0u           /* 0 rosc_clksrc_ph, 1 aux, 2 xosc_clksrc */
 #define CLK_REF_CTRL_SRC_BITS 0x3u
 #define CLK_REF_CTRL_SRC_XOSC 2u
@@ -83,6 +93,11 @@
 #define PLL_SYS_PWR (PLL_SYS_BASE + 0x4u)
 #define PLL_SYS_FBDIV_INT (PLL_SYS_BASE + 0x8u)
 #define PLL_SYS_PRIM (PLL_SYS_BASE + 0xCu)
+/* PLL_USB has the same registers at its own base (2.18.4). */
+#define PLL_CS(base) ((base) + 0x0u)
+#define PLL_PWR(base) ((base) + 0x4u)
+#define PLL_FBDIV_INT(base) ((base) + 0x8u)
+#define PLL_PRIM(base) ((base) + 0xCu)
 #define PLL_CS_LOCK (1u << 31)
 #define PLL_PWR_PD (1u << 0)
 #define PLL_PWR_POSTDIVPD (1u << 3)
@@ -199,6 +214,54 @@
 #define I2C_STATUS_RFNE (1u << 3)
 #define I2C_ENABLE_ENABLE (1u << 0)
 
+/* ---- 4.1 USB controller (device mode): registers at USBCTRL_REGS_BASE (4.1.4), and the DPRAM
+ * (4.1.2.5): SETUP packet at 0, endpoint control words, buffer control words, buffers. ---- */
+#define USB_ADDR_ENDP (USBCTRL_REGS_BASE + 0x00u)
+#define USB_MAIN_CTRL (USBCTRL_REGS_BASE + 0x40u)
+#define USB_SIE_CTRL (USBCTRL_REGS_BASE + 0x4Cu)
+#define USB_SIE_STATUS (USBCTRL_REGS_BASE + 0x50u)
+#define USB_BUFF_STATUS (USBCTRL_REGS_BASE + 0x58u)
+#define USB_EP_STALL_ARM (USBCTRL_REGS_BASE + 0x68u)
+#define USB_MUXING (USBCTRL_REGS_BASE + 0x74u)
+#define USB_PWR (USBCTRL_REGS_BASE + 0x78u)
+#define USB_INTE (USBCTRL_REGS_BASE + 0x90u)
+#define USB_INTS (USBCTRL_REGS_BASE + 0x98u)
+#define USB_MAIN_CTRL_CONTROLLER_EN (1u << 0)
+#define USB_SIE_CTRL_EP0_INT_1BUF (1u << 29)
+#define USB_SIE_CTRL_PULLUP_EN (1u << 16)
+#define USB_SIE_STATUS_BUS_RESET (1u << 19)
+#define USB_SIE_STATUS_SETUP_REC (1u << 17)
+#define USB_SIE_STATUS_RESUME (1u << 11)
+#define USB_SIE_STATUS_SUSPENDED (1u << 4)
+#define USB_MUXING_TO_PHY (1u << 0)
+#define USB_MUXING_SOFTCON (1u << 3)
+#define USB_PWR_VBUS_DETECT (1u << 2)
+#define USB_PWR_VBUS_DETECT_OVERRIDE_EN (1u << 3)
+#define USB_INT_BUFF_STATUS (1u << 4)
+#define USB_INT_BUS_RESET (1u << 12)
+#define USB_INT_DEV_SUSPEND (1u << 14)
+#define USB_INT_DEV_RESUME_FROM_HOST (1u << 15)
+#define USB_INT_SETUP_REQ (1u << 16)
+#define USB_EP_STALL_ARM_EP0_IN (1u << 0)
+#define USB_EP_STALL_ARM_EP0_OUT (1u << 1)
+#define USB_DPRAM_BYTES 4096u
+#define USB_DPRAM_EP_IN_CTRL(n) (USBCTRL_DPRAM_BASE + 0x08u + 8u * ((n) - 1u))  /* n >= 1 */
+#define USB_DPRAM_EP_OUT_CTRL(n) (USBCTRL_DPRAM_BASE + 0x0Cu + 8u * ((n) - 1u))
+#define USB_DPRAM_EP_IN_BUF_CTRL(n) (USBCTRL_DPRAM_BASE + 0x80u + 8u * (n))
+#define USB_DPRAM_EP_OUT_BUF_CTRL(n) (USBCTRL_DPRAM_BASE + 0x84u + 8u * (n))
+#define USB_DPRAM_EP0_BUF 0x100u          /* offset of EP0's buffer, shared by IN and OUT */
+#define USB_EP_CTRL_ENABLE (1u << 31)
+#define USB_EP_CTRL_DOUBLE_BUFFERED (1u << 30)
+#define USB_EP_CTRL_INTERRUPT_PER_BUFF (1u << 29)
+#define USB_EP_CTRL_TYPE_LSB 26u          /* 2 bulk, 3 interrupt */
+#define USB_BUF_CTRL_FULL (1u << 15)      /* per 16-bit half; buffer 1 in bits 31:16 */
+#define USB_BUF_CTRL_LAST (1u << 14)
+#define USB_BUF_CTRL_DATA1_PID (1u << 13)
+#define USB_BUF_CTRL_RESET (1u << 12)     /* lower half only: buffer selector back to 0 */
+#define USB_BUF_CTRL_STALL (1u << 11)     /* lower half only, both buffers */
+#define USB_BUF_CTRL_AVAILABLE (1u << 10)
+#define USB_BUF_CTRL_LEN_MASK 0x3FFu
+
 /* ---- 2.4.8 Cortex-M0+ system registers (PPB) ---- */
 #define SYST_CSR (PPB_BASE + 0xE010u)
 #define SYST_RVR (PPB_BASE + 0xE014u)
@@ -214,6 +277,7 @@
 /* ---- 2.3.2 Interrupts: IRQ numbers ---- */
 #define IRQ_TIMER_0 0u
 #define IRQ_IO_BANK0 13u
+#define IRQ_USBCTRL 5u
 #define IRQ_UART0 20u
 
 #endif

@@ -19,6 +19,7 @@ void fault_handler(void) __attribute__((noreturn));
 void isr_timer_0(void);
 void isr_io_bank0(void);
 void isr_uart0(void);
+void isr_usbctrl(void);
 
 void reset_handler(void) {
   uint32_t *dst = &__data_start;
@@ -46,7 +47,8 @@ __attribute__((section(".vectors"), used)) static const vector_t g_vectors[16u +
     [15] = fault_handler,     /* SysTick (its interrupt is never enabled) */
     [16 + 0] = isr_timer_0,   /* TIMER_IRQ_0 */
     [16 + 1] = fault_handler, [16 + 2] = fault_handler, [16 + 3] = fault_handler,
-    [16 + 4] = fault_handler, [16 + 5] = fault_handler, [16 + 6] = fault_handler,
+    [16 + 4] = fault_handler, [16 + 5] = isr_usbctrl,   /* USBCTRL_IRQ */
+    [16 + 6] = fault_handler,
     [16 + 7] = fault_handler, [16 + 8] = fault_handler, [16 + 9] = fault_handler,
     [16 + 10] = fault_handler, [16 + 11] = fault_handler, [16 + 12] = fault_handler,
     [16 + 13] = isr_io_bank0, /* IO_IRQ_BANK0 */
