@@ -158,10 +158,14 @@ bool mbot_fw_boot(mbot_firmware_t *fw, const mbot_fw_boot_info_t *info, uint64_t
   mbot_exec_stats_reset(&fw->exec);
   fw->next_status_us = now_us + MBOT_FW_STATUS_PERIOD_US;
 
+  mbot_fw_announce(fw, now_us);
+  return true;
+}
+
+void mbot_fw_announce(const mbot_firmware_t *fw, uint64_t now_us) {
   send_banner();
   send_calib_data(fw, 0u, MBOT_CALIB_WRITE_NONE);
   send_status(fw, now_us);
-  return true;
 }
 
 /* ---- receiving ---- */

@@ -40,6 +40,16 @@ static void receive_pending(void) {
   while ((n = usb_data_read(buf, sizeof buf)) > 0u) mbot_fw_receive(&g_fw, buf, n, timer_now_us());
 }
 
+/* Before each loop iteration: a host that just opened the data function (raised DTR) gets the
+ * boot frames it missed, ahead of any telemetry. */
+static void announce_if_opened(uint64_t now_us) {
+  static bool dtr_before;
+  const bool dtr = usb_stats().data_dtr;
+  if (dtr && !dtr_before) mbot_fw_announce(&g_fw, now_us);
+  dtr_before = dtr;
+}
+
+/* After each loop iteration: the console's lines for what changed. */
 static void console_report(uint64_t now_us) {
   const usb_stats_t u = usb_stats();
   const mbot_console_link_t link = {u.data_tx_no_host, u.data_tx_full + uart_tx_dropped(),
@@ -52,6 +62,7 @@ static void console_report(uint64_t now_us) {
 static void run_loop_iteration(mbot_loop_schedule_t *schedule) {
   const uint64_t now_us = timer_now_us();
   timer_arm_tick(mbot_loop_schedule_advance(schedule, now_us));
+  announce_if_opened(now_us);
   const uint32_t start = cycles_now();
   mbot_fw_loop(&g_fw, now_us);
   const uint32_t end = cycles_now();

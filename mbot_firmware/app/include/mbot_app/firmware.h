@@ -89,6 +89,10 @@ typedef struct mbot_firmware {
 /* Boot as described above at time now_us. False only for an invalid boot_info (no messages sent). */
 bool mbot_fw_boot(mbot_firmware_t *fw, const mbot_fw_boot_info_t *info, uint64_t now_us);
 
+/* Sends banner, calib data and status again, as at boot: for a host that opened the link after
+ * boot (the board calls it when a USB host raises DTR on the data function). */
+void mbot_fw_announce(const mbot_firmware_t *fw, uint64_t now_us);
+
 /* Bytes received from the host at now_us: parsed and dispatched frame by frame. */
 void mbot_fw_receive(mbot_firmware_t *fw, const uint8_t *bytes, size_t n, uint64_t now_us);
 

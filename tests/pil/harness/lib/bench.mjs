@@ -1,5 +1,8 @@
 // The PIL bench: the firmware UF2 running in rp2040js on simulated time, wired to a model of the
-// MBot control board (IMU and FRAM on I2C0, encoder pins, motor PWM/DIR pins, UART0 to a host).
+// MBot control board (IMU and FRAM on I2C0, encoder pins, motor PWM/DIR pins) and to a host:
+// over USB (default: the host enumerates the board, opens the console and the data port, and
+// the protocol runs on the data function, interface 2) or over UART0 (link: 'uart', the second
+// link for boards wired that way; no USB host is attached then).
 //
 // Boot: the UF2 is parsed block by block into flash; then the bench does what the RP2040 bootrom
 // does for a flash boot (datasheet 2.8.1): checks the CRC-32/MPEG-2 of boot2's first 252 bytes
@@ -14,6 +17,7 @@ import { RP2040 } from 'rp2040js';
 import { attachI2c, Icm20948, Mb85rc04v } from './devices.mjs';
 import { FrameParser, encodeFrame } from './frames.mjs';
 import { parseUf2 } from './uf2.mjs';
+import { USB, UsbHost } from './usb_host.mjs';
 
 export const PINS = Object.freeze({
   UART_TX: 0, UART_RX: 1, LEFT_PWM: 2, RIGHT_PWM: 3, LEFT_ENC_A: 6, LEFT_ENC_B: 7,
@@ -34,7 +38,9 @@ export function crc32Mpeg2(bytes) {
 }
 
 export class MbotBench {
-  /** options: { fram: Uint8Array(512) initial FRAM contents, imu: false to remove the IMU } */
+  /** options: { fram: Uint8Array(512) initial FRAM contents, imu: false to remove the IMU,
+   *  link: 'usb' (default) or 'uart', usbOpen: ports the USB host opens after enumerating
+   *  (UsbHost.enumerate; default both with DTR), usbEnumerate: false to leave the host idle } */
   constructor(uf2Bytes, options = {}) {
     this.mcu = new RP2040();
     this.mcu.logger = { debug() {}, info() {}, warn() {}, error: (c, m) => { throw new Error(`${c}: ${m}`); } };
@@ -44,13 +50,26 @@ export class MbotBench {
     if (this.imu) devices.set(0x68, { device: this.imu });
     attachI2c(this.mcu.i2c[0], devices);
 
-    this.rxBytes = [];
+    this.link = options.link ?? 'usb';
+    this.rxBytes = []; // the firmware's bytes on the host link
     this.parser = new FrameParser();
     this.frames = []; // {timeUs, topic, payload}
-    this.mcu.uart[0].onByte = (b) => {
-      this.rxBytes.push(b);
-      for (const f of this.parser.push([b])) this.frames.push({ timeUs: this.timeUs, ...f });
+    const fromFirmware = (bytes) => {
+      for (const b of bytes) this.rxBytes.push(b);
+      for (const f of this.parser.push(bytes)) this.frames.push({ timeUs: this.timeUs, ...f });
     };
+    this.uartBytes = 0;
+    this.mcu.uart[0].onByte = (b) => {
+      this.uartBytes++;
+      if (this.link === 'uart') fromFirmware([b]);
+    };
+    this.consoleText = '';
+    this.usbHost = new UsbHost(this.mcu);
+    if (this.link === 'usb') {
+      this.usbHost.onData[USB.DATA] = (bytes) => fromFirmware(bytes);
+      this.usbHost.onData[USB.CONSOLE] = (bytes) => { this.consoleText += String.fromCharCode(...bytes); };
+      if (options.usbEnumerate !== false) this.usbHost.enumerate(options.usbOpen);
+    }
     this.txQueue = [];
     this.txAlarm = this.mcu.clock.createAlarm(() => this.#feedNextByte());
 
@@ -98,10 +117,15 @@ export class MbotBench {
     }
   }
 
-  /** Queues a frame for the firmware's UART RX, delivered one byte per character time. */
+  /** Queues a frame for the firmware: on the USB data function, or on UART RX one byte per
+   *  character time. */
   sendFrame(topic, payload) { this.sendBytes(encodeFrame(topic, payload)); }
 
   sendBytes(bytes) {
+    if (this.link === 'usb') {
+      this.usbHost.write(USB.DATA, [...bytes]);
+      return;
+    }
     const idle = this.txQueue.length === 0;
     this.txQueue.push(...bytes);
     if (idle) this.txAlarm.schedule(UART_BYTE_NS);
