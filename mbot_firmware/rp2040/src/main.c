@@ -33,11 +33,18 @@
 static mbot_firmware_t g_fw;
 static mbot_console_t g_console;
 
+/* Host input in 16-byte chunks, until the rings are empty or a loop tick is due: the control
+ * loop goes first and waits at most for one chunk (USB delivers a burst far faster than UART0;
+ * what is left waits in the rings, and a full USB ring NAKs the host). */
 static void receive_pending(void) {
-  uint8_t buf[64];
+  uint8_t buf[16];
   size_t n;
-  while ((n = uart_read(buf, sizeof buf)) > 0u) mbot_fw_receive(&g_fw, buf, n, timer_now_us());
-  while ((n = usb_data_read(buf, sizeof buf)) > 0u) mbot_fw_receive(&g_fw, buf, n, timer_now_us());
+  while (!timer_tick_pending() && (n = uart_read(buf, sizeof buf)) > 0u) {
+    mbot_fw_receive(&g_fw, buf, n, timer_now_us());
+  }
+  while (!timer_tick_pending() && (n = usb_data_read(buf, sizeof buf)) > 0u) {
+    mbot_fw_receive(&g_fw, buf, n, timer_now_us());
+  }
 }
 
 /* Before each loop iteration: a host that just opened the data function (raised DTR) gets the
