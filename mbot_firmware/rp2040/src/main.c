@@ -47,13 +47,13 @@ static void receive_pending(void) {
   }
 }
 
-/* Before each loop iteration: a host that just opened the data function (raised DTR) gets the
- * boot frames it missed, ahead of any telemetry. */
+/* Before each loop iteration: a host that opened the data function (raised DTR) since the last
+ * one gets the boot frames it missed, ahead of any telemetry. */
 static void announce_if_opened(uint64_t now_us) {
-  static bool dtr_before;
-  const bool dtr = usb_stats().data_dtr;
-  if (dtr && !dtr_before) mbot_fw_announce(&g_fw, now_us);
-  dtr_before = dtr;
+  static uint32_t opens_seen;
+  const uint32_t opens = usb_stats().data_opens;
+  if (opens != opens_seen) mbot_fw_announce(&g_fw, now_us);
+  opens_seen = opens;
 }
 
 /* After each loop iteration: the console's lines for what changed. */

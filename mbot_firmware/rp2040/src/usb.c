@@ -51,6 +51,8 @@ static uint8_t g_console_rx[USB_CONSOLE_RX_RING_BYTES];
 static volatile uint32_t g_data_tx_no_host;
 static volatile uint32_t g_rx_throttled;
 static bool g_enabled;
+static bool g_data_dtr;
+static volatile uint32_t g_data_opens;
 
 /* ---- DPRAM copies (32-bit accesses; buffers are 64-byte aligned) ---- */
 
@@ -202,9 +204,10 @@ static void apply_changes(void) {
       }
     }
   }
-  if ((g_dev.changes & MBOT_USB_CHANGED_LINES) != 0u && !mbot_usb_dtr(&g_dev, MBOT_USB_CDC_DATA)) {
-    mbot_ring_clear(&g_fn[MBOT_USB_CDC_DATA].tx); /* the host closed the port */
-  }
+  const bool dtr = mbot_usb_dtr(&g_dev, MBOT_USB_CDC_DATA);
+  if (dtr && !g_data_dtr) g_data_opens += 1u;
+  if (!dtr && g_data_dtr) mbot_ring_clear(&g_fn[MBOT_USB_CDC_DATA].tx); /* the host closed it */
+  g_data_dtr = dtr;
   g_dev.changes = 0u;
   g_dev.halt_changed = 0u;
   for (unsigned f = 0; f < MBOT_USB_CDC_COUNT; ++f) {
@@ -352,5 +355,6 @@ usb_stats_t usb_stats(void) {
   s.configured = mbot_usb_configured(&g_dev);
   s.suspended = g_dev.suspended;
   s.data_dtr = mbot_usb_dtr(&g_dev, MBOT_USB_CDC_DATA);
+  s.data_opens = g_data_opens;
   return s;
 }

@@ -37,6 +37,7 @@ typedef struct usb_stats {
   bool configured;
   bool suspended;
   bool data_dtr;
+  uint32_t data_opens;          /* DTR rising edges on the data function */
 } usb_stats_t;
 
 /* Resets the controller, connects (D+ pull-up). clk_usb must run at 48 MHz (clocks_init). */

@@ -1,5 +1,6 @@
 // Command line of every scenario: node run.mjs SCENARIO --uf2 FILE [--plant FILE] [--sil FILE]
-// [--pty FILE] [--bridge FILE] [--drive-host FILE] [--seed N] [--noise realistic|ideal]. ctest
+// [--pty FILE] [--bridge FILE] [--drive-host FILE] [--seed N] [--noise realistic|ideal]
+// [--link usb|uart] (the host link of the bench, lib/bench.mjs). ctest
 // passes the built files (../CMakeLists.txt).
 import { parseArgs } from 'node:util';
 
@@ -14,12 +15,14 @@ export function scenarioArgs() {
       'drive-host': { type: 'string' },
       seed: { type: 'string', default: '1' },
       noise: { type: 'string', default: 'realistic' },
+      link: { type: 'string', default: 'usb' },
     },
   });
   if (!values.uf2) throw new Error('--uf2 path/to/mbot_firmware.uf2 is required');
   return {
     uf2: values.uf2, plant: values.plant, sil: values.sil, pty: values.pty, bridge: values.bridge,
     driveHost: values['drive-host'], seed: Number(values.seed), noise: values.noise,
+    link: values.link,
   };
 }
 

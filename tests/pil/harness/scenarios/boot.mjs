@@ -13,9 +13,9 @@ import { scenarioArgs } from '../lib/cli.mjs';
 import { TOPIC, decodeBanner, decodeCalibData, decodeStatus } from '../lib/frames.mjs';
 import { SpeedReport, printLoopTiming } from '../lib/report.mjs';
 
-const uf2Path = scenarioArgs().uf2;
-const speed = new SpeedReport('boot');
-const bench = new MbotBench(readFileSync(uf2Path));
+const { uf2: uf2Path, link } = scenarioArgs();
+const speed = new SpeedReport(`boot (${link})`);
+const bench = new MbotBench(readFileSync(uf2Path), { link });
 bench.run(0.05);
 const first = bench.frames.slice(0, 3).map((f) => f.topic);
 check(JSON.stringify(first) === JSON.stringify([TOPIC.BOOT_BANNER, TOPIC.CALIB_DATA, TOPIC.STATUS]),
@@ -65,7 +65,13 @@ if (statuses.length === 2) {
 check(bench.ledEdges >= 2, `LED blinks (${bench.ledEdges} edges)`);
 check(bench.parser.skipped === 0, `every byte from the firmware is inside a frame (skipped ${bench.parser.skipped})`);
 // Determinism: a second run of the same image produces the same bytes at the same times.
-const again = new MbotBench(readFileSync(uf2Path));
+if (link === 'usb') {
+  console.log(`console (interface 0):\n  ${bench.consoleText.trim().split('\r\n').join('\n  ')}`);
+  check(bench.consoleText.includes('mbot-botlab 0.1.0') && bench.consoleText.includes('firmware 0.1.0, protocol 1') &&
+        bench.consoleText.includes('calibration: not valid (blank'), 'the console prints banner, version and calibration state');
+  check(bench.uartBytes > 0, 'UART0 carries the frames too');
+}
+const again = new MbotBench(readFileSync(uf2Path), { link });
 again.run(1.2);
 const same = again.frames.length === bench.frames.length &&
   again.frames.every((f, i) => f.timeUs === bench.frames[i].timeUs &&
@@ -74,4 +80,4 @@ check(same && Buffer.compare(Buffer.from(again.rxBytes), Buffer.from(bench.rxByt
       'a second run is byte- and time-identical');
 speed.add(bench.timeUs / 1e6 + again.timeUs / 1e6);
 speed.print();
-finish('pil_boot');
+finish(`pil_boot (${link})`);
