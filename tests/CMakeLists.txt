@@ -6,7 +6,7 @@ add_subdirectory(unit/messages)
 add_subdirectory(integration)
 foreach(optional_dir unit/firmware unit/sim integration/sim unit/slam integration/slam
                      unit/planning integration/planning unit/control integration/control
-                     unit/protocol integration/bridge pil unit/explore integration/explore
+                     unit/protocol integration/bridge unit/bridge pil unit/explore integration/explore
                      unit/logtools integration/figures
                      unit/viewer integration/viewer)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${optional_dir}/CMakeLists.txt")

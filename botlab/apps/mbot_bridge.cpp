@@ -9,6 +9,7 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include "botlab/bridge/bridge_node.hpp"
+#include "botlab/bridge/device_discovery.hpp"
 #include "botlab/bridge/serial_port.hpp"
 
 namespace {
@@ -28,8 +29,10 @@ int main(int argc, char** argv) {
   double stats_period_s = 5.0;
   double timesync_period_s = 1.0;
   double reconnect_max_s = 2.0;
-  app.add_option("--device", o.link.device, "Serial device, e.g. /dev/ttyACM0 (reopened after unplug)")
-      ->required();
+  app.add_option("--device", o.link.device,
+                 "Serial device, e.g. /dev/ttyACM0 (reopened after unplug). Default: /dev/mbot_lcm "
+                 "if present, else the first tty of USB 2e8a:000b interface 2 (the board's data "
+                 "port), else wait for /dev/mbot_lcm");
   app.add_option("--baud", o.link.baud, "Baud rate")
       ->capture_default_str()
       ->check([](const std::string& s) {
@@ -52,6 +55,20 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
+  if (o.link.device.empty()) {
+    if (const auto found = botlab::bridge::find_mbot_device()) {
+      o.link.device = found->path.string();
+      std::fprintf(stderr, "mbot_bridge: opening %s (%s)\n", o.link.device.c_str(),
+                   found->reason.c_str());
+    } else {
+      o.link.device = "/dev/mbot_lcm";
+      std::fprintf(stderr,
+                   "mbot_bridge: no MBot board found (no /dev/mbot_lcm, no tty of USB 2e8a:000b "
+                   "interface 2); waiting for %s\n", o.link.device.c_str());
+    }
+  } else {
+    std::fprintf(stderr, "mbot_bridge: opening %s (--device)\n", o.link.device.c_str());
+  }
   o.link.timesync_period = to_ms(timesync_period_s);
   o.link.reconnect_max = to_ms(reconnect_max_s);
 

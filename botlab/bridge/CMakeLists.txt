@@ -2,6 +2,7 @@
 #   botlab_bridge: the device, reconnects, framing, time sync and link statistics (no LCM).
 #   botlab_bridge_node: the relay between that link and LCM.
 add_library(botlab_bridge STATIC
+  device_discovery.cpp
   firmware_link.cpp
   link_stats.cpp
   reconnect_backoff.cpp
