@@ -115,6 +115,22 @@ function fresh() {
 }
 {
   const mcu = fresh();
+  const DPRAM = 0x50100000;
+  const sent = [];
+  mcu.usbCtrl.onEndpointWrite = (ep, bytes) => sent.push([ep, bytes.length]);
+  // EP2 IN double-buffered, bulk, buffers at 0x280 / 0x2C0; only buffer 1 handed over (3 bytes).
+  mcu.writeUint32(DPRAM + 0x10, (1 << 31) | (1 << 30) | (1 << 29) | (2 << 26) | 0x280);
+  mcu.writeUint32(DPRAM + 0x90, ((1 << 15) | (1 << 10) | 3) << 16);
+  mcu.clock.tick(100000);
+  quirk(`double-buffered USB endpoints: a buffer 1 handed over alone is never sent (${sent.length} packets)`,
+        sent.length === 0,
+        'lib/usb_host.mjs, which replaces RPUSBController.DPRAMUpdated with a datasheet model of buffer handling');
+  mcu.writeUint32(DPRAM + 0x90, (1 << 15) | (1 << 10) | 3);
+  mcu.clock.tick(100000);
+  control(sent.length === 1 && sent[0][0] === 2 && sent[0][1] === 3, 'buffer 0 of the same endpoint is sent');
+}
+{
+  const mcu = fresh();
   quirk(`clocks already run at 125 MHz out of reset (clk_sys ${mcu.clkSys / 1e6} MHz)`,
         mcu.clkSys === 125e6,
         'the README\'s "what the emulator cannot check" (the clock tree) and the bench\'s cycle timing');
