@@ -11,3 +11,5 @@ botlab_add_gtest(fw_drive_sweep_test SOURCES drive_sweep_test.cpp
                  LIBS mbot_fw_app LABELS "unit;firmware")
 botlab_add_gtest(fw_firmware_app_test SOURCES firmware_test.cpp fake_board.cpp
                  LIBS mbot_fw_app LABELS "unit;firmware")
+botlab_add_gtest(fw_console_test SOURCES console_test.cpp fake_board.cpp
+                 LIBS mbot_fw_app LABELS "unit;firmware")
