@@ -72,6 +72,8 @@ export class UsbHost {
     };
     this.toggle = new Map();          // `${ep}${in|out}` -> the host's next DATA PID
     this.pidErrors = [];              // {ep, isIn, expected, got}
+    this.outNaks = [0, 0];            // bulk OUT data waiting while the device had no buffer out
+    this.naking = [false, false];
     this.usb.onResetReceived = () => {};
   }
 
@@ -279,7 +281,6 @@ export class UsbHost {
 
   #timeout() {
     if (this.pending) this.#endControl('timeout', null);
-    else if (this.step) this.step = null;
   }
 
   // ---- the controller's buffer handling ----
@@ -322,6 +323,7 @@ export class UsbHost {
       if (this.reading[f]) candidates.push({ ep: bulkEp(f), isIn: true, f });
       if (this.outQueue[f].length > 0) candidates.push({ ep: bulkEp(f), isIn: false, f, data: this.outQueue[f][0] });
     }
+    const offered = [false, false];
     for (const c of candidates) {
       const e = this.#endpoint(c.ep, c.isIn);
       if (!e) continue;
@@ -331,7 +333,16 @@ export class UsbHost {
       const key = `${c.ep}${c.isIn ? 'in' : 'out'}`;
       const buffer = e.double ? (this.selector.get(key) ?? 0) : 0;
       const half = (ctrl >>> (16 * buffer)) & 0xffff;
-      if (half & BUF_AVAILABLE) return { ...c, e, key, buffer };
+      if (half & BUF_AVAILABLE) {
+        if (!c.isIn && c.f !== undefined) this.naking[c.f] = false;
+        return { ...c, e, key, buffer };
+      }
+      if (!c.isIn && c.f !== undefined) offered[c.f] = true;
+    }
+    // OUT data the device would NAK now: one NAK episode per stretch without a buffer.
+    for (const f of [USB.CONSOLE, USB.DATA]) {
+      if (offered[f] && !this.naking[f]) this.outNaks[f]++;
+      this.naking[f] = offered[f];
     }
     return null;
   }

@@ -7,7 +7,8 @@
 //   2. Unsupported and malformed requests: each answered with a STALL (not a timeout), and the
 //      next request works; the protocol keeps flowing.
 //   3. A host that writes 300 requests at once (3 KB, three times the firmware's receive ring):
-//      all 300 answered, in order; nothing reported lost; loop intervals stay under 10.25 ms.
+//      the OUT endpoint NAKs while the ring is full (flow control), all 300 answered, in order;
+//      nothing reported lost; loop intervals stay under 10.25 ms.
 //   4. Suspend for 0.3 s: no traffic; the firmware keeps its loop; after resume the frames flow
 //      again and the console reports the frames dropped while the host did not read, by count.
 //   5. SET_CONFIGURATION 0, then 1 and the port reopened: the data flows again.
@@ -106,6 +107,8 @@ bench.sendBytes(flood);
 bench.run(1.1);
 const answers = bench.framesOf(TOPIC.CALIB_DATA).map((f) => decodeCalibData(f.payload).requestId).filter((id) => id >= 1000);
 console.log(`flood: ${flood.length} bytes, ${answers.length} of ${N} answered; console: ${JSON.stringify(bench.consoleText.split('\r\n').filter((l) => l.startsWith('fault')))}`);
+console.log(`flood: the device NAKed the host's OUT data ${host.outNaks[USB.DATA]} times (receive ring full: flow control)`);
+check(host.outNaks[USB.DATA] > 0, 'the flood outran the loop: the OUT endpoint NAKed (flow control engaged)');
 check(answers.length === N && answers.every((id, i) => id === 1000 + i), 'every request of the flood answered, in order');
 check(!/lost|dropped/.test(bench.consoleText), 'nothing reported lost or dropped');
 const floodStatus = decodeStatus(bench.framesOf(TOPIC.STATUS).filter((f) => f.timeUs > floodStartUs).at(-1).payload);
