@@ -62,6 +62,8 @@ export class UsbHost {
     this.busAlarm = this.clock.createAlarm(() => this.#finishTransaction());
     this.stepAlarm = this.clock.createAlarm(() => this.#runStep());
     this.timeoutAlarm = this.clock.createAlarm(() => this.#timeout());
+    this.waitDone = null;
+    this.waitAlarm = this.clock.createAlarm(() => this.waitDone?.());
     this.pending = null;
     this.usb.DPRAMUpdated = (offset) => this.#dpramWritten(offset);
     this.usb.onUSBEnabled = () => {
@@ -124,7 +126,12 @@ export class UsbHost {
   }
 
   control(what, setup, out = null) { return this.then({ what, setup, out }); }
-  wait(us) { return this.then({ what: `wait ${us} us`, run: (done) => { this.waitAlarm ??= this.clock.createAlarm(() => this.waitDone()); this.waitDone = done; this.waitAlarm.schedule(us * 1000); } }); }
+  wait(us) {
+    return this.then({ what: `wait ${us} us`, run: (done) => {
+      this.waitDone = done;
+      this.waitAlarm.schedule(us * 1000);
+    } });
+  }
 
   busReset() {
     return this.then({ what: 'bus reset', run: (done) => {
@@ -132,7 +139,6 @@ export class UsbHost {
       this.address = 0;
       this.usb.sieStatus |= SIE_BUS_RESET;
       this.usb.sieStatusUpdated();
-      this.waitAlarm ??= this.clock.createAlarm(() => this.waitDone());
       this.waitDone = done;
       this.waitAlarm.schedule(10e6); // reset recovery
     } });
@@ -371,7 +377,7 @@ export class UsbHost {
     if (t.hold) { this.#kickBus(); return; }
     if (t.stall) {
       if (t.ep === 0 && this.pending) this.#endControl('stall', null);
-      else if (t.f !== undefined) { this.reading[t.f] = false; this.stalls = (this.stalls ?? 0) + 1; }
+      else if (t.f !== undefined) this.reading[t.f] = false; // a halted endpoint: the read fails
       this.#kickBus();
       return;
     }

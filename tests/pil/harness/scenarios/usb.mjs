@@ -11,7 +11,8 @@
 //      nothing reported lost; loop intervals stay under 10.25 ms.
 //   4. Suspend for 0.3 s: no traffic; the firmware keeps its loop; after resume the frames flow
 //      again and the console reports the frames dropped while the host did not read, by count.
-//   5. SET_CONFIGURATION 0, then 1 and the port reopened: the data flows again.
+//   5. SET_CONFIGURATION 0, then 1 and the port reopened: the data flows again. An endpoint halted
+//      by SET_FEATURE answers STALL; CLEAR_FEATURE restarts it at DATA0.
 //   6. The cable pulled in the middle of a frame and plugged in again 0.3 s later: the device
 //      enumerates again, announces itself (banner) and answers the next request.
 //   7. A host that opens the data port with DTR low: the firmware sends nothing on it but acts
@@ -148,6 +149,22 @@ const afterReconf = bench.frames.filter((f) => f.timeUs > reconfUs);
 console.log(`reconfiguration: ${host.transcript.slice(-5).map((t) => `${t.what} ${t.result}`).join('; ')}; ${afterReconf.length} frames after, first ${afterReconf[0]?.topic}`);
 check(host.results('set configuration 0')[0]?.result === 'ok' && afterReconf.length > 20 && afterReconf[0].topic === TOPIC.BOOT_BANNER,
       'deconfigured and configured again: the data port announces itself and flows');
+
+// ---- 5b. endpoint halt: SET_FEATURE(ENDPOINT_HALT) on 0x84 stalls the host's reads; after
+// CLEAR_FEATURE the endpoint restarts at DATA0 and the data flows again ----
+host.control('halt 0x84', setupPacket(0x02, 3, 0, 0x84, 0));
+host.control('status 0x84 halted', setupPacket(0x82, 0, 0, 0x84, 2));
+host.wait(50000);
+host.then({ what: 'reads stalled?', run: (done) => done(host.reading[USB.DATA] ? 'still reading' : 'ok') });
+host.then({ what: 'clear halt 0x84', setup: setupPacket(0x02, 1, 0, 0x84, 0),
+  after: () => { host.toggle.set('4in', 0); host.reading[USB.DATA] = true; } });
+settle(bench);
+const unhaltUs = bench.timeUs;
+bench.run(0.05);
+check(hex(data('status 0x84 halted')) === '01 00' && host.results('reads stalled?')[0]?.result === 'ok',
+      'a halted bulk IN endpoint answers the host with STALL');
+check(bench.frames.filter((f) => f.timeUs > unhaltUs).length > 10 && host.pidErrors.length === 0,
+      'after CLEAR_FEATURE(HALT) the data flows again from DATA0');
 
 // ---- 6. cable pulled mid-frame ----
 const half = encodeFrame(TOPIC.CALIB_REQUEST, calibRequest(4242)).slice(0, 5);
