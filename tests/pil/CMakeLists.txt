@@ -44,7 +44,7 @@ set(plant --plant $<TARGET_FILE:mbot-pil-plant>)
 set(sil --sil $<TARGET_FILE:mbot-pil-sil-drive>)
 pil_test(boot boot ${uf2})
 pil_test(boot_uart boot ${uf2} --link uart)  # the second host link, UART0
-pil_test(usb usb ${uf2} ${plant})
+pil_test(usb usb ${uf2})
 pil_test(calib_store calib_store ${uf2})
 pil_test(velocity_step velocity_step ${uf2} ${plant})
 pil_test(odometry_ideal odometry ${uf2} ${plant} ${sil} --noise ideal)

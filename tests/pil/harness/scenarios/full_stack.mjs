@@ -4,8 +4,9 @@
 // firmware's odometry comes back the same way and arrives on LCM.
 //
 //   mbot-pil-drive-host --LCM tcpq--> hub (127.0.0.1, in this process) --> mbot_bridge
-//     --> /dev/pts/N (mbot-pil-pty) --> emulated UART RX ... firmware ... PWM/DIR pins --> plant
-//     --> encoder pins and IMU ... firmware --> UART TX --> pty --> mbot_bridge --> ODOMETRY
+//     --> /dev/pts/N (mbot-pil-pty) --> the USB host --> data function OUT ... firmware ... PWM/DIR
+//     pins --> plant --> encoder pins and IMU ... firmware --> data function IN --> the USB host
+//     --> pty --> mbot_bridge --> ODOMETRY
 //     on LCM --> the host program prints it.
 //
 // The bridge and the host program run on wall time, so here (only) the emulator is paced to
