@@ -74,6 +74,7 @@ static void remember(mbot_console_t *c, const mbot_firmware_t *fw,
   if (link != NULL) {
     c->tx_dropped_full = link->tx_dropped_full;
     c->rx_lost = link->rx_lost;
+    c->rx_paused = link->rx_paused;
   }
 }
 
@@ -92,7 +93,7 @@ size_t mbot_console_boot(mbot_console_t *c, const mbot_firmware_t *fw, uint64_t 
   if (fw->calib_status == MBOT_CALIB_NO_DEVICE) {
     put(&t, "fault: fram missing: calibration cannot be loaded or stored\r\n");
   }
-  const mbot_console_link_t none = {0u, 0u, 0u};
+  const mbot_console_link_t none = {0u, 0u, 0u, 0u};
   remember(c, fw, &none);
   c->next_check_us = now_us + MBOT_CONSOLE_PERIOD_US;
   if (t.overflow) {
@@ -102,16 +103,22 @@ size_t mbot_console_boot(mbot_console_t *c, const mbot_firmware_t *fw, uint64_t 
   return t.len;
 }
 
-/* "fault: <what> <delta> (total <n>)" when a counter grew. */
-static void put_growth(text_t *t, const char *what, uint32_t before, uint32_t now) {
+/* "<kind>: <what> +<delta> (total <n>)" when a counter grew. */
+static void put_growth_as(text_t *t, const char *kind, const char *what, uint32_t before,
+                          uint32_t now) {
   if (now == before) return;
-  put(t, "fault: ");
+  put(t, kind);
+  put(t, ": ");
   put(t, what);
   put(t, " +");
   put_u32(t, now - before);
   put(t, " (total ");
   put_u32(t, now);
   put(t, ")\r\n");
+}
+
+static void put_growth(text_t *t, const char *what, uint32_t before, uint32_t now) {
+  put_growth_as(t, "fault", what, before, now);
 }
 
 size_t mbot_console_update(mbot_console_t *c, const mbot_firmware_t *fw,
@@ -126,6 +133,8 @@ size_t mbot_console_update(mbot_console_t *c, const mbot_firmware_t *fw,
   put_growth(&t, "frame errors from the host", c->rx_errors, rx_errors(fw));
   put_growth(&t, "frames dropped, host link full", c->tx_dropped_full, link->tx_dropped_full);
   put_growth(&t, "bytes lost from the host", c->rx_lost, link->rx_lost);
+  put_growth_as(&t, "note", "host input paused by flow control, nothing lost", c->rx_paused,
+                link->rx_paused);
   if (fw->calib_valid != c->calib_valid || fw->calib_status != c->calib_status) {
     put_calibration(&t, fw);
   }

@@ -60,7 +60,7 @@ static void announce_if_opened(uint64_t now_us) {
 static void console_report(uint64_t now_us) {
   const usb_stats_t u = usb_stats();
   const mbot_console_link_t link = {u.data_tx_no_host, u.data_tx_full + uart_tx_dropped(),
-                                    u.data_rx_lost + uart_rx_lost()};
+                                    u.data_rx_lost + uart_rx_lost(), u.data_rx_throttled};
   char text[4u * MBOT_CONSOLE_LINE_BYTES];
   const size_t n = mbot_console_update(&g_console, &g_fw, &link, now_us, text, sizeof text);
   if (n > 0u) (void)usb_console_write(text, n);

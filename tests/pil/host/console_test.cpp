@@ -56,7 +56,7 @@ class ConsoleTest : public ::testing::Test {
 
   static mbot_firmware_t fw_;
   mbot_console_t console_{};
-  mbot_console_link_t link_{0u, 0u, 0u};
+  mbot_console_link_t link_{0u, 0u, 0u, 0u};
   uint64_t now_us_ = 1000u;
 };
 mbot_firmware_t ConsoleTest::fw_;
@@ -100,11 +100,14 @@ TEST_F(ConsoleTest, ATimeoutIsReportedOnceAtTheNextCheck) {
 TEST_F(ConsoleTest, LinkDropsAndFrameErrorsAreCounted) {
   boot();
   link_.tx_dropped_full = 5u;
+  link_.rx_paused = 2u;
   const uint8_t garbage[] = {0xFF, 0xFE, 0x10, 0x00, 0x00};  // wrong length checksum
   mbot_fw_receive(&fw_, garbage, sizeof garbage, now_us_);
   const std::string lines = step(1000000u);
   EXPECT_NE(lines.find("fault: frames dropped, host link full +5 (total 5)"), std::string::npos) << lines;
   EXPECT_NE(lines.find("fault: frame errors from the host +1 (total 1)"), std::string::npos) << lines;
+  EXPECT_NE(lines.find("note: host input paused by flow control, nothing lost +2 (total 2)"),
+            std::string::npos) << lines;
 }
 
 TEST_F(ConsoleTest, AnnounceRepeatsTheBootFramesInOrder) {

@@ -2,8 +2,9 @@
  * tells a person, as CRLF-terminated lines. At boot: the banner, firmware and protocol versions,
  * the calibration in use and why, the IMU and FRAM state. Afterwards, checked once per
  * MBOT_CONSOLE_PERIOD_US: one line per kind of fault that happened since the last check
- * (command timeouts, IMU read errors, frame errors, frames dropped on the host link), and a line
- * when the calibration in use changes. No printf: the formatting is this file's own (newlib's
+ * (command timeouts, IMU read errors, frame errors, frames dropped on the host link), a note when
+ * flow control paused the host's input (nothing lost), and a line when the calibration in use
+ * changes. No printf: the formatting is this file's own (newlib's
  * would pull in double-precision code). */
 #ifndef MBOT_APP_CONSOLE_H
 #define MBOT_APP_CONSOLE_H
@@ -25,6 +26,7 @@ typedef struct mbot_console_link {
   uint32_t tx_dropped_no_host; /* host link closed (USB: no DTR) */
   uint32_t tx_dropped_full;    /* queue full */
   uint32_t rx_lost;
+  uint32_t rx_paused;          /* host input paused by flow control (USB NAKs; nothing lost) */
 } mbot_console_link_t;
 
 typedef struct mbot_console {
@@ -34,6 +36,7 @@ typedef struct mbot_console {
   uint32_t rx_errors;
   uint32_t tx_dropped_full;
   uint32_t rx_lost;
+  uint32_t rx_paused;
   bool calib_valid;
   mbot_calib_status_t calib_status;
 } mbot_console_t;

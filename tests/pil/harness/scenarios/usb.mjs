@@ -107,11 +107,12 @@ const floodStartUs = bench.timeUs;
 bench.sendBytes(flood);
 bench.run(1.1);
 const answers = bench.framesOf(TOPIC.CALIB_DATA).map((f) => decodeCalibData(f.payload).requestId).filter((id) => id >= 1000);
-console.log(`flood: ${flood.length} bytes, ${answers.length} of ${N} answered; console: ${JSON.stringify(bench.consoleText.split('\r\n').filter((l) => l.startsWith('fault')))}`);
+console.log(`flood: ${flood.length} bytes, ${answers.length} of ${N} answered; console: ${JSON.stringify(bench.consoleText.split('\r\n').filter((l) => /^(fault|note)/.test(l)))}`);
 console.log(`flood: the device NAKed the host's OUT data ${host.outNaks[USB.DATA]} times (receive ring full: flow control)`);
 check(host.outNaks[USB.DATA] > 0, 'the flood outran the loop: the OUT endpoint NAKed (flow control engaged)');
 check(answers.length === N && answers.every((id, i) => id === 1000 + i), 'every request of the flood answered, in order');
-check(!/lost|dropped/.test(bench.consoleText), 'nothing reported lost or dropped');
+check(!/fault: .*(lost|dropped)/.test(bench.consoleText), 'nothing reported lost or dropped');
+check(/note: host input paused by flow control/.test(bench.consoleText), 'the console notes the flow control');
 const floodStatus = decodeStatus(bench.framesOf(TOPIC.STATUS).filter((f) => f.timeUs > floodStartUs).at(-1).payload);
 // A loop tick waits for the 16-byte chunk being parsed (main.c receive_pending): each chunk
 // here holds 1-2 requests, each answered at once.
