@@ -13,8 +13,9 @@
 //      again and the console reports the frames dropped while the host did not read, by count.
 //   5. SET_CONFIGURATION 0, then 1 and the port reopened: the data flows again. An endpoint halted
 //      by SET_FEATURE answers STALL; CLEAR_FEATURE restarts it at DATA0.
-//   6. The cable pulled in the middle of a frame and plugged in again 0.3 s later: the device
-//      enumerates again, announces itself (banner) and answers the next request.
+//   6. The cable pulled in the middle of a frame and plugged in again 2.1 s later: the firmware
+//      ran on meanwhile; the device enumerates again, announces itself (banner), counts the cut
+//      frame as a bad checksum and answers the next request.
 //   7. A host that opens the data port with DTR low: the firmware sends nothing on it but acts
 //      on its commands (a wheel duty command moves the PWM pins); raising DTR brings the banner.
 import { readFileSync } from 'node:fs';
@@ -173,19 +174,26 @@ bench.sendBytes(half);
 bench.run(0.01);
 host.unplug();
 settle(bench);
-bench.run(0.3);
+const ledBefore = bench.ledEdges;
+const statusesBefore = bench.framesOf(TOPIC.STATUS).length;
+bench.run(2.1); // the LED pattern repeats every 2 s
+check(bench.ledEdges > ledBefore && bench.framesOf(TOPIC.STATUS).length === statusesBefore,
+      'unplugged: the firmware runs on (LED blinking), nothing reaches the host');
 const resetsBefore = host.transcript.filter((t) => t.what === 'bus reset').length;
 host.replug();
 settle(bench, 1);
 bench.run(0.05);
 const replugUs = bench.timeUs;
 bench.sendFrame(TOPIC.CALIB_REQUEST, calibRequest(4343));
-bench.run(0.1);
+bench.run(1.1);
 const second = host.transcript.slice(-19);
 check(host.transcript.filter((t) => t.what === 'bus reset').length === resetsBefore + 2 && second.every((t) => t.result === 'ok'),
       'after the replug the device enumerates again');
 const replies = bench.framesOf(TOPIC.CALIB_DATA).filter((f) => f.timeUs > replugUs).map((f) => decodeCalibData(f.payload).requestId);
 check(replies.includes(4343) && !replies.includes(4242), `the request after the replug is answered, the cut one is not (${replies})`);
+const replugStatus = decodeStatus(bench.framesOf(TOPIC.STATUS).at(-1).payload);
+check(replugStatus.loopOverruns === 0 && replugStatus.loopPeriodMaxUs <= 10250 && replugStatus.rx.badPayloadChecksum >= 1,
+      `after the replug: the loop kept its period, the cut frame counted (bad payload checksums ${replugStatus.rx.badPayloadChecksum})`);
 check(host.pidErrors.length === 0, `every packet had the expected DATA0/DATA1 PID (${JSON.stringify(host.pidErrors.slice(0, 3))})`);
 printLoopTiming('usb', decodeStatus(bench.framesOf(TOPIC.STATUS).at(-1).payload));
 speed.add(bench.timeUs / 1e6);
