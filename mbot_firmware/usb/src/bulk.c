@@ -18,7 +18,7 @@ bool mbot_usb_bulk_arm(mbot_usb_bulk_t *b, uint16_t len, uint8_t *buffer, uint8_
   b->next_arm = (uint8_t)((b->next_arm + 1u) % b->buffers);
   b->next_pid ^= 1u;
   b->armed += 1u;
-  b->last_full = len > 0u && len >= 64u;
+  b->last_full = len >= 64u; /* the full-speed bulk packet size */
   return true;
 }
 

@@ -27,7 +27,7 @@ typedef struct mbot_usb_bulk {
   uint8_t next_done; /* buffer the controller completes next */
   uint8_t armed;     /* buffers handed to the controller */
   uint8_t next_pid;  /* 0 = DATA0, 1 = DATA1 */
-  bool last_full;    /* IN: the last packet armed was a full one */
+  bool last_full;    /* IN: the last packet armed was a full one (64 bytes, full speed bulk) */
 } mbot_usb_bulk_t;
 
 /* Endpoint (re)configured, bus reset or halt cleared: nothing armed, buffer 0 next, DATA0.
