@@ -8,9 +8,11 @@ add_library(botlab_slam STATIC
   improved_proposal.cpp
   lidar_scan.cpp
   localization_confidence.cpp
+  loop_closure.cpp
   map_agreement.cpp
   occupancy_mapper.cpp
   particle_filter.cpp
+  pose_graph.cpp
   pose_history.cpp
   range_noise.cpp
   scan_matcher.cpp

@@ -44,7 +44,7 @@ TimestampUs ScanPeriodEstimator::median_gap_us() const {
 std::optional<TimestampUs> ScanPeriodEstimator::steady_period_us() const {
   if (!decided()) return std::nullopt;
   const TimestampUs median = median_gap_us();
-  if (median <= 0) return std::nullopt;
+  if (median <= 0 || median > kMaxSweepPeriodUs) return std::nullopt;
   std::size_t near = 0;
   for (TimestampUs g : gaps_us_) {
     near += std::abs(static_cast<double>(g - median)) <= kSteadyTolerance * static_cast<double>(median);
@@ -58,6 +58,15 @@ const char* ray_timing_choice_name(RayTimingChoice choice) {
     case RayTimingChoice::kLogged: return "logged";
     case RayTimingChoice::kSpread: return "spread";
     case RayTimingChoice::kLoggedIrregular: return "logged-irregular";
+  }
+  return "unknown";
+}
+
+const char* ray_timing_mode_name(RayTimingOptions::Mode mode) {
+  switch (mode) {
+    case RayTimingOptions::Mode::kAuto: return "auto";
+    case RayTimingOptions::Mode::kLogged: return "logged";
+    case RayTimingOptions::Mode::kSpreadOverPeriod: return "spread";
   }
   return "unknown";
 }

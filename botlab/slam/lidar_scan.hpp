@@ -67,10 +67,13 @@ struct RayTimingOptions {
 // gaps between consecutive scans, called steady when at least kMinGaps gaps are known and at
 // least kSteadyFraction of them lie within kSteadyTolerance of that median (a lidar streaming
 // every revolution: the 2017 logs' 5 Hz and 13 Hz, the simulator's 10 Hz). Irregular arrivals
-// (a log that kept only some scans) have no steady period.
+// (a log that kept only some scans) have no steady period, and neither has a rate slower than
+// kMaxSweepPeriodUs: no 2-D lidar turns slower than 1 Hz (the Sweep's slowest setting), so scans
+// arriving seconds apart, however regularly, are a log's selection of scans, not one sweep each.
 class ScanPeriodEstimator {
  public:
   static constexpr std::size_t kMinGaps = 4;
+  static constexpr TimestampUs kMaxSweepPeriodUs = 1'000'000;
   static constexpr double kSteadyFraction = 0.75;
   static constexpr double kSteadyTolerance = 0.25;
 
@@ -96,7 +99,8 @@ enum class RayTimingChoice {
   kSpread,           // spread over the steady sweep period
   kLoggedIrregular,  // scans arrive irregularly: no sweep period to spread over, logged times kept
 };
-const char* ray_timing_choice_name(RayTimingChoice choice);  // "logged", "spread", "logged-irregular"
+const char* ray_timing_choice_name(RayTimingChoice choice);
+const char* ray_timing_mode_name(RayTimingOptions::Mode mode);  // "auto", "logged", "spread"  // "logged", "spread", "logged-irregular"
 
 // kAuto's decision for `scan` given the lidar's steady period (nullopt: irregular arrivals), and
 // its application: spreads the times when it chooses kSpread.

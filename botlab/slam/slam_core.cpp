@@ -46,6 +46,7 @@ void SlamOptions::check() const {
   filter.check();
   matching.check();
   growth.check();
+  loop.check();
   odometry.check();
   reference.check();
 }
@@ -114,6 +115,7 @@ SlamCore::SlamCore(SlamOptions options, std::optional<OccupancyGrid> prior_map)
     const MapGeometry& g = options_.map;
     map_ = OccupancyGrid(g.width_cells, g.height_cells, g.meters_per_cell, g.origin);
   }
+  if (options_.mode == SlamMode::kFullSlam) backend_.emplace(options_.loop, options_.mapper, options_.sensor);
   if (!options_.initialize_over_free_space) {
     filter_.initialize_gaussian(options_.initial_pose, options_.initial_x_std_m, options_.initial_y_std_m,
                                 options_.initial_theta_std_rad);
@@ -347,7 +349,25 @@ ScanOutcome SlamCore::process(LidarScan& scan) {
   }
   last_source_pose_ = source_pose;
 
-  if (options_.mode == SlamMode::kFullSlam || options_.mode == SlamMode::kMappingOnly) {
+  bool loop_closed = false;
+  if (backend_) {
+    const std::vector<Point2> backend_endpoints = sensor_model_.select_endpoints(robot_rays);
+    const std::optional<Eigen::Matrix3d> covariance =
+        match && match->usable ? std::optional<Eigen::Matrix3d>(match->covariance) : std::nullopt;
+    const LoopClosingBackend::Result r = backend_->add_scan(estimate, robot_rays, backend_endpoints, covariance);
+    if (r.correction) {
+      // The frame moved: the particles follow it, the map is redrawn from the optimised graph
+      // (this scan included).
+      filter_.transform_particles(*r.correction);
+      estimate = r.correction->compose(estimate).wrapped();
+      backend_->redraw(map_, options_.growth.max_cells_per_side);
+      field_.rebuild(map_);
+      ++counters_.field_rebuilds;
+      ++counters_.loop_closures;
+      loop_closed = true;
+    }
+  }
+  if (!loop_closed && (options_.mode == SlamMode::kFullSlam || options_.mode == SlamMode::kMappingOnly)) {
     const ProjectedScan world_scan = transform_scan(robot_rays, estimate);
     const bool grew = grow_map(world_scan);
     const MapUpdateStats stats = mapper_.update(map_, world_scan.rays);
@@ -368,6 +388,7 @@ ScanOutcome SlamCore::process(LidarScan& scan) {
   outcome.particles = options_.mode == SlamMode::kMappingOnly ? 0 : filter_.particles().size();
   outcome.confidence = confidence;
   outcome.match = match;
+  outcome.loop_closed = loop_closed;
   if (has_map() && (!last_map_utime_ || scan.utime - *last_map_utime_ >= seconds_to_us(options_.map_period_s))) {
     outcome.map_due = true;
     last_map_utime_ = scan.utime;

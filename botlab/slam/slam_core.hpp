@@ -33,6 +33,7 @@
 #include "botlab/slam/improved_proposal.hpp"
 #include "botlab/slam/lidar_scan.hpp"
 #include "botlab/slam/localization_confidence.hpp"
+#include "botlab/slam/loop_closure.hpp"
 #include "botlab/slam/occupancy_mapper.hpp"
 #include "botlab/slam/particle_filter.hpp"
 #include "botlab/slam/pose_history.hpp"
@@ -111,6 +112,7 @@ struct SlamOptions {
   ParticleFilterOptions filter;
   ScanMatchingOptions matching;
   MapGrowthOptions growth;
+  LoopClosureOptions loop;  // full SLAM's pose-graph back end (loop_closure.hpp)
   PoseHistoryOptions odometry;   // jump repair on by default
   PoseHistoryOptions reference{0.5, false};  // logged poses are taken as they are
   double map_period_s = 1.0;     // a map is due at most this often (robot clock)
@@ -137,6 +139,7 @@ struct SlamCounters {
   uint64_t scan_matches_used = 0;     // ... whose match was usable and moved the particles
   uint64_t scan_matches_degenerate = 0;  // ... constrained along one direction only
   uint64_t map_growths = 0;
+  uint64_t loop_closures = 0;         // closures that corrected the frame (map redrawn)
   uint64_t scans_beyond_map = 0;      // scans with hits outside a map that could grow no more
   // Ray timing kAuto: scans per RayTimingChoice (logged, spread, logged-irregular).
   uint64_t ray_timing[3] = {0, 0, 0};
@@ -156,6 +159,7 @@ struct ScanOutcome {
   bool map_due = false;        // a map should be published with this pose
   double update_time_ms = 0.0; // processing time of this scan (measurement, not an input)
   std::optional<ScanMatchResult> match;  // full SLAM: the scan match behind the proposal
+  bool loop_closed = false;    // full SLAM: a loop closed with this scan (the map was redrawn)
 };
 
 class SlamCore {
@@ -177,6 +181,8 @@ class SlamCore {
   // Localization only: the convergence test's state after the last filter update.
   const ConfidenceStatus& confidence() const { return confidence_.status(); }
   const SlamCounters& counters() const { return counters_; }
+  // Full SLAM's back end (nullopt in the other modes).
+  const std::optional<LoopClosingBackend>& backend() const { return backend_; }
   const PoseHistoryCounters& odometry_counters() const { return odometry_.counters(); }
   const PoseHistoryCounters& reference_counters() const { return reference_.counters(); }
   const SlamOptions& options() const { return options_; }
@@ -203,6 +209,7 @@ class SlamCore {
   ScanMatcher matcher_;
   LikelihoodField field_;
   ParticleFilter filter_;
+  std::optional<LoopClosingBackend> backend_;
   LocalizationConfidence confidence_;
   std::optional<PoseSampler> injector_;
   std::optional<FreeSpace> free_space_;  // localization only, with augmented MCL or a global start

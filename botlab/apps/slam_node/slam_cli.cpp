@@ -145,6 +145,10 @@ void add_slam_options(CLI::App& app, SlamProgramOptions& o) {
   app.add_option("--match-window-sigmas", s.matching.window_sigmas, "Search window in prior standard deviations")->capture_default_str()->group("Scan matching");
   app.add_option("--match-correlation-inflation", s.matching.matcher.correlation_inflation, "Match covariance x this (correlated rays)")->capture_default_str()->group("Scan matching");
   app.add_option("--match-min-inliers", s.matching.matcher.min_inlier_fraction, "A usable match needs this fraction of endpoints near walls")->capture_default_str()->group("Scan matching");
+  app.add_option("--loop-closure", s.loop.enabled, "Full SLAM: close loops in a pose graph (true/false)")->capture_default_str()->group("Scan matching");
+  app.add_option("--loop-min-path", s.loop.min_loop_path_m, "A loop spans at least this much path [m]")->capture_default_str()->group("Scan matching");
+  app.add_option("--loop-search-radius", s.loop.search_radius_m, "Loop candidates within this distance [m]")->capture_default_str()->group("Scan matching");
+  app.add_option("--loop-window", s.loop.window_xy_m, "Loop search window half-width [m]")->capture_default_str()->group("Scan matching");
   app.add_option("--map-growth", s.growth.enabled, "Grow the map when scans leave it (true/false)")->capture_default_str()->group("Mapping");
   app.add_option("--map-growth-margin", s.growth.margin_m, "Room added beyond a scan that left the map [m]")->capture_default_str()->group("Mapping");
   app.add_option("--first-ray-first", s.ray_timing.first_ray_first, "Spread timing: the first array element was measured first (true/false)")

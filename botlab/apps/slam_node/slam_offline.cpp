@@ -234,7 +234,30 @@ OfflineResult run_offline(const OfflineOptions& options, const SlamNodeOptions& 
     r["reference_poses"]["undecodable"] = n.reference_undecodable;
   }
   r["filter"] = {{"updates", c.filter_updates}, {"resamples", c.resamples}, {"injected", c.injected_particles},
-                 {"degenerate", c.degenerate_updates}, {"field_rebuilds", c.field_rebuilds}};
+                 {"degenerate", c.degenerate_updates}, {"field_rebuilds", c.field_rebuilds},
+                 {"field_tile_updates", c.field_tile_updates}};
+  r["scan_matching"] = {{"enabled", slam_options.matching.enabled}, {"matched", c.scan_matches},
+                        {"used", c.scan_matches_used}, {"degenerate", c.scan_matches_degenerate}};
+  if (const auto& backend = core.backend()) {
+    const slam::LoopClosureCounters& l = backend->counters();
+    r["loop_closure"] = {{"enabled", slam_options.loop.enabled}, {"nodes", l.nodes}, {"searches", l.searches},
+                         {"candidates_tried", l.candidates_tried}, {"closures", l.closures},
+                         {"optimizations", l.optimizations}};
+  }
+  r["map_growth"] = {{"growths", c.map_growths}, {"scans_beyond_map", c.scans_beyond_map},
+                     {"final_cells", {core.map().width(), core.map().height()}}};
+  {
+    const auto steady = core.steady_scan_period_us();
+    r["ray_timing"] = {{"mode", slam::ray_timing_mode_name(slam_options.ray_timing.mode)},
+                       {"steady_scan_period_s", steady ? nlohmann::json(us_to_seconds(*steady)) : nlohmann::json(nullptr)},
+                       {"median_scan_gap_s", us_to_seconds(core.median_scan_gap_us())},
+                       {"scans_logged", c.ray_timing[0]},
+                       {"scans_spread", c.ray_timing[1]},
+                       {"scans_logged_irregular", c.ray_timing[2]},
+                       {"why", steady ? "scans arrive at a steady sweep rate: logged ray times kept where they span the sweep, "
+                                        "otherwise spread over the steady period"
+                                      : "scans arrive irregularly or more than 1 s apart (no sweep period): logged ray times kept"}};
+  }
   if (confidence) r["localization_confidence"] = confidence->to_json();
   if (c.residual_rays > 0) {
     r["scan_to_map_residual"] = {{"rays", c.residual_rays},

@@ -318,6 +318,10 @@ TEST(ScanPeriodEstimator, SteadyRateGivesItsPeriodAndIrregularArrivalsNone) {
   for (double gap_s : {2.2, 0.8, 7.0, 1.4, 3.3, 2.0}) sparse.add_scan(t += seconds_to_us(gap_s));
   EXPECT_TRUE(sparse.decided());
   EXPECT_FALSE(sparse.steady_period_us());
+  // Scans 2.2 s apart at a steady rate are still a selection of scans: no sweep lasts that long.
+  ScanPeriodEstimator decimated;
+  for (int i = 0; i < 8; ++i) decimated.add_scan(i * 2'200'000);
+  EXPECT_FALSE(decimated.steady_period_us());
   ScanPeriodEstimator young;
   young.add_scan(0);
   young.add_scan(100'000);

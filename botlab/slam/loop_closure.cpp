@@ -1,0 +1,230 @@
+#include "botlab/slam/loop_closure.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include <Eigen/LU>
+
+namespace botlab::slam {
+
+void LoopClosureOptions::check() const {
+  auto require = [](bool ok, const char* what) {
+    if (!ok) throw std::invalid_argument(std::string("loop closure: ") + what);
+  };
+  auto positive = [](double v) { return v > 0.0 && std::isfinite(v); };
+  auto non_negative = [](double v) { return v >= 0.0 && std::isfinite(v); };
+  require(non_negative(node_distance_m) && non_negative(node_angle_rad), "node_distance_m and node_angle_rad must be >= 0");
+  require(positive(search_every_m), "search_every_m must be positive");
+  require(positive(min_loop_path_m) && positive(search_radius_m) && positive(submap_path_m),
+          "min_loop_path_m, search_radius_m and submap_path_m must be positive");
+  require(max_candidates >= 1, "max_candidates must be >= 1");
+  require(positive(window_xy_m) && positive(window_theta_rad), "the closure window must be positive");
+  require(min_inlier_fraction >= 0.0 && min_inlier_fraction <= 1.0, "min_inlier_fraction must be in [0, 1]");
+  require(positive(max_rms_distance_m) && positive(max_xy_std_m), "max_rms_distance_m and max_xy_std_m must be positive");
+  require(non_negative(min_correction_to_optimize_m), "min_correction_to_optimize_m must be >= 0");
+  require(non_negative(motion_xy_std_per_m) && non_negative(motion_theta_std_per_m) &&
+              non_negative(motion_theta_std_per_rad),
+          "motion_*_std_per_* must be >= 0");
+  graph.check();
+  matcher.check();
+}
+
+namespace {
+
+LoopClosureOptions checked(LoopClosureOptions o) {
+  o.check();
+  o.matcher.max_window_xy_m = std::max(o.matcher.max_window_xy_m, o.window_xy_m);
+  o.matcher.max_window_theta_rad = std::max(o.matcher.max_window_theta_rad, o.window_theta_rad);
+  o.matcher.min_inlier_fraction = o.min_inlier_fraction;
+  return o;
+}
+
+// The covariance of `motion` when no scan match measured it.
+Eigen::Matrix3d motion_covariance(const LoopClosureOptions& o, const Pose2& motion) {
+  const double trans = std::hypot(motion.x, motion.y), turn = std::abs(wrap_angle(motion.theta));
+  const double xy = 0.01 + o.motion_xy_std_per_m * trans;
+  const double theta = 0.005 + o.motion_theta_std_per_m * trans + o.motion_theta_std_per_rad * turn;
+  return Eigen::Vector3d(xy * xy, xy * xy, theta * theta).asDiagonal();
+}
+
+// A covariance given in the map frame, re-expressed in the frame of a node with heading theta.
+Eigen::Matrix3d in_frame(const Eigen::Matrix3d& covariance, double theta) {
+  Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
+  r(0, 0) = std::cos(theta);
+  r(0, 1) = std::sin(theta);
+  r(1, 0) = -std::sin(theta);
+  r(1, 1) = std::cos(theta);
+  return r * covariance * r.transpose();
+}
+
+Eigen::Matrix3d information_of(const Eigen::Matrix3d& covariance) {
+  Eigen::Matrix3d info = covariance.inverse();
+  return 0.5 * (info + info.transpose());
+}
+
+}  // namespace
+
+LoopClosingBackend::LoopClosingBackend(LoopClosureOptions options, OccupancyMapperOptions mapper,
+                                       SensorModelOptions sensor)
+    : options_(checked(options)),
+      mapper_options_(mapper),
+      sensor_options_(sensor),
+      closure_matcher_(options_.matcher),
+      graph_(options_.graph) {}
+
+LoopClosingBackend::Result LoopClosingBackend::add_scan(const Pose2& pose, const ProjectedScan& robot_rays,
+                                                       const std::vector<Point2>& endpoints,
+                                                       const std::optional<Eigen::Matrix3d>& match_covariance) {
+  Result result;
+  const std::size_t last = graph_.size();
+  // The front end's pose, in the graph's (possibly corrected) frame: the front end already
+  // applies every correction it was given, so its poses are in the optimised frame.
+  bool make_node = last == 0;
+  if (!make_node) {
+    const Pose2 motion = front_end_pose_.back().between(pose);
+    make_node = std::hypot(motion.x, motion.y) >= options_.node_distance_m ||
+                std::abs(wrap_angle(motion.theta)) >= options_.node_angle_rad;
+  }
+  if (!make_node) {
+    scans_.push_back({last - 1, front_end_pose_.back().between(pose), robot_rays});
+    return result;
+  }
+  const std::size_t node = graph_.add_node(pose);
+  ++counters_.nodes;
+  result.new_node = true;
+  first_scan_.push_back(scans_.size());
+  scans_.push_back({node, Pose2{}, robot_rays});
+  if (node == 0) {
+    path_m_.push_back(0.0);
+    front_end_pose_.push_back(pose);
+    return result;
+  }
+  const Pose2 motion = front_end_pose_.back().between(pose);
+  path_m_.push_back(path_m_.back() + std::hypot(motion.x, motion.y));
+  front_end_pose_.push_back(pose);
+  PoseGraphEdge sequential;
+  sequential.from = node - 1;
+  sequential.to = node;
+  sequential.measurement = graph_.pose(node - 1).between(pose);
+  // The front end's match fixes the new pose against the map to within its covariance; the
+  // relative motion's uncertainty is taken as that, in the previous node's frame.
+  const Eigen::Matrix3d covariance = match_covariance ? in_frame(*match_covariance, graph_.pose(node - 1).theta)
+                                                      : motion_covariance(options_, sequential.measurement);
+  sequential.information = information_of(covariance);
+  graph_.add_edge(sequential);
+
+  if (!options_.enabled || path_m_.back() - path_at_last_search_m_ < options_.search_every_m) return result;
+  path_at_last_search_m_ = path_m_.back();
+  ++counters_.searches;
+  const std::optional<PoseGraphEdge> closure = find_closure(node, endpoints);
+  if (!closure) return result;
+  graph_.add_edge(*closure);
+  ++counters_.closures;
+  result.closed_loop = true;
+  const Pose2 before = graph_.pose(node);
+  graph_.optimize();
+  ++counters_.optimizations;
+  result.correction = graph_.pose(node).compose(before.inverse());
+  // The front end continues from the corrected pose: later nodes chain from it.
+  front_end_pose_.back() = graph_.pose(node);
+  return result;
+}
+
+std::optional<PoseGraphEdge> LoopClosingBackend::find_closure(std::size_t newest, const std::vector<Point2>& endpoints) {
+  const Pose2& current = graph_.pose(newest);
+  std::vector<std::pair<double, std::size_t>> candidates;
+  for (std::size_t j = 0; j < newest; ++j) {
+    if (path_m_[newest] - path_m_[j] < options_.min_loop_path_m) break;  // path lengths only grow
+    const double d = distance(graph_.pose(j), current);
+    if (d <= options_.search_radius_m) candidates.emplace_back(d, j);
+  }
+  std::sort(candidates.begin(), candidates.end());
+  // One candidate per stretch of path: the nearest node of each submap-length stretch.
+  std::vector<std::size_t> chosen;
+  for (const auto& [d, j] : candidates) {
+    const bool near_chosen = std::any_of(chosen.begin(), chosen.end(), [&](std::size_t c) {
+      return std::abs(path_m_[c] - path_m_[j]) < options_.submap_path_m;
+    });
+    if (!near_chosen) chosen.push_back(j);
+    if (chosen.size() >= options_.max_candidates) break;
+  }
+  std::optional<PoseGraphEdge> best;
+  double best_score = -std::numeric_limits<double>::infinity();
+  for (std::size_t j : chosen) {
+    ++counters_.candidates_tried;
+    const OccupancyGrid map = local_map(j);
+    LikelihoodField field(sensor_options_);
+    field.rebuild(map);
+    const ScanMatchResult m =
+        closure_matcher_.match(field, endpoints, current, {options_.window_xy_m, options_.window_theta_rad});
+    const bool good = m.usable && !m.degenerate && m.rms_distance_m <= options_.max_rms_distance_m &&
+                      std::sqrt(std::max(m.covariance(0, 0), m.covariance(1, 1))) <= options_.max_xy_std_m;
+    if (!good || m.search_log_likelihood <= best_score) continue;
+    best_score = m.search_log_likelihood;
+    PoseGraphEdge e;
+    e.from = j;
+    e.to = newest;
+    e.measurement = graph_.pose(j).between(m.pose);
+    e.information = information_of(in_frame(m.covariance, graph_.pose(j).theta));
+    e.loop_closure = true;
+    best = e;
+  }
+  return best;
+}
+
+OccupancyGrid LoopClosingBackend::local_map(std::size_t centre) const {
+  // Scans of the nodes within submap_path_m of the centre node, at their optimised poses.
+  std::vector<ScanRay> rays;
+  Point2 lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()}, hi{-lo.x, -lo.y};
+  std::vector<std::vector<ScanRay>> per_scan;
+  for (std::size_t k = 0; k < graph_.size(); ++k) {
+    if (std::abs(path_m_[k] - path_m_[centre]) > options_.submap_path_m) continue;
+    const std::size_t end = k + 1 < first_scan_.size() ? first_scan_[k + 1] : scans_.size();
+    for (std::size_t s = first_scan_[k]; s < end; ++s) {
+      const ProjectedScan world = transform_scan(scans_[s].rays, graph_.pose(k).compose(scans_[s].relative));
+      for (const ScanRay& r : world.rays) {
+        for (const Point2& p : {r.origin, r.end}) {
+          lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
+          hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+        }
+      }
+      per_scan.push_back(world.rays);
+    }
+  }
+  const double cell = 0.05;
+  OccupancyGrid map(1, 1, cell, {std::floor(lo.x / cell) * cell, std::floor(lo.y / cell) * cell});
+  if (per_scan.empty()) return map;
+  map.grow_to_contain(lo, hi, 2.0 * cell, 20000);
+  OccupancyMapper mapper(mapper_options_);
+  for (const auto& scan : per_scan) mapper.update(map, scan);
+  return map;
+}
+
+void LoopClosingBackend::redraw(OccupancyGrid& map, int max_cells_per_side) const {
+  std::fill(map.mutable_cells().begin(), map.mutable_cells().end(), CellOdds{0});
+  OccupancyMapper mapper(mapper_options_);
+  for (const StoredScan& s : scans_) {
+    const ProjectedScan world = transform_scan(s.rays, graph_.pose(s.node).compose(s.relative));
+    Point2 lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()}, hi{-lo.x, -lo.y};
+    for (const ScanRay& r : world.rays) {
+      for (const Point2& p : {r.origin, r.end}) {
+        lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
+        hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+      }
+    }
+    if (!world.rays.empty()) map.grow_to_contain(lo, hi, 0.0, max_cells_per_side);
+    mapper.update(map, world.rays);
+  }
+}
+
+std::vector<Pose2> LoopClosingBackend::scan_poses() const {
+  std::vector<Pose2> poses;
+  poses.reserve(scans_.size());
+  for (const StoredScan& s : scans_) poses.push_back(graph_.pose(s.node).compose(s.relative));
+  return poses;
+}
+
+}  // namespace botlab::slam

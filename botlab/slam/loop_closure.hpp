@@ -1,0 +1,119 @@
+#pragma once
+// The pose-graph back end of full SLAM: it keeps every processed scan attached to a node of a
+// pose graph (pose_graph.hpp), finds loop closures by matching the newest node's scan against
+// the map drawn from an old stretch of the trajectory, optimises the graph when one is found and
+// redraws the map from the optimised nodes. The particle filter stays the front end (it gives
+// each scan's pose); the back end only corrects the frame it drifted in.
+//
+// Nodes: a scan becomes a node when the robot has moved node_distance_m or turned
+// node_angle_rad since the last node; other scans ride on the last node (their pose relative to
+// it is kept, so the redrawn map has every scan). Consecutive nodes are joined by the motion
+// between their front-end poses, with the scan match's covariance (or a motion-proportional one
+// when there was no usable match).
+// Loop closure (after each new node, every search_every_m of travel): candidates are older nodes
+// at least min_loop_path_m back along the path and within search_radius_m of the newest node's
+// pose; for the nearest few, the scans of the nodes within submap_path_m of the candidate along
+// the path are drawn into a local map (OccupancyMapper, the front end's rules), and the newest
+// scan is matched in it (scan_matcher.hpp: correlative search over a window of +-window_xy_m,
+// +-window_theta_rad, then refinement). A match is a closure only when it fits well
+// (inlier fraction, RMS distance), is not degenerate, and its covariance is small; it becomes an
+// edge with a robust loss. This is the scan-to-local-map closure of Karto / slam_toolbox and of
+// Hess et al. 2016 (matching against old submaps), with Olson's correlative search.
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+#include "botlab/common/occupancy_grid.hpp"
+#include "botlab/common/pose2.hpp"
+#include "botlab/slam/occupancy_mapper.hpp"
+#include "botlab/slam/pose_graph.hpp"
+#include "botlab/slam/scan_matcher.hpp"
+#include "botlab/slam/scan_projection.hpp"
+#include "botlab/slam/sensor_model.hpp"
+
+namespace botlab::slam {
+
+struct LoopClosureOptions {
+  bool enabled = true;
+  double node_distance_m = 0.3;
+  double node_angle_rad = 0.25;
+  double search_every_m = 1.0;
+  double min_loop_path_m = 10.0;   // a closure spans at least this much of the path
+  double search_radius_m = 4.0;    // candidates within this distance of the newest node
+  std::size_t max_candidates = 3;  // the nearest ones are tried
+  double submap_path_m = 6.0;      // the local map: nodes within this path length of the candidate
+  double window_xy_m = 1.5;
+  double window_theta_rad = 0.3;
+  double min_inlier_fraction = 0.7;
+  double max_rms_distance_m = 0.08;
+  double max_xy_std_m = 0.05;      // of the closure's covariance
+  double min_correction_to_optimize_m = 0.0;  // closures that move nothing still join the graph
+  // Sequential edges without a usable match: standard deviations per metre and radian of motion.
+  double motion_xy_std_per_m = 0.05;
+  double motion_theta_std_per_m = 0.05;
+  double motion_theta_std_per_rad = 0.05;
+  PoseGraphOptions graph;
+  ScanMatcherOptions matcher;   // for closures (its window limits are raised to the window above)
+
+  void check() const;  // throws std::invalid_argument naming the field
+};
+
+struct LoopClosureCounters {
+  std::size_t nodes = 0;
+  std::size_t searches = 0;
+  std::size_t candidates_tried = 0;
+  std::size_t closures = 0;
+  std::size_t optimizations = 0;
+  std::size_t map_redraws = 0;
+};
+
+class LoopClosingBackend {
+ public:
+  LoopClosingBackend(LoopClosureOptions options, OccupancyMapperOptions mapper, SensorModelOptions sensor);
+
+  // The outcome of one scan: after a closure, `correction` takes the front end's poses (the
+  // particles, the estimate) into the optimised frame: corrected = correction ∘ pose.
+  struct Result {
+    bool new_node = false;
+    bool closed_loop = false;
+    std::optional<Pose2> correction;
+  };
+  // Adds a processed scan: its front-end pose, its rays in the robot frame, its scored endpoints
+  // (robot frame) and the front end's scan match covariance, if it had one.
+  Result add_scan(const Pose2& pose, const ProjectedScan& robot_rays, const std::vector<Point2>& endpoints,
+                  const std::optional<Eigen::Matrix3d>& match_covariance);
+
+  // Every scan drawn into `map` (cleared first; grown as needed within max_cells_per_side) from
+  // the optimised node poses, with the front end's mapper rules.
+  void redraw(OccupancyGrid& map, int max_cells_per_side) const;
+
+  const PoseGraph& graph() const { return graph_; }
+  const LoopClosureCounters& counters() const { return counters_; }
+  const LoopClosureOptions& options() const { return options_; }
+  // The optimised pose of every scan, in input order.
+  std::vector<Pose2> scan_poses() const;
+
+ private:
+  struct StoredScan {
+    std::size_t node = 0;
+    Pose2 relative;  // the scan's pose in its node's frame
+    ProjectedScan rays;
+  };
+  std::optional<PoseGraphEdge> find_closure(std::size_t newest, const std::vector<Point2>& endpoints);
+  // The local map of the nodes within submap_path_m (path length) of `centre`.
+  OccupancyGrid local_map(std::size_t centre) const;
+
+  LoopClosureOptions options_;
+  OccupancyMapperOptions mapper_options_;
+  SensorModelOptions sensor_options_;
+  ScanMatcher closure_matcher_;
+  PoseGraph graph_;
+  std::vector<double> path_m_;            // per node: path length from the first node
+  std::vector<std::size_t> first_scan_;   // per node: index of its first scan in scans_
+  std::vector<Pose2> front_end_pose_;     // per node: the front end's pose when it was added
+  std::vector<StoredScan> scans_;
+  double path_at_last_search_m_ = 0.0;
+  LoopClosureCounters counters_;
+};
+
+}  // namespace botlab::slam
