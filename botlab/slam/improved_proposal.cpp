@@ -65,6 +65,8 @@ ScanMatchedProposal::ScanMatchedProposal(const PoseGaussian& prior, const Pose2&
   const Eigen::Vector3d shift = proposal_.covariance * match_information * offset(match_pose, prior.mean);
   proposal_.mean = shifted(prior.mean, shift);
   map_ = cholesky_factor(proposal_.covariance, "proposal") * prior_factor.inverse();
+  const Eigen::Vector3d innovation = offset(match_pose, prior.mean);
+  match_mahalanobis2_ = innovation.dot((prior.covariance + match_covariance).inverse() * innovation);
 }
 
 Pose2 ScanMatchedProposal::move(const Pose2& predicted) const {

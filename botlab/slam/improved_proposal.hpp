@@ -46,6 +46,9 @@ class ScanMatchedProposal {
   const PoseGaussian& proposal() const { return proposal_; }
   // The particle pose x moved into the proposal (see the header).
   Pose2 move(const Pose2& predicted) const;
+  // The squared Mahalanobis distance between the match and the prior mean under the sum of
+  // their covariances (how surprising the match is).
+  double match_mahalanobis2() const { return match_mahalanobis2_; }
   // log prior(x') - log proposal(x') for a moved pose x'.
   double log_weight_correction(const Pose2& moved) const;
 
@@ -55,6 +58,7 @@ class ScanMatchedProposal {
   Eigen::Matrix3d prior_information_;
   Eigen::Matrix3d proposal_information_;
   Eigen::Matrix3d map_;  // L_q L_p^-1
+  double match_mahalanobis2_ = 0.0;
 };
 
 }  // namespace botlab::slam

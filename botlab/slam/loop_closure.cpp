@@ -24,7 +24,7 @@ void LoopClosureOptions::check() const {
   require(positive(window_xy_m) && positive(window_theta_rad), "the closure window must be positive");
   require(min_inlier_fraction >= 0.0 && min_inlier_fraction <= 1.0, "min_inlier_fraction must be in [0, 1]");
   require(positive(max_rms_distance_m) && positive(max_xy_std_m), "max_rms_distance_m and max_xy_std_m must be positive");
-  require(non_negative(min_correction_to_optimize_m), "min_correction_to_optimize_m must be >= 0");
+  require(non_negative(redraw_min_shift_m), "redraw_min_shift_m must be >= 0");
   require(non_negative(motion_xy_std_per_m) && non_negative(motion_theta_std_per_m) &&
               non_negative(motion_theta_std_per_rad),
           "motion_*_std_per_* must be >= 0");
@@ -125,7 +125,11 @@ LoopClosingBackend::Result LoopClosingBackend::add_scan(const Pose2& pose, const
   ++counters_.closures;
   result.closed_loop = true;
   const Pose2 before = graph_.pose(node);
+  const std::vector<Pose2> poses_before = graph_.poses();
   graph_.optimize();
+  for (std::size_t k = 0; k < poses_before.size(); ++k) {
+    result.max_node_shift_m = std::max(result.max_node_shift_m, distance(poses_before[k], graph_.pose(k)));
+  }
   ++counters_.optimizations;
   result.correction = graph_.pose(node).compose(before.inverse());
   // The front end continues from the corrected pose: later nodes chain from it.

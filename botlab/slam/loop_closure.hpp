@@ -47,7 +47,10 @@ struct LoopClosureOptions {
   double min_inlier_fraction = 0.7;
   double max_rms_distance_m = 0.08;
   double max_xy_std_m = 0.05;      // of the closure's covariance
-  double min_correction_to_optimize_m = 0.0;  // closures that move nothing still join the graph
+  // The map is redrawn after a closure only when the optimisation moved some node by at least
+  // this much [m]: smaller corrections leave the map within a cell of the graph, and a redraw
+  // costs the whole trajectory's scans.
+  double redraw_min_shift_m = 0.05;
   // Sequential edges without a usable match: standard deviations per metre and radian of motion.
   double motion_xy_std_per_m = 0.05;
   double motion_theta_std_per_m = 0.05;
@@ -77,6 +80,7 @@ class LoopClosingBackend {
     bool new_node = false;
     bool closed_loop = false;
     std::optional<Pose2> correction;
+    double max_node_shift_m = 0.0;  // the largest move of any node in the optimisation
   };
   // Adds a processed scan: its front-end pose, its rays in the robot frame, its scored endpoints
   // (robot frame) and the front end's scan match covariance, if it had one.

@@ -47,6 +47,7 @@ void SlamOptions::check() const {
   matching.check();
   growth.check();
   loop.check();
+  auto_max_range.check();
   odometry.check();
   reference.check();
 }
@@ -60,8 +61,16 @@ void ScanMatchingOptions::check() const {
       !std::isfinite(prior_min_theta_std_rad)) {
     throw std::invalid_argument("slam: matching prior floors must be positive");
   }
+  if (!(max_mahalanobis2 > 0.0)) throw std::invalid_argument("slam: matching max_mahalanobis2 must be positive");
   for (double v : {prior_xy_std_per_m, prior_theta_std_per_m, prior_theta_std_per_rad}) {
     if (!(v >= 0.0) || !std::isfinite(v)) throw std::invalid_argument("slam: matching prior_*_std_per_* must be >= 0");
+  }
+}
+
+void AutoMaxRangeOptions::check() const {
+  if (!(quantile > 0.0 && quantile <= 1.0) || !(factor > 0.0) || !std::isfinite(factor) || !(min_m > 0.0) ||
+      !(max_m >= min_m) || !std::isfinite(max_m)) {
+    throw std::invalid_argument("slam: auto max range needs 0 < quantile <= 1, factor > 0, 0 < min_m <= max_m");
   }
 }
 
@@ -95,7 +104,8 @@ SlamCore::SlamCore(SlamOptions options, std::optional<OccupancyGrid> prior_map)
       filter_(options_.filter, options_.seed),
       confidence_(options_.confidence),
       odometry_(options_.odometry),
-      reference_(options_.reference) {
+      reference_(options_.reference),
+      scan_filter_(options_.scan) {
   if (options_.mode == SlamMode::kLocalizationOnly) {
     if (!prior_map) throw std::invalid_argument("slam: localization only needs a map");
     map_ = std::move(*prior_map);
@@ -160,6 +170,10 @@ std::optional<ScanMatchedProposal> SlamCore::propose(const std::vector<Point2>& 
   if (!outcome.match->usable) return std::nullopt;
   counters_.scan_matches_degenerate += outcome.match->degenerate;
   ScanMatchedProposal proposal(prior, outcome.match->pose, outcome.match->covariance);
+  if (proposal.match_mahalanobis2() > o.max_mahalanobis2) {
+    ++counters_.scan_matches_rejected;
+    return std::nullopt;
+  }
   filter_.move_particles([&](const Pose2& p) { return proposal.move(p); });
   ++counters_.scan_matches_used;
   return proposal;
@@ -219,8 +233,29 @@ std::vector<ScanOutcome> SlamCore::add_scan(LidarScan scan) {
   return drain(false);
 }
 
+void SlamCore::choose_max_range() {
+  if (max_range_chosen_) return;
+  max_range_chosen_ = true;
+  const AutoMaxRangeOptions& a = options_.auto_max_range;
+  if (!a.enabled) return;
+  std::vector<float> ranges;
+  for (const WaitingScan& w : waiting_) {
+    for (float r : w.scan.ranges_m) {
+      if (std::isfinite(r) && r >= options_.scan.min_range_m) ranges.push_back(r);
+    }
+  }
+  double chosen = a.min_m;
+  if (!ranges.empty()) {
+    const auto k = std::min(ranges.size() - 1, static_cast<std::size_t>(a.quantile * static_cast<double>(ranges.size())));
+    std::nth_element(ranges.begin(), ranges.begin() + static_cast<std::ptrdiff_t>(k), ranges.end());
+    chosen = std::clamp(a.factor * ranges[k], a.min_m, a.max_m);
+  }
+  scan_filter_.max_range_m = std::max(chosen, scan_filter_.min_range_m + 0.01);
+}
+
 void SlamCore::finalize_ray_times(bool at_end) {
   using Mode = RayTimingOptions::Mode;
+  if (!waiting_.empty() && (scan_period_.decided() || at_end)) choose_max_range();
   for (WaitingScan& w : waiting_) {
     if (w.times_final) continue;
     switch (options_.ray_timing.mode) {
@@ -289,7 +324,8 @@ ScanOutcome SlamCore::process(LidarScan& scan) {
   const Pose2 source_pose = *source.at(scan.utime);
   const Pose2 to_scan_frame = source_pose.inverse();
   // Rays in the robot frame at the scan's utime, each from where the robot was at its own time.
-  const ProjectedScan robot_rays = project_scan(scan, options_.scan, [&](TimestampUs t) {
+  if (!max_range_chosen_) choose_max_range();
+  const ProjectedScan robot_rays = project_scan(scan, scan_filter_, [&](TimestampUs t) {
     const std::optional<Pose2> p = source.at(t);
     return to_scan_frame.compose(p ? *p : source_pose).compose(options_.lidar_pose);
   });
@@ -360,11 +396,14 @@ ScanOutcome SlamCore::process(LidarScan& scan) {
       // (this scan included).
       filter_.transform_particles(*r.correction);
       estimate = r.correction->compose(estimate).wrapped();
-      backend_->redraw(map_, options_.growth.max_cells_per_side);
-      field_.rebuild(map_);
-      ++counters_.field_rebuilds;
       ++counters_.loop_closures;
-      loop_closed = true;
+      if (r.max_node_shift_m >= options_.loop.redraw_min_shift_m) {
+        backend_->redraw(map_, options_.growth.max_cells_per_side);
+        field_.rebuild(map_);
+        ++counters_.field_rebuilds;
+        ++counters_.map_redraws;
+        loop_closed = true;
+      }
     }
   }
   if (!loop_closed && (options_.mode == SlamMode::kFullSlam || options_.mode == SlamMode::kMappingOnly)) {

@@ -71,6 +71,11 @@ struct ScanMatchingOptions {
   double prior_xy_std_per_m = 0.05;
   double prior_theta_std_per_m = 0.05;     // [rad/m]
   double prior_theta_std_per_rad = 0.05;
+  // A match farther from the prior than this squared Mahalanobis distance under the sum of both
+  // covariances (3 degrees of freedom: 16.3 is the 99.9 % point) is an outlier, a scan matched in
+  // the wrong place; the particles then keep the motion model's proposal (as GMapping falls back
+  // when its matcher fails).
+  double max_mahalanobis2 = 16.3;
 
   void check() const;  // throws std::invalid_argument naming the field
 };
@@ -84,6 +89,22 @@ struct MapGrowthOptions {
   double min_outside_fraction = 0.02;
   double margin_m = 5.0;
   int max_cells_per_side = 20000;
+
+  void check() const;
+};
+
+// The longest range used as a hit, read from the lidar's own data: `quantile` of the valid
+// ranges of the first scans (those that wait for the ray timing's decision) times `factor`,
+// clamped to [min_m, max_m]. A 10 m course arena's lidar never reads much past 3 m (the 2017
+// logs' 99th percentile: 2.0-3.0 m), so its rays keep BotLab's 5 m; a building's lidar reads
+// tens of metres down corridors (aces 26 m, csail 14 m) and gets up to 20 m, beyond which a
+// 5 cm grid's angular resolution, and a cheap lidar's accuracy, are spent.
+struct AutoMaxRangeOptions {
+  bool enabled = true;
+  double quantile = 0.99;
+  double factor = 1.5;
+  double min_m = 5.0;
+  double max_m = 20.0;
 
   void check() const;
 };
@@ -105,6 +126,7 @@ struct SlamOptions {
   // The lidar's pose in the robot (odometry) frame: rays start from robot pose ∘ lidar_pose.
   Pose2 lidar_pose;
   ScanFilterOptions scan;
+  AutoMaxRangeOptions auto_max_range;  // when enabled, replaces scan.max_range_m (see above)
   RayTimingOptions ray_timing;
   OccupancyMapperOptions mapper;
   ActionModelOptions action;
@@ -138,8 +160,10 @@ struct SlamCounters {
   uint64_t scan_matches = 0;          // scans matched for the proposal
   uint64_t scan_matches_used = 0;     // ... whose match was usable and moved the particles
   uint64_t scan_matches_degenerate = 0;  // ... constrained along one direction only
+  uint64_t scan_matches_rejected = 0;    // usable matches too far from the prior (outliers)
   uint64_t map_growths = 0;
-  uint64_t loop_closures = 0;         // closures that corrected the frame (map redrawn)
+  uint64_t loop_closures = 0;         // closures that corrected the frame
+  uint64_t map_redraws = 0;           // ... and moved some node enough for the map to be redrawn
   uint64_t scans_beyond_map = 0;      // scans with hits outside a map that could grow no more
   // Ray timing kAuto: scans per RayTimingChoice (logged, spread, logged-irregular).
   uint64_t ray_timing[3] = {0, 0, 0};
@@ -189,6 +213,9 @@ class SlamCore {
   // The lidar's steady sweep period as the scans' arrivals show it (nullopt: irregular or unknown).
   std::optional<TimestampUs> steady_scan_period_us() const { return scan_period_.steady_period_us(); }
   TimestampUs median_scan_gap_us() const { return scan_period_.median_gap_us(); }
+  // The max range in use [m] (auto: once chosen) and whether it was chosen from the data.
+  double max_range_m() const { return scan_filter_.max_range_m; }
+  bool max_range_from_data() const { return max_range_chosen_ && options_.auto_max_range.enabled; }
 
  private:
   const PoseHistory& pose_source() const;
@@ -223,6 +250,10 @@ class SlamCore {
   };
   // Assigns the ray times of the waiting scans that can be decided now (RayTimingOptions).
   void finalize_ray_times(bool at_end);
+  // Auto max range: chosen once, from the scans waiting when it is first called.
+  void choose_max_range();
+  ScanFilterOptions scan_filter_;  // options_.scan with the max range in use
+  bool max_range_chosen_ = false;
   ScanPeriodEstimator scan_period_;
   std::deque<WaitingScan> waiting_;
   std::optional<TimestampUs> last_scan_utime_;   // newest scan received

@@ -123,7 +123,22 @@ void add_slam_options(CLI::App& app, SlamProgramOptions& o) {
                  "Endpoint rule, auto margin: at most this fraction of a cell")
       ->check(CLI::Range(0.0, 1.0))->capture_default_str()->group("Mapping");
   app.add_option("--min-range", s.scan.min_range_m, "Shorter rays are dropped [m]")->capture_default_str()->group("Mapping");
-  app.add_option("--max-range", s.scan.max_range_m, "Longer rays are not hits [m]")->capture_default_str()->group("Mapping");
+  app.add_option_function<std::string>(
+         "--max-range",
+         [&s](const std::string& v) {
+           if (v == "auto") {
+             s.auto_max_range.enabled = true;
+             return;
+           }
+           try {
+             s.scan.max_range_m = std::stod(v);
+           } catch (const std::exception&) {
+             throw CLI::ValidationError("--max-range", "expected 'auto' or metres, got '" + v + "'");
+           }
+           s.auto_max_range.enabled = false;
+         },
+         "Longer rays are not hits [m], or auto: 1.5 x the first scans' 99th-percentile range, in [5, 20] m")
+      ->default_str("auto")->group("Mapping");
   app.add_option("--clear-beyond-max-range", s.scan.clear_beyond_max_range, "Rays beyond max range clear free space up to it (true/false)")->capture_default_str()->group("Mapping");
   app.add_option("--map-width", s.map.width_cells, "New map width [cells]")->capture_default_str()->group("Mapping");
   app.add_option("--map-height", s.map.height_cells, "New map height [cells]")->capture_default_str()->group("Mapping");

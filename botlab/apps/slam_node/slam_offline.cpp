@@ -237,12 +237,13 @@ OfflineResult run_offline(const OfflineOptions& options, const SlamNodeOptions& 
                  {"degenerate", c.degenerate_updates}, {"field_rebuilds", c.field_rebuilds},
                  {"field_tile_updates", c.field_tile_updates}};
   r["scan_matching"] = {{"enabled", slam_options.matching.enabled}, {"matched", c.scan_matches},
-                        {"used", c.scan_matches_used}, {"degenerate", c.scan_matches_degenerate}};
+                        {"used", c.scan_matches_used}, {"degenerate", c.scan_matches_degenerate},
+                        {"rejected_outliers", c.scan_matches_rejected}};
   if (const auto& backend = core.backend()) {
     const slam::LoopClosureCounters& l = backend->counters();
     r["loop_closure"] = {{"enabled", slam_options.loop.enabled}, {"nodes", l.nodes}, {"searches", l.searches},
                          {"candidates_tried", l.candidates_tried}, {"closures", l.closures},
-                         {"optimizations", l.optimizations}};
+                         {"optimizations", l.optimizations}, {"map_redraws", c.map_redraws}};
   }
   r["map_growth"] = {{"growths", c.map_growths}, {"scans_beyond_map", c.scans_beyond_map},
                      {"final_cells", {core.map().width(), core.map().height()}}};
