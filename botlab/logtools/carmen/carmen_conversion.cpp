@@ -239,6 +239,8 @@ ConvertedLog convert_carmen_log(const CarmenLog& log, const CarmenImportOptions&
     s.rays += n;
     s.scans_without_returns += !any_return;
     out.scans.push_back(std::move(scan));
+    s.laser_pose_is_robot_pose += r.laser_pose.x == r.robot_pose.x && r.laser_pose.y == r.robot_pose.y &&
+                                  r.laser_pose.theta == r.robot_pose.theta;
     const Pose2 offset = r.robot_pose.between(r.laser_pose);
     offset_x.push_back(offset.x);
     offset_y.push_back(offset.y);

@@ -106,6 +106,7 @@ struct ImportSummary {
   uint64_t scans_without_returns = 0;
 
   std::string pose_reference;    // "laser" or "robot"
+  uint64_t laser_pose_is_robot_pose = 0;  // scans whose laser and robot pose fields are equal
   double laser_offset_max_m = 0.0;    // max |position of laser pose in robot pose's frame|
   double laser_offset_max_rad = 0.0;  // max |heading difference|
   Pose2 laser_offset_median;          // per component, robot frame

@@ -142,6 +142,7 @@ nlohmann::json to_json(const CarmenImportResult& r) {
       {"zero_rays", s.zero_rays},
       {"scans_without_returns", s.scans_without_returns},
       {"pose_reference", s.pose_reference},
+      {"laser_pose_is_robot_pose", s.laser_pose_is_robot_pose},
       {"laser_offset", {{"max_m", s.laser_offset_max_m}, {"max_rad", s.laser_offset_max_rad}, {"median", pose_json(s.laser_offset_median)}}},
       {"odometry_source", s.odometry_source},
       {"odometry_reason", s.odometry_reason},
@@ -196,8 +197,9 @@ std::string format_import_summary(const CarmenImportResult& r) {
     out << ", seed " << s.seed;
   }
   out << "\n";
-  out << "  poses:      of the " << s.pose_reference << "; laser pose vs robot pose: max " << fixed(s.laser_offset_max_m, 4)
-      << " m, " << fixed(s.laser_offset_max_rad, 4) << " rad";
+  out << "  poses:      of the " << s.pose_reference << "; laser pose = robot pose in " << s.laser_pose_is_robot_pose
+      << " of " << s.scans << " scans, apart by at most " << fixed(s.laser_offset_max_m, 4) << " m, "
+      << fixed(s.laser_offset_max_rad, 4) << " rad";
   if (s.pose_reference == "robot" && (s.laser_offset_max_m > 0 || s.laser_offset_max_rad > 0)) {
     out << " (slam --lidar-pose " << s.laser_offset_median.x << " " << s.laser_offset_median.y << " "
         << s.laser_offset_median.theta << ")";

@@ -154,6 +154,7 @@ TEST(RadishImportFacts, AcesNoReturnIsItsFiftyMetreSaturationAndMaxScansCuts) {
   EXPECT_DOUBLE_EQ(json["no_return_threshold_m"].get<double>(), 50.0);
   EXPECT_LT(json["laser_offset"]["max_m"].get<double>(), 1e-9);  // laser pose = robot pose
   EXPECT_LT(json["laser_offset"]["max_rad"].get<double>(), 1e-12);
+  EXPECT_EQ(json["laser_pose_is_robot_pose"], 100);
   EXPECT_EQ(json["events_by_channel"]["LIDAR"], 100);
 }
 
