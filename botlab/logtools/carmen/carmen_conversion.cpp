@@ -17,6 +17,7 @@ constexpr uint64_t kMinSaturationReadings = 10;
 constexpr double kSaturationGapM = 1.0;
 constexpr uint64_t kSaturationDominance = 10;
 constexpr double kLoggedOdometryIncreasingFraction = 0.99;
+constexpr std::size_t kMaxProblemMessages = 10000;  // a garbage file must not flood the summary
 
 const PrintedTime& clock_of(const LineTimes& t, CarmenImportOptions::Clock clock) {
   return clock == CarmenImportOptions::Clock::kIpc ? t.ipc : t.logger;
@@ -130,7 +131,10 @@ ConvertedLog convert_carmen_log(const CarmenLog& log, const CarmenImportOptions&
   s.not_converted = log.not_converted;
   s.skipped_by_reason = log.skipped_lines_by_reason();
   s.problem_count = log.problems.size();
-  for (const auto& p : log.problems) s.problems.push_back(log.where(p.line) + ": " + p.message);
+  for (const auto& p : log.problems) {
+    if (s.problems.size() >= kMaxProblemMessages) break;
+    s.problems.push_back(log.where(p.line) + ": " + p.message);
+  }
   if (options.strict && !log.problems.empty()) {
     throw InputError(log.file, log.problems.front().line,
                      log.problems.front().message + " (--strict: " + std::to_string(log.problems.size()) +

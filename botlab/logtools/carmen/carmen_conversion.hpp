@@ -89,8 +89,8 @@ struct ImportSummary {
   uint64_t blank_lines = 0;
   std::map<std::string, uint64_t> not_converted;    // message type -> lines
   std::map<std::string, uint64_t> skipped_by_reason;
-  std::vector<std::string> problems;  // "FILE:LINE: ..." in file order
-  uint64_t problem_count = 0;
+  std::vector<std::string> problems;  // "FILE:LINE: ..." in file order, the first 10000
+  uint64_t problem_count = 0;         // all of them
 
   std::string laser_message;  // "FLASER" or "ROBOTLASER1"
   uint64_t scans_in_file = 0;
