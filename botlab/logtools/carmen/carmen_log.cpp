@@ -255,7 +255,9 @@ void CarmenParser::parse_line(std::string_view line, int line_number, bool unter
     }
     if (f.ok()) log_.true_poses.push_back(r);
   } else {
-    ++log_.not_converted[std::string(type.substr(0, 40))];
+    // Counted by name; past 100 names (a binary or garbled file) the rest as "(other)".
+    const std::string name(type.substr(0, 40));
+    ++log_.not_converted[log_.not_converted.size() < 100 || log_.not_converted.count(name) ? name : "(other)"];
     const std::size_t n = tokens.size();
     double ipc = 0.0, logger = 0.0;
     // PARAM name value [ts] host logger_ts: older logs leave out the ts, so its value would be
