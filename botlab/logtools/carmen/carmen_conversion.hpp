@@ -89,8 +89,8 @@ struct ImportSummary {
   uint64_t blank_lines = 0;
   std::map<std::string, uint64_t> not_converted;    // message type -> lines
   std::map<std::string, uint64_t> skipped_by_reason;
-  std::vector<std::string> problems;  // "FILE:LINE: ..." in file order
-  uint64_t problem_count = 0;
+  std::vector<std::string> problems;  // "FILE:LINE: ..." in file order, the first 10000
+  uint64_t problem_count = 0;         // all of them
 
   std::string laser_message;  // "FLASER" or "ROBOTLASER1"
   uint64_t scans_in_file = 0;
@@ -106,6 +106,7 @@ struct ImportSummary {
   uint64_t scans_without_returns = 0;
 
   std::string pose_reference;    // "laser" or "robot"
+  uint64_t laser_pose_is_robot_pose = 0;  // scans whose laser and robot pose fields are equal
   double laser_offset_max_m = 0.0;    // max |position of laser pose in robot pose's frame|
   double laser_offset_max_rad = 0.0;  // max |heading difference|
   Pose2 laser_offset_median;          // per component, robot frame
