@@ -6,6 +6,8 @@
 include(${CMAKE_CURRENT_LIST_DIR}/codec.cmake)
 
 add_library(mbot_fw_app STATIC
+  src/bhi160b.c
+  src/bhi160b_protocol.c
   src/calib_record.c
   src/calib_store.c
   src/calib_sweep.c

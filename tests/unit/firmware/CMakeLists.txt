@@ -14,3 +14,7 @@ botlab_add_gtest(fw_kinematics_test SOURCES kinematics_test.cpp
                  LIBS mbot_core LABELS "unit;firmware")
 botlab_add_gtest(fw_watchdog_test SOURCES watchdog_test.cpp
                  LIBS mbot_core LABELS "unit;firmware")
+# The BHI160B host interface (mbot_firmware/app: patch header, upload, FIFO parsing) against a
+# fake chip.
+botlab_add_gtest(fw_bhi160b_test SOURCES bhi160b_test.cpp
+                 LIBS mbot_fw_app LABELS "unit;firmware")
