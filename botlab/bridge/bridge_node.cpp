@@ -74,6 +74,8 @@ lcmtypes::mbot_firmware_status_t to_lcm(const mbot_msg_status_t& m) {
   out.calib_source = static_cast<int8_t>(m.calib_source);
   out.calib_valid = m.calib_valid;
   out.time_synced = m.time_synced;
+  out.imu_kind = static_cast<int8_t>(m.imu_kind);
+  out.imu_load = static_cast<int8_t>(m.imu_load);
   return out;
 }
 

@@ -318,7 +318,9 @@ void mbot_fw_note_loop_cycles(mbot_firmware_t *fw, uint32_t cycles) {
 }
 
 mbot_led_code_t mbot_fw_led_code(const mbot_firmware_t *fw) {
-  return mbot_led_select(!fw->info.imu_present, fw->calib_status == MBOT_CALIB_NO_DEVICE,
+  const bool imu_found = fw->info.imu_kind != MBOT_IMU_KIND_NONE;
+  return mbot_led_select(!imu_found, imu_found && !fw->info.imu_present,
+                         fw->calib_status == MBOT_CALIB_NO_DEVICE,
                          !fw->calib_valid, sweep_running(fw));
 }
 
@@ -348,5 +350,7 @@ mbot_msg_status_t mbot_fw_status(const mbot_firmware_t *fw, uint64_t now_us) {
   m.calib_source = calib_source(fw);
   m.calib_valid = fw->calib_valid;
   m.time_synced = fw->time_synced;
+  m.imu_kind = fw->info.imu_kind;
+  m.imu_load = fw->info.imu_load;
   return m;
 }

@@ -1,8 +1,9 @@
 #include "mbot_app/led_pattern.h"
 
-mbot_led_code_t mbot_led_select(bool imu_missing, bool fram_missing, bool calib_invalid,
-                                bool calibrating) {
+mbot_led_code_t mbot_led_select(bool imu_missing, bool imu_not_loaded, bool fram_missing,
+                                bool calib_invalid, bool calibrating) {
   if (imu_missing) return MBOT_LED_IMU_MISSING;
+  if (imu_not_loaded) return MBOT_LED_IMU_NOT_LOADED;
   if (fram_missing) return MBOT_LED_FRAM_MISSING;
   if (calib_invalid) return MBOT_LED_CALIB_INVALID;
   if (calibrating) return MBOT_LED_CALIBRATING;
@@ -15,6 +16,7 @@ uint32_t mbot_led_blinks(mbot_led_code_t code) {
     case MBOT_LED_CALIB_INVALID: return 2u;
     case MBOT_LED_IMU_MISSING: return 3u;
     case MBOT_LED_FRAM_MISSING: return 4u;
+    case MBOT_LED_IMU_NOT_LOADED: return 6u;
     case MBOT_LED_CALIBRATING: return 0u;
   }
   return 1u;

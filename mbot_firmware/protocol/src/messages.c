@@ -431,7 +431,10 @@ mbot_proto_status_t mbot_msg_calib_write_decode(const uint8_t *buf, size_t len,
 
 size_t mbot_msg_status_encode(const mbot_msg_status_t *msg, uint8_t *buf, size_t cap) {
   if (!encode_args(msg, buf, cap, MBOT_MSG_STATUS_BYTES)) return 0;
-  if (!calib_source_valid(msg->calib_source)) return 0;
+  if (!calib_source_valid(msg->calib_source) || msg->imu_kind > MBOT_IMU_KIND_BHI160B ||
+      msg->imu_load > MBOT_IMU_LOAD_MAX) {
+    return 0;
+  }
   uint8_t *p = put_i64(buf, msg->utime_us);
   p = put_u64(p, msg->uptime_us);
   p = put_u32(p, msg->loop_period_us);
@@ -453,7 +456,9 @@ size_t mbot_msg_status_encode(const mbot_msg_status_t *msg, uint8_t *buf, size_t
   p = put_u8(p, msg->protocol_version);
   p = put_u8(p, msg->calib_source);
   p = put_bool(p, msg->calib_valid);
-  put_bool(p, msg->time_synced);
+  p = put_bool(p, msg->time_synced);
+  p = put_u8(p, msg->imu_kind);
+  put_u8(p, msg->imu_load);
   return MBOT_MSG_STATUS_BYTES;
 }
 
@@ -486,7 +491,12 @@ mbot_proto_status_t mbot_msg_status_decode(const uint8_t *buf, size_t len,
   m.calib_source = get_u8(&p);
   m.calib_valid = get_bool(&p, &ok);
   m.time_synced = get_bool(&p, &ok);
-  if (!ok || !calib_source_valid(m.calib_source)) return MBOT_PROTO_ERR_RANGE;
+  m.imu_kind = get_u8(&p);
+  m.imu_load = get_u8(&p);
+  if (!ok || !calib_source_valid(m.calib_source) || m.imu_kind > MBOT_IMU_KIND_BHI160B ||
+      m.imu_load > MBOT_IMU_LOAD_MAX) {
+    return MBOT_PROTO_ERR_RANGE;
+  }
   *msg = m;
   return MBOT_PROTO_OK;
 }

@@ -59,8 +59,10 @@ class FirmwareTest : public ::testing::Test {
     board().right.enc = config.right_encoder;
   }
 
-  void boot(bool imu = true) {
-    const mbot_fw_boot_info_t info = {kPeriodUs, kCpuHz, imu};
+  void boot(bool imu = true, uint8_t kind = MBOT_IMU_KIND_ICM20948,
+            uint8_t load = MBOT_IMU_LOAD_OK) {
+    if (!imu && kind == MBOT_IMU_KIND_ICM20948) kind = MBOT_IMU_KIND_NONE;
+    const mbot_fw_boot_info_t info = {kPeriodUs, kCpuHz, imu, kind, load};
     ASSERT_TRUE(mbot_fw_boot(&fw_, &info, now_us_));
   }
   void send(const std::vector<uint8_t>& bytes) {
@@ -299,6 +301,22 @@ TEST_F(FirmwareTest, WithoutAnImuOdometryStillRunsAndNoImuMessagesAreSent) {
   run_for(50000u);
   EXPECT_TRUE(of_topic(take_frames(), MBOT_TOPIC_IMU).empty());
   EXPECT_EQ(mbot_fw_led_code(&fw_), MBOT_LED_IMU_MISSING);
+  EXPECT_EQ(fw_.imu_errors, 0u);
+  const mbot_msg_status_t s = mbot_fw_status(&fw_, now_us_);
+  EXPECT_EQ(s.imu_kind, MBOT_IMU_KIND_NONE);
+}
+
+TEST_F(FirmwareTest, ABhi160bWithoutItsPatchIsReportedNotLoadedAndOdometryRuns) {
+  boot(false, MBOT_IMU_KIND_BHI160B, 5);  // upload CRC mismatch
+  take_frames();
+  run_for(50000u);
+  const auto frames = take_frames();
+  EXPECT_TRUE(of_topic(frames, MBOT_TOPIC_IMU).empty());
+  EXPECT_EQ(of_topic(frames, MBOT_TOPIC_ODOMETRY).size(), 5u);
+  EXPECT_EQ(mbot_fw_led_code(&fw_), MBOT_LED_IMU_NOT_LOADED);
+  const mbot_msg_status_t s = mbot_fw_status(&fw_, now_us_);
+  EXPECT_EQ(s.imu_kind, MBOT_IMU_KIND_BHI160B);
+  EXPECT_EQ(s.imu_load, 5u);
   EXPECT_EQ(fw_.imu_errors, 0u);
 }
 

@@ -62,15 +62,17 @@ TEST(LedPattern, EachCodeBlinksItsNumberOfTimesPerPeriod) {
   EXPECT_EQ(pulses_in_period(MBOT_LED_CALIB_INVALID), 2);
   EXPECT_EQ(pulses_in_period(MBOT_LED_IMU_MISSING), 3);
   EXPECT_EQ(pulses_in_period(MBOT_LED_FRAM_MISSING), 4);
+  EXPECT_EQ(pulses_in_period(MBOT_LED_IMU_NOT_LOADED), 6);
   EXPECT_EQ(pulses_in_period(MBOT_LED_CALIBRATING), 10);  // 5 Hz over 2 s
 }
 
 TEST(LedPattern, TheMostSevereConditionWins) {
-  EXPECT_EQ(mbot_led_select(true, true, true, true), MBOT_LED_IMU_MISSING);
-  EXPECT_EQ(mbot_led_select(false, true, true, true), MBOT_LED_FRAM_MISSING);
-  EXPECT_EQ(mbot_led_select(false, false, true, true), MBOT_LED_CALIB_INVALID);
-  EXPECT_EQ(mbot_led_select(false, false, false, true), MBOT_LED_CALIBRATING);
-  EXPECT_EQ(mbot_led_select(false, false, false, false), MBOT_LED_HEARTBEAT);
+  EXPECT_EQ(mbot_led_select(true, true, true, true, true), MBOT_LED_IMU_MISSING);
+  EXPECT_EQ(mbot_led_select(false, true, true, true, true), MBOT_LED_IMU_NOT_LOADED);
+  EXPECT_EQ(mbot_led_select(false, false, true, true, true), MBOT_LED_FRAM_MISSING);
+  EXPECT_EQ(mbot_led_select(false, false, false, true, true), MBOT_LED_CALIB_INVALID);
+  EXPECT_EQ(mbot_led_select(false, false, false, false, true), MBOT_LED_CALIBRATING);
+  EXPECT_EQ(mbot_led_select(false, false, false, false, false), MBOT_LED_HEARTBEAT);
 }
 
 // Levels (A, B) along the forward Gray sequence 00 -> 01 -> 11 -> 10.

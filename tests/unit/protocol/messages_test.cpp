@@ -189,6 +189,8 @@ Status::Msg Status::sample() {
   m.calib_source = MBOT_CALIB_SOURCE_STORED;
   m.calib_valid = true;
   m.time_synced = false;
+  m.imu_kind = MBOT_IMU_KIND_BHI160B;
+  m.imu_load = 5;
   return m;
 }
 Bytes Status::wire(const Msg& m) {
@@ -198,7 +200,7 @@ Bytes Status::wire(const Msg& m) {
       .u32(m.rx.bad_payload_checksum).u32(m.rx.unknown_topic).u32(m.rx.decode_failures)
       .u32(m.command_timeouts).u32(m.imu_errors).u8(m.fw_version_major).u8(m.fw_version_minor)
       .u8(m.fw_version_patch).u8(m.protocol_version).u8(m.calib_source)
-      .u8(m.calib_valid ? 1 : 0).u8(m.time_synced ? 1 : 0);
+      .u8(m.calib_valid ? 1 : 0).u8(m.time_synced ? 1 : 0).u8(m.imu_kind).u8(m.imu_load);
 }
 std::vector<float*> Status::floats(Msg&) { return {}; }
 
@@ -323,7 +325,7 @@ TEST(MessageRules, DutiesMustLieInMinusOneToOne) {
 
 TEST(MessageRules, BoolBytesMustBeZeroOrOne) {
   const Bytes good = Status::wire(Status::sample());
-  for (size_t at : {Status::kBytes - 2, Status::kBytes - 1}) {  // calib_valid, time_synced
+  for (size_t at : {Status::kBytes - 4, Status::kBytes - 3}) {  // calib_valid, time_synced
     Bytes bad = good;
     bad[at] = 2;
     mbot_msg_status_t out;
@@ -333,9 +335,14 @@ TEST(MessageRules, BoolBytesMustBeZeroOrOne) {
 
 TEST(MessageRules, EnumsMustBeOneOfTheirValues) {
   Bytes status = Status::wire(Status::sample());
-  status[Status::kBytes - 3] = 2;  // calib_source
+  status[Status::kBytes - 5] = 2;  // calib_source
   mbot_msg_status_t st;
   EXPECT_EQ(mbot_msg_status_decode(status.data(), status.size(), &st), MBOT_PROTO_ERR_RANGE);
+  for (const auto& [at, value] : {std::pair{Status::kBytes - 2, 3}, {Status::kBytes - 1, 9}}) {
+    Bytes imu = Status::wire(Status::sample());  // imu_kind 0..2, imu_load 0..8
+    imu[at] = static_cast<uint8_t>(value);
+    EXPECT_EQ(mbot_msg_status_decode(imu.data(), imu.size(), &st), MBOT_PROTO_ERR_RANGE);
+  }
   auto bad_source = Status::sample();
   bad_source.calib_source = 7;
   Bytes buf(Status::kBytes);

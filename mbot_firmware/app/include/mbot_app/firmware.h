@@ -56,7 +56,9 @@ extern "C" {
 typedef struct mbot_fw_boot_info {
   uint32_t loop_period_us; /* the board's control-loop period */
   uint32_t cpu_hz;         /* clock of the cycle counts given to mbot_fw_note_loop_cycles */
-  bool imu_present;
+  bool imu_present;        /* an IMU is in use: read it every loop */
+  uint8_t imu_kind;        /* MBOT_IMU_KIND_* (mbot_protocol/messages.h): which one was found */
+  uint8_t imu_load;        /* MBOT_IMU_LOAD_OK, or why the one found is not in use */
 } mbot_fw_boot_info_t;
 
 typedef struct mbot_firmware {

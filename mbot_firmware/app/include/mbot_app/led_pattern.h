@@ -5,7 +5,9 @@
  *
  *   condition (most severe first)       pattern
  *   fault (HardFault, never returns)    10 Hz continuous flashing (led_fault_blink in the board)
- *   IMU missing                         3 blinks
+ *   IMU missing (none found)            3 blinks
+ *   IMU not loaded (a BHI160B whose     6 blinks
+ *     patch is missing or was refused)
  *   FRAM missing                        4 blinks
  *   calibration invalid                 2 blinks
  *   calibration mode running            5 Hz flashing (100 ms on / 100 ms off)
@@ -27,7 +29,8 @@ typedef enum mbot_led_code {
   MBOT_LED_CALIBRATING = 1,
   MBOT_LED_CALIB_INVALID = 2,
   MBOT_LED_FRAM_MISSING = 3,
-  MBOT_LED_IMU_MISSING = 4
+  MBOT_LED_IMU_MISSING = 4,
+  MBOT_LED_IMU_NOT_LOADED = 5
 } mbot_led_code_t;
 
 #define MBOT_LED_PERIOD_US 2000000u
@@ -36,8 +39,8 @@ typedef enum mbot_led_code {
 #define MBOT_LED_FAULT_HALF_US 50000u
 
 /* The code to show for the given conditions (most severe wins, table above). */
-mbot_led_code_t mbot_led_select(bool imu_missing, bool fram_missing, bool calib_invalid,
-                                bool calibrating);
+mbot_led_code_t mbot_led_select(bool imu_missing, bool imu_not_loaded, bool fram_missing,
+                                bool calib_invalid, bool calibrating);
 
 /* Number of blinks per period for a blink code (0 for the flashing calibration pattern). */
 uint32_t mbot_led_blinks(mbot_led_code_t code);

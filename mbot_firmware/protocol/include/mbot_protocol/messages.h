@@ -32,7 +32,7 @@ extern "C" {
 #endif
 
 /* Raised whenever a payload layout or meaning changes; carried by the banner and the status. */
-#define MBOT_PROTOCOL_VERSION 1u
+#define MBOT_PROTOCOL_VERSION 2u
 
 typedef enum mbot_proto_status {
   MBOT_PROTO_OK = 0,
@@ -181,7 +181,18 @@ typedef struct mbot_msg_rx_errors {
   uint32_t decode_failures; /* frames whose payload failed to decode */
 } mbot_msg_rx_errors_t;
 
-#define MBOT_MSG_STATUS_BYTES 75u
+/* Which IMU the firmware found at boot (status.imu_kind). */
+#define MBOT_IMU_KIND_NONE 0u
+#define MBOT_IMU_KIND_ICM20948 1u
+#define MBOT_IMU_KIND_BHI160B 2u
+/* Whether it is in use (status.imu_load): 0 in use; for a BHI160B the start-up step that failed,
+ * the values of mbot_app/bhi160b.h's mbot_bhi160b_result_t: 1 not found, 2 no patch in this
+ * build, 3 patch invalid, 4 patch for another ROM, 5 upload CRC mismatch, 6 patch did not start,
+ * 7 sensor configuration failed, 8 I2C error. */
+#define MBOT_IMU_LOAD_OK 0u
+#define MBOT_IMU_LOAD_MAX 8u
+
+#define MBOT_MSG_STATUS_BYTES 77u
 typedef struct mbot_msg_status {
   int64_t utime_us;              /* host clock once time_synced, else equal to uptime_us */
   uint64_t uptime_us;            /* firmware clock since boot */
@@ -200,6 +211,8 @@ typedef struct mbot_msg_status {
   uint8_t calib_source;          /* an mbot_calib_source_t: the calibration in use */
   bool calib_valid;              /* the calibration in use passed the validity check */
   bool time_synced;              /* a timesync arrived since boot */
+  uint8_t imu_kind;              /* MBOT_IMU_KIND_* */
+  uint8_t imu_load;              /* MBOT_IMU_LOAD_OK or why the IMU is not in use (above) */
 } mbot_msg_status_t;
 
 /* ---- MBOT_TOPIC_BOOT_BANNER (311), firmware -> host, once after every boot ---- */
