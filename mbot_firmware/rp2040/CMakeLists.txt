@@ -35,7 +35,8 @@ ExternalProject_Add(mbot_host_tools
   CMAKE_ARGS -DCMAKE_BUILD_TYPE=Release
   INSTALL_COMMAND ""
   BUILD_ALWAYS ON
-  BUILD_BYPRODUCTS "${MBOT_TOOLS_BIN}/mbot-boot2-patch" "${MBOT_TOOLS_BIN}/mbot-uf2conv")
+  BUILD_BYPRODUCTS "${MBOT_TOOLS_BIN}/mbot-boot2-patch" "${MBOT_TOOLS_BIN}/mbot-uf2conv"
+                   "${MBOT_TOOLS_BIN}/mbot-bhi160b-patch")
 set(MBOT_BOOT2_PATCH "${MBOT_TOOLS_BIN}/mbot-boot2-patch")
 set(MBOT_UF2CONV "${MBOT_TOOLS_BIN}/mbot-uf2conv")
 
@@ -57,7 +58,8 @@ add_custom_target(boot2_image DEPENDS "${BOOT2_PATCHED}")
 add_subdirectory(${MBOT_FW_DIR} mbot_firmware)
 add_subdirectory(${MBOT_FW_DIR}/app app)
 
-add_executable(mbot_firmware
+# The board layer and boot2, compiled once for every image below.
+add_library(mbot_fw_board OBJECT
   src/board_seam.c
   src/clocks.c
   src/cycles.c
@@ -66,6 +68,7 @@ add_executable(mbot_firmware
   src/gpio.c
   src/i2c.c
   src/imu.c
+  src/imus.c
   src/led.c
   src/main.c
   src/motors.c
@@ -75,26 +78,87 @@ add_executable(mbot_firmware
   src/timer.c
   src/uart.c
   boot2/boot2_image.S)
-set_target_properties(mbot_firmware PROPERTIES SUFFIX ".elf"
-  LINK_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/memmap.ld")
-add_dependencies(mbot_firmware boot2_image)
+add_dependencies(mbot_fw_board boot2_image)
 set_source_files_properties(boot2/boot2_image.S PROPERTIES
   OBJECT_DEPENDS "${BOOT2_PATCHED}"
   COMPILE_OPTIONS "-Wa,-I${CMAKE_CURRENT_BINARY_DIR}")
-target_link_libraries(mbot_firmware PRIVATE mbot_fw_app mbot_protocol mbot_core mbot_fw_codec m)
-target_link_options(mbot_firmware PRIVATE
-  -T "${CMAKE_CURRENT_SOURCE_DIR}/memmap.ld"
-  -Wl,-Map=${CMAKE_CURRENT_BINARY_DIR}/mbot_firmware.map
-  -Wl,--print-memory-usage)
+target_link_libraries(mbot_fw_board PRIVATE mbot_fw_app mbot_protocol mbot_core mbot_fw_codec)
 
-# ELF -> BIN -> UF2, and the size report.
-add_custom_command(TARGET mbot_firmware POST_BUILD
-  COMMAND ${CMAKE_OBJCOPY} -O binary $<TARGET_FILE:mbot_firmware> mbot_firmware.bin
-  COMMAND "${MBOT_UF2CONV}" mbot_firmware.bin mbot_firmware.uf2 0x10000000
-  COMMAND "${MBOT_UF2CONV}" --check mbot_firmware.uf2
-  COMMAND ${CMAKE_COMMAND} -DSIZE_TOOL=${CMAKE_SIZE} -DELF=$<TARGET_FILE:mbot_firmware>
-          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/mbot_firmware.size.txt
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/size_report.cmake
-  WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}"
-  BYPRODUCTS mbot_firmware.bin mbot_firmware.uf2 mbot_firmware.size.txt
-  COMMENT "mbot_firmware: BIN, UF2 and size report")
+# The BHI160B RAM patch is Bosch's binary and never part of this repository: the user names the
+# file (the stock MBot firmware's mbot/include/mbot/imu/firmware/BHI160B_fw.h, a C array, or a
+# raw .fw image). Without it the firmware is built with an empty blob and reports a BHI160B as
+# "not loaded (no patch in this build)"; an ICM-20948, the motors and odometry are unaffected.
+set(MBOT_BHI160B_PATCH "" CACHE FILEPATH
+    "Bosch BHI160B RAM patch (BHI160B_fw.h C array or .fw image) to link into the firmware")
+# Two more images for the PIL tests, with made-up patches (a valid one and one whose header CRC
+# is wrong); never Bosch's file.
+option(MBOT_FIRMWARE_TEST_IMAGES "Also build the PIL test images with made-up BHI160B patches" ON)
+set(MBOT_BHI160B_TEST_PAYLOAD_BYTES 21504)
+set(MBOT_BHI160B_PATCH_TOOL "${MBOT_TOOLS_BIN}/mbot-bhi160b-patch")
+
+# One firmware image: NAME.elf/.bin/.uf2/.size.txt/.map with the patch blob BLOB (a file the
+# caller's custom command writes).
+function(mbot_firmware_image name blob)
+  set(blob_s "${CMAKE_CURRENT_BINARY_DIR}/${name}_bhi160b_patch.S")
+  set(BLOB "${blob}")
+  configure_file("${CMAKE_CURRENT_SOURCE_DIR}/src/bhi160b_patch_blob.S.in" "${blob_s}" @ONLY)
+  set_source_files_properties("${blob_s}" PROPERTIES OBJECT_DEPENDS "${blob}")
+  add_executable(${name} $<TARGET_OBJECTS:mbot_fw_board> "${blob_s}")
+  set_target_properties(${name} PROPERTIES SUFFIX ".elf"
+    LINK_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/memmap.ld")
+  add_custom_target(${name}_patch_blob DEPENDS "${blob}")
+  add_dependencies(${name} ${name}_patch_blob)
+  target_link_libraries(${name} PRIVATE mbot_fw_app mbot_protocol mbot_core mbot_fw_codec m)
+  target_link_options(${name} PRIVATE
+    -T "${CMAKE_CURRENT_SOURCE_DIR}/memmap.ld"
+    -Wl,-Map=${CMAKE_CURRENT_BINARY_DIR}/${name}.map
+    -Wl,--print-memory-usage)
+  # ELF -> BIN -> UF2, and the size report.
+  add_custom_command(TARGET ${name} POST_BUILD
+    COMMAND ${CMAKE_OBJCOPY} -O binary $<TARGET_FILE:${name}> ${name}.bin
+    COMMAND "${MBOT_UF2CONV}" ${name}.bin ${name}.uf2 0x10000000
+    COMMAND "${MBOT_UF2CONV}" --check ${name}.uf2
+    COMMAND ${CMAKE_COMMAND} -DSIZE_TOOL=${CMAKE_SIZE} -DELF=$<TARGET_FILE:${name}>
+            -DNAME=${name} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/${name}.size.txt
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/size_report.cmake
+    WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}"
+    BYPRODUCTS ${name}.bin ${name}.uf2 ${name}.size.txt
+    COMMENT "${name}: BIN, UF2 and size report")
+endfunction()
+
+set(patch_blob "${CMAKE_CURRENT_BINARY_DIR}/bhi160b_patch.bin")
+if(MBOT_BHI160B_PATCH)
+  if(NOT EXISTS "${MBOT_BHI160B_PATCH}")
+    message(FATAL_ERROR "MBOT_BHI160B_PATCH: no such file: ${MBOT_BHI160B_PATCH}")
+  endif()
+  add_custom_command(OUTPUT "${patch_blob}"
+    COMMAND "${MBOT_BHI160B_PATCH_TOOL}" convert "${MBOT_BHI160B_PATCH}" "${patch_blob}"
+    DEPENDS "${MBOT_BHI160B_PATCH}" mbot_host_tools
+    COMMENT "BHI160B patch: ${MBOT_BHI160B_PATCH} -> linked blob")
+  message(STATUS "BHI160B patch: ${MBOT_BHI160B_PATCH} (checked and converted at build time)")
+else()
+  add_custom_command(OUTPUT "${patch_blob}"
+    COMMAND "${MBOT_BHI160B_PATCH_TOOL}" none "${patch_blob}"
+    DEPENDS mbot_host_tools
+    COMMENT "BHI160B patch: none (empty blob)")
+  message(STATUS "BHI160B patch: none given (-DMBOT_BHI160B_PATCH=/path/to/BHI160B_fw.h). The "
+                 "firmware builds without it and reports a BHI160B as 'not loaded (no patch in "
+                 "this build)', LED 6 blinks; motors, odometry and an ICM-20948 are unaffected.")
+endif()
+mbot_firmware_image(mbot_firmware "${patch_blob}")
+
+if(MBOT_FIRMWARE_TEST_IMAGES)
+  foreach(variant good bad_crc)
+    set(test_patch "${CMAKE_CURRENT_BINARY_DIR}/bhi160b_test_patch_${variant}.fw")
+    set(extra "")
+    if(variant STREQUAL "bad_crc")
+      set(extra "--bad-crc")
+    endif()
+    add_custom_command(OUTPUT "${test_patch}"
+      COMMAND "${MBOT_BHI160B_PATCH_TOOL}" make-test "${test_patch}"
+              ${MBOT_BHI160B_TEST_PAYLOAD_BYTES} 1 ${extra}
+      DEPENDS mbot_host_tools
+      COMMENT "BHI160B made-up test patch (${variant})")
+    mbot_firmware_image(mbot_firmware_bhi160b_${variant} "${test_patch}")
+  endforeach()
+endif()

@@ -1,4 +1,5 @@
-# Host tools for the RP2040 firmware image: mbot-boot2-patch (boot2 CRC) and mbot-uf2conv (UF2).
+# Host tools for the RP2040 firmware image: mbot-boot2-patch (boot2 CRC), mbot-uf2conv (UF2) and
+# mbot-bhi160b-patch (the BHI160B RAM patch blob).
 # Built by the top-level build (added from mbot_firmware/rp2040/host.cmake, tested in
 # tests/pil/host) and, as a standalone project with the host compiler, by the cross build in
 # mbot_firmware/rp2040, which needs them at build time.
@@ -14,11 +15,17 @@ endif()
 include(${CMAKE_CURRENT_SOURCE_DIR}/../app/codec.cmake)
 
 # The formats as a library, so the unit tests check the exact code the tools run.
-add_library(mbot_image_formats STATIC src/boot2.c src/uf2.c)
-target_include_directories(mbot_image_formats PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# bhi160b_protocol.c is the firmware's own patch header check (../app), compiled in here so the
+# standalone tools project needs nothing else of the app.
+add_library(mbot_image_formats STATIC src/boot2.c src/uf2.c src/bhi160b_image.c
+            ${CMAKE_CURRENT_SOURCE_DIR}/../app/src/bhi160b_protocol.c)
+target_include_directories(mbot_image_formats PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                           ${CMAKE_CURRENT_SOURCE_DIR}/../app/include)
 target_link_libraries(mbot_image_formats PUBLIC mbot_fw_codec)
 
 add_executable(mbot-boot2-patch src/boot2_patch_main.c src/file_io.c)
 target_link_libraries(mbot-boot2-patch PRIVATE mbot_image_formats)
 add_executable(mbot-uf2conv src/uf2conv_main.c src/file_io.c)
 target_link_libraries(mbot-uf2conv PRIVATE mbot_image_formats)
+add_executable(mbot-bhi160b-patch src/bhi160b_patch_main.c src/file_io.c)
+target_link_libraries(mbot-bhi160b-patch PRIVATE mbot_image_formats)

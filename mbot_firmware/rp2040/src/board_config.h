@@ -13,10 +13,12 @@
 #define BOARD_UART_RX_PIN 1u
 #define BOARD_UART_BAUD 921600u
 
-/* I2C0: ICM-20948 IMU and MB85RC04V FRAM. */
+/* I2C0: the IMU (BHI160B at 0x28/0x29 on today's board, or an ICM-20948 at 0x68/0x69) and the
+ * MB85RC04V FRAM. The BHI160B's interrupt output (active high) is on GPIO22. */
 #define BOARD_I2C_SDA_PIN 4u
 #define BOARD_I2C_SCL_PIN 5u
 #define BOARD_I2C_HZ 400000u
+#define BOARD_IMU_INT_PIN 22u
 
 /* Motors: PWM (slice 1, A = GPIO2, B = GPIO3) at 10 kHz, direction on GPIO14/15. M0 is left. */
 #define BOARD_LEFT_PWM_PIN 2u

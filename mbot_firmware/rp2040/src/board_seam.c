@@ -3,7 +3,7 @@
 
 #include "encoders.h"
 #include "fram.h"
-#include "imu.h"
+#include "imus.h"
 #include "motors.h"
 #include "uart.h"
 
@@ -11,18 +11,7 @@ void mbot_board_read_encoders(int32_t *left_ticks, int32_t *right_ticks) {
   encoders_read(left_ticks, right_ticks);
 }
 
-/* The ICM-20948 sits flat on the board with its z axis up and x towards the robot's front, so
- * the IMU frame is the robot frame. */
-bool mbot_board_read_imu(mbot_board_imu_t *sample) {
-  imu_sample_t s;
-  if (!imu_read(&s)) return false;
-  for (int i = 0; i < 3; ++i) {
-    sample->gyro_radps[i] = s.gyro_radps[i];
-    sample->accel_mps2[i] = s.accel_mps2[i];
-  }
-  sample->temp_c = s.temp_c;
-  return true;
-}
+bool mbot_board_read_imu(mbot_board_imu_t *sample) { return imus_read(sample); }
 
 void mbot_board_set_duty(float left, float right) { motors_set_duty(left, right); }
 

@@ -1,7 +1,8 @@
 /* MBot RP2040 firmware entry: hardware bring-up, then the event loop.
  *
  * Start-up order: clocks; motors first among the peripherals, so they are held at duty 0 before
- * anything else can fail; LED, timer, cycle counter, UART, encoders, I2C, IMU probe; then the
+ * anything else can fail; LED, timer, cycle counter, UART, encoders, I2C, IMU probe (and, for a
+ * BHI160B, its patch upload: about 0.6 s for Bosch's 21 KB at 375 kHz); then the
  * portable firmware boots (calibration load, banner). The control loop is paced by timer alarm
  * 0 every BOARD_LOOP_PERIOD_US (100 Hz) on absolute deadlines (mbot_app/loop_timing.h). Between
  * events the core sleeps in WFI: interrupts are masked while checking for work so that an
@@ -14,7 +15,7 @@
 #include "cycles.h"
 #include "encoders.h"
 #include "i2c.h"
-#include "imu.h"
+#include "imus.h"
 #include "led.h"
 #include "mbot_app/firmware.h"
 #include "mbot_app/loop_timing.h"
@@ -53,9 +54,12 @@ int main(void) {
   uart_init(BOARD_UART_BAUD);
   encoders_init();
   i2c_init();
-  const bool imu_present = imu_init();
+  uint8_t imu_kind = 0u;
+  uint8_t imu_load = 0u;
+  const bool imu_present = imus_init(&imu_kind, &imu_load);
 
-  const mbot_fw_boot_info_t info = {BOARD_LOOP_PERIOD_US, BOARD_CLK_SYS_HZ, imu_present};
+  const mbot_fw_boot_info_t info = {BOARD_LOOP_PERIOD_US, BOARD_CLK_SYS_HZ, imu_present,
+                                    imu_kind, imu_load};
   if (!mbot_fw_boot(&g_fw, &info, timer_now_us())) led_fault_blink();
 
   mbot_loop_schedule_t schedule;

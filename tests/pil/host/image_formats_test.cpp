@@ -5,10 +5,14 @@
 #include <cstdint>
 #include <cstring>
 #include <random>
+#include <algorithm>
+#include <string>
 #include <vector>
 
 #include "mbot_app/bytes.h"
 #include "mbot_app/crc32.h"
+#include "mbot_app/bhi160b_protocol.h"
+#include "mbot_tools/bhi160b_image.h"
 #include "mbot_tools/boot2.h"
 #include "mbot_tools/uf2.h"
 
@@ -162,6 +166,59 @@ TEST(Uf2, DecodeRejectsEachBrokenRule) {
   EXPECT_EQ(mbot_uf2_encode(bin.data(), bin.size(), MBOT_UF2_RP2040_FLASH_BASE,
                             MBOT_UF2_FAMILY_RP2040, small, sizeof small, &n),
             MBOT_UF2_NO_SPACE);
+}
+
+TEST(CArray, ReadsBoschStyleArraysWithCommentsAndSuffixes) {
+  const std::string text =
+      "/* BHI160B firmware */\n#include <stdint.h>\n"
+      "const uint8_t bhy1_fw[] __attribute__((aligned(4))) = { // the image\n"
+      "  0x2a, 0x65, /* magic */ 0X00,\n  255u, 7, 010,\n};\n";
+  uint8_t out[16];
+  size_t n = 0;
+  char err[128];
+  ASSERT_TRUE(mbot_c_array_parse(text.data(), text.size(), out, sizeof out, &n, err, sizeof err))
+      << err;
+  const std::vector<uint8_t> want = {0x2a, 0x65, 0x00, 255, 7, 8};
+  EXPECT_EQ(std::vector<uint8_t>(out, out + n), want);
+}
+
+TEST(CArray, NamesTheLineOfEachError) {
+  const struct { std::string text; std::string message; } cases[] = {
+      {"int a;\n", "line 2: no '{'"},
+      {"x = {\n 1,\n 256 };", "line 3: value above 255"},
+      {"x = {\n 1 2 };", "line 2: expected ',' or '}'"},
+      {"x = {\n 1,\n zz };", "line 3: expected a byte value"},
+      {"x = { 1, /* open\n", "line 1: unterminated comment"},
+      {"x = { 1, 2", "line 1: end of file before '}'"},
+  };
+  for (const auto& c : cases) {
+    uint8_t out[8];
+    size_t n = 0;
+    char err[128] = "";
+    EXPECT_FALSE(mbot_c_array_parse(c.text.data(), c.text.size(), out, sizeof out, &n, err,
+                                    sizeof err));
+    EXPECT_EQ(std::string(err).rfind(c.message, 0), 0u) << err;
+  }
+  uint8_t small[2];
+  size_t n = 0;
+  char err[128];
+  EXPECT_FALSE(mbot_c_array_parse("{1,2,3}", 7, small, sizeof small, &n, err, sizeof err));
+}
+
+TEST(Bhi160bTestImage, HasAValidHeaderAndTheModelsCrc) {
+  const uint8_t check[] = {'1', '2', '3', '4', '5', '6', '7', '8', '9'};
+  EXPECT_EQ(mbot_crc32_zlib(check, sizeof check), 0xCBF43926u);  // the catalogue check value
+  std::vector<uint8_t> img(16 + 400), bad(16 + 400);
+  ASSERT_TRUE(mbot_bhi160b_test_image(400, 7, false, img.data()));
+  ASSERT_TRUE(mbot_bhi160b_test_image(400, 7, true, bad.data()));
+  mbot_bhi160b_patch_t p;
+  ASSERT_EQ(mbot_bhi160b_patch_parse(img.data(), img.size(), &p), MBOT_BHI160B_PATCH_OK);
+  EXPECT_EQ(p.expected_rom, MBOT_BHI160B_ROM_DI03);
+  EXPECT_EQ(p.crc, mbot_crc32_zlib(img.data() + 16, 400));
+  ASSERT_EQ(mbot_bhi160b_patch_parse(bad.data(), bad.size(), &p), MBOT_BHI160B_PATCH_OK);
+  EXPECT_NE(p.crc, mbot_crc32_zlib(bad.data() + 16, 400));
+  EXPECT_TRUE(std::equal(img.begin() + 16, img.end(), bad.begin() + 16));  // same content
+  EXPECT_FALSE(mbot_bhi160b_test_image(401, 7, false, img.data()));
 }
 
 }  // namespace

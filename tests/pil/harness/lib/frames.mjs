@@ -113,6 +113,12 @@ export function decodeCalibData(p) {
   return m;
 }
 
+// status.imu_kind and imu_load (protocol README, mbot_app/bhi160b.h's mbot_bhi160b_result_t).
+const IMU_KIND = ['none', 'ICM-20948', 'BHI160B'];
+const IMU_LOAD = ['in use', 'not found', 'no patch in this build', 'patch invalid',
+                  'patch for another ROM', 'upload CRC mismatch', 'patch did not start',
+                  'sensor configuration failed', 'I2C error'];
+
 export function decodeStatus(p) {
   const r = new Reader(p);
   const m = {
@@ -125,6 +131,7 @@ export function decodeStatus(p) {
     commandTimeouts: r.u32(), imuErrors: r.u32(),
     fwVersion: [r.u8(), r.u8(), r.u8()], protocolVersion: r.u8(),
     calibSource: CALIB_SOURCE[r.u8()], calibValid: r.u8() === 1, timeSynced: r.u8() === 1,
+    imuKind: IMU_KIND[r.u8()], imuLoad: IMU_LOAD[r.u8()],
   };
   r.end('status');
   return m;

@@ -27,7 +27,7 @@ if (banners.length > 0) {
   const b = decodeBanner(banners[0].payload);
   console.log(`banner: "${b.text}" firmware ${b.major}.${b.minor}.${b.patch} protocol ${b.protocolVersion}`);
   check(b.text.startsWith('mbot-botlab'), 'banner text names the firmware');
-  check(b.protocolVersion === 1, 'protocol version 1');
+  check(b.protocolVersion === 2, 'protocol version 2');
 }
 const calib = bench.framesOf(TOPIC.CALIB_DATA);
 if (calib.length > 0) {
@@ -40,6 +40,8 @@ if (bootStatus) {
   const s = decodeStatus(bootStatus.payload);
   check(!s.calibValid && s.calibSource === 'defaults', 'status: calibration not valid (blank FRAM)');
   check(s.loopPeriodUs === 10000, `status: 10 ms loop period (got ${s.loopPeriodUs})`);
+  check(s.imuKind === 'ICM-20948' && s.imuLoad === 'in use',
+        `status: the ICM-20948 found and in use (got ${s.imuKind}, ${s.imuLoad})`);
 }
 
 let dutyAlwaysZero = true;
