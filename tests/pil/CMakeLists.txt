@@ -8,6 +8,7 @@ if(TARGET botlab_sim)
 endif()
 
 get_property(mbot_firmware_uf2 GLOBAL PROPERTY MBOT_FIRMWARE_UF2)
+get_property(mbot_firmware_dir GLOBAL PROPERTY MBOT_FIRMWARE_BHI160B_DIR)
 find_program(MBOT_NODE node)
 set(pil_harness "${CMAKE_CURRENT_SOURCE_DIR}/harness")
 
@@ -53,3 +54,10 @@ pil_test(calibration calibration ${uf2} ${plant} ${sil})
 pil_test(determinism determinism ${uf2} ${plant})
 pil_test(full_stack full_stack ${uf2} ${plant} --pty $<TARGET_FILE:mbot-pil-pty>
          --bridge $<TARGET_FILE:mbot_bridge> --drive-host $<TARGET_FILE:mbot-pil-drive-host>)
+# The BHI160B images and their made-up patches (mbot_firmware/rp2040/CMakeLists.txt).
+foreach(variant good bad_crc)
+  set(bhi_${variant} --uf2 ${mbot_firmware_dir}/mbot_firmware_bhi160b_${variant}.uf2
+      --patch ${mbot_firmware_dir}/bhi160b_test_patch_${variant}.fw)
+endforeach()
+pil_test(bhi160b bhi160b ${bhi_good} ${plant})
+pil_test(bhi160b_bad_crc bhi160b_bad_crc ${bhi_bad_crc} ${plant})

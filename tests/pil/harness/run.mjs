@@ -24,7 +24,7 @@ if (!scenario || !existsSync(scenarioPath)) {
 if (!existsSync(join(here, 'node_modules', 'rp2040js', 'package.json'))) {
   skip(`rp2040js is not installed: run \`npm ci --prefix ${here}\` (scripts/setup.sh does)`);
 }
-const FILE_OPTIONS = ['uf2', 'plant', 'sil', 'pty', 'bridge', 'drive-host'];
+const FILE_OPTIONS = ['uf2', 'plant', 'sil', 'pty', 'bridge', 'drive-host', 'patch'];
 const { values } = parseArgs({
   args: process.argv.slice(3),
   strict: false,

@@ -11,13 +11,13 @@
 // scheduled event. Nothing depends on wall time, so runs are deterministic.
 import { RP2040 } from 'rp2040js';
 
-import { attachI2c, Icm20948, Mb85rc04v } from './devices.mjs';
+import { attachI2c, Bhi160b, Icm20948, Mb85rc04v } from './devices.mjs';
 import { FrameParser, encodeFrame } from './frames.mjs';
 import { parseUf2 } from './uf2.mjs';
 
 export const PINS = Object.freeze({
   UART_TX: 0, UART_RX: 1, LEFT_PWM: 2, RIGHT_PWM: 3, LEFT_ENC_A: 6, LEFT_ENC_B: 7,
-  RIGHT_ENC_A: 8, RIGHT_ENC_B: 9, LEFT_DIR: 14, RIGHT_DIR: 15, LED: 25,
+  RIGHT_ENC_A: 8, RIGHT_ENC_B: 9, LEFT_DIR: 14, RIGHT_DIR: 15, IMU_INT: 22, LED: 25,
 });
 const BOOT2_SRAM = 0x20041f00;
 const SRAM_END = 0x20042000;
@@ -34,14 +34,26 @@ export function crc32Mpeg2(bytes) {
 }
 
 export class MbotBench {
-  /** options: { fram: Uint8Array(512) initial FRAM contents, imu: false to remove the IMU } */
+  /** options: { fram: Uint8Array(512) initial FRAM contents, imu: false to remove the IMU,
+   *  bhi160b: Uint8Array patch image -> a BHI160B at 0x28 accepting that patch instead of the
+   *  ICM-20948 } */
   constructor(uf2Bytes, options = {}) {
     this.mcu = new RP2040();
     this.mcu.logger = { debug() {}, info() {}, warn() {}, error: (c, m) => { throw new Error(`${c}: ${m}`); } };
-    this.imu = options.imu === false ? null : new Icm20948();
+    const intPin = this.mcu.gpio[PINS.IMU_INT];
+    intPin.setInputValue(false); // the bench drives every input (pulls give no level)
+    if (options.imu === false) {
+      this.imu = null;
+    } else if (options.bhi160b) {
+      this.imu = new Bhi160b(options.bhi160b, {
+        onInterrupt: (level) => intPin.setInputValue(level), clock: () => this.timeUs,
+      });
+    } else {
+      this.imu = new Icm20948();
+    }
     this.fram = new Mb85rc04v(options.fram);
     const devices = new Map([[0x50, { device: this.fram, page: 0 }], [0x51, { device: this.fram, page: 1 }]]);
-    if (this.imu) devices.set(0x68, { device: this.imu });
+    if (this.imu) devices.set(this.imu instanceof Bhi160b ? 0x28 : 0x68, { device: this.imu });
     attachI2c(this.mcu.i2c[0], devices);
 
     this.rxBytes = [];

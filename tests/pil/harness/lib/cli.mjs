@@ -1,5 +1,5 @@
 // Command line of every scenario: node run.mjs SCENARIO --uf2 FILE [--plant FILE] [--sil FILE]
-// [--pty FILE] [--bridge FILE] [--drive-host FILE] [--seed N] [--noise realistic|ideal]. ctest
+// [--pty FILE] [--bridge FILE] [--drive-host FILE] [--patch FILE] [--seed N] [--noise realistic|ideal]. ctest
 // passes the built files (../CMakeLists.txt).
 import { parseArgs } from 'node:util';
 
@@ -12,6 +12,7 @@ export function scenarioArgs() {
       pty: { type: 'string' },
       bridge: { type: 'string' },
       'drive-host': { type: 'string' },
+      patch: { type: 'string' },
       seed: { type: 'string', default: '1' },
       noise: { type: 'string', default: 'realistic' },
     },
@@ -19,7 +20,7 @@ export function scenarioArgs() {
   if (!values.uf2) throw new Error('--uf2 path/to/mbot_firmware.uf2 is required');
   return {
     uf2: values.uf2, plant: values.plant, sil: values.sil, pty: values.pty, bridge: values.bridge,
-    driveHost: values['drive-host'], seed: Number(values.seed), noise: values.noise,
+    driveHost: values['drive-host'], patch: values.patch, seed: Number(values.seed), noise: values.noise,
   };
 }
 

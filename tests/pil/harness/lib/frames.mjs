@@ -137,6 +137,14 @@ export function decodeStatus(p) {
   return m;
 }
 
+export function decodeImu(p) {
+  const r = new Reader(p);
+  const v3 = () => [r.f32(), r.f32(), r.f32()];
+  const m = { utimeUs: r.i64(), gyroRadps: v3(), accelMps2: v3(), magUt: v3(), tbAnglesRad: v3(), tempC: r.f32() };
+  r.end('imu');
+  return m;
+}
+
 export function decodeOdometry(p) {
   const r = new Reader(p);
   const m = { utimeUs: r.i64(), x: r.f32(), y: r.f32(), theta: r.f32() };
