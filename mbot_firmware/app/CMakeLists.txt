@@ -1,5 +1,6 @@
-# Portable firmware logic (C11, no registers): FRAM record, loop timing, LED codes, the drive
-# loop, calibration mode, message assembly and frame dispatch (firmware.c), which reaches the
+# Portable firmware logic (C11, no registers): FRAM record, loop timing, LED codes, the BHI160B
+# host interface (bhi160b*.c, over a bus interface the board implements), the drive loop,
+# calibration mode, message assembly and frame dispatch (firmware.c), which reaches the
 # hardware only through the link-time seam board.h. Built for the host (unit tests in
 # tests/pil/host, with a fake board) and, unchanged, by the RP2040 cross build
 # (mbot_firmware/rp2040). Needs the mbot_core and mbot_protocol targets.

@@ -12,7 +12,7 @@ import { check, finish } from '../lib/check.mjs';
 import { required, scenarioArgs } from '../lib/cli.mjs';
 import { TOPIC, decodeOdometry, decodeStatus } from '../lib/frames.mjs';
 import { PINS } from '../lib/bench.mjs';
-import { SpeedReport } from '../lib/report.mjs';
+import { SpeedReport, printLoopTiming } from '../lib/report.mjs';
 import { Rig } from '../lib/rig.mjs';
 import { poseError, truthAt } from '../lib/truth.mjs';
 
@@ -75,6 +75,7 @@ const statuses = bench.framesOf(TOPIC.STATUS).map((f) => decodeStatus(f.payload)
 const last = statuses[statuses.length - 1];
 check(last.imuKind === 'BHI160B' && last.imuLoad === 'upload CRC mismatch',
       `status: BHI160B, upload CRC mismatch (got ${last.imuKind}, ${last.imuLoad})`);
+printLoopTiming('bhi160b_bad_crc', last);
 check(last.imuErrors === 0 && last.loopOverruns === 0, 'no IMU errors, no overruns');
 speed.add(bench.timeUs / 1e6);
 speed.print();
