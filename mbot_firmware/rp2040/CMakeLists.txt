@@ -77,12 +77,13 @@ add_library(mbot_fw_board OBJECT
   src/startup.c
   src/timer.c
   src/uart.c
+  src/usb.c
   boot2/boot2_image.S)
 add_dependencies(mbot_fw_board boot2_image)
 set_source_files_properties(boot2/boot2_image.S PROPERTIES
   OBJECT_DEPENDS "${BOOT2_PATCHED}"
   COMPILE_OPTIONS "-Wa,-I${CMAKE_CURRENT_BINARY_DIR}")
-target_link_libraries(mbot_fw_board PRIVATE mbot_fw_app mbot_protocol mbot_core mbot_fw_codec)
+target_link_libraries(mbot_fw_board PRIVATE mbot_fw_app mbot_usb mbot_protocol mbot_core mbot_fw_codec)
 
 # The BHI160B RAM patch is Bosch's binary and never part of this repository: the user names the
 # file (the stock MBot firmware's mbot/include/mbot/imu/firmware/BHI160B_fw.h, a C array, or a
@@ -108,7 +109,7 @@ function(mbot_firmware_image name blob)
     LINK_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/memmap.ld")
   add_custom_target(${name}_patch_blob DEPENDS "${blob}")
   add_dependencies(${name} ${name}_patch_blob)
-  target_link_libraries(${name} PRIVATE mbot_fw_app mbot_protocol mbot_core mbot_fw_codec m)
+  target_link_libraries(${name} PRIVATE mbot_fw_app mbot_usb mbot_protocol mbot_core mbot_fw_codec m)
   target_link_options(${name} PRIVATE
     -T "${CMAKE_CURRENT_SOURCE_DIR}/memmap.ld"
     -Wl,-Map=${CMAKE_CURRENT_BINARY_DIR}/${name}.map

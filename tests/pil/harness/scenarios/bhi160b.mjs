@@ -3,7 +3,8 @@
 // the BHI160B model (lib/devices.mjs) given that same image, coupled to the ideal plant.
 // Asserts: the model received exactly the patch payload (words reversed on the bus), its
 // upload CRC matched the header, the CPU was started once; accelerometer and gyroscope were
-// configured at 100 Hz, +-4 g and +-500 deg/s; the status says BHI160B in use with no IMU errors;
+// configured at 100 Hz, +-4 g and +-500 deg/s; the status and the console say BHI160B in use, no
+// IMU errors;
 // while the robot drives and turns (up to 1.5 rad/s) every IMU frame's gyro z is, within half an
 // LSB of the gyro (500 deg/s / 32768), the mean of the plant's rates in the FIFO transfer the
 // firmware read in that loop (or in the last loop that had one), and its accel z is the plant's
@@ -45,6 +46,8 @@ check(accelCfg?.rateHz === 100 && accelCfg?.range === 4, `accelerometer 100 Hz, 
 const bootStatus = bench.framesOf(TOPIC.STATUS).map((f) => decodeStatus(f.payload))[0];
 check(bootStatus?.imuKind === 'BHI160B' && bootStatus?.imuLoad === 'in use',
       `boot status: BHI160B in use (got ${bootStatus?.imuKind}, ${bootStatus?.imuLoad})`);
+check(bench.consoleText.includes('imu: present (BHI160B, patch loaded)'),
+      'the console (USB interface 0) says the BHI160B is in use');
 const bootUs = bench.frames[0]?.timeUs ?? 0;
 console.log(`boot: first frame at ${(bootUs / 1000).toFixed(1)} ms emulated (upload of ${patch.length} bytes included)`);
 

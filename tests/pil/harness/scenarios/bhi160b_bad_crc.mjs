@@ -2,7 +2,8 @@
 // header CRC (mbot-bhi160b-patch make-test --bad-crc), on a board with the BHI160B model given
 // that image. Asserts: the whole payload was uploaded, the model's upload CRC differs from the
 // header's, the firmware never asked the chip to run it (and the model refuses a run of an image
-// with a wrong CRC); status: BHI160B, "upload CRC mismatch", no IMU frames and no IMU errors;
+// with a wrong CRC); status and console: BHI160B, "upload CRC mismatch"; no IMU frames, no IMU
+// errors;
 // the LED blinks 6 times per 2 s; and motors and odometry still work: a 0.3 m/s drive moves the
 // robot and odometry follows the truth.
 import { readFileSync } from 'node:fs';
@@ -29,6 +30,8 @@ check(bhi.received.length === patch.length - 16, `the payload was uploaded (${bh
 check(bhi.uploadCrc() !== bhi.headerCrc(),
       `upload CRC 0x${bhi.uploadCrc().toString(16)} differs from the header's 0x${bhi.headerCrc().toString(16)}`);
 check(bhi.cpuRunRequests === 0 && bhi.state !== 'running', `the CPU was never started (${bhi.cpuRunRequests}, ${bhi.state})`);
+check(bench.consoleText.includes('fault: imu not loaded: BHI160B, upload CRC mismatch'),
+      'the console (USB interface 0) names the fault');
 // The model's own refusal: a run request for this image is refused.
 const probe = new (bhi.constructor)(patch);
 probe.store(0x9b, 1);
