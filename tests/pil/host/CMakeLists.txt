@@ -13,3 +13,9 @@ botlab_add_gtest(fw_firmware_app_test SOURCES firmware_test.cpp fake_board.cpp
                  LIBS mbot_fw_app LABELS "unit;firmware")
 botlab_add_gtest(fw_console_test SOURCES console_test.cpp fake_board.cpp
                  LIBS mbot_fw_app LABELS "unit;firmware")
+# mbot-bhi160b-patch on a Bosch-style C array, a raw image and damaged inputs.
+add_test(NAME fw_bhi160b_patch_tool
+         COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:mbot-bhi160b-patch>
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/bhi160b_patch_tool_scratch
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/bhi160b_patch_tool_test.cmake)
+set_tests_properties(fw_bhi160b_patch_tool PROPERTIES LABELS "unit;firmware")
