@@ -346,6 +346,25 @@ TEST_F(Bhi160bStart, PollsReadTheWindowBoundedAndSamplesAverage) {
   EXPECT_FALSE(mbot_bhi160b_sample(&dev, &s));
 }
 
+TEST_F(Bhi160bStart, AnUnknownIdDropsTheRestOfItsTransferOnly) {
+  auto img = make_patch(64, 9);
+  ASSERT_EQ(mbot_bhi160b_start(&dev, &bus, img.data(), img.size(), nullptr), MBOT_BHI160B_OK);
+  chip.push(vector_event(4, 0, 0, 1000));
+  chip.push({99, 1, 2, 3});                 // no known size: the rest cannot be parsed
+  chip.push(vector_event(4, 0, 0, 5000));   // lost with it
+  ASSERT_TRUE(mbot_bhi160b_poll(&dev));
+  EXPECT_EQ(dev.transfer_left, 0u);         // the transfer is still read to its end
+  EXPECT_EQ(dev.stats.unknown_id_stops, 1u);
+  mbot_board_imu_t s{};
+  ASSERT_TRUE(mbot_bhi160b_sample(&dev, &s));
+  EXPECT_NEAR(s.gyro_radps[2], mbot_bhi160b_gyro_radps(1000.0f, 500), 1e-6f);
+  chip.push(vector_event(4, 0, 0, 2000));   // the next transfer parses normally
+  ASSERT_TRUE(mbot_bhi160b_poll(&dev));
+  ASSERT_TRUE(mbot_bhi160b_sample(&dev, &s));
+  EXPECT_NEAR(s.gyro_radps[2], mbot_bhi160b_gyro_radps(2000.0f, 500), 1e-6f);
+  EXPECT_EQ(dev.stats.events.gyro_count, 2u);
+}
+
 TEST_F(Bhi160bStart, SameEventsWhateverTheReadBudget) {
   auto img = make_patch(64, 8);
   std::vector<std::vector<uint8_t>> events;
