@@ -143,6 +143,18 @@ FirmwareHandlers BridgeNode::handlers() {
   h.on_status = [this](const mbot_msg_status_t& m) {
     const auto out = to_lcm(m);
     lcm_.publish(options_.status_channel, &out);
+    const int imu = (m.imu_kind << 8) | m.imu_load;
+    if (imu != last_imu_) {  // said once per firmware boot (and whenever it changes)
+      last_imu_ = imu;
+      if (m.imu_kind == MBOT_IMU_KIND_NONE) {
+        log("firmware IMU: none found (odometry without the gyro)");
+      } else if (m.imu_load == MBOT_IMU_LOAD_OK) {
+        log(std::string("firmware IMU: ") + mbot_imu_kind_str(m.imu_kind) + " in use");
+      } else {
+        log(std::string("firmware IMU: ") + mbot_imu_kind_str(m.imu_kind) + " NOT LOADED (" +
+            mbot_imu_load_str(m.imu_load) + "; odometry without the gyro)");
+      }
+    }
   };
   h.on_banner = [this](const mbot_msg_boot_banner_t& b) {
     std::string line = std::string("firmware booted: ") + b.text + " (firmware " +

@@ -60,6 +60,7 @@ class BridgeNode {
   BridgeNodeOptions options_;
   std::function<void(const std::string&)> log_;
   FirmwareLink link_;
+  int last_imu_ = -1;  // (imu_kind << 8 | imu_load) of the last status, -1 before the first
   lcm::Subscription* motor_command_subscription_ = nullptr;
   lcm::Subscription* reset_odometry_subscription_ = nullptr;
   lcm::Subscription* timesync_subscription_ = nullptr;

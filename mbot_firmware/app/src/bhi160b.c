@@ -2,25 +2,21 @@
 
 #include <string.h>
 
+#include "mbot_protocol/messages.h"
+
 #define UPLOAD_CHUNK_BYTES 32u
 #define RESET_SETTLE_US 10000u
 #define START_POLL_US 1000u
 #define ACK_POLL_US 100u
 #define READ_BUFFER_BYTES (MBOT_BHI160B_MAX_EVENT_BYTES + MBOT_BHI160B_BUFFER_BYTES)
 
+/* The status message carries the result as imu_load, so the protocol holds the one name table. */
+_Static_assert(MBOT_BHI160B_OK == MBOT_IMU_LOAD_OK && MBOT_BHI160B_BUS_ERROR == MBOT_IMU_LOAD_MAX &&
+                   MBOT_BHI160B_CRC_MISMATCH == 5,
+               "mbot_bhi160b_result_t must keep the values of status.imu_load");
+
 const char *mbot_bhi160b_result_str(mbot_bhi160b_result_t result) {
-  switch (result) {
-    case MBOT_BHI160B_OK: return "loaded";
-    case MBOT_BHI160B_NOT_FOUND: return "not found";
-    case MBOT_BHI160B_NO_PATCH: return "no patch in this build";
-    case MBOT_BHI160B_PATCH_INVALID: return "patch image invalid";
-    case MBOT_BHI160B_ROM_MISMATCH: return "patch built for another ROM";
-    case MBOT_BHI160B_CRC_MISMATCH: return "upload CRC mismatch";
-    case MBOT_BHI160B_NOT_STARTED: return "patch did not start";
-    case MBOT_BHI160B_CONFIG_FAILED: return "sensor configuration not acknowledged";
-    case MBOT_BHI160B_BUS_ERROR: return "I2C error";
-  }
-  return "unknown result";
+  return result == MBOT_BHI160B_OK ? "loaded" : mbot_imu_load_str((uint8_t)result);
 }
 
 mbot_bhi160b_config_t mbot_bhi160b_default_config(void) {

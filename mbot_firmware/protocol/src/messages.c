@@ -15,6 +15,23 @@ const char *mbot_proto_status_str(mbot_proto_status_t status) {
   return "unknown status";
 }
 
+const char *mbot_imu_kind_str(uint8_t imu_kind) {
+  switch (imu_kind) {
+    case MBOT_IMU_KIND_NONE: return "none";
+    case MBOT_IMU_KIND_ICM20948: return "ICM-20948";
+    case MBOT_IMU_KIND_BHI160B: return "BHI160B";
+    default: return "unknown";
+  }
+}
+
+const char *mbot_imu_load_str(uint8_t imu_load) {
+  static const char *const names[MBOT_IMU_LOAD_MAX + 1u] = {
+      "in use", "not found", "no patch in this build", "patch invalid",
+      "patch built for another ROM", "upload CRC mismatch", "patch did not start",
+      "sensor configuration not acknowledged", "I2C error"};
+  return imu_load <= MBOT_IMU_LOAD_MAX ? names[imu_load] : "unknown";
+}
+
 /* ---- shared checks: one rule set for encode (refuse to send) and decode (refuse to accept) ---- */
 
 static mbot_proto_status_t finite_status(const float *v, size_t n) {

@@ -126,7 +126,10 @@ TEST_F(Bridge, FirmwareMessagesArePublishedOnLcm) {
   status.calib_source = MBOT_CALIB_SOURCE_STORED;
   status.calib_valid = true;
   status.time_synced = true;
+  status.imu_kind = MBOT_IMU_KIND_BHI160B;
+  status.imu_load = 5;  // upload CRC mismatch
   firmware_->send(MBOT_TOPIC_STATUS, status, mbot_msg_status_encode);
+  firmware_->send(MBOT_TOPIC_STATUS, status, mbot_msg_status_encode);  // unchanged: said once
 
   ASSERT_TRUE(run_until([&] {
     return !rec_.encoders.empty() && !rec_.imu.empty() && !rec_.odometry.empty() && !rec_.status.empty();
@@ -159,6 +162,14 @@ TEST_F(Bridge, FirmwareMessagesArePublishedOnLcm) {
   EXPECT_EQ(s.calib_source, lcmtypes::mbot_firmware_status_t::CALIB_SOURCE_STORED);
   EXPECT_TRUE(s.calib_valid);
   EXPECT_TRUE(s.time_synced);
+  EXPECT_EQ(s.imu_kind, lcmtypes::mbot_firmware_status_t::IMU_KIND_BHI160B);
+  EXPECT_EQ(s.imu_load, 5);
+  ASSERT_TRUE(run_until([&] { return rec_.status.size() >= 2; }));
+  int imu_lines = 0;
+  for (const auto& line : log_) {
+    imu_lines += line == "firmware IMU: BHI160B NOT LOADED (upload CRC mismatch; odometry without the gyro)";
+  }
+  EXPECT_EQ(imu_lines, 1);
   EXPECT_EQ(stats().topics.at(MBOT_TOPIC_ODOMETRY).rx_frames, 1u);
 }
 

@@ -8,6 +8,8 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <set>
+#include <string>
 
 #include "mbot_protocol/topics.h"
 #include "protocol_test_support.hpp"
@@ -400,3 +402,15 @@ TEST(MessageRules, StatusStringsExist) {
 }
 
 }  // namespace
+
+TEST(ImuNames, EveryKindAndLoadValueHasItsOwnName) {
+  std::set<std::string> kinds, loads;
+  for (uint8_t k = 0; k <= MBOT_IMU_KIND_BHI160B; ++k) kinds.insert(mbot_imu_kind_str(k));
+  for (uint8_t l = 0; l <= MBOT_IMU_LOAD_MAX; ++l) loads.insert(mbot_imu_load_str(l));
+  EXPECT_EQ(kinds.size(), 3u);
+  EXPECT_EQ(loads.size(), MBOT_IMU_LOAD_MAX + 1u);
+  EXPECT_EQ(kinds.count("unknown") + loads.count("unknown"), 0u);
+  EXPECT_STREQ(mbot_imu_kind_str(3), "unknown");
+  EXPECT_STREQ(mbot_imu_load_str(MBOT_IMU_LOAD_MAX + 1), "unknown");
+  EXPECT_STREQ(mbot_imu_load_str(5), "upload CRC mismatch");
+}

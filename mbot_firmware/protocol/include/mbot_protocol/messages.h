@@ -192,6 +192,11 @@ typedef struct mbot_msg_rx_errors {
 #define MBOT_IMU_LOAD_OK 0u
 #define MBOT_IMU_LOAD_MAX 8u
 
+/* Short English names: "BHI160B"; "upload CRC mismatch" ("in use" for 0). Never NULL ("unknown"
+ * outside the ranges). */
+const char *mbot_imu_kind_str(uint8_t imu_kind);
+const char *mbot_imu_load_str(uint8_t imu_load);
+
 #define MBOT_MSG_STATUS_BYTES 77u
 typedef struct mbot_msg_status {
   int64_t utime_us;              /* host clock once time_synced, else equal to uptime_us */

@@ -116,8 +116,8 @@ export function decodeCalibData(p) {
 // status.imu_kind and imu_load (protocol README, mbot_app/bhi160b.h's mbot_bhi160b_result_t).
 const IMU_KIND = ['none', 'ICM-20948', 'BHI160B'];
 const IMU_LOAD = ['in use', 'not found', 'no patch in this build', 'patch invalid',
-                  'patch for another ROM', 'upload CRC mismatch', 'patch did not start',
-                  'sensor configuration failed', 'I2C error'];
+                  'patch built for another ROM', 'upload CRC mismatch', 'patch did not start',
+                  'sensor configuration not acknowledged', 'I2C error'];
 
 export function decodeStatus(p) {
   const r = new Reader(p);
