@@ -1,5 +1,6 @@
 #include "mbot_app/console.h"
 
+#include "mbot_app/bhi160b.h"
 #include "mbot_app/version.h"
 #include "mbot_protocol/messages.h"
 
@@ -78,6 +79,21 @@ static void remember(mbot_console_t *c, const mbot_firmware_t *fw,
   }
 }
 
+/* The IMU line of the boot text: which one is in use, or why none is. */
+static void put_imu(text_t *t, const mbot_fw_boot_info_t *info) {
+  if (info->imu_present) {
+    put(t, info->imu_kind == MBOT_IMU_KIND_BHI160B    ? "imu: present (BHI160B, patch loaded)\r\n"
+           : info->imu_kind == MBOT_IMU_KIND_ICM20948 ? "imu: present (ICM-20948)\r\n"
+                                                      : "imu: present\r\n");
+  } else if (info->imu_kind == MBOT_IMU_KIND_BHI160B) {
+    put(t, "fault: imu not loaded: BHI160B, ");
+    put(t, mbot_bhi160b_result_str((mbot_bhi160b_result_t)info->imu_load));
+    put(t, ": odometry runs without the gyro\r\n");
+  } else {
+    put(t, "fault: imu missing: odometry runs without the gyro\r\n");
+  }
+}
+
 size_t mbot_console_boot(mbot_console_t *c, const mbot_firmware_t *fw, uint64_t now_us,
                          char *out, size_t cap) {
   text_t t = {out, cap, 0u, false};
@@ -88,8 +104,7 @@ size_t mbot_console_boot(mbot_console_t *c, const mbot_firmware_t *fw, uint64_t 
   put_u32(&t, MBOT_PROTOCOL_VERSION);
   put(&t, "; serial protocol on USB interface 2 and UART0, this console on interface 0\r\n");
   put_calibration(&t, fw);
-  put(&t, fw->info.imu_present ? "imu: present\r\n"
-                               : "fault: imu missing: odometry runs without the gyro\r\n");
+  put_imu(&t, &fw->info);
   if (fw->calib_status == MBOT_CALIB_NO_DEVICE) {
     put(&t, "fault: fram missing: calibration cannot be loaded or stored\r\n");
   }

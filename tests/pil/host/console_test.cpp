@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "fake_board.hpp"
+#include "mbot_app/bhi160b.h"
 #include "mbot_app/console.h"
 #include "mbot_app/firmware.h"
 #include "mbot_protocol/frame.h"
@@ -24,8 +25,10 @@ class ConsoleTest : public ::testing::Test {
     board().left.enc = config.left_encoder;
     board().right.enc = config.right_encoder;
   }
-  std::string boot(bool imu = true) {
-    const mbot_fw_boot_info_t info = {kPeriodUs, 125000000u, imu};
+  std::string boot(bool imu = true, uint8_t kind = MBOT_IMU_KIND_ICM20948,
+                   uint8_t load = MBOT_IMU_LOAD_OK) {
+    if (!imu && kind == MBOT_IMU_KIND_ICM20948) kind = MBOT_IMU_KIND_NONE;
+    const mbot_fw_boot_info_t info = {kPeriodUs, 125000000u, imu, kind, load};
     EXPECT_TRUE(mbot_fw_boot(&fw_, &info, now_us_));
     char text[1024];
     const size_t n = mbot_console_boot(&console_, &fw_, now_us_, text, sizeof text);
@@ -64,9 +67,9 @@ mbot_firmware_t ConsoleTest::fw_;
 TEST_F(ConsoleTest, BootTextNamesFirmwareCalibrationAndDevices) {
   const std::string text = boot();
   EXPECT_NE(text.find("mbot-botlab"), std::string::npos) << text;
-  EXPECT_NE(text.find("firmware 0.1.0, protocol 1"), std::string::npos) << text;
+  EXPECT_NE(text.find("firmware 0.1.0, protocol 2"), std::string::npos) << text;
   EXPECT_NE(text.find("calibration: not valid (blank"), std::string::npos) << text;
-  EXPECT_NE(text.find("imu: present"), std::string::npos) << text;
+  EXPECT_NE(text.find("imu: present (ICM-20948)"), std::string::npos) << text;
   EXPECT_EQ(text.find("fault"), std::string::npos) << text;
   EXPECT_EQ(text.back(), '\n');
   EXPECT_NE(text.find("\r\n"), std::string::npos) << "CRLF lines for terminals";
@@ -79,8 +82,18 @@ TEST_F(ConsoleTest, BootTextReportsMissingImuAndFram) {
   EXPECT_NE(text.find("fault: fram missing"), std::string::npos) << text;
 }
 
+TEST_F(ConsoleTest, BootTextSaysWhichImuAndWhyABhi160bIsNotLoaded) {
+  EXPECT_NE(boot(true, MBOT_IMU_KIND_BHI160B).find("imu: present (BHI160B, patch loaded)"),
+            std::string::npos);
+  const std::string text = boot(false, MBOT_IMU_KIND_BHI160B, MBOT_BHI160B_NO_PATCH);
+  EXPECT_NE(text.find("fault: imu not loaded: BHI160B, no patch in this build"), std::string::npos)
+      << text;
+  EXPECT_EQ(text.find("imu missing"), std::string::npos) << text;
+}
+
 TEST_F(ConsoleTest, BootTextThatDoesNotFitIsNotCut) {
-  const mbot_fw_boot_info_t info = {kPeriodUs, 125000000u, true};
+  const mbot_fw_boot_info_t info = {kPeriodUs, 125000000u, true, MBOT_IMU_KIND_ICM20948,
+                                    MBOT_IMU_LOAD_OK};
   ASSERT_TRUE(mbot_fw_boot(&fw_, &info, now_us_));
   char text[40];
   EXPECT_EQ(mbot_console_boot(&console_, &fw_, now_us_, text, sizeof text), 0u);

@@ -27,7 +27,7 @@ if (banners.length > 0) {
   const b = decodeBanner(banners[0].payload);
   console.log(`banner: "${b.text}" firmware ${b.major}.${b.minor}.${b.patch} protocol ${b.protocolVersion}`);
   check(b.text.startsWith('mbot-botlab'), 'banner text names the firmware');
-  check(b.protocolVersion === 1, 'protocol version 1');
+  check(b.protocolVersion === 2, 'protocol version 2');
 }
 const calib = bench.framesOf(TOPIC.CALIB_DATA);
 if (calib.length > 0) {
@@ -40,6 +40,8 @@ if (bootStatus) {
   const s = decodeStatus(bootStatus.payload);
   check(!s.calibValid && s.calibSource === 'defaults', 'status: calibration not valid (blank FRAM)');
   check(s.loopPeriodUs === 10000, `status: 10 ms loop period (got ${s.loopPeriodUs})`);
+  check(s.imuKind === 'ICM-20948' && s.imuLoad === 'in use',
+        `status: the ICM-20948 found and in use (got ${s.imuKind}, ${s.imuLoad})`);
 }
 
 let dutyAlwaysZero = true;
@@ -67,7 +69,7 @@ check(bench.parser.skipped === 0, `every byte from the firmware is inside a fram
 // Determinism: a second run of the same image produces the same bytes at the same times.
 if (link === 'usb') {
   console.log(`console (interface 0):\n  ${bench.consoleText.trim().split('\r\n').join('\n  ')}`);
-  check(bench.consoleText.includes('mbot-botlab 0.1.0') && bench.consoleText.includes('firmware 0.1.0, protocol 1') &&
+  check(bench.consoleText.includes('mbot-botlab 0.1.0') && bench.consoleText.includes('firmware 0.1.0, protocol 2') &&
         bench.consoleText.includes('calibration: not valid (blank'), 'the console prints banner, version and calibration state');
   check(bench.uartBytes > 0, 'UART0 carries the frames too');
 }
