@@ -1,5 +1,6 @@
-# Host libraries by concern (no LCM in common/, slam/, planning/, control/), then the programs.
+# Host libraries by concern (no LCM in common/, evaluation/, slam/, planning/, control/), then the programs.
 add_subdirectory(common)
+add_subdirectory(evaluation)
 add_subdirectory(messages)
 add_subdirectory(logtools)
 foreach(concern slam planning control bridge explore viewer)

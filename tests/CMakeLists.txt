@@ -3,6 +3,7 @@
 # emulator), benchmark (not run by default: `ctest -L benchmark`).
 add_subdirectory(unit/common)
 add_subdirectory(unit/messages)
+add_subdirectory(unit/evaluation)
 add_subdirectory(integration)
 foreach(optional_dir unit/firmware unit/sim integration/sim unit/slam integration/slam
                      unit/planning integration/planning unit/control integration/control

@@ -11,8 +11,8 @@
 
 #include "botlab/common/grid_image.hpp"
 #include "botlab/common/map_file.hpp"
+#include "botlab/evaluation/map_agreement.hpp"
 #include "botlab/planning/distance_grid.hpp"
-#include "botlab/slam/map_agreement.hpp"
 
 namespace {
 
@@ -161,7 +161,7 @@ int main(int argc, char** argv) {
         std::printf("  -> %s\n", distance_png.c_str());
       }
     } else if (*compare) {
-      std::cout << botlab::slam::describe(botlab::slam::compare_maps(grid, botlab::read_map_file(other_path)));
+      std::cout << botlab::evaluation::describe(botlab::evaluation::compare_maps(grid, botlab::read_map_file(other_path)));
     } else if (*info) {
       std::size_t occupied = 0, free_cells = 0;
       for (auto c : grid.cells()) {

@@ -10,7 +10,7 @@ add_library(botlab_slam_node STATIC
   ${CMAKE_CURRENT_LIST_DIR}/slam_node/slam_node.cpp
   ${CMAKE_CURRENT_LIST_DIR}/slam_node/slam_offline.cpp)
 target_link_libraries(botlab_slam_node
-  PUBLIC botlab_slam botlab_messages CLI11::CLI11 nlohmann_json::nlohmann_json
+  PUBLIC botlab_slam botlab_evaluation botlab_messages CLI11::CLI11 nlohmann_json::nlohmann_json
   PRIVATE opencv_imgproc)
 
 add_executable(slam ${CMAKE_CURRENT_LIST_DIR}/slam_main.cpp)
@@ -18,7 +18,7 @@ target_link_libraries(slam PRIVATE botlab_slam_node)
 
 # botlab-log rms and botlab-map compare (their sources are shared; the logic is here).
 target_link_libraries(botlab-log PRIVATE botlab_slam_node)
-target_link_libraries(botlab-map PRIVATE botlab_slam)
+target_link_libraries(botlab-map PRIVATE botlab_evaluation)
 
 if(BOTLAB_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

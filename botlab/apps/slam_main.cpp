@@ -26,8 +26,8 @@ void print_summary(const nlohmann::json& r) {
               s["received"].get<unsigned long long>(), r["wall_time_s"].get<double>(),
               r["update_time_ms"]["p50"].get<double>(), r["update_time_ms"]["p99"].get<double>());
   if (!r.contains("accuracy")) return;
-  for (botlab::PoseClock c : botlab::kPoseClocks) {
-    const char* clock = botlab::clock_name(c);
+  for (botlab::evaluation::PoseClock c : botlab::evaluation::kPoseClocks) {
+    const char* clock = botlab::evaluation::clock_name(c);
     if (!r["accuracy"].contains(clock)) continue;
     for (const auto& [name, e] : r["accuracy"][clock].items()) {
       std::printf("  vs %s (%s): %-16s rms %.4f m, heading %.4f rad, final %.4f m\n",

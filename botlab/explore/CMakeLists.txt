@@ -25,7 +25,7 @@ add_library(botlab_explore_runner STATIC
   runner/message_bus.cpp
   runner/run_outputs.cpp)
 target_link_libraries(botlab_explore_runner
-  PUBLIC botlab_explore_node botlab_slam_node botlab_sim_node nlohmann_json::nlohmann_json
+  PUBLIC botlab_explore_node botlab_slam_node botlab_evaluation botlab_sim_node nlohmann_json::nlohmann_json
   PRIVATE opencv_imgproc)
 
 # botlab-mazes: writes the project's maze worlds (data/worlds/mazes).

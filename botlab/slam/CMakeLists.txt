@@ -1,19 +1,16 @@
 # SLAM: scans, occupancy mapping, action and sensor models, particle filter, the processing
-# core and evaluation. Plain C++ on domain types; no LCM (the node layer converts messages).
+# core. Plain C++ on domain types; no LCM (the node layer converts messages).
 add_library(botlab_slam STATIC
   action_model.cpp
-  evaluation.cpp
   global_localization.cpp
   gyro_odometry.cpp
   lidar_scan.cpp
   localization_confidence.cpp
-  map_agreement.cpp
   occupancy_mapper.cpp
   particle_filter.cpp
   pose_history.cpp
   range_noise.cpp
   scan_projection.cpp
   sensor_model.cpp
-  slam_core.cpp
-  truth_timing.cpp)
+  slam_core.cpp)
 target_link_libraries(botlab_slam PUBLIC botlab_common PRIVATE opencv_imgproc)

@@ -7,9 +7,9 @@
 #include <stdexcept>
 
 #include "botlab/common/map_file.hpp"
+#include "botlab/evaluation/trajectory_comparison.hpp"
 #include "botlab/planning/astar.hpp"
 #include "botlab/planning/distance_grid.hpp"
-#include "botlab/slam/evaluation.hpp"
 #include "botlab/slam/random.hpp"
 #include "sim/lib/rtr_source.hpp"
 #include "sim/lib/simulation.hpp"
@@ -131,7 +131,7 @@ class LocalizationObserver : public SimObserver {
   void handle(const std::vector<slam::ScanOutcome>& outcomes) {
     for (const slam::ScanOutcome& o : outcomes) {
       cpu_s += o.update_time_ms * 1e-3;
-      const std::optional<Pose2> truth = slam::pose_at(truth_, o.utime, 50000);
+      const std::optional<Pose2> truth = evaluation::pose_at(truth_, o.utime, 50000);
       if (!truth) continue;  // never: the truth runs at 100 Hz from time 0
       ScanRecord r;
       r.scan = static_cast<int>(records.size()) + 1;

@@ -178,7 +178,7 @@ void resolve_slam_options(SlamProgramOptions& o) {
                      : Point2{o.map_origin[0], o.map_origin[1]};
   s.sensor.z_max_m = s.scan.max_range_m;
   o.offline.log_path = o.log_path;
-  o.offline.truth_alignment = alignment_named(o.truth_align);
+  o.offline.truth_alignment = evaluation::alignment_named(o.truth_align);
   o.offline.progress = !o.quiet;
   s.check();
 }

@@ -13,9 +13,14 @@
 #include "botlab/common/input_error.hpp"
 #include "botlab/apps/slam_node/localization_status.hpp"
 #include "botlab/common/map_file.hpp"
-#include "botlab/slam/map_agreement.hpp"
+#include "botlab/evaluation/map_agreement.hpp"
 
 namespace botlab {
+
+using evaluation::CompareSettings;
+using evaluation::LoggedPose;
+using evaluation::PoseClock;
+using evaluation::TruthReference;
 
 namespace {
 
@@ -59,8 +64,8 @@ void write_picture(const OfflineOptions& options, const OccupancyGrid& grid, con
     legend_y += 16;
   };
   if (truth && !truth->empty()) {
-    const std::optional<Pose2> align = slam::truth_alignment(on_log_clock(ours), on_log_clock(*truth),
-                                                             {slam::TrajectoryCompareOptions{}.max_truth_gap_s, options.truth_alignment, {}});
+    const std::optional<Pose2> align = evaluation::truth_alignment(on_log_clock(ours), on_log_clock(*truth),
+                                                             {evaluation::TrajectoryCompareOptions{}.max_truth_gap_s, options.truth_alignment, {}});
     std::vector<Pose2> poses;
     for (const LoggedPose& p : *truth) poses.push_back(align.value_or(Pose2{}).compose(p.pose));
     draw_trajectory(image, grid, poses, {0, 150, 0}, options.png_pixels_per_cell);
@@ -77,19 +82,19 @@ void write_picture(const OfflineOptions& options, const OccupancyGrid& grid, con
 // truth as logged (an alignment fitted to these estimates would hide a wrong convergence), and
 // the error of that first estimate.
 nlohmann::json accuracy_after(const std::vector<LoggedPose>& poses, uint64_t scan, const TruthReference& reference,
-                              slam::TrajectoryAlignment alignment) {
+                              evaluation::TrajectoryAlignment alignment) {
   const std::vector<LoggedPose> after(poses.begin() + static_cast<std::ptrdiff_t>(std::min<uint64_t>(scan - 1, poses.size())),
                                       poses.end());
   CompareSettings settings;
-  settings.alignment = alignment == slam::TrajectoryAlignment::kBestFit ? slam::TrajectoryAlignment::kNone : alignment;
+  settings.alignment = alignment == evaluation::TrajectoryAlignment::kBestFit ? evaluation::TrajectoryAlignment::kNone : alignment;
   nlohmann::json a = {{"from_scan", scan}, {"alignment", alignment_name(settings)}};
-  for (PoseClock clock : kPoseClocks) {
+  for (PoseClock clock : evaluation::kPoseClocks) {
     if (!has_clock(reference, clock) || after.empty()) continue;
     settings.clock = clock;
-    const slam::TrajectoryErrors e = pose_errors(after, reference, settings);
+    const evaluation::TrajectoryErrors e = pose_errors(after, reference, settings);
     a[clock_name(clock)] = to_json(e);
     if (!e.residuals.empty()) {
-      const slam::PoseResidual& f = e.residuals.front();
+      const evaluation::PoseResidual& f = e.residuals.front();
       a[clock_name(clock)]["first_distance_m"] = distance(f.estimate, f.truth);
       a[clock_name(clock)]["first_heading_rad"] = std::abs(angle_diff(f.estimate.theta, f.truth.theta));
     }
@@ -253,10 +258,10 @@ OfflineResult run_offline(const OfflineOptions& options, const SlamNodeOptions& 
     // the truth can be put on (pose_log_rms.hpp), the same way for all three.
     const auto odometry = inventory.channels.find(ch.odometry);
     const TruthReference reference =
-        prepare_truth(*truth_poses, odometry != inventory.channels.end() ? &odometry->second : nullptr,
+        evaluation::prepare_truth(*truth_poses, odometry != inventory.channels.end() ? &odometry->second : nullptr,
                       inventory.lidar_offset_us);
     r["truth_reference"] = to_json(reference);
-    auto accuracy = [&](bool at_rotation_centre, slam::TrajectoryAlignment alignment) {
+    auto accuracy = [&](bool at_rotation_centre, evaluation::TrajectoryAlignment alignment) {
       CompareSettings settings;
       settings.alignment = alignment;
       settings.at_rotation_centre = at_rotation_centre;
@@ -264,7 +269,7 @@ OfflineResult run_offline(const OfflineOptions& options, const SlamNodeOptions& 
       // The retimed truth itself, as an estimate at our scan times: the floor of each clock.
       const std::vector<LoggedPose> perfect =
           retimed_truth_at(result.poses, reference, at_rotation_centre, settings.max_truth_gap_s);
-      for (PoseClock clock : kPoseClocks) {
+      for (PoseClock clock : evaluation::kPoseClocks) {
         if (!has_clock(reference, clock)) continue;
         settings.clock = clock;
         nlohmann::json& on_clock = a[clock_name(clock)];
@@ -287,15 +292,15 @@ OfflineResult run_offline(const OfflineOptions& options, const SlamNodeOptions& 
     // The same with the truth moved from its tracked point to the rotation centre, aligned at
     // the first pose, and aligned by the best fit (the frame of a prior map is not the truth's).
     if (reference.tracked_point) {
-      for (const auto& [key, alignment] : {std::pair{"accuracy_truth_at_rotation_centre", slam::TrajectoryAlignment::kFirstPose},
-                                           std::pair{"accuracy_truth_at_rotation_centre_best_fit", slam::TrajectoryAlignment::kBestFit}}) {
+      for (const auto& [key, alignment] : {std::pair{"accuracy_truth_at_rotation_centre", evaluation::TrajectoryAlignment::kFirstPose},
+                                           std::pair{"accuracy_truth_at_rotation_centre_best_fit", evaluation::TrajectoryAlignment::kBestFit}}) {
         r[key] = accuracy(true, alignment);
         r[key]["truth_tracked_point_m"] = {reference.tracked_point->x, reference.tracked_point->y};
       }
     }
   }
   if (!options.compare_map.empty() && core.has_map()) {
-    const slam::AlignedAgreement m = slam::align_maps(core.map(), read_map_file(options.compare_map));
+    const evaluation::AlignedAgreement m = evaluation::align_maps(core.map(), read_map_file(options.compare_map));
     const Pose2& t = m.a_to_b;
     r["map_agreement"] = {{"map", options.compare_map},
                           {"agreement", m.unaligned.agreement()},
@@ -306,7 +311,7 @@ OfflineResult run_offline(const OfflineOptions& options, const SlamNodeOptions& 
   if (!result.poses.empty()) {
     std::vector<StampedPose2> ours;
     for (const LoggedPose& p : result.poses) ours.push_back({p.utime, p.pose});
-    r["drift_from_first_pose_m"] = slam::max_drift_m(ours);
+    r["drift_from_first_pose_m"] = evaluation::max_drift_m(ours);
     const Pose2& f = result.poses.back().pose;
     r["final_pose"] = {f.x, f.y, f.theta};
   }

@@ -27,14 +27,14 @@ struct OfflineOptions {
   std::string report;      // JSON report; empty: none
   std::string compare_map; // .map the final map is compared with (as is, and aligned); empty: none
   std::string truth_channel = channels::kTruePose;
-  slam::TrajectoryAlignment truth_alignment = slam::TrajectoryAlignment::kNone;
+  evaluation::TrajectoryAlignment truth_alignment = evaluation::TrajectoryAlignment::kNone;
   std::string input_suffix = "_INPUT";
   bool progress = true;    // a progress line on stderr
   int png_pixels_per_cell = 3;
 };
 
 struct OfflineResult {
-  std::vector<LoggedPose> poses;        // ours; log_us is the timestamp they were written with
+  std::vector<evaluation::LoggedPose> poses;        // ours; log_us is the timestamp they were written with
   std::vector<double> update_time_ms;   // per processed scan
   std::vector<ConfidenceEvent> confidence_events;  // localization only (also printed on stdout)
   double wall_time_s = 0.0;

@@ -258,8 +258,8 @@ ExploreReport run_exploration(const ExploreRunOptions& options, const ProgressFn
   }
   const OccupancyGrid& map = slam_node.core().map();
   report.coverage = explored_coverage(reachable, truth, map);
-  report.agreement = slam::compare_maps(map, truth);
-  report.agreement_off_wall_faces = slam::compare_maps(map, without_wall_faces(truth));
+  report.agreement = evaluation::compare_maps(map, truth);
+  report.agreement_off_wall_faces = evaluation::compare_maps(map, without_wall_faces(truth));
   const Pose2 true_final = truth_recorder.last_.value_or(start);
   report.final_distance_to_home_m = distance(true_final, start);
   if (last_slam_pose) {

@@ -25,9 +25,9 @@
 #include "botlab/common/occupancy_grid.hpp"
 #include "botlab/common/pose2.hpp"
 #include "botlab/control/rtr_controller.hpp"
+#include "botlab/evaluation/map_agreement.hpp"
 #include "botlab/explore/coverage.hpp"
 #include "botlab/explore/explorer.hpp"
-#include "botlab/slam/map_agreement.hpp"
 #include "botlab/slam/slam_core.hpp"
 #include "sim/lib/simulation.hpp"
 
@@ -85,10 +85,10 @@ struct ExploreReport {
   std::string failure_reason;          // empty unless FAILED (or the time limit)
   bool time_limit_reached = false;
   Coverage coverage;                   // of the reachable free space of the true world
-  slam::MapAgreement agreement;        // final SLAM map vs the true world, on cells known in both
+  evaluation::MapAgreement agreement;  // final SLAM map vs the true world, on cells known in both
   // The same, leaving out the free cells of the true world that touch a wall (4-neighbour): the
   // wall faces, where the mapper's endpoint rule thickens walls (see README). A diagnostic.
-  slam::MapAgreement agreement_off_wall_faces;
+  evaluation::MapAgreement agreement_off_wall_faces;
   double final_distance_to_home_m = 0.0;            // true final pose to the true start
   double final_estimated_distance_to_home_m = 0.0;  // SLAM's final pose to home
   double final_slam_error_m = 0.0;     // SLAM's final pose to the truth

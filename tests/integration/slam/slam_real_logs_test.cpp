@@ -10,8 +10,8 @@
 // so that clock cannot rank estimators and only the odometry is beaten there.
 #include <gtest/gtest.h>
 
+#include "botlab/evaluation/map_agreement.hpp"
 #include "botlab/logtools/log_map.hpp"
-#include "botlab/slam/map_agreement.hpp"
 #include "tests/integration/slam/slam_test_support.hpp"
 
 namespace botlab::test {
@@ -25,7 +25,7 @@ constexpr char kOdometry[] = "ODOMETRY";
 constexpr char kPerfect[] = "TRUTH_RETIMED";
 
 double agreement(const std::string& our_map, const std::string& staff_map) {
-  return slam::compare_maps(read_map_file(our_map), read_map_file(staff_map)).agreement();
+  return evaluation::compare_maps(read_map_file(our_map), read_map_file(staff_map)).agreement();
 }
 
 // Ours beats the staff SLAM and the odometry on every clock but lidar-offset, for every truth
@@ -65,8 +65,8 @@ TEST(SlamRealLogs, FullSlamOnTheSquareBeatsStaffSlamAndOdometry) {
   EXPECT_GT(r["map_agreement"]["agreement"].get<double>(), 0.918);
   EXPECT_GT(r["map_agreement"]["aligned_agreement"].get<double>(), 0.950);
   const LoggedMap staff = extract_map(real_log(kSquare), "SLAM_MAP", std::nullopt);
-  EXPECT_GT(slam::compare_maps(read_map_file(map), staff.grid).agreement(), 0.93);
-  const double staff_aligned = slam::align_maps(staff.grid, read_map_file(real_map("drive_square_10mx10m_5cm")))
+  EXPECT_GT(evaluation::compare_maps(read_map_file(map), staff.grid).agreement(), 0.93);
+  const double staff_aligned = evaluation::align_maps(staff.grid, read_map_file(real_map("drive_square_10mx10m_5cm")))
                                    .agreement.agreement();
   EXPECT_GT(r["map_agreement"]["aligned_agreement"].get<double>(), staff_aligned + 0.005);
 }

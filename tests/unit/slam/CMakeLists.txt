@@ -1,7 +1,6 @@
 botlab_add_gtest(slam_unit_tests
   SOURCES
     action_model_test.cpp
-    evaluation_test.cpp
     gyro_odometry_test.cpp
     occupancy_mapper_test.cpp
     particle_filter_test.cpp
@@ -10,8 +9,7 @@ botlab_add_gtest(slam_unit_tests
     scan_projection_test.cpp
     sensor_model_test.cpp
     slam_core_test.cpp
-    truth_timing_test.cpp
-  LIBS botlab_slam
+  LIBS botlab_slam botlab_evaluation
   LABELS "unit;slam")
 
 # Global localization: the convergence test, KLD-sampling, tempering, roughening, free space.

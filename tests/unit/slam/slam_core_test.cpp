@@ -6,10 +6,13 @@
 
 #include <gtest/gtest.h>
 
-#include "botlab/slam/evaluation.hpp"
+#include "botlab/evaluation/trajectory_comparison.hpp"
 
 namespace botlab::slam {
 namespace {
+
+using evaluation::compare_trajectories;
+using evaluation::TrajectoryErrors;
 
 // A rectangular room (x in [-1.925, 1.925], y in [-1.425, 1.425], walls through cell centres of
 // a 5 cm grid at -5, -5) with a pillar, and a clockwise lidar that sees it.

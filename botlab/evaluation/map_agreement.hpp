@@ -15,7 +15,7 @@
 #include "botlab/common/occupancy_grid.hpp"
 #include "botlab/common/pose2.hpp"
 
-namespace botlab::slam {
+namespace botlab::evaluation {
 
 struct MapAgreement {
   uint64_t known_in_both = 0;
@@ -56,4 +56,4 @@ AlignedAgreement align_maps(const OccupancyGrid& a, const OccupancyGrid& b, cons
 // One paragraph for people: the agreement and the counts behind it.
 std::string describe(const MapAgreement& m);
 
-}  // namespace botlab::slam
+}  // namespace botlab::evaluation

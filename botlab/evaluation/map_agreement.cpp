@@ -1,11 +1,11 @@
-#include "botlab/slam/map_agreement.hpp"
+#include "botlab/evaluation/map_agreement.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
 #include <vector>
 
-namespace botlab::slam {
+namespace botlab::evaluation {
 
 namespace {
 
@@ -120,4 +120,4 @@ std::string describe(const MapAgreement& m) {
   return text;
 }
 
-}  // namespace botlab::slam
+}  // namespace botlab::evaluation

@@ -1,10 +1,10 @@
-#include "botlab/slam/truth_timing.hpp"
+#include "botlab/evaluation/truth_timing.hpp"
 
 #include <cmath>
 
 #include <gtest/gtest.h>
 
-namespace botlab::slam {
+namespace botlab::evaluation {
 namespace {
 
 // A robot that turns back and forth (heading 1.2 sin(0.9 t) + 0.4 sin(2.3 t)) while driving.
@@ -97,4 +97,4 @@ TEST(TruthTiming, BadOptionsAreRefused) {
 }
 
 }  // namespace
-}  // namespace botlab::slam
+}  // namespace botlab::evaluation

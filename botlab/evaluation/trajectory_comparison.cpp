@@ -1,4 +1,4 @@
-#include "botlab/slam/evaluation.hpp"
+#include "botlab/evaluation/trajectory_comparison.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-namespace botlab::slam {
+namespace botlab::evaluation {
 
 std::optional<Pose2> pose_at(const std::vector<StampedPose2>& truth, TimestampUs t, TimestampUs max_gap_us) {
   if (truth.empty() || t < truth.front().utime || t > truth.back().utime) return std::nullopt;
@@ -153,4 +153,4 @@ double max_drift_m(const std::vector<StampedPose2>& poses) {
   return drift;
 }
 
-}  // namespace botlab::slam
+}  // namespace botlab::evaluation

@@ -24,7 +24,7 @@
 
 #include "botlab/common/pose2.hpp"
 
-namespace botlab::slam {
+namespace botlab::evaluation {
 
 struct TruthTimingOptions {
   double grid_step_s = 0.01;
@@ -81,4 +81,4 @@ std::optional<RetimedTruth> retime_truth(const std::vector<StampedPose2>& truth,
                                          const std::vector<StampedPose2>& motion,
                                          const TruthTimingOptions& options = {});
 
-}  // namespace botlab::slam
+}  // namespace botlab::evaluation

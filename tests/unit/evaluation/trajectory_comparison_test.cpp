@@ -1,11 +1,10 @@
-#include "botlab/slam/evaluation.hpp"
-#include "botlab/slam/map_agreement.hpp"
+#include "botlab/evaluation/trajectory_comparison.hpp"
 
 #include <cmath>
 
 #include <gtest/gtest.h>
 
-namespace botlab::slam {
+namespace botlab::evaluation {
 namespace {
 
 Pose2 apply(const Pose2& p, double forward_m, double turn_rad) {
@@ -80,28 +79,6 @@ TEST(TrajectoryErrors, DriftIsTheLargestDistanceFromTheStart) {
   EXPECT_NEAR(max_drift_m({{0, {1, 1, 0}}, {1, {1.003, 1.004, 0}}, {2, {1, 1.001, 0}}}), 0.005, 1e-12);
 }
 
-TEST(MapAgreement, CountsSignsOfCellsKnownInBoth) {
-  OccupancyGrid a(4, 1, 1.0), b(4, 1, 1.0);
-  a.mutable_cells() = {10, -5, 3, 0};
-  b.mutable_cells() = {1, -1, -7, 4};
-  const MapAgreement m = compare_maps(a, b);
-  EXPECT_EQ(m.known_in_both, 3u);
-  EXPECT_EQ(m.occupied_in_both, 1u);
-  EXPECT_EQ(m.free_in_both, 1u);
-  EXPECT_EQ(m.a_occupied_b_free, 1u);
-  EXPECT_EQ(m.known_only_in_b, 1u);
-  EXPECT_NEAR(m.agreement(), 2.0 / 3.0, 1e-12);
-}
-
-TEST(MapAgreement, ComparesByWorldPositionAcrossPlacements) {
-  OccupancyGrid a(2, 2, 1.0, {0.0, 0.0}), b(4, 4, 1.0, {-1.0, -1.0});
-  a.set_log_odds({1, 1}, 5);
-  b.set_log_odds({2, 2}, 9);
-  const MapAgreement m = compare_maps(a, b);
-  EXPECT_EQ(m.occupied_in_both, 1u);
-  EXPECT_EQ(m.known_in_both, 1u);
-}
-
 TEST(TrajectoryErrors, BestFitAlignmentRemovesARotatedFrame) {
   const Pose2 frame{0.04, -0.03, 0.05};  // the truth's frame seen from the estimate's
   std::vector<StampedPose2> est, truth;
@@ -119,32 +96,5 @@ TEST(TrajectoryErrors, BestFitAlignmentRemovesARotatedFrame) {
   EXPECT_NEAR(found->theta, frame.theta, 2e-3);
 }
 
-// A room's walls, and the same map moved by a known rigid motion.
-OccupancyGrid room_map(const Pose2& moved) {
-  OccupancyGrid g(120, 120, 0.05, {-3.0, -3.0});
-  for (int y = 0; y < g.height(); ++y) {
-    for (int x = 0; x < g.width(); ++x) {
-      const Point2 p = moved.inverse().transform(g.cell_center({x, y}));
-      const double edge = std::max(std::abs(p.x + 0.3 * p.y), std::abs(p.y));
-      if (edge < 1.8) g.set_log_odds({x, y}, edge > 1.7 ? 100 : -100);
-    }
-  }
-  return g;
-}
-
-TEST(MapAgreement, AlignmentFindsTheRigidMotionBetweenMaps) {
-  const Pose2 moved{0.06, -0.035, 0.02};
-  const OccupancyGrid a = room_map({}), b = room_map(moved);
-  const AlignedAgreement m = align_maps(a, b);
-  EXPECT_LT(m.unaligned.agreement(), m.agreement.agreement() - 0.03);
-  EXPECT_GT(m.agreement.agreement(), 0.99);
-  EXPECT_NEAR(m.a_to_b.x, moved.x, 0.01);
-  EXPECT_NEAR(m.a_to_b.y, moved.y, 0.01);
-  EXPECT_NEAR(m.a_to_b.theta, moved.theta, 0.004);
-  MapAlignmentOptions bad;
-  bad.shift_step_m = 0.0;
-  EXPECT_THROW(align_maps(a, b, bad), std::invalid_argument);
-}
-
 }  // namespace
-}  // namespace botlab::slam
+}  // namespace botlab::evaluation

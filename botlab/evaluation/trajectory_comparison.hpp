@@ -1,8 +1,8 @@
 #pragma once
 // Trajectory error against ground truth, both given on one clock (the caller maps clocks; see
-// botlab/apps/slam_node/pose_log_rms.hpp). For every estimate inside the truth's time span the
-// truth is interpolated at the estimate's time; estimates where the two truth samples around it
-// are more than max_truth_gap_s apart are skipped (the truth is missing there). The default 1 s
+// pose_clocks.hpp). For every estimate inside the truth's time span the truth is interpolated at
+// the estimate's time; estimates where the two truth samples around it are more than
+// max_truth_gap_s apart are skipped (the truth is missing there). The default 1 s
 // bridges the OptiTrack dropouts of the 2017 logs (up to 0.76 s), as the data README's numbers do.
 #include <cstddef>
 #include <optional>
@@ -10,7 +10,7 @@
 
 #include "botlab/common/pose2.hpp"
 
-namespace botlab::slam {
+namespace botlab::evaluation {
 
 enum class TrajectoryAlignment {
   kNone,       // the truth is in the estimate's frame
@@ -82,4 +82,4 @@ std::optional<Point2> estimate_tracked_point(const std::vector<StampedPose2>& tr
 // The largest distance [m] of any pose from the first one (drift of a robot standing still).
 double max_drift_m(const std::vector<StampedPose2>& poses);
 
-}  // namespace botlab::slam
+}  // namespace botlab::evaluation

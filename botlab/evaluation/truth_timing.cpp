@@ -1,4 +1,4 @@
-#include "botlab/slam/truth_timing.hpp"
+#include "botlab/evaluation/truth_timing.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <string>
 #include <utility>
 
-namespace botlab::slam {
+namespace botlab::evaluation {
 
 void TruthTimingOptions::check() const {
   auto require = [](bool ok, const char* what) {
@@ -256,4 +256,4 @@ std::optional<RetimedTruth> retime_truth(const std::vector<StampedPose2>& truth,
   return out;
 }
 
-}  // namespace botlab::slam
+}  // namespace botlab::evaluation
