@@ -1,9 +1,11 @@
 # Evaluation: trajectory errors against a truth on one clock (the four clocks, the truth's
-# timing and tracked point, alignments), map agreement and registration. Plain C++ on domain
-# types; no LCM, no command line (botlab-log rms and slam --report read the logs and print).
+# timing and tracked point, alignments), relative pose error and absolute trajectory error, map
+# agreement and registration. Plain C++ on domain types; no LCM, no command line (botlab-log rms
+# and slam --report read the logs and print).
 add_library(botlab_evaluation STATIC
   map_agreement.cpp
   pose_clocks.cpp
   trajectory_comparison.cpp
+  trajectory_metrics.cpp
   truth_timing.cpp)
 target_link_libraries(botlab_evaluation PUBLIC botlab_common)

@@ -25,20 +25,8 @@ Pose2 at_rotation_centre(const Pose2& truth, Point2 tracked_point) {
           truth.theta};
 }
 
-std::optional<Pose2> truth_alignment(const std::vector<StampedPose2>& estimate, const std::vector<StampedPose2>& truth,
-                                     const TrajectoryCompareOptions& options) {
-  const TimestampUs max_gap_us = seconds_to_us(options.max_truth_gap_s);
-  std::vector<std::pair<Point2, Point2>> pairs;  // (truth, estimate) positions
-  for (const StampedPose2& est : estimate) {
-    if (const std::optional<Pose2> t = pose_at(truth, est.utime, max_gap_us)) {
-      const Pose2 robot = at_rotation_centre(*t, options.truth_tracked_point);
-      if (options.alignment == TrajectoryAlignment::kNone) return Pose2{};
-      if (options.alignment == TrajectoryAlignment::kFirstPose) return est.pose.compose(robot.inverse());
-      pairs.push_back({{robot.x, robot.y}, {est.pose.x, est.pose.y}});
-    }
-  }
+std::optional<Pose2> best_fit_alignment(const std::vector<PositionPair>& pairs) {
   if (pairs.empty()) return std::nullopt;
-  // Best fit: centroids, then the rotation from the cross-covariance of the centred positions.
   Point2 mt, me;
   for (const auto& [t, e] : pairs) {
     mt = {mt.x + t.x, mt.y + t.y};
@@ -56,6 +44,21 @@ std::optional<Pose2> truth_alignment(const std::vector<StampedPose2>& estimate, 
   const double angle = std::atan2(cross, dot);
   const double c = std::cos(angle), s = std::sin(angle);
   return Pose2{me.x - (c * mt.x - s * mt.y), me.y - (s * mt.x + c * mt.y), angle};
+}
+
+std::optional<Pose2> truth_alignment(const std::vector<StampedPose2>& estimate, const std::vector<StampedPose2>& truth,
+                                     const TrajectoryCompareOptions& options) {
+  const TimestampUs max_gap_us = seconds_to_us(options.max_truth_gap_s);
+  std::vector<PositionPair> pairs;
+  for (const StampedPose2& est : estimate) {
+    if (const std::optional<Pose2> t = pose_at(truth, est.utime, max_gap_us)) {
+      const Pose2 robot = at_rotation_centre(*t, options.truth_tracked_point);
+      if (options.alignment == TrajectoryAlignment::kNone) return Pose2{};
+      if (options.alignment == TrajectoryAlignment::kFirstPose) return est.pose.compose(robot.inverse());
+      pairs.push_back({{robot.x, robot.y}, {est.pose.x, est.pose.y}});
+    }
+  }
+  return best_fit_alignment(pairs);
 }
 
 TrajectoryErrors compare_trajectories(const std::vector<StampedPose2>& estimate,

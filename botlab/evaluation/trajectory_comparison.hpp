@@ -66,6 +66,17 @@ TrajectoryErrors compare_trajectories(const std::vector<StampedPose2>& estimate,
                                       const std::vector<StampedPose2>& truth,
                                       const TrajectoryCompareOptions& options = {});
 
+// A truth position and the estimate's position it is compared with.
+struct PositionPair {
+  Point2 truth;
+  Point2 estimate;
+};
+
+// The rigid motion A minimising sum |A(truth_k) - estimate_k|^2 (kBestFit's closed form: the
+// centroids, then the rotation from the cross-covariance of the centred positions); rotation 0
+// when the truth positions do not determine one (all equal). nullopt for no pairs.
+std::optional<Pose2> best_fit_alignment(const std::vector<PositionPair>& pairs);
+
 // The rigid motion taking truth poses into the estimate's frame under `options.alignment`
 // (identity for kNone), as compare_trajectories applies it; nullopt when nothing overlaps.
 std::optional<Pose2> truth_alignment(const std::vector<StampedPose2>& estimate, const std::vector<StampedPose2>& truth,
