@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "botlab/common/input_error.hpp"
+#include "botlab/evaluation/trajectory_metrics.hpp"
 #include "botlab/messages/message_types.hpp"
 #include "lcmtypes/lidar_t.hpp"
 #include "lcmtypes/pose_xyt_t.hpp"
@@ -45,9 +46,51 @@ nlohmann::json lag_json(const evaluation::LagFit& f) {
   return {{"lag_s", f.lag_s}, {"rms_rate_error_radps", f.rms_rate_error_radps}, {"grid_points", f.grid_points}};
 }
 
+nlohmann::json statistics_json(const evaluation::ErrorStatistics& s) {
+  return {{"mean", s.mean}, {"rms", s.rms}, {"max", s.max}};
+}
+
+std::string not_enough_rpe(const evaluation::RelativePoseError& r) {
+  return std::to_string(r.poses) + " compared estimates; d = " + std::to_string(r.step) + " needs at least " +
+         std::to_string(r.step + 1);
+}
+
+std::string not_enough_ate(const evaluation::AbsoluteTrajectoryError& a) {
+  return std::to_string(a.poses) + " compared estimates; the alignment needs at least " +
+         std::to_string(evaluation::AbsoluteTrajectoryError::kMinPoses);
+}
+
+nlohmann::json to_json(const evaluation::RelativePoseError& r) {
+  nlohmann::json j = {{"d", r.step}, {"poses", r.poses}, {"pairs", r.pairs}};
+  if (!r.enough_poses()) {
+    j["not_enough_poses"] = not_enough_rpe(r);
+    return j;
+  }
+  j["mean_span_s"] = r.mean_span_s;
+  j["translation_m"] = statistics_json(r.translation_m);
+  j["rotation_rad"] = statistics_json(r.rotation_rad);
+  return j;
+}
+
+nlohmann::json to_json(const evaluation::AbsoluteTrajectoryError& a) {
+  nlohmann::json j = {{"poses", a.poses}};
+  if (!a.enough_poses()) {
+    j["not_enough_poses"] = not_enough_ate(a);
+    return j;
+  }
+  j["position_m"] = statistics_json(a.position_m);
+  j["alignment"] = {a.truth_to_estimate.x, a.truth_to_estimate.y, a.truth_to_estimate.theta};
+  return j;
+}
+
+double degrees(double rad) { return rad * 180.0 / kPi; }
+
 }  // namespace
 
 nlohmann::json to_json(const evaluation::TrajectoryErrors& e) {
+  const evaluation::TrajectoryMetrics m = evaluation::trajectory_metrics(e.residuals);
+  nlohmann::json rpe = nlohmann::json::array();
+  for (const evaluation::RelativePoseError& r : m.relative) rpe.push_back(to_json(r));
   return {{"compared", e.compared},
           {"skipped", e.skipped},
           {"rms_x_m", e.rms_x_m},
@@ -58,7 +101,9 @@ nlohmann::json to_json(const evaluation::TrajectoryErrors& e) {
           {"final_estimate", {e.final_estimate.pose.x, e.final_estimate.pose.y, e.final_estimate.pose.theta}},
           {"final_truth", {e.final_truth.x, e.final_truth.y, e.final_truth.theta}},
           {"final_distance_m", e.final_distance_m},
-          {"final_heading_rad", e.final_heading_rad}};
+          {"final_heading_rad", e.final_heading_rad},
+          {"relative_pose_error", rpe},
+          {"absolute_trajectory_error_best_fit", to_json(m.absolute)}};
 }
 
 nlohmann::json to_json(const evaluation::TruthReference& r) {
@@ -91,7 +136,28 @@ std::string format_errors(const std::string& label, const evaluation::Trajectory
                 label.c_str(), e.compared, e.skipped, e.rms_x_m, e.rms_y_m, e.rms_distance_m, e.rms_heading_rad,
                 e.max_distance_m, e.final_estimate.pose.x, e.final_estimate.pose.y, e.final_estimate.pose.theta,
                 e.final_truth.x, e.final_truth.y, e.final_truth.theta, e.final_distance_m);
-  return line;
+  std::string text = line;
+  const evaluation::TrajectoryMetrics m = evaluation::trajectory_metrics(e.residuals);
+  for (const evaluation::RelativePoseError& r : m.relative) {
+    if (r.enough_poses()) {
+      std::snprintf(line, sizeof line,
+                    "    RPE d=%-3zu %5zu pairs, %.2f s apart: translation mean %.4f rms %.4f max %.4f m, "
+                    "rotation mean %.3f rms %.3f max %.3f deg\n",
+                    r.step, r.pairs, r.mean_span_s, r.translation_m.mean, r.translation_m.rms, r.translation_m.max,
+                    degrees(r.rotation_rad.mean), degrees(r.rotation_rad.rms), degrees(r.rotation_rad.max));
+    } else {
+      std::snprintf(line, sizeof line, "    RPE d=%-3zu not enough poses (%s)\n", r.step, not_enough_rpe(r).c_str());
+    }
+    text += line;
+  }
+  const evaluation::AbsoluteTrajectoryError& a = m.absolute;
+  if (a.enough_poses()) {
+    std::snprintf(line, sizeof line, "    ATE best fit %5zu poses: position mean %.4f rms %.4f max %.4f m\n", a.poses,
+                  a.position_m.mean, a.position_m.rms, a.position_m.max);
+  } else {
+    std::snprintf(line, sizeof line, "    ATE best fit not enough poses (%s)\n", not_enough_ate(a).c_str());
+  }
+  return text + line;
 }
 
 namespace {

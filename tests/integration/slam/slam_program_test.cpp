@@ -173,6 +173,26 @@ TEST(SlamProgram, RmsCommandMatchesTheReportOnEveryClock) {
     std::size_t lines = 0;
     for (std::string line; std::getline(csv, line);) ++lines;
     EXPECT_EQ(lines, want.at("compared").get<std::size_t>() + 1) << clock;  // and the header
+    // RPE (d = 1, 20) and ATE, the same in both; RPE ignores the alignment, and ATE is the best
+    // fit's RMS.
+    EXPECT_EQ(j.at(clock).at("relative_pose_error"), want.at("relative_pose_error")) << clock;
+    EXPECT_EQ(j.at(clock).at("absolute_trajectory_error_best_fit"), want.at("absolute_trajectory_error_best_fit"))
+        << clock;
+    const nlohmann::json& best_fit = report.at(kCentreBestFit).at(clock).at("SLAM_POSE_INPUT");
+    const nlohmann::json& rpe = want.at("relative_pose_error");
+    ASSERT_EQ(rpe.size(), 2u) << clock;
+    for (std::size_t k = 0; k < rpe.size(); ++k) {
+      EXPECT_EQ(rpe[k].at("d"), k == 0 ? 1 : 20);
+      EXPECT_GT(rpe[k].at("pairs").get<int>(), 50) << clock;
+      for (const char* part : {"translation_m", "rotation_rad"}) {
+        EXPECT_NEAR(rpe[k].at(part).at("rms").get<double>(),
+                    best_fit.at("relative_pose_error")[k].at(part).at("rms").get<double>(), 1e-9)
+            << clock << " " << part;
+      }
+    }
+    EXPECT_NEAR(want.at("absolute_trajectory_error_best_fit").at("position_m").at("rms").get<double>(),
+                best_fit.at("rms_distance_m").get<double>(), 1e-9)
+        << clock;
   }
   // A strict gap limit skips estimates in the truth's dropouts on the arrival clock.
   RmsCommand strict;
