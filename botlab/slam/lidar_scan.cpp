@@ -58,6 +58,7 @@ const char* ray_timing_choice_name(RayTimingChoice choice) {
     case RayTimingChoice::kLogged: return "logged";
     case RayTimingChoice::kSpread: return "spread";
     case RayTimingChoice::kLoggedIrregular: return "logged-irregular";
+    case RayTimingChoice::kLoggedPartialTurn: return "logged-partial-turn";
   }
   return "unknown";
 }
@@ -72,12 +73,21 @@ const char* ray_timing_mode_name(RayTimingOptions::Mode mode) {
 }
 
 RayTimingChoice apply_auto_ray_timing(LidarScan& scan, const RayTimingOptions& options,
-                                      std::optional<TimestampUs> steady_period_us) {
+                                      std::optional<TimestampUs> steady_period_us, std::optional<TimestampUs> gap_us) {
   if (!steady_period_us) return RayTimingChoice::kLoggedIrregular;
   if (logged_ray_times_plausible(scan, *steady_period_us)) return RayTimingChoice::kLogged;
+  if (!scan.angles_rad.empty()) {
+    const auto [lo, hi] = std::minmax_element(scan.angles_rad.begin(), scan.angles_rad.end());
+    if (static_cast<double>(*hi - *lo) < RayTimingOptions::kMinFullTurnRad) return RayTimingChoice::kLoggedPartialTurn;
+  }
+  const double period = static_cast<double>(*steady_period_us);
+  const TimestampUs sweep_us =
+      gap_us && static_cast<double>(*gap_us) >= 0.5 * period && static_cast<double>(*gap_us) <= 1.5 * period
+          ? *gap_us
+          : *steady_period_us;
   RayTimingOptions spread = options;
   spread.mode = RayTimingOptions::Mode::kSpreadOverPeriod;
-  assign_ray_times(scan, spread, *steady_period_us);
+  assign_ray_times(scan, spread, sweep_us);
   return RayTimingChoice::kSpread;
 }
 

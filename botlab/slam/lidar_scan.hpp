@@ -42,8 +42,12 @@ std::optional<std::string> check_scan(const LidarScan& scan);
 // kAuto (default) decides scan by scan from what the log shows (choose_ray_timing):
 //  - logged times spanning at least kMinLoggedSpanFraction of the lidar's steady sweep period
 //    (and at most 1.5 periods) are kept: the sensor timed its rays;
-//  - otherwise, when scans arrive at a steady rate (ScanPeriodEstimator), the rays are spread over
-//    that steady period, never over a longer gap (a dropped scan does not widen the sweep);
+//  - otherwise, when scans arrive at a steady rate (ScanPeriodEstimator) and each covers a full
+//    turn (a rotating lidar: the Sweep, the RPLidar), the rays are spread over the scan's own gap
+//    to the previous scan when that gap is within half to one and a half steady periods, else
+//    over the steady period: never over a longer gap (a dropped scan does not widen the sweep);
+//  - a scan covering less than kMinFullTurnRad (a mirror scanner's 180 degrees, as in the Radish
+//    logs, whose sweep takes a few milliseconds of each gap) keeps its logged times;
 //  - otherwise (scans arrive irregularly, seconds apart: logs that keep only some scans, such as
 //    the Radish "corrected" logs) the logged times are kept: the gap to the previous scan says
 //    nothing about how long one sweep took.
@@ -61,6 +65,8 @@ struct RayTimingOptions {
   // 2017 logs: 208 us of a 200 ms period, 0.001; the simulator: 99.7 of 100 ms). A constant, so
   // that positional initialisers of this struct stay valid.
   static constexpr double kMinLoggedSpanFraction = 0.25;
+  // kAuto: a scan whose angles span at least this is a full turn of a rotating lidar [rad].
+  static constexpr double kMinFullTurnRad = 5.2;  // about 300 degrees
 };
 
 // The lidar's sweep period, from the times its scans arrive at: the median of the last `window`
@@ -98,14 +104,17 @@ enum class RayTimingChoice {
   kLogged,           // the logged times span a plausible sweep: kept
   kSpread,           // spread over the steady sweep period
   kLoggedIrregular,  // scans arrive irregularly: no sweep period to spread over, logged times kept
+  kLoggedPartialTurn,  // the scan covers less than a full turn: not a rotating lidar, logged times kept
 };
 const char* ray_timing_choice_name(RayTimingChoice choice);
 const char* ray_timing_mode_name(RayTimingOptions::Mode mode);  // "auto", "logged", "spread"  // "logged", "spread", "logged-irregular"
 
-// kAuto's decision for `scan` given the lidar's steady period (nullopt: irregular arrivals), and
-// its application: spreads the times when it chooses kSpread.
+// kAuto's decision for `scan` given the lidar's steady period (nullopt: irregular arrivals) and the
+// scan's gap to the previous one (nullopt for the first), and its application: spreads the times
+// when it chooses kSpread.
 RayTimingChoice apply_auto_ray_timing(LidarScan& scan, const RayTimingOptions& options,
-                                      std::optional<TimestampUs> steady_period_us);
+                                      std::optional<TimestampUs> steady_period_us,
+                                      std::optional<TimestampUs> gap_us = std::nullopt);
 
 // True when the scan's logged ray times span a plausible part of `period_us` (kAuto's test).
 bool logged_ray_times_plausible(const LidarScan& scan, TimestampUs period_us);

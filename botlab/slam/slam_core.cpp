@@ -61,6 +61,9 @@ void ScanMatchingOptions::check() const {
       !std::isfinite(prior_min_theta_std_rad)) {
     throw std::invalid_argument("slam: matching prior floors must be positive");
   }
+  if (!(sparse_scan_trans_m >= 0.0) || !(min_motion_trans_m >= 0.0) || !(min_motion_rot_rad >= 0.0)) {
+    throw std::invalid_argument("slam: matching sparse_scan_trans_m and min_motion_* must be >= 0");
+  }
   if (!(max_mahalanobis2 > 0.0)) throw std::invalid_argument("slam: matching max_mahalanobis2 must be positive");
   for (double v : {prior_xy_std_per_m, prior_theta_std_per_m, prior_theta_std_per_rad}) {
     if (!(v >= 0.0) || !std::isfinite(v)) throw std::invalid_argument("slam: matching prior_*_std_per_* must be >= 0");
@@ -157,7 +160,14 @@ void use_global_localization(SlamOptions& options) {
 std::optional<ScanMatchedProposal> SlamCore::propose(const std::vector<Point2>& endpoints, const OdometryMotion& motion,
                                                      ScanOutcome& outcome) {
   const ScanMatchingOptions& o = options_.matching;
-  if (options_.mode != SlamMode::kFullSlam || !o.enabled || endpoints.empty() || field_.empty()) return std::nullopt;
+  if (options_.mode != SlamMode::kFullSlam || !o.enabled) return std::nullopt;
+  if (!sparse_scans_ && std::abs(motion.trans_m) >= o.sparse_scan_trans_m) {
+    sparse_scans_ = true;
+    counters_.sparse_from_scan = static_cast<int64_t>(counters_.scans_processed);
+  }
+  const bool still = std::abs(motion.trans_m) < o.min_motion_trans_m &&
+                     std::abs(motion.rot1_rad) + std::abs(motion.rot2_rad) < o.min_motion_rot_rad;
+  if (!sparse_scans_ || still || endpoints.empty() || field_.empty()) return std::nullopt;
   PoseGaussian prior = particle_moments(filter_.particles(), o.prior_min_xy_std_m, o.prior_min_theta_std_rad);
   const double trans = std::abs(motion.trans_m), turn = std::abs(motion.rot1_rad) + std::abs(motion.rot2_rad);
   prior.covariance(0, 0) += std::pow(o.prior_xy_std_per_m * trans, 2);
@@ -282,7 +292,17 @@ void SlamCore::finalize_ray_times(bool at_end) {
         // The first scans wait until the arrival rate is known (kMinGaps gaps); at the end of
         // the input an undecided rate counts as irregular.
         if (!scan_period_.decided() && !at_end) return;
-        const RayTimingChoice choice = apply_auto_ray_timing(w.scan, options_.ray_timing, scan_period_.steady_period_us());
+        // The first scan's sweep is the gap after it (as spread timing does).
+        std::optional<TimestampUs> gap_us;
+        if (w.previous_utime) {
+          gap_us = w.scan.utime - *w.previous_utime;
+        } else {
+          const auto next = std::find_if(waiting_.begin(), waiting_.end(),
+                                         [&](const WaitingScan& o) { return o.scan.utime > w.scan.utime; });
+          if (next != waiting_.end()) gap_us = next->scan.utime - w.scan.utime;
+        }
+        const RayTimingChoice choice =
+            apply_auto_ray_timing(w.scan, options_.ray_timing, scan_period_.steady_period_us(), gap_us);
         ++counters_.ray_timing[static_cast<std::size_t>(choice)];
         w.times_final = true;
         break;
@@ -386,7 +406,7 @@ ScanOutcome SlamCore::process(LidarScan& scan) {
   last_source_pose_ = source_pose;
 
   bool loop_closed = false;
-  if (backend_) {
+  if (backend_ && sparse_scans_) {
     const std::vector<Point2> backend_endpoints = sensor_model_.select_endpoints(robot_rays);
     const std::optional<Eigen::Matrix3d> covariance =
         match && match->usable ? std::optional<Eigen::Matrix3d>(match->covariance) : std::nullopt;

@@ -57,8 +57,17 @@ struct MapGeometry {
 // Full SLAM's scan-matched proposal (improved_proposal.hpp): each scan is matched to the map
 // around the predicted particles' mean, in a window of window_sigmas of their spread, and the
 // particles are moved to the product of the motion prior and the match.
+// When: from the first scan whose odometry moved at least sparse_scan_trans_m since the previous
+// scan (scans far apart for the motion model: the Radish building logs, up to 0.34-1.8 m; a
+// course robot's 5 Hz lidar moves at most 0.12 m per scan and the simulator's 10 Hz one 0.04 m, where
+// the odometry proposal is better than a match's per-scan jitter: botlab/slam/README.md), and then
+// for every scan that moved (a still robot's scans are not matched: the matches' small errors
+// would add up). The pose-graph back end engages at the same scan.
 struct ScanMatchingOptions {
   bool enabled = true;
+  double sparse_scan_trans_m = 0.15;
+  double min_motion_trans_m = 0.001;  // a scan with less motion than both is "still"
+  double min_motion_rot_rad = 0.001;
   ScanMatcherOptions matcher;
   double window_sigmas = 3.0;
   // Floors of the prior's standard deviations (a still robot's cloud has none).
@@ -157,6 +166,7 @@ struct SlamCounters {
   uint64_t respreads = 0;            // global localization started over (see SlamOptions::global)
   uint64_t field_rebuilds = 0;        // whole-field recomputations
   uint64_t field_tile_updates = 0;    // scans whose field changes were applied tile by tile
+  int64_t sparse_from_scan = -1;      // the scan (0-based, processed) where matching engaged; -1: never
   uint64_t scan_matches = 0;          // scans matched for the proposal
   uint64_t scan_matches_used = 0;     // ... whose match was usable and moved the particles
   uint64_t scan_matches_degenerate = 0;  // ... constrained along one direction only
@@ -165,8 +175,8 @@ struct SlamCounters {
   uint64_t loop_closures = 0;         // closures that corrected the frame
   uint64_t map_redraws = 0;           // ... and moved some node enough for the map to be redrawn
   uint64_t scans_beyond_map = 0;      // scans with hits outside a map that could grow no more
-  // Ray timing kAuto: scans per RayTimingChoice (logged, spread, logged-irregular).
-  uint64_t ray_timing[3] = {0, 0, 0};
+  // Ray timing kAuto: scans per RayTimingChoice (logged, spread, logged-irregular, logged-partial-turn).
+  uint64_t ray_timing[4] = {0, 0, 0, 0};
   // Scan-to-map residual: each scored endpoint, placed with the scan's estimate, against the
   // map before that scan's update (distance to the nearest obstacle, clipped at the sensor
   // model's max_distance_m). A truth-free measure of how well the scans fit together.
@@ -253,6 +263,7 @@ class SlamCore {
   // Auto max range: chosen once, from the scans waiting when it is first called.
   void choose_max_range();
   ScanFilterOptions scan_filter_;  // options_.scan with the max range in use
+  bool sparse_scans_ = false;      // the scan-matched proposal and the back end are engaged
   bool max_range_chosen_ = false;
   ScanPeriodEstimator scan_period_;
   std::deque<WaitingScan> waiting_;

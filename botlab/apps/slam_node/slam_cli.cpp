@@ -157,6 +157,7 @@ void add_slam_options(CLI::App& app, SlamProgramOptions& o) {
       ->check(CLI::IsMember({"scan-end", "scan-start"}))->capture_default_str()->group("Lidar");
   app.add_option("--ray-time-offset", o.ray_time_offset_s, "Spread timing: added to every ray time [s] (the 2017 Sweep logs: -0.05)")->capture_default_str()->group("Lidar");
   app.add_option("--scan-matching", s.matching.enabled, "Full SLAM: scan-matched proposal (true/false)")->capture_default_str()->group("Scan matching");
+  app.add_option("--match-sparse-scans", s.matching.sparse_scan_trans_m, "Matching engages once a scan moved this far from the previous one [m]")->capture_default_str()->group("Scan matching");
   app.add_option("--match-window-sigmas", s.matching.window_sigmas, "Search window in prior standard deviations")->capture_default_str()->group("Scan matching");
   app.add_option("--match-correlation-inflation", s.matching.matcher.correlation_inflation, "Match covariance x this (correlated rays)")->capture_default_str()->group("Scan matching");
   app.add_option("--match-min-inliers", s.matching.matcher.min_inlier_fraction, "A usable match needs this fraction of endpoints near walls")->capture_default_str()->group("Scan matching");

@@ -241,7 +241,8 @@ OfflineResult run_offline(const OfflineOptions& options, const SlamNodeOptions& 
   r["filter"] = {{"updates", c.filter_updates}, {"resamples", c.resamples}, {"injected", c.injected_particles},
                  {"degenerate", c.degenerate_updates}, {"field_rebuilds", c.field_rebuilds},
                  {"field_tile_updates", c.field_tile_updates}};
-  r["scan_matching"] = {{"enabled", slam_options.matching.enabled}, {"matched", c.scan_matches},
+  r["scan_matching"] = {{"enabled", slam_options.matching.enabled}, {"engaged_from_scan", c.sparse_from_scan},
+                        {"matched", c.scan_matches},
                         {"used", c.scan_matches_used}, {"degenerate", c.scan_matches_degenerate},
                         {"rejected_outliers", c.scan_matches_rejected}};
   if (const auto& backend = core.backend()) {
@@ -260,8 +261,9 @@ OfflineResult run_offline(const OfflineOptions& options, const SlamNodeOptions& 
                        {"scans_logged", c.ray_timing[0]},
                        {"scans_spread", c.ray_timing[1]},
                        {"scans_logged_irregular", c.ray_timing[2]},
-                       {"why", steady ? "scans arrive at a steady sweep rate: logged ray times kept where they span the sweep, "
-                                        "otherwise spread over the steady period"
+                       {"scans_logged_partial_turn", c.ray_timing[3]},
+                       {"why", steady ? "scans arrive at a steady sweep rate: logged ray times kept where they span the sweep "
+                                        "or the scan is not a full turn, otherwise spread over the sweep"
                                       : "scans arrive irregularly or more than 1 s apart (no sweep period): logged ray times kept"}};
   }
   if (confidence) r["localization_confidence"] = confidence->to_json();

@@ -332,8 +332,8 @@ TEST(AutoRayTiming, NeverSpreadsOverAGapOfSeconds) {
   LidarScan scan;
   scan.utime = 10'000'000;
   scan.ranges_m.assign(180, 2.0f);
-  scan.angles_rad.assign(180, 0.0f);
-  scan.ray_times_us.assign(180, scan.utime);  // every ray at the scan instant (a Radish log)
+  for (int i = 0; i < 180; ++i) scan.angles_rad.push_back(static_cast<float>(2.0 * kPi * (179 - i) / 180.0));
+  scan.ray_times_us.assign(180, scan.utime);  // every ray at the scan instant
   RayTimingOptions options;
   LidarScan irregular = scan;
   EXPECT_EQ(apply_auto_ray_timing(irregular, options, std::nullopt), RayTimingChoice::kLoggedIrregular);
@@ -342,6 +342,18 @@ TEST(AutoRayTiming, NeverSpreadsOverAGapOfSeconds) {
   EXPECT_EQ(apply_auto_ray_timing(steady, options, 200'000), RayTimingChoice::kSpread);
   EXPECT_EQ(steady.ray_times_us.front(), scan.utime - 200'000);
   EXPECT_EQ(steady.ray_times_us.back(), scan.utime);
+  // Its own gap when that is near the steady period, the steady period otherwise.
+  LidarScan own = scan;
+  EXPECT_EQ(apply_auto_ray_timing(own, options, 200'000, 150'000), RayTimingChoice::kSpread);
+  EXPECT_EQ(own.ray_times_us.front(), scan.utime - 150'000);
+  LidarScan long_gap = scan;
+  EXPECT_EQ(apply_auto_ray_timing(long_gap, options, 200'000, 2'000'000), RayTimingChoice::kSpread);
+  EXPECT_EQ(long_gap.ray_times_us.front(), scan.utime - 200'000);
+  // A 180-degree scan (a mirror scanner, the Radish logs) is not a turn of a rotating lidar.
+  LidarScan half = scan;
+  for (std::size_t i = 0; i < half.angles_rad.size(); ++i) half.angles_rad[i] = static_cast<float>(kPi * i / 179.0);
+  EXPECT_EQ(apply_auto_ray_timing(half, options, 200'000, 200'000), RayTimingChoice::kLoggedPartialTurn);
+  EXPECT_EQ(half.ray_times_us, scan.ray_times_us);
 }
 
 TEST(ScanMatchedProposal, IsTheProductOfPriorAndMatch) {
