@@ -5,6 +5,7 @@
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <string>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -21,10 +22,17 @@ void request_stop(int) { g_stop = true; }
 
 void print_summary(const nlohmann::json& r) {
   const auto& s = r["scans"];
-  std::printf("slam %s: %llu of %llu scans processed in %.2f s (update p50 %.2f ms, p99 %.2f ms)\n",
+  auto ms = [&](const char* key) {  // null without processed scans
+    const nlohmann::json& v = r["update_time_ms"][key];
+    if (v.is_null()) return std::string("-");
+    char text[32];
+    std::snprintf(text, sizeof text, "%.2f", v.get<double>());
+    return std::string(text);
+  };
+  std::printf("slam %s: %llu of %llu scans processed in %.2f s (update p50 %s ms, p99 %s ms)\n",
               r["mode"].get<std::string>().c_str(), s["processed"].get<unsigned long long>(),
-              s["received"].get<unsigned long long>(), r["wall_time_s"].get<double>(),
-              r["update_time_ms"]["p50"].get<double>(), r["update_time_ms"]["p99"].get<double>());
+              s["received"].get<unsigned long long>(), r["wall_time_s"].get<double>(), ms("p50").c_str(),
+              ms("p99").c_str());
   if (!r.contains("accuracy")) return;
   for (botlab::evaluation::PoseClock c : botlab::evaluation::kPoseClocks) {
     const char* clock = botlab::evaluation::clock_name(c);

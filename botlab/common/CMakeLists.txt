@@ -6,6 +6,7 @@ add_library(botlab_common STATIC
   map_file.cpp
   occupancy_grid.cpp
   pose2.cpp
+  statistics.cpp
   text_scan.cpp)
 target_include_directories(botlab_common PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(botlab_common PUBLIC opencv_core PRIVATE opencv_imgproc opencv_imgcodecs)

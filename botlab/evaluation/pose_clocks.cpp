@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "botlab/common/statistics.hpp"
+
 namespace botlab::evaluation {
 
 const char* clock_name(PoseClock clock) {
@@ -16,13 +18,7 @@ const char* clock_name(PoseClock clock) {
   return "unknown";
 }
 
-std::optional<TimestampUs> ClockOffsetCollector::median_us() const {
-  if (offsets_us_.empty()) return std::nullopt;
-  std::vector<TimestampUs> sorted = offsets_us_;
-  const auto mid = sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2);
-  std::nth_element(sorted.begin(), mid, sorted.end());
-  return *mid;
-}
+std::optional<TimestampUs> ClockOffsetCollector::median_us() const { return botlab::median_us(offsets_us_); }
 
 namespace {
 

@@ -38,7 +38,8 @@ struct LoggedPose {
   Pose2 pose;
 };
 
-// Median clock offsets (log timestamp - utime) of a channel, computed from its samples.
+// The median clock offset (log timestamp - utime) of a channel's samples (botlab/common/statistics.hpp:
+// the mean of the two middle values for an even count); nullopt without samples.
 class ClockOffsetCollector {
  public:
   void add(TimestampUs log_us, TimestampUs utime) { offsets_us_.push_back(log_us - utime); }

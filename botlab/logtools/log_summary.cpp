@@ -7,22 +7,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "botlab/common/statistics.hpp"
 #include "botlab/messages/message_types.hpp"
 
 namespace botlab {
-namespace {
-
-double median(std::vector<double> values) {
-  const std::size_t mid = values.size() / 2;
-  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(mid), values.end());
-  double m = values[mid];
-  if (values.size() % 2 == 0) {
-    m = (m + *std::max_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(mid))) / 2;
-  }
-  return m;
-}
-
-}  // namespace
 
 LogSummary summarize_log(const std::string& path) {
   LogSummary summary;
@@ -65,7 +53,7 @@ LogSummary summarize_log(const std::string& path) {
     }
   }
   for (std::size_t i = 0; i < summary.channels.size(); ++i) {
-    if (!offsets[i].empty()) summary.channels[i].median_clock_offset_s = median(offsets[i]);
+    summary.channels[i].median_clock_offset_s = median(offsets[i]);  // none without decodable utimes
   }
   summary.problems = reader.problems();
   return summary;

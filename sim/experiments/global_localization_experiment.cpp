@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "botlab/common/map_file.hpp"
+#include "botlab/common/statistics.hpp"
 #include "botlab/evaluation/trajectory_comparison.hpp"
 #include "botlab/planning/astar.hpp"
 #include "botlab/planning/distance_grid.hpp"
@@ -164,13 +165,6 @@ class LocalizationObserver : public SimObserver {
   double driven_m_ = 0.0;
 };
 
-double percentile(std::vector<double> v, double fraction) {
-  if (v.empty()) return -1.0;
-  std::sort(v.begin(), v.end());
-  const auto rank = static_cast<std::size_t>(std::ceil(fraction * static_cast<double>(v.size())));
-  return v[std::clamp<std::size_t>(rank, 1, v.size()) - 1];
-}
-
 std::string stem_of(const std::string& path) { return std::filesystem::path(path).stem().string(); }
 
 }  // namespace
@@ -291,10 +285,11 @@ GlobalLocalizationWorldSummary summarize(const std::string& world, const std::ve
     scans.push_back(*t.confident_scan);
     rms.push_back(t.rms_error_after_m);
   }
-  s.scans_median = percentile(scans, 0.5);
-  s.scans_p95 = percentile(scans, 0.95);
-  s.scans_max = percentile(scans, 1.0);
-  s.rms_after_median_m = percentile(rms, 0.5);
+  // botlab/common/statistics.hpp's percentiles; -1 when no trial became confident.
+  s.scans_median = percentile(scans, 0.5).value_or(-1.0);
+  s.scans_p95 = percentile(scans, 0.95).value_or(-1.0);
+  s.scans_max = percentile(scans, 1.0).value_or(-1.0);
+  s.rms_after_median_m = median(rms).value_or(-1.0);
   s.cpu_per_scan_ms = total_scans > 0 ? 1e3 * cpu / static_cast<double>(total_scans) : 0.0;
   return s;
 }
@@ -435,7 +430,7 @@ ExperimentOutput global_localization_output(const RunSetup& setup, const GlobalL
   for (const GlobalLocalizationWorldSummary& s : rows) {
     std::snprintf(line, sizeof line,
                   "\n  %-28s success %3d/%-3d (%.1f%%), confident %d, false confidence %d; scans to confident "
-                  "median %.0f p95 %.0f max %.0f; RMS after %.3f m; SLAM %.2f ms/scan",
+                  "median %.1f p95 %.1f max %.0f; RMS after %.3f m; SLAM %.2f ms/scan",
                   s.world.c_str(), s.successes, s.trials, s.trials ? 100.0 * s.successes / s.trials : 0.0,
                   s.confident, s.false_confidence_trials, s.scans_median, s.scans_p95, s.scans_max,
                   s.rms_after_median_m, s.cpu_per_scan_ms);

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "botlab/apps/slam_node/lidar_conversion.hpp"
+#include "botlab/common/statistics.hpp"
 #include "botlab/messages/conversions.hpp"
 #include "botlab/messages/message_types.hpp"
 #include "lcmtypes/lidar_t.hpp"
@@ -27,10 +28,7 @@ SlamNode::SlamNode(SlamNodeOptions options, slam::SlamOptions slam_options, std:
 
 std::optional<TimestampUs> SlamNode::lidar_offset_us() const {
   if (fixed_offset_us_) return fixed_offset_us_;
-  if (recent_offsets_us_.empty()) return std::nullopt;
-  std::vector<TimestampUs> sorted(recent_offsets_us_.begin(), recent_offsets_us_.end());
-  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2), sorted.end());
-  return sorted[sorted.size() / 2];
+  return median_us({recent_offsets_us_.begin(), recent_offsets_us_.end()});
 }
 
 std::vector<OutgoingMessage> SlamNode::handle(const std::string& channel, const std::vector<uint8_t>& data,

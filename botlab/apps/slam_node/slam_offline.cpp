@@ -13,6 +13,7 @@
 #include "botlab/common/input_error.hpp"
 #include "botlab/apps/slam_node/localization_status.hpp"
 #include "botlab/common/map_file.hpp"
+#include "botlab/common/statistics.hpp"
 #include "botlab/evaluation/map_agreement.hpp"
 
 namespace botlab {
@@ -26,11 +27,10 @@ namespace {
 
 constexpr char kRetimedTruthName[] = "TRUTH_RETIMED";
 
-double percentile(std::vector<double> values, double fraction) {
-  if (values.empty()) return 0.0;
-  std::sort(values.begin(), values.end());
-  const auto rank = static_cast<std::size_t>(std::ceil(fraction * static_cast<double>(values.size())));
-  return values[std::clamp<std::size_t>(rank, 1, values.size()) - 1];
+// A percentile of the update times (botlab/common/statistics.hpp); null without processed scans.
+nlohmann::json update_time_percentile(const std::vector<double>& times_ms, double fraction) {
+  const std::optional<double> p = percentile(times_ms, fraction);
+  return p ? nlohmann::json(*p) : nlohmann::json(nullptr);
 }
 
 nlohmann::json ray_counts_json(const slam::ScanRayCounts& r) {
@@ -245,10 +245,10 @@ OfflineResult run_offline(const OfflineOptions& options, const SlamNodeOptions& 
     r["scan_to_map_residual"] = {{"rays", c.residual_rays},
                                  {"rms_m", std::sqrt(c.residual_sum_sq_m2 / static_cast<double>(c.residual_rays))}};
   }
-  r["update_time_ms"] = {{"p50", percentile(result.update_time_ms, 0.5)},
-                         {"p90", percentile(result.update_time_ms, 0.9)},
-                         {"p99", percentile(result.update_time_ms, 0.99)},
-                         {"max", percentile(result.update_time_ms, 1.0)}};
+  r["update_time_ms"] = {{"p50", update_time_percentile(result.update_time_ms, 0.5)},
+                         {"p90", update_time_percentile(result.update_time_ms, 0.9)},
+                         {"p99", update_time_percentile(result.update_time_ms, 0.99)},
+                         {"max", update_time_percentile(result.update_time_ms, 1.0)}};
   r["wall_time_s"] = result.wall_time_s;
   r["log_problems"] = nlohmann::json::array();
   for (const LogProblem& p : reader.problems()) r["log_problems"].push_back(describe(p));

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "botlab/apps/slam_node/lidar_conversion.hpp"
+#include "botlab/common/statistics.hpp"
 #include "botlab/messages/conversions.hpp"
 #include "botlab/messages/message_types.hpp"
 #include "lcmtypes/exploration_status_t.hpp"
@@ -29,12 +30,6 @@ slam::PoseHistoryOptions history_options() {
 void push_offset(std::deque<TimestampUs>& window, TimestampUs offset) {
   window.push_back(offset);
   if (window.size() > kOffsetWindow) window.pop_front();
-}
-
-TimestampUs median(const std::deque<TimestampUs>& window) {
-  std::vector<TimestampUs> v(window.begin(), window.end());
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
-  return v[v.size() / 2];
 }
 
 }  // namespace
@@ -183,9 +178,8 @@ void SceneFeeder::handle_lidar(const std::vector<uint8_t>& data, TimestampUs tim
 }
 
 std::optional<TimestampUs> SceneFeeder::robot_clock_offset_us() const {
-  if (!odometry_offsets_us_.empty()) return median(odometry_offsets_us_);
-  if (!lidar_offsets_us_.empty()) return median(lidar_offsets_us_);
-  return std::nullopt;
+  if (const auto odometry = median_us({odometry_offsets_us_.begin(), odometry_offsets_us_.end()})) return odometry;
+  return median_us({lidar_offsets_us_.begin(), lidar_offsets_us_.end()});
 }
 
 void SceneFeeder::project_scan() {
