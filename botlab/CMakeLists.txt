@@ -2,7 +2,7 @@
 add_subdirectory(common)
 add_subdirectory(messages)
 add_subdirectory(logtools)
-foreach(concern slam planning control bridge explore viewer)
+foreach(concern slam planning control bridge drivers explore viewer)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${concern}/CMakeLists.txt")
     add_subdirectory(${concern})
   endif()

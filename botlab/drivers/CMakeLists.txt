@@ -1,0 +1,2 @@
+# Device drivers: each turns one sensor's wire protocol into plain domain types.
+add_subdirectory(rplidar)

@@ -1,0 +1,9 @@
+# The RPLidar driver: botlab_rplidar_protocol is the protocol (codec, stream parser, revolution
+# assembler; no I/O, no LCM), botlab_rplidar_link the serial device and the driver's state machine
+# (no LCM). The program is botlab/apps/rplidar_driver.cpp. See README.md.
+add_library(botlab_rplidar_protocol STATIC
+  protocol.cpp
+  response_parser.cpp
+  scan_assembler.cpp)
+target_include_directories(botlab_rplidar_protocol PUBLIC "${PROJECT_SOURCE_DIR}")
+# Header-only use of botlab/common (time.hpp): nothing to link.
