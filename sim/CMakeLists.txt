@@ -68,3 +68,6 @@ add_executable(botlab-sim-experiment
   experiments/experiment_outputs.cpp)
 target_link_libraries(botlab-sim-experiment PRIVATE botlab_sim_experiments botlab_sim_global_localization
                       botlab_sim_node CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+# The emulated RPLidar on a pseudo-terminal (rplidar_emulator).
+add_subdirectory(rplidar)

@@ -40,7 +40,9 @@ LidarModel::LidarModel(const LidarOptions& options, const World& world, uint64_t
       thetas_rad_(static_cast<std::size_t>(options.rays_per_scan)) {
   const double n = options.rays_per_scan;
   for (int i = 0; i < options.rays_per_scan; ++i) {
-    thetas_rad_[static_cast<std::size_t>(i)] = 2.0 * kPi * (1.0 - (i + 0.5) / n);
+    thetas_rad_[static_cast<std::size_t>(i)] = options.head_turns_clockwise
+                                                   ? 2.0 * kPi * (i + 0.5) / n
+                                                   : 2.0 * kPi * (1.0 - (i + 0.5) / n);
   }
   current_.rays.reserve(thetas_rad_.size());
 }
@@ -67,13 +69,17 @@ LidarRay LidarModel::take_ray(int64_t ray, const Pose2& pose) {
 }
 
 void LidarModel::sweep(TimestampUs t0_us, const Pose2& pose0, TimestampUs t1_us,
-                       const Pose2& pose1, std::vector<LidarScan>& completed) {
+                       const Pose2& pose1, std::vector<LidarScan>& completed,
+                       std::vector<std::pair<int, LidarRay>>* taken) {
   const double span_us = static_cast<double>(t1_us - t0_us);
   for (TimestampUs t = ray_time_us(next_ray_); t < t1_us; t = ray_time_us(next_ray_)) {
     const double fraction = span_us > 0.0 ? static_cast<double>(t - t0_us) / span_us : 0.0;
     const Pose2 pose = interpolate(pose0, pose1, fraction);
     if (current_.rays.empty()) current_.utime = t;
     current_.rays.push_back(take_ray(next_ray_, pose));
+    if (taken) {
+      taken->emplace_back(static_cast<int>(next_ray_ % options_.rays_per_scan), current_.rays.back());
+    }
     ++next_ray_;
     if (next_ray_ % options_.rays_per_scan == 0) {
       current_.end_utime = t;

@@ -55,6 +55,28 @@ TEST(LidarModel, AnglesDescendClockwiseAndTimesSpreadOverTheTurn) {
   EXPECT_GT(scan.rays.back().theta_rad, 0.0);
 }
 
+TEST(LidarModel, ClockwiseHeadAnglesAscendAndRaysAreHandedOutAsTaken) {
+  const World room = testing::square_room(2.0);
+  LidarOptions o = exact_lidar();
+  o.head_turns_clockwise = true;
+  LidarModel lidar(o, room, 1);
+  std::vector<LidarScan> scans;
+  std::vector<std::pair<int, LidarRay>> taken;
+  lidar.sweep(0, {}, 50000, {}, scans, &taken);
+  EXPECT_TRUE(scans.empty());
+  ASSERT_EQ(taken.size(), 150u);  // half a turn, handed out before the scan completes
+  lidar.sweep(50000, {}, 100000, {}, scans, &taken);
+  ASSERT_EQ(scans.size(), 1u);
+  ASSERT_EQ(taken.size(), 300u);
+  for (std::size_t i = 0; i < 300; ++i) {
+    EXPECT_EQ(taken[i].first, static_cast<int>(i));
+    EXPECT_EQ(taken[i].second.utime, scans[0].rays[i].utime);
+    EXPECT_DOUBLE_EQ(taken[i].second.theta_rad, 2.0 * kPi * (i + 0.5) / 300);
+    EXPECT_DOUBLE_EQ(taken[i].second.range_m, scans[0].rays[i].range_m);
+  }
+  EXPECT_EQ(lidar.next_ray_time_us(), 100000);
+}
+
 TEST(LidarModel, ClockwiseAngleOfAWallOnTheRight) {
   // A box 1 m to the robot's right (world -y, robot heading +x) is seen at sensor angle +pi/2.
   GridBuilder b(4.0, 4.0, 0.05, {-2.0, -2.0}, kFreeOdds);
