@@ -42,16 +42,18 @@ void EmulatorOptions::check() const {
   require(express_sample_us > 0, "express_sample_us", "must be > 0");
   require(reset_time_us >= 0, "reset_time_us", "must be >= 0");
   require(lidar.max_range_m <= 16.0, "lidar.max_range_m", "must be <= 16 m (the protocol's 14-bit mm)");
-  const double bits_per_s = 10.0 * baud;
-  const double standard_bits = 10.0 * proto::kNodeBytes * 1e6 / standard_sample_us;
-  const double express_bits =
-      10.0 * proto::kCapsuleBytes * 1e6 / (proto::kSamplesPerCapsule * express_sample_us);
-  require(standard_bits <= bits_per_s * 1.0, "standard_sample_us",
-          "too short for " + std::to_string(baud) + " baud (" + std::to_string(standard_bits / 10) +
-              " B/s needed)");
-  require(express_bits <= bits_per_s * 1.0, "express_sample_us",
-          "too short for " + std::to_string(baud) + " baud (" + std::to_string(express_bits / 10) +
-              " B/s needed)");
+  // A UART byte is 10 bits (8N1): a mode's bytes per second times 10 must fit the baud rate.
+  const double standard_bytes_per_s = proto::kNodeBytes * 1e6 / standard_sample_us;
+  const double express_bytes_per_s =
+      proto::kCapsuleBytes * 1e6 / (proto::kSamplesPerCapsule * express_sample_us);
+  require(10.0 * standard_bytes_per_s <= baud, "standard_sample_us",
+          "too short for " + std::to_string(baud) + " baud (" +
+              std::to_string(static_cast<int>(standard_bytes_per_s)) + " B/s needed, " +
+              std::to_string(baud / 10) + " B/s carried)");
+  require(10.0 * express_bytes_per_s <= baud, "express_sample_us",
+          "too short for " + std::to_string(baud) + " baud (" +
+              std::to_string(static_cast<int>(express_bytes_per_s)) + " B/s needed, " +
+              std::to_string(baud / 10) + " B/s carried)");
   botlab::sim::check(lidar);
 }
 

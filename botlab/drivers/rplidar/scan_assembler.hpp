@@ -15,9 +15,17 @@
 // adapter or the host delay it. So offset = received - wire - j * period bounds the sample
 // clock's origin from above for every packet, and the smallest bound over the last window_us is
 // the estimate: the least-delayed packet of the window fixes it. Sample j's time is then
-// origin + j * period. After lost bytes the sample count is unknown, so the clock starts afresh.
+// origin + j * period. After lost bytes the samples lost are counted from the angle the head
+// turned (over the average angle per sample), when that turn is under half a revolution and the
+// time since the last packet does not leave room for a whole lost revolution (0.75 of one);
+// otherwise the count is unknown and the clock starts afresh (a new epoch; rays before the gap
+// keep the old epoch's origin). Bridging keeps the times right when the packets after a loss
+// arrive late (a burst of garbage holds up the line behind it). Times are given out when a
+// revolution is complete, from the best origin known then; where two epochs' estimates would
+// put a ray at or before the one before it, it is placed 1 us after it, so times always rise.
 #include <cstdint>
 #include <deque>
+#include <map>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -50,6 +58,9 @@ class SampleClock {
   // Sample `index`'s time; only meaningful after an observe().
   TimestampUs time_of(int64_t index) const;
   bool started() const { return !window_.empty(); }
+  // The estimated time of sample 0 [us]; 0 before the first observe().
+  double origin_us() const { return window_.empty() ? 0.0 : window_.front().second; }
+  double period_us() const { return period_us_; }
 
  private:
   double period_us_;
@@ -73,6 +84,7 @@ struct AssemblerStats {
   uint64_t undecodable_capsules = 0;  // no directly following capsule to decode them with
   uint64_t low_quality_rays = 0;      // reported as no return because of min_quality
   uint64_t clock_restarts = 0;        // the sample clock started afresh after lost bytes
+  uint64_t gaps_bridged = 0;          // lost bytes whose lost samples were counted from the angle
 };
 
 class ScanAssembler {
@@ -87,26 +99,38 @@ class ScanAssembler {
 
   const AssemblerStats& stats() const { return stats_; }
   const AssemblerOptions& options() const { return options_; }
-  // The time of the newest sample seen [us], 0 before the first.
-  TimestampUs latest_sample_utime() const { return latest_sample_utime_; }
 
  private:
-  void add_sample(double angle_deg, float range_m, float intensity, TimestampUs utime,
+  void add_sample(double angle_deg, float range_m, float intensity, int64_t sample,
                   bool new_revolution, std::vector<Revolution>& done);
   void note_gap();
+  bool bridge_gap(double angle_deg, TimestampUs received_us, int64_t& next_sample);
+  void note_progress(double angle_deg, int64_t sample, TimestampUs received_us, bool contiguous,
+                     int samples_between);
+  void drop_current();
+  void assign_times(Revolution& rev);
 
   AssemblerOptions options_;
   double wire_us_per_byte_;
   SampleClock clock_;
   int64_t next_sample_ = 0;  // sample count since the clock's reset
   bool in_revolution_ = false;  // `current_` began at a revolution start
-  Revolution current_;
+  Revolution current_;  // its rays' utime hold sample numbers until assign_times()
+  std::vector<int> current_epochs_;  // the clock epoch of each ray of current_
+  int epoch_ = 0;
+  std::map<int, double> frozen_origins_us_;  // of epochs ended by a gap
+  struct LastPacket {
+    bool valid = false;
+    double angle_deg = 0.0;  // its first sample's
+    int64_t sample = 0;
+    TimestampUs received_us = 0;
+  } last_;
+  double step_deg_ = 0.0;  // average angle between consecutive samples
   bool have_prev_raw_angle_ = false;
   double prev_raw_angle_deg_ = 0.0;
   // Express: the capsule waiting for its successor, and the number of its first sample.
   std::optional<Capsule> pending_capsule_;
   int64_t pending_first_sample_ = 0;
-  TimestampUs latest_sample_utime_ = 0;
   AssemblerStats stats_;
 };
 

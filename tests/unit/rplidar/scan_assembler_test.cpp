@@ -100,7 +100,7 @@ TEST(RplidarAssembler, RestartDropsThePartialTurn) {
   EXPECT_EQ(a.stats().partial_revolutions, 2u);  // the 190 rays before the first start flag
 }
 
-TEST(RplidarAssembler, GapMarksTheTurnAndRestartsTheClock) {
+TEST(RplidarAssembler, GapMarksTheTurnAndItsLostSamplesAreCountedFromTheAngle) {
   ScanAssembler a(AssemblerOptions{});
   std::vector<Revolution> done;
   const auto nodes = testing::scan_nodes(0, 600, 200);
@@ -112,9 +112,28 @@ TEST(RplidarAssembler, GapMarksTheTurnAndRestartsTheClock) {
   EXPECT_FALSE(done[0].gaps);
   EXPECT_TRUE(done[1].gaps);
   EXPECT_EQ(done[1].rays.size(), 190u);
-  // Times after the gap are still right: the clock started afresh on the next packet.
+  // Times after the gap are still right: the 10 lost samples were counted from the angle.
   EXPECT_NEAR(static_cast<double>(done[1].rays[60].utime), 500.0 * 270, 1.0);
+  EXPECT_EQ(a.stats().gaps_bridged, 1u);
+  EXPECT_EQ(a.stats().clock_restarts, 0u);
+}
+
+TEST(RplidarAssembler, GapLongerThanTheAngleExplainsRestartsTheClock) {
+  ScanAssembler a(AssemblerOptions{});
+  std::vector<Revolution> done;
+  const auto nodes = testing::scan_nodes(0, 600, 200);
+  for (int i = 0; i < 600; ++i) {
+    if (i >= 250 && i < 260) continue;
+    // After the loss everything arrives 0.2 s late (two turns of the head could hide in there).
+    const TimestampUs late = i >= 260 ? 200'000 : 0;
+    a.add_node({nodes[static_cast<size_t>(i)], i != 260 && i > 0}, 500 * i + 434 + late, done);
+  }
+  ASSERT_EQ(done.size(), 2u);
+  EXPECT_EQ(a.stats().gaps_bridged, 0u);
   EXPECT_EQ(a.stats().clock_restarts, 1u);
+  // Rays before the gap keep their times; the ones after follow their (late) arrival.
+  EXPECT_NEAR(static_cast<double>(done[1].rays[49].utime), 500.0 * 249, 1.0);
+  EXPECT_NEAR(static_cast<double>(done[1].rays[60].utime), 500.0 * 270 + 200'000, 1.0);
 }
 
 TEST(RplidarAssembler, LostStartNodeStillEndsTheTurn) {
@@ -170,7 +189,14 @@ TEST(RplidarAssembler, ExpressGapDropsTheCapsuleBeforeIt) {
     a.add_capsule({testing::express_capsule(c, 400), c > 0 && c != 21}, 8000 * c + 7300, done);
   }
   EXPECT_EQ(a.stats().undecodable_capsules, 1u);  // capsule 19 has no successor
-  EXPECT_EQ(a.stats().clock_restarts, 1u);
+  EXPECT_EQ(a.stats().gaps_bridged, 1u);
+  // Ray times keep 250 us a sample, across the 64 lost samples too.
+  for (const auto& rev : done) {
+    for (size_t i = 1; i < rev.rays.size(); ++i) {
+      const double samples = std::round((rev.rays[i].angle_rad - rev.rays[i - 1].angle_rad) / (2 * kPi / 400));
+      EXPECT_NEAR(static_cast<double>(rev.rays[i].utime - rev.rays[i - 1].utime), 250.0 * samples, 1.5);
+    }
+  }
   ASSERT_EQ(done.size(), 2u);  // turns 1 and 2
   EXPECT_TRUE(done[0].gaps);
   EXPECT_EQ(done[0].rays.size(), 400u - 64u);  // capsules 19 and 20 lie in turn 1
