@@ -18,3 +18,7 @@ target_link_libraries(botlab_rplidar_link PUBLIC botlab_rplidar_protocol)
 # The LCM edge: revolutions as lidar_t.
 add_library(botlab_rplidar_node STATIC lidar_node.cpp)
 target_link_libraries(botlab_rplidar_node PUBLIC botlab_rplidar_link botlab_messages)
+
+if(BOTLAB_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
