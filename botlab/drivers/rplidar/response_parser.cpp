@@ -83,7 +83,7 @@ void ResponseParser::process(std::vector<Response>& out) {
         stats_.unsolicited_bytes += buffered();
         pos_ = buffer_.size();
         return;
-      case State::kAwaitDescriptor: progressed = process_descriptor(); break;
+      case State::kAwaitDescriptor: progressed = process_descriptor(out); break;
       case State::kSingle: progressed = process_single(out); break;
       case State::kNodes: progressed = process_nodes(out); break;
       case State::kCapsules: progressed = process_capsules(out); break;
@@ -92,7 +92,7 @@ void ResponseParser::process(std::vector<Response>& out) {
   }
 }
 
-bool ResponseParser::process_descriptor() {
+bool ResponseParser::process_descriptor(std::vector<Response>& out) {
   const auto expected = standard_descriptor(expected_type_);
   while (buffered() >= 2) {
     const uint8_t* p = &buffer_[pos_];
@@ -110,6 +110,7 @@ bool ResponseParser::process_descriptor() {
     take(kDescriptorBytes);
     ++stats_.descriptors;
     descriptor_ = *d;
+    out.emplace_back(*d);
     in_sync_ = true;
     contiguous_ = false;
     have_prev_angle_ = false;

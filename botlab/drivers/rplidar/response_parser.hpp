@@ -82,7 +82,8 @@ class ResponseParser {
   bool expecting() const { return state_ != State::kIdle; }
   bool streaming() const { return state_ == State::kNodes || state_ == State::kCapsules; }
 
-  // Appends every packet completed by these bytes to `out`.
+  // Appends every packet completed by these bytes to `out`: the expected descriptor, then its
+  // answer or stream.
   void feed(const uint8_t* data, size_t len, std::vector<Response>& out);
 
   const ResponseParserStats& stats() const { return stats_; }
@@ -91,7 +92,7 @@ class ResponseParser {
  private:
   enum class State { kIdle, kAwaitDescriptor, kSingle, kNodes, kCapsules };
   void process(std::vector<Response>& out);
-  bool process_descriptor();
+  bool process_descriptor(std::vector<Response>& out);
   bool process_single(std::vector<Response>& out);
   bool process_nodes(std::vector<Response>& out);
   bool process_capsules(std::vector<Response>& out);

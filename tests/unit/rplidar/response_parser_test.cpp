@@ -87,7 +87,9 @@ TEST(RplidarParser, NodeStreamInAnyChunking) {
   for (size_t chunk : {1u, 4u, 5u, 7u, 64u, 5000u}) {
     ResponseParser p;
     p.expect(data_type::kMeasurement);
-    const auto got = only<NodePacket>(feed_in_chunks(p, bytes, chunk));
+    const auto all = feed_in_chunks(p, bytes, chunk);
+    EXPECT_EQ(only<Descriptor>(all).size(), 1u);
+    const auto got = only<NodePacket>(all);
     ASSERT_EQ(got.size(), nodes.size()) << "chunk " << chunk;
     for (size_t i = 0; i < nodes.size(); ++i) {
       EXPECT_EQ(got[i].node, nodes[i]) << i;
