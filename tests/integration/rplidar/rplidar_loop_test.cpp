@@ -223,17 +223,37 @@ TEST_F(RplidarLoop, DroppedBytesAreSurvivedAndCounted) {
 }
 
 TEST_F(RplidarLoop, StalledMotorIsReportedAndTheScanRestarted) {
+  for (ScanMode mode : {ScanMode::kStandard, ScanMode::kExpress}) {
+    SCOPED_TRACE(scan_mode_name(mode));
+    start(emu::DeviceModel::kA1, mode);
+    ASSERT_TRUE(run_scans(3)) << logs();
+    apply("stall:1.6");
+    const size_t before = rec_.scans.size();
+    ASSERT_TRUE(run_until([&] { return stats().stalls >= 1 && rec_.scans.size() >= before + 5; })) << logs();
+    EXPECT_GE(stats().scan_starts, 2u);
+    bool said = false;
+    for (const auto& l : log_) said = said || l.find("no revolution for 1.0 s") != std::string::npos;
+    EXPECT_TRUE(said) << logs();
+    const auto report = check_all();
+    EXPECT_TRUE(report.first_problem.empty()) << report.first_problem;
+    EXPECT_EQ(report.matched, report.rays);
+    rec_.scans.clear();
+    log_.clear();
+  }
+}
+
+TEST_F(RplidarLoop, ShortStallBelowTheTimeoutKeepsTheScanAndItsTimes) {
   start(emu::DeviceModel::kA1, ScanMode::kStandard);
   ASSERT_TRUE(run_scans(3)) << logs();
-  apply("stall:1.6");
-  const size_t before = rec_.scans.size();
-  ASSERT_TRUE(run_until([&] { return stats().stalls >= 1 && rec_.scans.size() >= before + 5; })) << logs();
-  EXPECT_GE(stats().scan_starts, 2u);
-  bool said = false;
-  for (const auto& l : log_) said = said || l.find("no revolution for 1.0 s") != std::string::npos;
-  EXPECT_TRUE(said) << logs();
+  // 0.43 s: the head comes back 0.3 turn further on, the parser sees the angle jump (a whole
+  // number of turns would not show; see scan_assembler.hpp) and the clock restarts.
+  apply("stall:0.43");
+  ASSERT_TRUE(run_scans(6)) << logs();
+  EXPECT_EQ(stats().stalls, 0u);
+  EXPECT_GE(stats().assembler.clock_restarts, 1u);
   const auto report = check_all();
   EXPECT_TRUE(report.first_problem.empty()) << report.first_problem;
+  EXPECT_EQ(report.matched, report.rays);
 }
 
 TEST_F(RplidarLoop, MotorOffByDtrSideChannelIsAStallUntilItRunsAgain) {

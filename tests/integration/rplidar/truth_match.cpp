@@ -16,9 +16,11 @@ double angle_error(double a, double b) {
 }
 }  // namespace
 
-Tolerance standard_tolerance() { return {0.5 / 64 * kDeg + 1e-6, 0.000125 + 1e-6, 2000.0}; }
+// Times: 5 ms to find the sent ray (rays of one angle are a revolution, 100 ms, apart); the clean
+// runs assert the measured time error separately, tighter.
+Tolerance standard_tolerance() { return {0.5 / 64 * kDeg + 1e-6, 0.000125 + 1e-6, 5000.0}; }
 // Start angles are q6 (1/128 deg each, interpolated), the compensation q3 (1/16 deg).
-Tolerance express_tolerance() { return {(1.0 / 16 + 2.0 / 128) * kDeg + 1e-6, 0.0005 + 1e-6, 2000.0}; }
+Tolerance express_tolerance() { return {(1.0 / 16 + 2.0 / 128) * kDeg + 1e-6, 0.0005 + 1e-6, 5000.0}; }
 
 void TruthRays::add(const lcmtypes::lidar_t& msg, bool express) {
   for (int i = 0; i < msg.num_ranges; ++i) {
@@ -63,9 +65,19 @@ void TruthRays::check(const lcmtypes::lidar_t& scan, const Tolerance& tol, Match
       }
     }
     if (!best) {
-      char buf[160];
-      std::snprintf(buf, sizeof buf, "ray %zu (theta %.5f, range %.4f, t %lld) was never sent", i, theta,
-                    scan.ranges[i], static_cast<long long>(t));
+      // For the message: the nearest sent ray of this angle and range, at any time.
+      double nearest_dt = 1e18;
+      for (auto it = by_time_.lower_bound(t - 1'000'000); it != by_time_.end() && it->first <= t + 1'000'000; ++it) {
+        if (angle_error(it->second.theta_rad, theta) <= tol.angle_rad &&
+            std::abs(it->second.range_m - scan.ranges[i]) <= tol.range_m) {
+          nearest_dt = std::min(nearest_dt, static_cast<double>(t - it->first));
+        }
+      }
+      char buf[200];
+      std::snprintf(buf, sizeof buf,
+                    "ray %zu (theta %.5f, range %.4f, t %lld) was never sent (nearest sent ray of that "
+                    "angle and range: %.0f us earlier)",
+                    i, theta, scan.ranges[i], static_cast<long long>(t), nearest_dt);
       problem(buf);
       continue;
     }

@@ -136,6 +136,26 @@ TEST(RplidarAssembler, GapLongerThanTheAngleExplainsRestartsTheClock) {
   EXPECT_NEAR(static_cast<double>(done[1].rays[60].utime), 500.0 * 270 + 200'000, 1.0);
 }
 
+TEST(RplidarAssembler, HostReadDelayDoesNotDisturbTheTimes) {
+  // The host reads nothing for 80 ms, then the whole backlog at once: one receipt time for all.
+  ScanAssembler a(AssemblerOptions{});
+  std::vector<Revolution> done;
+  const auto nodes = testing::scan_nodes(0, 800, 200);
+  for (int i = 0; i < 800; ++i) {
+    TimestampUs received = 500 * i + 434;
+    if (i >= 300 && i < 460) received = 500 * 460 + 434;  // read late, together with node 460
+    a.add_node({nodes[static_cast<size_t>(i)], i > 0}, received, done);
+  }
+  ASSERT_EQ(done.size(), 3u);
+  for (const auto& rev : done) {
+    for (const auto& ray : rev.rays) {
+      const double sample = std::round(ray.angle_rad / (2 * kPi) * 200 - 0.5);
+      EXPECT_NEAR(std::fmod(static_cast<double>(ray.utime) / 500.0 - sample + 2000.0, 200.0), 0.0, 0.01);
+    }
+  }
+  EXPECT_EQ(a.stats().clock_restarts, 0u);
+}
+
 TEST(RplidarAssembler, LostStartNodeStillEndsTheTurn) {
   ScanAssembler a(AssemblerOptions{});
   std::vector<Revolution> done;
