@@ -161,7 +161,9 @@ void EmulatorRunner::step(TimestampUs now) {
   if (!out_.empty()) {
     const size_t written = pty_.write_some(out_.data(), out_.size());
     out_.erase(out_.begin(), out_.begin() + static_cast<long>(written));
-    // A UART keeps sending whether anyone reads or not: what the terminal cannot hold is lost.
+    // A UART keeps sending whether anyone reads or not: what the terminal cannot hold waits here,
+    // up to 64 KiB (6 s of scan data), then is lost. (A real adapter holds far less, 576 bytes on
+    // a CP2102; the emulator is generous so that a test host under load loses no data.)
     constexpr size_t kMaxBacklog = 64 * 1024;
     if (out_.size() > kMaxBacklog) {
       overflow_bytes_ += out_.size() - kMaxBacklog;

@@ -53,6 +53,7 @@ class EmulatorRunner {
   void apply(const Fault& fault, TimestampUs now);
   EmulatedRplidar& device() { return device_; }
   const EmulatedRplidar& device() const { return device_; }
+  // Bytes lost because the host did not read them in time (beyond the pty's buffer and 64 KiB).
   uint64_t overflow_bytes() const { return overflow_bytes_; }
   uint64_t unplugs() const { return unplugs_; }
 

@@ -109,7 +109,9 @@ void ScanAssembler::add_sample(double angle_deg, float range_m, float intensity,
 }
 
 bool ScanAssembler::bridge_gap(double angle_deg, TimestampUs received_us, int64_t& next_sample) {
-  if (!last_.valid || step_deg_ <= 0) return false;
+  // Read in one go with the packet before the gap (a host that fell behind): the time between
+  // them says nothing, and whole turns may be missing.
+  if (!last_.valid || step_deg_ <= 0 || received_us <= last_.received_us) return false;
   const double forward = std::fmod(angle_deg - last_.angle_deg + 720.0, 360.0);
   if (forward >= 180.0) return false;
   const int64_t jump = std::max<int64_t>(1, std::llround(forward / step_deg_));

@@ -17,7 +17,8 @@
 // the estimate: the least-delayed packet of the window fixes it. Sample j's time is then
 // origin + j * period. After lost bytes the samples lost are counted from the angle the head
 // turned (over the average angle per sample), when that turn is under half a revolution and the
-// time since the last packet does not leave room for a whole lost revolution (0.75 of one);
+// time since the last packet (received in an earlier read) does not leave room for a whole lost
+// revolution (0.75 of one);
 // otherwise the count is unknown and the clock starts afresh (a new epoch; rays before the gap
 // keep the old epoch's origin). Bridging keeps the times right when the packets after a loss
 // arrive late (a burst of garbage holds up the line behind it), and late reads by a busy host

@@ -114,7 +114,7 @@ TEST_F(RplidarCli, BothModesOverTheProgramsMatchTheTruthLog) {
                     [](const test::CommandResult& r, const testing::MatchReport& report, size_t n) {
                       EXPECT_EQ(r.exit_code, 0) << r.output;
                       EXPECT_GE(n, 30u) << r.output;
-                      EXPECT_TRUE(report.first_problem.empty()) << report.first_problem;
+                      EXPECT_TRUE(report.first_problem.empty()) << report.first_problem << "\n" << r.output;
                       EXPECT_EQ(report.matched, report.rays);
                       EXPECT_NE(r.output.find("device: model"), std::string::npos) << r.output;
                       EXPECT_NE(r.output.find("rev/s"), std::string::npos) << r.output;
@@ -128,7 +128,7 @@ TEST_F(RplidarCli, ScheduledFaultsAreSurvivedAndCounted) {
                   [](const test::CommandResult& r, const testing::MatchReport& report, size_t n) {
                     EXPECT_EQ(r.exit_code, 0) << r.output;
                     EXPECT_GE(n, 15u) << r.output;
-                    EXPECT_TRUE(report.first_problem.empty()) << report.first_problem;
+                    EXPECT_TRUE(report.first_problem.empty()) << report.first_problem << "\n" << r.output;
                     EXPECT_NE(r.output.find("lost "), std::string::npos) << r.output;
                     EXPECT_NE(r.output.find("(reconnect 1)"), std::string::npos) << r.output;
                     EXPECT_NE(r.output.find("no revolution for"), std::string::npos) << r.output;
