@@ -18,17 +18,16 @@
 // origin + j * period. After lost bytes the samples lost are counted from the angle the head
 // turned (over the average angle per sample), when that turn is under half a revolution and the
 // time since the last packet (received in an earlier read) does not leave room for a whole lost
-// revolution (0.75 of one);
-// otherwise the count is unknown and the clock starts afresh (a new epoch; rays before the gap
-// keep the old epoch's origin). Bridging keeps the times right when the packets after a loss
+// revolution (0.75 of one); otherwise the count is unknown and the clock starts afresh (a new
+// epoch; rays before the gap keep the old epoch's origin). Bridging keeps the times right when the packets after a loss
 // arrive late (a burst of garbage holds up the line behind it), and late reads by a busy host
 // (a backlog read at once) cost nothing: the least-delayed packet still fixes the origin.
 // Not detected: a device that falls silent for a whole number of turns and resumes with no byte
 // lost and its angles following on (nothing in the stream shows it; a host read delay looks the
 // same). Its rays are then numbered too low and timed early until the clock's window (1 s) has
-// passed the silence. Times are given out when a
-// revolution is complete, from the best origin known then; where two epochs' estimates would
-// put a ray at or before the one before it, it is placed 1 us after it, so times always rise.
+// passed the silence. Times are given out when a revolution is complete, from the best origin
+// known then; where two epochs' estimates would put a ray at or before the one before it, it is
+// placed 1 us after it, so times always rise.
 #include <cstdint>
 #include <deque>
 #include <map>
