@@ -1,15 +1,13 @@
 # SLAM: scans, occupancy mapping, action and sensor models, particle filter, the processing
-# core and evaluation. Plain C++ on domain types; no LCM (the node layer converts messages).
+# core. Plain C++ on domain types; no LCM (the node layer converts messages).
 add_library(botlab_slam STATIC
   action_model.cpp
-  evaluation.cpp
   global_localization.cpp
   gyro_odometry.cpp
   improved_proposal.cpp
   lidar_scan.cpp
   localization_confidence.cpp
   loop_closure.cpp
-  map_agreement.cpp
   occupancy_mapper.cpp
   particle_filter.cpp
   pose_graph.cpp
@@ -18,6 +16,5 @@ add_library(botlab_slam STATIC
   scan_matcher.cpp
   scan_projection.cpp
   sensor_model.cpp
-  slam_core.cpp
-  truth_timing.cpp)
+  slam_core.cpp)
 target_link_libraries(botlab_slam PUBLIC botlab_common Eigen3::Eigen PRIVATE opencv_imgproc Ceres::ceres)

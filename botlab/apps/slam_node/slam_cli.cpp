@@ -123,7 +123,22 @@ void add_slam_options(CLI::App& app, SlamProgramOptions& o) {
                  "Endpoint rule, auto margin: at most this fraction of a cell")
       ->check(CLI::Range(0.0, 1.0))->capture_default_str()->group("Mapping");
   app.add_option("--min-range", s.scan.min_range_m, "Shorter rays are dropped [m]")->capture_default_str()->group("Mapping");
-  app.add_option("--max-range", s.scan.max_range_m, "Longer rays are not hits [m]")->capture_default_str()->group("Mapping");
+  app.add_option_function<std::string>(
+         "--max-range",
+         [&s](const std::string& v) {
+           if (v == "auto") {
+             s.auto_max_range.enabled = true;
+             return;
+           }
+           try {
+             s.scan.max_range_m = std::stod(v);
+           } catch (const std::exception&) {
+             throw CLI::ValidationError("--max-range", "expected 'auto' or metres, got '" + v + "'");
+           }
+           s.auto_max_range.enabled = false;
+         },
+         "Longer rays are not hits [m], or auto: 1.5 x the first scans' 99th-percentile range, in [5, 20] m")
+      ->default_str("auto")->group("Mapping");
   app.add_option("--clear-beyond-max-range", s.scan.clear_beyond_max_range, "Rays beyond max range clear free space up to it (true/false)")->capture_default_str()->group("Mapping");
   app.add_option("--map-width", s.map.width_cells, "New map width [cells]")->capture_default_str()->group("Mapping");
   app.add_option("--map-height", s.map.height_cells, "New map height [cells]")->capture_default_str()->group("Mapping");
@@ -142,6 +157,7 @@ void add_slam_options(CLI::App& app, SlamProgramOptions& o) {
       ->check(CLI::IsMember({"scan-end", "scan-start"}))->capture_default_str()->group("Lidar");
   app.add_option("--ray-time-offset", o.ray_time_offset_s, "Spread timing: added to every ray time [s] (the 2017 Sweep logs: -0.05)")->capture_default_str()->group("Lidar");
   app.add_option("--scan-matching", s.matching.enabled, "Full SLAM: scan-matched proposal (true/false)")->capture_default_str()->group("Scan matching");
+  app.add_option("--match-sparse-scans", s.matching.sparse_scan_trans_m, "Matching engages once a scan moved this far from the previous one [m]")->capture_default_str()->group("Scan matching");
   app.add_option("--match-window-sigmas", s.matching.window_sigmas, "Search window in prior standard deviations")->capture_default_str()->group("Scan matching");
   app.add_option("--match-correlation-inflation", s.matching.matcher.correlation_inflation, "Match covariance x this (correlated rays)")->capture_default_str()->group("Scan matching");
   app.add_option("--match-min-inliers", s.matching.matcher.min_inlier_fraction, "A usable match needs this fraction of endpoints near walls")->capture_default_str()->group("Scan matching");
@@ -188,7 +204,7 @@ void resolve_slam_options(SlamProgramOptions& o) {
                      : Point2{o.map_origin[0], o.map_origin[1]};
   s.sensor.z_max_m = s.scan.max_range_m;
   o.offline.log_path = o.log_path;
-  o.offline.truth_alignment = alignment_named(o.truth_align);
+  o.offline.truth_alignment = evaluation::alignment_named(o.truth_align);
   o.offline.progress = !o.quiet;
   s.check();
 }

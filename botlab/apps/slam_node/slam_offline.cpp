@@ -13,19 +13,24 @@
 #include "botlab/common/input_error.hpp"
 #include "botlab/apps/slam_node/localization_status.hpp"
 #include "botlab/common/map_file.hpp"
-#include "botlab/slam/map_agreement.hpp"
+#include "botlab/common/statistics.hpp"
+#include "botlab/evaluation/map_agreement.hpp"
 
 namespace botlab {
+
+using evaluation::CompareSettings;
+using evaluation::LoggedPose;
+using evaluation::PoseClock;
+using evaluation::TruthReference;
 
 namespace {
 
 constexpr char kRetimedTruthName[] = "TRUTH_RETIMED";
 
-double percentile(std::vector<double> values, double fraction) {
-  if (values.empty()) return 0.0;
-  std::sort(values.begin(), values.end());
-  const auto rank = static_cast<std::size_t>(std::ceil(fraction * static_cast<double>(values.size())));
-  return values[std::clamp<std::size_t>(rank, 1, values.size()) - 1];
+// A percentile of the update times (botlab/common/statistics.hpp); null without processed scans.
+nlohmann::json update_time_percentile(const std::vector<double>& times_ms, double fraction) {
+  const std::optional<double> p = percentile(times_ms, fraction);
+  return p ? nlohmann::json(*p) : nlohmann::json(nullptr);
 }
 
 nlohmann::json ray_counts_json(const slam::ScanRayCounts& r) {
@@ -59,8 +64,8 @@ void write_picture(const OfflineOptions& options, const OccupancyGrid& grid, con
     legend_y += 16;
   };
   if (truth && !truth->empty()) {
-    const std::optional<Pose2> align = slam::truth_alignment(on_log_clock(ours), on_log_clock(*truth),
-                                                             {slam::TrajectoryCompareOptions{}.max_truth_gap_s, options.truth_alignment, {}});
+    const std::optional<Pose2> align = evaluation::truth_alignment(on_log_clock(ours), on_log_clock(*truth),
+                                                             {evaluation::TrajectoryCompareOptions{}.max_truth_gap_s, options.truth_alignment, {}});
     std::vector<Pose2> poses;
     for (const LoggedPose& p : *truth) poses.push_back(align.value_or(Pose2{}).compose(p.pose));
     draw_trajectory(image, grid, poses, {0, 150, 0}, options.png_pixels_per_cell);
@@ -77,19 +82,19 @@ void write_picture(const OfflineOptions& options, const OccupancyGrid& grid, con
 // truth as logged (an alignment fitted to these estimates would hide a wrong convergence), and
 // the error of that first estimate.
 nlohmann::json accuracy_after(const std::vector<LoggedPose>& poses, uint64_t scan, const TruthReference& reference,
-                              slam::TrajectoryAlignment alignment) {
+                              evaluation::TrajectoryAlignment alignment) {
   const std::vector<LoggedPose> after(poses.begin() + static_cast<std::ptrdiff_t>(std::min<uint64_t>(scan - 1, poses.size())),
                                       poses.end());
   CompareSettings settings;
-  settings.alignment = alignment == slam::TrajectoryAlignment::kBestFit ? slam::TrajectoryAlignment::kNone : alignment;
+  settings.alignment = alignment == evaluation::TrajectoryAlignment::kBestFit ? evaluation::TrajectoryAlignment::kNone : alignment;
   nlohmann::json a = {{"from_scan", scan}, {"alignment", alignment_name(settings)}};
-  for (PoseClock clock : kPoseClocks) {
+  for (PoseClock clock : evaluation::kPoseClocks) {
     if (!has_clock(reference, clock) || after.empty()) continue;
     settings.clock = clock;
-    const slam::TrajectoryErrors e = pose_errors(after, reference, settings);
+    const evaluation::TrajectoryErrors e = pose_errors(after, reference, settings);
     a[clock_name(clock)] = to_json(e);
     if (!e.residuals.empty()) {
-      const slam::PoseResidual& f = e.residuals.front();
+      const evaluation::PoseResidual& f = e.residuals.front();
       a[clock_name(clock)]["first_distance_m"] = distance(f.estimate, f.truth);
       a[clock_name(clock)]["first_heading_rad"] = std::abs(angle_diff(f.estimate.theta, f.truth.theta));
     }
@@ -236,13 +241,15 @@ OfflineResult run_offline(const OfflineOptions& options, const SlamNodeOptions& 
   r["filter"] = {{"updates", c.filter_updates}, {"resamples", c.resamples}, {"injected", c.injected_particles},
                  {"degenerate", c.degenerate_updates}, {"field_rebuilds", c.field_rebuilds},
                  {"field_tile_updates", c.field_tile_updates}};
-  r["scan_matching"] = {{"enabled", slam_options.matching.enabled}, {"matched", c.scan_matches},
-                        {"used", c.scan_matches_used}, {"degenerate", c.scan_matches_degenerate}};
+  r["scan_matching"] = {{"enabled", slam_options.matching.enabled}, {"engaged_from_scan", c.sparse_from_scan},
+                        {"matched", c.scan_matches},
+                        {"used", c.scan_matches_used}, {"degenerate", c.scan_matches_degenerate},
+                        {"rejected_outliers", c.scan_matches_rejected}};
   if (const auto& backend = core.backend()) {
     const slam::LoopClosureCounters& l = backend->counters();
     r["loop_closure"] = {{"enabled", slam_options.loop.enabled}, {"nodes", l.nodes}, {"searches", l.searches},
                          {"candidates_tried", l.candidates_tried}, {"closures", l.closures},
-                         {"optimizations", l.optimizations}};
+                         {"optimizations", l.optimizations}, {"map_redraws", c.map_redraws}};
   }
   r["map_growth"] = {{"growths", c.map_growths}, {"scans_beyond_map", c.scans_beyond_map},
                      {"final_cells", {core.map().width(), core.map().height()}}};
@@ -254,8 +261,9 @@ OfflineResult run_offline(const OfflineOptions& options, const SlamNodeOptions& 
                        {"scans_logged", c.ray_timing[0]},
                        {"scans_spread", c.ray_timing[1]},
                        {"scans_logged_irregular", c.ray_timing[2]},
-                       {"why", steady ? "scans arrive at a steady sweep rate: logged ray times kept where they span the sweep, "
-                                        "otherwise spread over the steady period"
+                       {"scans_logged_partial_turn", c.ray_timing[3]},
+                       {"why", steady ? "scans arrive at a steady sweep rate: logged ray times kept where they span the sweep "
+                                        "or the scan is not a full turn, otherwise spread over the sweep"
                                       : "scans arrive irregularly or more than 1 s apart (no sweep period): logged ray times kept"}};
   }
   if (confidence) r["localization_confidence"] = confidence->to_json();
@@ -263,10 +271,10 @@ OfflineResult run_offline(const OfflineOptions& options, const SlamNodeOptions& 
     r["scan_to_map_residual"] = {{"rays", c.residual_rays},
                                  {"rms_m", std::sqrt(c.residual_sum_sq_m2 / static_cast<double>(c.residual_rays))}};
   }
-  r["update_time_ms"] = {{"p50", percentile(result.update_time_ms, 0.5)},
-                         {"p90", percentile(result.update_time_ms, 0.9)},
-                         {"p99", percentile(result.update_time_ms, 0.99)},
-                         {"max", percentile(result.update_time_ms, 1.0)}};
+  r["update_time_ms"] = {{"p50", update_time_percentile(result.update_time_ms, 0.5)},
+                         {"p90", update_time_percentile(result.update_time_ms, 0.9)},
+                         {"p99", update_time_percentile(result.update_time_ms, 0.99)},
+                         {"max", update_time_percentile(result.update_time_ms, 1.0)}};
   r["wall_time_s"] = result.wall_time_s;
   r["log_problems"] = nlohmann::json::array();
   for (const LogProblem& p : reader.problems()) r["log_problems"].push_back(describe(p));
@@ -276,10 +284,10 @@ OfflineResult run_offline(const OfflineOptions& options, const SlamNodeOptions& 
     // the truth can be put on (pose_log_rms.hpp), the same way for all three.
     const auto odometry = inventory.channels.find(ch.odometry);
     const TruthReference reference =
-        prepare_truth(*truth_poses, odometry != inventory.channels.end() ? &odometry->second : nullptr,
+        evaluation::prepare_truth(*truth_poses, odometry != inventory.channels.end() ? &odometry->second : nullptr,
                       inventory.lidar_offset_us);
     r["truth_reference"] = to_json(reference);
-    auto accuracy = [&](bool at_rotation_centre, slam::TrajectoryAlignment alignment) {
+    auto accuracy = [&](bool at_rotation_centre, evaluation::TrajectoryAlignment alignment) {
       CompareSettings settings;
       settings.alignment = alignment;
       settings.at_rotation_centre = at_rotation_centre;
@@ -287,7 +295,7 @@ OfflineResult run_offline(const OfflineOptions& options, const SlamNodeOptions& 
       // The retimed truth itself, as an estimate at our scan times: the floor of each clock.
       const std::vector<LoggedPose> perfect =
           retimed_truth_at(result.poses, reference, at_rotation_centre, settings.max_truth_gap_s);
-      for (PoseClock clock : kPoseClocks) {
+      for (PoseClock clock : evaluation::kPoseClocks) {
         if (!has_clock(reference, clock)) continue;
         settings.clock = clock;
         nlohmann::json& on_clock = a[clock_name(clock)];
@@ -310,15 +318,15 @@ OfflineResult run_offline(const OfflineOptions& options, const SlamNodeOptions& 
     // The same with the truth moved from its tracked point to the rotation centre, aligned at
     // the first pose, and aligned by the best fit (the frame of a prior map is not the truth's).
     if (reference.tracked_point) {
-      for (const auto& [key, alignment] : {std::pair{"accuracy_truth_at_rotation_centre", slam::TrajectoryAlignment::kFirstPose},
-                                           std::pair{"accuracy_truth_at_rotation_centre_best_fit", slam::TrajectoryAlignment::kBestFit}}) {
+      for (const auto& [key, alignment] : {std::pair{"accuracy_truth_at_rotation_centre", evaluation::TrajectoryAlignment::kFirstPose},
+                                           std::pair{"accuracy_truth_at_rotation_centre_best_fit", evaluation::TrajectoryAlignment::kBestFit}}) {
         r[key] = accuracy(true, alignment);
         r[key]["truth_tracked_point_m"] = {reference.tracked_point->x, reference.tracked_point->y};
       }
     }
   }
   if (!options.compare_map.empty() && core.has_map()) {
-    const slam::AlignedAgreement m = slam::align_maps(core.map(), read_map_file(options.compare_map));
+    const evaluation::AlignedAgreement m = evaluation::align_maps(core.map(), read_map_file(options.compare_map));
     const Pose2& t = m.a_to_b;
     r["map_agreement"] = {{"map", options.compare_map},
                           {"agreement", m.unaligned.agreement()},
@@ -329,7 +337,7 @@ OfflineResult run_offline(const OfflineOptions& options, const SlamNodeOptions& 
   if (!result.poses.empty()) {
     std::vector<StampedPose2> ours;
     for (const LoggedPose& p : result.poses) ours.push_back({p.utime, p.pose});
-    r["drift_from_first_pose_m"] = slam::max_drift_m(ours);
+    r["drift_from_first_pose_m"] = evaluation::max_drift_m(ours);
     const Pose2& f = result.poses.back().pose;
     r["final_pose"] = {f.x, f.y, f.theta};
   }

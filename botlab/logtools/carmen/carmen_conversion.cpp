@@ -17,6 +17,7 @@ constexpr uint64_t kMinSaturationReadings = 10;
 constexpr double kSaturationGapM = 1.0;
 constexpr uint64_t kSaturationDominance = 10;
 constexpr double kLoggedOdometryIncreasingFraction = 0.99;
+constexpr std::size_t kMaxProblemMessages = 10000;  // a garbage file must not flood the summary
 
 const PrintedTime& clock_of(const LineTimes& t, CarmenImportOptions::Clock clock) {
   return clock == CarmenImportOptions::Clock::kIpc ? t.ipc : t.logger;
@@ -130,7 +131,10 @@ ConvertedLog convert_carmen_log(const CarmenLog& log, const CarmenImportOptions&
   s.not_converted = log.not_converted;
   s.skipped_by_reason = log.skipped_lines_by_reason();
   s.problem_count = log.problems.size();
-  for (const auto& p : log.problems) s.problems.push_back(log.where(p.line) + ": " + p.message);
+  for (const auto& p : log.problems) {
+    if (s.problems.size() >= kMaxProblemMessages) break;
+    s.problems.push_back(log.where(p.line) + ": " + p.message);
+  }
   if (options.strict && !log.problems.empty()) {
     throw InputError(log.file, log.problems.front().line,
                      log.problems.front().message + " (--strict: " + std::to_string(log.problems.size()) +
@@ -239,6 +243,8 @@ ConvertedLog convert_carmen_log(const CarmenLog& log, const CarmenImportOptions&
     s.rays += n;
     s.scans_without_returns += !any_return;
     out.scans.push_back(std::move(scan));
+    s.laser_pose_is_robot_pose += r.laser_pose.x == r.robot_pose.x && r.laser_pose.y == r.robot_pose.y &&
+                                  r.laser_pose.theta == r.robot_pose.theta;
     const Pose2 offset = r.robot_pose.between(r.laser_pose);
     offset_x.push_back(offset.x);
     offset_y.push_back(offset.y);

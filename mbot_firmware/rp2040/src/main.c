@@ -2,7 +2,8 @@
  *
  * Start-up order: clocks; motors first among the peripherals, so they are held at duty 0 before
  * anything else can fail; LED, timer, cycle counter, UART, USB (attaches to the host), encoders,
- * I2C, IMU probe; then the portable firmware boots (calibration load, banner frames) and the
+ * I2C, IMU probe (and, for a BHI160B, its patch upload: about 0.6 s for Bosch's 21 KB at
+ * 375 kHz); then the portable firmware boots (calibration load, banner frames) and the
  * console gets its boot text. Host links: frames go out on UART0 and, while a host holds DTR,
  * on the USB data function; frames are accepted from either (one host at a time: the two byte
  * streams share one parser). The control loop is paced by timer alarm
@@ -17,7 +18,7 @@
 #include "cycles.h"
 #include "encoders.h"
 #include "i2c.h"
-#include "imu.h"
+#include "imus.h"
 #include "led.h"
 #include "mbot_app/console.h"
 #include "mbot_app/firmware.h"
@@ -89,9 +90,12 @@ int main(void) {
   usb_init();
   encoders_init();
   i2c_init();
-  const bool imu_present = imu_init();
+  uint8_t imu_kind = 0u;
+  uint8_t imu_load = 0u;
+  const bool imu_present = imus_init(&imu_kind, &imu_load);
 
-  const mbot_fw_boot_info_t info = {BOARD_LOOP_PERIOD_US, BOARD_CLK_SYS_HZ, imu_present};
+  const mbot_fw_boot_info_t info = {BOARD_LOOP_PERIOD_US, BOARD_CLK_SYS_HZ, imu_present,
+                                    imu_kind, imu_load};
   if (!mbot_fw_boot(&g_fw, &info, timer_now_us())) led_fault_blink();
   char boot_text[8u * MBOT_CONSOLE_LINE_BYTES];
   const size_t boot_len = mbot_console_boot(&g_console, &g_fw, timer_now_us(), boot_text,

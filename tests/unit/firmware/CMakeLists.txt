@@ -19,3 +19,7 @@ botlab_add_gtest(fw_usb_device_test SOURCES usb_device_test.cpp
                  LIBS mbot_usb LABELS "unit;firmware")
 botlab_add_gtest(fw_usb_bulk_ring_test SOURCES usb_bulk_ring_test.cpp
                  LIBS mbot_usb LABELS "unit;firmware")
+# The BHI160B host interface (mbot_firmware/app: patch header, upload, FIFO parsing) against a
+# fake chip.
+botlab_add_gtest(fw_bhi160b_test SOURCES bhi160b_test.cpp
+                 LIBS mbot_fw_app LABELS "unit;firmware")
