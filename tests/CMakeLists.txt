@@ -8,7 +8,7 @@ foreach(optional_dir unit/firmware unit/sim integration/sim unit/slam integratio
                      unit/planning integration/planning unit/control integration/control
                      unit/protocol integration/bridge pil unit/explore integration/explore
                      unit/logtools integration/figures
-                     unit/viewer integration/viewer)
+                     unit/viewer integration/viewer unit/nodes integration/nodes)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${optional_dir}/CMakeLists.txt")
     add_subdirectory(${optional_dir})
   endif()

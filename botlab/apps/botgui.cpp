@@ -364,8 +364,14 @@ class WindowApp {
   void send_goal(Point2 goal, SceneFeeder& feeder, lcm::LCM* lcm) {
     const TimestampUs now_us = std::chrono::duration_cast<std::chrono::microseconds>(
                                    std::chrono::system_clock::now().time_since_epoch()).count();
+    GoalPublisher publish;
+    if (lcm) {
+      publish = [lcm](const NodeMessage& m) {
+        return lcm->publish(m.channel, m.data.data(), static_cast<unsigned int>(m.data.size())) == 0;
+      };
+    }
     const GoalOutcome outcome =
-        viewer::send_goal(feeder.scene(), layers_, planner_, goal, lcm, feeder.options().channels.path, now_us);
+        viewer::send_goal(feeder.scene(), layers_, planner_, goal, publish, feeder.options().channels.path, now_us);
     goal_ = goal;
     goal_path_ = outcome.path;
     set_status(outcome.status);

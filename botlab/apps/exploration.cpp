@@ -9,7 +9,9 @@
 #include <CLI/CLI.hpp>
 #include <lcm/lcm-cpp.hpp>
 
-#include "botlab/explore/node/exploration_lcm.hpp"
+#include "botlab/messages/lcm_delivery.hpp"
+#include "botlab/nodes/exploration_node.hpp"
+#include "botlab/nodes/lcm_node_adapter.hpp"
 
 namespace {
 volatile std::sig_atomic_t g_stop = 0;
@@ -39,27 +41,31 @@ int main(int argc, char** argv) {
   try {
     lcm::LCM lcm(lcm_url);
     if (!lcm.good()) throw std::runtime_error("cannot open LCM at '" + lcm_url + "'");
-    botlab::LcmExploration exploration(lcm, node, ex);
+    botlab::ExplorationNode exploration(node, ex);
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
     std::fprintf(stderr, "exploration: waiting for %s and %s\n", node.map_channel.c_str(), node.pose_channel.c_str());
-    auto shown = exploration.node().explorer().state();
-    while (!g_stop) {
-      if (lcm.handleTimeout(200) < 0) break;
-      const auto& explorer = exploration.node().explorer();
-      if (explorer.state() != shown) {
-        shown = explorer.state();
-        std::fprintf(stderr, "exploration: %s%s%s\n", botlab::explore::to_string(shown),
-                     explorer.status().failure_reason.empty() ? "" : ": ",
-                     explorer.status().failure_reason.c_str());
-      }
-      if (explorer.finished()) break;
+    const botlab::explore::Explorer& explorer = exploration.explorer();
+    {
+      botlab::LcmNodeAdapter live(lcm, exploration);
+      auto shown = explorer.state();
+      // Until stopped, LCM fails (as before: the summary follows) or exploration has finished.
+      botlab::spin_lcm(lcm, [&] { return g_stop != 0 || explorer.finished(); }, [&] {
+        if (explorer.state() != shown) {
+          shown = explorer.state();
+          std::fprintf(stderr, "exploration: %s%s%s\n", botlab::explore::to_string(shown),
+                       explorer.status().failure_reason.empty() ? "" : ": ",
+                       explorer.status().failure_reason.c_str());
+        }
+      });
     }
-    const auto& explorer = exploration.node().explorer();
     const auto& c = explorer.status().counters;
     std::fprintf(stderr, "exploration: %llu maps, %llu poses, %llu paths, %zu targets blacklisted\n",
                  static_cast<unsigned long long>(c.map_updates), static_cast<unsigned long long>(c.pose_updates),
                  static_cast<unsigned long long>(c.paths_sent), explorer.blacklist().entries().size());
+    // The last status (COMPLETED or FAILED) must reach the others before this program is gone.
+    const botlab::LcmDelivery delivery = botlab::finish_lcm_delivery(lcm);
+    if (delivery.stream && !delivery.delivered) std::fprintf(stderr, "exploration: warning: %s\n", delivery.problem.c_str());
     if (explorer.state() == botlab::explore::ExplorationState::kFailed) return 2;
   } catch (const std::exception& e) {
     std::cerr << "exploration: error: " << e.what() << "\n";

@@ -4,4 +4,4 @@ add_executable(botlab ${CMAKE_CURRENT_LIST_DIR}/botlab_explore.cpp)
 target_link_libraries(botlab PRIVATE botlab_explore_runner CLI11::CLI11)
 
 add_executable(exploration ${CMAKE_CURRENT_LIST_DIR}/exploration.cpp)
-target_link_libraries(exploration PRIVATE botlab_explore_node CLI11::CLI11)
+target_link_libraries(exploration PRIVATE botlab_exploration_node CLI11::CLI11)

@@ -10,6 +10,7 @@
 
 #include "botlab/bridge/bridge_node.hpp"
 #include "botlab/bridge/serial_port.hpp"
+#include "botlab/messages/lcm_delivery.hpp"
 
 namespace {
 volatile std::sig_atomic_t g_stop = 0;
@@ -58,29 +59,34 @@ int main(int argc, char** argv) {
   try {
     lcm::LCM lcm(lcm_url);
     if (!lcm.good()) throw std::runtime_error("cannot open LCM at '" + lcm_url + "'");
-    botlab::bridge::BridgeNode node(lcm, o, [](const std::string& line) {
-      std::fprintf(stderr, "mbot_bridge: %s\n", line.c_str());
-    });
-    std::signal(SIGINT, on_signal);
-    std::signal(SIGTERM, on_signal);
+    {  // the node unsubscribes before the connection is finished below
+      botlab::bridge::BridgeNode node(lcm, o, [](const std::string& line) {
+        std::fprintf(stderr, "mbot_bridge: %s\n", line.c_str());
+      });
+      std::signal(SIGINT, on_signal);
+      std::signal(SIGTERM, on_signal);
 
-    using Clock = std::chrono::steady_clock;
-    const auto stats_period = to_ms(stats_period_s);
-    auto last_report = Clock::now();
-    botlab::bridge::LinkStats reported = node.link().stats();
-    while (!g_stop) {
-      if (!node.spin_once(std::chrono::milliseconds(200))) throw std::runtime_error("LCM failed");
-      const auto now = Clock::now();
-      if (stats_period.count() > 0 && now - last_report >= stats_period) {
-        const double interval_s = std::chrono::duration<double>(now - last_report).count();
-        std::fprintf(stderr, "mbot_bridge: %s\n",
-                     botlab::bridge::format_link_stats(node.link().stats(), reported, interval_s,
-                                                       node.link().connected())
-                         .c_str());
-        reported = node.link().stats();
-        last_report = now;
+      using Clock = std::chrono::steady_clock;
+      const auto stats_period = to_ms(stats_period_s);
+      auto last_report = Clock::now();
+      botlab::bridge::LinkStats reported = node.link().stats();
+      while (!g_stop) {
+        if (!node.spin_once(std::chrono::milliseconds(200))) throw std::runtime_error("LCM failed");
+        const auto now = Clock::now();
+        if (stats_period.count() > 0 && now - last_report >= stats_period) {
+          const double interval_s = std::chrono::duration<double>(now - last_report).count();
+          std::fprintf(stderr, "mbot_bridge: %s\n",
+                       botlab::bridge::format_link_stats(node.link().stats(), reported, interval_s,
+                                                         node.link().connected())
+                           .c_str());
+          reported = node.link().stats();
+          last_report = now;
+        }
       }
     }
+    // What the board sent last must reach the others before the bridge is gone.
+    const botlab::LcmDelivery delivery = botlab::finish_lcm_delivery(lcm);
+    if (delivery.stream && !delivery.delivered) std::fprintf(stderr, "mbot_bridge: warning: %s\n", delivery.problem.c_str());
   } catch (const std::exception& e) {
     std::cerr << "mbot_bridge: error: " << e.what() << "\n";
     return 1;

@@ -1,37 +1,25 @@
 // motion_controller: follows CONTROLLER_PATH with the rotate-translate-rotate controller.
 // Default (fused, BotLab's method): ODOMETRY at 100 Hz moved into the map frame by SLAM_POSE
 // (PathFollowerNode); until the first SLAM_POSE the odometry frame is the map frame, so a robot
-// without SLAM drives on odometry. --pose-channel follows one pose channel instead.
+// without SLAM drives on odometry. --pose-channel follows one pose channel instead
+// (MotionControllerNode). Either node runs live through the node layer's LcmNodeAdapter.
 #include <csignal>
 #include <cstdio>
+#include <functional>
 #include <iostream>
+#include <memory>
 
 #include <CLI/CLI.hpp>
 #include <lcm/lcm-cpp.hpp>
 
-#include "botlab/explore/node/lcm_node_adapter.hpp"
-#include "botlab/explore/node/path_follower_node.hpp"
+#include "botlab/messages/lcm_delivery.hpp"
+#include "botlab/nodes/lcm_node_adapter.hpp"
 #include "botlab/nodes/motion_controller_node.hpp"
+#include "botlab/nodes/path_follower_node.hpp"
 
 namespace {
 volatile std::sig_atomic_t g_stop = 0;
 void on_signal(int) { g_stop = 1; }
-
-// Handles LCM until SIGINT/SIGTERM, printing each change of the controller's RTR phase;
-// `controller_of` returns the controller in charge now, `each_pass` runs after every wait.
-template <class ControllerOf, class EachPass>
-void spin(lcm::LCM& lcm, ControllerOf controller_of, EachPass each_pass) {
-  botlab::RtrPhase shown = controller_of().phase();
-  while (!g_stop && lcm.handleTimeout(200) >= 0) {
-    const botlab::RtrController& c = controller_of();
-    if (c.phase() != shown) {
-      shown = c.phase();
-      std::fprintf(stderr, "motion_controller: %s (waypoint %zu of %zu)\n", botlab::to_string(shown),
-                   c.target_index() + 1, c.num_waypoints());
-    }
-    each_pass();
-  }
-}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -62,35 +50,66 @@ int main(int argc, char** argv) {
     if (!lcm.good()) throw std::runtime_error("cannot open LCM at '" + lcm_url + "'");
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
+    // One of the two nodes; `controller_of` is the controller in charge now, `each_pass` runs
+    // after every wait, `summary` is the closing line.
+    std::unique_ptr<botlab::Node> node;
+    std::function<const botlab::RtrController&()> controller_of;
+    std::function<void()> each_pass = [] {};
+    std::function<void()> summary;
+    bool corrected = false;
     if (!pose_channel.empty()) {
       o.pose_channel = pose_channel;
-      botlab::MotionControllerNode node(lcm, o);
+      auto* single = new botlab::MotionControllerNode(o);
+      node.reset(single);
       std::fprintf(stderr, "motion_controller: following %s with poses from %s\n", o.path_channel.c_str(),
                    o.pose_channel.c_str());
-      spin(lcm, [&]() -> const botlab::RtrController& { return node.controller(); }, [] {});
-      const auto& s = node.stats();
-      std::fprintf(stderr, "motion_controller: %llu poses, %llu paths (%llu rejected), %llu commands\n",
-                   static_cast<unsigned long long>(s.poses), static_cast<unsigned long long>(s.paths),
-                   static_cast<unsigned long long>(s.rejected_paths), static_cast<unsigned long long>(s.commands));
-      return 0;
+      controller_of = [single]() -> const botlab::RtrController& { return single->controller(); };
+      summary = [single] {
+        const auto& s = single->stats();
+        std::fprintf(stderr, "motion_controller: %llu poses, %llu paths (%llu rejected), %llu commands\n",
+                     static_cast<unsigned long long>(s.poses), static_cast<unsigned long long>(s.paths),
+                     static_cast<unsigned long long>(s.rejected_paths), static_cast<unsigned long long>(s.commands));
+      };
+    } else {
+      const botlab::PathFollowerNodeOptions fused = botlab::standalone_path_follower_options(o.rtr);
+      auto* follower = new botlab::PathFollowerNode(fused);
+      node.reset(follower);
+      std::fprintf(stderr, "motion_controller: following %s with %s moved into the map frame by %s\n",
+                   fused.path_channel.c_str(), fused.odometry_channel.c_str(), fused.map_pose_channel.c_str());
+      controller_of = [follower]() -> const botlab::RtrController& { return follower->controller(); };
+      each_pass = [follower, fused, &corrected] {
+        if (!corrected && follower->frame().has_correction()) {
+          corrected = true;
+          std::fprintf(stderr, "motion_controller: first %s: following in the map frame\n",
+                       fused.map_pose_channel.c_str());
+        }
+      };
+      summary = [follower] {
+        const botlab::PathFollowerCounters& s = follower->counters();
+        std::fprintf(stderr, "motion_controller: %llu odometry, %llu map poses, %llu paths, %llu rejected, %llu commands\n",
+                     static_cast<unsigned long long>(s.odometry), static_cast<unsigned long long>(s.map_poses),
+                     static_cast<unsigned long long>(s.paths), static_cast<unsigned long long>(s.rejected),
+                     static_cast<unsigned long long>(s.commands));
+      };
     }
-    const botlab::PathFollowerNodeOptions fused = botlab::standalone_path_follower_options(o.rtr);
-    botlab::LcmNodeAdapter<botlab::PathFollowerNode> node(lcm, fused);
-    std::fprintf(stderr, "motion_controller: following %s with %s moved into the map frame by %s\n",
-                 fused.path_channel.c_str(), fused.odometry_channel.c_str(), fused.map_pose_channel.c_str());
-    bool corrected = false;
-    spin(lcm, [&]() -> const botlab::RtrController& { return node.node().controller(); }, [&] {
-      if (!corrected && node.node().frame().has_correction()) {
-        corrected = true;
-        std::fprintf(stderr, "motion_controller: first %s: following in the map frame\n",
-                     fused.map_pose_channel.c_str());
-      }
-    });
-    const botlab::PathFollowerCounters& s = node.node().counters();
-    std::fprintf(stderr, "motion_controller: %llu odometry, %llu map poses, %llu paths, %llu rejected, %llu commands\n",
-                 static_cast<unsigned long long>(s.odometry), static_cast<unsigned long long>(s.map_poses),
-                 static_cast<unsigned long long>(s.paths), static_cast<unsigned long long>(s.rejected),
-                 static_cast<unsigned long long>(s.commands));
+    {
+      botlab::LcmNodeAdapter live(lcm, *node);
+      // Each change of the controller's RTR phase is printed.
+      botlab::RtrPhase shown = controller_of().phase();
+      const bool ok = botlab::spin_lcm(lcm, [] { return g_stop != 0; }, [&] {
+        const botlab::RtrController& c = controller_of();
+        if (c.phase() != shown) {
+          shown = c.phase();
+          std::fprintf(stderr, "motion_controller: %s (waypoint %zu of %zu)\n", botlab::to_string(shown),
+                       c.target_index() + 1, c.num_waypoints());
+        }
+        each_pass();
+      });
+      summary();
+      if (!ok) throw std::runtime_error("LCM handle failed");
+    }
+    const botlab::LcmDelivery delivery = botlab::finish_lcm_delivery(lcm);
+    if (delivery.stream && !delivery.delivered) std::fprintf(stderr, "motion_controller: warning: %s\n", delivery.problem.c_str());
   } catch (const std::exception& e) {
     std::cerr << "motion_controller: error: " << e.what() << "\n";
     return 1;

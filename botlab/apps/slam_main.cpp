@@ -13,6 +13,7 @@
 #include "botlab/apps/slam_node/slam_live.hpp"
 #include "botlab/apps/slam_node/slam_offline.hpp"
 #include "botlab/common/map_file.hpp"
+#include "botlab/messages/lcm_delivery.hpp"
 
 namespace {
 
@@ -56,15 +57,17 @@ int main(int argc, char** argv) {
     }
     lcm::LCM lcm(options.lcm_url);
     if (!lcm.good()) throw std::runtime_error("cannot open LCM at '" + options.lcm_url + "'");
-    botlab::LiveSlam live(lcm, options.node, options.slam, prior);
-    std::signal(SIGINT, request_stop);
-    std::signal(SIGTERM, request_stop);
-    std::cerr << "slam: " << botlab::slam::mode_name(options.slam.mode) << " on " << options.lcm_url
-              << " (Ctrl-C to stop)\n";
-    while (!g_stop) {
-      if (lcm.handleTimeout(200) < 0) throw std::runtime_error("LCM handle failed");
+    {  // unsubscribed before the connection is finished below
+      botlab::LiveSlam live(lcm, options.node, options.slam, prior);
+      std::signal(SIGINT, request_stop);
+      std::signal(SIGTERM, request_stop);
+      std::cerr << "slam: " << botlab::slam::mode_name(options.slam.mode) << " on " << options.lcm_url
+                << " (Ctrl-C to stop)\n";
+      if (!botlab::spin_lcm(lcm, [] { return g_stop.load(); })) throw std::runtime_error("LCM handle failed");
+      std::cerr << "slam: stopped after " << live.node().core().counters().scans_processed << " scans\n";
     }
-    std::cerr << "slam: stopped after " << live.node().core().counters().scans_processed << " scans\n";
+    const botlab::LcmDelivery delivery = botlab::finish_lcm_delivery(lcm);
+    if (delivery.stream && !delivery.delivered) std::cerr << "slam: warning: " << delivery.problem << "\n";
   } catch (const std::exception& e) {
     std::cerr << "slam: error: " << e.what() << "\n";
     return 1;

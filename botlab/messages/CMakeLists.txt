@@ -2,6 +2,7 @@
 # conversions. Algorithms never include these headers.
 add_library(botlab_messages STATIC
   conversions.cpp
+  lcm_delivery.cpp
   log_file.cpp
   message_types.cpp
   typed_message.cpp)

@@ -1,5 +1,21 @@
-# Nodes: LCM in, library call, LCM out. Each runs as its own process, in one process on
-# simulated time (memq://), or on a log.
-add_library(botlab_nodes STATIC
-  motion_controller_node.cpp)
-target_link_libraries(botlab_nodes PUBLIC botlab_control botlab_messages)
+# The node layer (node.hpp): one interface, and the three ways to run a node: live on LCM
+# (lcm_node_adapter), several on simulated time (message_bus), offline on a log (log_runner).
+add_library(botlab_node_layer STATIC
+  lcm_node_adapter.cpp
+  log_runner.cpp
+  message_bus.cpp)
+target_link_libraries(botlab_node_layer PUBLIC botlab_messages)
+
+# The nodes: messages in, a library call, messages out.
+add_library(botlab_slam_node STATIC
+  lidar_conversion.cpp
+  slam_node.cpp)
+target_link_libraries(botlab_slam_node PUBLIC botlab_slam botlab_node_layer)
+
+add_library(botlab_exploration_node STATIC exploration_node.cpp)
+target_link_libraries(botlab_exploration_node PUBLIC botlab_explore botlab_node_layer)
+
+add_library(botlab_motion_nodes STATIC
+  motion_controller_node.cpp
+  path_follower_node.cpp)
+target_link_libraries(botlab_motion_nodes PUBLIC botlab_control botlab_node_layer)

@@ -1,28 +1,36 @@
 #include "botlab/nodes/motion_controller_node.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
+#include "botlab/messages/message_types.hpp"
 #include "lcmtypes/mbot_motor_command_t.hpp"
 #include "lcmtypes/message_received_t.hpp"
+#include "lcmtypes/robot_path_t.hpp"
 
 namespace botlab {
 
-MotionControllerNode::MotionControllerNode(lcm::LCM& lcm, MotionControllerNodeOptions options)
-    : lcm_(lcm), options_(std::move(options)), controller_(options_.rtr) {
-  path_subscription_ = lcm_.subscribe(options_.path_channel, &MotionControllerNode::on_path, this);
-  pose_subscription_ = lcm_.subscribe(options_.pose_channel, &MotionControllerNode::on_pose, this);
+MotionControllerNode::MotionControllerNode(MotionControllerNodeOptions options)
+    : options_(std::move(options)), controller_(options_.rtr) {}
+
+std::vector<NodeMessage> MotionControllerNode::handle(const std::string& channel, const std::vector<uint8_t>& data,
+                                                      TimestampUs) {
+  std::vector<NodeMessage> out;
+  // A path channel that is also the pose channel is read as a path (its type decides nothing).
+  if (channel == options_.path_channel) {
+    on_path(channel, data, out);
+  } else if (channel == options_.pose_channel) {
+    on_pose(data, out);
+  }
+  return out;
 }
 
-MotionControllerNode::~MotionControllerNode() {
-  lcm_.unsubscribe(path_subscription_);
-  lcm_.unsubscribe(pose_subscription_);
-}
-
-void MotionControllerNode::on_path(const lcm::ReceiveBuffer*, const std::string& channel,
-                                   const lcmtypes::robot_path_t* msg) {
+void MotionControllerNode::on_path(const std::string& channel, const std::vector<uint8_t>& data,
+                                   std::vector<NodeMessage>& out) {
+  const auto msg = decode_message<lcmtypes::robot_path_t>(data);
   std::vector<Pose2> waypoints;
-  bool ok = msg->path_length >= 0 && static_cast<std::size_t>(msg->path_length) == msg->path.size();
+  bool ok = msg && msg->path_length >= 0 && static_cast<std::size_t>(msg->path_length) == msg->path.size();
   if (ok) {
     for (const auto& p : msg->path) waypoints.push_back({p.x, p.y, p.theta});
   }
@@ -37,12 +45,12 @@ void MotionControllerNode::on_path(const lcm::ReceiveBuffer*, const std::string&
   confirm.utime = last_pose_ ? last_pose_->utime : msg->utime;
   confirm.creation_time = msg->utime;
   confirm.channel = channel;
-  lcm_.publish(options_.confirm_channel, &confirm);
+  out.push_back({options_.confirm_channel, encode_message(confirm)});
 }
 
-void MotionControllerNode::on_pose(const lcm::ReceiveBuffer*, const std::string&,
-                                   const lcmtypes::pose_xyt_t* msg) {
-  if (!std::isfinite(msg->x) || !std::isfinite(msg->y) || !std::isfinite(msg->theta) ||
+void MotionControllerNode::on_pose(const std::vector<uint8_t>& data, std::vector<NodeMessage>& out) {
+  const auto msg = decode_message<lcmtypes::pose_xyt_t>(data);
+  if (!msg || !std::isfinite(msg->x) || !std::isfinite(msg->y) || !std::isfinite(msg->theta) ||
       (last_pose_ && msg->utime < last_pose_->utime)) {
     ++stats_.rejected_poses;
     return;
@@ -53,11 +61,11 @@ void MotionControllerNode::on_pose(const lcm::ReceiveBuffer*, const std::string&
   last_pose_ = *msg;
   if (dt_s <= 0.0) return;  // a repeated timestamp: the command for this instant is out already
   const VelocityCommand cmd = controller_.update({msg->x, msg->y, msg->theta}, dt_s);
-  lcmtypes::mbot_motor_command_t out;
-  out.utime = msg->utime;
-  out.trans_v = static_cast<float>(cmd.v_mps);
-  out.angular_v = static_cast<float>(cmd.w_radps);
-  lcm_.publish(options_.command_channel, &out);
+  lcmtypes::mbot_motor_command_t command;
+  command.utime = msg->utime;
+  command.trans_v = static_cast<float>(cmd.v_mps);
+  command.angular_v = static_cast<float>(cmd.w_radps);
+  out.push_back({options_.command_channel, encode_message(command)});
   ++stats_.commands;
 }
 

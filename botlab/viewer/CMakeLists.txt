@@ -20,7 +20,7 @@ add_library(botlab_viewer_lcm STATIC
   lcm/log_playback.cpp
   lcm/scene_feeder.cpp)
 target_link_libraries(botlab_viewer_lcm
-  PUBLIC botlab_viewer botlab_messages
+  PUBLIC botlab_viewer botlab_messages botlab_node_layer
   PRIVATE botlab_slam_node opencv_videoio)
 
 if(BOTLAB_BUILD_BENCHMARKS)

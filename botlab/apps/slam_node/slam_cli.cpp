@@ -22,7 +22,7 @@ void add_slam_options(CLI::App& app, SlamProgramOptions& o) {
 
   auto* log = app.add_option("--log", o.log_path, "Process this LCM log offline, as fast as possible")
                   ->check(CLI::ExistingFile)->group("Input");
-  auto* url = app.add_option("--lcm-url", o.lcm_url, "Run live on this LCM URL (subscribe LIDAR, ODOMETRY; publish SLAM_*)")
+  auto* url = app.add_option("--lcm-url", o.lcm_url, "Run live on this LCM URL (subscribe LIDAR, ODOMETRY and, with --gyro, MBOT_IMU; publish SLAM_*)")
                   ->group("Input");
   log->excludes(url);
 

@@ -9,7 +9,7 @@
 
 #include "botlab/apps/slam_node/global_localization_cli.hpp"
 #include "botlab/apps/slam_node/slam_offline.hpp"
-#include "botlab/apps/slam_node/slam_node.hpp"
+#include "botlab/nodes/slam_node.hpp"
 
 namespace botlab {
 

@@ -13,6 +13,7 @@
 #include "botlab/common/input_error.hpp"
 #include "botlab/apps/slam_node/localization_status.hpp"
 #include "botlab/common/map_file.hpp"
+#include "botlab/nodes/log_runner.hpp"
 #include "botlab/slam/map_agreement.hpp"
 
 namespace botlab {
@@ -140,12 +141,10 @@ OfflineResult run_offline(const OfflineOptions& options, const SlamNodeOptions& 
   if (slam_options.mode == slam::SlamMode::kLocalizationOnly) confidence.emplace(slam_options.confidence);
 
   OfflineResult result;
-  LogReader reader(options.log_path);
-  std::size_t problems_reported = 0;
   int progress_step = 0;
-  TimestampUs last_timestamp_us = 0;
-  auto emit = [&](const std::vector<OutgoingMessage>& messages, TimestampUs timestamp_us) {
-    for (const OutgoingMessage& m : messages) {
+  LogRunHooks hooks;
+  hooks.outputs = [&](TimestampUs timestamp_us, const std::vector<NodeMessage>& messages) {
+    for (const NodeMessage& m : messages) {
       if (writer) writer->write(timestamp_us, m.channel, m.data);
     }
     for (const slam::ScanOutcome& o : node.last_outcomes()) {
@@ -163,33 +162,24 @@ OfflineResult run_offline(const OfflineOptions& options, const SlamNodeOptions& 
       for (std::size_t i = before; i < confidence->events().size(); ++i) result.confidence_events.push_back(confidence->events()[i]);
     }
   };
-  while (auto event = reader.next()) {
-    for (; problems_reported < reader.problems().size(); ++problems_reported) {
-      std::cerr << "\nslam: warning: " << options.log_path << ": " << describe(reader.problems()[problems_reported])
-                << " (continuing)\n";
+  hooks.problem = [&](const LogProblem& problem) {
+    std::cerr << "\nslam: warning: " << options.log_path << ": " << describe(problem) << " (continuing)\n";
+  };
+  hooks.event = [&](const LogEvent& event) {
+    if (!writer) return;
+    const bool clashes = event.channel == ch.pose_out || event.channel == ch.map_out || event.channel == ch.particles_out;
+    writer->write(event.timestamp_us, clashes ? event.channel + options.input_suffix : event.channel, event.data);
+  };
+  hooks.progress = [&](uint64_t consumed, uint64_t size) {
+    if (!options.progress || size == 0) return;
+    const int step = static_cast<int>(20 * consumed / size);
+    if (step > progress_step) {
+      progress_step = step;
+      std::cerr << "\rslam: " << 5 * step << "% of " << options.log_path << ", "
+                << node.core().counters().scans_processed << " scans" << std::flush;
     }
-    last_timestamp_us = event->timestamp_us;
-    if (writer) {
-      const bool clashes = event->channel == ch.pose_out || event->channel == ch.map_out ||
-                           event->channel == ch.particles_out;
-      writer->write(event->timestamp_us, clashes ? event->channel + options.input_suffix : event->channel,
-                    event->data);
-    }
-    emit(node.handle(event->channel, event->data, event->timestamp_us), event->timestamp_us);
-    if (options.progress && reader.file_size() > 0) {
-      const int step = static_cast<int>(20 * reader.bytes_consumed() / reader.file_size());
-      if (step > progress_step) {
-        progress_step = step;
-        std::cerr << "\rslam: " << 5 * step << "% of " << options.log_path << ", "
-                  << node.core().counters().scans_processed << " scans" << std::flush;
-      }
-    }
-  }
-  for (; problems_reported < reader.problems().size(); ++problems_reported) {
-    std::cerr << "\nslam: warning: " << options.log_path << ": " << describe(reader.problems()[problems_reported])
-              << " (continuing)\n";
-  }
-  emit(node.finish(), last_timestamp_us);
+  };
+  const LogRunResult run = run_log(options.log_path, node, hooks);
   if (writer) writer->flush();
   if (options.progress) std::cerr << "\n";
 
@@ -246,7 +236,7 @@ OfflineResult run_offline(const OfflineOptions& options, const SlamNodeOptions& 
                          {"max", percentile(result.update_time_ms, 1.0)}};
   r["wall_time_s"] = result.wall_time_s;
   r["log_problems"] = nlohmann::json::array();
-  for (const LogProblem& p : reader.problems()) r["log_problems"].push_back(describe(p));
+  for (const LogProblem& p : run.problems) r["log_problems"].push_back(describe(p));
   if (inventory.lidar_offset_us) r["lidar_clock_offset_s"] = us_to_seconds(*inventory.lidar_offset_us);
   if (truth_poses && !result.poses.empty()) {
     // Ours, the input's odometry and the input's SLAM_POSE against the truth, on every clock

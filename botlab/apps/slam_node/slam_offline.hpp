@@ -15,7 +15,7 @@
 
 #include "botlab/apps/slam_node/localization_status.hpp"
 #include "botlab/apps/slam_node/pose_log_rms.hpp"
-#include "botlab/apps/slam_node/slam_node.hpp"
+#include "botlab/nodes/slam_node.hpp"
 
 namespace botlab {
 

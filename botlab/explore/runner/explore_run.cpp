@@ -7,14 +7,14 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "botlab/apps/slam_node/slam_node.hpp"
 #include "botlab/common/map_file.hpp"
-#include "botlab/explore/node/exploration_node.hpp"
-#include "botlab/explore/node/path_follower_node.hpp"
-#include "botlab/explore/runner/message_bus.hpp"
 #include "botlab/explore/runner/run_outputs.hpp"
 #include "botlab/messages/log_file.hpp"
 #include "botlab/messages/message_types.hpp"
+#include "botlab/nodes/exploration_node.hpp"
+#include "botlab/nodes/message_bus.hpp"
+#include "botlab/nodes/path_follower_node.hpp"
+#include "botlab/nodes/slam_node.hpp"
 #include "botlab/slam/world_model.hpp"
 #include "lcmtypes/mbot_motor_command_t.hpp"
 #include "lcmtypes/pose_xyt_t.hpp"
@@ -128,6 +128,20 @@ OccupancyGrid check_run_inputs(const ExploreRunOptions& options, const sim::Worl
   return truth;
 }
 
+ExploreRunNodeOptions run_node_options(const ExploreRunOptions& options, const OccupancyGrid& truth) {
+  ExploreRunNodeOptions n;
+  n.slam = options.slam;
+  n.slam.seed = options.seed;
+  n.slam.initial_pose = options.start.value_or(Pose2{});
+  n.slam.map = {truth.width(), truth.height(), truth.meters_per_cell(), truth.origin()};
+  n.slam_node.publish_particles = options.log_particles;
+  n.slam_node.use_gyro = options.slam_gyro;
+  n.explorer = options.explorer;
+  n.follower.rtr = options.controller;
+  n.follower.final_distance_threshold_m = options.final_distance_threshold_m;
+  return n;
+}
+
 ExploreReport run_exploration(const ExploreRunOptions& options, const ProgressFn& progress,
                               ExploreRunArtifacts* artifacts) {
   const auto wall_start = std::chrono::steady_clock::now();
@@ -143,19 +157,10 @@ ExploreReport run_exploration(const ExploreRunOptions& options, const ProgressFn
   sim::SimOptions sim_options = options.sim;
   sim_options.seed = options.seed;
   sim_options.start_pose = start;
-  slam::SlamOptions slam_options = options.slam;
-  slam_options.seed = options.seed;
-  slam_options.initial_pose = start;
-  slam_options.map = {truth.width(), truth.height(), truth.meters_per_cell(), truth.origin()};
-  SlamNodeOptions slam_node_options;
-  slam_node_options.publish_particles = options.log_particles;
-  slam_node_options.use_gyro = options.slam_gyro;
-  SlamNode slam_node(slam_node_options, slam_options);
-  ExplorationNode exploration({}, options.explorer);
-  PathFollowerNodeOptions follower_options;
-  follower_options.rtr = options.controller;
-  follower_options.final_distance_threshold_m = options.final_distance_threshold_m;
-  PathFollowerNode follower(follower_options);
+  const ExploreRunNodeOptions node_options = run_node_options(options, truth);
+  SlamNode slam_node(node_options.slam_node, node_options.slam);
+  ExplorationNode exploration(node_options.exploration, node_options.explorer);
+  PathFollowerNode follower(node_options.follower);
 
   std::unique_ptr<LogWriter> log;
   if (!options.out_dir.empty()) {
@@ -179,25 +184,11 @@ ExploreReport run_exploration(const ExploreRunOptions& options, const ProgressFn
       last_slam_pose = Pose2{msg->x, msg->y, msg->theta};
     }
   });
-  auto slam_handler = [&](TimestampUs t, const std::string& channel, const std::vector<uint8_t>& data) {
-    std::vector<NodeMessage> out;
-    for (OutgoingMessage& m : slam_node.handle(channel, data, t)) out.push_back({std::move(m.channel), std::move(m.data)});
-    return out;
-  };
-  auto follower_handler = [&](TimestampUs, const std::string& channel, const std::vector<uint8_t>& data) {
-    return follower.handle(channel, data);
-  };
-  auto exploration_handler = [&](TimestampUs, const std::string& channel, const std::vector<uint8_t>& data) {
-    return exploration.handle(channel, data);
-  };
-  bus.subscribe(channels::kLidar, slam_handler);
-  bus.subscribe(channels::kOdometry, slam_handler);
-  if (options.slam_gyro) bus.subscribe(channels::kImu, slam_handler);
-  bus.subscribe(channels::kOdometry, follower_handler);
-  bus.subscribe(channels::kSlamPose, follower_handler);
-  bus.subscribe(channels::kSlamPose, exploration_handler);
-  bus.subscribe(channels::kSlamMap, exploration_handler);
-  bus.subscribe(channels::kControllerPath, follower_handler);
+  // Attached in this order: of two nodes on one channel, SLAM hears ODOMETRY before the
+  // follower, and the follower hears SLAM_POSE before the exploration node.
+  bus.attach(slam_node);
+  bus.attach(follower);
+  bus.attach(exploration);
   bus.subscribe(channels::kMotorCommand, [&](TimestampUs t, const std::string&, const std::vector<uint8_t>& data) {
     if (const auto msg = decode_message<lcmtypes::mbot_motor_command_t>(data)) {
       commands.add(sim::MotorCommand::body_velocity(t, msg->trans_v, msg->angular_v));

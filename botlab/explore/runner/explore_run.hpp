@@ -27,6 +27,9 @@
 #include "botlab/control/rtr_controller.hpp"
 #include "botlab/explore/coverage.hpp"
 #include "botlab/explore/explorer.hpp"
+#include "botlab/nodes/exploration_node.hpp"
+#include "botlab/nodes/path_follower_node.hpp"
+#include "botlab/nodes/slam_node.hpp"
 #include "botlab/slam/map_agreement.hpp"
 #include "botlab/slam/slam_core.hpp"
 #include "sim/lib/simulation.hpp"
@@ -122,6 +125,18 @@ struct ExploreRunArtifacts {
 };
 
 using ProgressFn = std::function<void(const ExploreProgress&)>;
+
+// The settings of the three nodes a run builds (the SLAM map placed over the true world `truth`,
+// SLAM started at the start pose with the run's seed), so that the same nodes can be built
+// elsewhere (the tests that run them live against a run's log).
+struct ExploreRunNodeOptions {
+  SlamNodeOptions slam_node;
+  slam::SlamOptions slam;
+  ExplorationNodeOptions exploration;
+  ExplorerOptions explorer;
+  PathFollowerNodeOptions follower;
+};
+ExploreRunNodeOptions run_node_options(const ExploreRunOptions& options, const OccupancyGrid& truth);
 
 // Checks the world and the start (see above); returns the true world's grid.
 OccupancyGrid check_run_inputs(const ExploreRunOptions& options, const sim::World& world);

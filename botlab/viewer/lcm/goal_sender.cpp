@@ -2,13 +2,14 @@
 
 #include <cstdio>
 
+#include "botlab/messages/message_types.hpp"
 #include "botlab/viewer/goal_path.hpp"
 #include "botlab/viewer/lcm/scene_feeder.hpp"
 
 namespace botlab::viewer {
 
 GoalOutcome send_goal(const Scene& scene, MapLayers& layers, planning::AstarPlanner& planner, Point2 goal,
-                      lcm::LCM* lcm, const std::string& path_channel, TimestampUs utime_us) {
+                      const GoalPublisher& publish, const std::string& path_channel, TimestampUs utime_us) {
   GoalOutcome out;
   char where[64];
   std::snprintf(where, sizeof(where), "goal (%.2f, %.2f)", goal.x, goal.y);
@@ -31,9 +32,8 @@ GoalOutcome send_goal(const Scene& scene, MapLayers& layers, planning::AstarPlan
   char what[96];
   std::snprintf(what, sizeof(what), ": %zu waypoints, %.2f m", plan.path.size(), plan.length_m);
   out.status = std::string(where) + what;
-  if (lcm) {
-    const lcmtypes::robot_path_t msg = to_path_message(plan.path, utime_us);
-    out.sent = lcm->publish(path_channel, &msg) == 0;
+  if (publish) {
+    out.sent = publish({path_channel, encode_message(to_path_message(plan.path, utime_us))});
     out.status += out.sent ? ", sent on " + path_channel : ", NOT sent: publishing on " + path_channel + " failed";
   } else {
     out.status += " (log playback: not sent)";

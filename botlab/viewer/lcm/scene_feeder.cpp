@@ -5,9 +5,9 @@
 #include <functional>
 #include <stdexcept>
 
-#include "botlab/apps/slam_node/lidar_conversion.hpp"
 #include "botlab/messages/conversions.hpp"
 #include "botlab/messages/message_types.hpp"
+#include "botlab/nodes/lidar_conversion.hpp"
 #include "lcmtypes/exploration_status_t.hpp"
 #include "lcmtypes/lidar_t.hpp"
 #include "lcmtypes/occupancy_grid_t.hpp"

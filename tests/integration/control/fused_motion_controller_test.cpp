@@ -1,5 +1,5 @@
 // The `motion_controller` program's default mode on an in-process LCM (memq://): PathFollowerNode
-// behind LcmNodeAdapter follows a map-frame path with ODOMETRY moved into the map frame by
+// behind the node layer's LcmNodeAdapter follows a map-frame path with ODOMETRY moved into the map frame by
 // SLAM_POSE (BotLab's method). An ideal unicycle on simulated time; its odometry lives in a frame
 // that differs from the map's by a known rigid transform, and SLAM_POSE reports the true map pose
 // at 10 Hz, 0.1 s late (a scan is processed after it ends).
@@ -11,8 +11,8 @@
 
 #include <lcm/lcm-cpp.hpp>
 
-#include "botlab/explore/node/lcm_node_adapter.hpp"
-#include "botlab/explore/node/path_follower_node.hpp"
+#include "botlab/nodes/lcm_node_adapter.hpp"
+#include "botlab/nodes/path_follower_node.hpp"
 #include "lcmtypes/mbot_motor_command_t.hpp"
 #include "lcmtypes/odometry_t.hpp"
 #include "lcmtypes/pose_xyt_t.hpp"
@@ -43,7 +43,8 @@ struct DriveResult {
 DriveResult drive(const Pose2& start, const Pose2& odom_in_map, const std::vector<Pose2>& goals, bool publish_slam) {
   lcm::LCM lcm("memq://");
   EXPECT_TRUE(lcm.good());
-  LcmNodeAdapter<PathFollowerNode> node(lcm, standalone_path_follower_options(RtrOptions{}));
+  PathFollowerNode follower(standalone_path_follower_options(RtrOptions{}));
+  LcmNodeAdapter node(lcm, follower);
   LastCommand last;
   lcm.subscribe(channels::kMotorCommand, &LastCommand::on_command, &last);
 
@@ -87,11 +88,11 @@ DriveResult drive(const Pose2& start, const Pose2& odom_in_map, const std::vecto
     const double v = last.command->trans_v, w = last.command->angular_v;
     const double th = truth.theta + w * dt / 2;
     truth = {truth.x + v * dt * std::cos(th), truth.y + v * dt * std::sin(th), wrap_angle(truth.theta + w * dt)};
-    if (path_sent && node.node().controller().phase() == RtrPhase::kDone) break;
+    if (path_sent && follower.controller().phase() == RtrPhase::kDone) break;
   }
-  EXPECT_EQ(node.node().controller().phase(), RtrPhase::kDone);
-  EXPECT_EQ(node.node().counters().paths, 1u);
-  return {truth, map_to_odom.compose(truth), node.node().counters().map_poses};
+  EXPECT_EQ(follower.controller().phase(), RtrPhase::kDone);
+  EXPECT_EQ(follower.counters().paths, 1u);
+  return {truth, map_to_odom.compose(truth), follower.counters().map_poses};
 }
 
 TEST(FusedMotionController, FollowsAMapFramePathWithOdometryCorrectedBySlamPose) {

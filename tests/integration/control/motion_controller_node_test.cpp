@@ -1,14 +1,17 @@
-// The motion controller node on an in-process LCM (memq://): paths in, acknowledgements and
-// motor commands out, driving an ideal unicycle on simulated time.
+// The motion controller node on an in-process LCM (memq://) through the node layer's live adapter,
+// as `motion_controller --pose-channel` runs it: paths in, acknowledgements and motor commands
+// out, driving an ideal unicycle on simulated time.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include <lcm/lcm-cpp.hpp>
 
+#include "botlab/nodes/lcm_node_adapter.hpp"
 #include "botlab/nodes/motion_controller_node.hpp"
 #include "lcmtypes/mbot_motor_command_t.hpp"
 #include "lcmtypes/message_received_t.hpp"
+#include "lcmtypes/robot_path_t.hpp"
 
 namespace botlab {
 namespace {
@@ -48,7 +51,8 @@ lcmtypes::robot_path_t square_path(int64_t utime) {
 TEST(MotionControllerNode, AcknowledgesAPathAndDrivesItToTheEnd) {
   lcm::LCM lcm("memq://");
   ASSERT_TRUE(lcm.good());
-  MotionControllerNode node(lcm, {});
+  MotionControllerNode node({});
+  LcmNodeAdapter live(lcm, node);
   Recorder rec;
   lcm.subscribe(channels::kMotorCommand, &Recorder::on_command, &rec);
   lcm.subscribe(channels::kMessageConfirm, &Recorder::on_confirm, &rec);
@@ -87,7 +91,8 @@ TEST(MotionControllerNode, AcknowledgesAPathAndDrivesItToTheEnd) {
 
 TEST(MotionControllerNode, RejectsInconsistentPathsAndBadPoses) {
   lcm::LCM lcm("memq://");
-  MotionControllerNode node(lcm, {});
+  MotionControllerNode node({});
+  LcmNodeAdapter live(lcm, node);
   Recorder rec;
   lcm.subscribe(channels::kMessageConfirm, &Recorder::on_confirm, &rec);
   lcm.subscribe(channels::kMotorCommand, &Recorder::on_command, &rec);

@@ -1,7 +1,7 @@
 # botlab explore end to end on the project's small maze, and the same nodes over memq://.
 botlab_add_gtest(explore_integration_tests
   SOURCES botlab_explore_cli_test.cpp explore_memq_test.cpp
-  LIBS botlab_explore_runner botlab_nodes
+  LIBS botlab_explore_runner botlab_slam_program
   LABELS integration explore)
 target_compile_definitions(explore_integration_tests PRIVATE BOTLAB_EXE="$<TARGET_FILE:botlab>")
 add_dependencies(explore_integration_tests botlab)

@@ -1,7 +1,8 @@
 // The same programs as separate nodes on one LCM: the simulator (live mode: outputs published,
 // MBOT_MOTOR_COMMAND taken from the bus), `slam --lcm-url` (LiveSlam), `exploration --lcm-url`
-// (LcmExploration) and `motion_controller --pose-channel SLAM_POSE` (MotionControllerNode), each
-// its own object subscribed to memq:// in this one process, talking only through LCM messages.
+// (ExplorationNode) and `motion_controller --pose-channel SLAM_POSE` (MotionControllerNode), the
+// nodes each behind its own LcmNodeAdapter on memq:// in this one process, talking only through
+// LCM messages.
 // Never multicast: memq stays inside the process.
 #include <gtest/gtest.h>
 
@@ -13,9 +14,10 @@
 #include "botlab/apps/slam_node/slam_live.hpp"
 #include "botlab/common/map_file.hpp"
 #include "botlab/explore/coverage.hpp"
-#include "botlab/explore/node/exploration_lcm.hpp"
 #include "botlab/explore/runner/explore_run.hpp"
 #include "botlab/messages/channels.hpp"
+#include "botlab/nodes/exploration_node.hpp"
+#include "botlab/nodes/lcm_node_adapter.hpp"
 #include "botlab/nodes/motion_controller_node.hpp"
 #include "lcmtypes/exploration_status_t.hpp"
 #include "sim/lib/simulation.hpp"
@@ -48,13 +50,15 @@ TEST(ExploreOverLcm, SeparateNodesOnMemqExploreTheSmallMazeAndComeHome) {
   slam_node.publish_particles = false;
   LiveSlam slam(lcm, slam_node, slam_options, std::nullopt);
   // exploration --lcm-url
-  LcmExploration exploration(lcm, ExplorationNodeOptions{}, explore::ExplorerOptions{});
+  ExplorationNode exploration(ExplorationNodeOptions{}, explore::ExplorerOptions{});
+  LcmNodeAdapter exploration_live(lcm, exploration);
   // motion_controller --pose-channel SLAM_POSE (its default gains suit the 10 Hz pose; a waypoint
   // tolerance under the 0.05 m home tolerance)
   MotionControllerNodeOptions mc;
   mc.pose_channel = channels::kSlamPose;
   mc.rtr.distance_threshold_m = 0.02;
-  MotionControllerNode controller(lcm, mc);
+  MotionControllerNode controller(mc);
+  LcmNodeAdapter controller_live(lcm, controller);
   // botlab-sim --lcm-url: its outputs on the bus, commands from the bus.
   sim::LcmCommandSource commands(lcm, channels::kMotorCommand);
   sim::MessageObserver publisher(sim::lcm_publisher(lcm), sim::MessageObserver::Commands::kSkip);
@@ -67,7 +71,7 @@ TEST(ExploreOverLcm, SeparateNodesOnMemqExploreTheSmallMazeAndComeHome) {
   lcm.subscribe(channels::kExplorationStatus, &StatusLog::on_status, &status);
   TimestampUs t = 0;
   const TimestampUs limit = seconds_to_us(300.0);
-  while (t < limit && !exploration.node().explorer().finished()) {
+  while (t < limit && !exploration.explorer().finished()) {
     t += 10000;
     simulation.run_until(t);  // the command source handles the LCM at every firmware tick
   }
@@ -75,7 +79,7 @@ TEST(ExploreOverLcm, SeparateNodesOnMemqExploreTheSmallMazeAndComeHome) {
   while (lcm.handleTimeout(0) > 0) {
   }
 
-  const explore::Explorer& explorer = exploration.node().explorer();
+  const explore::Explorer& explorer = exploration.explorer();
   EXPECT_EQ(explorer.state(), explore::ExplorationState::kCompleted) << explorer.status().failure_reason;
   using S = lcmtypes::exploration_status_t;
   EXPECT_EQ(status.states, (std::vector<int8_t>{S::STATE_EXPLORING_MAP, S::STATE_RETURNING_HOME,

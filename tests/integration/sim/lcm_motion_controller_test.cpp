@@ -1,5 +1,5 @@
 // The LCM path in one process: botlab-sim's live command source and message publisher on a
-// memq:// LCM with botlab::MotionControllerNode, as `botlab-sim --lcm-url` and
+// memq:// LCM with botlab::MotionControllerNode behind the node layer's LcmNodeAdapter, as `botlab-sim --lcm-url` and
 // `motion_controller` run on a laptop. A robot_path_t on CONTROLLER_PATH is followed using the
 // simulated ODOMETRY; the node's MBOT_MOTOR_COMMAND drives the simulated firmware.
 //
@@ -13,6 +13,7 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include "botlab/messages/channels.hpp"
+#include "botlab/nodes/lcm_node_adapter.hpp"
 #include "botlab/nodes/motion_controller_node.hpp"
 #include "lcmtypes/robot_path_t.hpp"
 #include "sim/lib/noise_presets.hpp"
@@ -35,7 +36,8 @@ TEST(LcmInOneProcess, MotionControllerNodeDrivesTheSimulatorAlongAPublishedPath)
   lcm::LCM lcm("memq://");
   ASSERT_TRUE(lcm.good());
   LcmCommandSource commands(lcm, channels::kMotorCommand);
-  MotionControllerNode controller(lcm, MotionControllerNodeOptions{});  // ODOMETRY poses
+  MotionControllerNode controller(MotionControllerNodeOptions{});  // ODOMETRY poses
+  LcmNodeAdapter live(lcm, controller);
   int confirmations = 0;
   lcm_subscription_t* confirm = lcm_subscribe(
       lcm.getUnderlyingLCM(), channels::kMessageConfirm,

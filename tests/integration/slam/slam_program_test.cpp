@@ -9,10 +9,10 @@
 #include <gtest/gtest.h>
 #include <lcm/lcm-cpp.hpp>
 
-#include "botlab/apps/slam_node/lidar_conversion.hpp"
 #include "botlab/apps/slam_node/slam_live.hpp"
 #include "botlab/common/input_error.hpp"
 #include "botlab/messages/message_types.hpp"
+#include "botlab/nodes/lidar_conversion.hpp"
 #include "lcmtypes/occupancy_grid_t.hpp"
 #include "lcmtypes/odometry_t.hpp"
 #include "lcmtypes/particles_t.hpp"

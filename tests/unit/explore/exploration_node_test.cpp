@@ -4,11 +4,11 @@
 #include <cmath>
 
 #include "ascii_grid.hpp"
-#include "botlab/explore/node/exploration_node.hpp"
-#include "botlab/explore/node/path_follower_node.hpp"
-#include "botlab/explore/runner/message_bus.hpp"
 #include "botlab/messages/conversions.hpp"
 #include "botlab/messages/message_types.hpp"
+#include "botlab/nodes/exploration_node.hpp"
+#include "botlab/nodes/message_bus.hpp"
+#include "botlab/nodes/path_follower_node.hpp"
 #include "lcmtypes/exploration_status_t.hpp"
 #include "lcmtypes/mbot_motor_command_t.hpp"
 #include "lcmtypes/odometry_t.hpp"
@@ -35,10 +35,10 @@ TEST(ExplorationNode, PublishesPathsAndBotLabStatusCodes) {
   ExplorationNodeOptions o;
   o.team_number = 7;
   ExplorationNode node(o, {});
-  EXPECT_TRUE(node.handle(channels::kSlamPose, pose_bytes(100, 0.5, 1.0)).empty());
+  EXPECT_TRUE(node.handle(channels::kSlamPose, pose_bytes(100, 0.5, 1.0), /*receive_time_us=*/0).empty());
   OccupancyGrid map = box_grid(60, 40, -100, true);
   fill_rect(map, 41, 1, 58, 38, 0);
-  auto out = node.handle(channels::kSlamMap, encode_message(to_grid_message(map, 200)));
+  auto out = node.handle(channels::kSlamMap, encode_message(to_grid_message(map, 200)), /*receive_time_us=*/0);
   const NodeMessage* path = find(out, channels::kControllerPath);
   const NodeMessage* status = find(out, channels::kExplorationStatus);
   ASSERT_TRUE(path);
@@ -59,14 +59,14 @@ TEST(ExplorationNode, PublishesPathsAndBotLabStatusCodes) {
   EXPECT_EQ(botlab_status_code(explore::ExplorationState::kFailed), 2);
 
   // Garbage and inconsistent maps are counted and change nothing.
-  EXPECT_TRUE(node.handle(channels::kSlamMap, {1, 2, 3}).empty());
+  EXPECT_TRUE(node.handle(channels::kSlamMap, {1, 2, 3}, /*receive_time_us=*/0).empty());
   lcmtypes::occupancy_grid_t bad = to_grid_message(map, 300);
   bad.num_cells = 5;
   bad.cells.resize(5);
-  EXPECT_TRUE(node.handle(channels::kSlamMap, encode_message(bad)).empty());
+  EXPECT_TRUE(node.handle(channels::kSlamMap, encode_message(bad), /*receive_time_us=*/0).empty());
   EXPECT_EQ(node.counters().undecodable, 1u);
   EXPECT_EQ(node.counters().inconsistent_maps, 1u);
-  EXPECT_TRUE(node.handle("OTHER", {}).empty());
+  EXPECT_TRUE(node.handle("OTHER", {}, /*receive_time_us=*/0).empty());
 }
 
 TEST(PathFollowerNode, DrivesInTheMapFrameOnlyOnceItHasASlamPose) {
@@ -82,15 +82,15 @@ TEST(PathFollowerNode, DrivesInTheMapFrameOnlyOnceItHasASlamPose) {
   path.path.push_back(to_pose_message({0, {1.0, 0.0, 0.0}}));
   path.path.push_back(to_pose_message({0, {2.0, 0.0, 0.0}}));
   path.path_length = 2;
-  const auto confirm = follower.handle(channels::kControllerPath, encode_message(path));
+  const auto confirm = follower.handle(channels::kControllerPath, encode_message(path), /*receive_time_us=*/0);
   ASSERT_EQ(confirm.size(), 1u);
   EXPECT_EQ(confirm[0].channel, channels::kMessageConfirm);
-  auto out = follower.handle(channels::kOdometry, odometry(10000, 0.0));
+  auto out = follower.handle(channels::kOdometry, odometry(10000, 0.0), /*receive_time_us=*/0);
   ASSERT_EQ(out.size(), 1u);
   auto c = decode_message<lcmtypes::mbot_motor_command_t>(out[0].data);
   EXPECT_EQ(c->trans_v, 0.0f);  // no SLAM pose yet: no map-frame pose, stand still
-  EXPECT_TRUE(follower.handle(channels::kSlamPose, pose_bytes(10000, 1.0, 0.0)).empty());
-  out = follower.handle(channels::kOdometry, odometry(20000, 0.0));
+  EXPECT_TRUE(follower.handle(channels::kSlamPose, pose_bytes(10000, 1.0, 0.0), /*receive_time_us=*/0).empty());
+  out = follower.handle(channels::kOdometry, odometry(20000, 0.0), /*receive_time_us=*/0);
   ASSERT_TRUE(follower.map_pose());
   EXPECT_NEAR(follower.map_pose()->x, 1.0, 1e-6);  // odometry 0 is map x = 1
   EXPECT_EQ(follower.counters().paths, 1u);
@@ -144,18 +144,18 @@ TEST(PathFollowerNode, PassesIntermediateWaypointsLooselyAndEndsOnTheLastOneTigh
   };
   Pose2 pose;
   TimestampUs t = 0;
-  follower.handle(channels::kOdometry, odometry(t, pose));
-  follower.handle(channels::kSlamPose, pose_bytes(t, 0.0, 0.0));
+  follower.handle(channels::kOdometry, odometry(t, pose), /*receive_time_us=*/0);
+  follower.handle(channels::kSlamPose, pose_bytes(t, 0.0, 0.0), /*receive_time_us=*/0);
   lcmtypes::robot_path_t path{};
   for (const Pose2& w : {Pose2{0, 0, 0}, Pose2{1, 0, 0}, Pose2{1, 1, kPi / 2}, Pose2{0.5, 1.5, 2.36}}) {
     path.path.push_back(to_pose_message({0, w}));
   }
   path.path_length = 4;
-  follower.handle(channels::kControllerPath, encode_message(path));
+  follower.handle(channels::kControllerPath, encode_message(path), /*receive_time_us=*/0);
   double closest_to_corner = 1e9;
   for (int i = 0; i < 6000 && follower.controller().phase() != RtrPhase::kDone; ++i) {
     t += 10000;
-    const auto out = follower.handle(channels::kOdometry, odometry(t, pose));
+    const auto out = follower.handle(channels::kOdometry, odometry(t, pose), /*receive_time_us=*/0);
     ASSERT_EQ(out.size(), 1u);
     const auto c = decode_message<lcmtypes::mbot_motor_command_t>(out[0].data);
     const double dt = 0.01;

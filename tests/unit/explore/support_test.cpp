@@ -8,8 +8,8 @@
 
 #include "ascii_grid.hpp"
 #include "botlab/common/map_file.hpp"
+#include "botlab/control/map_frame.hpp"
 #include "botlab/explore/coverage.hpp"
-#include "botlab/explore/map_frame.hpp"
 #include "botlab/explore/maze.hpp"
 #include "../../support/test_paths.hpp"
 

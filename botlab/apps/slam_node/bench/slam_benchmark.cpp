@@ -11,11 +11,11 @@
 
 #include <CLI/CLI.hpp>
 
-#include "botlab/apps/slam_node/lidar_conversion.hpp"
 #include "botlab/apps/slam_node/slam_cli.hpp"
 #include "botlab/apps/slam_node/slam_offline.hpp"
 #include "botlab/common/map_file.hpp"
 #include "botlab/messages/message_types.hpp"
+#include "botlab/nodes/lidar_conversion.hpp"
 #include "lcmtypes/odometry_t.hpp"
 
 namespace {

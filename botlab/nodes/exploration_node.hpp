@@ -1,9 +1,9 @@
 #pragma once
-// The exploration node: SLAM_MAP (occupancy_grid_t) and SLAM_POSE (pose_xyt_t) in,
-// explore::Explorer in the middle, CONTROLLER_PATH (robot_path_t) and EXPLORATION_STATUS
-// (exploration_status_t) out. It is fed raw events (channel, bytes) and returns the messages to
-// publish, so the LCM program (`exploration --lcm-url`) and the in-process runner
-// (`botlab explore`) share it. Time comes only from the messages' utimes.
+// The exploration node (a Node, node.hpp): SLAM_MAP (occupancy_grid_t) and SLAM_POSE (pose_xyt_t)
+// in, explore::Explorer in the middle, CONTROLLER_PATH (robot_path_t) and EXPLORATION_STATUS
+// (exploration_status_t) out. The LCM program (`exploration --lcm-url`, LcmNodeAdapter) and the
+// in-process runner (`botlab explore`, MessageBus) share it. Time comes only from the messages'
+// utimes; the receive time is not used.
 //
 // EXPLORATION_STATUS is published after every map and whenever the state changes (BotLab's
 // state and status constants; the failure reason, which the message has no field for, is in
@@ -15,13 +15,9 @@
 
 #include "botlab/explore/explorer.hpp"
 #include "botlab/messages/channels.hpp"
+#include "botlab/nodes/node.hpp"
 
 namespace botlab {
-
-struct NodeMessage {
-  std::string channel;
-  std::vector<uint8_t> data;  // encoded, fingerprint first
-};
 
 struct ExplorationNodeOptions {
   std::string pose_channel = channels::kSlamPose;
@@ -44,18 +40,18 @@ struct ExplorationNodeCounters {
 int8_t botlab_state_code(explore::ExplorationState state);
 int8_t botlab_status_code(explore::ExplorationState state);
 
-class ExplorationNode {
+class ExplorationNode : public Node {
  public:
   ExplorationNode(ExplorationNodeOptions options, explore::ExplorerOptions explorer_options);
 
+  std::vector<std::string> input_channels() const override { return {options_.pose_channel, options_.map_channel}; }
   // One received message; returns what to publish now. Other channels are ignored.
-  std::vector<NodeMessage> handle(const std::string& channel, const std::vector<uint8_t>& data);
+  std::vector<NodeMessage> handle(const std::string& channel, const std::vector<uint8_t>& data,
+                                  TimestampUs receive_time_us) override;
 
   const explore::Explorer& explorer() const { return explorer_; }
   const ExplorationNodeCounters& counters() const { return counters_; }
   const ExplorationNodeOptions& options() const { return options_; }
-  // The channels handle() uses.
-  std::vector<std::string> input_channels() const { return {options_.pose_channel, options_.map_channel}; }
 
  private:
   void emit(const explore::ExplorerOutput& out, TimestampUs utime, bool always_status,

@@ -1,10 +1,10 @@
 #pragma once
-// Map-frame motion control, as BotLab's motion controller does it: the rotate-translate-rotate
-// controller (RtrController, botlab/control) following CONTROLLER_PATH (map frame) with ODOMETRY
-// moved into the map frame by SLAM_POSE (MapFrameCorrection), a command on MBOT_MOTOR_COMMAND for
-// every odometry message (100 Hz control on SLAM's accuracy). Used by the in-process runner of
-// `botlab explore` and, over LCM (LcmNodeAdapter), by the `motion_controller` program's default
-// fused mode. Without a path the command is zero; until the first SLAM pose it is zero too,
+// Map-frame motion control (a Node, node.hpp), as BotLab's motion controller does it: the
+// rotate-translate-rotate controller (RtrController, botlab/control) following CONTROLLER_PATH
+// (map frame) with ODOMETRY moved into the map frame by SLAM_POSE (MapFrameCorrection), a command
+// on MBOT_MOTOR_COMMAND for every odometry message (100 Hz control on SLAM's accuracy). Used by
+// the in-process runner of `botlab explore` (MessageBus) and, over LCM (LcmNodeAdapter), by the
+// `motion_controller` program's default fused mode. Time comes from the odometry's utimes. Without a path the command is zero; until the first SLAM pose it is zero too,
 // unless `odometry_frame_until_map_pose` takes the odometry frame as the map frame until then
 // (a robot without SLAM drives on odometry alone).
 #include <cstdint>
@@ -12,10 +12,10 @@
 #include <string>
 #include <vector>
 
+#include "botlab/control/map_frame.hpp"
 #include "botlab/control/rtr_controller.hpp"
-#include "botlab/explore/map_frame.hpp"
-#include "botlab/explore/node/exploration_node.hpp"
 #include "botlab/messages/channels.hpp"
+#include "botlab/nodes/node.hpp"
 
 namespace botlab {
 
@@ -44,21 +44,22 @@ struct PathFollowerCounters {
   uint64_t commands = 0;
 };
 
-class PathFollowerNode {
+class PathFollowerNode : public Node {
  public:
   explicit PathFollowerNode(PathFollowerNodeOptions options);
 
-  std::vector<NodeMessage> handle(const std::string& channel, const std::vector<uint8_t>& data);
+  std::vector<std::string> input_channels() const override {
+    return {options_.odometry_channel, options_.map_pose_channel, options_.path_channel};
+  }
+  std::vector<NodeMessage> handle(const std::string& channel, const std::vector<uint8_t>& data,
+                                  TimestampUs receive_time_us) override;
 
   // The controller in charge now (the final-approach one once it has taken over).
   const RtrController& controller() const { return final_active_ ? final_ : controller_; }
-  const explore::MapFrameCorrection& frame() const { return frame_; }
+  const MapFrameCorrection& frame() const { return frame_; }
   // The last odometry pose in the map frame, once there is a correction.
   std::optional<Pose2> map_pose() const { return map_pose_; }
   const PathFollowerCounters& counters() const { return counters_; }
-  std::vector<std::string> input_channels() const {
-    return {options_.odometry_channel, options_.map_pose_channel, options_.path_channel};
-  }
 
  private:
   PathFollowerNodeOptions options_;
@@ -66,7 +67,7 @@ class PathFollowerNode {
   RtrController final_;
   bool final_active_ = false;
   Pose2 final_waypoint_;
-  explore::MapFrameCorrection frame_;
+  MapFrameCorrection frame_;
   std::optional<TimestampUs> last_odometry_us_;
   std::optional<Pose2> map_pose_;
   PathFollowerCounters counters_;

@@ -1,9 +1,12 @@
 #pragma once
-// An in-process message bus on simulated time: the `botlab explore` runner wires the nodes with
-// it as LCM would, but synchronously and in a fixed order, so a run is a function of its inputs.
+// The runner of nodes on simulated time: an in-process message bus that wires nodes (node.hpp)
+// as LCM would, but synchronously and in a fixed order, so a run is a function of its inputs
+// (`botlab explore`, tests). The caller owns the clock: each message is published with its time
+// on the simulated clock, and that is the receive time the nodes are handed.
 // A published message goes to every sink (the run log, recorders), then to the handlers
-// subscribed to its channel in subscription order; the messages a handler returns are
-// published in turn, after the ones already queued (first in, first out), all at the same time.
+// subscribed to its channel in subscription order (a node attached first hears it first); the
+// messages a handler returns are published in turn, after the ones already queued (first in,
+// first out), all at the same time.
 #include <cstddef>
 #include <deque>
 #include <functional>
@@ -11,7 +14,7 @@
 #include <vector>
 
 #include "botlab/common/time.hpp"
-#include "botlab/explore/node/exploration_node.hpp"
+#include "botlab/nodes/node.hpp"
 
 namespace botlab {
 
@@ -23,6 +26,8 @@ class MessageBus {
                                   const std::vector<uint8_t>& data)>;
 
   void subscribe(const std::string& channel, Handler handler);
+  // Subscribes `node` (which must outlive the bus) to each of its input channels, once each.
+  void attach(Node& node);
   void add_sink(Sink sink);
   // Delivers the message and everything it causes before returning (re-entrant calls queue).
   void publish(TimestampUs time_us, const std::string& channel, std::vector<uint8_t> data);

@@ -1,4 +1,4 @@
-#include "botlab/apps/slam_node/lidar_conversion.hpp"
+#include "botlab/nodes/lidar_conversion.hpp"
 
 namespace botlab {
 

@@ -1,4 +1,4 @@
-#include "botlab/explore/node/exploration_node.hpp"
+#include "botlab/nodes/exploration_node.hpp"
 
 #include "botlab/messages/conversions.hpp"
 #include "botlab/messages/message_types.hpp"
@@ -55,7 +55,8 @@ void ExplorationNode::emit(const explore::ExplorerOutput& out, TimestampUs utime
   }
 }
 
-std::vector<NodeMessage> ExplorationNode::handle(const std::string& channel, const std::vector<uint8_t>& data) {
+std::vector<NodeMessage> ExplorationNode::handle(const std::string& channel, const std::vector<uint8_t>& data,
+                                                 TimestampUs) {
   std::vector<NodeMessage> messages;
   if (channel == options_.pose_channel) {
     const auto msg = decode_message<lcmtypes::pose_xyt_t>(data);

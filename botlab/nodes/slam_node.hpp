@@ -1,10 +1,10 @@
 #pragma once
-// The SLAM node: LCM messages in, slam::SlamCore in the middle, LCM messages out. It is fed raw
-// events (channel, bytes, receive time) and returns the messages to publish, so the offline
-// runner (events from a log file) and the live program (events from an LCM handle) share it.
+// The SLAM node (a Node, node.hpp): LCM messages in, slam::SlamCore in the middle, LCM messages
+// out. `slam --log` runs it on a log (run_log), `slam --lcm-url` live (LcmNodeAdapter) and
+// `botlab explore` on simulated time (MessageBus).
 //
-// In:  LIDAR (lidar_t), ODOMETRY (odometry_t), and in mapping only the reference pose channel
-//      (pose_xyt_t; default SLAM_POSE).
+// In:  LIDAR (lidar_t), ODOMETRY (odometry_t) and, with use_gyro, MBOT_IMU (mbot_imu_t); in
+//      mapping only LIDAR and the reference pose channel (pose_xyt_t; default SLAM_POSE).
 // Out: SLAM_POSE (pose_xyt_t, utime = the scan's utime, robot clock) and SLAM_PARTICLES
 //      (particles_t) for every processed scan, SLAM_MAP (occupancy_grid_t) when a map is due.
 // Clocks: LIDAR and ODOMETRY are paired by utime (both robot clock). A reference channel on the
@@ -19,6 +19,7 @@
 
 #include "botlab/common/occupancy_grid.hpp"
 #include "botlab/messages/channels.hpp"
+#include "botlab/nodes/node.hpp"
 #include "botlab/slam/gyro_odometry.hpp"
 #include "botlab/slam/slam_core.hpp"
 
@@ -46,11 +47,6 @@ struct SlamNodeOptions {
   slam::GyroOdometryOptions gyro;
 };
 
-struct OutgoingMessage {
-  std::string channel;
-  std::vector<uint8_t> data;
-};
-
 struct SlamNodeCounters {
   uint64_t lidar_undecodable = 0;
   uint64_t lidar_inconsistent = 0;   // num_ranges disagrees with the arrays
@@ -60,17 +56,19 @@ struct SlamNodeCounters {
   uint64_t imu_undecodable = 0;
 };
 
-class SlamNode {
+class SlamNode : public Node {
  public:
   SlamNode(SlamNodeOptions options, slam::SlamOptions slam_options,
            std::optional<OccupancyGrid> prior_map = std::nullopt);
 
+  // LIDAR, then ODOMETRY and (use_gyro) the IMU channel; in mapping only LIDAR and the reference.
+  std::vector<std::string> input_channels() const override;
   // One received message; returns what to publish now. Channels the node does not use are
-  // ignored.
-  std::vector<OutgoingMessage> handle(const std::string& channel, const std::vector<uint8_t>& data,
-                                      TimestampUs receive_time_us);
+  // ignored. The receive time matters only for a reference on the log clock (see above).
+  std::vector<NodeMessage> handle(const std::string& channel, const std::vector<uint8_t>& data,
+                                  TimestampUs receive_time_us) override;
   // End of input (offline): processes the scans still waiting.
-  std::vector<OutgoingMessage> finish();
+  std::vector<NodeMessage> finish() override;
 
   // Fixes the LIDAR clock offset [us] used to move a log-clock reference onto the robot clock.
   void set_lidar_clock_offset(TimestampUs offset_us) { fixed_offset_us_ = offset_us; }
@@ -84,7 +82,7 @@ class SlamNode {
 
  private:
   std::optional<TimestampUs> lidar_offset_us() const;
-  std::vector<OutgoingMessage> publish(std::vector<slam::ScanOutcome> outcomes);
+  std::vector<NodeMessage> publish(std::vector<slam::ScanOutcome> outcomes);
   // Feeds fused odometry poses to the core; the scans they complete.
   std::vector<slam::ScanOutcome> add_odometry(const std::vector<StampedPose2>& poses);
 

@@ -1,9 +1,21 @@
-#include "botlab/explore/runner/message_bus.hpp"
+#include "botlab/nodes/message_bus.hpp"
+
+#include <set>
 
 namespace botlab {
 
 void MessageBus::subscribe(const std::string& channel, Handler handler) {
   handlers_.emplace_back(channel, std::move(handler));
+}
+
+void MessageBus::attach(Node& node) {
+  std::set<std::string> subscribed;
+  for (const std::string& channel : node.input_channels()) {
+    if (!subscribed.insert(channel).second) continue;
+    subscribe(channel, [&node](TimestampUs time_us, const std::string& c, const std::vector<uint8_t>& data) {
+      return node.handle(c, data, time_us);
+    });
+  }
 }
 
 void MessageBus::add_sink(Sink sink) { sinks_.push_back(std::move(sink)); }

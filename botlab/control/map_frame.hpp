@@ -13,7 +13,7 @@
 #include "botlab/common/pose2.hpp"
 #include "botlab/common/time.hpp"
 
-namespace botlab::explore {
+namespace botlab {
 
 class MapFrameCorrection {
  public:
@@ -40,4 +40,4 @@ class MapFrameCorrection {
   std::optional<Pose2> correction_;
 };
 
-}  // namespace botlab::explore
+}  // namespace botlab

@@ -1,4 +1,4 @@
-#include "botlab/explore/node/path_follower_node.hpp"
+#include "botlab/nodes/path_follower_node.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -33,7 +33,8 @@ PathFollowerNode::PathFollowerNode(PathFollowerNodeOptions options)
       final_(with_distance_threshold(options_.rtr, options_.final_distance_threshold_m)),
       frame_(options_.history_s) {}
 
-std::vector<NodeMessage> PathFollowerNode::handle(const std::string& channel, const std::vector<uint8_t>& data) {
+std::vector<NodeMessage> PathFollowerNode::handle(const std::string& channel, const std::vector<uint8_t>& data,
+                                                  TimestampUs) {
   std::vector<NodeMessage> out;
   if (channel == options_.path_channel) {
     const auto msg = decode_message<lcmtypes::robot_path_t>(data);

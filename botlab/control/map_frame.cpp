@@ -1,9 +1,9 @@
-#include "botlab/explore/map_frame.hpp"
+#include "botlab/control/map_frame.hpp"
 
 #include <cmath>
 #include <stdexcept>
 
-namespace botlab::explore {
+namespace botlab {
 namespace {
 bool finite(const Pose2& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta); }
 }  // namespace
@@ -50,4 +50,4 @@ std::optional<Pose2> MapFrameCorrection::to_map(const Pose2& odometry) const {
   return correction_->compose(odometry).wrapped();
 }
 
-}  // namespace botlab::explore
+}  // namespace botlab

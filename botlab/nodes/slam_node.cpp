@@ -1,8 +1,8 @@
-#include "botlab/apps/slam_node/slam_node.hpp"
+#include "botlab/nodes/slam_node.hpp"
 
 #include <algorithm>
 
-#include "botlab/apps/slam_node/lidar_conversion.hpp"
+#include "botlab/nodes/lidar_conversion.hpp"
 #include "botlab/messages/conversions.hpp"
 #include "botlab/messages/message_types.hpp"
 #include "lcmtypes/lidar_t.hpp"
@@ -33,8 +33,16 @@ std::optional<TimestampUs> SlamNode::lidar_offset_us() const {
   return sorted[sorted.size() / 2];
 }
 
-std::vector<OutgoingMessage> SlamNode::handle(const std::string& channel, const std::vector<uint8_t>& data,
-                                              TimestampUs receive_time_us) {
+std::vector<std::string> SlamNode::input_channels() const {
+  const SlamChannels& ch = options_.channels;
+  if (core_.options().mode == slam::SlamMode::kMappingOnly) return {ch.lidar, ch.reference};
+  std::vector<std::string> channels{ch.lidar, ch.odometry};
+  if (options_.use_gyro) channels.push_back(options_.imu_channel);
+  return channels;
+}
+
+std::vector<NodeMessage> SlamNode::handle(const std::string& channel, const std::vector<uint8_t>& data,
+                                          TimestampUs receive_time_us) {
   const SlamChannels& ch = options_.channels;
   const slam::SlamMode mode = core_.options().mode;
   if (channel == ch.lidar) {
@@ -100,16 +108,16 @@ std::vector<slam::ScanOutcome> SlamNode::add_odometry(const std::vector<StampedP
   return outcomes;
 }
 
-std::vector<OutgoingMessage> SlamNode::finish() {
+std::vector<NodeMessage> SlamNode::finish() {
   std::vector<slam::ScanOutcome> outcomes = options_.use_gyro ? add_odometry(gyro_.finish()) : std::vector<slam::ScanOutcome>{};
   std::vector<slam::ScanOutcome> more = core_.finish();
   outcomes.insert(outcomes.end(), more.begin(), more.end());
   return publish(std::move(outcomes));
 }
 
-std::vector<OutgoingMessage> SlamNode::publish(std::vector<slam::ScanOutcome> outcomes) {
+std::vector<NodeMessage> SlamNode::publish(std::vector<slam::ScanOutcome> outcomes) {
   last_outcomes_ = std::move(outcomes);
-  std::vector<OutgoingMessage> out;
+  std::vector<NodeMessage> out;
   for (const slam::ScanOutcome& o : last_outcomes_) {
     out.push_back({options_.channels.pose_out, encode_message(pose_message(o.utime, o.pose))});
     if (options_.publish_particles && core_.options().mode != slam::SlamMode::kMappingOnly) {
