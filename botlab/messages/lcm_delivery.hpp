@@ -7,8 +7,12 @@
 // and discard the queued data: the hub never sees the last messages. finish_lcm_delivery() half-
 // closes the connection (shutdown(SHUT_WR): every queued byte is sent, then end of file) and
 // reads and discards what the hub still sends until the hub closes its side, so the close that
-// follows is an orderly one. Call it after the last publish, before the lcm::LCM is destroyed;
-// after it the LCM can no longer publish.
+// follows is an orderly one. Call it after the last publish and after every subscription has
+// ended (on tcpq an ending subscription sends UNSUBSCRIBE, which a half-closed connection cannot
+// carry), before the lcm::LCM is destroyed; after it the LCM can no longer publish.
+// Seen in the full-stack PIL test (strace of the drive host): the last MBOT_MOTOR_COMMAND and the
+// UNSUBSCRIBE LCM sends at exit left the host 4 ms before close(); the hub got the first 4 bytes
+// of the UNSUBSCRIBE, then a reset, and 131 of 132 commands.
 #include <chrono>
 #include <cstdint>
 #include <string>

@@ -53,3 +53,9 @@ pil_test(calibration calibration ${uf2} ${plant} ${sil})
 pil_test(determinism determinism ${uf2} ${plant})
 pil_test(full_stack full_stack ${uf2} ${plant} --pty $<TARGET_FILE:mbot-pil-pty>
          --bridge $<TARGET_FILE:mbot_bridge> --drive-host $<TARGET_FILE:mbot-pil-drive-host>)
+# The same with one busy loop per CPU beside it (scenarios/full_stack_stress.mjs): 20-30 s on the
+# project's 2-core machine (8-13 s without the hogs), so it stays in the normal suite; alone
+# (RUN_SERIAL) so that its hogs slow no other test. `-LE stress` leaves it out.
+pil_test(full_stack_stress full_stack_stress ${uf2} ${plant} --pty $<TARGET_FILE:mbot-pil-pty>
+         --bridge $<TARGET_FILE:mbot_bridge> --drive-host $<TARGET_FILE:mbot-pil-drive-host>)
+set_tests_properties(pil_full_stack_stress PROPERTIES LABELS "pil;stress" RUN_SERIAL TRUE)

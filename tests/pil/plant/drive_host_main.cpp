@@ -3,9 +3,12 @@
 // MBOT_MOTOR_COMMAND at --rate-hz, then commands a stop and keeps listening for --settle
 // seconds. Every ODOMETRY it receives is printed on stdout as
 //     odometry <utime_us> <x_m> <y_m> <theta_rad>      (floats exact: 9 significant digits)
-// and the last line is `done commands=<n> odometry=<n>`. Exit status 0; 1 when no ODOMETRY
-// arrives within --link-timeout seconds (wall clock; also a gap between two ODOMETRY messages
-// during the drive) or LCM fails.
+// and the last line is `done commands=<n> odometry=<n>`. Before it exits it delivers what it
+// published (finish_lcm_delivery: on tcpq:// it half-closes the connection and reads until the
+// hub closes its side; a plain close with the hub's ODOMETRY unread would reset the connection
+// and lose the commands still queued in the kernel). Exit status 0; 1 when no ODOMETRY arrives
+// within --link-timeout seconds (wall clock; also a gap between two ODOMETRY messages during the
+// drive), LCM fails, or the commands could not be delivered.
 //
 // --clock says what the segments' seconds are: `wall` (the host's clock, as any host program),
 // or `odometry` (the robot's: ODOMETRY messages received since the drive began, at the
@@ -23,6 +26,7 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include "botlab/messages/channels.hpp"
+#include "botlab/messages/lcm_delivery.hpp"
 #include "lcmtypes/mbot_motor_command_t.hpp"
 #include "lcmtypes/odometry_t.hpp"
 
@@ -112,7 +116,8 @@ int main(int argc, char** argv) {
     return 1;
   }
   OdometryPrinter printer;
-  lcm.subscribe(botlab::channels::kOdometry, &OdometryPrinter::on_odometry, &printer);
+  lcm::Subscription* odometry =
+      lcm.subscribe(botlab::channels::kOdometry, &OdometryPrinter::on_odometry, &printer);
 
   const auto deadline = Clock::now() + std::chrono::duration<double>(link_timeout_s);
   while (printer.count == 0) {
@@ -159,5 +164,15 @@ int main(int argc, char** argv) {
     segment_start_s = end_s;
   }
   std::printf("done commands=%ld odometry=%ld\n", commands, printer.count);
+  std::fflush(stdout);
+  // Unsubscribed first: tcpq sends UNSUBSCRIBE when a subscription ends, which it cannot once
+  // the connection is half-closed.
+  lcm.unsubscribe(odometry);
+  const botlab::LcmDelivery delivery = botlab::finish_lcm_delivery(lcm);
+  if (delivery.stream && !delivery.delivered) {
+    std::fprintf(stderr, "mbot-pil-drive-host: the commands may not have been delivered: %s\n",
+                 delivery.problem.c_str());
+    return 1;
+  }
   return 0;
 }

@@ -17,7 +17,9 @@
 // against a robot that differs from the firmware's model is the odometry scenario's.
 //   Drive: forward 0.25 m/s 2 s, turn 1 rad/s 1.6 s, forward 0.25 m/s 2 s, stop 1 s; commands
 //   at 20 Hz (robot time) once the host has seen ODOMETRY.
-//   1. Every MBOT_MOTOR_COMMAND the host published reached the firmware as a velocity frame.
+//   1. Every MBOT_MOTOR_COMMAND the host published reached the hub (the host delivers what it
+//      published before it exits) and the firmware as a velocity frame; the hub saw no socket
+//      error (a connection reset discards what a client still had queued).
 //   2. The ODOMETRY the host received is exactly the firmware's odometry frames, a contiguous
 //      run, none lost or changed; the firmware saw the bridge's time sync.
 //   3. The robot drove and turned (plant truth), and every ODOMETRY the host received is within
@@ -115,7 +117,10 @@ const received = lines.filter((l) => l.startsWith('odometry ')).map((l) => {
 });
 console.log(`host: ${done.commands} commands published, ${received.length} ODOMETRY received; ` +
             `firmware got ${velocityFrames} velocity frames, ${commandFrames.filter((t) => t === TOPIC.TIMESYNC).length} time syncs`);
+const hubCommands = hub.published.get('MBOT_MOTOR_COMMAND') ?? 0;
+check(hubCommands === done.commands, `the hub received every MBOT_MOTOR_COMMAND the host published (hub ${hubCommands}, host ${done.commands})`);
 check(done.commands > 100 && velocityFrames === done.commands, 'every MBOT_MOTOR_COMMAND reached the firmware as a velocity frame');
+check(hub.errors.length === 0, `no socket errors at the LCM hub (${hub.errors.join('; ') || 'none'})`);
 
 const sentFrames = bench.framesOf(TOPIC.ODOMETRY);
 const sent = sentFrames.map((f) => decodeOdometry(f.payload));
