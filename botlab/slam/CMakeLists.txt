@@ -5,15 +5,19 @@ add_library(botlab_slam STATIC
   evaluation.cpp
   global_localization.cpp
   gyro_odometry.cpp
+  improved_proposal.cpp
   lidar_scan.cpp
   localization_confidence.cpp
+  loop_closure.cpp
   map_agreement.cpp
   occupancy_mapper.cpp
   particle_filter.cpp
+  pose_graph.cpp
   pose_history.cpp
   range_noise.cpp
+  scan_matcher.cpp
   scan_projection.cpp
   sensor_model.cpp
   slam_core.cpp
   truth_timing.cpp)
-target_link_libraries(botlab_slam PUBLIC botlab_common PRIVATE opencv_imgproc)
+target_link_libraries(botlab_slam PUBLIC botlab_common Eigen3::Eigen PRIVATE opencv_imgproc Ceres::ceres)
