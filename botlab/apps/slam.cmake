@@ -9,7 +9,7 @@ add_library(botlab_slam_program STATIC
   ${CMAKE_CURRENT_LIST_DIR}/slam_node/slam_live.cpp
   ${CMAKE_CURRENT_LIST_DIR}/slam_node/slam_offline.cpp)
 target_link_libraries(botlab_slam_program
-  PUBLIC botlab_slam_node CLI11::CLI11 nlohmann_json::nlohmann_json
+  PUBLIC botlab_slam_node botlab_evaluation CLI11::CLI11 nlohmann_json::nlohmann_json
   PRIVATE opencv_imgproc)
 
 add_executable(slam ${CMAKE_CURRENT_LIST_DIR}/slam_main.cpp)
@@ -17,7 +17,7 @@ target_link_libraries(slam PRIVATE botlab_slam_program)
 
 # botlab-log rms and botlab-map compare (their sources are shared; the logic is here).
 target_link_libraries(botlab-log PRIVATE botlab_slam_program)
-target_link_libraries(botlab-map PRIVATE botlab_slam)
+target_link_libraries(botlab-map PRIVATE botlab_evaluation)
 
 if(BOTLAB_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

@@ -16,7 +16,7 @@ add_library(botlab_explore_runner STATIC
   runner/explore_run.cpp
   runner/run_outputs.cpp)
 target_link_libraries(botlab_explore_runner
-  PUBLIC botlab_exploration_node botlab_motion_nodes botlab_slam_node botlab_sim_node nlohmann_json::nlohmann_json
+  PUBLIC botlab_exploration_node botlab_motion_nodes botlab_slam_node botlab_evaluation botlab_sim_node nlohmann_json::nlohmann_json
   PRIVATE opencv_imgproc)
 
 # botlab-mazes: writes the project's maze worlds (data/worlds/mazes).
