@@ -64,3 +64,9 @@ endforeach()
 pil_test(bhi160b bhi160b ${bhi_good} ${plant})
 pil_test(bhi160b_bad_crc bhi160b_bad_crc ${bhi_bad_crc} ${plant})
 pil_test(bhi160b_no_patch bhi160b_no_patch ${uf2} --patch ${mbot_firmware_dir}/bhi160b_test_patch_good.fw)
+# The same with one busy loop per CPU beside it (scenarios/full_stack_stress.mjs): 20-30 s on the
+# project's 2-core machine (8-13 s without the hogs), so it stays in the normal suite; alone
+# (RUN_SERIAL) so that its hogs slow no other test. `-LE stress` leaves it out.
+pil_test(full_stack_stress full_stack_stress ${uf2} ${plant} --pty $<TARGET_FILE:mbot-pil-pty>
+         --bridge $<TARGET_FILE:mbot_bridge> --drive-host $<TARGET_FILE:mbot-pil-drive-host>)
+set_tests_properties(pil_full_stack_stress PROPERTIES LABELS "pil;stress" RUN_SERIAL TRUE)
