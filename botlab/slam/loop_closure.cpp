@@ -181,7 +181,6 @@ std::optional<PoseGraphEdge> LoopClosingBackend::find_closure(std::size_t newest
 
 OccupancyGrid LoopClosingBackend::local_map(std::size_t centre) const {
   // Scans of the nodes within submap_path_m of the centre node, at their optimised poses.
-  std::vector<ScanRay> rays;
   Point2 lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()}, hi{-lo.x, -lo.y};
   std::vector<std::vector<ScanRay>> per_scan;
   for (std::size_t k = 0; k < graph_.size(); ++k) {
@@ -189,12 +188,9 @@ OccupancyGrid LoopClosingBackend::local_map(std::size_t centre) const {
     const std::size_t end = k + 1 < first_scan_.size() ? first_scan_[k + 1] : scans_.size();
     for (std::size_t s = first_scan_[k]; s < end; ++s) {
       const ProjectedScan world = transform_scan(scans_[s].rays, graph_.pose(k).compose(scans_[s].relative));
-      for (const ScanRay& r : world.rays) {
-        for (const Point2& p : {r.origin, r.end}) {
-          lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
-          hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
-        }
-      }
+      const RayBounds b = ray_bounds(world.rays);
+      lo = {std::min(lo.x, b.lo.x), std::min(lo.y, b.lo.y)};
+      hi = {std::max(hi.x, b.hi.x), std::max(hi.y, b.hi.y)};
       per_scan.push_back(world.rays);
     }
   }
@@ -212,14 +208,8 @@ void LoopClosingBackend::redraw(OccupancyGrid& map, int max_cells_per_side) cons
   OccupancyMapper mapper(mapper_options_);
   for (const StoredScan& s : scans_) {
     const ProjectedScan world = transform_scan(s.rays, graph_.pose(s.node).compose(s.relative));
-    Point2 lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()}, hi{-lo.x, -lo.y};
-    for (const ScanRay& r : world.rays) {
-      for (const Point2& p : {r.origin, r.end}) {
-        lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
-        hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
-      }
-    }
-    if (!world.rays.empty()) map.grow_to_contain(lo, hi, 0.0, max_cells_per_side);
+    const RayBounds b = ray_bounds(world.rays);
+    if (!world.rays.empty()) map.grow_to_contain(b.lo, b.hi, 0.0, max_cells_per_side);
     mapper.update(map, world.rays);
   }
 }

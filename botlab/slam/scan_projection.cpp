@@ -1,5 +1,8 @@
 #include "botlab/slam/scan_projection.hpp"
 
+#include <algorithm>
+#include <limits>
+
 #include <cmath>
 #include <stdexcept>
 
@@ -63,6 +66,18 @@ ProjectedScan transform_scan(const ProjectedScan& scan, const Pose2& pose) {
   out.rays.reserve(scan.rays.size());
   for (const ScanRay& r : scan.rays) out.rays.push_back({pose.transform(r.origin), pose.transform(r.end), r.hit});
   return out;
+}
+
+RayBounds ray_bounds(const std::vector<ScanRay>& rays) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  RayBounds b{{kInf, kInf}, {-kInf, -kInf}};
+  for (const ScanRay& r : rays) {
+    for (const Point2& p : {r.origin, r.end}) {
+      b.lo = {std::min(b.lo.x, p.x), std::min(b.lo.y, p.y)};
+      b.hi = {std::max(b.hi.x, p.x), std::max(b.hi.y, p.y)};
+    }
+  }
+  return b;
 }
 
 }  // namespace botlab::slam

@@ -51,6 +51,13 @@ struct ProjectedScan {
 ProjectedScan project_scan(const LidarScan& scan, const ScanFilterOptions& options,
                            const std::function<Pose2(TimestampUs)>& sensor_pose_at);
 
+// The bounding box [lo, hi] of every ray's origin and end; infinite (lo > hi) when there are none.
+struct RayBounds {
+  Point2 lo;
+  Point2 hi;
+};
+RayBounds ray_bounds(const std::vector<ScanRay>& rays);
+
 // The same rays expressed through `pose` (each point p becomes pose.transform(p)).
 ProjectedScan transform_scan(const ProjectedScan& scan, const Pose2& pose);
 

@@ -193,18 +193,13 @@ bool SlamCore::grow_map(const ProjectedScan& world_scan) {
   const MapGrowthOptions& g = options_.growth;
   if (!g.enabled || world_scan.rays.empty()) return false;
   std::size_t hits = 0, outside = 0;
-  Point2 lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
-  Point2 hi{-lo.x, -lo.y};
   for (const ScanRay& r : world_scan.rays) {
-    for (const Point2& p : {r.origin, r.end}) {
-      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
-      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
-    }
     if (!r.hit) continue;
     ++hits;
     outside += !map_.contains(map_.world_to_cell(r.end));
   }
   if (outside == 0 || static_cast<double>(outside) <= g.min_outside_fraction * static_cast<double>(hits)) return false;
+  const auto [lo, hi] = ray_bounds(world_scan.rays);
   const bool grew = map_.grow_to_contain(lo, hi, g.margin_m, g.max_cells_per_side).has_value();
   counters_.map_growths += grew;
   if (!map_.contains(map_.world_to_cell(lo)) || !map_.contains(map_.world_to_cell(hi))) ++counters_.scans_beyond_map;
