@@ -54,6 +54,9 @@ void SlamOptions::check() const {
 
 void ScanMatchingOptions::check() const {
   matcher.check();
+  if (mapped_territory_radius_cells < -1 || mapped_territory_radius_cells > 100) {
+    throw std::invalid_argument("slam: matching mapped_territory_radius_cells must be in [-1, 100]");
+  }
   if (!(window_sigmas > 0.0) || !std::isfinite(window_sigmas)) {
     throw std::invalid_argument("slam: matching window_sigmas must be positive");
   }
@@ -156,6 +159,28 @@ void use_global_localization(SlamOptions& options) {
   options.filter.kld.enabled = true;
   options.filter.kld.max_particles = std::max(options.filter.kld.max_particles, options.global.initial_particles);
 }
+
+namespace {
+
+// The endpoints (robot frame) that land, at `pose`, within `radius_cells` of an observed cell
+// (ScanMatchingOptions::mapped_territory_radius_cells); all of them when fewer than
+// `min_kept` would remain (a scan mostly in new territory is matched as a whole).
+std::vector<Point2> in_mapped_territory(const OccupancyGrid& map, const std::vector<Point2>& endpoints, const Pose2& pose,
+                                        int radius_cells, std::size_t min_kept) {
+  std::vector<Point2> kept;
+  kept.reserve(endpoints.size());
+  for (const Point2& p : endpoints) {
+    const CellIndex c = map.world_to_cell(pose.transform(p));
+    bool observed = false;
+    for (int dy = -radius_cells; dy <= radius_cells && !observed; ++dy) {
+      for (int dx = -radius_cells; dx <= radius_cells && !observed; ++dx) observed = map.log_odds({c.x + dx, c.y + dy}) != 0;
+    }
+    if (observed) kept.push_back(p);
+  }
+  return kept.size() < min_kept ? endpoints : kept;
+}
+
+}  // namespace
 
 std::optional<ScanMatchedProposal> SlamCore::propose(const std::vector<Point2>& endpoints, const OdometryMotion& motion,
                                                      ScanOutcome& outcome) {
@@ -356,7 +381,11 @@ ScanOutcome SlamCore::process(LidarScan& scan) {
       filter_.predict(motion, action_model_);
     }
     const bool has_field = options_.mode != SlamMode::kActionOnly && counters_.field_rebuilds > 0;
-    const std::vector<Point2> endpoints = has_field ? sensor_model_.select_endpoints(robot_rays) : std::vector<Point2>{};
+    std::vector<Point2> endpoints = has_field ? sensor_model_.select_endpoints(robot_rays) : std::vector<Point2>{};
+    if (sparse_scans_ && options_.mode == SlamMode::kFullSlam && options_.matching.mapped_territory_radius_cells >= 0) {
+      endpoints = in_mapped_territory(map_, endpoints, filter_.estimate(), options_.matching.mapped_territory_radius_cells,
+                                      options_.matching.matcher.min_endpoints);
+    }
     ScanOutcome proposal_outcome;
     const std::optional<ScanMatchedProposal> proposal = propose(endpoints, motion, proposal_outcome);
     match = proposal_outcome.match;
@@ -406,6 +435,7 @@ ScanOutcome SlamCore::process(LidarScan& scan) {
     const std::optional<Eigen::Matrix3d> covariance =
         match && match->usable ? std::optional<Eigen::Matrix3d>(match->covariance) : std::nullopt;
     const LoopClosingBackend::Result r = backend_->add_scan(estimate, robot_rays, backend_endpoints, covariance);
+    backend_scan_utimes_.push_back(scan.utime);
     if (r.correction) {
       // The frame moved: the particles follow it, the map is redrawn from the optimised graph
       // (this scan included).
@@ -450,6 +480,17 @@ ScanOutcome SlamCore::process(LidarScan& scan) {
   outcome.update_time_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
   return outcome;
+}
+
+std::vector<StampedPose2> SlamCore::optimized_trajectory() const {
+  std::vector<StampedPose2> trajectory;
+  if (!backend_) return trajectory;
+  const std::vector<Pose2> poses = backend_->scan_poses();
+  trajectory.reserve(poses.size());
+  for (std::size_t i = 0; i < poses.size() && i < backend_scan_utimes_.size(); ++i) {
+    trajectory.push_back({backend_scan_utimes_[i], poses[i]});
+  }
+  return trajectory;
 }
 
 }  // namespace botlab::slam

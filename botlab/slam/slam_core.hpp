@@ -85,6 +85,14 @@ struct ScanMatchingOptions {
   // the wrong place; the particles then keep the motion model's proposal (as GMapping falls back
   // when its matcher fails).
   double max_mahalanobis2 = 16.3;
+  // Once matching has engaged, the scan is matched and weighed with only the endpoints that land
+  // (at the predicted pose) on or next to cells the map has observed, free or occupied: within
+  // mapped_territory_radius_cells of one (-1: every endpoint). An endpoint in never-seen space
+  // scores the far value wherever it is put, except where a shift drags it onto the mapped
+  // stretch behind the robot, so with it every match entering new territory (a corridor driven
+  // for the first time) is biased backwards, toward the known map. Measured on the aces import:
+  // 0.3-0.5 m per scan against 1 m steps without the rule (ATE 0.66 m), none with it (0.16 m).
+  int mapped_territory_radius_cells = 1;
 
   void check() const;  // throws std::invalid_argument naming the field
 };
@@ -217,6 +225,11 @@ class SlamCore {
   const SlamCounters& counters() const { return counters_; }
   // Full SLAM's back end (nullopt in the other modes).
   const std::optional<LoopClosingBackend>& backend() const { return backend_; }
+  // Full SLAM with the back end engaged: every scan the back end holds, at its pose in the
+  // optimised graph (after every loop closure so far), with the scan's utime. This is the
+  // smoothed trajectory full SLAM is evaluated on (Kuemmerle et al. 2009); the poses published
+  // per scan are the online (filtered) estimate. Empty when the back end never engaged.
+  std::vector<StampedPose2> optimized_trajectory() const;
   const PoseHistoryCounters& odometry_counters() const { return odometry_.counters(); }
   const PoseHistoryCounters& reference_counters() const { return reference_.counters(); }
   const SlamOptions& options() const { return options_; }
@@ -247,6 +260,7 @@ class SlamCore {
   LikelihoodField field_;
   ParticleFilter filter_;
   std::optional<LoopClosingBackend> backend_;
+  std::vector<TimestampUs> backend_scan_utimes_;  // per scan given to the back end
   LocalizationConfidence confidence_;
   std::optional<PoseSampler> injector_;
   std::optional<FreeSpace> free_space_;  // localization only, with augmented MCL or a global start

@@ -39,6 +39,9 @@ void add_slam_options(CLI::App& app, SlamProgramOptions& o) {
 
   app.add_option("--out", o.offline.out_log, "Output log: the input events plus SLAM_POSE, SLAM_MAP, SLAM_PARTICLES")->group("Output");
   app.add_option("--map-out", o.offline.map_out, "Write the final map as a .map file")->group("Output");
+  app.add_option("--trajectory-out", o.offline.trajectory_out,
+                 "Write the final trajectory as CSV utime,x_m,y_m,theta_rad (optimised when loops were closed)")
+      ->group("Output");
   app.add_option("--png", o.offline.png, "Write the final map with the trajectories (truth green, slam red)")->group("Output");
   app.add_option("--report", o.offline.report, "Write a JSON report (counts, update times, accuracy)")->group("Output");
   app.add_option("--compare-map", o.offline.compare_map,
@@ -161,6 +164,9 @@ void add_slam_options(CLI::App& app, SlamProgramOptions& o) {
   app.add_option("--match-window-sigmas", s.matching.window_sigmas, "Search window in prior standard deviations")->capture_default_str()->group("Scan matching");
   app.add_option("--match-correlation-inflation", s.matching.matcher.correlation_inflation, "Match covariance x this (correlated rays)")->capture_default_str()->group("Scan matching");
   app.add_option("--match-min-inliers", s.matching.matcher.min_inlier_fraction, "A usable match needs this fraction of endpoints near walls")->capture_default_str()->group("Scan matching");
+  app.add_option("--match-mapped-territory", s.matching.mapped_territory_radius_cells,
+                 "Match only endpoints within this many cells of observed map cells (-1: all)")
+      ->capture_default_str()->group("Scan matching");
   app.add_option("--loop-closure", s.loop.enabled, "Full SLAM: close loops in a pose graph (true/false)")->capture_default_str()->group("Scan matching");
   app.add_option("--loop-min-path", s.loop.min_loop_path_m, "A loop spans at least this much path [m]")->capture_default_str()->group("Scan matching");
   app.add_option("--loop-search-radius", s.loop.search_radius_m, "Loop candidates within this distance [m]")->capture_default_str()->group("Scan matching");

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <unordered_map>
 
 #include <opencv2/imgproc.hpp>
 
@@ -27,6 +28,9 @@ using evaluation::TruthReference;
 namespace {
 
 constexpr char kRetimedTruthName[] = "TRUTH_RETIMED";
+// The back end's final, optimised trajectory (full SLAM): each scan at its pose in the graph
+// after the last loop closure, written with the timestamp its online pose was written with.
+constexpr char kOptimizedName[] = "slam_optimized";
 
 // A percentile of the update times (botlab/common/statistics.hpp); null without processed scans.
 nlohmann::json update_time_percentile(const std::vector<double>& times_ms, double fraction) {
@@ -82,6 +86,20 @@ void write_picture(const OfflineOptions& options, const OccupancyGrid& grid, con
 // Our estimates from the `scan`-th (1-based) on against the truth, on every clock, with the
 // truth as logged (an alignment fitted to these estimates would hide a wrong convergence), and
 // the error of that first estimate.
+// The final trajectory as CSV: optimised poses where the back end holds them, else online ones.
+void write_trajectory(const std::string& path, const slam::SlamCore& core, const std::vector<LoggedPose>& online) {
+  std::vector<StampedPose2> poses = core.optimized_trajectory();
+  if (poses.empty()) {
+    for (const LoggedPose& p : online) poses.push_back({p.utime, p.pose});
+  }
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error(path + ": cannot open for writing the trajectory");
+  out << "utime,x_m,y_m,theta_rad\n";
+  out.precision(9);
+  for (const StampedPose2& p : poses) out << p.utime << ',' << p.pose.x << ',' << p.pose.y << ',' << p.pose.theta << '\n';
+  if (!out.flush()) throw std::runtime_error(path + ": write failed");
+}
+
 nlohmann::json accuracy_after(const std::vector<LoggedPose>& poses, uint64_t scan, const TruthReference& reference,
                               evaluation::TrajectoryAlignment alignment) {
   const std::vector<LoggedPose> after(poses.begin() + static_cast<std::ptrdiff_t>(std::min<uint64_t>(scan - 1, poses.size())),
@@ -190,6 +208,7 @@ OfflineResult run_offline(const OfflineOptions& options, const SlamNodeOptions& 
 
   const slam::SlamCore& core = node.core();
   if (!options.map_out.empty() && core.has_map()) write_map_file(core.map(), options.map_out);
+  if (!options.trajectory_out.empty()) write_trajectory(options.trajectory_out, core, result.poses);
   const auto truth = inventory.channels.find(options.truth_channel);
   const std::vector<LoggedPose>* truth_poses = truth != inventory.channels.end() ? &truth->second : nullptr;
   if (!options.png.empty()) {
@@ -277,6 +296,15 @@ OfflineResult run_offline(const OfflineOptions& options, const SlamNodeOptions& 
         evaluation::prepare_truth(*truth_poses, odometry != inventory.channels.end() ? &odometry->second : nullptr,
                       inventory.lidar_offset_us);
     r["truth_reference"] = to_json(reference);
+    std::vector<LoggedPose> optimized;
+    {
+      std::unordered_map<TimestampUs, TimestampUs> log_us_of;  // scan utime -> log timestamp
+      for (const LoggedPose& p : result.poses) log_us_of.emplace(p.utime, p.log_us);
+      for (const StampedPose2& p : core.optimized_trajectory()) {
+        const auto it = log_us_of.find(p.utime);
+        if (it != log_us_of.end()) optimized.push_back({it->second, p.utime, p.pose});
+      }
+    }
     auto accuracy = [&](bool at_rotation_centre, evaluation::TrajectoryAlignment alignment) {
       CompareSettings settings;
       settings.alignment = alignment;
@@ -290,6 +318,7 @@ OfflineResult run_offline(const OfflineOptions& options, const SlamNodeOptions& 
         settings.clock = clock;
         nlohmann::json& on_clock = a[clock_name(clock)];
         on_clock["slam"] = to_json(pose_errors(result.poses, reference, settings));
+        if (!optimized.empty()) on_clock[kOptimizedName] = to_json(pose_errors(optimized, reference, settings));
         if (!perfect.empty()) on_clock[kRetimedTruthName] = to_json(pose_errors(perfect, reference, settings));
         if (odometry != inventory.channels.end()) on_clock[ch.odometry] = to_json(pose_errors(odometry->second, reference, settings));
         if (inventory.channels.count(ch.pose_out)) {

@@ -24,6 +24,9 @@ struct OfflineOptions {
   std::string out_log;     // empty: none
   std::string map_out;     // .map of the final map; empty: none
   std::string png;         // map + trajectories; empty: none
+  // CSV `utime,x_m,y_m,theta_rad` of the final trajectory: the back end's optimised poses when
+  // it engaged (full SLAM on sparse scans), else the online poses; empty: none.
+  std::string trajectory_out;
   std::string report;      // JSON report; empty: none
   std::string compare_map; // .map the final map is compared with (as is, and aligned); empty: none
   std::string truth_channel = channels::kTruePose;
