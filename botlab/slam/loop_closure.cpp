@@ -25,6 +25,7 @@ void LoopClosureOptions::check() const {
   require(min_inlier_fraction >= 0.0 && min_inlier_fraction <= 1.0, "min_inlier_fraction must be in [0, 1]");
   require(positive(max_rms_distance_m) && positive(max_xy_std_m), "max_rms_distance_m and max_xy_std_m must be positive");
   require(non_negative(redraw_min_shift_m), "redraw_min_shift_m must be >= 0");
+  require(observed_radius_cells >= -1 && observed_radius_cells <= 100, "observed_radius_cells must be in [-1, 100]");
   require(non_negative(motion_xy_std_per_m) && non_negative(motion_theta_std_per_m) &&
               non_negative(motion_theta_std_per_rad),
           "motion_*_std_per_* must be >= 0");
@@ -162,8 +163,14 @@ std::optional<PoseGraphEdge> LoopClosingBackend::find_closure(std::size_t newest
     const OccupancyGrid map = local_map(j);
     LikelihoodField field(sensor_options_);
     field.rebuild(map);
+    // Only the endpoints that fall on the local map's observed part (near the guess: within the
+    // window): the rest of what the scan sees is not in this map and would pull the match.
+    const int radius_cells = options_.observed_radius_cells;
+    const std::vector<Point2> observed =
+        radius_cells < 0 ? endpoints
+                         : endpoints_on_observed_cells(map, endpoints, current, radius_cells, options_.matcher.min_endpoints);
     const ScanMatchResult m =
-        closure_matcher_.match(field, endpoints, current, {options_.window_xy_m, options_.window_theta_rad});
+        closure_matcher_.match(field, observed, current, {options_.window_xy_m, options_.window_theta_rad});
     const bool good = m.usable && !m.degenerate && m.rms_distance_m <= options_.max_rms_distance_m &&
                       std::sqrt(std::max(m.covariance(0, 0), m.covariance(1, 1))) <= options_.max_xy_std_m;
     if (!good || m.search_log_likelihood <= best_score) continue;

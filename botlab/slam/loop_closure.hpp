@@ -47,6 +47,13 @@ struct LoopClosureOptions {
   double min_inlier_fraction = 0.7;
   double max_rms_distance_m = 0.08;
   double max_xy_std_m = 0.05;      // of the closure's covariance
+  // The newest scan is matched with the endpoints within this many cells of the local map's
+  // observed cells at the guess pose (scan_matcher.hpp endpoints_on_observed_cells; -1: all).
+  // Off by default: with 2 the closures' fits are honest (RMS 2-7 cm where they were 10-30 cm)
+  // and three times as many are accepted, but measured on the aces import (seeds 1-3) the
+  // optimised trajectory's ATE was 0.21 / 0.52 / 0.21 m against 0.16 / 0.20 / 0.18 m without it,
+  // on csail 0.18 against 0.21 m, at twice the time.
+  int observed_radius_cells = -1;
   // The map is redrawn after a closure only when the optimisation moved some node by at least
   // this much [m]: smaller corrections leave the map within a cell of the graph, and a redraw
   // costs the whole trajectory's scans.

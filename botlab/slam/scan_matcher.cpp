@@ -214,4 +214,19 @@ ScanMatchResult ScanMatcher::refine(const LikelihoodField& field, const std::vec
   return result;
 }
 
+std::vector<Point2> endpoints_on_observed_cells(const OccupancyGrid& map, const std::vector<Point2>& endpoints,
+                                                const Pose2& pose, int radius_cells, std::size_t min_kept) {
+  std::vector<Point2> kept;
+  kept.reserve(endpoints.size());
+  for (const Point2& p : endpoints) {
+    const CellIndex c = map.world_to_cell(pose.transform(p));
+    bool observed = false;
+    for (int dy = -radius_cells; dy <= radius_cells && !observed; ++dy) {
+      for (int dx = -radius_cells; dx <= radius_cells && !observed; ++dx) observed = map.log_odds({c.x + dx, c.y + dy}) != 0;
+    }
+    if (observed) kept.push_back(p);
+  }
+  return kept.size() < min_kept ? endpoints : kept;
+}
+
 }  // namespace botlab::slam

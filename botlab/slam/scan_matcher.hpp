@@ -28,6 +28,7 @@
 
 #include <Eigen/Core>
 
+#include "botlab/common/occupancy_grid.hpp"
 #include "botlab/common/pose2.hpp"
 #include "botlab/slam/sensor_model.hpp"
 
@@ -98,5 +99,15 @@ class ScanMatcher {
  private:
   ScanMatcherOptions options_;
 };
+
+// The endpoints (robot frame) that land, at `pose`, within `radius_cells` of a cell `map` has
+// observed (log-odds != 0, free or occupied); all of them when fewer than `min_kept` would
+// remain. Matching only these removes a bias of scan-to-map matching: an endpoint in never-seen
+// space scores the far value wherever it is put, except where a shift drags it onto the mapped
+// part, so a scan entering new territory (a corridor driven for the first time, a local map that
+// covers part of what the scan sees) is pulled toward the mapped part. The subset is fixed before
+// the search, so every candidate pose is scored on the same endpoints.
+std::vector<Point2> endpoints_on_observed_cells(const OccupancyGrid& map, const std::vector<Point2>& endpoints,
+                                                const Pose2& pose, int radius_cells, std::size_t min_kept);
 
 }  // namespace botlab::slam

@@ -160,28 +160,6 @@ void use_global_localization(SlamOptions& options) {
   options.filter.kld.max_particles = std::max(options.filter.kld.max_particles, options.global.initial_particles);
 }
 
-namespace {
-
-// The endpoints (robot frame) that land, at `pose`, within `radius_cells` of an observed cell
-// (ScanMatchingOptions::mapped_territory_radius_cells); all of them when fewer than
-// `min_kept` would remain (a scan mostly in new territory is matched as a whole).
-std::vector<Point2> in_mapped_territory(const OccupancyGrid& map, const std::vector<Point2>& endpoints, const Pose2& pose,
-                                        int radius_cells, std::size_t min_kept) {
-  std::vector<Point2> kept;
-  kept.reserve(endpoints.size());
-  for (const Point2& p : endpoints) {
-    const CellIndex c = map.world_to_cell(pose.transform(p));
-    bool observed = false;
-    for (int dy = -radius_cells; dy <= radius_cells && !observed; ++dy) {
-      for (int dx = -radius_cells; dx <= radius_cells && !observed; ++dx) observed = map.log_odds({c.x + dx, c.y + dy}) != 0;
-    }
-    if (observed) kept.push_back(p);
-  }
-  return kept.size() < min_kept ? endpoints : kept;
-}
-
-}  // namespace
-
 std::optional<ScanMatchedProposal> SlamCore::propose(const std::vector<Point2>& endpoints, const OdometryMotion& motion,
                                                      ScanOutcome& outcome) {
   const ScanMatchingOptions& o = options_.matching;
@@ -383,7 +361,7 @@ ScanOutcome SlamCore::process(LidarScan& scan) {
     const bool has_field = options_.mode != SlamMode::kActionOnly && counters_.field_rebuilds > 0;
     std::vector<Point2> endpoints = has_field ? sensor_model_.select_endpoints(robot_rays) : std::vector<Point2>{};
     if (sparse_scans_ && options_.mode == SlamMode::kFullSlam && options_.matching.mapped_territory_radius_cells >= 0) {
-      endpoints = in_mapped_territory(map_, endpoints, filter_.estimate(), options_.matching.mapped_territory_radius_cells,
+      endpoints = endpoints_on_observed_cells(map_, endpoints, filter_.estimate(), options_.matching.mapped_territory_radius_cells,
                                       options_.matching.matcher.min_endpoints);
     }
     ScanOutcome proposal_outcome;

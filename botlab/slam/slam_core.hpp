@@ -86,12 +86,10 @@ struct ScanMatchingOptions {
   // when its matcher fails).
   double max_mahalanobis2 = 16.3;
   // Once matching has engaged, the scan is matched and weighed with only the endpoints that land
-  // (at the predicted pose) on or next to cells the map has observed, free or occupied: within
-  // mapped_territory_radius_cells of one (-1: every endpoint). An endpoint in never-seen space
-  // scores the far value wherever it is put, except where a shift drags it onto the mapped
-  // stretch behind the robot, so with it every match entering new territory (a corridor driven
-  // for the first time) is biased backwards, toward the known map. Measured on the aces import:
-  // 0.3-0.5 m per scan against 1 m steps without the rule (ATE 0.66 m), none with it (0.16 m).
+  // (at the predicted pose) within mapped_territory_radius_cells of a cell the map has observed
+  // (-1: every endpoint), scan_matcher.hpp's endpoints_on_observed_cells: without the rule every
+  // match entering new territory is biased backwards, toward the known map. Measured on the aces
+  // import: 0.3-0.5 m per scan against 1 m steps without it (ATE 0.66 m), none with it (0.16 m).
   int mapped_territory_radius_cells = 1;
 
   void check() const;  // throws std::invalid_argument naming the field

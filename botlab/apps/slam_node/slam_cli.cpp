@@ -171,6 +171,11 @@ void add_slam_options(CLI::App& app, SlamProgramOptions& o) {
   app.add_option("--loop-min-path", s.loop.min_loop_path_m, "A loop spans at least this much path [m]")->capture_default_str()->group("Scan matching");
   app.add_option("--loop-search-radius", s.loop.search_radius_m, "Loop candidates within this distance [m]")->capture_default_str()->group("Scan matching");
   app.add_option("--loop-window", s.loop.window_xy_m, "Loop search window half-width [m]")->capture_default_str()->group("Scan matching");
+  app.add_option("--loop-max-rms", s.loop.max_rms_distance_m, "A closure's endpoints fit its local map within this RMS [m]")
+      ->capture_default_str()->group("Scan matching");
+  app.add_option("--loop-observed-radius", s.loop.observed_radius_cells,
+                 "Closures match endpoints within this many cells of the local map's observed cells (-1: all)")
+      ->capture_default_str()->group("Scan matching");
   app.add_option("--map-growth", s.growth.enabled, "Grow the map when scans leave it (true/false)")->capture_default_str()->group("Mapping");
   app.add_option("--map-growth-margin", s.growth.margin_m, "Room added beyond a scan that left the map [m]")->capture_default_str()->group("Mapping");
   app.add_option("--first-ray-first", s.ray_timing.first_ray_first, "Spread timing: the first array element was measured first (true/false)")

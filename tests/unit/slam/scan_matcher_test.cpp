@@ -502,6 +502,29 @@ TEST(SlamCoreScanMatching, FollowsSparseScansThatTheOdometryProposalLoses) {
   EXPECT_GT(without, 3.0 * with);
 }
 
+TEST(EndpointsOnObservedCells, KeepsThoseNearObservedCellsAndAllWhenTooFewRemain) {
+  // A 4 m x 4 m map at 0.05 m, observed (free) only where x < 2 m.
+  OccupancyGrid map(80, 80, 0.05, {0.0, 0.0});
+  for (int y = 0; y < 80; ++y) {
+    for (int x = 0; x < 40; ++x) map.set_log_odds({x, y}, CellOdds{-3});
+  }
+  std::vector<Point2> endpoints;
+  for (int k = 0; k < 30; ++k) endpoints.push_back({0.1 * k + 0.025, 0.0});  // 0.025 .. 2.925 m ahead
+  const Pose2 pose{0.0, 1.0, 0.0};
+  const std::vector<Point2> kept = endpoints_on_observed_cells(map, endpoints, pose, 0, 5);
+  ASSERT_EQ(kept.size(), 20u);  // x < 2.0 m
+  for (const Point2& p : kept) EXPECT_LT(p.x, 2.0);
+  // One cell of slack takes in the endpoint just past the boundary (x = 2.025 m, cell 40).
+  EXPECT_EQ(endpoints_on_observed_cells(map, endpoints, pose, 1, 5).size(), 21u);
+  // The pose moves the test: 1 m further on, only the first 10 land on observed cells.
+  EXPECT_EQ(endpoints_on_observed_cells(map, endpoints, {1.0, 1.0, 0.0}, 0, 5).size(), 10u);
+  // Fewer than min_kept observed: the scan is used whole.
+  EXPECT_EQ(endpoints_on_observed_cells(map, endpoints, {1.0, 1.0, 0.0}, 0, 11).size(), endpoints.size());
+  // Nothing observed at all (an empty map): whole.
+  EXPECT_EQ(endpoints_on_observed_cells(OccupancyGrid(80, 80, 0.05, {0.0, 0.0}), endpoints, pose, 1, 5).size(),
+            endpoints.size());
+}
+
 TEST(SlamCoreGrowth, TheMapGrowsAsTheRobotLeavesIt) {
   // A 60 m corridor with cross walls every 5 m, the default 10 m x 10 m map, the robot driving
   // 25 m along it: the map grows to cover every scan.
