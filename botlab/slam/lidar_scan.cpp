@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "botlab/common/pose2.hpp"
+
 namespace botlab::slam {
 
 std::optional<std::string> check_scan(const LidarScan& scan) {
@@ -72,14 +74,20 @@ const char* ray_timing_mode_name(RayTimingOptions::Mode mode) {
   return "unknown";
 }
 
+double swept_angle_rad(const LidarScan& scan) {
+  double swept = 0.0;
+  for (std::size_t i = 1; i < scan.angles_rad.size(); ++i) {
+    const double step = static_cast<double>(scan.angles_rad[i]) - static_cast<double>(scan.angles_rad[i - 1]);
+    swept += std::abs(std::remainder(step, 2.0 * kPi));
+  }
+  return swept;
+}
+
 RayTimingChoice apply_auto_ray_timing(LidarScan& scan, const RayTimingOptions& options,
                                       std::optional<TimestampUs> steady_period_us, std::optional<TimestampUs> gap_us) {
   if (!steady_period_us) return RayTimingChoice::kLoggedIrregular;
   if (logged_ray_times_plausible(scan, *steady_period_us)) return RayTimingChoice::kLogged;
-  if (!scan.angles_rad.empty()) {
-    const auto [lo, hi] = std::minmax_element(scan.angles_rad.begin(), scan.angles_rad.end());
-    if (static_cast<double>(*hi - *lo) < RayTimingOptions::kMinFullTurnRad) return RayTimingChoice::kLoggedPartialTurn;
-  }
+  if (swept_angle_rad(scan) < RayTimingOptions::kMinFullTurnRad) return RayTimingChoice::kLoggedPartialTurn;
   const double period = static_cast<double>(*steady_period_us);
   const TimestampUs sweep_us =
       gap_us && static_cast<double>(*gap_us) >= 0.5 * period && static_cast<double>(*gap_us) <= 1.5 * period

@@ -107,6 +107,10 @@ enum class RayTimingChoice {
   kLoggedPartialTurn,  // the scan covers less than a full turn: not a rotating lidar, logged times kept
 };
 const char* ray_timing_choice_name(RayTimingChoice choice);
+// The angle the scan's rays sweep [rad]: the sum of the steps between consecutive rays, each
+// taken the short way round, so a 180-degree scan whose angles are wrapped into [0, 2 pi)
+// (1.57 .. 0, 6.28 .. 4.71, as the Radish imports) sweeps pi, not the 2 pi its min and max span.
+double swept_angle_rad(const LidarScan& scan);
 const char* ray_timing_mode_name(RayTimingOptions::Mode mode);  // "auto", "logged", "spread"  // "logged", "spread", "logged-irregular"
 
 // kAuto's decision for `scan` given the lidar's steady period (nullopt: irregular arrivals) and the

@@ -354,6 +354,16 @@ TEST(AutoRayTiming, NeverSpreadsOverAGapOfSeconds) {
   for (std::size_t i = 0; i < half.angles_rad.size(); ++i) half.angles_rad[i] = static_cast<float>(kPi * i / 179.0);
   EXPECT_EQ(apply_auto_ray_timing(half, options, 200'000, 200'000), RayTimingChoice::kLoggedPartialTurn);
   EXPECT_EQ(half.ray_times_us, scan.ray_times_us);
+  // ... also with its angles wrapped into [0, 2 pi), clockwise from 90 degrees through 0 to 270
+  // (the freiburg-079 import: their min and max span a whole turn).
+  LidarScan wrapped = scan;
+  for (std::size_t i = 0; i < wrapped.angles_rad.size(); ++i) {
+    wrapped.angles_rad[i] = static_cast<float>(std::fmod(kPi / 2.0 - kPi * i / 179.0 + 2.0 * kPi, 2.0 * kPi));
+  }
+  EXPECT_NEAR(swept_angle_rad(wrapped), kPi, 1e-4);
+  EXPECT_EQ(apply_auto_ray_timing(wrapped, options, 200'000, 200'000), RayTimingChoice::kLoggedPartialTurn);
+  EXPECT_EQ(wrapped.ray_times_us, scan.ray_times_us);
+  EXPECT_NEAR(swept_angle_rad(scan), 2.0 * kPi * 179.0 / 180.0, 1e-4);  // a full turn stays one
 }
 
 TEST(ScanMatchedProposal, IsTheProductOfPriorAndMatch) {
