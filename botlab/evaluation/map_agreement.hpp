@@ -31,6 +31,13 @@ struct MapAgreement {
     return known_in_both ? static_cast<double>(occupied_in_both + free_in_both) / static_cast<double>(known_in_both)
                          : 0.0;
   }
+  // Of the cells known in both and occupied in at least one, the fraction occupied in both (the
+  // Jaccard index of the occupied cells): the walls' agreement, which the far more numerous free
+  // cells cannot dilute; 0 when no such cell.
+  double occupied_agreement() const {
+    const uint64_t occupied_in_either = occupied_in_both + a_occupied_b_free + a_free_b_occupied;
+    return occupied_in_either ? static_cast<double>(occupied_in_both) / static_cast<double>(occupied_in_either) : 0.0;
+  }
 };
 
 MapAgreement compare_maps(const OccupancyGrid& a, const OccupancyGrid& b, const Pose2& a_to_b = {});

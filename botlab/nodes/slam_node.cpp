@@ -110,7 +110,12 @@ std::vector<NodeMessage> SlamNode::finish() {
   std::vector<slam::ScanOutcome> outcomes = options_.use_gyro ? add_odometry(gyro_.finish()) : std::vector<slam::ScanOutcome>{};
   std::vector<slam::ScanOutcome> more = core_.finish();
   outcomes.insert(outcomes.end(), more.begin(), more.end());
-  return publish(std::move(outcomes));
+  std::vector<NodeMessage> out = publish(std::move(outcomes));
+  if (core_.has_map() && last_scan_utime_ && last_map_utime_ != last_scan_utime_) {
+    out.push_back({options_.channels.map_out, encode_message(to_grid_message(core_.map(), *last_scan_utime_))});
+    last_map_utime_ = last_scan_utime_;
+  }
+  return out;
 }
 
 std::vector<NodeMessage> SlamNode::publish(std::vector<slam::ScanOutcome> outcomes) {
@@ -132,7 +137,11 @@ std::vector<NodeMessage> SlamNode::publish(std::vector<slam::ScanOutcome> outcom
       }
       out.push_back({options_.channels.particles_out, encode_message(msg)});
     }
-    if (o.map_due) out.push_back({options_.channels.map_out, encode_message(to_grid_message(core_.map(), o.utime))});
+    if (o.map_due) {
+      out.push_back({options_.channels.map_out, encode_message(to_grid_message(core_.map(), o.utime))});
+      last_map_utime_ = o.utime;
+    }
+    last_scan_utime_ = o.utime;
   }
   return out;
 }

@@ -6,7 +6,9 @@
 // In:  LIDAR (lidar_t), ODOMETRY (odometry_t) and, with use_gyro, MBOT_IMU (mbot_imu_t); in
 //      mapping only LIDAR and the reference pose channel (pose_xyt_t; default SLAM_POSE).
 // Out: SLAM_POSE (pose_xyt_t, utime = the scan's utime, robot clock) and SLAM_PARTICLES
-//      (particles_t) for every processed scan, SLAM_MAP (occupancy_grid_t) when a map is due.
+//      (particles_t) for every processed scan, SLAM_MAP (occupancy_grid_t) when a map is due
+//      (slam/map_schedule.hpp), and at finish() the final map, stamped with the last scan, when
+//      the schedule had not published it yet: an offline run always ends with its last map.
 // Clocks: LIDAR and ODOMETRY are paired by utime (both robot clock). A reference channel on the
 // logging computer's clock (TRUE_POSE) is moved onto the robot clock by subtracting the LIDAR
 // channel's clock offset (receive time - utime): fixed by the caller, or else the running median
@@ -67,7 +69,8 @@ class SlamNode : public Node {
   // ignored. The receive time matters only for a reference on the log clock (see above).
   std::vector<NodeMessage> handle(const std::string& channel, const std::vector<uint8_t>& data,
                                   TimestampUs receive_time_us) override;
-  // End of input (offline): processes the scans still waiting.
+  // End of input (offline): processes the scans still waiting, then publishes the final map if the
+  // last processed scan's map was not published.
   std::vector<NodeMessage> finish() override;
 
   // Fixes the LIDAR clock offset [us] used to move a log-clock reference onto the robot clock.
@@ -92,6 +95,8 @@ class SlamNode : public Node {
   std::optional<TimestampUs> fixed_offset_us_;
   std::deque<TimestampUs> recent_offsets_us_;
   std::vector<slam::ScanOutcome> last_outcomes_;
+  std::optional<TimestampUs> last_scan_utime_;  // the newest processed scan
+  std::optional<TimestampUs> last_map_utime_;   // the scan the newest published map is for
   SlamNodeCounters counters_;
 };
 

@@ -8,6 +8,7 @@ add_library(botlab_slam STATIC
   lidar_scan.cpp
   localization_confidence.cpp
   loop_closure.cpp
+  map_schedule.cpp
   occupancy_mapper.cpp
   particle_filter.cpp
   pose_graph.cpp

@@ -31,6 +31,9 @@ void SlamOptions::check() const {
   if (!(map_period_s >= 0.0) || !(max_wait_s >= 0.0)) {
     throw std::invalid_argument("slam: map_period_s and max_wait_s must be >= 0");
   }
+  if (!(map_bytes_per_s >= 0.0) || !std::isfinite(map_bytes_per_s)) {
+    throw std::invalid_argument("slam: map_bytes_per_s must be >= 0 (0: no budget)");
+  }
   if (filter.augmented.enabled && mode != SlamMode::kLocalizationOnly) {
     throw std::invalid_argument("slam: augmented MCL needs a fixed map (localization only)");
   }
@@ -443,7 +446,8 @@ ScanOutcome SlamCore::process(LidarScan& scan) {
   outcome.confidence = confidence;
   outcome.match = match;
   outcome.loop_closed = loop_closed;
-  if (has_map() && (!last_map_utime_ || scan.utime - *last_map_utime_ >= seconds_to_us(options_.map_period_s))) {
+  const double map_interval = map_interval_s(options_.map_period_s, options_.map_bytes_per_s, map_.num_cells());
+  if (has_map() && (!last_map_utime_ || scan.utime - *last_map_utime_ >= seconds_to_us(map_interval))) {
     outcome.map_due = true;
     last_map_utime_ = scan.utime;
   }

@@ -34,6 +34,7 @@
 #include "botlab/slam/lidar_scan.hpp"
 #include "botlab/slam/localization_confidence.hpp"
 #include "botlab/slam/loop_closure.hpp"
+#include "botlab/slam/map_schedule.hpp"
 #include "botlab/slam/occupancy_mapper.hpp"
 #include "botlab/slam/particle_filter.hpp"
 #include "botlab/slam/pose_history.hpp"
@@ -147,6 +148,9 @@ struct SlamOptions {
   PoseHistoryOptions odometry;   // jump repair on by default
   PoseHistoryOptions reference{0.5, false};  // logged poses are taken as they are
   double map_period_s = 1.0;     // a map is due at most this often (robot clock)
+  // ... and at most at this many bytes per second of the robot clock, one byte per cell (0: no
+  // budget): a map of N cells is due every max(map_period_s, N / map_bytes_per_s) (map_schedule.hpp).
+  double map_bytes_per_s = 250000.0;
   double max_wait_s = 1.0;       // how long a scan may wait for its poses
 
   void check() const;  // checks every part; throws std::invalid_argument

@@ -44,10 +44,17 @@ void add_slam_options(CLI::App& app, SlamProgramOptions& o) {
   app.add_option("--compare-map", o.offline.compare_map,
                  "Report the final map's agreement with this .map, as is and after the best rigid alignment")
       ->check(CLI::ExistingFile)->group("Output");
+  app.add_flag("--no-truth-map{false}", o.offline.truth_map_agreement,
+               "Skip the report's agreement of the final map with the map drawn from the truth poses")
+      ->group("Output");
   app.add_option("--truth-channel", o.offline.truth_channel, "Ground-truth pose channel for the report")->capture_default_str()->group("Output");
   app.add_option("--truth-align", o.truth_align, "Truth frame: none, first-pose (truth in its own frame, e.g. OptiTrack), or best-fit")
       ->check(CLI::IsMember({"none", "first-pose", "best-fit"}))->capture_default_str()->group("Output");
   app.add_option("--map-period", s.map_period_s, "Publish SLAM_MAP at most this often [s]")->capture_default_str()->group("Output");
+  app.add_option("--map-bytes-per-s", s.map_bytes_per_s,
+                 "SLAM_MAP budget [bytes per second of log time, one byte per cell]: a map of N cells is published "
+                 "at most every max(map-period, N / this) s; 0: no budget")
+      ->check(CLI::NonNegativeNumber)->capture_default_str()->group("Output");
   app.add_flag("--no-particles", o.no_particles, "Do not publish SLAM_PARTICLES")->group("Output");
   app.add_flag("--quiet", o.quiet, "No progress line")->group("Output");
 

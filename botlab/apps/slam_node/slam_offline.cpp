@@ -5,7 +5,9 @@
 #include <fstream>
 #include <cmath>
 #include <iostream>
+#include <map>
 #include <memory>
+#include <unordered_map>
 
 #include <opencv2/imgproc.hpp>
 
@@ -15,7 +17,12 @@
 #include "botlab/common/map_file.hpp"
 #include "botlab/common/statistics.hpp"
 #include "botlab/evaluation/map_agreement.hpp"
+#include "botlab/evaluation/trajectory_metrics.hpp"
+#include "botlab/evaluation/truth_map.hpp"
+#include "botlab/messages/message_types.hpp"
+#include "botlab/nodes/lidar_conversion.hpp"
 #include "botlab/nodes/log_runner.hpp"
+#include "lcmtypes/lidar_t.hpp"
 
 namespace botlab {
 
@@ -103,6 +110,69 @@ nlohmann::json accuracy_after(const std::vector<LoggedPose>& poses, uint64_t sca
   return a;
 }
 
+nlohmann::json agreement_json(const evaluation::MapAgreement& m) {
+  return {{"agreement", m.agreement()},
+          {"occupied_agreement", m.occupied_agreement()},
+          {"known_in_both", m.known_in_both},
+          {"occupied_in_both", m.occupied_in_both},
+          {"free_in_both", m.free_in_both},
+          {"occupied_in_slam_free_in_truth", m.a_occupied_b_free},
+          {"free_in_slam_occupied_in_truth", m.a_free_b_occupied},
+          {"known_only_in_slam", m.known_only_in_a},
+          {"known_only_in_truth", m.known_only_in_b}};
+}
+
+// The final map against the map drawn from the truth (evaluation/truth_map.hpp): the truth at
+// each processed scan's time on the lidar-offset clock (the scan's utime + the LIDAR clock
+// offset), registered by the absolute trajectory error's best fit over those same pairs; the
+// log's LIDAR read a second time, so no scan is kept during the run.
+nlohmann::json truth_map_agreement(const OfflineOptions& options, const SlamNodeOptions& node_options,
+                                   const slam::SlamCore& core, const std::vector<LoggedPose>& poses,
+                                   const TruthReference& reference) {
+  const auto started = std::chrono::steady_clock::now();
+  nlohmann::json j = {{"truth", options.truth_channel}, {"clock", clock_name(PoseClock::kLidarOffset)},
+                      {"registration", "best-fit"}};
+  if (!has_clock(reference, PoseClock::kLidarOffset)) {
+    j["not_computed"] = "the log has no LIDAR clock offset to put the scans on the truth's clock";
+    return j;
+  }
+  CompareSettings settings;
+  settings.clock = PoseClock::kLidarOffset;
+  const evaluation::TrajectoryErrors errors = pose_errors(poses, reference, settings);
+  const evaluation::AbsoluteTrajectoryError ate = evaluation::absolute_trajectory_error(errors.residuals);
+  if (!ate.enough_poses()) {
+    j["not_computed"] = std::to_string(ate.poses) + " scans with a truth pose; the registration needs at least " +
+                        std::to_string(evaluation::AbsoluteTrajectoryError::kMinPoses);
+    return j;
+  }
+  std::unordered_map<TimestampUs, Pose2> truth_at_scan;  // by the scan's utime (robot clock)
+  for (const evaluation::PoseResidual& p : errors.residuals) truth_at_scan.emplace(p.utime - *reference.lidar_offset_us, p.truth);
+  evaluation::TruthMapOptions o;
+  o.scan = core.options().scan;
+  o.scan.max_range_m = core.max_range_m();
+  o.mapper = core.options().mapper;
+  o.lidar_pose = core.options().lidar_pose;
+  evaluation::TruthMap truth_map(core.map(), ate.truth_to_estimate, o);
+  LogReader reader(options.log_path);
+  while (const std::optional<LogEvent> event = reader.next()) {
+    if (event->channel != node_options.channels.lidar) continue;
+    const auto msg = decode_message<lcmtypes::lidar_t>(event->data);
+    if (!msg) continue;
+    const auto truth = truth_at_scan.find(msg->utime);
+    if (truth == truth_at_scan.end()) continue;
+    const std::optional<slam::LidarScan> scan = scan_from_message(*msg, node_options.lidar_convention);
+    if (!scan || slam::check_scan(*scan)) continue;
+    truth_map.add_scan(*scan, truth->second);
+    truth_at_scan.erase(truth);  // each scan once, as the core takes the first of a repeated utime
+  }
+  j.update(agreement_json(evaluation::agreement_with_truth_map(core.map(), truth_map)));
+  const Pose2& t = ate.truth_to_estimate;
+  j["scans_drawn"] = truth_map.scans();
+  j["truth_to_estimate"] = {t.x, t.y, t.theta};
+  j["time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return j;
+}
+
 }  // namespace
 
 void check_required_channels(const std::string& log_path, const LoggedPoses& inventory, slam::SlamMode mode,
@@ -146,11 +216,19 @@ OfflineResult run_offline(const OfflineOptions& options, const SlamNodeOptions& 
   if (slam_options.mode == slam::SlamMode::kLocalizationOnly) confidence.emplace(slam_options.confidence);
 
   OfflineResult result;
+  struct Published {
+    uint64_t messages = 0;
+    uint64_t bytes = 0;
+  };
+  std::map<std::string, Published> published;  // by channel
   int progress_step = 0;
   LogRunHooks hooks;
   hooks.outputs = [&](TimestampUs timestamp_us, const std::vector<NodeMessage>& messages) {
     for (const NodeMessage& m : messages) {
       if (writer) writer->write(timestamp_us, m.channel, m.data);
+      Published& p = published[m.channel];
+      ++p.messages;
+      p.bytes += m.data.size();
     }
     for (const slam::ScanOutcome& o : node.last_outcomes()) {
       result.poses.push_back({timestamp_us, o.utime, o.pose});
@@ -243,6 +321,14 @@ OfflineResult run_offline(const OfflineOptions& options, const SlamNodeOptions& 
   }
   r["map_growth"] = {{"growths", c.map_growths}, {"scans_beyond_map", c.scans_beyond_map},
                      {"final_cells", {core.map().width(), core.map().height()}}};
+  r["published"] = nlohmann::json::object();  // what the node published (the output log's additions)
+  for (const auto& [channel, p] : published) r["published"][channel] = {{"messages", p.messages}, {"bytes", p.bytes}};
+  if (core.has_map()) {
+    r["map_schedule"] = {{"map_period_s", slam_options.map_period_s},
+                         {"map_bytes_per_s", slam_options.map_bytes_per_s},
+                         {"final_map_interval_s", slam::map_interval_s(slam_options.map_period_s, slam_options.map_bytes_per_s,
+                                                                      core.map().num_cells())}};
+  }
   {
     const auto steady = core.steady_scan_period_us();
     r["ray_timing"] = {{"mode", slam::ray_timing_mode_name(slam_options.ray_timing.mode)},
@@ -299,6 +385,9 @@ OfflineResult run_offline(const OfflineOptions& options, const SlamNodeOptions& 
       return a;
     };
     r["accuracy"] = accuracy(false, options.truth_alignment);
+    if (options.truth_map_agreement && core.has_map()) {
+      r["accuracy"]["map_agreement_with_truth_map"] = truth_map_agreement(options, node_opts, core, result.poses, reference);
+    }
     if (confidence) {
       if (const std::optional<ConfidenceEvent> first = confidence->first_confident()) {
         r["localization_confidence"]["accuracy_after_confident"] =

@@ -26,6 +26,9 @@ struct OfflineOptions {
   std::string png;         // map + trajectories; empty: none
   std::string report;      // JSON report; empty: none
   std::string compare_map; // .map the final map is compared with (as is, and aligned); empty: none
+  // With a truth channel: the final map's agreement with the map drawn from the truth's poses
+  // (evaluation/truth_map.hpp), in the report as accuracy.map_agreement_with_truth_map.
+  bool truth_map_agreement = true;
   std::string truth_channel = channels::kTruePose;
   evaluation::TrajectoryAlignment truth_alignment = evaluation::TrajectoryAlignment::kNone;
   std::string input_suffix = "_INPUT";

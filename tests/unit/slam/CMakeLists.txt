@@ -23,3 +23,9 @@ botlab_add_gtest(slam_matching_unit_tests
   SOURCES scan_matcher_test.cpp
   LIBS botlab_slam
   LABELS "unit;slam")
+
+# When the map is published: the period, the byte budget, the final map of an offline run.
+botlab_add_gtest(slam_map_schedule_unit_tests
+  SOURCES map_schedule_test.cpp
+  LIBS botlab_slam_node
+  LABELS "unit;slam")
