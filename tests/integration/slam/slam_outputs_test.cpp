@@ -97,6 +97,14 @@ TEST(SlamOutputs, ABuildingLogsOutputLogIsProportionateAndEndsWithTheFinalMap) {
   EXPECT_GT(m.at("known_in_both").get<uint64_t>(), 100000u);
   EXPECT_GE(m.at("agreement").get<double>(), 0.9);  // 0.94 when this was written (issue 11's target: 0.95)
   EXPECT_LE(m.at("agreement").get<double>(), 1.0);
+
+  // Mapping only from TRUE_POSE itself, every ray at its logged time (the scan's instant), draws
+  // the truth map: the measure's own floor is exact agreement.
+  const nlohmann::json truth_run = run_slam({"--log", in, "--mapping-only", "--pose-channel", "TRUE_POSE", "--ray-timing", "logged"});
+  const nlohmann::json& t = truth_run.at("accuracy").at("map_agreement_with_truth_map");
+  EXPECT_GT(t.at("known_in_both").get<uint64_t>(), 100000u);
+  EXPECT_GE(t.at("agreement").get<double>(), 0.9999);
+  EXPECT_GE(t.at("occupied_agreement").get<double>(), 0.999);
   std::filesystem::remove_all(dir);
 }
 
