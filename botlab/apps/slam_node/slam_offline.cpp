@@ -141,14 +141,15 @@ nlohmann::json agreement_json(const evaluation::MapAgreement& m) {
 
 // The final map against the map drawn from the truth (evaluation/truth_map.hpp): the truth at
 // each processed scan's time on the lidar-offset clock (the scan's utime + the LIDAR clock
-// offset), registered by the absolute trajectory error's best fit over those same pairs; the
-// log's LIDAR read a second time, so no scan is kept during the run.
+// offset), registered by the absolute trajectory error's best fit of the final trajectory (the
+// back end's optimised poses when it holds them, which the map was redrawn from; else the
+// online estimates); the log's LIDAR read a second time, so no scan is kept during the run.
 nlohmann::json truth_map_agreement(const OfflineOptions& options, const SlamNodeOptions& node_options,
                                    const slam::SlamCore& core, const std::vector<LoggedPose>& poses,
-                                   const TruthReference& reference) {
+                                   const std::vector<LoggedPose>& optimized, const TruthReference& reference) {
   const auto started = std::chrono::steady_clock::now();
   nlohmann::json j = {{"truth", options.truth_channel}, {"clock", clock_name(PoseClock::kLidarOffset)},
-                      {"registration", "best-fit"}};
+                      {"registration", std::string("best-fit of ") + (optimized.empty() ? "slam" : kOptimizedName)}};
   if (!has_clock(reference, PoseClock::kLidarOffset)) {
     j["not_computed"] = "the log has no LIDAR clock offset to put the scans on the truth's clock";
     return j;
@@ -156,7 +157,8 @@ nlohmann::json truth_map_agreement(const OfflineOptions& options, const SlamNode
   CompareSettings settings;
   settings.clock = PoseClock::kLidarOffset;
   const evaluation::TrajectoryErrors errors = pose_errors(poses, reference, settings);
-  const evaluation::AbsoluteTrajectoryError ate = evaluation::absolute_trajectory_error(errors.residuals);
+  const evaluation::AbsoluteTrajectoryError ate = evaluation::absolute_trajectory_error(
+      optimized.empty() ? errors.residuals : pose_errors(optimized, reference, settings).residuals);
   if (!ate.enough_poses()) {
     j["not_computed"] = std::to_string(ate.poses) + " scans with a truth pose; the registration needs at least " +
                         std::to_string(evaluation::AbsoluteTrajectoryError::kMinPoses);
@@ -414,7 +416,7 @@ OfflineResult run_offline(const OfflineOptions& options, const SlamNodeOptions& 
     };
     r["accuracy"] = accuracy(false, options.truth_alignment);
     if (options.truth_map_agreement && core.has_map()) {
-      r["accuracy"]["map_agreement_with_truth_map"] = truth_map_agreement(options, node_opts, core, result.poses, reference);
+      r["accuracy"]["map_agreement_with_truth_map"] = truth_map_agreement(options, node_opts, core, result.poses, optimized, reference);
     }
     if (confidence) {
       if (const std::optional<ConfidenceEvent> first = confidence->first_confident()) {

@@ -95,7 +95,7 @@ TEST(SlamOutputs, ABuildingLogsOutputLogIsProportionateAndEndsWithTheFinalMap) {
   const nlohmann::json& m = r.at("accuracy").at("map_agreement_with_truth_map");
   EXPECT_EQ(m.at("scans_drawn").get<uint64_t>(), r.at("scans").at("processed").get<uint64_t>());
   EXPECT_GT(m.at("known_in_both").get<uint64_t>(), 100000u);
-  EXPECT_GE(m.at("agreement").get<double>(), 0.9);  // 0.94 when this was written (issue 11's target: 0.95)
+  EXPECT_GE(m.at("agreement").get<double>(), 0.9);  // 0.954 when this was written (issue 11's target: 0.95)
   EXPECT_LE(m.at("agreement").get<double>(), 1.0);
 
   // Mapping only from TRUE_POSE itself, every ray at its logged time (the scan's instant), draws
