@@ -9,6 +9,7 @@ add_library(botlab_slam STATIC
   localization_confidence.cpp
   loop_closure.cpp
   occupancy_mapper.cpp
+  parallel_loop.cpp
   particle_filter.cpp
   pose_graph.cpp
   pose_history.cpp
@@ -17,4 +18,5 @@ add_library(botlab_slam STATIC
   scan_projection.cpp
   sensor_model.cpp
   slam_core.cpp)
-target_link_libraries(botlab_slam PUBLIC botlab_common Eigen3::Eigen PRIVATE opencv_imgproc Ceres::ceres)
+find_package(TBB REQUIRED)  # the particle filter's threads (Debian libtbb-dev)
+target_link_libraries(botlab_slam PUBLIC botlab_common Eigen3::Eigen PRIVATE opencv_imgproc Ceres::ceres TBB::tbb)

@@ -22,6 +22,10 @@ void ParticleFilterOptions::check() const {
   if (!(estimate_top_fraction > 0.0 && estimate_top_fraction <= 1.0)) {
     throw std::invalid_argument("particle filter: estimate_top_fraction must be in (0, 1]");
   }
+  if (num_threads < 0 || num_threads > kMaxThreads) {
+    throw std::invalid_argument("particle filter: num_threads must be in 0.." + std::to_string(kMaxThreads) +
+                                " (0 = all cores; got " + std::to_string(num_threads) + ")");
+  }
   const AugmentedMclOptions& a = augmented;
   if (a.enabled && !(a.alpha_slow > 0.0 && a.alpha_slow < a.alpha_fast && a.alpha_fast < 1.0)) {
     throw std::invalid_argument("particle filter: augmented MCL needs 0 < alpha_slow < alpha_fast < 1");
@@ -123,9 +127,17 @@ PoseSampler free_space_sampler(const OccupancyGrid& map) {
   };
 }
 
+namespace {
+
+ParticleFilterOptions checked(const ParticleFilterOptions& options) {
+  options.check();
+  return options;
+}
+
+}  // namespace
+
 ParticleFilter::ParticleFilter(ParticleFilterOptions options, uint64_t seed)
-    : options_(options), rng_(seed) {
-  options_.check();
+    : options_(checked(options)), loop_(options_.num_threads), rng_(seed) {
   initialize_gaussian({}, 0.0, 0.0, 0.0);
 }
 
@@ -221,14 +233,20 @@ ParticleFilter::UpdateResult ParticleFilter::update(const std::function<double(c
   roughen_xy_m_ = control.roughen_xy_m;
   roughen_theta_rad_ = control.roughen_theta_rad;
   const std::size_t n = particles_.size();
-  std::vector<double> log_prior(n), log_lik(n);
+  // Per-particle work in parallel, each index writing only its own slots; the sums below run
+  // sequentially in index order, as they always did, so the thread count cannot change a bit.
+  constexpr std::size_t kGrain = 64;  // particles per task: ~300 rays each
+  std::vector<double> log_prior(n), log_lik(n), quality(n);
+  loop_.run(n, kGrain, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      const double lw = log_weight(particles_[i].pose);
+      log_prior[i] = std::log(particles_[i].weight);
+      log_lik[i] = lw;
+      quality[i] = likelihood_normalizer > 0.0 && std::isfinite(lw) ? std::exp(lw / likelihood_normalizer) : 0.0;
+    }
+  });
   double quality_sum = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double lw = log_weight(particles_[i].pose);
-    log_prior[i] = std::log(particles_[i].weight);
-    log_lik[i] = lw;
-    if (likelihood_normalizer > 0.0 && std::isfinite(lw)) quality_sum += std::exp(lw / likelihood_normalizer);
-  }
+  for (std::size_t i = 0; i < n; ++i) quality_sum += quality[i];  // + 0.0 for the skipped: exact
   // Adaptive tempering: the largest beta in [0, 1] whose weights keep the ESS at the target
   // (bisection; the ESS falls as beta grows for all but contrived weights).
   double beta = 1.0;
@@ -250,12 +268,13 @@ ParticleFilter::UpdateResult ParticleFilter::update(const std::function<double(c
     log_w[i] = log_prior[i] + beta * log_lik[i];
     if (std::isfinite(log_w[i])) max_log_w = std::max(max_log_w, log_w[i]);
   }
+  loop_.run(n, 4 * kGrain, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      particles_[i].weight = std::isfinite(log_w[i]) ? std::exp(log_w[i] - max_log_w) : 0.0;
+    }
+  });
   double total = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double w = std::isfinite(log_w[i]) ? std::exp(log_w[i] - max_log_w) : 0.0;
-    particles_[i].weight = w;
-    total += w;
-  }
+  for (const Particle& p : particles_) total += p.weight;
   if (!(total > 0.0) || !std::isfinite(total)) {
     result.degenerate = true;
     for (Particle& p : particles_) p.weight = 1.0 / static_cast<double>(n);

@@ -18,6 +18,10 @@
 //    particles, a converged one few.
 // The estimate is the weighted mean of the highest-weight particles (circular mean for heading),
 // taken from the weighted set before it is resampled.
+// Threads: update() weighs the particles on num_threads threads (parallel_loop.hpp); each
+// particle's weight depends on its pose alone, every random draw stays on the one sequential
+// Rng, and sums over particles run in index order, so a seed gives bit-identical results for
+// any thread count.
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -26,6 +30,7 @@
 #include "botlab/common/occupancy_grid.hpp"
 #include "botlab/common/pose2.hpp"
 #include "botlab/slam/action_model.hpp"
+#include "botlab/slam/parallel_loop.hpp"
 #include "botlab/slam/random.hpp"
 
 namespace botlab::slam {
@@ -67,6 +72,10 @@ struct ParticleFilterOptions {
   double estimate_top_fraction = 1.0;
   AugmentedMclOptions augmented;
   KldSamplingOptions kld;
+  // Threads that weigh the particles in update(): 0 = all cores, 1 = the caller's thread only,
+  // at most kMaxThreads. The results do not depend on it.
+  int num_threads = 0;
+  static constexpr int kMaxThreads = 256;
 
   void check() const;  // throws std::invalid_argument with the reason
 };
@@ -141,7 +150,9 @@ class ParticleFilter {
   // is larger than the options allow. `likelihood_normalizer` > 0 turns a log weight into the
   // measurement quality that augmented MCL averages, exp(log_weight / likelihood_normalizer)
   // (e.g. the tempered per-ray mean; beta does not enter it); `injector` is required when
-  // augmented MCL is enabled.
+  // augmented MCL is enabled. `log_weight` is called once per particle, concurrently from up to
+  // options().num_threads threads: it must be safe to call from several threads at once (read
+  // shared state only) and depend on its argument alone.
   UpdateResult update(const std::function<double(const Pose2&)>& log_weight,
                       double likelihood_normalizer, const PoseSampler* injector,
                       const FilterUpdateControl& control = {});
@@ -162,6 +173,7 @@ class ParticleFilter {
   std::vector<std::size_t> kld_resample_indices(const std::vector<double>& weights);
 
   ParticleFilterOptions options_;
+  ParallelLoop loop_;
   Rng rng_;
   std::vector<Particle> particles_;
   std::vector<Particle> weighted_;  // the weighted set before the last resampling

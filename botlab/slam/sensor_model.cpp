@@ -7,6 +7,10 @@
 
 #include <opencv2/imgproc.hpp>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace botlab::slam {
 
 void SensorModelOptions::check() const {
@@ -243,7 +247,68 @@ double LikelihoodField::sum_log_likelihood(const std::vector<Point2>& endpoints,
   const double c = std::cos(pose.theta) * inv, s = std::sin(pose.theta) * inv;
   const double u0 = (pose.x - origin_.x) * inv + offset_, v0 = (pose.y - origin_.y) * inv + offset_;
   double sum = 0.0;
-  for (const Point2& p : endpoints) sum += lookup(log_lik_, u0 + c * p.x - s * p.y, v0 + s * p.x + c * p.y);
+  std::size_t i = 0;
+#if defined(__SSE2__)
+  // Two endpoints per step in the lanes of SSE2 doubles: the same IEEE operations, in the same
+  // order, as lookup() performs on each (so the same bits), with the range test as a mask (no
+  // branch) and the two samples of each row fetched by one 8-byte load; the terms are still added
+  // to `sum` one at a time in endpoint order.
+  if (options_.bilinear && log_lik_.values.size() < (std::size_t{1} << 31)) {  // int32 indices
+    const PaddedTable& t = log_lik_;
+    const float* values = t.values.data();
+    const __m128d vc = _mm_set1_pd(c), vs = _mm_set1_pd(s), vu0 = _mm_set1_pd(u0), vv0 = _mm_set1_pd(v0);
+    const __m128d zero = _mm_setzero_pd(), one = _mm_set1_pd(1.0), outside = _mm_set1_pd(t.outside);
+    const __m128d u_end = _mm_set1_pd(t.width - 1), v_end = _mm_set1_pd(t.height - 1);
+    const __m128d row = _mm_set1_pd(t.width);
+    const double* xy = &endpoints.data()->x;  // Point2 is two doubles: x0 y0 x1 y1 ...
+    for (; i + 2 <= endpoints.size(); i += 2) {
+      const __m128d p0 = _mm_loadu_pd(xy + 2 * i), p1 = _mm_loadu_pd(xy + 2 * i + 2);
+      const __m128d px = _mm_unpacklo_pd(p0, p1), py = _mm_unpackhi_pd(p0, p1);
+      const __m128d u = _mm_sub_pd(_mm_add_pd(vu0, _mm_mul_pd(vc, px)), _mm_mul_pd(vs, py));
+      const __m128d v = _mm_add_pd(_mm_add_pd(vv0, _mm_mul_pd(vs, px)), _mm_mul_pd(vc, py));
+      const __m128d inside = _mm_and_pd(_mm_and_pd(_mm_cmpge_pd(u, zero), _mm_cmpge_pd(v, zero)),
+                                        _mm_and_pd(_mm_cmplt_pd(u, u_end), _mm_cmplt_pd(v, v_end)));
+      const __m128d uc = _mm_and_pd(inside, u), vcl = _mm_and_pd(inside, v);  // outside: sample 0
+      const __m128d x0 = _mm_cvtepi32_pd(_mm_cvttpd_epi32(uc)), y0 = _mm_cvtepi32_pd(_mm_cvttpd_epi32(vcl));
+      const __m128d ax = _mm_sub_pd(uc, x0), ay = _mm_sub_pd(vcl, y0);
+      const __m128i index = _mm_cvttpd_epi32(_mm_add_pd(_mm_mul_pd(y0, row), x0));  // exact integers
+      const float* a = values + _mm_cvtsi128_si32(index);
+      const float* b = values + _mm_cvtsi128_si32(_mm_shuffle_epi32(index, 1));
+      // (c00, c01) of each endpoint from one load per row; unpacked to c00 = (a, b), c01 = (a, b).
+      const __m128 top = _mm_unpacklo_ps(_mm_castsi128_ps(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(a))),
+                                         _mm_castsi128_ps(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(b))));
+      const __m128 bottom =
+          _mm_unpacklo_ps(_mm_castsi128_ps(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(a + t.width))),
+                          _mm_castsi128_ps(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(b + t.width))));
+      const __m128d c00 = _mm_cvtps_pd(top), c01 = _mm_cvtps_pd(_mm_movehl_ps(top, top));
+      const __m128d c10 = _mm_cvtps_pd(bottom), c11 = _mm_cvtps_pd(_mm_movehl_ps(bottom, bottom));
+      const __m128d bx = _mm_sub_pd(one, ax), by = _mm_sub_pd(one, ay);
+      const __m128d upper = _mm_add_pd(_mm_mul_pd(bx, c00), _mm_mul_pd(ax, c01));
+      const __m128d lower = _mm_add_pd(_mm_mul_pd(bx, c10), _mm_mul_pd(ax, c11));
+      const __m128d value = _mm_add_pd(_mm_mul_pd(by, upper), _mm_mul_pd(ay, lower));
+      const __m128d term = _mm_or_pd(_mm_and_pd(inside, value), _mm_andnot_pd(inside, outside));
+      sum += _mm_cvtsd_f64(term);
+      sum += _mm_cvtsd_f64(_mm_unpackhi_pd(term, term));
+    }
+  }
+#endif
+  return sum_log_likelihood_from(endpoints, i, sum, u0, v0, c, s);
+}
+
+double LikelihoodField::sum_log_likelihood_scalar(const std::vector<Point2>& endpoints, const Pose2& pose) const {
+  if (width_ == 0) return far_ * static_cast<double>(endpoints.size());
+  const double inv = 1.0 / meters_per_cell_;
+  const double c = std::cos(pose.theta) * inv, s = std::sin(pose.theta) * inv;
+  const double u0 = (pose.x - origin_.x) * inv + offset_, v0 = (pose.y - origin_.y) * inv + offset_;
+  return sum_log_likelihood_from(endpoints, 0, 0.0, u0, v0, c, s);
+}
+
+double LikelihoodField::sum_log_likelihood_from(const std::vector<Point2>& endpoints, std::size_t first, double sum,
+                                                double u0, double v0, double c, double s) const {
+  for (std::size_t i = first; i < endpoints.size(); ++i) {
+    const Point2& p = endpoints[i];
+    sum += lookup(log_lik_, u0 + c * p.x - s * p.y, v0 + s * p.x + c * p.y);
+  }
   return sum;
 }
 

@@ -85,7 +85,11 @@ class LikelihoodField {
   double interpolated_distance_m(Point2 world) const;
   // The sum of log_likelihood_at over endpoints given in the frame of `pose` (the inner loop of
   // every particle's weight: one transform and one interpolation per endpoint).
+  // Where SSE2 is available, two endpoints go through the arithmetic at once; the result is
+  // bit-identical to sum_log_likelihood_scalar, the plain loop over log_likelihood_at's lookup
+  // (same operations, same order, the terms added one at a time in endpoint order).
   double sum_log_likelihood(const std::vector<Point2>& endpoints, const Pose2& pose) const;
+  double sum_log_likelihood_scalar(const std::vector<Point2>& endpoints, const Pose2& pose) const;
 
   // The scored distance table as a lattice, for interpolation elsewhere (the scan matcher's
   // bicubic refinement): `values` is row-major, cols x rows samples including a one-sample
@@ -116,6 +120,10 @@ class LikelihoodField {
   // The table at padded-lattice coordinates (u, v) (samples at integers), interpolated as the
   // options say.
   double lookup(const PaddedTable& table, double u, double v) const;
+  // sum + the log_lik_ lookups of endpoints[first..] for the pose transform (u0, v0, c, s) in
+  // padded-lattice units.
+  double sum_log_likelihood_from(const std::vector<Point2>& endpoints, std::size_t first, double sum, double u0,
+                                 double v0, double c, double s) const;
   // ... at a world point; `offset` is the padded coordinate of the map's origin corner.
   double lookup(const PaddedTable& table, double offset, Point2 world) const;
   // Writes the tables' samples of cells [x0, x1) x [y0, y1) from distances [cells] given for the

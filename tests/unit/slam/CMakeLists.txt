@@ -23,3 +23,9 @@ botlab_add_gtest(slam_matching_unit_tests
   SOURCES scan_matcher_test.cpp
   LIBS botlab_slam
   LABELS "unit;slam")
+
+# The particle filter's threads: bit-identical results for any thread count, the SSE2 sum.
+botlab_add_gtest(slam_parallel_unit_tests
+  SOURCES parallel_filter_test.cpp
+  LIBS botlab_slam
+  LABELS "unit;slam")

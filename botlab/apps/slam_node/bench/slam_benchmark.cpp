@@ -5,6 +5,7 @@
 //   BM_LocalizationOverLog/N: the same against the staff map.
 //   BM_SlamProgramOverLog: `slam --log` end to end (reading, gyro fusion, output log, report with
 //     the truth evaluation), 500 particles.
+#include <cstdlib>
 #include <filesystem>
 
 #include <benchmark/benchmark.h>
@@ -20,7 +21,8 @@
 
 namespace {
 
-const std::string kData = BOTLAB_SHARED_DATA_DIR;
+// ../shared/data from the source root, or BOTLAB_SHARED_DATA (as the tests read it).
+const std::string kData = std::getenv("BOTLAB_SHARED_DATA") ? std::getenv("BOTLAB_SHARED_DATA") : BOTLAB_SHARED_DATA_DIR;
 const std::string kLog = kData + "/botlab/logs/sweep_drive_square_10mx10m_5cm.log";
 const std::string kMap = kData + "/botlab/maps/drive_square_10mx10m_5cm.map";
 
