@@ -77,24 +77,53 @@ std::vector<std::size_t> low_variance_resample(const std::vector<double>& weight
   return chosen;
 }
 
-Pose2 estimate_pose(const std::vector<Particle>& particles, double top_fraction) {
-  std::vector<std::size_t> order(particles.size());
+namespace {
+
+// The particles' indices by weight, heaviest first, ties in index order (a stable sort's
+// order); when all weights are equal (after every resampling) that is the index order itself.
+std::vector<std::size_t> weight_order(const std::vector<Particle>& particles) {
+  const std::size_t n = particles.size();
+  std::vector<std::size_t> order(n);
   std::iota(order.begin(), order.end(), std::size_t{0});
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return particles[a].weight > particles[b].weight;
+  if (n == 0) return order;
+  const double first_weight = particles[0].weight;
+  if (std::all_of(particles.begin(), particles.end(), [&](const Particle& p) { return p.weight == first_weight; })) {
+    return order;
+  }
+  std::vector<std::pair<double, std::size_t>> keyed(n);  // contiguous keys: no indirection
+  for (std::size_t i = 0; i < n; ++i) keyed[i] = {particles[i].weight, i};
+  std::sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) {
+    return a.first > b.first || (!(b.first > a.first) && a.second < b.second);
   });
-  std::size_t keep = static_cast<std::size_t>(std::ceil(top_fraction * static_cast<double>(particles.size())));
-  keep = std::clamp<std::size_t>(keep, 1, particles.size());
+  for (std::size_t i = 0; i < n; ++i) order[i] = keyed[i].second;
+  return order;
+}
+
+// estimate_pose with the particles' weight_order given.
+Pose2 estimate_in_order(const std::vector<Particle>& particles, const std::vector<std::size_t>& order,
+                        double top_fraction, const ParallelLoop& loop) {
+  const std::size_t n = particles.size();
+  std::size_t keep = static_cast<std::size_t>(std::ceil(top_fraction * static_cast<double>(n)));
+  keep = std::clamp<std::size_t>(keep, 1, n);
   const double cutoff = particles[order[keep - 1]].weight;
   while (keep < order.size() && particles[order[keep]].weight >= cutoff) ++keep;  // ties stay
+  // Headings' sines and cosines in parallel, the sums in order.
+  std::vector<double> sin_theta(keep), cos_theta(keep);
+  loop.run(keep, 1024, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k) {
+      const double theta = particles[order[k]].pose.theta;
+      sin_theta[k] = std::sin(theta);
+      cos_theta[k] = std::cos(theta);
+    }
+  });
   double sum_w = 0.0, x = 0.0, y = 0.0, s = 0.0, c = 0.0;
   for (std::size_t k = 0; k < keep; ++k) {
     const Particle& p = particles[order[k]];
     sum_w += p.weight;
     x += p.weight * p.pose.x;
     y += p.weight * p.pose.y;
-    s += p.weight * std::sin(p.pose.theta);
-    c += p.weight * std::cos(p.pose.theta);
+    s += p.weight * sin_theta[k];
+    c += p.weight * cos_theta[k];
   }
   if (!(sum_w > 0.0)) {  // all-zero weights: plain mean of the kept particles
     sum_w = x = y = s = c = 0.0;
@@ -103,11 +132,21 @@ Pose2 estimate_pose(const std::vector<Particle>& particles, double top_fraction)
       sum_w += 1.0;
       x += q.x;
       y += q.y;
-      s += std::sin(q.theta);
-      c += std::cos(q.theta);
+      s += sin_theta[k];
+      c += cos_theta[k];
     }
   }
   return {x / sum_w, y / sum_w, std::atan2(s, c)};
+}
+
+}  // namespace
+
+Pose2 estimate_pose(const std::vector<Particle>& particles, double top_fraction) {
+  return estimate_pose(particles, top_fraction, ParallelLoop(1));
+}
+
+Pose2 estimate_pose(const std::vector<Particle>& particles, double top_fraction, const ParallelLoop& loop) {
+  return estimate_in_order(particles, weight_order(particles), top_fraction, loop);
 }
 
 PoseSampler free_space_sampler(const OccupancyGrid& map) {
@@ -152,7 +191,7 @@ void ParticleFilter::initialize_gaussian(const Pose2& mean, double x_std_m, doub
     p.weight = 1.0 / static_cast<double>(n);
   }
   resampled_ = false;
-  estimate_ = estimate_pose(particles_, options_.estimate_top_fraction);
+  reestimate(true);
 }
 
 void ParticleFilter::initialize_from(const PoseSampler& sampler) {
@@ -164,7 +203,7 @@ void ParticleFilter::initialize_from(const PoseSampler& sampler) {
     p.weight = 1.0 / static_cast<double>(n);
   }
   resampled_ = false;
-  estimate_ = estimate_pose(particles_, options_.estimate_top_fraction);
+  reestimate(true);
 }
 
 void ParticleFilter::initialize_poses(const std::vector<Pose2>& poses) {
@@ -176,7 +215,15 @@ void ParticleFilter::initialize_poses(const std::vector<Pose2>& poses) {
   const double w = 1.0 / static_cast<double>(poses.size());
   for (std::size_t i = 0; i < poses.size(); ++i) particles_[i] = {poses[i], poses[i], w};
   resampled_ = false;
-  estimate_ = estimate_pose(particles_, options_.estimate_top_fraction);
+  reestimate(true);
+}
+
+void ParticleFilter::reestimate(bool weights_changed) {
+  if (weights_changed || !order_valid_) {
+    order_ = weight_order(particles_);
+    order_valid_ = true;
+  }
+  estimate_ = estimate_in_order(particles_, order_, options_.estimate_top_fraction, loop_);
 }
 
 void ParticleFilter::predict(const OdometryMotion& motion, const OdometryActionModel& model) {
@@ -184,12 +231,12 @@ void ParticleFilter::predict(const OdometryMotion& motion, const OdometryActionM
     p.parent_pose = p.pose;
     p.pose = model.sample(p.pose, motion, rng_);
   }
-  estimate_ = estimate_pose(particles_, options_.estimate_top_fraction);
+  reestimate(false);
 }
 
 void ParticleFilter::move_particles(const std::function<Pose2(const Pose2&)>& move) {
   for (Particle& p : particles_) p.pose = move(p.pose);
-  estimate_ = estimate_pose(particles_, options_.estimate_top_fraction);
+  reestimate(false);
 }
 
 void ParticleFilter::transform_particles(const Pose2& correction) {
@@ -281,7 +328,7 @@ ParticleFilter::UpdateResult ParticleFilter::update(const std::function<double(c
   } else {
     for (Particle& p : particles_) p.weight /= total;
   }
-  estimate_ = estimate_pose(particles_, options_.estimate_top_fraction);
+  reestimate(true);
   result.effective_sample_size = effective_sample_size(particles_);
 
   double inject_probability = 0.0;
@@ -360,6 +407,7 @@ void ParticleFilter::resample(const PoseSampler* injector, double inject_probabi
   }
   weighted_ = std::move(particles_);
   particles_ = std::move(next);
+  order_valid_ = false;
   resampled_ = true;
   result.resampled = true;
 }

@@ -91,6 +91,8 @@ std::vector<std::size_t> low_variance_resample(const std::vector<double>& weight
 // Weighted mean of the highest-weight particles (see ParticleFilterOptions), heading by circular
 // mean. Precondition: particles is not empty.
 Pose2 estimate_pose(const std::vector<Particle>& particles, double top_fraction);
+// ... with the per-particle part (sines, cosines) on `loop`'s threads: the same bits.
+Pose2 estimate_pose(const std::vector<Particle>& particles, double top_fraction, const ParallelLoop& loop);
 
 // Draws one pose; used for augmented-MCL injection and spread initialisation.
 using PoseSampler = std::function<Pose2(Rng&)>;
@@ -168,6 +170,8 @@ class ParticleFilter {
   double w_fast() const { return w_fast_; }
 
  private:
+  // estimate_ from particles_; the weight order is recomputed when the weights changed.
+  void reestimate(bool weights_changed);
   void resample(const PoseSampler* injector, double inject_probability, UpdateResult& result);
   // The indices KLD-sampling draws (multinomial, one at a time, until Fox's bound is met).
   std::vector<std::size_t> kld_resample_indices(const std::vector<double>& weights);
@@ -181,6 +185,8 @@ class ParticleFilter {
   double roughen_xy_m_ = 0.0;       // this update's FilterUpdateControl, for resample()
   double roughen_theta_rad_ = 0.0;
   Pose2 estimate_;
+  std::vector<std::size_t> order_;  // particles_ by weight (estimate_pose's order), while valid
+  bool order_valid_ = false;
   double w_slow_ = 0.0;
   double w_fast_ = 0.0;
 };

@@ -7,8 +7,13 @@
 
 #include <opencv2/imgproc.hpp>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
+// SSE2 and AVX2 kernels for the likelihood sum where the compiler targets x86-64 (GCC, Clang);
+// elsewhere the plain loop.
+#if (defined(__x86_64__) || defined(__i386__)) && defined(__SSE2__) && defined(__GNUC__)
+#define BOTLAB_SLAM_X86_KERNELS 1
+#include <immintrin.h>
+#else
+#define BOTLAB_SLAM_X86_KERNELS 0
 #endif
 
 namespace botlab::slam {
@@ -241,6 +246,113 @@ double LikelihoodField::distance_at(Point2 world) const {
   return centre_distances().values[(static_cast<std::size_t>(gy) + 1) * static_cast<std::size_t>(width_ + 2) + static_cast<std::size_t>(gx) + 1];
 }
 
+#if BOTLAB_SLAM_X86_KERNELS
+namespace {
+
+// The vector kernels of LikelihoodField::sum_log_likelihood: several endpoints per step in the
+// lanes of SSE2 (2) or AVX2 (4) doubles, each lane doing the same IEEE operations in the same
+// order as LikelihoodField::lookup (bilinear) does for one endpoint, so each term has the same
+// bits; the range test is a mask (no branch; outside endpoints read sample 0 and take the
+// outside value), the two samples of a table row come from one 8-byte load, and the terms are
+// added to `sum` one at a time in endpoint order, as the plain loop adds them. No FMA: a fused
+// multiply-add rounds once where the plain loop rounds twice.
+struct KernelTable {
+  const float* values;
+  int width;  // padded
+  int height;
+  double outside;
+};
+
+// From endpoint `first` on, two at a time; returns the first endpoint not summed.
+std::size_t sum_sse2(const KernelTable& t, const Point2* points, std::size_t first, std::size_t count, double u0,
+                     double v0, double c, double s, double& sum) {
+  const __m128d vc = _mm_set1_pd(c), vs = _mm_set1_pd(s), vu0 = _mm_set1_pd(u0), vv0 = _mm_set1_pd(v0);
+  const __m128d zero = _mm_setzero_pd(), one = _mm_set1_pd(1.0), outside = _mm_set1_pd(t.outside);
+  const __m128d u_end = _mm_set1_pd(t.width - 1), v_end = _mm_set1_pd(t.height - 1);
+  const __m128d row = _mm_set1_pd(t.width);
+  std::size_t i = first;
+  for (; i + 2 <= count; i += 2) {
+    const double* xy = &points[i].x;  // Point2 is two doubles: x0 y0 x1 y1
+    const __m128d p0 = _mm_loadu_pd(xy), p1 = _mm_loadu_pd(xy + 2);
+    const __m128d px = _mm_unpacklo_pd(p0, p1), py = _mm_unpackhi_pd(p0, p1);
+    const __m128d u = _mm_sub_pd(_mm_add_pd(vu0, _mm_mul_pd(vc, px)), _mm_mul_pd(vs, py));
+    const __m128d v = _mm_add_pd(_mm_add_pd(vv0, _mm_mul_pd(vs, px)), _mm_mul_pd(vc, py));
+    const __m128d inside = _mm_and_pd(_mm_and_pd(_mm_cmpge_pd(u, zero), _mm_cmpge_pd(v, zero)),
+                                      _mm_and_pd(_mm_cmplt_pd(u, u_end), _mm_cmplt_pd(v, v_end)));
+    const __m128d uc = _mm_and_pd(inside, u), vcl = _mm_and_pd(inside, v);
+    const __m128d x0 = _mm_cvtepi32_pd(_mm_cvttpd_epi32(uc)), y0 = _mm_cvtepi32_pd(_mm_cvttpd_epi32(vcl));
+    const __m128d ax = _mm_sub_pd(uc, x0), ay = _mm_sub_pd(vcl, y0);
+    const __m128i index = _mm_cvttpd_epi32(_mm_add_pd(_mm_mul_pd(y0, row), x0));  // exact integers
+    const float* a = t.values + _mm_cvtsi128_si32(index);
+    const float* b = t.values + _mm_cvtsi128_si32(_mm_shuffle_epi32(index, 1));
+    const auto pair = [](const float* q) { return _mm_castsi128_ps(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(q))); };
+    const __m128 top = _mm_unpacklo_ps(pair(a), pair(b));  // a00 b00 a01 b01
+    const __m128 bottom = _mm_unpacklo_ps(pair(a + t.width), pair(b + t.width));
+    const __m128d c00 = _mm_cvtps_pd(top), c01 = _mm_cvtps_pd(_mm_movehl_ps(top, top));
+    const __m128d c10 = _mm_cvtps_pd(bottom), c11 = _mm_cvtps_pd(_mm_movehl_ps(bottom, bottom));
+    const __m128d bx = _mm_sub_pd(one, ax), by = _mm_sub_pd(one, ay);
+    const __m128d upper = _mm_add_pd(_mm_mul_pd(bx, c00), _mm_mul_pd(ax, c01));
+    const __m128d lower = _mm_add_pd(_mm_mul_pd(bx, c10), _mm_mul_pd(ax, c11));
+    const __m128d value = _mm_add_pd(_mm_mul_pd(by, upper), _mm_mul_pd(ay, lower));
+    const __m128d term = _mm_or_pd(_mm_and_pd(inside, value), _mm_andnot_pd(inside, outside));
+    sum += _mm_cvtsd_f64(term);
+    sum += _mm_cvtsd_f64(_mm_unpackhi_pd(term, term));
+  }
+  return i;
+}
+
+// From endpoint 0 on, four at a time (the CPU must have AVX2: checked by the caller).
+__attribute__((target("avx2"))) std::size_t sum_avx2(const KernelTable& t, const Point2* points, std::size_t count,
+                                                     double u0, double v0, double c, double s, double& sum) {
+  const __m256d vc = _mm256_set1_pd(c), vs = _mm256_set1_pd(s), vu0 = _mm256_set1_pd(u0), vv0 = _mm256_set1_pd(v0);
+  const __m256d zero = _mm256_setzero_pd(), one = _mm256_set1_pd(1.0), outside = _mm256_set1_pd(t.outside);
+  const __m256d u_end = _mm256_set1_pd(t.width - 1), v_end = _mm256_set1_pd(t.height - 1);
+  const __m256d row = _mm256_set1_pd(t.width);
+  std::size_t i = 0;
+  for (; i + 4 <= count; i += 4) {
+    const double* xy = &points[i].x;
+    const __m256d p01 = _mm256_loadu_pd(xy), p23 = _mm256_loadu_pd(xy + 4);  // x0 y0 x1 y1, x2 y2 x3 y3
+    const __m256d even = _mm256_permute2f128_pd(p01, p23, 0x20);            // x0 y0 x2 y2
+    const __m256d odd = _mm256_permute2f128_pd(p01, p23, 0x31);             // x1 y1 x3 y3
+    const __m256d px = _mm256_unpacklo_pd(even, odd), py = _mm256_unpackhi_pd(even, odd);  // x0 x1 x2 x3
+    const __m256d u = _mm256_sub_pd(_mm256_add_pd(vu0, _mm256_mul_pd(vc, px)), _mm256_mul_pd(vs, py));
+    const __m256d v = _mm256_add_pd(_mm256_add_pd(vv0, _mm256_mul_pd(vs, px)), _mm256_mul_pd(vc, py));
+    const __m256d inside =
+        _mm256_and_pd(_mm256_and_pd(_mm256_cmp_pd(u, zero, _CMP_GE_OQ), _mm256_cmp_pd(v, zero, _CMP_GE_OQ)),
+                      _mm256_and_pd(_mm256_cmp_pd(u, u_end, _CMP_LT_OQ), _mm256_cmp_pd(v, v_end, _CMP_LT_OQ)));
+    const __m256d uc = _mm256_and_pd(inside, u), vcl = _mm256_and_pd(inside, v);
+    const __m256d x0 = _mm256_cvtepi32_pd(_mm256_cvttpd_epi32(uc)), y0 = _mm256_cvtepi32_pd(_mm256_cvttpd_epi32(vcl));
+    const __m256d ax = _mm256_sub_pd(uc, x0), ay = _mm256_sub_pd(vcl, y0);
+    const __m128i index = _mm256_cvttpd_epi32(_mm256_add_pd(_mm256_mul_pd(y0, row), x0));
+    const float* a = t.values + _mm_cvtsi128_si32(index);
+    const float* b = t.values + _mm_extract_epi32(index, 1);
+    const float* e = t.values + _mm_extract_epi32(index, 2);
+    const float* f = t.values + _mm_extract_epi32(index, 3);
+    const auto pair = [](const float* q) { return _mm_castsi128_ps(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(q))); };
+    const __m128 top_ab = _mm_unpacklo_ps(pair(a), pair(b)), top_ef = _mm_unpacklo_ps(pair(e), pair(f));
+    const __m128 bot_ab = _mm_unpacklo_ps(pair(a + t.width), pair(b + t.width));
+    const __m128 bot_ef = _mm_unpacklo_ps(pair(e + t.width), pair(f + t.width));
+    const __m256d c00 = _mm256_cvtps_pd(_mm_movelh_ps(top_ab, top_ef));  // a00 b00 e00 f00
+    const __m256d c01 = _mm256_cvtps_pd(_mm_movehl_ps(top_ef, top_ab));  // a01 b01 e01 f01
+    const __m256d c10 = _mm256_cvtps_pd(_mm_movelh_ps(bot_ab, bot_ef));
+    const __m256d c11 = _mm256_cvtps_pd(_mm_movehl_ps(bot_ef, bot_ab));
+    const __m256d bx = _mm256_sub_pd(one, ax), by = _mm256_sub_pd(one, ay);
+    const __m256d upper = _mm256_add_pd(_mm256_mul_pd(bx, c00), _mm256_mul_pd(ax, c01));
+    const __m256d lower = _mm256_add_pd(_mm256_mul_pd(bx, c10), _mm256_mul_pd(ax, c11));
+    const __m256d value = _mm256_add_pd(_mm256_mul_pd(by, upper), _mm256_mul_pd(ay, lower));
+    const __m256d term = _mm256_blendv_pd(outside, value, inside);
+    const __m128d low = _mm256_castpd256_pd128(term), high = _mm256_extractf128_pd(term, 1);
+    sum += _mm_cvtsd_f64(low);
+    sum += _mm_cvtsd_f64(_mm_unpackhi_pd(low, low));
+    sum += _mm_cvtsd_f64(high);
+    sum += _mm_cvtsd_f64(_mm_unpackhi_pd(high, high));
+  }
+  return i;
+}
+
+}  // namespace
+#endif
+
 double LikelihoodField::sum_log_likelihood(const std::vector<Point2>& endpoints, const Pose2& pose) const {
   if (width_ == 0) return far_ * static_cast<double>(endpoints.size());
   const double inv = 1.0 / meters_per_cell_;
@@ -248,48 +360,12 @@ double LikelihoodField::sum_log_likelihood(const std::vector<Point2>& endpoints,
   const double u0 = (pose.x - origin_.x) * inv + offset_, v0 = (pose.y - origin_.y) * inv + offset_;
   double sum = 0.0;
   std::size_t i = 0;
-#if defined(__SSE2__)
-  // Two endpoints per step in the lanes of SSE2 doubles: the same IEEE operations, in the same
-  // order, as lookup() performs on each (so the same bits), with the range test as a mask (no
-  // branch) and the two samples of each row fetched by one 8-byte load; the terms are still added
-  // to `sum` one at a time in endpoint order.
+#if BOTLAB_SLAM_X86_KERNELS
   if (options_.bilinear && log_lik_.values.size() < (std::size_t{1} << 31)) {  // int32 indices
-    const PaddedTable& t = log_lik_;
-    const float* values = t.values.data();
-    const __m128d vc = _mm_set1_pd(c), vs = _mm_set1_pd(s), vu0 = _mm_set1_pd(u0), vv0 = _mm_set1_pd(v0);
-    const __m128d zero = _mm_setzero_pd(), one = _mm_set1_pd(1.0), outside = _mm_set1_pd(t.outside);
-    const __m128d u_end = _mm_set1_pd(t.width - 1), v_end = _mm_set1_pd(t.height - 1);
-    const __m128d row = _mm_set1_pd(t.width);
-    const double* xy = &endpoints.data()->x;  // Point2 is two doubles: x0 y0 x1 y1 ...
-    for (; i + 2 <= endpoints.size(); i += 2) {
-      const __m128d p0 = _mm_loadu_pd(xy + 2 * i), p1 = _mm_loadu_pd(xy + 2 * i + 2);
-      const __m128d px = _mm_unpacklo_pd(p0, p1), py = _mm_unpackhi_pd(p0, p1);
-      const __m128d u = _mm_sub_pd(_mm_add_pd(vu0, _mm_mul_pd(vc, px)), _mm_mul_pd(vs, py));
-      const __m128d v = _mm_add_pd(_mm_add_pd(vv0, _mm_mul_pd(vs, px)), _mm_mul_pd(vc, py));
-      const __m128d inside = _mm_and_pd(_mm_and_pd(_mm_cmpge_pd(u, zero), _mm_cmpge_pd(v, zero)),
-                                        _mm_and_pd(_mm_cmplt_pd(u, u_end), _mm_cmplt_pd(v, v_end)));
-      const __m128d uc = _mm_and_pd(inside, u), vcl = _mm_and_pd(inside, v);  // outside: sample 0
-      const __m128d x0 = _mm_cvtepi32_pd(_mm_cvttpd_epi32(uc)), y0 = _mm_cvtepi32_pd(_mm_cvttpd_epi32(vcl));
-      const __m128d ax = _mm_sub_pd(uc, x0), ay = _mm_sub_pd(vcl, y0);
-      const __m128i index = _mm_cvttpd_epi32(_mm_add_pd(_mm_mul_pd(y0, row), x0));  // exact integers
-      const float* a = values + _mm_cvtsi128_si32(index);
-      const float* b = values + _mm_cvtsi128_si32(_mm_shuffle_epi32(index, 1));
-      // (c00, c01) of each endpoint from one load per row; unpacked to c00 = (a, b), c01 = (a, b).
-      const __m128 top = _mm_unpacklo_ps(_mm_castsi128_ps(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(a))),
-                                         _mm_castsi128_ps(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(b))));
-      const __m128 bottom =
-          _mm_unpacklo_ps(_mm_castsi128_ps(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(a + t.width))),
-                          _mm_castsi128_ps(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(b + t.width))));
-      const __m128d c00 = _mm_cvtps_pd(top), c01 = _mm_cvtps_pd(_mm_movehl_ps(top, top));
-      const __m128d c10 = _mm_cvtps_pd(bottom), c11 = _mm_cvtps_pd(_mm_movehl_ps(bottom, bottom));
-      const __m128d bx = _mm_sub_pd(one, ax), by = _mm_sub_pd(one, ay);
-      const __m128d upper = _mm_add_pd(_mm_mul_pd(bx, c00), _mm_mul_pd(ax, c01));
-      const __m128d lower = _mm_add_pd(_mm_mul_pd(bx, c10), _mm_mul_pd(ax, c11));
-      const __m128d value = _mm_add_pd(_mm_mul_pd(by, upper), _mm_mul_pd(ay, lower));
-      const __m128d term = _mm_or_pd(_mm_and_pd(inside, value), _mm_andnot_pd(inside, outside));
-      sum += _mm_cvtsd_f64(term);
-      sum += _mm_cvtsd_f64(_mm_unpackhi_pd(term, term));
-    }
+    const KernelTable t{log_lik_.values.data(), log_lik_.width, log_lik_.height, log_lik_.outside};
+    static const bool has_avx2 = __builtin_cpu_supports("avx2");
+    if (has_avx2) i = sum_avx2(t, endpoints.data(), endpoints.size(), u0, v0, c, s, sum);
+    i = sum_sse2(t, endpoints.data(), i, endpoints.size(), u0, v0, c, s, sum);
   }
 #endif
   return sum_log_likelihood_from(endpoints, i, sum, u0, v0, c, s);

@@ -54,6 +54,8 @@ void add_slam_options(CLI::App& app, SlamProgramOptions& o) {
   app.add_option("--seed", s.seed, "Random seed (same seed, same output)")->capture_default_str()->group("Filter");
   app.add_option("--num-particles", s.filter.num_particles, "Particles")
       ->check(CLI::Range(1, slam::kMaxParticles))->capture_default_str()->group("Filter");
+  app.add_option("--threads", s.filter.num_threads, "Threads weighing the particles (0 = all cores; results do not depend on it)")
+      ->check(CLI::Range(0, slam::ParticleFilterOptions::kMaxThreads))->capture_default_str()->group("Filter");
   app.add_option("--resample-ess-fraction", s.filter.resample_ess_fraction, "Resample when ESS < this x N")
       ->check(CLI::Range(0.0, 1.0))->capture_default_str()->group("Filter");
   app.add_option("--estimate-top-fraction", s.filter.estimate_top_fraction, "Estimate from this fraction of the heaviest particles")

@@ -2,9 +2,15 @@
 // slam program's default options:
 //   BM_SlamCoreOverLog/N: the whole log's scans and odometry, decoded beforehand, through a
 //     SlamCore with N particles; items = scans, so items_per_second gives the per-scan rate.
-//   BM_LocalizationOverLog/N: the same against the staff map.
+//   BM_LocalizationOverLog/N/T: the same against the staff map, the filter on T threads (0: all
+//     cores).
+//   BM_FilterUpdateOverLog/N/T: the particle filter's sensor update alone (every particle's scan
+//     likelihood, normalisation, estimate, resampling), timed around ParticleFilter::update only,
+//     in a localization over the log: odometry as the proposal, the staff map's likelihood field.
+// All rates are per wall-clock second (UseRealTime): with threads, CPU time is not elapsed time.
 //   BM_SlamProgramOverLog: `slam --log` end to end (reading, gyro fusion, output log, report with
 //     the truth evaluation), 500 particles.
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 
@@ -17,6 +23,8 @@
 #include "botlab/common/map_file.hpp"
 #include "botlab/messages/message_types.hpp"
 #include "botlab/nodes/lidar_conversion.hpp"
+#include "botlab/slam/particle_filter.hpp"
+#include "botlab/slam/sensor_model.hpp"
 #include "lcmtypes/odometry_t.hpp"
 
 namespace {
@@ -71,7 +79,7 @@ void run_core(benchmark::State& state, botlab::slam::SlamMode mode) {
   }
   const bool localizing = mode == botlab::slam::SlamMode::kLocalizationOnly;
   std::vector<std::string> args{"--num-particles", std::to_string(state.range(0))};
-  if (localizing) args.insert(args.end(), {"--localization-only", kMap});
+  if (localizing) args.insert(args.end(), {"--threads", std::to_string(state.range(1)), "--localization-only", kMap});
   const botlab::slam::SlamOptions options = program_options(args).slam;
   std::optional<botlab::OccupancyGrid> map;
   if (localizing) map = botlab::read_map_file(kMap);
@@ -95,6 +103,52 @@ void run_core(benchmark::State& state, botlab::slam::SlamMode mode) {
 void BM_SlamCoreOverLog(benchmark::State& state) { run_core(state, botlab::slam::SlamMode::kFullSlam); }
 void BM_LocalizationOverLog(benchmark::State& state) { run_core(state, botlab::slam::SlamMode::kLocalizationOnly); }
 
+void BM_FilterUpdateOverLog(benchmark::State& state) {
+  namespace slam = botlab::slam;
+  if (!std::filesystem::exists(kLog)) {
+    state.SkipWithError("real BotLab data not found");
+    return;
+  }
+  const slam::SlamOptions options = program_options({"--num-particles", std::to_string(state.range(0)), "--threads",
+                                                     std::to_string(state.range(1)), "--localization-only", kMap})
+                                        .slam;
+  slam::LikelihoodField field(options.sensor);
+  field.rebuild(botlab::read_map_file(kMap));
+  const slam::SensorModel sensor(options.sensor);
+  const slam::OdometryActionModel action(options.action);
+  const std::vector<Input>& in = inputs();
+  int64_t scans = 0;
+  for (auto _ : state) {
+    slam::ParticleFilter filter(options.filter, options.seed);
+    filter.initialize_gaussian(options.initial_pose, options.initial_x_std_m, options.initial_y_std_m,
+                               options.initial_theta_std_rad);
+    std::optional<botlab::Pose2> odometry, last_odometry;
+    double seconds = 0.0;
+    for (const Input& i : in) {
+      if (!i.is_scan) {
+        odometry = i.odometry.pose;
+        continue;
+      }
+      if (!odometry) continue;
+      if (last_odometry) {
+        filter.predict(slam::decompose_motion(*last_odometry, *odometry, options.action.min_trans_for_heading_m), action);
+      }
+      last_odometry = odometry;
+      const std::vector<botlab::Point2> endpoints = sensor.select_endpoints(
+          slam::project_scan(i.scan, options.scan, [&](botlab::TimestampUs) { return options.lidar_pose; }));
+      if (endpoints.empty()) continue;
+      const double normalizer = options.sensor.log_likelihood_scale * static_cast<double>(endpoints.size());
+      const auto started = std::chrono::steady_clock::now();
+      benchmark::DoNotOptimize(filter.update(
+          [&](const botlab::Pose2& pose) { return sensor.log_weight(field, endpoints, pose); }, normalizer, nullptr));
+      seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      ++scans;
+    }
+    state.SetIterationTime(seconds);
+  }
+  state.SetItemsProcessed(scans);
+}
+
 void BM_SlamProgramOverLog(benchmark::State& state) {
   if (!std::filesystem::exists(kLog)) {
     state.SkipWithError("real BotLab data not found");
@@ -108,9 +162,20 @@ void BM_SlamProgramOverLog(benchmark::State& state) {
   std::filesystem::remove(out);
 }
 
-BENCHMARK(BM_SlamCoreOverLog)->Arg(100)->Arg(300)->Arg(500)->Arg(1000)->Arg(3000)->Arg(10000)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_LocalizationOverLog)->Arg(100)->Arg(300)->Arg(1000)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_SlamProgramOverLog)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SlamCoreOverLog)  // Arg: particles; the filter on all cores (the default)
+    ->Arg(100)->Arg(300)->Arg(500)->Arg(1000)->Arg(3000)->Arg(10000)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+// Args: particles, filter threads (0: all cores).
+BENCHMARK(BM_LocalizationOverLog)
+    ->ArgsProduct({{100, 300, 1000, 10000}, {1, 0}})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FilterUpdateOverLog)
+    ->ArgsProduct({{100, 1000, 10000}, {1, 0}})
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SlamProgramOverLog)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
