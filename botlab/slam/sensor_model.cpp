@@ -263,14 +263,16 @@ struct KernelTable {
   double outside;
 };
 
-// From endpoint `first` on, two at a time; returns the first endpoint not summed.
-std::size_t sum_sse2(const KernelTable& t, const Point2* points, std::size_t first, std::size_t count, double u0,
-                     double v0, double c, double s, double& sum) {
+// sum + the terms of endpoints `next` on, two at a time; `next` becomes the first not summed.
+// (The sum is a local, not the reference: a store through it could alias the tables, so the
+// compiler would keep it in memory.)
+double sum_sse2(const KernelTable& t, const Point2* points, std::size_t& next, std::size_t count, double u0, double v0,
+                double c, double s, double sum) {
   const __m128d vc = _mm_set1_pd(c), vs = _mm_set1_pd(s), vu0 = _mm_set1_pd(u0), vv0 = _mm_set1_pd(v0);
   const __m128d zero = _mm_setzero_pd(), one = _mm_set1_pd(1.0), outside = _mm_set1_pd(t.outside);
   const __m128d u_end = _mm_set1_pd(t.width - 1), v_end = _mm_set1_pd(t.height - 1);
   const __m128d row = _mm_set1_pd(t.width);
-  std::size_t i = first;
+  std::size_t i = next;
   for (; i + 2 <= count; i += 2) {
     const double* xy = &points[i].x;  // Point2 is two doubles: x0 y0 x1 y1
     const __m128d p0 = _mm_loadu_pd(xy), p1 = _mm_loadu_pd(xy + 2);
@@ -298,17 +300,19 @@ std::size_t sum_sse2(const KernelTable& t, const Point2* points, std::size_t fir
     sum += _mm_cvtsd_f64(term);
     sum += _mm_cvtsd_f64(_mm_unpackhi_pd(term, term));
   }
-  return i;
+  next = i;
+  return sum;
 }
 
-// From endpoint 0 on, four at a time (the CPU must have AVX2: checked by the caller).
-__attribute__((target("avx2"))) std::size_t sum_avx2(const KernelTable& t, const Point2* points, std::size_t count,
-                                                     double u0, double v0, double c, double s, double& sum) {
+// The same from endpoint `next` on, four at a time (the CPU must have AVX2: the caller checks).
+__attribute__((target("avx2"))) double sum_avx2(const KernelTable& t, const Point2* points, std::size_t& next,
+                                                std::size_t count, double u0, double v0, double c, double s,
+                                                double sum) {
   const __m256d vc = _mm256_set1_pd(c), vs = _mm256_set1_pd(s), vu0 = _mm256_set1_pd(u0), vv0 = _mm256_set1_pd(v0);
   const __m256d zero = _mm256_setzero_pd(), one = _mm256_set1_pd(1.0), outside = _mm256_set1_pd(t.outside);
   const __m256d u_end = _mm256_set1_pd(t.width - 1), v_end = _mm256_set1_pd(t.height - 1);
   const __m256d row = _mm256_set1_pd(t.width);
-  std::size_t i = 0;
+  std::size_t i = next;
   for (; i + 4 <= count; i += 4) {
     const double* xy = &points[i].x;
     const __m256d p01 = _mm256_loadu_pd(xy), p23 = _mm256_loadu_pd(xy + 4);  // x0 y0 x1 y1, x2 y2 x3 y3
@@ -347,7 +351,8 @@ __attribute__((target("avx2"))) std::size_t sum_avx2(const KernelTable& t, const
     sum += _mm_cvtsd_f64(high);
     sum += _mm_cvtsd_f64(_mm_unpackhi_pd(high, high));
   }
-  return i;
+  next = i;
+  return sum;
 }
 
 }  // namespace
@@ -364,8 +369,8 @@ double LikelihoodField::sum_log_likelihood(const std::vector<Point2>& endpoints,
   if (options_.bilinear && log_lik_.values.size() < (std::size_t{1} << 31)) {  // int32 indices
     const KernelTable t{log_lik_.values.data(), log_lik_.width, log_lik_.height, log_lik_.outside};
     static const bool has_avx2 = __builtin_cpu_supports("avx2");
-    if (has_avx2) i = sum_avx2(t, endpoints.data(), endpoints.size(), u0, v0, c, s, sum);
-    i = sum_sse2(t, endpoints.data(), i, endpoints.size(), u0, v0, c, s, sum);
+    if (has_avx2) sum = sum_avx2(t, endpoints.data(), i, endpoints.size(), u0, v0, c, s, sum);
+    sum = sum_sse2(t, endpoints.data(), i, endpoints.size(), u0, v0, c, s, sum);
   }
 #endif
   return sum_log_likelihood_from(endpoints, i, sum, u0, v0, c, s);

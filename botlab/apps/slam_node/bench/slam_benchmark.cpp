@@ -117,7 +117,7 @@ void BM_FilterUpdateOverLog(benchmark::State& state) {
   const slam::SensorModel sensor(options.sensor);
   const slam::OdometryActionModel action(options.action);
   const std::vector<Input>& in = inputs();
-  int64_t scans = 0;
+  int64_t scans = 0, endpoint_count = 0;
   for (auto _ : state) {
     slam::ParticleFilter filter(options.filter, options.seed);
     filter.initialize_gaussian(options.initial_pose, options.initial_x_std_m, options.initial_y_std_m,
@@ -143,10 +143,12 @@ void BM_FilterUpdateOverLog(benchmark::State& state) {
           [&](const botlab::Pose2& pose) { return sensor.log_weight(field, endpoints, pose); }, normalizer, nullptr));
       seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
       ++scans;
+      endpoint_count += static_cast<int64_t>(endpoints.size());
     }
     state.SetIterationTime(seconds);
   }
   state.SetItemsProcessed(scans);
+  state.counters["rays_per_scan"] = scans > 0 ? static_cast<double>(endpoint_count) / static_cast<double>(scans) : 0.0;
 }
 
 void BM_SlamProgramOverLog(benchmark::State& state) {
