@@ -54,6 +54,9 @@ void SlamOptions::check() const {
 
 void ScanMatchingOptions::check() const {
   matcher.check();
+  if (mapped_territory_radius_cells < -1 || mapped_territory_radius_cells > 100) {
+    throw std::invalid_argument("slam: matching mapped_territory_radius_cells must be in [-1, 100]");
+  }
   if (!(window_sigmas > 0.0) || !std::isfinite(window_sigmas)) {
     throw std::invalid_argument("slam: matching window_sigmas must be positive");
   }
@@ -356,7 +359,11 @@ ScanOutcome SlamCore::process(LidarScan& scan) {
       filter_.predict(motion, action_model_);
     }
     const bool has_field = options_.mode != SlamMode::kActionOnly && counters_.field_rebuilds > 0;
-    const std::vector<Point2> endpoints = has_field ? sensor_model_.select_endpoints(robot_rays) : std::vector<Point2>{};
+    std::vector<Point2> endpoints = has_field ? sensor_model_.select_endpoints(robot_rays) : std::vector<Point2>{};
+    if (sparse_scans_ && options_.mode == SlamMode::kFullSlam && options_.matching.mapped_territory_radius_cells >= 0) {
+      endpoints = endpoints_on_observed_cells(map_, endpoints, filter_.estimate(), options_.matching.mapped_territory_radius_cells,
+                                      options_.matching.matcher.min_endpoints);
+    }
     ScanOutcome proposal_outcome;
     const std::optional<ScanMatchedProposal> proposal = propose(endpoints, motion, proposal_outcome);
     match = proposal_outcome.match;
@@ -406,6 +413,7 @@ ScanOutcome SlamCore::process(LidarScan& scan) {
     const std::optional<Eigen::Matrix3d> covariance =
         match && match->usable ? std::optional<Eigen::Matrix3d>(match->covariance) : std::nullopt;
     const LoopClosingBackend::Result r = backend_->add_scan(estimate, robot_rays, backend_endpoints, covariance);
+    backend_scan_utimes_.push_back(scan.utime);
     if (r.correction) {
       // The frame moved: the particles follow it, the map is redrawn from the optimised graph
       // (this scan included).
@@ -450,6 +458,17 @@ ScanOutcome SlamCore::process(LidarScan& scan) {
   outcome.update_time_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
   return outcome;
+}
+
+std::vector<StampedPose2> SlamCore::optimized_trajectory() const {
+  std::vector<StampedPose2> trajectory;
+  if (!backend_) return trajectory;
+  const std::vector<Pose2> poses = backend_->scan_poses();
+  trajectory.reserve(poses.size());
+  for (std::size_t i = 0; i < poses.size() && i < backend_scan_utimes_.size(); ++i) {
+    trajectory.push_back({backend_scan_utimes_[i], poses[i]});
+  }
+  return trajectory;
 }
 
 }  // namespace botlab::slam
