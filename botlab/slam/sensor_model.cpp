@@ -304,7 +304,18 @@ double sum_sse2(const KernelTable& t, const Point2* points, std::size_t& next, s
   return sum;
 }
 
-// The same from endpoint `next` on, four at a time (the CPU must have AVX2: the caller checks).
+// The same from endpoint `next` on, four at a time (the CPU must have AVX2: the caller checks),
+// in blocks of up to 64 endpoints and two passes: the first turns each endpoint into its sample
+// index, fractions and inside mask, the second loads, interpolates and sums. One pass per group
+// made a chain of ~90 cycles from an endpoint to its term, of which the reorder window held
+// about three: the passes' short independent chains run ~1.4x faster (same bits).
+struct alignas(32) PreparedGroup {
+  int32_t index[4];
+  double ax[4];
+  double ay[4];
+  double inside[4];  // all-ones or zero bits
+};
+
 __attribute__((target("avx2"))) double sum_avx2(const KernelTable& t, const Point2* points, std::size_t& next,
                                                 std::size_t count, double u0, double v0, double c, double s,
                                                 double sum) {
@@ -312,44 +323,58 @@ __attribute__((target("avx2"))) double sum_avx2(const KernelTable& t, const Poin
   const __m256d zero = _mm256_setzero_pd(), one = _mm256_set1_pd(1.0), outside = _mm256_set1_pd(t.outside);
   const __m256d u_end = _mm256_set1_pd(t.width - 1), v_end = _mm256_set1_pd(t.height - 1);
   const __m256d row = _mm256_set1_pd(t.width);
+  constexpr std::size_t kGroups = 16;  // 64 endpoints per block
+  PreparedGroup block[kGroups];
   std::size_t i = next;
-  for (; i + 4 <= count; i += 4) {
-    const double* xy = &points[i].x;
-    const __m256d p01 = _mm256_loadu_pd(xy), p23 = _mm256_loadu_pd(xy + 4);  // x0 y0 x1 y1, x2 y2 x3 y3
-    const __m256d even = _mm256_permute2f128_pd(p01, p23, 0x20);            // x0 y0 x2 y2
-    const __m256d odd = _mm256_permute2f128_pd(p01, p23, 0x31);             // x1 y1 x3 y3
-    const __m256d px = _mm256_unpacklo_pd(even, odd), py = _mm256_unpackhi_pd(even, odd);  // x0 x1 x2 x3
-    const __m256d u = _mm256_sub_pd(_mm256_add_pd(vu0, _mm256_mul_pd(vc, px)), _mm256_mul_pd(vs, py));
-    const __m256d v = _mm256_add_pd(_mm256_add_pd(vv0, _mm256_mul_pd(vs, px)), _mm256_mul_pd(vc, py));
-    const __m256d inside =
-        _mm256_and_pd(_mm256_and_pd(_mm256_cmp_pd(u, zero, _CMP_GE_OQ), _mm256_cmp_pd(v, zero, _CMP_GE_OQ)),
-                      _mm256_and_pd(_mm256_cmp_pd(u, u_end, _CMP_LT_OQ), _mm256_cmp_pd(v, v_end, _CMP_LT_OQ)));
-    const __m256d uc = _mm256_and_pd(inside, u), vcl = _mm256_and_pd(inside, v);
-    const __m256d x0 = _mm256_cvtepi32_pd(_mm256_cvttpd_epi32(uc)), y0 = _mm256_cvtepi32_pd(_mm256_cvttpd_epi32(vcl));
-    const __m256d ax = _mm256_sub_pd(uc, x0), ay = _mm256_sub_pd(vcl, y0);
-    const __m128i index = _mm256_cvttpd_epi32(_mm256_add_pd(_mm256_mul_pd(y0, row), x0));
-    const float* a = t.values + _mm_cvtsi128_si32(index);
-    const float* b = t.values + _mm_extract_epi32(index, 1);
-    const float* e = t.values + _mm_extract_epi32(index, 2);
-    const float* f = t.values + _mm_extract_epi32(index, 3);
-    const auto pair = [](const float* q) { return _mm_castsi128_ps(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(q))); };
-    const __m128 top_ab = _mm_unpacklo_ps(pair(a), pair(b)), top_ef = _mm_unpacklo_ps(pair(e), pair(f));
-    const __m128 bot_ab = _mm_unpacklo_ps(pair(a + t.width), pair(b + t.width));
-    const __m128 bot_ef = _mm_unpacklo_ps(pair(e + t.width), pair(f + t.width));
-    const __m256d c00 = _mm256_cvtps_pd(_mm_movelh_ps(top_ab, top_ef));  // a00 b00 e00 f00
-    const __m256d c01 = _mm256_cvtps_pd(_mm_movehl_ps(top_ef, top_ab));  // a01 b01 e01 f01
-    const __m256d c10 = _mm256_cvtps_pd(_mm_movelh_ps(bot_ab, bot_ef));
-    const __m256d c11 = _mm256_cvtps_pd(_mm_movehl_ps(bot_ef, bot_ab));
-    const __m256d bx = _mm256_sub_pd(one, ax), by = _mm256_sub_pd(one, ay);
-    const __m256d upper = _mm256_add_pd(_mm256_mul_pd(bx, c00), _mm256_mul_pd(ax, c01));
-    const __m256d lower = _mm256_add_pd(_mm256_mul_pd(bx, c10), _mm256_mul_pd(ax, c11));
-    const __m256d value = _mm256_add_pd(_mm256_mul_pd(by, upper), _mm256_mul_pd(ay, lower));
-    const __m256d term = _mm256_blendv_pd(outside, value, inside);
-    const __m128d low = _mm256_castpd256_pd128(term), high = _mm256_extractf128_pd(term, 1);
-    sum += _mm_cvtsd_f64(low);
-    sum += _mm_cvtsd_f64(_mm_unpackhi_pd(low, low));
-    sum += _mm_cvtsd_f64(high);
-    sum += _mm_cvtsd_f64(_mm_unpackhi_pd(high, high));
+  while (i + 4 <= count) {
+    const std::size_t groups = std::min(kGroups, (count - i) / 4);
+    for (std::size_t g = 0; g < groups; ++g) {
+      const double* xy = &points[i + 4 * g].x;
+      const __m256d p01 = _mm256_loadu_pd(xy), p23 = _mm256_loadu_pd(xy + 4);  // x0 y0 x1 y1, x2 y2 x3 y3
+      const __m256d even = _mm256_permute2f128_pd(p01, p23, 0x20);            // x0 y0 x2 y2
+      const __m256d odd = _mm256_permute2f128_pd(p01, p23, 0x31);             // x1 y1 x3 y3
+      const __m256d px = _mm256_unpacklo_pd(even, odd), py = _mm256_unpackhi_pd(even, odd);  // x0 x1 x2 x3
+      const __m256d u = _mm256_sub_pd(_mm256_add_pd(vu0, _mm256_mul_pd(vc, px)), _mm256_mul_pd(vs, py));
+      const __m256d v = _mm256_add_pd(_mm256_add_pd(vv0, _mm256_mul_pd(vs, px)), _mm256_mul_pd(vc, py));
+      const __m256d inside =
+          _mm256_and_pd(_mm256_and_pd(_mm256_cmp_pd(u, zero, _CMP_GE_OQ), _mm256_cmp_pd(v, zero, _CMP_GE_OQ)),
+                        _mm256_and_pd(_mm256_cmp_pd(u, u_end, _CMP_LT_OQ), _mm256_cmp_pd(v, v_end, _CMP_LT_OQ)));
+      const __m256d uc = _mm256_and_pd(inside, u), vcl = _mm256_and_pd(inside, v);
+      const __m256d x0 = _mm256_cvtepi32_pd(_mm256_cvttpd_epi32(uc)), y0 = _mm256_cvtepi32_pd(_mm256_cvttpd_epi32(vcl));
+      PreparedGroup& q = block[g];
+      _mm256_store_pd(q.ax, _mm256_sub_pd(uc, x0));
+      _mm256_store_pd(q.ay, _mm256_sub_pd(vcl, y0));
+      _mm256_store_pd(q.inside, inside);
+      _mm_store_si128(reinterpret_cast<__m128i*>(q.index),
+                      _mm256_cvttpd_epi32(_mm256_add_pd(_mm256_mul_pd(y0, row), x0)));  // exact integers
+    }
+    for (std::size_t g = 0; g < groups; ++g) {
+      const PreparedGroup& q = block[g];
+      const float* a = t.values + q.index[0];
+      const float* b = t.values + q.index[1];
+      const float* e = t.values + q.index[2];
+      const float* f = t.values + q.index[3];
+      const auto pair = [](const float* p) { return _mm_castsi128_ps(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(p))); };
+      const __m128 top_ab = _mm_unpacklo_ps(pair(a), pair(b)), top_ef = _mm_unpacklo_ps(pair(e), pair(f));
+      const __m128 bot_ab = _mm_unpacklo_ps(pair(a + t.width), pair(b + t.width));
+      const __m128 bot_ef = _mm_unpacklo_ps(pair(e + t.width), pair(f + t.width));
+      const __m256d c00 = _mm256_cvtps_pd(_mm_movelh_ps(top_ab, top_ef));  // a00 b00 e00 f00
+      const __m256d c01 = _mm256_cvtps_pd(_mm_movehl_ps(top_ef, top_ab));  // a01 b01 e01 f01
+      const __m256d c10 = _mm256_cvtps_pd(_mm_movelh_ps(bot_ab, bot_ef));
+      const __m256d c11 = _mm256_cvtps_pd(_mm_movehl_ps(bot_ef, bot_ab));
+      const __m256d ax = _mm256_load_pd(q.ax), ay = _mm256_load_pd(q.ay);
+      const __m256d bx = _mm256_sub_pd(one, ax), by = _mm256_sub_pd(one, ay);
+      const __m256d upper = _mm256_add_pd(_mm256_mul_pd(bx, c00), _mm256_mul_pd(ax, c01));
+      const __m256d lower = _mm256_add_pd(_mm256_mul_pd(bx, c10), _mm256_mul_pd(ax, c11));
+      const __m256d value = _mm256_add_pd(_mm256_mul_pd(by, upper), _mm256_mul_pd(ay, lower));
+      const __m256d term = _mm256_blendv_pd(outside, value, _mm256_load_pd(q.inside));
+      const __m128d low = _mm256_castpd256_pd128(term), high = _mm256_extractf128_pd(term, 1);
+      sum += _mm_cvtsd_f64(low);
+      sum += _mm_cvtsd_f64(_mm_unpackhi_pd(low, low));
+      sum += _mm_cvtsd_f64(high);
+      sum += _mm_cvtsd_f64(_mm_unpackhi_pd(high, high));
+    }
+    i += 4 * groups;
   }
   next = i;
   return sum;
