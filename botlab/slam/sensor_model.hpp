@@ -85,9 +85,10 @@ class LikelihoodField {
   double interpolated_distance_m(Point2 world) const;
   // The sum of log_likelihood_at over endpoints given in the frame of `pose` (the inner loop of
   // every particle's weight: one transform and one interpolation per endpoint).
-  // Where SSE2 is available, two endpoints go through the arithmetic at once; the result is
-  // bit-identical to sum_log_likelihood_scalar, the plain loop over log_likelihood_at's lookup
-  // (same operations, same order, the terms added one at a time in endpoint order).
+  // On x86-64, four endpoints go through the arithmetic at once (AVX2, checked at run time; two
+  // with SSE2 otherwise); the result is bit-identical to sum_log_likelihood_scalar, the plain
+  // loop over log_likelihood_at's lookup (same operations, same order, the terms added one at a
+  // time in endpoint order). Both only read the field: safe from several threads at once.
   double sum_log_likelihood(const std::vector<Point2>& endpoints, const Pose2& pose) const;
   double sum_log_likelihood_scalar(const std::vector<Point2>& endpoints, const Pose2& pose) const;
 
