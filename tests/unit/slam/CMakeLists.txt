@@ -29,3 +29,9 @@ botlab_add_gtest(slam_map_schedule_unit_tests
   SOURCES map_schedule_test.cpp
   LIBS botlab_slam_node
   LABELS "unit;slam")
+
+# The particle filter's threads: bit-identical results for any thread count, the SSE2 sum.
+botlab_add_gtest(slam_parallel_unit_tests
+  SOURCES parallel_filter_test.cpp
+  LIBS botlab_slam
+  LABELS "unit;slam")
