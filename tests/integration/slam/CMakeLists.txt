@@ -1,9 +1,5 @@
 botlab_add_gtest(slam_integration_tests
-<<<<<<< HEAD
-  SOURCES slam_real_logs_test.cpp slam_program_test.cpp slam_outputs_test.cpp
-=======
-  SOURCES slam_real_logs_test.cpp slam_program_test.cpp slam_threads_test.cpp
->>>>>>> pfspeed
+  SOURCES slam_real_logs_test.cpp slam_program_test.cpp slam_outputs_test.cpp slam_threads_test.cpp
   LIBS botlab_slam_program botlab_logtools
   LABELS "integration;slam")
 
