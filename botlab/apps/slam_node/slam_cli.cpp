@@ -43,6 +43,8 @@ void add_slam_options(CLI::App& app, SlamProgramOptions& o) {
                  "Write the final trajectory as CSV utime,x_m,y_m,theta_rad (optimised when loops were closed)")
       ->group("Output");
   app.add_option("--png", o.offline.png, "Write the final map with the trajectories (truth green, slam red)")->group("Output");
+  app.add_option("--png-pixels-per-cell", o.offline.png_pixels_per_cell, "Scale of the --png picture")
+      ->check(CLI::Range(1, 16))->capture_default_str()->group("Output");
   app.add_option("--report", o.offline.report, "Write a JSON report (counts, update times, accuracy)")->group("Output");
   app.add_option("--compare-map", o.offline.compare_map,
                  "Report the final map's agreement with this .map, as is and after the best rigid alignment")
