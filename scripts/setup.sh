@@ -18,6 +18,8 @@ PACKAGES=(
   zlib1g-dev
   # command lines, JSON, tests, benchmarks
   libcli11-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
+  # the robot configuration file (botlab robot --config robot.toml)
+  libtomlplusplus-dev
   # plots of the experiments and figures (run with Debian's /usr/bin/python3)
   python3 python3-numpy python3-matplotlib
   # botgui's window-mode tests run under a virtual X server (xvfb-run)

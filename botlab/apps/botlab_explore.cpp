@@ -1,13 +1,15 @@
-// botlab: the project's umbrella command. `botlab explore` runs the simulator, full SLAM, the
+// `botlab explore` runs the simulator, full SLAM, the
 // exploration node and motion control together in one process on simulated time
 // (botlab/explore/runner/explore_run.hpp) and writes run.log, map.map, map.png and report.json.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 
 #include <CLI/CLI.hpp>
 
+#include "botlab/apps/botlab_commands.hpp"
 #include "botlab/common/input_error.hpp"
 #include "botlab/explore/runner/explore_run.hpp"
 #include "botlab/explore/runner/run_outputs.hpp"
@@ -92,21 +94,21 @@ int run_explore(ExploreCli& c) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  CLI::App app{"botlab: the BotLab robot stack's commands"};
-  app.require_subcommand(1);
-  ExploreCli explore;
+std::function<int()> botlab::cli::add_explore_command(CLI::App& app) {
+  auto explore = std::make_shared<ExploreCli>();
   CLI::App* cmd = app.add_subcommand(
       "explore",
       "Explore a world: simulator + full SLAM + frontier exploration + RTR motion control in one "
       "process on simulated time. Exit 0 when exploration completed and the robot is home, 2 when "
       "it failed or ran out of time, 1 for bad input");
-  add_explore_options(*cmd, explore);
-  CLI11_PARSE(app, argc, argv);
-  try {
-    return run_explore(explore);
-  } catch (const std::exception& e) {
-    std::cerr << "botlab explore: error: " << e.what() << "\n";
-    return 1;
-  }
+  add_explore_options(*cmd, *explore);
+  return [explore, cmd]() -> int {
+    if (!cmd->parsed()) return -1;
+    try {
+      return run_explore(*explore);
+    } catch (const std::exception& e) {
+      std::cerr << "botlab explore: error: " << e.what() << "\n";
+      return 1;
+    }
+  };
 }

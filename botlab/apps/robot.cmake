@@ -1,0 +1,6 @@
+# `botlab robot` (bring the robot's programs up and supervise them) and `botlab twin` (the same
+# against the emulated board and lidar): subcommands of the `botlab` umbrella (explore.cmake).
+add_library(botlab_robot_session STATIC ${CMAKE_CURRENT_LIST_DIR}/robot/robot_session.cpp)
+target_link_libraries(botlab_robot_session PUBLIC botlab_robot botlab_messages)
+target_sources(botlab PRIVATE ${CMAKE_CURRENT_LIST_DIR}/robot/botlab_robot.cpp)
+target_link_libraries(botlab PRIVATE botlab_robot_session)
