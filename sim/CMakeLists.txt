@@ -71,3 +71,6 @@ target_link_libraries(botlab-sim-experiment PRIVATE botlab_sim_experiments botla
 
 # The emulated RPLidar on a pseudo-terminal (rplidar_emulator).
 add_subdirectory(rplidar)
+
+# `botlab twin`: the robot's programs against the emulated board and lidar (twin/README.md).
+add_subdirectory(twin)

@@ -10,5 +10,6 @@ namespace botlab::cli {
 
 std::function<int()> add_explore_command(CLI::App& app);  // botlab_explore.cpp
 std::function<int()> add_robot_command(CLI::App& app);    // robot/botlab_robot.cpp
+std::function<int()> add_twin_command(CLI::App& app);     // robot/botlab_twin.cpp
 
 }  // namespace botlab::cli

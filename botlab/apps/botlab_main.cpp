@@ -6,7 +6,8 @@
 int main(int argc, char** argv) {
   CLI::App app{"botlab: the BotLab robot stack's commands"};
   app.require_subcommand(1);
-  const std::function<int()> commands[] = {botlab::cli::add_explore_command(app), botlab::cli::add_robot_command(app)};
+  const std::function<int()> commands[] = {botlab::cli::add_explore_command(app), botlab::cli::add_robot_command(app),
+                                           botlab::cli::add_twin_command(app)};
   CLI11_PARSE(app, argc, argv);
   for (const auto& run : commands) {
     const int status = run();

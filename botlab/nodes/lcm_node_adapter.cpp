@@ -1,5 +1,6 @@
 #include "botlab/nodes/lcm_node_adapter.hpp"
 
+#include <cerrno>
 #include <set>
 #include <stdexcept>
 #include <string_view>
@@ -59,7 +60,8 @@ void LcmNodeAdapter::on_message(const lcm_recv_buf_t* buffer, const char* channe
 bool spin_lcm(lcm::LCM& lcm, const std::function<bool()>& stop, const std::function<void()>& each_pass,
               std::chrono::milliseconds wait) {
   while (!stop()) {
-    if (lcm.handleTimeout(static_cast<int>(wait.count())) < 0) return false;
+    // A signal (the SIGTERM or Ctrl-C that stop() then reports) interrupts the wait: not a failure.
+    if (lcm.handleTimeout(static_cast<int>(wait.count())) < 0 && errno != EINTR) return false;
     if (each_pass) each_pass();
   }
   return true;

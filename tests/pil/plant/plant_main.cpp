@@ -1,10 +1,12 @@
 // mbot-pil-plant: the simulator's robot as the PIL harness's plant, stepped over stdin/stdout in
 // lock-step with the emulated firmware. Protocol: plant_protocol.hpp. Options: --seed (every
 // noise stream, as botlab-sim --seed) and --noise (botlab-sim's presets; default realistic, the
-// simulator's default robot).
+// simulator's default robot); --world W.map --start x,y,theta put the robot in a world (its
+// walls stop it; truth in the world's frame) instead of on open floor (botlab twin).
 #include <cstdio>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -31,11 +33,18 @@ int main(int argc, char** argv) {
   app.add_option("--noise", noise, "Noise preset: ideal or realistic")
       ->capture_default_str()
       ->check(CLI::IsMember({"ideal", "realistic"}));
+  std::string world_path;
+  std::vector<double> start;
+  app.add_option("--world", world_path, "World: a BotLab .map (default: open floor)")->check(CLI::ExistingFile);
+  app.add_option("--start", start, "Start pose x,y,theta in the world [m, m, rad]")->delimiter(',')->expected(3);
   CLI11_PARSE(app, argc, argv);
   botlab::sim::apply_noise_preset(*botlab::sim::parse_noise_preset(noise), options);
+  if (!start.empty()) options.start_pose = botlab::Pose2{start[0], start[1], start[2]};
 
   try {
-    botlab::pil::RobotPlant plant(options);
+    botlab::pil::RobotPlant plant = world_path.empty()
+        ? botlab::pil::RobotPlant(options)
+        : botlab::pil::RobotPlant(options, botlab::sim::World::from_map_file(world_path));
     reply(botlab::pil::format_hello({options.seed, noise, options.encoders.ticks_per_wheel_rev(),
                                      botlab::sim::kNominalWheelRadiusM,
                                      botlab::sim::kNominalTrackWidthM, options.motors.left,

@@ -14,9 +14,9 @@
 namespace botlab::pil {
 
 struct RobotPlant::Parts {
-  explicit Parts(const sim::SimOptions& o)
+  Parts(const sim::SimOptions& o, sim::World w)
       : options((sim::check(o), o)),
-        world(open_floor_world()),
+        world(std::move(w)),
         body(world, o.robot, o.start_pose),
         left_motor(o.motors.left, o.motors, sim::NoiseSource(o.seed, sim::NoiseStream::kLeftMotor)),
         right_motor(o.motors.right, o.motors,
@@ -50,7 +50,10 @@ struct RobotPlant::Parts {
   std::vector<EncoderEdge> edges;  // scratch, reused every step
 };
 
-RobotPlant::RobotPlant(const sim::SimOptions& options) : parts_(std::make_unique<Parts>(options)) {}
+RobotPlant::RobotPlant(const sim::SimOptions& options) : RobotPlant(options, open_floor_world()) {}
+
+RobotPlant::RobotPlant(const sim::SimOptions& options, sim::World world)
+    : parts_(std::make_unique<Parts>(options, std::move(world))) {}
 
 RobotPlant::~RobotPlant() = default;
 

@@ -17,6 +17,7 @@
 #include "quadrature_pins.hpp"
 #include "sim/lib/imu_model.hpp"
 #include "sim/lib/simulation.hpp"
+#include "sim/lib/world.hpp"
 
 namespace botlab::pil {
 
@@ -28,7 +29,7 @@ struct WheelState {
 
 struct PlantTruth {
   TimestampUs t_us = 0;   // plant time since start
-  Pose2 pose;             // true pose, starting at (0, 0, 0)
+  Pose2 pose;             // true pose, starting at (0, 0, 0) (or the start pose in a world)
   double path_m = 0.0;    // distance the robot's centre travelled, sum of |ds|
   WheelState left;
   WheelState right;
@@ -39,6 +40,9 @@ class RobotPlant {
   // Uses seed, robot, motors, slip, encoders and imu of the options (botlab-sim's defaults
   // unless changed); throws std::invalid_argument for bad options.
   explicit RobotPlant(const sim::SimOptions& options);
+  // The same robot in `world` (its walls stop the body, as in botlab-sim), starting at
+  // options.start_pose in the world's frame; truth poses are then in that frame.
+  RobotPlant(const sim::SimOptions& options, sim::World world);
   ~RobotPlant();
   RobotPlant(const RobotPlant&) = delete;
   RobotPlant& operator=(const RobotPlant&) = delete;

@@ -16,7 +16,8 @@ import { join } from 'node:path';
 const PROTOCOL_VERSION = '1';
 
 export class PlantProcess {
-  /** options: { seed: integer, noise: 'realistic' (botlab-sim's default robot) | 'ideal' } */
+  /** options: { seed: integer, noise: 'realistic' (botlab-sim's default robot) | 'ideal',
+   *  args: more of the plant's options, e.g. ['--world', 'W.map', '--start', 'x,y,theta'] } */
   constructor(plantPath, options = {}) {
     const seed = options.seed ?? 1;
     const noise = options.noise ?? 'realistic';
@@ -25,7 +26,7 @@ export class PlantProcess {
     const fromPlant = join(this.dir, 'from_plant');
     execFileSync('mkfifo', ['-m', '600', toPlant, fromPlant]);
     this.child = spawn('/bin/sh', ['-c', 'exec "$0" "$@" <"$PIL_TO_PLANT" >"$PIL_FROM_PLANT"',
-      plantPath, '--seed', String(seed), '--noise', noise], {
+      plantPath, '--seed', String(seed), '--noise', noise, ...(options.args ?? [])], {
       env: { ...process.env, PIL_TO_PLANT: toPlant, PIL_FROM_PLANT: fromPlant },
       stdio: ['ignore', 'ignore', 'inherit'],
     });

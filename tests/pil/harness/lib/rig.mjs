@@ -11,10 +11,11 @@ import { PlantProcess } from './plant.mjs';
 
 export class Rig {
   /** options: { seed, noise ('realistic' | 'ideal'), fram: Uint8Array or (plant) => Uint8Array,
-   *  truthPeriodUs, imu: false to remove the IMU, bhi160b: patch image for a BHI160B model } */
+   *  truthPeriodUs, imu: false to remove the IMU, bhi160b: patch image for a BHI160B model,
+   *  plantArgs: more of the plant's options (its world and start) } */
   constructor(args, options = {}) {
     this.plant = new PlantProcess(required(args, 'plant'), {
-      seed: options.seed ?? args.seed, noise: options.noise ?? args.noise,
+      seed: options.seed ?? args.seed, noise: options.noise ?? args.noise, args: options.plantArgs,
     });
     const fram = typeof options.fram === 'function' ? options.fram(this.plant) : options.fram;
     this.bench = new MbotBench(readFileSync(args.uf2), { fram, imu: options.imu, bhi160b: options.bhi160b });
