@@ -134,7 +134,9 @@ struct Recorder {
   std::optional<lcmtypes::occupancy_grid_t> last_map;
   uint64_t lidar_scans = 0;
   TimestampUs first_lidar_us = 0, last_lidar_us = 0;
-  int8_t exploration_state = -1;
+  int8_t exploration_state = -1;          // the latest EXPLORATION_STATUS
+  int8_t exploration_end_state = -1;      // the first completed or failed one
+  std::string exploration_history;        // the states in order, "exploring > returning home > ..."
   TimestampUs exploration_done_us = 0;
 
   void on(const lcm::ReceiveBuffer& rbuf, const std::string& channel) {
@@ -157,10 +159,16 @@ struct Recorder {
     } else if (channel == botlab::channels::kExplorationStatus) {
       lcmtypes::exploration_status_t m{};
       if (m.decode(rbuf.data, 0, size) > 0) {
+        if (m.state != exploration_state) {
+          exploration_history += (exploration_history.empty() ? "" : " > ") + std::to_string(m.state);
+        }
         exploration_state = m.state;
         const bool done = m.state == lcmtypes::exploration_status_t::STATE_COMPLETED_EXPLORATION ||
                           m.state == lcmtypes::exploration_status_t::STATE_FAILED_EXPLORATION;
-        if (done && exploration_done_us == 0) exploration_done_us = now;
+        if (done && exploration_done_us == 0) {
+          exploration_done_us = now;
+          exploration_end_state = m.state;
+        }
       }
     }
   }
@@ -459,6 +467,14 @@ int run_twin(const TwinCli& c) {
   report["board"] = board_done;
   report["hub"] = hub_done;
   report["truth_samples"] = truth_samples.size();
+  if (!truth_samples.empty()) {
+    const Pose2& last = truth_samples.back().pose;
+    report["final_true_pose"] = {last.x, last.y, last.theta};
+    report["final_distance_to_start_m"] = botlab::distance(last, start);
+  }
+  report["board_slipped_s"] = number_or(board_kv, "slipped_s", -1);
+  report["board_time_synced"] = number_or(board_kv, "time_synced", -1) == 1;
+  report["board_command_timeouts"] = number_or(board_kv, "command_timeouts", -1);
   report["driven_m"] = number_or(board_kv, "path_m", -1);
   report["slam_pose_vs_truth"] = to_json(slam_errors);
   report["odometry_vs_truth"] = to_json(odometry_errors);
@@ -476,7 +492,13 @@ int run_twin(const TwinCli& c) {
                         {"last_exit", p.last_exit}});
   }
   report["programs"] = programs;
-  if (recorder.exploration_state >= 0) report["exploration_state"] = recorder.exploration_state;
+  if (recorder.exploration_state >= 0) {
+    // exploration_status_t's STATE_* numbers: 0 initializing, 1 exploring, 2 returning home,
+    // 3 completed, 4 failed.
+    report["exploration_state"] = recorder.exploration_end_state >= 0 ? recorder.exploration_end_state
+                                                                      : recorder.exploration_state;
+    report["exploration_states"] = recorder.exploration_history;
+  }
   std::string map_text = "no SLAM_MAP received";
   if (recorder.last_map) {
     std::string error;
