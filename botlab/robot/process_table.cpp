@@ -88,6 +88,7 @@ void Supervisor::start(ProgramStatus& p) {
     setpgid(0, 0);
     prctl(PR_SET_PDEATHSIG, SIGTERM);
     if (getppid() != parent) _exit(127);
+    if (p.spec.nice_increment > 0) (void)!nice(p.spec.nice_increment);
     sigset_t none;
     sigemptyset(&none);
     sigprocmask(SIG_SETMASK, &none, nullptr);

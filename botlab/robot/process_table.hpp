@@ -24,6 +24,7 @@ struct ProgramSpec {
   std::string name;
   std::vector<std::string> argv;  // argv[0]: a path, or a name looked up on PATH
   std::string output_path;        // stdout and stderr are appended here ("" : /dev/null)
+  int nice_increment = 0;         // >= 0: the child runs this much nicer than the supervisor
 };
 
 enum class ProgramState { kNotStarted, kRunning, kWaitingToRestart, kFinished, kFailed, kStopped };

@@ -61,7 +61,8 @@ using botlab::Pose2;
 using botlab::StampedPose2;
 using botlab::TimestampUs;
 
-constexpr int kUnavailable = 77;  // the emulator or the firmware image is missing (tests skip)
+constexpr int kUnavailable = 77;
+constexpr int kProgramNiceIncrement = 5;  // the emulator or the firmware image is missing (tests skip)
 
 volatile std::sig_atomic_t g_stop = 0;
 void on_signal(int) { g_stop = 1; }
@@ -195,6 +196,8 @@ class PlantThread {
   bool board_ended() const { return board_ended_; }
   double emulated_s() const { return emulated_s_; }
   double board_wall_s() const { return board_wall_s_; }
+  double slipped_s() const { return slipped_s_; }
+  int speed_lines() const { return speed_lines_; }
 
  private:
   void run() {
@@ -228,10 +231,12 @@ class PlantThread {
         Pose2 p;
         if (in >> t >> plant_us >> p.x >> p.y >> p.theta && truth_.add(t, p)) fresh.push_back({t, p});
       } else if (kind == "speed") {
-        double e = 0, w = 0;
-        if (in >> e >> w) {
+        double e = 0, w = 0, slipped = 0;
+        if (in >> e >> w >> slipped) {
           emulated_s_ = e;
           board_wall_s_ = w;
+          slipped_s_ = slipped;
+          ++speed_lines_;
         }
       } else if (kind == "done") {
         done_line_ = line;
@@ -250,6 +255,8 @@ class PlantThread {
   std::atomic<bool> board_ended_{false};
   std::atomic<double> emulated_s_{0.0};
   std::atomic<double> board_wall_s_{0.0};
+  std::atomic<double> slipped_s_{0.0};
+  std::atomic<int> speed_lines_{0};
   std::string done_line_;
   std::thread thread_;  // last: starts once the rest is ready
 };
@@ -377,6 +384,27 @@ int run_twin(const TwinCli& c) {
                            });
   if (c.quiet) session.set_status_sink([](const std::string&) {});
   PlantThread plant(board, lidar, truth);
+  // The board first runs on its own until it keeps up with the wall clock (node compiles the
+  // emulator as it goes, so its first seconds are slow): a second with no slip, at most 20 s.
+  {
+    const double give_up_s = wall_elapsed_s() + 20.0;
+    int lines_seen = plant.speed_lines();
+    double slipped_seen = plant.slipped_s();
+    int steady_lines = 0;
+    while (steady_lines < 2 && wall_elapsed_s() < give_up_s && !g_stop && board.running()) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      if (plant.speed_lines() == lines_seen) continue;
+      lines_seen = plant.speed_lines();
+      steady_lines = plant.slipped_s() == slipped_seen ? steady_lines + 1 : 0;
+      slipped_seen = plant.slipped_s();
+    }
+    char text[128];
+    std::snprintf(text, sizeof text, "board warmed up: %.1f s emulated, %.2f s slipped", plant.emulated_s(),
+                  plant.slipped_s());
+    say(text);
+  }
+  // The emulated devices do not share a robot's CPU: the robot's programs run nicer than them.
+  session.set_program_nice_increment(kProgramNiceIncrement);
   session.start();
 
   std::string end_reason = "duration reached";

@@ -75,6 +75,15 @@ RobotSession::~RobotSession() {
   if (!stopped_) stop();
 }
 
+void RobotSession::set_program_nice_increment(int increment) {
+  std::vector<ProgramSpec> specs;
+  for (const auto& p : supervisor_->programs()) {
+    specs.push_back(p.spec);
+    specs.back().nice_increment = increment;
+  }
+  supervisor_ = std::make_unique<Supervisor>(std::move(specs), config_.restart, log_);
+}
+
 void RobotSession::start() {
   start_s_ = wall_now_s();
   next_status_s_ = start_s_ + config_.status_period_s;

@@ -36,6 +36,9 @@ class RobotSession {
   RobotSession(const RobotConfig& config, Log log, Listener listener = {});
   ~RobotSession();
 
+  // Every program runs this much nicer than this process (the twin: the emulated devices, which
+  // on a robot do not share the computer's CPU, come first). Before start().
+  void set_program_nice_increment(int increment);
   void start();
   // Handles LCM for up to wait_ms, polls the programs, prints the status line when due
   // (status_line(line) if set, else the log). False once the supervisor has failed.

@@ -255,3 +255,13 @@ TEST(SupervisorOutput, LastOutputLineIsTheLastNonEmptyLine) {
   fs::remove(p);
   EXPECT_EQ(rb::Supervisor::last_output_line(p.string()), "");
 }
+
+TEST_F(SupervisorTest, ChildrenRunWithTheirNiceIncrement) {
+  const fs::path niceness = dir_ / "nice";
+  rb::ProgramSpec spec = shell("nicer", "nice > " + niceness.string());
+  spec.nice_increment = 4;
+  rb::Supervisor s({spec}, policy_, logger());
+  s.start_all();
+  ASSERT_TRUE(poll_until(s, [&] { return s.program("nicer").state == rb::ProgramState::kFinished; }));
+  EXPECT_EQ(std::stoi(read_file(niceness)), nice(0) + 4);
+}

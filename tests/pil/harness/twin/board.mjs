@@ -15,7 +15,7 @@
 //   truth <wall_us> <plant_us> <x> <y> <theta>  the plant's true pose (world frame) every truth
 //                                             period; wall_us is the host clock (Unix epoch) at
 //                                             which the emulation reached that instant
-//   speed <emulated_s> <wall_s>               once a wall second, since the start
+//   speed <emulated_s> <wall_s> <slipped_s>   once a wall second, since the start
 //   done <key=value ...>                      at the end (emulated_s, wall_s, max_lag_ms, slipped_s,
 //                                             velocity_frames, command_timeouts, time_synced, path_m)
 // Stops when its standard input ends (or on SIGTERM). The board's FRAM holds the calibration of
@@ -86,7 +86,7 @@ while (!stopping) {
   coupling.truthLog.length = 0;
   const nowMs = performance.now();
   if (nowMs >= nextSpeedMs) {
-    out.push(`speed ${rig.timeS.toFixed(3)} ${((nowMs - wallStartMs) / 1000).toFixed(3)}\n`);
+    out.push(`speed ${rig.timeS.toFixed(3)} ${((nowMs - wallStartMs) / 1000).toFixed(3)} ${(slippedMs / 1000).toFixed(3)}\n`);
     nextSpeedMs += 1000;
   }
   if (out.length > 0) {
