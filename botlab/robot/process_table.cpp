@@ -63,9 +63,10 @@ Supervisor::~Supervisor() {
   }
 }
 
-void Supervisor::start_all() {
+void Supervisor::start_all(const std::vector<std::string>& hold) {
   for (auto& p : programs_) {
     if (failed()) return;
+    if (std::find(hold.begin(), hold.end(), p.spec.name) != hold.end()) continue;
     if (p.state == ProgramState::kNotStarted) start(p);
   }
 }

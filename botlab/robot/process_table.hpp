@@ -52,7 +52,9 @@ class Supervisor {
   Supervisor(const Supervisor&) = delete;
   Supervisor& operator=(const Supervisor&) = delete;
 
-  void start_all();
+  // Starts every program not started yet, in order, except those `hold` names (started by a
+  // later call without them).
+  void start_all(const std::vector<std::string>& hold = {});
   // Reaps ended children, decides on each (restart, finished, fatal), starts due restarts.
   // After a fatal decision failed() is true and nothing more is started.
   void poll();

@@ -405,7 +405,10 @@ int run_twin(const TwinCli& c) {
   }
   // The emulated devices do not share a robot's CPU: the robot's programs run nicer than them.
   session.set_program_nice_increment(kProgramNiceIncrement);
-  session.start();
+  // What moves the robot (exploration; the square below) waits until the others run and the
+  // board keeps up again: a stall while the robot spins would jump the board's clock at the next
+  // time sync (sim/twin/README.md, "Time").
+  session.start({"exploration"});
 
   std::string end_reason = "duration reached";
   bool ok = true;
@@ -413,6 +416,11 @@ int run_twin(const TwinCli& c) {
   int square_status = -1;
   const std::string drive_square = rb::resolve_program("drive_square", rb::self_directory());
   TimestampUs first_slam_pose_us = 0;
+  bool moving = false;
+  double motion_start_s = -1.0;
+  int steady_lines_seen = plant.speed_lines();
+  int steady_lines = 0;
+  double steady_slipped = plant.slipped_s();
   while (true) {
     if (g_stop) {
       end_reason = "interrupted";
@@ -438,9 +446,26 @@ int run_twin(const TwinCli& c) {
       break;
     }
     if (first_slam_pose_us == 0 && !recorder.slam_poses.empty()) first_slam_pose_us = wall_us();
-    // The square, once SLAM has been running for a second.
-    if (c.square_side_m > 0 && square_pid < 0 && square_status < 0 && first_slam_pose_us > 0 &&
-        wall_us() - first_slam_pose_us > 1'000'000) {
+    // Motion once SLAM has published for 2 s and the board has not slipped for 2 s (or 20 s on).
+    if (!moving) {
+      if (plant.speed_lines() != steady_lines_seen) {
+        steady_lines_seen = plant.speed_lines();
+        steady_lines = plant.slipped_s() == steady_slipped ? steady_lines + 1 : 0;
+        steady_slipped = plant.slipped_s();
+      }
+      const bool slam_running = first_slam_pose_us > 0 && wall_us() - first_slam_pose_us > 2'000'000;
+      if ((slam_running && steady_lines >= 2) || session.elapsed_s() > 20.0) {
+        moving = true;
+        motion_start_s = session.elapsed_s();
+        char text[128];
+        std::snprintf(text, sizeof text, "motion from %.1f s (board slipped %.2f s so far)", motion_start_s,
+                      plant.slipped_s());
+        say(text);
+        session.start_held();
+      }
+    }
+    // The square.
+    if (c.square_side_m > 0 && moving && square_pid < 0 && square_status < 0) {
       square_pid = spawn_logged({drive_square, "--lcm-url", lcm_url, "--side", std::to_string(c.square_side_m), "--loops",
                                  std::to_string(c.square_loops), "--start", std::to_string(start.x) + "," +
                                  std::to_string(start.y) + "," + std::to_string(start.theta)},
@@ -501,6 +526,7 @@ int run_twin(const TwinCli& c) {
     report["final_distance_to_start_m"] = botlab::distance(last, start);
   }
   report["board_slipped_s"] = number_or(board_kv, "slipped_s", -1);
+  report["motion_start_s"] = motion_start_s;
   report["board_time_synced"] = number_or(board_kv, "time_synced", -1) == 1;
   report["board_command_timeouts"] = number_or(board_kv, "command_timeouts", -1);
   report["driven_m"] = number_or(board_kv, "path_m", -1);

@@ -84,7 +84,9 @@ void RobotSession::set_program_nice_increment(int increment) {
   supervisor_ = std::make_unique<Supervisor>(std::move(specs), config_.restart, log_);
 }
 
-void RobotSession::start() {
+void RobotSession::start_held() { supervisor_->start_all(); }
+
+void RobotSession::start(const std::vector<std::string>& hold) {
   start_s_ = wall_now_s();
   next_status_s_ = start_s_ + config_.status_period_s;
   for (const auto& p : supervisor_->programs()) {
@@ -92,7 +94,7 @@ void RobotSession::start() {
     for (const auto& word : p.spec.argv) command += (command.empty() ? "" : " ") + word;
     log_(p.spec.name + ": " + command + (p.spec.output_path.empty() ? "" : " > " + p.spec.output_path));
   }
-  supervisor_->start_all();
+  supervisor_->start_all(hold);
 }
 
 double RobotSession::elapsed_s() const { return wall_now_s() - start_s_; }

@@ -39,7 +39,9 @@ class RobotSession {
   // Every program runs this much nicer than this process (the twin: the emulated devices, which
   // on a robot do not share the computer's CPU, come first). Before start().
   void set_program_nice_increment(int increment);
-  void start();
+  // Starts the programs, except those named in `hold` (start_held() starts them).
+  void start(const std::vector<std::string>& hold = {});
+  void start_held();
   // Handles LCM for up to wait_ms, polls the programs, prints the status line when due
   // (status_line(line) if set, else the log). False once the supervisor has failed.
   bool step(int wait_ms);
