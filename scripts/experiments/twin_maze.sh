@@ -59,7 +59,8 @@ print(f"seed {sys.argv[2]} exit {sys.argv[3]}: {r['end_reason']}, exploration "
       f"SLAM_POSE rms {1000 * r['slam_pose_vs_truth']['rms_position_m']:.1f} mm / "
       f"{r['slam_pose_vs_truth']['rms_heading_rad']:.3f} rad (max {1000 * r['slam_pose_vs_truth']['max_position_m']:.0f} mm), "
       f"ODOMETRY rms {1000 * r['odometry_vs_truth']['rms_position_m']:.0f} mm, "
-      f"real-time factor {r['real_time_factor']:.2f} (slipped {r['board_slipped_s']:.1f} s), "
+      f"real-time factor {r['real_time_factor']:.2f} (slipped {r['board_slipped_s']:.1f} s, "
+      f"{r['board_slipped_while_moving_s']:.1f} s while moving{'' if r['timing_ok'] else ': timing degraded'}), "
       f"lidar {r['lidar']['scan_rate_hz']:.2f} Hz, SLAM lag p50 {r['slam_lag_ms']['p50']:.0f} ms")
 PY
   tail -n 1 "$summary"

@@ -179,8 +179,9 @@ struct Recorder {
 // (and a queue for TRUE_POSE), and the lidar emulator stepped on its wall-clock timing.
 class PlantThread {
  public:
-  PlantThread(tw::HelperProcess& board, emu::EmulatorRunner& lidar, tw::TruthTrack& truth)
-      : board_(board), lidar_(lidar), truth_(truth), thread_([this] { run(); }) {}
+  // speed_path: the board's speed lines are kept there (emulated s, wall s, slipped s).
+  PlantThread(tw::HelperProcess& board, emu::EmulatorRunner& lidar, tw::TruthTrack& truth, const std::string& speed_path)
+      : board_(board), lidar_(lidar), truth_(truth), speed_log_(speed_path), thread_([this] { run(); }) {}
   ~PlantThread() { join(); }
 
   void join() {
@@ -232,6 +233,7 @@ class PlantThread {
         if (in >> t >> plant_us >> p.x >> p.y >> p.theta && truth_.add(t, p)) fresh.push_back({t, p});
       } else if (kind == "speed") {
         double e = 0, w = 0, slipped = 0;
+        speed_log_ << line.substr(6) << "\n" << std::flush;
         if (in >> e >> w >> slipped) {
           emulated_s_ = e;
           board_wall_s_ = w;
@@ -258,6 +260,7 @@ class PlantThread {
   std::atomic<double> slipped_s_{0.0};
   std::atomic<int> speed_lines_{0};
   std::string done_line_;
+  std::ofstream speed_log_;
   std::thread thread_;  // last: starts once the rest is ready
 };
 
@@ -383,7 +386,7 @@ int run_twin(const TwinCli& c) {
                              recorder.on(rbuf, channel);
                            });
   if (c.quiet) session.set_status_sink([](const std::string&) {});
-  PlantThread plant(board, lidar, truth);
+  PlantThread plant(board, lidar, truth, (out / "board_speed.txt").string());
   // The board first runs on its own until it keeps up with the wall clock (node compiles the
   // emulator as it goes, so its first seconds are slow): a second with no slip, at most 20 s.
   {
@@ -418,6 +421,7 @@ int run_twin(const TwinCli& c) {
   TimestampUs first_slam_pose_us = 0;
   bool moving = false;
   double motion_start_s = -1.0;
+  double slipped_at_motion_s = 0.0;
   int steady_lines_seen = plant.speed_lines();
   int steady_lines = 0;
   double steady_slipped = plant.slipped_s();
@@ -457,6 +461,7 @@ int run_twin(const TwinCli& c) {
       if ((slam_running && steady_lines >= 2) || session.elapsed_s() > 20.0) {
         moving = true;
         motion_start_s = session.elapsed_s();
+        slipped_at_motion_s = plant.slipped_s();
         char text[128];
         std::snprintf(text, sizeof text, "motion from %.1f s (board slipped %.2f s so far)", motion_start_s,
                       plant.slipped_s());
@@ -527,6 +532,13 @@ int run_twin(const TwinCli& c) {
   }
   report["board_slipped_s"] = number_or(board_kv, "slipped_s", -1);
   report["motion_start_s"] = motion_start_s;
+  // A stall of the emulation while the robot moves jumps the board's clock at the next time sync
+  // (gyro rates integrated over the jump, odometry out of step with the lidar): runs that slipped
+  // more than 0.5 s after motion began measure the machine's load more than the robot.
+  const double slipped_moving_s =
+      motion_start_s >= 0 ? number_or(board_kv, "slipped_s", plant.slipped_s()) - slipped_at_motion_s : 0.0;
+  report["board_slipped_while_moving_s"] = slipped_moving_s;
+  report["timing_ok"] = slipped_moving_s <= 0.5;
   report["board_time_synced"] = number_or(board_kv, "time_synced", -1) == 1;
   report["board_command_timeouts"] = number_or(board_kv, "command_timeouts", -1);
   report["driven_m"] = number_or(board_kv, "path_m", -1);

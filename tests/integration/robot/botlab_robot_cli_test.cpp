@@ -98,9 +98,18 @@ TEST_F(BotlabRobotCli, StartsRestartsAndStopsInReverseOrderAfterZeroingTheMotors
   ASSERT_TRUE(WIFEXITED(status)) << printed;
   EXPECT_EQ(WEXITSTATUS(status), 0) << printed;
 
+  // Started in order (the supervisor's lines; the programs' own start lines race each other),
+  // slam twice, and stopped one after the other in reverse order.
+  size_t at = 0;
+  for (const std::string name : {"bridge", "lidar", "slam", "motion_controller"}) {
+    const size_t next = printed.find(name + ": started (pid", at);
+    ASSERT_NE(next, std::string::npos) << name << " not started after the one before it: " << printed;
+    at = next;
+  }
   const std::string record = read_file(dir_ / "record");
-  EXPECT_EQ(record,
-            "start bridge\nstart lidar\nstart slam\nstart motion_controller\nstart slam\n"
+  EXPECT_EQ(count_lines_starting(record, "start slam"), 2) << record;
+  EXPECT_EQ(count_lines_starting(record, "start"), 5) << record;
+  EXPECT_EQ(record.substr(record.find("stop")),
             "stop motion_controller\nstop slam\nstop lidar\nstop bridge\n")
       << printed;
   EXPECT_NE(printed.find("slam: exit 1; restart 1 of 5 in 0.1 s (last output: \"slam: lost its device\")"),
