@@ -2,7 +2,7 @@
 // (data/robot/robot.toml: mbot_bridge, rplidar_driver, slam, motion_controller), over the
 // emulated board's USB data port and the emulated RPLidar's serial line, and maps it.
 // Bounds are what the twin achieves with margin (measured with the emulation keeping up: map
-// agreement 96.8-97.0%, SLAM_POSE rms 10-19 mm / 0.012-0.018 rad, max <= 54 mm, odometry rms
+// agreement 96.8-97.0%, SLAM_POSE rms 10-28 mm / 0.012-0.018 rad, max <= 54 mm, odometry rms
 // 82-86 mm, lidar 10.0 Hz; sim/twin/README.md).
 #include <gtest/gtest.h>
 
