@@ -31,6 +31,9 @@ void SlamOptions::check() const {
   if (!(map_period_s >= 0.0) || !(max_wait_s >= 0.0)) {
     throw std::invalid_argument("slam: map_period_s and max_wait_s must be >= 0");
   }
+  if (!(map_bytes_per_s >= 0.0) || !std::isfinite(map_bytes_per_s)) {
+    throw std::invalid_argument("slam: map_bytes_per_s must be >= 0 (0: no budget)");
+  }
   if (filter.augmented.enabled && mode != SlamMode::kLocalizationOnly) {
     throw std::invalid_argument("slam: augmented MCL needs a fixed map (localization only)");
   }
@@ -54,6 +57,9 @@ void SlamOptions::check() const {
 
 void ScanMatchingOptions::check() const {
   matcher.check();
+  if (mapped_territory_radius_cells < -1 || mapped_territory_radius_cells > 100) {
+    throw std::invalid_argument("slam: matching mapped_territory_radius_cells must be in [-1, 100]");
+  }
   if (!(window_sigmas > 0.0) || !std::isfinite(window_sigmas)) {
     throw std::invalid_argument("slam: matching window_sigmas must be positive");
   }
@@ -356,7 +362,11 @@ ScanOutcome SlamCore::process(LidarScan& scan) {
       filter_.predict(motion, action_model_);
     }
     const bool has_field = options_.mode != SlamMode::kActionOnly && counters_.field_rebuilds > 0;
-    const std::vector<Point2> endpoints = has_field ? sensor_model_.select_endpoints(robot_rays) : std::vector<Point2>{};
+    std::vector<Point2> endpoints = has_field ? sensor_model_.select_endpoints(robot_rays) : std::vector<Point2>{};
+    if (sparse_scans_ && options_.mode == SlamMode::kFullSlam && options_.matching.mapped_territory_radius_cells >= 0) {
+      endpoints = endpoints_on_observed_cells(map_, endpoints, filter_.estimate(), options_.matching.mapped_territory_radius_cells,
+                                      options_.matching.matcher.min_endpoints);
+    }
     ScanOutcome proposal_outcome;
     const std::optional<ScanMatchedProposal> proposal = propose(endpoints, motion, proposal_outcome);
     match = proposal_outcome.match;
@@ -406,6 +416,7 @@ ScanOutcome SlamCore::process(LidarScan& scan) {
     const std::optional<Eigen::Matrix3d> covariance =
         match && match->usable ? std::optional<Eigen::Matrix3d>(match->covariance) : std::nullopt;
     const LoopClosingBackend::Result r = backend_->add_scan(estimate, robot_rays, backend_endpoints, covariance);
+    backend_scan_utimes_.push_back(scan.utime);
     if (r.correction) {
       // The frame moved: the particles follow it, the map is redrawn from the optimised graph
       // (this scan included).
@@ -443,13 +454,25 @@ ScanOutcome SlamCore::process(LidarScan& scan) {
   outcome.confidence = confidence;
   outcome.match = match;
   outcome.loop_closed = loop_closed;
-  if (has_map() && (!last_map_utime_ || scan.utime - *last_map_utime_ >= seconds_to_us(options_.map_period_s))) {
+  const double map_interval = map_interval_s(options_.map_period_s, options_.map_bytes_per_s, map_.num_cells());
+  if (has_map() && (!last_map_utime_ || scan.utime - *last_map_utime_ >= seconds_to_us(map_interval))) {
     outcome.map_due = true;
     last_map_utime_ = scan.utime;
   }
   outcome.update_time_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
   return outcome;
+}
+
+std::vector<StampedPose2> SlamCore::optimized_trajectory() const {
+  std::vector<StampedPose2> trajectory;
+  if (!backend_) return trajectory;
+  const std::vector<Pose2> poses = backend_->scan_poses();
+  trajectory.reserve(poses.size());
+  for (std::size_t i = 0; i < poses.size() && i < backend_scan_utimes_.size(); ++i) {
+    trajectory.push_back({backend_scan_utimes_[i], poses[i]});
+  }
+  return trajectory;
 }
 
 }  // namespace botlab::slam

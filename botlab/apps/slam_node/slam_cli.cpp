@@ -39,21 +39,33 @@ void add_slam_options(CLI::App& app, SlamProgramOptions& o) {
 
   app.add_option("--out", o.offline.out_log, "Output log: the input events plus SLAM_POSE, SLAM_MAP, SLAM_PARTICLES")->group("Output");
   app.add_option("--map-out", o.offline.map_out, "Write the final map as a .map file")->group("Output");
+  app.add_option("--trajectory-out", o.offline.trajectory_out,
+                 "Write the final trajectory as CSV utime,x_m,y_m,theta_rad (optimised when loops were closed)")
+      ->group("Output");
   app.add_option("--png", o.offline.png, "Write the final map with the trajectories (truth green, slam red)")->group("Output");
   app.add_option("--report", o.offline.report, "Write a JSON report (counts, update times, accuracy)")->group("Output");
   app.add_option("--compare-map", o.offline.compare_map,
                  "Report the final map's agreement with this .map, as is and after the best rigid alignment")
       ->check(CLI::ExistingFile)->group("Output");
+  app.add_flag("--no-truth-map{false}", o.offline.truth_map_agreement,
+               "Skip the report's agreement of the final map with the map drawn from the truth poses")
+      ->group("Output");
   app.add_option("--truth-channel", o.offline.truth_channel, "Ground-truth pose channel for the report")->capture_default_str()->group("Output");
   app.add_option("--truth-align", o.truth_align, "Truth frame: none, first-pose (truth in its own frame, e.g. OptiTrack), or best-fit")
       ->check(CLI::IsMember({"none", "first-pose", "best-fit"}))->capture_default_str()->group("Output");
   app.add_option("--map-period", s.map_period_s, "Publish SLAM_MAP at most this often [s]")->capture_default_str()->group("Output");
+  app.add_option("--map-bytes-per-s", s.map_bytes_per_s,
+                 "SLAM_MAP budget [bytes per second of log time, one byte per cell]: a map of N cells is published "
+                 "at most every max(map-period, N / this) s; 0: no budget")
+      ->check(CLI::NonNegativeNumber)->capture_default_str()->group("Output");
   app.add_flag("--no-particles", o.no_particles, "Do not publish SLAM_PARTICLES")->group("Output");
   app.add_flag("--quiet", o.quiet, "No progress line")->group("Output");
 
   app.add_option("--seed", s.seed, "Random seed (same seed, same output)")->capture_default_str()->group("Filter");
   app.add_option("--num-particles", s.filter.num_particles, "Particles")
       ->check(CLI::Range(1, slam::kMaxParticles))->capture_default_str()->group("Filter");
+  app.add_option("--threads", s.filter.num_threads, "Threads weighing the particles (0 = all cores; results do not depend on it)")
+      ->check(CLI::Range(0, slam::ParticleFilterOptions::kMaxThreads))->capture_default_str()->group("Filter");
   app.add_option("--resample-ess-fraction", s.filter.resample_ess_fraction, "Resample when ESS < this x N")
       ->check(CLI::Range(0.0, 1.0))->capture_default_str()->group("Filter");
   app.add_option("--estimate-top-fraction", s.filter.estimate_top_fraction, "Estimate from this fraction of the heaviest particles")
@@ -161,10 +173,18 @@ void add_slam_options(CLI::App& app, SlamProgramOptions& o) {
   app.add_option("--match-window-sigmas", s.matching.window_sigmas, "Search window in prior standard deviations")->capture_default_str()->group("Scan matching");
   app.add_option("--match-correlation-inflation", s.matching.matcher.correlation_inflation, "Match covariance x this (correlated rays)")->capture_default_str()->group("Scan matching");
   app.add_option("--match-min-inliers", s.matching.matcher.min_inlier_fraction, "A usable match needs this fraction of endpoints near walls")->capture_default_str()->group("Scan matching");
+  app.add_option("--match-mapped-territory", s.matching.mapped_territory_radius_cells,
+                 "Match only endpoints within this many cells of observed map cells (-1: all)")
+      ->capture_default_str()->group("Scan matching");
   app.add_option("--loop-closure", s.loop.enabled, "Full SLAM: close loops in a pose graph (true/false)")->capture_default_str()->group("Scan matching");
   app.add_option("--loop-min-path", s.loop.min_loop_path_m, "A loop spans at least this much path [m]")->capture_default_str()->group("Scan matching");
   app.add_option("--loop-search-radius", s.loop.search_radius_m, "Loop candidates within this distance [m]")->capture_default_str()->group("Scan matching");
   app.add_option("--loop-window", s.loop.window_xy_m, "Loop search window half-width [m]")->capture_default_str()->group("Scan matching");
+  app.add_option("--loop-max-rms", s.loop.max_rms_distance_m, "A closure's endpoints fit its local map within this RMS [m]")
+      ->capture_default_str()->group("Scan matching");
+  app.add_option("--loop-observed-radius", s.loop.observed_radius_cells,
+                 "Closures match endpoints within this many cells of the local map's observed cells (-1: all)")
+      ->capture_default_str()->group("Scan matching");
   app.add_option("--map-growth", s.growth.enabled, "Grow the map when scans leave it (true/false)")->capture_default_str()->group("Mapping");
   app.add_option("--map-growth-margin", s.growth.margin_m, "Room added beyond a scan that left the map [m]")->capture_default_str()->group("Mapping");
   app.add_option("--first-ray-first", s.ray_timing.first_ray_first, "Spread timing: the first array element was measured first (true/false)")

@@ -5,7 +5,9 @@
 #include <fstream>
 #include <cmath>
 #include <iostream>
+#include <map>
 #include <memory>
+#include <unordered_map>
 
 #include <opencv2/imgproc.hpp>
 
@@ -15,7 +17,12 @@
 #include "botlab/common/map_file.hpp"
 #include "botlab/common/statistics.hpp"
 #include "botlab/evaluation/map_agreement.hpp"
+#include "botlab/evaluation/trajectory_metrics.hpp"
+#include "botlab/evaluation/truth_map.hpp"
+#include "botlab/messages/message_types.hpp"
+#include "botlab/nodes/lidar_conversion.hpp"
 #include "botlab/nodes/log_runner.hpp"
+#include "lcmtypes/lidar_t.hpp"
 
 namespace botlab {
 
@@ -27,6 +34,9 @@ using evaluation::TruthReference;
 namespace {
 
 constexpr char kRetimedTruthName[] = "TRUTH_RETIMED";
+// The back end's final, optimised trajectory (full SLAM): each scan at its pose in the graph
+// after the last loop closure, written with the timestamp its online pose was written with.
+constexpr char kOptimizedName[] = "slam_optimized";
 
 // A percentile of the update times (botlab/common/statistics.hpp); null without processed scans.
 nlohmann::json update_time_percentile(const std::vector<double>& times_ms, double fraction) {
@@ -82,6 +92,20 @@ void write_picture(const OfflineOptions& options, const OccupancyGrid& grid, con
 // Our estimates from the `scan`-th (1-based) on against the truth, on every clock, with the
 // truth as logged (an alignment fitted to these estimates would hide a wrong convergence), and
 // the error of that first estimate.
+// The final trajectory as CSV: optimised poses where the back end holds them, else online ones.
+void write_trajectory(const std::string& path, const slam::SlamCore& core, const std::vector<LoggedPose>& online) {
+  std::vector<StampedPose2> poses = core.optimized_trajectory();
+  if (poses.empty()) {
+    for (const LoggedPose& p : online) poses.push_back({p.utime, p.pose});
+  }
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error(path + ": cannot open for writing the trajectory");
+  out << "utime,x_m,y_m,theta_rad\n";
+  out.precision(9);
+  for (const StampedPose2& p : poses) out << p.utime << ',' << p.pose.x << ',' << p.pose.y << ',' << p.pose.theta << '\n';
+  if (!out.flush()) throw std::runtime_error(path + ": write failed");
+}
+
 nlohmann::json accuracy_after(const std::vector<LoggedPose>& poses, uint64_t scan, const TruthReference& reference,
                               evaluation::TrajectoryAlignment alignment) {
   const std::vector<LoggedPose> after(poses.begin() + static_cast<std::ptrdiff_t>(std::min<uint64_t>(scan - 1, poses.size())),
@@ -101,6 +125,71 @@ nlohmann::json accuracy_after(const std::vector<LoggedPose>& poses, uint64_t sca
     }
   }
   return a;
+}
+
+nlohmann::json agreement_json(const evaluation::MapAgreement& m) {
+  return {{"agreement", m.agreement()},
+          {"occupied_agreement", m.occupied_agreement()},
+          {"known_in_both", m.known_in_both},
+          {"occupied_in_both", m.occupied_in_both},
+          {"free_in_both", m.free_in_both},
+          {"occupied_in_slam_free_in_truth", m.a_occupied_b_free},
+          {"free_in_slam_occupied_in_truth", m.a_free_b_occupied},
+          {"known_only_in_slam", m.known_only_in_a},
+          {"known_only_in_truth", m.known_only_in_b}};
+}
+
+// The final map against the map drawn from the truth (evaluation/truth_map.hpp): the truth at
+// each processed scan's time on the lidar-offset clock (the scan's utime + the LIDAR clock
+// offset), registered by the absolute trajectory error's best fit of the final trajectory (the
+// back end's optimised poses when it holds them, which the map was redrawn from; else the
+// online estimates); the log's LIDAR read a second time, so no scan is kept during the run.
+nlohmann::json truth_map_agreement(const OfflineOptions& options, const SlamNodeOptions& node_options,
+                                   const slam::SlamCore& core, const std::vector<LoggedPose>& poses,
+                                   const std::vector<LoggedPose>& optimized, const TruthReference& reference) {
+  const auto started = std::chrono::steady_clock::now();
+  nlohmann::json j = {{"truth", options.truth_channel}, {"clock", clock_name(PoseClock::kLidarOffset)},
+                      {"registration", std::string("best-fit of ") + (optimized.empty() ? "slam" : kOptimizedName)}};
+  if (!has_clock(reference, PoseClock::kLidarOffset)) {
+    j["not_computed"] = "the log has no LIDAR clock offset to put the scans on the truth's clock";
+    return j;
+  }
+  CompareSettings settings;
+  settings.clock = PoseClock::kLidarOffset;
+  const evaluation::TrajectoryErrors errors = pose_errors(poses, reference, settings);
+  const evaluation::AbsoluteTrajectoryError ate = evaluation::absolute_trajectory_error(
+      optimized.empty() ? errors.residuals : pose_errors(optimized, reference, settings).residuals);
+  if (!ate.enough_poses()) {
+    j["not_computed"] = std::to_string(ate.poses) + " scans with a truth pose; the registration needs at least " +
+                        std::to_string(evaluation::AbsoluteTrajectoryError::kMinPoses);
+    return j;
+  }
+  std::unordered_map<TimestampUs, Pose2> truth_at_scan;  // by the scan's utime (robot clock)
+  for (const evaluation::PoseResidual& p : errors.residuals) truth_at_scan.emplace(p.utime - *reference.lidar_offset_us, p.truth);
+  evaluation::TruthMapOptions o;
+  o.scan = core.options().scan;
+  o.scan.max_range_m = core.max_range_m();
+  o.mapper = core.options().mapper;
+  o.lidar_pose = core.options().lidar_pose;
+  evaluation::TruthMap truth_map(core.map(), ate.truth_to_estimate, o);
+  LogReader reader(options.log_path);
+  while (const std::optional<LogEvent> event = reader.next()) {
+    if (event->channel != node_options.channels.lidar) continue;
+    const auto msg = decode_message<lcmtypes::lidar_t>(event->data);
+    if (!msg) continue;
+    const auto truth = truth_at_scan.find(msg->utime);
+    if (truth == truth_at_scan.end()) continue;
+    const std::optional<slam::LidarScan> scan = scan_from_message(*msg, node_options.lidar_convention);
+    if (!scan || slam::check_scan(*scan)) continue;
+    truth_map.add_scan(*scan, truth->second);
+    truth_at_scan.erase(truth);  // each scan once, as the core takes the first of a repeated utime
+  }
+  j.update(agreement_json(evaluation::agreement_with_truth_map(core.map(), truth_map)));
+  const Pose2& t = ate.truth_to_estimate;
+  j["scans_drawn"] = truth_map.scans();
+  j["truth_to_estimate"] = {t.x, t.y, t.theta};
+  j["time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return j;
 }
 
 }  // namespace
@@ -146,11 +235,19 @@ OfflineResult run_offline(const OfflineOptions& options, const SlamNodeOptions& 
   if (slam_options.mode == slam::SlamMode::kLocalizationOnly) confidence.emplace(slam_options.confidence);
 
   OfflineResult result;
+  struct Published {
+    uint64_t messages = 0;
+    uint64_t bytes = 0;
+  };
+  std::map<std::string, Published> published;  // by channel
   int progress_step = 0;
   LogRunHooks hooks;
   hooks.outputs = [&](TimestampUs timestamp_us, const std::vector<NodeMessage>& messages) {
     for (const NodeMessage& m : messages) {
       if (writer) writer->write(timestamp_us, m.channel, m.data);
+      Published& p = published[m.channel];
+      ++p.messages;
+      p.bytes += m.data.size();
     }
     for (const slam::ScanOutcome& o : node.last_outcomes()) {
       result.poses.push_back({timestamp_us, o.utime, o.pose});
@@ -190,6 +287,7 @@ OfflineResult run_offline(const OfflineOptions& options, const SlamNodeOptions& 
 
   const slam::SlamCore& core = node.core();
   if (!options.map_out.empty() && core.has_map()) write_map_file(core.map(), options.map_out);
+  if (!options.trajectory_out.empty()) write_trajectory(options.trajectory_out, core, result.poses);
   const auto truth = inventory.channels.find(options.truth_channel);
   const std::vector<LoggedPose>* truth_poses = truth != inventory.channels.end() ? &truth->second : nullptr;
   if (!options.png.empty()) {
@@ -243,6 +341,14 @@ OfflineResult run_offline(const OfflineOptions& options, const SlamNodeOptions& 
   }
   r["map_growth"] = {{"growths", c.map_growths}, {"scans_beyond_map", c.scans_beyond_map},
                      {"final_cells", {core.map().width(), core.map().height()}}};
+  r["published"] = nlohmann::json::object();  // what the node published (the output log's additions)
+  for (const auto& [channel, p] : published) r["published"][channel] = {{"messages", p.messages}, {"bytes", p.bytes}};
+  if (core.has_map()) {
+    r["map_schedule"] = {{"map_period_s", slam_options.map_period_s},
+                         {"map_bytes_per_s", slam_options.map_bytes_per_s},
+                         {"final_map_interval_s", slam::map_interval_s(slam_options.map_period_s, slam_options.map_bytes_per_s,
+                                                                      core.map().num_cells())}};
+  }
   {
     const auto steady = core.steady_scan_period_us();
     r["ray_timing"] = {{"mode", slam::ray_timing_mode_name(slam_options.ray_timing.mode)},
@@ -277,6 +383,15 @@ OfflineResult run_offline(const OfflineOptions& options, const SlamNodeOptions& 
         evaluation::prepare_truth(*truth_poses, odometry != inventory.channels.end() ? &odometry->second : nullptr,
                       inventory.lidar_offset_us);
     r["truth_reference"] = to_json(reference);
+    std::vector<LoggedPose> optimized;
+    {
+      std::unordered_map<TimestampUs, TimestampUs> log_us_of;  // scan utime -> log timestamp
+      for (const LoggedPose& p : result.poses) log_us_of.emplace(p.utime, p.log_us);
+      for (const StampedPose2& p : core.optimized_trajectory()) {
+        const auto it = log_us_of.find(p.utime);
+        if (it != log_us_of.end()) optimized.push_back({it->second, p.utime, p.pose});
+      }
+    }
     auto accuracy = [&](bool at_rotation_centre, evaluation::TrajectoryAlignment alignment) {
       CompareSettings settings;
       settings.alignment = alignment;
@@ -290,6 +405,7 @@ OfflineResult run_offline(const OfflineOptions& options, const SlamNodeOptions& 
         settings.clock = clock;
         nlohmann::json& on_clock = a[clock_name(clock)];
         on_clock["slam"] = to_json(pose_errors(result.poses, reference, settings));
+        if (!optimized.empty()) on_clock[kOptimizedName] = to_json(pose_errors(optimized, reference, settings));
         if (!perfect.empty()) on_clock[kRetimedTruthName] = to_json(pose_errors(perfect, reference, settings));
         if (odometry != inventory.channels.end()) on_clock[ch.odometry] = to_json(pose_errors(odometry->second, reference, settings));
         if (inventory.channels.count(ch.pose_out)) {
@@ -299,6 +415,9 @@ OfflineResult run_offline(const OfflineOptions& options, const SlamNodeOptions& 
       return a;
     };
     r["accuracy"] = accuracy(false, options.truth_alignment);
+    if (options.truth_map_agreement && core.has_map()) {
+      r["accuracy"]["map_agreement_with_truth_map"] = truth_map_agreement(options, node_opts, core, result.poses, optimized, reference);
+    }
     if (confidence) {
       if (const std::optional<ConfidenceEvent> first = confidence->first_confident()) {
         r["localization_confidence"]["accuracy_after_confident"] =

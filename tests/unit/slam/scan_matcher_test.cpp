@@ -354,6 +354,16 @@ TEST(AutoRayTiming, NeverSpreadsOverAGapOfSeconds) {
   for (std::size_t i = 0; i < half.angles_rad.size(); ++i) half.angles_rad[i] = static_cast<float>(kPi * i / 179.0);
   EXPECT_EQ(apply_auto_ray_timing(half, options, 200'000, 200'000), RayTimingChoice::kLoggedPartialTurn);
   EXPECT_EQ(half.ray_times_us, scan.ray_times_us);
+  // ... also with its angles wrapped into [0, 2 pi), clockwise from 90 degrees through 0 to 270
+  // (the freiburg-079 import: their min and max span a whole turn).
+  LidarScan wrapped = scan;
+  for (std::size_t i = 0; i < wrapped.angles_rad.size(); ++i) {
+    wrapped.angles_rad[i] = static_cast<float>(std::fmod(kPi / 2.0 - kPi * i / 179.0 + 2.0 * kPi, 2.0 * kPi));
+  }
+  EXPECT_NEAR(swept_angle_rad(wrapped), kPi, 1e-4);
+  EXPECT_EQ(apply_auto_ray_timing(wrapped, options, 200'000, 200'000), RayTimingChoice::kLoggedPartialTurn);
+  EXPECT_EQ(wrapped.ray_times_us, scan.ray_times_us);
+  EXPECT_NEAR(swept_angle_rad(scan), 2.0 * kPi * 179.0 / 180.0, 1e-4);  // a full turn stays one
 }
 
 TEST(ScanMatchedProposal, IsTheProductOfPriorAndMatch) {
@@ -496,8 +506,33 @@ double sparse_loop_rms(bool matching) {
 TEST(SlamCoreScanMatching, FollowsSparseScansThatTheOdometryProposalLoses) {
   const double with = sparse_loop_rms(true);
   const double without = sparse_loop_rms(false);
-  EXPECT_LT(with, 0.03);
+  // Measured 0.031 m with matching on observed territory only (the default), 0.029 m without that
+  // rule, 0.28 m without matching.
+  EXPECT_LT(with, 0.035);
   EXPECT_GT(without, 3.0 * with);
+}
+
+TEST(EndpointsOnObservedCells, KeepsThoseNearObservedCellsAndAllWhenTooFewRemain) {
+  // A 4 m x 4 m map at 0.05 m, observed (free) only where x < 2 m.
+  OccupancyGrid map(80, 80, 0.05, {0.0, 0.0});
+  for (int y = 0; y < 80; ++y) {
+    for (int x = 0; x < 40; ++x) map.set_log_odds({x, y}, CellOdds{-3});
+  }
+  std::vector<Point2> endpoints;
+  for (int k = 0; k < 30; ++k) endpoints.push_back({0.1 * k + 0.025, 0.0});  // 0.025 .. 2.925 m ahead
+  const Pose2 pose{0.0, 1.0, 0.0};
+  const std::vector<Point2> kept = endpoints_on_observed_cells(map, endpoints, pose, 0, 5);
+  ASSERT_EQ(kept.size(), 20u);  // x < 2.0 m
+  for (const Point2& p : kept) EXPECT_LT(p.x, 2.0);
+  // One cell of slack takes in the endpoint just past the boundary (x = 2.025 m, cell 40).
+  EXPECT_EQ(endpoints_on_observed_cells(map, endpoints, pose, 1, 5).size(), 21u);
+  // The pose moves the test: 1 m further on, only the first 10 land on observed cells.
+  EXPECT_EQ(endpoints_on_observed_cells(map, endpoints, {1.0, 1.0, 0.0}, 0, 5).size(), 10u);
+  // Fewer than min_kept observed: the scan is used whole.
+  EXPECT_EQ(endpoints_on_observed_cells(map, endpoints, {1.0, 1.0, 0.0}, 0, 11).size(), endpoints.size());
+  // Nothing observed at all (an empty map): whole.
+  EXPECT_EQ(endpoints_on_observed_cells(OccupancyGrid(80, 80, 0.05, {0.0, 0.0}), endpoints, pose, 1, 5).size(),
+            endpoints.size());
 }
 
 TEST(SlamCoreGrowth, TheMapGrowsAsTheRobotLeavesIt) {
