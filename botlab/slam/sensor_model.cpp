@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 
@@ -309,12 +310,17 @@ double sum_sse2(const KernelTable& t, const Point2* points, std::size_t& next, s
 // index, fractions and inside mask, the second loads, interpolates and sums. One pass per group
 // made a chain of ~90 cycles from an endpoint to its term, of which the reorder window held
 // about three: the passes' short independent chains run ~1.4x faster (same bits).
+// The doubles come first: each array starts on a 32-byte boundary, as the aligned AVX loads and
+// stores need (with the indices first they sat at offset 16: UBSan's misaligned-store finding).
 struct alignas(32) PreparedGroup {
-  int32_t index[4];
   double ax[4];
   double ay[4];
   double inside[4];  // all-ones or zero bits
+  int32_t index[4];
 };
+static_assert(offsetof(PreparedGroup, ax) % 32 == 0 && offsetof(PreparedGroup, ay) % 32 == 0 &&
+                  offsetof(PreparedGroup, inside) % 32 == 0,
+              "AVX arrays must be 32-byte aligned");
 
 __attribute__((target("avx2"))) double sum_avx2(const KernelTable& t, const Point2* points, std::size_t& next,
                                                 std::size_t count, double u0, double v0, double c, double s,
