@@ -26,3 +26,9 @@ add_dependencies(botlab_lcmtypes botlab_lcmtypes_gen)
 # SYSTEM: generated code is not ours to warn about.
 target_include_directories(botlab_lcmtypes SYSTEM INTERFACE "${gen_dir}")
 target_link_libraries(botlab_lcmtypes INTERFACE PkgConfig::LCM)
+# LCM 1.3.1's generated decode stores floats and doubles through int32_t / int64_t pointers
+# (lcm_coretypes.h), which breaks C++'s strict-aliasing rule: at -O3 GCC read a value-initialised
+# message's floats back as 0 after a decode in the same function (found by `botlab twin`'s
+# ODOMETRY). Every target that includes the generated headers is compiled without the
+# strict-aliasing assumption; the algorithm libraries, which know nothing of LCM, keep it.
+target_compile_options(botlab_lcmtypes INTERFACE -fno-strict-aliasing)

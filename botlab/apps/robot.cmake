@@ -6,9 +6,3 @@ target_link_libraries(botlab_robot_session PUBLIC botlab_robot botlab_messages)
 target_sources(botlab PRIVATE ${CMAKE_CURRENT_LIST_DIR}/robot/botlab_robot.cpp ${CMAKE_CURRENT_LIST_DIR}/robot/botlab_twin.cpp)
 target_link_libraries(botlab PRIVATE botlab_robot_session botlab_twin botlab_rplidar_emulator nlohmann_json::nlohmann_json)
 target_compile_definitions(botlab PRIVATE BOTLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# LCM 1.3.1's generated decode stores floats through int32_t pointers (lcm_coretypes.h), which
-# breaks strict aliasing: at -O3 GCC read back a value-initialized message's floats as 0 after a
-# decode in the same function (the twin's ODOMETRY). These files decode in place, so no
-# strict-aliasing assumptions for them.
-target_compile_options(botlab PRIVATE -fno-strict-aliasing)
-target_compile_options(botlab_robot_session PRIVATE -fno-strict-aliasing)

@@ -3,4 +3,3 @@ botlab_add_gtest(botlab_robot_cli_test SOURCES botlab_robot_cli_test.cpp
                  LIBS botlab_messages LABELS "integration;robot")
 target_compile_definitions(botlab_robot_cli_test PRIVATE BOTLAB_EXE="$<TARGET_FILE:botlab>")
 add_dependencies(botlab_robot_cli_test botlab)
-target_compile_options(botlab_robot_cli_test PRIVATE -fno-strict-aliasing)  # LCM float decode (botlab/apps/robot.cmake)
