@@ -67,6 +67,12 @@ class SegmentTraversal {
   bool bounded() const { return bounded_; }
   // The next cell; false when the traversal is over (at once when not bounded).
   bool next(TraversedCell& out);
+  // The rest of a kExact traversal started by the constructor, in one loop: the same cells as
+  // next() yields, in the same order, without the entry fractions (the mapper's and the
+  // closure maps' rays: two thirds of a building log's time went to next()). `visit` takes a
+  // CellIndex and returns bool (false stops).
+  template <class Visitor>
+  TraversalEnd run_exact(Visitor&& visit);
 
  private:
   void refill();  // computes the cells of the next grid-line crossing into pending_
@@ -88,6 +94,51 @@ class SegmentTraversal {
   int pending_head_ = 0;
 };
 
+template <class Visitor>
+TraversalEnd SegmentTraversal::run_exact(Visitor&& visit) {
+  if (!bounded_) return TraversalEnd::kUnbounded;
+  // The state of refill()'s kExact branches, held in locals.
+  int x = x_, y = y_;
+  double nx = nx_, ny = ny_;
+  if (!visit(CellIndex{x, y})) return TraversalEnd::kStopped;
+  for (;;) {
+    const bool cross_x = sx_ != 0 && x != end_.x && nx < adx_;
+    const bool cross_y = sy_ != 0 && y != end_.y && ny < ady_;
+    if (cross_x || cross_y) {
+      bool step_x = cross_x;
+      bool step_y = cross_y;
+      if (cross_x && cross_y) {
+        const double tx = nx * ady_;
+        const double ty = ny * adx_;
+        step_x = tx <= ty;
+        step_y = ty <= tx;
+      }
+      if (step_x && step_y) {  // exactly through a corner: x first
+        x += sx_;
+        if (!visit(CellIndex{x, y})) return TraversalEnd::kStopped;
+        y += sy_;
+        nx += 1.0;
+        ny += 1.0;
+      } else if (step_x) {
+        x += sx_;
+        nx += 1.0;
+      } else {
+        y += sy_;
+        ny += 1.0;
+      }
+      if (!visit(CellIndex{x, y})) return TraversalEnd::kStopped;
+      continue;
+    }
+    if (x == end_.x && y == end_.y) return TraversalEnd::kComplete;
+    if (x != end_.x) {
+      x += end_.x > x ? 1 : -1;
+    } else {
+      y += end_.y > y ? 1 : -1;
+    }
+    if (!visit(CellIndex{x, y})) return TraversalEnd::kStopped;
+  }
+}
+
 // Calls visit for each cell of the segment (see above). The visitor takes (CellIndex) or
 // (CellIndex, double entry_fraction) and returns void, or bool (false stops the traversal).
 template <class Visitor>
@@ -95,6 +146,18 @@ TraversalEnd traverse_segment(const GridFrame& frame, Point2 start, Point2 end, 
   SegmentTraversal traversal(frame, start, end, rule);
   if (!traversal.bounded()) return TraversalEnd::kUnbounded;
   constexpr bool kWantsFraction = std::is_invocable_v<Visitor&, CellIndex, double>;
+  if constexpr (!kWantsFraction) {
+    if (rule == CornerRule::kExact) {
+      return traversal.run_exact([&visit](CellIndex c) {
+        if constexpr (std::is_void_v<std::invoke_result_t<Visitor&, CellIndex>>) {
+          visit(c);
+          return true;
+        } else {
+          return static_cast<bool>(visit(c));
+        }
+      });
+    }
+  }
   TraversedCell c;
   while (traversal.next(c)) {
     if constexpr (kWantsFraction) {

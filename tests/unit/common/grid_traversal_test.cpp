@@ -279,5 +279,26 @@ TEST(GridTraversal, ExactVisitsEveryCrossedInteriorAndOnlyTouchedCells) {
   });
 }
 
+// The one-loop kExact traversal (run_exact, what cells_on_segment and the mapper use) yields the
+// generator's cells in the generator's order, on the degenerate random segments and on a real
+// grid frame with arbitrary endpoints.
+TEST(GridTraversal, RunExactMatchesTheGenerator) {
+  auto by_generator = [](const GridFrame& frame, Point2 a, Point2 b) {
+    Cells out;
+    SegmentTraversal t(frame, a, b, CornerRule::kExact);
+    TraversedCell c;
+    while (t.next(c)) out.emplace_back(c.cell.x, c.cell.y);
+    return out;
+  };
+  for_random_segments([&](const RandomSegment& s) { ASSERT_EQ(exact(s.a(), s.b()), by_generator(kUnit, s.a(), s.b())); });
+  const GridFrame frame{{-3.21, 4.05}, 0.05};
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> coordinate(-10.0, 10.0);
+  for (int i = 0; i < 2000; ++i) {
+    const Point2 a{coordinate(rng), coordinate(rng)}, b{coordinate(rng), coordinate(rng)};
+    ASSERT_EQ(exact(a, b, frame), by_generator(frame, a, b)) << i;
+  }
+}
+
 }  // namespace
 }  // namespace botlab
