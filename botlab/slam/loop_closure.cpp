@@ -20,6 +20,10 @@ void LoopClosureOptions::check() const {
   require(positive(search_every_m), "search_every_m must be positive");
   require(positive(min_loop_path_m) && positive(search_radius_m) && positive(submap_path_m),
           "min_loop_path_m, search_radius_m and submap_path_m must be positive");
+  require(positive(submap_stride_m) && submap_stride_m <= submap_path_m,
+          "submap_stride_m must be positive and at most submap_path_m");
+  require(non_negative(submap_max_change_m), "submap_max_change_m must be >= 0");
+  require(non_negative(max_submap_cache_mb), "max_submap_cache_mb must be >= 0");
   require(max_candidates >= 1, "max_candidates must be >= 1");
   require(positive(window_xy_m) && positive(window_theta_rad), "the closure window must be positive");
   require(min_inlier_fraction >= 0.0 && min_inlier_fraction <= 1.0, "min_inlier_fraction must be in [0, 1]");
@@ -158,56 +162,137 @@ std::optional<PoseGraphEdge> LoopClosingBackend::find_closure(std::size_t newest
   }
   std::optional<PoseGraphEdge> best;
   double best_score = -std::numeric_limits<double>::infinity();
+  std::vector<std::size_t> tried_centres;
   for (std::size_t j : chosen) {
+    const auto centre_index = static_cast<std::size_t>(std::floor(path_m_[j] / options_.submap_stride_m));
+    if (std::find(tried_centres.begin(), tried_centres.end(), centre_index) != tried_centres.end()) continue;
+    tried_centres.push_back(centre_index);
     ++counters_.candidates_tried;
-    const OccupancyGrid map = local_map(j);
-    LikelihoodField field(sensor_options_);
-    field.rebuild(map);
+    const Submap& submap = submap_near(j);
+    // The newest node's pose in the submap's (anchor's) frame.
+    const Pose2 guess = graph_.pose(submap.anchor).between(current);
     // Only the endpoints that fall on the local map's observed part (near the guess: within the
     // window): the rest of what the scan sees is not in this map and would pull the match.
     const int radius_cells = options_.observed_radius_cells;
     const std::vector<Point2> observed =
         radius_cells < 0 ? endpoints
-                         : endpoints_on_observed_cells(map, endpoints, current, radius_cells, options_.matcher.min_endpoints);
+                         : endpoints_on_observed_cells(submap.map, endpoints, guess, radius_cells, options_.matcher.min_endpoints);
     const ScanMatchResult m =
-        closure_matcher_.match(field, observed, current, {options_.window_xy_m, options_.window_theta_rad});
+        closure_matcher_.match(submap.field, observed, guess, {options_.window_xy_m, options_.window_theta_rad});
     const bool good = m.usable && !m.degenerate && m.rms_distance_m <= options_.max_rms_distance_m &&
                       std::sqrt(std::max(m.covariance(0, 0), m.covariance(1, 1))) <= options_.max_xy_std_m;
     if (!good || m.search_log_likelihood <= best_score) continue;
     best_score = m.search_log_likelihood;
     PoseGraphEdge e;
-    e.from = j;
+    e.from = submap.anchor;
     e.to = newest;
-    e.measurement = graph_.pose(j).between(m.pose);
-    e.information = information_of(in_frame(m.covariance, graph_.pose(j).theta));
+    e.measurement = m.pose;  // in the anchor's frame, as is the match's covariance
+    e.information = information_of(m.covariance);
     e.loop_closure = true;
     best = e;
   }
   return best;
 }
 
-OccupancyGrid LoopClosingBackend::local_map(std::size_t centre) const {
-  // Scans of the nodes within submap_path_m of the centre node, at their optimised poses.
+namespace {
+// How far `now` is from `then` for a submap's shape: the translation plus the move of a point
+// 10 m away that the turn makes.
+double pose_change_m(const Pose2& then, const Pose2& now) {
+  return std::hypot(now.x - then.x, now.y - then.y) + 10.0 * std::abs(wrap_angle(now.theta - then.theta));
+}
+}  // namespace
+
+bool LoopClosingBackend::still_valid(const Submap& submap) const {
+  const std::size_t end = submap.last_node + 1 < first_scan_.size() ? first_scan_[submap.last_node + 1] : scans_.size();
+  if (end != submap.scan_end) return false;
+  const Pose2& anchor = graph_.pose(submap.anchor);
+  for (std::size_t k = submap.first_node; k <= submap.last_node; ++k) {
+    if (pose_change_m(submap.relative[k - submap.first_node], anchor.between(graph_.pose(k))) >
+        options_.submap_max_change_m) {
+      return false;
+    }
+  }
+  return true;
+}
+
+const LoopClosingBackend::Submap& LoopClosingBackend::submap_near(std::size_t candidate) {
+  const auto centre_index = static_cast<std::size_t>(std::floor(path_m_[candidate] / options_.submap_stride_m));
+  ++submap_uses_;
+  auto cached = std::find_if(submaps_.begin(), submaps_.end(),
+                             [&](const Submap& s) { return s.centre_index == centre_index; });
+  if (cached != submaps_.end() && still_valid(*cached)) {
+    ++counters_.submaps_reused;
+    cached->last_used = submap_uses_;
+    return *cached;
+  }
+  if (cached != submaps_.end()) submaps_.erase(cached);
+  Submap drawn = draw_submap(centre_index);
+  drawn.last_used = submap_uses_;
+  ++counters_.submaps_drawn;
+  // Least recently used out until the new one fits (the new one is kept even when alone too big).
+  const auto budget = static_cast<std::size_t>(options_.max_submap_cache_mb * 1024.0 * 1024.0);
+  std::size_t total = drawn.bytes;
+  for (const Submap& s : submaps_) total += s.bytes;
+  while (total > budget && !submaps_.empty()) {
+    auto oldest = std::min_element(submaps_.begin(), submaps_.end(),
+                                   [](const Submap& a, const Submap& b) { return a.last_used < b.last_used; });
+    total -= oldest->bytes;
+    submaps_.erase(oldest);
+  }
+  submaps_.push_back(std::move(drawn));
+  return submaps_.back();
+}
+
+LoopClosingBackend::Submap LoopClosingBackend::draw_submap(std::size_t centre_index) const {
+  Submap submap;
+  submap.centre_index = centre_index;
+  const double centre_m = (static_cast<double>(centre_index) + 0.5) * options_.submap_stride_m;
+  // Nodes within submap_path_m of the centre (path lengths only grow: a contiguous range).
+  bool any = false;
+  double nearest = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < graph_.size(); ++k) {
+    const double offset = std::abs(path_m_[k] - centre_m);
+    if (offset > options_.submap_path_m) {
+      if (any) break;
+      continue;
+    }
+    if (!any) submap.first_node = k;
+    any = true;
+    submap.last_node = k;
+    if (offset < nearest) {
+      nearest = offset;
+      submap.anchor = k;
+    }
+  }
+  if (!any) throw std::logic_error("loop closure: no node near a submap centre");  // the candidate is one
+  submap.scan_end =
+      submap.last_node + 1 < first_scan_.size() ? first_scan_[submap.last_node + 1] : scans_.size();
+  const Pose2& anchor = graph_.pose(submap.anchor);
   Point2 lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()}, hi{-lo.x, -lo.y};
   std::vector<std::vector<ScanRay>> per_scan;
-  for (std::size_t k = 0; k < graph_.size(); ++k) {
-    if (std::abs(path_m_[k] - path_m_[centre]) > options_.submap_path_m) continue;
+  for (std::size_t k = submap.first_node; k <= submap.last_node; ++k) {
+    submap.relative.push_back(anchor.between(graph_.pose(k)));
     const std::size_t end = k + 1 < first_scan_.size() ? first_scan_[k + 1] : scans_.size();
     for (std::size_t s = first_scan_[k]; s < end; ++s) {
-      const ProjectedScan world = transform_scan(scans_[s].rays, graph_.pose(k).compose(scans_[s].relative));
-      const RayBounds b = ray_bounds(world.rays);
+      const ProjectedScan local = transform_scan(scans_[s].rays, submap.relative.back().compose(scans_[s].relative));
+      const RayBounds b = ray_bounds(local.rays);
       lo = {std::min(lo.x, b.lo.x), std::min(lo.y, b.lo.y)};
       hi = {std::max(hi.x, b.hi.x), std::max(hi.y, b.hi.y)};
-      per_scan.push_back(world.rays);
+      per_scan.push_back(local.rays);
     }
   }
   const double cell = 0.05;
-  OccupancyGrid map(1, 1, cell, {std::floor(lo.x / cell) * cell, std::floor(lo.y / cell) * cell});
-  if (per_scan.empty()) return map;
-  map.grow_to_contain(lo, hi, 2.0 * cell, 20000);
-  OccupancyMapper mapper(mapper_options_);
-  for (const auto& scan : per_scan) mapper.update(map, scan);
-  return map;
+  if (!per_scan.empty()) {
+    submap.map = OccupancyGrid(1, 1, cell, {std::floor(lo.x / cell) * cell, std::floor(lo.y / cell) * cell});
+    submap.map.grow_to_contain(lo, hi, 2.0 * cell, 20000);
+    OccupancyMapper mapper(mapper_options_);
+    for (const auto& scan : per_scan) mapper.update(submap.map, scan);
+  }
+  submap.field = LikelihoodField(sensor_options_);
+  submap.field.rebuild(submap.map);
+  // The grid, the field's two padded float tables and its mask.
+  submap.bytes = submap.map.num_cells() * (sizeof(CellOdds) + 2 * sizeof(float) + 1) + sizeof(Submap);
+  return submap;
 }
 
 void LoopClosingBackend::redraw(OccupancyGrid& map, int max_cells_per_side) const {

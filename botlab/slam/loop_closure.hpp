@@ -19,6 +19,12 @@
 // (inlier fraction, RMS distance), is not degenerate, and its covariance is small; it becomes an
 // edge with a robust loss. This is the scan-to-local-map closure of Karto / slam_toolbox and of
 // Hess et al. 2016 (matching against old submaps), with Olson's correlative search.
+// Submaps: the local maps are drawn around fixed centres along the path (every
+// submap_stride_m; a candidate takes the nearest centre's), in the frame of the node nearest the
+// centre (the anchor), and kept with their likelihood fields (least recently used first out,
+// within max_submap_cache_mb) for as long as the optimisation leaves the shape of their stretch
+// of path unchanged: a robot that returns to a place tries the same submaps again and again.
+// The closure edge then joins the anchor to the newest node.
 #include <cstddef>
 #include <optional>
 #include <vector>
@@ -41,7 +47,12 @@ struct LoopClosureOptions {
   double min_loop_path_m = 10.0;   // a closure spans at least this much of the path
   double search_radius_m = 4.0;    // candidates within this distance of the newest node
   std::size_t max_candidates = 3;  // the nearest ones are tried
-  double submap_path_m = 6.0;      // the local map: nodes within this path length of the candidate
+  double submap_path_m = 6.0;      // the local map: nodes within this path length of its centre
+  double submap_stride_m = 3.0;    // local map centres lie this far apart along the path
+  // A cached local map is redrawn when the optimisation moved one of its nodes, relative to its
+  // anchor, by more than this [m] (a turn counted as the move of a point 10 m away).
+  double submap_max_change_m = 0.01;
+  double max_submap_cache_mb = 256.0;  // cached local maps and their fields, at most
   double window_xy_m = 1.5;
   double window_theta_rad = 0.3;
   double min_inlier_fraction = 0.7;
@@ -75,6 +86,8 @@ struct LoopClosureCounters {
   std::size_t closures = 0;
   std::size_t optimizations = 0;
   std::size_t map_redraws = 0;
+  std::size_t submaps_drawn = 0;   // local maps drawn (a cache miss, or a stale one redrawn)
+  std::size_t submaps_reused = 0;  // candidates matched in a cached local map
 };
 
 class LoopClosingBackend {
@@ -110,9 +123,27 @@ class LoopClosingBackend {
     Pose2 relative;  // the scan's pose in its node's frame
     ProjectedScan rays;
   };
+  // A local map for closures: the scans of nodes [first_node, last_node] drawn in the frame of
+  // `anchor` with the poses `relative` (anchor to node) they had then, and its field.
+  struct Submap {
+    std::size_t centre_index = 0;  // centre at (centre_index + 0.5) * submap_stride_m of path
+    std::size_t anchor = 0;
+    std::size_t first_node = 0;
+    std::size_t last_node = 0;
+    std::size_t scan_end = 0;  // one past the last scan drawn
+    std::vector<Pose2> relative;
+    OccupancyGrid map{1, 1, 0.05, {0.0, 0.0}};
+    LikelihoodField field;
+    std::size_t bytes = 0;
+    std::size_t last_used = 0;
+  };
   std::optional<PoseGraphEdge> find_closure(std::size_t newest, const std::vector<Point2>& endpoints);
-  // The local map of the nodes within submap_path_m (path length) of `centre`.
-  OccupancyGrid local_map(std::size_t centre) const;
+  // The local map centred nearest node `candidate` along the path: from the cache when it is
+  // still the shape of the graph, drawn (and cached) otherwise.
+  const Submap& submap_near(std::size_t candidate);
+  // Draws the submap around the given centre from the current graph.
+  Submap draw_submap(std::size_t centre_index) const;
+  bool still_valid(const Submap& submap) const;
 
   LoopClosureOptions options_;
   OccupancyMapperOptions mapper_options_;
@@ -124,6 +155,8 @@ class LoopClosingBackend {
   std::vector<Pose2> front_end_pose_;     // per node: the front end's pose when it was added
   std::vector<StoredScan> scans_;
   double path_at_last_search_m_ = 0.0;
+  std::vector<Submap> submaps_;  // the cache
+  std::size_t submap_uses_ = 0;  // use clock of the cache
   LoopClosureCounters counters_;
 };
 

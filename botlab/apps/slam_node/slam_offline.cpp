@@ -337,7 +337,8 @@ OfflineResult run_offline(const OfflineOptions& options, const SlamNodeOptions& 
     const slam::LoopClosureCounters& l = backend->counters();
     r["loop_closure"] = {{"enabled", slam_options.loop.enabled}, {"nodes", l.nodes}, {"searches", l.searches},
                          {"candidates_tried", l.candidates_tried}, {"closures", l.closures},
-                         {"optimizations", l.optimizations}, {"map_redraws", c.map_redraws}};
+                         {"optimizations", l.optimizations}, {"map_redraws", c.map_redraws},
+                         {"submaps_drawn", l.submaps_drawn}, {"submaps_reused", l.submaps_reused}};
   }
   r["map_growth"] = {{"growths", c.map_growths}, {"scans_beyond_map", c.scans_beyond_map},
                      {"final_cells", {core.map().width(), core.map().height()}}};

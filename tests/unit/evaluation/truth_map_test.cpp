@@ -10,13 +10,12 @@
 #include <vector>
 
 #include "botlab/evaluation/trajectory_metrics.hpp"
+#include "tests/support/segment_world.hpp"
 
 namespace botlab::evaluation {
 namespace {
 
-struct Segment {
-  Point2 a, b;
-};
+using test::Segment;
 
 // A 6 m x 4 m room with an L-shaped wall and a pillar (so that every rigid motion shows), in the
 // truth's frame.
@@ -25,19 +24,7 @@ const std::vector<Segment> kWalls{
     {{-1.0, 2.0}, {-1.0, 0.6}},   {{-1.0, 0.6}, {0.2, 0.6}},   {{1.5, -0.9}, {1.9, -0.9}},  {{1.9, -0.9}, {1.9, -0.5}},
     {{1.9, -0.5}, {1.5, -0.5}},   {{1.5, -0.5}, {1.5, -0.9}}};
 
-double cast(Point2 o, double angle) {
-  const double dx = std::cos(angle), dy = std::sin(angle);
-  double best = 0.0;  // no return
-  for (const Segment& s : kWalls) {
-    const double ex = s.b.x - s.a.x, ey = s.b.y - s.a.y;
-    const double den = dx * ey - dy * ex;
-    if (std::abs(den) < 1e-12) continue;
-    const double t = ((s.a.x - o.x) * ey - (s.a.y - o.y) * ex) / den;
-    const double u = ((s.a.x - o.x) * dy - (s.a.y - o.y) * dx) / den;
-    if (t > 0 && u >= 0 && u <= 1 && (best == 0.0 || t < best)) best = t;
-  }
-  return best;
-}
+double cast(Point2 o, double angle) { return test::cast_ray(kWalls, o, angle); }
 
 const Pose2 kLidar{0.05, 0.0, 0.1};  // the lidar in the robot frame
 

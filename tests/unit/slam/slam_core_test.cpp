@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "botlab/evaluation/trajectory_comparison.hpp"
+#include "tests/support/segment_world.hpp"
 
 namespace botlab::slam {
 namespace {
@@ -16,27 +17,13 @@ using evaluation::TrajectoryErrors;
 
 // A rectangular room (x in [-1.925, 1.925], y in [-1.425, 1.425], walls through cell centres of
 // a 5 cm grid at -5, -5) with a pillar, and a clockwise lidar that sees it.
-struct Segment {
-  Point2 a, b;
-};
+using test::Segment;
 const std::vector<Segment> kWalls{{{-1.925, -1.425}, {1.925, -1.425}}, {{1.925, -1.425}, {1.925, 1.425}},
                                   {{1.925, 1.425}, {-1.925, 1.425}}, {{-1.925, 1.425}, {-1.925, -1.425}},
                                   {{0.775, 0.275}, {1.175, 0.275}},   {{1.175, 0.275}, {1.175, 0.675}},
                                   {{1.175, 0.675}, {0.775, 0.675}},   {{0.775, 0.675}, {0.775, 0.275}}};
 
-double cast(Point2 o, double angle) {
-  const double dx = std::cos(angle), dy = std::sin(angle);
-  double best = 0.0;  // no return
-  for (const Segment& s : kWalls) {
-    const double ex = s.b.x - s.a.x, ey = s.b.y - s.a.y;
-    const double den = dx * ey - dy * ex;
-    if (std::abs(den) < 1e-12) continue;
-    const double t = ((s.a.x - o.x) * ey - (s.a.y - o.y) * ex) / den;
-    const double u = ((s.a.x - o.x) * dy - (s.a.y - o.y) * dx) / den;
-    if (t > 0 && u >= 0 && u <= 1 && (best == 0.0 || t < best)) best = t;
-  }
-  return best;
-}
+double cast(Point2 o, double angle) { return test::cast_ray(kWalls, o, angle); }
 
 // A scan of `rays` rays over one revolution from `start_us` to `start_us + period_us`, the robot
 // moving along `truth`; stamped at its end, rays logged 1 us apart as in the 2017 logs.

@@ -1,0 +1,193 @@
+// The pose-graph back end (loop_closure.hpp) on a synthetic loop: a robot drives once around a
+// corridor ring with features on its walls, its front end drifting; when it comes back to the
+// start the back end must find the closure and the optimised trajectory must be far closer to
+// the truth than the front end's. Also: no closure without a loop, the submap cache reuses
+// its maps, and the pose graph alone pulls a drifted chain onto a closure edge.
+#include "botlab/slam/loop_closure.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "botlab/slam/sensor_model.hpp"
+#include "tests/support/segment_world.hpp"
+
+namespace botlab::slam {
+namespace {
+
+using test::Segment;
+
+// A corridor ring, 2 m wide: outer walls 20 m x 12 m, an inner block 16 m x 8 m, with niches and
+// pillars at irregular places so that no stretch of corridor looks like another.
+std::vector<Segment> ring_world() {
+  std::vector<Segment> walls;
+  test::add_box(walls, {-10.0, -6.0}, {10.0, 6.0});
+  test::add_box(walls, {-8.0, -4.0}, {8.0, 4.0});
+  const double pillars[][2] = {{-6.3, -5.6}, {-2.1, -5.5}, {3.7, -5.6}, {7.2, 5.5}, {1.4, 5.6}, {-4.6, 5.4},
+                               {9.5, -2.3}, {9.6, 1.9},   {-9.5, 0.7}, {-9.6, -3.1}, {5.1, -4.5}, {-0.8, 4.4}};
+  for (const auto& p : pillars) test::add_box(walls, {p[0] - 0.2, p[1] - 0.2}, {p[0] + 0.2, p[1] + 0.2});
+  return walls;
+}
+
+// The truth: the corridor's centre line (a 18 m x 10 m rectangle) counter-clockwise from
+// (0, -5), a pose every `step_m`, heading along the path, and then `extra_m` past the start.
+std::vector<Pose2> ring_path(double step_m, double extra_m) {
+  const Point2 corners[] = {{9.0, -5.0}, {9.0, 5.0}, {-9.0, 5.0}, {-9.0, -5.0}, {0.0, -5.0}};
+  std::vector<Pose2> path;
+  Point2 at{0.0, -5.0};
+  double travelled = 0.0;
+  const double total = 56.0 + extra_m;
+  for (int lap = 0; travelled < total; ++lap) {
+    for (const Point2& c : corners) {
+      const double heading = std::atan2(c.y - at.y, c.x - at.x);
+      while (std::hypot(c.x - at.x, c.y - at.y) > 1e-9 && travelled < total) {
+        const double left = std::hypot(c.x - at.x, c.y - at.y);
+        const double d = std::min(step_m, left);
+        at = {at.x + d * std::cos(heading), at.y + d * std::sin(heading)};
+        travelled += d;
+        path.push_back({at.x, at.y, heading});
+      }
+    }
+  }
+  return path;
+}
+
+ProjectedScan scan_at(const std::vector<Segment>& walls, const Pose2& truth) {
+  ProjectedScan scan;  // robot frame, lidar at the robot's centre
+  for (int i = 0; i < 360; ++i) {
+    const double a = 2.0 * kPi * i / 360.0;
+    const double r = test::cast_ray(walls, {truth.x, truth.y}, truth.theta + a);
+    if (!(r > 0.12) || r > 10.0) continue;
+    scan.rays.push_back({{0.0, 0.0}, {r * std::cos(a), r * std::sin(a)}, true});
+  }
+  return scan;
+}
+
+// The front end's poses: each step's true motion with a scale error and a heading bias per step,
+// so the drift grows with the path (the defaults: about 0.5 m and 4 degrees after one lap).
+std::vector<Pose2> drifted(const std::vector<Pose2>& truth, double scale = 1.01, double heading_bias_rad = 0.0006) {
+  std::vector<Pose2> out{truth.front()};
+  for (std::size_t k = 1; k < truth.size(); ++k) {
+    Pose2 motion = truth[k - 1].between(truth[k]);
+    motion.x *= scale;
+    motion.theta += heading_bias_rad;
+    out.push_back(out.back().compose(motion));
+  }
+  return out;
+}
+
+double rms_position_error(const std::vector<Pose2>& estimate, const std::vector<Pose2>& truth) {
+  double sum = 0.0;
+  for (std::size_t k = 0; k < truth.size(); ++k) {
+    sum += std::pow(estimate[k].x - truth[k].x, 2) + std::pow(estimate[k].y - truth[k].y, 2);
+  }
+  return std::sqrt(sum / static_cast<double>(truth.size()));
+}
+
+struct LoopRun {
+  std::vector<Pose2> truth, front_end, optimised;
+  LoopClosureCounters counters;
+  std::size_t closures_signalled = 0;
+};
+
+// The front end's poses are corrected as the back end says after each closure, as SlamCore does.
+LoopRun run_ring(double extra_m, LoopClosureOptions options = {}) {
+  LoopRun run;
+  const std::vector<Segment> walls = ring_world();
+  run.truth = ring_path(0.5, extra_m);
+  run.front_end = drifted(run.truth);
+  SensorModelOptions sensor;
+  SensorModel model(sensor);
+  LoopClosingBackend backend(options, OccupancyMapperOptions{}, sensor);
+  Pose2 correction;
+  for (std::size_t k = 0; k < run.truth.size(); ++k) {
+    const ProjectedScan scan = scan_at(walls, run.truth[k]);
+    const LoopClosingBackend::Result r =
+        backend.add_scan(correction.compose(run.front_end[k]), scan, model.select_endpoints(scan), std::nullopt);
+    if (r.closed_loop) ++run.closures_signalled;
+    if (r.correction) correction = r.correction->compose(correction);
+  }
+  run.optimised = backend.scan_poses();
+  run.counters = backend.counters();
+  return run;
+}
+
+TEST(LoopClosure, ARingClosesAndTheOptimisedTrajectoryFollowsTheTruth) {
+  const LoopRun run = run_ring(8.0);
+  ASSERT_EQ(run.optimised.size(), run.truth.size());
+  EXPECT_GE(run.counters.closures, 1u);
+  EXPECT_EQ(run.closures_signalled, run.counters.closures);
+  const double before = rms_position_error(run.front_end, run.truth);
+  const double after = rms_position_error(run.optimised, run.truth);
+  EXPECT_GT(before, 0.25);  // the drift is real
+  EXPECT_LT(after, 0.10) << "front end " << before;
+  EXPECT_LT(after, 0.3 * before);
+  // Back at the start, the optimised pose is where the truth is.
+  const Pose2& end = run.optimised.back();
+  EXPECT_LT(std::hypot(end.x - run.truth.back().x, end.y - run.truth.back().y), 0.1);
+}
+
+TEST(LoopClosure, NoClosureBeforeTheRobotComesBack) {
+  const LoopRun run = run_ring(-8.0);  // stops 8 m short of the start
+  EXPECT_EQ(run.counters.closures, 0u);
+  EXPECT_GT(run.counters.searches, 10u);
+  // Without a closure the back end keeps the front end's poses.
+  EXPECT_LT(rms_position_error(run.optimised, run.front_end), 1e-9);
+}
+
+TEST(LoopClosure, SubmapsAreDrawnOnceAndReusedWhileTheGraphKeepsTheirShape) {
+  const LoopRun run = run_ring(20.0);
+  EXPECT_GE(run.counters.closures, 2u);
+  EXPECT_GT(run.counters.submaps_reused, 0u);
+  EXPECT_EQ(run.counters.submaps_drawn + run.counters.submaps_reused, run.counters.candidates_tried);
+  // A zero cache (only the submap just drawn is kept) closes the loop the same way.
+  LoopClosureOptions no_cache;
+  no_cache.max_submap_cache_mb = 0.0;
+  const LoopRun uncached = run_ring(20.0, no_cache);
+  EXPECT_EQ(uncached.counters.closures, run.counters.closures);
+  EXPECT_LT(rms_position_error(uncached.optimised, run.optimised), 1e-6);
+}
+
+TEST(LoopClosure, OptionsNameTheBadField) {
+  LoopClosureOptions o;
+  o.submap_stride_m = 10.0;  // more than submap_path_m
+  EXPECT_THROW(o.check(), std::invalid_argument);
+  o = {};
+  o.max_submap_cache_mb = -1.0;
+  EXPECT_THROW(o.check(), std::invalid_argument);
+}
+
+// The graph alone: a chain of odometry edges that drifts, one closure edge saying the last node
+// is back at the first; optimisation spreads the error and puts the last node on the first.
+TEST(PoseGraph, AClosureEdgePullsADriftedChainBack) {
+  PoseGraph graph;
+  const std::vector<Pose2> truth = ring_path(1.0, 0.0);
+  const std::vector<Pose2> chain = drifted(truth, 1.0, 0.003);  // 9.6 degrees over the lap
+  for (const Pose2& p : chain) graph.add_node(p);
+  for (std::size_t k = 1; k < chain.size(); ++k) {
+    PoseGraphEdge e;
+    e.from = k - 1;
+    e.to = k;
+    e.measurement = chain[k - 1].between(chain[k]);
+    e.information = Eigen::Vector3d(1.0 / 0.0004, 1.0 / 0.0004, 1.0 / 0.0001).asDiagonal();
+    graph.add_edge(e);
+  }
+  PoseGraphEdge closure;
+  closure.from = 0;
+  closure.to = chain.size() - 1;
+  closure.measurement = truth.front().between(truth.back());
+  closure.information = Eigen::Vector3d(1e4, 1e4, 1e4).asDiagonal();
+  closure.loop_closure = true;
+  graph.add_edge(closure);
+  const double before = rms_position_error(graph.poses(), truth);
+  const PoseGraphSummary summary = graph.optimize();
+  EXPECT_TRUE(summary.converged);
+  EXPECT_LT(summary.final_cost, summary.initial_cost);
+  EXPECT_LT(rms_position_error(graph.poses(), truth), 0.5 * before);
+  EXPECT_LT(distance(graph.pose(0).compose(closure.measurement), graph.poses().back()), 0.05);
+  EXPECT_EQ(graph.loop_closures(), 1u);
+}
+
+}  // namespace
+}  // namespace botlab::slam
