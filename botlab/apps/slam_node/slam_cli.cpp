@@ -184,6 +184,11 @@ void add_slam_options(CLI::App& app, SlamProgramOptions& o) {
   app.add_option("--loop-window", s.loop.window_xy_m, "Loop search window half-width [m]")->capture_default_str()->group("Scan matching");
   app.add_option("--loop-max-rms", s.loop.max_rms_distance_m, "A closure's endpoints fit its local map within this RMS [m]")
       ->capture_default_str()->group("Scan matching");
+  app.add_option("--loop-huber", s.loop.graph.huber_scale,
+                 "Loop closures' robust loss: Huber scale in standard deviations of their error")
+      ->capture_default_str()->group("Scan matching");
+  app.add_option("--loop-submap-stride", s.loop.submap_stride_m, "Closure submaps' centres lie this far apart along the path [m]")
+      ->capture_default_str()->group("Scan matching");
   app.add_option("--loop-observed-radius", s.loop.observed_radius_cells,
                  "Closures match endpoints within this many cells of the local map's observed cells (-1: all)")
       ->capture_default_str()->group("Scan matching");

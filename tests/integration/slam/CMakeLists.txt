@@ -3,6 +3,12 @@ botlab_add_gtest(slam_integration_tests
   LIBS botlab_slam_program botlab_logtools
   LABELS "integration;slam")
 
+# Full SLAM on the Radish building logs (../shared/data/radish; skipped when absent).
+botlab_add_gtest(slam_building_tests
+  SOURCES slam_building_test.cpp
+  LIBS botlab_slam_program botlab_logtools
+  LABELS "integration;slam;building")
+
 # Global localization: seeded random starts on the simulator, the real square log offline and live.
 botlab_add_gtest(slam_global_localization_tests
   SOURCES global_localization_test.cpp
