@@ -21,3 +21,11 @@ add_library(botlab_slam STATIC
   slam_core.cpp)
 find_package(TBB REQUIRED)  # the particle filter's threads (Debian libtbb-dev)
 target_link_libraries(botlab_slam PUBLIC botlab_common Eigen3::Eigen PRIVATE opencv_imgproc Ceres::ceres TBB::tbb)
+
+# Per-stage speed of full SLAM on seeded synthetic worlds (no data needed); results in README.md,
+# "Stage benchmarks".
+if(BOTLAB_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(slam_stages_benchmark bench/slam_stages_benchmark.cpp)
+  target_link_libraries(slam_stages_benchmark PRIVATE botlab_slam benchmark::benchmark)
+endif()
