@@ -24,6 +24,7 @@
 //                                K = 0, for the calls that searched in a back end whose
 //                                verification refuses every match (the search alone); one
 //                                iteration is the whole return, `calls` the timed calls in it
+//   BM_LoopClosureRedraw/N       LoopClosingBackend::redraw of that run's 152 scans into an N x N map
 //   BM_PoseGraphOptimize/N       PoseGraph::optimize on an N-node chain (laps of the ring) with a
 //                                closure every 100 nodes
 //   BM_ParticleFilterPredict/P   ParticleFilter::predict of P particles
@@ -33,10 +34,13 @@
 //                                proposal, every particle moved and its weight corrected
 // Setup (world, maps, scans, fields, filters, copies of graphs and back ends) stays outside the
 // timed region (PauseTiming); counters give the work done (rays, cells, flips, candidates, ...).
+// CPU time is the whole process's (MeasureProcessCPUTime): the filter's TBB threads and OpenCV's
+// distance transform work on more than the calling thread.
 #include <cmath>
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 #include <utility>
 #include <vector>
@@ -200,7 +204,10 @@ slam::ProjectedScan scan_at(const std::vector<Segment>& walls, const Pose2& trut
 Pose2 corridor_pose(int k) { return {-3.6 + 0.3 * k, -0.5 + 0.1 * std::sin(0.7 * k), 0.08 * std::sin(1.3 * k)}; }
 
 // An N x N grid of 5 cm cells centred on the origin, unknown everywhere.
-OccupancyGrid empty_grid(int cells) { return OccupancyGrid(cells, cells, kCellM, {-0.5 * cells * kCellM, -0.5 * cells * kCellM}); }
+OccupancyGrid empty_grid(int cells) {
+  const double half_m = 0.5 * cells * kCellM;
+  return OccupancyGrid(cells, cells, kCellM, {-half_m, -half_m});
+}
 
 // Draws segments into the grid: every cell a segment passes through gets `odds`.
 void draw_walls(OccupancyGrid& grid, const std::vector<Segment>& walls, CellOdds odds) {
@@ -240,7 +247,9 @@ OccupancyGrid draw_building_map(int cells, bool draw_office) {
 const OccupancyGrid& building_map(int cells, bool draw_office) {
   static std::map<std::pair<int, bool>, OccupancyGrid> made;
   auto it = made.find({cells, draw_office});
-  if (it == made.end()) it = made.emplace(std::make_pair(cells, draw_office), draw_building_map(cells, draw_office)).first;
+  if (it == made.end()) {
+    it = made.emplace(std::make_pair(cells, draw_office), draw_building_map(cells, draw_office)).first;
+  }
   return it->second;
 }
 
@@ -274,7 +283,9 @@ const OccupancyGrid& mapped_office(int cells, int scans) {
   if (it == made.end()) {
     OccupancyGrid grid = building_map(cells, false);
     slam::OccupancyMapper mapper;
-    for (int k = 0; k < scans; ++k) mapper.update(grid, slam::transform_scan(corridor_scans()[k], corridor_pose(k)).rays);
+    for (int k = 0; k < scans; ++k) {
+      mapper.update(grid, slam::transform_scan(corridor_scans()[k], corridor_pose(k)).rays);
+    }
     it = made.emplace(std::make_pair(cells, scans), std::move(grid)).first;
   }
   return it->second;
@@ -305,7 +316,11 @@ void BM_MapperUpdate(benchmark::State& state) {
   state.counters["rays"] = Counter(static_cast<double>(rays), Counter::kAvgIterations);
   state.counters["cells_touched"] = Counter(static_cast<double>(touched), Counter::kAvgIterations);
 }
-BENCHMARK(BM_MapperUpdate)->ArgName("cells")->ArgsProduct({kMapSizes})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_MapperUpdate)
+    ->ArgName("cells")
+    ->ArgsProduct({kMapSizes})
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kMicrosecond);
 
 // ---- Likelihood field ---------------------------------------------------------------------------
 
@@ -327,7 +342,11 @@ void BM_LikelihoodFieldRebuild(benchmark::State& state) {
   state.counters["map_cells"] = static_cast<double>(grid.num_cells());
   state.counters["obstacle_cells"] = static_cast<double>(obstacle_cells(grid, sensor_options().occupied_min_log_odds));
 }
-BENCHMARK(BM_LikelihoodFieldRebuild)->ArgName("cells")->ArgsProduct({kMapSizes})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LikelihoodFieldRebuild)
+    ->ArgName("cells")
+    ->ArgsProduct({kMapSizes})
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kMillisecond);
 
 void BM_LikelihoodFieldUpdate(benchmark::State& state) {
   const int cells = static_cast<int>(state.range(0));
@@ -362,7 +381,7 @@ void BM_LikelihoodFieldUpdate(benchmark::State& state) {
 BENCHMARK(BM_LikelihoodFieldUpdate)
     ->ArgNames({"cells", "scans_before"})
     ->ArgsProduct({kMapSizes, {0, 8}})
-    ->Unit(benchmark::kMicrosecond);
+    ->MeasureProcessCPUTime()->Unit(benchmark::kMicrosecond);
 
 // ---- Scan matching ------------------------------------------------------------------------------
 
@@ -417,7 +436,7 @@ void BM_ScanMatch(benchmark::State& state) {
 BENCHMARK(BM_ScanMatch)
     ->ArgNames({"loop_window", "cells"})
     ->ArgsProduct({{0, 1}, {200, 1600}})
-    ->Unit(benchmark::kMillisecond);
+    ->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
 
 // ---- Loop closure -------------------------------------------------------------------------------
 
@@ -500,6 +519,7 @@ struct LoopScene {
   std::vector<std::vector<Point2>> endpoints;
   std::size_t lap_end = 0;  // the first scan of the return
   std::vector<CallKind> kinds;  // per scan of the return
+  std::optional<slam::LoopClosingBackend> after_return;  // the back end at the end of the run
 };
 
 CallKind kind_of(const slam::LoopClosingBackend::Result& r, const slam::LoopClosureCounters& before,
@@ -533,6 +553,7 @@ LoopScene make_loop_scene(const slam::LoopClosureOptions& options) {
     if (r.correction) correction = r.correction->compose(correction);
     s.kinds.push_back(kind_of(r, before, backend.counters()));
   }
+  s.after_return = std::move(backend);
   return s;
 }
 
@@ -586,7 +607,9 @@ void BM_LoopClosure(benchmark::State& state) {
     }
     state.ResumeTiming();
   }
-  const auto per_call = [&](std::size_t n) { return calls > 0 ? static_cast<double>(n) / static_cast<double>(calls) : 0.0; };
+  const auto per_call = [&](std::size_t n) {
+    return calls > 0 ? static_cast<double>(n) / static_cast<double>(calls) : 0.0;
+  };
   state.SetItemsProcessed(calls);
   state.counters["calls"] = Counter(static_cast<double>(calls), Counter::kAvgIterations);
   state.counters["candidates"] = per_call(work.candidates_tried);
@@ -594,7 +617,35 @@ void BM_LoopClosure(benchmark::State& state) {
   state.counters["submaps_reused"] = per_call(work.submaps_reused);
   state.counters["optimizations"] = per_call(work.optimizations);
 }
-BENCHMARK(BM_LoopClosure)->ArgName("closing")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LoopClosure)
+    ->ArgName("closing")
+    ->Arg(0)
+    ->Arg(1)
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kMillisecond);
+
+// The map redrawn from the optimised graph after the closures (every scan of the run, lap and
+// return), into an N x N map (as SlamCore redraws its map, which it then rebuilds the field of:
+// BM_LikelihoodFieldRebuild).
+void BM_LoopClosureRedraw(benchmark::State& state) {
+  const int cells = static_cast<int>(state.range(0));
+  const LoopScene& scene = closing_loop_scene();
+  OccupancyGrid map = empty_grid(cells);
+  for (auto _ : state) {
+    scene.after_return->redraw(map, cells);
+    keep(map.cells().front());
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["map_cells"] = static_cast<double>(map.num_cells());
+  state.counters["scans"] = static_cast<double>(scene.after_return->scan_poses().size());
+  state.counters["closures"] = static_cast<double>(scene.after_return->counters().closures);
+}
+BENCHMARK(BM_LoopClosureRedraw)
+    ->ArgName("cells")
+    ->Arg(800)
+    ->Arg(1600)
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kMillisecond);
 
 // ---- Pose graph ---------------------------------------------------------------------------------
 
@@ -652,7 +703,12 @@ void BM_PoseGraphOptimize(benchmark::State& state) {
   state.counters["cost_before"] = summary.initial_cost;
   state.counters["cost_after"] = summary.final_cost;
 }
-BENCHMARK(BM_PoseGraphOptimize)->ArgName("nodes")->Arg(500)->Arg(2000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PoseGraphOptimize)
+    ->ArgName("nodes")
+    ->Arg(500)
+    ->Arg(2000)
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kMillisecond);
 
 // ---- Particle filter and the scan-matched proposal -------------------------------------------------
 
@@ -675,7 +731,12 @@ void BM_ParticleFilterPredict(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations() * particles);
 }
-BENCHMARK(BM_ParticleFilterPredict)->ArgName("particles")->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ParticleFilterPredict)
+    ->ArgName("particles")
+    ->Arg(1000)
+    ->Arg(10000)
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kMicrosecond);
 
 void BM_ParticleFilterUpdate(benchmark::State& state) {
   const int particles = static_cast<int>(state.range(0));
@@ -700,7 +761,7 @@ BENCHMARK(BM_ParticleFilterUpdate)
     ->ArgNames({"particles", "threads"})
     ->ArgsProduct({{1000, 10000}, {1, 0}})
     ->UseRealTime()
-    ->Unit(benchmark::kMicrosecond);
+    ->MeasureProcessCPUTime()->Unit(benchmark::kMicrosecond);
 
 void BM_ImprovedProposal(benchmark::State& state) {
   const int particles = static_cast<int>(state.range(0));
@@ -724,7 +785,12 @@ void BM_ImprovedProposal(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * particles);
   state.counters["match_usable"] = match.usable ? 1.0 : 0.0;
 }
-BENCHMARK(BM_ImprovedProposal)->ArgName("particles")->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ImprovedProposal)
+    ->ArgName("particles")
+    ->Arg(1000)
+    ->Arg(10000)
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
