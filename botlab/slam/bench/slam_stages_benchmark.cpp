@@ -32,6 +32,10 @@
 //                                weight, estimate, resampling when due) on T threads (0: all)
 //   BM_ImprovedProposal/P        the scan-matched proposal around a given match: moments,
 //                                proposal, every particle moved and its weight corrected
+//   BM_SlamCoreScan/N/P          all of it: SlamCore in full SLAM with P particles on an N x N map,
+//                                fed the corridor's 24 scans (5 Hz, 0.3 m apart: sparse, so the
+//                                scan-matched proposal and the back end engage) and its odometry;
+//                                the first scan (the first field rebuild) untimed; items = scans
 // Setup (world, maps, scans, fields, filters, copies of graphs and back ends) stays outside the
 // timed region (PauseTiming); counters give the work done (rays, cells, flips, candidates, ...).
 // CPU time is the whole process's (MeasureProcessCPUTime): the filter's TBB threads and OpenCV's
@@ -59,6 +63,7 @@
 #include "botlab/slam/scan_matcher.hpp"
 #include "botlab/slam/scan_projection.hpp"
 #include "botlab/slam/sensor_model.hpp"
+#include "botlab/slam/slam_core.hpp"
 
 namespace {
 
@@ -791,6 +796,109 @@ BENCHMARK(BM_ImprovedProposal)
     ->Arg(10000)
     ->MeasureProcessCPUTime()
     ->Unit(benchmark::kMicrosecond);
+
+
+// ---- The whole front end, per scan ---------------------------------------------------------------
+
+// One input of a synthetic run through SlamCore: a scan or an odometry pose.
+struct CoreInput {
+  bool is_scan = false;
+  slam::LidarScan scan;
+  botlab::StampedPose2 odometry;
+};
+
+// The corridor scans as a lidar gives them (BotLab's clockwise angles, every ray timed at the scan
+// instant) at 5 Hz, and exact odometry every 20 ms between them: 24 scans 0.3 m apart.
+const std::vector<CoreInput>& core_inputs() {
+  static const std::vector<CoreInput> inputs = [] {
+    std::vector<CoreInput> out;
+    slam::Rng rng(kSeed + 10);
+    constexpr botlab::TimestampUs kScanPeriodUs = 200000, kOdometryPeriodUs = 20000, kStartUs = 1000000;
+    const int scans = static_cast<int>(corridor_scans().size());
+    for (int k = 0; k < scans; ++k) {
+      const botlab::TimestampUs t = kStartUs + k * kScanPeriodUs;
+      for (botlab::TimestampUs dt = k == 0 ? 0 : kOdometryPeriodUs - kScanPeriodUs; dt <= 0; dt += kOdometryPeriodUs) {
+        const double f = 1.0 + static_cast<double>(dt) / kScanPeriodUs;  // between scans k - 1 and k
+        const Pose2 pose = k == 0 ? corridor_pose(0) : interpolate(corridor_pose(k - 1), corridor_pose(k), f);
+        CoreInput odometry;
+        odometry.odometry = {t + dt, pose};
+        out.push_back(odometry);
+      }
+      CoreInput in;
+      in.is_scan = true;
+      in.scan.utime = t;
+      in.scan.convention = slam::AngleConvention::kClockwise;
+      const Pose2 truth = corridor_pose(k);
+      for (int i = 0; i < kRaysPerScan; ++i) {
+        const double a = 2.0 * kPi * i / kRaysPerScan;  // robot frame, counter-clockwise
+        const double exact = cast_ray(office(), {truth.x, truth.y}, truth.theta + a);
+        in.scan.ranges_m.push_back(exact == 0.0 ? 0.0f : static_cast<float>(exact + rng.gaussian(kRangeNoiseM)));
+        in.scan.angles_rad.push_back(static_cast<float>(-a));
+        in.scan.ray_times_us.push_back(t);
+      }
+      out.push_back(std::move(in));
+    }
+    CoreInput last;  // odometry after the last scan, so that it is paired
+    last.odometry = {kStartUs + scans * kScanPeriodUs, corridor_pose(scans - 1)};
+    out.push_back(last);
+    return out;
+  }();
+  return inputs;
+}
+
+void BM_SlamCoreScan(benchmark::State& state) {
+  const int cells = static_cast<int>(state.range(0));
+  slam::SlamOptions options;  // full SLAM
+  options.map = {cells, cells, kCellM, {-0.5 * cells * kCellM, -0.5 * cells * kCellM}};
+  options.initial_pose = corridor_pose(0);
+  options.filter.num_particles = static_cast<int>(state.range(1));
+  options.auto_max_range.enabled = false;
+  options.scan.max_range_m = kMaxRangeM;
+  options.sensor.z_max_m = kMaxRangeM;
+  options.ray_timing.mode = slam::RayTimingOptions::Mode::kLogged;
+  const std::vector<CoreInput>& inputs = core_inputs();
+  uint64_t timed_scans = 0, matched = 0, rebuilds = 0, tile_updates = 0;
+  Pose2 last_pose;
+  for (auto _ : state) {
+    state.PauseTiming();
+    slam::SlamCore core(options);
+    bool timing = false;
+    for (const CoreInput& in : inputs) {
+      // The first processed scan (the map's first field rebuild) stays out of the timing.
+      const uint64_t before = core.counters().scans_processed;
+      const std::vector<slam::ScanOutcome> out = in.is_scan ? core.add_scan(in.scan) : core.add_odometry(in.odometry);
+      if (!out.empty()) last_pose = out.back().pose;
+      if (!timing && core.counters().scans_processed > 0) {
+        timing = true;
+        timed_scans -= core.counters().scans_processed - before;
+        state.ResumeTiming();
+      }
+    }
+    const std::vector<slam::ScanOutcome> rest = core.finish();
+    state.PauseTiming();
+    if (!rest.empty()) last_pose = rest.back().pose;
+    const slam::SlamCounters& c = core.counters();
+    timed_scans += c.scans_processed;
+    matched += c.scan_matches;
+    rebuilds += c.field_rebuilds - 1;
+    tile_updates += c.field_tile_updates;
+    state.ResumeTiming();
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(timed_scans));
+  const double n = static_cast<double>(state.iterations());
+  state.counters["map_cells"] = static_cast<double>(cells) * cells;
+  state.counters["scans"] = static_cast<double>(timed_scans) / n;
+  state.counters["matched"] = static_cast<double>(matched) / n;
+  state.counters["field_rebuilds"] = static_cast<double>(rebuilds) / n;
+  state.counters["tile_updates"] = static_cast<double>(tile_updates) / n;
+  const Pose2 end = corridor_pose(static_cast<int>(corridor_scans().size()) - 1);
+  state.counters["end_error_mm"] = 1000.0 * std::hypot(last_pose.x - end.x, last_pose.y - end.y);
+}
+BENCHMARK(BM_SlamCoreScan)
+    ->ArgNames({"cells", "particles"})
+    ->ArgsProduct({kMapSizes, {1000}})
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
