@@ -24,6 +24,7 @@ void LoopClosureOptions::check() const {
           "submap_stride_m must be positive and at most submap_path_m");
   require(non_negative(submap_max_change_m), "submap_max_change_m must be >= 0");
   require(non_negative(max_submap_cache_mb), "max_submap_cache_mb must be >= 0");
+  require(submap_meters_per_cell >= 0.005 && submap_meters_per_cell <= 1.0, "submap_meters_per_cell must be in [0.005, 1] m");
   require(max_candidates >= 1, "max_candidates must be >= 1");
   require(positive(window_xy_m) && positive(window_theta_rad), "the closure window must be positive");
   require(min_inlier_fraction >= 0.0 && min_inlier_fraction <= 1.0, "min_inlier_fraction must be in [0, 1]");
@@ -281,7 +282,7 @@ LoopClosingBackend::Submap LoopClosingBackend::draw_submap(std::size_t centre_in
       per_scan.push_back(local.rays);
     }
   }
-  const double cell = 0.05;
+  const double cell = options_.submap_meters_per_cell;
   if (!per_scan.empty()) {
     submap.map = OccupancyGrid(1, 1, cell, {std::floor(lo.x / cell) * cell, std::floor(lo.y / cell) * cell});
     submap.map.grow_to_contain(lo, hi, 2.0 * cell, 20000);

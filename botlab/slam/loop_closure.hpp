@@ -53,6 +53,7 @@ struct LoopClosureOptions {
   // anchor, by more than this [m] (a turn counted as the move of a point 10 m away).
   double submap_max_change_m = 0.01;
   double max_submap_cache_mb = 256.0;  // cached local maps and their fields, at most
+  double submap_meters_per_cell = 0.05;  // the local maps' resolution
   double window_xy_m = 1.5;
   double window_theta_rad = 0.3;
   double min_inlier_fraction = 0.7;

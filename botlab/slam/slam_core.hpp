@@ -69,7 +69,16 @@ struct ScanMatchingOptions {
   double sparse_scan_trans_m = 0.15;
   double min_motion_trans_m = 0.001;  // a scan with less motion than both is "still"
   double min_motion_rot_rad = 0.001;
-  ScanMatcherOptions matcher;
+  // The matcher, its covariance inflated 150x for the correlation of a scan's rays (the
+  // matcher's own default is 10x; closures keep it): with 10x the matches were trusted over the
+  // motion prior and their per-scan noise became the trajectory's (measured on the Radish imports,
+  // botlab/slam/README.md "Building scale": aces seeds 1-8 ATE 0.26 -> 0.14 m, RPE d=1 0.036 ->
+  // 0.027 m; csail seeds 1-3 about equal; freiburg-079 0.072 -> 0.064 m).
+  ScanMatcherOptions matcher = [] {
+    ScanMatcherOptions m;
+    m.correlation_inflation = 150.0;
+    return m;
+  }();
   double window_sigmas = 3.0;
   // Floors of the prior's standard deviations (a still robot's cloud has none).
   double prior_min_xy_std_m = 0.002;
