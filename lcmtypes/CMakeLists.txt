@@ -20,6 +20,26 @@ foreach(type IN LISTS BOTLAB_LCM_TYPES)
   list(APPEND generated_headers "${header}")
 endforeach()
 
+# The current (Pico-era) MBot's message set, package mbot_lcm_msgs (mbot_lcm_msgs/README.md):
+# the same fields as its definitions, so the same fingerprints; generated the same way.
+set(BOTLAB_MBOT_LCM_TYPES
+  timestamp_t pose2D_t pose3D_t point3D_t twist2D_t twist3D_t
+  mbot_encoders_t mbot_imu_t mbot_analog_t mbot_motor_pwm_t mbot_motor_vel_t
+  mbot_message_received_t mbot_slam_reset_t slam_status_t lidar_t occupancy_grid_t
+  particle_t particles_t path2D_t planner_request_t exploration_status_t joy_t
+  mbot_apriltag_t mbot_apriltag_array_t mbot_cone_t mbot_cone_array_t)
+foreach(type IN LISTS BOTLAB_MBOT_LCM_TYPES)
+  set(header "${gen_dir}/mbot_lcm_msgs/${type}.hpp")
+  set(source "${CMAKE_CURRENT_SOURCE_DIR}/mbot_lcm_msgs/${type}.lcm")
+  add_custom_command(
+    OUTPUT "${header}"
+    COMMAND "${LCM_GEN}" --cpp --cpp-std c++11 --cpp-hpath "${gen_dir}" "${source}"
+    DEPENDS "${source}"
+    COMMENT "lcm-gen mbot_lcm_msgs/${type}.lcm"
+    VERBATIM)
+  list(APPEND generated_headers "${header}")
+endforeach()
+
 add_custom_target(botlab_lcmtypes_gen DEPENDS ${generated_headers})
 add_library(botlab_lcmtypes INTERFACE)
 add_dependencies(botlab_lcmtypes botlab_lcmtypes_gen)
