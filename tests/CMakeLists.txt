@@ -10,7 +10,8 @@ foreach(optional_dir unit/firmware unit/sim integration/sim unit/slam integratio
                      unit/protocol integration/bridge unit/bridge pil unit/explore integration/explore
                      unit/logtools integration/figures
                      unit/viewer integration/viewer unit/nodes integration/nodes
-                     unit/rplidar integration/rplidar unit/robot integration/robot unit/twin integration/twin)
+                     unit/rplidar integration/rplidar unit/robot integration/robot unit/twin integration/twin
+                     unit/compat integration/compat)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${optional_dir}/CMakeLists.txt")
     add_subdirectory(${optional_dir})
   endif()
