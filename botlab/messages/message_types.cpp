@@ -18,6 +18,17 @@
 #include "lcmtypes/reset_odometry_t.hpp"
 #include "lcmtypes/robot_path_t.hpp"
 #include "lcmtypes/timestamp_t.hpp"
+#include "mbot_lcm_msgs/exploration_status_t.hpp"
+#include "mbot_lcm_msgs/mbot_analog_t.hpp"
+#include "mbot_lcm_msgs/mbot_apriltag_array_t.hpp"
+#include "mbot_lcm_msgs/mbot_encoders_t.hpp"
+#include "mbot_lcm_msgs/mbot_imu_t.hpp"
+#include "mbot_lcm_msgs/mbot_motor_pwm_t.hpp"
+#include "mbot_lcm_msgs/mbot_motor_vel_t.hpp"
+#include "mbot_lcm_msgs/mbot_slam_reset_t.hpp"
+#include "mbot_lcm_msgs/planner_request_t.hpp"
+#include "mbot_lcm_msgs/slam_status_t.hpp"
+#include "mbot_lcm_msgs/twist2D_t.hpp"
 
 namespace botlab {
 namespace {
@@ -53,6 +64,20 @@ const std::vector<MessageType>& known_message_types() {
       entry<lcmtypes::reset_odometry_t>("reset_odometry_t", false),
       entry<lcmtypes::message_received_t>("message_received_t", true),
       entry<lcmtypes::mbot_firmware_status_t>("mbot_firmware_status_t", true),
+      // The current MBot's types whose fingerprints no BotLab type shares (lcmtypes/mbot_lcm_msgs;
+      // its pose2D_t, lidar_t, occupancy_grid_t, particles_t, path2D_t, timestamp_t and
+      // mbot_message_received_t are BotLab's bytes and read as BotLab's types).
+      entry<mbot_lcm_msgs::twist2D_t>("mbot_lcm_msgs.twist2D_t", true),
+      entry<mbot_lcm_msgs::mbot_encoders_t>("mbot_lcm_msgs.mbot_encoders_t", true),
+      entry<mbot_lcm_msgs::mbot_imu_t>("mbot_lcm_msgs.mbot_imu_t", true),
+      entry<mbot_lcm_msgs::exploration_status_t>("mbot_lcm_msgs.exploration_status_t", true),
+      entry<mbot_lcm_msgs::mbot_motor_pwm_t>("mbot_lcm_msgs.mbot_motor_pwm_t", true),
+      entry<mbot_lcm_msgs::mbot_motor_vel_t>("mbot_lcm_msgs.mbot_motor_vel_t", true),
+      entry<mbot_lcm_msgs::mbot_analog_t>("mbot_lcm_msgs.mbot_analog_t", true),
+      entry<mbot_lcm_msgs::slam_status_t>("mbot_lcm_msgs.slam_status_t", true),
+      entry<mbot_lcm_msgs::mbot_slam_reset_t>("mbot_lcm_msgs.mbot_slam_reset_t", true),
+      entry<mbot_lcm_msgs::planner_request_t>("mbot_lcm_msgs.planner_request_t", true),
+      entry<mbot_lcm_msgs::mbot_apriltag_array_t>("mbot_lcm_msgs.mbot_apriltag_array_t", true),
   };
   return types;
 }

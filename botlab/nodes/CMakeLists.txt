@@ -19,3 +19,7 @@ add_library(botlab_motion_nodes STATIC
   motion_controller_node.cpp
   path_follower_node.cpp)
 target_link_libraries(botlab_motion_nodes PUBLIC botlab_control botlab_node_layer)
+
+# mbot_compat's node: the current MBot's messages <-> BotLab's (botlab/compat).
+add_library(botlab_compat_node STATIC mbot_compat_node.cpp)
+target_link_libraries(botlab_compat_node PUBLIC botlab_compat botlab_node_layer)
