@@ -8,5 +8,6 @@ target_compile_definitions(compat_integration_tests PRIVATE
   BOTLAB_SIM_EXE="$<TARGET_FILE:botlab-sim>"
   BOTLAB_COMPAT_EXE="$<TARGET_FILE:mbot_compat>"
   BOTLAB_SLAM_EXE="$<TARGET_FILE:slam>"
-  BOTLAB_LOG_EXE="$<TARGET_FILE:botlab-log>")
-add_dependencies(compat_integration_tests botlab-sim mbot_compat slam botlab-log)
+  BOTLAB_LOG_EXE="$<TARGET_FILE:botlab-log>"
+  BOTLAB_GUI_EXE="$<TARGET_FILE:botgui>")
+add_dependencies(compat_integration_tests botlab-sim mbot_compat slam botlab-log botgui)

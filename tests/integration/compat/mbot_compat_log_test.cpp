@@ -198,7 +198,7 @@ TEST_F(MbotCompatLogs, AStockLogTranslatedBackGivesTheBotlabMessagesAgain) {
   }
 }
 
-TEST_F(MbotCompatLogs, TheTranslatedStockLogReplaysInSlamAndBotlabLog) {
+TEST_F(MbotCompatLogs, TheTranslatedStockLogReplaysInSlamBotguiAndBotlabLog) {
   // slam on the translated stock log, told that its lidar is counter-clockwise, against slam on
   // the simulator's own log: both end near the truth.
   auto final_error_m = [&](const std::string& in, const std::string& extra) -> double {
@@ -230,6 +230,13 @@ TEST_F(MbotCompatLogs, TheTranslatedStockLogReplaysInSlamAndBotlabLog) {
   const double wrong = final_error_m(back_log_, "--lidar-convention clockwise");
   std::printf("same log read as clockwise: %.4f m\n", wrong);
   EXPECT_GT(wrong, 0.2) << "mirrored scans read the wrong way round should not fit";
+
+  // botgui draws slam's output of it (map, poses, the counter-clockwise scans) headless.
+  const std::string png = (dir_ / "back_slam.png").string();
+  const auto gui = run_command(BOTLAB_GUI_EXE, "--log '" + (dir_ / "back_slam.log").string() + "' --png '" + png +
+                                                   "' --lidar-convention counterclockwise");
+  EXPECT_EQ(gui.exit_code, 0) << gui.output;
+  EXPECT_TRUE(fs::exists(png) && fs::file_size(png) > 1000) << gui.output;
 
   const auto info = run_command(BOTLAB_LOG_EXE, "info '" + stock_log_ + "'");
   EXPECT_EQ(info.exit_code, 0) << info.output;
