@@ -22,6 +22,8 @@ PACKAGES=(
   libtomlplusplus-dev
   # plots of the experiments and figures (run with Debian's /usr/bin/python3)
   python3 python3-numpy python3-matplotlib
+  # the Python environment of botlab/foxglove's tools (.venv/, below)
+  python3-venv
   # botgui's window-mode tests run under a virtual X server (xvfb-run)
   xvfb xauth
   # RP2040 firmware cross build
@@ -80,5 +82,20 @@ if [[ -f "$harness/package-lock.json" ]]; then
     npm ci --prefix "$harness" --no-audit --no-fund
   else
     echo "setup: $harness/node_modules matches its lockfile"
+  fi
+fi
+
+# botlab/foxglove's Python tools (the MCAP exporter: Foxglove's SDK and LCM's log reader; the
+# tests' independent MCAP reader), exactly as pinned, in .venv/ with Debian's Python (reinstalled
+# only when the requirements changed since the last install).
+requirements=botlab/foxglove/requirements.txt
+if [[ -f "$requirements" ]]; then
+  if [[ ! -x .venv/bin/python || ! -f .venv/requirements.installed ]] || ! cmp -s "$requirements" .venv/requirements.installed; then
+    echo "setup: pip install -r $requirements into .venv"
+    /usr/bin/python3 -m venv .venv
+    .venv/bin/pip install --quiet --disable-pip-version-check -r "$requirements"
+    cp "$requirements" .venv/requirements.installed
+  else
+    echo "setup: .venv matches $requirements"
   fi
 fi

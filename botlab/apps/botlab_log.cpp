@@ -13,6 +13,7 @@
 #include "botlab/common/input_error.hpp"
 #include "botlab/common/map_file.hpp"
 #include "botlab/logtools/carmen/carmen_import.hpp"
+#include "botlab/foxglove/mcap_export.hpp"
 #include "botlab/logtools/csv_export.hpp"
 #include "botlab/logtools/log_cut.hpp"
 #include "botlab/logtools/log_map.hpp"
@@ -166,10 +167,19 @@ int main(int argc, char** argv) {
   info->add_flag("--json", as_json, "Print JSON instead of a table");
 
   std::string channel, csv_path;
-  auto* exp = app.add_subcommand("export", "Write one channel as CSV (poses, odometry, encoders, IMU, motor commands, lidar, paths, particles)");
+  botlab::McapExportOptions mcap_options;
+  auto* exp = app.add_subcommand("export", "Write one channel as CSV (poses, odometry, encoders, IMU, motor commands, "
+                                           "lidar, paths, particles), or every channel as MCAP for Foxglove");
   exp->add_option("log", log_path, "LCM log file")->required()->check(CLI::ExistingFile);
-  exp->add_option("--channel", channel, "Channel to export")->required();
-  exp->add_option("--csv", csv_path, "Output CSV file ('-' for standard output)")->required();
+  auto* channel_option = exp->add_option("--channel", channel, "Channel to export (CSV)");
+  auto* csv_option = exp->add_option("--csv", csv_path, "Output CSV file ('-' for standard output)");
+  auto* mcap_option = exp->add_option("--mcap", mcap_options.mcap_path,
+                                      "Output MCAP file: every channel, Foxglove's schemas (botlab/foxglove/README.md)");
+  mcap_option->excludes(channel_option)->excludes(csv_option);
+  exp->add_option("--lidar-convention", mcap_options.lidar_convention,
+                  "MCAP: the lidar's angle direction (BotLab's: clockwise; a current MBot's: counterclockwise)")
+      ->check(CLI::IsMember({"clockwise", "counterclockwise"}))->capture_default_str()->needs(mcap_option);
+  exp->add_option("--report", mcap_options.report_path, "MCAP: write the summary as JSON here")->needs(mcap_option);
 
   std::string map_channel = botlab::channels::kSlamMap, out_prefix;
   std::optional<double> at_s;
@@ -207,7 +217,16 @@ int main(int argc, char** argv) {
       } else {
         std::cout << botlab::format_summary(summary);
       }
+    } else if (*exp && !mcap_options.mcap_path.empty()) {
+      mcap_options.log_path = log_path;
+      const botlab::McapExportResult result = botlab::export_mcap(mcap_options);
+      warn_problems(result.problems);
+      if (result.exit_code != 0) {
+        std::cerr << "error: the MCAP exporter failed (exit " << result.exit_code << ")\n";
+        return 1;
+      }
     } else if (*exp) {
+      if (channel.empty() || csv_path.empty()) throw std::invalid_argument("export: give --channel and --csv, or --mcap");
       botlab::CsvExportResult result;
       if (csv_path == "-") {
         result = botlab::export_channel_csv(log_path, channel, std::cout);
