@@ -72,18 +72,19 @@ version_ge "$node_version" 18 || fail "node $node_version found, 18 or newer nee
 echo "setup: cmake $cmake_version, gcc $gcc_version, LCM $lcm_headers, OpenCV $opencv_version," \
      "arm-none-eabi-gcc $arm_version, node $node_version: ok"
 
-# The PIL harness's npm packages, exactly as pinned by its lockfile (reinstalled only when the
-# lockfile changed since the last install).
-harness=tests/pil/harness
-if [[ -f "$harness/package-lock.json" ]]; then
-  if [[ ! -f "$harness/node_modules/.package-lock.json" ||
-        "$harness/package-lock.json" -nt "$harness/node_modules/.package-lock.json" ]]; then
-    echo "setup: npm ci in $harness"
-    npm ci --prefix "$harness" --no-audit --no-fund
-  else
-    echo "setup: $harness/node_modules matches its lockfile"
+# The npm packages of the PIL harness and of the Foxglove client check, exactly as pinned by
+# their lockfiles (reinstalled only when a lockfile changed since the last install).
+for harness in tests/pil/harness tests/integration/foxglove/client; do
+  if [[ -f "$harness/package-lock.json" ]]; then
+    if [[ ! -f "$harness/node_modules/.package-lock.json" ||
+          "$harness/package-lock.json" -nt "$harness/node_modules/.package-lock.json" ]]; then
+      echo "setup: npm ci in $harness"
+      npm ci --prefix "$harness" --no-audit --no-fund
+    else
+      echo "setup: $harness/node_modules matches its lockfile"
+    fi
   fi
-fi
+done
 
 # botlab/foxglove's Python tools (the MCAP exporter: Foxglove's SDK and LCM's log reader; the
 # tests' independent MCAP reader), exactly as pinned, in .venv/ with Debian's Python (reinstalled

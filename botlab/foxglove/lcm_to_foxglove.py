@@ -268,6 +268,33 @@ class LcmToFoxglove:
                                         context=self.context)
         self.write(topic, make, value, log_time_ns, schema=type_name)
 
+    def advertise(self, topic, type_name, cls=None):
+        """Creates the channel that messages of `type_name` on `topic` will use, before the first
+        one arrives: a live client then hears a topic's first message too (a channel made on
+        its first message is advertised only as that message goes out). `cls`: the LCM class,
+        for the JSON schema of types without a Foxglove schema."""
+        short = type_name.split(".", 1)[1] if "." in type_name else type_name
+        context = self.context
+        well_known = {
+            "lidar_t": ("LaserScan", lambda: LaserScanChannel(topic, context=context)),
+            "occupancy_grid_t": ("Grid", lambda: GridChannel(topic, context=context)),
+            "pose_xyt_t": ("PoseInFrame", lambda: PoseInFrameChannel(topic, context=context)),
+            "odometry_t": ("PoseInFrame", lambda: PoseInFrameChannel(topic, context=context)),
+            "particles_t": ("PosesInFrame", lambda: PosesInFrameChannel(topic, context=context)),
+            "robot_path_t": ("SceneUpdate", lambda: SceneUpdateChannel(topic, context=context)),
+            "FrameTransform": ("FrameTransform", lambda: FrameTransformChannel(topic, context=context)),
+        }
+        if type_name.startswith("lcmtypes.") or short == "FrameTransform":
+            if short in well_known:
+                key, make = well_known[short]
+                if (topic, key) not in self.channels:
+                    self.channels[(topic, key)] = make()
+                return
+        if cls is not None and (topic, type_name) not in self.channels:
+            sample = plain(cls())
+            self.channels[(topic, type_name)] = foxglove.Channel(
+                topic, schema=json_schema_of(type_name, sample), message_encoding="json", context=context)
+
     def event(self, channel, type_name, message, log_time_ns):
         short = type_name.split(".", 1)[1]
         if type_name.startswith("lcmtypes."):

@@ -23,3 +23,7 @@ target_link_libraries(botlab_motion_nodes PUBLIC botlab_control botlab_node_laye
 # mbot_compat's node: the current MBot's messages <-> BotLab's (botlab/compat).
 add_library(botlab_compat_node STATIC mbot_compat_node.cpp)
 target_link_libraries(botlab_compat_node PUBLIC botlab_compat botlab_node_layer)
+
+# goal_planner's node: a goal pose -> A* path on CONTROLLER_PATH (botgui's click, for botlab-foxglove).
+add_library(botlab_goal_planner_node STATIC goal_planner_node.cpp)
+target_link_libraries(botlab_goal_planner_node PUBLIC botlab_viewer botlab_planning botlab_node_layer)
