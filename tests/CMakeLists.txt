@@ -11,7 +11,7 @@ foreach(optional_dir unit/firmware unit/sim integration/sim unit/slam integratio
                      unit/logtools integration/figures
                      unit/viewer integration/viewer unit/nodes integration/nodes
                      unit/rplidar integration/rplidar unit/robot integration/robot unit/twin integration/twin
-                     unit/compat integration/compat integration/foxglove)
+                     unit/compat integration/compat unit/foxglove integration/foxglove)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${optional_dir}/CMakeLists.txt")
     add_subdirectory(${optional_dir})
   endif()

@@ -75,8 +75,6 @@ async function main() {
   const client = new FoxgloveClient({ ws: new WebSocket(url, SUBPROTOCOLS) });
   let serverInfo = null;
   let closed = false;
-  let subprotocol = null;
-  client.on('open', () => {});
   client.on('serverInfo', (info) => { serverInfo = info; });
   client.on('close', () => { closed = true; });
   client.on('error', (e) => { console.error(`client error: ${e.message ?? e}`); });
