@@ -19,8 +19,11 @@ namespace {
 // The executables' default names (the build's program names; lcm-logger is LCM's).
 const std::map<std::string, std::string> kDefaultProgram = {
     {"logger", "lcm-logger"}, {"bridge", "mbot_bridge"},     {"lidar", "rplidar_driver"},
-    {"slam", "slam"},         {"motion_controller", "motion_controller"}, {"exploration", "exploration"}};
-const char* const kStartOrder[] = {"logger", "bridge", "lidar", "slam", "motion_controller", "exploration"};
+    {"slam", "slam"},         {"motion_controller", "motion_controller"}, {"exploration", "exploration"},
+    {"compat", "mbot_compat"}};
+// compat (a current MBot's messages <-> BotLab's) right after the logger, so that it stops after
+// every program that publishes commands and the zero command before each stop reaches the robot.
+const char* const kStartOrder[] = {"logger", "compat", "bridge", "lidar", "slam", "motion_controller", "exploration"};
 
 std::string format_number(double v) {
   char text[32];
@@ -162,7 +165,7 @@ RobotConfig default_robot_config() {
     ProgramConfig p;
     p.name = name;
     p.program = kDefaultProgram.at(name);
-    p.enabled = !(p.name == "exploration" || p.name == "logger");
+    p.enabled = !(p.name == "exploration" || p.name == "logger" || p.name == "compat");
     if (p.name == "bridge") {
       p.device = "/dev/mbot_lcm";
       p.baud = 921600;

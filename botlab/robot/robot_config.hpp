@@ -16,6 +16,8 @@
 //   [motion_controller]  enabled, program, options
 //   [exploration]        enabled, program, options
 //   [logger]             enabled, program, file, options      (lcm-logger)
+//   [compat]             enabled, program, options            (mbot_compat; off by default: on
+//                        for a stock current MBot, data/robot/mbot.toml)
 // `options` is a table of the program's own long options: `num-particles = 300` becomes
 // `--num-particles 300`, a flag `quiet = true` `--quiet` (`false`:
 // `--no-quiet`), an array `initial-pose = [0, 0, 0]` `--initial-pose 0 0 0`; an option that takes
@@ -32,7 +34,7 @@ namespace botlab::robot {
 // One of the robot's programs as configured. `program` is the executable: a bare name is looked
 // up beside `botlab` (the build's program directories), then on PATH.
 struct ProgramConfig {
-  std::string name;  // the config section: bridge, lidar, slam, motion_controller, exploration, logger
+  std::string name;  // the config section: bridge, lidar, slam, motion_controller, exploration, logger, compat
   bool enabled = true;
   std::string program;
   std::string device;  // bridge, lidar: the serial device
@@ -47,8 +49,8 @@ struct RobotConfig {
   std::string log_dir = "robot-logs";
   double status_period_s = 1.0;  // > 0
   RestartPolicy restart;
-  // In start order: logger (to record everything), bridge, lidar, slam, motion_controller,
-  // exploration. Stopping goes in reverse.
+  // In start order: logger (to record everything), compat, bridge, lidar, slam,
+  // motion_controller, exploration. Stopping goes in reverse.
   std::vector<ProgramConfig> programs;
 
   const ProgramConfig& program(const std::string& name) const;  // throws std::out_of_range
@@ -57,8 +59,8 @@ struct RobotConfig {
 };
 
 // The configuration with nothing read: every section's defaults (bridge on /dev/mbot_lcm at
-// 921600, lidar on /dev/rplidar at 115200 standard, slam and motion_controller on; exploration
-// and logger off).
+// 921600, lidar on /dev/rplidar at 115200 standard, slam and motion_controller on; exploration,
+// logger and compat off).
 RobotConfig default_robot_config();
 
 // Throws InputError "SOURCE:LINE: message" (a TOML syntax error, an unknown key, a wrong type).
