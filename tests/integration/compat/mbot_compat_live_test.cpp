@@ -24,6 +24,7 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include "../../support/run_command.hpp"
+#include "child_process.hpp"
 #include "../../support/test_paths.hpp"
 #include "botlab/messages/log_file.hpp"
 #include "botlab/messages/message_types.hpp"
@@ -137,77 +138,6 @@ TEST(MbotCompatLive, BothWaysOnOneMemqLcmTranslatesEachMessageOnce) {
   fs::remove_all(dir);
 }
 
-// A child process with its output in a file; killed (SIGTERM, then SIGKILL) when dropped.
-class Child {
- public:
-  Child(const std::vector<std::string>& argv, const fs::path& output, bool stdin_pipe = false) : output_(output) {
-    int in[2] = {-1, -1};
-    if (stdin_pipe && pipe(in) != 0) return;
-    pid_ = fork();
-    if (pid_ == 0) {
-      const int fd = open(output.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      dup2(fd, 1);
-      dup2(fd, 2);
-      if (stdin_pipe) {
-        dup2(in[0], 0);
-        close(in[1]);
-      }
-      std::vector<char*> args;
-      for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-      args.push_back(nullptr);
-      execvp(args[0], args.data());
-      _exit(127);
-    }
-    if (stdin_pipe) {
-      close(in[0]);
-      stdin_ = in[1];
-    }
-  }
-  ~Child() { stop(SIGTERM); }
-  bool started() const { return pid_ > 0; }
-  std::string output() const {
-    std::ifstream f(output_);
-    std::stringstream s;
-    s << f.rdbuf();
-    return s.str();
-  }
-  // Waits up to timeout_s for a line matching `pattern` in the output; its first group.
-  std::optional<std::string> wait_for(const std::regex& pattern, double timeout_s) const {
-    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-    while (std::chrono::steady_clock::now() < until) {
-      std::smatch m;
-      const std::string text = output();
-      if (std::regex_search(text, m, pattern)) return m.size() > 1 ? m[1].str() : m[0].str();
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    }
-    return std::nullopt;
-  }
-  // Sends `signal` and waits up to 5 s for the exit, then kills. Returns the exit status.
-  int stop(int signal) {
-    if (pid_ <= 0) return -1;
-    if (stdin_ >= 0) close(stdin_);
-    stdin_ = -1;
-    kill(pid_, signal);
-    int status = 0;
-    for (int i = 0; i < 100; ++i) {
-      if (waitpid(pid_, &status, WNOHANG) == pid_) {
-        pid_ = -1;
-        return status;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    }
-    kill(pid_, SIGKILL);
-    waitpid(pid_, &status, 0);
-    pid_ = -1;
-    return status;
-  }
-
- private:
-  fs::path output_;
-  pid_t pid_ = -1;
-  int stdin_ = -1;
-};
-
 // The number in the last "in N" status line of mbot_compat.
 long last_received(const std::string& output) {
   static const std::regex in_count(R"(\| in (\d+) \|)");
@@ -223,13 +153,13 @@ TEST(MbotCompatLive, SimulatorRunRecordedThroughMbotCompatOverTcpqAsSeparateProg
     GTEST_SKIP() << "node (for the tcpq hub on 127.0.0.1, " << hub_script << ") is not available";
   if (test::run_command("sh", "-c 'command -v lcm-logger'").exit_code != 0) GTEST_SKIP() << "lcm-logger is not installed";
   const fs::path dir = test::scratch_dir("mbot_compat_tcpq");
-  Child hub({"node", hub_script.string()}, dir / "hub.out", true);
+  test::Child hub({"node", hub_script.string()}, dir / "hub.out", true);
   ASSERT_TRUE(hub.started());
   const auto url = hub.wait_for(std::regex(R"(lcm (tcpq://127\.0\.0\.1:\d+))"), 20.0);
   ASSERT_TRUE(url) << hub.output();
   const fs::path recording = dir / "recording.log";
-  Child logger({"lcm-logger", "--lcm-url=" + *url, "-f", recording.string()}, dir / "logger.out");
-  Child compat({BOTLAB_COMPAT_EXE, "--lcm-url", *url, "--to", "both", "--status-period", "0.2"}, dir / "compat.out");
+  test::Child logger({"lcm-logger", "--lcm-url=" + *url, "-f", recording.string()}, dir / "logger.out");
+  test::Child compat({BOTLAB_COMPAT_EXE, "--lcm-url", *url, "--to", "both", "--status-period", "0.2"}, dir / "compat.out");
   ASSERT_TRUE(compat.wait_for(std::regex("listening on"), 20.0)) << compat.output();
   ASSERT_TRUE(compat.wait_for(std::regex(R"(\| in 0 \|)"), 20.0)) << compat.output();
   std::this_thread::sleep_for(std::chrono::milliseconds(500));  // the logger's subscription

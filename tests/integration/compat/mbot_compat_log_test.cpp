@@ -13,6 +13,7 @@
 
 #include "../../support/run_command.hpp"
 #include "../../support/test_paths.hpp"
+#include "stock_log.hpp"
 #include "botlab/common/pose2.hpp"
 #include "botlab/messages/log_file.hpp"
 #include "botlab/messages/message_types.hpp"
@@ -69,25 +70,8 @@ class MbotCompatLogs : public ::testing::Test {
     const auto to_mbot = run_command(BOTLAB_COMPAT_EXE, "--log '" + sim_log_ + "' --to mbot --out '" + mbot_log_ + "'");
     ASSERT_EQ(to_mbot.exit_code, 0) << to_mbot.output;
 
-    // What a stock current MBot's lcm-logger would hold: only its own set's messages (and the
-    // simulator's TRUE_POSE, for checking), the lidar counter-clockwise (thetas = 2 pi - BotLab's).
     stock_log_ = (dir_ / "stock.log").string();
-    {
-      LogWriter stock(stock_log_);
-      for (const LogEvent& e : read_log_file(mbot_log_)) {
-        const bool keep = (e.channel == "MBOT_ODOMETRY") || (e.channel == "TRUE_POSE") ||
-                          (e.channel == "MBOT_IMU" && is<mbot_lcm_msgs::mbot_imu_t>(e)) ||
-                          (e.channel == "MBOT_ENCODERS" && is<mbot_lcm_msgs::mbot_encoders_t>(e)) ||
-                          (e.channel == "MBOT_VEL_CMD");
-        if (keep) stock.write(e.timestamp_us, e.channel, e.data);
-        if (e.channel == "LIDAR") {
-          auto scan = decode_message<lcmtypes::lidar_t>(e.data);
-          ASSERT_TRUE(scan);
-          for (float& t : scan->thetas) t = static_cast<float>(2 * kPi) - t;
-          stock.write_message(e.timestamp_us, e.channel, *scan);
-        }
-      }
-    }
+    test::write_stock_log(mbot_log_, stock_log_, true);
     back_log_ = (dir_ / "back.log").string();
     const auto to_botlab = run_command(BOTLAB_COMPAT_EXE, "--log '" + stock_log_ + "' --to botlab --out '" + back_log_ + "'");
     ASSERT_EQ(to_botlab.exit_code, 0) << to_botlab.output;
