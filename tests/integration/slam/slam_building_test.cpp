@@ -59,14 +59,14 @@ void map_building(const std::string& name, const Bounds& bounds) {
               rpe1_m, rpe1_deg, rpe20_m, rpe20_deg, ate_m, agreement);
 }
 
-// Measured (seed 1): 0.033 m / 0.29 deg, 0.129 m / 0.74 deg, ATE 0.110 m, agreement 0.95.
-TEST(SlamBuilding, Aces) { map_building("aces", {0.040, 0.40, 0.20, 1.0, 0.16, 0.94, 5}); }
+// Measured (seed 1): 0.028 m / 0.26 deg, 0.124 m / 0.58 deg, ATE 0.141 m, agreement 0.960.
+TEST(SlamBuilding, Aces) { map_building("aces", {0.033, 0.32, 0.16, 0.80, 0.17, 0.95, 5}); }
 
-// Measured (seed 1): 0.030 m / 0.85 deg, 0.215 m / 1.76 deg, ATE 0.199 m, agreement 0.939.
-TEST(SlamBuilding, Csail) { map_building("csail", {0.036, 1.0, 0.26, 2.1, 0.24, 0.93, 15}); }
+// Measured (seed 1): 0.027 m / 0.85 deg, 0.218 m / 1.67 deg, ATE 0.201 m, agreement 0.939.
+TEST(SlamBuilding, Csail) { map_building("csail", {0.032, 1.0, 0.25, 2.0, 0.23, 0.93, 15}); }
 
-// Measured (seed 1): 0.008 m / 0.43 deg, 0.033 m / 0.74 deg, ATE 0.072 m, agreement 0.94.
-TEST(SlamBuilding, Freiburg079) { map_building("freiburg-079", {0.012, 0.50, 0.045, 0.90, 0.10, 0.93, 50}); }
+// Measured (seed 1): 0.007 m / 0.39 deg, 0.033 m / 0.66 deg, ATE 0.064 m, agreement 0.950.
+TEST(SlamBuilding, Freiburg079) { map_building("freiburg-079", {0.010, 0.46, 0.040, 0.80, 0.08, 0.945, 50}); }
 
 }  // namespace
 }  // namespace botlab::test
