@@ -39,8 +39,14 @@ add_executable(botlab-sim
   app/run_control.cpp)
 target_link_libraries(botlab-sim PRIVATE botlab_sim_node CLI11::CLI11)
 
+# Worlds drawn from a log's scans at its true poses (tools/log_world.hpp): SLAM's occupancy mapper.
+add_library(botlab_sim_log_world STATIC tools/log_world.cpp)
+target_include_directories(botlab_sim_log_world PUBLIC "${PROJECT_SOURCE_DIR}")
+target_link_libraries(botlab_sim_log_world PUBLIC botlab_common botlab_slam)
+
 add_executable(botlab-sim-worlds tools/make_worlds.cpp)
-target_link_libraries(botlab-sim-worlds PRIVATE botlab_sim CLI11::CLI11)
+target_link_libraries(botlab-sim-worlds PRIVATE botlab_sim botlab_sim_log_world botlab_slam_node botlab_planning
+                      CLI11::CLI11 nlohmann_json::nlohmann_json opencv_imgproc)
 
 if(BOTLAB_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -5,6 +5,7 @@ botlab_add_gtest(sim_unit_tests
     firmware_sil_test.cpp
     grid_ray_test.cpp
     imu_model_test.cpp
+    log_world_test.cpp
     lidar_model_test.cpp
     motor_model_test.cpp
     node_test.cpp
@@ -15,5 +16,5 @@ botlab_add_gtest(sim_unit_tests
     simulation_test.cpp
     slip_model_test.cpp
     world_test.cpp
-  LIBS botlab_sim botlab_sim_node
+  LIBS botlab_sim botlab_sim_node botlab_sim_log_world
   LABELS unit sim)
