@@ -96,22 +96,32 @@ void DistanceGrid::update(const OccupancyGrid& map) {
   height_ = map.height();
   geometry_ = geometry_of(map);
   const std::size_t n = map.num_cells();
-  const std::size_t w = static_cast<std::size_t>(width_);
   squared_cells_.resize(n);
   distance_m_.resize(n);
   if (n == 0) return;
+  transform_window(map, 0, 0, width_, height_, squared_cells_.data(), distance_m_.data());
+}
 
+void DistanceGrid::transform_window(const OccupancyGrid& map, int x0, int y0, int ww, int wh, int64_t* out_sq,
+                                    float* out_m) {
   // Column pass, done row by row so memory is read in order: the distance [cells] to the nearest
-  // obstacle above (then below) in the same column, kNoObstacleInColumn for none.
+  // obstacle above (then below) in the same column of the window, kNoObstacleInColumn for none.
   const auto& cells = map.cells();
+  const std::size_t map_w = static_cast<std::size_t>(map.width());
+  const std::size_t w = static_cast<std::size_t>(ww);
+  const std::size_t n = w * static_cast<std::size_t>(wh);
   const int threshold = options_.obstacle_min_log_odds;
+  auto at = [&](std::size_t row, std::size_t x) {
+    return cells[(static_cast<std::size_t>(y0) + row) * map_w + static_cast<std::size_t>(x0) + x];
+  };
   column_.resize(n);
   int32_t* col = column_.data();
-  for (std::size_t x = 0; x < w; ++x) col[x] = cells[x] >= threshold ? 0 : kNoObstacleInColumn;
-  for (std::size_t row = w; row < n; row += w) {
+  for (std::size_t x = 0; x < w; ++x) col[x] = at(0, x) >= threshold ? 0 : kNoObstacleInColumn;
+  for (std::size_t r = 1; r < static_cast<std::size_t>(wh); ++r) {
+    const std::size_t row = r * w;
     for (std::size_t x = 0; x < w; ++x) {
       const int32_t above = col[row - w + x];
-      col[row + x] = cells[row + x] >= threshold ? 0
+      col[row + x] = at(r, x) >= threshold ? 0
                      : above == kNoObstacleInColumn ? kNoObstacleInColumn
                                                     : above + 1;
     }
@@ -134,9 +144,153 @@ void DistanceGrid::update(const OccupancyGrid& map) {
       const int64_t c = col[row + x];
       row_input_[x] = c == kNoObstacleInColumn ? kInf : c * c;
     }
-    squared_edt_1d(row_input_.data(), width_, geometry_.meters_per_cell,
-                   squared_cells_.data() + row, distance_m_.data() + row, envelope_vertex_.data(),
-                   envelope_num_.data(), envelope_den_.data());
+    squared_edt_1d(row_input_.data(), ww, geometry_.meters_per_cell, out_sq + row, out_m + row,
+                   envelope_vertex_.data(), envelope_num_.data(), envelope_den_.data());
+  }
+}
+
+DistanceUpdateStats DistanceGrid::update(const OccupancyGrid& map, const std::vector<std::size_t>& changed) {
+  DistanceUpdateStats stats;
+  stats.changed_cells = changed.size();
+  const std::size_t n = map.num_cells();
+  auto full = [&] {
+    update(map);
+    stats.full = true;
+    stats.window_cells = n;
+    return stats;
+  };
+  if (map.width() != width_ || map.height() != height_ || geometry_of(map).origin.x != geometry_.origin.x ||
+      geometry_of(map).origin.y != geometry_.origin.y ||
+      geometry_of(map).meters_per_cell != geometry_.meters_per_cell || n == 0) {
+    return full();
+  }
+  // The cells whose obstacle state flipped: only they move distances.
+  const auto& cells = map.cells();
+  const int threshold = options_.obstacle_min_log_odds;
+  flips_.clear();
+  for (std::size_t i : changed) {
+    if (i >= n) throw std::invalid_argument("DistanceGrid::update: changed cell index outside the map");
+    if ((cells[i] >= threshold) != (squared_cells_[i] == 0)) flips_.push_back(i);
+  }
+  stats.flipped_cells = flips_.size();
+  if (flips_.empty()) return stats;
+
+  // The cells whose distance can change (see the header): those within their old distance (plus
+  // a discretisation slack of sqrt(2) cells) of a flipped cell, found by a flood from each flip,
+  // which reaches all of them because the set is star-shaped about the flip.
+  if (affected_mark_.size() != n) {
+    affected_mark_.assign(n, 0);
+    visit_mark_.assign(n, 0);
+    epoch_ = 0;
+    visit_id_ = 0;
+  }
+  if (++epoch_ == 0) {
+    std::fill(affected_mark_.begin(), affected_mark_.end(), 0);
+    epoch_ = 1;
+  }
+  affected_.clear();
+  constexpr double kSlackCells = 1.5;
+  const int w = width_;
+  const int h = height_;
+  double max_old_cells = 0.0;
+  for (std::size_t f : flips_) {
+    if (++visit_id_ == 0) {
+      std::fill(visit_mark_.begin(), visit_mark_.end(), 0);
+      visit_id_ = 1;
+    }
+    const int fx = static_cast<int>(f % static_cast<std::size_t>(w));
+    const int fy = static_cast<int>(f / static_cast<std::size_t>(w));
+    stack_.assign(1, f);
+    visit_mark_[f] = visit_id_;
+    while (!stack_.empty()) {
+      const std::size_t p = stack_.back();
+      stack_.pop_back();
+      const int64_t old_sq = squared_cells_[p];
+      if (old_sq == kInf) return full();  // the old map had no obstacle: every cell moves
+      if (affected_mark_[p] != epoch_) {
+        affected_mark_[p] = epoch_;
+        affected_.push_back(p);
+        if (affected_.size() > n / 2) return full();
+        max_old_cells = std::max(max_old_cells, std::sqrt(static_cast<double>(old_sq)));
+      }
+      const int px = static_cast<int>(p % static_cast<std::size_t>(w));
+      const int py = static_cast<int>(p / static_cast<std::size_t>(w));
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int qx = px + dx;
+          const int qy = py + dy;
+          if ((dx == 0 && dy == 0) || qx < 0 || qy < 0 || qx >= w || qy >= h) continue;
+          const std::size_t q = static_cast<std::size_t>(qy) * static_cast<std::size_t>(w) + static_cast<std::size_t>(qx);
+          if (visit_mark_[q] == visit_id_) continue;
+          visit_mark_[q] = visit_id_;
+          const double to_flip = std::hypot(static_cast<double>(qx - fx), static_cast<double>(qy - fy));
+          const int64_t q_sq = squared_cells_[q];
+          if (q_sq != kInf && to_flip > std::sqrt(static_cast<double>(q_sq)) + kSlackCells) continue;
+          stack_.push_back(q);
+        }
+      }
+    }
+  }
+  stats.affected_cells = affected_.size();
+
+  // Recompute the affected cells' box, grown by a margin, with the exact transform of the window
+  // alone; a cell's window value is its true distance when no cell outside the window could be
+  // nearer (its distance is at most its distance to the window's outside). Else grow and retry.
+  int bx0 = w, by0 = h, bx1 = -1, by1 = -1;
+  for (std::size_t p : affected_) {
+    const int px = static_cast<int>(p % static_cast<std::size_t>(w));
+    const int py = static_cast<int>(p / static_cast<std::size_t>(w));
+    bx0 = std::min(bx0, px);
+    by0 = std::min(by0, py);
+    bx1 = std::max(bx1, px);
+    by1 = std::max(by1, py);
+  }
+  int margin = static_cast<int>(std::ceil(max_old_cells)) + 2;
+  for (;;) {
+    ++stats.passes;
+    const int x0 = std::max(0, bx0 - margin);
+    const int y0 = std::max(0, by0 - margin);
+    const int x1 = std::min(w - 1, bx1 + margin);
+    const int y1 = std::min(h - 1, by1 + margin);
+    const int ww = x1 - x0 + 1;
+    const int wh = y1 - y0 + 1;
+    const std::size_t wn = static_cast<std::size_t>(ww) * static_cast<std::size_t>(wh);
+    window_sq_.resize(wn);
+    window_m_.resize(wn);
+    transform_window(map, x0, y0, ww, wh, window_sq_.data(), window_m_.data());
+    stats.window_cells += wn;
+    const bool whole = x0 == 0 && y0 == 0 && x1 == w - 1 && y1 == h - 1;
+    bool exact = true;
+    if (!whole) {
+      for (std::size_t p : affected_) {
+        const int px = static_cast<int>(p % static_cast<std::size_t>(w));
+        const int py = static_cast<int>(p / static_cast<std::size_t>(w));
+        // Cells to the nearest cell outside the window, over the sides that are not the map's edge.
+        int64_t outside = kInf;
+        if (x0 > 0) outside = std::min<int64_t>(outside, px - x0 + 1);
+        if (y0 > 0) outside = std::min<int64_t>(outside, py - y0 + 1);
+        if (x1 < w - 1) outside = std::min<int64_t>(outside, x1 - px + 1);
+        if (y1 < h - 1) outside = std::min<int64_t>(outside, y1 - py + 1);
+        const int64_t sq = window_sq_[static_cast<std::size_t>(py - y0) * static_cast<std::size_t>(ww) +
+                                      static_cast<std::size_t>(px - x0)];
+        if (sq == kInf || sq > outside * outside) {
+          exact = false;
+          break;
+        }
+      }
+    }
+    if (exact) {
+      for (std::size_t p : affected_) {
+        const int px = static_cast<int>(p % static_cast<std::size_t>(w));
+        const int py = static_cast<int>(p / static_cast<std::size_t>(w));
+        const std::size_t k = static_cast<std::size_t>(py - y0) * static_cast<std::size_t>(ww) +
+                              static_cast<std::size_t>(px - x0);
+        squared_cells_[p] = window_sq_[k];
+        distance_m_[p] = window_m_[k];
+      }
+      return stats;
+    }
+    margin *= 2;
   }
 }
 

@@ -10,6 +10,7 @@
 // All arithmetic is on integers (the envelope's breakpoints are compared as fractions), so squared
 // distances (in cells^2) are exact; the metre values are sqrt(squared cells) * meters_per_cell
 // rounded to float. O(width * height); a 300 x 300 map takes well under a millisecond.
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -42,6 +43,16 @@ constexpr int64_t kNoObstacleSquaredCells = INT64_MAX;
 // for a negative or non-finite radius or a non-positive cell size.
 int64_t max_blocked_squared_cells(double radius_m, double meters_per_cell);
 
+// What an incremental update did (DistanceGrid::update(map, changed)).
+struct DistanceUpdateStats {
+  std::size_t changed_cells = 0;   // cells the caller said may have changed
+  std::size_t flipped_cells = 0;   // of those, cells whose obstacle state flipped
+  std::size_t affected_cells = 0;  // cells whose distance was recomputed
+  std::size_t window_cells = 0;    // cells transformed (all windows; the map's size when full)
+  int passes = 0;                  // windows transformed (a window too small is grown)
+  bool full = false;               // fell back to the whole map
+};
+
 class DistanceGrid {
  public:
   DistanceGrid() = default;
@@ -52,6 +63,26 @@ class DistanceGrid {
 
   // Recomputes in place for a new map (reuses the buffers; the map may change size).
   void update(const OccupancyGrid& map);
+
+  // Brings the grid up to date for `map` when only the cells `changed` (row-major indices; any
+  // superset of the cells that differ from the map of the last update) may differ, at a cost
+  // that depends on the changes, not on the map's size. The result equals update(map), cell for
+  // cell (unit test: random edits). Falls back to update(map) when the map's geometry changed,
+  // when the old map had no obstacle, or when more than half the map is affected.
+  //
+  // Method: the dynamic update of an obstacle distance map (B. Lau, C. Sprunk and W. Burgard,
+  // "Improved updating of Euclidean distance maps and Voronoi diagrams", IROS 2010) limits the
+  // work to the cells whose nearest obstacle changes; here those cells are found and recomputed
+  // exactly. A cell p can change only if some flipped cell c lies within its old distance:
+  // |p - c| <= d_old(p) (an added obstacle nearer than the old nearest, or a removed one that was
+  // the nearest). That set is star-shaped about c (every point q between p and c has
+  // d_old(q) >= d_old(p) - |p - q| >= |q - c|), so an 8-connected flood from each flip over the
+  // cells with |p - c| <= d_old(p) + sqrt(2) (cell centres lie within half a diagonal of the
+  // segment) reaches all of them. They are recomputed with the exact separable transform on
+  // their bounding box grown by a margin; a cell's window distance is exact when it is no more
+  // than the distance to the window's outside (no obstacle out there can be nearer); otherwise
+  // the margin doubles, up to the whole map.
+  DistanceUpdateStats update(const OccupancyGrid& map, const std::vector<std::size_t>& changed);
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -96,6 +127,20 @@ class DistanceGrid {
   std::vector<int64_t> envelope_num_;
   std::vector<int64_t> envelope_den_;
   std::vector<int64_t> row_input_;
+  // Scratch of the incremental update.
+  std::vector<std::size_t> flips_;
+  std::vector<std::size_t> affected_;
+  std::vector<std::size_t> stack_;
+  std::vector<uint32_t> affected_mark_;  // == epoch_: in affected_ this update
+  std::vector<uint32_t> visit_mark_;     // == visit_id_: visited by the current flip's flood
+  uint32_t epoch_ = 0;
+  uint32_t visit_id_ = 0;
+  std::vector<int64_t> window_sq_;
+  std::vector<float> window_m_;
+
+  // The exact transform of the window [x0, x0 + ww) x [y0, y0 + wh) of `map`, counting only the
+  // obstacles inside it, written row-major (ww per row) to out_sq and out_m.
+  void transform_window(const OccupancyGrid& map, int x0, int y0, int ww, int wh, int64_t* out_sq, float* out_m);
 };
 
 }  // namespace botlab::planning
