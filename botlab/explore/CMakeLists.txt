@@ -7,6 +7,7 @@ add_library(botlab_explore STATIC
   explorer.cpp
   frontier_targets.cpp
   frontiers.cpp
+  map_updates.cpp
   maze.cpp)
 target_link_libraries(botlab_explore PUBLIC botlab_planning)
 

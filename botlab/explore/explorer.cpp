@@ -1,6 +1,7 @@
 #include "botlab/explore/explorer.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -13,6 +14,9 @@ namespace {
 double dist(Point2 a, Point2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
 Point2 point_of(const Pose2& p) { return {p.x, p.y}; }
 double seconds_between(TimestampUs from, TimestampUs to) { return us_to_seconds(to - from); }
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
 // The closest point to p on segment a-b, as the fraction along it.
 double project(Point2 a, Point2 b, Point2 p) {
@@ -96,7 +100,9 @@ Explorer::Explorer(ExplorerOptions options)
     : options_((options.check(), std::move(options))),
       planner_(options_.planner),
       blacklist_(options_.blacklist_radius_m),
-      home_(options_.home) {
+      home_(options_.home),
+      holes_(options_.max_hole_cells),
+      tracker_(options_.frontiers) {
   status_.visits.push_back({ExplorationState::kInitializing, 0});
 }
 
@@ -261,16 +267,52 @@ ExplorerOutput Explorer::on_map(TimestampUs utime, const OccupancyGrid& map) {
   ExplorerOutput out;
   if (map.width() <= 0 || map.height() <= 0) return out;
   ++status_.counters.map_updates;
-  map_ = map;
-  fill_unknown_holes(map_, options_.max_hole_cells);
-  grid_.update(map_);
-  frontiers_ = find_frontiers(map_, options_.frontiers);
+  ExplorerCycle cycle;
+  cycle.utime = utime;
+  const Clock::time_point start = Clock::now();
+  Clock::time_point t = start;
+  if (options_.incremental_updates) {
+    const std::vector<std::size_t>& changed = holes_.update(map);
+    map_ = holes_.map();
+    cycle.changed_cells = changed.size();
+    cycle.holes_ms = ms_since(t);
+    t = Clock::now();
+    grid_.update(map_, changed);
+    cycle.distance_grid_ms = ms_since(t);
+    t = Clock::now();
+    frontiers_ = tracker_.update(map_, changed);
+    cycle.frontier_cells = tracker_.frontier_cells();
+  } else {
+    map_ = map;
+    fill_unknown_holes(map_, options_.max_hole_cells);
+    cycle.changed_cells = map_.num_cells();
+    cycle.holes_ms = ms_since(t);
+    t = Clock::now();
+    grid_.update(map_);
+    cycle.distance_grid_ms = ms_since(t);
+    t = Clock::now();
+    frontiers_ = find_frontiers(map_, options_.frontiers);
+    for (const Frontier& f : frontiers_) cycle.frontier_cells += f.cells.size();
+  }
+  cycle.frontiers_ms = ms_since(t);
+  cycle.frontiers = frontiers_.size();
   have_map_ = true;
   status_.frontiers = frontiers_.size();
-  if (finished() || !pose_) return out;
+  step_cost_field_ms_ = 0.0;
+  step_targets_ms_ = 0.0;
+  map_step(utime, out);
+  cycle.cost_field_ms = step_cost_field_ms_;
+  cycle.targets_ms = step_targets_ms_;
+  cycle.total_ms = ms_since(start);
+  cycles_.push_back(cycle);
+  return out;
+}
+
+void Explorer::map_step(TimestampUs utime, ExplorerOutput& out) {
+  if (finished() || !pose_) return;
   if (status_.state == ExplorationState::kInitializing) enter(ExplorationState::kExploringMap, utime, out);
   check_time(utime, out);
-  if (finished()) return out;
+  if (finished()) return;
   if (status_.state == ExplorationState::kExploringMap) {
     explore_step(utime, out);
   } else if (status_.state == ExplorationState::kReturningHome) {
@@ -279,12 +321,19 @@ ExplorerOutput Explorer::on_map(TimestampUs utime, const OccupancyGrid& map) {
       home_step(utime, out);
     }
   }
-  return out;
 }
 
 void Explorer::explore_step(TimestampUs utime, ExplorerOutput& out) {
+  Clock::time_point t = Clock::now();
   const Point2 robot = point_of(pose_->pose);
   field_.compute(grid_, planner_, robot, options_.escape_radius_m);
+  step_cost_field_ms_ += ms_since(t);
+  t = Clock::now();
+  struct AddTime {
+    Clock::time_point from;
+    double& to;
+    ~AddTime() { to += ms_since(from); }
+  } targets_time{t, step_targets_ms_};
   if (field_.status() == CostFieldStatus::kStartOutsideMap) {
     fail("the robot is outside the map (start_outside_map)", utime, out);
     return;
@@ -373,7 +422,14 @@ void Explorer::explore_step(TimestampUs utime, ExplorerOutput& out) {
 
 void Explorer::home_step(TimestampUs utime, ExplorerOutput& out) {
   const Point2 goal = point_of(*home_);
+  Clock::time_point t = Clock::now();
   field_.compute(grid_, planner_, point_of(pose_->pose), options_.escape_radius_m);
+  step_cost_field_ms_ += ms_since(t);
+  struct AddTime {
+    Clock::time_point from;
+    double& to;
+    ~AddTime() { to += ms_since(from); }
+  } targets_time{Clock::now(), step_targets_ms_};
   std::vector<Point2> path;
   planning::PlanStatus plan_status = planning::PlanStatus::kStartNotTraversable;
   ++status_.counters.home_plans;

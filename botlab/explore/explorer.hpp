@@ -39,6 +39,7 @@
 #include "botlab/explore/cost_field.hpp"
 #include "botlab/explore/frontier_targets.hpp"
 #include "botlab/explore/frontiers.hpp"
+#include "botlab/explore/map_updates.hpp"
 #include "botlab/planning/astar.hpp"
 #include "botlab/planning/distance_grid.hpp"
 
@@ -79,6 +80,11 @@ struct ExplorerOptions {
   int max_blocked_updates = 5;        // maps in a row with the robot boxed in: failed
   double max_time_s = 0.0;            // exploring + returning longer than this: failed (0: no limit)
   std::optional<Pose2> home;          // default: the first pose received
+  // Update the hole-filled map, the distance grid and the frontiers only where the map changed
+  // (map_updates.hpp, DistanceGrid::update(map, changed)): the same results at a cost that
+  // follows the changes, not the map's size. false: recompute everything on every map (the
+  // method before issue 16, kept for comparison).
+  bool incremental_updates = true;
 
   void check() const;  // throws std::invalid_argument naming the bad field
 };
@@ -112,6 +118,21 @@ struct ExplorerStatus {
   ExplorerCounters counters;
 };
 
+// One map update's work: wall-clock milliseconds per stage (measured for reports only: no decision
+// depends on them, so a run's decisions stay a function of its inputs) and what it found.
+struct ExplorerCycle {
+  TimestampUs utime = 0;            // the map's time
+  double holes_ms = 0.0;            // taking the map in: change detection, hole filling
+  double distance_grid_ms = 0.0;
+  double frontiers_ms = 0.0;
+  double cost_field_ms = 0.0;       // path cost field (0 when the state does not need it)
+  double targets_ms = 0.0;          // target choice, A* and the path checks
+  double total_ms = 0.0;
+  std::size_t changed_cells = 0;    // cells of the planning map that changed (all when full)
+  std::size_t frontiers = 0;
+  std::size_t frontier_cells = 0;
+};
+
 // What to do after an input.
 struct ExplorerOutput {
   // A path to send to the motion controller now; an empty vector means stop.
@@ -139,12 +160,14 @@ class Explorer {
   const OccupancyGrid& planning_map() const { return map_; }
   const planning::DistanceGrid& distance_grid() const { return grid_; }
   const ExplorerOptions& options() const { return options_; }
+  const std::vector<ExplorerCycle>& cycles() const { return cycles_; }
 
  private:
   void enter(ExplorationState state, TimestampUs utime, ExplorerOutput& out);
   void fail(const std::string& reason, TimestampUs utime, ExplorerOutput& out);
   void send(std::vector<Point2> path, ExplorerOutput& out, TimestampUs utime);
   void stop(ExplorerOutput& out, TimestampUs utime);
+  void map_step(TimestampUs utime, ExplorerOutput& out);
   void explore_step(TimestampUs utime, ExplorerOutput& out);
   void home_step(TimestampUs utime, ExplorerOutput& out);
   bool plan_to(Point2 goal, std::vector<Point2>& path, planning::PlanStatus& status);
@@ -165,6 +188,11 @@ class Explorer {
   planning::DistanceGrid grid_;
   std::vector<Frontier> frontiers_;
   PathCostField field_;
+  HoleFilledMap holes_;
+  FrontierTracker tracker_;
+  std::vector<ExplorerCycle> cycles_;
+  double step_cost_field_ms_ = 0.0;  // explore_step / home_step time of the current map update
+  double step_targets_ms_ = 0.0;
 
   std::vector<Point2> path_;               // the path sent last (empty: none or stop)
   std::optional<FrontierTarget> target_;

@@ -120,25 +120,32 @@ std::vector<Frontier> find_frontiers(const OccupancyGrid& map, const FrontierOpt
           }
         }
       }
-      f.length_m = static_cast<double>(f.cells.size()) * map.meters_per_cell();
-      // A tolerance of a millionth of a cell, so 4 cells of 0.05 m make a 0.2 m frontier.
-      if (f.length_m + 1e-6 * map.meters_per_cell() < options.min_length_m) continue;
-      std::sort(f.cells.begin(), f.cells.end(), [](CellIndex a, CellIndex b) {
-        return a.y != b.y ? a.y < b.y : a.x < b.x;
-      });
-      double sx = 0.0;
-      double sy = 0.0;
-      for (const CellIndex& c : f.cells) {
-        const Point2 p = map.cell_center(c);
-        sx += p.x;
-        sy += p.y;
-      }
-      const double n = static_cast<double>(f.cells.size());
-      f.centroid = {sx / n, sy / n};
-      result.push_back(std::move(f));
+      if (std::optional<Frontier> kept = make_frontier(map, std::move(f.cells), options)) result.push_back(std::move(*kept));
     }
   }
   return result;
+}
+
+std::optional<Frontier> make_frontier(const OccupancyGrid& map, std::vector<CellIndex> cells,
+                                      const FrontierOptions& options) {
+  Frontier f;
+  f.cells = std::move(cells);
+  f.length_m = static_cast<double>(f.cells.size()) * map.meters_per_cell();
+  // A tolerance of a millionth of a cell, so 4 cells of 0.05 m make a 0.2 m frontier.
+  if (f.cells.empty() || f.length_m + 1e-6 * map.meters_per_cell() < options.min_length_m) return std::nullopt;
+  std::sort(f.cells.begin(), f.cells.end(), [](CellIndex a, CellIndex b) {
+    return a.y != b.y ? a.y < b.y : a.x < b.x;
+  });
+  double sx = 0.0;
+  double sy = 0.0;
+  for (const CellIndex& c : f.cells) {
+    const Point2 p = map.cell_center(c);
+    sx += p.x;
+    sy += p.y;
+  }
+  const double n = static_cast<double>(f.cells.size());
+  f.centroid = {sx / n, sy / n};
+  return f;
 }
 
 }  // namespace botlab::explore

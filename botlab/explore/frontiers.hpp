@@ -13,6 +13,7 @@
 // middle of mapped floor, and, unknown counting as an obstacle for the planner, would close a
 // corridor. The explorer fills such holes as free before it looks for frontiers or plans.
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "botlab/common/occupancy_grid.hpp"
@@ -41,6 +42,12 @@ std::size_t fill_unknown_holes(OccupancyGrid& map, int max_hole_cells, CellOdds 
 
 // True when `c` is a frontier cell: free, with an unknown 4-neighbour inside the grid.
 bool is_frontier_cell(const OccupancyGrid& map, CellIndex c);
+
+// A group of frontier cells (8-connected, any order) as a Frontier: cells sorted row-major, its
+// length and centroid; nullopt when shorter than options.min_length_m. find_frontiers and the
+// incremental FrontierTracker (map_updates.hpp) both end here.
+std::optional<Frontier> make_frontier(const OccupancyGrid& map, std::vector<CellIndex> cells,
+                                      const FrontierOptions& options);
 
 // The frontiers of `map`, in the row-major order of their first cell (deterministic). Throws
 // std::invalid_argument for bad options.

@@ -177,8 +177,10 @@ ExploreReport run_exploration(const ExploreRunOptions& options, const ProgressFn
       log->write(t, channel, data);
     });
   }
+  std::vector<double> slam_scan_ms;
   bus.add_sink([&](TimestampUs, const std::string& channel, const std::vector<uint8_t>& data) {
     if (channel != channels::kSlamPose) return;
+    for (const slam::ScanOutcome& o : slam_node.last_outcomes()) slam_scan_ms.push_back(o.update_time_ms);
     if (const auto msg = decode_message<lcmtypes::pose_xyt_t>(data)) {
       slam_path.push_back({msg->x, msg->y});
       last_slam_pose = Pose2{msg->x, msg->y, msg->theta};
@@ -269,6 +271,8 @@ ExploreReport run_exploration(const ExploreRunOptions& options, const ProgressFn
   report.scans_processed = slam_node.core().counters().scans_processed;
   report.paths_followed = follower.counters().paths;
   report.log_messages = bus.delivered();
+  report.cycles = explorer.cycles();
+  report.slam_scan_ms = std::move(slam_scan_ms);
   report.setup_wall_time_s = setup_s;
   report.wall_time_s = loop_end_s - setup_s;
 

@@ -111,6 +111,10 @@ struct ExploreReport {
   uint64_t scans_processed = 0;
   uint64_t paths_followed = 0;
   uint64_t log_messages = 0;
+  // Measured, not inputs (excluded from determinism): every map update's stage times and what
+  // it found (Explorer::cycles()), and SLAM's wall time per scan [ms].
+  std::vector<ExplorerCycle> cycles;
+  std::vector<double> slam_scan_ms;
 
   double speedup() const { return wall_time_s > 0.0 ? sim_time_s / wall_time_s : 0.0; }
 };

@@ -6,8 +6,35 @@
 #include <opencv2/imgproc.hpp>
 
 #include "botlab/common/grid_image.hpp"
+#include "botlab/common/statistics.hpp"
 
 namespace botlab::explore {
+namespace {
+
+// p50 / p99 / max of a series [ms] (statistics.hpp's percentile rule); nulls when empty.
+nlohmann::json spread_ms(const std::vector<double>& ms) {
+  auto value = [](std::optional<double> v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
+  return {{"p50", value(percentile(ms, 0.5))}, {"p99", value(percentile(ms, 0.99))}, {"max", value(percentile(ms, 1.0))},
+          {"count", ms.size()}};
+}
+
+nlohmann::json timing_json(const ExploreReport& r) {
+  std::vector<double> holes, distance, frontiers, cost, targets, total;
+  for (const ExplorerCycle& c : r.cycles) {
+    holes.push_back(c.holes_ms);
+    distance.push_back(c.distance_grid_ms);
+    frontiers.push_back(c.frontiers_ms);
+    cost.push_back(c.cost_field_ms);
+    targets.push_back(c.targets_ms);
+    total.push_back(c.total_ms);
+  }
+  return {{"explorer_cycle_ms", {{"map_in_and_holes", spread_ms(holes)}, {"distance_grid", spread_ms(distance)},
+                                 {"frontiers", spread_ms(frontiers)}, {"cost_field", spread_ms(cost)},
+                                 {"targets_and_planning", spread_ms(targets)}, {"total", spread_ms(total)}}},
+          {"slam_scan_ms", spread_ms(r.slam_scan_ms)}};
+}
+
+}  // namespace
 
 nlohmann::json report_to_json(const ExploreReport& r) {
   using nlohmann::json;
@@ -48,6 +75,18 @@ nlohmann::json report_to_json(const ExploreReport& r) {
   j["setup_wall_time_s"] = r.setup_wall_time_s;
   j["speedup"] = r.speedup();
   j["driven_m"] = r.driven_m;
+  j["timing"] = timing_json(r);
+  // Frontier count over time: every map update's frontiers (and frontier cells), at most one
+  // sample per simulated second.
+  json series = json::array();
+  double next_s = 0.0;
+  for (const ExplorerCycle& cycle : r.cycles) {
+    const double t = us_to_seconds(cycle.utime);
+    if (t + 1e-9 < next_s) continue;
+    series.push_back({t, cycle.frontiers, cycle.frontier_cells});
+    next_s = t + 1.0;
+  }
+  j["frontiers_over_time"] = {{"columns", {"time_s", "frontiers", "frontier_cells"}}, {"samples", series}};
   j["states"] = states;
   j["explorer"] = {{"map_updates", c.map_updates},         {"pose_updates", c.pose_updates},
                    {"paths_sent", c.paths_sent},           {"targets_chosen", c.targets_chosen},

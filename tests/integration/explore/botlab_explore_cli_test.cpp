@@ -77,6 +77,7 @@ TEST(BotlabExplore, SameSeedSameReport) {
   for (nlohmann::json* j : {&a, &b}) {
     j->erase("wall_time_s");
     j->erase("setup_wall_time_s");
+    j->erase("timing");
     j->erase("speedup");
     (*j)["targets"].erase("at_least_20x_real_time");
   }
