@@ -23,3 +23,10 @@ target_link_libraries(botlab_explore_runner
 # botlab-mazes: writes the project's maze worlds (data/worlds/mazes).
 add_executable(botlab-mazes tools/make_mazes.cpp)
 target_link_libraries(botlab-mazes PRIVATE botlab_explore CLI11::CLI11)
+
+# explore_cycle_bench: one map update at building scale (bench/explore_cycle_bench.cpp).
+if(BOTLAB_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(explore_cycle_bench bench/explore_cycle_bench.cpp)
+  target_link_libraries(explore_cycle_bench PRIVATE botlab_explore botlab_sim botlab_slam benchmark::benchmark)
+endif()

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
-#include <map>
+#include <vector>
 #include <limits>
 #include <stdexcept>
 
@@ -48,7 +48,14 @@ std::optional<FrontierTarget> frontier_target(const Frontier& frontier, std::siz
   const double reach_sq = reach_cells * reach_cells * (1.0 + 1e-9);
   // Candidates: cells within reach of some frontier cell that are reachable and safe, with their
   // least squared distance [cells^2] to a frontier cell they see (-1: not reachable or not safe).
-  std::map<std::size_t, int> nearest_sq;  // ordered by cell index: deterministic
+  // A flat per-cell scratch (reset after use) and the touched cells in index order: the same
+  // answer as an ordered map, without a tree operation per candidate.
+  thread_local std::vector<int> nearest_sq;
+  thread_local std::vector<std::size_t> touched;
+  constexpr int kUnseen = INT_MIN;
+  const std::size_t n = static_cast<std::size_t>(grid.width()) * static_cast<std::size_t>(grid.height());
+  if (nearest_sq.size() < n) nearest_sq.assign(n, kUnseen);
+  touched.clear();
   const GridFrame frame{grid.origin(), m};
   auto sees = [&](CellIndex from, CellIndex to) {
     return traverse_segment(frame, grid.cell_center(from), grid.cell_center(to), CornerRule::kExact,
@@ -62,19 +69,23 @@ std::optional<FrontierTarget> frontier_target(const Frontier& frontier, std::siz
         if (static_cast<double>(d_sq) > reach_sq) continue;
         const CellIndex c{f.x + dx, f.y + dy};
         if (!grid.contains(c)) continue;
-        auto found = nearest_sq.find(grid.index(c));
-        if (found == nearest_sq.end()) {
+        int& found = nearest_sq[grid.index(c)];
+        if (found == kUnseen) {
           const bool usable = field.reachable(c) && static_cast<double>(grid.distance_m(c)) >= options.min_clearance_m;
-          found = nearest_sq.emplace(grid.index(c), usable ? INT_MAX : -1).first;
+          found = usable ? INT_MAX : -1;
+          touched.push_back(grid.index(c));
         }
-        if (found->second < 0 || found->second <= d_sq) continue;
-        if (sees(c, f)) found->second = d_sq;
+        if (found < 0 || found <= d_sq) continue;
+        if (sees(c, f)) found = d_sq;
       }
     }
   }
+  std::sort(touched.begin(), touched.end());
   std::optional<FrontierTarget> best;
   int best_cells = 0;
-  for (const auto& [i, d_sq] : nearest_sq) {
+  for (const std::size_t i : touched) {
+    const int d_sq = nearest_sq[i];
+    nearest_sq[i] = kUnseen;
     if (d_sq < 0 || d_sq == INT_MAX) continue;  // not usable, or sees no frontier cell
     const CellIndex c{static_cast<int>(i % static_cast<std::size_t>(grid.width())),
                       static_cast<int>(i / static_cast<std::size_t>(grid.width()))};
