@@ -350,7 +350,7 @@ void Explorer::explore_step(TimestampUs utime, ExplorerOutput& out) {
   }
   blocked_updates_ = 0;
 
-  TargetChoice choice = choose_frontier_target(frontiers_, grid_, field_, blacklist_, options_.targets);
+  TargetChoice choice = choose_frontier_target(frontiers_, grid_, field_, blacklist_, options_.targets, true);
   status_.reachable_frontiers = choice.reachable;
   status_.unreachable_frontiers = choice.unreachable;
 
@@ -380,7 +380,7 @@ void Explorer::explore_step(TimestampUs utime, ExplorerOutput& out) {
       }
       blacklist_.add(target_->point, std::string("replanning failed: ") + planning::to_string(plan_status), utime);
       drop_target();
-      choice = choose_frontier_target(frontiers_, grid_, field_, blacklist_, options_.targets);
+      choice = choose_frontier_target(frontiers_, grid_, field_, blacklist_, options_.targets, true);
     } else {
       return;  // keep driving
     }
@@ -391,7 +391,7 @@ void Explorer::explore_step(TimestampUs utime, ExplorerOutput& out) {
     if (dist(candidate.point, robot) <= options_.arrival_tolerance_m) {
       // The robot is there already and the frontier is still there: this spot does not see it.
       blacklist_.add(candidate.point, "reached, frontier still there", utime);
-      choice = choose_frontier_target(frontiers_, grid_, field_, blacklist_, options_.targets);
+      choice = choose_frontier_target(frontiers_, grid_, field_, blacklist_, options_.targets, true);
       continue;
     }
     std::vector<Point2> path;
@@ -405,7 +405,7 @@ void Explorer::explore_step(TimestampUs utime, ExplorerOutput& out) {
       return;
     }
     blacklist_.add(candidate.point, std::string("planning failed: ") + planning::to_string(plan_status), utime);
-    choice = choose_frontier_target(frontiers_, grid_, field_, blacklist_, options_.targets);
+    choice = choose_frontier_target(frontiers_, grid_, field_, blacklist_, options_.targets, true);
   }
   if (choice.best) {  // every attempt failed this time; try again on the next map
     stop(out, utime);

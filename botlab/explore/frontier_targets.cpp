@@ -104,21 +104,49 @@ std::optional<FrontierTarget> frontier_target(const Frontier& frontier, std::siz
 
 TargetChoice choose_frontier_target(const std::vector<Frontier>& frontiers,
                                     const planning::DistanceGrid& grid, const PathCostField& field,
-                                    const TargetBlacklist& blacklist, const TargetOptions& options) {
+                                    const TargetBlacklist& blacklist, const TargetOptions& options,
+                                    bool prune) {
   options.check();
   TargetChoice choice;
-  choice.per_frontier.reserve(frontiers.size());
+  choice.per_frontier.assign(frontiers.size(), std::nullopt);
+  // Evaluation order: by index, or (pruning) by the lower bound on the score, then index.
+  std::vector<std::pair<double, std::size_t>> order;
+  order.reserve(frontiers.size());
   for (std::size_t i = 0; i < frontiers.size(); ++i) {
+    double bound = -std::numeric_limits<double>::infinity();
+    if (prune) {
+      double nearest = std::numeric_limits<double>::infinity();
+      for (const CellIndex& c : frontiers[i].cells) {
+        const Point2 p = grid.cell_center(c);
+        nearest = std::min(nearest, std::hypot(p.x - field.start().x, p.y - field.start().y));
+      }
+      // Less a hair for rounding: the bound must never exceed a true score.
+      bound = std::max(0.0, nearest - options.search_radius_m) * (1.0 - 1e-9) - 1e-9 -
+              options.size_weight * frontiers[i].length_m;
+    }
+    order.push_back({bound, i});
+  }
+  if (prune) std::sort(order.begin(), order.end());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const auto [bound, i] = order[k];
+    if (prune && choice.best && bound > choice.best->score_m) {
+      choice.skipped = order.size() - k;  // sorted: every later bound is at least as large
+      break;
+    }
     std::optional<FrontierTarget> t = field.usable()
         ? frontier_target(frontiers[i], i, grid, field, blacklist, options)
         : std::nullopt;
     if (t) {
       ++choice.reachable;
-      if (!choice.best || t->score_m < choice.best->score_m) choice.best = t;
+      // Lowest score; ties to the lower frontier index (the order of evaluation may differ).
+      if (!choice.best || t->score_m < choice.best->score_m ||
+          (t->score_m == choice.best->score_m && t->frontier < choice.best->frontier)) {
+        choice.best = t;
+      }
     } else {
       ++choice.unreachable;
     }
-    choice.per_frontier.push_back(t);
+    choice.per_frontier[i] = t;
   }
   return choice;
 }

@@ -83,11 +83,21 @@ struct TargetChoice {
   std::vector<std::optional<FrontierTarget>> per_frontier;  // one per input frontier
   std::size_t reachable = 0;    // frontiers with a target
   std::size_t unreachable = 0;  // frontiers without one
+  std::size_t skipped = 0;      // pruned: not evaluated, provably not better than best
 };
 
+// prune = false: every frontier's target is found (per_frontier complete). prune = true: the same
+// best (same frontier, cell and score), found by evaluating frontiers in order of a lower bound
+// on their score and stopping at the first whose bound exceeds the best score so far: a target's
+// path cost is at least its straight-line distance from the field's start (every move costs at
+// least its length), and it lies within search_radius_m of a frontier cell, so
+//     score >= max(0, min_cells |start - cell| - search_radius_m) - size_weight * length_m.
+// Skipped frontiers have no per_frontier entry and count in `skipped`, not in reachable or
+// unreachable.
 TargetChoice choose_frontier_target(const std::vector<Frontier>& frontiers,
                                     const planning::DistanceGrid& grid, const PathCostField& field,
-                                    const TargetBlacklist& blacklist, const TargetOptions& options);
+                                    const TargetBlacklist& blacklist, const TargetOptions& options,
+                                    bool prune = false);
 
 // Distance [m] from `p` to the nearest cell centre of any of the frontiers; +infinity when there
 // are none.

@@ -231,3 +231,55 @@ TEST(TargetBlacklist, ContainsPointsWithinItsRadius) {
 
 }  // namespace
 }  // namespace botlab::explore
+
+namespace botlab::explore {
+namespace {
+
+TEST(FrontierTargets, PruningFindsTheSameBestOnRandomMaps) {
+  // Random rooms-and-clutter maps being explored, random robot positions and blacklists: the
+  // pruned choice equals the full one (frontier, cell, score), and skips some frontiers.
+  std::size_t skipped = 0;
+  int compared = 0;
+  for (uint32_t seed = 1; seed <= 40; ++seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    OccupancyGrid g(80, 60, 0.05, {0.0, 0.0});
+    for (int y = 0; y < 60; ++y) {
+      for (int x = 0; x < 80; ++x) {
+        const bool wall = (x % 20 == 0 && y % 15 > 3) || (y % 30 == 0 && x % 20 > 4);
+        const double r = u(rng);
+        g.set_log_odds({x, y}, wall || r < 0.01 ? CellOdds{100} : CellOdds{-100});
+      }
+    }
+    for (int k = 0; k < 12; ++k) {  // unknown patches: the frontiers
+      const int cx = static_cast<int>(u(rng) * 80), cy = static_cast<int>(u(rng) * 60);
+      fill_rect(g, std::max(0, cx - 3), std::max(0, cy - 2), std::min(79, cx + 3), std::min(59, cy + 2), 0);
+    }
+    const planning::DistanceGrid grid(g);
+    planning::AstarPlanner planner(planner_options(0.1));
+    PathCostField field;
+    field.compute(grid, planner, {0.2 + u(rng) * 3.6, 0.2 + u(rng) * 2.6}, 0.3);
+    if (!field.usable()) continue;
+    const auto frontiers = find_frontiers(g);
+    TargetOptions to;
+    to.min_clearance_m = 0.15;
+    to.size_weight = seed % 2 ? 0.5 : 0.0;
+    TargetBlacklist blacklist(0.3);
+    if (seed % 3 == 0) blacklist.add({u(rng) * 4.0, u(rng) * 3.0}, "test", 0);
+    const TargetChoice full = choose_frontier_target(frontiers, grid, field, blacklist, to, false);
+    const TargetChoice pruned = choose_frontier_target(frontiers, grid, field, blacklist, to, true);
+    ASSERT_EQ(full.best.has_value(), pruned.best.has_value()) << "seed " << seed;
+    if (!full.best) continue;
+    ++compared;
+    EXPECT_EQ(full.best->frontier, pruned.best->frontier) << "seed " << seed;
+    EXPECT_EQ(full.best->cell, pruned.best->cell) << "seed " << seed;
+    EXPECT_EQ(full.best->score_m, pruned.best->score_m) << "seed " << seed;
+    EXPECT_EQ(pruned.reachable + pruned.unreachable + pruned.skipped, frontiers.size());
+    skipped += pruned.skipped;
+  }
+  EXPECT_GT(compared, 20);
+  EXPECT_GT(skipped, 0u);
+}
+
+}  // namespace
+}  // namespace botlab::explore

@@ -1,0 +1,128 @@
+// A cycle of the explorer at building scale (Google Benchmark): a 1,000 x 1,000-cell (50 m x
+// 50 m at 5 cm) building of 10 x 10 rooms joined by 1 m doors, mapped as a robot drives a
+// serpentine through the doors: every 0.2 m (a SLAM map period at 0.4 m/s) 300 rays of up to
+// 12 m are drawn with SLAM's occupancy mapper from the true pose, then Explorer::on_map runs one
+// whole map update (holes, distance grid, frontiers, path cost field, target choice and A*).
+// Timed: on_map only. ExploreCycle/incremental updates where the map changed (the default),
+// ExploreCycle/full recomputes everything per map (--full-recompute). Counters: per-stage p50 and
+// p99 over the run's cycles [ms] (Explorer::cycles()). One iteration is one map; a run is the
+// first 300 maps (60 m of the drive, fixed) so both variants see the same maps.
+// Run: explore_cycle_bench --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <vector>
+
+#include "botlab/common/statistics.hpp"
+#include "botlab/explore/explorer.hpp"
+#include "botlab/slam/occupancy_mapper.hpp"
+#include "sim/lib/grid_ray.hpp"
+#include "sim/lib/world.hpp"
+#include "sim/lib/world_builder.hpp"
+
+namespace {
+
+using namespace botlab;
+
+constexpr double kRoomM = 5.0;
+constexpr int kRooms = 10;
+
+sim::World building() {
+  const double size = kRoomM * kRooms;
+  sim::GridBuilder b(size, size, 0.05, {0.0, 0.0}, sim::kFreeOdds);
+  b.room({0.1, 0.1}, {size - 0.1, size - 0.1}, 0.1);
+  for (int i = 1; i < kRooms; ++i) {
+    const double c = i * kRoomM;
+    b.fill_rect({c - 0.05, 0.0}, {c + 0.05, size}, sim::kWallOdds);
+    b.fill_rect({0.0, c - 0.05}, {size, c + 0.05}, sim::kWallOdds);
+  }
+  // A door in the middle of every wall segment between two rooms.
+  for (int i = 1; i < kRooms; ++i) {
+    for (int j = 0; j < kRooms; ++j) {
+      const double c = i * kRoomM;
+      const double mid = (j + 0.5) * kRoomM;
+      b.fill_rect({c - 0.05, mid - 0.5}, {c + 0.05, mid + 0.5}, sim::kFreeOdds);
+      b.fill_rect({mid - 0.5, c - 0.05}, {mid + 0.5, c + 0.05}, sim::kFreeOdds);
+    }
+  }
+  return sim::World(b.grid());
+}
+
+// Room centres in serpentine order, then points every 0.2 m along the straight legs between them
+// (each leg passes through the door between neighbouring rooms).
+std::vector<Pose2> serpentine() {
+  std::vector<Point2> centres;
+  for (int row = 0; row < kRooms; ++row) {
+    for (int k = 0; k < kRooms; ++k) {
+      const int col = row % 2 == 0 ? k : kRooms - 1 - k;
+      centres.push_back({(col + 0.5) * kRoomM, (row + 0.5) * kRoomM});
+    }
+  }
+  std::vector<Pose2> poses;
+  for (std::size_t i = 0; i + 1 < centres.size(); ++i) {
+    const Point2 a = centres[i], b = centres[i + 1];
+    const double len = std::hypot(b.x - a.x, b.y - a.y);
+    const double theta = std::atan2(b.y - a.y, b.x - a.x);
+    for (double s = 0.0; s < len; s += 0.2) poses.push_back({a.x + s / len * (b.x - a.x), a.y + s / len * (b.y - a.y), theta});
+  }
+  return poses;
+}
+
+void draw_scan(const sim::World& world, const Pose2& pose, slam::OccupancyMapper& mapper, OccupancyGrid& map) {
+  std::vector<slam::ScanRay> rays;
+  for (int i = 0; i < 300; ++i) {
+    const double angle = pose.theta + 2.0 * M_PI * i / 300.0;
+    const sim::RayHit h = sim::cast_ray(world, {pose.x, pose.y}, angle, 12.0);
+    rays.push_back({{pose.x, pose.y}, {pose.x + h.range_m * std::cos(angle), pose.y + h.range_m * std::sin(angle)}, h.hit});
+  }
+  mapper.update(map, rays);
+}
+
+double pct(std::vector<double> v, double f) { return percentile(std::move(v), f).value_or(0.0); }
+
+void BM_ExploreCycle(benchmark::State& state, bool incremental) {
+  static const sim::World world = building();
+  static const std::vector<Pose2> poses = serpentine();
+  explore::ExplorerOptions options;
+  options.incremental_updates = incremental;
+  explore::Explorer explorer(options);
+  slam::OccupancyMapper mapper;
+  OccupancyGrid map(world.width(), world.height(), world.meters_per_cell(), world.origin());
+  std::size_t k = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    const Pose2& pose = poses[k % poses.size()];
+    const TimestampUs utime = static_cast<TimestampUs>(k) * 500000;
+    draw_scan(world, pose, mapper, map);
+    explorer.on_pose(utime, pose);
+    ++k;
+    state.ResumeTiming();
+    benchmark::DoNotOptimize(explorer.on_map(utime, map));
+  }
+  std::vector<double> holes, distance, frontiers, cost, targets, total;
+  for (const explore::ExplorerCycle& c : explorer.cycles()) {
+    holes.push_back(c.holes_ms);
+    distance.push_back(c.distance_grid_ms);
+    frontiers.push_back(c.frontiers_ms);
+    cost.push_back(c.cost_field_ms);
+    targets.push_back(c.targets_ms);
+    total.push_back(c.total_ms);
+  }
+  state.counters["holes_p50_ms"] = pct(holes, 0.5);
+  state.counters["dist_p50_ms"] = pct(distance, 0.5);
+  state.counters["dist_p99_ms"] = pct(distance, 0.99);
+  state.counters["front_p50_ms"] = pct(frontiers, 0.5);
+  state.counters["cost_p50_ms"] = pct(cost, 0.5);
+  state.counters["cost_p99_ms"] = pct(cost, 0.99);
+  state.counters["targ_p50_ms"] = pct(targets, 0.5);
+  state.counters["targ_p99_ms"] = pct(targets, 0.99);
+  state.counters["total_p50_ms"] = pct(total, 0.5);
+  state.counters["total_p99_ms"] = pct(total, 0.99);
+}
+
+BENCHMARK_CAPTURE(BM_ExploreCycle, incremental, true)->Iterations(300)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ExploreCycle, full, false)->Iterations(300)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
