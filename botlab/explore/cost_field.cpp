@@ -14,14 +14,11 @@ namespace {
 constexpr double kSqrt2 = 1.41421356237309504880;
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-// Open-list entry; the smallest cost on top, ties by the lower cell index (deterministic).
-struct Entry {
-  double cost_m;
-  std::size_t index;
-  bool operator>(const Entry& o) const {
-    return cost_m != o.cost_m ? cost_m > o.cost_m : index > o.index;
-  }
-};
+// Axis moves E, W, N, S, then diagonals NE, NW, SE, SW with the axis moves beside them.
+constexpr int kDx[8] = {1, -1, 0, 0, 1, -1, 1, -1};
+constexpr int kDy[8] = {0, 0, 1, -1, 1, 1, -1, -1};
+constexpr int kSideA[8] = {-1, -1, -1, -1, 0, 1, 0, 1};
+constexpr int kSideB[8] = {-1, -1, -1, -1, 2, 2, 3, 3};
 
 }  // namespace
 
@@ -43,15 +40,82 @@ bool PathCostField::passable(CellIndex c) const {
 
 double PathCostField::cost_m(CellIndex c) const {
   if (grid_ == nullptr || !grid_->contains(c) || cost_m_.empty()) return kInfinity;
-  return cost_m_[grid_->index(c)];
+  const std::size_t i = grid_->index(c);
+  return done_[i] ? cost_m_[i] : kInfinity;
 }
+
+bool PathCostField::settled(CellIndex c) const {
+  return grid_ != nullptr && grid_->contains(c) && !done_.empty() && done_[grid_->index(c)] != 0;
+}
+
+double PathCostField::lower_bound_m() const { return open_.empty() ? kInfinity : open_.top().cost_m; }
 
 void PathCostField::compute(const planning::DistanceGrid& grid, const planning::AstarPlanner& planner,
                             Point2 start, double escape_radius_m) {
+  begin(grid, planner, start, escape_radius_m);
+  settle_below(kInfinity);
+}
+
+void PathCostField::settle_below(double cost_m) {
+  while (pop_and_expand(cost_m)) {
+  }
+}
+
+void PathCostField::settle_cell(CellIndex c) {
+  if (grid_ == nullptr || !grid_->contains(c)) return;
+  const std::size_t i = grid_->index(c);
+  while (!done_[i] && pop_and_expand(kInfinity)) {
+  }
+}
+
+bool PathCostField::pop_and_expand(double below) {
+  while (!open_.empty()) {
+    const Entry top = open_.top();
+    // Stale entries (the cell settled or improved since) are dropped; they say nothing.
+    if (done_[top.index] || top.cost_m > cost_m_[top.index]) {
+      open_.pop();
+      continue;
+    }
+    if (!(top.cost_m < below)) return false;
+    open_.pop();
+    done_[top.index] = 1;
+    ++reached_;
+    const planning::DistanceGrid& grid = *grid_;
+    const int w = grid.width();
+    const int h = grid.height();
+    const double m = grid.meters_per_cell();
+    const auto& distances = grid.distances_m();
+    const CellIndex c{static_cast<int>(top.index % static_cast<std::size_t>(w)),
+                      static_cast<int>(top.index / static_cast<std::size_t>(w))};
+    bool open_move[8];
+    for (int k = 0; k < 8; ++k) {
+      const CellIndex n{c.x + kDx[k], c.y + kDy[k]};
+      const bool inside = n.x >= 0 && n.y >= 0 && n.x < w && n.y < h;
+      open_move[k] = inside && passable(n) && (k < 4 || (open_move[kSideA[k]] && open_move[kSideB[k]]));
+    }
+    for (int k = 0; k < 8; ++k) {
+      if (!open_move[k]) continue;
+      const std::size_t ni = grid.index({c.x + kDx[k], c.y + kDy[k]});
+      if (done_[ni]) continue;
+      const double next = top.cost_m + (k >= 4 ? kSqrt2 * m : m) + planner_->obstacle_cost_m(distances[ni]);
+      if (next < cost_m_[ni]) {
+        cost_m_[ni] = next;
+        open_.push({next, ni});
+      }
+    }
+    return true;
+  }
+  return false;
+}
+
+void PathCostField::begin(const planning::DistanceGrid& grid, const planning::AstarPlanner& planner,
+                          Point2 start, double escape_radius_m) {
   if (!(escape_radius_m >= 0.0) || !std::isfinite(escape_radius_m)) {
     throw std::invalid_argument("PathCostField: escape_radius_m must be finite and >= 0");
   }
   grid_ = &grid;
+  planner_ = &planner;
+  open_ = {};
   start_ = start;
   origin_ = start;
   reached_ = 0;
@@ -61,6 +125,7 @@ void PathCostField::compute(const planning::DistanceGrid& grid, const planning::
   const std::size_t num_cells =
       static_cast<std::size_t>(grid.width()) * static_cast<std::size_t>(grid.height());
   cost_m_.assign(num_cells, kInfinity);
+  done_.assign(num_cells, 0);
 
   const CellIndex start_cell = grid.world_to_cell(start);
   if (!std::isfinite(start.x) || !std::isfinite(start.y) || !grid.contains(start_cell)) {
@@ -70,7 +135,7 @@ void PathCostField::compute(const planning::DistanceGrid& grid, const planning::
   const planning::Clearance rule = planning::Clearance::for_endpoints(grid, radius_m, start, start);
   if (rule.num_exempt() > 0) exempt_index_ = grid.index(rule.exempt_cell(0));
 
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>>& open = open_;
   if (passable(start_cell)) {
     status_ = CostFieldStatus::kOk;
     cost_m_[grid.index(start_cell)] = 0.0;
@@ -103,41 +168,6 @@ void PathCostField::compute(const planning::DistanceGrid& grid, const planning::
     status_ = CostFieldStatus::kEscaping;
   }
 
-  const int w = grid.width();
-  const int h = grid.height();
-  const double m = grid.meters_per_cell();
-  const auto& distances = grid.distances_m();
-  // Axis moves E, W, N, S, then diagonals NE, NW, SE, SW with the axis moves beside them.
-  constexpr int kDx[8] = {1, -1, 0, 0, 1, -1, 1, -1};
-  constexpr int kDy[8] = {0, 0, 1, -1, 1, 1, -1, -1};
-  constexpr int kSideA[8] = {-1, -1, -1, -1, 0, 1, 0, 1};
-  constexpr int kSideB[8] = {-1, -1, -1, -1, 2, 2, 3, 3};
-  std::vector<uint8_t> done(num_cells, 0);
-  while (!open.empty()) {
-    const Entry top = open.top();
-    open.pop();
-    if (done[top.index] || top.cost_m > cost_m_[top.index]) continue;
-    done[top.index] = 1;
-    ++reached_;
-    const CellIndex c{static_cast<int>(top.index % static_cast<std::size_t>(w)),
-                      static_cast<int>(top.index / static_cast<std::size_t>(w))};
-    bool open_move[8];
-    for (int k = 0; k < 8; ++k) {
-      const CellIndex n{c.x + kDx[k], c.y + kDy[k]};
-      const bool inside = n.x >= 0 && n.y >= 0 && n.x < w && n.y < h;
-      open_move[k] = inside && passable(n) && (k < 4 || (open_move[kSideA[k]] && open_move[kSideB[k]]));
-    }
-    for (int k = 0; k < 8; ++k) {
-      if (!open_move[k]) continue;
-      const std::size_t ni = grid.index({c.x + kDx[k], c.y + kDy[k]});
-      if (done[ni]) continue;
-      const double next = top.cost_m + (k >= 4 ? kSqrt2 * m : m) + planner.obstacle_cost_m(distances[ni]);
-      if (next < cost_m_[ni]) {
-        cost_m_[ni] = next;
-        open.push({next, ni});
-      }
-    }
-  }
 }
 
 }  // namespace botlab::explore

@@ -14,6 +14,7 @@
 // drive to first (the cheapest one). Without one the field is `kStartBlocked`.
 #include <cstdint>
 #include <limits>
+#include <queue>
 #include <vector>
 
 #include "botlab/common/occupancy_grid.hpp"
@@ -31,12 +32,27 @@ enum class CostFieldStatus {
 };
 const char* to_string(CostFieldStatus status);
 
+// Lazy use (issue 16: no pass over the whole reachable space per map): begin() seeds the search
+// without settling anything; settle_below(c) settles every cell cheaper than c, in cost order, so
+// the costs known so far are final (Dijkstra's invariant) and every cell not yet settled costs at
+// least lower_bound_m(). A settled-to-completion field equals compute().
 class PathCostField {
  public:
   // Computes the field from `start` [m]. `planner` supplies the robot radius and obstacle cost;
   // the grid must outlive the field's use. escape_radius_m >= 0.
   void compute(const planning::DistanceGrid& grid, const planning::AstarPlanner& planner,
                Point2 start, double escape_radius_m);
+  // Seeds the search (status, origin and escape as compute) and settles nothing.
+  void begin(const planning::DistanceGrid& grid, const planning::AstarPlanner& planner,
+             Point2 start, double escape_radius_m);
+  // Settles every cell whose cost is below cost_m (all of them for +infinity).
+  void settle_below(double cost_m);
+  // Settles cells until `c` is settled or none is left.
+  void settle_cell(CellIndex c);
+  // Every cell not yet settled costs at least this [m]; +infinity once the search is complete.
+  double lower_bound_m() const;
+  bool complete() const { return open_.empty(); }
+  bool settled(CellIndex c) const;
 
   CostFieldStatus status() const { return status_; }
   bool usable() const { return status_ == CostFieldStatus::kOk || status_ == CostFieldStatus::kEscaping; }
@@ -44,7 +60,8 @@ class PathCostField {
   Point2 origin() const { return origin_; }
   Point2 start() const { return start_; }
 
-  // Path cost [m] from the robot; +infinity for cells not reachable (or outside the grid).
+  // Path cost [m] from the robot; +infinity for cells not reachable (or outside the grid), and for
+  // cells not settled yet (lazy use).
   double cost_m(CellIndex c) const;
   bool reachable(CellIndex c) const { return cost_m(c) < std::numeric_limits<double>::infinity(); }
   // The cells A* may enter (same rule as the search): clear, or the exempt robot cell.
@@ -58,8 +75,20 @@ class PathCostField {
   CostFieldStatus status_ = CostFieldStatus::kStartOutsideMap;
   Point2 start_;
   Point2 origin_;
-  std::vector<double> cost_m_;
+  std::vector<double> cost_m_;   // tentative; final where done_
+  std::vector<uint8_t> done_;
   std::size_t reached_ = 0;
+  double obstacle_weight_m_ = 0.0;
+  const planning::AstarPlanner* planner_ = nullptr;
+  // Open list: the smallest cost on top, ties by the lower cell index (deterministic).
+  struct Entry {
+    double cost_m;
+    std::size_t index;
+    bool operator>(const Entry& o) const { return cost_m != o.cost_m ? cost_m > o.cost_m : index > o.index; }
+  };
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open_;
+  // Settles the cheapest open cell when it costs less than `below`; false when none does.
+  bool pop_and_expand(double below);
 };
 
 }  // namespace botlab::explore

@@ -303,6 +303,7 @@ ExplorerOutput Explorer::on_map(TimestampUs utime, const OccupancyGrid& map) {
   map_step(utime, out);
   cycle.cost_field_ms = step_cost_field_ms_;
   cycle.targets_ms = step_targets_ms_;
+  cycle.cost_field_cells = field_.reached_cells();
   cycle.total_ms = ms_since(start);
   cycles_.push_back(cycle);
   return out;
@@ -326,7 +327,8 @@ void Explorer::map_step(TimestampUs utime, ExplorerOutput& out) {
 void Explorer::explore_step(TimestampUs utime, ExplorerOutput& out) {
   Clock::time_point t = Clock::now();
   const Point2 robot = point_of(pose_->pose);
-  field_.compute(grid_, planner_, robot, options_.escape_radius_m);
+  // Lazily: the target choice settles only the part of the field it needs.
+  field_.begin(grid_, planner_, robot, options_.escape_radius_m);
   step_cost_field_ms_ += ms_since(t);
   t = Clock::now();
   struct AddTime {
@@ -350,13 +352,14 @@ void Explorer::explore_step(TimestampUs utime, ExplorerOutput& out) {
   }
   blocked_updates_ = 0;
 
-  TargetChoice choice = choose_frontier_target(frontiers_, grid_, field_, blacklist_, options_.targets, true);
+  TargetChoice choice = choose_frontier_target_lazy(frontiers_, grid_, field_, blacklist_, options_.targets);
   status_.reachable_frontiers = choice.reachable;
   status_.unreachable_frontiers = choice.unreachable;
 
   if (target_) {
     const double frontier_distance = distance_to_frontiers(frontiers_, map_, target_->point);
     const bool frontier_gone = frontier_distance > options_.targets.search_radius_m + 2.0 * map_.meters_per_cell();
+    field_.settle_cell(target_->cell);
     const bool still_safe = field_.reachable(target_->cell) &&
                             static_cast<double>(grid_.distance_m(target_->cell)) >= options_.targets.min_clearance_m;
     if (frontier_gone) {
@@ -380,7 +383,7 @@ void Explorer::explore_step(TimestampUs utime, ExplorerOutput& out) {
       }
       blacklist_.add(target_->point, std::string("replanning failed: ") + planning::to_string(plan_status), utime);
       drop_target();
-      choice = choose_frontier_target(frontiers_, grid_, field_, blacklist_, options_.targets, true);
+      choice = choose_frontier_target_lazy(frontiers_, grid_, field_, blacklist_, options_.targets);
     } else {
       return;  // keep driving
     }
@@ -391,7 +394,7 @@ void Explorer::explore_step(TimestampUs utime, ExplorerOutput& out) {
     if (dist(candidate.point, robot) <= options_.arrival_tolerance_m) {
       // The robot is there already and the frontier is still there: this spot does not see it.
       blacklist_.add(candidate.point, "reached, frontier still there", utime);
-      choice = choose_frontier_target(frontiers_, grid_, field_, blacklist_, options_.targets, true);
+      choice = choose_frontier_target_lazy(frontiers_, grid_, field_, blacklist_, options_.targets);
       continue;
     }
     std::vector<Point2> path;
@@ -405,7 +408,7 @@ void Explorer::explore_step(TimestampUs utime, ExplorerOutput& out) {
       return;
     }
     blacklist_.add(candidate.point, std::string("planning failed: ") + planning::to_string(plan_status), utime);
-    choice = choose_frontier_target(frontiers_, grid_, field_, blacklist_, options_.targets, true);
+    choice = choose_frontier_target_lazy(frontiers_, grid_, field_, blacklist_, options_.targets);
   }
   if (choice.best) {  // every attempt failed this time; try again on the next map
     stop(out, utime);
@@ -423,7 +426,7 @@ void Explorer::explore_step(TimestampUs utime, ExplorerOutput& out) {
 void Explorer::home_step(TimestampUs utime, ExplorerOutput& out) {
   const Point2 goal = point_of(*home_);
   Clock::time_point t = Clock::now();
-  field_.compute(grid_, planner_, point_of(pose_->pose), options_.escape_radius_m);
+  field_.begin(grid_, planner_, point_of(pose_->pose), options_.escape_radius_m);  // status and escape only
   step_cost_field_ms_ += ms_since(t);
   struct AddTime {
     Clock::time_point from;

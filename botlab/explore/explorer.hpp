@@ -125,10 +125,11 @@ struct ExplorerCycle {
   double holes_ms = 0.0;            // taking the map in: change detection, hole filling
   double distance_grid_ms = 0.0;
   double frontiers_ms = 0.0;
-  double cost_field_ms = 0.0;       // path cost field (0 when the state does not need it)
-  double targets_ms = 0.0;          // target choice, A* and the path checks
+  double cost_field_ms = 0.0;       // seeding the path cost field (0 when the state does not need it)
+  double targets_ms = 0.0;          // target choice (settling the field as far as it needs), A*, path checks
   double total_ms = 0.0;
   std::size_t changed_cells = 0;    // cells of the planning map that changed (all when full)
+  std::size_t cost_field_cells = 0; // cells of the path cost field settled
   std::size_t frontiers = 0;
   std::size_t frontier_cells = 0;
 };

@@ -37,19 +37,15 @@ bool TargetBlacklist::contains(Point2 point) const {
   return false;
 }
 
-std::optional<FrontierTarget> frontier_target(const Frontier& frontier, std::size_t index,
-                                              const planning::DistanceGrid& grid,
-                                              const PathCostField& field,
-                                              const TargetBlacklist& blacklist,
-                                              const TargetOptions& options) {
+std::vector<TargetCandidate> target_candidates(const Frontier& frontier, const planning::DistanceGrid& grid,
+                                               const TargetOptions& options) {
   const double m = grid.meters_per_cell();
   const double reach_cells = options.search_radius_m / m;
   const int reach = static_cast<int>(std::floor(reach_cells + 1e-9));
   const double reach_sq = reach_cells * reach_cells * (1.0 + 1e-9);
-  // Candidates: cells within reach of some frontier cell that are reachable and safe, with their
-  // least squared distance [cells^2] to a frontier cell they see (-1: not reachable or not safe).
-  // A flat per-cell scratch (reset after use) and the touched cells in index order: the same
-  // answer as an ordered map, without a tree operation per candidate.
+  // Cells within reach of some frontier cell that are safe, with their least squared distance
+  // [cells^2] to a frontier cell they see (-1: not safe). A flat per-cell scratch (reset after
+  // use) and the touched cells in index order.
   thread_local std::vector<int> nearest_sq;
   thread_local std::vector<std::size_t> touched;
   constexpr int kUnseen = INT_MIN;
@@ -71,8 +67,7 @@ std::optional<FrontierTarget> frontier_target(const Frontier& frontier, std::siz
         if (!grid.contains(c)) continue;
         int& found = nearest_sq[grid.index(c)];
         if (found == kUnseen) {
-          const bool usable = field.reachable(c) && static_cast<double>(grid.distance_m(c)) >= options.min_clearance_m;
-          found = usable ? INT_MAX : -1;
+          found = static_cast<double>(grid.distance_m(c)) >= options.min_clearance_m ? INT_MAX : -1;
           touched.push_back(grid.index(c));
         }
         if (found < 0 || found <= d_sq) continue;
@@ -81,25 +76,126 @@ std::optional<FrontierTarget> frontier_target(const Frontier& frontier, std::siz
     }
   }
   std::sort(touched.begin(), touched.end());
-  std::optional<FrontierTarget> best;
-  int best_cells = 0;
+  std::vector<TargetCandidate> out;
   for (const std::size_t i : touched) {
     const int d_sq = nearest_sq[i];
     nearest_sq[i] = kUnseen;
-    if (d_sq < 0 || d_sq == INT_MAX) continue;  // not usable, or sees no frontier cell
-    const CellIndex c{static_cast<int>(i % static_cast<std::size_t>(grid.width())),
-                      static_cast<int>(i / static_cast<std::size_t>(grid.width()))};
-    const Point2 p = grid.cell_center(c);
+    if (d_sq < 0 || d_sq == INT_MAX) continue;  // not safe, or sees no frontier cell
+    out.push_back({{static_cast<int>(i % static_cast<std::size_t>(grid.width())),
+                    static_cast<int>(i / static_cast<std::size_t>(grid.width()))},
+                   d_sq});
+  }
+  return out;
+}
+
+std::optional<FrontierTarget> select_target(const std::vector<TargetCandidate>& candidates, const Frontier& frontier,
+                                            std::size_t index, const planning::DistanceGrid& grid,
+                                            const PathCostField& field, const TargetBlacklist& blacklist,
+                                            const TargetOptions& options) {
+  std::optional<FrontierTarget> best;
+  int best_cells = 0;
+  for (const TargetCandidate& k : candidates) {
+    if (!field.reachable(k.cell)) continue;
+    const Point2 p = grid.cell_center(k.cell);
     if (blacklist.contains(p)) continue;
     // Distance in whole cells (rounded), so a cell a hair nearer does not outweigh a cheaper one.
-    const int cells = static_cast<int>(std::lround(std::sqrt(static_cast<double>(d_sq))));
-    const double cost = field.cost_m(c);
+    const int cells = static_cast<int>(std::lround(std::sqrt(static_cast<double>(k.nearest_sq))));
+    const double cost = field.cost_m(k.cell);
     if (best && (cells > best_cells || (cells == best_cells && cost >= best->path_cost_m))) continue;
-    best = FrontierTarget{index, c, p, cost, std::sqrt(static_cast<double>(d_sq)) * m, 0.0};
+    best = FrontierTarget{index, k.cell, p, cost, std::sqrt(static_cast<double>(k.nearest_sq)) * grid.meters_per_cell(), 0.0};
     best_cells = cells;
   }
   if (best) best->score_m = best->path_cost_m - options.size_weight * frontier.length_m;
   return best;
+}
+
+std::optional<FrontierTarget> frontier_target(const Frontier& frontier, std::size_t index,
+                                              const planning::DistanceGrid& grid,
+                                              const PathCostField& field,
+                                              const TargetBlacklist& blacklist,
+                                              const TargetOptions& options) {
+  return select_target(target_candidates(frontier, grid, options), frontier, index, grid, field, blacklist, options);
+}
+
+namespace {
+
+// The score bound of choose_frontier_target's pruning (see the header).
+double score_lower_bound(const Frontier& f, const planning::DistanceGrid& grid, Point2 start, const TargetOptions& options) {
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const CellIndex& c : f.cells) {
+    const Point2 p = grid.cell_center(c);
+    nearest = std::min(nearest, std::hypot(p.x - start.x, p.y - start.y));
+  }
+  // Less a hair for rounding: the bound must never exceed a true score.
+  return std::max(0.0, nearest - options.search_radius_m) * (1.0 - 1e-9) - 1e-9 - options.size_weight * f.length_m;
+}
+
+}  // namespace
+
+TargetChoice choose_frontier_target_lazy(const std::vector<Frontier>& frontiers, const planning::DistanceGrid& grid,
+                                         PathCostField& field, const TargetBlacklist& blacklist,
+                                         const TargetOptions& options) {
+  options.check();
+  TargetChoice choice;
+  choice.per_frontier.assign(frontiers.size(), std::nullopt);
+  std::vector<std::pair<double, std::size_t>> order;
+  order.reserve(frontiers.size());
+  for (std::size_t i = 0; i < frontiers.size(); ++i) {
+    order.push_back({score_lower_bound(frontiers[i], grid, field.start(), options), i});
+  }
+  std::sort(order.begin(), order.end());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const auto [bound, i] = order[k];
+    if (choice.best && bound > choice.best->score_m) {
+      choice.skipped += order.size() - k;
+      break;
+    }
+    if (!field.usable()) {
+      ++choice.unreachable;
+      continue;
+    }
+    const Frontier& f = frontiers[i];
+    std::vector<TargetCandidate> candidates = target_candidates(f, grid, options);
+    candidates.erase(std::remove_if(candidates.begin(), candidates.end(),
+                                    [&](const TargetCandidate& c) { return blacklist.contains(grid.cell_center(c.cell)); }),
+                     candidates.end());
+    bool skipped = false;
+    for (;;) {
+      bool all_settled = true;
+      double least = std::numeric_limits<double>::infinity();  // least possible cost of a candidate
+      for (const TargetCandidate& c : candidates) {
+        if (field.settled(c.cell)) {
+          least = std::min(least, field.cost_m(c.cell));
+        } else {
+          all_settled = false;
+          least = std::min(least, field.lower_bound_m());
+        }
+      }
+      if (all_settled || field.complete()) break;
+      if (choice.best && least - options.size_weight * f.length_m > choice.best->score_m) {
+        skipped = true;
+        break;
+      }
+      const double below = field.lower_bound_m();
+      field.settle_below(std::max(2.0 * below, below + 2.0));
+    }
+    if (skipped) {
+      ++choice.skipped;
+      continue;
+    }
+    std::optional<FrontierTarget> t = select_target(candidates, f, i, grid, field, blacklist, options);
+    if (t) {
+      ++choice.reachable;
+      if (!choice.best || t->score_m < choice.best->score_m ||
+          (t->score_m == choice.best->score_m && t->frontier < choice.best->frontier)) {
+        choice.best = t;
+      }
+    } else {
+      ++choice.unreachable;
+    }
+    choice.per_frontier[i] = t;
+  }
+  return choice;
 }
 
 TargetChoice choose_frontier_target(const std::vector<Frontier>& frontiers,
@@ -113,17 +209,8 @@ TargetChoice choose_frontier_target(const std::vector<Frontier>& frontiers,
   std::vector<std::pair<double, std::size_t>> order;
   order.reserve(frontiers.size());
   for (std::size_t i = 0; i < frontiers.size(); ++i) {
-    double bound = -std::numeric_limits<double>::infinity();
-    if (prune) {
-      double nearest = std::numeric_limits<double>::infinity();
-      for (const CellIndex& c : frontiers[i].cells) {
-        const Point2 p = grid.cell_center(c);
-        nearest = std::min(nearest, std::hypot(p.x - field.start().x, p.y - field.start().y));
-      }
-      // Less a hair for rounding: the bound must never exceed a true score.
-      bound = std::max(0.0, nearest - options.search_radius_m) * (1.0 - 1e-9) - 1e-9 -
-              options.size_weight * frontiers[i].length_m;
-    }
+    const double bound = prune ? score_lower_bound(frontiers[i], grid, field.start(), options)
+                               : -std::numeric_limits<double>::infinity();
     order.push_back({bound, i});
   }
   if (prune) std::sort(order.begin(), order.end());

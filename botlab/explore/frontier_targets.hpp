@@ -70,6 +70,22 @@ struct FrontierTarget {
   double score_m = 0.0;
 };
 
+// A frontier's candidate targets, whatever the path cost field: the cells within search_radius_m
+// of one of its cells that are at least min_clearance_m from every obstacle and see a frontier
+// cell, with the least squared distance [cells^2] to a frontier cell they see; by cell index.
+struct TargetCandidate {
+  CellIndex cell;
+  int nearest_sq = 0;
+};
+std::vector<TargetCandidate> target_candidates(const Frontier& frontier, const planning::DistanceGrid& grid,
+                                               const TargetOptions& options);
+// The target among the candidates: reachable, not blacklisted, nearest the frontier in whole
+// cells, then cheapest.
+std::optional<FrontierTarget> select_target(const std::vector<TargetCandidate>& candidates, const Frontier& frontier,
+                                            std::size_t index, const planning::DistanceGrid& grid,
+                                            const PathCostField& field, const TargetBlacklist& blacklist,
+                                            const TargetOptions& options);
+
 // The target of one frontier, or nullopt when none of its nearby cells is reachable, safe and
 // not blacklisted.
 std::optional<FrontierTarget> frontier_target(const Frontier& frontier, std::size_t index,
@@ -98,6 +114,16 @@ TargetChoice choose_frontier_target(const std::vector<Frontier>& frontiers,
                                     const planning::DistanceGrid& grid, const PathCostField& field,
                                     const TargetBlacklist& blacklist, const TargetOptions& options,
                                     bool prune = false);
+
+// The pruned choice on a lazily settled field (PathCostField::begin): the same best as
+// choose_frontier_target on the complete field, settling only as much of the field as the choice
+// needs. A frontier is decided when all its candidates are settled (or the search is complete:
+// the rest are unreachable); it is skipped when even its cheapest possible candidate (a settled
+// cost, or the field's lower bound for the unsettled) cannot beat the best so far; otherwise
+// more of the field is settled (the bound doubled, at least 2 m more) and it is looked at again.
+TargetChoice choose_frontier_target_lazy(const std::vector<Frontier>& frontiers, const planning::DistanceGrid& grid,
+                                         PathCostField& field, const TargetBlacklist& blacklist,
+                                         const TargetOptions& options);
 
 // Distance [m] from `p` to the nearest cell centre of any of the frontiers; +infinity when there
 // are none.

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "ascii_grid.hpp"
@@ -235,10 +236,12 @@ TEST(TargetBlacklist, ContainsPointsWithinItsRadius) {
 namespace botlab::explore {
 namespace {
 
-TEST(FrontierTargets, PruningFindsTheSameBestOnRandomMaps) {
+TEST(FrontierTargets, PruningAndALazyFieldFindTheSameBestOnRandomMaps) {
   // Random rooms-and-clutter maps being explored, random robot positions and blacklists: the
   // pruned choice equals the full one (frontier, cell, score), and skips some frontiers.
   std::size_t skipped = 0;
+  std::size_t lazy_settled = 0;
+  std::size_t full_settled = 0;
   int compared = 0;
   for (uint32_t seed = 1; seed <= 40; ++seed) {
     std::mt19937 rng(seed);
@@ -268,6 +271,19 @@ TEST(FrontierTargets, PruningFindsTheSameBestOnRandomMaps) {
     if (seed % 3 == 0) blacklist.add({u(rng) * 4.0, u(rng) * 3.0}, "test", 0);
     const TargetChoice full = choose_frontier_target(frontiers, grid, field, blacklist, to, false);
     const TargetChoice pruned = choose_frontier_target(frontiers, grid, field, blacklist, to, true);
+    // The lazy choice on a field settled only as far as it needs: the same best again.
+    PathCostField lazy;
+    lazy.begin(grid, planner, field.start(), 0.3);
+    const TargetChoice on_lazy = choose_frontier_target_lazy(frontiers, grid, lazy, blacklist, to);
+    ASSERT_EQ(full.best.has_value(), on_lazy.best.has_value()) << "seed " << seed;
+    if (full.best) {
+      EXPECT_EQ(full.best->frontier, on_lazy.best->frontier) << "seed " << seed;
+      EXPECT_EQ(full.best->cell, on_lazy.best->cell) << "seed " << seed;
+      EXPECT_EQ(full.best->score_m, on_lazy.best->score_m) << "seed " << seed;
+      EXPECT_LE(lazy.reached_cells(), field.reached_cells());
+      lazy_settled += lazy.reached_cells();
+      full_settled += field.reached_cells();
+    }
     ASSERT_EQ(full.best.has_value(), pruned.best.has_value()) << "seed " << seed;
     if (!full.best) continue;
     ++compared;
@@ -279,6 +295,85 @@ TEST(FrontierTargets, PruningFindsTheSameBestOnRandomMaps) {
   }
   EXPECT_GT(compared, 20);
   EXPECT_GT(skipped, 0u);
+  EXPECT_LE(lazy_settled, full_settled);
+}
+
+}  // namespace
+}  // namespace botlab::explore
+
+namespace botlab::explore {
+namespace {
+
+TEST(PathCostField, SettledToCompletionEqualsCompute) {
+  for (uint32_t seed = 1; seed <= 5; ++seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    OccupancyGrid g(50, 40, 0.05, {0.0, 0.0});
+    for (int y = 0; y < 40; ++y) {
+      for (int x = 0; x < 50; ++x) g.set_log_odds({x, y}, u(rng) < 0.04 ? CellOdds{100} : CellOdds{-100});
+    }
+    const planning::DistanceGrid grid(g);
+    planning::AstarPlanner planner(planner_options(0.1));
+    PathCostField full;
+    full.compute(grid, planner, {1.2, 1.0}, 0.3);
+    PathCostField lazy;
+    lazy.begin(grid, planner, {1.2, 1.0}, 0.3);
+    EXPECT_EQ(lazy.reached_cells(), 0u);
+    lazy.settle_below(0.5);
+    // Every settled cost is final and below the bound; nothing cheaper is left unsettled.
+    for (int y = 0; y < 40; ++y) {
+      for (int x = 0; x < 50; ++x) {
+        if (lazy.settled({x, y})) {
+          EXPECT_EQ(lazy.cost_m({x, y}), full.cost_m({x, y}));
+          EXPECT_LT(lazy.cost_m({x, y}), 0.5);
+        } else {
+          EXPECT_GE(full.cost_m({x, y}), 0.5);
+          EXPECT_GE(full.cost_m({x, y}), lazy.lower_bound_m());
+        }
+      }
+    }
+    lazy.settle_cell({45, 35});
+    EXPECT_EQ(lazy.cost_m({45, 35}), full.cost_m({45, 35}));
+    lazy.settle_below(std::numeric_limits<double>::infinity());
+    EXPECT_TRUE(lazy.complete());
+    EXPECT_EQ(lazy.reached_cells(), full.reached_cells());
+    for (int y = 0; y < 40; ++y) {
+      for (int x = 0; x < 50; ++x) ASSERT_EQ(lazy.cost_m({x, y}), full.cost_m({x, y}));
+    }
+  }
+}
+
+}  // namespace
+}  // namespace botlab::explore
+
+namespace botlab::explore {
+namespace {
+
+TEST(FrontierTargets, ALazyFieldSettlesOnlyWhatTheChoiceNeeds) {
+  // A 20 m corridor, the robot at its west end, a frontier (an unknown gap in the south wall)
+  // 1 m east of it and another at the far end: the near one wins without settling the corridor.
+  OccupancyGrid g(400, 12, 0.05, {0.0, 0.0});
+  fill_rect(g, 0, 0, 399, 11, 100);
+  fill_rect(g, 1, 1, 398, 10, -100);
+  fill_rect(g, 28, 0, 33, 0, 0);
+  fill_rect(g, 390, 0, 395, 0, 0);
+  const planning::DistanceGrid grid(g);
+  planning::AstarPlanner planner(planner_options(0.1));
+  PathCostField full;
+  full.compute(grid, planner, centre(g, 5, 6), 0.3);
+  PathCostField lazy;
+  lazy.begin(grid, planner, centre(g, 5, 6), 0.3);
+  TargetOptions to;
+  to.min_clearance_m = 0.15;
+  const auto frontiers = find_frontiers(g);
+  ASSERT_EQ(frontiers.size(), 2u);
+  const TargetChoice a = choose_frontier_target(frontiers, grid, full, TargetBlacklist(), to);
+  const TargetChoice b = choose_frontier_target_lazy(frontiers, grid, lazy, TargetBlacklist(), to);
+  ASSERT_TRUE(a.best && b.best);
+  EXPECT_EQ(a.best->cell, b.best->cell);
+  EXPECT_LT(b.best->point.x, 2.0);
+  EXPECT_EQ(b.skipped, 1u);
+  EXPECT_LT(lazy.reached_cells() * 4, full.reached_cells()) << lazy.reached_cells() << " of " << full.reached_cells();
 }
 
 }  // namespace
