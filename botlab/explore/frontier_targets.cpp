@@ -176,8 +176,9 @@ TargetChoice choose_frontier_target_lazy(const std::vector<Frontier>& frontiers,
         skipped = true;
         break;
       }
+      // A little more (the settled area grows with the square of the bound): 25 %, at least 0.5 m.
       const double below = field.lower_bound_m();
-      field.settle_below(std::max(2.0 * below, below + 2.0));
+      field.settle_below(std::max(1.25 * below, below + 0.5));
     }
     if (skipped) {
       ++choice.skipped;

@@ -120,7 +120,7 @@ TargetChoice choose_frontier_target(const std::vector<Frontier>& frontiers,
 // needs. A frontier is decided when all its candidates are settled (or the search is complete:
 // the rest are unreachable); it is skipped when even its cheapest possible candidate (a settled
 // cost, or the field's lower bound for the unsettled) cannot beat the best so far; otherwise
-// more of the field is settled (the bound doubled, at least 2 m more) and it is looked at again.
+// more of the field is settled (the bound 25 % higher, at least 0.5 m) and it is looked at again.
 TargetChoice choose_frontier_target_lazy(const std::vector<Frontier>& frontiers, const planning::DistanceGrid& grid,
                                          PathCostField& field, const TargetBlacklist& blacklist,
                                          const TargetOptions& options);
