@@ -40,6 +40,7 @@ struct FromLogArgs {
   std::string truth_channel = botlab::channels::kTruePose;
   int pixels_per_cell = 2;
   double robot_radius_m = 0.1;  // the simulator's footprint, for the start's clearance
+  double start_clearance_m = 0.3;  // the start: the first scan pose at least this far from walls
   botlab::sim::LogWorldOptions world;
 };
 
@@ -101,16 +102,32 @@ int from_log(const FromLogArgs& a) {
   const LoggedRun run = read_run(a);
   const auto truth_at = [&](botlab::TimestampUs t) { return run.truth.at(t); };
   const botlab::sim::LogWorld w = botlab::sim::world_from_scans(run.scans, truth_at, a.world);
-  // The start: the truth at the first drawn scan, with its clearance from the world's walls.
-  std::optional<botlab::Pose2> start;
-  for (const botlab::slam::LidarScan& s : run.scans) {
-    if ((start = run.truth.at(s.utime))) break;
-  }
+  // The start: the truth at the first drawn scan whose pose is at least start_clearance_m from
+  // every wall of the world (a 180-degree scanner never sees behind its first pose, which can
+  // therefore lie against a closed cell), else the first drawn scan's.
   botlab::planning::DistanceGridOptions walls_only;
   walls_only.obstacle_min_log_odds = 1;
   const botlab::planning::DistanceGrid distances(w.world, walls_only);
-  const botlab::CellIndex start_cell = w.world.world_to_cell({start->x, start->y});
-  const double clearance = w.world.contains(start_cell) ? distances.distance_m(start_cell) : 0.0;
+  auto clearance_at = [&](const botlab::Pose2& p) {
+    const botlab::CellIndex c = w.world.world_to_cell({p.x, p.y});
+    return w.world.contains(c) ? static_cast<double>(distances.distance_m(c)) : 0.0;
+  };
+  std::optional<botlab::Pose2> start;
+  std::size_t start_scan = 0;
+  for (std::size_t k = 0; k < run.scans.size(); ++k) {
+    const std::optional<botlab::Pose2> p = run.truth.at(run.scans[k].utime);
+    if (!p) continue;
+    if (!start) {
+      start = p;
+      start_scan = k;
+    }
+    if (clearance_at(*p) >= a.start_clearance_m) {
+      start = p;
+      start_scan = k;
+      break;
+    }
+  }
+  const double clearance = clearance_at(*start);
   botlab::write_map_file(w.world, a.out_map);
   if (!a.png.empty()) write_picture(a, w.world, run.truth_path);
 
@@ -129,6 +146,7 @@ int from_log(const FromLogArgs& a) {
                 {"too_short", s.rays.too_short}, {"beyond_max", s.rays.beyond_max}, {"non_finite", s.rays.non_finite}}},
       {"max_range_m", a.world.scan.max_range_m},
       {"start", {start->x, start->y, start->theta}},
+      {"start_scan", start_scan},
       {"start_clearance_m", clearance},
       {"start_clear", clearance > a.robot_radius_m}};
   if (!a.json.empty()) {
@@ -140,9 +158,9 @@ int from_log(const FromLogArgs& a) {
               a.out_map.c_str(), w.world.width(), w.world.height(), w.world.width() * w.world.meters_per_cell(),
               w.world.height() * w.world.meters_per_cell(), s.free_cells, j["free_area_m2"].get<double>(), s.wall_cells,
               s.closed_cells);
-  std::printf("scans drawn %zu of %zu (%zu without truth, %zu undecodable); start %.6g,%.6g,%.6g (clearance %.3f m%s)\n",
+  std::printf("scans drawn %zu of %zu (%zu without truth, %zu undecodable); start %.9g,%.9g,%.9g (scan %zu, clearance %.3f m%s)\n",
               s.scans_drawn, run.scans.size(), s.scans_without_truth, run.undecodable, start->x, start->y, start->theta,
-              clearance, clearance > a.robot_radius_m ? "" : ": NOT clear for the robot");
+              start_scan, clearance, clearance > a.robot_radius_m ? "" : ": NOT clear for the robot");
   return 0;
 }
 
@@ -168,6 +186,8 @@ int main(int argc, char** argv) {
   cmd->add_option("--wall-margin-cells", a.world.wall_margin_cells, "Closed cells around the observed box")->capture_default_str();
   cmd->add_option("--pixels-per-cell", a.pixels_per_cell, "PNG scale")->capture_default_str()->check(CLI::Range(1, 16));
   cmd->add_option("--robot-radius", a.robot_radius_m, "Footprint radius for the start's clearance check [m]")->capture_default_str();
+  cmd->add_option("--start-clearance", a.start_clearance_m, "The start is the first scan pose at least this far from every wall [m]")
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   try {
     if (cmd->parsed()) return from_log(a);
