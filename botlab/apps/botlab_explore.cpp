@@ -87,6 +87,12 @@ int run_explore(ExploreCli& c) {
                  r.sim_time_s, r.wall_time_s, r.speedup(), 100.0 * r.coverage.fraction(), r.coverage.reachable_cells,
                  100.0 * r.agreement.agreement(), r.final_distance_to_home_m, r.final_estimated_distance_to_home_m,
                  static_cast<unsigned long long>(r.collisions), r.driven_m);
+    if (r.open_edge_cells > 0) {
+      std::fprintf(stderr,
+                   "  warning: the world is not closed: %zu reachable free cells lie on its grid's edge (the space "
+                   "beyond is open to the simulator and can never be explored; close the world with walls)\n",
+                   r.open_edge_cells);
+    }
     if (!c.run.out_dir.empty()) {
       std::fprintf(stderr, "  wrote %s/{run.log,map.map,map.png,report.json}\n", c.run.out_dir.c_str());
     }

@@ -251,6 +251,15 @@ ExploreReport run_exploration(const ExploreRunOptions& options, const ProgressFn
   }
   const OccupancyGrid& map = slam_node.core().map();
   report.coverage = explored_coverage(reachable, truth, map);
+  for (int y = 0; y < reachable.height; ++y) {
+    for (int x = 0; x < reachable.width; ++x) {
+      const bool edge = x == 0 || y == 0 || x == reachable.width - 1 || y == reachable.height - 1;
+      if (edge && reachable.mask[static_cast<std::size_t>(y) * static_cast<std::size_t>(reachable.width) +
+                                 static_cast<std::size_t>(x)]) {
+        ++report.open_edge_cells;
+      }
+    }
+  }
   report.agreement = evaluation::compare_maps(map, truth);
   report.agreement_off_wall_faces = evaluation::compare_maps(map, without_wall_faces(truth));
   const Pose2 true_final = truth_recorder.last_.value_or(start);

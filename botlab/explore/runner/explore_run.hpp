@@ -88,6 +88,9 @@ struct ExploreReport {
   std::string failure_reason;          // empty unless FAILED (or the time limit)
   bool time_limit_reached = false;
   Coverage coverage;                   // of the reachable free space of the true world
+  // Reachable free cells on the true world's grid edge: the world is not closed (the simulator's
+  // off-grid space is open, and the frontier there is never explored). 0 for a closed world.
+  std::size_t open_edge_cells = 0;
   evaluation::MapAgreement agreement;  // final SLAM map vs the true world, on cells known in both
   // The same, leaving out the free cells of the true world that touch a wall (4-neighbour): the
   // wall faces, where the mapper's endpoint rule thickens walls (see README). A diagnostic.

@@ -54,6 +54,8 @@ nlohmann::json report_to_json(const ExploreReport& r) {
   j["failure_reason"] = r.failure_reason;
   j["time_limit_reached"] = r.time_limit_reached;
   j["explored_fraction"] = r.coverage.fraction();
+  j["world_closed"] = r.open_edge_cells == 0;
+  j["open_edge_cells"] = r.open_edge_cells;
   j["reachable_cells"] = r.coverage.reachable_cells;
   j["explored_cells"] = r.coverage.explored_cells;
   j["map_agreement"] = a.agreement();

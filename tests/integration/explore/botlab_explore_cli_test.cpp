@@ -116,3 +116,59 @@ TEST(BotlabExplore, RefusesAWorldWithoutFreeSpaceAndAStartOffIt) {
 
 }  // namespace
 }  // namespace botlab::explore
+
+namespace botlab::explore {
+namespace {
+
+// A w x h world: free inside, walls (`closed`) or free up to the grid's edge on the east side.
+OccupancyGrid room_world(int w, int h, bool closed_east) {
+  OccupancyGrid g(w, h, 0.05, {-0.05 * w / 2, -0.05 * h / 2});
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const bool wall = x == 0 || y == 0 || y == h - 1 || (x == w - 1 && closed_east);
+      g.set_log_odds({x, y}, wall ? CellOdds{127} : CellOdds{-127});
+    }
+  }
+  return g;
+}
+
+TEST(BotlabExplore, AStartInAClosedRoomCompletesWithNothingToExplore) {
+  const fs::path dir = botlab::test::scratch_dir("explore_closed_room");
+  write_map_file(room_world(14, 14, true), (dir / "room.map").string());
+  const auto r = botlab::test::run_command(BOTLAB_EXE, "explore --world " + (dir / "room.map").string() +
+                                                           " --max-time 60 --out " + (dir / "run").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("COMPLETED_EXPLORATION"), std::string::npos) << r.output;
+  const nlohmann::json j = read_json(dir / "run" / "report.json");
+  EXPECT_TRUE(j["world_closed"].get<bool>());
+  EXPECT_EQ(j["explored_fraction"], 1.0);
+  EXPECT_LT(j["driven_m"].get<double>(), 0.1);
+  fs::remove_all(dir);
+}
+
+TEST(BotlabExplore, AWorldOpenToItsEdgeIsReportedAsNotClosed) {
+  const fs::path dir = botlab::test::scratch_dir("explore_open_world");
+  write_map_file(room_world(30, 14, false), (dir / "open.map").string());
+  const auto r = botlab::test::run_command(BOTLAB_EXE, "explore --world " + (dir / "open.map").string() +
+                                                           " --max-time 30 --out " + (dir / "run").string());
+  EXPECT_NE(r.output.find("the world is not closed"), std::string::npos) << r.output;
+  const nlohmann::json j = read_json(dir / "run" / "report.json");
+  EXPECT_FALSE(j["world_closed"].get<bool>());
+  EXPECT_GT(j["open_edge_cells"].get<int>(), 0);
+  fs::remove_all(dir);
+}
+
+TEST(BotlabExplore, AWorldTooLargeForMemoryIsRefusedFromItsHeader) {
+  const fs::path dir = botlab::test::scratch_dir("explore_huge_world");
+  {
+    std::ofstream out(dir / "huge.map");
+    out << "0 0 200000 200000 0.05\n-1 -1\n";
+  }
+  const auto r = botlab::test::run_command(BOTLAB_EXE, "explore --world " + (dir / "huge.map").string() + " --quiet");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("huge.map:1:"), std::string::npos) << r.output;
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace botlab::explore
