@@ -1,6 +1,7 @@
 #include "botlab/explore/runner/explore_run.hpp"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <memory>
@@ -251,15 +252,20 @@ ExploreReport run_exploration(const ExploreRunOptions& options, const ProgressFn
   }
   const OccupancyGrid& map = slam_node.core().map();
   report.coverage = explored_coverage(reachable, truth, map);
+  double farthest_m = 0.0;
   for (int y = 0; y < reachable.height; ++y) {
     for (int x = 0; x < reachable.width; ++x) {
-      const bool edge = x == 0 || y == 0 || x == reachable.width - 1 || y == reachable.height - 1;
-      if (edge && reachable.mask[static_cast<std::size_t>(y) * static_cast<std::size_t>(reachable.width) +
-                                 static_cast<std::size_t>(x)]) {
-        ++report.open_edge_cells;
+      if (!reachable.mask[static_cast<std::size_t>(y) * static_cast<std::size_t>(reachable.width) +
+                          static_cast<std::size_t>(x)]) {
+        continue;
       }
+      const bool edge = x == 0 || y == 0 || x == reachable.width - 1 || y == reachable.height - 1;
+      if (edge) ++report.open_edge_cells;
+      const Point2 c = truth.cell_center({x, y});
+      farthest_m = std::max(farthest_m, std::hypot(c.x - start.x, c.y - start.y));
     }
   }
+  report.coverage_lower_bound_m = 2.0 * std::max(0.0, farthest_m - sim_options.lidar.max_range_m);
   report.agreement = evaluation::compare_maps(map, truth);
   report.agreement_off_wall_faces = evaluation::compare_maps(map, without_wall_faces(truth));
   const Pose2 true_final = truth_recorder.last_.value_or(start);

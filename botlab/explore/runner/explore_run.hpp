@@ -91,6 +91,11 @@ struct ExploreReport {
   // Reachable free cells on the true world's grid edge: the world is not closed (the simulator's
   // off-grid space is open, and the frontier there is never explored). 0 for a closed world.
   std::size_t open_edge_cells = 0;
+  // A lower bound on the path any exploration must drive [m]: to see a cell the robot must come
+  // within the lidar's range r of it (straight line) and end at home, so it drives at least
+  // 2 max_c max(0, |c - start| - r) over the reachable cells c. Valid, and loose (it ignores
+  // walls and every cell but the farthest); driven_m / this is reported, not a target.
+  double coverage_lower_bound_m = 0.0;
   evaluation::MapAgreement agreement;  // final SLAM map vs the true world, on cells known in both
   // The same, leaving out the free cells of the true world that touch a wall (4-neighbour): the
   // wall faces, where the mapper's endpoint rule thickens walls (see README). A diagnostic.

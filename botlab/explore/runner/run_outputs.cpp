@@ -77,6 +77,9 @@ nlohmann::json report_to_json(const ExploreReport& r) {
   j["setup_wall_time_s"] = r.setup_wall_time_s;
   j["speedup"] = r.speedup();
   j["driven_m"] = r.driven_m;
+  j["coverage_lower_bound_m"] = r.coverage_lower_bound_m;
+  j["driven_over_lower_bound"] = r.coverage_lower_bound_m > 0.0 ? nlohmann::json(r.driven_m / r.coverage_lower_bound_m)
+                                                                 : nlohmann::json(nullptr);
   j["timing"] = timing_json(r);
   // Frontier count over time: every map update's frontiers (and frontier cells), at most one
   // sample per simulated second.

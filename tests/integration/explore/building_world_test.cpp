@@ -88,6 +88,8 @@ TEST(BuildingWorld, ExploresASmallBuildingCutFromFreiburg079) {
   EXPECT_LE(report["final_distance_to_home_m"].get<double>(), 0.05);
   EXPECT_EQ(report["collisions"], 0);
   EXPECT_EQ(report["contact_steps"], 0);
+  // Any exploration that comes home drives at least the coverage lower bound.
+  EXPECT_GE(report["driven_m"].get<double>(), report["coverage_lower_bound_m"].get<double>());
   // The report's timing and frontier series are there (values are measurements, not checked).
   EXPECT_GT(report["timing"]["explorer_cycle_ms"]["total"]["count"].get<int>(), 10);
   EXPECT_FALSE(report["frontiers_over_time"]["samples"].empty());
