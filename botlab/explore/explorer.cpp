@@ -186,7 +186,9 @@ bool Explorer::path_ahead_is_clear() const {
 bool Explorer::plan_to(Point2 goal, std::vector<Point2>& path, planning::PlanStatus& status) {
   const Point2 robot = point_of(pose_->pose);
   const Point2 from = field_.status() == CostFieldStatus::kEscaping ? field_.origin() : robot;
+  const Clock::time_point t = Clock::now();
   const planning::PlanResult result = planner_.plan(grid_, from, goal);
+  step_astar_ms_ += ms_since(t);
   status = result.status;
   if (!result.found()) {
     ++status_.counters.planning_failures;
@@ -300,9 +302,11 @@ ExplorerOutput Explorer::on_map(TimestampUs utime, const OccupancyGrid& map) {
   status_.frontiers = frontiers_.size();
   step_cost_field_ms_ = 0.0;
   step_targets_ms_ = 0.0;
+  step_astar_ms_ = 0.0;
   map_step(utime, out);
   cycle.cost_field_ms = step_cost_field_ms_;
   cycle.targets_ms = step_targets_ms_;
+  cycle.astar_ms = step_astar_ms_;
   cycle.cost_field_cells = field_.reached_cells();
   cycle.total_ms = ms_since(start);
   cycles_.push_back(cycle);

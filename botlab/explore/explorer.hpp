@@ -127,6 +127,7 @@ struct ExplorerCycle {
   double frontiers_ms = 0.0;
   double cost_field_ms = 0.0;       // seeding the path cost field (0 when the state does not need it)
   double targets_ms = 0.0;          // target choice (settling the field as far as it needs), A*, path checks
+  double astar_ms = 0.0;            // of targets_ms: the A* plans (to targets and home)
   double total_ms = 0.0;
   std::size_t changed_cells = 0;    // cells of the planning map that changed (all when full)
   std::size_t cost_field_cells = 0; // cells of the path cost field settled
@@ -194,6 +195,7 @@ class Explorer {
   std::vector<ExplorerCycle> cycles_;
   double step_cost_field_ms_ = 0.0;  // explore_step / home_step time of the current map update
   double step_targets_ms_ = 0.0;
+  double step_astar_ms_ = 0.0;
 
   std::vector<Point2> path_;               // the path sent last (empty: none or stop)
   std::optional<FrontierTarget> target_;

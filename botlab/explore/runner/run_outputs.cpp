@@ -19,8 +19,9 @@ nlohmann::json spread_ms(const std::vector<double>& ms) {
 }
 
 nlohmann::json timing_json(const ExploreReport& r) {
-  std::vector<double> holes, distance, frontiers, cost, targets, total;
+  std::vector<double> holes, distance, frontiers, cost, targets, astar, total;
   for (const ExplorerCycle& c : r.cycles) {
+    astar.push_back(c.astar_ms);
     holes.push_back(c.holes_ms);
     distance.push_back(c.distance_grid_ms);
     frontiers.push_back(c.frontiers_ms);
@@ -30,7 +31,8 @@ nlohmann::json timing_json(const ExploreReport& r) {
   }
   return {{"explorer_cycle_ms", {{"map_in_and_holes", spread_ms(holes)}, {"distance_grid", spread_ms(distance)},
                                  {"frontiers", spread_ms(frontiers)}, {"cost_field", spread_ms(cost)},
-                                 {"targets_and_planning", spread_ms(targets)}, {"total", spread_ms(total)}}},
+                                 {"targets_and_planning", spread_ms(targets)}, {"of_which_astar", spread_ms(astar)},
+                                 {"total", spread_ms(total)}}},
           {"slam_scan_ms", spread_ms(r.slam_scan_ms)}};
 }
 
