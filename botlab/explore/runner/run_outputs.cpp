@@ -6,8 +6,37 @@
 #include <opencv2/imgproc.hpp>
 
 #include "botlab/common/grid_image.hpp"
+#include "botlab/common/statistics.hpp"
 
 namespace botlab::explore {
+namespace {
+
+// p50 / p99 / max of a series [ms] (statistics.hpp's percentile rule); nulls when empty.
+nlohmann::json spread_ms(const std::vector<double>& ms) {
+  auto value = [](std::optional<double> v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
+  return {{"p50", value(percentile(ms, 0.5))}, {"p99", value(percentile(ms, 0.99))}, {"max", value(percentile(ms, 1.0))},
+          {"count", ms.size()}};
+}
+
+nlohmann::json timing_json(const ExploreReport& r) {
+  std::vector<double> holes, distance, frontiers, cost, targets, astar, total;
+  for (const ExplorerCycle& c : r.cycles) {
+    astar.push_back(c.astar_ms);
+    holes.push_back(c.holes_ms);
+    distance.push_back(c.distance_grid_ms);
+    frontiers.push_back(c.frontiers_ms);
+    cost.push_back(c.cost_field_ms);
+    targets.push_back(c.targets_ms);
+    total.push_back(c.total_ms);
+  }
+  return {{"explorer_cycle_ms", {{"map_in_and_holes", spread_ms(holes)}, {"distance_grid", spread_ms(distance)},
+                                 {"frontiers", spread_ms(frontiers)}, {"cost_field", spread_ms(cost)},
+                                 {"targets_and_planning", spread_ms(targets)}, {"of_which_astar", spread_ms(astar)},
+                                 {"total", spread_ms(total)}}},
+          {"slam_scan_ms", spread_ms(r.slam_scan_ms)}};
+}
+
+}  // namespace
 
 nlohmann::json report_to_json(const ExploreReport& r) {
   using nlohmann::json;
@@ -27,6 +56,8 @@ nlohmann::json report_to_json(const ExploreReport& r) {
   j["failure_reason"] = r.failure_reason;
   j["time_limit_reached"] = r.time_limit_reached;
   j["explored_fraction"] = r.coverage.fraction();
+  j["world_closed"] = r.open_edge_cells == 0;
+  j["open_edge_cells"] = r.open_edge_cells;
   j["reachable_cells"] = r.coverage.reachable_cells;
   j["explored_cells"] = r.coverage.explored_cells;
   j["map_agreement"] = a.agreement();
@@ -48,6 +79,21 @@ nlohmann::json report_to_json(const ExploreReport& r) {
   j["setup_wall_time_s"] = r.setup_wall_time_s;
   j["speedup"] = r.speedup();
   j["driven_m"] = r.driven_m;
+  j["coverage_lower_bound_m"] = r.coverage_lower_bound_m;
+  j["driven_over_lower_bound"] = r.coverage_lower_bound_m > 0.0 ? nlohmann::json(r.driven_m / r.coverage_lower_bound_m)
+                                                                 : nlohmann::json(nullptr);
+  j["timing"] = timing_json(r);
+  // Frontier count over time: every map update's frontiers (and frontier cells), at most one
+  // sample per simulated second.
+  json series = json::array();
+  double next_s = 0.0;
+  for (const ExplorerCycle& cycle : r.cycles) {
+    const double t = us_to_seconds(cycle.utime);
+    if (t + 1e-9 < next_s) continue;
+    series.push_back({t, cycle.frontiers, cycle.frontier_cells});
+    next_s = t + 1.0;
+  }
+  j["frontiers_over_time"] = {{"columns", {"time_s", "frontiers", "frontier_cells"}}, {"samples", series}};
   j["states"] = states;
   j["explorer"] = {{"map_updates", c.map_updates},         {"pose_updates", c.pose_updates},
                    {"paths_sent", c.paths_sent},           {"targets_chosen", c.targets_chosen},
