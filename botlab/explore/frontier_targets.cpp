@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <utility>
 #include <vector>
 #include <limits>
 #include <stdexcept>
@@ -130,6 +131,22 @@ double score_lower_bound(const Frontier& f, const planning::DistanceGrid& grid, 
   return std::max(0.0, nearest - options.search_radius_m) * (1.0 - 1e-9) - 1e-9 - options.size_weight * f.length_m;
 }
 
+
+// Counts frontier i's target (or its absence) in `choice` and keeps the best: the lowest score,
+// ties to the lower frontier index (the order of evaluation may differ).
+void record(TargetChoice& choice, std::size_t i, std::optional<FrontierTarget> t) {
+  if (t) {
+    ++choice.reachable;
+    if (!choice.best || t->score_m < choice.best->score_m ||
+        (t->score_m == choice.best->score_m && t->frontier < choice.best->frontier)) {
+      choice.best = t;
+    }
+  } else {
+    ++choice.unreachable;
+  }
+  choice.per_frontier[i] = std::move(t);
+}
+
 }  // namespace
 
 TargetChoice choose_frontier_target_lazy(const std::vector<Frontier>& frontiers, const planning::DistanceGrid& grid,
@@ -184,17 +201,7 @@ TargetChoice choose_frontier_target_lazy(const std::vector<Frontier>& frontiers,
       ++choice.skipped;
       continue;
     }
-    std::optional<FrontierTarget> t = select_target(candidates, f, i, grid, field, blacklist, options);
-    if (t) {
-      ++choice.reachable;
-      if (!choice.best || t->score_m < choice.best->score_m ||
-          (t->score_m == choice.best->score_m && t->frontier < choice.best->frontier)) {
-        choice.best = t;
-      }
-    } else {
-      ++choice.unreachable;
-    }
-    choice.per_frontier[i] = t;
+    record(choice, i, select_target(candidates, f, i, grid, field, blacklist, options));
   }
   return choice;
 }
@@ -221,20 +228,8 @@ TargetChoice choose_frontier_target(const std::vector<Frontier>& frontiers,
       choice.skipped = order.size() - k;  // sorted: every later bound is at least as large
       break;
     }
-    std::optional<FrontierTarget> t = field.usable()
-        ? frontier_target(frontiers[i], i, grid, field, blacklist, options)
-        : std::nullopt;
-    if (t) {
-      ++choice.reachable;
-      // Lowest score; ties to the lower frontier index (the order of evaluation may differ).
-      if (!choice.best || t->score_m < choice.best->score_m ||
-          (t->score_m == choice.best->score_m && t->frontier < choice.best->frontier)) {
-        choice.best = t;
-      }
-    } else {
-      ++choice.unreachable;
-    }
-    choice.per_frontier[i] = t;
+    record(choice, i,
+           field.usable() ? frontier_target(frontiers[i], i, grid, field, blacklist, options) : std::nullopt);
   }
   return choice;
 }

@@ -28,4 +28,5 @@ if(BOTLAB_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(slam_stages_benchmark bench/slam_stages_benchmark.cpp)
   target_link_libraries(slam_stages_benchmark PRIVATE botlab_slam benchmark::benchmark)
+  target_include_directories(slam_stages_benchmark PRIVATE ${PROJECT_SOURCE_DIR})  # tests/support
 endif()

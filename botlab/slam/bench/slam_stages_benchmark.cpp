@@ -64,6 +64,7 @@
 #include "botlab/slam/scan_projection.hpp"
 #include "botlab/slam/sensor_model.hpp"
 #include "botlab/slam/slam_core.hpp"
+#include "tests/support/segment_world.hpp"
 
 namespace {
 
@@ -93,16 +94,10 @@ void keep(const T& value) {
 
 // ---- The synthetic world -----------------------------------------------------------------------
 
-struct Segment {
-  Point2 a, b;
-};
-
-void add_box(std::vector<Segment>& walls, Point2 lo, Point2 hi) {
-  walls.push_back({{lo.x, lo.y}, {hi.x, lo.y}});
-  walls.push_back({{hi.x, lo.y}, {hi.x, hi.y}});
-  walls.push_back({{hi.x, hi.y}, {lo.x, hi.y}});
-  walls.push_back({{lo.x, hi.y}, {lo.x, lo.y}});
-}
+// Segments, boxes and the exact ray cast: tests/support/segment_world.hpp.
+using botlab::test::add_box;
+using botlab::test::cast_ray;
+using botlab::test::Segment;
 
 // A straight wall from a to b (axis-aligned) with a doorway of `door_m` starting `door_at_m`
 // from a.
@@ -172,22 +167,6 @@ std::vector<Segment> building_walls(int cells, uint64_t seed) {
     }
   }
   return walls;
-}
-
-// Distance along the ray from `origin` at `angle` [rad] to the nearest segment; 0 when it hits
-// none.
-double cast_ray(const std::vector<Segment>& walls, Point2 origin, double angle) {
-  const double dx = std::cos(angle), dy = std::sin(angle);
-  double best = 0.0;
-  for (const Segment& s : walls) {
-    const double ex = s.b.x - s.a.x, ey = s.b.y - s.a.y;
-    const double den = dx * ey - dy * ex;
-    if (std::abs(den) < 1e-12) continue;
-    const double t = ((s.a.x - origin.x) * ey - (s.a.y - origin.y) * ex) / den;
-    const double u = ((s.a.x - origin.x) * dy - (s.a.y - origin.y) * dx) / den;
-    if (t > 0.0 && u >= 0.0 && u <= 1.0 && (best == 0.0 || t < best)) best = t;
-  }
-  return best;
 }
 
 // A scan at `truth` in the robot frame (lidar at the robot's centre): kRaysPerScan rays over a
