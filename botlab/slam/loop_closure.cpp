@@ -169,7 +169,7 @@ std::optional<PoseGraphEdge> LoopClosingBackend::find_closure(std::size_t newest
     if (std::find(tried_centres.begin(), tried_centres.end(), centre_index) != tried_centres.end()) continue;
     tried_centres.push_back(centre_index);
     ++counters_.candidates_tried;
-    const Submap& submap = submap_near(j);
+    const Submap& submap = submap_at(centre_index);
     // The newest node's pose in the submap's (anchor's) frame.
     const Pose2 guess = graph_.pose(submap.anchor).between(current);
     // Only the endpoints that fall on the local map's observed part (near the guess: within the
@@ -204,7 +204,7 @@ double pose_change_m(const Pose2& then, const Pose2& now) {
 }  // namespace
 
 bool LoopClosingBackend::still_valid(const Submap& submap) const {
-  const std::size_t end = submap.last_node + 1 < first_scan_.size() ? first_scan_[submap.last_node + 1] : scans_.size();
+  const std::size_t end = scan_end(submap.last_node);
   if (end != submap.scan_end) return false;
   const Pose2& anchor = graph_.pose(submap.anchor);
   for (std::size_t k = submap.first_node; k <= submap.last_node; ++k) {
@@ -216,8 +216,11 @@ bool LoopClosingBackend::still_valid(const Submap& submap) const {
   return true;
 }
 
-const LoopClosingBackend::Submap& LoopClosingBackend::submap_near(std::size_t candidate) {
-  const auto centre_index = static_cast<std::size_t>(std::floor(path_m_[candidate] / options_.submap_stride_m));
+std::size_t LoopClosingBackend::scan_end(std::size_t node) const {
+  return node + 1 < first_scan_.size() ? first_scan_[node + 1] : scans_.size();
+}
+
+const LoopClosingBackend::Submap& LoopClosingBackend::submap_at(std::size_t centre_index) {
   ++submap_uses_;
   auto cached = std::find_if(submaps_.begin(), submaps_.end(),
                              [&](const Submap& s) { return s.centre_index == centre_index; });
@@ -266,14 +269,13 @@ LoopClosingBackend::Submap LoopClosingBackend::draw_submap(std::size_t centre_in
     }
   }
   if (!any) throw std::logic_error("loop closure: no node near a submap centre");  // the candidate is one
-  submap.scan_end =
-      submap.last_node + 1 < first_scan_.size() ? first_scan_[submap.last_node + 1] : scans_.size();
+  submap.scan_end = scan_end(submap.last_node);
   const Pose2& anchor = graph_.pose(submap.anchor);
   Point2 lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()}, hi{-lo.x, -lo.y};
   std::vector<std::vector<ScanRay>> per_scan;
   for (std::size_t k = submap.first_node; k <= submap.last_node; ++k) {
     submap.relative.push_back(anchor.between(graph_.pose(k)));
-    const std::size_t end = k + 1 < first_scan_.size() ? first_scan_[k + 1] : scans_.size();
+    const std::size_t end = scan_end(k);
     for (std::size_t s = first_scan_[k]; s < end; ++s) {
       const ProjectedScan local = transform_scan(scans_[s].rays, submap.relative.back().compose(scans_[s].relative));
       const RayBounds b = ray_bounds(local.rays);

@@ -139,9 +139,11 @@ class LoopClosingBackend {
     std::size_t last_used = 0;
   };
   std::optional<PoseGraphEdge> find_closure(std::size_t newest, const std::vector<Point2>& endpoints);
-  // The local map centred nearest node `candidate` along the path: from the cache when it is
-  // still the shape of the graph, drawn (and cached) otherwise.
-  const Submap& submap_near(std::size_t candidate);
+  // The local map around centre `centre_index`: from the cache when it is still the shape of the
+  // graph, drawn (and cached) otherwise.
+  const Submap& submap_at(std::size_t centre_index);
+  // One past the last scan of `node` in scans_.
+  std::size_t scan_end(std::size_t node) const;
   // Draws the submap around the given centre from the current graph.
   Submap draw_submap(std::size_t centre_index) const;
   bool still_valid(const Submap& submap) const;
