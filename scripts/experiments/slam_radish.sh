@@ -5,9 +5,17 @@
 # gets DATASET_sN.json (the report), .csv (the final trajectory) and .png (map and trajectories);
 # the table (RPE d=1 / d=20 and ATE of the online and the optimised trajectory, truth-map
 # agreement, wall and CPU time) is printed at the end and written to OUT_DIR/LABEL/table.md.
+# Each trajectory is measured on two clocks (botlab/evaluation/pose_clocks.hpp): `log-time` (a
+# pose against the truth at the log time it was published) and `lidar-offset` (against the truth
+# at its own scan's time). They differ on the Radish imports only in the first scans, whose poses
+# are published seconds late while the scan rate is learned (ray timing `auto`).
+# With --floor, each dataset also gets a `floor` run: the map drawn from the truth poses
+# (`slam --mapping-only --pose-channel TRUE_POSE`), then the same particle filter localizing in it
+# (`slam --localization-only`, seeds 1..SEEDS): how closely scans and odometry can follow the
+# truth with a perfect map, i.e. how far the "corrected" truth itself is consistent with the scans.
 #
 # Usage: scripts/experiments/slam_radish.sh OUT_DIR [--label NAME] [--slam PATH] [--seeds N]
-#          [--datasets "aces csail freiburg-079"] [-- EXTRA SLAM OPTIONS...]
+#          [--datasets "aces csail freiburg-079"] [--floor] [-- EXTRA SLAM OPTIONS...]
 # Needs the shared data (BOTLAB_SHARED_DATA, default ../shared/data) and a build ($BOTLAB_BUILD,
 # default build/release). freiburg-079 (4791 scans) takes minutes; the others well under one.
 set -euo pipefail
@@ -21,14 +29,16 @@ label="run"
 seeds=1
 datasets="aces csail freiburg-079"
 extra=()
+floor=0
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --label) label="$2"; shift 2 ;;
     --slam) slam="$2"; shift 2 ;;
     --seeds) seeds="$2"; shift 2 ;;
     --datasets) datasets="$2"; shift 2 ;;
+    --floor) floor=1; shift ;;
     --) shift; extra=("$@"); break ;;
-    -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,21p' "$0"; exit 0 ;;
     -*) echo "slam_radish.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
     *) out_dir="$1"; shift ;;
   esac
@@ -50,6 +60,19 @@ for d in $datasets; do
     /usr/bin/time -f "%U %S" -o "$base.cpu" "$slam" --log "$log" --seed "$s" --report "$base.json" \
       --trajectory-out "$base.csv" --png "$base.png" "${extra[@]}" > "$base.out"
   done
+  if [[ $floor == 1 ]]; then
+    truth_map="$run_dir/${d}_truth.map"
+    "$slam" --log "$log" --mapping-only --pose-channel TRUE_POSE --map-out "$truth_map" --no-truth-map --quiet > /dev/null
+    # The filter starts at the truth's first pose (the map is in the truth's frame).
+    "$botlab_log" export "$log" --channel TRUE_POSE --csv "$run_dir/${d}_truth.csv" > /dev/null
+    read -r -a first_pose < <(awk -F, 'NR == 2 { print $3, $4, $5 }' "$run_dir/${d}_truth.csv")
+    for ((s = 1; s <= seeds; s++)); do
+      base="$run_dir/${d}_floor_s$s"
+      echo "== $d floor seed $s" >&2
+      /usr/bin/time -f "%U %S" -o "$base.cpu" "$slam" --log "$log" --localization-only "$truth_map" --initial-pose "${first_pose[@]}" --seed "$s" \
+        --no-truth-map --report "$base.json" > "$base.out"
+    done
+  fi
 done
 /usr/bin/python3 - "$run_dir" <<'PY' | tee "$run_dir/table.md"
 import glob, json, math, os, sys
@@ -59,8 +82,8 @@ def rpe(a, d):
         if e["d"] == d and e.get("pairs"):
             return f'{e["translation_m"]["mean"]:.3f} m / {math.degrees(e["rotation_rad"]["mean"]):.2f} deg'
     return "-"
-print("| run | trajectory | RPE d=1 | RPE d=20 | ATE RMS (best fit) | truth-map agreement | wall / CPU [s] | log span [s] |")
-print("|---|---|---|---|---|---|---|---|")
+print("| run | trajectory | clock | RPE d=1 | RPE d=20 | ATE RMS (best fit) | truth-map agreement | wall / CPU [s] | log span [s] |")
+print("|---|---|---|---|---|---|---|---|---|")
 for path in sorted(glob.glob(os.path.join(run_dir, "*.json"))):
     r = json.load(open(path))
     name = os.path.basename(path)[:-5]
@@ -72,10 +95,11 @@ for path in sorted(glob.glob(os.path.join(run_dir, "*.json"))):
     agreement = r.get("accuracy", {}).get("map_agreement_with_truth_map", {})
     agreement = f'{agreement["agreement"]:.3f}' if isinstance(agreement, dict) and "agreement" in agreement else "-"
     for key in ("slam", "slam_optimized"):
-        a = r.get("accuracy", {}).get("log-time", {}).get(key)
-        if not a:
-            continue
-        ate = a["absolute_trajectory_error_best_fit"]["position_m"]
-        print(f'| {name} | {key} | {rpe(a, 1)} | {rpe(a, 20)} | {ate["rms"]:.3f} m (max {ate["max"]:.2f}) | {agreement} | '
-              f'{r["wall_time_s"]:.0f} / {cpu} | {span if span else "-"} |')
+        for clock in ("log-time", "lidar-offset"):
+            a = r.get("accuracy", {}).get(clock, {}).get(key)
+            if not a:
+                continue
+            ate = a["absolute_trajectory_error_best_fit"]["position_m"]
+            print(f'| {name} | {key} | {clock} | {rpe(a, 1)} | {rpe(a, 20)} | {ate["rms"]:.3f} m (max {ate["max"]:.2f}) | '
+                  f'{agreement} | {r["wall_time_s"]:.0f} / {cpu} | {span if span else "-"} |')
 PY

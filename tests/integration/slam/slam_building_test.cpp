@@ -16,8 +16,20 @@
 namespace botlab::test {
 namespace {
 
+// Upper bounds on the optimised trajectory's errors on one clock.
+struct TrajectoryBounds {
+  double rpe1_m, rpe1_deg, rpe20_m, rpe20_deg, ate_m;
+};
+
+// Both clocks are asserted (botlab/evaluation/pose_clocks.hpp): `log-time` compares a pose with the
+// truth at the log time it was published, `lidar-offset` with the truth at its own scan's time.
+// On the Radish imports they differ only in the first scans, whose poses are published seconds
+// late while the scan rate is learned (csail's first four: 3-13 s late), which the log-time
+// clock counts as errors of metres.
 struct Bounds {
-  double rpe1_m, rpe1_deg, rpe20_m, rpe20_deg, ate_m, agreement;
+  TrajectoryBounds log_time;
+  TrajectoryBounds scan_time;
+  double agreement;
   std::size_t min_closures;
 };
 
@@ -29,6 +41,29 @@ double mean_of(const nlohmann::json& trajectory, int d, const char* part) {
   return 1e9;
 }
 
+// Asserts the bounds on the optimised trajectory on `clock`; returns its ATE RMS [m].
+double check_clock(const std::string& name, const nlohmann::json& report, const char* clock,
+                   const TrajectoryBounds& bounds) {
+  SCOPED_TRACE(name + " on the " + clock + " clock");
+  const nlohmann::json& optimised = report.at("accuracy").at(clock).at("slam_optimized");
+  const double rpe1_m = mean_of(optimised, 1, "translation_m");
+  const double rpe1_deg = mean_of(optimised, 1, "rotation_rad") * 180.0 / kPi;
+  const double rpe20_m = mean_of(optimised, 20, "translation_m");
+  const double rpe20_deg = mean_of(optimised, 20, "rotation_rad") * 180.0 / kPi;
+  const double ate_m = optimised.at("absolute_trajectory_error_best_fit").at("position_m").at("rms").get<double>();
+  EXPECT_LT(rpe1_m, bounds.rpe1_m);
+  EXPECT_LT(rpe1_deg, bounds.rpe1_deg);
+  EXPECT_LT(rpe20_m, bounds.rpe20_m);
+  EXPECT_LT(rpe20_deg, bounds.rpe20_deg);
+  EXPECT_LT(ate_m, bounds.ate_m);
+  // The optimised trajectory is never worse than the odometry it started from.
+  const nlohmann::json& odometry = report.at("accuracy").at(clock).at("ODOMETRY");
+  EXPECT_LT(ate_m, odometry.at("absolute_trajectory_error_best_fit").at("position_m").at("rms").get<double>());
+  std::printf("%s, %s clock: RPE d=1 %.3f m / %.2f deg, d=20 %.3f m / %.2f deg, ATE %.3f m\n", name.c_str(), clock,
+              rpe1_m, rpe1_deg, rpe20_m, rpe20_deg, ate_m);
+  return ate_m;
+}
+
 void map_building(const std::string& name, const Bounds& bounds) {
   const std::filesystem::path carmen = shared_data_dir() / "radish" / (name + "-corrected.log.gz");
   if (!std::filesystem::exists(carmen)) {
@@ -38,35 +73,33 @@ void map_building(const std::string& name, const Bounds& bounds) {
   carmen::import_carmen_log(carmen.string(), log, carmen::CarmenImportOptions{});
   const nlohmann::json r = run_slam({"--log", log});
   EXPECT_EQ(r.at("scans").at("processed"), r.at("scans").at("received"));
-  const nlohmann::json& optimised = r.at("accuracy").at("log-time").at("slam_optimized");
-  const double rpe1_m = mean_of(optimised, 1, "translation_m");
-  const double rpe1_deg = mean_of(optimised, 1, "rotation_rad") * 180.0 / kPi;
-  const double rpe20_m = mean_of(optimised, 20, "translation_m");
-  const double rpe20_deg = mean_of(optimised, 20, "rotation_rad") * 180.0 / kPi;
-  const double ate_m = optimised.at("absolute_trajectory_error_best_fit").at("position_m").at("rms").get<double>();
+  const double log_time_ate_m = check_clock(name, r, "log-time", bounds.log_time);
+  const double scan_time_ate_m = check_clock(name, r, "lidar-offset", bounds.scan_time);
+  // The clocks differ only where poses were published late, which can only add error.
+  EXPECT_LE(scan_time_ate_m, log_time_ate_m + 1e-9);
   const double agreement = r.at("accuracy").at("map_agreement_with_truth_map").at("agreement").get<double>();
-  EXPECT_LT(rpe1_m, bounds.rpe1_m);
-  EXPECT_LT(rpe1_deg, bounds.rpe1_deg);
-  EXPECT_LT(rpe20_m, bounds.rpe20_m);
-  EXPECT_LT(rpe20_deg, bounds.rpe20_deg);
-  EXPECT_LT(ate_m, bounds.ate_m);
   EXPECT_GT(agreement, bounds.agreement);
   EXPECT_GE(r.at("loop_closure").at("closures").get<std::size_t>(), bounds.min_closures);
-  // The optimised trajectory is never worse than the odometry it started from.
-  const nlohmann::json& odometry = r.at("accuracy").at("log-time").at("ODOMETRY");
-  EXPECT_LT(ate_m, odometry.at("absolute_trajectory_error_best_fit").at("position_m").at("rms").get<double>());
-  std::printf("%s: RPE d=1 %.3f m / %.2f deg, d=20 %.3f m / %.2f deg, ATE %.3f m, map agreement %.3f\n", name.c_str(),
-              rpe1_m, rpe1_deg, rpe20_m, rpe20_deg, ate_m, agreement);
+  std::printf("%s: map agreement %.3f\n", name.c_str(), agreement);
 }
 
-// Measured (seed 1): 0.028 m / 0.26 deg, 0.124 m / 0.58 deg, ATE 0.141 m, agreement 0.960.
-TEST(SlamBuilding, Aces) { map_building("aces", {0.033, 0.32, 0.16, 0.80, 0.17, 0.95, 5}); }
+// Measured (seed 1), log-time: 0.028 m / 0.26 deg, 0.124 m / 0.58 deg, ATE 0.141 m;
+// scan time: 0.026 m / 0.24 deg, 0.123 m / 0.55 deg, ATE 0.134 m; agreement 0.960.
+TEST(SlamBuilding, Aces) {
+  map_building("aces", {{0.033, 0.32, 0.16, 0.80, 0.17}, {0.031, 0.30, 0.16, 0.75, 0.165}, 0.95, 5});
+}
 
-// Measured (seed 1): 0.027 m / 0.85 deg, 0.218 m / 1.67 deg, ATE 0.201 m, agreement 0.939.
-TEST(SlamBuilding, Csail) { map_building("csail", {0.032, 1.0, 0.25, 2.0, 0.23, 0.93, 15}); }
+// Measured (seed 1), log-time: 0.027 m / 0.85 deg, 0.218 m / 1.67 deg, ATE 0.201 m;
+// scan time: 0.024 m / 0.55 deg, 0.139 m / 1.00 deg, ATE 0.184 m; agreement 0.939.
+TEST(SlamBuilding, Csail) {
+  map_building("csail", {{0.032, 1.0, 0.25, 2.0, 0.23}, {0.029, 0.70, 0.18, 1.30, 0.22}, 0.93, 15});
+}
 
-// Measured (seed 1): 0.007 m / 0.39 deg, 0.033 m / 0.66 deg, ATE 0.064 m, agreement 0.950.
-TEST(SlamBuilding, Freiburg079) { map_building("freiburg-079", {0.010, 0.46, 0.040, 0.80, 0.08, 0.945, 50}); }
+// Measured (seed 1), both clocks: 0.007 m / 0.39 deg, 0.033 m / 0.66 deg, ATE 0.064 m;
+// agreement 0.950.
+TEST(SlamBuilding, Freiburg079) {
+  map_building("freiburg-079", {{0.010, 0.46, 0.040, 0.80, 0.08}, {0.010, 0.46, 0.040, 0.80, 0.08}, 0.945, 50});
+}
 
 }  // namespace
 }  // namespace botlab::test
