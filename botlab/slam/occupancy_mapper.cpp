@@ -77,6 +77,8 @@ MapUpdateStats OccupancyMapper::update(OccupancyGrid& grid, const std::vector<Sc
   }
   std::vector<CellOdds>& cells = grid.mutable_cells();
   const auto width = static_cast<std::size_t>(grid.width());
+  const int obstacle = options_.obstacle_min_log_odds;
+  auto state_of = [obstacle](int log_odds) { return log_odds < 0 ? -1 : log_odds >= obstacle ? 1 : 0; };
   auto apply = [&](CellIndex c, int delta) {
     if (!grid.contains(c)) return;
     const std::size_t i = static_cast<std::size_t>(c.y) * width + static_cast<std::size_t>(c.x);
@@ -86,9 +88,7 @@ MapUpdateStats OccupancyMapper::update(OccupancyGrid& grid, const std::vector<Sc
     const int after = std::clamp(before + delta, -127, 127);
     cells[i] = static_cast<CellOdds>(after);
     stats.occupied_flips += (before > 0) != (after > 0);
-    if ((before >= options_.obstacle_min_log_odds) != (after >= options_.obstacle_min_log_odds)) {
-      stats.obstacle_flips.push_back(c);
-    }
+    if (state_of(before) != state_of(after)) stats.state_flips.push_back(c);
     if (delta > 0) {
       ++stats.cells_hit;
     } else {

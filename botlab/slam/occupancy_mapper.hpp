@@ -48,8 +48,9 @@ struct OccupancyMapperOptions {
   double boundary_margin_noise_factor = 2.5;
   double boundary_margin_max_cells = 0.5;
   RangeNoiseOptions range_noise;
-  // Cells whose value crosses this threshold (>= it: an obstacle to the likelihood field) are
-  // listed in MapUpdateStats::obstacle_flips, 1..127 (SlamCore sets the sensor model's).
+  // A cell with log-odds >= this is an obstacle to the likelihood field: the boundary between
+  // the unknown and the obstacle state of MapUpdateStats::state_flips, 1..127 (SlamCore sets
+  // the sensor model's occupied_min_log_odds).
   int obstacle_min_log_odds = 1;
 
   // Throws std::invalid_argument for odds outside 1..127, a margin outside [0, 1) m, a factor
@@ -63,9 +64,12 @@ struct MapUpdateStats {
   // Cells whose occupied state (log-odds > 0) changed: a likelihood field built on the map
   // needs rebuilding only when this is non-zero.
   uint64_t occupied_flips = 0;
-  // Cells whose obstacle state (log-odds >= obstacle_min_log_odds) changed, in update order: a
-  // likelihood field needs updating around these only (LikelihoodField::update).
-  std::vector<CellIndex> obstacle_flips;
+  // Cells whose state changed, each once, in update order; the states: free (log-odds < 0),
+  // unknown (0 up to obstacle_min_log_odds - 1), obstacle (>= obstacle_min_log_odds). Both
+  // likelihood fields depend on the map only through these states (the cell-centres field on
+  // the obstacles, the observed-faces field on obstacles next to free cells), so
+  // LikelihoodField::update needs these cells only. A cell first seen free is listed.
+  std::vector<CellIndex> state_flips;
   uint64_t hits_moved_beyond = 0;  // hit rays whose hit went past their endpoint's cell
   double boundary_margin_m = 0.0;  // the margin this update used
 };

@@ -67,101 +67,155 @@ void LikelihoodField::rebuild(const OccupancyGrid& map) {
   // transform gives sqrt(k) for integer squared distances k.
   const std::vector<CellOdds>& cells = map.cells();
   free_mask_.resize(cells.size());
-  for (std::size_t i = 0; i < cells.size(); ++i) free_mask_[i] = cells[i] >= options_.occupied_min_log_odds ? 0 : 1;
-  const cv::Mat free_mask(height_, width_, CV_8UC1, free_mask_.data());
-  has_obstacle_ = cv::countNonZero(free_mask) < static_cast<int>(cells.size());
+  obstacle_cells_ = 0;
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    free_mask_[i] = cells[i] >= options_.occupied_min_log_odds ? 0 : 1;
+    obstacle_cells_ += free_mask_[i] == 0;
+  }
+  has_obstacle_ = obstacle_cells_ > 0;
   centre_distance_m_.values.clear();  // kObservedFaces: computed when distance_at first needs it
   if (options_.field == LikelihoodFieldKind::kCellCentres) {
+    corner_mask_.clear();
+    const cv::Mat free_mask(height_, width_, CV_8UC1, free_mask_.data());
     cv::Mat centre_cells;
     cv::distanceTransform(free_mask, centre_cells, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
     offset_ = 0.5;
     fill_tables(reinterpret_cast<const float*>(centre_cells.data), width_, height_, has_obstacle_);
     return;
   }
-  // Corner (x, y) is the lower-left corner of cell (x, y); it lies on an observed face (0) when
-  // the up to four cells around it include an occupied one and a free one.
+  // Corner (x, y) is the lower-left corner of cell (x, y).
   const int cols = width_ + 1, rows = height_ + 1;
-  cv::Mat corner_mask(rows, cols, CV_8UC1, cv::Scalar(1));
-  auto cell = [&](int x, int y) -> int {  // 1 occupied, -1 free, 0 unknown or beyond the grid
-    if (x < 0 || y < 0 || x >= width_ || y >= height_) return 0;
-    const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x);
-    return !free_mask_[i] ? 1 : cells[i] < 0 ? -1 : 0;
-  };
+  corner_mask_.assign(static_cast<std::size_t>(cols) * static_cast<std::size_t>(rows), 1);
+  bool has_face = false;
   for (int y = 0; y < rows; ++y) {
     for (int x = 0; x < cols; ++x) {
-      bool occupied = false, free = false;
-      for (int dy = -1; dy <= 0; ++dy) {
-        for (int dx = -1; dx <= 0; ++dx) {
-          const int c = cell(x + dx, y + dy);
-          occupied |= c > 0;
-          free |= c < 0;
-        }
-      }
-      if (occupied && free) corner_mask.data[static_cast<std::size_t>(y) * static_cast<std::size_t>(cols) + static_cast<std::size_t>(x)] = 0;
+      if (!corner_on_face(map, x, y)) continue;
+      corner_mask_[static_cast<std::size_t>(y) * static_cast<std::size_t>(cols) + static_cast<std::size_t>(x)] = 0;
+      has_face = true;
     }
   }
-  const bool has_face = cv::countNonZero(corner_mask) < rows * cols;
+  const cv::Mat corner_mask(rows, cols, CV_8UC1, corner_mask_.data());
   cv::Mat corner_cells;
   cv::distanceTransform(corner_mask, corner_cells, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
   offset_ = 1.0;
   fill_tables(reinterpret_cast<const float*>(corner_cells.data), cols, rows, has_face);
 }
 
-bool LikelihoodField::update(const OccupancyGrid& map, const std::vector<CellIndex>& changed) {
-  if (changed.empty() && map.width() == width_ && map.height() == height_ && width_ > 0) return false;
+bool LikelihoodField::corner_on_face(const OccupancyGrid& map, int x, int y) const {
+  const std::vector<CellOdds>& cells = map.cells();
+  bool occupied = false, free = false;
+  for (int cy = std::max(y - 1, 0); cy <= std::min(y, height_ - 1); ++cy) {
+    for (int cx = std::max(x - 1, 0); cx <= std::min(x, width_ - 1); ++cx) {
+      const CellOdds v = cells[static_cast<std::size_t>(cy) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(cx)];
+      occupied |= v >= options_.occupied_min_log_odds;
+      free |= v < 0;
+    }
+  }
+  return occupied && free;
+}
+
+LikelihoodField::Update LikelihoodField::update(const OccupancyGrid& map, const std::vector<CellIndex>& changed) {
   const bool same_geometry = map.width() == width_ && map.height() == height_ &&
                              map.meters_per_cell() == meters_per_cell_ && map.origin().x == origin_.x &&
                              map.origin().y == origin_.y && width_ > 0;
-  const int tiles_x = (width_ + kUpdateTileCells - 1) / kUpdateTileCells;
-  const int tiles_y = (height_ + kUpdateTileCells - 1) / kUpdateTileCells;
-  if (!same_geometry || options_.field != LikelihoodFieldKind::kCellCentres) {
+  if (!same_geometry) {
     rebuild(map);
-    return true;
+    return Update::kRebuilt;
   }
-  std::vector<uint8_t> dirty(static_cast<std::size_t>(tiles_x) * static_cast<std::size_t>(tiles_y), 0);
+  const bool faces = options_.field == LikelihoodFieldKind::kObservedFaces;
+  const int cols = faces ? width_ + 1 : width_, rows = faces ? height_ + 1 : height_;  // the lattice
+  const int tiles_x = (cols + kUpdateTileCells - 1) / kUpdateTileCells;
+  const int tiles_y = (rows + kUpdateTileCells - 1) / kUpdateTileCells;
+  // Per touched tile, the box [x0, x1) x [y0, y1) of its changed samples.
+  struct Box {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  };
+  std::vector<Box> dirty(static_cast<std::size_t>(tiles_x) * static_cast<std::size_t>(tiles_y));
   std::size_t dirty_count = 0;
+  auto mark = [&](int x, int y) {
+    Box& b = dirty[static_cast<std::size_t>(y / kUpdateTileCells) * static_cast<std::size_t>(tiles_x) +
+                   static_cast<std::size_t>(x / kUpdateTileCells)];
+    if (b.x1 == 0) {
+      b = {x, y, x + 1, y + 1};
+      ++dirty_count;
+      return;
+    }
+    b = {std::min(b.x0, x), std::min(b.y0, y), std::max(b.x1, x + 1), std::max(b.y1, y + 1)};
+  };
   const std::vector<CellOdds>& cells = map.cells();
+  bool obstacles_changed = false;
   for (const CellIndex& c : changed) {
     if (!map.contains(c)) continue;
     const std::size_t i = static_cast<std::size_t>(c.y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(c.x);
-    free_mask_[i] = cells[i] >= options_.occupied_min_log_odds ? 0 : 1;
-    has_obstacle_ = has_obstacle_ || free_mask_[i] == 0;
-    uint8_t& d = dirty[static_cast<std::size_t>(c.y / kUpdateTileCells) * static_cast<std::size_t>(tiles_x) +
-                       static_cast<std::size_t>(c.x / kUpdateTileCells)];
-    dirty_count += d == 0;
-    d = 1;
-  }
-  if (2 * dirty_count > dirty.size()) {
-    rebuild(map);
-    return true;
-  }
-  const int reach = static_cast<int>(std::ceil(options_.max_distance_m / meters_per_cell_)) + 1;  // R in cells
-  std::vector<uint8_t> mask;
-  for (int ty = 0; ty < tiles_y; ++ty) {
-    for (int tx = 0; tx < tiles_x; ++tx) {
-      if (!dirty[static_cast<std::size_t>(ty) * static_cast<std::size_t>(tiles_x) + static_cast<std::size_t>(tx)]) continue;
-      // Written: the tile grown by R; computed from: the tile grown by 2R (both inside the map).
-      const int wx0 = std::max(tx * kUpdateTileCells - reach, 0), wy0 = std::max(ty * kUpdateTileCells - reach, 0);
-      const int wx1 = std::min((tx + 1) * kUpdateTileCells + reach, width_);
-      const int wy1 = std::min((ty + 1) * kUpdateTileCells + reach, height_);
-      const int sx0 = std::max(wx0 - reach, 0), sy0 = std::max(wy0 - reach, 0);
-      const int sx1 = std::min(wx1 + reach, width_), sy1 = std::min(wy1 + reach, height_);
-      const int sw = sx1 - sx0, sh = sy1 - sy0;
-      mask.resize(static_cast<std::size_t>(sw) * static_cast<std::size_t>(sh));
-      bool any_obstacle = false;
-      for (int y = 0; y < sh; ++y) {
-        const uint8_t* row = &free_mask_[static_cast<std::size_t>(sy0 + y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(sx0)];
-        std::copy(row, row + sw, &mask[static_cast<std::size_t>(y) * static_cast<std::size_t>(sw)]);
-        any_obstacle = any_obstacle || std::find(row, row + sw, uint8_t{0}) != row + sw;
+    const uint8_t not_obstacle = cells[i] >= options_.occupied_min_log_odds ? 0 : 1;
+    if (not_obstacle != free_mask_[i]) {
+      free_mask_[i] = not_obstacle;
+      obstacle_cells_ = not_obstacle ? obstacle_cells_ - 1 : obstacle_cells_ + 1;
+      obstacles_changed = true;
+      if (!faces) mark(c.x, c.y);
+    }
+    if (!faces) continue;
+    for (int y = c.y; y <= c.y + 1; ++y) {  // the cell's four corners
+      for (int x = c.x; x <= c.x + 1; ++x) {
+        const uint8_t off_face = corner_on_face(map, x, y) ? 0 : 1;
+        uint8_t& m = corner_mask_[static_cast<std::size_t>(y) * static_cast<std::size_t>(cols) + static_cast<std::size_t>(x)];
+        if (m == off_face) continue;
+        m = off_face;
+        mark(x, y);
       }
-      const cv::Mat source(sh, sw, CV_8UC1, mask.data());
-      cv::Mat distances;
-      if (any_obstacle) cv::distanceTransform(source, distances, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
-      write_cells(any_obstacle ? reinterpret_cast<const float*>(distances.data) : nullptr, sx0, sy0, sw, wx0, wy0, wx1,
-                  wy1, any_obstacle);
     }
   }
-  return false;
+  has_obstacle_ = obstacle_cells_ > 0;
+  if (obstacles_changed) centre_distance_m_.values.clear();  // kObservedFaces: recomputed on use
+  if (dirty_count == 0) return Update::kUnchanged;
+  if (2 * dirty_count > dirty.size()) {
+    rebuild(map);
+    return Update::kRebuilt;
+  }
+  // A changed sample moves the samples within R of it: each row run of touched tiles rewrites
+  // the box of its changed samples grown by R (one transform for the run instead of one per
+  // tile: the windows of neighbouring tiles overlap by 2R on each side).
+  const int reach = static_cast<int>(std::ceil(options_.max_distance_m / meters_per_cell_)) + 1;  // R in samples
+  const std::vector<uint8_t>& mask = faces ? corner_mask_ : free_mask_;
+  for (int ty = 0; ty < tiles_y; ++ty) {
+    const Box* row = &dirty[static_cast<std::size_t>(ty) * static_cast<std::size_t>(tiles_x)];
+    for (int tx = 0; tx < tiles_x;) {
+      if (row[tx].x1 == 0) {
+        ++tx;
+        continue;
+      }
+      Box run = row[tx];
+      for (++tx; tx < tiles_x && row[tx].x1 != 0; ++tx) {
+        run = {std::min(run.x0, row[tx].x0), std::min(run.y0, row[tx].y0), std::max(run.x1, row[tx].x1),
+               std::max(run.y1, row[tx].y1)};
+      }
+      recompute_samples(mask, cols, rows, std::max(run.x0 - reach, 0), std::max(run.y0 - reach, 0),
+                        std::min(run.x1 + reach, cols), std::min(run.y1 + reach, rows));
+    }
+  }
+  return Update::kTiles;
+}
+
+void LikelihoodField::recompute_samples(const std::vector<uint8_t>& mask, int cols, int rows, int x0, int y0, int x1,
+                                        int y1) {
+  // A sample's clipped distance is decided by the sources within R of it: read the box grown by R.
+  const int reach = static_cast<int>(std::ceil(options_.max_distance_m / meters_per_cell_)) + 1;
+  const int sx0 = std::max(x0 - reach, 0), sy0 = std::max(y0 - reach, 0);
+  const int sx1 = std::min(x1 + reach, cols), sy1 = std::min(y1 + reach, rows);
+  const int sw = sx1 - sx0, sh = sy1 - sy0;
+  window_.resize(static_cast<std::size_t>(sw) * static_cast<std::size_t>(sh));
+  bool any_source = false;
+  for (int y = 0; y < sh; ++y) {
+    const uint8_t* src = &mask[static_cast<std::size_t>(sy0 + y) * static_cast<std::size_t>(cols) + static_cast<std::size_t>(sx0)];
+    std::copy(src, src + sw, &window_[static_cast<std::size_t>(y) * static_cast<std::size_t>(sw)]);
+    any_source = any_source || std::find(src, src + sw, uint8_t{0}) != src + sw;
+  }
+  cv::Mat distances;
+  if (any_source) {
+    cv::distanceTransform(cv::Mat(sh, sw, CV_8UC1, window_.data()), distances, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+  }
+  write_cells(any_source ? reinterpret_cast<const float*>(distances.data) : nullptr, sx0, sy0, sw, x0, y0, x1, y1,
+              any_source);
 }
 
 void LikelihoodField::write_cells(const float* d, int bx, int by, int stride, int x0, int y0, int x1, int y1,

@@ -29,6 +29,7 @@
 // Neighbouring rays of one scan are far from independent, so the summed log-likelihood is
 // multiplied by log_likelihood_scale < 1 before it becomes a particle weight (the usual
 // tempering; without it one scan collapses the particle set onto a single pose).
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -61,16 +62,29 @@ class LikelihoodField {
 
   // Recomputes the field for `map`.
   void rebuild(const OccupancyGrid& map);
-  // Brings the field up to date after the cells `changed` of `map` changed obstacle state
-  // (OccupancyMapper's obstacle_flips) since the last rebuild or update, at a cost that depends
-  // on how many tiles of kUpdateTileCells x kUpdateTileCells cells the changes touch, not on the
-  // map's size: distances are clipped at max_distance_m = R, so a change moves only the cells
-  // within R of it, and those depend only on obstacles within 2R; each touched tile is
-  // recomputed exactly from the map around it. The result equals rebuild(map). Falls back to
-  // rebuild when the map's geometry changed (it grew), for the observed-faces field (whose faces
-  // also follow free cells) and when the changes touch more than half the tiles. Returns true
-  // when it rebuilt the whole field.
-  bool update(const OccupancyGrid& map, const std::vector<CellIndex>& changed);
+  // What update() did.
+  enum class Update {
+    kUnchanged,  // no cell the field depends on changed: nothing recomputed
+    kTiles,      // the touched tiles were recomputed
+    kRebuilt,    // the whole field was recomputed (rebuild)
+  };
+  // Brings the field up to date after cells of `map` changed state since the last rebuild or
+  // update. `changed` must list at least every cell whose state (free: log-odds < 0; unknown;
+  // obstacle: >= occupied_min_log_odds) changed, as OccupancyMapper lists them in
+  // MapUpdateStats::state_flips; more is fine (a listed cell whose state did not change costs a
+  // comparison), as are repeats and cells outside the map. The field keeps the samples' inputs
+  // (the obstacle mask; for kObservedFaces also the corner mask, a corner on a face or not) and
+  // finds the samples whose input really changed: for kCellCentres a cell whose obstacle state
+  // changed, for kObservedFaces a corner of a listed cell that went on or off a face (a cell
+  // seen free for the first time in open space changes no corner). Distances are clipped at
+  // max_distance_m = R, so such a sample moves only the samples within R of it, and those depend
+  // only on the samples within 2R; the changed samples are grouped by tiles of kUpdateTileCells x
+  // kUpdateTileCells samples, and each row run of touched tiles is recomputed exactly from the
+  // mask around the box of its changed samples (grown by R, read from it grown by 2R). The cost
+  // depends on how many samples changed and where, not on the map's size, and the result equals
+  // rebuild(map) sample for sample. Falls back to rebuild when the map's geometry changed (it
+  // grew or moved) and when the changed samples touch more than half the tiles.
+  Update update(const OccupancyGrid& map, const std::vector<CellIndex>& changed);
   static constexpr int kUpdateTileCells = 32;
   bool empty() const { return width_ == 0; }
 
@@ -127,8 +141,8 @@ class LikelihoodField {
                                  double v0, double c, double s) const;
   // ... at a world point; `offset` is the padded coordinate of the map's origin corner.
   double lookup(const PaddedTable& table, double offset, Point2 world) const;
-  // Writes the tables' samples of cells [x0, x1) x [y0, y1) from distances [cells] given for the
-  // box starting at (bx, by) with row length `stride` (kCellCentres).
+  // Writes the tables' samples [x0, x1) x [y0, y1) of the lattice (cells or corners) from
+  // distances [cells] given for the box starting at (bx, by) with row length `stride`.
   void write_cells(const float* distances, int bx, int by, int stride, int x0, int y0, int x1, int y1, bool has_obstacle);
   // Fills distance_m_ and log_lik_ from lattice distances [samples] (cols x rows).
   void fill_tables(const float* distance_samples, int cols, int rows, bool has_obstacle);
@@ -148,8 +162,19 @@ class LikelihoodField {
   // kObservedFaces: centre to nearest occupied centre (distance_at), computed on first use.
   const PaddedTable& centre_distances() const;
   mutable PaddedTable centre_distance_m_;
-  std::vector<uint8_t> free_mask_;  // per cell, row-major: 0 obstacle, 1 not
-  bool has_obstacle_ = false;
+  // The samples' inputs, row-major: per cell 0 obstacle, 1 not; kObservedFaces, per corner
+  // ((width_ + 1) x (height_ + 1)) 0 on an observed face, 1 not.
+  std::vector<uint8_t> free_mask_;
+  std::vector<uint8_t> corner_mask_;
+  std::size_t obstacle_cells_ = 0;  // zeros in free_mask_
+  bool has_obstacle_ = false;       // obstacle_cells_ > 0
+  std::vector<uint8_t> window_;     // update's scratch: the mask around the samples it recomputes
+  // kObservedFaces: whether corner (x, y) lies on an observed face of `map` (its up to four
+  // cells include an obstacle and a free cell).
+  bool corner_on_face(const OccupancyGrid& map, int x, int y) const;
+  // Recomputes samples [x0, x1) x [y0, y1) of the lattice (cols x rows) from `mask` (0 at the
+  // sources: obstacles or faces) read over the box grown by the clip reach.
+  void recompute_samples(const std::vector<uint8_t>& mask, int cols, int rows, int x0, int y0, int x1, int y1);
 };
 
 class SensorModel {

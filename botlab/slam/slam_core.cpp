@@ -436,13 +436,13 @@ ScanOutcome SlamCore::process(LidarScan& scan) {
     const ProjectedScan world_scan = transform_scan(robot_rays, estimate);
     const bool grew = grow_map(world_scan);
     const MapUpdateStats stats = mapper_.update(map_, world_scan.rays);
-    if (options_.mode == SlamMode::kFullSlam && (grew || !stats.obstacle_flips.empty())) {
-      if (grew || field_.update(map_, stats.obstacle_flips)) {
-        if (grew) field_.rebuild(map_);
-        ++counters_.field_rebuilds;
-      } else {
-        ++counters_.field_tile_updates;
-      }
+    if (options_.mode == SlamMode::kFullSlam && grew) {
+      field_.rebuild(map_);
+      ++counters_.field_rebuilds;
+    } else if (options_.mode == SlamMode::kFullSlam && !stats.state_flips.empty()) {
+      const LikelihoodField::Update u = field_.update(map_, stats.state_flips);
+      counters_.field_rebuilds += u == LikelihoodField::Update::kRebuilt;
+      counters_.field_tile_updates += u == LikelihoodField::Update::kTiles;
     }
   }
   ++counters_.scans_processed;

@@ -11,9 +11,11 @@
 // Gaussian noise of 1 cm; the robot drives along the office's corridor.
 //
 //   BM_MapperUpdate/N            one scan into an N x N map (OccupancyMapper::update)
-//   BM_LikelihoodFieldRebuild/N  the whole field of an N x N building map
-//   BM_LikelihoodFieldUpdate/N/S one scan's obstacle flips (LikelihoodField::update) on an N x N
-//                                map whose office S earlier scans had mapped (0: unknown)
+//   BM_LikelihoodFieldRebuild/N/F  the whole field of an N x N building map; F = 0 the
+//                                cell-centres field, F = 1 the observed-faces field (every
+//                                simulated world's, botlab/slam/world_model.hpp)
+//   BM_LikelihoodFieldUpdate/N/S/F one scan's state flips (LikelihoodField::update) on an N x N
+//                                map whose office S earlier scans had mapped (0: unknown); F as above
 //   BM_ScanMatch/W/N             ScanMatcher::match in the mapped office on an N x N map, with
 //                                the front end's window (W = 0: 0.3 m, 0.1 rad) or the loop
 //                                closure's (W = 1: 1.5 m, 0.3 rad)
@@ -253,9 +255,10 @@ const std::vector<slam::ProjectedScan>& corridor_scans() {
   return scans;
 }
 
-slam::SensorModelOptions sensor_options() {
+slam::SensorModelOptions sensor_options(bool faces = false) {
   slam::SensorModelOptions o;
   o.z_max_m = kMaxRangeM;
+  if (faces) o.field = slam::LikelihoodFieldKind::kObservedFaces;
   return o;
 }
 
@@ -317,7 +320,7 @@ std::size_t obstacle_cells(const OccupancyGrid& grid, int min_log_odds) {
 void BM_LikelihoodFieldRebuild(benchmark::State& state) {
   const int cells = static_cast<int>(state.range(0));
   const OccupancyGrid grid = building_map(cells, true);
-  slam::LikelihoodField field(sensor_options());
+  slam::LikelihoodField field(sensor_options(state.range(1) == 1));
   for (auto _ : state) {
     field.rebuild(grid);
     keep(field.far_log_likelihood());
@@ -327,14 +330,46 @@ void BM_LikelihoodFieldRebuild(benchmark::State& state) {
   state.counters["obstacle_cells"] = static_cast<double>(obstacle_cells(grid, sensor_options().occupied_min_log_odds));
 }
 BENCHMARK(BM_LikelihoodFieldRebuild)
-    ->ArgName("cells")
-    ->ArgsProduct({kMapSizes})
+    ->ArgNames({"cells", "faces"})
+    ->ArgsProduct({kMapSizes, {0, 1}})
     ->MeasureProcessCPUTime()
     ->Unit(benchmark::kMillisecond);
+
+// The update tiles whose samples the change from map a to map b moves: the cells whose obstacle
+// state changed (cell-centres field) or the corners that went on or off an observed face.
+std::size_t touched_tiles(const OccupancyGrid& a, const OccupancyGrid& b, const std::vector<CellIndex>& flips,
+                          bool faces) {
+  const int min_odds = sensor_options().occupied_min_log_odds;
+  auto on_face = [&](const OccupancyGrid& m, int x, int y) {
+    bool occupied = false, free = false;
+    for (int cy = y - 1; cy <= y; ++cy) {
+      for (int cx = x - 1; cx <= x; ++cx) {
+        occupied |= m.log_odds({cx, cy}) >= min_odds;  // outside the grid: unknown
+        free |= m.log_odds({cx, cy}) < 0;
+      }
+    }
+    return occupied && free;
+  };
+  constexpr int kTile = slam::LikelihoodField::kUpdateTileCells;
+  std::set<std::pair<int, int>> tiles;
+  for (const CellIndex& c : flips) {
+    if (!faces) {
+      if ((a.log_odds(c) >= min_odds) != (b.log_odds(c) >= min_odds)) tiles.insert({c.x / kTile, c.y / kTile});
+      continue;
+    }
+    for (int y = c.y; y <= c.y + 1; ++y) {
+      for (int x = c.x; x <= c.x + 1; ++x) {
+        if (on_face(a, x, y) != on_face(b, x, y)) tiles.insert({x / kTile, y / kTile});
+      }
+    }
+  }
+  return tiles.size();
+}
 
 void BM_LikelihoodFieldUpdate(benchmark::State& state) {
   const int cells = static_cast<int>(state.range(0));
   const int before = static_cast<int>(state.range(1));
+  const bool faces = state.range(2) == 1;
   // Map A: the office mapped by `before` scans; map B: A and the next scan. The update is timed
   // alternately A -> B and B -> A over the same flipped cells (both are one scan's change).
   const OccupancyGrid map_a = mapped_office(cells, before);
@@ -343,28 +378,31 @@ void BM_LikelihoodFieldUpdate(benchmark::State& state) {
   mapper_options.obstacle_min_log_odds = sensor_options().occupied_min_log_odds;
   slam::OccupancyMapper mapper(mapper_options);
   const std::vector<CellIndex> flips =
-      mapper.update(map_b, slam::transform_scan(corridor_scans()[before], corridor_pose(before)).rays).obstacle_flips;
-  std::set<std::pair<int, int>> tiles;
-  for (const CellIndex& c : flips) {
-    tiles.insert({c.x / slam::LikelihoodField::kUpdateTileCells, c.y / slam::LikelihoodField::kUpdateTileCells});
-  }
-  slam::LikelihoodField field(sensor_options());
+      mapper.update(map_b, slam::transform_scan(corridor_scans()[before], corridor_pose(before)).rays).state_flips;
+  const int min_odds = sensor_options().occupied_min_log_odds;
+  std::size_t obstacle_flips = 0;
+  for (const CellIndex& c : flips) obstacle_flips += (map_a.log_odds(c) >= min_odds) != (map_b.log_odds(c) >= min_odds);
+  slam::LikelihoodField field(sensor_options(faces));
   field.rebuild(map_a);
   bool at_b = false;
-  int64_t rebuilt = 0;
+  int64_t rebuilt = 0, unchanged = 0;
   for (auto _ : state) {
     at_b = !at_b;
-    rebuilt += field.update(at_b ? map_b : map_a, flips);
+    const slam::LikelihoodField::Update u = field.update(at_b ? map_b : map_a, flips);
+    rebuilt += u == slam::LikelihoodField::Update::kRebuilt;
+    unchanged += u == slam::LikelihoodField::Update::kUnchanged;
   }
   state.SetItemsProcessed(state.iterations());
   state.counters["map_cells"] = static_cast<double>(map_a.num_cells());
   state.counters["flips"] = static_cast<double>(flips.size());
-  state.counters["tiles"] = static_cast<double>(tiles.size());
+  state.counters["obstacle_flips"] = static_cast<double>(obstacle_flips);
+  state.counters["tiles"] = static_cast<double>(touched_tiles(map_a, map_b, flips, faces));
   state.counters["full_rebuilds"] = Counter(static_cast<double>(rebuilt), Counter::kAvgIterations);
+  state.counters["unchanged"] = Counter(static_cast<double>(unchanged), Counter::kAvgIterations);
 }
 BENCHMARK(BM_LikelihoodFieldUpdate)
-    ->ArgNames({"cells", "scans_before"})
-    ->ArgsProduct({kMapSizes, {0, 8}})
+    ->ArgNames({"cells", "scans_before", "faces"})
+    ->ArgsProduct({kMapSizes, {0, 8}, {0, 1}})
     ->MeasureProcessCPUTime()->Unit(benchmark::kMicrosecond);
 
 // ---- Scan matching ------------------------------------------------------------------------------

@@ -21,7 +21,7 @@ botlab_add_gtest(slam_global_localization_unit_tests
 
 # Scan matching, the map's growth and the field's local updates.
 botlab_add_gtest(slam_matching_unit_tests
-  SOURCES scan_matcher_test.cpp
+  SOURCES scan_matcher_test.cpp likelihood_field_update_test.cpp
   LIBS botlab_slam
   LABELS "unit;slam")
 

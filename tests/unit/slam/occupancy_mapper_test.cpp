@@ -186,5 +186,40 @@ TEST(OccupancyMapper, AutomaticMarginIsTheNoiseFactorTimesTheEstimatedRangeNoise
   EXPECT_DOUBLE_EQ(margin_for(0.03), 0.025);  // capped at half a 5 cm cell
 }
 
+TEST(OccupancyMapper, StateFlipsListEveryCellWhoseStateChangedOnce) {
+  // States: free (< 0), unknown (0 .. obstacle_min - 1), obstacle (>= obstacle_min); random
+  // scans over a map with values near both boundaries.
+  for (const int obstacle_min : {1, 4}) {
+    Rng rng(static_cast<uint64_t>(obstacle_min));
+    OccupancyGrid grid(40, 30, 0.1, {0.0, 0.0});
+    for (auto& c : grid.mutable_cells()) c = static_cast<CellOdds>(static_cast<int>(rng.below(9)) - 4);
+    OccupancyMapperOptions o = odds(3, 1);
+    o.obstacle_min_log_odds = obstacle_min;
+    OccupancyMapper mapper(o);
+    auto state = [obstacle_min](int v) { return v < 0 ? -1 : v >= obstacle_min ? 1 : 0; };
+    for (int scan = 0; scan < 20; ++scan) {
+      std::vector<ScanRay> rays;
+      const Point2 origin{rng.uniform(0.5, 3.5), rng.uniform(0.5, 2.5)};
+      for (int i = 0; i < 60; ++i) {
+        const double a = rng.uniform(0.0, 2.0 * kPi), r = rng.uniform(0.2, 4.0);
+        rays.push_back({origin, {origin.x + r * std::cos(a), origin.y + r * std::sin(a)}, rng.uniform01() < 0.7});
+      }
+      const OccupancyGrid before = grid;
+      const MapUpdateStats s = mapper.update(grid, rays);
+      std::vector<int> listed(grid.num_cells(), 0);
+      for (const CellIndex& c : s.state_flips) {
+        ASSERT_TRUE(grid.contains(c));
+        ++listed[static_cast<std::size_t>(c.y * grid.width() + c.x)];
+      }
+      for (int y = 0; y < grid.height(); ++y) {
+        for (int x = 0; x < grid.width(); ++x) {
+          const bool flipped = state(before.log_odds({x, y})) != state(grid.log_odds({x, y}));
+          EXPECT_EQ(listed[static_cast<std::size_t>(y * grid.width() + x)], flipped ? 1 : 0) << x << "," << y;
+        }
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace botlab::slam

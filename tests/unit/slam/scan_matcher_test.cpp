@@ -245,7 +245,7 @@ TEST(LikelihoodFieldUpdate, EqualsTheFullRecomputationAfterRandomEdits) {
     const CellIndex far{static_cast<int>(rng.below(230)), static_cast<int>(rng.below(170))};
     map.set_log_odds(far, map.log_odds(far) > 0 ? -1 : 1);
     changed.push_back(far);
-    EXPECT_FALSE(incremental.update(map, changed));  // tile by tile, not rebuilt
+    EXPECT_EQ(incremental.update(map, changed), LikelihoodField::Update::kTiles);  // not rebuilt
     LikelihoodField full;
     full.rebuild(map);
     expect_same_field(incremental, full, map);
@@ -271,7 +271,7 @@ TEST(LikelihoodFieldUpdate, AGrownMapIsRebuilt) {
   LikelihoodField field;
   field.rebuild(map);
   ASSERT_TRUE(map.grow_to_contain({-8.0, -4.0}, {5.0, 4.0}, 1.0, 20000));
-  EXPECT_TRUE(field.update(map, {}));
+  EXPECT_EQ(field.update(map, {}), LikelihoodField::Update::kRebuilt);
   LikelihoodField full;
   full.rebuild(map);
   expect_same_field(field, full, map);
