@@ -89,6 +89,7 @@ MapUpdateStats OccupancyMapper::update(OccupancyGrid& grid, const std::vector<Sc
     cells[i] = static_cast<CellOdds>(after);
     stats.occupied_flips += (before > 0) != (after > 0);
     if (state_of(before) != state_of(after)) stats.state_flips.push_back(c);
+    stats.obstacle_flips += (before >= obstacle) != (after >= obstacle);
     if (delta > 0) {
       ++stats.cells_hit;
     } else {

@@ -70,6 +70,8 @@ struct MapUpdateStats {
   // the obstacles, the observed-faces field on obstacles next to free cells), so
   // LikelihoodField::update needs these cells only. A cell first seen free is listed.
   std::vector<CellIndex> state_flips;
+  // How many of them changed obstacle state (log-odds >= obstacle_min_log_odds or not).
+  uint64_t obstacle_flips = 0;
   uint64_t hits_moved_beyond = 0;  // hit rays whose hit went past their endpoint's cell
   double boundary_margin_m = 0.0;  // the margin this update used
 };

@@ -438,11 +438,19 @@ ScanOutcome SlamCore::process(LidarScan& scan) {
     const MapUpdateStats stats = mapper_.update(map_, world_scan.rays);
     if (options_.mode == SlamMode::kFullSlam && grew) {
       field_.rebuild(map_);
+      field_flips_.clear();
       ++counters_.field_rebuilds;
-    } else if (options_.mode == SlamMode::kFullSlam && !stats.state_flips.empty()) {
-      const LikelihoodField::Update u = field_.update(map_, stats.state_flips);
-      counters_.field_rebuilds += u == LikelihoodField::Update::kRebuilt;
-      counters_.field_tile_updates += u == LikelihoodField::Update::kTiles;
+    } else if (options_.mode == SlamMode::kFullSlam) {
+      // The field follows the map on the scans that change an obstacle, as it always has; the
+      // state flips of scans that changed none (free cells only, which move observed faces)
+      // wait for the next such scan, so the field is the whole rebuild's at the same scans.
+      field_flips_.insert(field_flips_.end(), stats.state_flips.begin(), stats.state_flips.end());
+      if (stats.obstacle_flips > 0) {
+        const LikelihoodField::Update u = field_.update(map_, field_flips_);
+        field_flips_.clear();
+        counters_.field_rebuilds += u == LikelihoodField::Update::kRebuilt;
+        counters_.field_tile_updates += u == LikelihoodField::Update::kTiles;
+      }
     }
   }
   ++counters_.scans_processed;

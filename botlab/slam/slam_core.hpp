@@ -269,6 +269,7 @@ class SlamCore {
   SensorModel sensor_model_;
   ScanMatcher matcher_;
   LikelihoodField field_;
+  std::vector<CellIndex> field_flips_;  // full SLAM: state flips not yet given to field_
   ParticleFilter filter_;
   std::optional<LoopClosingBackend> backend_;
   std::vector<TimestampUs> backend_scan_utimes_;  // per scan given to the back end
