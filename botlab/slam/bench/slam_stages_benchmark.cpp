@@ -34,7 +34,8 @@
 //                                weight, estimate, resampling when due) on T threads (0: all)
 //   BM_ImprovedProposal/P        the scan-matched proposal around a given match: moments,
 //                                proposal, every particle moved and its weight corrected
-//   BM_SlamCoreScan/N/P          all of it: SlamCore in full SLAM with P particles on an N x N map,
+//   BM_SlamCoreScan/N/P/G        all of it: SlamCore in full SLAM with P particles on an N x N map
+//                                (G = 1: with slam::assume_grid_world, the observed-faces field),
 //                                fed the corridor's 24 scans (5 Hz, 0.3 m apart: sparse, so the
 //                                scan-matched proposal and the back end engage) and its odometry;
 //                                the first scan (the first field rebuild) untimed; items = scans
@@ -66,6 +67,7 @@
 #include "botlab/slam/scan_projection.hpp"
 #include "botlab/slam/sensor_model.hpp"
 #include "botlab/slam/slam_core.hpp"
+#include "botlab/slam/world_model.hpp"
 #include "tests/support/segment_world.hpp"
 
 namespace {
@@ -866,6 +868,7 @@ const std::vector<CoreInput>& core_inputs() {
 void BM_SlamCoreScan(benchmark::State& state) {
   const int cells = static_cast<int>(state.range(0));
   slam::SlamOptions options;  // full SLAM
+  if (state.range(2) == 1) slam::assume_grid_world(options.mapper, options.sensor);  // the faces field
   options.map = {cells, cells, kCellM, {-0.5 * cells * kCellM, -0.5 * cells * kCellM}};
   options.initial_pose = corridor_pose(0);
   options.filter.num_particles = static_cast<int>(state.range(1));
@@ -912,8 +915,8 @@ void BM_SlamCoreScan(benchmark::State& state) {
   state.counters["end_error_mm"] = 1000.0 * std::hypot(last_pose.x - end.x, last_pose.y - end.y);
 }
 BENCHMARK(BM_SlamCoreScan)
-    ->ArgNames({"cells", "particles"})
-    ->ArgsProduct({kMapSizes, {1000}})
+    ->ArgNames({"cells", "particles", "grid_world"})
+    ->ArgsProduct({kMapSizes, {1000}, {0, 1}})
     ->MeasureProcessCPUTime()
     ->Unit(benchmark::kMillisecond);
 
