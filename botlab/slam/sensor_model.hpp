@@ -6,7 +6,8 @@
 // Rays that are not hits (no return, too short, beyond max range, NaN) carry no term: the
 // scan projection has already dropped them. Distances come from an exact Euclidean distance
 // transform of the occupied cells (botlab/planning/distance_grid.hpp, Felzenszwalb &
-// Huttenlocher 2012), recomputed only when the set of occupied cells changes.
+// Huttenlocher 2012), recomputed where the samples' sources (obstacle cells, or observed faces)
+// changed (LikelihoodField::update).
 //
 // Where the obstacles' surface is (`field`):
 //  - kCellCentres (default, BotLab): the distance is to the nearest occupied cell's centre,
