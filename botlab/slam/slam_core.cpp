@@ -436,12 +436,20 @@ ScanOutcome SlamCore::process(LidarScan& scan) {
     const ProjectedScan world_scan = transform_scan(robot_rays, estimate);
     const bool grew = grow_map(world_scan);
     const MapUpdateStats stats = mapper_.update(map_, world_scan.rays);
-    if (options_.mode == SlamMode::kFullSlam && (grew || !stats.obstacle_flips.empty())) {
-      if (grew || field_.update(map_, stats.obstacle_flips)) {
-        if (grew) field_.rebuild(map_);
-        ++counters_.field_rebuilds;
-      } else {
-        ++counters_.field_tile_updates;
+    if (options_.mode == SlamMode::kFullSlam && grew) {
+      field_.rebuild(map_);
+      field_flips_.clear();
+      ++counters_.field_rebuilds;
+    } else if (options_.mode == SlamMode::kFullSlam) {
+      // The field follows the map on the scans that change an obstacle, as it always has; the
+      // state flips of scans that changed none (free cells only, which move observed faces)
+      // wait for the next such scan, so the field is the whole rebuild's at the same scans.
+      field_flips_.insert(field_flips_.end(), stats.state_flips.begin(), stats.state_flips.end());
+      if (stats.obstacle_flips > 0) {
+        const LikelihoodField::Update u = field_.update(map_, field_flips_);
+        field_flips_.clear();
+        counters_.field_rebuilds += u == LikelihoodField::Update::kRebuilt;
+        counters_.field_tile_updates += u == LikelihoodField::Update::kTiles;
       }
     }
   }
