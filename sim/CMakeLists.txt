@@ -59,9 +59,10 @@ target_link_libraries(botlab_sim_experiments PUBLIC botlab_sim)
 
 # Global localization on random starts (SLAM in the loop, A* routes): its own library, since it
 # needs botlab_slam and botlab_planning, which the other experiments do not.
-add_library(botlab_sim_global_localization STATIC experiments/global_localization_experiment.cpp)
+add_library(botlab_sim_global_localization STATIC experiments/global_localization_experiment.cpp
+  experiments/localization_worlds.cpp)
 target_link_libraries(botlab_sim_global_localization
-  PUBLIC botlab_sim_experiments botlab_slam botlab_evaluation botlab_planning nlohmann_json::nlohmann_json)
+  PUBLIC botlab_sim_experiments botlab_slam botlab_evaluation botlab_planning botlab_explore nlohmann_json::nlohmann_json)
 
 add_executable(botlab-sim-experiment
   experiments/botlab_sim_experiment.cpp

@@ -18,6 +18,8 @@
 #include "botlab/messages/log_file.hpp"
 #include "sim/experiments/experiment_outputs.hpp"
 #include "sim/experiments/global_localization_experiment.hpp"
+#include "sim/experiments/localization_worlds.hpp"
+#include "botlab/common/map_file.hpp"
 #include "sim/lib/noise_presets.hpp"
 #include "sim/node/message_observer.hpp"
 
@@ -79,6 +81,15 @@ int main(int argc, char** argv) {
                  "global-localization: a world .map (repeat; default: obstacle_slam and convex from the shared "
                  "data, the 7x7 and 8x6 mazes)")
       ->check(CLI::ExistingFile)->group("global-localization");
+  std::vector<std::string> maze_specs;
+  bool symmetric_room = false;
+  app.add_option("--maze", maze_specs,
+                 "global-localization: a generated maze world, COLUMNSxROWS:CORRIDOR_M:SEED[:LOOP_FRACTION] (repeat; "
+                 "written to OUT_DIR/worlds/NAME.map and added to the worlds)")
+      ->group("global-localization");
+  app.add_flag("--symmetric-room", symmetric_room,
+               "global-localization: add the room mirror-symmetric about both axes (every pose has a twin)")
+      ->group("global-localization");
   app.add_option("--trials", localization.trials_per_world, "global-localization: random starts per world")
       ->check(CLI::PositiveNumber)->capture_default_str()->group("global-localization");
   app.add_option("--duration", localization.duration_s, "global-localization: simulated seconds per trial")
@@ -101,10 +112,21 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   gl.filter.kld.max_particles = std::max(gl.filter.kld.max_particles, gl.global.initial_particles);
   try {
-    if (name == "global-localization" && localization.world_paths.empty()) {
+    std::filesystem::create_directories(out_dir);
+    std::vector<ex::LocalizationWorld> generated;
+    for (const std::string& spec : maze_specs) generated.push_back(ex::generated_maze(spec));
+    if (symmetric_room) generated.push_back(ex::symmetric_room());
+    if (name == "global-localization" && localization.world_paths.empty() && generated.empty()) {
       localization.world_paths = default_localization_worlds();
     }
-    std::filesystem::create_directories(out_dir);
+    for (const ex::LocalizationWorld& w : generated) {
+      const std::filesystem::path dir = std::filesystem::path(out_dir) / "worlds";
+      std::filesystem::create_directories(dir);
+      const std::string path = (dir / (w.name + ".map")).string();
+      botlab::write_map_file(w.grid, path);
+      std::printf("%s: %s\n", path.c_str(), w.description.c_str());
+      localization.world_paths.push_back(path);
+    }
     const std::string stem = (std::filesystem::path(out_dir) / name).string();
     RunSetup setup;
     setup.seed = seed;

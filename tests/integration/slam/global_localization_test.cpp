@@ -14,6 +14,7 @@
 #include "botlab/messages/message_types.hpp"
 #include "lcmtypes/pose_xyt_t.hpp"
 #include "sim/experiments/global_localization_experiment.hpp"
+#include "sim/experiments/localization_worlds.hpp"
 #include "tests/integration/slam/slam_test_support.hpp"
 
 namespace botlab::test {
@@ -47,6 +48,59 @@ void expect_trials_localize(const OccupancyGrid& map, const std::string& name, c
     EXPECT_EQ(t.max_particles, static_cast<std::size_t>(o.slam.global.initial_particles));
     EXPECT_EQ(t.final_particles, static_cast<std::size_t>(o.slam.filter.num_particles));
   }
+}
+
+TEST(LocalizationWorlds, MazeSpecsParseAndBadOnesSayWhatIsWrong) {
+  const explore::MazeSpec s = ex::parse_maze_spec("7x6:0.45:101");
+  EXPECT_EQ(s.columns, 7);
+  EXPECT_EQ(s.rows, 6);
+  EXPECT_DOUBLE_EQ(s.corridor_m, 0.45);
+  EXPECT_EQ(s.seed, 101u);
+  EXPECT_DOUBLE_EQ(s.loop_fraction, 0.15);
+  EXPECT_EQ(s.name, "maze_7x6_0p45m_s101");
+  EXPECT_EQ(ex::parse_maze_spec("6x6:0.5:7:0.4").name, "maze_6x6_0p5m_s7_l0p4");
+  EXPECT_DOUBLE_EQ(ex::parse_maze_spec("6x6:0.5:7:0.4").loop_fraction, 0.4);
+  auto error_of = [](const std::string& spec) {
+    try {
+      ex::parse_maze_spec(spec);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(error_of("7x7:0.5").find("3 or 4 parts"), std::string::npos);
+  EXPECT_NE(error_of("7by7:0.5:1").find("COLUMNSxROWS"), std::string::npos);
+  EXPECT_NE(error_of("7x7:wide:1").find("corridor 'wide'"), std::string::npos);
+  EXPECT_NE(error_of("7x7:0.5:-1").find("seed"), std::string::npos);
+  EXPECT_NE(error_of("7x7:0.52:1").find("corridor_m must be a positive whole number of cells"), std::string::npos);
+  EXPECT_NE(error_of("7x7:0.5:1:2").find("loop_fraction"), std::string::npos);
+  EXPECT_NE(error_of("7x7:0.5").find("maze spec '7x7:0.5'"), std::string::npos);
+  EXPECT_EQ(error_of("7x7:0.5:1"), "no error");
+}
+
+TEST(LocalizationWorlds, NewSeedsMakeNewMazes) {
+  const ex::LocalizationWorld a = ex::generated_maze("5x5:0.5:1");
+  const ex::LocalizationWorld b = ex::generated_maze("5x5:0.5:2");
+  ASSERT_EQ(a.grid.cells().size(), b.grid.cells().size());
+  EXPECT_NE(a.grid.cells(), b.grid.cells());
+  EXPECT_EQ(ex::generated_maze("5x5:0.5:1").grid.cells(), a.grid.cells());
+}
+
+TEST(LocalizationWorlds, TheSymmetricRoomIsItselfMirroredAndTurnedByPi) {
+  const OccupancyGrid g = ex::symmetric_room().grid;
+  int walls = 0;
+  for (int y = 0; y < g.height(); ++y) {
+    for (int x = 0; x < g.width(); ++x) {
+      const CellOdds v = g.log_odds({x, y});
+      walls += v > 0;
+      EXPECT_EQ(v, g.log_odds({g.width() - 1 - x, y}));
+      EXPECT_EQ(v, g.log_odds({x, g.height() - 1 - y}));
+    }
+  }
+  EXPECT_GT(walls, 500);  // the walls, four boxes and two bars
+  // Centred on the origin, so the half turn is about the origin.
+  EXPECT_NEAR(g.origin().x + 0.5 * g.width() * g.meters_per_cell(), 0.0, 1e-9);
+  EXPECT_NEAR(g.origin().y + 0.5 * g.height() * g.meters_per_cell(), 0.0, 1e-9);
 }
 
 TEST(GlobalLocalizationSim, SeededRandomStartsInTheBoxRoomConverge) {
