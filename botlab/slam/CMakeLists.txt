@@ -4,9 +4,11 @@ add_library(botlab_slam STATIC
   action_model.cpp
   global_localization.cpp
   gyro_odometry.cpp
+  hypothesis_tracker.cpp
   improved_proposal.cpp
   lidar_scan.cpp
   localization_confidence.cpp
+  look_alikes.cpp
   loop_closure.cpp
   map_schedule.cpp
   occupancy_mapper.cpp
@@ -14,6 +16,7 @@ add_library(botlab_slam STATIC
   particle_filter.cpp
   pose_graph.cpp
   pose_history.cpp
+  pose_hypotheses.cpp
   range_noise.cpp
   scan_matcher.cpp
   scan_projection.cpp

@@ -25,6 +25,8 @@ void LocalizationConfidenceOptions::check() const {
   require(min_fit_fraction >= 0.0 && min_fit_fraction <= 1.0, "min_fit_fraction must be in [0, 1]");
   require(min_fit_fraction_to_keep >= 0.0 && min_fit_fraction_to_keep <= min_fit_fraction,
           "min_fit_fraction_to_keep must be in [0, min_fit_fraction]");
+  require(min_mode_weight >= 0.0 && min_mode_weight <= 1.0, "min_mode_weight must be in [0, 1]");
+  require(recheck_ambiguous_scans >= 1, "recheck_ambiguous_scans must be >= 1");
 }
 
 namespace {
@@ -96,19 +98,24 @@ LocalizationConfidence::LocalizationConfidence(LocalizationConfidenceOptions opt
 void LocalizationConfidence::reset() {
   status_ = ConfidenceStatus{};
   misfit_streak_ = 0;
+  since_search_ = 0;
 }
 
 const ConfidenceStatus& LocalizationConfidence::update(const std::vector<Particle>& weighted, const Pose2& estimate,
-                                                       double fit_fraction) {
+                                                       double fit_fraction, const PlaceCount* count_places,
+                                                       const PoseHypothesis* top_mode) {
   const LocalizationConfidenceOptions& o = options_;
   ConfidenceStatus& s = status_;
-  s.became_confident = s.lost_confidence = s.mismatch = false;
+  s.became_confident = s.lost_confidence = s.mismatch = s.searched = false;
   ++s.scans;
+  const double mode_weight = top_mode ? top_mode->weight : 1.0;
+  s.mode_weight = mode_weight;
   s.spread = measure_cloud(weighted, estimate, o.near_radius_m, o.near_heading_rad);
   s.fit_fraction = fit_fraction;
   const CloudSpread& c = s.spread;
   const bool tight = c.near_position_std_m <= o.max_position_std_m &&
-                     c.near_heading_std_rad <= o.max_heading_std_rad && c.weight_near >= o.min_weight_near;
+                     c.near_heading_std_rad <= o.max_heading_std_rad && c.weight_near >= o.min_weight_near &&
+                     mode_weight >= o.min_mode_weight;
   s.passed = tight && fit_fraction >= o.min_fit_fraction;
   misfit_streak_ = tight && fit_fraction < o.min_fit_fraction_to_keep ? misfit_streak_ + 1 : 0;
   if (misfit_streak_ >= o.scans_to_lose) {
@@ -117,9 +124,26 @@ const ConfidenceStatus& LocalizationConfidence::update(const std::vector<Particl
   }
   if (!s.confident) {
     s.streak = s.passed ? s.streak + 1 : 0;
+    ++since_search_;
+    auto search = [&] {
+      s.places = (*count_places)();
+      s.searched = true;
+      s.ambiguous = s.places > 1;
+      since_search_ = 0;
+    };
     if (s.streak >= o.scans_to_confirm) {
-      s.confident = s.became_confident = true;
-      s.streak = 0;
+      if (count_places) search();
+      if (s.ambiguous) {
+        s.streak = 0;
+      } else {
+        s.confident = s.became_confident = true;
+        s.streak = 0;
+      }
+    } else if (count_places && top_mode && since_search_ >= o.recheck_ambiguous_scans) {
+      const bool settled = top_mode->position_std_m <= o.max_position_std_m &&
+                           top_mode->heading_std_rad <= o.max_heading_std_rad &&
+                           top_mode->fit_fraction >= o.min_fit_fraction;
+      if (settled || s.ambiguous) search();
     }
   } else {
     const bool kept = c.near_position_std_m <= o.lose_factor * o.max_position_std_m &&

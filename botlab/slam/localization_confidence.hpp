@@ -25,14 +25,25 @@
 // for scans_to_lose scans in a row, confident or not, is flagged a mismatch: the particles agree
 // on a pose the scans do not fit (the filter converged on the wrong place).
 //
-// What the test cannot know: in a world with a symmetry (a square room, the 2-fold symmetric
-// BotLab hexagon) a filter whose particles have all drifted into the wrong symmetric mode is
-// tight and unimodal, and the test says confident. Only the map can tell, and it does not.
+// What the particles cannot know: in a world with a symmetry (a square room, the 2-fold symmetric
+// BotLab hexagon) or with look-alike places (a maze's repeated corners), a filter whose particles
+// have all drifted into the wrong place is tight and unimodal. So two more conditions (issue 17):
+//   - one mode holds nearly all the weight: the heaviest mode of the set (pose_hypotheses.hpp)
+//     at least min_mode_weight of it;
+//   - no other place explains the recent scans nearly as well: when a scan completes the
+//     confirm streak, the caller's place count (look_alikes.hpp: the map searched for poses
+//     where the recent scans fit nearly as well as at the winner) must be 1. More places make
+//     the status *ambiguous* (places = their number) and restart the streak, so the search
+//     runs again only after scans_to_confirm more passing scans; while ambiguous and not
+//     passing (the weight split between the places), it runs every recheck_ambiguous_scans
+//     scans. Ambiguity ends when a search finds one place (or at confidence).
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "botlab/common/pose2.hpp"
 #include "botlab/slam/particle_filter.hpp"
+#include "botlab/slam/pose_hypotheses.hpp"
 
 namespace botlab::slam {
 
@@ -53,6 +64,9 @@ struct LocalizationConfidenceOptions {
   double fit_distance_m = 0.1;
   double min_fit_fraction = 0.95;
   double min_fit_fraction_to_keep = 0.9;
+  // The heaviest mode's share of the weight to pass (0: no mode test; see the header).
+  double min_mode_weight = 0.95;
+  int recheck_ambiguous_scans = 10;
 
   void check() const;  // throws std::invalid_argument naming the bad field
 };
@@ -85,7 +99,14 @@ struct ConfidenceStatus {
   uint64_t scans = 0;             // scans seen, this one included
   CloudSpread spread;
   double fit_fraction = 1.0;      // of this scan's endpoints at the estimate
+  double mode_weight = 1.0;       // the heaviest mode's share of the weight (as given)
+  bool ambiguous = false;         // the last place search found more than one place
+  int places = 0;                 // places found by the last search (0: none yet)
+  bool searched = false;          // the place count was asked for on this scan
 };
+
+// Places on the map that explain the recent scans about as well as the winner (1: none but it).
+using PlaceCount = std::function<int()>;
 
 class LocalizationConfidence {
  public:
@@ -93,8 +114,11 @@ class LocalizationConfidence {
 
   // One scan: the weighted particle set, the filter's estimate from it, and the fraction of the
   // scan's endpoints that fit the map at the estimate (see fit_distance_m).
+  // With `count_places`, becoming confident also needs one place (see the header); `top_mode` is
+  // the heaviest mode (its weight must reach min_mode_weight; nullptr: no mode test).
   const ConfidenceStatus& update(const std::vector<Particle>& weighted, const Pose2& estimate,
-                                 double fit_fraction = 1.0);
+                                 double fit_fraction = 1.0, const PlaceCount* count_places = nullptr,
+                                 const PoseHypothesis* top_mode = nullptr);
   // Back to unconfident with no history (e.g. the filter was re-initialised).
   void reset();
 
@@ -105,6 +129,7 @@ class LocalizationConfidence {
   LocalizationConfidenceOptions options_;
   ConfidenceStatus status_;
   int misfit_streak_ = 0;
+  int since_search_ = 0;  // scans since the last place search, while ambiguous
 };
 
 }  // namespace botlab::slam

@@ -40,7 +40,10 @@ void SlamOptions::check() const {
   if (initialize_over_free_space && mode != SlamMode::kLocalizationOnly) {
     throw std::invalid_argument("slam: spreading particles over free space needs localization only");
   }
-  if (initialize_over_free_space) global.check();
+  if (initialize_over_free_space) {
+    global.check();
+    hypotheses.check();
+  }
   confidence.check();
   scan.check();
   mapper.check();
@@ -128,6 +131,7 @@ SlamCore::SlamCore(SlamOptions options, std::optional<OccupancyGrid> prior_map)
         Rng rng(options_.seed ^ 0x676c6f62616cULL);  // its own stream: the filter's draws are unchanged
         filter_.initialize_poses(space.spread(static_cast<std::size_t>(options_.global.initial_particles),
                                               options_.global.stratified, rng));
+        hypotheses_.emplace(map_, field_, space, options_.hypotheses, options_.seed ^ 0x687970ULL);
       }
     }
   } else if (options_.mode != SlamMode::kActionOnly) {
@@ -354,6 +358,8 @@ ScanOutcome SlamCore::process(LidarScan& scan) {
 
   Pose2 estimate = source_pose;
   std::optional<ConfidenceStatus> confidence;
+  std::vector<PoseHypothesis> hypotheses;
+  std::optional<LookAlikeResult> look_alikes;
   std::optional<ScanMatchResult> match;
   if (options_.mode != SlamMode::kMappingOnly) {
     OdometryMotion motion;
@@ -400,8 +406,23 @@ ScanOutcome SlamCore::process(LidarScan& scan) {
       fitting += d <= options_.confidence.fit_distance_m;
     }
     if (options_.mode == SlamMode::kLocalizationOnly && !endpoints.empty()) {
+      // Global localization: the modes, and the look-alike search before confidence (issue 17).
+      PlaceCount count_places = [&] { return hypotheses_->count_places(field_); };
+      if (hypotheses_) {
+        hypotheses_->add_scan(source_pose, endpoints);
+        if (!confidence_.status().confident) {
+          hypotheses = hypotheses_->update(filter_.weighted_particles(), field_, endpoints, options_.confidence.fit_distance_m);
+        }
+      }
       confidence = confidence_.update(filter_.weighted_particles(), estimate,
-                                      static_cast<double>(fitting) / static_cast<double>(endpoints.size()));
+                                      static_cast<double>(fitting) / static_cast<double>(endpoints.size()),
+                                      hypotheses.empty() ? nullptr : &count_places,
+                                      hypotheses.empty() ? nullptr : &hypotheses.front());
+      if (confidence->searched) {
+        look_alikes = hypotheses_->last_search();
+        const std::vector<Pose2> with_rivals = hypotheses_->with_rivals(filter_.weighted_particles());
+        if (!with_rivals.empty()) filter_.initialize_poses(with_rivals);
+      }
       if (options_.initialize_over_free_space && options_.global.respread_when_lost &&
           (confidence->lost_confidence || confidence->mismatch)) {
         respread();
@@ -452,6 +473,8 @@ ScanOutcome SlamCore::process(LidarScan& scan) {
   outcome.pose = estimate;
   outcome.particles = options_.mode == SlamMode::kMappingOnly ? 0 : filter_.particles().size();
   outcome.confidence = confidence;
+  outcome.hypotheses = std::move(hypotheses);
+  outcome.look_alikes = std::move(look_alikes);
   outcome.match = match;
   outcome.loop_closed = loop_closed;
   const double map_interval = map_interval_s(options_.map_period_s, options_.map_bytes_per_s, map_.num_cells());

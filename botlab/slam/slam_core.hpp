@@ -30,6 +30,7 @@
 #include "botlab/common/pose2.hpp"
 #include "botlab/slam/action_model.hpp"
 #include "botlab/slam/global_localization.hpp"
+#include "botlab/slam/hypothesis_tracker.hpp"
 #include "botlab/slam/improved_proposal.hpp"
 #include "botlab/slam/lidar_scan.hpp"
 #include "botlab/slam/localization_confidence.hpp"
@@ -139,6 +140,7 @@ struct SlamOptions {
   bool initialize_over_free_space = false;
   GlobalLocalizationOptions global;  // the spread, and the free space augmented MCL injects into
   LocalizationConfidenceOptions confidence;  // localization only
+  HypothesisTrackerOptions hypotheses;       // global localization: modes and look-alike places
   // The lidar's pose in the robot (odometry) frame: rays start from robot pose ∘ lidar_pose.
   Pose2 lidar_pose;
   ScanFilterOptions scan;
@@ -200,6 +202,10 @@ struct ScanOutcome {
   std::size_t particles = 0;   // in the filter after the scan (0 in mapping only)
   // Localization only, after a filter update: the convergence test's verdict on this scan.
   std::optional<ConfidenceStatus> confidence;
+  // Global localization while not confident: the particle set's modes, heaviest first, and the
+  // look-alike search when this scan ran one.
+  std::vector<PoseHypothesis> hypotheses;
+  std::optional<LookAlikeResult> look_alikes;
   bool map_due = false;        // a map should be published with this pose
   double update_time_ms = 0.0; // processing time of this scan (measurement, not an input)
   std::optional<ScanMatchResult> match;  // full SLAM: the scan match behind the proposal
@@ -266,6 +272,7 @@ class SlamCore {
   LocalizationConfidence confidence_;
   std::optional<PoseSampler> injector_;
   std::optional<FreeSpace> free_space_;  // localization only, with augmented MCL or a global start
+  std::optional<HypothesisTracker> hypotheses_;  // global localization
   OccupancyGrid map_;
   PoseHistory odometry_;
   PoseHistory reference_;

@@ -92,6 +92,9 @@ int main(int argc, char** argv) {
       ->group("global-localization");
   app.add_option("--trials", localization.trials_per_world, "global-localization: random starts per world")
       ->check(CLI::PositiveNumber)->capture_default_str()->group("global-localization");
+  app.add_option("--first-trial", localization.first_trial,
+                 "global-localization: index of the first trial (trial t of world w has seed SEED * 1000003 + w * 1000 + t)")
+      ->check(CLI::Range(0, 999))->capture_default_str()->group("global-localization");
   app.add_option("--duration", localization.duration_s, "global-localization: simulated seconds per trial")
       ->check(CLI::PositiveNumber)->capture_default_str()->group("global-localization");
   botlab::slam::SlamOptions& gl = localization.slam;

@@ -151,8 +151,21 @@ class LocalizationObserver : public SimObserver {
         r.weight_near = o.confidence->spread.weight_near;
         r.fit_fraction = o.confidence->fit_fraction;
         confidence_losses += o.confidence->lost_confidence;
+        r.ambiguous = o.confidence->ambiguous;
+        r.places = o.confidence->places;
+        r.searched = o.confidence->searched;
+        r.mode_weight = o.confidence->mode_weight;
       } else if (!records.empty()) {
         r.confident = records.back().confident;  // no update on this scan: the verdict stands
+      }
+      r.hypotheses = static_cast<int>(o.hypotheses.size());
+      if (o.look_alikes) {
+        r.winner_score = o.look_alikes->winner.score;
+        if (!o.look_alikes->rivals.empty()) {
+          r.rival = o.look_alikes->rivals.front().pose;
+          r.rival_score = o.look_alikes->rivals.front().score;
+          r.rival_error_m = distance(r.rival, *truth);
+        }
       }
       records.push_back(r);
     }
@@ -235,7 +248,14 @@ GlobalLocalizationTrial run_global_localization_trial(const OccupancyGrid& map, 
   t.final_particles = r.empty() ? 0 : r.back().particles;
   t.confidence_losses = loc.confidence_losses;
   auto within = [&](const ScanRecord& s) { return s.error_m <= o.tolerance_m && s.error_rad <= o.tolerance_rad; };
-  for (const ScanRecord& s : r) t.false_confident_scans += s.confident && !within(s);
+  for (const ScanRecord& s : r) {
+    t.false_confident_scans += s.confident && !within(s);
+    if (s.ambiguous && !t.ambiguous_scan) t.ambiguous_scan = s.scan;
+    t.ambiguous_scans += s.ambiguous;
+    t.max_places = std::max(t.max_places, s.places);
+    t.searches += s.searched;
+  }
+  t.ambiguous_at_end = !r.empty() && r.back().ambiguous;
   for (std::size_t i = r.size(); i-- > 0;) {
     if (!within(r[i])) break;
     t.truth_converged_scan = r[i].scan;
@@ -276,6 +296,8 @@ GlobalLocalizationWorldSummary summarize(const std::string& world, const std::ve
     ++s.trials;
     s.successes += t.success;
     s.false_confidence_trials += t.false_confident_scans > 0;
+    s.ambiguous_trials += t.ambiguous_scan.has_value();
+    s.ambiguous_at_end += t.ambiguous_at_end;
     cpu += t.cpu_s;
     total_scans += t.scans;
     if (!t.confident_scan) continue;
@@ -303,12 +325,13 @@ GlobalLocalizationResult run_global_localization_experiment(const RunSetup& setu
     const OccupancyGrid map = read_map_file(options.world_paths[w]);
     const std::string name = stem_of(options.world_paths[w]);
     std::vector<GlobalLocalizationTrial> trials;
-    for (int i = 0; i < options.trials_per_world; ++i) {
+    for (int k = 0; k < options.trials_per_world; ++k) {
+      const int i = options.first_trial + k;
       const uint64_t seed = setup.seed * 1000003ULL + w * 1000ULL + static_cast<uint64_t>(i);
-      const bool main_run = w == 0 && i == 0;
+      const bool main_run = w == 0 && k == 0;
       trials.push_back(run_global_localization_trial(map, name, i, seed, result.options,
                                                      main_run ? setup.observers : std::vector<SimObserver*>{},
-                                                     i == 0 || options.all_records));
+                                                     k == 0 || options.all_records));
     }
     result.worlds.push_back(summarize(name, trials, options.target_scans));
     result.trials.insert(result.trials.end(), trials.begin(), trials.end());
@@ -329,6 +352,8 @@ nlohmann::json to_json(const GlobalLocalizationWorldSummary& s) {
           {"confident_within_target", s.within_target},
           {"false_confidence_trials", s.false_confidence_trials},
           {"wrong_at_confidence", s.wrong_at_confidence},
+          {"ambiguous_trials", s.ambiguous_trials},
+          {"ambiguous_at_end", s.ambiguous_at_end},
           {"scans_to_confident", {{"median", s.scans_median}, {"p95", s.scans_p95}, {"max", s.scans_max}}},
           {"rms_error_after_confident_median_m", s.rms_after_median_m},
           {"slam_cpu_per_scan_ms", s.cpu_per_scan_ms}};
@@ -355,6 +380,11 @@ nlohmann::json to_json(const GlobalLocalizationTrial& t) {
           {"false_confident_scans", t.false_confident_scans},
           {"confidence_losses", t.confidence_losses},
           {"truth_converged_scan", opt(t.truth_converged_scan)},
+          {"ambiguous_scan", opt(t.ambiguous_scan)},
+          {"ambiguous_scans", t.ambiguous_scans},
+          {"ambiguous_at_end", t.ambiguous_at_end},
+          {"max_places", t.max_places},
+          {"look_alike_searches", t.searches},
           {"success", t.success},
           {"max_particles", t.max_particles},
           {"final_particles", t.final_particles},
@@ -399,7 +429,9 @@ ExperimentOutput global_localization_output(const RunSetup& setup, const GlobalL
                    "error_at_confident_m", "error_at_confident_rad", "stayed_correct", "max_error_after_m",
                    "rms_error_after_m", "false_confident_scans", "truth_converged_scan", "success", "max_particles"});
   CsvTable scans({"world_index", "trial", "scan", "t_s", "error_m", "error_rad", "confident", "near_position_std_m",
-                       "near_heading_std_rad", "weight_near", "fit_fraction", "particles"});
+                       "near_heading_std_rad", "weight_near", "fit_fraction", "particles", "hypotheses",
+                  "mode_weight", "ambiguous", "places", "searched", "winner_score", "rival_score", "rival_x",
+                  "rival_y", "rival_theta", "rival_error_m"});
   std::vector<std::string> names;
   for (const auto& w : result.worlds) names.push_back(w.world);
   for (const GlobalLocalizationTrial& t : result.trials) {
@@ -414,12 +446,14 @@ ExperimentOutput global_localization_output(const RunSetup& setup, const GlobalL
       scans.add({w, static_cast<double>(t.trial), static_cast<double>(r.scan), r.t_s, r.error_m, r.error_rad, r.confident ? 1.0 : 0.0,
                       std::isfinite(r.position_std_m) ? r.position_std_m : -1.0,
                       std::isfinite(r.heading_std_rad) ? r.heading_std_rad : -1.0, r.weight_near,
-                      r.fit_fraction, static_cast<double>(r.particles)});
+                      r.fit_fraction, static_cast<double>(r.particles), static_cast<double>(r.hypotheses),
+                      r.mode_weight, r.ambiguous ? 1.0 : 0.0, static_cast<double>(r.places), r.searched ? 1.0 : 0.0,
+                      r.winner_score, r.rival_score, r.rival.x, r.rival.y, r.rival.theta, r.rival_error_m});
     }
   }
   out.tables.emplace_back("-trials", std::move(trials));
   out.tables.emplace_back("-scans", std::move(scans));
-  char line[256];
+  char line[320];
   out.summary = "global localization, " + std::to_string(options.trials_per_world) + " random starts per world, " +
                 "success = confident within " + std::to_string(options.target_scans) + " scans and within " +
                 std::to_string(options.tolerance_m).substr(0, 4) + " m / " +
@@ -429,10 +463,11 @@ ExperimentOutput global_localization_output(const RunSetup& setup, const GlobalL
   out.claims_hold = !result.worlds.empty();
   for (const GlobalLocalizationWorldSummary& s : rows) {
     std::snprintf(line, sizeof line,
-                  "\n  %-28s success %3d/%-3d (%.1f%%), confident %d, false confidence %d; scans to confident "
-                  "median %.1f p95 %.1f max %.0f; RMS after %.3f m; SLAM %.2f ms/scan",
+                  "\n  %-28s success %3d/%-3d (%.1f%%), confident %d, false confidence %d, ambiguous %d (at end %d); "
+                  "scans to confident median %.1f p95 %.1f max %.0f; RMS after %.3f m; SLAM %.2f ms/scan",
                   s.world.c_str(), s.successes, s.trials, s.trials ? 100.0 * s.successes / s.trials : 0.0,
-                  s.confident, s.false_confidence_trials, s.scans_median, s.scans_p95, s.scans_max,
+                  s.confident, s.false_confidence_trials, s.ambiguous_trials, s.ambiguous_at_end, s.scans_median,
+                  s.scans_p95, s.scans_max,
                   s.rms_after_median_m, s.cpu_per_scan_ms);
     out.summary += line;
   }

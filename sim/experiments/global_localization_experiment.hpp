@@ -42,6 +42,7 @@ namespace botlab::sim::experiments {
 struct GlobalLocalizationExperimentOptions {
   std::vector<std::string> world_paths;  // BotLab .map files
   int trials_per_world = 50;
+  int first_trial = 0;             // trials first_trial .. first_trial + trials_per_world - 1 (their seeds)
   double duration_s = 20.0;        // simulated time per trial
   int target_scans = 20;           // the issue's target: confident within this many scans
   double tolerance_m = 0.1;        // a correct estimate: within this distance ...
@@ -75,6 +76,16 @@ struct ScanRecord {
   double weight_near = 0.0;
   double fit_fraction = 0.0;
   std::size_t particles = 0;     // after the scan (resampled)
+  // Hypotheses (while not confident) and the look-alike search (issue 17).
+  int hypotheses = 0;            // modes of the weighted set
+  double mode_weight = 0.0;      // the heaviest mode's share
+  bool ambiguous = false;        // the last look-alike search found more than one place
+  int places = 0;                // places that search found (0: none yet)
+  bool searched = false;         // a search ran on this scan
+  double winner_score = -1.0;    // its fine scores (-1: no search on this scan)
+  double rival_score = -1.0;     // the best rival's (-1: none)
+  Pose2 rival;                   // the best rival's pose
+  double rival_error_m = -1.0;   // the best rival's distance from the truth
 };
 
 struct GlobalLocalizationTrial {
@@ -97,6 +108,11 @@ struct GlobalLocalizationTrial {
   int false_confident_scans = 0;        // confident while outside the tolerance
   int confidence_losses = 0;
   std::optional<int> truth_converged_scan;  // first scan from which the error stays within tolerance
+  std::optional<int> ambiguous_scan;    // first scan reported ambiguous (look-alike places found)
+  int ambiguous_scans = 0;              // scans reported ambiguous
+  int max_places = 0;                   // the most places a look-alike search found
+  int searches = 0;                     // look-alike searches
+  bool ambiguous_at_end = false;
   bool success = false;
   std::size_t max_particles = 0;        // the most any scan weighted (the initial spread)
   std::size_t final_particles = 0;      // after the last scan
@@ -114,6 +130,8 @@ struct GlobalLocalizationWorldSummary {
   int within_target = 0;             // confident within target_scans
   int false_confidence_trials = 0;   // any false-confident scan
   int wrong_at_confidence = 0;       // outside the tolerance when it became confident
+  int ambiguous_trials = 0;          // reported ambiguous at some scan
+  int ambiguous_at_end = 0;          // ... and still at the end
   // Over the trials that became confident (-1 when none did).
   double scans_median = -1.0, scans_p95 = -1.0, scans_max = -1.0;
   double rms_after_median_m = -1.0;  // median over trials of the RMS error after convergence

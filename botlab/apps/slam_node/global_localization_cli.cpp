@@ -38,6 +38,36 @@ void add_global_localization_options(CLI::App& app, slam::SlamOptions& s, Global
   app.add_option("--kld-bin-size-rad", s.filter.kld.bin_size_rad, "KLD-sampling: bin size in heading [rad]")
       ->check(CLI::PositiveNumber)->capture_default_str()->group(g);
 
+  const char* h = "Global localization: hypotheses and look-alike places";
+  slam::HypothesisTrackerOptions& t = s.hypotheses;
+  app.add_option("--look-alikes", t.search_look_alikes,
+                 "Before confidence, search the map for places where the recent scans fit about as well (true/false)")
+      ->capture_default_str()->group(h);
+  app.add_option("--look-alike-score-margin", t.look_alikes.distinct_score_margin,
+                 "A place is told apart when its fine score (log-likelihood per endpoint) is this far below the winner's")
+      ->check(CLI::PositiveNumber)->capture_default_str()->group(h);
+  app.add_option("--look-alike-min-fraction", t.look_alikes.distinct_min_fraction,
+                 "A place is told apart when at least this fraction of the recent endpoints fit at the winner only")
+      ->check(CLI::Range(0.0, 1.0))->capture_default_str()->group(h);
+  app.add_option("--look-alike-ratio", t.look_alikes.distinct_ratio,
+                 "... and at least this many times the endpoints that fit at the place only")
+      ->check(CLI::Range(1.0, 1e6))->capture_default_str()->group(h);
+  app.add_option("--look-alike-keyframes", t.look_alikes.max_keyframes, "Recent scans kept for the search")
+      ->check(CLI::Range(1, 1000))->capture_default_str()->group(h);
+  app.add_option("--look-alike-spacing", t.look_alikes.keyframe_spacing_m, "A new keyframe after this much motion [m]")
+      ->check(CLI::NonNegativeNumber)->capture_default_str()->group(h);
+  app.add_option("--look-alike-coarse-ratio", t.look_alikes.coarse_min_ratio,
+                 "Coarse candidates score at least this fraction of the winner's coarse score")
+      ->check(CLI::Range(1e-6, 1.0))->capture_default_str()->group(h);
+  app.add_option("--rival-particles", t.add_rival_particles,
+                 "Add particles at rivals the particle set does not hold (true/false)")
+      ->capture_default_str()->group(h);
+  app.add_option("--hypothesis-bin", t.modes.bin_xy_m, "Mode clustering: histogram bin in x and y [m]")
+      ->check(CLI::PositiveNumber)->capture_default_str()->group(h);
+  app.add_option("--confidence-min-mode-weight", s.confidence.min_mode_weight,
+                 "Confident: the heaviest mode holds at least this fraction of the weight")
+      ->check(CLI::Range(0.0, 1.0))->capture_default_str()->group(h);
+
   const char* c = "Localization confidence";
   slam::LocalizationConfidenceOptions& o = s.confidence;
   app.add_option("--confidence-max-position-std", o.max_position_std_m, "Confident: weighted position spread at most [m]")

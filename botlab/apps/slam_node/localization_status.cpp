@@ -18,6 +18,41 @@ std::string describe(const ConfidenceEvent& e, const slam::LocalizationConfidenc
   return line;
 }
 
+std::string describe(const HypothesesRecord& r, std::size_t shown) {
+  char head[96];
+  std::snprintf(head, sizeof head, "slam: hypotheses at scan %llu (%.2f s): %zu mode%s",
+                static_cast<unsigned long long>(r.scan), r.t_s, r.hypotheses.size(), r.hypotheses.size() == 1 ? "" : "s");
+  std::string line = head;
+  for (std::size_t i = 0; i < r.hypotheses.size() && i < shown; ++i) {
+    const slam::PoseHypothesis& h = r.hypotheses[i];
+    char part[128];
+    std::snprintf(part, sizeof part, "%s (%.3f, %.3f, %.3f) %.0f%% fit %.0f%%", i == 0 ? ";" : ",", h.pose.x, h.pose.y,
+                  h.pose.theta, 100.0 * h.weight, 100.0 * std::max(h.fit_fraction, 0.0));
+    line += part;
+  }
+  return line;
+}
+
+std::string describe(const AmbiguityEvent& e) {
+  char head[96];
+  if (e.places <= 1) {
+    std::snprintf(head, sizeof head, "slam: look-alikes ruled out at scan %llu (%.2f s)",
+                  static_cast<unsigned long long>(e.scan), e.t_s);
+    return head;
+  }
+  std::snprintf(head, sizeof head, "slam: localization ambiguous at scan %llu (%.2f s): %d places:",
+                static_cast<unsigned long long>(e.scan), e.t_s, e.places);
+  std::string line = head;
+  for (std::size_t i = 0; i < e.poses.size() && i < 4; ++i) {
+    char part[96];
+    std::snprintf(part, sizeof part, "%s (%.3f, %.3f, %.3f) score %.3f", i == 0 ? "" : ",", e.poses[i].pose.x,
+                  e.poses[i].pose.y, e.poses[i].pose.theta, e.poses[i].score);
+    line += part;
+  }
+  if (e.poses.size() > 4) line += ", ...";
+  return line;
+}
+
 void ConfidenceTracker::observe(const std::vector<slam::ScanOutcome>& outcomes, std::ostream* print) {
   for (const slam::ScanOutcome& o : outcomes) {
     ++scans_;
@@ -34,6 +69,26 @@ void ConfidenceTracker::observe(const std::vector<slam::ScanOutcome>& outcomes, 
       fit_sum_ += o.confidence->fit_fraction;
       ++fit_scans_;
     }
+    const double t_s = us_to_seconds(o.utime - *first_utime_);
+    if (!o.hypotheses.empty() && hypotheses_every_ > 0 && (scans_ - 1) % hypotheses_every_ == 0) {
+      hypotheses_.push_back({scans_, t_s, o.hypotheses});
+      if (print) *print << describe(hypotheses_.back()) << std::endl;
+    }
+    if (o.confidence && o.confidence->searched && o.look_alikes) {
+      const int places = o.confidence->places;
+      if (places != places_) {
+        AmbiguityEvent a;
+        a.scan = scans_;
+        a.t_s = t_s;
+        a.places = places;
+        a.poses.push_back(o.look_alikes->winner);
+        a.poses.insert(a.poses.end(), o.look_alikes->rivals.begin(), o.look_alikes->rivals.end());
+        ambiguity_.push_back(a);
+        if (print) *print << describe(a) << std::endl;
+      }
+      places_ = places;
+    }
+    if (o.confidence && o.confidence->became_confident) places_ = 1;
     if (!o.confidence || !(o.confidence->became_confident || o.confidence->lost_confidence)) continue;
     confident_ = o.confidence->confident;
     ConfidenceEvent e;
@@ -78,6 +133,26 @@ nlohmann::json ConfidenceTracker::to_json() const {
                            {"heading_std_rad", finite(e.spread.heading_std_rad)},
                            {"fit_fraction", e.fit_fraction},
                            {"particles", e.spread.particles}});
+  }
+  j["ambiguity"] = nlohmann::json::array();
+  for (const AmbiguityEvent& a : ambiguity_) {
+    nlohmann::json poses = nlohmann::json::array();
+    for (const slam::LookAlikePlace& p : a.poses) poses.push_back({p.pose.x, p.pose.y, p.pose.theta, p.score});
+    j["ambiguity"].push_back({{"scan", a.scan}, {"t_s", a.t_s}, {"places", a.places}, {"poses", poses}});
+  }
+  j["ambiguous_at_end"] = !confident_ && places_ > 1;
+  j["hypotheses"] = nlohmann::json::array();
+  for (const HypothesesRecord& r : hypotheses_) {
+    nlohmann::json modes = nlohmann::json::array();
+    for (const slam::PoseHypothesis& h : r.hypotheses) {
+      modes.push_back({{"pose", {h.pose.x, h.pose.y, h.pose.theta}},
+                       {"weight", h.weight},
+                       {"fit_fraction", h.fit_fraction},
+                       {"position_std_m", h.position_std_m},
+                       {"heading_std_rad", std::isfinite(h.heading_std_rad) ? h.heading_std_rad : -1.0},
+                       {"particles", h.particles}});
+    }
+    j["hypotheses"].push_back({{"scan", r.scan}, {"t_s", r.t_s}, {"modes", modes}});
   }
   j["particles"] = {{"first", first_particles_}, {"max", max_particles_}, {"final", final_particles_}};
   j["fit_while_confident"] = {{"scans", fit_scans_},

@@ -113,6 +113,45 @@ TEST(GlobalLocalizationSim, SeededRandomStartsInTheObstacleArenaConverge) {
   expect_trials_localize(read_map_file(real_map("obstacle_slam_10mx10m_5cm")), "obstacle_slam", {21, 22, 23});
 }
 
+// Issue 17: a room symmetric under a half turn is reported ambiguous (2 places: the truth and its
+// twin), never confident; mazes generated with seeds the method was not tuned on are never
+// confidently wrong.
+TEST(GlobalLocalizationSim, TheSymmetricRoomIsAmbiguousNeverConfident) {
+  const ex::LocalizationWorld room = ex::symmetric_room();
+  ex::GlobalLocalizationExperimentOptions o = ex::default_global_localization_experiment();
+  o.duration_s = 10.0;
+  for (uint64_t seed : {31, 32, 33}) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const ex::GlobalLocalizationTrial t = ex::run_global_localization_trial(room.grid, room.name, 0, seed, o);
+    EXPECT_FALSE(t.confident_scan.has_value());
+    EXPECT_EQ(t.false_confident_scans, 0);
+    ASSERT_TRUE(t.ambiguous_scan.has_value());
+    EXPECT_EQ(t.max_places, 2);
+    EXPECT_TRUE(t.ambiguous_at_end);
+    EXPECT_EQ(t.collisions, 0u);
+  }
+}
+
+TEST(GlobalLocalizationSim, FreshMazesAreNeverConfidentlyWrong) {
+  ex::GlobalLocalizationExperimentOptions o = ex::default_global_localization_experiment();
+  o.duration_s = 10.0;
+  int right = 0, trials = 0;
+  for (const char* spec : {"7x7:0.5:909", "8x6:0.45:808:0.3"}) {
+    const ex::LocalizationWorld maze = ex::generated_maze(spec);
+    for (uint64_t seed : {41, 42, 43}) {
+      SCOPED_TRACE(std::string(spec) + " seed " + std::to_string(seed));
+      const ex::GlobalLocalizationTrial t = ex::run_global_localization_trial(maze.grid, maze.name, 0, seed, o);
+      ++trials;
+      EXPECT_EQ(t.false_confident_scans, 0);
+      if (t.confident_scan) {
+        EXPECT_TRUE(t.stayed_correct);
+        right += t.stayed_correct;
+      }
+    }
+  }
+  EXPECT_GE(right, trials - 1);  // confident (and right) within 10 s in all but at most one
+}
+
 TEST(GlobalLocalizationSim, ATrialIsAFunctionOfItsSeed) {
   const OccupancyGrid map = read_map_file((source_dir() / "data/worlds/room_boxes_5mx4m_5cm.map").string());
   ex::GlobalLocalizationExperimentOptions o = ex::default_global_localization_experiment();
@@ -129,22 +168,50 @@ TEST(GlobalLocalizationSim, ATrialIsAFunctionOfItsSeed) {
   EXPECT_NE(a.start.x, c.start.x);
 }
 
-std::vector<std::string> global_args(int seed) {
-  return {"--log", real_log(kSquare), "--localization-only", real_map(kStaffMap), "--global-localization",
-          "--seed", std::to_string(seed)};
+std::vector<std::string> global_args(int seed, bool look_alikes = true) {
+  std::vector<std::string> args{"--log", real_log(kSquare), "--localization-only", real_map(kStaffMap),
+                                "--global-localization", "--seed", std::to_string(seed)};
+  if (!look_alikes) args.insert(args.end(), {"--look-alikes", "false"});
+  return args;
 }
 
 // On sweep_drive_square the robot stands near the middle of the hexagon for its first 9 s; the
 // arena is nearly symmetric under a half turn (the map rotated by pi about its centre is on
-// average 3 cm from itself), so a seed may settle on the turned pose: the test cannot tell
-// that from a right one, and this one asserts that every confident estimate is either right or
-// that turned pose, and that most seeds are right.
-TEST(GlobalLocalizationRealLog, TheSquareLogFindsItselfOnTheStaffMap) {
+// average 3 cm from itself), and over the whole log the half-turned pose explains the scans as
+// well as the truth (its log-likelihood per endpoint within 0.06 of the truth's, either side;
+// botlab/slam/README.md). With the look-alike search the filter says so: "ambiguous: 2 places",
+// the truth and its half turn, and is never confident on the wrong one.
+TEST(GlobalLocalizationRealLog, TheHalfTurnedHexagonIsAmbiguousNeverWronglyConfident) {
+  BOTLAB_REQUIRE_SHARED_DATA();
+  for (int seed = 1; seed <= 5; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const nlohmann::json r = run_slam(global_args(seed));
+    const nlohmann::json& c = r.at("localization_confidence");
+    if (!c.at("confident_at_scan").is_null()) {
+      const nlohmann::json& after = c.at("accuracy_after_confident").at("retimed");
+      EXPECT_LT(after.at("first_heading_rad").get<double>(), 0.2);
+      EXPECT_LT(after.at("first_distance_m").get<double>(), 0.12);
+    } else {
+      EXPECT_TRUE(c.at("ambiguous_at_end").get<bool>());
+    }
+    ASSERT_FALSE(c.at("ambiguity").empty());
+    const nlohmann::json& first = c.at("ambiguity").at(0);
+    EXPECT_LE(first.at("scan").get<int>(), 20);
+    ASSERT_EQ(first.at("places").get<int>(), 2);
+    const double turn = angle_diff(first.at("poses").at(0).at(2).get<double>(), first.at("poses").at(1).at(2).get<double>());
+    EXPECT_GT(std::abs(turn), kPi - 0.2);  // the two places: a pose and its half turn
+    EXPECT_FALSE(c.at("hypotheses").empty());
+  }
+}
+
+// Without the look-alike search (the particles alone, before issue 17) the filter becomes
+// confident, on the right pose or the half-turned one, and most seeds are right.
+TEST(GlobalLocalizationRealLog, TheParticlesAloneFindTheSquareLogOrItsHalfTurn) {
   BOTLAB_REQUIRE_SHARED_DATA();
   int right = 0;
   for (int seed = 1; seed <= 5; ++seed) {
     SCOPED_TRACE("seed " + std::to_string(seed));
-    const nlohmann::json r = run_slam(global_args(seed));
+    const nlohmann::json r = run_slam(global_args(seed, false));
     const nlohmann::json& c = r.at("localization_confidence");
     ASSERT_FALSE(c.at("confident_at_scan").is_null());
     EXPECT_LE(c.at("confident_at_scan").get<int>(), 40);  // 8 s at the Sweep's 5 Hz
@@ -166,6 +233,23 @@ TEST(GlobalLocalizationRealLog, TheSquareLogFindsItselfOnTheStaffMap) {
   EXPECT_GE(right, 4);
 }
 
+TEST(GlobalLocalizationRealLog, TheProgramPrintsTheHypothesesAndTheAmbiguity) {
+  BOTLAB_REQUIRE_SHARED_DATA();
+  testing::internal::CaptureStdout();
+  const nlohmann::json r = run_slam(global_args(1));
+  const std::string out = testing::internal::GetCapturedStdout();
+  EXPECT_NE(out.find("slam: hypotheses at scan 1 (0.00 s): "), std::string::npos) << out;
+  const int scan = r.at("localization_confidence").at("ambiguity").at(0).at("scan").get<int>();
+  EXPECT_NE(out.find("slam: localization ambiguous at scan " + std::to_string(scan) + " "), std::string::npos) << out;
+  EXPECT_NE(out.find(": 2 places: ("), std::string::npos) << out;
+  const nlohmann::json& modes = r.at("localization_confidence").at("hypotheses").at(0).at("modes");
+  ASSERT_FALSE(modes.empty());
+  double weights = 0.0;
+  for (const nlohmann::json& m : modes) weights += m.at("weight").get<double>();
+  EXPECT_LE(weights, 1.0 + 1e-9);
+  EXPECT_GE(modes.at(0).at("fit_fraction").get<double>(), 0.0);
+}
+
 TEST(GlobalLocalizationProgram, GlobalLocalizationNeedsAMapAndSaneOptions) {
   BOTLAB_REQUIRE_SHARED_DATA();
   EXPECT_THROW(parse_slam_args({"--log", real_log(kSquare), "--global-localization"}), std::invalid_argument);
@@ -185,13 +269,14 @@ TEST(GlobalLocalizationProgram, GlobalLocalizationNeedsAMapAndSaneOptions) {
 TEST(GlobalLocalizationRealLog, TheProgramSaysWhenItIsConfident) {
   BOTLAB_REQUIRE_SHARED_DATA();
   testing::internal::CaptureStdout();
-  const nlohmann::json r = run_slam(global_args(1));
+  const nlohmann::json r = run_slam(global_args(1, false));
   const std::string out = testing::internal::GetCapturedStdout();
   const int scan = r.at("localization_confidence").at("confident_at_scan").get<int>();
   EXPECT_NE(out.find("slam: localization confident at scan " + std::to_string(scan) + " "), std::string::npos) << out;
   EXPECT_EQ(r.at("localization_confidence").at("events").at(0).at("event"), "confident");
   // Same seed, same report.
-  EXPECT_EQ(run_slam(global_args(1)).at("localization_confidence").at("events"), r.at("localization_confidence").at("events"));
+  EXPECT_EQ(run_slam(global_args(1, false)).at("localization_confidence").at("events"),
+            r.at("localization_confidence").at("events"));
 }
 
 TEST(GlobalLocalizationRealLog, LiveModeSaysSoToo) {
@@ -199,7 +284,7 @@ TEST(GlobalLocalizationRealLog, LiveModeSaysSoToo) {
   lcm::LCM lcm("memq://");
   ASSERT_TRUE(lcm.good());
   SlamProgramOptions o = parse_slam_args({"--lcm-url", "memq://", "--localization-only", real_map(kStaffMap),
-                                          "--global-localization", "--no-particles", "--seed", "1"});
+                                          "--global-localization", "--no-particles", "--seed", "1", "--look-alikes", "false"});
   std::ostringstream status;
   LiveSlam live(lcm, o.node, o.slam, read_map_file(real_map(kStaffMap)), &status);
   struct LastPose {

@@ -14,7 +14,7 @@ botlab_add_gtest(slam_unit_tests
 
 # Global localization: the convergence test, KLD-sampling, tempering, roughening, free space.
 botlab_add_gtest(slam_global_localization_unit_tests
-  SOURCES global_localization_test.cpp
+  SOURCES global_localization_test.cpp hypotheses_test.cpp
   LIBS botlab_slam
   LABELS "unit;slam")
 
