@@ -65,7 +65,7 @@ struct LookAlikeOptions {
   int max_candidates = 32;
   double suppression_xy_m = 0.25;
   double suppression_theta_rad = 0.25;
-  double distinct_score_margin = 0.3;
+  double distinct_score_margin = 0.1;
   double distinct_fit_m = 0.1;        // an endpoint explained: this near an obstacle
   double distinct_miss_m = 0.25;      // clearly not explained: this far
   double distinct_min_fraction = 0.02;
