@@ -12,7 +12,8 @@ botlab_add_gtest(slam_unit_tests
   LIBS botlab_slam botlab_evaluation
   LABELS "unit;slam")
 
-# Global localization: the convergence test, KLD-sampling, tempering, roughening, free space.
+# Global localization: the convergence test, KLD-sampling, tempering, roughening, free space;
+# the hypotheses (modes, look-alike places, particles at rivals).
 botlab_add_gtest(slam_global_localization_unit_tests
   SOURCES global_localization_test.cpp hypotheses_test.cpp
   LIBS botlab_slam
