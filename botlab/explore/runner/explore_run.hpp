@@ -88,6 +88,14 @@ struct ExploreReport {
   std::string failure_reason;          // empty unless FAILED (or the time limit)
   bool time_limit_reached = false;
   Coverage coverage;                   // of the reachable free space of the true world
+  // Reachable free cells on the true world's grid edge: the world is not closed (the simulator's
+  // off-grid space is open, and the frontier there is never explored). 0 for a closed world.
+  std::size_t open_edge_cells = 0;
+  // A lower bound on the path any exploration must drive [m]: to see a cell the robot must come
+  // within the lidar's range r of it (straight line) and end at home, so it drives at least
+  // 2 max_c max(0, |c - start| - r) over the reachable cells c. Valid, and loose (it ignores
+  // walls and every cell but the farthest); driven_m / this is reported, not a target.
+  double coverage_lower_bound_m = 0.0;
   evaluation::MapAgreement agreement;  // final SLAM map vs the true world, on cells known in both
   // The same, leaving out the free cells of the true world that touch a wall (4-neighbour): the
   // wall faces, where the mapper's endpoint rule thickens walls (see README). A diagnostic.
@@ -111,6 +119,10 @@ struct ExploreReport {
   uint64_t scans_processed = 0;
   uint64_t paths_followed = 0;
   uint64_t log_messages = 0;
+  // Measured, not inputs (excluded from determinism): every map update's stage times and what
+  // it found (Explorer::cycles()), and SLAM's wall time per scan [ms].
+  std::vector<ExplorerCycle> cycles;
+  std::vector<double> slam_scan_ms;
 
   double speedup() const { return wall_time_s > 0.0 ? sim_time_s / wall_time_s : 0.0; }
 };
