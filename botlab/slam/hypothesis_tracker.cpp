@@ -25,6 +25,13 @@ HypothesisTracker::HypothesisTracker(const OccupancyGrid& map, const LikelihoodF
 
 void HypothesisTracker::add_scan(const Pose2& odometry_pose, const std::vector<Point2>& endpoints_robot) {
   search_.add_scan(odometry_pose, endpoints_robot);
+  odometry_ = odometry_pose;
+}
+
+std::vector<Pose2> HypothesisTracker::believed() const {
+  std::vector<Pose2> poses;
+  for (const Believed& b : believed_) poses.push_back(b.place.compose(b.odometry.between(odometry_)));
+  return poses;
 }
 
 const std::vector<PoseHypothesis>& HypothesisTracker::update(const std::vector<Particle>& weighted,
@@ -46,8 +53,10 @@ const std::vector<PoseHypothesis>& HypothesisTracker::update(const std::vector<P
 
 int HypothesisTracker::count_places(const LikelihoodField& field) {
   if (!options_.search_look_alikes || hypotheses_.empty() || search_.keyframes() == 0) return 1;
-  last_search_ = search_.check(field, hypotheses_.front().pose);
+  last_search_ = search_.check(field, hypotheses_.front().pose, believed());
   ++searches_;
+  believed_.push_back({last_search_->winner.pose, odometry_});
+  if (believed_.size() > kMaxBelieved) believed_.erase(believed_.begin());
   return last_search_->places();
 }
 

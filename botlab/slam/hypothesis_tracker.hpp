@@ -6,7 +6,12 @@
 //    `reported` of them with the scan's fit at their poses (the fraction of endpoints within the
 //    confidence test's fit distance of an obstacle);
 //  - count_places(): the map searched for look-alikes of the heaviest mode (look_alikes.hpp);
-//    returns 1 + the rivals found, for LocalizationConfidence;
+//    returns 1 + the rivals found, for LocalizationConfidence. The winners of every search so
+//    far (moved by odometry to the newest scan) are the places the filter has believed in: a
+//    rival at one of them is not told apart by the summed evidence alone (the filter went
+//    there once, so the evidence has already changed sides; on the real sweep_drive_square
+//    log the half-turned pose leads the truth by 0.04-0.1 per endpoint on single scans of the
+//    first leg, after the truth led by 0.01-0.02 while the robot stood);
 //  - with_rivals(): when the search found rivals the particles do not hold (depletion emptied
 //    them), the set to continue with: the current set resampled (low variance, its own count),
 //    plus as many particles again around each such rival (Gaussian, rival_*_std), all equally
@@ -60,6 +65,8 @@ class HypothesisTracker {
 
   const std::vector<PoseHypothesis>& hypotheses() const { return hypotheses_; }
   const std::optional<LookAlikeResult>& last_search() const { return last_search_; }
+  // The winners of the searches so far, moved by odometry to the newest scan (oldest first).
+  std::vector<Pose2> believed() const;
   uint64_t searches() const { return searches_; }
   const HypothesisTrackerOptions& options() const { return options_; }
 
@@ -70,6 +77,13 @@ class HypothesisTracker {
   std::vector<PoseHypothesis> hypotheses_;
   std::optional<LookAlikeResult> last_search_;
   uint64_t searches_ = 0;
+  struct Believed {
+    Pose2 place;     // the winner's pose at its search
+    Pose2 odometry;  // the odometry pose of that scan
+  };
+  std::vector<Believed> believed_;  // at most kMaxBelieved, oldest first
+  static constexpr std::size_t kMaxBelieved = 64;
+  Pose2 odometry_;                  // of the newest scan
 };
 
 }  // namespace botlab::slam

@@ -26,6 +26,12 @@ void LookAlikeOptions::check() const {
   require(positive(suppression_xy_m), "suppression_xy_m must be positive");
   require(positive(suppression_theta_rad), "suppression_theta_rad must be positive");
   require(positive(distinct_score_margin), "distinct_score_margin must be positive");
+  require(distinct_evidence_nats >= 0.0 && std::isfinite(distinct_evidence_nats),
+          "distinct_evidence_nats must be >= 0");
+  require(distinct_min_mean_deficit >= 0.0 && std::isfinite(distinct_min_mean_deficit),
+          "distinct_min_mean_deficit must be >= 0");
+  require(believed_xy_m >= 0.0 && std::isfinite(believed_xy_m), "believed_xy_m must be >= 0");
+  require(believed_theta_rad >= 0.0 && std::isfinite(believed_theta_rad), "believed_theta_rad must be >= 0");
   require(positive(distinct_fit_m), "distinct_fit_m must be positive");
   require(distinct_miss_m >= distinct_fit_m && std::isfinite(distinct_miss_m), "distinct_miss_m must be >= distinct_fit_m");
   require(distinct_min_fraction >= 0.0 && distinct_min_fraction <= 1.0, "distinct_min_fraction must be in [0, 1]");
@@ -140,7 +146,8 @@ bool near(const Pose2& a, const Pose2& b, double xy_m, double theta_rad) {
 
 }  // namespace
 
-LookAlikeResult LookAlikeSearch::check(const LikelihoodField& field, const Pose2& winner) const {
+LookAlikeResult LookAlikeSearch::check(const LikelihoodField& field, const Pose2& winner,
+                                       const std::vector<Pose2>& believed) const {
   const LookAlikeOptions& o = options_;
   LookAlikeResult result;
   const std::vector<Point2> points = recent_endpoints();
@@ -217,7 +224,12 @@ LookAlikeResult LookAlikeSearch::check(const LikelihoodField& field, const Pose2
       p.winner_only += winner_d[i] <= o.distinct_fit_m && d >= o.distinct_miss_m;
       p.place_only += d <= o.distinct_fit_m && winner_d[i] >= o.distinct_miss_m;
     }
-    const bool told_apart = p.score <= result.winner.score - o.distinct_score_margin ||
+    const double mean_deficit = result.winner.score - p.score;
+    p.evidence_deficit = field.options().log_likelihood_scale * mean_deficit * static_cast<double>(points.size());
+    for (const Pose2& b : believed) p.believed = p.believed || near(p.pose, b, o.believed_xy_m, o.believed_theta_rad);
+    const bool by_evidence = o.distinct_evidence_nats > 0.0 && !p.believed && p.evidence_deficit >= o.distinct_evidence_nats &&
+                             mean_deficit >= o.distinct_min_mean_deficit;
+    const bool told_apart = p.score <= result.winner.score - o.distinct_score_margin || by_evidence ||
                             (static_cast<double>(p.winner_only) >= needed_distinct &&
                              static_cast<double>(p.winner_only) >= o.distinct_ratio * static_cast<double>(p.place_only));
     if (!told_apart) refined.push_back(p);

@@ -66,6 +66,15 @@ struct LookAlikeOptions {
   double suppression_xy_m = 0.25;
   double suppression_theta_rad = 0.25;
   double distinct_score_margin = 0.1;
+  // Told apart by the summed evidence: the sensor model's tempered (log_likelihood_scale)
+  // log-likelihood summed over the recent endpoints at least distinct_evidence_nats below the
+  // winner's, with a mean deficit of at least distinct_min_mean_deficit per endpoint (0 disables),
+  // unless the candidate is a place the filter has believed in (check()'s `believed`, within
+  // believed_xy_m / believed_theta_rad): see the header.
+  double distinct_evidence_nats = 3.0;
+  double distinct_min_mean_deficit = 0.03;
+  double believed_xy_m = 0.4;
+  double believed_theta_rad = 0.3;
   double distinct_fit_m = 0.1;        // an endpoint explained: this near an obstacle
   double distinct_miss_m = 0.25;      // clearly not explained: this far
   double distinct_min_fraction = 0.02;
@@ -81,6 +90,9 @@ struct LookAlikePlace {
   // Rivals: recent endpoints the winner explains and this place clearly does not, and the reverse.
   std::size_t winner_only = 0;
   std::size_t place_only = 0;
+  // The winner's tempered log-likelihood over the recent endpoints minus this place's [nats].
+  double evidence_deficit = 0.0;
+  bool believed = false;  // near a place the filter has believed in (check()'s `believed`)
 };
 
 struct LookAlikeResult {
@@ -108,8 +120,11 @@ class LookAlikeSearch {
   std::vector<Point2> recent_endpoints() const;
   // The fine score of the recent scans with the newest at `pose`.
   double score(const LikelihoodField& field, const Pose2& pose) const;
-  // The look-alikes of `winner` (a pose of the newest scan). Precondition: a scan was added.
-  LookAlikeResult check(const LikelihoodField& field, const Pose2& winner) const;
+  // The look-alikes of `winner` (a pose of the newest scan). `believed`: poses of the newest scan
+  // at places the filter has believed in (see distinct_evidence_nats). Precondition: a scan was
+  // added.
+  LookAlikeResult check(const LikelihoodField& field, const Pose2& winner,
+                        const std::vector<Pose2>& believed = {}) const;
 
   const LookAlikeOptions& options() const { return options_; }
 

@@ -46,6 +46,13 @@ void add_global_localization_options(CLI::App& app, slam::SlamOptions& s, Global
   app.add_option("--look-alike-score-margin", t.look_alikes.distinct_score_margin,
                  "A place is told apart when its fine score (log-likelihood per endpoint) is this far below the winner's")
       ->check(CLI::PositiveNumber)->capture_default_str()->group(h);
+  app.add_option("--look-alike-evidence", t.look_alikes.distinct_evidence_nats,
+                 "A place is told apart when the recent scans' tempered log-likelihood there is this far below the "
+                 "winner's [nats] (0: never), unless the filter has believed in it")
+      ->check(CLI::NonNegativeNumber)->capture_default_str()->group(h);
+  app.add_option("--look-alike-min-deficit", t.look_alikes.distinct_min_mean_deficit,
+                 "... and its fine score at least this far below the winner's (log-likelihood per endpoint)")
+      ->check(CLI::NonNegativeNumber)->capture_default_str()->group(h);
   app.add_option("--look-alike-min-fraction", t.look_alikes.distinct_min_fraction,
                  "A place is told apart when at least this fraction of the recent endpoints fit at the winner only")
       ->check(CLI::Range(0.0, 1.0))->capture_default_str()->group(h);

@@ -323,4 +323,61 @@ TEST(LocalizationConfidence, AHeavyModeIsNeededAndASettledSplitIsSearchedForPlac
 }
 
 }  // namespace
+TEST(LookAlikes, ANearTwinIsToldApartByTheSummedEvidenceUnlessTheFilterBelievedInIt) {
+  // The second box of the symmetric room moved 0.15 m: the half-turned pose fits every scan a
+  // little worse (inside the 0.1 score margin), which the summed evidence tells apart.
+  const Scene s(room(4.0, 3.0, {{{0.8, 0.3}, {1.2, 0.7}}, {{-1.35, -0.7}, {-0.95, -0.3}}}));
+  const Pose2 start{0.5, -0.6, 0.3};
+  Pose2 now = start;
+  for (int i = 0; i < 7; ++i) now = now.compose({0.05, 0.0, 0.02});
+  auto check = [&](const LookAlikeOptions& o, const std::vector<Pose2>& believed) {
+    LookAlikeSearch search(s.map, s.field, s.space, o);
+    drive(search, s.map, start, 8, {0.05, 0.0, 0.02});
+    return search.check(s.field, now, believed);
+  };
+  LookAlikeOptions o;
+  o.distinct_evidence_nats = 0.0;  // the margin and the counts only
+  const LookAlikeResult without = check(o, {});
+  ASSERT_EQ(without.places(), 2);
+  const LookAlikePlace twin = without.rivals[0];
+  EXPECT_LT(distance(twin.pose, {-now.x, -now.y, 0.0}), 0.2);
+  const double deficit = without.winner.score - twin.score;
+  EXPECT_GT(deficit, o.distinct_min_mean_deficit);
+  EXPECT_LT(deficit, o.distinct_score_margin);
+  EXPECT_NEAR(twin.evidence_deficit, s.field.options().log_likelihood_scale * deficit * without.endpoints, 1e-9);
+  EXPECT_GT(twin.evidence_deficit, 1.0);
+  EXPECT_FALSE(twin.believed);
+
+  o.distinct_evidence_nats = 1.0;
+  EXPECT_EQ(check(o, {}).places(), 1);
+  // A place the filter has believed in keeps its doubt; a believed place elsewhere does not.
+  const LookAlikeResult believed = check(o, {twin.pose});
+  ASSERT_EQ(believed.places(), 2);
+  EXPECT_TRUE(believed.rivals[0].believed);
+  EXPECT_EQ(check(o, {{twin.pose.x + 1.0, twin.pose.y, twin.pose.theta}}).places(), 1);
+  // Nor is it told apart when the mean deficit is under the floor.
+  o.distinct_min_mean_deficit = deficit + 0.01;
+  EXPECT_EQ(check(o, {}).places(), 2);
+  o.distinct_evidence_nats = -1.0;
+  EXPECT_THROW(o.check(), std::invalid_argument);
+}
+
+TEST(HypothesisTracker, TheWinnersOfSearchesAreBelievedAndMoveWithOdometry) {
+  const Scene s(asymmetric());
+  HypothesisTracker tracker(s.map, s.field, s.space, {}, 1);
+  EXPECT_TRUE(tracker.believed().empty());
+  const Pose2 pose{0.5, -0.6, 0.3};
+  const Pose2 odometry{2.0, 1.0, -0.5};  // odometry's own frame
+  tracker.add_scan(odometry, cast_scan(s.map, pose));
+  tracker.update(cloud(pose, 0.01, 0.01, 500, 13, 1.0 / 500), s.field, cast_scan(s.map, pose), 0.1);
+  tracker.count_places(s.field);
+  ASSERT_EQ(tracker.believed().size(), 1u);
+  EXPECT_LT(distance(tracker.believed()[0], pose), 0.03);
+  const Pose2 step{0.3, 0.0, 0.2};
+  tracker.add_scan(odometry.compose(step), cast_scan(s.map, pose.compose(step)));
+  const Pose2 moved = tracker.believed()[0];
+  EXPECT_LT(distance(moved, pose.compose(step)), 0.03);
+  EXPECT_LT(std::abs(angle_diff(moved.theta, pose.compose(step).theta)), 0.03);
+}
+
 }  // namespace botlab::slam
