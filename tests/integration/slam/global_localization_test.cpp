@@ -112,8 +112,9 @@ TEST(GlobalLocalizationSim, SeededRandomStartsInTheBoxRoomConverge) {
 TEST(GlobalLocalizationSim, SeededRandomStartsInTheObstacleArenaConverge) {
   BOTLAB_REQUIRE_SHARED_DATA();
   // Seed 23 starts where a place 2.6 m away explains the first scans within 0.06-0.1 of the
-  // truth's log-likelihood per endpoint: it stays a rival (ambiguous) until about scan 30.
-  expect_trials_localize(read_map_file(real_map("obstacle_slam_10mx10m_5cm")), "obstacle_slam", {21, 22, 23}, 40);
+  // truth's log-likelihood per endpoint: inside the score margin, told apart by the summed
+  // evidence over the recent scans.
+  expect_trials_localize(read_map_file(real_map("obstacle_slam_10mx10m_5cm")), "obstacle_slam", {21, 22, 23});
 }
 
 // Issue 17: a room symmetric under a half turn is reported ambiguous (2 places: the truth and its
