@@ -112,6 +112,13 @@ int main(int argc, char** argv) {
       ->capture_default_str()->group("global-localization");
   app.add_option("--roughen-theta", gl.global.roughen_theta_rad, "global-localization: roughening [rad]")
       ->capture_default_str()->group("global-localization");
+  app.add_option("--look-alike-evidence", gl.hypotheses.look_alikes.distinct_evidence_nats,
+                 "global-localization: a look-alike is told apart when the recent scans' tempered log-likelihood there "
+                 "is this far below the winner's [nats] (0: never), unless the filter believed in it")
+      ->check(CLI::NonNegativeNumber)->capture_default_str()->group("global-localization");
+  app.add_option("--look-alike-min-deficit", gl.hypotheses.look_alikes.distinct_min_mean_deficit,
+                 "global-localization: ... and its score at least this far below (log-likelihood per endpoint)")
+      ->check(CLI::NonNegativeNumber)->capture_default_str()->group("global-localization");
   CLI11_PARSE(app, argc, argv);
   gl.filter.kld.max_particles = std::max(gl.filter.kld.max_particles, gl.global.initial_particles);
   try {
