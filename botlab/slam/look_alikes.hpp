@@ -36,8 +36,15 @@
 //     look-alike maze corner leaves whole walls unexplained, while a map drawn a few centimetres
 //     off (the BotLab hexagon turned by pi lies ~3 cm from itself) moves every endpoint a
 //     little and the mean fit of the two places swaps back and forth by 0.01-0.03 (measured on
-//     sweep_drive_square: the half-turned pose scored up to 0.026 above the truth). Rivals
-//     closer than the suppression radii to a better one are the same place.
+//     sweep_drive_square: the half-turned pose scored up to 0.026 above the truth). Or by the
+//     summed evidence: the tempered log-likelihood (the sensor model's log_likelihood_scale
+//     times the sum over the recent endpoints, the scale of the filter's weights) at least
+//     distinct_evidence_nats below the winner's and the mean at least distinct_min_mean_deficit
+//     below, which grows with the endpoints seen (convex's rotational look-alike: 0.03-0.07 per
+//     endpoint, 1.6 nats at 4 keyframes, 6 at 20) -- unless the candidate is near a place the
+//     filter has believed in (`believed`, an earlier winner), where the evidence has changed
+//     sides once already (the real log's half turn). Rivals closer than the suppression radii to
+//     a better one are the same place.
 // Everything is deterministic; the search reads the field only.
 #include <cstddef>
 #include <cstdint>
