@@ -60,6 +60,8 @@ void add_explore_options(CLI::App& cmd, ExploreCli& c) {
   cmd.add_option("--kd", c.run.controller.kd, "RTR drive gain [m/s per m]")->capture_default_str();
   cmd.add_option("--max-v", c.run.controller.limits.max_v_mps, "Speed limit [m/s]")->capture_default_str();
   cmd.add_option("--max-w", c.run.controller.limits.max_w_radps, "Turn rate limit [rad/s]")->capture_default_str();
+  cmd.add_flag("!--no-speed-shaping", c.run.speed_shaping,
+               "BotLab's RTR: stop and turn at every waypoint, no speed from the clearance (before issue 16)");
   cmd.add_flag("!--full-recompute", c.run.explorer.incremental_updates,
                "Recompute holes, distance grid and frontiers over the whole map on every map (before issue 16)");
   cmd.add_flag("--quiet", c.quiet, "No progress line and no summary");

@@ -1,9 +1,13 @@
 #include "botlab/control/rtr_controller.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace botlab {
+namespace {
+constexpr double kHalfTurn = 3.14159265358979323846;
+}  // namespace
 
 void validate(const RtrOptions& o) {
   for (double v : {o.kw, o.kd, o.distance_threshold_m, o.angle_threshold_rad, o.reorient_threshold_rad}) {
@@ -13,6 +17,9 @@ void validate(const RtrOptions& o) {
   }
   if (o.reorient_threshold_rad <= o.angle_threshold_rad) {
     throw std::invalid_argument("RTR reorient_threshold_rad must exceed angle_threshold_rad");
+  }
+  if (!(o.shaping_decel_mps2 > 0.0) || !std::isfinite(o.shaping_decel_mps2)) {
+    throw std::invalid_argument("RTR shaping_decel_mps2 must be positive and finite");
   }
   validate(o.limits);
 }
@@ -40,6 +47,12 @@ bool RtrController::set_path(const std::vector<Pose2>& waypoints, const Pose2& p
   target_ = 0;
   phase_ = path_.empty() ? RtrPhase::kIdle : RtrPhase::kTurning;
   if (!path_.empty()) advance(pose);
+  // Speed shaping: a new path whose first waypoint lies nearly ahead is driven at once.
+  if (options_.shape_speed && phase_ == RtrPhase::kTurning) {
+    const Pose2& goal = path_[target_];
+    const double alpha = angle_diff(std::atan2(goal.y - pose.y, goal.x - pose.x), pose.theta);
+    if (std::abs(alpha) < options_.reorient_threshold_rad) phase_ = RtrPhase::kDriving;
+  }
   return true;
 }
 
@@ -56,6 +69,30 @@ void RtrController::advance(const Pose2& pose) {
   }
 }
 
+// The turn [rad, 0..pi] the path makes at waypoint i: between the segment arriving at it and the
+// one leaving it; pi at the last waypoint (the robot stops there).
+double RtrController::turn_angle_at(std::size_t i) const {
+  if (i + 1 >= path_.size()) return kHalfTurn;
+  if (i == 0) return 0.0;
+  const Pose2& a = path_[i - 1];
+  const Pose2& b = path_[i];
+  const Pose2& c = path_[i + 1];
+  const double in = std::atan2(b.y - a.y, b.x - a.x);
+  const double out = std::atan2(c.y - b.y, c.x - b.x);
+  return std::abs(angle_diff(out, in));
+}
+
+double RtrController::shaped_speed(const Pose2&, double alpha, double d) const {
+  const double max_v = options_.limits.max_v_mps;
+  const double reorient = options_.reorient_threshold_rad;
+  double v = std::min(max_v, speed_limit_mps_);
+  v = std::min(v, max_v * std::max(0.0, 1.0 - std::abs(alpha) / reorient));
+  const double v_turn = max_v * std::max(0.0, 1.0 - turn_angle_at(target_) / reorient);
+  v = std::min(v, std::sqrt(v_turn * v_turn + 2.0 * options_.shaping_decel_mps2 * d));
+  if (target_ + 1 >= path_.size()) v = std::min(v, options_.kd * d);
+  return std::max(0.0, v);
+}
+
 VelocityCommand RtrController::update(const Pose2& pose, double dt_s) {
   if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.theta)) {
     return limiter_.last();
@@ -65,8 +102,15 @@ VelocityCommand RtrController::update(const Pose2& pose, double dt_s) {
     const Pose2& goal = path_[target_];
     const double d = distance(pose, goal);
     if (d < options_.distance_threshold_m) {
+      const bool driving = phase_ == RtrPhase::kDriving;
       ++target_;
       advance(pose);
+      // Through the waypoint without stopping when the next one lies nearly ahead.
+      if (options_.shape_speed && driving && phase_ == RtrPhase::kTurning) {
+        const Pose2& next = path_[target_];
+        const double next_alpha = angle_diff(std::atan2(next.y - pose.y, next.x - pose.x), pose.theta);
+        if (std::abs(next_alpha) < options_.reorient_threshold_rad) phase_ = RtrPhase::kDriving;
+      }
     } else {
       const double alpha = angle_diff(std::atan2(goal.y - pose.y, goal.x - pose.x), pose.theta);
       if (phase_ == RtrPhase::kTurning && std::abs(alpha) < options_.angle_threshold_rad) {
@@ -75,7 +119,11 @@ VelocityCommand RtrController::update(const Pose2& pose, double dt_s) {
         phase_ = RtrPhase::kTurning;
       }
       desired.w_radps = options_.kw * alpha;
-      desired.v_mps = phase_ == RtrPhase::kDriving ? options_.kd * d : 0.0;
+      if (phase_ != RtrPhase::kDriving) {
+        desired.v_mps = 0.0;
+      } else {
+        desired.v_mps = options_.shape_speed ? shaped_speed(pose, alpha, d) : options_.kd * d;
+      }
     }
   }
   if (phase_ == RtrPhase::kFinalTurn) {

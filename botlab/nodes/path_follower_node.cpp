@@ -2,8 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <limits>
+#include <stdexcept>
 
+#include "botlab/messages/conversions.hpp"
 #include "botlab/messages/message_types.hpp"
+#include "lcmtypes/occupancy_grid_t.hpp"
 #include "lcmtypes/mbot_motor_command_t.hpp"
 #include "lcmtypes/message_received_t.hpp"
 #include "lcmtypes/odometry_t.hpp"
@@ -31,7 +36,45 @@ PathFollowerNode::PathFollowerNode(PathFollowerNodeOptions options)
     : options_(std::move(options)),
       controller_(options_.rtr),
       final_(with_distance_threshold(options_.rtr, options_.final_distance_threshold_m)),
-      frame_(options_.history_s) {}
+      frame_(options_.history_s) {
+  if (!options_.clearance_map_channel.empty()) {
+    const bool ok = std::isfinite(options_.slow_clearance_m) && options_.slow_clearance_m >= 0.0 &&
+                    std::isfinite(options_.fast_clearance_m) && options_.fast_clearance_m > options_.slow_clearance_m &&
+                    std::isfinite(options_.slow_speed_mps) && options_.slow_speed_mps > 0.0 &&
+                    std::isfinite(options_.clearance_look_ahead_m) && options_.clearance_look_ahead_m >= 0.0;
+    if (!ok) {
+      throw std::invalid_argument(
+          "PathFollowerNodeOptions: need 0 <= slow_clearance_m < fast_clearance_m, slow_speed_mps > 0, "
+          "clearance_look_ahead_m >= 0");
+    }
+  }
+}
+
+double PathFollowerNode::clearance_speed_limit(const Pose2& pose) const {
+  constexpr double kNoLimit = std::numeric_limits<double>::infinity();
+  if (!clearance_map_) return kNoLimit;
+  const OccupancyGrid& map = *clearance_map_;
+  const double fast = options_.fast_clearance_m;
+  const int reach = static_cast<int>(std::ceil(fast / map.meters_per_cell()));
+  double nearest = fast;
+  const Point2 ahead{pose.x + options_.clearance_look_ahead_m * std::cos(pose.theta),
+                     pose.y + options_.clearance_look_ahead_m * std::sin(pose.theta)};
+  for (const Point2 p : {Point2{pose.x, pose.y}, ahead}) {
+    const CellIndex c = map.world_to_cell(p);
+    for (int dy = -reach; dy <= reach; ++dy) {
+      for (int dx = -reach; dx <= reach; ++dx) {
+        const CellIndex n{c.x + dx, c.y + dy};
+        if (!map.contains(n) || map.log_odds(n) <= 0) continue;
+        const Point2 q = map.cell_center(n);
+        nearest = std::min(nearest, std::hypot(q.x - p.x, q.y - p.y));
+      }
+    }
+  }
+  if (nearest >= fast) return kNoLimit;
+  const double slow = options_.slow_clearance_m;
+  const double f = std::clamp((nearest - slow) / std::max(fast - slow, 1e-9), 0.0, 1.0);
+  return options_.slow_speed_mps + f * (options_.rtr.limits.max_v_mps - options_.slow_speed_mps);
+}
 
 std::vector<NodeMessage> PathFollowerNode::handle(const std::string& channel, const std::vector<uint8_t>& data,
                                                   TimestampUs) {
@@ -57,6 +100,15 @@ std::vector<NodeMessage> PathFollowerNode::handle(const std::string& channel, co
     confirm.creation_time = msg->utime;
     confirm.channel = channel;
     out.push_back({options_.confirm_channel, encode_message(confirm)});
+  } else if (!options_.clearance_map_channel.empty() && channel == options_.clearance_map_channel) {
+    const auto msg = decode_message<lcmtypes::occupancy_grid_t>(data);
+    std::optional<OccupancyGrid> grid;
+    if (msg) grid = grid_from_message(*msg);
+    if (!grid) {
+      ++counters_.rejected;
+      return out;
+    }
+    clearance_map_ = std::move(*grid);
   } else if (channel == options_.map_pose_channel) {
     const auto msg = decode_message<lcmtypes::pose_xyt_t>(data);
     if (!msg || !frame_.add_map_pose({msg->utime, {msg->x, msg->y, msg->theta}})) {
@@ -86,7 +138,9 @@ std::vector<NodeMessage> PathFollowerNode::handle(const std::string& channel, co
         final_.set_path({final_waypoint_}, *map_pose_);
         final_active_ = true;
       }
-      cmd = final_active_ ? final_.update(*map_pose_, dt_s) : controller_.update(*map_pose_, dt_s);
+      RtrController& active = final_active_ ? final_ : controller_;
+      if (!options_.clearance_map_channel.empty()) active.set_speed_limit(clearance_speed_limit(*map_pose_));
+      cmd = active.update(*map_pose_, dt_s);
     }
     lcmtypes::mbot_motor_command_t command;
     command.utime = msg->utime;

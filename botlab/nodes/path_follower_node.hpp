@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "botlab/common/occupancy_grid.hpp"
 #include "botlab/control/map_frame.hpp"
 #include "botlab/control/rtr_controller.hpp"
 #include "botlab/messages/channels.hpp"
@@ -30,6 +31,15 @@ struct PathFollowerNodeOptions {
   RtrOptions rtr;         // intermediate waypoints
   double final_distance_threshold_m = 0.01;  // the last waypoint [m]
   bool odometry_frame_until_map_pose = false;
+  // Speed from the clearance (issue 16; with rtr.shape_speed): with a map channel (SLAM_MAP) the
+  // forward speed is limited by the distance from the robot, and from a point look_ahead_m ahead
+  // of it, to the nearest occupied cell centre of the latest map: slow_speed_mps at or below
+  // slow_clearance_m, rising linearly to no limit at fast_clearance_m. Empty: no limit.
+  std::string clearance_map_channel;
+  double slow_clearance_m = 0.15;
+  double fast_clearance_m = 0.3;
+  double slow_speed_mps = 0.2;
+  double clearance_look_ahead_m = 0.2;
 };
 
 // The `motion_controller` program's settings: `rtr` for every waypoint (the last one too), and the
@@ -49,7 +59,9 @@ class PathFollowerNode : public Node {
   explicit PathFollowerNode(PathFollowerNodeOptions options);
 
   std::vector<std::string> input_channels() const override {
-    return {options_.odometry_channel, options_.map_pose_channel, options_.path_channel};
+    std::vector<std::string> channels{options_.odometry_channel, options_.map_pose_channel, options_.path_channel};
+    if (!options_.clearance_map_channel.empty()) channels.push_back(options_.clearance_map_channel);
+    return channels;
   }
   std::vector<NodeMessage> handle(const std::string& channel, const std::vector<uint8_t>& data,
                                   TimestampUs receive_time_us) override;
@@ -60,6 +72,8 @@ class PathFollowerNode : public Node {
   // The last odometry pose in the map frame, once there is a correction.
   std::optional<Pose2> map_pose() const { return map_pose_; }
   const PathFollowerCounters& counters() const { return counters_; }
+  // The clearance speed limit [m/s] at `pose` on the latest map (+infinity without one).
+  double clearance_speed_limit(const Pose2& pose) const;
 
  private:
   PathFollowerNodeOptions options_;
@@ -71,6 +85,7 @@ class PathFollowerNode : public Node {
   std::optional<TimestampUs> last_odometry_us_;
   std::optional<Pose2> map_pose_;
   PathFollowerCounters counters_;
+  std::optional<OccupancyGrid> clearance_map_;
 };
 
 }  // namespace botlab

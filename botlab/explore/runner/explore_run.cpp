@@ -140,6 +140,10 @@ ExploreRunNodeOptions run_node_options(const ExploreRunOptions& options, const O
   n.explorer = options.explorer;
   n.follower.rtr = options.controller;
   n.follower.final_distance_threshold_m = options.final_distance_threshold_m;
+  if (options.speed_shaping) {
+    n.follower.rtr.shape_speed = true;
+    n.follower.clearance_map_channel = channels::kSlamMap;
+  }
   return n;
 }
 

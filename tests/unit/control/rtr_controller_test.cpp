@@ -120,6 +120,49 @@ TEST(RtrController, InvalidOptionsAreRefused) {
   EXPECT_THROW(RtrController{bad}, std::invalid_argument);
 }
 
+// Speed shaping (issue 16): through gentle bends without stopping, faster than stop-and-turn,
+// never over the limits, still ending at the goal.
+TEST(RtrController, ShapedSpeedDrivesThroughGentleBendsFasterThanStopAndTurn) {
+  const std::vector<Pose2> bends = {{1, 0, 0}, {2, 0.3, 0.3}, {3, 0.3, 0}, {4, 0.0, -0.3}};
+  RtrOptions plain;
+  RtrOptions shaped;
+  shaped.shape_speed = true;
+  RtrController a(plain);
+  RtrController b(shaped);
+  ASSERT_TRUE(a.set_path(bends, {}));
+  ASSERT_TRUE(b.set_path(bends, {}));
+  const DriveResult ra = drive(a, {}, 120);
+  const DriveResult rb = drive(b, {}, 120);
+  ASSERT_TRUE(a.done());
+  ASSERT_TRUE(b.done()) << "phase " << to_string(b.phase()) << " after " << rb.seconds << " s";
+  EXPECT_LT(distance(rb.final_pose, bends.back()), shaped.distance_threshold_m);
+  EXPECT_LT(rb.seconds, 0.8 * ra.seconds) << "shaped " << rb.seconds << " s, stop-and-turn " << ra.seconds << " s";
+  EXPECT_LE(rb.max_abs_v, shaped.limits.max_v_mps + 1e-12);
+  EXPECT_LE(rb.max_dv, shaped.limits.max_accel_mps2 * 0.02 + 1e-12);
+  EXPECT_LE(rb.max_dw, shaped.limits.max_angular_accel_radps2 * 0.02 + 1e-12);
+}
+
+TEST(RtrController, ShapedSpeedStopsForASharpTurnAndKeepsTheOutsideLimit) {
+  RtrOptions shaped;
+  shaped.shape_speed = true;
+  RtrController c(shaped);
+  c.set_speed_limit(0.15);
+  // A right angle at (1, 0): the robot must come (nearly) to rest there and turn in place.
+  ASSERT_TRUE(c.set_path({{1, 0, 0}, {1, 1, kPi / 2}}, {}));
+  Pose2 pose;
+  double max_v = 0.0;
+  double v_at_corner = 1.0;
+  for (double t = 0; t < 60 && !c.done(); t += 0.02) {
+    const VelocityCommand cmd = c.update(pose, 0.02);
+    max_v = std::max(max_v, cmd.v_mps);
+    if (std::hypot(pose.x - 1.0, pose.y) < 0.06) v_at_corner = std::min(v_at_corner, std::abs(cmd.v_mps));
+    pose = step(pose, cmd, 0.02);
+  }
+  EXPECT_TRUE(c.done());
+  EXPECT_LE(max_v, 0.15 + 1e-12);
+  EXPECT_LT(v_at_corner, 0.01);
+}
+
 TEST(VelocityLimiter, ClampsMagnitudeAndRate) {
   VelocityLimits limits;
   VelocityLimiter l(limits);
