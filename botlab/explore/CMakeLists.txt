@@ -6,6 +6,7 @@ add_library(botlab_explore STATIC
   coverage.cpp
   explorer.cpp
   frontier_targets.cpp
+  frontier_tour.cpp
   frontiers.cpp
   map_updates.cpp
   maze.cpp)

@@ -43,4 +43,22 @@ Coverage explored_coverage(const ReachableSpace& reachable, const OccupancyGrid&
 
 std::size_t count_free_cells(const OccupancyGrid& grid);
 
+// Lower bounds on the path any exploration of the reachable space must drive, starting and ending
+// at `start`, with a sensor of range sensor_range_m that sees along straight lines through free
+// space. To see cell c the robot must stand at some p with |p - c| <= r in sight of c, so it
+// drives at least 2 g(start, p) >= 2 (g(start, c) - r) for the free-space shortest path g, for the
+// farthest c. Both bounds are valid and loose (one cell, the farthest, of all that must be seen):
+//   straight_m: g taken as the straight line;
+//   geodesic_m: g from an 8-connected Dijkstra over the free cells (corners cut: optimistic),
+//     divided by 1/cos(22.5 deg) = 1.0824 (the most an 8-connected path exceeds the straight line
+//     it follows) less 4 cells for the cell centres, so it stays below the continuous path.
+struct CoverageLowerBounds {
+  double straight_m = 0.0;
+  double geodesic_m = 0.0;
+  double farthest_straight_m = 0.0;  // max |c - start| over the reachable cells
+  double farthest_geodesic_m = 0.0;  // max g(start, c) as bounded above
+};
+CoverageLowerBounds coverage_lower_bounds(const ReachableSpace& reachable, const OccupancyGrid& world, Point2 start,
+                                          double sensor_range_m);
+
 }  // namespace botlab::explore

@@ -65,6 +65,16 @@ planning::AstarOptions default_explorer_planner() {
   return o;
 }
 
+void TourOptions::check() const {
+  auto require = [](bool ok, const char* what) {
+    if (!ok) throw std::invalid_argument(std::string("TourOptions: ") + what);
+  };
+  require(std::isfinite(replan_period_s) && replan_period_s > 0.0, "replan_period_s must be > 0");
+  require(std::isfinite(switch_margin_m) && switch_margin_m >= 0.0, "switch_margin_m must be >= 0");
+  require(std::isfinite(switch_fraction) && switch_fraction >= 0.0, "switch_fraction must be >= 0");
+  require(max_nodes >= 1, "max_nodes must be >= 1");
+}
+
 void ExplorerOptions::check() const {
   auto require = [](bool ok, const char* what) {
     if (!ok) throw std::invalid_argument(std::string("ExplorerOptions: ") + what);
@@ -73,6 +83,7 @@ void ExplorerOptions::check() const {
   auto non_negative = [](double v) { return std::isfinite(v) && v >= 0.0; };
   frontiers.check();
   targets.check();
+  tour.check();
   require(targets.min_clearance_m > planner.robot_radius_m,
           "targets.min_clearance_m must exceed planner.robot_radius_m (targets must be clear)");
   require(max_hole_cells >= 0, "max_hole_cells must be >= 0");
@@ -356,9 +367,14 @@ void Explorer::explore_step(TimestampUs utime, ExplorerOutput& out) {
   }
   blocked_updates_ = 0;
 
-  TargetChoice choice = choose_frontier_target_lazy(frontiers_, grid_, field_, blacklist_, options_.targets);
-  status_.reachable_frontiers = choice.reachable;
-  status_.unreachable_frontiers = choice.unreachable;
+  // By score: every map (the lazy field settles little). By tour: only when a target is needed.
+  const bool by_tour = options_.tour.enabled;
+  TargetChoice choice;
+  bool have_choice = false;
+  if (!by_tour) {
+    choice = next_choice(utime, std::nullopt);
+    have_choice = true;
+  }
 
   if (target_) {
     const double frontier_distance = distance_to_frontiers(frontiers_, map_, target_->point);
@@ -366,6 +382,7 @@ void Explorer::explore_step(TimestampUs utime, ExplorerOutput& out) {
     field_.settle_cell(target_->cell);
     const bool still_safe = field_.reachable(target_->cell) &&
                             static_cast<double>(grid_.distance_m(target_->cell)) >= options_.targets.min_clearance_m;
+    const bool tour_due = by_tour && (!last_tour_us_ || seconds_between(*last_tour_us_, utime) >= options_.tour.replan_period_s);
     if (frontier_gone) {
       ++status_.counters.targets_explored;
       drop_target();
@@ -387,18 +404,29 @@ void Explorer::explore_step(TimestampUs utime, ExplorerOutput& out) {
       }
       blacklist_.add(target_->point, std::string("replanning failed: ") + planning::to_string(plan_status), utime);
       drop_target();
-      choice = choose_frontier_target_lazy(frontiers_, grid_, field_, blacklist_, options_.targets);
+      choice = next_choice(utime, std::nullopt);
+      have_choice = true;
+    } else if (tour_due && !arrived_us_) {
+      TargetChoice replanned = next_choice(utime, target_);
+      if (!replanned.best || (replanned.best->point.x == target_->point.x && replanned.best->point.y == target_->point.y)) {
+        return;  // keep driving
+      }
+      ++status_.counters.targets_switched;
+      drop_target();
+      choice = std::move(replanned);
+      have_choice = true;
     } else {
       return;  // keep driving
     }
   }
+  if (!have_choice) choice = next_choice(utime, std::nullopt);
 
   for (int attempt = 0; attempt < options_.max_targets_per_update && choice.best; ++attempt) {
     const FrontierTarget candidate = *choice.best;
     if (dist(candidate.point, robot) <= options_.arrival_tolerance_m) {
       // The robot is there already and the frontier is still there: this spot does not see it.
       blacklist_.add(candidate.point, "reached, frontier still there", utime);
-      choice = choose_frontier_target_lazy(frontiers_, grid_, field_, blacklist_, options_.targets);
+      choice = next_choice(utime, std::nullopt);
       continue;
     }
     std::vector<Point2> path;
@@ -406,13 +434,14 @@ void Explorer::explore_step(TimestampUs utime, ExplorerOutput& out) {
     if (plan_to(candidate.point, path, plan_status)) {
       target_ = candidate;
       status_.target = candidate.point;
+      target_history_.push_back(candidate.point);
       ++status_.counters.targets_chosen;
       no_frontier_updates_ = 0;
       send(std::move(path), out, utime);
       return;
     }
     blacklist_.add(candidate.point, std::string("planning failed: ") + planning::to_string(plan_status), utime);
-    choice = choose_frontier_target_lazy(frontiers_, grid_, field_, blacklist_, options_.targets);
+    choice = next_choice(utime, std::nullopt);
   }
   if (choice.best) {  // every attempt failed this time; try again on the next map
     stop(out, utime);
@@ -425,6 +454,82 @@ void Explorer::explore_step(TimestampUs utime, ExplorerOutput& out) {
   } else {
     stop(out, utime);
   }
+}
+
+TargetChoice Explorer::next_choice(TimestampUs utime, const std::optional<FrontierTarget>& keep) {
+  TargetChoice choice = options_.tour.enabled
+                            ? tour_choice(utime, keep)
+                            : choose_frontier_target_lazy(frontiers_, grid_, field_, blacklist_, options_.targets);
+  status_.reachable_frontiers = choice.reachable;
+  status_.unreachable_frontiers = choice.unreachable;
+  if (!options_.tour.enabled) status_.tour.clear();
+  return choice;
+}
+
+TargetChoice Explorer::tour_choice(TimestampUs utime, const std::optional<FrontierTarget>& keep) {
+  ++status_.counters.tours_planned;
+  last_tour_us_ = utime;
+  field_.settle_below(std::numeric_limits<double>::infinity());
+  TargetChoice choice = choose_frontier_target(frontiers_, grid_, field_, blacklist_, options_.targets);
+  // The nodes: the robot, the current target (kept unless...), the cheapest other targets, home.
+  std::vector<FrontierTarget> targets;
+  for (const std::optional<FrontierTarget>& t : choice.per_frontier) {
+    if (!t) continue;
+    if (keep && dist(t->point, keep->point) <= options_.targets.search_radius_m) continue;  // that is keep
+    targets.push_back(*t);
+  }
+  std::stable_sort(targets.begin(), targets.end(),
+                   [](const FrontierTarget& a, const FrontierTarget& b) { return a.path_cost_m < b.path_cost_m; });
+  const std::size_t limit = static_cast<std::size_t>(options_.tour.max_nodes) - (keep ? 1 : 0);
+  if (targets.size() > limit) targets.resize(limit);
+  if (keep) {
+    FrontierTarget k = *keep;
+    k.path_cost_m = field_.cost_m(k.cell);
+    targets.insert(targets.begin(), k);
+  }
+  status_.tour.clear();
+  status_.tour_length_m = 0.0;
+  if (targets.empty()) {
+    choice.best.reset();
+    return choice;
+  }
+  const Point2 robot = field_.origin();
+  const bool to_home = options_.tour.end_at_home && home_.has_value();
+  const std::size_t n = targets.size() + 1 + (to_home ? 1 : 0);
+  std::vector<Point2> points{robot};
+  std::vector<double> costs{0.0};
+  for (const FrontierTarget& t : targets) {
+    points.push_back(t.point);
+    costs.push_back(t.path_cost_m);
+  }
+  if (to_home) {
+    const Point2 h = point_of(*home_);
+    const double c = field_.cost_m(grid_.world_to_cell(h));
+    points.push_back(h);
+    costs.push_back(std::isfinite(c) ? c : dist(robot, h));
+  }
+  TourCosts legs(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 1; j < n; ++j) {
+      // From the robot: the path cost; otherwise the field's lower bound on the path.
+      legs.set(i, j, i == 0 ? costs[j] : std::max(dist(points[i], points[j]), std::abs(costs[i] - costs[j])));
+    }
+  }
+  TourConstraints free_order;
+  free_order.fixed_end = to_home;
+  std::vector<std::size_t> tour = plan_tour(legs, free_order);
+  if (keep) {
+    TourConstraints through_keep = free_order;
+    through_keep.fixed_first = 1;
+    const std::vector<std::size_t> kept = plan_tour(legs, through_keep);
+    const double kept_m = tour_length(legs, kept);
+    const double excess_m = kept_m - tour_length(legs, tour);
+    if (excess_m <= std::max(options_.tour.switch_margin_m, options_.tour.switch_fraction * kept_m)) tour = kept;
+  }
+  for (std::size_t k = 1; k < tour.size(); ++k) status_.tour.push_back(points[tour[k]]);
+  status_.tour_length_m = tour_length(legs, tour);
+  choice.best = targets[tour[1] - 1];  // tour[1] is a target: home, when there, is last
+  return choice;
 }
 
 void Explorer::home_step(TimestampUs utime, ExplorerOutput& out) {

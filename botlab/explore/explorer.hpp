@@ -38,6 +38,7 @@
 #include "botlab/common/time.hpp"
 #include "botlab/explore/cost_field.hpp"
 #include "botlab/explore/frontier_targets.hpp"
+#include "botlab/explore/frontier_tour.hpp"
 #include "botlab/explore/frontiers.hpp"
 #include "botlab/explore/map_updates.hpp"
 #include "botlab/planning/astar.hpp"
@@ -58,10 +59,31 @@ const char* to_string(ExplorationState state);
 // at least sqrt(13) cells = 0.18 m from any obstacle: one lane of a 0.35 m gap, three of 0.45 m.)
 planning::AstarOptions default_explorer_planner();
 
+// The frontier order as a tour (issue 16, frontier_tour.hpp). When a target is chosen, every
+// frontier's target is found on the complete path cost field and the frontiers are ordered as a
+// short open tour from the robot through every target to home; the robot drives to the tour's
+// first target. The legs' costs: from the robot, the path cost (PathCostField); between targets
+// a and b (and to home), max(|a - b|, |cost(a) - cost(b)|), the best lower bound on the path
+// between them the one field gives (triangle inequality), without a field per target. While the
+// robot drives, the tour is planned again every replan_period_s (frontiers change as it maps);
+// the target changes only when the tour through it is longer than the best tour by more than
+// max(switch_margin_m, switch_fraction x its length).
+struct TourOptions {
+  bool enabled = true;           // false: the frontier with the best score (frontier_targets.hpp)
+  bool end_at_home = true;       // the tour ends at home (exploration does)
+  double replan_period_s = 5.0;  // [s] of simulated (input) time
+  double switch_margin_m = 2.0;
+  double switch_fraction = 0.15;
+  int max_nodes = 80;            // frontiers in a tour: those with the cheapest targets
+
+  void check() const;  // throws std::invalid_argument naming the bad field
+};
+
 struct ExplorerOptions {
   planning::AstarOptions planner = default_explorer_planner();
   FrontierOptions frontiers;
   TargetOptions targets;
+  TourOptions tour;
   int max_hole_cells = 9;             // unknown regions of at most this many cells are filled
   double escape_radius_m = 0.3;       // PathCostField escape search
   double blacklist_radius_m = 0.3;
@@ -103,6 +125,8 @@ struct ExplorerCounters {
   uint64_t targets_reached = 0;       // reached with the frontier still there
   uint64_t targets_dropped = 0;       // no longer reachable or safe
   uint64_t replans_blocked = 0;       // path blocked by a new map, replanned
+  uint64_t tours_planned = 0;         // frontier tours planned (TourOptions)
+  uint64_t targets_switched = 0;      // the current target given up for a much shorter tour
   uint64_t planning_failures = 0;     // A* failures (targets and home)
   uint64_t home_plans = 0;
 };
@@ -114,6 +138,10 @@ struct ExplorerStatus {
   std::size_t reachable_frontiers = 0;
   std::size_t unreachable_frontiers = 0;
   std::optional<Point2> target;        // the current frontier target
+  // The last frontier tour: the targets in the order planned (the current target first), then
+  // home when the tour ends there. Empty without a tour.
+  std::vector<Point2> tour;
+  double tour_length_m = 0.0;          // its length from the robot, on the tour's leg costs
   std::vector<StateVisit> visits;      // every state entered, in order
   ExplorerCounters counters;
 };
@@ -163,6 +191,8 @@ class Explorer {
   const planning::DistanceGrid& distance_grid() const { return grid_; }
   const ExplorerOptions& options() const { return options_; }
   const std::vector<ExplorerCycle>& cycles() const { return cycles_; }
+  // Every frontier target chosen, in order (the tour as driven).
+  const std::vector<Point2>& target_history() const { return target_history_; }
 
  private:
   void enter(ExplorationState state, TimestampUs utime, ExplorerOutput& out);
@@ -177,6 +207,10 @@ class Explorer {
   double remaining_path_m() const;
   void drop_target();
   void check_time(TimestampUs utime, ExplorerOutput& out);
+  // The next target: by tour (TourOptions) or by score; `keep` (tour only) is the current target,
+  // kept unless the best tour is much shorter.
+  TargetChoice next_choice(TimestampUs utime, const std::optional<FrontierTarget>& keep);
+  TargetChoice tour_choice(TimestampUs utime, const std::optional<FrontierTarget>& keep);
 
   ExplorerOptions options_;
   planning::AstarPlanner planner_;
@@ -193,6 +227,7 @@ class Explorer {
   HoleFilledMap holes_;
   FrontierTracker tracker_;
   std::vector<ExplorerCycle> cycles_;
+  std::vector<Point2> target_history_;
   double step_cost_field_ms_ = 0.0;  // explore_step / home_step time of the current map update
   double step_targets_ms_ = 0.0;
   double step_astar_ms_ = 0.0;
@@ -207,6 +242,7 @@ class Explorer {
   int home_plan_failures_ = 0;
   StampedPose2 motion_anchor_;             // pose at the start of the current stillness window
   std::optional<TimestampUs> started_us_;  // first entry into EXPLORING_MAP
+  std::optional<TimestampUs> last_tour_us_;  // when the tour was last planned
 };
 
 }  // namespace botlab::explore

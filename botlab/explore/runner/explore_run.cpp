@@ -147,167 +147,224 @@ ExploreRunNodeOptions run_node_options(const ExploreRunOptions& options, const O
   return n;
 }
 
+namespace {
+
+using SteadyClock = std::chrono::steady_clock;
+
+// One run of `botlab explore`: the world, the three nodes on a bus, the simulator, and what is
+// recorded for the report. The steps of run_exploration, in order: wire(), loop(), report(),
+// write_outputs().
+class ExplorationRun {
+ public:
+  ExplorationRun(const ExploreRunOptions& options, SteadyClock::time_point wall_start)
+      : options_(options),
+        wall_start_(wall_start),
+        world_(sim::World::from_map_file(options.world_path)),
+        truth_(check_run_inputs(options, world_)),
+        start_(options.start.value_or(Pose2{})),
+        reachable_(reachable_free_space(truth_, {start_.x, start_.y}, options.sim.robot.footprint_radius_m)),
+        node_options_(run_node_options(options, truth_)),
+        slam_node_(node_options_.slam_node, node_options_.slam),
+        exploration_(node_options_.exploration, node_options_.explorer),
+        follower_(node_options_.follower),
+        sim_options_(simulation_options(options)),
+        observer_([this](TimestampUs t, const std::string& channel,
+                         const std::vector<uint8_t>& data) { bus_.publish(t, channel, data); },
+                  sim::MessageObserver::Commands::kSkip),
+        simulation_(world_, sim_options_, commands_) {
+    if (!options.out_dir.empty()) {
+      std::filesystem::create_directories(options.out_dir);
+      log_ = std::make_unique<LogWriter>((std::filesystem::path(options.out_dir) / "run.log").string());
+    }
+    simulation_.add_observer(observer_);
+    simulation_.add_observer(truth_recorder_);
+  }
+
+  double wall_s() const { return std::chrono::duration<double>(SteadyClock::now() - wall_start_).count(); }
+
+  // The bus: the run log, SLAM's pose and scan times for the report, the nodes, and the motor
+  // commands to the simulated firmware.
+  void wire() {
+    if (log_) {
+      bus_.add_sink([this](TimestampUs t, const std::string& channel, const std::vector<uint8_t>& data) {
+        log_->write(t, channel, data);
+      });
+    }
+    bus_.add_sink([this](TimestampUs, const std::string& channel, const std::vector<uint8_t>& data) {
+      if (channel != channels::kSlamPose) return;
+      for (const slam::ScanOutcome& o : slam_node_.last_outcomes()) slam_scan_ms_.push_back(o.update_time_ms);
+      if (const auto msg = decode_message<lcmtypes::pose_xyt_t>(data)) {
+        slam_path_.push_back({msg->x, msg->y});
+        last_slam_pose_ = Pose2{msg->x, msg->y, msg->theta};
+      }
+    });
+    // Attached in this order: of two nodes on one channel, SLAM hears ODOMETRY before the
+    // follower, and the follower hears SLAM_POSE before the exploration node.
+    bus_.attach(slam_node_);
+    bus_.attach(follower_);
+    bus_.attach(exploration_);
+    bus_.subscribe(channels::kMotorCommand, [this](TimestampUs t, const std::string&, const std::vector<uint8_t>& data) {
+      if (const auto msg = decode_message<lcmtypes::mbot_motor_command_t>(data)) {
+        commands_.add(sim::MotorCommand::body_velocity(t, msg->trans_v, msg->angular_v));
+      }
+      return std::vector<NodeMessage>{};
+    });
+    setup_s_ = wall_s();
+  }
+
+  // Simulated time in 0.1 s steps to COMPLETED / FAILED (and settle_after_finish_s more) or the
+  // time limit, with a progress call every progress_period_s of wall time.
+  void loop(const ProgressFn& progress) {
+    const TimestampUs step_us = 100000;
+    const TimestampUs max_us = seconds_to_us(options_.max_sim_time_s);
+    std::optional<TimestampUs> finished_us;
+    double next_progress_s = options_.progress_period_s;
+    const Explorer& explorer = exploration_.explorer();
+    for (TimestampUs t = step_us;; t += step_us) {
+      simulation_.run_until(t);
+      if (explorer.finished() && !finished_us) finished_us = t;
+      if (finished_us && t >= *finished_us + seconds_to_us(options_.settle_after_finish_s)) break;
+      if (!finished_us && t >= max_us) {
+        time_limit_ = true;
+        break;
+      }
+      if (progress && wall_s() >= next_progress_s) {
+        next_progress_s = wall_s() + options_.progress_period_s;
+        ExploreProgress p;
+        p.sim_time_s = us_to_seconds(t);
+        p.wall_time_s = wall_s() - setup_s_;
+        p.state = explorer.state();
+        p.frontiers = explorer.frontiers().size();
+        p.explored_fraction = explored_coverage(reachable_, truth_, slam_node_.core().map()).fraction();
+        progress(p);
+      }
+    }
+    loop_end_s_ = wall_s();
+    if (log_) log_->flush();
+  }
+
+  ExploreReport report() {
+    const Explorer& explorer = exploration_.explorer();
+    ExploreReport r;
+    r.world_path = options_.world_path;
+    r.start = start_;
+    r.seed = options_.seed;
+    r.final_state = explorer.state();
+    r.failure_reason = explorer.status().failure_reason;
+    r.time_limit_reached = time_limit_;
+    if (time_limit_) {
+      r.failure_reason = "simulated time limit of " + std::to_string(options_.max_sim_time_s) + " s reached in " +
+                         to_string(explorer.state());
+    }
+    const OccupancyGrid& map = slam_node_.core().map();
+    r.coverage = explored_coverage(reachable_, truth_, map);
+    r.open_edge_cells = open_edge_cells(reachable_);
+    const CoverageLowerBounds bounds =
+        coverage_lower_bounds(reachable_, truth_, {start_.x, start_.y}, sim_options_.lidar.max_range_m);
+    r.coverage_lower_bound_m = bounds.straight_m;
+    r.coverage_geodesic_lower_bound_m = bounds.geodesic_m;
+    r.agreement = evaluation::compare_maps(map, truth_);
+    r.agreement_off_wall_faces = evaluation::compare_maps(map, without_wall_faces(truth_));
+    const Pose2 true_final = truth_recorder_.last_.value_or(start_);
+    r.final_distance_to_home_m = distance(true_final, start_);
+    if (last_slam_pose_) {
+      r.final_estimated_distance_to_home_m = distance(*last_slam_pose_, explorer.home().value_or(start_));
+      r.final_slam_error_m = distance(*last_slam_pose_, true_final);
+    }
+    r.collisions = simulation_.stats().collisions;
+    r.contact_steps = simulation_.stats().contact_steps;
+    r.sim_time_s = us_to_seconds(simulation_.now_us());
+    r.driven_m = truth_recorder_.driven_m_;
+    for (const StateVisit& v : explorer.status().visits) r.states.push_back({v.state, us_to_seconds(v.utime)});
+    r.explorer = explorer.status().counters;
+    r.blacklist = explorer.blacklist().entries();
+    r.frontiers_left = explorer.frontiers().size();
+    r.unreachable_frontiers_left = explorer.status().unreachable_frontiers;
+    r.scans_processed = slam_node_.core().counters().scans_processed;
+    r.paths_followed = follower_.counters().paths;
+    r.log_messages = bus_.delivered();
+    r.cycles = explorer.cycles();
+    r.slam_scan_ms = slam_scan_ms_;
+    r.setup_wall_time_s = setup_s_;
+    r.wall_time_s = loop_end_s_ - setup_s_;
+    return r;
+  }
+
+  void artifacts(ExploreRunArtifacts& out) const {
+    out.world = truth_;
+    out.map = slam_node_.core().map();
+    out.true_path = truth_recorder_.path_;
+    out.slam_path = slam_path_;
+    out.frontiers = exploration_.explorer().frontiers();
+    out.targets = exploration_.explorer().target_history();
+  }
+
+  void write_outputs(const ExploreRunArtifacts& out, const ExploreReport& r) const {
+    if (options_.out_dir.empty()) return;
+    const std::filesystem::path dir(options_.out_dir);
+    write_map_file(out.map, (dir / "map.map").string());
+    write_run_image(out, r, exploration_.explorer().options(), (dir / "map.png").string());
+    write_report_json(r, (dir / "report.json").string());
+  }
+
+ private:
+  static sim::SimOptions simulation_options(const ExploreRunOptions& options) {
+    sim::SimOptions o = options.sim;
+    o.seed = options.seed;
+    o.start_pose = options.start.value_or(Pose2{});
+    return o;
+  }
+  static std::size_t open_edge_cells(const ReachableSpace& reachable) {
+    std::size_t n = 0;
+    for (int y = 0; y < reachable.height; ++y) {
+      for (int x = 0; x < reachable.width; ++x) {
+        const bool edge = x == 0 || y == 0 || x == reachable.width - 1 || y == reachable.height - 1;
+        if (edge && reachable.mask[static_cast<std::size_t>(y) * static_cast<std::size_t>(reachable.width) +
+                                   static_cast<std::size_t>(x)]) {
+          ++n;
+        }
+      }
+    }
+    return n;
+  }
+
+  const ExploreRunOptions& options_;
+  SteadyClock::time_point wall_start_;
+  const sim::World world_;
+  const OccupancyGrid truth_;
+  const Pose2 start_;
+  const ReachableSpace reachable_;
+  const ExploreRunNodeOptions node_options_;
+  SlamNode slam_node_;
+  ExplorationNode exploration_;
+  PathFollowerNode follower_;
+  const sim::SimOptions sim_options_;
+  std::unique_ptr<LogWriter> log_;
+  BusCommands commands_;
+  MessageBus bus_;
+  sim::MessageObserver observer_;
+  TruthRecorder truth_recorder_;
+  sim::Simulation simulation_;
+  std::vector<Point2> slam_path_;
+  std::optional<Pose2> last_slam_pose_;
+  std::vector<double> slam_scan_ms_;
+  double setup_s_ = 0.0;
+  double loop_end_s_ = 0.0;
+  bool time_limit_ = false;
+};
+
+}  // namespace
+
 ExploreReport run_exploration(const ExploreRunOptions& options, const ProgressFn& progress,
                               ExploreRunArtifacts* artifacts) {
-  const auto wall_start = std::chrono::steady_clock::now();
-  auto wall_s = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  };
-  const sim::World world = sim::World::from_map_file(options.world_path);
-  const OccupancyGrid truth = check_run_inputs(options, world);
-  const Pose2 start = options.start.value_or(Pose2{});
-  const ReachableSpace reachable =
-      reachable_free_space(truth, {start.x, start.y}, options.sim.robot.footprint_radius_m);
-
-  sim::SimOptions sim_options = options.sim;
-  sim_options.seed = options.seed;
-  sim_options.start_pose = start;
-  const ExploreRunNodeOptions node_options = run_node_options(options, truth);
-  SlamNode slam_node(node_options.slam_node, node_options.slam);
-  ExplorationNode exploration(node_options.exploration, node_options.explorer);
-  PathFollowerNode follower(node_options.follower);
-
-  std::unique_ptr<LogWriter> log;
-  if (!options.out_dir.empty()) {
-    std::filesystem::create_directories(options.out_dir);
-    log = std::make_unique<LogWriter>((std::filesystem::path(options.out_dir) / "run.log").string());
-  }
-
-  BusCommands commands;
-  MessageBus bus;
-  std::vector<Point2> slam_path;
-  std::optional<Pose2> last_slam_pose;
-  if (log) {
-    bus.add_sink([&](TimestampUs t, const std::string& channel, const std::vector<uint8_t>& data) {
-      log->write(t, channel, data);
-    });
-  }
-  std::vector<double> slam_scan_ms;
-  bus.add_sink([&](TimestampUs, const std::string& channel, const std::vector<uint8_t>& data) {
-    if (channel != channels::kSlamPose) return;
-    for (const slam::ScanOutcome& o : slam_node.last_outcomes()) slam_scan_ms.push_back(o.update_time_ms);
-    if (const auto msg = decode_message<lcmtypes::pose_xyt_t>(data)) {
-      slam_path.push_back({msg->x, msg->y});
-      last_slam_pose = Pose2{msg->x, msg->y, msg->theta};
-    }
-  });
-  // Attached in this order: of two nodes on one channel, SLAM hears ODOMETRY before the
-  // follower, and the follower hears SLAM_POSE before the exploration node.
-  bus.attach(slam_node);
-  bus.attach(follower);
-  bus.attach(exploration);
-  bus.subscribe(channels::kMotorCommand, [&](TimestampUs t, const std::string&, const std::vector<uint8_t>& data) {
-    if (const auto msg = decode_message<lcmtypes::mbot_motor_command_t>(data)) {
-      commands.add(sim::MotorCommand::body_velocity(t, msg->trans_v, msg->angular_v));
-    }
-    return std::vector<NodeMessage>{};
-  });
-
-  // The simulator's outputs go onto the bus; the commands it receives are on the bus already.
-  sim::MessageObserver observer(
-      [&](TimestampUs t, const std::string& channel, const std::vector<uint8_t>& data) {
-        bus.publish(t, channel, data);
-      },
-      sim::MessageObserver::Commands::kSkip);
-  TruthRecorder truth_recorder;
-  sim::Simulation simulation(world, sim_options, commands);
-  simulation.add_observer(observer);
-  simulation.add_observer(truth_recorder);
-
-  const double setup_s = wall_s();
-  const TimestampUs step_us = 100000;
-  const TimestampUs max_us = seconds_to_us(options.max_sim_time_s);
-  std::optional<TimestampUs> finished_us;
-  bool time_limit = false;
-  double next_progress_s = options.progress_period_s;
-  const Explorer& explorer = exploration.explorer();
-  for (TimestampUs t = step_us;; t += step_us) {
-    simulation.run_until(t);
-    if (explorer.finished() && !finished_us) finished_us = t;
-    if (finished_us && t >= *finished_us + seconds_to_us(options.settle_after_finish_s)) break;
-    if (!finished_us && t >= max_us) {
-      time_limit = true;
-      break;
-    }
-    if (progress && wall_s() >= next_progress_s) {
-      next_progress_s = wall_s() + options.progress_period_s;
-      ExploreProgress p;
-      p.sim_time_s = us_to_seconds(t);
-      p.wall_time_s = wall_s() - setup_s;
-      p.state = explorer.state();
-      p.frontiers = explorer.frontiers().size();
-      p.explored_fraction = explored_coverage(reachable, truth, slam_node.core().map()).fraction();
-      progress(p);
-    }
-  }
-  const double loop_end_s = wall_s();
-  if (log) log->flush();
-
-  ExploreReport report;
-  report.world_path = options.world_path;
-  report.start = start;
-  report.seed = options.seed;
-  report.final_state = explorer.state();
-  report.failure_reason = explorer.status().failure_reason;
-  report.time_limit_reached = time_limit;
-  if (time_limit) {
-    report.failure_reason = "simulated time limit of " + std::to_string(options.max_sim_time_s) +
-                            " s reached in " + to_string(explorer.state());
-  }
-  const OccupancyGrid& map = slam_node.core().map();
-  report.coverage = explored_coverage(reachable, truth, map);
-  double farthest_m = 0.0;
-  for (int y = 0; y < reachable.height; ++y) {
-    for (int x = 0; x < reachable.width; ++x) {
-      if (!reachable.mask[static_cast<std::size_t>(y) * static_cast<std::size_t>(reachable.width) +
-                          static_cast<std::size_t>(x)]) {
-        continue;
-      }
-      const bool edge = x == 0 || y == 0 || x == reachable.width - 1 || y == reachable.height - 1;
-      if (edge) ++report.open_edge_cells;
-      const Point2 c = truth.cell_center({x, y});
-      farthest_m = std::max(farthest_m, std::hypot(c.x - start.x, c.y - start.y));
-    }
-  }
-  report.coverage_lower_bound_m = 2.0 * std::max(0.0, farthest_m - sim_options.lidar.max_range_m);
-  report.agreement = evaluation::compare_maps(map, truth);
-  report.agreement_off_wall_faces = evaluation::compare_maps(map, without_wall_faces(truth));
-  const Pose2 true_final = truth_recorder.last_.value_or(start);
-  report.final_distance_to_home_m = distance(true_final, start);
-  if (last_slam_pose) {
-    report.final_estimated_distance_to_home_m = distance(*last_slam_pose, explorer.home().value_or(start));
-    report.final_slam_error_m = distance(*last_slam_pose, true_final);
-  }
-  report.collisions = simulation.stats().collisions;
-  report.contact_steps = simulation.stats().contact_steps;
-  report.sim_time_s = us_to_seconds(simulation.now_us());
-  report.driven_m = truth_recorder.driven_m_;
-  for (const StateVisit& v : explorer.status().visits) report.states.push_back({v.state, us_to_seconds(v.utime)});
-  report.explorer = explorer.status().counters;
-  report.blacklist = explorer.blacklist().entries();
-  report.frontiers_left = explorer.frontiers().size();
-  report.unreachable_frontiers_left = explorer.status().unreachable_frontiers;
-  report.scans_processed = slam_node.core().counters().scans_processed;
-  report.paths_followed = follower.counters().paths;
-  report.log_messages = bus.delivered();
-  report.cycles = explorer.cycles();
-  report.slam_scan_ms = std::move(slam_scan_ms);
-  report.setup_wall_time_s = setup_s;
-  report.wall_time_s = loop_end_s - setup_s;
-
+  ExplorationRun run(options, SteadyClock::now());
+  run.wire();
+  run.loop(progress);
+  const ExploreReport report = run.report();
   ExploreRunArtifacts local;
   ExploreRunArtifacts& out = artifacts ? *artifacts : local;
-  out.world = truth;
-  out.map = map;
-  out.true_path = truth_recorder.path_;
-  out.slam_path = slam_path;
-  out.frontiers = explorer.frontiers();
-  if (!options.out_dir.empty()) {
-    const std::filesystem::path dir(options.out_dir);
-    write_map_file(map, (dir / "map.map").string());
-    write_run_image(out, report, explorer.options(), (dir / "map.png").string());
-    write_report_json(report, (dir / "report.json").string());
-  }
+  run.artifacts(out);
+  run.write_outputs(out, report);
   return report;
 }
 

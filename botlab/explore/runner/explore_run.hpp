@@ -101,6 +101,9 @@ struct ExploreReport {
   // 2 max_c max(0, |c - start| - r) over the reachable cells c. Valid, and loose (it ignores
   // walls and every cell but the farthest); driven_m / this is reported, not a target.
   double coverage_lower_bound_m = 0.0;
+  // The same with the free-space shortest path instead of the straight line (coverage.hpp,
+  // coverage_lower_bounds): still valid, still one farthest cell, tighter in a building.
+  double coverage_geodesic_lower_bound_m = 0.0;
   evaluation::MapAgreement agreement;  // final SLAM map vs the true world, on cells known in both
   // The same, leaving out the free cells of the true world that touch a wall (4-neighbour): the
   // wall faces, where the mapper's endpoint rule thickens walls (see README). A diagnostic.
@@ -139,6 +142,7 @@ struct ExploreRunArtifacts {
   std::vector<Point2> true_path;       // TRUE_POSE every 0.1 s
   std::vector<Point2> slam_path;       // SLAM_POSE
   std::vector<Frontier> frontiers;     // the explorer's last frontiers
+  std::vector<Point2> targets;         // the frontier targets the explorer chose, in order
 };
 
 using ProgressFn = std::function<void(const ExploreProgress&)>;

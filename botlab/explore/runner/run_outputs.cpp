@@ -82,6 +82,10 @@ nlohmann::json report_to_json(const ExploreReport& r) {
   j["coverage_lower_bound_m"] = r.coverage_lower_bound_m;
   j["driven_over_lower_bound"] = r.coverage_lower_bound_m > 0.0 ? nlohmann::json(r.driven_m / r.coverage_lower_bound_m)
                                                                  : nlohmann::json(nullptr);
+  j["coverage_geodesic_lower_bound_m"] = r.coverage_geodesic_lower_bound_m;
+  j["driven_over_geodesic_lower_bound"] = r.coverage_geodesic_lower_bound_m > 0.0
+                                              ? nlohmann::json(r.driven_m / r.coverage_geodesic_lower_bound_m)
+                                              : nlohmann::json(nullptr);
   j["timing"] = timing_json(r);
   // Frontier count over time: every map update's frontiers (and frontier cells), at most one
   // sample per simulated second.
@@ -100,7 +104,8 @@ nlohmann::json report_to_json(const ExploreReport& r) {
                    {"targets_explored", c.targets_explored}, {"targets_reached", c.targets_reached},
                    {"targets_dropped", c.targets_dropped},
                    {"replans_blocked", c.replans_blocked}, {"planning_failures", c.planning_failures},
-                   {"home_plans", c.home_plans}};
+                   {"home_plans", c.home_plans},           {"tours_planned", c.tours_planned},
+                   {"targets_switched", c.targets_switched}};
   j["blacklist"] = blacklist;
   j["frontiers_left"] = r.frontiers_left;
   j["unreachable_frontiers_left"] = r.unreachable_frontiers_left;
@@ -146,6 +151,12 @@ void write_run_image(const ExploreRunArtifacts& artifacts, const ExploreReport& 
   };
   polyline(artifacts.slam_path, blue);
   polyline(artifacts.true_path, green);
+  // The tour as driven: the frontier targets in the order chosen (orange).
+  const cv::Scalar orange(0, 140, 255);
+  for (std::size_t i = 0; i < artifacts.targets.size(); ++i) {
+    if (i > 0) cv::line(image, px(artifacts.targets[i - 1]), px(artifacts.targets[i]), orange, 1, cv::LINE_AA);
+    cv::circle(image, px(artifacts.targets[i]), 3, orange, cv::FILLED, cv::LINE_AA);
+  }
   for (const auto& e : report.blacklist) {
     cv::circle(image, px(e.point), static_cast<int>(explorer.blacklist_radius_m * px_per_m), magenta, 1, cv::LINE_AA);
   }
