@@ -6,6 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "botlab/common/grid_traversal.hpp"
 #include "botlab/planning/clearance.hpp"
 
 namespace botlab::explore {
@@ -307,6 +308,7 @@ ExplorerOutput Explorer::on_map(TimestampUs utime, const OccupancyGrid& map) {
     frontiers_ = find_frontiers(map_, options_.frontiers);
     for (const Frontier& f : frontiers_) cycle.frontier_cells += f.cells.size();
   }
+  if (options_.give_up_seen_frontier_cells) drop_given_up_cells();
   cycle.frontiers_ms = ms_since(t);
   cycle.frontiers = frontiers_.size();
   have_map_ = true;
@@ -393,6 +395,11 @@ void Explorer::explore_step(TimestampUs utime, ExplorerOutput& out) {
       // Reached, and the frontier is still there (perhaps smaller, or moved on): choose afresh.
       // Should the best target again be where the robot stands, it is blacklisted below.
       ++status_.counters.targets_reached;
+      if (options_.give_up_seen_frontier_cells) {
+        give_up_frontier_cells_seen_from(target_->cell);
+        drop_given_up_cells();
+        have_choice = false;  // the frontier list changed
+      }
       drop_target();
     } else if (!path_ahead_is_clear()) {
       ++status_.counters.replans_blocked;
@@ -426,6 +433,10 @@ void Explorer::explore_step(TimestampUs utime, ExplorerOutput& out) {
     if (dist(candidate.point, robot) <= options_.arrival_tolerance_m) {
       // The robot is there already and the frontier is still there: this spot does not see it.
       blacklist_.add(candidate.point, "reached, frontier still there", utime);
+      if (options_.give_up_seen_frontier_cells) {
+        give_up_frontier_cells_seen_from(candidate.cell);
+        drop_given_up_cells();
+      }
       choice = next_choice(utime, std::nullopt);
       continue;
     }
@@ -454,6 +465,44 @@ void Explorer::explore_step(TimestampUs utime, ExplorerOutput& out) {
   } else {
     stop(out, utime);
   }
+}
+
+void Explorer::give_up_frontier_cells_seen_from(CellIndex from) {
+  const double m = map_.meters_per_cell();
+  const Point2 p = map_.cell_center(from);
+  const double radius = options_.targets.search_radius_m + 1e-9;
+  const GridFrame frame{map_.origin(), m};
+  for (const Frontier& f : frontiers_) {
+    for (const CellIndex& c : f.cells) {
+      const Point2 q = map_.cell_center(c);
+      if (std::hypot(q.x - p.x, q.y - p.y) > radius) continue;
+      const bool sees = traverse_segment(frame, p, q, CornerRule::kExact, [&](CellIndex k) {
+                          return grid_.contains(k) && !grid_.is_obstacle(k);
+                        }) == TraversalEnd::kComplete;
+      if (!sees) continue;
+      if (given_up_.emplace(grid_.index(c), map_.log_odds(c)).second) ++status_.counters.frontier_cells_given_up;
+    }
+  }
+}
+
+void Explorer::drop_given_up_cells() {
+  if (given_up_.empty()) return;
+  std::vector<Frontier> kept;
+  kept.reserve(frontiers_.size());
+  for (Frontier& f : frontiers_) {
+    std::vector<CellIndex> cells;
+    for (const CellIndex& c : f.cells) {
+      const auto it = given_up_.find(grid_.index(c));
+      if (it == given_up_.end() || it->second != map_.log_odds(c)) cells.push_back(c);
+    }
+    if (cells.size() == f.cells.size()) {
+      kept.push_back(std::move(f));
+    } else if (auto g = make_frontier(map_, std::move(cells), options_.frontiers)) {
+      kept.push_back(std::move(*g));
+    }
+  }
+  frontiers_ = std::move(kept);
+  status_.frontiers = frontiers_.size();
 }
 
 TargetChoice Explorer::next_choice(TimestampUs utime, const std::optional<FrontierTarget>& keep) {

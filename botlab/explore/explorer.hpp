@@ -31,6 +31,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "botlab/common/occupancy_grid.hpp"
@@ -107,6 +108,13 @@ struct ExplorerOptions {
   // follows the changes, not the map's size. false: recompute everything on every map (the
   // method before issue 16, kept for comparison).
   bool incremental_updates = true;
+  // A frontier cell that a reached target saw (within targets.search_radius_m, in sight) and
+  // that is still a frontier cell arrival_settle_s later cannot be resolved from there: its
+  // unknown neighbours lie where no ray from the target reaches (a narrow wedge, a grazing wall).
+  // Such cells are given up while they keep the log-odds they had (issue 16: on the aces world
+  // the tips of the rooms seen through doors kept the explorer going for hours). false: only
+  // the target point is blacklisted, as before.
+  bool give_up_seen_frontier_cells = true;
 
   void check() const;  // throws std::invalid_argument naming the bad field
 };
@@ -127,6 +135,7 @@ struct ExplorerCounters {
   uint64_t replans_blocked = 0;       // path blocked by a new map, replanned
   uint64_t tours_planned = 0;         // frontier tours planned (TourOptions)
   uint64_t targets_switched = 0;      // the current target given up for a much shorter tour
+  uint64_t frontier_cells_given_up = 0;  // seen from a reached target and still frontier cells
   uint64_t planning_failures = 0;     // A* failures (targets and home)
   uint64_t home_plans = 0;
 };
@@ -207,6 +216,10 @@ class Explorer {
   double remaining_path_m() const;
   void drop_target();
   void check_time(TimestampUs utime, ExplorerOutput& out);
+  // give_up_seen_frontier_cells: marks the frontier cells `from` sees, and removes given-up cells
+  // from frontiers_.
+  void give_up_frontier_cells_seen_from(CellIndex from);
+  void drop_given_up_cells();
   // The next target: by tour (TourOptions) or by score; `keep` (tour only) is the current target,
   // kept unless the best tour is much shorter.
   TargetChoice next_choice(TimestampUs utime, const std::optional<FrontierTarget>& keep);
@@ -228,6 +241,7 @@ class Explorer {
   FrontierTracker tracker_;
   std::vector<ExplorerCycle> cycles_;
   std::vector<Point2> target_history_;
+  std::unordered_map<std::size_t, CellOdds> given_up_;  // cell index -> its log-odds when given up
   double step_cost_field_ms_ = 0.0;  // explore_step / home_step time of the current map update
   double step_targets_ms_ = 0.0;
   double step_astar_ms_ = 0.0;

@@ -105,7 +105,7 @@ nlohmann::json report_to_json(const ExploreReport& r) {
                    {"targets_dropped", c.targets_dropped},
                    {"replans_blocked", c.replans_blocked}, {"planning_failures", c.planning_failures},
                    {"home_plans", c.home_plans},           {"tours_planned", c.tours_planned},
-                   {"targets_switched", c.targets_switched}};
+                   {"targets_switched", c.targets_switched}, {"frontier_cells_given_up", c.frontier_cells_given_up}};
   j["blacklist"] = blacklist;
   j["frontiers_left"] = r.frontiers_left;
   j["unreachable_frontiers_left"] = r.unreachable_frontiers_left;

@@ -239,7 +239,9 @@ TEST(Explorer, BlacklistsATargetWithoutProgress) {
 }
 
 TEST(Explorer, BlacklistsATargetReachedWhoseFrontierRemains) {
-  Explorer e;
+  ExplorerOptions o;
+  o.give_up_seen_frontier_cells = false;
+  Explorer e(o);
   e.on_pose(0, at(0.5, 1.0));
   ASSERT_TRUE(e.on_map(kSecond / 10, half_known_room()).path);
   const Point2 target = *e.status().target;
@@ -250,6 +252,57 @@ TEST(Explorer, BlacklistsATargetReachedWhoseFrontierRemains) {
   e.on_map(t, half_known_room());
   ASSERT_EQ(e.blacklist().entries().size(), 1u);
   EXPECT_EQ(e.blacklist().entries()[0].reason, "reached, frontier still there");
+}
+
+// The frontier tour (TourOptions, default): a corridor unknown at both ends, the robot nearer the
+// left end. The tour starts at the target chosen, holds every reachable frontier's target once
+// and ends at home.
+TEST(Explorer, OrdersTheFrontiersAsATourEndingAtHome) {
+  OccupancyGrid corridor = box_grid(120, 20, -100, true);  // 6 m x 1 m
+  fill_rect(corridor, 1, 1, 10, 18, 0);                     // unknown at the left end
+  fill_rect(corridor, 109, 1, 118, 18, 0);                  // ... and at the right end
+  Explorer e;
+  e.on_pose(0, at(2.5, 0.5));  // 1.95 m from the left frontier, 2.95 m from the right one
+  ASSERT_TRUE(e.on_map(kSecond / 10, corridor).path);
+  const ExplorerStatus& s = e.status();
+  ASSERT_EQ(s.frontiers, 2u);
+  ASSERT_EQ(s.tour.size(), 3u);  // two targets, home
+  ASSERT_TRUE(s.target);
+  EXPECT_EQ(s.tour.front().x, s.target->x);
+  EXPECT_NEAR(s.tour.back().x, 2.5, 1e-9);
+  EXPECT_GT(s.tour_length_m, 0.0);
+  EXPECT_EQ(s.counters.tours_planned, 1u);
+  // One target at each end (home last, so the order is a tie here: either end first).
+  EXPECT_TRUE((s.tour[0].x < 1.0 && s.tour[1].x > 5.0) || (s.tour[0].x > 5.0 && s.tour[1].x < 1.0));
+}
+
+// give_up_seen_frontier_cells (default): the frontier cells the reached target sees and cannot
+// resolve are given up; the cells come back once the map changes them.
+TEST(Explorer, GivesUpFrontierCellsAReachedTargetSeesAndCannotResolve) {
+  Explorer e;
+  e.on_pose(0, at(0.5, 1.0));
+  ASSERT_TRUE(e.on_map(kSecond / 10, half_known_room()).path);
+  const std::size_t frontier_cells_before = e.frontiers().empty() ? 0 : e.frontiers()[0].cells.size();
+  ASSERT_GT(frontier_cells_before, 0u);
+  const Point2 target = *e.status().target;
+  TimestampUs t = hold(e, kSecond / 5, at(target.x, target.y), 5);
+  e.on_map(t, half_known_room());
+  EXPECT_EQ(e.status().counters.frontier_cells_given_up, 0u);  // before arrival_settle_s
+  t = hold(e, t, at(target.x, target.y), 10);
+  e.on_map(t, half_known_room());
+  const uint64_t given_up = e.status().counters.frontier_cells_given_up;
+  EXPECT_GT(given_up, 0u);
+  std::size_t frontier_cells_after = 0;
+  for (const Frontier& f : e.frontiers()) frontier_cells_after += f.cells.size();
+  EXPECT_EQ(frontier_cells_after + given_up, frontier_cells_before);
+  // The map changes those cells (a different free log-odds): they are frontier cells again.
+  OccupancyGrid changed = half_known_room();
+  for (int y = 1; y <= 38; ++y) changed.set_log_odds({40, y}, -2);
+  t = hold(e, t, at(target.x, target.y), 1);
+  e.on_map(t, changed);
+  std::size_t frontier_cells_again = 0;
+  for (const Frontier& f : e.frontiers()) frontier_cells_again += f.cells.size();
+  EXPECT_EQ(frontier_cells_again, frontier_cells_before);
 }
 
 TEST(Explorer, FailsWhenTheRobotIsBoxedIn) {
