@@ -102,6 +102,7 @@ void ExplorerOptions::check() const {
   require(positive(stopped_motion_m), "stopped_motion_m must be > 0");
   require(positive(home_progress_timeout_s), "home_progress_timeout_s must be > 0");
   require(max_home_plan_failures >= 1, "max_home_plan_failures must be >= 1");
+  require(non_negative(home_fallback_radius_m), "home_fallback_radius_m must be >= 0 (0: off)");
   require(max_blocked_updates >= 1, "max_blocked_updates must be >= 1");
   require(non_negative(max_time_s), "max_time_s must be >= 0 (0: no limit)");
   require(!home || (std::isfinite(home->x) && std::isfinite(home->y) && std::isfinite(home->theta)),
@@ -111,6 +112,11 @@ void ExplorerOptions::check() const {
 Explorer::Explorer(ExplorerOptions options)
     : options_((options.check(), std::move(options))),
       planner_(options_.planner),
+      home_fallback_planner_([this] {
+        planning::AstarOptions o = options_.planner;
+        if (options_.home_fallback_radius_m > 0.0) o.robot_radius_m = options_.home_fallback_radius_m;
+        return o;
+      }()),
       blacklist_(options_.blacklist_radius_m),
       home_(options_.home),
       holes_(options_.max_hole_cells),
@@ -195,11 +201,12 @@ bool Explorer::path_ahead_is_clear() const {
   return rule.path_is_clear(ahead);
 }
 
-bool Explorer::plan_to(Point2 goal, std::vector<Point2>& path, planning::PlanStatus& status) {
+bool Explorer::plan_to(Point2 goal, std::vector<Point2>& path, planning::PlanStatus& status,
+                       planning::AstarPlanner* planner) {
   const Point2 robot = point_of(pose_->pose);
   const Point2 from = field_.status() == CostFieldStatus::kEscaping ? field_.origin() : robot;
   const Clock::time_point t = Clock::now();
-  const planning::PlanResult result = planner_.plan(grid_, from, goal);
+  const planning::PlanResult result = (planner ? *planner : planner_).plan(grid_, from, goal);
   step_astar_ms_ += ms_since(t);
   status = result.status;
   if (!result.found()) {
@@ -594,7 +601,13 @@ void Explorer::home_step(TimestampUs utime, ExplorerOutput& out) {
   std::vector<Point2> path;
   planning::PlanStatus plan_status = planning::PlanStatus::kStartNotTraversable;
   ++status_.counters.home_plans;
-  const bool ok = field_.usable() && plan_to(goal, path, plan_status);
+  bool ok = field_.usable() && plan_to(goal, path, plan_status);
+  if (!ok && field_.usable() && options_.home_fallback_radius_m > 0.0 &&
+      options_.home_fallback_radius_m < options_.planner.robot_radius_m &&
+      plan_status != planning::PlanStatus::kGoalOutsideMap && plan_status != planning::PlanStatus::kStartOutsideMap) {
+    ok = plan_to(goal, path, plan_status, &home_fallback_planner_);
+    if (ok) ++status_.counters.home_fallback_plans;
+  }
   if (ok) {
     home_plan_failures_ = 0;
     send(std::move(path), out, utime);

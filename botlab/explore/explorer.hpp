@@ -100,6 +100,11 @@ struct ExplorerOptions {
   double stopped_motion_m = 0.005;    // "at rest": the pose stays within this of where it came to rest
   double home_progress_timeout_s = 60.0;  // returning home without progress this long: failed
   int max_home_plan_failures = 5;     // consecutive failed home plans: failed
+  // A home plan that fails at planner.robot_radius_m is tried again at this clearance radius
+  // (0: not): the robot drove here, so a way back exists, but SLAM's map may since have moved a
+  // door jamb a cell inwards. Above the 0.10 m footprint; the follower slows near walls. Used
+  // only when below planner.robot_radius_m.
+  double home_fallback_radius_m = 0.13;
   int max_blocked_updates = 5;        // maps in a row with the robot boxed in: failed
   double max_time_s = 0.0;            // exploring + returning longer than this: failed (0: no limit)
   std::optional<Pose2> home;          // default: the first pose received
@@ -138,6 +143,7 @@ struct ExplorerCounters {
   uint64_t frontier_cells_given_up = 0;  // seen from a reached target and still frontier cells
   uint64_t planning_failures = 0;     // A* failures (targets and home)
   uint64_t home_plans = 0;
+  uint64_t home_fallback_plans = 0;   // home plans found only at home_fallback_radius_m
 };
 
 struct ExplorerStatus {
@@ -211,7 +217,8 @@ class Explorer {
   void map_step(TimestampUs utime, ExplorerOutput& out);
   void explore_step(TimestampUs utime, ExplorerOutput& out);
   void home_step(TimestampUs utime, ExplorerOutput& out);
-  bool plan_to(Point2 goal, std::vector<Point2>& path, planning::PlanStatus& status);
+  bool plan_to(Point2 goal, std::vector<Point2>& path, planning::PlanStatus& status,
+               planning::AstarPlanner* planner = nullptr);
   bool path_ahead_is_clear() const;
   double remaining_path_m() const;
   void drop_target();
@@ -227,6 +234,7 @@ class Explorer {
 
   ExplorerOptions options_;
   planning::AstarPlanner planner_;
+  planning::AstarPlanner home_fallback_planner_;
   ExplorerStatus status_;
   TargetBlacklist blacklist_;
 

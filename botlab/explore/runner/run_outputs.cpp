@@ -104,7 +104,7 @@ nlohmann::json report_to_json(const ExploreReport& r) {
                    {"targets_explored", c.targets_explored}, {"targets_reached", c.targets_reached},
                    {"targets_dropped", c.targets_dropped},
                    {"replans_blocked", c.replans_blocked}, {"planning_failures", c.planning_failures},
-                   {"home_plans", c.home_plans},           {"tours_planned", c.tours_planned},
+                   {"home_plans", c.home_plans}, {"home_fallback_plans", c.home_fallback_plans},           {"tours_planned", c.tours_planned},
                    {"targets_switched", c.targets_switched}, {"frontier_cells_given_up", c.frontier_cells_given_up}};
   j["blacklist"] = blacklist;
   j["frontiers_left"] = r.frontiers_left;
