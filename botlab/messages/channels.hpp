@@ -18,6 +18,7 @@ inline constexpr char kSlamPose[] = "SLAM_POSE";                 // pose_xyt_t
 inline constexpr char kSlamMap[] = "SLAM_MAP";                   // occupancy_grid_t
 inline constexpr char kSlamParticles[] = "SLAM_PARTICLES";       // particles_t
 inline constexpr char kExplorationStatus[] = "EXPLORATION_STATUS";  // exploration_status_t
+inline constexpr char kExplorationTour[] = "EXPLORATION_TOUR";  // robot_path_t: frontier targets in tour order, then home
 inline constexpr char kFirmwareStatus[] = "MBOT_STATUS";         // mbot_firmware_status_t
 
 }  // namespace botlab::channels

@@ -1,5 +1,7 @@
 #include "botlab/nodes/exploration_node.hpp"
 
+#include <algorithm>
+
 #include "botlab/messages/conversions.hpp"
 #include "botlab/messages/message_types.hpp"
 #include "lcmtypes/exploration_status_t.hpp"
@@ -52,6 +54,20 @@ void ExplorationNode::emit(const explore::ExplorerOutput& out, TimestampUs utime
     status.status = botlab_status_code(explorer_.state());
     messages.push_back({options_.status_channel, encode_message(status)});
     ++counters_.statuses_published;
+  }
+  const std::vector<Point2>& tour = explorer_.status().tour;
+  const bool tour_changed = tour.size() != published_tour_.size() ||
+                            !std::equal(tour.begin(), tour.end(), published_tour_.begin(), [](Point2 a, Point2 b) {
+                              return a.x == b.x && a.y == b.y;
+                            });
+  if (always_status && !options_.tour_channel.empty() && tour_changed) {
+    lcmtypes::robot_path_t msg;
+    msg.utime = utime;
+    for (const Point2& p : tour) msg.path.push_back(to_pose_message({utime, {p.x, p.y, 0.0}}));
+    msg.path_length = static_cast<int32_t>(msg.path.size());
+    messages.push_back({options_.tour_channel, encode_message(msg)});
+    ++counters_.tours_published;
+    published_tour_ = tour;
   }
 }
 

@@ -24,6 +24,9 @@ struct ExplorationNodeOptions {
   std::string map_channel = channels::kSlamMap;
   std::string path_channel = channels::kControllerPath;
   std::string status_channel = channels::kExplorationStatus;
+  // The explorer's frontier tour (ExplorerStatus::tour: the targets in order, then home) as a
+  // robot_path_t, after a map update that changed it; empty: not published.
+  std::string tour_channel = channels::kExplorationTour;
   int32_t team_number = 0;
 };
 
@@ -34,6 +37,7 @@ struct ExplorationNodeCounters {
   uint64_t inconsistent_maps = 0; // num_cells != width * height, bad geometry
   uint64_t paths_published = 0;
   uint64_t statuses_published = 0;
+  uint64_t tours_published = 0;
 };
 
 // BotLab's exploration_status_t codes for a state: state (STATE_*) and status (STATUS_*).
@@ -60,6 +64,7 @@ class ExplorationNode : public Node {
   ExplorationNodeOptions options_;
   explore::Explorer explorer_;
   ExplorationNodeCounters counters_;
+  std::vector<Point2> published_tour_;
 };
 
 }  // namespace botlab

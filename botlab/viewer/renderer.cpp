@@ -385,6 +385,9 @@ std::vector<Renderer::LegendItem> Renderer::legend_items(const Scene& scene, con
   if (scene.particles && !scene.particles->empty() && shown.shown(Layer::kParticles)) {
     items.push_back({K::kDot, colours::kParticles, count(scene.particles->size(), "particle", "particles")});
   }
+  if (scene.tour && !scene.tour->empty() && shown.shown(Layer::kExploration)) {
+    items.push_back({K::kLine, colours::kTour, "tour (" + count(scene.tour->size(), "stop", "stops") + ")"});
+  }
   if (scene.path && !scene.path->empty() && shown.shown(Layer::kPath)) {
     items.push_back({K::kLine, colours::kPath, "path (" + count(scene.path->size(), "waypoint", "waypoints") + ")"});
   }
@@ -588,6 +591,19 @@ const cv::Mat& Renderer::render(const Scene& scene, const MapLayers& layers, con
     }
   }
   if (scene.particles && shown.shown(Layer::kParticles)) draw_particles(scene, view);
+  if (scene.tour && scene.tour->size() > 0 && shown.shown(Layer::kExploration)) {
+    // The frontier tour from the robot: dashed legs between targets (straight lines, not paths).
+    std::vector<Point2> legs;
+    if (const std::optional<StampedPose2> robot = scene.best_pose()) legs.push_back({robot->pose.x, robot->pose.y});
+    legs.insert(legs.end(), scene.tour->begin(), scene.tour->end());
+    draw_polyline(legs, view, scalar(colours::kTour), 1, true);
+    for (const Point2& p : *scene.tour) {
+      const cv::Point2d q = view.to_pixel(p);
+      if (finite(q) && inside(q, frame_.size(), 10)) {
+        cv::circle(frame_, fixed(q), static_cast<int>(3 * kFixed), scalar(colours::kTour), cv::FILLED, cv::LINE_AA, kShift);
+      }
+    }
+  }
   if (scene.path && shown.shown(Layer::kPath)) draw_path(*scene.path, view, scalar(colours::kPath), false);
   if (!annotations.goal_path.empty()) draw_path(annotations.goal_path, view, scalar(colours::kGoal), true);
   if (annotations.goal) {

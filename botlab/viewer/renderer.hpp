@@ -32,6 +32,7 @@ inline const cv::Vec3b kParticles{205, 50, 200}; // magenta
 inline const cv::Vec3b kPath{235, 215, 0};       // cyan
 inline const cv::Vec3b kGoal{255, 255, 255};     // white (the user's goal and its path)
 inline const cv::Vec3b kFrontier{0, 135, 255};   // orange
+inline const cv::Vec3b kTour{120, 220, 255};     // light orange: the frontier tour
 inline const cv::Vec3b kLidar{0, 215, 245};      // yellow
 inline const cv::Vec3b kGrid{95, 95, 95};
 inline const cv::Vec3b kText{245, 245, 245};

@@ -89,6 +89,8 @@ struct Scene {
 
   std::optional<SceneScan> scan;
   std::optional<ExplorationInfo> exploration;
+  // The explorer's frontier tour (EXPLORATION_TOUR): its targets in order, then home.
+  std::optional<std::vector<Point2>> tour;
 
   // Seconds of data since the first event.
   double elapsed_s() const { return has_events ? us_to_seconds(now_us - start_us) : 0.0; }

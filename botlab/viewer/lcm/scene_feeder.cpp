@@ -73,7 +73,8 @@ void SceneFeeder::reset() {
 bool SceneFeeder::is_viewer_channel(const std::string& channel) const {
   const ViewerChannels& c = options_.channels;
   return channel == c.map || channel == c.particles || channel == c.slam_pose || channel == c.odometry ||
-         channel == c.true_pose || channel == c.path || channel == c.exploration || channel == c.lidar;
+         channel == c.true_pose || channel == c.path || channel == c.exploration || channel == c.lidar ||
+         channel == c.tour;
 }
 
 void SceneFeeder::observe_time(TimestampUs time_us) {
@@ -128,6 +129,13 @@ bool SceneFeeder::handle(const std::string& channel, const std::vector<uint8_t>&
       for (const auto& p : msg->path) path.push_back(from_message(p).pose);
       scene_.path = std::move(path);
       scene_.path_utime = msg->utime;
+    }
+  } else if (channel == ch.tour) {
+    if (const auto msg = decode<lcmtypes::robot_path_t>(channel, data, "robot_path_t")) {
+      std::vector<Point2> tour;
+      tour.reserve(msg->path.size());
+      for (const auto& p : msg->path) tour.push_back({p.x, p.y});
+      scene_.tour = std::move(tour);
     }
   } else if (channel == ch.exploration) {
     if (const auto msg = decode<lcmtypes::exploration_status_t>(channel, data, "exploration_status_t")) {

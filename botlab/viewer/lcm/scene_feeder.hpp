@@ -45,6 +45,7 @@ struct ViewerChannels {
   std::string true_pose = channels::kTruePose;
   std::string path = channels::kControllerPath;
   std::string exploration = channels::kExplorationStatus;
+  std::string tour = channels::kExplorationTour;
   std::string lidar = channels::kLidar;
 
   const std::string& of(PoseSource source) const;

@@ -105,6 +105,15 @@ TEST_F(RendererTest, ParticlesPathPosesAndLidarAreWhereTheViewPutsThem) {
   EXPECT_EQ(at(image, px({-0.3, -0.3})), map_colour(-100));
 }
 
+TEST_F(RendererTest, TheTourIsDrawnWithTheExplorationLayer) {
+  scene.tour = std::vector<Point2>{{-0.3, -0.3}, {-0.3, 0.3}};
+  const Point2 stop{-0.3, -0.3};
+  const cv::Mat shown = draw(only("map,exploration")).clone();
+  EXPECT_LE(colour_distance(at(shown, px(stop)), colours::kTour), 40);
+  const cv::Mat hidden = draw(only("map")).clone();
+  EXPECT_EQ(at(hidden, px(stop)), map_colour(-100));
+}
+
 TEST_F(RendererTest, HiddenLayersAreNotDrawn) {
   LayerVisibility v;
   v.set_named("particles,path,slam,lidar", false);

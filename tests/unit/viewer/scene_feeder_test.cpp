@@ -240,5 +240,15 @@ TEST(PathMessage, RoundTripsThroughTheFeeder) {
   EXPECT_EQ(feeder.scene().path_utime, 42);
 }
 
+TEST(TourMessage, LandsInTheScene) {
+  const lcmtypes::robot_path_t msg = to_path_message({{1, 2, 0}, {3, -1, 0}, {0, 0, 0}}, 7);
+  SceneFeeder feeder;
+  feeder.handle("EXPLORATION_TOUR", encode_message(msg), 7);
+  ASSERT_TRUE(feeder.scene().tour);
+  ASSERT_EQ(feeder.scene().tour->size(), 3u);
+  EXPECT_NEAR((*feeder.scene().tour)[1].x, 3.0, 1e-6);
+  EXPECT_NEAR((*feeder.scene().tour)[1].y, -1.0, 1e-6);
+}
+
 }  // namespace
 }  // namespace botlab::viewer
