@@ -60,6 +60,14 @@ void add_explore_options(CLI::App& cmd, ExploreCli& c) {
   cmd.add_option("--kd", c.run.controller.kd, "RTR drive gain [m/s per m]")->capture_default_str();
   cmd.add_option("--max-v", c.run.controller.limits.max_v_mps, "Speed limit [m/s]")->capture_default_str();
   cmd.add_option("--max-w", c.run.controller.limits.max_w_radps, "Turn rate limit [rad/s]")->capture_default_str();
+  cmd.add_flag("!--no-tour", c.run.explorer.tour.enabled,
+               "Next frontier by score (nearest by path, longer ones worth a detour) instead of a tour (before issue 16)");
+  cmd.add_option("--tour-replan-period", c.run.explorer.tour.replan_period_s,
+                 "While driving, plan the frontier tour again this often [s]")->capture_default_str();
+  cmd.add_flag("!--keep-seen-frontiers", c.run.explorer.give_up_seen_frontier_cells,
+               "Do not give up frontier cells a reached target saw and could not resolve (before issue 16)");
+  cmd.add_option("--home-fallback-radius", c.run.explorer.home_fallback_radius_m,
+                 "Home plans failing at --robot-radius are tried at this clearance [m] (0: off)")->capture_default_str();
   cmd.add_flag("!--no-speed-shaping", c.run.speed_shaping,
                "BotLab's RTR: stop and turn at every waypoint, no speed from the clearance (before issue 16)");
   cmd.add_flag("!--full-recompute", c.run.explorer.incremental_updates,
