@@ -350,9 +350,8 @@ void Explorer::map_step(TimestampUs utime, ExplorerOutput& out) {
 
 void Explorer::explore_step(TimestampUs utime, ExplorerOutput& out) {
   Clock::time_point t = Clock::now();
-  const Point2 robot = point_of(pose_->pose);
   // Lazily: the target choice settles only the part of the field it needs.
-  field_.begin(grid_, planner_, robot, options_.escape_radius_m);
+  field_.begin(grid_, planner_, point_of(pose_->pose), options_.escape_radius_m);
   step_cost_field_ms_ += ms_since(t);
   t = Clock::now();
   struct AddTime {
@@ -360,9 +359,18 @@ void Explorer::explore_step(TimestampUs utime, ExplorerOutput& out) {
     double& to;
     ~AddTime() { to += ms_since(from); }
   } targets_time{t, step_targets_ms_};
+  if (!field_allows_exploring(utime, out)) return;
+  // By score: every map (the lazy field settles little). By tour: only when a target is needed.
+  std::optional<TargetChoice> choice;
+  if (!options_.tour.enabled) choice = next_choice(utime, std::nullopt);
+  if (target_ && keep_or_drop_target(utime, out, choice)) return;
+  choose_target(utime, out, choice ? std::move(*choice) : next_choice(utime, std::nullopt));
+}
+
+bool Explorer::field_allows_exploring(TimestampUs utime, ExplorerOutput& out) {
   if (field_.status() == CostFieldStatus::kStartOutsideMap) {
     fail("the robot is outside the map (start_outside_map)", utime, out);
-    return;
+    return false;
   }
   if (field_.status() == CostFieldStatus::kStartBlocked) {
     if (++blocked_updates_ >= options_.max_blocked_updates) {
@@ -372,69 +380,63 @@ void Explorer::explore_step(TimestampUs utime, ExplorerOutput& out) {
     } else {
       stop(out, utime);
     }
-    return;
+    return false;
   }
   blocked_updates_ = 0;
+  return true;
+}
 
-  // By score: every map (the lazy field settles little). By tour: only when a target is needed.
-  const bool by_tour = options_.tour.enabled;
-  TargetChoice choice;
-  bool have_choice = false;
-  if (!by_tour) {
-    choice = next_choice(utime, std::nullopt);
-    have_choice = true;
-  }
-
-  if (target_) {
-    const double frontier_distance = distance_to_frontiers(frontiers_, map_, target_->point);
-    const bool frontier_gone = frontier_distance > options_.targets.search_radius_m + 2.0 * map_.meters_per_cell();
-    field_.settle_cell(target_->cell);
-    const bool still_safe = field_.reachable(target_->cell) &&
-                            static_cast<double>(grid_.distance_m(target_->cell)) >= options_.targets.min_clearance_m;
-    const bool tour_due = by_tour && (!last_tour_us_ || seconds_between(*last_tour_us_, utime) >= options_.tour.replan_period_s);
-    if (frontier_gone) {
-      ++status_.counters.targets_explored;
-      drop_target();
-    } else if (!still_safe) {
-      ++status_.counters.targets_dropped;
-      drop_target();
-    } else if (arrived_us_ && seconds_between(*arrived_us_, utime) >= options_.arrival_settle_s) {
-      // Reached, and the frontier is still there (perhaps smaller, or moved on): choose afresh.
-      // Should the best target again be where the robot stands, it is blacklisted below.
-      ++status_.counters.targets_reached;
-      if (options_.give_up_seen_frontier_cells) {
-        give_up_frontier_cells_seen_from(target_->cell);
-        drop_given_up_cells();
-        have_choice = false;  // the frontier list changed
-      }
-      drop_target();
-    } else if (!path_ahead_is_clear()) {
-      ++status_.counters.replans_blocked;
-      std::vector<Point2> path;
-      planning::PlanStatus plan_status;
-      if (plan_to(target_->point, path, plan_status)) {
-        send(std::move(path), out, utime);
-        return;
-      }
-      blacklist_.add(target_->point, std::string("replanning failed: ") + planning::to_string(plan_status), utime);
-      drop_target();
-      choice = next_choice(utime, std::nullopt);
-      have_choice = true;
-    } else if (tour_due && !arrived_us_) {
-      TargetChoice replanned = next_choice(utime, target_);
-      if (!replanned.best || (replanned.best->point.x == target_->point.x && replanned.best->point.y == target_->point.y)) {
-        return;  // keep driving
-      }
-      ++status_.counters.targets_switched;
-      drop_target();
-      choice = std::move(replanned);
-      have_choice = true;
-    } else {
-      return;  // keep driving
+bool Explorer::keep_or_drop_target(TimestampUs utime, ExplorerOutput& out, std::optional<TargetChoice>& choice) {
+  const double frontier_distance = distance_to_frontiers(frontiers_, map_, target_->point);
+  const bool frontier_gone = frontier_distance > options_.targets.search_radius_m + 2.0 * map_.meters_per_cell();
+  field_.settle_cell(target_->cell);
+  const bool still_safe = field_.reachable(target_->cell) &&
+                          static_cast<double>(grid_.distance_m(target_->cell)) >= options_.targets.min_clearance_m;
+  const bool tour_due = options_.tour.enabled &&
+                        (!last_tour_us_ || seconds_between(*last_tour_us_, utime) >= options_.tour.replan_period_s);
+  if (frontier_gone) {
+    ++status_.counters.targets_explored;
+    drop_target();
+  } else if (!still_safe) {
+    ++status_.counters.targets_dropped;
+    drop_target();
+  } else if (arrived_us_ && seconds_between(*arrived_us_, utime) >= options_.arrival_settle_s) {
+    // Reached, and the frontier is still there (perhaps smaller, or moved on): choose afresh.
+    // Should the best target again be where the robot stands, it is blacklisted below.
+    ++status_.counters.targets_reached;
+    if (options_.give_up_seen_frontier_cells) {
+      give_up_frontier_cells_seen_from(target_->cell);
+      drop_given_up_cells();
+      choice.reset();  // the frontier list changed
     }
+    drop_target();
+  } else if (!path_ahead_is_clear()) {
+    ++status_.counters.replans_blocked;
+    std::vector<Point2> path;
+    planning::PlanStatus plan_status;
+    if (plan_to(target_->point, path, plan_status)) {
+      send(std::move(path), out, utime);
+      return true;
+    }
+    blacklist_.add(target_->point, std::string("replanning failed: ") + planning::to_string(plan_status), utime);
+    drop_target();
+    choice = next_choice(utime, std::nullopt);
+  } else if (tour_due && !arrived_us_) {
+    TargetChoice replanned = next_choice(utime, target_);
+    if (!replanned.best || (replanned.best->point.x == target_->point.x && replanned.best->point.y == target_->point.y)) {
+      return true;  // keep driving
+    }
+    ++status_.counters.targets_switched;
+    drop_target();
+    choice = std::move(replanned);
+  } else {
+    return true;  // keep driving
   }
-  if (!have_choice) choice = next_choice(utime, std::nullopt);
+  return false;
+}
 
+void Explorer::choose_target(TimestampUs utime, ExplorerOutput& out, TargetChoice choice) {
+  const Point2 robot = point_of(pose_->pose);
   for (int attempt = 0; attempt < options_.max_targets_per_update && choice.best; ++attempt) {
     const FrontierTarget candidate = *choice.best;
     if (dist(candidate.point, robot) <= options_.arrival_tolerance_m) {

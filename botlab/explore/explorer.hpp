@@ -216,6 +216,12 @@ class Explorer {
   void stop(ExplorerOutput& out, TimestampUs utime);
   void map_step(TimestampUs utime, ExplorerOutput& out);
   void explore_step(TimestampUs utime, ExplorerOutput& out);
+  // explore_step's parts: false when the robot cannot plan from where it is (failed or stopped);
+  // true when the current target stays (still driving, or replanned), else it is dropped and
+  // `choice` may hold the next; the next target chosen and planned to, or home.
+  bool field_allows_exploring(TimestampUs utime, ExplorerOutput& out);
+  bool keep_or_drop_target(TimestampUs utime, ExplorerOutput& out, std::optional<TargetChoice>& choice);
+  void choose_target(TimestampUs utime, ExplorerOutput& out, TargetChoice choice);
   void home_step(TimestampUs utime, ExplorerOutput& out);
   bool plan_to(Point2 goal, std::vector<Point2>& path, planning::PlanStatus& status,
                planning::AstarPlanner* planner = nullptr);
