@@ -53,6 +53,15 @@ TEST(ExplorationNode, PublishesPathsAndBotLabStatusCodes) {
   EXPECT_EQ(s->team_number, 7);
   EXPECT_EQ(s->state, lcmtypes::exploration_status_t::STATE_EXPLORING_MAP);
   EXPECT_EQ(s->status, lcmtypes::exploration_status_t::STATUS_IN_PROGRESS);
+  // The frontier tour: the one target, then home (the first pose).
+  const NodeMessage* tour = find(out, channels::kExplorationTour);
+  ASSERT_TRUE(tour);
+  const auto tm = decode_message<lcmtypes::robot_path_t>(tour->data);
+  ASSERT_TRUE(tm);
+  ASSERT_EQ(tm->path_length, 2);
+  EXPECT_NEAR(tm->path[1].x, 0.5, 1e-6);
+  EXPECT_NEAR(tm->path[1].y, 1.0, 1e-6);
+  EXPECT_EQ(node.counters().tours_published, 1u);
   EXPECT_EQ(botlab_state_code(explore::ExplorationState::kCompleted), 3);
   EXPECT_EQ(botlab_status_code(explore::ExplorationState::kCompleted), 1);
   EXPECT_EQ(botlab_state_code(explore::ExplorationState::kFailed), 4);
@@ -167,6 +176,59 @@ TEST(PathFollowerNode, PassesIntermediateWaypointsLooselyAndEndsOnTheLastOneTigh
   EXPECT_EQ(follower.controller().phase(), RtrPhase::kDone);
   EXPECT_LT(std::hypot(pose.x - 0.5, pose.y - 1.5), 0.0101);
   EXPECT_LT(closest_to_corner, 0.0501);  // intermediate: BotLab's 0.05 m
+}
+
+// Speed from the clearance (clearance_map_channel, with rtr.shape_speed): slow beside a wall of
+// the latest map, at the limit in the open.
+TEST(PathFollowerNode, DrivesSlowerBesideAWallOfTheMap) {
+  PathFollowerNodeOptions o;
+  o.rtr.kd = 1.5;
+  o.rtr.kw = 2.5;
+  o.rtr.shape_speed = true;
+  o.clearance_map_channel = channels::kSlamMap;
+  PathFollowerNode follower(o);
+  ASSERT_EQ(follower.input_channels().size(), 4u);
+  // 5 m x 2 m of free floor from (-1, -1); a wall 0.175 m beside the path for 1.5 <= x < 2.5.
+  OccupancyGrid map(100, 40, 0.05, {-1.0, -1.0});
+  for (int y = 0; y < 40; ++y) {
+    for (int x = 0; x < 100; ++x) map.set_log_odds({x, y}, -100);
+  }
+  for (int x = 50; x < 70; ++x) map.set_log_odds({x, 23}, 100);  // cell centres at y = 0.175 m
+  auto odometry = [](TimestampUs t, const Pose2& p) {
+    lcmtypes::odometry_t m{};
+    m.utime = t;
+    m.x = static_cast<float>(p.x);
+    m.y = static_cast<float>(p.y);
+    m.theta = static_cast<float>(p.theta);
+    return encode_message(m);
+  };
+  Pose2 pose;
+  TimestampUs t = 0;
+  follower.handle(channels::kOdometry, odometry(t, pose), /*receive_time_us=*/0);
+  follower.handle(channels::kSlamPose, pose_bytes(t, 0.0, 0.0), /*receive_time_us=*/0);
+  follower.handle(channels::kSlamMap, encode_message(to_grid_message(map, t)), /*receive_time_us=*/0);
+  lcmtypes::robot_path_t path{};
+  for (const Pose2& w : {Pose2{0, 0, 0}, Pose2{3.5, 0, 0}}) path.path.push_back(to_pose_message({0, w}));
+  path.path_length = 2;
+  follower.handle(channels::kControllerPath, encode_message(path), /*receive_time_us=*/0);
+  double open_max = 0.0;
+  double beside_max = 0.0;
+  for (int i = 0; i < 3000 && follower.controller().phase() != RtrPhase::kDone; ++i) {
+    t += 10000;
+    const auto out = follower.handle(channels::kOdometry, odometry(t, pose), /*receive_time_us=*/0);
+    ASSERT_EQ(out.size(), 1u);
+    const auto c = decode_message<lcmtypes::mbot_motor_command_t>(out[0].data);
+    if (pose.x > 0.5 && pose.x < 1.0) open_max = std::max(open_max, static_cast<double>(c->trans_v));
+    if (pose.x > 1.6 && pose.x < 2.4) beside_max = std::max(beside_max, static_cast<double>(c->trans_v));
+    const double dt = 0.01;
+    pose = {pose.x + c->trans_v * dt * std::cos(pose.theta), pose.y + c->trans_v * dt * std::sin(pose.theta),
+            wrap_angle(pose.theta + c->angular_v * dt)};
+  }
+  EXPECT_EQ(follower.controller().phase(), RtrPhase::kDone);
+  EXPECT_NEAR(open_max, 0.4, 1e-3);
+  // 0.175 m from the wall: 0.2 + (0.175 - 0.15) / (0.3 - 0.15) * (0.4 - 0.2) = 0.233 m/s.
+  EXPECT_LT(beside_max, 0.24);
+  EXPECT_GT(beside_max, 0.2);
 }
 
 }  // namespace
