@@ -6,6 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "botlab/common/grid_traversal.hpp"
 #include "botlab/planning/clearance.hpp"
 
 namespace botlab::explore {
@@ -65,6 +66,16 @@ planning::AstarOptions default_explorer_planner() {
   return o;
 }
 
+void TourOptions::check() const {
+  auto require = [](bool ok, const char* what) {
+    if (!ok) throw std::invalid_argument(std::string("TourOptions: ") + what);
+  };
+  require(std::isfinite(replan_period_s) && replan_period_s > 0.0, "replan_period_s must be > 0");
+  require(std::isfinite(switch_margin_m) && switch_margin_m >= 0.0, "switch_margin_m must be >= 0");
+  require(std::isfinite(switch_fraction) && switch_fraction >= 0.0, "switch_fraction must be >= 0");
+  require(max_nodes >= 1, "max_nodes must be >= 1");
+}
+
 void ExplorerOptions::check() const {
   auto require = [](bool ok, const char* what) {
     if (!ok) throw std::invalid_argument(std::string("ExplorerOptions: ") + what);
@@ -73,6 +84,7 @@ void ExplorerOptions::check() const {
   auto non_negative = [](double v) { return std::isfinite(v) && v >= 0.0; };
   frontiers.check();
   targets.check();
+  tour.check();
   require(targets.min_clearance_m > planner.robot_radius_m,
           "targets.min_clearance_m must exceed planner.robot_radius_m (targets must be clear)");
   require(max_hole_cells >= 0, "max_hole_cells must be >= 0");
@@ -90,6 +102,7 @@ void ExplorerOptions::check() const {
   require(positive(stopped_motion_m), "stopped_motion_m must be > 0");
   require(positive(home_progress_timeout_s), "home_progress_timeout_s must be > 0");
   require(max_home_plan_failures >= 1, "max_home_plan_failures must be >= 1");
+  require(non_negative(home_fallback_radius_m), "home_fallback_radius_m must be >= 0 (0: off)");
   require(max_blocked_updates >= 1, "max_blocked_updates must be >= 1");
   require(non_negative(max_time_s), "max_time_s must be >= 0 (0: no limit)");
   require(!home || (std::isfinite(home->x) && std::isfinite(home->y) && std::isfinite(home->theta)),
@@ -99,6 +112,11 @@ void ExplorerOptions::check() const {
 Explorer::Explorer(ExplorerOptions options)
     : options_((options.check(), std::move(options))),
       planner_(options_.planner),
+      home_fallback_planner_([this] {
+        planning::AstarOptions o = options_.planner;
+        if (options_.home_fallback_radius_m > 0.0) o.robot_radius_m = options_.home_fallback_radius_m;
+        return o;
+      }()),
       blacklist_(options_.blacklist_radius_m),
       home_(options_.home),
       holes_(options_.max_hole_cells),
@@ -183,11 +201,12 @@ bool Explorer::path_ahead_is_clear() const {
   return rule.path_is_clear(ahead);
 }
 
-bool Explorer::plan_to(Point2 goal, std::vector<Point2>& path, planning::PlanStatus& status) {
+bool Explorer::plan_to(Point2 goal, std::vector<Point2>& path, planning::PlanStatus& status,
+                       planning::AstarPlanner* planner) {
   const Point2 robot = point_of(pose_->pose);
   const Point2 from = field_.status() == CostFieldStatus::kEscaping ? field_.origin() : robot;
   const Clock::time_point t = Clock::now();
-  const planning::PlanResult result = planner_.plan(grid_, from, goal);
+  const planning::PlanResult result = (planner ? *planner : planner_).plan(grid_, from, goal);
   step_astar_ms_ += ms_since(t);
   status = result.status;
   if (!result.found()) {
@@ -296,6 +315,7 @@ ExplorerOutput Explorer::on_map(TimestampUs utime, const OccupancyGrid& map) {
     frontiers_ = find_frontiers(map_, options_.frontiers);
     for (const Frontier& f : frontiers_) cycle.frontier_cells += f.cells.size();
   }
+  if (options_.give_up_seen_frontier_cells) drop_given_up_cells();
   cycle.frontiers_ms = ms_since(t);
   cycle.frontiers = frontiers_.size();
   have_map_ = true;
@@ -330,9 +350,8 @@ void Explorer::map_step(TimestampUs utime, ExplorerOutput& out) {
 
 void Explorer::explore_step(TimestampUs utime, ExplorerOutput& out) {
   Clock::time_point t = Clock::now();
-  const Point2 robot = point_of(pose_->pose);
   // Lazily: the target choice settles only the part of the field it needs.
-  field_.begin(grid_, planner_, robot, options_.escape_radius_m);
+  field_.begin(grid_, planner_, point_of(pose_->pose), options_.escape_radius_m);
   step_cost_field_ms_ += ms_since(t);
   t = Clock::now();
   struct AddTime {
@@ -340,9 +359,18 @@ void Explorer::explore_step(TimestampUs utime, ExplorerOutput& out) {
     double& to;
     ~AddTime() { to += ms_since(from); }
   } targets_time{t, step_targets_ms_};
+  if (!field_allows_exploring(utime, out)) return;
+  // By score: every map (the lazy field settles little). By tour: only when a target is needed.
+  std::optional<TargetChoice> choice;
+  if (!options_.tour.enabled) choice = next_choice(utime, std::nullopt);
+  if (target_ && keep_or_drop_target(utime, out, choice)) return;
+  choose_target(utime, out, choice ? std::move(*choice) : next_choice(utime, std::nullopt));
+}
+
+bool Explorer::field_allows_exploring(TimestampUs utime, ExplorerOutput& out) {
   if (field_.status() == CostFieldStatus::kStartOutsideMap) {
     fail("the robot is outside the map (start_outside_map)", utime, out);
-    return;
+    return false;
   }
   if (field_.status() == CostFieldStatus::kStartBlocked) {
     if (++blocked_updates_ >= options_.max_blocked_updates) {
@@ -352,53 +380,73 @@ void Explorer::explore_step(TimestampUs utime, ExplorerOutput& out) {
     } else {
       stop(out, utime);
     }
-    return;
+    return false;
   }
   blocked_updates_ = 0;
+  return true;
+}
 
-  TargetChoice choice = choose_frontier_target_lazy(frontiers_, grid_, field_, blacklist_, options_.targets);
-  status_.reachable_frontiers = choice.reachable;
-  status_.unreachable_frontiers = choice.unreachable;
-
-  if (target_) {
-    const double frontier_distance = distance_to_frontiers(frontiers_, map_, target_->point);
-    const bool frontier_gone = frontier_distance > options_.targets.search_radius_m + 2.0 * map_.meters_per_cell();
-    field_.settle_cell(target_->cell);
-    const bool still_safe = field_.reachable(target_->cell) &&
-                            static_cast<double>(grid_.distance_m(target_->cell)) >= options_.targets.min_clearance_m;
-    if (frontier_gone) {
-      ++status_.counters.targets_explored;
-      drop_target();
-    } else if (!still_safe) {
-      ++status_.counters.targets_dropped;
-      drop_target();
-    } else if (arrived_us_ && seconds_between(*arrived_us_, utime) >= options_.arrival_settle_s) {
-      // Reached, and the frontier is still there (perhaps smaller, or moved on): choose afresh.
-      // Should the best target again be where the robot stands, it is blacklisted below.
-      ++status_.counters.targets_reached;
-      drop_target();
-    } else if (!path_ahead_is_clear()) {
-      ++status_.counters.replans_blocked;
-      std::vector<Point2> path;
-      planning::PlanStatus plan_status;
-      if (plan_to(target_->point, path, plan_status)) {
-        send(std::move(path), out, utime);
-        return;
-      }
-      blacklist_.add(target_->point, std::string("replanning failed: ") + planning::to_string(plan_status), utime);
-      drop_target();
-      choice = choose_frontier_target_lazy(frontiers_, grid_, field_, blacklist_, options_.targets);
-    } else {
-      return;  // keep driving
+bool Explorer::keep_or_drop_target(TimestampUs utime, ExplorerOutput& out, std::optional<TargetChoice>& choice) {
+  const double frontier_distance = distance_to_frontiers(frontiers_, map_, target_->point);
+  const bool frontier_gone = frontier_distance > options_.targets.search_radius_m + 2.0 * map_.meters_per_cell();
+  field_.settle_cell(target_->cell);
+  const bool still_safe = field_.reachable(target_->cell) &&
+                          static_cast<double>(grid_.distance_m(target_->cell)) >= options_.targets.min_clearance_m;
+  const bool tour_due = options_.tour.enabled &&
+                        (!last_tour_us_ || seconds_between(*last_tour_us_, utime) >= options_.tour.replan_period_s);
+  if (frontier_gone) {
+    ++status_.counters.targets_explored;
+    drop_target();
+  } else if (!still_safe) {
+    ++status_.counters.targets_dropped;
+    drop_target();
+  } else if (arrived_us_ && seconds_between(*arrived_us_, utime) >= options_.arrival_settle_s) {
+    // Reached, and the frontier is still there (perhaps smaller, or moved on): choose afresh.
+    // Should the best target again be where the robot stands, it is blacklisted below.
+    ++status_.counters.targets_reached;
+    if (options_.give_up_seen_frontier_cells) {
+      give_up_frontier_cells_seen_from(target_->cell);
+      drop_given_up_cells();
+      choice.reset();  // the frontier list changed
     }
+    drop_target();
+  } else if (!path_ahead_is_clear()) {
+    ++status_.counters.replans_blocked;
+    std::vector<Point2> path;
+    planning::PlanStatus plan_status;
+    if (plan_to(target_->point, path, plan_status)) {
+      send(std::move(path), out, utime);
+      return true;
+    }
+    blacklist_.add(target_->point, std::string("replanning failed: ") + planning::to_string(plan_status), utime);
+    drop_target();
+    choice = next_choice(utime, std::nullopt);
+  } else if (tour_due && !arrived_us_) {
+    TargetChoice replanned = next_choice(utime, target_);
+    if (!replanned.best || (replanned.best->point.x == target_->point.x && replanned.best->point.y == target_->point.y)) {
+      return true;  // keep driving
+    }
+    ++status_.counters.targets_switched;
+    drop_target();
+    choice = std::move(replanned);
+  } else {
+    return true;  // keep driving
   }
+  return false;
+}
 
+void Explorer::choose_target(TimestampUs utime, ExplorerOutput& out, TargetChoice choice) {
+  const Point2 robot = point_of(pose_->pose);
   for (int attempt = 0; attempt < options_.max_targets_per_update && choice.best; ++attempt) {
     const FrontierTarget candidate = *choice.best;
     if (dist(candidate.point, robot) <= options_.arrival_tolerance_m) {
       // The robot is there already and the frontier is still there: this spot does not see it.
       blacklist_.add(candidate.point, "reached, frontier still there", utime);
-      choice = choose_frontier_target_lazy(frontiers_, grid_, field_, blacklist_, options_.targets);
+      if (options_.give_up_seen_frontier_cells) {
+        give_up_frontier_cells_seen_from(candidate.cell);
+        drop_given_up_cells();
+      }
+      choice = next_choice(utime, std::nullopt);
       continue;
     }
     std::vector<Point2> path;
@@ -406,13 +454,14 @@ void Explorer::explore_step(TimestampUs utime, ExplorerOutput& out) {
     if (plan_to(candidate.point, path, plan_status)) {
       target_ = candidate;
       status_.target = candidate.point;
+      target_history_.push_back(candidate.point);
       ++status_.counters.targets_chosen;
       no_frontier_updates_ = 0;
       send(std::move(path), out, utime);
       return;
     }
     blacklist_.add(candidate.point, std::string("planning failed: ") + planning::to_string(plan_status), utime);
-    choice = choose_frontier_target_lazy(frontiers_, grid_, field_, blacklist_, options_.targets);
+    choice = next_choice(utime, std::nullopt);
   }
   if (choice.best) {  // every attempt failed this time; try again on the next map
     stop(out, utime);
@@ -425,6 +474,120 @@ void Explorer::explore_step(TimestampUs utime, ExplorerOutput& out) {
   } else {
     stop(out, utime);
   }
+}
+
+void Explorer::give_up_frontier_cells_seen_from(CellIndex from) {
+  const double m = map_.meters_per_cell();
+  const Point2 p = map_.cell_center(from);
+  const double radius = options_.targets.search_radius_m + 1e-9;
+  const GridFrame frame{map_.origin(), m};
+  for (const Frontier& f : frontiers_) {
+    for (const CellIndex& c : f.cells) {
+      const Point2 q = map_.cell_center(c);
+      if (std::hypot(q.x - p.x, q.y - p.y) > radius) continue;
+      const bool sees = traverse_segment(frame, p, q, CornerRule::kExact, [&](CellIndex k) {
+                          return grid_.contains(k) && !grid_.is_obstacle(k);
+                        }) == TraversalEnd::kComplete;
+      if (!sees) continue;
+      if (given_up_.emplace(grid_.index(c), map_.log_odds(c)).second) ++status_.counters.frontier_cells_given_up;
+    }
+  }
+}
+
+void Explorer::drop_given_up_cells() {
+  if (given_up_.empty()) return;
+  std::vector<Frontier> kept;
+  kept.reserve(frontiers_.size());
+  for (Frontier& f : frontiers_) {
+    std::vector<CellIndex> cells;
+    for (const CellIndex& c : f.cells) {
+      const auto it = given_up_.find(grid_.index(c));
+      if (it == given_up_.end() || it->second != map_.log_odds(c)) cells.push_back(c);
+    }
+    if (cells.size() == f.cells.size()) {
+      kept.push_back(std::move(f));
+    } else if (auto g = make_frontier(map_, std::move(cells), options_.frontiers)) {
+      kept.push_back(std::move(*g));
+    }
+  }
+  frontiers_ = std::move(kept);
+  status_.frontiers = frontiers_.size();
+}
+
+TargetChoice Explorer::next_choice(TimestampUs utime, const std::optional<FrontierTarget>& keep) {
+  TargetChoice choice = options_.tour.enabled
+                            ? tour_choice(utime, keep)
+                            : choose_frontier_target_lazy(frontiers_, grid_, field_, blacklist_, options_.targets);
+  status_.reachable_frontiers = choice.reachable;
+  status_.unreachable_frontiers = choice.unreachable;
+  if (!options_.tour.enabled) status_.tour.clear();
+  return choice;
+}
+
+TargetChoice Explorer::tour_choice(TimestampUs utime, const std::optional<FrontierTarget>& keep) {
+  ++status_.counters.tours_planned;
+  last_tour_us_ = utime;
+  field_.settle_below(std::numeric_limits<double>::infinity());
+  TargetChoice choice = choose_frontier_target(frontiers_, grid_, field_, blacklist_, options_.targets);
+  // The nodes: the robot, the current target (kept unless...), the cheapest other targets, home.
+  std::vector<FrontierTarget> targets;
+  for (const std::optional<FrontierTarget>& t : choice.per_frontier) {
+    if (!t) continue;
+    if (keep && dist(t->point, keep->point) <= options_.targets.search_radius_m) continue;  // that is keep
+    targets.push_back(*t);
+  }
+  std::stable_sort(targets.begin(), targets.end(),
+                   [](const FrontierTarget& a, const FrontierTarget& b) { return a.path_cost_m < b.path_cost_m; });
+  const std::size_t limit = static_cast<std::size_t>(options_.tour.max_nodes) - (keep ? 1 : 0);
+  if (targets.size() > limit) targets.resize(limit);
+  if (keep) {
+    FrontierTarget k = *keep;
+    k.path_cost_m = field_.cost_m(k.cell);
+    targets.insert(targets.begin(), k);
+  }
+  status_.tour.clear();
+  status_.tour_length_m = 0.0;
+  if (targets.empty()) {
+    choice.best.reset();
+    return choice;
+  }
+  const Point2 robot = field_.origin();
+  const bool to_home = options_.tour.end_at_home && home_.has_value();
+  const std::size_t n = targets.size() + 1 + (to_home ? 1 : 0);
+  std::vector<Point2> points{robot};
+  std::vector<double> costs{0.0};
+  for (const FrontierTarget& t : targets) {
+    points.push_back(t.point);
+    costs.push_back(t.path_cost_m);
+  }
+  if (to_home) {
+    const Point2 h = point_of(*home_);
+    const double c = field_.cost_m(grid_.world_to_cell(h));
+    points.push_back(h);
+    costs.push_back(std::isfinite(c) ? c : dist(robot, h));
+  }
+  TourCosts legs(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 1; j < n; ++j) {
+      // From the robot: the path cost; otherwise the field's lower bound on the path.
+      legs.set(i, j, i == 0 ? costs[j] : std::max(dist(points[i], points[j]), std::abs(costs[i] - costs[j])));
+    }
+  }
+  TourConstraints free_order;
+  free_order.fixed_end = to_home;
+  std::vector<std::size_t> tour = plan_tour(legs, free_order);
+  if (keep) {
+    TourConstraints through_keep = free_order;
+    through_keep.fixed_first = 1;
+    const std::vector<std::size_t> kept = plan_tour(legs, through_keep);
+    const double kept_m = tour_length(legs, kept);
+    const double excess_m = kept_m - tour_length(legs, tour);
+    if (excess_m <= std::max(options_.tour.switch_margin_m, options_.tour.switch_fraction * kept_m)) tour = kept;
+  }
+  for (std::size_t k = 1; k < tour.size(); ++k) status_.tour.push_back(points[tour[k]]);
+  status_.tour_length_m = tour_length(legs, tour);
+  choice.best = targets[tour[1] - 1];  // tour[1] is a target: home, when there, is last
+  return choice;
 }
 
 void Explorer::home_step(TimestampUs utime, ExplorerOutput& out) {
@@ -440,7 +603,13 @@ void Explorer::home_step(TimestampUs utime, ExplorerOutput& out) {
   std::vector<Point2> path;
   planning::PlanStatus plan_status = planning::PlanStatus::kStartNotTraversable;
   ++status_.counters.home_plans;
-  const bool ok = field_.usable() && plan_to(goal, path, plan_status);
+  bool ok = field_.usable() && plan_to(goal, path, plan_status);
+  if (!ok && field_.usable() && options_.home_fallback_radius_m > 0.0 &&
+      options_.home_fallback_radius_m < options_.planner.robot_radius_m &&
+      plan_status != planning::PlanStatus::kGoalOutsideMap && plan_status != planning::PlanStatus::kStartOutsideMap) {
+    ok = plan_to(goal, path, plan_status, &home_fallback_planner_);
+    if (ok) ++status_.counters.home_fallback_plans;
+  }
   if (ok) {
     home_plan_failures_ = 0;
     send(std::move(path), out, utime);

@@ -31,6 +31,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "botlab/common/occupancy_grid.hpp"
@@ -38,6 +39,7 @@
 #include "botlab/common/time.hpp"
 #include "botlab/explore/cost_field.hpp"
 #include "botlab/explore/frontier_targets.hpp"
+#include "botlab/explore/frontier_tour.hpp"
 #include "botlab/explore/frontiers.hpp"
 #include "botlab/explore/map_updates.hpp"
 #include "botlab/planning/astar.hpp"
@@ -58,10 +60,31 @@ const char* to_string(ExplorationState state);
 // at least sqrt(13) cells = 0.18 m from any obstacle: one lane of a 0.35 m gap, three of 0.45 m.)
 planning::AstarOptions default_explorer_planner();
 
+// The frontier order as a tour (issue 16, frontier_tour.hpp). When a target is chosen, every
+// frontier's target is found on the complete path cost field and the frontiers are ordered as a
+// short open tour from the robot through every target to home; the robot drives to the tour's
+// first target. The legs' costs: from the robot, the path cost (PathCostField); between targets
+// a and b (and to home), max(|a - b|, |cost(a) - cost(b)|), the best lower bound on the path
+// between them the one field gives (triangle inequality), without a field per target. While the
+// robot drives, the tour is planned again every replan_period_s (frontiers change as it maps);
+// the target changes only when the tour through it is longer than the best tour by more than
+// max(switch_margin_m, switch_fraction x its length).
+struct TourOptions {
+  bool enabled = true;           // false: the frontier with the best score (frontier_targets.hpp)
+  bool end_at_home = true;       // the tour ends at home (exploration does)
+  double replan_period_s = 5.0;  // [s] of simulated (input) time
+  double switch_margin_m = 2.0;
+  double switch_fraction = 0.15;
+  int max_nodes = 80;            // frontiers in a tour: those with the cheapest targets
+
+  void check() const;  // throws std::invalid_argument naming the bad field
+};
+
 struct ExplorerOptions {
   planning::AstarOptions planner = default_explorer_planner();
   FrontierOptions frontiers;
   TargetOptions targets;
+  TourOptions tour;
   int max_hole_cells = 9;             // unknown regions of at most this many cells are filled
   double escape_radius_m = 0.3;       // PathCostField escape search
   double blacklist_radius_m = 0.3;
@@ -77,6 +100,11 @@ struct ExplorerOptions {
   double stopped_motion_m = 0.005;    // "at rest": the pose stays within this of where it came to rest
   double home_progress_timeout_s = 60.0;  // returning home without progress this long: failed
   int max_home_plan_failures = 5;     // consecutive failed home plans: failed
+  // A home plan that fails at planner.robot_radius_m is tried again at this clearance radius
+  // (0: not): the robot drove here, so a way back exists, but SLAM's map may since have moved a
+  // door jamb a cell inwards. Above the 0.10 m footprint; the follower slows near walls. Used
+  // only when below planner.robot_radius_m.
+  double home_fallback_radius_m = 0.13;
   int max_blocked_updates = 5;        // maps in a row with the robot boxed in: failed
   double max_time_s = 0.0;            // exploring + returning longer than this: failed (0: no limit)
   std::optional<Pose2> home;          // default: the first pose received
@@ -85,6 +113,13 @@ struct ExplorerOptions {
   // follows the changes, not the map's size. false: recompute everything on every map (the
   // method before issue 16, kept for comparison).
   bool incremental_updates = true;
+  // A frontier cell that a reached target saw (within targets.search_radius_m, in sight) and
+  // that is still a frontier cell arrival_settle_s later cannot be resolved from there: its
+  // unknown neighbours lie where no ray from the target reaches (a narrow wedge, a grazing wall).
+  // Such cells are given up while they keep the log-odds they had (issue 16: on the aces world
+  // the tips of the rooms seen through doors kept the explorer going for hours). false: only
+  // the target point is blacklisted, as before.
+  bool give_up_seen_frontier_cells = true;
 
   void check() const;  // throws std::invalid_argument naming the bad field
 };
@@ -103,8 +138,12 @@ struct ExplorerCounters {
   uint64_t targets_reached = 0;       // reached with the frontier still there
   uint64_t targets_dropped = 0;       // no longer reachable or safe
   uint64_t replans_blocked = 0;       // path blocked by a new map, replanned
+  uint64_t tours_planned = 0;         // frontier tours planned (TourOptions)
+  uint64_t targets_switched = 0;      // the current target given up for a much shorter tour
+  uint64_t frontier_cells_given_up = 0;  // seen from a reached target and still frontier cells
   uint64_t planning_failures = 0;     // A* failures (targets and home)
   uint64_t home_plans = 0;
+  uint64_t home_fallback_plans = 0;   // home plans found only at home_fallback_radius_m
 };
 
 struct ExplorerStatus {
@@ -114,6 +153,10 @@ struct ExplorerStatus {
   std::size_t reachable_frontiers = 0;
   std::size_t unreachable_frontiers = 0;
   std::optional<Point2> target;        // the current frontier target
+  // The last frontier tour: the targets in the order planned (the current target first), then
+  // home when the tour ends there. Empty without a tour.
+  std::vector<Point2> tour;
+  double tour_length_m = 0.0;          // its length from the robot, on the tour's leg costs
   std::vector<StateVisit> visits;      // every state entered, in order
   ExplorerCounters counters;
 };
@@ -163,6 +206,8 @@ class Explorer {
   const planning::DistanceGrid& distance_grid() const { return grid_; }
   const ExplorerOptions& options() const { return options_; }
   const std::vector<ExplorerCycle>& cycles() const { return cycles_; }
+  // Every frontier target chosen, in order (the tour as driven).
+  const std::vector<Point2>& target_history() const { return target_history_; }
 
  private:
   void enter(ExplorationState state, TimestampUs utime, ExplorerOutput& out);
@@ -171,15 +216,31 @@ class Explorer {
   void stop(ExplorerOutput& out, TimestampUs utime);
   void map_step(TimestampUs utime, ExplorerOutput& out);
   void explore_step(TimestampUs utime, ExplorerOutput& out);
+  // explore_step's parts: false when the robot cannot plan from where it is (failed or stopped);
+  // true when the current target stays (still driving, or replanned), else it is dropped and
+  // `choice` may hold the next; the next target chosen and planned to, or home.
+  bool field_allows_exploring(TimestampUs utime, ExplorerOutput& out);
+  bool keep_or_drop_target(TimestampUs utime, ExplorerOutput& out, std::optional<TargetChoice>& choice);
+  void choose_target(TimestampUs utime, ExplorerOutput& out, TargetChoice choice);
   void home_step(TimestampUs utime, ExplorerOutput& out);
-  bool plan_to(Point2 goal, std::vector<Point2>& path, planning::PlanStatus& status);
+  bool plan_to(Point2 goal, std::vector<Point2>& path, planning::PlanStatus& status,
+               planning::AstarPlanner* planner = nullptr);
   bool path_ahead_is_clear() const;
   double remaining_path_m() const;
   void drop_target();
   void check_time(TimestampUs utime, ExplorerOutput& out);
+  // give_up_seen_frontier_cells: marks the frontier cells `from` sees, and removes given-up cells
+  // from frontiers_.
+  void give_up_frontier_cells_seen_from(CellIndex from);
+  void drop_given_up_cells();
+  // The next target: by tour (TourOptions) or by score; `keep` (tour only) is the current target,
+  // kept unless the best tour is much shorter.
+  TargetChoice next_choice(TimestampUs utime, const std::optional<FrontierTarget>& keep);
+  TargetChoice tour_choice(TimestampUs utime, const std::optional<FrontierTarget>& keep);
 
   ExplorerOptions options_;
   planning::AstarPlanner planner_;
+  planning::AstarPlanner home_fallback_planner_;
   ExplorerStatus status_;
   TargetBlacklist blacklist_;
 
@@ -193,6 +254,8 @@ class Explorer {
   HoleFilledMap holes_;
   FrontierTracker tracker_;
   std::vector<ExplorerCycle> cycles_;
+  std::vector<Point2> target_history_;
+  std::unordered_map<std::size_t, CellOdds> given_up_;  // cell index -> its log-odds when given up
   double step_cost_field_ms_ = 0.0;  // explore_step / home_step time of the current map update
   double step_targets_ms_ = 0.0;
   double step_astar_ms_ = 0.0;
@@ -207,6 +270,7 @@ class Explorer {
   int home_plan_failures_ = 0;
   StampedPose2 motion_anchor_;             // pose at the start of the current stillness window
   std::optional<TimestampUs> started_us_;  // first entry into EXPLORING_MAP
+  std::optional<TimestampUs> last_tour_us_;  // when the tour was last planned
 };
 
 }  // namespace botlab::explore
