@@ -28,6 +28,13 @@ std::optional<double> percentile(std::vector<double> values, double fraction) {
 
 std::optional<double> median(std::vector<double> values) { return percentile(std::move(values), 0.5); }
 
+std::optional<double> mean(const std::vector<double>& values) {
+  if (values.empty()) return std::nullopt;
+  double sum = 0.0;
+  for (double v : values) sum += v;
+  return sum / static_cast<double>(values.size());
+}
+
 std::optional<TimestampUs> median_us(const std::vector<TimestampUs>& values) {
   const std::optional<double> m = median(std::vector<double>(values.begin(), values.end()));
   if (!m) return std::nullopt;

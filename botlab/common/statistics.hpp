@@ -7,6 +7,7 @@
 // the minimum, 1 the maximum, and the median (f = 0.5) of an even count is the mean of the two
 // middle values. Empty input has no percentile: nullopt (the caller says what to print).
 // A NaN value or a fraction outside [0, 1] is a programming error: std::invalid_argument.
+// The mean is the sum in the values' order divided by their count; empty input: nullopt.
 #include <optional>
 #include <vector>
 
@@ -16,6 +17,7 @@ namespace botlab {
 
 std::optional<double> percentile(std::vector<double> values, double fraction);
 std::optional<double> median(std::vector<double> values);
+std::optional<double> mean(const std::vector<double>& values);
 
 // The median of microsecond values (clock offsets), rounded to the nearest microsecond (a half
 // away from zero).

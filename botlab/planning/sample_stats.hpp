@@ -1,8 +1,8 @@
 #pragma once
 // Summary statistics of a sample (planning times in astar_test): the columns BotLab's harness
 // prints, min / mean / max / median / std. std is the population standard deviation (divides by
-// n, as the boost accumulator BotLab used); the median of an even count is the mean of the two
-// middle values.
+// n, as the boost accumulator BotLab used); median and mean are botlab/common/statistics.hpp's
+// (the median of an even count is the mean of the two middle values).
 #include <cstddef>
 #include <vector>
 

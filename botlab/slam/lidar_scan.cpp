@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "botlab/common/pose2.hpp"
+#include "botlab/common/statistics.hpp"
 
 namespace botlab::slam {
 
@@ -36,12 +37,7 @@ void ScanPeriodEstimator::add_scan(TimestampUs utime) {
   last_utime_ = utime;
 }
 
-TimestampUs ScanPeriodEstimator::median_gap_us() const {
-  if (gaps_us_.empty()) return 0;
-  std::vector<TimestampUs> sorted = gaps_us_;
-  std::sort(sorted.begin(), sorted.end());
-  return sorted[(sorted.size() - 1) / 2];  // the lower median: always one of the gaps
-}
+TimestampUs ScanPeriodEstimator::median_gap_us() const { return median_us(gaps_us_).value_or(0); }
 
 std::optional<TimestampUs> ScanPeriodEstimator::steady_period_us() const {
   if (!decided()) return std::nullopt;

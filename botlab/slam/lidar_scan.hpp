@@ -90,7 +90,8 @@ class ScanPeriodEstimator {
   // True once kMinGaps gaps are known: steady_period_us() has its answer.
   bool decided() const { return gaps_us_.size() >= kMinGaps; }
   std::optional<TimestampUs> steady_period_us() const;
-  // The median of the known gaps (0 before the first gap) [us].
+  // The median of the known gaps (botlab/common/statistics.hpp's median_us; 0 before the first
+  // gap) [us].
   TimestampUs median_gap_us() const;
 
  private:

@@ -10,6 +10,8 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
+#include "botlab/common/statistics.hpp"
+
 namespace botlab::slam {
 
 void ScanMatcherOptions::check() const {
@@ -66,13 +68,12 @@ struct EndpointDistances {
   }
 };
 
+// The 90th-percentile range of the endpoints [m] (statistics.hpp's rule; 0 for none).
 double percentile90_range(const std::vector<Point2>& endpoints) {
   std::vector<double> r;
   r.reserve(endpoints.size());
   for (const Point2& p : endpoints) r.push_back(std::hypot(p.x, p.y));
-  const std::size_t k = (r.size() * 9) / 10;
-  std::nth_element(r.begin(), r.begin() + static_cast<std::ptrdiff_t>(std::min(k, r.size() - 1)), r.end());
-  return r[std::min(k, r.size() - 1)];
+  return percentile(std::move(r), 0.9).value_or(0.0);
 }
 
 // The largest number of lattice poses one search level scores; a wider window is searched at

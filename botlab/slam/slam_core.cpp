@@ -6,6 +6,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "botlab/common/statistics.hpp"
+
 namespace botlab::slam {
 
 const char* mode_name(SlamMode mode) {
@@ -249,17 +251,15 @@ void SlamCore::choose_max_range() {
   max_range_chosen_ = true;
   const AutoMaxRangeOptions& a = options_.auto_max_range;
   if (!a.enabled) return;
-  std::vector<float> ranges;
+  std::vector<double> ranges;
   for (const WaitingScan& w : waiting_) {
     for (float r : w.scan.ranges_m) {
       if (std::isfinite(r) && r >= options_.scan.min_range_m) ranges.push_back(r);
     }
   }
   double chosen = a.min_m;
-  if (!ranges.empty()) {
-    const auto k = std::min(ranges.size() - 1, static_cast<std::size_t>(a.quantile * static_cast<double>(ranges.size())));
-    std::nth_element(ranges.begin(), ranges.begin() + static_cast<std::ptrdiff_t>(k), ranges.end());
-    chosen = std::clamp(a.factor * ranges[k], a.min_m, a.max_m);
+  if (const std::optional<double> range = percentile(std::move(ranges), a.quantile)) {
+    chosen = std::clamp(a.factor * *range, a.min_m, a.max_m);
   }
   scan_filter_.max_range_m = std::max(chosen, scan_filter_.min_range_m + 0.01);
 }

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "botlab/common/input_error.hpp"
+#include "botlab/common/statistics.hpp"
 
 namespace botlab::carmen {
 
@@ -21,13 +22,6 @@ constexpr std::size_t kMaxProblemMessages = 10000;  // a garbage file must not f
 
 const PrintedTime& clock_of(const LineTimes& t, CarmenImportOptions::Clock clock) {
   return clock == CarmenImportOptions::Clock::kIpc ? t.ipc : t.logger;
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  return *mid;
 }
 
 // For each line number, the latest lower time bound (value - resolution / 2) of any
@@ -253,7 +247,8 @@ ConvertedLog convert_carmen_log(const CarmenLog& log, const CarmenImportOptions&
     s.laser_offset_max_rad = std::max(s.laser_offset_max_rad, std::fabs(wrap_angle(offset.theta)));
     reference.push_back((laser_reference ? r.laser_pose : r.robot_pose).wrapped());
   }
-  s.laser_offset_median = {median(offset_x), median(offset_y), median(offset_theta)};
+  s.laser_offset_median = {median(offset_x).value_or(0.0), median(offset_y).value_or(0.0),
+                           median(offset_theta).value_or(0.0)};
   const Pose2 mount = laser_reference ? s.laser_offset_median : Pose2{};  // robot pose -> reported pose
 
   // Odometry source.
@@ -338,7 +333,7 @@ ConvertedLog convert_carmen_log(const CarmenLog& log, const CarmenImportOptions&
   s.span_s = us_to_seconds(scan_utimes.back() - scan_utimes.front());
   std::vector<double> periods;
   for (std::size_t i = 1; i < scan_utimes.size(); ++i) periods.push_back(us_to_seconds(scan_utimes[i] - scan_utimes[i - 1]));
-  s.median_scan_period_s = median(periods);
+  s.median_scan_period_s = median(periods).value_or(0.0);
   return out;
 }
 

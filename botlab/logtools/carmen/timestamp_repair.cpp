@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "botlab/common/statistics.hpp"
+
 namespace botlab::carmen {
 
 namespace {
@@ -19,9 +21,7 @@ double median_step(const std::vector<double>& times) {
   std::vector<double> steps;
   steps.reserve(times.size() - 1);
   for (std::size_t i = 1; i < times.size(); ++i) steps.push_back(times[i] - times[i - 1]);
-  const auto mid = steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2);
-  std::nth_element(steps.begin(), mid, steps.end());
-  return *mid;
+  return *median(std::move(steps));
 }
 
 }  // namespace

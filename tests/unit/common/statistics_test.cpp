@@ -38,7 +38,13 @@ TEST(Statistics, PercentileInterpolatesLinearlyBetweenClosestRanks) {
   }
 }
 
+TEST(Statistics, MeanIsTheSumOverTheCount) {
+  EXPECT_EQ(mean({1.0, 2.0, 6.0}), 3.0);
+  EXPECT_EQ(mean({-2.5}), -2.5);
+}
+
 TEST(Statistics, EmptyInputHasNoPercentile) {
+  EXPECT_FALSE(mean({}));
   EXPECT_FALSE(median({}));
   EXPECT_FALSE(percentile({}, 0.9));
   EXPECT_FALSE(median_us({}));

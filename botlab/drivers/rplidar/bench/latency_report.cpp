@@ -5,7 +5,6 @@
 //   scan rate [Hz] from the published utimes, rays per scan,
 //   latency = publish time - the true time of the scan's last ray [ms] (median, p95, max),
 //   the driver's first-ray time error [us] (median, max).
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -14,6 +13,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "botlab/common/statistics.hpp"
 #include "botlab/messages/log_file.hpp"
 #include "lcmtypes/lidar_t.hpp"
 
@@ -35,13 +35,10 @@ std::vector<Scan> read(const std::string& path, const std::string& channel) {
   return out;
 }
 
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  const double idx = p * static_cast<double>(v.size() - 1);
-  const auto lo = static_cast<size_t>(std::floor(idx));
-  const auto hi = std::min(v.size() - 1, lo + 1);
-  return v[lo] + (v[hi] - v[lo]) * (idx - static_cast<double>(lo));
+// botlab/common/statistics.hpp's percentile; null when there are no values.
+nlohmann::json percentile(const std::vector<double>& values, double fraction) {
+  const std::optional<double> p = botlab::percentile(values, fraction);
+  return p ? nlohmann::json(*p) : nlohmann::json(nullptr);
 }
 
 }  // namespace
