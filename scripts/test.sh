@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
 # The test command (README, and what CI runs): set up a fresh Debian 12 machine, build with
-# warnings as errors, run the whole ctest suite, then the unit tests again under
+# warnings as errors, check that every library and test tier the README names is there
+# (scripts/check_parts.sh), run the whole ctest suite, then the unit tests again under
 # AddressSanitizer + UndefinedBehaviorSanitizer.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/setup.sh
 cmake --preset ci-release
 cmake --build --preset ci-release
+./scripts/check_parts.sh build/release
 ctest --preset ci-release
 cmake --preset ci-asan
 cmake --build --preset ci-asan

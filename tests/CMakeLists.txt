@@ -1,18 +1,43 @@
 # Test tiers, by ctest label: unit (fast, no data), integration (real logs, simulator runs),
 # firmware (the control core and firmware logic on the host), pil (the firmware binary in an
-# emulator), benchmark (not run by default: `ctest -L benchmark`).
+# emulator), benchmark (every benchmark program, tests/benchmark; not run by default:
+# `ctest -L benchmark`). Every folder is required; scripts/check_parts.sh checks that each tier
+# and concern named in scripts/expected_parts.txt has tests.
 add_subdirectory(unit/common)
 add_subdirectory(unit/messages)
 add_subdirectory(unit/evaluation)
 add_subdirectory(integration)
-foreach(optional_dir unit/firmware unit/sim integration/sim unit/slam integration/slam
-                     unit/planning integration/planning unit/control integration/control
-                     unit/protocol integration/bridge unit/bridge pil unit/explore integration/explore
-                     unit/logtools integration/figures
-                     unit/viewer integration/viewer unit/nodes integration/nodes
-                     unit/rplidar integration/rplidar unit/robot integration/robot unit/twin integration/twin
-                     unit/compat integration/compat unit/foxglove integration/foxglove)
-  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${optional_dir}/CMakeLists.txt")
-    add_subdirectory(${optional_dir})
-  endif()
-endforeach()
+add_subdirectory(unit/firmware)
+add_subdirectory(unit/sim)
+add_subdirectory(integration/sim)
+add_subdirectory(unit/slam)
+add_subdirectory(integration/slam)
+add_subdirectory(unit/planning)
+add_subdirectory(integration/planning)
+add_subdirectory(unit/control)
+add_subdirectory(integration/control)
+add_subdirectory(unit/protocol)
+add_subdirectory(integration/bridge)
+add_subdirectory(unit/bridge)
+add_subdirectory(pil)
+add_subdirectory(unit/explore)
+add_subdirectory(integration/explore)
+add_subdirectory(unit/logtools)
+add_subdirectory(integration/figures)
+add_subdirectory(unit/viewer)
+add_subdirectory(integration/viewer)
+add_subdirectory(unit/nodes)
+add_subdirectory(integration/nodes)
+add_subdirectory(unit/rplidar)
+add_subdirectory(integration/rplidar)
+add_subdirectory(unit/robot)
+add_subdirectory(integration/robot)
+add_subdirectory(unit/twin)
+add_subdirectory(integration/twin)
+add_subdirectory(unit/compat)
+add_subdirectory(integration/compat)
+add_subdirectory(unit/foxglove)
+add_subdirectory(integration/foxglove)
+if(BOTLAB_BUILD_BENCHMARKS)
+  add_subdirectory(benchmark)
+endif()

@@ -1,6 +1,6 @@
 # Simulated seconds per wall second, and where the time goes (physics, lidar, logging).
-# A program to run by hand (see ../README.md), not a ctest test: timings on shared machines
-# are not pass/fail material.
+# Run by hand (see ../README.md) or with every benchmark by `ctest -L benchmark`
+# (tests/benchmark); timings on shared machines are not pass/fail material.
 find_package(benchmark REQUIRED)
 add_executable(sim_bench sim_bench.cpp)
 target_link_libraries(sim_bench PRIVATE botlab_sim_node benchmark::benchmark)

@@ -1,5 +1,5 @@
-# Programs to run by hand (see ../README.md), not ctest tests: timings on shared machines are not
-# pass/fail material.
+# Programs to run by hand (see ../README.md) or with every benchmark by `ctest -L benchmark`
+# (tests/benchmark); timings on shared machines are not pass/fail material.
 #   rplidar_parser_bench: bytes per second through the parser and assembler (Google Benchmark).
 #   rplidar_latency_report: scan rate and scan-end-to-publish latency from a driver's file:// log
 #   and the emulator's truth log (scripts/experiments/rplidar_latency.sh runs both programs).
