@@ -7,7 +7,8 @@ add_library(botlab_slam_program STATIC
   ${CMAKE_CURRENT_LIST_DIR}/slam_node/pose_log_rms.cpp
   ${CMAKE_CURRENT_LIST_DIR}/slam_node/slam_cli.cpp
   ${CMAKE_CURRENT_LIST_DIR}/slam_node/slam_live.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/slam_node/slam_offline.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/slam_node/slam_offline.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/slam_node/slam_report.cpp)
 target_link_libraries(botlab_slam_program
   PUBLIC botlab_slam_node botlab_evaluation CLI11::CLI11 nlohmann_json::nlohmann_json
   PRIVATE opencv_imgproc)

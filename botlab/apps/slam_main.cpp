@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
     if (!options.localization_map.empty()) prior = botlab::read_map_file(options.localization_map);
     if (!options.log_path.empty()) {
       const botlab::OfflineResult result = botlab::run_offline(options.offline, options.node, options.slam, prior);
-      print_summary(result.report);
+      print_summary(botlab::to_json(result.report));
       return 0;
     }
     lcm::LCM lcm(options.lcm_url);

@@ -15,7 +15,6 @@
 #include "botlab/common/input_error.hpp"
 #include "botlab/apps/slam_node/localization_status.hpp"
 #include "botlab/common/map_file.hpp"
-#include "botlab/common/statistics.hpp"
 #include "botlab/evaluation/map_agreement.hpp"
 #include "botlab/evaluation/trajectory_metrics.hpp"
 #include "botlab/evaluation/truth_map.hpp"
@@ -37,21 +36,6 @@ constexpr char kRetimedTruthName[] = "TRUTH_RETIMED";
 // The back end's final, optimised trajectory (full SLAM): each scan at its pose in the graph
 // after the last loop closure, written with the timestamp its online pose was written with.
 constexpr char kOptimizedName[] = "slam_optimized";
-
-// A percentile of the update times (botlab/common/statistics.hpp); null without processed scans.
-nlohmann::json update_time_percentile(const std::vector<double>& times_ms, double fraction) {
-  const std::optional<double> p = percentile(times_ms, fraction);
-  return p ? nlohmann::json(*p) : nlohmann::json(nullptr);
-}
-
-nlohmann::json ray_counts_json(const slam::ScanRayCounts& r) {
-  return {{"used", r.used}, {"hits", r.hits}, {"non_finite", r.non_finite}, {"no_return", r.no_return},
-          {"too_short", r.too_short}, {"beyond_max", r.beyond_max}};
-}
-
-nlohmann::json history_json(const slam::PoseHistoryCounters& c) {
-  return {{"messages", c.added}, {"duplicates", c.duplicates}, {"out_of_order", c.out_of_order}, {"gaps", c.gaps}, {"jumps", c.jumps}};
-}
 
 std::vector<StampedPose2> on_log_clock(const std::vector<LoggedPose>& poses) {
   std::vector<StampedPose2> out;
@@ -89,9 +73,6 @@ void write_picture(const OfflineOptions& options, const OccupancyGrid& grid, con
   write_png(image, options.png);
 }
 
-// Our estimates from the `scan`-th (1-based) on against the truth, on every clock, with the
-// truth as logged (an alignment fitted to these estimates would hide a wrong convergence), and
-// the error of that first estimate.
 // The final trajectory as CSV: optimised poses where the back end holds them, else online ones.
 void write_trajectory(const std::string& path, const slam::SlamCore& core, const std::vector<LoggedPose>& online) {
   std::vector<StampedPose2> poses = core.optimized_trajectory();
@@ -106,37 +87,23 @@ void write_trajectory(const std::string& path, const slam::SlamCore& core, const
   if (!out.flush()) throw std::runtime_error(path + ": write failed");
 }
 
-nlohmann::json accuracy_after(const std::vector<LoggedPose>& poses, uint64_t scan, const TruthReference& reference,
-                              evaluation::TrajectoryAlignment alignment) {
+// Our estimates from the `scan`-th (1-based) on against the truth, on every clock, with the
+// truth as logged (an alignment fitted to these estimates would hide a wrong convergence).
+AfterConfidentReport accuracy_after(const std::vector<LoggedPose>& poses, uint64_t scan, const TruthReference& reference,
+                                    evaluation::TrajectoryAlignment alignment) {
   const std::vector<LoggedPose> after(poses.begin() + static_cast<std::ptrdiff_t>(std::min<uint64_t>(scan - 1, poses.size())),
                                       poses.end());
   CompareSettings settings;
   settings.alignment = alignment == evaluation::TrajectoryAlignment::kBestFit ? evaluation::TrajectoryAlignment::kNone : alignment;
-  nlohmann::json a = {{"from_scan", scan}, {"alignment", alignment_name(settings)}};
+  AfterConfidentReport a;
+  a.from_scan = scan;
+  a.alignment = alignment_name(settings);
   for (PoseClock clock : evaluation::kPoseClocks) {
     if (!has_clock(reference, clock) || after.empty()) continue;
     settings.clock = clock;
-    const evaluation::TrajectoryErrors e = pose_errors(after, reference, settings);
-    a[clock_name(clock)] = to_json(e);
-    if (!e.residuals.empty()) {
-      const evaluation::PoseResidual& f = e.residuals.front();
-      a[clock_name(clock)]["first_distance_m"] = distance(f.estimate, f.truth);
-      a[clock_name(clock)]["first_heading_rad"] = std::abs(angle_diff(f.estimate.theta, f.truth.theta));
-    }
+    a.errors[clock_name(clock)] = pose_errors(after, reference, settings);
   }
   return a;
-}
-
-nlohmann::json agreement_json(const evaluation::MapAgreement& m) {
-  return {{"agreement", m.agreement()},
-          {"occupied_agreement", m.occupied_agreement()},
-          {"known_in_both", m.known_in_both},
-          {"occupied_in_both", m.occupied_in_both},
-          {"free_in_both", m.free_in_both},
-          {"occupied_in_slam_free_in_truth", m.a_occupied_b_free},
-          {"free_in_slam_occupied_in_truth", m.a_free_b_occupied},
-          {"known_only_in_slam", m.known_only_in_a},
-          {"known_only_in_truth", m.known_only_in_b}};
 }
 
 // The final map against the map drawn from the truth (evaluation/truth_map.hpp): the truth at
@@ -144,15 +111,17 @@ nlohmann::json agreement_json(const evaluation::MapAgreement& m) {
 // offset), registered by the absolute trajectory error's best fit of the final trajectory (the
 // back end's optimised poses when it holds them, which the map was redrawn from; else the
 // online estimates); the log's LIDAR read a second time, so no scan is kept during the run.
-nlohmann::json truth_map_agreement(const OfflineOptions& options, const SlamNodeOptions& node_options,
+TruthMapReport truth_map_agreement(const OfflineOptions& options, const SlamNodeOptions& node_options,
                                    const slam::SlamCore& core, const std::vector<LoggedPose>& poses,
                                    const std::vector<LoggedPose>& optimized, const TruthReference& reference) {
   const auto started = std::chrono::steady_clock::now();
-  nlohmann::json j = {{"truth", options.truth_channel}, {"clock", clock_name(PoseClock::kLidarOffset)},
-                      {"registration", std::string("best-fit of ") + (optimized.empty() ? "slam" : kOptimizedName)}};
+  TruthMapReport t;
+  t.truth = options.truth_channel;
+  t.clock = clock_name(PoseClock::kLidarOffset);
+  t.registration = std::string("best-fit of ") + (optimized.empty() ? "slam" : kOptimizedName);
   if (!has_clock(reference, PoseClock::kLidarOffset)) {
-    j["not_computed"] = "the log has no LIDAR clock offset to put the scans on the truth's clock";
-    return j;
+    t.not_computed = "the log has no LIDAR clock offset to put the scans on the truth's clock";
+    return t;
   }
   CompareSettings settings;
   settings.clock = PoseClock::kLidarOffset;
@@ -160,9 +129,9 @@ nlohmann::json truth_map_agreement(const OfflineOptions& options, const SlamNode
   const evaluation::AbsoluteTrajectoryError ate = evaluation::absolute_trajectory_error(
       optimized.empty() ? errors.residuals : pose_errors(optimized, reference, settings).residuals);
   if (!ate.enough_poses()) {
-    j["not_computed"] = std::to_string(ate.poses) + " scans with a truth pose; the registration needs at least " +
-                        std::to_string(evaluation::AbsoluteTrajectoryError::kMinPoses);
-    return j;
+    t.not_computed = std::to_string(ate.poses) + " scans with a truth pose; the registration needs at least " +
+                     std::to_string(evaluation::AbsoluteTrajectoryError::kMinPoses);
+    return t;
   }
   std::unordered_map<TimestampUs, Pose2> truth_at_scan;  // by the scan's utime (robot clock)
   for (const evaluation::PoseResidual& p : errors.residuals) truth_at_scan.emplace(p.utime - *reference.lidar_offset_us, p.truth);
@@ -184,12 +153,256 @@ nlohmann::json truth_map_agreement(const OfflineOptions& options, const SlamNode
     truth_map.add_scan(*scan, truth->second);
     truth_at_scan.erase(truth);  // each scan once, as the core takes the first of a repeated utime
   }
-  j.update(agreement_json(evaluation::agreement_with_truth_map(core.map(), truth_map)));
-  const Pose2& t = ate.truth_to_estimate;
-  j["scans_drawn"] = truth_map.scans();
-  j["truth_to_estimate"] = {t.x, t.y, t.theta};
-  j["time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  return j;
+  t.agreement = evaluation::agreement_with_truth_map(core.map(), truth_map);
+  t.scans_drawn = truth_map.scans();
+  t.truth_to_estimate = ate.truth_to_estimate;
+  t.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return t;
+}
+
+// The log read once before the run: what it holds, the LIDAR clock offset, the poses to compare.
+struct LogInventory {
+  LoggedPoses logged;
+  const std::vector<LoggedPose>* truth = nullptr;       // the truth channel's poses; null without
+  const std::vector<LoggedPose>* odometry = nullptr;    // the odometry channel's
+  const std::vector<LoggedPose>* input_pose = nullptr;  // the log's own pose_out channel (SLAM_POSE)
+};
+
+LogInventory read_inventory(const OfflineOptions& options, const SlamChannels& ch) {
+  LogInventory inventory;
+  inventory.logged = read_logged_poses(options.log_path, {options.truth_channel, ch.odometry, ch.pose_out}, ch.lidar);
+  auto find = [&](const std::string& channel) -> const std::vector<LoggedPose>* {
+    const auto it = inventory.logged.channels.find(channel);
+    return it != inventory.logged.channels.end() ? &it->second : nullptr;
+  };
+  inventory.truth = find(options.truth_channel);
+  inventory.odometry = find(ch.odometry);
+  inventory.input_pose = find(ch.pose_out);
+  return inventory;
+}
+
+// What the replay collected as it went.
+struct Replay {
+  std::vector<LoggedPose> poses;  // ours; log_us is the timestamp they were written with
+  std::vector<double> update_time_ms;
+  std::vector<ConfidenceEvent> confidence_events;
+  std::map<std::string, PublishedCount> published;  // by channel
+  std::vector<LogProblem> problems;
+};
+
+// "slam: 45% of LOG, 120 scans" on stderr at every 5 % of the file read.
+class ProgressLine {
+ public:
+  ProgressLine(const OfflineOptions& options, const SlamNode& node) : options_(options), node_(node) {}
+  void update(uint64_t consumed, uint64_t size) {
+    if (!options_.progress || size == 0) return;
+    const int step = static_cast<int>(20 * consumed / size);
+    if (step <= step_) return;
+    step_ = step;
+    std::cerr << "\rslam: " << 5 * step << "% of " << options_.log_path << ", "
+              << node_.core().counters().scans_processed << " scans" << std::flush;
+  }
+
+ private:
+  const OfflineOptions& options_;
+  const SlamNode& node_;
+  int step_ = 0;
+};
+
+// Localization only: the confident / lost lines on stdout (off the progress line), and the events.
+void observe_confidence(const OfflineOptions& options, const SlamNode& node, ConfidenceTracker& confidence,
+                        std::vector<ConfidenceEvent>& events) {
+  const std::size_t before = confidence.events().size();
+  if (options.progress && std::any_of(node.last_outcomes().begin(), node.last_outcomes().end(), [](const auto& o) {
+        return o.confidence && (o.confidence->became_confident || o.confidence->lost_confidence);
+      })) {
+    std::cerr << "\n";  // off the progress line
+  }
+  confidence.observe(node.last_outcomes(), &std::cout);
+  for (std::size_t i = before; i < confidence.events().size(); ++i) events.push_back(confidence.events()[i]);
+}
+
+// Runs the node over the log: the output log written as it goes, our poses and update times
+// collected, damage reported on stderr, progress shown.
+Replay replay_log(const OfflineOptions& options, SlamNode& node, std::optional<ConfidenceTracker>& confidence) {
+  const SlamChannels& ch = node.options().channels;
+  std::unique_ptr<LogWriter> writer;
+  if (!options.out_log.empty()) writer = std::make_unique<LogWriter>(options.out_log);
+  Replay replay;
+  ProgressLine progress(options, node);
+  LogRunHooks hooks;
+  hooks.outputs = [&](TimestampUs timestamp_us, const std::vector<NodeMessage>& messages) {
+    for (const NodeMessage& m : messages) {
+      if (writer) writer->write(timestamp_us, m.channel, m.data);
+      PublishedCount& p = replay.published[m.channel];
+      ++p.messages;
+      p.bytes += m.data.size();
+    }
+    for (const slam::ScanOutcome& o : node.last_outcomes()) {
+      replay.poses.push_back({timestamp_us, o.utime, o.pose});
+      replay.update_time_ms.push_back(o.update_time_ms);
+    }
+    if (confidence) observe_confidence(options, node, *confidence, replay.confidence_events);
+  };
+  hooks.problem = [&](const LogProblem& problem) {
+    std::cerr << "\nslam: warning: " << options.log_path << ": " << describe(problem) << " (continuing)\n";
+  };
+  hooks.event = [&](const LogEvent& event) {
+    if (!writer) return;
+    const bool clashes = event.channel == ch.pose_out || event.channel == ch.map_out || event.channel == ch.particles_out;
+    writer->write(event.timestamp_us, clashes ? event.channel + options.input_suffix : event.channel, event.data);
+  };
+  hooks.progress = [&](uint64_t consumed, uint64_t size) { progress.update(consumed, size); };
+  replay.problems = run_log(options.log_path, node, hooks).problems;
+  if (writer) writer->flush();
+  if (options.progress) std::cerr << "\n";
+  return replay;
+}
+
+// The final map (.map), trajectory (CSV) and picture (PNG) that the options ask for.
+void write_outputs(const OfflineOptions& options, const slam::SlamOptions& slam_options, const slam::SlamCore& core,
+                   const std::vector<LoggedPose>& poses, const std::vector<LoggedPose>* truth) {
+  if (!options.map_out.empty() && core.has_map()) write_map_file(core.map(), options.map_out);
+  if (!options.trajectory_out.empty()) write_trajectory(options.trajectory_out, core, poses);
+  if (!options.png.empty()) {
+    const slam::MapGeometry& g = slam_options.map;
+    const OccupancyGrid blank(g.width_cells, g.height_cells, g.meters_per_cell, g.origin);
+    write_picture(options, core.has_map() ? core.map() : blank, poses, truth);
+  }
+}
+
+// What ran and what each part of SLAM did.
+OfflineReport run_report(const OfflineOptions& options, const SlamNode& node, const slam::SlamOptions& slam_options,
+                         const Replay& replay, const std::optional<ConfidenceTracker>& confidence) {
+  const slam::SlamCore& core = node.core();
+  OfflineReport r;
+  r.log = options.log_path;
+  r.mode = slam_options.mode;
+  r.seed = slam_options.seed;
+  r.num_particles = slam_options.filter.num_particles;
+  r.core = core.counters();
+  r.node = node.counters();
+  r.odometry = core.odometry_counters();
+  if (node.options().use_gyro) {
+    r.gyro = GyroReport{node.options().imu_channel, node.gyro_odometry().counters(), node.gyro_odometry().bias_radps()};
+  }
+  if (slam_options.mode == slam::SlamMode::kMappingOnly) {
+    r.reference_poses = core.reference_counters();
+    r.reference_channel = node.options().channels.reference;
+  }
+  r.scan_matching_enabled = slam_options.matching.enabled;
+  if (const auto& backend = core.backend()) r.loop_closure = LoopClosureReport{slam_options.loop.enabled, backend->counters()};
+  r.final_map_width = core.map().width();
+  r.final_map_height = core.map().height();
+  r.published = replay.published;
+  if (core.has_map()) {
+    r.map_schedule = MapScheduleReport{slam_options.map_period_s, slam_options.map_bytes_per_s,
+                                       slam::map_interval_s(slam_options.map_period_s, slam_options.map_bytes_per_s,
+                                                            core.map().num_cells())};
+  }
+  r.ray_timing = {slam_options.ray_timing.mode, core.steady_scan_period_us(), core.median_scan_gap_us()};
+  r.confidence = confidence;
+  r.update_time_ms = replay.update_time_ms;
+  r.log_problems = replay.problems;
+  return r;
+}
+
+// The back end's optimised trajectory, each pose with the log timestamp of its online pose.
+std::vector<LoggedPose> optimized_poses(const slam::SlamCore& core, const std::vector<LoggedPose>& online) {
+  std::unordered_map<TimestampUs, TimestampUs> log_us_of;  // scan utime -> log timestamp
+  for (const LoggedPose& p : online) log_us_of.emplace(p.utime, p.log_us);
+  std::vector<LoggedPose> optimized;
+  for (const StampedPose2& p : core.optimized_trajectory()) {
+    const auto it = log_us_of.find(p.utime);
+    if (it != log_us_of.end()) optimized.push_back({it->second, p.utime, p.pose});
+  }
+  return optimized;
+}
+
+// The trajectories to compare with the truth, by their names in the report.
+struct Compared {
+  const std::vector<LoggedPose>& online;
+  const std::vector<LoggedPose>& optimized;
+  const LogInventory& inventory;
+};
+
+// Ours (online and optimised), the retimed truth, the input's odometry and the input's pose
+// channel against the truth, on every clock the truth can be put on (pose_log_rms.hpp), the
+// same way for all.
+AccuracyReport accuracy_of(const OfflineOptions& options, const SlamChannels& ch, const Compared& c,
+                           const TruthReference& reference, bool at_rotation_centre,
+                           evaluation::TrajectoryAlignment alignment) {
+  CompareSettings settings;
+  settings.alignment = alignment;
+  settings.at_rotation_centre = at_rotation_centre;
+  AccuracyReport a;
+  a.truth = options.truth_channel;
+  a.alignment = alignment_name(settings);
+  // The retimed truth itself, as an estimate at our scan times: the floor of each clock.
+  const std::vector<LoggedPose> perfect = retimed_truth_at(c.online, reference, at_rotation_centre, settings.max_truth_gap_s);
+  for (PoseClock clock : evaluation::kPoseClocks) {
+    if (!has_clock(reference, clock)) continue;
+    settings.clock = clock;
+    std::map<std::string, evaluation::TrajectoryErrors>& on_clock = a.errors[clock_name(clock)];
+    on_clock["slam"] = pose_errors(c.online, reference, settings);
+    if (!c.optimized.empty()) on_clock[kOptimizedName] = pose_errors(c.optimized, reference, settings);
+    if (!perfect.empty()) on_clock[kRetimedTruthName] = pose_errors(perfect, reference, settings);
+    if (c.inventory.odometry) on_clock[ch.odometry] = pose_errors(*c.inventory.odometry, reference, settings);
+    if (c.inventory.input_pose) {
+      on_clock[ch.pose_out + options.input_suffix] = pose_errors(*c.inventory.input_pose, reference, settings);
+    }
+  }
+  return a;
+}
+
+// With a truth channel: every accuracy section of the report.
+void add_truth_accuracy(OfflineReport& r, const OfflineOptions& options, const SlamNode& node,
+                        const LogInventory& inventory, const Replay& replay,
+                        const std::optional<ConfidenceTracker>& confidence) {
+  const slam::SlamCore& core = node.core();
+  const SlamChannels& ch = node.options().channels;
+  const TruthReference reference =
+      evaluation::prepare_truth(*inventory.truth, inventory.odometry, inventory.logged.lidar_offset_us);
+  r.truth_reference = reference;
+  const std::vector<LoggedPose> optimized = optimized_poses(core, replay.poses);
+  const Compared compared{replay.poses, optimized, inventory};
+  r.accuracy = accuracy_of(options, ch, compared, reference, false, options.truth_alignment);
+  if (options.truth_map_agreement && core.has_map()) {
+    r.truth_map = truth_map_agreement(options, node.options(), core, replay.poses, optimized, reference);
+  }
+  if (confidence) {
+    if (const std::optional<ConfidenceEvent> first = confidence->first_confident()) {
+      r.after_confident = accuracy_after(replay.poses, first->scan, reference, options.truth_alignment);
+    }
+  }
+  // The same with the truth moved from its tracked point to the rotation centre, aligned at
+  // the first pose, and aligned by the best fit (the frame of a prior map is not the truth's).
+  if (reference.tracked_point) {
+    using evaluation::TrajectoryAlignment;
+    r.accuracy_at_rotation_centre = accuracy_of(options, ch, compared, reference, true, TrajectoryAlignment::kFirstPose);
+    r.accuracy_at_rotation_centre_best_fit = accuracy_of(options, ch, compared, reference, true, TrajectoryAlignment::kBestFit);
+    r.accuracy_at_rotation_centre->truth_tracked_point_m = *reference.tracked_point;
+    r.accuracy_at_rotation_centre_best_fit->truth_tracked_point_m = *reference.tracked_point;
+  }
+}
+
+// Where the run ended, and the final map against --compare-map.
+void add_final_state(OfflineReport& r, const OfflineOptions& options, const slam::SlamCore& core,
+                     const std::vector<LoggedPose>& poses) {
+  if (!options.compare_map.empty() && core.has_map()) {
+    r.compare_map = CompareMapReport{options.compare_map, evaluation::align_maps(core.map(), read_map_file(options.compare_map))};
+  }
+  if (poses.empty()) return;
+  std::vector<StampedPose2> ours;
+  for (const LoggedPose& p : poses) ours.push_back({p.utime, p.pose});
+  r.drift_from_first_pose_m = evaluation::max_drift_m(ours);
+  r.final_pose = poses.back().pose;
+}
+
+void write_report(const std::string& path, const OfflineReport& report) {
+  std::ofstream out(path);
+  out << to_json(report).dump(2) << "\n";
+  if (!out) throw std::runtime_error(path + ": cannot write the report");
 }
 
 }  // namespace
@@ -215,247 +428,31 @@ void check_required_channels(const std::string& log_path, const LoggedPoses& inv
 OfflineResult run_offline(const OfflineOptions& options, const SlamNodeOptions& node_options,
                           const slam::SlamOptions& slam_options, std::optional<OccupancyGrid> prior_map) {
   const auto started = std::chrono::steady_clock::now();
-  const SlamChannels& ch = node_options.channels;
-  const std::string input_pose_channel = ch.pose_out + options.input_suffix;
-  // First pass: what the log holds, the LIDAR clock offset, and the poses to compare with.
-  const LoggedPoses inventory = read_logged_poses(options.log_path, {options.truth_channel, ch.odometry, ch.pose_out},
-                                                  ch.lidar);
-  check_required_channels(options.log_path, inventory, slam_options.mode, ch);
+  const LogInventory inventory = read_inventory(options, node_options.channels);
+  check_required_channels(options.log_path, inventory.logged, slam_options.mode, node_options.channels);
 
   // The gyro only when the log has it (else odometry would wait for it before every scan).
   SlamNodeOptions node_opts = node_options;
-  node_opts.use_gyro = node_options.use_gyro && inventory.event_counts.count(node_options.imu_channel) > 0 &&
+  node_opts.use_gyro = node_options.use_gyro && inventory.logged.event_counts.count(node_options.imu_channel) > 0 &&
                        slam_options.mode != slam::SlamMode::kMappingOnly;
   SlamNode node(node_opts, slam_options, std::move(prior_map));
-  if (inventory.lidar_offset_us) node.set_lidar_clock_offset(*inventory.lidar_offset_us);
-  std::unique_ptr<LogWriter> writer;
-  if (!options.out_log.empty()) writer = std::make_unique<LogWriter>(options.out_log);
-
+  if (inventory.logged.lidar_offset_us) node.set_lidar_clock_offset(*inventory.logged.lidar_offset_us);
   std::optional<ConfidenceTracker> confidence;  // localization only: confident / lost lines
   if (slam_options.mode == slam::SlamMode::kLocalizationOnly) confidence.emplace(slam_options.confidence);
 
+  Replay replay = replay_log(options, node, confidence);
+  write_outputs(options, slam_options, node.core(), replay.poses, inventory.truth);
+
   OfflineResult result;
-  struct Published {
-    uint64_t messages = 0;
-    uint64_t bytes = 0;
-  };
-  std::map<std::string, Published> published;  // by channel
-  int progress_step = 0;
-  LogRunHooks hooks;
-  hooks.outputs = [&](TimestampUs timestamp_us, const std::vector<NodeMessage>& messages) {
-    for (const NodeMessage& m : messages) {
-      if (writer) writer->write(timestamp_us, m.channel, m.data);
-      Published& p = published[m.channel];
-      ++p.messages;
-      p.bytes += m.data.size();
-    }
-    for (const slam::ScanOutcome& o : node.last_outcomes()) {
-      result.poses.push_back({timestamp_us, o.utime, o.pose});
-      result.update_time_ms.push_back(o.update_time_ms);
-    }
-    if (confidence) {
-      const std::size_t before = confidence->events().size();
-      if (options.progress && std::any_of(node.last_outcomes().begin(), node.last_outcomes().end(), [](const auto& o) {
-            return o.confidence && (o.confidence->became_confident || o.confidence->lost_confidence);
-          })) {
-        std::cerr << "\n";  // off the progress line
-      }
-      confidence->observe(node.last_outcomes(), &std::cout);
-      for (std::size_t i = before; i < confidence->events().size(); ++i) result.confidence_events.push_back(confidence->events()[i]);
-    }
-  };
-  hooks.problem = [&](const LogProblem& problem) {
-    std::cerr << "\nslam: warning: " << options.log_path << ": " << describe(problem) << " (continuing)\n";
-  };
-  hooks.event = [&](const LogEvent& event) {
-    if (!writer) return;
-    const bool clashes = event.channel == ch.pose_out || event.channel == ch.map_out || event.channel == ch.particles_out;
-    writer->write(event.timestamp_us, clashes ? event.channel + options.input_suffix : event.channel, event.data);
-  };
-  hooks.progress = [&](uint64_t consumed, uint64_t size) {
-    if (!options.progress || size == 0) return;
-    const int step = static_cast<int>(20 * consumed / size);
-    if (step > progress_step) {
-      progress_step = step;
-      std::cerr << "\rslam: " << 5 * step << "% of " << options.log_path << ", "
-                << node.core().counters().scans_processed << " scans" << std::flush;
-    }
-  };
-  const LogRunResult run = run_log(options.log_path, node, hooks);
-  if (writer) writer->flush();
-  if (options.progress) std::cerr << "\n";
-
-  const slam::SlamCore& core = node.core();
-  if (!options.map_out.empty() && core.has_map()) write_map_file(core.map(), options.map_out);
-  if (!options.trajectory_out.empty()) write_trajectory(options.trajectory_out, core, result.poses);
-  const auto truth = inventory.channels.find(options.truth_channel);
-  const std::vector<LoggedPose>* truth_poses = truth != inventory.channels.end() ? &truth->second : nullptr;
-  if (!options.png.empty()) {
-    const slam::MapGeometry& g = slam_options.map;
-    const OccupancyGrid blank(g.width_cells, g.height_cells, g.meters_per_cell, g.origin);
-    write_picture(options, core.has_map() ? core.map() : blank, result.poses, truth_poses);
-  }
-  result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-
-  // The report.
-  const slam::SlamCounters& c = core.counters();
-  const SlamNodeCounters& n = node.counters();
-  nlohmann::json& r = result.report;
-  r["log"] = options.log_path;
-  r["mode"] = slam::mode_name(slam_options.mode);
-  r["seed"] = slam_options.seed;
-  r["num_particles"] = slam_options.filter.num_particles;
-  r["scans"] = {{"received", c.scans_received + n.lidar_inconsistent + n.lidar_undecodable},
-                {"processed", c.scans_processed},
-                {"undecodable", n.lidar_undecodable},
-                {"inconsistent", n.lidar_inconsistent + c.scans_inconsistent},
-                {"unpaired", c.scans_unpaired},
-                {"out_of_order", c.scans_out_of_order}};
-  r["rays"] = ray_counts_json(c.rays);
-  r["odometry"] = history_json(core.odometry_counters());
-  r["odometry"]["undecodable"] = n.odometry_undecodable;
-  if (node_opts.use_gyro) {
-    const slam::GyroOdometryCounters& g = node.gyro_odometry().counters();
-    r["odometry"]["gyro"] = {{"channel", node_opts.imu_channel}, {"samples", g.gyro_samples},
-                             {"undecodable", n.imu_undecodable}, {"intervals_gyro", g.intervals_gyro},
-                             {"intervals_odometry", g.intervals_odometry}, {"intervals_no_gyro", g.intervals_no_gyro},
-                             {"bias_radps", node.gyro_odometry().bias_radps()}};
-  }
-  if (slam_options.mode == slam::SlamMode::kMappingOnly) {
-    r["reference_poses"] = history_json(core.reference_counters());
-    r["reference_poses"]["channel"] = ch.reference;
-    r["reference_poses"]["undecodable"] = n.reference_undecodable;
-  }
-  r["filter"] = {{"updates", c.filter_updates}, {"resamples", c.resamples}, {"injected", c.injected_particles},
-                 {"degenerate", c.degenerate_updates}, {"field_rebuilds", c.field_rebuilds},
-                 {"field_tile_updates", c.field_tile_updates}};
-  r["scan_matching"] = {{"enabled", slam_options.matching.enabled}, {"engaged_from_scan", c.sparse_from_scan},
-                        {"matched", c.scan_matches},
-                        {"used", c.scan_matches_used}, {"degenerate", c.scan_matches_degenerate},
-                        {"rejected_outliers", c.scan_matches_rejected}};
-  if (const auto& backend = core.backend()) {
-    const slam::LoopClosureCounters& l = backend->counters();
-    r["loop_closure"] = {{"enabled", slam_options.loop.enabled}, {"nodes", l.nodes}, {"searches", l.searches},
-                         {"candidates_tried", l.candidates_tried}, {"closures", l.closures},
-                         {"optimizations", l.optimizations}, {"map_redraws", c.map_redraws},
-                         {"submaps_drawn", l.submaps_drawn}, {"submaps_reused", l.submaps_reused}};
-  }
-  r["map_growth"] = {{"growths", c.map_growths}, {"scans_beyond_map", c.scans_beyond_map},
-                     {"final_cells", {core.map().width(), core.map().height()}}};
-  r["published"] = nlohmann::json::object();  // what the node published (the output log's additions)
-  for (const auto& [channel, p] : published) r["published"][channel] = {{"messages", p.messages}, {"bytes", p.bytes}};
-  if (core.has_map()) {
-    r["map_schedule"] = {{"map_period_s", slam_options.map_period_s},
-                         {"map_bytes_per_s", slam_options.map_bytes_per_s},
-                         {"final_map_interval_s", slam::map_interval_s(slam_options.map_period_s, slam_options.map_bytes_per_s,
-                                                                      core.map().num_cells())}};
-  }
-  {
-    const auto steady = core.steady_scan_period_us();
-    r["ray_timing"] = {{"mode", slam::ray_timing_mode_name(slam_options.ray_timing.mode)},
-                       {"steady_scan_period_s", steady ? nlohmann::json(us_to_seconds(*steady)) : nlohmann::json(nullptr)},
-                       {"median_scan_gap_s", us_to_seconds(core.median_scan_gap_us())},
-                       {"scans_logged", c.ray_timing[0]},
-                       {"scans_spread", c.ray_timing[1]},
-                       {"scans_logged_irregular", c.ray_timing[2]},
-                       {"scans_logged_partial_turn", c.ray_timing[3]},
-                       {"why", steady ? "scans arrive at a steady sweep rate: logged ray times kept where they span the sweep "
-                                        "or the scan is not a full turn, otherwise spread over the sweep"
-                                      : "scans arrive irregularly or more than 1 s apart (no sweep period): logged ray times kept"}};
-  }
-  if (confidence) r["localization_confidence"] = confidence->to_json();
-  if (c.residual_rays > 0) {
-    r["scan_to_map_residual"] = {{"rays", c.residual_rays},
-                                 {"rms_m", std::sqrt(c.residual_sum_sq_m2 / static_cast<double>(c.residual_rays))}};
-  }
-  r["update_time_ms"] = {{"p50", update_time_percentile(result.update_time_ms, 0.5)},
-                         {"p90", update_time_percentile(result.update_time_ms, 0.9)},
-                         {"p99", update_time_percentile(result.update_time_ms, 0.99)},
-                         {"max", update_time_percentile(result.update_time_ms, 1.0)}};
-  r["wall_time_s"] = result.wall_time_s;
-  r["log_problems"] = nlohmann::json::array();
-  for (const LogProblem& p : run.problems) r["log_problems"].push_back(describe(p));
-  if (inventory.lidar_offset_us) r["lidar_clock_offset_s"] = us_to_seconds(*inventory.lidar_offset_us);
-  if (truth_poses && !result.poses.empty()) {
-    // Ours, the input's odometry and the input's SLAM_POSE against the truth, on every clock
-    // the truth can be put on (pose_log_rms.hpp), the same way for all three.
-    const auto odometry = inventory.channels.find(ch.odometry);
-    const TruthReference reference =
-        evaluation::prepare_truth(*truth_poses, odometry != inventory.channels.end() ? &odometry->second : nullptr,
-                      inventory.lidar_offset_us);
-    r["truth_reference"] = to_json(reference);
-    std::vector<LoggedPose> optimized;
-    {
-      std::unordered_map<TimestampUs, TimestampUs> log_us_of;  // scan utime -> log timestamp
-      for (const LoggedPose& p : result.poses) log_us_of.emplace(p.utime, p.log_us);
-      for (const StampedPose2& p : core.optimized_trajectory()) {
-        const auto it = log_us_of.find(p.utime);
-        if (it != log_us_of.end()) optimized.push_back({it->second, p.utime, p.pose});
-      }
-    }
-    auto accuracy = [&](bool at_rotation_centre, evaluation::TrajectoryAlignment alignment) {
-      CompareSettings settings;
-      settings.alignment = alignment;
-      settings.at_rotation_centre = at_rotation_centre;
-      nlohmann::json a = {{"truth", options.truth_channel}, {"alignment", alignment_name(settings)}};
-      // The retimed truth itself, as an estimate at our scan times: the floor of each clock.
-      const std::vector<LoggedPose> perfect =
-          retimed_truth_at(result.poses, reference, at_rotation_centre, settings.max_truth_gap_s);
-      for (PoseClock clock : evaluation::kPoseClocks) {
-        if (!has_clock(reference, clock)) continue;
-        settings.clock = clock;
-        nlohmann::json& on_clock = a[clock_name(clock)];
-        on_clock["slam"] = to_json(pose_errors(result.poses, reference, settings));
-        if (!optimized.empty()) on_clock[kOptimizedName] = to_json(pose_errors(optimized, reference, settings));
-        if (!perfect.empty()) on_clock[kRetimedTruthName] = to_json(pose_errors(perfect, reference, settings));
-        if (odometry != inventory.channels.end()) on_clock[ch.odometry] = to_json(pose_errors(odometry->second, reference, settings));
-        if (inventory.channels.count(ch.pose_out)) {
-          on_clock[input_pose_channel] = to_json(pose_errors(inventory.channels.at(ch.pose_out), reference, settings));
-        }
-      }
-      return a;
-    };
-    r["accuracy"] = accuracy(false, options.truth_alignment);
-    if (options.truth_map_agreement && core.has_map()) {
-      r["accuracy"]["map_agreement_with_truth_map"] = truth_map_agreement(options, node_opts, core, result.poses, optimized, reference);
-    }
-    if (confidence) {
-      if (const std::optional<ConfidenceEvent> first = confidence->first_confident()) {
-        r["localization_confidence"]["accuracy_after_confident"] =
-            accuracy_after(result.poses, first->scan, reference, options.truth_alignment);
-      }
-    }
-    // The same with the truth moved from its tracked point to the rotation centre, aligned at
-    // the first pose, and aligned by the best fit (the frame of a prior map is not the truth's).
-    if (reference.tracked_point) {
-      for (const auto& [key, alignment] : {std::pair{"accuracy_truth_at_rotation_centre", evaluation::TrajectoryAlignment::kFirstPose},
-                                           std::pair{"accuracy_truth_at_rotation_centre_best_fit", evaluation::TrajectoryAlignment::kBestFit}}) {
-        r[key] = accuracy(true, alignment);
-        r[key]["truth_tracked_point_m"] = {reference.tracked_point->x, reference.tracked_point->y};
-      }
-    }
-  }
-  if (!options.compare_map.empty() && core.has_map()) {
-    const evaluation::AlignedAgreement m = evaluation::align_maps(core.map(), read_map_file(options.compare_map));
-    const Pose2& t = m.a_to_b;
-    r["map_agreement"] = {{"map", options.compare_map},
-                          {"agreement", m.unaligned.agreement()},
-                          {"known_in_both", m.unaligned.known_in_both},
-                          {"aligned_agreement", m.agreement.agreement()},
-                          {"alignment", {t.x, t.y, t.theta}}};
-  }
-  if (!result.poses.empty()) {
-    std::vector<StampedPose2> ours;
-    for (const LoggedPose& p : result.poses) ours.push_back({p.utime, p.pose});
-    r["drift_from_first_pose_m"] = evaluation::max_drift_m(ours);
-    const Pose2& f = result.poses.back().pose;
-    r["final_pose"] = {f.x, f.y, f.theta};
-  }
-  if (!options.report.empty()) {
-    std::ofstream out(options.report);
-    out << r.dump(2) << "\n";
-    if (!out) throw std::runtime_error(options.report + ": cannot write the report");
-  }
+  OfflineReport& r = result.report;
+  r = run_report(options, node, slam_options, replay, confidence);
+  r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  r.lidar_clock_offset_us = inventory.logged.lidar_offset_us;
+  if (inventory.truth && !replay.poses.empty()) add_truth_accuracy(r, options, node, inventory, replay, confidence);
+  add_final_state(r, options, node.core(), replay.poses);
+  if (!options.report.empty()) write_report(options.report, r);
+  result.poses = std::move(replay.poses);
+  result.confidence_events = std::move(replay.confidence_events);
   return result;
 }
 

@@ -11,10 +11,9 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "botlab/apps/slam_node/localization_status.hpp"
 #include "botlab/apps/slam_node/pose_log_rms.hpp"
+#include "botlab/apps/slam_node/slam_report.hpp"
 #include "botlab/nodes/slam_node.hpp"
 
 namespace botlab {
@@ -41,10 +40,8 @@ struct OfflineOptions {
 
 struct OfflineResult {
   std::vector<evaluation::LoggedPose> poses;        // ours; log_us is the timestamp they were written with
-  std::vector<double> update_time_ms;   // per processed scan
   std::vector<ConfidenceEvent> confidence_events;  // localization only (also printed on stdout)
-  double wall_time_s = 0.0;
-  nlohmann::json report;
+  OfflineReport report;                             // --report writes to_json(report)
 };
 
 // Which channels a mode needs, and why; throws InputError naming the log, the missing channel
@@ -52,7 +49,8 @@ struct OfflineResult {
 void check_required_channels(const std::string& log_path, const LoggedPoses& inventory, slam::SlamMode mode,
                              const SlamChannels& channels);
 
-// Runs the node over the log and writes the requested outputs. Log damage is reported on stderr
+// Runs the node over the log (replay, progress line), then writes the requested outputs (map,
+// trajectory, picture) and the report, in that order. Log damage is reported on stderr
 // as it is met, and processing continues. In localization only, a line on stdout each time the
 // filter becomes confident or loses confidence (localization_status.hpp); the report's
 // "localization_confidence" holds them, and with a truth channel the errors of the estimates

@@ -124,7 +124,7 @@ TEST(LiveTwins, SlamLiveOnALogsMessagesPublishesWhatSlamOfflineWrote) {
   const uint64_t imu_messages = on_channels(events, {channels::kImu}).size();
   ASSERT_GT(imu_messages, 100u);
   EXPECT_EQ(live.node().gyro_odometry().counters().gyro_samples, imu_messages);
-  EXPECT_EQ(result.report.at("odometry").at("gyro").at("samples").get<uint64_t>(), imu_messages);
+  EXPECT_EQ(to_json(result.report).at("odometry").at("gyro").at("samples").get<uint64_t>(), imu_messages);
   EXPECT_GT(live.node().gyro_odometry().counters().intervals_gyro, 100u);
 
   ASSERT_GT(count(twin, channels::kSlamPose), 100u);

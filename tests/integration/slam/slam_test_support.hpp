@@ -34,7 +34,7 @@ inline nlohmann::json run_slam(const std::vector<std::string>& args) {
   SlamProgramOptions o = parse_slam_args(args);
   std::optional<OccupancyGrid> prior;
   if (!o.localization_map.empty()) prior = read_map_file(o.localization_map);
-  return run_offline(o.offline, o.node, o.slam, prior).report;
+  return to_json(run_offline(o.offline, o.node, o.slam, prior).report);
 }
 
 // The report's accuracy sections: the truth as logged (its tracked point), at the rotation
