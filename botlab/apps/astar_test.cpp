@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -110,129 +111,156 @@ void print_stats_table(const char* title, const std::vector<ProblemReport>& prob
   row("all", summarize(all));
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  CLI::App app{kDescription, "astar_test"};
+struct CliOptions {
   std::string data_dir;
   double robot_radius_m = 0.1;
   int repeats = 1;
   std::string json_path;
   std::string paths_path;
   bool verbose = false;
-  app.add_option("--data-dir", data_dir, "Folder of NAME.map + NAME_poses.txt problems")
+};
+
+// The command line; an exit code when the program should stop (help, or bad arguments).
+std::optional<int> parse_command_line(int argc, char** argv, CliOptions& o) {
+  CLI::App app{kDescription, "astar_test"};
+  app.add_option("--data-dir", o.data_dir, "Folder of NAME.map + NAME_poses.txt problems")
       ->required()
       ->check(CLI::ExistingDirectory);
-  app.add_option("--robot-radius", robot_radius_m, "Robot radius [m] for planning and judging")
+  app.add_option("--robot-radius", o.robot_radius_m, "Robot radius [m] for planning and judging")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--repeats", repeats, "Plans per query (all timed, the last judged)")
+  app.add_option("--repeats", o.repeats, "Plans per query (all timed, the last judged)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  app.add_option("--json", json_path, "Write a JSON report (per problem and per query)");
-  app.add_option("--paths-out", paths_path,
+  app.add_option("--json", o.json_path, "Write a JSON report (per problem and per query)");
+  app.add_option("--paths-out", o.paths_path,
                  "Write one line per query: NAME INDEX then the path's x y pairs [m] "
                  "(nothing after INDEX when no path)");
-  app.add_flag("-v,--verbose", verbose, "Print every query, not only the failed ones");
+  app.add_flag("-v,--verbose", o.verbose, "Print every query, not only the failed ones");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? kExitClean : kExitUsage;
   }
+  return std::nullopt;
+}
 
+// Problems and queries passed, over the run.
+struct RunTotals {
+  std::size_t passed = 0, failed = 0, errors = 0, queries = 0, queries_passed = 0;
+  bool clean() const { return failed == 0 && errors == 0; }
+};
+
+// A problem's line (PASS / FAIL / ERROR) and its failed queries (every query when verbose).
+void print_problem(const ProblemReport& p, bool verbose) {
+  if (p.has_input_error()) {
+    std::printf("ERROR %-10s %s\n", p.name.c_str(), p.input_error.c_str());
+    return;
+  }
+  std::printf("%s  %-10s %zu/%zu queries passed (distance grid %.0f us)\n", p.passed() ? "PASS" : "FAIL",
+              p.name.c_str(), p.queries_passed(), p.queries.size(), p.distance_grid_us);
+  for (const auto& q : p.queries) {
+    if (q.verdict.passed && !verbose) continue;
+    std::printf("      %s query %d (%s:%d) (%g, %g) -> (%g, %g), path %sexpected: %s\n",
+                q.verdict.passed ? "ok  " : "FAIL", q.index, p.poses_file.filename().c_str(), q.query.line,
+                q.query.start.x, q.query.start.y, q.query.goal.x, q.query.goal.y,
+                q.query.path_should_exist ? "" : "not ", q.verdict.reason.c_str());
+  }
+}
+
+// Runs every problem, printing each as it finishes.
+std::vector<ProblemReport> run_problems(const CliOptions& cli, const std::vector<std::string>& names,
+                                        RunTotals& totals) {
   botlab::planning::HarnessOptions options;
-  options.astar.robot_radius_m = robot_radius_m;
-  options.repeats = repeats;
+  options.astar.robot_radius_m = cli.robot_radius_m;
+  options.repeats = cli.repeats;
+  std::vector<ProblemReport> problems;
+  for (const auto& name : names) {
+    ProblemReport p = botlab::planning::run_problem(cli.data_dir, name, options);
+    if (p.has_input_error()) {
+      ++totals.errors;
+    } else {
+      (p.passed() ? totals.passed : totals.failed) += 1;
+      totals.queries += p.queries.size();
+      totals.queries_passed += p.queries_passed();
+    }
+    print_problem(p, cli.verbose);
+    problems.push_back(std::move(p));
+  }
+  return problems;
+}
 
+void write_json(const CliOptions& cli, const RunTotals& t, const std::vector<ProblemReport>& problems) {
+  nlohmann::json j = {{"data_dir", cli.data_dir},
+                      {"robot_radius_m", cli.robot_radius_m},
+                      {"repeats", cli.repeats},
+                      {"clean", t.clean()},
+                      {"problems_passed", t.passed},
+                      {"problems_failed", t.failed},
+                      {"input_errors", t.errors},
+                      {"queries_passed", t.queries_passed},
+                      {"queries_total", t.queries}};
+  nlohmann::json list = nlohmann::json::array();
+  std::vector<double> all_success, all_failure;
+  for (const auto& p : problems) {
+    list.push_back(problem_json(p));
+    all_success.insert(all_success.end(), p.success_times_us.begin(), p.success_times_us.end());
+    all_failure.insert(all_failure.end(), p.failure_times_us.begin(), p.failure_times_us.end());
+  }
+  j["timing"] = {{"success", stats_json(summarize(all_success))}, {"failure", stats_json(summarize(all_failure))}};
+  j["problems"] = list;
+  std::ofstream out(cli.json_path);
+  out << j.dump(2) << "\n";
+  if (!out) throw std::runtime_error(cli.json_path + ": write failed");
+}
+
+void write_paths(const std::string& path, const std::vector<ProblemReport>& problems) {
+  std::ofstream out(path);
+  for (const auto& p : problems) {
+    for (const auto& q : p.queries) {
+      out << p.name << ' ' << q.index;
+      for (const auto& w : q.result.waypoints) {
+        out << ' ' << botlab::format_shortest(w.x) << ' ' << botlab::format_shortest(w.y);
+      }
+      out << '\n';
+    }
+  }
+  if (!out) throw std::runtime_error(path + ": write failed");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CliOptions cli;
+  if (const std::optional<int> exit_code = parse_command_line(argc, argv, cli)) return *exit_code;
   std::vector<std::string> names;
   try {
-    names = botlab::planning::find_problems(data_dir);
+    names = botlab::planning::find_problems(cli.data_dir);
   } catch (const std::exception& e) {
     std::cerr << "astar_test: error: " << e.what() << "\n";
     return kExitUsage;
   }
   if (names.empty()) {
-    std::cerr << "astar_test: error: no NAME.map with NAME_poses.txt in " << data_dir << "\n";
+    std::cerr << "astar_test: error: no NAME.map with NAME_poses.txt in " << cli.data_dir << "\n";
     return kExitUsage;
   }
 
-  std::printf("astar_test: %s (robot radius %.3f m, %d plan%s per query)\n", data_dir.c_str(),
-              robot_radius_m, repeats, repeats == 1 ? "" : "s");
-  std::vector<ProblemReport> problems;
-  std::size_t passed = 0, failed = 0, errors = 0, queries = 0, queries_passed = 0;
-  for (const auto& name : names) {
-    ProblemReport p = botlab::planning::run_problem(data_dir, name, options);
-    if (p.has_input_error()) {
-      ++errors;
-      std::printf("ERROR %-10s %s\n", p.name.c_str(), p.input_error.c_str());
-    } else {
-      (p.passed() ? passed : failed) += 1;
-      queries += p.queries.size();
-      queries_passed += p.queries_passed();
-      std::printf("%s  %-10s %zu/%zu queries passed (distance grid %.0f us)\n",
-                  p.passed() ? "PASS" : "FAIL", p.name.c_str(), p.queries_passed(),
-                  p.queries.size(), p.distance_grid_us);
-      for (const auto& q : p.queries) {
-        if (q.verdict.passed && !verbose) continue;
-        std::printf("      %s query %d (%s:%d) (%g, %g) -> (%g, %g), path %sexpected: %s\n",
-                    q.verdict.passed ? "ok  " : "FAIL", q.index, p.poses_file.filename().c_str(),
-                    q.query.line, q.query.start.x, q.query.start.y, q.query.goal.x, q.query.goal.y,
-                    q.query.path_should_exist ? "" : "not ", q.verdict.reason.c_str());
-      }
-    }
-    problems.push_back(std::move(p));
-  }
-
+  std::printf("astar_test: %s (robot radius %.3f m, %d plan%s per query)\n", cli.data_dir.c_str(), cli.robot_radius_m,
+              cli.repeats, cli.repeats == 1 ? "" : "s");
+  RunTotals totals;
+  const std::vector<ProblemReport> problems = run_problems(cli, names, totals);
   print_stats_table("Planning time, successful plans", problems, true);
   print_stats_table("Planning time, failed plans", problems, false);
-  const bool clean = failed == 0 && errors == 0;
-  std::printf("\n%s: %zu of %zu problems passed, %zu failed, %zu input error%s; "
-              "%zu of %zu queries passed\n",
-              clean ? "CLEAN" : "NOT CLEAN", passed, problems.size(), failed, errors,
-              errors == 1 ? "" : "s", queries_passed, queries);
-
+  std::printf("\n%s: %zu of %zu problems passed, %zu failed, %zu input error%s; %zu of %zu queries passed\n",
+              totals.clean() ? "CLEAN" : "NOT CLEAN", totals.passed, problems.size(), totals.failed, totals.errors,
+              totals.errors == 1 ? "" : "s", totals.queries_passed, totals.queries);
   try {
-    if (!json_path.empty()) {
-      nlohmann::json j = {{"data_dir", data_dir},
-                          {"robot_radius_m", robot_radius_m},
-                          {"repeats", repeats},
-                          {"clean", clean},
-                          {"problems_passed", passed},
-                          {"problems_failed", failed},
-                          {"input_errors", errors},
-                          {"queries_passed", queries_passed},
-                          {"queries_total", queries}};
-      nlohmann::json list = nlohmann::json::array();
-      std::vector<double> all_success, all_failure;
-      for (const auto& p : problems) {
-        list.push_back(problem_json(p));
-        all_success.insert(all_success.end(), p.success_times_us.begin(), p.success_times_us.end());
-        all_failure.insert(all_failure.end(), p.failure_times_us.begin(), p.failure_times_us.end());
-      }
-      j["timing"] = {{"success", stats_json(summarize(all_success))},
-                     {"failure", stats_json(summarize(all_failure))}};
-      j["problems"] = list;
-      std::ofstream out(json_path);
-      out << j.dump(2) << "\n";
-      if (!out) throw std::runtime_error(json_path + ": write failed");
-    }
-    if (!paths_path.empty()) {
-      std::ofstream out(paths_path);
-      for (const auto& p : problems) {
-        for (const auto& q : p.queries) {
-          out << p.name << ' ' << q.index;
-          for (const auto& w : q.result.waypoints) {
-            out << ' ' << botlab::format_shortest(w.x) << ' ' << botlab::format_shortest(w.y);
-          }
-          out << '\n';
-        }
-      }
-      if (!out) throw std::runtime_error(paths_path + ": write failed");
-    }
+    if (!cli.json_path.empty()) write_json(cli, totals, problems);
+    if (!cli.paths_path.empty()) write_paths(cli.paths_path, problems);
   } catch (const std::exception& e) {
     std::cerr << "astar_test: error: " << e.what() << "\n";
     return kExitUsage;
   }
-  return clean ? kExitClean : kExitNotClean;
+  return totals.clean() ? kExitClean : kExitNotClean;
 }

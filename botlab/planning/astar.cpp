@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <limits>
+#include <optional>
 #include <stdexcept>
 
 #include "botlab/planning/clearance.hpp"
@@ -79,36 +82,82 @@ void AstarPlanner::prepare(const DistanceGrid& grid) {
   search_ = 0;
 }
 
-PlanResult AstarPlanner::plan(const DistanceGrid& grid, Point2 start, Point2 goal) {
-  PlanResult result;
-  const std::size_t num_cells =
-      static_cast<std::size_t>(grid.width()) * static_cast<std::size_t>(grid.height());
+// Checking the query. Outside the map (or not finite); throws for a grid too large for the
+// search's int32 cell indices.
+std::optional<PlanStatus> AstarPlanner::check_in_map(const DistanceGrid& grid, Point2 start, Point2 goal) {
+  const std::size_t num_cells = static_cast<std::size_t>(grid.width()) * static_cast<std::size_t>(grid.height());
   if (num_cells > static_cast<std::size_t>(std::numeric_limits<int32_t>::max())) {
     throw std::invalid_argument("AstarPlanner: grid has more than 2^31 - 1 cells");
   }
-  const CellIndex start_cell = grid.world_to_cell(start);
-  const CellIndex goal_cell = grid.world_to_cell(goal);
-  if (!finite_point(start) || !grid.contains(start_cell)) {
-    result.status = PlanStatus::kStartOutsideMap;
-    return result;
-  }
-  if (!finite_point(goal) || !grid.contains(goal_cell)) {
-    result.status = PlanStatus::kGoalOutsideMap;
-    return result;
-  }
-  const Clearance rule =
-      Clearance::for_endpoints(grid, options_.robot_radius_m, start, goal);
-  if (!rule.is_passable(start_cell)) {
-    result.status = PlanStatus::kStartNotTraversable;
-    return result;
-  }
-  if (!rule.is_passable(goal_cell)) {
-    result.status = PlanStatus::kGoalNotTraversable;
-    return result;
-  }
-  const int64_t blocked = rule.max_blocked_squared_cells();
-  const auto& sq = grid.all_squared_cells();
+  if (!finite_point(start) || !grid.contains(grid.world_to_cell(start))) return PlanStatus::kStartOutsideMap;
+  if (!finite_point(goal) || !grid.contains(grid.world_to_cell(goal))) return PlanStatus::kGoalOutsideMap;
+  return std::nullopt;
+}
 
+// ... and not traversable under the clearance rule.
+std::optional<PlanStatus> AstarPlanner::check_traversable(const DistanceGrid& grid, const Clearance& rule, Point2 start,
+                                                          Point2 goal) {
+  if (!rule.is_passable(grid.world_to_cell(start))) return PlanStatus::kStartNotTraversable;
+  if (!rule.is_passable(grid.world_to_cell(goal))) return PlanStatus::kGoalNotTraversable;
+  return std::nullopt;
+}
+
+// What the search loop needs of the grid and the query: moves, step costs, passability and the
+// octile heuristic to the goal cell.
+struct AstarPlanner::SearchSpace {
+  SearchSpace(const DistanceGrid& grid, const Clearance& rule, CellIndex goal)
+      : w(grid.width()),
+        h(grid.height()),
+        m(grid.meters_per_cell()),
+        diagonal_m(kSqrt2 * grid.meters_per_cell()),
+        key_per_m(1.0e9 / grid.meters_per_cell()),
+        goal_cell(goal),
+        squared_cells(grid.all_squared_cells()),
+        blocked(rule.max_blocked_squared_cells()) {
+    const std::size_t num_cells = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
+    // Exempt endpoint cells (Clearance) are passable although not clear.
+    exempt_a = rule.num_exempt() > 0 ? grid.index(rule.exempt_cell(0)) : num_cells;
+    exempt_b = rule.num_exempt() > 1 ? grid.index(rule.exempt_cell(1)) : num_cells;
+    const auto row = static_cast<std::ptrdiff_t>(w);
+    const std::ptrdiff_t steps[8] = {1, -1, row, -row, row + 1, row - 1, 1 - row, -1 - row};
+    std::copy(std::begin(steps), std::end(steps), offset);
+  }
+  CellIndex cell_of(int32_t i) const { return CellIndex{i % w, i / w}; }
+  double heuristic(int x, int y) const {
+    const int ax = std::abs(x - goal_cell.x);
+    const int ay = std::abs(y - goal_cell.y);
+    return m * (std::max(ax, ay) + (kSqrt2 - 1.0) * std::min(ax, ay));
+  }
+  bool passable(std::size_t i) const { return squared_cells[i] > blocked || i == exempt_a || i == exempt_b; }
+  // f compared in units of 1e-9 cells (see the header); f < 1e9 cells for any supported map.
+  int64_t f_key(double f_m) const {  // f_m >= 0: rounding by adding one half
+    return static_cast<int64_t>(f_m * key_per_m + 0.5);
+  }
+
+  int w, h;
+  double m, diagonal_m, key_per_m;
+  CellIndex goal_cell;
+  const std::vector<int64_t>& squared_cells;
+  int64_t blocked;
+  std::size_t exempt_a = 0, exempt_b = 0;
+  std::ptrdiff_t offset[8] = {};
+};
+
+namespace {
+
+// Heap order: the entry with the smallest f is on top; among equal f the smallest h (largest g,
+// deepest), then the smallest cell index.
+template <typename Entry>
+bool worse(const Entry& a, const Entry& b) {
+  if (a.f_key != b.f_key) return a.f_key > b.f_key;
+  if (a.h != b.h) return a.h > b.h;
+  return a.cell > b.cell;
+}
+
+}  // namespace
+
+// Starts a search: buffers sized for the grid, a new search number, an empty open list.
+void AstarPlanner::begin_search(const DistanceGrid& grid) {
   prepare(grid);
   if (++search_ == 0) {
     std::fill(seen_.begin(), seen_.end(), 0);
@@ -116,117 +165,103 @@ PlanResult AstarPlanner::plan(const DistanceGrid& grid, Point2 start, Point2 goa
     search_ = 1;
   }
   open_.clear();
-  // Heap order: the entry with the smallest f is on top; among equal f the smallest h (largest
-  // g, deepest), then the smallest cell index.
-  auto worse = [](const OpenEntry& a, const OpenEntry& b) {
-    if (a.f_key != b.f_key) return a.f_key > b.f_key;
-    if (a.h != b.h) return a.h > b.h;
-    return a.cell > b.cell;
-  };
+}
 
-  const int w = grid.width();
-  const int h = grid.height();
-  const double m = grid.meters_per_cell();
-  const double diagonal_m = kSqrt2 * m;
-  const bool with_obstacle_cost = options_.obstacle_cost_weight_m > 0.0;
-  const auto& distances = grid.distances_m();
-  auto cell_of = [w](int32_t i) { return CellIndex{i % w, i / w}; };
-  auto heuristic = [&](int x, int y) {
-    const int ax = std::abs(x - goal_cell.x);
-    const int ay = std::abs(y - goal_cell.y);
-    return m * (std::max(ax, ay) + (kSqrt2 - 1.0) * std::min(ax, ay));
-  };
+PlanStatus AstarPlanner::search(const DistanceGrid& grid, const Clearance& rule, CellIndex start_cell,
+                                CellIndex goal_cell, std::size_t& expansions) {
+  begin_search(grid);
+  const SearchSpace space(grid, rule, goal_cell);
   const auto start_index = static_cast<int32_t>(grid.index(start_cell));
   const auto goal_index = static_cast<int32_t>(grid.index(goal_cell));
-  // Exempt endpoint cells (Clearance) are passable although not clear.
-  const std::size_t exempt_a = rule.num_exempt() > 0 ? grid.index(rule.exempt_cell(0)) : num_cells;
-  const std::size_t exempt_b = rule.num_exempt() > 1 ? grid.index(rule.exempt_cell(1)) : num_cells;
-  auto passable = [&](std::size_t i) { return sq[i] > blocked || i == exempt_a || i == exempt_b; };
-  const auto row = static_cast<std::ptrdiff_t>(w);
-  const std::ptrdiff_t offset[8] = {1, -1, row, -row, row + 1, row - 1, 1 - row, -1 - row};
-
   g_[static_cast<std::size_t>(start_index)] = 0.0;
   parent_[static_cast<std::size_t>(start_index)] = -1;
   seen_[static_cast<std::size_t>(start_index)] = search_;
-  // f compared in units of 1e-9 cells (see the header); f < 1e9 cells for any supported map.
-  const double key_per_m = 1.0e9 / m;
-  auto f_key = [key_per_m](double f_m) {  // f_m >= 0: rounding by adding one half
-    return static_cast<int64_t>(f_m * key_per_m + 0.5);
-  };
-  const double h0 = heuristic(start_cell.x, start_cell.y);
-  open_.push_back({f_key(h0), static_cast<float>(h0), start_index});
-
-  bool reached = false;
+  const double h0 = space.heuristic(start_cell.x, start_cell.y);
+  open_.push_back({space.f_key(h0), static_cast<float>(h0), start_index});
   while (!open_.empty()) {
-    std::pop_heap(open_.begin(), open_.end(), worse);
+    std::pop_heap(open_.begin(), open_.end(), worse<OpenEntry>);
     const OpenEntry top = open_.back();
     open_.pop_back();
     const auto ti = static_cast<std::size_t>(top.cell);
     if (closed_[ti] == search_) continue;  // a stale entry of a cell already expanded
-    if (top.cell == goal_index) {
-      reached = true;
-      break;
-    }
-    if (result.expansions >= options_.max_expansions) {
-      result.status = PlanStatus::kSearchLimitReached;
-      return result;
-    }
+    if (top.cell == goal_index) return PlanStatus::kPathFound;
+    if (expansions >= options_.max_expansions) return PlanStatus::kSearchLimitReached;
     closed_[ti] = search_;
-    ++result.expansions;
-    const CellIndex c = cell_of(top.cell);
-    const double g_here = g_[ti];
-    // Which neighbours exist and are passable: axis ones first, diagonals from their sides.
-    bool in_map[8];
-    in_map[0] = c.x + 1 < w;
-    in_map[1] = c.x > 0;
-    in_map[2] = c.y + 1 < h;
-    in_map[3] = c.y > 0;
-    bool open_move[8];
-    for (int k = 0; k < 4; ++k) {
-      open_move[k] = in_map[k] && passable(ti + static_cast<std::size_t>(offset[k]));
-    }
-    for (int k = 4; k < 8; ++k) {
-      const Move& mv = kMoves[k];
-      open_move[k] = open_move[mv.side_a] && open_move[mv.side_b] &&
-                     passable(ti + static_cast<std::size_t>(offset[k]));
-    }
-    for (int k = 0; k < 8; ++k) {
-      if (!open_move[k]) continue;
-      const std::size_t ni = ti + static_cast<std::size_t>(offset[k]);
-      if (closed_[ni] == search_) continue;
-      double g_next = g_here + (k >= 4 ? diagonal_m : m);
-      if (with_obstacle_cost) g_next += obstacle_cost_m(distances[ni]);
-      if (seen_[ni] == search_ && g_[ni] <= g_next) continue;
-      seen_[ni] = search_;
-      g_[ni] = g_next;
-      parent_[ni] = top.cell;
-      const double h_next = heuristic(c.x + kMoves[k].dx, c.y + kMoves[k].dy);
-      open_.push_back(
-          {f_key(g_next + h_next), static_cast<float>(h_next), static_cast<int32_t>(ni)});
-      std::push_heap(open_.begin(), open_.end(), worse);
-    }
+    ++expansions;
+    expand(space, grid.distances_m(), top.cell);
   }
-  if (!reached) {
-    result.status = PlanStatus::kNoPath;
-    return result;
-  }
+  return PlanStatus::kNoPath;
+}
 
-  result.status = PlanStatus::kPathFound;
+// Pushes each passable neighbour of `cell` whose cost it improves onto the open list.
+void AstarPlanner::expand(const SearchSpace& space, const std::vector<float>& distances, int32_t cell) {
+  const auto ti = static_cast<std::size_t>(cell);
+  const CellIndex c = space.cell_of(cell);
+  const double g_here = g_[ti];
+  // Which neighbours exist and are passable: axis ones first, diagonals from their sides.
+  bool in_map[8];
+  in_map[0] = c.x + 1 < space.w;
+  in_map[1] = c.x > 0;
+  in_map[2] = c.y + 1 < space.h;
+  in_map[3] = c.y > 0;
+  bool open_move[8];
+  for (int k = 0; k < 4; ++k) {
+    open_move[k] = in_map[k] && space.passable(ti + static_cast<std::size_t>(space.offset[k]));
+  }
+  for (int k = 4; k < 8; ++k) {
+    const Move& mv = kMoves[k];
+    open_move[k] = open_move[mv.side_a] && open_move[mv.side_b] &&
+                   space.passable(ti + static_cast<std::size_t>(space.offset[k]));
+  }
+  const bool with_obstacle_cost = options_.obstacle_cost_weight_m > 0.0;
+  for (int k = 0; k < 8; ++k) {
+    if (!open_move[k]) continue;
+    const std::size_t ni = ti + static_cast<std::size_t>(space.offset[k]);
+    if (closed_[ni] == search_) continue;
+    double g_next = g_here + (k >= 4 ? space.diagonal_m : space.m);
+    if (with_obstacle_cost) g_next += obstacle_cost_m(distances[ni]);
+    if (seen_[ni] == search_ && g_[ni] <= g_next) continue;
+    seen_[ni] = search_;
+    g_[ni] = g_next;
+    parent_[ni] = cell;
+    const double h_next = space.heuristic(c.x + kMoves[k].dx, c.y + kMoves[k].dy);
+    open_.push_back({space.f_key(g_next + h_next), static_cast<float>(h_next), static_cast<int32_t>(ni)});
+    std::push_heap(open_.begin(), open_.end(), worse<OpenEntry>);
+  }
+}
+
+// The cell path from the parents, its cost, and the waypoints: the exact start, the centres of
+// the cells in between, the exact goal, simplified under the clearance rule when asked.
+void AstarPlanner::rebuild_path(const DistanceGrid& grid, const Clearance& rule, Point2 start, Point2 goal,
+                                PlanResult& result) const {
+  const int w = grid.width();
+  const auto goal_index = static_cast<int32_t>(grid.index(grid.world_to_cell(goal)));
   result.cost_m = g_[static_cast<std::size_t>(goal_index)];
   for (int32_t i = goal_index; i != -1; i = parent_[static_cast<std::size_t>(i)]) {
-    result.cells.push_back(cell_of(i));
+    result.cells.push_back(CellIndex{i % w, i / w});
   }
   std::reverse(result.cells.begin(), result.cells.end());
-
-  // Exact start, centres of the cells in between, exact goal.
   std::vector<Point2> chain;
   chain.reserve(result.cells.size() + 1);
   chain.push_back(start);
-  for (std::size_t i = 1; i + 1 < result.cells.size(); ++i) {
-    chain.push_back(grid.cell_center(result.cells[i]));
-  }
+  for (std::size_t i = 1; i + 1 < result.cells.size(); ++i) chain.push_back(grid.cell_center(result.cells[i]));
   chain.push_back(goal);
   result.waypoints = options_.simplify ? simplify_path(rule, chain) : std::move(chain);
+}
+
+PlanResult AstarPlanner::plan(const DistanceGrid& grid, Point2 start, Point2 goal) {
+  PlanResult result;
+  if (const std::optional<PlanStatus> outside = check_in_map(grid, start, goal)) {
+    result.status = *outside;
+    return result;
+  }
+  const Clearance rule = Clearance::for_endpoints(grid, options_.robot_radius_m, start, goal);
+  if (const std::optional<PlanStatus> blocked = check_traversable(grid, rule, start, goal)) {
+    result.status = *blocked;
+    return result;
+  }
+  result.status = search(grid, rule, grid.world_to_cell(start), grid.world_to_cell(goal), result.expansions);
+  if (result.found()) rebuild_path(grid, rule, start, goal, result);
   return result;
 }
 

@@ -24,6 +24,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,8 @@
 #include "botlab/planning/distance_grid.hpp"
 
 namespace botlab::planning {
+
+class Clearance;
 
 struct AstarOptions {
   // Robot radius [m]: a cell is traversable when its obstacle distance exceeds this (exact rule
@@ -106,6 +109,18 @@ class AstarPlanner {
     float h;          // tie-break only (larger g first); float suffices for that
     int32_t cell;
   };
+
+  // The steps of plan(): check the query, search, rebuild the path.
+  static std::optional<PlanStatus> check_in_map(const DistanceGrid& grid, Point2 start, Point2 goal);
+  static std::optional<PlanStatus> check_traversable(const DistanceGrid& grid, const Clearance& rule, Point2 start,
+                                                     Point2 goal);
+  void begin_search(const DistanceGrid& grid);
+  PlanStatus search(const DistanceGrid& grid, const Clearance& rule, CellIndex start_cell, CellIndex goal_cell,
+                    std::size_t& expansions);
+  struct SearchSpace;
+  void expand(const SearchSpace& space, const std::vector<float>& distances, int32_t cell);
+  void rebuild_path(const DistanceGrid& grid, const Clearance& rule, Point2 start, Point2 goal,
+                    PlanResult& result) const;
 
   AstarOptions options_;
   std::vector<double> g_;           // best cost found so far [m], valid where seen_ == search_

@@ -400,14 +400,21 @@ std::vector<Renderer::LegendItem> Renderer::legend_items(const Scene& scene, con
   return items;
 }
 
+// The heads-up display: each panel in its corner, drawn over the map (line height from the font).
 void Renderer::draw_hud(const Scene& scene, const MapLayers& layers, const ViewTransform& view, const Annotations& a) {
-  const double fs = options_.font_scale;
-  const int line_h = static_cast<int>(std::lround(40.0 * fs));  // 18 px at 0.45
-  const cv::Size size = frame_.size();
-  const bool slider = a.slider.has_value();
-  const int bottom = slider ? size.height - 40 : size.height - 8;
+  const int line_h = static_cast<int>(std::lround(40.0 * options_.font_scale));  // 18 px at 0.45
+  const int bottom = a.slider ? frame_.rows - 40 : frame_.rows - 8;  // above the slider, if any
+  const cv::Rect info_panel = draw_info_panel(scene, layers, a, line_h);
+  draw_notes_panel(a, info_panel, line_h);
+  draw_legend(scene, layers, a, bottom, line_h);
+  draw_scale_bar(view, bottom);
+  if (a.slider) draw_slider(a);
+  if (a.help && !a.help_lines.empty()) draw_help(a, line_h);
+}
 
-  // Top left: title, time, poses, exploration state, cursor.
+// Top left: title, time, poses, exploration state, cursor; returns the panel (empty if none).
+cv::Rect Renderer::draw_info_panel(const Scene& scene, const MapLayers& layers, const Annotations& a, int line_h) {
+  const double fs = options_.font_scale;
   std::vector<std::pair<std::string, cv::Vec3b>> info;
   if (!a.title.empty()) info.push_back({a.title, colours::kText});
   if (!a.time_line.empty()) info.push_back({a.time_line, colours::kText});
@@ -452,118 +459,130 @@ void Renderer::draw_hud(const Scene& scene, const MapLayers& layers, const ViewT
       text(frame_, info[i].first, {10, 6 + static_cast<int>(i + 1) * line_h - 4}, info[i].second, fs);
     }
   }
+  return info_panel;
+}
 
-  // Top right: status, then notes.
+// Top right: status, then notes (below the info panel where they would overlap it).
+void Renderer::draw_notes_panel(const Annotations& a, const cv::Rect& info_panel, int line_h) {
+  const double fs = options_.font_scale;
+  const cv::Size size = frame_.size();
   std::vector<std::pair<std::string, cv::Vec3b>> notes;
   if (!a.status.empty()) notes.push_back({a.status, colours::kText});
   for (const std::string& n : a.notes) notes.push_back({n, colours::kNote});
-  if (!notes.empty()) {
-    int w = 0;
-    for (const auto& [s, c] : notes) w = std::max(w, text_width(s, fs));
-    cv::Rect panel(size.width - w - 20, 0, w + 20, static_cast<int>(notes.size()) * line_h + 10);
-    if ((panel & info_panel).area() > 0) panel.y = info_panel.br().y + 4;  // below the info, not over it
-    darken(frame_, panel);
-    for (std::size_t i = 0; i < notes.size(); ++i) {
-      text(frame_, notes[i].first, {panel.x + 10, panel.y + 6 + static_cast<int>(i + 1) * line_h - 4}, notes[i].second, fs);
-    }
+  if (notes.empty()) return;
+  int w = 0;
+  for (const auto& [s, c] : notes) w = std::max(w, text_width(s, fs));
+  cv::Rect panel(size.width - w - 20, 0, w + 20, static_cast<int>(notes.size()) * line_h + 10);
+  if ((panel & info_panel).area() > 0) panel.y = info_panel.br().y + 4;  // below the info, not over it
+  darken(frame_, panel);
+  for (std::size_t i = 0; i < notes.size(); ++i) {
+    text(frame_, notes[i].first, {panel.x + 10, panel.y + 6 + static_cast<int>(i + 1) * line_h - 4}, notes[i].second, fs);
   }
+}
 
-  // Bottom left: the legend of what is drawn.
+// Bottom left: the legend of what is drawn, its last row just above `bottom`.
+void Renderer::draw_legend(const Scene& scene, const MapLayers& layers, const Annotations& a, int bottom, int line_h) {
+  const double fs = options_.font_scale;
   const std::vector<LegendItem> items = legend_items(scene, layers, a);
-  if (!items.empty()) {
-    const int swatch_w = 46;
-    int w = 0;
-    for (const LegendItem& it : items) w = std::max(w, text_width(it.label, fs));
-    const int panel_h = static_cast<int>(items.size()) * line_h + 8;
-    const cv::Rect panel(0, bottom - panel_h, swatch_w + w + 20, panel_h);
-    darken(frame_, panel);
-    for (std::size_t i = 0; i < items.size(); ++i) {
-      const LegendItem& it = items[i];
-      const int y = panel.y + 4 + static_cast<int>(i) * line_h;  // row top
-      const int mid = y + line_h / 2;
-      const int x = 10;
-      using K = LegendItem::Kind;
-      switch (it.kind) {
-        case K::kMapSwatches:
-          for (int k = 0; k < 3; ++k) {
-            const cv::Vec3b c = map_colour(k == 0 ? 100 : k == 1 ? -100 : 0);
-            cv::rectangle(frame_, cv::Rect(x + k * 13, mid - 5, 11, 11), scalar(c), cv::FILLED);
-          }
-          break;
-        case K::kSwatch:
-          cv::rectangle(frame_, cv::Rect(x, mid - 5, 36, 11), scalar(it.colour), cv::FILLED);
-          break;
-        case K::kGradient:
-          for (int k = 0; k < 36; ++k) {
-            const cv::Vec3b c = distance_lut_.at<cv::Vec3b>(k * 255 / 35);
-            cv::line(frame_, {x + k, mid - 5}, {x + k, mid + 5}, scalar(c), 1);
-          }
-          break;
-        case K::kLine:
-          cv::line(frame_, {x, mid}, {x + 36, mid}, scalar(it.colour), 2, cv::LINE_AA);
-          break;
-        case K::kDashed:
-          for (int k = 0; k < 36; k += 12) cv::line(frame_, {x + k, mid}, {x + k + 7, mid}, scalar(it.colour), 2, cv::LINE_AA);
-          break;
-        case K::kDot:
-          for (int k = 0; k < 3; ++k) cv::circle(frame_, {x + 6 + 12 * k, mid}, 2, scalar(it.colour), cv::FILLED, cv::LINE_AA);
-          break;
-        case K::kRing:
-          cv::circle(frame_, {x + 10, mid}, 6, scalar(it.colour), 2, cv::LINE_AA);
-          cv::line(frame_, {x + 10, mid}, {x + 26, mid}, scalar(it.colour), 2, cv::LINE_AA);
-          break;
-      }
-      text(frame_, it.label, {x + swatch_w, mid + 5}, colours::kText, fs);
+  if (items.empty()) return;
+  const int swatch_w = 46;
+  int w = 0;
+  for (const LegendItem& it : items) w = std::max(w, text_width(it.label, fs));
+  const int panel_h = static_cast<int>(items.size()) * line_h + 8;
+  const cv::Rect panel(0, bottom - panel_h, swatch_w + w + 20, panel_h);
+  darken(frame_, panel);
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const LegendItem& it = items[i];
+    const int y = panel.y + 4 + static_cast<int>(i) * line_h;  // row top
+    const int mid = y + line_h / 2;
+    const int x = 10;
+    using K = LegendItem::Kind;
+    switch (it.kind) {
+      case K::kMapSwatches:
+        for (int k = 0; k < 3; ++k) {
+          const cv::Vec3b c = map_colour(k == 0 ? 100 : k == 1 ? -100 : 0);
+          cv::rectangle(frame_, cv::Rect(x + k * 13, mid - 5, 11, 11), scalar(c), cv::FILLED);
+        }
+        break;
+      case K::kSwatch:
+        cv::rectangle(frame_, cv::Rect(x, mid - 5, 36, 11), scalar(it.colour), cv::FILLED);
+        break;
+      case K::kGradient:
+        for (int k = 0; k < 36; ++k) {
+          const cv::Vec3b c = distance_lut_.at<cv::Vec3b>(k * 255 / 35);
+          cv::line(frame_, {x + k, mid - 5}, {x + k, mid + 5}, scalar(c), 1);
+        }
+        break;
+      case K::kLine:
+        cv::line(frame_, {x, mid}, {x + 36, mid}, scalar(it.colour), 2, cv::LINE_AA);
+        break;
+      case K::kDashed:
+        for (int k = 0; k < 36; k += 12) cv::line(frame_, {x + k, mid}, {x + k + 7, mid}, scalar(it.colour), 2, cv::LINE_AA);
+        break;
+      case K::kDot:
+        for (int k = 0; k < 3; ++k) cv::circle(frame_, {x + 6 + 12 * k, mid}, 2, scalar(it.colour), cv::FILLED, cv::LINE_AA);
+        break;
+      case K::kRing:
+        cv::circle(frame_, {x + 10, mid}, 6, scalar(it.colour), 2, cv::LINE_AA);
+        cv::line(frame_, {x + 10, mid}, {x + 26, mid}, scalar(it.colour), 2, cv::LINE_AA);
+        break;
     }
+    text(frame_, it.label, {x + swatch_w, mid + 5}, colours::kText, fs);
   }
+}
 
-  // Bottom right: scale bar.
-  {
-    const double len_m = nice_length(view.pixels_per_meter(), 150.0);
-    const int len_px = static_cast<int>(std::lround(len_m * view.pixels_per_meter()));
-    const std::string label = length_label(len_m);
-    const int panel_w = std::max(len_px, text_width(label, fs)) + 20;
-    const cv::Rect panel(size.width - panel_w, bottom - 34, panel_w, 34);
-    darken(frame_, panel);
-    const int x1 = size.width - 10, x0 = x1 - len_px, y = bottom - 8;
-    const cv::Scalar c = scalar(colours::kText);
-    cv::line(frame_, {x0, y}, {x1, y}, c, 2);
-    cv::line(frame_, {x0, y - 5}, {x0, y + 1}, c, 2);
-    cv::line(frame_, {x1, y - 5}, {x1, y + 1}, c, 2);
-    text(frame_, label, {x1 - text_width(label, fs), y - 9}, colours::kText, fs);
+// Bottom right: a scale bar of a round length, ending just above `bottom`.
+void Renderer::draw_scale_bar(const ViewTransform& view, int bottom) {
+  const double fs = options_.font_scale;
+  const cv::Size size = frame_.size();
+  const double len_m = nice_length(view.pixels_per_meter(), 150.0);
+  const int len_px = static_cast<int>(std::lround(len_m * view.pixels_per_meter()));
+  const std::string label = length_label(len_m);
+  const int panel_w = std::max(len_px, text_width(label, fs)) + 20;
+  const cv::Rect panel(size.width - panel_w, bottom - 34, panel_w, 34);
+  darken(frame_, panel);
+  const int x1 = size.width - 10, x0 = x1 - len_px, y = bottom - 8;
+  const cv::Scalar c = scalar(colours::kText);
+  cv::line(frame_, {x0, y}, {x1, y}, c, 2);
+  cv::line(frame_, {x0, y - 5}, {x0, y + 1}, c, 2);
+  cv::line(frame_, {x1, y - 5}, {x1, y + 1}, c, 2);
+  text(frame_, label, {x1 - text_width(label, fs), y - 9}, colours::kText, fs);
+}
+
+// Bottom: the time slider at *a.slider in [0, 1], with its end labels.
+void Renderer::draw_slider(const Annotations& a) {
+  const double fs = options_.font_scale;
+  const cv::Size size = frame_.size();
+  const SliderLayout s = slider_layout(size);
+  darken(frame_, {0, size.height - 36, size.width, 36});
+  cv::rectangle(frame_, s.track, scalar(colours::kGrid), cv::FILLED);
+  const int filled = static_cast<int>(std::lround(std::clamp(*a.slider, 0.0, 1.0) * s.track.width));
+  cv::rectangle(frame_, cv::Rect(s.track.x, s.track.y, filled, s.track.height), scalar(colours::kPath), cv::FILLED);
+  cv::circle(frame_, {s.track.x + filled, s.track.y + s.track.height / 2}, 7, scalar(colours::kText), cv::FILLED, cv::LINE_AA);
+  text(frame_, a.slider_start, {8, s.track.y + 8}, colours::kText, fs);
+  text(frame_, a.slider_end, {size.width - 8 - text_width(a.slider_end, fs), s.track.y + 8}, colours::kText, fs);
+}
+
+// Centre: the key help.
+void Renderer::draw_help(const Annotations& a, int line_h) {
+  const double fs = options_.font_scale;
+  const cv::Size size = frame_.size();
+  int key_w = 0, desc_w = 0;
+  for (const auto& [k, d] : a.help_lines) {
+    key_w = std::max(key_w, text_width(k, fs));
+    desc_w = std::max(desc_w, text_width(d, fs));
   }
-
-  // Bottom: the time slider.
-  if (slider) {
-    const SliderLayout s = slider_layout(size);
-    darken(frame_, {0, size.height - 36, size.width, 36});
-    cv::rectangle(frame_, s.track, scalar(colours::kGrid), cv::FILLED);
-    const int filled = static_cast<int>(std::lround(std::clamp(*a.slider, 0.0, 1.0) * s.track.width));
-    cv::rectangle(frame_, cv::Rect(s.track.x, s.track.y, filled, s.track.height), scalar(colours::kPath), cv::FILLED);
-    cv::circle(frame_, {s.track.x + filled, s.track.y + s.track.height / 2}, 7, scalar(colours::kText), cv::FILLED, cv::LINE_AA);
-    text(frame_, a.slider_start, {8, s.track.y + 8}, colours::kText, fs);
-    text(frame_, a.slider_end, {size.width - 8 - text_width(a.slider_end, fs), s.track.y + 8}, colours::kText, fs);
-  }
-
-  // Centre: help.
-  if (a.help && !a.help_lines.empty()) {
-    int key_w = 0, desc_w = 0;
-    for (const auto& [k, d] : a.help_lines) {
-      key_w = std::max(key_w, text_width(k, fs));
-      desc_w = std::max(desc_w, text_width(d, fs));
-    }
-    const std::string title = "botgui keys (h closes)";
-    const int w = std::max(key_w + desc_w + 30, text_width(title, fs * 1.2)) + 30;
-    const int h = static_cast<int>(a.help_lines.size() + 1) * line_h + 30;
-    const cv::Rect panel((size.width - w) / 2, std::max(0, (size.height - h) / 2), w, h);
-    darken(frame_, panel, 0.2);
-    cv::rectangle(frame_, panel, scalar(colours::kGrid), 1);
-    text(frame_, title, {panel.x + 15, panel.y + line_h + 6}, colours::kPath, fs * 1.2);
-    for (std::size_t i = 0; i < a.help_lines.size(); ++i) {
-      const int y = panel.y + 16 + static_cast<int>(i + 2) * line_h;
-      text(frame_, a.help_lines[i].first, {panel.x + 15, y}, colours::kNote, fs);
-      text(frame_, a.help_lines[i].second, {panel.x + 15 + key_w + 30, y}, colours::kText, fs);
-    }
+  const std::string title = "botgui keys (h closes)";
+  const int w = std::max(key_w + desc_w + 30, text_width(title, fs * 1.2)) + 30;
+  const int h = static_cast<int>(a.help_lines.size() + 1) * line_h + 30;
+  const cv::Rect panel((size.width - w) / 2, std::max(0, (size.height - h) / 2), w, h);
+  darken(frame_, panel, 0.2);
+  cv::rectangle(frame_, panel, scalar(colours::kGrid), 1);
+  text(frame_, title, {panel.x + 15, panel.y + line_h + 6}, colours::kPath, fs * 1.2);
+  for (std::size_t i = 0; i < a.help_lines.size(); ++i) {
+    const int y = panel.y + 16 + static_cast<int>(i + 2) * line_h;
+    text(frame_, a.help_lines[i].first, {panel.x + 15, y}, colours::kNote, fs);
+    text(frame_, a.help_lines[i].second, {panel.x + 15 + key_w + 30, y}, colours::kText, fs);
   }
 }
 

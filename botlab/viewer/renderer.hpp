@@ -104,6 +104,12 @@ class Renderer {
   void draw_path(const std::vector<Pose2>& path, const ViewTransform& view, const cv::Scalar& colour, bool dashed);
   void draw_pose(const Pose2& pose, const ViewTransform& view, PoseSource source);
   void draw_hud(const Scene& scene, const MapLayers& layers, const ViewTransform& view, const Annotations& a);
+  cv::Rect draw_info_panel(const Scene& scene, const MapLayers& layers, const Annotations& a, int line_h);
+  void draw_notes_panel(const Annotations& a, const cv::Rect& info_panel, int line_h);
+  void draw_legend(const Scene& scene, const MapLayers& layers, const Annotations& a, int bottom, int line_h);
+  void draw_scale_bar(const ViewTransform& view, int bottom);
+  void draw_slider(const Annotations& a);
+  void draw_help(const Annotations& a, int line_h);
   std::vector<LegendItem> legend_items(const Scene& scene, const MapLayers& layers, const Annotations& a) const;
 
   RenderOptions options_;

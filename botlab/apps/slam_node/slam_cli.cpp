@@ -6,7 +6,10 @@
 
 namespace botlab {
 
-void add_slam_options(CLI::App& app, SlamProgramOptions& o) {
+namespace {
+
+// --config, the --grid-world preset, the input (--log or --lcm-url) and the mode.
+void add_input_and_mode_options(CLI::App& app, SlamProgramOptions& o) {
   app.set_config("--config", "", "Read options from an INI/TOML file (keys are the long option names)");
   app.allow_config_extras(CLI::config_extras_mode::error);
   slam::SlamOptions& s = o.slam;
@@ -36,7 +39,11 @@ void add_slam_options(CLI::App& app, SlamProgramOptions& o) {
                   ->check(CLI::ExistingFile)->group("Mode");
   mapping->excludes(action)->excludes(loc);
   action->excludes(loc);
+}
 
+// What is written: output log, map, trajectory, picture, report and its truth; what is published.
+void add_output_options(CLI::App& app, SlamProgramOptions& o) {
+  slam::SlamOptions& s = o.slam;
   app.add_option("--out", o.offline.out_log, "Output log: the input events plus SLAM_POSE, SLAM_MAP, SLAM_PARTICLES")->group("Output");
   app.add_option("--map-out", o.offline.map_out, "Write the final map as a .map file")->group("Output");
   app.add_option("--trajectory-out", o.offline.trajectory_out,
@@ -62,7 +69,11 @@ void add_slam_options(CLI::App& app, SlamProgramOptions& o) {
       ->check(CLI::NonNegativeNumber)->capture_default_str()->group("Output");
   app.add_flag("--no-particles", o.no_particles, "Do not publish SLAM_PARTICLES")->group("Output");
   app.add_flag("--quiet", o.quiet, "No progress line")->group("Output");
+}
 
+// The particle filter and its initial spread.
+void add_filter_options(CLI::App& app, SlamProgramOptions& o) {
+  slam::SlamOptions& s = o.slam;
   app.add_option("--seed", s.seed, "Random seed (same seed, same output)")->capture_default_str()->group("Filter");
   app.add_option("--num-particles", s.filter.num_particles, "Particles")
       ->check(CLI::Range(1, slam::kMaxParticles))->capture_default_str()->group("Filter");
@@ -79,9 +90,11 @@ void add_slam_options(CLI::App& app, SlamProgramOptions& o) {
   app.add_option("--initial-x-std", o.initial_x_std_m, "Initial spread [m] (default 0; localization only 0.05)")->group("Filter");
   app.add_option("--initial-y-std", o.initial_y_std_m, "Initial spread [m] (default 0; localization only 0.05)")->group("Filter");
   app.add_option("--initial-theta-std", o.initial_theta_std_rad, "Initial spread [rad] (default 0; localization only 0.03)")->group("Filter");
+}
 
-  add_global_localization_options(app, s, o.global);
-
+// The action model (Probabilistic Robotics 5.4) and the likelihood-field sensor model (6.4).
+void add_model_options(CLI::App& app, SlamProgramOptions& o) {
+  slam::SlamOptions& s = o.slam;
   app.add_option("--k1,--rot-var-per-rot2", s.action.rot_var_per_rot2, "Action model a1: rotation variance per rotation^2")->capture_default_str()->group("Action model");
   app.add_option("--rot-var-per-trans2", s.action.rot_var_per_trans2, "Action model a2 [rad^2/m^2]")->capture_default_str()->group("Action model");
   app.add_option("--k2,--trans-var-per-trans2", s.action.trans_var_per_trans2, "Action model a3: translation variance per translation^2")->capture_default_str()->group("Action model");
@@ -104,7 +117,11 @@ void add_slam_options(CLI::App& app, SlamProgramOptions& o) {
          "Distance the field scores: to occupied cell centres (centres, BotLab: a continuous world) or to observed "
          "wall faces (faces: a grid world, e.g. the simulator's; see botlab/slam/world_model.hpp)")
       ->check(CLI::IsMember({"centres", "faces"}))->default_str("centres")->group("Sensor model");
+}
 
+// The occupancy grid: log-odds, the endpoint rule, the ranges used, the new map's geometry.
+void add_mapping_options(CLI::App& app, SlamProgramOptions& o) {
+  slam::SlamOptions& s = o.slam;
   app.add_option("--hit-odds", s.mapper.hit_odds, "Log-odds added to hit cells")->check(CLI::Range(1, 127))->capture_default_str()->group("Mapping");
   app.add_option("--miss-odds", s.mapper.miss_odds, "Log-odds removed from passed cells")->check(CLI::Range(1, 127))->capture_default_str()->group("Mapping");
   app.add_option_function<std::string>(
@@ -158,7 +175,11 @@ void add_slam_options(CLI::App& app, SlamProgramOptions& o) {
   app.add_option("--map-height", s.map.height_cells, "New map height [cells]")->capture_default_str()->group("Mapping");
   app.add_option("--meters-per-cell", s.map.meters_per_cell, "New map resolution [m]")->capture_default_str()->group("Mapping");
   app.add_option("--map-origin", o.map_origin, "New map's lower-left corner x y [m] (default: centred on the start)")->expected(2)->group("Mapping");
+}
 
+// The lidar's conventions and ray timing, the scan-matched proposal and loop closure.
+void add_lidar_and_matching_options(CLI::App& app, SlamProgramOptions& o) {
+  slam::SlamOptions& s = o.slam;
   app.add_option("--lidar-convention", o.convention, "Sensor angle direction: clockwise (BotLab lidars) or counterclockwise")
       ->check(CLI::IsMember({"clockwise", "counterclockwise"}))->capture_default_str()->group("Lidar");
   app.add_option("--lidar-pose", o.lidar_pose, "Lidar pose in the robot frame: x y theta [m, m, rad] (default 0 0 0)")
@@ -192,6 +213,11 @@ void add_slam_options(CLI::App& app, SlamProgramOptions& o) {
   app.add_option("--loop-observed-radius", s.loop.observed_radius_cells,
                  "Closures match endpoints within this many cells of the local map's observed cells (-1: all)")
       ->capture_default_str()->group("Scan matching");
+}
+
+// Map growth, the spread ray order, and the odometry (gyro fusion, jump removal).
+void add_growth_and_odometry_options(CLI::App& app, SlamProgramOptions& o) {
+  slam::SlamOptions& s = o.slam;
   app.add_option("--map-growth", s.growth.enabled, "Grow the map when scans leave it (true/false)")->capture_default_str()->group("Mapping");
   app.add_option("--map-growth-margin", s.growth.margin_m, "Room added beyond a scan that left the map [m]")->capture_default_str()->group("Mapping");
   app.add_option("--first-ray-first", s.ray_timing.first_ray_first, "Spread timing: the first array element was measured first (true/false)")
@@ -199,6 +225,20 @@ void add_slam_options(CLI::App& app, SlamProgramOptions& o) {
   app.add_option("--gyro", o.node.use_gyro, "Take the odometry's heading changes from the MBOT_IMU gyro (true/false)")->capture_default_str()->group("Odometry");
   app.add_option("--gyro-switch-threshold", o.node.gyro.switch_threshold_rad, "Gyro heading used when it differs from odometry's by more than this per interval [rad]; 0: always")->capture_default_str()->group("Odometry");
   app.add_option("--odometry-max-speed", s.odometry.max_speed_mps, "Faster odometry steps are jumps, removed [m/s]")->capture_default_str()->group("Odometry");
+}
+
+}  // namespace
+
+// In the order --help lists them (and --grid-world first: see add_input_and_mode_options).
+void add_slam_options(CLI::App& app, SlamProgramOptions& o) {
+  add_input_and_mode_options(app, o);
+  add_output_options(app, o);
+  add_filter_options(app, o);
+  add_global_localization_options(app, o.slam, o.global);
+  add_model_options(app, o);
+  add_mapping_options(app, o);
+  add_lidar_and_matching_options(app, o);
+  add_growth_and_odometry_options(app, o);
 }
 
 void resolve_slam_options(SlamProgramOptions& o) {
