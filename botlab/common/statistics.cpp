@@ -35,6 +35,15 @@ std::optional<double> mean(const std::vector<double>& values) {
   return sum / static_cast<double>(values.size());
 }
 
+std::optional<double> nth_smallest(std::vector<double> values, std::size_t k) {
+  if (std::any_of(values.begin(), values.end(), [](double v) { return std::isnan(v); })) {
+    throw std::invalid_argument("nth_smallest: the values contain NaN");
+  }
+  if (k >= values.size()) return std::nullopt;
+  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(k), values.end());
+  return values[k];
+}
+
 std::optional<TimestampUs> median_us(const std::vector<TimestampUs>& values) {
   const std::optional<double> m = median(std::vector<double>(values.begin(), values.end()));
   if (!m) return std::nullopt;

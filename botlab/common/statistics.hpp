@@ -8,6 +8,9 @@
 // middle values. Empty input has no percentile: nullopt (the caller says what to print).
 // A NaN value or a fraction outside [0, 1] is a programming error: std::invalid_argument.
 // The mean is the sum in the values' order divided by their count; empty input: nullopt.
+// nth_smallest is no percentile rule but the order statistic itself, for a caller that wants a
+// sample at a rank it chose (the k-th smallest, k from 0); nullopt when k >= the count.
+#include <cstddef>
 #include <optional>
 #include <vector>
 
@@ -18,6 +21,7 @@ namespace botlab {
 std::optional<double> percentile(std::vector<double> values, double fraction);
 std::optional<double> median(std::vector<double> values);
 std::optional<double> mean(const std::vector<double>& values);
+std::optional<double> nth_smallest(std::vector<double> values, std::size_t k);
 
 // The median of microsecond values (clock offsets), rounded to the nearest microsecond (a half
 // away from zero).

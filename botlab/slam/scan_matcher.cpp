@@ -68,12 +68,16 @@ struct EndpointDistances {
   }
 };
 
-// The 90th-percentile range of the endpoints [m] (statistics.hpp's rule; 0 for none).
+// The range of the endpoint at rank floor(0.9 n) of the n endpoints (the last one for n < 10) [m];
+// 0 for none. Deliberately this sample, not statistics.hpp's interpolated percentile(0.9): the
+// heading step is a tuning constant, and the interpolated value (at most one rank lower) changed
+// freiburg-079, seed 1, from ATE 0.064 m to 4.3 m (the README's building-scale numbers).
 double percentile90_range(const std::vector<Point2>& endpoints) {
   std::vector<double> r;
   r.reserve(endpoints.size());
   for (const Point2& p : endpoints) r.push_back(std::hypot(p.x, p.y));
-  return percentile(std::move(r), 0.9).value_or(0.0);
+  const std::size_t rank = r.size() * 9 / 10;  // < n for every n >= 1
+  return nth_smallest(std::move(r), rank).value_or(0.0);
 }
 
 // The largest number of lattice poses one search level scores; a wider window is searched at

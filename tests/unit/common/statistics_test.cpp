@@ -43,6 +43,16 @@ TEST(Statistics, MeanIsTheSumOverTheCount) {
   EXPECT_EQ(mean({-2.5}), -2.5);
 }
 
+TEST(Statistics, NthSmallestIsTheSampleAtThatRank) {
+  const std::vector<double> v{40.0, 10.0, 30.0, 20.0, 50.0};
+  EXPECT_EQ(nth_smallest(v, 0), 10.0);
+  EXPECT_EQ(nth_smallest(v, 3), 40.0);
+  EXPECT_EQ(nth_smallest(v, 4), 50.0);
+  EXPECT_FALSE(nth_smallest(v, 5));
+  EXPECT_FALSE(nth_smallest({}, 0));
+  EXPECT_THROW(nth_smallest({1.0, std::nan("")}, 0), std::invalid_argument);
+}
+
 TEST(Statistics, EmptyInputHasNoPercentile) {
   EXPECT_FALSE(mean({}));
   EXPECT_FALSE(median({}));
