@@ -247,7 +247,7 @@ int main(int argc, char** argv) {
       botlab::write_map_file(logged.grid, out_prefix + ".map");
       botlab::write_png(botlab::render_grid(logged.grid, {pixels_per_cell}), out_prefix + ".png");
       std::printf("map %d of %llu on %s at %.3f s (%d x %d cells, %.3f m/cell) -> %s.map, %s.png\n",
-                  static_cast<int>(logged.maps_seen), static_cast<unsigned long long>(logged.maps_seen),
+                  static_cast<int>(logged.index), static_cast<unsigned long long>(logged.maps_on_channel),
                   map_channel.c_str(), logged.seconds_from_start, logged.grid.width(), logged.grid.height(),
                   logged.grid.meters_per_cell(), out_prefix.c_str(), out_prefix.c_str());
       if (logged.maps_rejected) std::cerr << "warning: " << logged.maps_rejected << " maps did not decode and were skipped\n";

@@ -26,7 +26,7 @@ TruthMap::TruthMap(const OccupancyGrid& estimate_map, const Pose2& truth_to_esti
       map_(estimate_map.width(), estimate_map.height(), estimate_map.meters_per_cell(), estimate_map.origin()) {}
 
 void TruthMap::add_scan(const slam::LidarScan& scan, const Pose2& truth_pose) {
-  if (const auto why = slam::check_scan(scan)) throw std::invalid_argument("truth map: scan refused: " + *why);
+  if (const auto why = slam::scan_problem(scan)) throw std::invalid_argument("truth map: scan refused: " + *why);
   const Pose2 sensor = truth_to_estimate_.compose(truth_pose).compose(options_.lidar_pose);
   const slam::ProjectedScan rays = slam::project_scan(scan, options_.scan, [&](TimestampUs) { return sensor; });
   mapper_.update(map_, rays.rays);

@@ -45,7 +45,7 @@ class TruthMap {
   // Draws on a blank grid placed as `estimate_map` (its cells are not read).
   TruthMap(const OccupancyGrid& estimate_map, const Pose2& truth_to_estimate, TruthMapOptions options);
 
-  // One scan (std::invalid_argument when check_scan refuses it) seen from `truth_pose`, the
+  // One scan (std::invalid_argument when it has a scan_problem) seen from `truth_pose`, the
   // robot's truth pose at the scan's utime in the truth's frame.
   void add_scan(const slam::LidarScan& scan, const Pose2& truth_pose);
 

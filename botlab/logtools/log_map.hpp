@@ -14,8 +14,9 @@ struct LoggedMap {
   TimestampUs log_timestamp_us = 0;
   TimestampUs utime = 0;
   double seconds_from_start = 0.0;  // log timestamp relative to the log's first event
-  uint64_t maps_seen = 0;           // maps on the channel up to the chosen one
-  uint64_t maps_rejected = 0;       // maps that did not decode or were inconsistent
+  uint64_t index = 0;               // the chosen map's place among the channel's maps, from 1
+  uint64_t maps_on_channel = 0;     // every map on the channel in the log (also after --at)
+  uint64_t maps_rejected = 0;       // of those up to the chosen time, maps that did not decode or were inconsistent
   std::vector<LogProblem> problems;
 };
 

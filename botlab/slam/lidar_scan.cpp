@@ -8,7 +8,7 @@
 
 namespace botlab::slam {
 
-std::optional<std::string> check_scan(const LidarScan& scan) {
+std::optional<std::string> scan_problem(const LidarScan& scan) {
   const std::size_t n = scan.ranges_m.size();
   if (n == 0) return std::string("scan has no rays");
   if (scan.angles_rad.size() != n || scan.ray_times_us.size() != n) {

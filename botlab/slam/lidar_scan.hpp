@@ -32,8 +32,9 @@ struct LidarScan {
   std::size_t num_rays() const { return ranges_m.size(); }
 };
 
-// Why a scan cannot be used (array lengths differ, no rays), or nullopt when it can.
-std::optional<std::string> check_scan(const LidarScan& scan);
+// What makes a scan unusable (array lengths differ, no rays), or nullopt when it is usable: so
+// `if (scan_problem(scan))` reads "if the scan has a problem".
+std::optional<std::string> scan_problem(const LidarScan& scan);
 
 // How per-ray times are assigned. The 2017 BotLab logs stamp rays 1 us apart although a
 // revolution takes 1 / scan rate, so motion during a scan is invisible in the logged times;

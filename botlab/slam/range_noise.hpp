@@ -11,9 +11,8 @@
 // taken at least min_half_chord_m from b so that the line's direction is not noise.
 //
 // Samples pooled over every scan given (a sensor constant) in a histogram of 0.05 mm bins up to
-// 50 mm; the estimate is the pooled median / 0.6745. Measured: 1.0 cm on the simulator's lidar
-// (its N(0, 0.01 m) noise), 1.7 cm on the 2017 Sweep logs (ranges in whole cm), 1.6 mm on the
-// RPLidar log (botlab/slam/README.md).
+// 50 mm; the estimate is the pooled median / 0.6745. What it reads on the simulator's lidar and
+// on the real logs: botlab/slam/README.md, "The endpoint rule and grid worlds".
 #include <array>
 #include <cstdint>
 #include <optional>

@@ -46,7 +46,7 @@ struct ProjectedScan {
   ScanRayCounts counts;
 };
 
-// Projects every ray of `scan` (which must pass check_scan) from the sensor pose
+// Projects every ray of `scan` (which must have no scan_problem) from the sensor pose
 // `sensor_pose_at(ray time)`, expressed in whatever frame that function uses.
 ProjectedScan project_scan(const LidarScan& scan, const ScanFilterOptions& options,
                            const std::function<Pose2(TimestampUs)>& sensor_pose_at);

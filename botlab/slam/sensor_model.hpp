@@ -5,7 +5,7 @@
 // d clipped to max_distance_m, and a scan's log-likelihood is the sum over its hit endpoints.
 // Rays that are not hits (no return, too short, beyond max range, NaN) carry no term: the
 // scan projection has already dropped them. Distances come from an exact Euclidean distance
-// transform of the occupied cells (botlab/planning/distance_grid.hpp, Felzenszwalb &
+// transform of the occupied cells (OpenCV's distanceTransform, DIST_MASK_PRECISE: Felzenszwalb &
 // Huttenlocher 2012), recomputed only when the set of occupied cells changes.
 //
 // Where the obstacles' surface is (`field`):

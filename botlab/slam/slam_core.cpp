@@ -230,7 +230,7 @@ std::vector<ScanOutcome> SlamCore::add_reference_pose(const StampedPose2& pose) 
 
 std::vector<ScanOutcome> SlamCore::add_scan(LidarScan scan) {
   ++counters_.scans_received;
-  if (check_scan(scan)) {
+  if (scan_problem(scan)) {
     ++counters_.scans_inconsistent;
     return {};
   }

@@ -174,7 +174,7 @@ struct SlamOptions {
 struct SlamCounters {
   uint64_t scans_received = 0;
   uint64_t scans_processed = 0;
-  uint64_t scans_inconsistent = 0;   // rejected by check_scan (array lengths)
+  uint64_t scans_inconsistent = 0;   // rejected by scan_problem (array lengths)
   uint64_t scans_unpaired = 0;       // no pose for their times, dropped
   uint64_t scans_out_of_order = 0;   // not later than the previous scan, dropped
   ScanRayCounts rays;

@@ -8,9 +8,8 @@
 // a cell side): the mapper's automatic boundary margin (2.5 x the estimated range noise, at most
 // half a cell) keeps the free cell in front of a wall face free, and the field measures to the
 // observed faces, so that the best place for an endpoint is the wall's face, where the
-// simulated lidar puts it, not a cell centre half a cell inside the wall. Measured in
-// botlab/slam/README.md ("Simulated runs"): full SLAM RMS on obstacle_slam (120 s, realistic
-// noise) 30-59 mm -> 2-3 mm, the 0.5 m maze 34 mm -> 1 mm.
+// simulated lidar puts it, not a cell centre half a cell inside the wall. What that changes, with
+// the commands: botlab/slam/README.md, "The endpoint rule and grid worlds" and "Simulated runs".
 #include "botlab/slam/action_model.hpp"
 #include "botlab/slam/occupancy_mapper.hpp"
 #include "botlab/slam/sensor_model.hpp"

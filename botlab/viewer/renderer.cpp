@@ -431,7 +431,9 @@ cv::Rect Renderer::draw_info_panel(const Scene& scene, const MapLayers& layers, 
   }
   if (scene.exploration && options_.layers.shown(Layer::kExploration)) {
     const ExplorationInfo& e = *scene.exploration;
-    const cv::Vec3b c = e.state == 3 ? colours::kTruth : e.state == 4 ? colours::kSlam : colours::kPath;
+    const cv::Vec3b c = e.state == ExplorationInfo::kStateCompleted ? colours::kTruth
+                        : e.state == ExplorationInfo::kStateFailed  ? colours::kSlam
+                                                                    : colours::kPath;
     info.push_back({"exploration " + exploration_state_name(e.state) + " (" + exploration_status_name(e.status) + ")", c});
   }
   if (a.cursor) {

@@ -51,6 +51,11 @@ struct Particle {
 // BotLab's exploration_status_t, decoded: state 0..4 as in botlab::explore::ExplorationState
 // (INITIALIZING .. FAILED_EXPLORATION), status 0 in progress, 1 complete, 2 failed.
 struct ExplorationInfo {
+  // The message's state codes that end an exploration (its STATE_* constants; the LCM side checks
+  // they agree). Codes are kept as received, so unknown ones can be shown as numbers.
+  static constexpr int kStateCompleted = 3;  // COMPLETED_EXPLORATION
+  static constexpr int kStateFailed = 4;     // FAILED_EXPLORATION
+
   TimestampUs utime = 0;
   int team_number = 0;
   int state = 0;

@@ -7,9 +7,8 @@
 //
 // It is the one traversal of the project besides botlab/common/grid_traversal.hpp, on purpose:
 // a lidar ray only needs the first wall and its distance, and this loop keeps its state in
-// registers. Casting the same scans through the common SegmentTraversal (exact crossing order,
-// entry fractions, supercover support) measured 1.0-1.2 M rays/s against 5.9 M here (sim_bench
-// BM_CastScan), and the whole simulated room loop 309-332 against 878 sim s per CPU s.
+// registers; the speed it keeps (against casting through the common SegmentTraversal) is in
+// sim/README.md, "Tests and benchmark".
 #include "botlab/common/occupancy_grid.hpp"
 #include "botlab/common/pose2.hpp"
 #include "sim/lib/world.hpp"

@@ -25,7 +25,7 @@ namespace {
 // The scan's rays from the truth, or nullopt when the truth misses one of its ray times.
 std::optional<slam::ProjectedScan> project(const slam::LidarScan& scan, const TruthAt& truth_at,
                                            const slam::ScanFilterOptions& filter) {
-  if (const auto why = slam::check_scan(scan)) throw std::invalid_argument("log world: scan refused: " + *why);
+  if (const auto why = slam::scan_problem(scan)) throw std::invalid_argument("log world: scan refused: " + *why);
   for (TimestampUs t : scan.ray_times_us) {
     if (!truth_at(t)) return std::nullopt;
   }

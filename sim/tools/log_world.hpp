@@ -54,7 +54,7 @@ struct LogWorld {
 };
 
 // Draws every scan from the truth and closes the result. Throws std::invalid_argument for bad options or a
-// scan check_scan refuses, std::runtime_error when nothing was observed or the world would be
+// scan with a scan_problem, std::runtime_error when nothing was observed or the world would be
 // larger than max_cells.
 LogWorld world_from_scans(const std::vector<slam::LidarScan>& scans, const TruthAt& truth_at,
                           const LogWorldOptions& options = {});

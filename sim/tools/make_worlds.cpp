@@ -66,7 +66,7 @@ LoggedRun read_run(const FromLogArgs& a) {
       const auto msg = botlab::decode_message<lcmtypes::lidar_t>(event->data);
       std::optional<botlab::slam::LidarScan> scan;
       if (msg) scan = botlab::scan_from_message(*msg, botlab::slam::AngleConvention::kClockwise);
-      if (!scan || botlab::slam::check_scan(*scan)) {
+      if (!scan || botlab::slam::scan_problem(*scan)) {
         ++run.undecodable;
         continue;
       }

@@ -30,7 +30,7 @@ struct SlamProgramOptions {
   std::string convention = "clockwise";
   std::string ray_timing = "auto";     // auto | logged | spread (slam::RayTimingOptions)
   std::string utime_marks = "scan-end";  // scan-end | scan-start (spread timing)
-  std::string truth_align = "none";    // none | first-pose
+  std::string truth_align = "none";    // none | first-pose | best-fit
   std::vector<double> initial_pose;    // x y theta
   std::vector<double> map_origin;      // x y; default: the map centred on the start
   std::vector<double> lidar_pose;      // x y theta of the lidar in the robot frame

@@ -149,7 +149,7 @@ TruthMapReport truth_map_agreement(const OfflineOptions& options, const SlamNode
     const auto truth = truth_at_scan.find(msg->utime);
     if (truth == truth_at_scan.end()) continue;
     const std::optional<slam::LidarScan> scan = scan_from_message(*msg, node_options.lidar_convention);
-    if (!scan || slam::check_scan(*scan)) continue;
+    if (!scan || slam::scan_problem(*scan)) continue;
     truth_map.add_scan(*scan, truth->second);
     truth_at_scan.erase(truth);  // each scan once, as the core takes the first of a repeated utime
   }

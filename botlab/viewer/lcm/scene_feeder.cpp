@@ -15,6 +15,10 @@
 #include "lcmtypes/particles_t.hpp"
 #include "lcmtypes/pose_xyt_t.hpp"
 
+static_assert(botlab::viewer::ExplorationInfo::kStateCompleted == lcmtypes::exploration_status_t::STATE_COMPLETED_EXPLORATION &&
+                  botlab::viewer::ExplorationInfo::kStateFailed == lcmtypes::exploration_status_t::STATE_FAILED_EXPLORATION,
+              "the viewer's exploration state codes are exploration_status_t's");
+
 namespace botlab::viewer {
 namespace {
 
@@ -165,7 +169,7 @@ void SceneFeeder::handle_lidar(const std::vector<uint8_t>& data, TimestampUs tim
     reject(channel, error);
     return;
   }
-  if (const auto why = slam::check_scan(*scan)) {
+  if (const auto why = slam::scan_problem(*scan)) {
     reject(channel, *why);
     return;
   }

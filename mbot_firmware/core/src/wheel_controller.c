@@ -105,28 +105,29 @@ mbot_status_t mbot_wheel_controller_update(mbot_wheel_controller_t *ctrl, float 
   const float error = sp_f.y - meas_f.y;
   (void)mbot_lowpass_update(&d_f, (error - ctrl->prev_error_mps) / dt_s, dt_s);
 
-  float ff = 0.0f;
-  float pd = 0.0f;
-  float dd = 0.0f;
-  float id = 0.0f;
+  /* Each term of the output [duty]: feedforward, proportional, integral, derivative. */
+  float ff_duty = 0.0f;
+  float p_duty = 0.0f;
+  float d_duty = 0.0f;
+  float i_duty = 0.0f;
   float integral = ctrl->integral_m;
-  if (p->mode != MBOT_WHEEL_MODE_PD_ONLY) ff = mbot_calib_feedforward(&ctrl->calib, sp_f.y);
+  if (p->mode != MBOT_WHEEL_MODE_PD_ONLY) ff_duty = mbot_calib_feedforward(&ctrl->calib, sp_f.y);
   if (p->mode != MBOT_WHEEL_MODE_FF_ONLY) {
-    pd = p->kp * error;
-    dd = p->kd * d_f.y;
+    p_duty = p->kp * error;
+    d_duty = p->kd * d_f.y;
     if (p->ki > 0.0f) {
       /* Conditional integration (clamping anti-windup): integrate unless the output is already
        * saturated in the direction this error would push it. */
       const float candidate = integral + error * dt_s;
       const float i_candidate = clampf(p->ki * candidate, p->duty_limit);
-      const float u = ff + pd + dd + i_candidate;
+      const float u = ff_duty + p_duty + d_duty + i_candidate;
       const bool pushes_further = (u > p->duty_limit && error > 0.0f) ||
                                   (u < -p->duty_limit && error < 0.0f);
       if (!pushes_further) integral = i_candidate / p->ki;
-      id = p->ki * integral;
+      i_duty = p->ki * integral;
     }
   }
-  const float out = clampf(ff + pd + id + dd, p->duty_limit);
+  const float out = clampf(ff_duty + p_duty + i_duty + d_duty, p->duty_limit);
   if (!isfinite(out) || !isfinite(integral)) return MBOT_ERR_NONFINITE;
 
   ctrl->setpoint_filter = sp_f;
@@ -135,10 +136,10 @@ mbot_status_t mbot_wheel_controller_update(mbot_wheel_controller_t *ctrl, float 
   ctrl->prev_error_mps = error;
   ctrl->integral_m = integral;
   ctrl->duty = out;
-  ctrl->ff_duty = ff;
-  ctrl->p_duty = pd;
-  ctrl->i_duty = id;
-  ctrl->d_duty = dd;
+  ctrl->ff_duty = ff_duty;
+  ctrl->p_duty = p_duty;
+  ctrl->i_duty = i_duty;
+  ctrl->d_duty = d_duty;
   if (duty != NULL) *duty = out;
   return MBOT_OK;
 }

@@ -110,18 +110,26 @@ TEST(BotlabLogCli, MapWritesTheLastSlamMapAsMapAndPng) {
   const OccupancyGrid last = read_map_file(prefix + ".map");
   EXPECT_EQ(last.width(), 200);
   EXPECT_GT(std::filesystem::file_size(prefix + ".png"), 1000u);
-  // It is the log's last SLAM_MAP, cell for cell.
+  // It is the log's last SLAM_MAP, cell for cell, and the line says which of how many.
   std::vector<uint8_t> last_data;
+  std::size_t maps = 0;
   for (const auto& e : read_log_file(square_log())) {
-    if (e.channel == "SLAM_MAP") last_data = e.data;
+    if (e.channel != "SLAM_MAP") continue;
+    last_data = e.data;
+    ++maps;
   }
   const auto msg = decode_message<lcmtypes::occupancy_grid_t>(last_data);
   ASSERT_TRUE(msg);
   EXPECT_EQ(last.cells(), msg->cells);
-  // An earlier map differs from the last one; none exists before the first.
+  const std::string of_all = " of " + std::to_string(maps) + " on SLAM_MAP";
+  EXPECT_NE(r.output.find("map " + std::to_string(maps) + of_all), std::string::npos) << r.output;
+  // An earlier map differs from the last one and is an earlier one of the same maps; none
+  // exists before the first.
   r = run("map " + square_log() + " --at 3 -o " + (dir / "early").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(read_map_file((dir / "early.map").string()).cells(), last.cells());
+  EXPECT_NE(r.output.find(of_all), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("map " + std::to_string(maps) + of_all), std::string::npos) << r.output;
   r = run("map " + square_log() + " --at 1 -o " + (dir / "none").string());
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.output.find("no maps on channel 'SLAM_MAP' at or before 1"), std::string::npos) << r.output;

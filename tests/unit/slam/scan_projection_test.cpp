@@ -141,10 +141,10 @@ TEST(ScanTiming, AutoKeepsPlausibleLoggedTimesAndSpreadsCollapsedOnes) {
 
 TEST(ScanCheck, RejectsInconsistentArrays) {
   LidarScan scan = scan_of({1, 1}, {0, 0});
-  EXPECT_FALSE(check_scan(scan));
+  EXPECT_FALSE(scan_problem(scan));
   scan.angles_rad.pop_back();
-  EXPECT_TRUE(check_scan(scan));
-  EXPECT_TRUE(check_scan(LidarScan{}));
+  EXPECT_TRUE(scan_problem(scan));
+  EXPECT_TRUE(scan_problem(LidarScan{}));
 }
 
 }  // namespace
