@@ -4,10 +4,11 @@
 #include <cmath>
 
 #include "botlab/common/pose2.hpp"
+#include "botlab/common/statistics.hpp"
 
 namespace botlab::slam {
 
-std::optional<std::string> check_scan(const LidarScan& scan) {
+std::optional<std::string> scan_problem(const LidarScan& scan) {
   const std::size_t n = scan.ranges_m.size();
   if (n == 0) return std::string("scan has no rays");
   if (scan.angles_rad.size() != n || scan.ray_times_us.size() != n) {
@@ -36,12 +37,7 @@ void ScanPeriodEstimator::add_scan(TimestampUs utime) {
   last_utime_ = utime;
 }
 
-TimestampUs ScanPeriodEstimator::median_gap_us() const {
-  if (gaps_us_.empty()) return 0;
-  std::vector<TimestampUs> sorted = gaps_us_;
-  std::sort(sorted.begin(), sorted.end());
-  return sorted[(sorted.size() - 1) / 2];  // the lower median: always one of the gaps
-}
+TimestampUs ScanPeriodEstimator::median_gap_us() const { return median_us(gaps_us_).value_or(0); }
 
 std::optional<TimestampUs> ScanPeriodEstimator::steady_period_us() const {
   if (!decided()) return std::nullopt;

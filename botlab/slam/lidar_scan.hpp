@@ -32,8 +32,9 @@ struct LidarScan {
   std::size_t num_rays() const { return ranges_m.size(); }
 };
 
-// Why a scan cannot be used (array lengths differ, no rays), or nullopt when it can.
-std::optional<std::string> check_scan(const LidarScan& scan);
+// What makes a scan unusable (array lengths differ, no rays), or nullopt when it is usable: so
+// `if (scan_problem(scan))` reads "if the scan has a problem".
+std::optional<std::string> scan_problem(const LidarScan& scan);
 
 // How per-ray times are assigned. The 2017 BotLab logs stamp rays 1 us apart although a
 // revolution takes 1 / scan rate, so motion during a scan is invisible in the logged times;
@@ -90,7 +91,8 @@ class ScanPeriodEstimator {
   // True once kMinGaps gaps are known: steady_period_us() has its answer.
   bool decided() const { return gaps_us_.size() >= kMinGaps; }
   std::optional<TimestampUs> steady_period_us() const;
-  // The median of the known gaps (0 before the first gap) [us].
+  // The median of the known gaps (botlab/common/statistics.hpp's median_us; 0 before the first
+  // gap) [us].
   TimestampUs median_gap_us() const;
 
  private:
