@@ -147,6 +147,22 @@ void record(TargetChoice& choice, std::size_t i, std::optional<FrontierTarget> t
   choice.per_frontier[i] = std::move(t);
 }
 
+// The frontiers in the order they are evaluated: by the lower bound on their score, then index
+// (bounded), or by index with every bound -infinity.
+std::vector<std::pair<double, std::size_t>> evaluation_order(const std::vector<Frontier>& frontiers,
+                                                             const planning::DistanceGrid& grid, Point2 start,
+                                                             const TargetOptions& options, bool bounded) {
+  std::vector<std::pair<double, std::size_t>> order;
+  order.reserve(frontiers.size());
+  for (std::size_t i = 0; i < frontiers.size(); ++i) {
+    order.push_back({bounded ? score_lower_bound(frontiers[i], grid, start, options)
+                             : -std::numeric_limits<double>::infinity(),
+                     i});
+  }
+  if (bounded) std::sort(order.begin(), order.end());
+  return order;
+}
+
 }  // namespace
 
 TargetChoice choose_frontier_target_lazy(const std::vector<Frontier>& frontiers, const planning::DistanceGrid& grid,
@@ -155,12 +171,7 @@ TargetChoice choose_frontier_target_lazy(const std::vector<Frontier>& frontiers,
   options.check();
   TargetChoice choice;
   choice.per_frontier.assign(frontiers.size(), std::nullopt);
-  std::vector<std::pair<double, std::size_t>> order;
-  order.reserve(frontiers.size());
-  for (std::size_t i = 0; i < frontiers.size(); ++i) {
-    order.push_back({score_lower_bound(frontiers[i], grid, field.start(), options), i});
-  }
-  std::sort(order.begin(), order.end());
+  const auto order = evaluation_order(frontiers, grid, field.start(), options, true);
   for (std::size_t k = 0; k < order.size(); ++k) {
     const auto [bound, i] = order[k];
     if (choice.best && bound > choice.best->score_m) {
@@ -214,14 +225,7 @@ TargetChoice choose_frontier_target(const std::vector<Frontier>& frontiers,
   TargetChoice choice;
   choice.per_frontier.assign(frontiers.size(), std::nullopt);
   // Evaluation order: by index, or (pruning) by the lower bound on the score, then index.
-  std::vector<std::pair<double, std::size_t>> order;
-  order.reserve(frontiers.size());
-  for (std::size_t i = 0; i < frontiers.size(); ++i) {
-    const double bound = prune ? score_lower_bound(frontiers[i], grid, field.start(), options)
-                               : -std::numeric_limits<double>::infinity();
-    order.push_back({bound, i});
-  }
-  if (prune) std::sort(order.begin(), order.end());
+  const auto order = evaluation_order(frontiers, grid, field.start(), options, prune);
   for (std::size_t k = 0; k < order.size(); ++k) {
     const auto [bound, i] = order[k];
     if (prune && choice.best && bound > choice.best->score_m) {
