@@ -8,6 +8,8 @@ cd "$(dirname "$0")/.."
 PACKAGES=(
   # build
   build-essential cmake ninja-build pkg-config git
+  # the format check of the test command (scripts/check_format.sh, .clang-format)
+  clang-format
   # messaging: LCM 1.3.1 (lcm-gen must match the headers), glib for lcm.pc
   liblcm-dev liblcm-bin libglib2.0-dev
   # math, vision, geometry

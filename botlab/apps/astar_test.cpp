@@ -88,18 +88,16 @@ nlohmann::json problem_json(const ProblemReport& p) {
   return j;
 }
 
-void print_stats_table(const char* title, const std::vector<ProblemReport>& problems,
-                       bool success) {
-  std::printf("\n%s [us]\n  %-12s %7s %10s %10s %10s %10s %10s\n", title, "problem", "count",
-              "min", "mean", "max", "median", "std");
+void print_stats_table(const char* title, const std::vector<ProblemReport>& problems, bool success) {
+  std::printf("\n%s [us]\n  %-12s %7s %10s %10s %10s %10s %10s\n", title, "problem", "count", "min", "mean", "max",
+              "median", "std");
   std::vector<double> all;
   auto row = [](const std::string& name, const SampleStats& s) {
     if (s.count == 0) {
-      std::printf("  %-12s %7zu %10s %10s %10s %10s %10s\n", name.c_str(), s.count, "-", "-", "-",
-                  "-", "-");
+      std::printf("  %-12s %7zu %10s %10s %10s %10s %10s\n", name.c_str(), s.count, "-", "-", "-", "-", "-");
     } else {
-      std::printf("  %-12s %7zu %10.1f %10.1f %10.1f %10.1f %10.1f\n", name.c_str(), s.count,
-                  s.min, s.mean, s.max, s.median, s.stddev);
+      std::printf("  %-12s %7zu %10.1f %10.1f %10.1f %10.1f %10.1f\n", name.c_str(), s.count, s.min, s.mean, s.max,
+                  s.median, s.stddev);
     }
   };
   for (const auto& p : problems) {
@@ -192,15 +190,9 @@ std::vector<ProblemReport> run_problems(const CliOptions& cli, const std::vector
 }
 
 void write_json(const CliOptions& cli, const RunTotals& t, const std::vector<ProblemReport>& problems) {
-  nlohmann::json j = {{"data_dir", cli.data_dir},
-                      {"robot_radius_m", cli.robot_radius_m},
-                      {"repeats", cli.repeats},
-                      {"clean", t.clean()},
-                      {"problems_passed", t.passed},
-                      {"problems_failed", t.failed},
-                      {"input_errors", t.errors},
-                      {"queries_passed", t.queries_passed},
-                      {"queries_total", t.queries}};
+  nlohmann::json j = {{"data_dir", cli.data_dir}, {"robot_radius_m", cli.robot_radius_m}, {"repeats", cli.repeats},
+                      {"clean", t.clean()},       {"problems_passed", t.passed},          {"problems_failed", t.failed},
+                      {"input_errors", t.errors}, {"queries_passed", t.queries_passed},   {"queries_total", t.queries}};
   nlohmann::json list = nlohmann::json::array();
   std::vector<double> all_success, all_failure;
   for (const auto& p : problems) {

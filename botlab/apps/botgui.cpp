@@ -96,8 +96,8 @@ void resolve(Options& o) {
   h.render.layers.apply(o.show, o.hide);
   h.feeder.lidar_convention =
       o.lidar_convention == "clockwise" ? slam::AngleConvention::kClockwise : slam::AngleConvention::kCounterClockwise;
-  h.feeder.ray_timing.mode =
-      o.ray_timing == "spread" ? slam::RayTimingOptions::Mode::kSpreadOverPeriod : slam::RayTimingOptions::Mode::kLogged;
+  h.feeder.ray_timing.mode = o.ray_timing == "spread" ? slam::RayTimingOptions::Mode::kSpreadOverPeriod
+                                                      : slam::RayTimingOptions::Mode::kLogged;
   h.feeder.ray_timing.time_offset_us = seconds_to_us(o.ray_time_offset_s);
   h.feeder.scan_pose = o.scan_pose == "slam"       ? ScanPose::kSlam
                        : o.scan_pose == "odometry" ? ScanPose::kOdometry
@@ -127,7 +127,8 @@ int run_headless(const Options& o) {
     }
     return 0;
   }
-  const HeadlessReport r = render_log_video(o.log_path, o.video_path, o.headless, o.video, o.quiet ? nullptr : &std::cerr);
+  const HeadlessReport r =
+      render_log_video(o.log_path, o.video_path, o.headless, o.video, o.quiet ? nullptr : &std::cerr);
   print_notes(r.notes, r.problems);
   if (!o.quiet) {
     std::printf("botgui: %s -> %s: %llu frames (%dx%d, %g fps, speed x%g, %.2f s of log) in %.2f s (%.1f frames/s)\n",
@@ -189,7 +190,8 @@ std::vector<std::pair<std::string, std::string>> help_lines(const LayerVisibilit
   std::vector<std::pair<std::string, std::string>> lines = {
       {"h  ?", "show / hide this help"},
       {"q  Esc", "quit"},
-      {"click", live ? "goal: A* path from the robot, published on CONTROLLER_PATH" : "goal: A* path from the robot (log: shown, not sent)"},
+      {"click", live ? "goal: A* path from the robot, published on CONTROLLER_PATH"
+                     : "goal: A* path from the robot (log: shown, not sent)"},
       {"drag", "pan (left button on the map, or right button)"},
       {"wheel  +  -", "zoom (with Qt windows the wheel magnifies the picture)"},
       {"arrows", "pan"},
@@ -327,7 +329,8 @@ class WindowApp {
     }
     if (!o_.save_on_quit.empty()) {
       const Scene& scene = feeder->scene();
-      write_png(renderer_.render(scene, layers_, view_, last_annotations(*feeder, player.get(), live)), o_.save_on_quit);
+      write_png(renderer_.render(scene, layers_, view_, last_annotations(*feeder, player.get(), live)),
+                o_.save_on_quit);
     }
     cv::destroyAllWindows();
     if (!o_.quiet) {
@@ -347,9 +350,9 @@ class WindowApp {
       playback.position_s = player->position_s();
       playback.duration_s = player->duration_s();
     }
-    Annotations a = frame_annotations(title_, playback, feeder, renderer_.options().layers,
-                                      player ? &player->channels() : nullptr,
-                                      player ? player->problems() : std::vector<LogProblem>{});
+    Annotations a =
+        frame_annotations(title_, playback, feeder, renderer_.options().layers, player ? &player->channels() : nullptr,
+                          player ? player->problems() : std::vector<LogProblem>{});
     a.goal = goal_;
     a.goal_path = goal_path_;
     return a;
@@ -362,8 +365,9 @@ class WindowApp {
   }
 
   void send_goal(Point2 goal, SceneFeeder& feeder, lcm::LCM* lcm) {
-    const TimestampUs now_us = std::chrono::duration_cast<std::chrono::microseconds>(
-                                   std::chrono::system_clock::now().time_since_epoch()).count();
+    const TimestampUs now_us =
+        std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch())
+            .count();
     GoalPublisher publish;
     if (lcm) {
       publish = [lcm](const NodeMessage& m) {
@@ -413,17 +417,14 @@ class WindowApp {
           on_slider_ = false;
           break;
         case cv::EVENT_RBUTTONUP:
-        case cv::EVENT_MBUTTONUP:
-          press_.reset();
-          break;
+        case cv::EVENT_MBUTTONUP: press_.reset(); break;
         case cv::EVENT_MOUSEWHEEL:
           if (!qt) {
             view_.zoom_at({e.x + 0.5, e.y + 0.5}, cv::getMouseWheelDelta(e.flags) > 0 ? 1.25 : 0.8);
             auto_fit_ = false;
           }
           break;
-        default:
-          break;
+        default: break;
       }
     }
   }
@@ -448,8 +449,10 @@ class WindowApp {
       if (player) player->seek(player->position_s() + ds);
     };
     switch (c) {
-      case 'q': case 27: quit_ = true; return;
-      case 'h': case '?': help_ = !help_; return;
+      case 'q':
+      case 27: quit_ = true; return;
+      case 'h':
+      case '?': help_ = !help_; return;
       case ' ':
         if (player) {
           if (paused_ && player->position_s() >= player->duration_s()) player->seek(0.0);  // replay from the start
@@ -462,11 +465,28 @@ class WindowApp {
       case '.': return seek_by(1.0);
       case '<': return seek_by(-10.0);
       case '>': return seek_by(10.0);
-      case '+': case '=': view_.zoom_at(centre, 1.25); auto_fit_ = false; return;
-      case '-': case '_': view_.zoom_at(centre, 0.8); auto_fit_ = false; return;
-      case '0': auto_fit_ = true; follow_ = false; return;  // back to the fit (or --view)
-      case 'r': follow_ = !follow_; if (follow_) auto_fit_ = false; return;
-      case 'x': goal_.reset(); goal_path_.clear(); return;
+      case '+':
+      case '=':
+        view_.zoom_at(centre, 1.25);
+        auto_fit_ = false;
+        return;
+      case '-':
+      case '_':
+        view_.zoom_at(centre, 0.8);
+        auto_fit_ = false;
+        return;
+      case '0':
+        auto_fit_ = true;
+        follow_ = false;
+        return;  // back to the fit (or --view)
+      case 'r':
+        follow_ = !follow_;
+        if (follow_) auto_fit_ = false;
+        return;
+      case 'x':
+        goal_.reset();
+        goal_path_.clear();
+        return;
       case 's': {
         const std::string name = "botgui-" + std::to_string(++screenshots_) + ".png";
         if (shown_) write_png(*shown_, name);
@@ -512,29 +532,39 @@ int main(int argc, char** argv) {
       "state, lidar; live from LCM or from a log, in a window or headless (--png, --video)"};
   Options o;
   auto* in = app.add_option_group("Input", "exactly one");
-  in->add_option("--lcm-url", o.lcm_url, "Live: subscribe to everything on this LCM URL (e.g. udpm://239.255.76.67:7667)");
+  in->add_option("--lcm-url", o.lcm_url,
+                 "Live: subscribe to everything on this LCM URL (e.g. udpm://239.255.76.67:7667)");
   in->add_option("--log", o.log_path, "Play this LCM log")->check(CLI::ExistingFile);
 
-  app.add_option("--png", o.png_path, "Headless: write the frame at --at (default: the log's end) as PNG")->group("Headless");
+  app.add_option("--png", o.png_path, "Headless: write the frame at --at (default: the log's end) as PNG")
+      ->group("Headless");
   app.add_option("--video", o.video_path, "Headless: write the whole run as video (.mp4 or .avi)")->group("Headless");
   app.add_option("--at", o.at_s, "Log time [s after the first event]: the --png frame, or where the window starts")
       ->group("Headless");
   app.add_option("--fps", o.video.fps, "Video frames per second")->capture_default_str()->group("Headless");
   app.add_option("--speed", o.video.speed, "Seconds of log per second of video (and the window's starting speed)")
-      ->capture_default_str()->group("Headless");
+      ->capture_default_str()
+      ->group("Headless");
   app.add_flag("--quiet", o.quiet, "No progress line or summary")->group("Headless");
 
   app.add_option("--size", o.size, "Frame size WIDTHxHEIGHT [px]")->capture_default_str()->group("View");
   app.add_option("--view", o.view, "World rectangle to show x0,y0,x1,y1 [m] (default: fit what is known)")
-      ->delimiter(',')->expected(4)->group("View");
+      ->delimiter(',')
+      ->expected(4)
+      ->group("View");
   app.add_option("--show", o.show, "Layers to show, comma-separated (" + layer_names() + ", all)")->group("View");
   app.add_option("--hide", o.hide, "Layers to hide, comma-separated")->group("View");
-  app.add_option("--distance-scale", o.headless.render.distance_scale_m, "Obstacle distances are coloured up to this [m]")
-      ->capture_default_str()->group("View");
+  app.add_option("--distance-scale", o.headless.render.distance_scale_m,
+                 "Obstacle distances are coloured up to this [m]")
+      ->capture_default_str()
+      ->group("View");
   app.add_option("--robot-radius", o.robot_radius_m, "Goal planning clearance radius [m] (BotLab's 0.1)")
-      ->capture_default_str()->group("View");
-  app.add_option("--min-frontier-length", o.headless.map_layers.frontiers.min_length_m, "Frontiers shorter than this are not drawn [m]")
-      ->capture_default_str()->group("View");
+      ->capture_default_str()
+      ->group("View");
+  app.add_option("--min-frontier-length", o.headless.map_layers.frontiers.min_length_m,
+                 "Frontiers shorter than this are not drawn [m]")
+      ->capture_default_str()
+      ->group("View");
 
   ViewerChannels& ch = o.headless.feeder.channels;
   app.add_option("--map-channel", ch.map, "occupancy_grid_t")->capture_default_str()->group("Channels");
@@ -542,23 +572,36 @@ int main(int argc, char** argv) {
   app.add_option("--slam-pose-channel", ch.slam_pose, "pose_xyt_t")->capture_default_str()->group("Channels");
   app.add_option("--odometry-channel", ch.odometry, "odometry_t")->capture_default_str()->group("Channels");
   app.add_option("--true-pose-channel", ch.true_pose, "pose_xyt_t")->capture_default_str()->group("Channels");
-  app.add_option("--path-channel", ch.path, "robot_path_t (drawn; goals are published here)")->capture_default_str()->group("Channels");
-  app.add_option("--exploration-channel", ch.exploration, "exploration_status_t")->capture_default_str()->group("Channels");
+  app.add_option("--path-channel", ch.path, "robot_path_t (drawn; goals are published here)")
+      ->capture_default_str()
+      ->group("Channels");
+  app.add_option("--exploration-channel", ch.exploration, "exploration_status_t")
+      ->capture_default_str()
+      ->group("Channels");
   app.add_option("--lidar-channel", ch.lidar, "lidar_t")->capture_default_str()->group("Channels");
 
   app.add_option("--lidar-convention", o.lidar_convention, "Sensor angle direction (BotLab's lidars: clockwise)")
-      ->check(CLI::IsMember({"clockwise", "counterclockwise"}))->capture_default_str()->group("Lidar");
+      ->check(CLI::IsMember({"clockwise", "counterclockwise"}))
+      ->capture_default_str()
+      ->group("Lidar");
   app.add_option("--ray-timing", o.ray_timing, "Ray times: logged, or spread over the scan period (as slam can)")
-      ->check(CLI::IsMember({"logged", "spread"}))->capture_default_str()->group("Lidar");
+      ->check(CLI::IsMember({"logged", "spread"}))
+      ->capture_default_str()
+      ->group("Lidar");
   app.add_option("--ray-time-offset", o.ray_time_offset_s, "Spread timing: added to every ray time [s]")
-      ->capture_default_str()->group("Lidar");
+      ->capture_default_str()
+      ->group("Lidar");
   app.add_option("--scan-pose", o.scan_pose, "Whose poses place the rays: auto (SLAM, else truth, else odometry)")
-      ->check(CLI::IsMember({"auto", "slam", "odometry", "truth"}))->capture_default_str()->group("Lidar");
+      ->check(CLI::IsMember({"auto", "slam", "odometry", "truth"}))
+      ->capture_default_str()
+      ->group("Lidar");
 
   app.add_option("--quit-after", o.quit_after_s, "Window: quit after this many seconds (0: never)")
-      ->capture_default_str()->group("Window");
+      ->capture_default_str()
+      ->group("Window");
   app.add_flag("--paused", o.paused, "Window: start paused")->group("Window");
-  app.add_option("--save-on-quit", o.save_on_quit, "Window: write the last frame as PNG when quitting")->group("Window");
+  app.add_option("--save-on-quit", o.save_on_quit, "Window: write the last frame as PNG when quitting")
+      ->group("Window");
 
   CLI11_PARSE(app, argc, argv);
 

@@ -31,9 +31,7 @@ void add_explore_options(CLI::App& cmd, ExploreCli& c) {
   cmd.set_config("--config", "", "Read options from a TOML/INI file (keys = long option names)");
   cmd.allow_config_extras(CLI::config_extras_mode::error);
   cmd.add_option("--world", c.run.world_path, "World: a BotLab .map (log-odds > 0 are walls)")->required();
-  cmd.add_option("--start", c.start, "Start pose x,y,theta [m, m, rad] (default 0,0,0)")
-      ->delimiter(',')
-      ->expected(3);
+  cmd.add_option("--start", c.start, "Start pose x,y,theta [m, m, rad] (default 0,0,0)")->delimiter(',')->expected(3);
   cmd.add_option("--seed", c.run.seed, "Seed of the simulator's noise and of SLAM")->capture_default_str();
   cmd.add_option("--out", c.run.out_dir, "Write run.log, map.map, map.png and report.json here");
   cmd.add_option("--max-time", c.run.max_sim_time_s, "Simulated time limit [s]")
@@ -42,32 +40,35 @@ void add_explore_options(CLI::App& cmd, ExploreCli& c) {
   cmd.add_option("--noise", c.noise, "Simulator noise preset: realistic or ideal")
       ->check(CLI::IsMember({"ideal", "realistic"}))
       ->capture_default_str();
-  cmd.add_option("--num-particles", c.particles, "SLAM particles (default 300)")
-      ->check(CLI::Range(1, 200000));
+  cmd.add_option("--num-particles", c.particles, "SLAM particles (default 300)")->check(CLI::Range(1, 200000));
   cmd.add_flag("--gyro,!--no-gyro", c.run.slam_gyro, "SLAM takes heading changes from the gyro (MBOT_IMU)")
       ->capture_default_str();
   cmd.add_option("--ray-stride", c.run.slam.sensor.ray_stride, "SLAM scores every n-th ray")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd.add_flag("!--no-particles", c.run.log_particles, "Leave SLAM_PARTICLES out of run.log (the largest channel)");
-  cmd.add_option("--robot-radius", c.run.explorer.planner.robot_radius_m,
-                 "Planning clearance radius [m]")->capture_default_str();
+  cmd.add_option("--robot-radius", c.run.explorer.planner.robot_radius_m, "Planning clearance radius [m]")
+      ->capture_default_str();
   cmd.add_option("--min-frontier-length", c.run.explorer.frontiers.min_length_m,
-                 "Frontiers shorter than this are ignored [m]")->capture_default_str();
-  cmd.add_option("--home-tolerance", c.run.explorer.home_tolerance_m,
-                 "Home is reached within this [m]")->capture_default_str();
+                 "Frontiers shorter than this are ignored [m]")
+      ->capture_default_str();
+  cmd.add_option("--home-tolerance", c.run.explorer.home_tolerance_m, "Home is reached within this [m]")
+      ->capture_default_str();
   cmd.add_option("--kw", c.run.controller.kw, "RTR turn gain [rad/s per rad]")->capture_default_str();
   cmd.add_option("--kd", c.run.controller.kd, "RTR drive gain [m/s per m]")->capture_default_str();
   cmd.add_option("--max-v", c.run.controller.limits.max_v_mps, "Speed limit [m/s]")->capture_default_str();
   cmd.add_option("--max-w", c.run.controller.limits.max_w_radps, "Turn rate limit [rad/s]")->capture_default_str();
-  cmd.add_flag("!--no-tour", c.run.explorer.tour.enabled,
-               "Next frontier by score (nearest by path, longer ones worth a detour) instead of a tour (before issue 16)");
+  cmd.add_flag(
+      "!--no-tour", c.run.explorer.tour.enabled,
+      "Next frontier by score (nearest by path, longer ones worth a detour) instead of a tour (before issue 16)");
   cmd.add_option("--tour-replan-period", c.run.explorer.tour.replan_period_s,
-                 "While driving, plan the frontier tour again this often [s]")->capture_default_str();
+                 "While driving, plan the frontier tour again this often [s]")
+      ->capture_default_str();
   cmd.add_flag("!--keep-seen-frontiers", c.run.explorer.give_up_seen_frontier_cells,
                "Do not give up frontier cells a reached target saw and could not resolve (before issue 16)");
   cmd.add_option("--home-fallback-radius", c.run.explorer.home_fallback_radius_m,
-                 "Home plans failing at --robot-radius are tried at this clearance [m] (0: off)")->capture_default_str();
+                 "Home plans failing at --robot-radius are tried at this clearance [m] (0: off)")
+      ->capture_default_str();
   cmd.add_flag("!--no-speed-shaping", c.run.speed_shaping,
                "BotLab's RTR: stop and turn at every waypoint, no speed from the clearance (before issue 16)");
   cmd.add_flag("!--full-recompute", c.run.explorer.incremental_updates,
@@ -114,11 +115,11 @@ int run_explore(ExploreCli& c) {
 
 std::function<int()> botlab::cli::add_explore_command(CLI::App& app) {
   auto explore = std::make_shared<ExploreCli>();
-  CLI::App* cmd = app.add_subcommand(
-      "explore",
-      "Explore a world: simulator + full SLAM + frontier exploration + RTR motion control in one "
-      "process on simulated time. Exit 0 when exploration completed and the robot is home, 2 when "
-      "it failed or ran out of time, 1 for bad input");
+  CLI::App* cmd =
+      app.add_subcommand("explore",
+                         "Explore a world: simulator + full SLAM + frontier exploration + RTR motion control in one "
+                         "process on simulated time. Exit 0 when exploration completed and the robot is home, 2 when "
+                         "it failed or ran out of time, 1 for bad input");
   add_explore_options(*cmd, *explore);
   return [explore, cmd]() -> int {
     if (!cmd->parsed()) return -1;

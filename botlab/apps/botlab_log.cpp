@@ -38,7 +38,8 @@ std::set<std::string> split_list(const std::string& csv) {
 }
 
 // "A,B" as two numbers, for options such as --odometry-noise TRANS,ROT.
-std::pair<double, double> parse_number_pair(const std::string& text, const std::string& option, const std::string& form) {
+std::pair<double, double> parse_number_pair(const std::string& text, const std::string& option,
+                                            const std::string& form) {
   const std::size_t comma = text.find(',');
   double a = 0.0, b = 0.0;
   std::size_t used_a = 0, used_b = 0;
@@ -49,7 +50,8 @@ std::pair<double, double> parse_number_pair(const std::string& text, const std::
     b = std::stod(second, &used_b);
     if (used_a != first.size() || used_b != second.size()) throw std::invalid_argument("trailing text");
   } catch (const std::exception&) {
-    throw std::invalid_argument(option + ": expected " + form + " (two numbers separated by a comma), got '" + text + "'");
+    throw std::invalid_argument(option + ": expected " + form + " (two numbers separated by a comma), got '" + text +
+                                "'");
   }
   return {a, b};
 }
@@ -65,9 +67,10 @@ struct CarmenCommand {
 };
 
 CLI::App* add_carmen_subcommand(CLI::App& app, CarmenCommand& c) {
-  auto* cmd = app.add_subcommand("import-carmen",
-                                 "Convert a CARMEN text log (plain or gzip; e.g. the Radish data sets) into a BotLab log: "
-                                 "LIDAR, TRUE_POSE, ODOMETRY");
+  auto* cmd =
+      app.add_subcommand("import-carmen",
+                         "Convert a CARMEN text log (plain or gzip; e.g. the Radish data sets) into a BotLab log: "
+                         "LIDAR, TRUE_POSE, ODOMETRY");
   cmd->add_option("log", c.input, "CARMEN log (.log or .log.gz)")->required()->check(CLI::ExistingFile);
   cmd->add_option("-o,--out", c.output, "Output LCM log")->required();
   cmd->add_option("--odometry-noise", c.noise,
@@ -95,7 +98,8 @@ CLI::App* add_carmen_subcommand(CLI::App& app, CarmenCommand& c) {
   cmd->add_option("--clock", c.clock, "CARMEN timestamp to use: ipc (the message's) or logger")
       ->capture_default_str()
       ->check(CLI::IsMember({"ipc", "logger"}));
-  cmd->add_option("--laser", c.laser, "Laser message: auto (ROBOTLASER1 when present, else FLASER), flaser, robotlaser1")
+  cmd->add_option("--laser", c.laser,
+                  "Laser message: auto (ROBOTLASER1 when present, else FLASER), flaser, robotlaser1")
       ->capture_default_str()
       ->check(CLI::IsMember({"auto", "flaser", "robotlaser1"}));
   cmd->add_option("--pose", c.pose,
@@ -113,7 +117,8 @@ CLI::App* add_carmen_subcommand(CLI::App& app, CarmenCommand& c) {
 void run_carmen_command(CarmenCommand& c) {
   using Options = botlab::carmen::CarmenImportOptions;
   Options& o = c.options;
-  std::tie(o.noise.trans_std_per_m, o.noise.rot_std_per_rad) = parse_number_pair(c.noise, "--odometry-noise", "TRANS,ROT");
+  std::tie(o.noise.trans_std_per_m, o.noise.rot_std_per_rad) =
+      parse_number_pair(c.noise, "--odometry-noise", "TRANS,ROT");
   std::tie(o.noise.rot_std_per_m, o.noise.trans_std_per_rad) =
       parse_number_pair(c.cross_noise, "--odometry-cross-noise", "ROT_PER_M,TRANS_PER_RAD");
   o.odometry = c.odometry == "logged"        ? Options::OdometrySource::kLogged
@@ -168,17 +173,21 @@ int main(int argc, char** argv) {
 
   std::string channel, csv_path;
   botlab::McapExportOptions mcap_options;
-  auto* exp = app.add_subcommand("export", "Write one channel as CSV (poses, odometry, encoders, IMU, motor commands, "
-                                           "lidar, paths, particles), or every channel as MCAP for Foxglove");
+  auto* exp = app.add_subcommand("export",
+                                 "Write one channel as CSV (poses, odometry, encoders, IMU, motor commands, "
+                                 "lidar, paths, particles), or every channel as MCAP for Foxglove");
   exp->add_option("log", log_path, "LCM log file")->required()->check(CLI::ExistingFile);
   auto* channel_option = exp->add_option("--channel", channel, "Channel to export (CSV)");
   auto* csv_option = exp->add_option("--csv", csv_path, "Output CSV file ('-' for standard output)");
-  auto* mcap_option = exp->add_option("--mcap", mcap_options.mcap_path,
-                                      "Output MCAP file: every channel, Foxglove's schemas (botlab/foxglove/README.md)");
+  auto* mcap_option =
+      exp->add_option("--mcap", mcap_options.mcap_path,
+                      "Output MCAP file: every channel, Foxglove's schemas (botlab/foxglove/README.md)");
   mcap_option->excludes(channel_option)->excludes(csv_option);
   exp->add_option("--lidar-convention", mcap_options.lidar_convention,
                   "MCAP: the lidar's angle direction (BotLab's: clockwise; a current MBot's: counterclockwise)")
-      ->check(CLI::IsMember({"clockwise", "counterclockwise"}))->capture_default_str()->needs(mcap_option);
+      ->check(CLI::IsMember({"clockwise", "counterclockwise"}))
+      ->capture_default_str()
+      ->needs(mcap_option);
   exp->add_option("--report", mcap_options.report_path, "MCAP: write the summary as JSON here")->needs(mcap_option);
 
   std::string map_channel = botlab::channels::kSlamMap, out_prefix;
@@ -226,7 +235,8 @@ int main(int argc, char** argv) {
         return 1;
       }
     } else if (*exp) {
-      if (channel.empty() || csv_path.empty()) throw std::invalid_argument("export: give --channel and --csv, or --mcap");
+      if (channel.empty() || csv_path.empty())
+        throw std::invalid_argument("export: give --channel and --csv, or --mcap");
       botlab::CsvExportResult result;
       if (csv_path == "-") {
         result = botlab::export_channel_csv(log_path, channel, std::cout);
@@ -237,9 +247,11 @@ int main(int argc, char** argv) {
         if (!out.flush()) throw std::runtime_error(csv_path + ": write failed");
       }
       warn_problems(result.problems);
-      if (result.skipped) std::cerr << "warning: " << result.skipped << " events did not decode as " << result.type << " and were skipped\n";
-      std::cerr << "exported " << result.messages - result.skipped << " " << result.type << " messages ("
-                << result.rows << " rows) from " << channel << (csv_path == "-" ? "" : " to " + csv_path) << "\n";
+      if (result.skipped)
+        std::cerr << "warning: " << result.skipped << " events did not decode as " << result.type
+                  << " and were skipped\n";
+      std::cerr << "exported " << result.messages - result.skipped << " " << result.type << " messages (" << result.rows
+                << " rows) from " << channel << (csv_path == "-" ? "" : " to " + csv_path) << "\n";
     } else if (*map) {
       const auto logged = botlab::extract_map(log_path, map_channel, at_s);
       warn_problems(logged.problems);
@@ -250,7 +262,8 @@ int main(int argc, char** argv) {
                   static_cast<int>(logged.index), static_cast<unsigned long long>(logged.maps_on_channel),
                   map_channel.c_str(), logged.seconds_from_start, logged.grid.width(), logged.grid.height(),
                   logged.grid.meters_per_cell(), out_prefix.c_str(), out_prefix.c_str());
-      if (logged.maps_rejected) std::cerr << "warning: " << logged.maps_rejected << " maps did not decode and were skipped\n";
+      if (logged.maps_rejected)
+        std::cerr << "warning: " << logged.maps_rejected << " maps did not decode and were skipped\n";
     } else if (*import_carmen) {
       run_carmen_command(carmen_command);
     } else if (*rms) {

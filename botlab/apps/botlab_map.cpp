@@ -30,8 +30,7 @@ std::string metres_text(double value, int digits) {
 // centre in the map frame [m] to 9 significant digits (-2.575, not -2.5749999999999997), the
 // map's log-odds and the distance [m] from the cell centre to the nearest obstacle cell's centre
 // to 6 significant digits (micrometres below 1 m; 0 on obstacles, inf when the map has none).
-void write_distance_csv(const botlab::OccupancyGrid& map, const planning::DistanceGrid& grid,
-                        const std::string& path) {
+void write_distance_csv(const botlab::OccupancyGrid& map, const planning::DistanceGrid& grid, const std::string& path) {
   std::ofstream out(path);
   if (!out) throw std::runtime_error(path + ": cannot open for writing");
   out << "cell_x,cell_y,x_m,y_m,log_odds,distance_m\n";
@@ -84,8 +83,8 @@ cv::Mat render_distances(const planning::DistanceGrid& grid, int pixels_per_cell
   const int bar_x = map_image.cols + margin, bar_top = 6, bar_bottom = height - 6;
   cv::Mat bar_level(bar_bottom - bar_top, 1, CV_8UC1);
   for (int r = 0; r < bar_level.rows; ++r) {
-    bar_level.at<uint8_t>(r, 0) = static_cast<uint8_t>(std::lround(255.0 * (bar_level.rows - 1 - r) /
-                                                                    std::max(1, bar_level.rows - 1)));
+    bar_level.at<uint8_t>(r, 0) =
+        static_cast<uint8_t>(std::lround(255.0 * (bar_level.rows - 1 - r) / std::max(1, bar_level.rows - 1)));
   }
   cv::Mat bar, wide_bar;
   cv::applyColorMap(bar_level, bar, cv::COLORMAP_VIRIDIS);
@@ -132,13 +131,14 @@ int main(int argc, char** argv) {
   auto* distances = app.add_subcommand(
       "distances", "Write the planner's obstacle distance grid: metres from each cell to the nearest obstacle");
   distances->add_option("map", map_path, ".map file")->required();
-  distances->add_option("--csv", csv_path,
-                        "Output CSV: cell_x,cell_y,x_m,y_m,log_odds,distance_m per cell, row y = 0 first")
+  distances
+      ->add_option("--csv", csv_path, "Output CSV: cell_x,cell_y,x_m,y_m,log_odds,distance_m per cell, row y = 0 first")
       ->required();
   distances->add_option("--png", distance_png, "Also write the distances as a colour image with a colour bar");
-  distances->add_option("--obstacle-min-log-odds", distance_options.obstacle_min_log_odds,
-                        "Cells with log-odds >= this are obstacles (0: occupied and unknown, BotLab's rule; "
-                        "1: unknown is free)")
+  distances
+      ->add_option("--obstacle-min-log-odds", distance_options.obstacle_min_log_odds,
+                   "Cells with log-odds >= this are obstacles (0: occupied and unknown, BotLab's rule; "
+                   "1: unknown is free)")
       ->check(CLI::Range(-127, 128))
       ->capture_default_str();
   distances->add_option("--pixels-per-cell", pixels_per_cell, "PNG scale")
@@ -161,7 +161,8 @@ int main(int argc, char** argv) {
         std::printf("  -> %s\n", distance_png.c_str());
       }
     } else if (*compare) {
-      std::cout << botlab::evaluation::describe(botlab::evaluation::compare_maps(grid, botlab::read_map_file(other_path)));
+      std::cout << botlab::evaluation::describe(
+          botlab::evaluation::compare_maps(grid, botlab::read_map_file(other_path)));
     } else if (*info) {
       std::size_t occupied = 0, free_cells = 0;
       for (auto c : grid.cells()) {
@@ -180,11 +181,12 @@ int main(int argc, char** argv) {
                             {"unknown_cells", unknown}};
         std::cout << j.dump(2) << "\n";
       } else {
-        std::printf("%s: %d x %d cells of %.3f m (%.2f m x %.2f m), origin (%.3f, %.3f)\n"
-                    "  occupied %zu, free %zu, unknown %zu\n",
-                    map_path.c_str(), grid.width(), grid.height(), grid.meters_per_cell(),
-                    grid.width() * grid.meters_per_cell(), grid.height() * grid.meters_per_cell(),
-                    grid.origin().x, grid.origin().y, occupied, free_cells, unknown);
+        std::printf(
+            "%s: %d x %d cells of %.3f m (%.2f m x %.2f m), origin (%.3f, %.3f)\n"
+            "  occupied %zu, free %zu, unknown %zu\n",
+            map_path.c_str(), grid.width(), grid.height(), grid.meters_per_cell(),
+            grid.width() * grid.meters_per_cell(), grid.height() * grid.meters_per_cell(), grid.origin().x,
+            grid.origin().y, occupied, free_cells, unknown);
       }
     } else if (*render) {
       botlab::write_png(botlab::render_grid(grid, {pixels_per_cell}), png_path);

@@ -33,16 +33,20 @@ int main(int argc, char** argv) {
   app.add_option("--lcm-url", lcm_url, "LCM URL (default: LCM's own default)");
   app.add_option("--side", side_m, "Side length [m]")->capture_default_str()->check(CLI::Range(0.05, 20.0));
   app.add_option("--loops", loops, "Times around")->capture_default_str()->check(CLI::Range(1, 100));
-  app.add_option("--start", start, "Start pose x,y,theta (the square's first corner and heading)")->delimiter(',')->expected(3);
-  app.add_option("--timeout", timeout_s, "Seconds to wait for MSG_CONFIRM, resending each second")->capture_default_str();
+  app.add_option("--start", start, "Start pose x,y,theta (the square's first corner and heading)")
+      ->delimiter(',')
+      ->expected(3);
+  app.add_option("--timeout", timeout_s, "Seconds to wait for MSG_CONFIRM, resending each second")
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
   const botlab::Pose2 origin{start[0], start[1], start[2]};
   lcmtypes::robot_path_t path;
-  path.utime = std::chrono::duration_cast<std::chrono::microseconds>(
-                   std::chrono::system_clock::now().time_since_epoch()).count();
-  const botlab::Pose2 corners[4] = {{side_m, 0, botlab::kPi / 2}, {side_m, side_m, botlab::kPi},
-                                    {0, side_m, -botlab::kPi / 2}, {0, 0, 0}};
+  path.utime =
+      std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch())
+          .count();
+  const botlab::Pose2 corners[4] = {
+      {side_m, 0, botlab::kPi / 2}, {side_m, side_m, botlab::kPi}, {0, side_m, -botlab::kPi / 2}, {0, 0, 0}};
   for (int loop = 0; loop < loops; ++loop) {
     for (const auto& c : corners) {
       const botlab::Pose2 p = origin.compose(c);
@@ -72,8 +76,8 @@ int main(int argc, char** argv) {
   std::printf("drive_square: sent %d waypoints (%d x %.2f m square)%s\n", path.path_length, loops, side_m,
               confirmed ? ", acknowledged" : "");
   if (!confirmed) {
-    std::cerr << "drive_square: no acknowledgement on " << botlab::channels::kMessageConfirm
-              << " within " << timeout_s << " s (is motion_controller running?)\n";
+    std::cerr << "drive_square: no acknowledgement on " << botlab::channels::kMessageConfirm << " within " << timeout_s
+              << " s (is motion_controller running?)\n";
     return 2;
   }
   return 0;

@@ -35,7 +35,8 @@ int main(int argc, char** argv) {
   app.add_option("--min-frontier-length", ex.frontiers.min_length_m, "Frontiers shorter than this are ignored [m]")
       ->capture_default_str();
   app.add_option("--home-tolerance", ex.home_tolerance_m, "Home is reached within this [m]")->capture_default_str();
-  app.add_option("--max-time", ex.max_time_s, "Fail after exploring this long [s] (0: no limit)")->capture_default_str();
+  app.add_option("--max-time", ex.max_time_s, "Fail after exploring this long [s] (0: no limit)")
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -50,14 +51,16 @@ int main(int argc, char** argv) {
       botlab::LcmNodeAdapter live(lcm, exploration);
       auto shown = explorer.state();
       // Until stopped, LCM fails (as before: the summary follows) or exploration has finished.
-      botlab::spin_lcm(lcm, [&] { return g_stop != 0 || explorer.finished(); }, [&] {
-        if (explorer.state() != shown) {
-          shown = explorer.state();
-          std::fprintf(stderr, "exploration: %s%s%s\n", botlab::explore::to_string(shown),
-                       explorer.status().failure_reason.empty() ? "" : ": ",
-                       explorer.status().failure_reason.c_str());
-        }
-      });
+      botlab::spin_lcm(
+          lcm, [&] { return g_stop != 0 || explorer.finished(); },
+          [&] {
+            if (explorer.state() != shown) {
+              shown = explorer.state();
+              std::fprintf(stderr, "exploration: %s%s%s\n", botlab::explore::to_string(shown),
+                           explorer.status().failure_reason.empty() ? "" : ": ",
+                           explorer.status().failure_reason.c_str());
+            }
+          });
     }
     const auto& c = explorer.status().counters;
     std::fprintf(stderr, "exploration: %llu maps, %llu poses, %llu paths, %zu targets blacklisted\n",
@@ -65,7 +68,8 @@ int main(int argc, char** argv) {
                  static_cast<unsigned long long>(c.paths_sent), explorer.blacklist().entries().size());
     // The last status (COMPLETED or FAILED) must reach the others before this program is gone.
     const botlab::LcmDelivery delivery = botlab::finish_lcm_delivery(lcm);
-    if (delivery.stream && !delivery.delivered) std::fprintf(stderr, "exploration: warning: %s\n", delivery.problem.c_str());
+    if (delivery.stream && !delivery.delivered)
+      std::fprintf(stderr, "exploration: warning: %s\n", delivery.problem.c_str());
     if (explorer.state() == botlab::explore::ExplorationState::kFailed) return 2;
   } catch (const std::exception& e) {
     std::cerr << "exploration: error: " << e.what() << "\n";

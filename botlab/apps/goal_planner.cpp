@@ -28,9 +28,11 @@ int main(int argc, char** argv) {
   app.add_option("--map-channel", o.map_channel, "Maps (occupancy_grid_t)")->capture_default_str();
   app.add_option("--pose-channel", o.pose_channel, "Robot poses (pose_xyt_t)")->capture_default_str();
   app.add_option("--path-channel", o.path_channel, "Paths out (robot_path_t)")->capture_default_str();
-  app.add_option("--robot-radius", o.astar.robot_radius_m, "Clearance radius [m] (BotLab's 0.1)")->capture_default_str();
+  app.add_option("--robot-radius", o.astar.robot_radius_m, "Clearance radius [m] (BotLab's 0.1)")
+      ->capture_default_str();
   app.add_option("--obstacle-min-log-odds", o.distances.obstacle_min_log_odds,
-                 "Cells with log-odds >= this are obstacles (0: occupied and unknown)")->capture_default_str();
+                 "Cells with log-odds >= this are obstacles (0: occupied and unknown)")
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   try {
     botlab::GoalPlannerNode node(o);
@@ -43,12 +45,14 @@ int main(int argc, char** argv) {
       botlab::LcmNodeAdapter live(lcm, node);
       std::fprintf(stderr, "goal_planner: %s -> %s (map %s, pose %s)\n", o.goal_channel.c_str(), o.path_channel.c_str(),
                    o.map_channel.c_str(), o.pose_channel.c_str());
-      const bool ok = botlab::spin_lcm(lcm, [] { return g_stop != 0; }, [&] {
-        if (node.counters().goals != goals_shown) {
-          goals_shown = node.counters().goals;
-          std::fprintf(stderr, "goal_planner: %s\n", node.counters().last_status.c_str());
-        }
-      });
+      const bool ok = botlab::spin_lcm(
+          lcm, [] { return g_stop != 0; },
+          [&] {
+            if (node.counters().goals != goals_shown) {
+              goals_shown = node.counters().goals;
+              std::fprintf(stderr, "goal_planner: %s\n", node.counters().last_status.c_str());
+            }
+          });
       const auto& c = node.counters();
       std::fprintf(stderr, "goal_planner: %llu goals, %llu paths, %llu not planned, %llu rejected messages\n",
                    static_cast<unsigned long long>(c.goals), static_cast<unsigned long long>(c.planned),

@@ -23,8 +23,9 @@ std::chrono::milliseconds to_ms(double seconds) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"mbot_bridge: MBot firmware serial link <-> LCM (MBOT_ENCODERS, MBOT_IMU, "
-               "ODOMETRY, MBOT_STATUS out; MBOT_MOTOR_COMMAND, RESET_ODOMETRY, MBOT_TIMESYNC in)"};
+  CLI::App app{
+      "mbot_bridge: MBot firmware serial link <-> LCM (MBOT_ENCODERS, MBOT_IMU, "
+      "ODOMETRY, MBOT_STATUS out; MBOT_MOTOR_COMMAND, RESET_ODOMETRY, MBOT_TIMESYNC in)"};
   botlab::bridge::BridgeNodeOptions o;
   std::string lcm_url;
   double stats_period_s = 5.0;
@@ -34,16 +35,13 @@ int main(int argc, char** argv) {
                  "Serial device, e.g. /dev/ttyACM0 (reopened after unplug). Default: /dev/mbot_lcm "
                  "if present, else the first tty of USB 2e8a:000b interface 2 (the board's data "
                  "port), else wait for /dev/mbot_lcm");
-  app.add_option("--baud", o.link.baud, "Baud rate")
-      ->capture_default_str()
-      ->check([](const std::string& s) {
-        try {
-          return botlab::bridge::is_supported_baud(std::stoi(s)) ? std::string()
-                                                                 : "unsupported baud rate " + s;
-        } catch (const std::exception&) {
-          return "not a baud rate: " + s;
-        }
-      });
+  app.add_option("--baud", o.link.baud, "Baud rate")->capture_default_str()->check([](const std::string& s) {
+    try {
+      return botlab::bridge::is_supported_baud(std::stoi(s)) ? std::string() : "unsupported baud rate " + s;
+    } catch (const std::exception&) {
+      return "not a baud rate: " + s;
+    }
+  });
   app.add_option("--lcm-url", lcm_url, "LCM URL (default: LCM's own default, udpm multicast)");
   app.add_option("--stats-period", stats_period_s, "Seconds between link statistics lines (0: none)")
       ->capture_default_str()
@@ -59,13 +57,13 @@ int main(int argc, char** argv) {
   if (o.link.device.empty()) {
     if (const auto found = botlab::bridge::find_mbot_device()) {
       o.link.device = found->path.string();
-      std::fprintf(stderr, "mbot_bridge: opening %s (%s)\n", o.link.device.c_str(),
-                   found->reason.c_str());
+      std::fprintf(stderr, "mbot_bridge: opening %s (%s)\n", o.link.device.c_str(), found->reason.c_str());
     } else {
       o.link.device = "/dev/mbot_lcm";
       std::fprintf(stderr,
                    "mbot_bridge: no MBot board found (no /dev/mbot_lcm, no tty of USB 2e8a:000b "
-                   "interface 2); waiting for %s\n", o.link.device.c_str());
+                   "interface 2); waiting for %s\n",
+                   o.link.device.c_str());
     }
   } else {
     std::fprintf(stderr, "mbot_bridge: opening %s (--device)\n", o.link.device.c_str());
@@ -77,9 +75,8 @@ int main(int argc, char** argv) {
     lcm::LCM lcm(lcm_url);
     if (!lcm.good()) throw std::runtime_error("cannot open LCM at '" + lcm_url + "'");
     {  // the node unsubscribes before the connection is finished below
-      botlab::bridge::BridgeNode node(lcm, o, [](const std::string& line) {
-        std::fprintf(stderr, "mbot_bridge: %s\n", line.c_str());
-      });
+      botlab::bridge::BridgeNode node(
+          lcm, o, [](const std::string& line) { std::fprintf(stderr, "mbot_bridge: %s\n", line.c_str()); });
       std::signal(SIGINT, on_signal);
       std::signal(SIGTERM, on_signal);
 
@@ -92,10 +89,10 @@ int main(int argc, char** argv) {
         const auto now = Clock::now();
         if (stats_period.count() > 0 && now - last_report >= stats_period) {
           const double interval_s = std::chrono::duration<double>(now - last_report).count();
-          std::fprintf(stderr, "mbot_bridge: %s\n",
-                       botlab::bridge::format_link_stats(node.link().stats(), reported, interval_s,
-                                                         node.link().connected())
-                           .c_str());
+          std::fprintf(
+              stderr, "mbot_bridge: %s\n",
+              botlab::bridge::format_link_stats(node.link().stats(), reported, interval_s, node.link().connected())
+                  .c_str());
           reported = node.link().stats();
           last_report = now;
         }
@@ -103,7 +100,8 @@ int main(int argc, char** argv) {
     }
     // What the board sent last must reach the others before the bridge is gone.
     const botlab::LcmDelivery delivery = botlab::finish_lcm_delivery(lcm);
-    if (delivery.stream && !delivery.delivered) std::fprintf(stderr, "mbot_bridge: warning: %s\n", delivery.problem.c_str());
+    if (delivery.stream && !delivery.delivered)
+      std::fprintf(stderr, "mbot_bridge: warning: %s\n", delivery.problem.c_str());
   } catch (const std::exception& e) {
     std::cerr << "mbot_bridge: error: " << e.what() << "\n";
     return 1;

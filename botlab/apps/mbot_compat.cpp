@@ -67,23 +67,30 @@ int main(int argc, char** argv) {
   app.allow_config_extras(CLI::config_extras_mode::error);
   app.add_option("--lcm-url", lcm_url, "LCM URL (default: LCM's own default, udpm multicast)");
   app.add_option("--to", to, "Direction: botlab (current MBot -> BotLab), mbot (BotLab -> current MBot) or both")
-      ->check(CLI::IsMember({"botlab", "mbot", "both"}))->capture_default_str();
+      ->check(CLI::IsMember({"botlab", "mbot", "both"}))
+      ->capture_default_str();
   app.add_option("--left-slot", o.translation.left_motor_slot, "Control-board motor slot of the left wheel")
-      ->check(CLI::Range(0, 2))->capture_default_str();
+      ->check(CLI::Range(0, 2))
+      ->capture_default_str();
   app.add_option("--right-slot", o.translation.right_motor_slot, "Control-board motor slot of the right wheel")
-      ->check(CLI::Range(0, 2))->capture_default_str();
+      ->check(CLI::Range(0, 2))
+      ->capture_default_str();
   app.add_option("--encoder-polarity", polarity,
                  "The robot's encoder polarity per slot as its firmware prints at boot (\"Encoder Polarity: a b c\")")
-      ->expected(3)->delimiter(',')->capture_default_str();
+      ->expected(3)
+      ->delimiter(',')
+      ->capture_default_str();
   app.add_option("--imu-angles", imu_angles,
                  "BotLab's tb_angles from the current IMU: auto (the quaternion when it is a unit one, else "
                  "angles_rpy), quaternion or rpy")
-      ->check(CLI::IsMember({"auto", "quaternion", "rpy"}))->capture_default_str();
+      ->check(CLI::IsMember({"auto", "quaternion", "rpy"}))
+      ->capture_default_str();
   app.add_option("--team-number", o.translation.team_number, "team_number of translated BotLab exploration_status_t")
       ->capture_default_str();
   app.add_option("--log", log_in, "Translate this LCM log offline instead of running live (needs --out)");
   app.add_option("--out", log_out, "With --log: write every input event and, after each, its translations here");
-  app.add_option("--status-period", status_period_s, "Live: seconds between status lines (0: none)")->capture_default_str();
+  app.add_option("--status-period", status_period_s, "Live: seconds between status lines (0: none)")
+      ->capture_default_str();
   app.add_flag("--list", list, "Print which channel corresponds to which, and how, then exit");
   CLI11_PARSE(app, argc, argv);
 
@@ -130,21 +137,25 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "mbot_compat: --to %s, listening on%s\n", botlab::to_string(o.to), channels.str().c_str());
       const auto start = std::chrono::steady_clock::now();
       auto next_status = start + std::chrono::duration<double>(status_period_s);
-      const bool ok = botlab::spin_lcm(lcm, [] { return g_stop != 0; }, [&] {
-        const auto now = std::chrono::steady_clock::now();
-        if (status_period_s <= 0 || now < next_status) return;
-        next_status = now + std::chrono::duration<double>(status_period_s);
-        const auto& c = node.counters();
-        std::fprintf(stderr, "mbot_compat %.1f s | in %llu | translated %llu | own echoes %llu | other types %llu\n",
-                     std::chrono::duration<double>(now - start).count(), static_cast<unsigned long long>(c.received),
-                     static_cast<unsigned long long>(total_translated(node)),
-                     static_cast<unsigned long long>(c.echoes_dropped), static_cast<unsigned long long>(c.other_types));
-      });
+      const bool ok = botlab::spin_lcm(
+          lcm, [] { return g_stop != 0; },
+          [&] {
+            const auto now = std::chrono::steady_clock::now();
+            if (status_period_s <= 0 || now < next_status) return;
+            next_status = now + std::chrono::duration<double>(status_period_s);
+            const auto& c = node.counters();
+            std::fprintf(
+                stderr, "mbot_compat %.1f s | in %llu | translated %llu | own echoes %llu | other types %llu\n",
+                std::chrono::duration<double>(now - start).count(), static_cast<unsigned long long>(c.received),
+                static_cast<unsigned long long>(total_translated(node)),
+                static_cast<unsigned long long>(c.echoes_dropped), static_cast<unsigned long long>(c.other_types));
+          });
       print_summary(node);
       if (!ok) throw std::runtime_error("LCM handle failed");
     }
     const botlab::LcmDelivery delivery = botlab::finish_lcm_delivery(lcm);
-    if (delivery.stream && !delivery.delivered) std::fprintf(stderr, "mbot_compat: warning: %s\n", delivery.problem.c_str());
+    if (delivery.stream && !delivery.delivered)
+      std::fprintf(stderr, "mbot_compat: warning: %s\n", delivery.problem.c_str());
   } catch (const std::exception& e) {
     std::cerr << "mbot_compat: error: " << e.what() << "\n";
     return 1;

@@ -35,10 +35,15 @@ int main(int argc, char** argv) {
                  "SLAM_POSE) instead of ODOMETRY moved into the map frame by SLAM_POSE");
   app.add_option("--kw", o.rtr.kw, "Turn gain [rad/s per rad]")->capture_default_str();
   app.add_option("--kd", o.rtr.kd, "Drive gain [m/s per m]")->capture_default_str();
-  app.add_option("--distance-threshold", o.rtr.distance_threshold_m, "Waypoint reached within [m]")->capture_default_str();
+  app.add_option("--distance-threshold", o.rtr.distance_threshold_m, "Waypoint reached within [m]")
+      ->capture_default_str();
   app.add_option("--angle-threshold", o.rtr.angle_threshold_rad, "Turn done within [rad]")->capture_default_str();
-  app.add_option("--reorient-threshold", o.rtr.reorient_threshold_rad, "Turn again beyond this bearing error while driving [rad]")->capture_default_str();
-  app.add_flag("--align-final-heading,!--no-align-final-heading", o.rtr.align_final_heading, "Turn to the last waypoint's heading")->capture_default_str();
+  app.add_option("--reorient-threshold", o.rtr.reorient_threshold_rad,
+                 "Turn again beyond this bearing error while driving [rad]")
+      ->capture_default_str();
+  app.add_flag("--align-final-heading,!--no-align-final-heading", o.rtr.align_final_heading,
+               "Turn to the last waypoint's heading")
+      ->capture_default_str();
   app.add_option("--max-v", o.rtr.limits.max_v_mps, "[m/s]")->capture_default_str();
   app.add_option("--max-w", o.rtr.limits.max_w_radps, "[rad/s]")->capture_default_str();
   app.add_option("--max-accel", o.rtr.limits.max_accel_mps2, "[m/s^2]")->capture_default_str();
@@ -86,7 +91,8 @@ int main(int argc, char** argv) {
       };
       summary = [follower] {
         const botlab::PathFollowerCounters& s = follower->counters();
-        std::fprintf(stderr, "motion_controller: %llu odometry, %llu map poses, %llu paths, %llu rejected, %llu commands\n",
+        std::fprintf(stderr,
+                     "motion_controller: %llu odometry, %llu map poses, %llu paths, %llu rejected, %llu commands\n",
                      static_cast<unsigned long long>(s.odometry), static_cast<unsigned long long>(s.map_poses),
                      static_cast<unsigned long long>(s.paths), static_cast<unsigned long long>(s.rejected),
                      static_cast<unsigned long long>(s.commands));
@@ -96,20 +102,23 @@ int main(int argc, char** argv) {
       botlab::LcmNodeAdapter live(lcm, *node);
       // Each change of the controller's RTR phase is printed.
       botlab::RtrPhase shown = controller_of().phase();
-      const bool ok = botlab::spin_lcm(lcm, [] { return g_stop != 0; }, [&] {
-        const botlab::RtrController& c = controller_of();
-        if (c.phase() != shown) {
-          shown = c.phase();
-          std::fprintf(stderr, "motion_controller: %s (waypoint %zu of %zu)\n", botlab::to_string(shown),
-                       c.target_index() + 1, c.num_waypoints());
-        }
-        each_pass();
-      });
+      const bool ok = botlab::spin_lcm(
+          lcm, [] { return g_stop != 0; },
+          [&] {
+            const botlab::RtrController& c = controller_of();
+            if (c.phase() != shown) {
+              shown = c.phase();
+              std::fprintf(stderr, "motion_controller: %s (waypoint %zu of %zu)\n", botlab::to_string(shown),
+                           c.target_index() + 1, c.num_waypoints());
+            }
+            each_pass();
+          });
       summary();
       if (!ok) throw std::runtime_error("LCM handle failed");
     }
     const botlab::LcmDelivery delivery = botlab::finish_lcm_delivery(lcm);
-    if (delivery.stream && !delivery.delivered) std::fprintf(stderr, "motion_controller: warning: %s\n", delivery.problem.c_str());
+    if (delivery.stream && !delivery.delivered)
+      std::fprintf(stderr, "motion_controller: warning: %s\n", delivery.problem.c_str());
   } catch (const std::exception& e) {
     std::cerr << "motion_controller: error: " << e.what() << "\n";
     return 1;

@@ -31,13 +31,11 @@ int main(int argc, char** argv) {
   double reconnect_max_s = 2.0;
   double duration_s = 0.0;
   int motor_pwm = o.driver.motor_pwm;
-  app.add_option("--device", o.driver.device, "Serial device, e.g. /dev/ttyUSB0 (reopened after unplug)")
-      ->required();
+  app.add_option("--device", o.driver.device, "Serial device, e.g. /dev/ttyUSB0 (reopened after unplug)")->required();
   app.add_option("--baud", o.driver.baud, "Baud rate: 115200 for the A1, 256000 for the A2")
       ->capture_default_str()
       ->check(CLI::Range(1, 4000000));
-  const std::map<std::string, ScanMode> modes{{"standard", ScanMode::kStandard},
-                                              {"express", ScanMode::kExpress}};
+  const std::map<std::string, ScanMode> modes{{"standard", ScanMode::kStandard}, {"express", ScanMode::kExpress}};
   app.add_option("--mode", o.driver.mode, "Scan mode: standard (SCAN) or express (EXPRESS_SCAN)")
       ->transform(CLI::CheckedTransformer(modes, CLI::ignore_case))
       ->default_str("standard");
@@ -61,8 +59,7 @@ int main(int argc, char** argv) {
   app.add_option("--stats-period", stats_period_s, "Seconds between statistics lines (0: none)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--stall-timeout", stall_timeout_s,
-                 "Seconds without a revolution before the scan is restarted")
+  app.add_option("--stall-timeout", stall_timeout_s, "Seconds without a revolution before the scan is restarted")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   app.add_option("--reconnect-max", reconnect_max_s, "Longest wait between attempts to reopen the device [s]")
@@ -79,9 +76,7 @@ int main(int argc, char** argv) {
   try {
     lcm::LCM lcm(lcm_url);
     if (!lcm.good()) throw std::runtime_error("cannot open LCM at '" + lcm_url + "'");
-    LidarNode node(lcm, o, [](const std::string& line) {
-      std::fprintf(stderr, "rplidar_driver: %s\n", line.c_str());
-    });
+    LidarNode node(lcm, o, [](const std::string& line) { std::fprintf(stderr, "rplidar_driver: %s\n", line.c_str()); });
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
 
@@ -99,10 +94,10 @@ int main(int argc, char** argv) {
       const auto now = Clock::now();
       if (stats_period.count() > 0 && now - last_report >= stats_period) {
         const double interval_s = std::chrono::duration<double>(now - last_report).count();
-        std::fprintf(stderr, "rplidar_driver: %s\n",
-                     format_driver_stats(node.driver().stats(), reported, node.take_latency(),
-                                         interval_s, node.driver().state())
-                         .c_str());
+        std::fprintf(
+            stderr, "rplidar_driver: %s\n",
+            format_driver_stats(node.driver().stats(), reported, node.take_latency(), interval_s, node.driver().state())
+                .c_str());
         reported = node.driver().stats();
         last_report = now;
       }

@@ -48,10 +48,11 @@ void print_summary(const nlohmann::json& r) {
   if (r["accuracy"].contains("map_agreement_with_truth_map")) {
     const nlohmann::json& m = r["accuracy"]["map_agreement_with_truth_map"];
     if (m.contains("agreement")) {
-      std::printf("  map vs the map drawn from %s (registered by the best fit): agreement %.4f over %llu cells known in both, "
-                  "occupied cells %.4f\n",
-                  m["truth"].get<std::string>().c_str(), m["agreement"].get<double>(),
-                  m["known_in_both"].get<unsigned long long>(), m["occupied_agreement"].get<double>());
+      std::printf(
+          "  map vs the map drawn from %s (registered by the best fit): agreement %.4f over %llu cells known in both, "
+          "occupied cells %.4f\n",
+          m["truth"].get<std::string>().c_str(), m["agreement"].get<double>(),
+          m["known_in_both"].get<unsigned long long>(), m["occupied_agreement"].get<double>());
     } else {
       std::printf("  map vs the map drawn from %s: not computed (%s)\n", m["truth"].get<std::string>().c_str(),
                   m["not_computed"].get<std::string>().c_str());

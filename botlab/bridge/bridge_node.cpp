@@ -84,18 +84,15 @@ std::string version(unsigned major, unsigned minor, unsigned patch) {
 }
 
 std::string describe(const mbot_msg_calib_data_t& c) {
-  static const char* const kWrite[] = {"", ", write accepted", ", write REJECTED",
-                                       ", write in use but NOT STORED"};
+  static const char* const kWrite[] = {"", ", write accepted", ", write REJECTED", ", write in use but NOT STORED"};
   const auto fit = [](const char* name, const mbot_msg_fit_t& f, bool valid) {
     char buf[96];
     std::snprintf(buf, sizeof buf, " %s %.4f*duty%+.4f m/s%s", name, static_cast<double>(f.slope),
                   static_cast<double>(f.intercept_mps), valid ? "" : " (invalid)");
     return std::string(buf);
   };
-  return std::string("calibration (") +
-         (c.source == MBOT_CALIB_SOURCE_STORED ? "stored" : "defaults") +
-         kWrite[c.write_result] + "):" +
-         fit("left fwd", c.left.forward, c.valid_mask & MBOT_CALIB_VALID_LEFT_FORWARD) +
+  return std::string("calibration (") + (c.source == MBOT_CALIB_SOURCE_STORED ? "stored" : "defaults") +
+         kWrite[c.write_result] + "):" + fit("left fwd", c.left.forward, c.valid_mask & MBOT_CALIB_VALID_LEFT_FORWARD) +
          fit("left bwd", c.left.backward, c.valid_mask & MBOT_CALIB_VALID_LEFT_BACKWARD) +
          fit("right fwd", c.right.forward, c.valid_mask & MBOT_CALIB_VALID_RIGHT_FORWARD) +
          fit("right bwd", c.right.backward, c.valid_mask & MBOT_CALIB_VALID_RIGHT_BACKWARD);
@@ -103,16 +100,10 @@ std::string describe(const mbot_msg_calib_data_t& c) {
 
 }  // namespace
 
-BridgeNode::BridgeNode(lcm::LCM& lcm, BridgeNodeOptions options,
-                       std::function<void(const std::string&)> log)
-    : lcm_(lcm),
-      options_(std::move(options)),
-      log_(std::move(log)),
-      link_(options_.link, handlers()) {
-  motor_command_subscription_ =
-      lcm_.subscribe(options_.motor_command_channel, &BridgeNode::on_motor_command, this);
-  reset_odometry_subscription_ =
-      lcm_.subscribe(options_.reset_odometry_channel, &BridgeNode::on_reset_odometry, this);
+BridgeNode::BridgeNode(lcm::LCM& lcm, BridgeNodeOptions options, std::function<void(const std::string&)> log)
+    : lcm_(lcm), options_(std::move(options)), log_(std::move(log)), link_(options_.link, handlers()) {
+  motor_command_subscription_ = lcm_.subscribe(options_.motor_command_channel, &BridgeNode::on_motor_command, this);
+  reset_odometry_subscription_ = lcm_.subscribe(options_.reset_odometry_channel, &BridgeNode::on_reset_odometry, this);
   timesync_subscription_ = lcm_.subscribe(options_.timesync_channel, &BridgeNode::on_timesync, this);
 }
 
@@ -158,8 +149,8 @@ FirmwareHandlers BridgeNode::handlers() {
   };
   h.on_banner = [this](const mbot_msg_boot_banner_t& b) {
     std::string line = std::string("firmware booted: ") + b.text + " (firmware " +
-                       version(b.fw_version_major, b.fw_version_minor, b.fw_version_patch) +
-                       ", protocol " + std::to_string(b.protocol_version) + ")";
+                       version(b.fw_version_major, b.fw_version_minor, b.fw_version_patch) + ", protocol " +
+                       std::to_string(b.protocol_version) + ")";
     if (b.protocol_version != MBOT_PROTOCOL_VERSION) {
       line += "; WARNING: this bridge speaks protocol " + std::to_string(MBOT_PROTOCOL_VERSION);
     }
@@ -180,8 +171,7 @@ void BridgeNode::on_reset_odometry(const lcm::ReceiveBuffer*, const std::string&
   link_.send(mbot_msg_reset_odometry_t{msg->x, msg->y, msg->theta});
 }
 
-void BridgeNode::on_timesync(const lcm::ReceiveBuffer*, const std::string&,
-                             const lcmtypes::timestamp_t* msg) {
+void BridgeNode::on_timesync(const lcm::ReceiveBuffer*, const std::string&, const lcmtypes::timestamp_t* msg) {
   link_.send(mbot_msg_timesync_t{msg->utime});
 }
 
@@ -201,8 +191,7 @@ bool BridgeNode::spin_once(std::chrono::milliseconds max_wait) {
   if (fds[0].revents & POLLIN) {
     // Everything LCM has queued, so commands never pile up behind one message per wait.
     int handled;
-    while ((handled = lcm_.handleTimeout(0)) > 0) {
-    }
+    while ((handled = lcm_.handleTimeout(0)) > 0) {}
     if (handled < 0) return false;
   }
   // Commands queued just now go out without waiting for the next wake-up.

@@ -34,8 +34,7 @@ struct BridgeNodeOptions {
 class BridgeNode {
  public:
   // log receives one line per link event, boot banner and calibration report; may be empty.
-  BridgeNode(lcm::LCM& lcm, BridgeNodeOptions options,
-             std::function<void(const std::string&)> log = {});
+  BridgeNode(lcm::LCM& lcm, BridgeNodeOptions options, std::function<void(const std::string&)> log = {});
   BridgeNode(const BridgeNode&) = delete;
   BridgeNode& operator=(const BridgeNode&) = delete;
   ~BridgeNode();
@@ -48,12 +47,9 @@ class BridgeNode {
 
  private:
   FirmwareHandlers handlers();
-  void on_motor_command(const lcm::ReceiveBuffer*, const std::string&,
-                        const lcmtypes::mbot_motor_command_t* msg);
-  void on_reset_odometry(const lcm::ReceiveBuffer*, const std::string&,
-                         const lcmtypes::reset_odometry_t* msg);
-  void on_timesync(const lcm::ReceiveBuffer*, const std::string&,
-                   const lcmtypes::timestamp_t* msg);
+  void on_motor_command(const lcm::ReceiveBuffer*, const std::string&, const lcmtypes::mbot_motor_command_t* msg);
+  void on_reset_odometry(const lcm::ReceiveBuffer*, const std::string&, const lcmtypes::reset_odometry_t* msg);
+  void on_timesync(const lcm::ReceiveBuffer*, const std::string&, const lcmtypes::timestamp_t* msg);
   void log(const std::string& line) const;
 
   lcm::LCM& lcm_;

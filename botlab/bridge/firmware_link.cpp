@@ -9,8 +9,7 @@
 namespace botlab::bridge {
 
 int64_t wall_clock_utime_us() {
-  return std::chrono::duration_cast<std::chrono::microseconds>(
-             std::chrono::system_clock::now().time_since_epoch())
+  return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch())
       .count();
 }
 
@@ -112,8 +111,7 @@ namespace {
 
 template <class Msg>
 std::optional<Msg> decode_frame(const mbot_frame_view_t& frame,
-                                mbot_proto_status_t (*decode)(const uint8_t*, size_t, Msg*),
-                                TopicCounts& counts) {
+                                mbot_proto_status_t (*decode)(const uint8_t*, size_t, Msg*), TopicCounts& counts) {
   Msg msg;
   if (decode(frame.payload, frame.payload_len, &msg) != MBOT_PROTO_OK) {
     ++counts.decode_failures;
@@ -133,15 +131,9 @@ void FirmwareLink::dispatch(const mbot_frame_view_t& frame) {
   TopicCounts& counts = stats_.topics[frame.topic];
   ++counts.rx_frames;
   switch (frame.topic) {
-    case MBOT_TOPIC_ENCODERS:
-      call(handlers_.on_encoders, decode_frame(frame, mbot_msg_encoders_decode, counts));
-      break;
-    case MBOT_TOPIC_IMU:
-      call(handlers_.on_imu, decode_frame(frame, mbot_msg_imu_decode, counts));
-      break;
-    case MBOT_TOPIC_ODOMETRY:
-      call(handlers_.on_odometry, decode_frame(frame, mbot_msg_odometry_decode, counts));
-      break;
+    case MBOT_TOPIC_ENCODERS: call(handlers_.on_encoders, decode_frame(frame, mbot_msg_encoders_decode, counts)); break;
+    case MBOT_TOPIC_IMU: call(handlers_.on_imu, decode_frame(frame, mbot_msg_imu_decode, counts)); break;
+    case MBOT_TOPIC_ODOMETRY: call(handlers_.on_odometry, decode_frame(frame, mbot_msg_odometry_decode, counts)); break;
     case MBOT_TOPIC_STATUS: {
       const auto msg = decode_frame(frame, mbot_msg_status_decode, counts);
       if (msg) stats_.status_stamp_lag_us = host_utime_us_() - msg->utime_us;
@@ -179,8 +171,7 @@ bool FirmwareLink::queue_frame(uint16_t topic, const uint8_t* payload, size_t le
 }
 
 template <class Msg>
-bool FirmwareLink::send_encoded(uint16_t topic, const Msg& msg,
-                                size_t (*encode)(const Msg*, uint8_t*, size_t)) {
+bool FirmwareLink::send_encoded(uint16_t topic, const Msg& msg, size_t (*encode)(const Msg*, uint8_t*, size_t)) {
   std::array<uint8_t, MBOT_MSG_MAX_PAYLOAD_BYTES> payload;
   const size_t len = encode(&msg, payload.data(), payload.size());
   if (len == 0) {
@@ -205,18 +196,15 @@ bool FirmwareLink::send(const mbot_msg_timesync_t& msg) {
 void FirmwareLink::send_own_timesync() {
   // The firmware takes the stamp when the frame's last byte arrives: after the bytes queued
   // ahead of it and its own, at 10 bits per byte (8N1).
-  const size_t bytes_ahead = tx_queued_bytes_ - tx_front_written_ +
-                             MBOT_FRAME_BYTES(MBOT_MSG_TIMESYNC_BYTES);
-  const int64_t wire_us =
-      static_cast<int64_t>(bytes_ahead) * 10 * 1'000'000 / static_cast<int64_t>(options_.baud);
+  const size_t bytes_ahead = tx_queued_bytes_ - tx_front_written_ + MBOT_FRAME_BYTES(MBOT_MSG_TIMESYNC_BYTES);
+  const int64_t wire_us = static_cast<int64_t>(bytes_ahead) * 10 * 1'000'000 / static_cast<int64_t>(options_.baud);
   send(mbot_msg_timesync_t{host_utime_us_() + wire_us});
 }
 
 void FirmwareLink::flush_queue(Clock::time_point now) {
   while (!tx_queue_.empty()) {
     const std::vector<uint8_t>& front = tx_queue_.front();
-    const IoResult r =
-        port_.write_some(front.data() + tx_front_written_, front.size() - tx_front_written_);
+    const IoResult r = port_.write_some(front.data() + tx_front_written_, front.size() - tx_front_written_);
     if (r.status == IoStatus::kClosed) {
       lose_connection(r.error, now);
       return;

@@ -33,7 +33,7 @@ struct FirmwareLinkOptions {
   std::chrono::milliseconds reconnect_initial{100};
   std::chrono::milliseconds reconnect_max{2000};
   std::chrono::milliseconds timesync_period{1000};  // 0: send no time sync of our own
-  size_t tx_queue_max_bytes = 4096;  // frames that do not fit are dropped, never cut
+  size_t tx_queue_max_bytes = 4096;                 // frames that do not fit are dropped, never cut
 };
 
 // What to do with each firmware message. Any may be empty: the message is then only counted.

@@ -30,10 +30,10 @@ struct LinkStats {
   uint64_t tx_bytes = 0;  // written to the device
   uint64_t connects = 0;  // successful opens; reconnects = connects - 1
   uint64_t disconnects = 0;
-  uint64_t open_failures = 0;  // attempts to open the device that failed
+  uint64_t open_failures = 0;     // attempts to open the device that failed
   uint64_t unexpected_topic = 0;  // frames of protocol topics that only flow host -> firmware
-  uint64_t tx_dropped = 0;  // messages not sent: link down or send queue full
-  uint64_t tx_refused = 0;  // messages the encoder refused (non-finite or out-of-range fields)
+  uint64_t tx_dropped = 0;        // messages not sent: link down or send queue full
+  uint64_t tx_refused = 0;        // messages the encoder refused (non-finite or out-of-range fields)
   ParserTotals parser;
   std::map<uint16_t, TopicCounts> topics;
   // Host clock at receipt minus the stamp of the latest firmware status [us]: the link latency
@@ -45,13 +45,11 @@ struct LinkStats {
 
 // Adds what the parser counted since `seen` to totals (modulo 2^32, so wraps are harmless) and
 // makes `seen` the current counters.
-void absorb_parser_stats(const mbot_parser_stats_t& now, mbot_parser_stats_t& seen,
-                         ParserTotals& totals);
+void absorb_parser_stats(const mbot_parser_stats_t& now, mbot_parser_stats_t& seen, ParserTotals& totals);
 
 // One line: state, byte rates, frames/s per topic received and sent over interval_s (now minus
 // before), error totals, reconnects, stamp lag. Topics with no frames in the interval are left
 // out of the rates.
-std::string format_link_stats(const LinkStats& now, const LinkStats& before, double interval_s,
-                              bool connected);
+std::string format_link_stats(const LinkStats& now, const LinkStats& before, double interval_s, bool connected);
 
 }  // namespace botlab::bridge

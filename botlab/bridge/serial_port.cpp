@@ -84,8 +84,7 @@ bool SerialPort::open(const std::string& path, int baud, std::string* error) {
   tio.c_cflag &= ~static_cast<tcflag_t>(CRTSCTS | CSTOPB);
   tio.c_cc[VMIN] = 1;  // with O_NONBLOCK: "no data" is EAGAIN, and a read of 0 means hang-up
   tio.c_cc[VTIME] = 0;
-  if (cfsetispeed(&tio, *speed) != 0 || cfsetospeed(&tio, *speed) != 0 ||
-      tcsetattr(fd, TCSANOW, &tio) != 0) {
+  if (cfsetispeed(&tio, *speed) != 0 || cfsetospeed(&tio, *speed) != 0 || tcsetattr(fd, TCSANOW, &tio) != 0) {
     *error = describe("configure " + path, errno);
     ::close(fd);
     return false;

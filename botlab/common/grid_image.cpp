@@ -15,8 +15,8 @@ cv::Mat render_grid(const OccupancyGrid& grid, const GridImageOptions& options) 
   for (int y = 0; y < grid.height(); ++y) {
     auto* row = gray.ptr<uint8_t>(grid.height() - 1 - y);
     for (int x = 0; x < grid.width(); ++x) {
-      const int odds = cells[static_cast<std::size_t>(y) * static_cast<std::size_t>(grid.width()) +
-                             static_cast<std::size_t>(x)];
+      const int odds =
+          cells[static_cast<std::size_t>(y) * static_cast<std::size_t>(grid.width()) + static_cast<std::size_t>(x)];
       row[x] = static_cast<uint8_t>(127 - odds);
     }
   }
@@ -24,8 +24,7 @@ cv::Mat render_grid(const OccupancyGrid& grid, const GridImageOptions& options) 
   if (options.pixels_per_cell == 1 || grid.num_cells() == 0) {
     scaled = gray;
   } else {
-    cv::resize(gray, scaled, cv::Size(), options.pixels_per_cell, options.pixels_per_cell,
-               cv::INTER_NEAREST);
+    cv::resize(gray, scaled, cv::Size(), options.pixels_per_cell, options.pixels_per_cell, cv::INTER_NEAREST);
   }
   cv::Mat bgr;
   cv::cvtColor(scaled, bgr, cv::COLOR_GRAY2BGR);
@@ -36,8 +35,7 @@ cv::Point world_to_pixel(const OccupancyGrid& grid, Point2 world, const GridImag
   const double cells_x = (world.x - grid.origin().x) / grid.meters_per_cell();
   const double cells_y = (world.y - grid.origin().y) / grid.meters_per_cell();
   const double ppc = options.pixels_per_cell;
-  return {static_cast<int>(std::floor(cells_x * ppc)),
-          static_cast<int>(std::floor((grid.height() - cells_y) * ppc))};
+  return {static_cast<int>(std::floor(cells_x * ppc)), static_cast<int>(std::floor((grid.height() - cells_y) * ppc))};
 }
 
 void write_png(const cv::Mat& image, const std::string& path) {

@@ -20,8 +20,7 @@ bool cell_containing(const GridFrame& frame, Point2 world, CellIndex& cell) {
   return true;
 }
 
-SegmentTraversal::SegmentTraversal(const GridFrame& frame, Point2 start, Point2 end, CornerRule rule)
-    : rule_(rule) {
+SegmentTraversal::SegmentTraversal(const GridFrame& frame, Point2 start, Point2 end, CornerRule rule) : rule_(rule) {
   CellIndex first;
   if (!cell_containing(frame, start, first) || !cell_containing(frame, end, end_)) return;
   bounded_ = true;

@@ -82,13 +82,13 @@ class SegmentTraversal {
   bool bounded_ = false;
   bool started_ = false;
   bool done_ = false;
-  int x_ = 0, y_ = 0;           // current cell
-  CellIndex end_;               // the cell containing the end point
-  int sx_ = 0, sy_ = 0;         // step directions (-1, 0, +1)
+  int x_ = 0, y_ = 0;             // current cell
+  CellIndex end_;                 // the cell containing the end point
+  int sx_ = 0, sy_ = 0;           // step directions (-1, 0, +1)
   double adx_ = 0.0, ady_ = 0.0;  // |end - start| in cell units
-  double nx_ = 0.0, ny_ = 0.0;  // distance from start, along each axis, to the next grid line
-  bool on_row_line_ = false;    // supercover: the segment lies along a horizontal grid line
-  bool on_col_line_ = false;    // ... along a vertical grid line
+  double nx_ = 0.0, ny_ = 0.0;    // distance from start, along each axis, to the next grid line
+  bool on_row_line_ = false;      // supercover: the segment lies along a horizontal grid line
+  bool on_col_line_ = false;      // ... along a vertical grid line
   TraversedCell pending_[4];
   int pending_count_ = 0;
   int pending_head_ = 0;

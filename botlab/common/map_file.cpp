@@ -8,12 +8,10 @@
 
 namespace botlab {
 
-OccupancyGrid parse_map_text(std::string text, const std::string& source_name,
-                             const MapReadOptions& options) {
+OccupancyGrid parse_map_text(std::string text, const std::string& source_name, const MapReadOptions& options) {
   const TextLines lines(std::move(text));
   if (lines.size() == 0) {
-    throw InputError(source_name, 1,
-                     "empty file; expected header 'origin_x origin_y width height meters_per_cell'");
+    throw InputError(source_name, 1, "empty file; expected header 'origin_x origin_y width height meters_per_cell'");
   }
   const auto header = split_tokens(lines.line(0));
   if (header.size() != 5) {
@@ -36,20 +34,17 @@ OccupancyGrid parse_map_text(std::string text, const std::string& source_name,
     throw InputError(source_name, 1, "height " + quoted(header[3]) + " is not a positive integer");
   }
   if (!parse_double(header[4], meters_per_cell) || meters_per_cell <= 0) {
-    throw InputError(source_name, 1,
-                     "meters_per_cell " + quoted(header[4]) + " is not a positive number");
+    throw InputError(source_name, 1, "meters_per_cell " + quoted(header[4]) + " is not a positive number");
   }
   // Checked without overflow: width and height are each at most max_cells here.
   const auto max_cells = static_cast<int64_t>(options.max_cells);
   if (width > max_cells || height > max_cells || width * height > max_cells) {
     throw InputError(source_name, 1,
                      "grid of " + std::to_string(width) + " x " + std::to_string(height) +
-                         " cells exceeds the limit of " + std::to_string(options.max_cells) +
-                         " cells");
+                         " cells exceeds the limit of " + std::to_string(options.max_cells) + " cells");
   }
 
-  OccupancyGrid grid(static_cast<int>(width), static_cast<int>(height), meters_per_cell,
-                     {origin_x, origin_y});
+  OccupancyGrid grid(static_cast<int>(width), static_cast<int>(height), meters_per_cell, {origin_x, origin_y});
   auto& cells = grid.mutable_cells();
   std::size_t next_cell = 0;
   for (int64_t row = 0; row < height; ++row) {
@@ -63,15 +58,14 @@ OccupancyGrid parse_map_text(std::string text, const std::string& source_name,
     const auto tokens = split_tokens(lines.line(line_index));
     if (static_cast<int64_t>(tokens.size()) != width) {
       throw InputError(source_name, line_number,
-                       "row " + std::to_string(row) + " has " + std::to_string(tokens.size()) +
-                           " values; expected " + std::to_string(width));
+                       "row " + std::to_string(row) + " has " + std::to_string(tokens.size()) + " values; expected " +
+                           std::to_string(width));
     }
     for (std::size_t col = 0; col < tokens.size(); ++col) {
       int64_t value = 0;
       if (!parse_int64(tokens[col], value)) {
         throw InputError(source_name, line_number,
-                         "value " + std::to_string(col + 1) + " " + quoted(tokens[col]) +
-                             " is not an integer");
+                         "value " + std::to_string(col + 1) + " " + quoted(tokens[col]) + " is not an integer");
       }
       if (value < -128 || value > 127) {
         throw InputError(source_name, line_number,
@@ -84,8 +78,7 @@ OccupancyGrid parse_map_text(std::string text, const std::string& source_name,
   for (std::size_t i = static_cast<std::size_t>(height) + 1; i < lines.size(); ++i) {
     if (!is_blank(lines.line(i))) {
       throw InputError(source_name, static_cast<int>(i) + 1,
-                       "unexpected content after the " + std::to_string(height) +
-                           " rows the header declares");
+                       "unexpected content after the " + std::to_string(height) + " rows the header declares");
     }
   }
   return grid;

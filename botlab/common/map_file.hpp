@@ -18,8 +18,7 @@ struct MapReadOptions {
 
 OccupancyGrid read_map_file(const std::string& path, const MapReadOptions& options = {});
 // Parses map text; `source_name` names it in errors.
-OccupancyGrid parse_map_text(std::string text, const std::string& source_name,
-                             const MapReadOptions& options = {});
+OccupancyGrid parse_map_text(std::string text, const std::string& source_name, const MapReadOptions& options = {});
 
 // Writes the grid in the same format, byte for byte as BotLab writes it (each value followed by
 // a space, one row per line). Throws std::runtime_error when the file cannot be written.

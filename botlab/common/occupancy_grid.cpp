@@ -54,7 +54,8 @@ Point2 OccupancyGrid::cell_center(CellIndex c) const {
   return {origin_.x + (c.x + 0.5) * meters_per_cell_, origin_.y + (c.y + 0.5) * meters_per_cell_};
 }
 
-std::optional<GridGrowth> OccupancyGrid::grow_to_contain(Point2 lo, Point2 hi, double margin_m, int max_cells_per_side) {
+std::optional<GridGrowth> OccupancyGrid::grow_to_contain(Point2 lo, Point2 hi, double margin_m,
+                                                         int max_cells_per_side) {
   if (!std::isfinite(lo.x) || !std::isfinite(lo.y) || !std::isfinite(hi.x) || !std::isfinite(hi.y) ||
       !std::isfinite(margin_m) || width_ == 0 || height_ == 0) {
     return std::nullopt;
@@ -80,7 +81,8 @@ std::optional<GridGrowth> OccupancyGrid::grow_to_contain(Point2 lo, Point2 hi, d
   std::vector<CellOdds> grown(static_cast<std::size_t>(new_width) * static_cast<std::size_t>(new_height), 0);
   for (int y = 0; y < height_; ++y) {
     std::copy_n(&cells_[static_cast<std::size_t>(y) * static_cast<std::size_t>(width_)], width_,
-                &grown[static_cast<std::size_t>(y + bottom) * static_cast<std::size_t>(new_width) + static_cast<std::size_t>(left)]);
+                &grown[static_cast<std::size_t>(y + bottom) * static_cast<std::size_t>(new_width) +
+                       static_cast<std::size_t>(left)]);
   }
   cells_ = std::move(grown);
   width_ = new_width;

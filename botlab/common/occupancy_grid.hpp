@@ -70,8 +70,7 @@ class OccupancyGrid {
 
  private:
   std::size_t index(CellIndex c) const {
-    return static_cast<std::size_t>(c.y) * static_cast<std::size_t>(width_) +
-           static_cast<std::size_t>(c.x);
+    return static_cast<std::size_t>(c.y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(c.x);
   }
 
   int width_ = 0;

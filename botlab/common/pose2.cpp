@@ -14,8 +14,7 @@ double angle_diff(double to_rad, double from_rad) { return wrap_angle(to_rad - f
 Pose2 Pose2::compose(const Pose2& other) const {
   const double c = std::cos(theta);
   const double s = std::sin(theta);
-  return {x + c * other.x - s * other.y, y + s * other.x + c * other.y,
-          wrap_angle(theta + other.theta)};
+  return {x + c * other.x - s * other.y, y + s * other.x + c * other.y, wrap_angle(theta + other.theta)};
 }
 
 Pose2 Pose2::inverse() const {

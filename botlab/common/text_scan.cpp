@@ -64,8 +64,8 @@ std::string read_text_file(const std::string& path, std::size_t max_bytes) {
   const std::streamoff size = in.tellg();
   if (size < 0) throw InputError(path, 0, "cannot determine file size");
   if (static_cast<std::size_t>(size) > max_bytes) {
-    throw InputError(path, 0, "file is " + std::to_string(size) + " bytes, more than the limit of " +
-                                  std::to_string(max_bytes));
+    throw InputError(path, 0,
+                     "file is " + std::to_string(size) + " bytes, more than the limit of " + std::to_string(max_bytes));
   }
   std::string text(static_cast<std::size_t>(size), '\0');
   in.seekg(0);

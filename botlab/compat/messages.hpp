@@ -16,10 +16,10 @@ namespace botlab::compat {
 // mbot_encoder_t on MBOT_ENCODERS: forward wheel rotation counts positive.
 struct BotlabEncoders {
   TimestampUs utime = 0;
-  int64_t left_ticks = 0;    // cumulative [ticks]
-  int64_t right_ticks = 0;   // cumulative [ticks]
-  int16_t left_delta = 0;    // since the previous message [ticks]
-  int16_t right_delta = 0;   // since the previous message [ticks]
+  int64_t left_ticks = 0;   // cumulative [ticks]
+  int64_t right_ticks = 0;  // cumulative [ticks]
+  int16_t left_delta = 0;   // since the previous message [ticks]
+  int16_t right_delta = 0;  // since the previous message [ticks]
 };
 
 // mbot_imu_t on MBOT_IMU (BotLab's layout).
@@ -79,9 +79,9 @@ struct MbotImu {
 // twist2D_t on MBOT_VEL_CMD.
 struct MbotTwist2D {
   TimestampUs utime = 0;
-  float vx_mps = 0.0f;     // forward [m/s]
-  float vy_mps = 0.0f;     // leftward [m/s]; 0 on a differential drive
-  float wz_radps = 0.0f;   // counter-clockwise [rad/s]
+  float vx_mps = 0.0f;    // forward [m/s]
+  float vy_mps = 0.0f;    // leftward [m/s]; 0 on a differential drive
+  float wz_radps = 0.0f;  // counter-clockwise [rad/s]
 };
 
 // exploration_status_t on EXPLORATION_STATUS (the current one: no team_number).

@@ -89,8 +89,7 @@ Translated<BotlabEncoders> encoders_to_botlab(const MbotEncoders& in, const Comp
   const int64_t right_delta = wheel_sign(o, false) * in.delta_ticks[o.right_motor_slot];
   m.left_delta = saturate_int16(left_delta);
   m.right_delta = saturate_int16(right_delta);
-  if (m.left_delta != left_delta || m.right_delta != right_delta)
-    add_note(out.note, "a delta beyond int16 saturated");
+  if (m.left_delta != left_delta || m.right_delta != right_delta) add_note(out.note, "a delta beyond int16 saturated");
   out.message = m;
   return out;
 }

@@ -110,7 +110,8 @@ extern const ExplorationNumbering kMbotExplorationNumbering;
 std::optional<ExplorationState> exploration_state_of(int8_t code, const ExplorationNumbering& numbering);
 std::optional<ExplorationProgress> exploration_progress_of(int8_t code, const ExplorationNumbering& numbering);
 
-Translated<BotlabExplorationStatus> exploration_to_botlab(const MbotExplorationStatus& in, const CompatOptions& options);
+Translated<BotlabExplorationStatus> exploration_to_botlab(const MbotExplorationStatus& in,
+                                                          const CompatOptions& options);
 Translated<MbotExplorationStatus> exploration_to_mbot(const BotlabExplorationStatus& in);  // team_number dropped
 
 // ---- MBOT_ODOMETRY_RESET <-> RESET_ODOMETRY ----

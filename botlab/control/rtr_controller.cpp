@@ -35,9 +35,7 @@ const char* to_string(RtrPhase phase) {
   return "?";
 }
 
-RtrController::RtrController(RtrOptions options) : options_(options), limiter_(options.limits) {
-  validate(options_);
-}
+RtrController::RtrController(RtrOptions options) : options_(options), limiter_(options.limits) { validate(options_); }
 
 bool RtrController::set_path(const std::vector<Pose2>& waypoints, const Pose2& pose) {
   for (const auto& w : waypoints) {

@@ -13,10 +13,10 @@
 namespace botlab {
 
 struct RtrOptions {
-  double kw = 0.8;                    // [rad/s per rad] turn gain
-  double kd = 0.5;                    // [m/s per m] drive gain
-  double distance_threshold_m = 0.05; // a waypoint is reached within this distance
-  double angle_threshold_rad = 0.07;  // turning ends (driving starts) within this bearing error
+  double kw = 0.8;                     // [rad/s per rad] turn gain
+  double kd = 0.5;                     // [m/s per m] drive gain
+  double distance_threshold_m = 0.05;  // a waypoint is reached within this distance
+  double angle_threshold_rad = 0.07;   // turning ends (driving starts) within this bearing error
   // While driving, a bearing error beyond this (e.g. after overshooting) turns in place again.
   double reorient_threshold_rad = 0.8;
   // Turn to the last waypoint's heading once there. Intermediate headings are ignored: the

@@ -17,8 +17,7 @@ void validate(const VelocityLimits& l) {
 VelocityLimiter::VelocityLimiter(VelocityLimits limits) : limits_(limits) { validate(limits_); }
 
 VelocityCommand VelocityLimiter::apply(VelocityCommand desired, double dt_s) {
-  if (!std::isfinite(desired.v_mps) || !std::isfinite(desired.w_radps) || !(dt_s > 0.0) ||
-      !std::isfinite(dt_s)) {
+  if (!std::isfinite(desired.v_mps) || !std::isfinite(desired.w_radps) || !(dt_s > 0.0) || !std::isfinite(dt_s)) {
     return last_;
   }
   const double v = std::clamp(desired.v_mps, -limits_.max_v_mps, limits_.max_v_mps);

@@ -3,14 +3,14 @@
 namespace botlab {
 
 struct VelocityCommand {
-  double v_mps = 0.0;     // forward [m/s]
-  double w_radps = 0.0;   // counter-clockwise turn rate [rad/s]
+  double v_mps = 0.0;    // forward [m/s]
+  double w_radps = 0.0;  // counter-clockwise turn rate [rad/s]
 };
 
 struct VelocityLimits {
-  double max_v_mps = 0.4;          // |v| bound; the MBot Classic tops out near 0.8 m/s
-  double max_w_radps = 2.0;        // |w| bound
-  double max_accel_mps2 = 1.0;     // |dv/dt| bound
+  double max_v_mps = 0.4;                 // |v| bound; the MBot Classic tops out near 0.8 m/s
+  double max_w_radps = 2.0;               // |w| bound
+  double max_accel_mps2 = 1.0;            // |dv/dt| bound
   double max_angular_accel_radps2 = 6.0;  // |dw/dt| bound
 };
 

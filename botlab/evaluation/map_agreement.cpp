@@ -89,7 +89,8 @@ AlignedAgreement align_maps(const OccupancyGrid& a, const OccupancyGrid& b, cons
     for (int r = -nr; r <= nr; ++r) {
       for (int iy = -ns; iy <= ns; ++iy) {
         for (int ix = -ns; ix <= ns; ++ix) {
-          const Pose2 candidate{centre.x + ix * shift_step, centre.y + iy * shift_step, centre.theta + r * rotation_step};
+          const Pose2 candidate{centre.x + ix * shift_step, centre.y + iy * shift_step,
+                                centre.theta + r * rotation_step};
           const double agreement = compare_known(cells, b, candidate).agreement();
           if (agreement > best_agreement) {
             best_agreement = agreement;
@@ -115,7 +116,8 @@ std::string describe(const MapAgreement& m) {
                 "occupied/free %llu, free/occupied %llu); known only in the first %llu, only in the second %llu\n",
                 m.agreement(), static_cast<unsigned long long>(m.known_in_both),
                 static_cast<unsigned long long>(m.occupied_in_both), static_cast<unsigned long long>(m.free_in_both),
-                static_cast<unsigned long long>(m.a_occupied_b_free), static_cast<unsigned long long>(m.a_free_b_occupied),
+                static_cast<unsigned long long>(m.a_occupied_b_free),
+                static_cast<unsigned long long>(m.a_free_b_occupied),
                 static_cast<unsigned long long>(m.known_only_in_a), static_cast<unsigned long long>(m.known_only_in_b));
   return text;
 }

@@ -47,15 +47,15 @@ struct MapAlignmentOptions {
   double shift_step_m = 0.0125;    // coarse step (a quarter cell at 5 cm)
   double max_rotation_rad = 0.03;  // rotations searched in [-max, max]
   double rotation_step_rad = 0.005;
-  int refinements = 2;             // each halves both steps around the best so far
+  int refinements = 2;  // each halves both steps around the best so far
 
   void check() const;  // throws std::invalid_argument
 };
 
 struct AlignedAgreement {
-  Pose2 a_to_b;               // the best rigid motion found
-  MapAgreement agreement;     // at a_to_b
-  MapAgreement unaligned;     // at the identity
+  Pose2 a_to_b;            // the best rigid motion found
+  MapAgreement agreement;  // at a_to_b
+  MapAgreement unaligned;  // at the identity
 };
 
 AlignedAgreement align_maps(const OccupancyGrid& a, const OccupancyGrid& b, const MapAlignmentOptions& options = {});

@@ -23,7 +23,8 @@ std::optional<TimestampUs> ClockOffsetCollector::median_us() const { return botl
 namespace {
 
 std::vector<StampedPose2> sorted_by_time(std::vector<StampedPose2> poses) {
-  std::stable_sort(poses.begin(), poses.end(), [](const StampedPose2& a, const StampedPose2& b) { return a.utime < b.utime; });
+  std::stable_sort(poses.begin(), poses.end(),
+                   [](const StampedPose2& a, const StampedPose2& b) { return a.utime < b.utime; });
   return poses;
 }
 
@@ -128,8 +129,8 @@ TrajectoryErrors pose_errors(const std::vector<LoggedPose>& all_estimates, const
                              const CompareSettings& s) {
   const std::vector<LoggedPose> estimate = without_repeats(all_estimates);
   if (!has_clock(r, s.clock)) {
-    throw std::invalid_argument(std::string("the ") + clock_name(s.clock) +
-                                " clock needs " + (s.clock == PoseClock::kLidarOffset ? "a LIDAR channel" : "odometry that turns"));
+    throw std::invalid_argument(std::string("the ") + clock_name(s.clock) + " clock needs " +
+                                (s.clock == PoseClock::kLidarOffset ? "a LIDAR channel" : "odometry that turns"));
   }
   if (s.at_rotation_centre && !r.tracked_point) {
     throw std::invalid_argument("moving the truth to the rotation centre needs odometry with turns in place");
@@ -167,7 +168,8 @@ std::vector<LoggedPose> retimed_truth_at(const std::vector<LoggedPose>& estimate
   const std::vector<StampedPose2> truth = sorted_by_time(r.retimed->poses);
   for (const LoggedPose& e : estimate) {
     if (const auto t = pose_at(truth, e.utime, seconds_to_us(max_truth_gap_s))) {
-      out.push_back({e.log_us, e.utime, at_rotation_centre ? evaluation::at_rotation_centre(*t, *r.tracked_point) : *t});
+      out.push_back(
+          {e.log_us, e.utime, at_rotation_centre ? evaluation::at_rotation_centre(*t, *r.tracked_point) : *t});
     }
   }
   return out;

@@ -58,7 +58,7 @@ struct TruthReference {
   std::optional<LagFit> lag;               // laptop time - robot time of the same motion
   std::vector<WindowedLag> windowed_lags;  // kWindowedLagWindowS windows every 0.5 s: is the lag constant?
   std::optional<RetimedTruth> retimed;
-  std::optional<Point2> tracked_point;     // from the odometry's turns in place
+  std::optional<Point2> tracked_point;  // from the odometry's turns in place
 };
 constexpr double kWindowedLagWindowS = 3.0;
 
@@ -78,8 +78,8 @@ struct CompareSettings {
 };
 
 TrajectoryAlignment alignment_named(const std::string& name);  // none, first-pose, best-fit; else invalid_argument
-const char* alignment_name(TrajectoryAlignment alignment);      // "none", "first-pose", "best-fit"
-const char* alignment_name(const CompareSettings& settings);    // the alignment applied
+const char* alignment_name(TrajectoryAlignment alignment);     // "none", "first-pose", "best-fit"
+const char* alignment_name(const CompareSettings& settings);   // the alignment applied
 
 // Errors of `estimate` against the reference under `settings`, each message counted once
 // (repeats of the previous message, same utime and pose, are dropped: the 2017 logs send each

@@ -10,8 +10,8 @@ namespace botlab::evaluation {
 
 std::optional<Pose2> pose_at(const std::vector<StampedPose2>& truth, TimestampUs t, TimestampUs max_gap_us) {
   if (truth.empty() || t < truth.front().utime || t > truth.back().utime) return std::nullopt;
-  auto after = std::lower_bound(truth.begin(), truth.end(), t,
-                                [](const StampedPose2& p, TimestampUs v) { return p.utime < v; });
+  auto after =
+      std::lower_bound(truth.begin(), truth.end(), t, [](const StampedPose2& p, TimestampUs v) { return p.utime < v; });
   if (after->utime == t) return after->pose;
   const auto before = after - 1;
   if (after->utime - before->utime > max_gap_us) return std::nullopt;
@@ -61,8 +61,7 @@ std::optional<Pose2> truth_alignment(const std::vector<StampedPose2>& estimate, 
   return best_fit_alignment(pairs);
 }
 
-TrajectoryErrors compare_trajectories(const std::vector<StampedPose2>& estimate,
-                                      const std::vector<StampedPose2>& truth,
+TrajectoryErrors compare_trajectories(const std::vector<StampedPose2>& estimate, const std::vector<StampedPose2>& truth,
                                       const TrajectoryCompareOptions& options) {
   TrajectoryErrors e;
   const TimestampUs max_gap_us = seconds_to_us(options.max_truth_gap_s);

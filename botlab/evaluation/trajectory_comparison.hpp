@@ -50,7 +50,7 @@ struct TrajectoryErrors {
   StampedPose2 final_estimate;  // the last compared estimate
   Pose2 final_truth;            // the truth at its time
   double final_distance_m = 0.0;
-  double final_heading_rad = 0.0;  // |angle difference|
+  double final_heading_rad = 0.0;       // |angle difference|
   std::vector<PoseResidual> residuals;  // every compared estimate, in order
 };
 
@@ -62,8 +62,7 @@ std::optional<Pose2> pose_at(const std::vector<StampedPose2>& poses, TimestampUs
 Pose2 at_rotation_centre(const Pose2& truth, Point2 tracked_point);
 
 // `estimate` and `truth` sorted by utime. compared == 0 when nothing overlaps.
-TrajectoryErrors compare_trajectories(const std::vector<StampedPose2>& estimate,
-                                      const std::vector<StampedPose2>& truth,
+TrajectoryErrors compare_trajectories(const std::vector<StampedPose2>& estimate, const std::vector<StampedPose2>& truth,
                                       const TrajectoryCompareOptions& options = {});
 
 // A truth position and the estimate's position it is compared with.

@@ -66,7 +66,8 @@ AbsoluteTrajectoryError absolute_trajectory_error(const std::vector<PoseResidual
   return a;
 }
 
-TrajectoryMetrics trajectory_metrics(const std::vector<PoseResidual>& compared, const std::vector<std::size_t>& rpe_steps) {
+TrajectoryMetrics trajectory_metrics(const std::vector<PoseResidual>& compared,
+                                     const std::vector<std::size_t>& rpe_steps) {
   TrajectoryMetrics m;
   for (const std::size_t d : rpe_steps) m.relative.push_back(relative_pose_error(compared, d));
   m.absolute = absolute_trajectory_error(compared);

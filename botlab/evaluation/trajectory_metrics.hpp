@@ -42,10 +42,10 @@ struct ErrorStatistics {
 ErrorStatistics error_statistics(const std::vector<double>& errors);
 
 struct RelativePoseError {
-  std::size_t step = 0;          // d, in compared estimates
-  std::size_t poses = 0;         // compared estimates
-  std::size_t pairs = 0;         // poses - d; 0 when poses <= d
-  double mean_span_s = 0.0;      // mean time from estimate i to estimate i + d on the clock
+  std::size_t step = 0;      // d, in compared estimates
+  std::size_t poses = 0;     // compared estimates
+  std::size_t pairs = 0;     // poses - d; 0 when poses <= d
+  double mean_span_s = 0.0;  // mean time from estimate i to estimate i + d on the clock
   ErrorStatistics translation_m;
   ErrorStatistics rotation_rad;
 
@@ -57,8 +57,8 @@ RelativePoseError relative_pose_error(const std::vector<PoseResidual>& compared,
 
 struct AbsoluteTrajectoryError {
   static constexpr std::size_t kMinPoses = 2;
-  std::size_t poses = 0;     // compared estimates
-  Pose2 truth_to_estimate;   // the best-fit rigid motion applied to the truth
+  std::size_t poses = 0;    // compared estimates
+  Pose2 truth_to_estimate;  // the best-fit rigid motion applied to the truth
   ErrorStatistics position_m;
 
   bool enough_poses() const { return poses >= kMinPoses; }
@@ -76,6 +76,6 @@ struct TrajectoryMetrics {
 
 TrajectoryMetrics trajectory_metrics(const std::vector<PoseResidual>& compared,
                                      const std::vector<std::size_t>& rpe_steps = {std::begin(kReportedRpeSteps),
-                                                                                   std::end(kReportedRpeSteps)});
+                                                                                  std::end(kReportedRpeSteps)});
 
 }  // namespace botlab::evaluation

@@ -33,9 +33,9 @@
 namespace botlab::evaluation {
 
 struct TruthMapOptions {
-  slam::ScanFilterOptions scan;          // as the run used them (its max range)
-  slam::OccupancyMapperOptions mapper;   // the run's mapper
-  Pose2 lidar_pose;                      // the lidar in the robot frame
+  slam::ScanFilterOptions scan;         // as the run used them (its max range)
+  slam::OccupancyMapperOptions mapper;  // the run's mapper
+  Pose2 lidar_pose;                     // the lidar in the robot frame
 
   void check() const;  // the scan filter's and the mapper's checks (std::invalid_argument)
 };

@@ -103,10 +103,10 @@ double energy(const std::vector<GridPoint>& grid) {
 
 // Mean squared heading-rate mismatch of the truth (its times shifted by -lag_s) over the grid
 // points in [from_s, to_s]; infinite when the truth covers less than 80 % of them.
-double mismatch(const HeadingTrack& truth, const std::vector<GridPoint>& grid, double lag_s, double from_s,
-                double to_s, const TruthTimingOptions& o, std::size_t* used = nullptr) {
-  const auto first = std::lower_bound(grid.begin(), grid.end(), from_s,
-                                      [](const GridPoint& g, double v) { return g.t_s < v; });
+double mismatch(const HeadingTrack& truth, const std::vector<GridPoint>& grid, double lag_s, double from_s, double to_s,
+                const TruthTimingOptions& o, std::size_t* used = nullptr) {
+  const auto first =
+      std::lower_bound(grid.begin(), grid.end(), from_s, [](const GridPoint& g, double v) { return g.t_s < v; });
   double sum = 0.0;
   std::size_t n = 0, total = 0;
   for (auto g = first; g != grid.end() && g->t_s <= to_s; ++g) {
@@ -147,9 +147,9 @@ std::pair<double, double> grid_minimum(double lo, double hi, double step, Cost c
 
 }  // namespace
 
-std::optional<LagFit> estimate_truth_lag(const std::vector<StampedPose2>& truth, const std::vector<StampedPose2>& motion_in,
-                                         const TruthTimingOptions& o, std::optional<TimestampUs> from,
-                                         std::optional<TimestampUs> to) {
+std::optional<LagFit> estimate_truth_lag(const std::vector<StampedPose2>& truth,
+                                         const std::vector<StampedPose2>& motion_in, const TruthTimingOptions& o,
+                                         std::optional<TimestampUs> from, std::optional<TimestampUs> to) {
   o.check();
   const std::vector<StampedPose2> motion = strictly_increasing(motion_in);
   if (truth.size() < 2 || motion.size() < 2) return std::nullopt;
@@ -161,9 +161,8 @@ std::optional<LagFit> estimate_truth_lag(const std::vector<StampedPose2>& truth,
   const double to_s = to ? seconds_since(*to, reference) : span_s;
   const std::vector<GridPoint> grid = motion_grid(motion_track, span_s, from_s, to_s, o);
   if (grid.empty() || energy(grid) < o.min_rate_energy) return std::nullopt;
-  const auto [lag, cost] = grid_minimum(0.0, o.max_lag_s, o.lag_step_s, [&](double v) {
-    return mismatch(truth_track, grid, v, from_s, to_s, o);
-  });
+  const auto [lag, cost] = grid_minimum(0.0, o.max_lag_s, o.lag_step_s,
+                                        [&](double v) { return mismatch(truth_track, grid, v, from_s, to_s, o); });
   if (!std::isfinite(cost)) return std::nullopt;
   std::size_t used = 0;
   mismatch(truth_track, grid, lag, from_s, to_s, o, &used);
@@ -173,7 +172,8 @@ std::optional<LagFit> estimate_truth_lag(const std::vector<StampedPose2>& truth,
 std::vector<WindowedLag> windowed_truth_lags(const std::vector<StampedPose2>& truth,
                                              const std::vector<StampedPose2>& motion, double window_s, double step_s,
                                              const TruthTimingOptions& o) {
-  if (!(window_s > 0.0) || !(step_s > 0.0)) throw std::invalid_argument("truth timing: window and step must be positive");
+  if (!(window_s > 0.0) || !(step_s > 0.0))
+    throw std::invalid_argument("truth timing: window and step must be positive");
   std::vector<WindowedLag> out;
   if (motion.size() < 2) return out;
   const TimestampUs half = seconds_to_us(0.5 * window_s);
@@ -183,8 +183,8 @@ std::vector<WindowedLag> windowed_truth_lags(const std::vector<StampedPose2>& tr
   return out;
 }
 
-std::optional<RetimedTruth> retime_truth(const std::vector<StampedPose2>& truth, const std::vector<StampedPose2>& motion_in,
-                                         const TruthTimingOptions& o) {
+std::optional<RetimedTruth> retime_truth(const std::vector<StampedPose2>& truth,
+                                         const std::vector<StampedPose2>& motion_in, const TruthTimingOptions& o) {
   const std::optional<LagFit> lag = estimate_truth_lag(truth, motion_in, o);
   if (!lag) return std::nullopt;
   const std::vector<StampedPose2> motion = strictly_increasing(motion_in);
@@ -231,7 +231,8 @@ std::optional<RetimedTruth> retime_truth(const std::vector<StampedPose2>& truth,
   for (int pass = 0; pass < o.passes; ++pass) {
     for (std::size_t j = 0; j <= last; ++j) {
       const std::size_t j0 = j == 0 ? 0 : j - 1, j1 = j == last ? last : j + 1;
-      const double lo = j == 0 ? knot_s[j] - o.knot_search_s : std::max(knot_s[j] - o.knot_search_s, knot_s[j - 1] + min_gap(j));
+      const double lo =
+          j == 0 ? knot_s[j] - o.knot_search_s : std::max(knot_s[j] - o.knot_search_s, knot_s[j - 1] + min_gap(j));
       const double hi = j == last ? knot_s[j] + o.knot_search_s
                                   : std::min(knot_s[j] + o.knot_search_s, knot_s[j + 1] - min_gap(j + 1));
       // The grid points whose comparison this knot can change: the span of its segments.

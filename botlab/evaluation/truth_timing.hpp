@@ -29,7 +29,7 @@ namespace botlab::evaluation {
 struct TruthTimingOptions {
   double grid_step_s = 0.01;
   double rate_window_s = 0.2;
-  double max_lag_s = 1.5;           // lags searched in [0, max_lag_s]: the truth arrives late
+  double max_lag_s = 1.5;  // lags searched in [0, max_lag_s]: the truth arrives late
   double lag_step_s = 0.005;
   // A fit needs the motion to turn: sum over the grid of squared motion heading rates
   // [rad^2/s^2] at least this (one 90-degree turn at 1 rad/s gives ~150).
@@ -43,15 +43,16 @@ struct TruthTimingOptions {
 };
 
 struct LagFit {
-  double lag_s = 0.0;                  // truth time - robot time of the same motion
-  double rms_rate_error_radps = 0.0;   // heading-rate mismatch at that lag
-  std::size_t grid_points = 0;         // grid points compared
+  double lag_s = 0.0;                 // truth time - robot time of the same motion
+  double rms_rate_error_radps = 0.0;  // heading-rate mismatch at that lag
+  std::size_t grid_points = 0;        // grid points compared
 };
 
 // The constant lag of `truth` (any clock, sorted by it) behind `motion` (robot clock, sorted;
 // repeated utimes are ignored), over the motion's whole span or the robot-clock window
 // [from, to]; nullopt when the motion turns too little there (min_rate_energy).
-std::optional<LagFit> estimate_truth_lag(const std::vector<StampedPose2>& truth, const std::vector<StampedPose2>& motion,
+std::optional<LagFit> estimate_truth_lag(const std::vector<StampedPose2>& truth,
+                                         const std::vector<StampedPose2>& motion,
                                          const TruthTimingOptions& options = {},
                                          std::optional<TimestampUs> from = std::nullopt,
                                          std::optional<TimestampUs> to = std::nullopt);
@@ -68,10 +69,10 @@ std::vector<WindowedLag> windowed_truth_lags(const std::vector<StampedPose2>& tr
                                              const TruthTimingOptions& options = {});
 
 struct RetimedTruth {
-  std::vector<StampedPose2> poses;     // the truth in arrival order, utime = robot-clock time
-  double initial_lag_s = 0.0;          // the constant lag the knots started from
-  double mean_period_s = 0.0;          // mean retimed spacing of consecutive samples
-  double rms_rate_error_radps = 0.0;   // heading-rate mismatch after the fit
+  std::vector<StampedPose2> poses;            // the truth in arrival order, utime = robot-clock time
+  double initial_lag_s = 0.0;                 // the constant lag the knots started from
+  double mean_period_s = 0.0;                 // mean retimed spacing of consecutive samples
+  double rms_rate_error_radps = 0.0;          // heading-rate mismatch after the fit
   double initial_rms_rate_error_radps = 0.0;  // ... with the constant lag
   std::size_t knots = 0;
 };

@@ -50,22 +50,20 @@ bool PathCostField::settled(CellIndex c) const {
 
 double PathCostField::lower_bound_m() const { return open_.empty() ? kInfinity : open_.top().cost_m; }
 
-void PathCostField::compute(const planning::DistanceGrid& grid, const planning::AstarPlanner& planner,
-                            Point2 start, double escape_radius_m) {
+void PathCostField::compute(const planning::DistanceGrid& grid, const planning::AstarPlanner& planner, Point2 start,
+                            double escape_radius_m) {
   begin(grid, planner, start, escape_radius_m);
   settle_below(kInfinity);
 }
 
 void PathCostField::settle_below(double cost_m) {
-  while (pop_and_expand(cost_m)) {
-  }
+  while (pop_and_expand(cost_m)) {}
 }
 
 void PathCostField::settle_cell(CellIndex c) {
   if (grid_ == nullptr || !grid_->contains(c)) return;
   const std::size_t i = grid_->index(c);
-  while (!done_[i] && pop_and_expand(kInfinity)) {
-  }
+  while (!done_[i] && pop_and_expand(kInfinity)) {}
 }
 
 bool PathCostField::pop_and_expand(double below) {
@@ -108,8 +106,8 @@ bool PathCostField::pop_and_expand(double below) {
   return false;
 }
 
-void PathCostField::begin(const planning::DistanceGrid& grid, const planning::AstarPlanner& planner,
-                          Point2 start, double escape_radius_m) {
+void PathCostField::begin(const planning::DistanceGrid& grid, const planning::AstarPlanner& planner, Point2 start,
+                          double escape_radius_m) {
   if (!(escape_radius_m >= 0.0) || !std::isfinite(escape_radius_m)) {
     throw std::invalid_argument("PathCostField: escape_radius_m must be finite and >= 0");
   }
@@ -122,8 +120,7 @@ void PathCostField::begin(const planning::DistanceGrid& grid, const planning::As
   exempt_index_ = SIZE_MAX;
   const double radius_m = planner.options().robot_radius_m;
   blocked_squared_cells_ = planning::max_blocked_squared_cells(radius_m, grid.meters_per_cell());
-  const std::size_t num_cells =
-      static_cast<std::size_t>(grid.width()) * static_cast<std::size_t>(grid.height());
+  const std::size_t num_cells = static_cast<std::size_t>(grid.width()) * static_cast<std::size_t>(grid.height());
   cost_m_.assign(num_cells, kInfinity);
   done_.assign(num_cells, 0);
 
@@ -167,7 +164,6 @@ void PathCostField::begin(const planning::DistanceGrid& grid, const planning::As
     }
     status_ = CostFieldStatus::kEscaping;
   }
-
 }
 
 }  // namespace botlab::explore

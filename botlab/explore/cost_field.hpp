@@ -25,8 +25,8 @@
 namespace botlab::explore {
 
 enum class CostFieldStatus {
-  kOk,            // the robot's point is passable; paths start there
-  kEscaping,      // the robot's point is not clear; paths start at origin(), an escape cell
+  kOk,        // the robot's point is passable; paths start there
+  kEscaping,  // the robot's point is not clear; paths start at origin(), an escape cell
   kStartOutsideMap,
   kStartBlocked,  // no passable cell within the escape radius
 };
@@ -40,11 +40,11 @@ class PathCostField {
  public:
   // Computes the field from `start` [m]. `planner` supplies the robot radius and obstacle cost;
   // the grid must outlive the field's use. escape_radius_m >= 0.
-  void compute(const planning::DistanceGrid& grid, const planning::AstarPlanner& planner,
-               Point2 start, double escape_radius_m);
+  void compute(const planning::DistanceGrid& grid, const planning::AstarPlanner& planner, Point2 start,
+               double escape_radius_m);
   // Seeds the search (status, origin and escape as compute) and settles nothing.
-  void begin(const planning::DistanceGrid& grid, const planning::AstarPlanner& planner,
-             Point2 start, double escape_radius_m);
+  void begin(const planning::DistanceGrid& grid, const planning::AstarPlanner& planner, Point2 start,
+             double escape_radius_m);
   // Settles every cell whose cost is below cost_m (all of them for +infinity).
   void settle_below(double cost_m);
   // Settles cells until `c` is settled or none is left.
@@ -75,7 +75,7 @@ class PathCostField {
   CostFieldStatus status_ = CostFieldStatus::kStartOutsideMap;
   Point2 start_;
   Point2 origin_;
-  std::vector<double> cost_m_;   // tentative; final where done_
+  std::vector<double> cost_m_;  // tentative; final where done_
   std::vector<uint8_t> done_;
   std::size_t reached_ = 0;
   double obstacle_weight_m_ = 0.0;

@@ -23,7 +23,9 @@ ReachableSpace reachable_free_space(const OccupancyGrid& world, Point2 start, do
   planning::DistanceGridOptions walls_only;
   walls_only.obstacle_min_log_odds = 1;  // only occupied cells are obstacles
   const planning::DistanceGrid grid(world, walls_only);
-  auto open = [&](CellIndex c) { return world.contains(c) && world.log_odds(c) < 0 && grid.is_clear(c, robot_radius_m); };
+  auto open = [&](CellIndex c) {
+    return world.contains(c) && world.log_odds(c) < 0 && grid.is_clear(c, robot_radius_m);
+  };
   const CellIndex s = world.world_to_cell(start);
   if (!open(s)) return space;
   std::vector<CellIndex> stack{s};
@@ -52,7 +54,8 @@ Coverage explored_coverage(const ReachableSpace& reachable, const OccupancyGrid&
   Coverage coverage;
   for (int y = 0; y < world.height(); ++y) {
     for (int x = 0; x < world.width(); ++x) {
-      const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(world.width()) + static_cast<std::size_t>(x);
+      const std::size_t i =
+          static_cast<std::size_t>(y) * static_cast<std::size_t>(world.width()) + static_cast<std::size_t>(x);
       if (!reachable.mask[i]) continue;
       ++coverage.reachable_cells;
       const CellIndex e = explored_map.world_to_cell(world.cell_center({x, y}));
@@ -80,7 +83,9 @@ CoverageLowerBounds coverage_lower_bounds(const ReachableSpace& reachable, const
   std::vector<double> g(world.num_cells(), kInf);
   using Entry = std::pair<double, std::size_t>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
-  const auto index = [w](int x, int y) { return static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x); };
+  const auto index = [w](int x, int y) {
+    return static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x);
+  };
   g[index(s.x, s.y)] = 0.0;
   open.push({0.0, index(s.x, s.y)});
   while (!open.empty()) {

@@ -169,9 +169,8 @@ void Explorer::drop_target() {
 void Explorer::check_time(TimestampUs utime, ExplorerOutput& out) {
   if (options_.max_time_s > 0.0 && started_us_ && !finished() &&
       seconds_between(*started_us_, utime) > options_.max_time_s) {
-    fail("time limit: exploring and returning home took more than " +
-             std::to_string(options_.max_time_s) + " s",
-         utime, out);
+    fail("time limit: exploring and returning home took more than " + std::to_string(options_.max_time_s) + " s", utime,
+         out);
   }
 }
 
@@ -374,8 +373,8 @@ bool Explorer::field_allows_exploring(TimestampUs utime, ExplorerOutput& out) {
   }
   if (field_.status() == CostFieldStatus::kStartBlocked) {
     if (++blocked_updates_ >= options_.max_blocked_updates) {
-      fail("the robot is boxed in: no clear cell within " + std::to_string(options_.escape_radius_m) +
-               " m on " + std::to_string(blocked_updates_) + " maps in a row",
+      fail("the robot is boxed in: no clear cell within " + std::to_string(options_.escape_radius_m) + " m on " +
+               std::to_string(blocked_updates_) + " maps in a row",
            utime, out);
     } else {
       stop(out, utime);
@@ -423,7 +422,8 @@ bool Explorer::keep_or_drop_target(TimestampUs utime, ExplorerOutput& out, std::
     choice = next_choice(utime, std::nullopt);
   } else if (tour_due && !arrived_us_) {
     TargetChoice replanned = next_choice(utime, target_);
-    if (!replanned.best || (replanned.best->point.x == target_->point.x && replanned.best->point.y == target_->point.y)) {
+    if (!replanned.best ||
+        (replanned.best->point.x == target_->point.x && replanned.best->point.y == target_->point.y)) {
       return true;  // keep driving
     }
     ++status_.counters.targets_switched;
@@ -617,12 +617,13 @@ void Explorer::home_step(TimestampUs utime, ExplorerOutput& out) {
   }
   if (!field_.usable()) {
     plan_status = field_.status() == CostFieldStatus::kStartOutsideMap ? planning::PlanStatus::kStartOutsideMap
-                                                                        : planning::PlanStatus::kStartNotTraversable;
+                                                                       : planning::PlanStatus::kStartNotTraversable;
   }
   const std::string reason = std::string("cannot plan home: ") + planning::to_string(plan_status);
   if (plan_status == planning::PlanStatus::kGoalOutsideMap || plan_status == planning::PlanStatus::kStartOutsideMap ||
       ++home_plan_failures_ >= options_.max_home_plan_failures) {
-    fail(reason + (plan_status == planning::PlanStatus::kGoalOutsideMap ? " (home is outside the map)" : ""), utime, out);
+    fail(reason + (plan_status == planning::PlanStatus::kGoalOutsideMap ? " (home is outside the map)" : ""), utime,
+         out);
     return;
   }
   stop(out, utime);

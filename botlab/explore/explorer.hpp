@@ -75,7 +75,7 @@ struct TourOptions {
   double replan_period_s = 5.0;  // [s] of simulated (input) time
   double switch_margin_m = 2.0;
   double switch_fraction = 0.15;
-  int max_nodes = 80;            // frontiers in a tour: those with the cheapest targets
+  int max_nodes = 80;  // frontiers in a tour: those with the cheapest targets
 
   void check() const;  // throws std::invalid_argument naming the bad field
 };
@@ -85,29 +85,29 @@ struct ExplorerOptions {
   FrontierOptions frontiers;
   TargetOptions targets;
   TourOptions tour;
-  int max_hole_cells = 9;             // unknown regions of at most this many cells are filled
-  double escape_radius_m = 0.3;       // PathCostField escape search
+  int max_hole_cells = 9;        // unknown regions of at most this many cells are filled
+  double escape_radius_m = 0.3;  // PathCostField escape search
   double blacklist_radius_m = 0.3;
-  double arrival_tolerance_m = 0.1;   // a target is reached within this [m]
-  double arrival_settle_s = 1.0;      // a frontier still there this long after arrival: blacklisted
-  double progress_step_m = 0.1;       // the remaining path must shrink by this ...
-  double progress_timeout_s = 20.0;   // ... within this, or the target is blacklisted
-  int completion_confirmations = 2;   // map updates without a reachable frontier before going home
-  int max_targets_per_update = 8;     // plans tried per map update before waiting for the next
-  double home_tolerance_m = 0.05;     // BotLab: home reached within 0.05 m
-  double home_settle_s = 0.5;         // at rest (see stopped_motion_m) within the tolerance this long: completed
-  double home_retry_after_s = 3.0;    // stopped outside the tolerance this long: path re-sent
-  double stopped_motion_m = 0.005;    // "at rest": the pose stays within this of where it came to rest
+  double arrival_tolerance_m = 0.1;       // a target is reached within this [m]
+  double arrival_settle_s = 1.0;          // a frontier still there this long after arrival: blacklisted
+  double progress_step_m = 0.1;           // the remaining path must shrink by this ...
+  double progress_timeout_s = 20.0;       // ... within this, or the target is blacklisted
+  int completion_confirmations = 2;       // map updates without a reachable frontier before going home
+  int max_targets_per_update = 8;         // plans tried per map update before waiting for the next
+  double home_tolerance_m = 0.05;         // BotLab: home reached within 0.05 m
+  double home_settle_s = 0.5;             // at rest (see stopped_motion_m) within the tolerance this long: completed
+  double home_retry_after_s = 3.0;        // stopped outside the tolerance this long: path re-sent
+  double stopped_motion_m = 0.005;        // "at rest": the pose stays within this of where it came to rest
   double home_progress_timeout_s = 60.0;  // returning home without progress this long: failed
-  int max_home_plan_failures = 5;     // consecutive failed home plans: failed
+  int max_home_plan_failures = 5;         // consecutive failed home plans: failed
   // A home plan that fails at planner.robot_radius_m is tried again at this clearance radius
   // (0: not): the robot drove here, so a way back exists, but SLAM's map may since have moved a
   // door jamb a cell inwards. Above the 0.10 m footprint; the follower slows near walls. Used
   // only when below planner.robot_radius_m.
   double home_fallback_radius_m = 0.13;
-  int max_blocked_updates = 5;        // maps in a row with the robot boxed in: failed
-  double max_time_s = 0.0;            // exploring + returning longer than this: failed (0: no limit)
-  std::optional<Pose2> home;          // default: the first pose received
+  int max_blocked_updates = 5;  // maps in a row with the robot boxed in: failed
+  double max_time_s = 0.0;      // exploring + returning longer than this: failed (0: no limit)
+  std::optional<Pose2> home;    // default: the first pose received
   // Update the hole-filled map, the distance grid and the frontiers only where the map changed
   // (map_updates.hpp, DistanceGrid::update(map, changed)): the same results at a cost that
   // follows the changes, not the map's size. false: recompute everything on every map (the
@@ -132,18 +132,18 @@ struct StateVisit {
 struct ExplorerCounters {
   uint64_t map_updates = 0;
   uint64_t pose_updates = 0;
-  uint64_t paths_sent = 0;            // including stop (empty) paths
+  uint64_t paths_sent = 0;  // including stop (empty) paths
   uint64_t targets_chosen = 0;
-  uint64_t targets_explored = 0;      // the frontier disappeared while driving to it
-  uint64_t targets_reached = 0;       // reached with the frontier still there
-  uint64_t targets_dropped = 0;       // no longer reachable or safe
-  uint64_t replans_blocked = 0;       // path blocked by a new map, replanned
-  uint64_t tours_planned = 0;         // frontier tours planned (TourOptions)
-  uint64_t targets_switched = 0;      // the current target given up for a much shorter tour
+  uint64_t targets_explored = 0;         // the frontier disappeared while driving to it
+  uint64_t targets_reached = 0;          // reached with the frontier still there
+  uint64_t targets_dropped = 0;          // no longer reachable or safe
+  uint64_t replans_blocked = 0;          // path blocked by a new map, replanned
+  uint64_t tours_planned = 0;            // frontier tours planned (TourOptions)
+  uint64_t targets_switched = 0;         // the current target given up for a much shorter tour
   uint64_t frontier_cells_given_up = 0;  // seen from a reached target and still frontier cells
-  uint64_t planning_failures = 0;     // A* failures (targets and home)
+  uint64_t planning_failures = 0;        // A* failures (targets and home)
   uint64_t home_plans = 0;
-  uint64_t home_fallback_plans = 0;   // home plans found only at home_fallback_radius_m
+  uint64_t home_fallback_plans = 0;  // home plans found only at home_fallback_radius_m
 };
 
 struct ExplorerStatus {
@@ -152,28 +152,28 @@ struct ExplorerStatus {
   std::size_t frontiers = 0;   // of the last map
   std::size_t reachable_frontiers = 0;
   std::size_t unreachable_frontiers = 0;
-  std::optional<Point2> target;        // the current frontier target
+  std::optional<Point2> target;  // the current frontier target
   // The last frontier tour: the targets in the order planned (the current target first), then
   // home when the tour ends there. Empty without a tour.
   std::vector<Point2> tour;
-  double tour_length_m = 0.0;          // its length from the robot, on the tour's leg costs
-  std::vector<StateVisit> visits;      // every state entered, in order
+  double tour_length_m = 0.0;      // its length from the robot, on the tour's leg costs
+  std::vector<StateVisit> visits;  // every state entered, in order
   ExplorerCounters counters;
 };
 
 // One map update's work: wall-clock milliseconds per stage (measured for reports only: no decision
 // depends on them, so a run's decisions stay a function of its inputs) and what it found.
 struct ExplorerCycle {
-  TimestampUs utime = 0;            // the map's time
-  double holes_ms = 0.0;            // taking the map in: change detection, hole filling
+  TimestampUs utime = 0;  // the map's time
+  double holes_ms = 0.0;  // taking the map in: change detection, hole filling
   double distance_grid_ms = 0.0;
   double frontiers_ms = 0.0;
-  double cost_field_ms = 0.0;       // seeding the path cost field (0 when the state does not need it)
-  double targets_ms = 0.0;          // target choice (settling the field as far as it needs), A*, path checks
-  double astar_ms = 0.0;            // of targets_ms: the A* plans (to targets and home)
+  double cost_field_ms = 0.0;  // seeding the path cost field (0 when the state does not need it)
+  double targets_ms = 0.0;     // target choice (settling the field as far as it needs), A*, path checks
+  double astar_ms = 0.0;       // of targets_ms: the A* plans (to targets and home)
   double total_ms = 0.0;
-  std::size_t changed_cells = 0;    // cells of the planning map that changed (all when full)
-  std::size_t cost_field_cells = 0; // cells of the path cost field settled
+  std::size_t changed_cells = 0;     // cells of the planning map that changed (all when full)
+  std::size_t cost_field_cells = 0;  // cells of the path cost field settled
   std::size_t frontiers = 0;
   std::size_t frontier_cells = 0;
 };
@@ -256,11 +256,11 @@ class Explorer {
   std::vector<ExplorerCycle> cycles_;
   std::vector<Point2> target_history_;
   std::unordered_map<std::size_t, CellOdds> given_up_;  // cell index -> its log-odds when given up
-  double step_cost_field_ms_ = 0.0;  // explore_step / home_step time of the current map update
+  double step_cost_field_ms_ = 0.0;                     // explore_step / home_step time of the current map update
   double step_targets_ms_ = 0.0;
   double step_astar_ms_ = 0.0;
 
-  std::vector<Point2> path_;               // the path sent last (empty: none or stop)
+  std::vector<Point2> path_;  // the path sent last (empty: none or stop)
   std::optional<FrontierTarget> target_;
   std::optional<TimestampUs> arrived_us_;  // when the robot first came within arrival tolerance
   double best_remaining_m_ = 0.0;
@@ -268,8 +268,8 @@ class Explorer {
   int no_frontier_updates_ = 0;
   int blocked_updates_ = 0;
   int home_plan_failures_ = 0;
-  StampedPose2 motion_anchor_;             // pose at the start of the current stillness window
-  std::optional<TimestampUs> started_us_;  // first entry into EXPLORING_MAP
+  StampedPose2 motion_anchor_;               // pose at the start of the current stillness window
+  std::optional<TimestampUs> started_us_;    // first entry into EXPLORING_MAP
   std::optional<TimestampUs> last_tour_us_;  // when the tour was last planned
 };
 

@@ -55,9 +55,9 @@ std::vector<TargetCandidate> target_candidates(const Frontier& frontier, const p
   touched.clear();
   const GridFrame frame{grid.origin(), m};
   auto sees = [&](CellIndex from, CellIndex to) {
-    return traverse_segment(frame, grid.cell_center(from), grid.cell_center(to), CornerRule::kExact,
-                            [&](CellIndex c) { return grid.contains(c) && !grid.is_obstacle(c); }) ==
-           TraversalEnd::kComplete;
+    return traverse_segment(frame, grid.cell_center(from), grid.cell_center(to), CornerRule::kExact, [&](CellIndex c) {
+             return grid.contains(c) && !grid.is_obstacle(c);
+           }) == TraversalEnd::kComplete;
   };
   for (const CellIndex& f : frontier.cells) {
     for (int dy = -reach; dy <= reach; ++dy) {
@@ -103,7 +103,8 @@ std::optional<FrontierTarget> select_target(const std::vector<TargetCandidate>& 
     const int cells = static_cast<int>(std::lround(std::sqrt(static_cast<double>(k.nearest_sq))));
     const double cost = field.cost_m(k.cell);
     if (best && (cells > best_cells || (cells == best_cells && cost >= best->path_cost_m))) continue;
-    best = FrontierTarget{index, k.cell, p, cost, std::sqrt(static_cast<double>(k.nearest_sq)) * grid.meters_per_cell(), 0.0};
+    best = FrontierTarget{index, k.cell, p, cost, std::sqrt(static_cast<double>(k.nearest_sq)) * grid.meters_per_cell(),
+                          0.0};
     best_cells = cells;
   }
   if (best) best->score_m = best->path_cost_m - options.size_weight * frontier.length_m;
@@ -111,17 +112,16 @@ std::optional<FrontierTarget> select_target(const std::vector<TargetCandidate>& 
 }
 
 std::optional<FrontierTarget> frontier_target(const Frontier& frontier, std::size_t index,
-                                              const planning::DistanceGrid& grid,
-                                              const PathCostField& field,
-                                              const TargetBlacklist& blacklist,
-                                              const TargetOptions& options) {
+                                              const planning::DistanceGrid& grid, const PathCostField& field,
+                                              const TargetBlacklist& blacklist, const TargetOptions& options) {
   return select_target(target_candidates(frontier, grid, options), frontier, index, grid, field, blacklist, options);
 }
 
 namespace {
 
 // The score bound of choose_frontier_target's pruning (see the header).
-double score_lower_bound(const Frontier& f, const planning::DistanceGrid& grid, Point2 start, const TargetOptions& options) {
+double score_lower_bound(const Frontier& f, const planning::DistanceGrid& grid, Point2 start,
+                         const TargetOptions& options) {
   double nearest = std::numeric_limits<double>::infinity();
   for (const CellIndex& c : f.cells) {
     const Point2 p = grid.cell_center(c);
@@ -130,7 +130,6 @@ double score_lower_bound(const Frontier& f, const planning::DistanceGrid& grid, 
   // Less a hair for rounding: the bound must never exceed a true score.
   return std::max(0.0, nearest - options.search_radius_m) * (1.0 - 1e-9) - 1e-9 - options.size_weight * f.length_m;
 }
-
 
 // Counts frontier i's target (or its absence) in `choice` and keeps the best: the lowest score,
 // ties to the lower frontier index (the order of evaluation may differ).
@@ -155,9 +154,9 @@ std::vector<std::pair<double, std::size_t>> evaluation_order(const std::vector<F
   std::vector<std::pair<double, std::size_t>> order;
   order.reserve(frontiers.size());
   for (std::size_t i = 0; i < frontiers.size(); ++i) {
-    order.push_back({bounded ? score_lower_bound(frontiers[i], grid, start, options)
-                             : -std::numeric_limits<double>::infinity(),
-                     i});
+    order.push_back(
+        {bounded ? score_lower_bound(frontiers[i], grid, start, options) : -std::numeric_limits<double>::infinity(),
+         i});
   }
   if (bounded) std::sort(order.begin(), order.end());
   return order;
@@ -184,9 +183,10 @@ TargetChoice choose_frontier_target_lazy(const std::vector<Frontier>& frontiers,
     }
     const Frontier& f = frontiers[i];
     std::vector<TargetCandidate> candidates = target_candidates(f, grid, options);
-    candidates.erase(std::remove_if(candidates.begin(), candidates.end(),
-                                    [&](const TargetCandidate& c) { return blacklist.contains(grid.cell_center(c.cell)); }),
-                     candidates.end());
+    candidates.erase(
+        std::remove_if(candidates.begin(), candidates.end(),
+                       [&](const TargetCandidate& c) { return blacklist.contains(grid.cell_center(c.cell)); }),
+        candidates.end());
     bool skipped = false;
     for (;;) {
       bool all_settled = true;
@@ -217,10 +217,9 @@ TargetChoice choose_frontier_target_lazy(const std::vector<Frontier>& frontiers,
   return choice;
 }
 
-TargetChoice choose_frontier_target(const std::vector<Frontier>& frontiers,
-                                    const planning::DistanceGrid& grid, const PathCostField& field,
-                                    const TargetBlacklist& blacklist, const TargetOptions& options,
-                                    bool prune) {
+TargetChoice choose_frontier_target(const std::vector<Frontier>& frontiers, const planning::DistanceGrid& grid,
+                                    const PathCostField& field, const TargetBlacklist& blacklist,
+                                    const TargetOptions& options, bool prune) {
   options.check();
   TargetChoice choice;
   choice.per_frontier.assign(frontiers.size(), std::nullopt);
@@ -238,8 +237,7 @@ TargetChoice choose_frontier_target(const std::vector<Frontier>& frontiers,
   return choice;
 }
 
-double distance_to_frontiers(const std::vector<Frontier>& frontiers, const OccupancyGrid& map,
-                             Point2 p) {
+double distance_to_frontiers(const std::vector<Frontier>& frontiers, const OccupancyGrid& map, Point2 p) {
   double best = std::numeric_limits<double>::infinity();
   for (const Frontier& f : frontiers) {
     for (const CellIndex& c : f.cells) {

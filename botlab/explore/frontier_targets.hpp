@@ -33,9 +33,9 @@
 namespace botlab::explore {
 
 struct TargetOptions {
-  double search_radius_m = 0.5;   // a target lies within this of one of the frontier's cells
-  double min_clearance_m = 0.2;   // a target's obstacle distance is at least this [m]
-  double size_weight = 0.5;       // [m of path per m of frontier length], >= 0
+  double search_radius_m = 0.5;  // a target lies within this of one of the frontier's cells
+  double min_clearance_m = 0.2;  // a target's obstacle distance is at least this [m]
+  double size_weight = 0.5;      // [m of path per m of frontier length], >= 0
 
   void check() const;  // throws std::invalid_argument naming the bad field
 };
@@ -64,8 +64,8 @@ class TargetBlacklist {
 struct FrontierTarget {
   std::size_t frontier = 0;  // index into the frontier list
   CellIndex cell;
-  Point2 point;              // the cell's centre [m]
-  double path_cost_m = 0.0;  // PathCostField cost of the cell
+  Point2 point;                      // the cell's centre [m]
+  double path_cost_m = 0.0;          // PathCostField cost of the cell
   double frontier_distance_m = 0.0;  // to the nearest cell of the frontier
   double score_m = 0.0;
 };
@@ -89,17 +89,15 @@ std::optional<FrontierTarget> select_target(const std::vector<TargetCandidate>& 
 // The target of one frontier, or nullopt when none of its nearby cells is reachable, safe and
 // not blacklisted.
 std::optional<FrontierTarget> frontier_target(const Frontier& frontier, std::size_t index,
-                                              const planning::DistanceGrid& grid,
-                                              const PathCostField& field,
-                                              const TargetBlacklist& blacklist,
-                                              const TargetOptions& options);
+                                              const planning::DistanceGrid& grid, const PathCostField& field,
+                                              const TargetBlacklist& blacklist, const TargetOptions& options);
 
 struct TargetChoice {
   std::optional<FrontierTarget> best;
   std::vector<std::optional<FrontierTarget>> per_frontier;  // one per input frontier
-  std::size_t reachable = 0;    // frontiers with a target
-  std::size_t unreachable = 0;  // frontiers without one
-  std::size_t skipped = 0;      // pruned: not evaluated, provably not better than best
+  std::size_t reachable = 0;                                // frontiers with a target
+  std::size_t unreachable = 0;                              // frontiers without one
+  std::size_t skipped = 0;                                  // pruned: not evaluated, provably not better than best
 };
 
 // prune = false: every frontier's target is found (per_frontier complete). prune = true: the same
@@ -110,10 +108,9 @@ struct TargetChoice {
 //     score >= max(0, min_cells |start - cell| - search_radius_m) - size_weight * length_m.
 // Skipped frontiers have no per_frontier entry and count in `skipped`, not in reachable or
 // unreachable.
-TargetChoice choose_frontier_target(const std::vector<Frontier>& frontiers,
-                                    const planning::DistanceGrid& grid, const PathCostField& field,
-                                    const TargetBlacklist& blacklist, const TargetOptions& options,
-                                    bool prune = false);
+TargetChoice choose_frontier_target(const std::vector<Frontier>& frontiers, const planning::DistanceGrid& grid,
+                                    const PathCostField& field, const TargetBlacklist& blacklist,
+                                    const TargetOptions& options, bool prune = false);
 
 // The pruned choice on a lazily settled field (PathCostField::begin): the same best as
 // choose_frontier_target on the complete field, settling only as much of the field as the choice
@@ -127,7 +124,6 @@ TargetChoice choose_frontier_target_lazy(const std::vector<Frontier>& frontiers,
 
 // Distance [m] from `p` to the nearest cell centre of any of the frontiers; +infinity when there
 // are none.
-double distance_to_frontiers(const std::vector<Frontier>& frontiers, const OccupancyGrid& map,
-                             Point2 p);
+double distance_to_frontiers(const std::vector<Frontier>& frontiers, const OccupancyGrid& map, Point2 p);
 
 }  // namespace botlab::explore

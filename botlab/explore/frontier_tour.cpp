@@ -60,7 +60,8 @@ void two_opt(const TourCosts& costs, std::vector<std::size_t>& tour, std::size_t
         }
         // A relative margin, so rounding cannot make two reversals undo each other forever.
         if (after < before - 1e-9 * (1.0 + before)) {
-          std::reverse(tour.begin() + static_cast<std::ptrdiff_t>(i), tour.begin() + static_cast<std::ptrdiff_t>(j) + 1);
+          std::reverse(tour.begin() + static_cast<std::ptrdiff_t>(i),
+                       tour.begin() + static_cast<std::ptrdiff_t>(j) + 1);
           improved = true;
         }
       }
@@ -88,8 +89,8 @@ std::vector<std::size_t> plan_tour(const TourCosts& costs, const TourConstraints
       if (placed[v]) continue;
       for (std::size_t p = prefix; p <= last_pos; ++p) {
         const std::size_t before = tour[p - 1];
-        const double added = p < tour.size() ? costs(before, v) + costs(v, tour[p]) - costs(before, tour[p])
-                                             : costs(before, v);
+        const double added =
+            p < tour.size() ? costs(before, v) + costs(v, tour[p]) - costs(before, tour[p]) : costs(before, v);
         if (added < best_cost) {
           best_cost = added;
           best_node = v;

@@ -120,7 +120,8 @@ std::vector<Frontier> find_frontiers(const OccupancyGrid& map, const FrontierOpt
           }
         }
       }
-      if (std::optional<Frontier> kept = make_frontier(map, std::move(f.cells), options)) result.push_back(std::move(*kept));
+      if (std::optional<Frontier> kept = make_frontier(map, std::move(f.cells), options))
+        result.push_back(std::move(*kept));
     }
   }
   return result;
@@ -133,9 +134,8 @@ std::optional<Frontier> make_frontier(const OccupancyGrid& map, std::vector<Cell
   f.length_m = static_cast<double>(f.cells.size()) * map.meters_per_cell();
   // A tolerance of a millionth of a cell, so 4 cells of 0.05 m make a 0.2 m frontier.
   if (f.cells.empty() || f.length_m + 1e-6 * map.meters_per_cell() < options.min_length_m) return std::nullopt;
-  std::sort(f.cells.begin(), f.cells.end(), [](CellIndex a, CellIndex b) {
-    return a.y != b.y ? a.y < b.y : a.x < b.x;
-  });
+  std::sort(f.cells.begin(), f.cells.end(),
+            [](CellIndex a, CellIndex b) { return a.y != b.y ? a.y < b.y : a.x < b.x; });
   double sx = 0.0;
   double sy = 0.0;
   for (const CellIndex& c : f.cells) {

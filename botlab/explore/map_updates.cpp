@@ -160,7 +160,8 @@ FrontierTracker::FrontierTracker(FrontierOptions options) : options_(options) { 
 
 void FrontierTracker::retest(const OccupancyGrid& map, std::size_t i) {
   const int w = map.width();
-  const CellIndex c{static_cast<int>(i % static_cast<std::size_t>(w)), static_cast<int>(i / static_cast<std::size_t>(w))};
+  const CellIndex c{static_cast<int>(i % static_cast<std::size_t>(w)),
+                    static_cast<int>(i / static_cast<std::size_t>(w))};
   const bool now = is_frontier_cell(map, c);
   if (now == (is_frontier_[i] != 0)) return;
   is_frontier_[i] = now;
@@ -171,7 +172,8 @@ void FrontierTracker::retest(const OccupancyGrid& map, std::size_t i) {
   }
 }
 
-const std::vector<Frontier>& FrontierTracker::update(const OccupancyGrid& map, const std::vector<std::size_t>& changed) {
+const std::vector<Frontier>& FrontierTracker::update(const OccupancyGrid& map,
+                                                     const std::vector<std::size_t>& changed) {
   const int w = map.width();
   const int h = map.height();
   const std::size_t n = map.num_cells();
@@ -218,7 +220,8 @@ const std::vector<Frontier>& FrontierTracker::update(const OccupancyGrid& map, c
           const int nx = x + dx;
           const int ny = y + dy;
           if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
-          const std::size_t j = static_cast<std::size_t>(ny) * static_cast<std::size_t>(w) + static_cast<std::size_t>(nx);
+          const std::size_t j =
+              static_cast<std::size_t>(ny) * static_cast<std::size_t>(w) + static_cast<std::size_t>(nx);
           if (!is_frontier_[j] || group_mark_[j] == stamp_) continue;
           group_mark_[j] = stamp_;
           stack.push_back(j);

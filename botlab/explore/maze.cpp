@@ -115,7 +115,8 @@ Maze generate_maze(const MazeSpec& spec) {
   for (std::size_t k = interior.size(); k > 1; --k) {
     std::swap(interior[k - 1], interior[rng.below(k)]);
   }
-  const auto removed = static_cast<std::size_t>(std::floor(spec.loop_fraction * static_cast<double>(interior.size()) + 1e-9));
+  const auto removed =
+      static_cast<std::size_t>(std::floor(spec.loop_fraction * static_cast<double>(interior.size()) + 1e-9));
   for (std::size_t k = 0; k < removed; ++k) {
     (interior[k].first == 0 ? east : north)[interior[k].second] = 0;
   }

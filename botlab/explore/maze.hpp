@@ -23,17 +23,17 @@
 namespace botlab::explore {
 
 struct MazeSpec {
-  std::string name;          // file stem
+  std::string name;  // file stem
   std::string description;
-  int columns = 4;           // maze cells along x
-  int rows = 4;              // maze cells along y
-  double corridor_m = 0.5;   // free width of a corridor
-  double wall_m = 0.1;       // wall thickness
+  int columns = 4;              // maze cells along x
+  int rows = 4;                 // maze cells along y
+  double corridor_m = 0.5;      // free width of a corridor
+  double wall_m = 0.1;          // wall thickness
   double loop_fraction = 0.15;  // fraction of the perfect maze's interior walls removed, [0, 1]
-  int start_column = 0;      // maze cell at the world origin
+  int start_column = 0;         // maze cell at the world origin
   int start_row = 0;
   uint64_t seed = 1;
-  double margin_m = 0.5;     // unknown border around the outer wall
+  double margin_m = 0.5;  // unknown border around the outer wall
   double meters_per_cell = 0.05;
 
   // Throws std::invalid_argument naming the bad field. Lengths must be whole numbers of cells.
@@ -43,7 +43,7 @@ struct MazeSpec {
 struct Maze {
   MazeSpec spec;
   OccupancyGrid grid;
-  Pose2 start;   // (0, 0, 0): the centre of the start cell
+  Pose2 start;        // (0, 0, 0): the centre of the start cell
   int dead_ends = 0;  // maze cells with one open side
   int loops = 0;      // walls removed after the perfect maze
 };

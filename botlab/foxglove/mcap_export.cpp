@@ -56,8 +56,14 @@ McapExportResult export_mcap(const McapExportOptions& o) {
       source = clean.string();
     }
   }
-  std::vector<std::string> argv = {python, BOTLAB_FOXGLOVE_EXPORTER, "--lcm-python", BOTLAB_LCM_PYTHON_DIR,
-                                   "--lidar-convention", o.lidar_convention, source, o.mcap_path};
+  std::vector<std::string> argv = {python,
+                                   BOTLAB_FOXGLOVE_EXPORTER,
+                                   "--lcm-python",
+                                   BOTLAB_LCM_PYTHON_DIR,
+                                   "--lidar-convention",
+                                   o.lidar_convention,
+                                   source,
+                                   o.mcap_path};
   if (!o.report_path.empty()) {
     argv.push_back("--report");
     argv.push_back(o.report_path);

@@ -18,8 +18,8 @@ struct McapExportOptions {
 };
 
 struct McapExportResult {
-  int exit_code = 0;                // the exporter's; 0 on success
-  std::vector<LogProblem> problems; // log damage skipped before exporting
+  int exit_code = 0;                 // the exporter's; 0 on success
+  std::vector<LogProblem> problems;  // log damage skipped before exporting
 };
 
 // The Python interpreter that runs the exporter: $BOTLAB_PYTHON, else the project's .venv.

@@ -70,13 +70,13 @@ const std::map<std::string, Exporter>& exporters() {
         });
     t["pose_xyt_t"] = pose;
     t["odometry_t"] = pose;  // same fields, same fingerprint
-    t["mbot_encoder_t"] = make<lcmtypes::mbot_encoder_t>(
-        "utime,leftticks,rightticks,left_delta,right_delta",
-        [](const lcmtypes::mbot_encoder_t& m, const std::string& ts, std::ostream& out) {
-          out << ts << ',' << m.utime << ',' << m.leftticks << ',' << m.rightticks << ','
-              << m.left_delta << ',' << m.right_delta << '\n';
-          return int64_t{1};
-        });
+    t["mbot_encoder_t"] =
+        make<lcmtypes::mbot_encoder_t>("utime,leftticks,rightticks,left_delta,right_delta",
+                                       [](const lcmtypes::mbot_encoder_t& m, const std::string& ts, std::ostream& out) {
+                                         out << ts << ',' << m.utime << ',' << m.leftticks << ',' << m.rightticks << ','
+                                             << m.left_delta << ',' << m.right_delta << '\n';
+                                         return int64_t{1};
+                                       });
     t["mbot_imu_t"] = make<lcmtypes::mbot_imu_t>(
         "utime,gyro_x,gyro_y,gyro_z,accel_x,accel_y,accel_z,mag_x,mag_y,mag_z,roll,pitch,yaw,temp",
         [](const lcmtypes::mbot_imu_t& m, const std::string& ts, std::ostream& out) {
@@ -99,16 +99,16 @@ const std::map<std::string, Exporter>& exporters() {
           out << ts << ',' << m.utime << '\n';
           return int64_t{1};
         });
-    t["lidar_t"] = make<lcmtypes::lidar_t>(
-        "utime,ray,range,theta,ray_utime,intensity",
-        [](const lcmtypes::lidar_t& m, const std::string& ts, std::ostream& out) {
-          for (int32_t i = 0; i < m.num_ranges; ++i) {
-            const auto k = static_cast<std::size_t>(i);
-            out << ts << ',' << m.utime << ',' << i << ',' << num(m.ranges[k]) << ','
-                << num(m.thetas[k]) << ',' << m.times[k] << ',' << num(m.intensities[k]) << '\n';
-          }
-          return int64_t{m.num_ranges};
-        });
+    t["lidar_t"] = make<lcmtypes::lidar_t>("utime,ray,range,theta,ray_utime,intensity",
+                                           [](const lcmtypes::lidar_t& m, const std::string& ts, std::ostream& out) {
+                                             for (int32_t i = 0; i < m.num_ranges; ++i) {
+                                               const auto k = static_cast<std::size_t>(i);
+                                               out << ts << ',' << m.utime << ',' << i << ',' << num(m.ranges[k]) << ','
+                                                   << num(m.thetas[k]) << ',' << m.times[k] << ','
+                                                   << num(m.intensities[k]) << '\n';
+                                             }
+                                             return int64_t{m.num_ranges};
+                                           });
     // One row per waypoint: `index` is its place in the path (0 = first); `pose_utime` the
     // waypoint's own utime. The message's utime and path_length repeat on each of its rows.
     t["robot_path_t"] = make<lcmtypes::robot_path_t>(
@@ -144,8 +144,7 @@ std::vector<std::string> exportable_types() {
   return names;
 }
 
-CsvExportResult export_channel_csv(const std::string& log_path, const std::string& channel,
-                                   std::ostream& out) {
+CsvExportResult export_channel_csv(const std::string& log_path, const std::string& channel, std::ostream& out) {
   CsvExportResult result;
   LogReader reader(log_path);
   const Exporter* exporter = nullptr;
@@ -159,8 +158,9 @@ CsvExportResult export_channel_csv(const std::string& log_path, const std::strin
       if (it == exporters().end()) {
         std::string list;
         for (const auto& name : exportable_types()) list += (list.empty() ? "" : ", ") + name;
-        throw InputError(log_path, 0, "channel '" + channel + "' holds " + result.type +
-                                          ", which cannot be exported as CSV; exportable types: " + list);
+        throw InputError(log_path, 0,
+                         "channel '" + channel + "' holds " + result.type +
+                             ", which cannot be exported as CSV; exportable types: " + list);
       }
       exporter = &it->second;
       fingerprint = fp;

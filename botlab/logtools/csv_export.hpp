@@ -12,10 +12,10 @@
 namespace botlab {
 
 struct CsvExportResult {
-  std::string type;               // type of the exported channel
+  std::string type;  // type of the exported channel
   uint64_t rows = 0;
   uint64_t messages = 0;
-  uint64_t skipped = 0;           // events that did not decode as the channel's type
+  uint64_t skipped = 0;  // events that did not decode as the channel's type
   std::vector<LogProblem> problems;
 };
 
@@ -25,7 +25,6 @@ std::vector<std::string> exportable_types();
 
 // Writes `channel` of the log to `out`. Throws InputError when the channel is absent or its
 // type cannot be exported (the message lists what can).
-CsvExportResult export_channel_csv(const std::string& log_path, const std::string& channel,
-                                   std::ostream& out);
+CsvExportResult export_channel_csv(const std::string& log_path, const std::string& channel, std::ostream& out);
 
 }  // namespace botlab

@@ -6,8 +6,7 @@
 
 namespace botlab {
 
-LoggedMap extract_map(const std::string& log_path, const std::string& channel,
-                      std::optional<double> at_seconds) {
+LoggedMap extract_map(const std::string& log_path, const std::string& channel, std::optional<double> at_seconds) {
   LogReader reader(log_path);
   std::optional<LoggedMap> chosen;
   uint64_t seen = 0, considered = 0, rejected = 0;  // on the channel; of them, up to --at; unusable
@@ -25,8 +24,7 @@ LoggedMap extract_map(const std::string& log_path, const std::string& channel,
     if (msg) {
       grid = grid_from_message(*msg, &last_error);
     } else {
-      last_error = "event at byte " + std::to_string(event->file_offset) +
-                   " does not decode as occupancy_grid_t";
+      last_error = "event at byte " + std::to_string(event->file_offset) + " does not decode as occupancy_grid_t";
     }
     if (!grid) {
       ++rejected;
@@ -35,7 +33,8 @@ LoggedMap extract_map(const std::string& log_path, const std::string& channel,
     chosen = LoggedMap{std::move(*grid), event->timestamp_us, msg->utime, t, seen, 0, 0, {}};
   }
   if (!chosen) {
-    std::string why = considered == 0 ? "no maps on channel '" + channel + "'" : "no usable map on channel '" + channel + "' (" + last_error + ")";
+    std::string why = considered == 0 ? "no maps on channel '" + channel + "'"
+                                      : "no usable map on channel '" + channel + "' (" + last_error + ")";
     if (at_seconds) why += " at or before " + std::to_string(*at_seconds) + " s";
     throw InputError(log_path, 0, why);
   }

@@ -22,7 +22,6 @@ struct LoggedMap {
 
 // The last map on `channel` whose log timestamp is at most `at_seconds` after the log's first
 // event (no limit when absent). Throws InputError when there is none.
-LoggedMap extract_map(const std::string& log_path, const std::string& channel,
-                      std::optional<double> at_seconds);
+LoggedMap extract_map(const std::string& log_path, const std::string& channel, std::optional<double> at_seconds);
 
 }  // namespace botlab

@@ -101,18 +101,17 @@ std::string format_summary(const LogSummary& s) {
                 static_cast<unsigned long long>(s.events), us_to_seconds(s.last_us - s.first_us),
                 static_cast<unsigned long long>(s.file_size));
   out << line;
-  std::snprintf(line, sizeof(line), "%-22s %-28s %7s %9s %9s %9s %13s\n", "channel", "type",
-                "count", "rate_Hz", "start_s", "span_s", "clock_off_s");
+  std::snprintf(line, sizeof(line), "%-22s %-28s %7s %9s %9s %9s %13s\n", "channel", "type", "count", "rate_Hz",
+                "start_s", "span_s", "clock_off_s");
   out << line;
   for (const auto& c : s.channels) {
     std::string offset = c.median_clock_offset_s ? std::to_string(*c.median_clock_offset_s) : "-";
-    std::snprintf(line, sizeof(line), "%-22s %-28s %7llu %9.2f %9.3f %9.3f %13s\n",
-                  c.channel.c_str(), c.type.c_str(), static_cast<unsigned long long>(c.count),
-                  c.rate_hz(), us_to_seconds(c.first_us - s.first_us), c.span_s(), offset.c_str());
+    std::snprintf(line, sizeof(line), "%-22s %-28s %7llu %9.2f %9.3f %9.3f %13s\n", c.channel.c_str(), c.type.c_str(),
+                  static_cast<unsigned long long>(c.count), c.rate_hz(), us_to_seconds(c.first_us - s.first_us),
+                  c.span_s(), offset.c_str());
     out << line;
     if (c.decode_failures > 0) {
-      out << "  warning: " << c.decode_failures << " " << c.channel << " events do not decode as "
-          << c.type << "\n";
+      out << "  warning: " << c.decode_failures << " " << c.channel << " events do not decode as " << c.type << "\n";
     }
   }
   for (const auto& p : s.problems) out << "problem: " << describe(p) << "\n";

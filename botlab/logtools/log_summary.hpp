@@ -15,7 +15,7 @@ namespace botlab {
 struct ChannelSummary {
   std::string channel;
   uint64_t fingerprint = 0;
-  std::string type;           // type name, or "unknown 0x..." when no known type has the fingerprint
+  std::string type;  // type name, or "unknown 0x..." when no known type has the fingerprint
   bool type_known = false;
   uint64_t count = 0;
   uint64_t bytes = 0;

@@ -4,9 +4,7 @@
 
 namespace botlab {
 
-StampedPose2 from_message(const lcmtypes::pose_xyt_t& msg) {
-  return {msg.utime, {msg.x, msg.y, msg.theta}};
-}
+StampedPose2 from_message(const lcmtypes::pose_xyt_t& msg) { return {msg.utime, {msg.x, msg.y, msg.theta}}; }
 
 lcmtypes::pose_xyt_t to_pose_message(const StampedPose2& pose) {
   lcmtypes::pose_xyt_t msg;
@@ -17,8 +15,7 @@ lcmtypes::pose_xyt_t to_pose_message(const StampedPose2& pose) {
   return msg;
 }
 
-std::optional<OccupancyGrid> grid_from_message(const lcmtypes::occupancy_grid_t& msg,
-                                               std::string* error) {
+std::optional<OccupancyGrid> grid_from_message(const lcmtypes::occupancy_grid_t& msg, std::string* error) {
   auto fail = [error](const std::string& why) -> std::optional<OccupancyGrid> {
     if (error) *error = why;
     return std::nullopt;

@@ -24,10 +24,10 @@ class LCM;
 namespace botlab {
 
 struct LcmDelivery {
-  bool stream = false;        // the LCM's descriptor is a stream socket (tcpq://); else nothing to do
-  bool delivered = false;     // stream: the hub closed its side after our end of file
+  bool stream = false;           // the LCM's descriptor is a stream socket (tcpq://); else nothing to do
+  bool delivered = false;        // stream: the hub closed its side after our end of file
   uint64_t discarded_bytes = 0;  // what the hub sent after our last read (unread messages)
-  std::string problem;        // stream and not delivered: why (a socket error, the timeout)
+  std::string problem;           // stream and not delivered: why (a socket error, the timeout)
 };
 
 // Waits at most `timeout` for the hub to close its side.

@@ -19,9 +19,7 @@ constexpr uint64_t kHeaderBytes = 4 + 8 + 8 + 4 + 4;
 uint32_t load_be32(const uint8_t* p) {
   return (uint32_t{p[0]} << 24) | (uint32_t{p[1]} << 16) | (uint32_t{p[2]} << 8) | uint32_t{p[3]};
 }
-uint64_t load_be64(const uint8_t* p) {
-  return (uint64_t{load_be32(p)} << 32) | uint64_t{load_be32(p + 4)};
-}
+uint64_t load_be64(const uint8_t* p) { return (uint64_t{load_be32(p)} << 32) | uint64_t{load_be32(p + 4)}; }
 
 bool printable(const std::string& s) {
   return std::all_of(s.begin(), s.end(), [](char c) { return c >= 0x20 && c <= 0x7e; });
@@ -31,8 +29,8 @@ bool printable(const std::string& s) {
 
 std::string describe(const LogProblem& problem) {
   const char* kind = problem.kind == LogProblem::Kind::kCorrupt ? "corrupt" : "truncated";
-  return std::string(kind) + " at byte " + std::to_string(problem.offset) + ": " + problem.message +
-         " (skipped " + std::to_string(problem.skipped_bytes) + " bytes)";
+  return std::string(kind) + " at byte " + std::to_string(problem.offset) + ": " + problem.message + " (skipped " +
+         std::to_string(problem.skipped_bytes) + " bytes)";
 }
 
 LogReader::LogReader(const std::string& path, LogReadOptions options)
@@ -64,8 +62,8 @@ std::optional<uint64_t> LogReader::find_sync(uint64_t from) {
   while (offset + 4 <= file_size_) {
     const uint64_t n = std::min<uint64_t>(chunk.size(), file_size_ - offset);
     if (!read_at(offset, chunk.data(), n)) return std::nullopt;
-    auto hit = std::search(chunk.begin(), chunk.begin() + static_cast<std::ptrdiff_t>(n),
-                           kSyncBytes.begin(), kSyncBytes.end());
+    auto hit = std::search(chunk.begin(), chunk.begin() + static_cast<std::ptrdiff_t>(n), kSyncBytes.begin(),
+                           kSyncBytes.end());
     if (hit != chunk.begin() + static_cast<std::ptrdiff_t>(n)) {
       return offset + static_cast<uint64_t>(hit - chunk.begin());
     }
@@ -80,9 +78,9 @@ std::optional<LogEvent> LogReader::next() {
   auto resync = [this](uint64_t start, uint64_t search_from, const std::string& why) {
     const auto sync = find_sync(search_from);
     const uint64_t resume = sync.value_or(file_size_);
-    problems_.push_back({LogProblem::Kind::kCorrupt, start, resume - start,
-                         why + (sync ? "; resynchronised at byte " + std::to_string(*sync)
-                                     : "; no further sync word, stopped")});
+    problems_.push_back(
+        {LogProblem::Kind::kCorrupt, start, resume - start,
+         why + (sync ? "; resynchronised at byte " + std::to_string(*sync) : "; no further sync word, stopped")});
     position_ = resume;
     return sync.has_value();
   };
@@ -92,8 +90,7 @@ std::optional<LogEvent> LogReader::next() {
     const uint64_t remaining = file_size_ - start;
     uint8_t header[kHeaderBytes];
     if (remaining < 4) {
-      problems_.push_back({LogProblem::Kind::kTruncated, start, remaining,
-                           "file ends inside an event header"});
+      problems_.push_back({LogProblem::Kind::kTruncated, start, remaining, "file ends inside an event header"});
       position_ = file_size_;
       return std::nullopt;
     }
@@ -103,29 +100,29 @@ std::optional<LogEvent> LogReader::next() {
       continue;
     }
     if (remaining < kHeaderBytes) {
-      problems_.push_back({LogProblem::Kind::kTruncated, start, remaining,
-                           "file ends inside an event header"});
+      problems_.push_back({LogProblem::Kind::kTruncated, start, remaining, "file ends inside an event header"});
       position_ = file_size_;
       return std::nullopt;
     }
-    if (!read_at(start, header, kHeaderBytes)) throw InputError(path_, 0, "read error at byte " + std::to_string(start));
+    if (!read_at(start, header, kHeaderBytes))
+      throw InputError(path_, 0, "read error at byte " + std::to_string(start));
     LogEvent event;
     event.file_offset = start;
     event.event_number = static_cast<int64_t>(load_be64(header + 4));
     event.timestamp_us = static_cast<int64_t>(load_be64(header + 12));
     const auto channel_length = static_cast<int32_t>(load_be32(header + 20));
     const auto data_length = static_cast<int32_t>(load_be32(header + 24));
-    if (channel_length <= 0 || static_cast<uint32_t>(channel_length) > options_.max_channel_length ||
-        data_length < 0 || static_cast<uint32_t>(data_length) > options_.max_data_length) {
+    if (channel_length <= 0 || static_cast<uint32_t>(channel_length) > options_.max_channel_length || data_length < 0 ||
+        static_cast<uint32_t>(data_length) > options_.max_data_length) {
       if (!resync(start, start + 4,
-                  "implausible event header (channel length " + std::to_string(channel_length) +
-                      ", data length " + std::to_string(data_length) + ")")) {
+                  "implausible event header (channel length " + std::to_string(channel_length) + ", data length " +
+                      std::to_string(data_length) + ")")) {
         return std::nullopt;
       }
       continue;
     }
-    const uint64_t end = start + kHeaderBytes + static_cast<uint64_t>(channel_length) +
-                         static_cast<uint64_t>(data_length);
+    const uint64_t end =
+        start + kHeaderBytes + static_cast<uint64_t>(channel_length) + static_cast<uint64_t>(data_length);
     if (end > file_size_) {
       // Either the last event was cut short, or a damaged length points past the end. A sync
       // word further on means there is more to read, so it was damage.
@@ -156,15 +153,13 @@ std::optional<LogEvent> LogReader::next() {
       if (load_be32(following) != kSyncWord) {
         const auto sync = find_sync(start + 4);
         if (sync && *sync < end) {
-          resync(start, start + 4,
-                 "event on channel '" + event.channel + "' overruns the next sync word");
+          resync(start, start + 4, "event on channel '" + event.channel + "' overruns the next sync word");
           continue;
         }
       }
     }
     event.data.resize(static_cast<std::size_t>(data_length));
-    if (!read_at(start + kHeaderBytes + static_cast<uint64_t>(channel_length), event.data.data(),
-                 event.data.size())) {
+    if (!read_at(start + kHeaderBytes + static_cast<uint64_t>(channel_length), event.data.data(), event.data.size())) {
       throw InputError(path_, 0, "read error at byte " + std::to_string(start));
     }
     position_ = end;
@@ -182,15 +177,13 @@ std::vector<LogEvent> read_log_file(const std::string& path, std::vector<LogProb
   return events;
 }
 
-LogWriter::LogWriter(const std::string& path)
-    : path_(path), log_(std::make_unique<lcm::LogFile>(path, "w")) {
+LogWriter::LogWriter(const std::string& path) : path_(path), log_(std::make_unique<lcm::LogFile>(path, "w")) {
   if (!log_->good()) throw std::runtime_error(path + ": cannot open log file for writing");
 }
 
 LogWriter::~LogWriter() = default;
 
-void LogWriter::write(TimestampUs timestamp_us, const std::string& channel,
-                      const std::vector<uint8_t>& data) {
+void LogWriter::write(TimestampUs timestamp_us, const std::string& channel, const std::vector<uint8_t>& data) {
   lcm::LogEvent event;
   event.eventnum = 0;  // lcm::LogFile numbers events itself
   event.timestamp = timestamp_us;

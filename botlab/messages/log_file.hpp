@@ -32,8 +32,8 @@ struct LogEvent {
   int64_t event_number = 0;
   TimestampUs timestamp_us = 0;  // the logging computer's clock
   std::string channel;
-  std::vector<uint8_t> data;     // starts with the message type's 8-byte fingerprint
-  uint64_t file_offset = 0;      // offset of the event's sync word (reading only)
+  std::vector<uint8_t> data;  // starts with the message type's 8-byte fingerprint
+  uint64_t file_offset = 0;   // offset of the event's sync word (reading only)
 };
 
 struct LogProblem {
@@ -47,7 +47,7 @@ struct LogProblem {
 std::string describe(const LogProblem& problem);  // "corrupt at byte N: ... (skipped M bytes)"
 
 struct LogReadOptions {
-  uint32_t max_channel_length = 1024;           // LCM allows 63; real logs never exceed it
+  uint32_t max_channel_length = 1024;             // LCM allows 63; real logs never exceed it
   uint32_t max_data_length = 256u * 1024 * 1024;  // larger is corruption, not a message
 };
 
@@ -81,8 +81,7 @@ class LogReader {
 };
 
 // Reads every event of a file; problems are appended to `problems` when given.
-std::vector<LogEvent> read_log_file(const std::string& path,
-                                    std::vector<LogProblem>* problems = nullptr,
+std::vector<LogEvent> read_log_file(const std::string& path, std::vector<LogProblem>* problems = nullptr,
                                     LogReadOptions options = {});
 
 class LogWriter {

@@ -31,7 +31,7 @@ std::vector<uint8_t> encode_message(const Message& msg) {
 }
 
 struct MessageType {
-  std::string_view name;     // lcm type name, e.g. "pose_xyt_t"
+  std::string_view name;  // lcm type name, e.g. "pose_xyt_t"
   uint64_t fingerprint = 0;
   bool starts_with_utime = false;  // first field is int64 utime [us]
   // True when the bytes decode completely as this type (fingerprint, lengths, no trailing bytes).

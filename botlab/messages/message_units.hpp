@@ -12,8 +12,8 @@ inline constexpr double kDegreesPerRadian = 57.29577951308232;
 
 // mbot_encoder_t's int16 per-message deltas: larger counts saturate instead of wrapping.
 inline int16_t saturate_int16(int64_t value) {
-  return static_cast<int16_t>(std::clamp<int64_t>(value, std::numeric_limits<int16_t>::min(),
-                                                  std::numeric_limits<int16_t>::max()));
+  return static_cast<int16_t>(
+      std::clamp<int64_t>(value, std::numeric_limits<int16_t>::min(), std::numeric_limits<int16_t>::max()));
 }
 
 }  // namespace botlab

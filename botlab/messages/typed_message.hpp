@@ -21,12 +21,11 @@
 namespace botlab {
 
 // std::monostate: the fingerprint is unknown, or the bytes do not decode as its type.
-using TypedMessage =
-    std::variant<std::monostate, lcmtypes::pose_xyt_t, lcmtypes::odometry_t, lcmtypes::lidar_t,
-                 lcmtypes::mbot_encoder_t, lcmtypes::mbot_imu_t, lcmtypes::mbot_motor_command_t,
-                 lcmtypes::occupancy_grid_t, lcmtypes::particles_t, lcmtypes::robot_path_t,
-                 lcmtypes::exploration_status_t, lcmtypes::timestamp_t,
-                 lcmtypes::reset_odometry_t, lcmtypes::message_received_t>;
+using TypedMessage = std::variant<std::monostate, lcmtypes::pose_xyt_t, lcmtypes::odometry_t, lcmtypes::lidar_t,
+                                  lcmtypes::mbot_encoder_t, lcmtypes::mbot_imu_t, lcmtypes::mbot_motor_command_t,
+                                  lcmtypes::occupancy_grid_t, lcmtypes::particles_t, lcmtypes::robot_path_t,
+                                  lcmtypes::exploration_status_t, lcmtypes::timestamp_t, lcmtypes::reset_odometry_t,
+                                  lcmtypes::message_received_t>;
 
 TypedMessage decode_typed(const LogEvent& event);
 

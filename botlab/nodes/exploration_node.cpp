@@ -56,10 +56,9 @@ void ExplorationNode::emit(const explore::ExplorerOutput& out, TimestampUs utime
     ++counters_.statuses_published;
   }
   const std::vector<Point2>& tour = explorer_.status().tour;
-  const bool tour_changed = tour.size() != published_tour_.size() ||
-                            !std::equal(tour.begin(), tour.end(), published_tour_.begin(), [](Point2 a, Point2 b) {
-                              return a.x == b.x && a.y == b.y;
-                            });
+  const bool tour_changed =
+      tour.size() != published_tour_.size() || !std::equal(tour.begin(), tour.end(), published_tour_.begin(),
+                                                           [](Point2 a, Point2 b) { return a.x == b.x && a.y == b.y; });
   if (always_status && !options_.tour_channel.empty() && tour_changed) {
     lcmtypes::robot_path_t msg;
     msg.utime = utime;

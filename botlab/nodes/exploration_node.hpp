@@ -33,8 +33,8 @@ struct ExplorationNodeOptions {
 struct ExplorationNodeCounters {
   uint64_t poses = 0;
   uint64_t maps = 0;
-  uint64_t undecodable = 0;       // bytes that are not the channel's type
-  uint64_t inconsistent_maps = 0; // num_cells != width * height, bad geometry
+  uint64_t undecodable = 0;        // bytes that are not the channel's type
+  uint64_t inconsistent_maps = 0;  // num_cells != width * height, bad geometry
   uint64_t paths_published = 0;
   uint64_t statuses_published = 0;
   uint64_t tours_published = 0;

@@ -61,7 +61,8 @@ std::vector<NodeMessage> GoalPlannerNode::handle(const std::string& channel, con
   std::snprintf(where, sizeof(where), "goal (%.2f, %.2f)", pose->x, pose->y);
   if (!map_ || !pose_) {
     ++counters_.not_planned;
-    counters_.last_status = std::string(where) + ": no " + (map_ ? options_.pose_channel : options_.map_channel) + " yet";
+    counters_.last_status =
+        std::string(where) + ": no " + (map_ ? options_.pose_channel : options_.map_channel) + " yet";
     return out;
   }
   if (!distances_) distances_.emplace(*map_, options_.distances);

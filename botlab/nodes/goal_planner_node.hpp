@@ -31,9 +31,9 @@ struct GoalPlannerNodeOptions {
 
 struct GoalPlannerCounters {
   uint64_t maps = 0, poses = 0, goals = 0;
-  uint64_t planned = 0;       // a path was published
-  uint64_t not_planned = 0;   // no map or pose yet, or A* found none (last_status says why)
-  uint64_t rejected = 0;      // messages that did not decode or held non-finite values
+  uint64_t planned = 0;      // a path was published
+  uint64_t not_planned = 0;  // no map or pose yet, or A* found none (last_status says why)
+  uint64_t rejected = 0;     // messages that did not decode or held non-finite values
   std::string last_status;
 };
 

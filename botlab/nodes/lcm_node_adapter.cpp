@@ -25,7 +25,8 @@ LcmNodeAdapter::LcmNodeAdapter(lcm::LCM& lcm, Node& node, AfterMessage after_mes
   std::set<std::string> subscribed;
   for (const std::string& channel : channels) {
     if (!subscribed.insert(channel).second) continue;  // once per channel, however often named
-    lcm_subscription_t* s = lcm_subscribe(lcm_, exact_channel_pattern(channel).c_str(), &LcmNodeAdapter::on_message, this);
+    lcm_subscription_t* s =
+        lcm_subscribe(lcm_, exact_channel_pattern(channel).c_str(), &LcmNodeAdapter::on_message, this);
     if (!s) {
       for (lcm_subscription_t* done : subscriptions_) lcm_unsubscribe(lcm_, done);
       throw std::runtime_error("LcmNodeAdapter: cannot subscribe to " + channel);

@@ -26,8 +26,8 @@ struct LogRunHooks {
 };
 
 struct LogRunResult {
-  uint64_t events = 0;        // complete events read
-  uint64_t handled = 0;       // of them, handed to the node
+  uint64_t events = 0;   // complete events read
+  uint64_t handled = 0;  // of them, handed to the node
   TimestampUs last_timestamp_us = 0;
   std::vector<LogProblem> problems;
 };

@@ -60,8 +60,9 @@ lcmtypes::mbot_encoder_t to_lcm(const compat::BotlabEncoders& p) {
 }
 
 compat::MbotImu plain(const mbot_lcm_msgs::mbot_imu_t& m) {
-  return {m.utime, array_of(m.gyro), array_of(m.accel), array_of(m.mag), array_of(m.angles_rpy),
-          array_of(m.angles_quat), m.temp};
+  return {m.utime,         array_of(m.gyro),       array_of(m.accel),
+          array_of(m.mag), array_of(m.angles_rpy), array_of(m.angles_quat),
+          m.temp};
 }
 mbot_lcm_msgs::mbot_imu_t to_lcm(const compat::MbotImu& p) {
   mbot_lcm_msgs::mbot_imu_t m{};
@@ -106,7 +107,9 @@ lcmtypes::mbot_motor_command_t to_lcm(const compat::BotlabMotorCommand& p) {
   return m;
 }
 
-compat::MbotExplorationStatus plain(const mbot_lcm_msgs::exploration_status_t& m) { return {m.utime, m.state, m.status}; }
+compat::MbotExplorationStatus plain(const mbot_lcm_msgs::exploration_status_t& m) {
+  return {m.utime, m.state, m.status};
+}
 mbot_lcm_msgs::exploration_status_t to_lcm(const compat::MbotExplorationStatus& p) {
   mbot_lcm_msgs::exploration_status_t m{};
   m.utime = p.utime;
@@ -190,10 +193,12 @@ static MbotCompatNode::Outcome translate_with(const std::vector<uint8_t>& data, 
 using Outcome = MbotCompatNode::Outcome;
 
 Outcome MbotCompatNode::velocity_to_botlab(MbotCompatNode&, const std::vector<uint8_t>& data, TimestampUs) {
-  return translate_with<mbot_lcm_msgs::twist2D_t>(data, [](const auto& in) { return compat::velocity_to_botlab(plain(in)); });
+  return translate_with<mbot_lcm_msgs::twist2D_t>(data,
+                                                  [](const auto& in) { return compat::velocity_to_botlab(plain(in)); });
 }
 Outcome MbotCompatNode::velocity_to_mbot(MbotCompatNode&, const std::vector<uint8_t>& data, TimestampUs) {
-  return translate_with<lcmtypes::mbot_motor_command_t>(data, [](const auto& in) { return compat::velocity_to_mbot(plain(in)); });
+  return translate_with<lcmtypes::mbot_motor_command_t>(
+      data, [](const auto& in) { return compat::velocity_to_mbot(plain(in)); });
 }
 Outcome MbotCompatNode::encoders_to_botlab(MbotCompatNode& self, const std::vector<uint8_t>& data, TimestampUs) {
   return translate_with<mbot_lcm_msgs::mbot_encoders_t>(
@@ -216,11 +221,12 @@ Outcome MbotCompatNode::exploration_to_botlab(MbotCompatNode& self, const std::v
       data, [&](const auto& in) { return compat::exploration_to_botlab(plain(in), self.options_.translation); });
 }
 Outcome MbotCompatNode::exploration_to_mbot(MbotCompatNode&, const std::vector<uint8_t>& data, TimestampUs) {
-  return translate_with<lcmtypes::exploration_status_t>(data,
-                                                        [](const auto& in) { return compat::exploration_to_mbot(plain(in)); });
+  return translate_with<lcmtypes::exploration_status_t>(
+      data, [](const auto& in) { return compat::exploration_to_mbot(plain(in)); });
 }
 Outcome MbotCompatNode::reset_to_botlab(MbotCompatNode&, const std::vector<uint8_t>& data, TimestampUs) {
-  return translate_with<mbot_lcm_msgs::pose2D_t>(data, [](const auto& in) { return compat::odometry_reset_to_botlab(plain(in)); });
+  return translate_with<mbot_lcm_msgs::pose2D_t>(
+      data, [](const auto& in) { return compat::odometry_reset_to_botlab(plain(in)); });
 }
 Outcome MbotCompatNode::reset_to_mbot(MbotCompatNode&, const std::vector<uint8_t>& data, TimestampUs receive_time_us) {
   return translate_with<lcmtypes::reset_odometry_t>(

@@ -22,8 +22,7 @@ class MessageBus {
  public:
   using Handler = std::function<std::vector<NodeMessage>(TimestampUs time_us, const std::string& channel,
                                                          const std::vector<uint8_t>& data)>;
-  using Sink = std::function<void(TimestampUs time_us, const std::string& channel,
-                                  const std::vector<uint8_t>& data)>;
+  using Sink = std::function<void(TimestampUs time_us, const std::string& channel, const std::vector<uint8_t>& data)>;
 
   void subscribe(const std::string& channel, Handler handler);
   // Subscribes `node` (which must outlive the bus) to each of its input channels, once each.

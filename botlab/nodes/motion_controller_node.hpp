@@ -29,8 +29,8 @@ struct MotionControllerNodeOptions {
 struct MotionControllerStats {
   uint64_t poses = 0;
   uint64_t paths = 0;
-  uint64_t rejected_paths = 0;   // undecodable, inconsistent path_length or non-finite waypoints
-  uint64_t rejected_poses = 0;   // undecodable, non-finite, or utime going backwards
+  uint64_t rejected_paths = 0;  // undecodable, inconsistent path_length or non-finite waypoints
+  uint64_t rejected_poses = 0;  // undecodable, non-finite, or utime going backwards
   uint64_t commands = 0;
 };
 

@@ -26,9 +26,9 @@ struct PathFollowerNodeOptions {
   std::string path_channel = channels::kControllerPath;
   std::string command_channel = channels::kMotorCommand;
   std::string confirm_channel = channels::kMessageConfirm;
-  double max_dt_s = 0.1;  // a longer odometry gap counts as this long for the rate limits
-  double history_s = 3.0; // odometry kept to meet late SLAM poses
-  RtrOptions rtr;         // intermediate waypoints
+  double max_dt_s = 0.1;                     // a longer odometry gap counts as this long for the rate limits
+  double history_s = 3.0;                    // odometry kept to meet late SLAM poses
+  RtrOptions rtr;                            // intermediate waypoints
   double final_distance_threshold_m = 0.01;  // the last waypoint [m]
   bool odometry_frame_until_map_pose = false;
   // Speed from the clearance (issue 16; with rtr.shape_speed): with a map channel (SLAM_MAP) the

@@ -107,7 +107,8 @@ std::vector<slam::ScanOutcome> SlamNode::add_odometry(const std::vector<StampedP
 }
 
 std::vector<NodeMessage> SlamNode::finish() {
-  std::vector<slam::ScanOutcome> outcomes = options_.use_gyro ? add_odometry(gyro_.finish()) : std::vector<slam::ScanOutcome>{};
+  std::vector<slam::ScanOutcome> outcomes =
+      options_.use_gyro ? add_odometry(gyro_.finish()) : std::vector<slam::ScanOutcome>{};
   std::vector<slam::ScanOutcome> more = core_.finish();
   outcomes.insert(outcomes.end(), more.begin(), more.end());
   std::vector<NodeMessage> out = publish(std::move(outcomes));

@@ -51,7 +51,7 @@ struct SlamNodeOptions {
 
 struct SlamNodeCounters {
   uint64_t lidar_undecodable = 0;
-  uint64_t lidar_inconsistent = 0;   // num_ranges disagrees with the arrays
+  uint64_t lidar_inconsistent = 0;  // num_ranges disagrees with the arrays
   uint64_t odometry_undecodable = 0;
   uint64_t reference_undecodable = 0;
   uint64_t reference_before_offset = 0;  // log-clock references before any lidar message

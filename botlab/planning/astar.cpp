@@ -52,8 +52,7 @@ AstarPlanner::AstarPlanner(const AstarOptions& options) : options_(options) {
           "robot_radius_m must be finite and >= 0");
   require(std::isfinite(options.obstacle_cost_weight_m) && options.obstacle_cost_weight_m >= 0.0,
           "obstacle_cost_weight_m must be finite and >= 0");
-  require(std::isfinite(options.obstacle_cost_distance_m) &&
-              options.obstacle_cost_distance_m >= 0.0,
+  require(std::isfinite(options.obstacle_cost_distance_m) && options.obstacle_cost_distance_m >= 0.0,
           "obstacle_cost_distance_m must be finite and >= 0");
   require(std::isfinite(options.obstacle_cost_exponent) && options.obstacle_cost_exponent >= 0.0,
           "obstacle_cost_exponent must be finite and >= 0");
@@ -64,15 +63,13 @@ AstarPlanner::AstarPlanner(const AstarOptions& options) : options_(options) {
 double AstarPlanner::obstacle_cost_m(double distance_m) const {
   const double d_max = options_.obstacle_cost_distance_m;
   if (options_.obstacle_cost_weight_m == 0.0 || !(distance_m < d_max)) return 0.0;
-  return options_.obstacle_cost_weight_m *
-         std::pow((d_max - distance_m) / d_max, options_.obstacle_cost_exponent);
+  return options_.obstacle_cost_weight_m * std::pow((d_max - distance_m) / d_max, options_.obstacle_cost_exponent);
 }
 
 // Per-cell buffers are reused; a search number marks which entries belong to the current search,
 // so nothing is cleared per call. At wrap-around (every 2^32 searches) they are reset.
 void AstarPlanner::prepare(const DistanceGrid& grid) {
-  const std::size_t num_cells =
-      static_cast<std::size_t>(grid.width()) * static_cast<std::size_t>(grid.height());
+  const std::size_t num_cells = static_cast<std::size_t>(grid.width()) * static_cast<std::size_t>(grid.height());
   if (seen_.size() == num_cells) return;
   g_.assign(num_cells, 0.0);
   parent_.assign(num_cells, -1);
@@ -210,8 +207,8 @@ void AstarPlanner::expand(const SearchSpace& space, const std::vector<float>& di
   }
   for (int k = 4; k < 8; ++k) {
     const Move& mv = kMoves[k];
-    open_move[k] = open_move[mv.side_a] && open_move[mv.side_b] &&
-                   space.passable(ti + static_cast<std::size_t>(space.offset[k]));
+    open_move[k] =
+        open_move[mv.side_a] && open_move[mv.side_b] && space.passable(ti + static_cast<std::size_t>(space.offset[k]));
   }
   const bool with_obstacle_cost = options_.obstacle_cost_weight_m > 0.0;
   for (int k = 0; k < 8; ++k) {

@@ -61,9 +61,9 @@ struct AstarOptions {
 
 enum class PlanStatus {
   kPathFound,
-  kStartOutsideMap,     // the start point (or a non-finite coordinate) is not in the map
+  kStartOutsideMap,  // the start point (or a non-finite coordinate) is not in the map
   kGoalOutsideMap,
-  kStartNotTraversable, // neither the start cell nor the start point is clear of obstacles
+  kStartNotTraversable,  // neither the start cell nor the start point is clear of obstacles
   kGoalNotTraversable,
   kNoPath,              // the search exhausted every cell reachable from the start
   kSearchLimitReached,  // max_expansions cells expanded without reaching the goal
@@ -123,11 +123,11 @@ class AstarPlanner {
                     PlanResult& result) const;
 
   AstarOptions options_;
-  std::vector<double> g_;           // best cost found so far [m], valid where seen_ == search_
-  std::vector<int32_t> parent_;     // predecessor cell index, valid where seen_ == search_
-  std::vector<uint32_t> seen_;      // search number at which g_/parent_ were last written
-  std::vector<uint32_t> closed_;    // search number at which the cell was expanded
-  std::vector<OpenEntry> open_;     // binary heap (lazy deletion)
+  std::vector<double> g_;         // best cost found so far [m], valid where seen_ == search_
+  std::vector<int32_t> parent_;   // predecessor cell index, valid where seen_ == search_
+  std::vector<uint32_t> seen_;    // search number at which g_/parent_ were last written
+  std::vector<uint32_t> closed_;  // search number at which the cell was expanded
+  std::vector<OpenEntry> open_;   // binary heap (lazy deletion)
   uint32_t search_ = 0;
 };
 

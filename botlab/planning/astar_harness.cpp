@@ -26,9 +26,7 @@ std::string point_text(Point2 p) {
   return out.str();
 }
 
-std::string cell_text(CellIndex c) {
-  return "(" + std::to_string(c.x) + ", " + std::to_string(c.y) + ")";
-}
+std::string cell_text(CellIndex c) { return "(" + std::to_string(c.x) + ", " + std::to_string(c.y) + ")"; }
 
 double path_length_m(const std::vector<Point2>& path) {
   double length = 0.0;
@@ -54,8 +52,8 @@ Verdict judge_query(const OccupancyGrid& map, const DistanceGrid& grid, const Pl
     return {false, "the path starts at " + point_text(path.front()) + ", outside the start cell"};
   }
   if (geometry.world_to_cell(path.back()) != geometry.world_to_cell(query.goal)) {
-    return {false, "the path ends in cell " + cell_text(geometry.world_to_cell(path.back())) +
-                       ", not the goal cell " + cell_text(geometry.world_to_cell(query.goal))};
+    return {false, "the path ends in cell " + cell_text(geometry.world_to_cell(path.back())) + ", not the goal cell " +
+                       cell_text(geometry.world_to_cell(query.goal))};
   }
   for (std::size_t i = 0; i < path.size(); ++i) {
     if (!waypoint_is_safe_botlab(map, path[i], robot_radius_m)) {
@@ -67,9 +65,8 @@ Verdict judge_query(const OccupancyGrid& map, const DistanceGrid& grid, const Pl
   const Clearance rule = Clearance::for_endpoints(grid, robot_radius_m, query.start, query.goal);
   for (std::size_t i = 1; i < path.size(); ++i) {
     if (!rule.segment_is_clear(path[i - 1], path[i])) {
-      return {false, "segment " + std::to_string(i - 1) + "-" + std::to_string(i) + " " +
-                         point_text(path[i - 1]) + " -> " + point_text(path[i]) +
-                         " passes within the robot radius of an obstacle"};
+      return {false, "segment " + std::to_string(i - 1) + "-" + std::to_string(i) + " " + point_text(path[i - 1]) +
+                         " -> " + point_text(path[i]) + " passes within the robot radius of an obstacle"};
     }
   }
   std::ostringstream reason;
@@ -78,8 +75,8 @@ Verdict judge_query(const OccupancyGrid& map, const DistanceGrid& grid, const Pl
 }
 
 std::size_t ProblemReport::queries_passed() const {
-  return static_cast<std::size_t>(std::count_if(
-      queries.begin(), queries.end(), [](const QueryReport& q) { return q.verdict.passed; }));
+  return static_cast<std::size_t>(
+      std::count_if(queries.begin(), queries.end(), [](const QueryReport& q) { return q.verdict.passed; }));
 }
 
 std::vector<std::string> find_problems(const std::filesystem::path& dir) {
@@ -99,8 +96,7 @@ std::vector<std::string> find_problems(const std::filesystem::path& dir) {
   return names;
 }
 
-ProblemReport run_problem(const std::filesystem::path& dir, const std::string& name,
-                          const HarnessOptions& options) {
+ProblemReport run_problem(const std::filesystem::path& dir, const std::string& name, const HarnessOptions& options) {
   if (options.repeats < 1) throw std::invalid_argument("HarnessOptions::repeats must be >= 1");
   AstarPlanner planner(options.astar);
   check_options(options.distance);

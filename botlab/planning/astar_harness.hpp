@@ -50,7 +50,7 @@ struct ProblemReport {
   std::string name;
   std::filesystem::path map_file;
   std::filesystem::path poses_file;
-  std::string input_error;     // non-empty: the problem could not be run
+  std::string input_error;  // non-empty: the problem could not be run
   double distance_grid_us = 0.0;
   std::vector<QueryReport> queries;
   std::vector<double> success_times_us;  // plans that returned a path
@@ -67,7 +67,6 @@ std::vector<std::string> find_problems(const std::filesystem::path& dir);
 
 // Runs one problem. Never throws for bad input files (they become input_error); throws
 // std::invalid_argument for bad options.
-ProblemReport run_problem(const std::filesystem::path& dir, const std::string& name,
-                          const HarnessOptions& options);
+ProblemReport run_problem(const std::filesystem::path& dir, const std::string& name, const HarnessOptions& options);
 
 }  // namespace botlab::planning

@@ -54,8 +54,7 @@ Clearance::Clearance(const DistanceGrid& grid, double radius_m)
       radius_m_(radius_m),
       blocked_sq_(planning::max_blocked_squared_cells(radius_m, grid.meters_per_cell())) {}
 
-Clearance Clearance::for_endpoints(const DistanceGrid& grid, double radius_m, Point2 start,
-                                   Point2 goal) {
+Clearance Clearance::for_endpoints(const DistanceGrid& grid, double radius_m, Point2 start, Point2 goal) {
   Clearance rule(grid, radius_m);
   for (const Point2 p : {start, goal}) {
     const CellIndex c = grid.world_to_cell(p);
@@ -85,8 +84,7 @@ bool Clearance::is_passable(CellIndex c) const {
 }
 
 bool Clearance::segment_is_clear(Point2 a, Point2 b) const {
-  return for_each_segment_cell(grid_->geometry(), a, b,
-                               [this](CellIndex c) { return is_passable(c); });
+  return for_each_segment_cell(grid_->geometry(), a, b, [this](CellIndex c) { return is_passable(c); });
 }
 
 bool Clearance::path_is_clear(const std::vector<Point2>& path) const {

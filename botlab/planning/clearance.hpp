@@ -35,8 +35,7 @@ class Clearance {
   Clearance(const DistanceGrid& grid, double radius_m);
   // The rule the planner applies to a query: the cell of each endpoint that is not clear but
   // whose point is clear is exempt.
-  static Clearance for_endpoints(const DistanceGrid& grid, double radius_m, Point2 start,
-                                 Point2 goal);
+  static Clearance for_endpoints(const DistanceGrid& grid, double radius_m, Point2 start, Point2 goal);
 
   void exempt(CellIndex c);  // at most 2 cells; more is a programming error (throws logic_error)
   bool is_exempt(CellIndex c) const;

@@ -21,8 +21,8 @@ constexpr int kMaxSide = 1 << 20;
 // and compared by cross-multiplication, so no division and no rounding: with f, q <= 2^20 the
 // numerators stay below 2^42 and the products below 2^63. `vertex`, `start_num` and `start_den`
 // are scratch of size n. `out` receives squared distances, `out_m` the distances in metres.
-void squared_edt_1d(const int64_t* f, int n, double meters_per_cell, int64_t* out, float* out_m,
-                    int* vertex, int64_t* start_num, int64_t* start_den) {
+void squared_edt_1d(const int64_t* f, int n, double meters_per_cell, int64_t* out, float* out_m, int* vertex,
+                    int64_t* start_num, int64_t* start_den) {
   int k = -1;  // index of the rightmost parabola of the envelope so far
   for (int q = 0; q < n; ++q) {
     if (f[q] == kInf) continue;
@@ -61,8 +61,7 @@ void squared_edt_1d(const int64_t* f, int n, double meters_per_cell, int64_t* ou
 
 int64_t max_blocked_squared_cells(double radius_m, double meters_per_cell) {
   if (!std::isfinite(radius_m) || radius_m < 0.0) {
-    throw std::invalid_argument("robot radius must be finite and >= 0, got " +
-                                std::to_string(radius_m));
+    throw std::invalid_argument("robot radius must be finite and >= 0, got " + std::to_string(radius_m));
   }
   if (!std::isfinite(meters_per_cell) || !(meters_per_cell > 0.0)) {
     throw std::invalid_argument("meters_per_cell must be positive and finite");
@@ -76,14 +75,12 @@ int64_t max_blocked_squared_cells(double radius_m, double meters_per_cell) {
 
 void check_options(const DistanceGridOptions& options) {
   if (options.obstacle_min_log_odds < -127 || options.obstacle_min_log_odds > 128) {
-    throw std::invalid_argument(
-        "DistanceGridOptions::obstacle_min_log_odds must be in [-127, 128], got " +
-        std::to_string(options.obstacle_min_log_odds));
+    throw std::invalid_argument("DistanceGridOptions::obstacle_min_log_odds must be in [-127, 128], got " +
+                                std::to_string(options.obstacle_min_log_odds));
   }
 }
 
-DistanceGrid::DistanceGrid(const OccupancyGrid& map, const DistanceGridOptions& options)
-    : options_(options) {
+DistanceGrid::DistanceGrid(const OccupancyGrid& map, const DistanceGridOptions& options) : options_(options) {
   check_options(options);
   update(map);
 }
@@ -121,9 +118,7 @@ void DistanceGrid::transform_window(const OccupancyGrid& map, int x0, int y0, in
     const std::size_t row = r * w;
     for (std::size_t x = 0; x < w; ++x) {
       const int32_t above = col[row - w + x];
-      col[row + x] = at(r, x) >= threshold ? 0
-                     : above == kNoObstacleInColumn ? kNoObstacleInColumn
-                                                    : above + 1;
+      col[row + x] = at(r, x) >= threshold ? 0 : above == kNoObstacleInColumn ? kNoObstacleInColumn : above + 1;
     }
   }
   for (std::size_t row = n - w; row >= w; row -= w) {
@@ -144,8 +139,8 @@ void DistanceGrid::transform_window(const OccupancyGrid& map, int x0, int y0, in
       const int64_t c = col[row + x];
       row_input_[x] = c == kNoObstacleInColumn ? kInf : c * c;
     }
-    squared_edt_1d(row_input_.data(), ww, geometry_.meters_per_cell, out_sq + row, out_m + row,
-                   envelope_vertex_.data(), envelope_num_.data(), envelope_den_.data());
+    squared_edt_1d(row_input_.data(), ww, geometry_.meters_per_cell, out_sq + row, out_m + row, envelope_vertex_.data(),
+                   envelope_num_.data(), envelope_den_.data());
   }
 }
 
@@ -220,7 +215,8 @@ DistanceUpdateStats DistanceGrid::update(const OccupancyGrid& map, const std::ve
           const int qx = px + dx;
           const int qy = py + dy;
           if ((dx == 0 && dy == 0) || qx < 0 || qy < 0 || qx >= w || qy >= h) continue;
-          const std::size_t q = static_cast<std::size_t>(qy) * static_cast<std::size_t>(w) + static_cast<std::size_t>(qx);
+          const std::size_t q =
+              static_cast<std::size_t>(qy) * static_cast<std::size_t>(w) + static_cast<std::size_t>(qx);
           if (visit_mark_[q] == visit_id_) continue;
           visit_mark_[q] = visit_id_;
           const double to_flip = std::hypot(static_cast<double>(qx - fx), static_cast<double>(qy - fy));
@@ -283,8 +279,8 @@ DistanceUpdateStats DistanceGrid::update(const OccupancyGrid& map, const std::ve
       for (std::size_t p : affected_) {
         const int px = static_cast<int>(p % static_cast<std::size_t>(w));
         const int py = static_cast<int>(p / static_cast<std::size_t>(w));
-        const std::size_t k = static_cast<std::size_t>(py - y0) * static_cast<std::size_t>(ww) +
-                              static_cast<std::size_t>(px - x0);
+        const std::size_t k =
+            static_cast<std::size_t>(py - y0) * static_cast<std::size_t>(ww) + static_cast<std::size_t>(px - x0);
         squared_cells_[p] = window_sq_[k];
         distance_m_[p] = window_m_[k];
       }

@@ -109,8 +109,7 @@ class DistanceGrid {
   const std::vector<int64_t>& all_squared_cells() const { return squared_cells_; }
 
   std::size_t index(CellIndex c) const {
-    return static_cast<std::size_t>(c.y) * static_cast<std::size_t>(width_) +
-           static_cast<std::size_t>(c.x);
+    return static_cast<std::size_t>(c.y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(c.x);
   }
 
  private:

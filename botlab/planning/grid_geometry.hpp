@@ -34,8 +34,6 @@ struct GridGeometry {
   }
 };
 
-inline GridGeometry geometry_of(const OccupancyGrid& map) {
-  return {map.origin(), map.meters_per_cell()};
-}
+inline GridGeometry geometry_of(const OccupancyGrid& map) { return {map.origin(), map.meters_per_cell()}; }
 
 }  // namespace botlab::planning

@@ -9,9 +9,7 @@ std::vector<Point2> simplify_path(const Clearance& rule, const std::vector<Point
   const std::size_t last = chain.size() - 1;
   std::size_t anchor = 0;
   while (anchor < last) {
-    auto visible = [&](std::size_t j) {
-      return rule.segment_is_clear(chain[anchor], chain[j]);
-    };
+    auto visible = [&](std::size_t j) { return rule.segment_is_clear(chain[anchor], chain[j]); };
     // Galloping: `good` is an offset known visible (1 is taken on trust, see the header),
     // `bad` the first offset found blocked, or one past the end.
     std::size_t good = 1;

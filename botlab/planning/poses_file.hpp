@@ -14,10 +14,10 @@
 namespace botlab::planning {
 
 struct PlanningQuery {
-  Point2 start;              // [m]
-  Point2 goal;               // [m]
+  Point2 start;  // [m]
+  Point2 goal;   // [m]
   bool path_should_exist = false;
-  int line = 0;              // 1-based line in the poses file
+  int line = 0;  // 1-based line in the poses file
 };
 
 struct PosesReadOptions {
@@ -25,8 +25,7 @@ struct PosesReadOptions {
   std::size_t max_queries = std::size_t{1} << 20;
 };
 
-std::vector<PlanningQuery> read_poses_file(const std::string& path,
-                                           const PosesReadOptions& options = {});
+std::vector<PlanningQuery> read_poses_file(const std::string& path, const PosesReadOptions& options = {});
 // Parses poses text; `source_name` names it in errors.
 std::vector<PlanningQuery> parse_poses_text(std::string text, const std::string& source_name,
                                             const PosesReadOptions& options = {});

@@ -120,7 +120,8 @@ void Supervisor::start(ProgramStatus& p) {
   if (n == static_cast<ssize_t>(sizeof child_errno)) {
     log_(p.spec.name + ": cannot run " + p.spec.argv[0] + " (output " + output + "): " + std::strerror(child_errno));
   } else {
-    log_(p.spec.name + ": started (pid " + std::to_string(pid) + (p.starts > 1 ? ", run " + std::to_string(p.starts) : "") + ")");
+    log_(p.spec.name + ": started (pid " + std::to_string(pid) +
+         (p.starts > 1 ? ", run " + std::to_string(p.starts) : "") + ")");
   }
 }
 

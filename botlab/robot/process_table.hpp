@@ -34,11 +34,11 @@ struct ProgramStatus {
   ProgramSpec spec;
   ProgramState state = ProgramState::kNotStarted;
   pid_t pid = -1;
-  int starts = 0;              // times started
+  int starts = 0;  // times started
   int failures_in_a_row = 0;
-  double started_at_s = 0.0;   // of the current or last run (supervisor clock)
-  double restart_at_s = 0.0;   // kWaitingToRestart
-  std::string last_exit;       // describe() of the last exit, "" before any
+  double started_at_s = 0.0;  // of the current or last run (supervisor clock)
+  double restart_at_s = 0.0;  // kWaitingToRestart
+  std::string last_exit;      // describe() of the last exit, "" before any
 };
 
 class Supervisor {

@@ -17,18 +17,18 @@
 namespace botlab::robot {
 
 struct RestartPolicy {
-  int max_restarts = 5;              // >= 0: restarts in a row before giving up
-  double restart_delay_s = 1.0;      // > 0: wait before the first restart
-  double restart_delay_max_s = 16.0; // >= restart_delay_s
-  double stable_after_s = 30.0;      // > 0: a run this long clears the failure count
-  double startup_grace_s = 2.0;      // >= 0: a first run failing sooner is fatal (0: never)
-  double stop_timeout_s = 3.0;       // > 0: SIGTERM, then SIGKILL after this long
-  void check() const;  // throws std::invalid_argument naming the field
+  int max_restarts = 5;               // >= 0: restarts in a row before giving up
+  double restart_delay_s = 1.0;       // > 0: wait before the first restart
+  double restart_delay_max_s = 16.0;  // >= restart_delay_s
+  double stable_after_s = 30.0;       // > 0: a run this long clears the failure count
+  double startup_grace_s = 2.0;       // >= 0: a first run failing sooner is fatal (0: never)
+  double stop_timeout_s = 3.0;        // > 0: SIGTERM, then SIGKILL after this long
+  void check() const;                 // throws std::invalid_argument naming the field
 };
 
 struct ProgramExit {
   bool signaled = false;
-  int code = 0;    // exit status, or the signal number when signaled
+  int code = 0;  // exit status, or the signal number when signaled
   double ran_s = 0.0;
   bool first_run = true;
   bool failed() const { return signaled || code != 0; }

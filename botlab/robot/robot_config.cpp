@@ -17,10 +17,13 @@ namespace botlab::robot {
 namespace {
 
 // The executables' default names (the build's program names; lcm-logger is LCM's).
-const std::map<std::string, std::string> kDefaultProgram = {
-    {"logger", "lcm-logger"}, {"bridge", "mbot_bridge"},     {"lidar", "rplidar_driver"},
-    {"slam", "slam"},         {"motion_controller", "motion_controller"}, {"exploration", "exploration"},
-    {"compat", "mbot_compat"}};
+const std::map<std::string, std::string> kDefaultProgram = {{"logger", "lcm-logger"},
+                                                            {"bridge", "mbot_bridge"},
+                                                            {"lidar", "rplidar_driver"},
+                                                            {"slam", "slam"},
+                                                            {"motion_controller", "motion_controller"},
+                                                            {"exploration", "exploration"},
+                                                            {"compat", "mbot_compat"}};
 // compat (a current MBot's messages <-> BotLab's) right after the logger, so that it stops after
 // every program that publishes commands and the zero command before each stop reaches the robot.
 const char* const kStartOrder[] = {"logger", "compat", "bridge", "lidar", "slam", "motion_controller", "exploration"};
@@ -60,8 +63,9 @@ class TableReader {
       if (!n.is_integer()) fail(n, key, "expected an integer");
       const int64_t v = n.as_integer()->get();
       if (v < min || v > max) {
-        fail(n, key, "expected an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "], got " +
-                         std::to_string(v));
+        fail(n, key,
+             "expected an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "], got " +
+                 std::to_string(v));
       }
       out = static_cast<int>(v);
     });
@@ -69,9 +73,12 @@ class TableReader {
   void number(const std::string& key, double& out, double min) {
     on(key, [this, key, &out, min](const toml::node& n) {
       double v = 0;
-      if (n.is_integer()) v = static_cast<double>(n.as_integer()->get());
-      else if (n.is_floating_point()) v = n.as_floating_point()->get();
-      else fail(n, key, "expected a number");
+      if (n.is_integer())
+        v = static_cast<double>(n.as_integer()->get());
+      else if (n.is_floating_point())
+        v = n.as_floating_point()->get();
+      else
+        fail(n, key, "expected a number");
       if (!std::isfinite(v) || v < min) fail(n, key, "expected a number >= " + format_number(min));
       out = v;
     });
@@ -145,7 +152,8 @@ ProgramConfig& RobotConfig::program(const std::string& name) {
 
 void RobotConfig::check() const {
   if (lcm_url.empty()) throw std::invalid_argument("lcm_url must not be empty");
-  if (!(std::isfinite(status_period_s) && status_period_s > 0)) throw std::invalid_argument("supervisor.status_period_s must be > 0");
+  if (!(std::isfinite(status_period_s) && status_period_s > 0))
+    throw std::invalid_argument("supervisor.status_period_s must be > 0");
   restart.check();
   for (const auto& p : programs) {
     if (p.program.empty()) throw std::invalid_argument(p.name + ".program must not be empty");

@@ -37,10 +37,10 @@ struct ProgramConfig {
   std::string name;  // the config section: bridge, lidar, slam, motion_controller, exploration, logger, compat
   bool enabled = true;
   std::string program;
-  std::string device;  // bridge, lidar: the serial device
-  int baud = 0;        // bridge, lidar
-  std::string mode;    // lidar: standard or express
-  std::string file;    // logger: the LCM log it writes
+  std::string device;                // bridge, lidar: the serial device
+  int baud = 0;                      // bridge, lidar
+  std::string mode;                  // lidar: standard or express
+  std::string file;                  // logger: the LCM log it writes
   std::vector<std::string> options;  // already as command-line words
 };
 

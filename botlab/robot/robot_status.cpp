@@ -53,10 +53,9 @@ std::string RobotStatus::take_line(double now_s, double elapsed_s, const Program
                 "botlab robot %.1f s | odom %.0f Hz imu %.0f enc %.0f cmd %.0f | lidar %.1f Hz %d rays | "
                 "slam %.1f Hz lag %s map %.1f Hz | explore: %s | %d/%d up, %d restarts",
                 elapsed_s, rate("ODOMETRY", period_s), rate("MBOT_IMU", period_s), rate("MBOT_ENCODERS", period_s),
-                rate("MBOT_MOTOR_COMMAND", period_s), rate("LIDAR", period_s), last_rays_,
-                rate("SLAM_POSE", period_s), lag, rate("SLAM_MAP", period_s),
-                exploration_state_.empty() ? "-" : exploration_state_.c_str(), programs.running,
-                programs.configured, programs.restarts);
+                rate("MBOT_MOTOR_COMMAND", period_s), rate("LIDAR", period_s), last_rays_, rate("SLAM_POSE", period_s),
+                lag, rate("SLAM_MAP", period_s), exploration_state_.empty() ? "-" : exploration_state_.c_str(),
+                programs.running, programs.configured, programs.restarts);
   period_counts_.clear();
   period_lags_s_.clear();
   period_start_s_ = now_s;

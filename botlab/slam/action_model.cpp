@@ -6,8 +6,8 @@
 namespace botlab::slam {
 
 void ActionModelOptions::check() const {
-  for (double v : {rot_var_per_rot2, rot_var_per_trans2, trans_var_per_trans2, trans_var_per_rot2,
-                   min_trans_for_heading_m}) {
+  for (double v :
+       {rot_var_per_rot2, rot_var_per_trans2, trans_var_per_trans2, trans_var_per_rot2, min_trans_for_heading_m}) {
     if (!(v >= 0.0) || !std::isfinite(v)) {
       throw std::invalid_argument("action model: noise coefficients must be finite and >= 0");
     }
@@ -34,9 +34,7 @@ Pose2 apply_motion(const Pose2& start, const OdometryMotion& motion) {
           wrap_angle(heading + motion.rot2_rad)};
 }
 
-OdometryActionModel::OdometryActionModel(ActionModelOptions options) : options_(options) {
-  options_.check();
-}
+OdometryActionModel::OdometryActionModel(ActionModelOptions options) : options_(options) { options_.check(); }
 
 OdometryActionModel::NoiseStd OdometryActionModel::noise_std(const OdometryMotion& m) const {
   const ActionModelOptions& o = options_;
@@ -50,8 +48,7 @@ OdometryActionModel::NoiseStd OdometryActionModel::noise_std(const OdometryMotio
 
 Pose2 OdometryActionModel::sample(const Pose2& start, const OdometryMotion& motion, Rng& rng) const {
   const NoiseStd s = noise_std(motion);
-  const OdometryMotion noisy{motion.rot1_rad + rng.gaussian(s.rot1_rad),
-                             motion.trans_m + rng.gaussian(s.trans_m),
+  const OdometryMotion noisy{motion.rot1_rad + rng.gaussian(s.rot1_rad), motion.trans_m + rng.gaussian(s.trans_m),
                              motion.rot2_rad + rng.gaussian(s.rot2_rad)};
   return apply_motion(start, noisy);
 }

@@ -17,7 +17,8 @@ void GyroOdometryOptions::check() const {
 GyroOdometry::GyroOdometry(GyroOdometryOptions options) : options_(options) { options_.check(); }
 
 std::vector<StampedPose2> GyroOdometry::add_odometry(const StampedPose2& odometry) {
-  const TimestampUs newest = !pending_.empty() ? pending_.back().utime : (last_odometry_ ? last_odometry_->utime : INT64_MIN);
+  const TimestampUs newest =
+      !pending_.empty() ? pending_.back().utime : (last_odometry_ ? last_odometry_->utime : INT64_MIN);
   if (odometry.utime <= newest) {
     ++counters_.dropped;
     return {};
@@ -42,7 +43,8 @@ std::optional<double> GyroOdometry::gyro_turn_rad(TimestampUs from, TimestampUs 
   auto rate_at = [&](TimestampUs t) {
     for (std::size_t i = 1; i < gyro_.size(); ++i) {
       if (gyro_[i].utime >= t) {
-        const double f = static_cast<double>(t - gyro_[i - 1].utime) / static_cast<double>(gyro_[i].utime - gyro_[i - 1].utime);
+        const double f =
+            static_cast<double>(t - gyro_[i - 1].utime) / static_cast<double>(gyro_[i].utime - gyro_[i - 1].utime);
         return gyro_[i - 1].rate_radps + f * (gyro_[i].rate_radps - gyro_[i - 1].rate_radps);
       }
     }
@@ -78,7 +80,7 @@ std::vector<StampedPose2> GyroOdometry::release(bool at_end) {
     std::optional<double> gyro_turn = gyro_turn_rad(from, odo.utime);
     const bool overdue = at_end || counters_.gyro_samples == 0 ||
                          pending_.back().utime - odo.utime > seconds_to_us(options_.max_gyro_wait_s);
-    if (!gyro_turn && !overdue) break;  // wait for the gyro
+    if (!gyro_turn && !overdue) break;                          // wait for the gyro
     const Pose2 step = last_odometry_->pose.between(odo.pose);  // in the previous odometry frame
     const double dt_s = us_to_seconds(odo.utime - from);
     const bool still = std::hypot(step.x, step.y) < options_.standstill_speed_mps * dt_s &&

@@ -62,7 +62,7 @@ class GyroOdometry {
   };
   GyroOdometryOptions options_;
   std::deque<GyroSample> gyro_;
-  std::deque<StampedPose2> pending_;     // odometry not yet fused, oldest first
+  std::deque<StampedPose2> pending_;           // odometry not yet fused, oldest first
   std::optional<StampedPose2> last_odometry_;  // the raw odometry of the last fused pose
   std::optional<StampedPose2> last_fused_;
   std::optional<double> bias_estimate_;

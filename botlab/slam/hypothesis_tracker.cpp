@@ -44,9 +44,10 @@ const std::vector<PoseHypothesis>& HypothesisTracker::update(const std::vector<P
   }
   for (PoseHypothesis& h : hypotheses_) {
     std::size_t fitting = 0;
-    for (const Point2& p : endpoints_robot) fitting += field.interpolated_distance_m(h.pose.transform(p)) <= fit_distance_m;
-    h.fit_fraction = endpoints_robot.empty() ? -1.0
-                                             : static_cast<double>(fitting) / static_cast<double>(endpoints_robot.size());
+    for (const Point2& p : endpoints_robot)
+      fitting += field.interpolated_distance_m(h.pose.transform(p)) <= fit_distance_m;
+    h.fit_fraction =
+        endpoints_robot.empty() ? -1.0 : static_cast<double>(fitting) / static_cast<double>(endpoints_robot.size());
   }
   return hypotheses_;
 }

@@ -37,8 +37,8 @@ namespace botlab::slam {
 struct HypothesisTrackerOptions {
   HypothesisOptions modes;
   LookAlikeOptions look_alikes;
-  bool search_look_alikes = true;   // false: confidence as before issue 17 (particles only)
-  int reported = 5;                 // hypotheses kept per scan (with their fits)
+  bool search_look_alikes = true;  // false: confidence as before issue 17 (particles only)
+  int reported = 5;                // hypotheses kept per scan (with their fits)
   bool add_rival_particles = true;
   double rival_xy_std_m = 0.03;
   double rival_theta_std_rad = 0.03;
@@ -83,7 +83,7 @@ class HypothesisTracker {
   };
   std::vector<Believed> believed_;  // at most kMaxBelieved, oldest first
   static constexpr std::size_t kMaxBelieved = 64;
-  Pose2 odometry_;                  // of the newest scan
+  Pose2 odometry_;  // of the newest scan
 };
 
 }  // namespace botlab::slam

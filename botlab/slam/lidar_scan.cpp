@@ -12,9 +12,8 @@ std::optional<std::string> scan_problem(const LidarScan& scan) {
   const std::size_t n = scan.ranges_m.size();
   if (n == 0) return std::string("scan has no rays");
   if (scan.angles_rad.size() != n || scan.ray_times_us.size() != n) {
-    return "scan arrays differ in length: " + std::to_string(n) + " ranges, " +
-           std::to_string(scan.angles_rad.size()) + " angles, " +
-           std::to_string(scan.ray_times_us.size()) + " times";
+    return "scan arrays differ in length: " + std::to_string(n) + " ranges, " + std::to_string(scan.angles_rad.size()) +
+           " angles, " + std::to_string(scan.ray_times_us.size()) + " times";
   }
   return std::nullopt;
 }
@@ -99,7 +98,8 @@ bool assign_ray_times(LidarScan& scan, const RayTimingOptions& options, Timestam
   if (options.mode == RayTimingOptions::Mode::kLogged || period_us <= 0) return false;
   if (options.mode == RayTimingOptions::Mode::kAuto && logged_ray_times_plausible(scan, period_us)) return false;
   const std::size_t n = scan.ray_times_us.size();
-  const TimestampUs first_us = (options.utime_marks_scan_end ? scan.utime - period_us : scan.utime) + options.time_offset_us;
+  const TimestampUs first_us =
+      (options.utime_marks_scan_end ? scan.utime - period_us : scan.utime) + options.time_offset_us;
   const double step_us = n > 1 ? static_cast<double>(period_us) / static_cast<double>(n - 1) : 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t order = options.first_ray_first ? i : n - 1 - i;

@@ -23,10 +23,10 @@ inline double robot_frame_angle(AngleConvention convention, double sensor_angle_
 }
 
 struct LidarScan {
-  TimestampUs utime = 0;                 // robot clock [us]: the time the scan is stamped with
-  std::vector<float> ranges_m;           // [m]; 0 means no return; NaN/inf may occur
-  std::vector<float> angles_rad;         // [rad] in the sensor's convention, as given
-  std::vector<TimestampUs> ray_times_us; // robot clock [us], one per ray
+  TimestampUs utime = 0;                  // robot clock [us]: the time the scan is stamped with
+  std::vector<float> ranges_m;            // [m]; 0 means no return; NaN/inf may occur
+  std::vector<float> angles_rad;          // [rad] in the sensor's convention, as given
+  std::vector<TimestampUs> ray_times_us;  // robot clock [us], one per ray
   AngleConvention convention = AngleConvention::kClockwise;
 
   std::size_t num_rays() const { return ranges_m.size(); }
@@ -103,9 +103,9 @@ class ScanPeriodEstimator {
 
 // What kAuto did with one scan's ray times.
 enum class RayTimingChoice {
-  kLogged,           // the logged times span a plausible sweep: kept
-  kSpread,           // spread over the steady sweep period
-  kLoggedIrregular,  // scans arrive irregularly: no sweep period to spread over, logged times kept
+  kLogged,             // the logged times span a plausible sweep: kept
+  kSpread,             // spread over the steady sweep period
+  kLoggedIrregular,    // scans arrive irregularly: no sweep period to spread over, logged times kept
   kLoggedPartialTurn,  // the scan covers less than a full turn: not a rotating lidar, logged times kept
 };
 const char* ray_timing_choice_name(RayTimingChoice choice);
@@ -113,7 +113,8 @@ const char* ray_timing_choice_name(RayTimingChoice choice);
 // taken the short way round, so a 180-degree scan whose angles are wrapped into [0, 2 pi)
 // (1.57 .. 0, 6.28 .. 4.71, as the Radish imports) sweeps pi, not the 2 pi its min and max span.
 double swept_angle_rad(const LidarScan& scan);
-const char* ray_timing_mode_name(RayTimingOptions::Mode mode);  // "auto", "logged", "spread"  // "logged", "spread", "logged-irregular"
+const char* ray_timing_mode_name(
+    RayTimingOptions::Mode mode);  // "auto", "logged", "spread"  // "logged", "spread", "logged-irregular"
 
 // kAuto's decision for `scan` given the lidar's steady period (nullopt: irregular arrivals) and the
 // scan's gap to the previous one (nullopt for the first), and its application: spreads the times

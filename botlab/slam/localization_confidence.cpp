@@ -113,9 +113,8 @@ const ConfidenceStatus& LocalizationConfidence::update(const std::vector<Particl
   s.spread = measure_cloud(weighted, estimate, o.near_radius_m, o.near_heading_rad);
   s.fit_fraction = fit_fraction;
   const CloudSpread& c = s.spread;
-  const bool tight = c.near_position_std_m <= o.max_position_std_m &&
-                     c.near_heading_std_rad <= o.max_heading_std_rad && c.weight_near >= o.min_weight_near &&
-                     mode_weight >= o.min_mode_weight;
+  const bool tight = c.near_position_std_m <= o.max_position_std_m && c.near_heading_std_rad <= o.max_heading_std_rad &&
+                     c.weight_near >= o.min_weight_near && mode_weight >= o.min_mode_weight;
   s.passed = tight && fit_fraction >= o.min_fit_fraction;
   misfit_streak_ = tight && fit_fraction < o.min_fit_fraction_to_keep ? misfit_streak_ + 1 : 0;
   if (misfit_streak_ >= o.scans_to_lose) {

@@ -54,7 +54,7 @@ struct LocalizationConfidenceOptions {
   double near_heading_rad = 0.1;
   double min_weight_near = 0.95;
   int scans_to_confirm = 3;
-  double lose_factor = 2.0;            // >= 1
+  double lose_factor = 2.0;              // >= 1
   double min_weight_near_to_keep = 0.8;  // <= min_weight_near
   int scans_to_lose = 3;
   // The scan must fit the map at the estimate: at least min_fit_fraction of its scored endpoints
@@ -98,11 +98,11 @@ struct ConfidenceStatus {
   int streak = 0;                 // consecutive passing scans (unconfident) or failing keep tests (confident)
   uint64_t scans = 0;             // scans seen, this one included
   CloudSpread spread;
-  double fit_fraction = 1.0;      // of this scan's endpoints at the estimate
-  double mode_weight = 1.0;       // the heaviest mode's share of the weight (as given)
-  bool ambiguous = false;         // the last place search found more than one place
-  int places = 0;                 // places found by the last search (0: none yet)
-  bool searched = false;          // the place count was asked for on this scan
+  double fit_fraction = 1.0;  // of this scan's endpoints at the estimate
+  double mode_weight = 1.0;   // the heaviest mode's share of the weight (as given)
+  bool ambiguous = false;     // the last place search found more than one place
+  int places = 0;             // places found by the last search (0: none yet)
+  bool searched = false;      // the place count was asked for on this scan
 };
 
 // Places on the map that explain the recent scans about as well as the winner (1: none but it).

@@ -33,7 +33,8 @@ void LookAlikeOptions::check() const {
   require(believed_xy_m >= 0.0 && std::isfinite(believed_xy_m), "believed_xy_m must be >= 0");
   require(believed_theta_rad >= 0.0 && std::isfinite(believed_theta_rad), "believed_theta_rad must be >= 0");
   require(positive(distinct_fit_m), "distinct_fit_m must be positive");
-  require(distinct_miss_m >= distinct_fit_m && std::isfinite(distinct_miss_m), "distinct_miss_m must be >= distinct_fit_m");
+  require(distinct_miss_m >= distinct_fit_m && std::isfinite(distinct_miss_m),
+          "distinct_miss_m must be >= distinct_fit_m");
   require(distinct_min_fraction >= 0.0 && distinct_min_fraction <= 1.0, "distinct_min_fraction must be in [0, 1]");
   require(distinct_min_endpoints >= 1, "distinct_min_endpoints must be >= 1");
   require(distinct_ratio >= 1.0 && std::isfinite(distinct_ratio), "distinct_ratio must be >= 1");
@@ -186,9 +187,9 @@ LookAlikeResult LookAlikeSearch::check(const LikelihoodField& field, const Pose2
       for (const Point2& r : rotated) {
         const auto cx = static_cast<int>(std::floor((at.x + r.x - origin_.x) * inv_cell));
         const auto cy = static_cast<int>(std::floor((at.y + r.y - origin_.y) * inv_cell));
-        const bool hit = cx >= 0 && cy >= 0 && cx < width_ && cy < height_ &&
-                         fit_mask_[static_cast<std::size_t>(cy) * static_cast<std::size_t>(width_) +
-                                   static_cast<std::size_t>(cx)];
+        const bool hit =
+            cx >= 0 && cy >= 0 && cx < width_ && cy < height_ &&
+            fit_mask_[static_cast<std::size_t>(cy) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(cx)];
         hits += hit;
         if (!hit && ++misses > allowed_misses) break;
       }
@@ -205,7 +206,8 @@ LookAlikeResult LookAlikeSearch::check(const LikelihoodField& field, const Pose2
       continue;
     }
     bool suppressed = false;
-    for (const Pose2& k : chosen) suppressed = suppressed || near(c.pose, k, o.suppression_xy_m, o.suppression_theta_rad);
+    for (const Pose2& k : chosen)
+      suppressed = suppressed || near(c.pose, k, o.suppression_xy_m, o.suppression_theta_rad);
     if (!suppressed) chosen.push_back(c.pose);
   }
   result.candidates = chosen.size();
@@ -214,8 +216,8 @@ LookAlikeResult LookAlikeSearch::check(const LikelihoodField& field, const Pose2
   for (std::size_t i = 0; i < points.size(); ++i) {
     winner_d[i] = field.interpolated_distance_m(result.winner.pose.transform(points[i]));
   }
-  const double needed_distinct =
-      std::max(static_cast<double>(o.distinct_min_endpoints), o.distinct_min_fraction * static_cast<double>(points.size()));
+  const double needed_distinct = std::max(static_cast<double>(o.distinct_min_endpoints),
+                                          o.distinct_min_fraction * static_cast<double>(points.size()));
   for (const Pose2& c : chosen) {
     LookAlikePlace p = climb(field, points, c);
     if (near(p.pose, result.winner.pose, o.suppression_xy_m, o.suppression_theta_rad)) continue;
@@ -227,18 +229,21 @@ LookAlikeResult LookAlikeSearch::check(const LikelihoodField& field, const Pose2
     const double mean_deficit = result.winner.score - p.score;
     p.evidence_deficit = field.options().log_likelihood_scale * mean_deficit * static_cast<double>(points.size());
     for (const Pose2& b : believed) p.believed = p.believed || near(p.pose, b, o.believed_xy_m, o.believed_theta_rad);
-    const bool by_evidence = o.distinct_evidence_nats > 0.0 && !p.believed && p.evidence_deficit >= o.distinct_evidence_nats &&
+    const bool by_evidence = o.distinct_evidence_nats > 0.0 && !p.believed &&
+                             p.evidence_deficit >= o.distinct_evidence_nats &&
                              mean_deficit >= o.distinct_min_mean_deficit;
-    const bool told_apart = p.score <= result.winner.score - o.distinct_score_margin || by_evidence ||
-                            (static_cast<double>(p.winner_only) >= needed_distinct &&
-                             static_cast<double>(p.winner_only) >= o.distinct_ratio * static_cast<double>(p.place_only));
+    const bool told_apart =
+        p.score <= result.winner.score - o.distinct_score_margin || by_evidence ||
+        (static_cast<double>(p.winner_only) >= needed_distinct &&
+         static_cast<double>(p.winner_only) >= o.distinct_ratio * static_cast<double>(p.place_only));
     if (!told_apart) refined.push_back(p);
   }
   std::stable_sort(refined.begin(), refined.end(),
                    [](const LookAlikePlace& a, const LookAlikePlace& b) { return a.score > b.score; });
   for (const LookAlikePlace& p : refined) {
     bool same = false;
-    for (const LookAlikePlace& k : result.rivals) same = same || near(p.pose, k.pose, o.suppression_xy_m, o.suppression_theta_rad);
+    for (const LookAlikePlace& k : result.rivals)
+      same = same || near(p.pose, k.pose, o.suppression_xy_m, o.suppression_theta_rad);
     if (!same) result.rivals.push_back(p);
   }
   return result;

@@ -62,8 +62,8 @@ struct LookAlikeOptions {
   int max_keyframes = 20;
   double keyframe_spacing_m = 0.1;
   double keyframe_spacing_rad = 0.15;
-  int endpoints_per_keyframe = 60;    // kept per scan, evenly spaced over its endpoints
-  double coarse_xy_step_m = 0.1;      // rounded to whole map cells
+  int endpoints_per_keyframe = 60;  // kept per scan, evenly spaced over its endpoints
+  double coarse_xy_step_m = 0.1;    // rounded to whole map cells
   double coarse_theta_step_rad = 0.05;
   int coarse_endpoints = 100;
   double coarse_max_range_m = 3.0;
@@ -82,8 +82,8 @@ struct LookAlikeOptions {
   double distinct_min_mean_deficit = 0.03;
   double believed_xy_m = 0.4;
   double believed_theta_rad = 0.3;
-  double distinct_fit_m = 0.1;        // an endpoint explained: this near an obstacle
-  double distinct_miss_m = 0.25;      // clearly not explained: this far
+  double distinct_fit_m = 0.1;    // an endpoint explained: this near an obstacle
+  double distinct_miss_m = 0.25;  // clearly not explained: this far
   double distinct_min_fraction = 0.02;
   int distinct_min_endpoints = 10;
   double distinct_ratio = 3.0;
@@ -146,7 +146,7 @@ class LookAlikeSearch {
 
   LookAlikeOptions options_;
   std::deque<Keyframe> keyframes_;
-  std::vector<Point2> lattice_;  // coarse positions (cell centres)
+  std::vector<Point2> lattice_;    // coarse positions (cell centres)
   std::vector<uint8_t> fit_mask_;  // per map cell: within coarse_fit_distance_m of an obstacle
   int width_ = 0, height_ = 0;
   double meters_per_cell_ = 0.05;

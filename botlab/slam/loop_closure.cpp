@@ -16,7 +16,8 @@ void LoopClosureOptions::check() const {
   };
   auto positive = [](double v) { return v > 0.0 && std::isfinite(v); };
   auto non_negative = [](double v) { return v >= 0.0 && std::isfinite(v); };
-  require(non_negative(node_distance_m) && non_negative(node_angle_rad), "node_distance_m and node_angle_rad must be >= 0");
+  require(non_negative(node_distance_m) && non_negative(node_angle_rad),
+          "node_distance_m and node_angle_rad must be >= 0");
   require(positive(search_every_m), "search_every_m must be positive");
   require(positive(min_loop_path_m) && positive(search_radius_m) && positive(submap_path_m),
           "min_loop_path_m, search_radius_m and submap_path_m must be positive");
@@ -24,11 +25,13 @@ void LoopClosureOptions::check() const {
           "submap_stride_m must be positive and at most submap_path_m");
   require(non_negative(submap_max_change_m), "submap_max_change_m must be >= 0");
   require(non_negative(max_submap_cache_mb), "max_submap_cache_mb must be >= 0");
-  require(submap_meters_per_cell >= 0.005 && submap_meters_per_cell <= 1.0, "submap_meters_per_cell must be in [0.005, 1] m");
+  require(submap_meters_per_cell >= 0.005 && submap_meters_per_cell <= 1.0,
+          "submap_meters_per_cell must be in [0.005, 1] m");
   require(max_candidates >= 1, "max_candidates must be >= 1");
   require(positive(window_xy_m) && positive(window_theta_rad), "the closure window must be positive");
   require(min_inlier_fraction >= 0.0 && min_inlier_fraction <= 1.0, "min_inlier_fraction must be in [0, 1]");
-  require(positive(max_rms_distance_m) && positive(max_xy_std_m), "max_rms_distance_m and max_xy_std_m must be positive");
+  require(positive(max_rms_distance_m) && positive(max_xy_std_m),
+          "max_rms_distance_m and max_xy_std_m must be positive");
   require(non_negative(redraw_min_shift_m), "redraw_min_shift_m must be >= 0");
   require(observed_radius_cells >= -1 && observed_radius_cells <= 100, "observed_radius_cells must be in [-1, 100]");
   require(non_negative(motion_xy_std_per_m) && non_negative(motion_theta_std_per_m) &&
@@ -82,8 +85,8 @@ LoopClosingBackend::LoopClosingBackend(LoopClosureOptions options, OccupancyMapp
       graph_(options_.graph) {}
 
 LoopClosingBackend::Result LoopClosingBackend::add_scan(const Pose2& pose, const ProjectedScan& robot_rays,
-                                                       const std::vector<Point2>& endpoints,
-                                                       const std::optional<Eigen::Matrix3d>& match_covariance) {
+                                                        const std::vector<Point2>& endpoints,
+                                                        const std::optional<Eigen::Matrix3d>& match_covariance) {
   Result result;
   const std::size_t last = graph_.size();
   // The front end's pose, in the graph's (possibly corrected) frame: the front end already
@@ -143,7 +146,8 @@ LoopClosingBackend::Result LoopClosingBackend::add_scan(const Pose2& pose, const
   return result;
 }
 
-std::optional<PoseGraphEdge> LoopClosingBackend::find_closure(std::size_t newest, const std::vector<Point2>& endpoints) {
+std::optional<PoseGraphEdge> LoopClosingBackend::find_closure(std::size_t newest,
+                                                              const std::vector<Point2>& endpoints) {
   const Pose2& current = graph_.pose(newest);
   std::vector<std::pair<double, std::size_t>> candidates;
   for (std::size_t j = 0; j < newest; ++j) {
@@ -176,8 +180,9 @@ std::optional<PoseGraphEdge> LoopClosingBackend::find_closure(std::size_t newest
     // window): the rest of what the scan sees is not in this map and would pull the match.
     const int radius_cells = options_.observed_radius_cells;
     const std::vector<Point2> observed =
-        radius_cells < 0 ? endpoints
-                         : endpoints_on_observed_cells(submap.map, endpoints, guess, radius_cells, options_.matcher.min_endpoints);
+        radius_cells < 0
+            ? endpoints
+            : endpoints_on_observed_cells(submap.map, endpoints, guess, radius_cells, options_.matcher.min_endpoints);
     const ScanMatchResult m =
         closure_matcher_.match(submap.field, observed, guess, {options_.window_xy_m, options_.window_theta_rad});
     const bool good = m.usable && !m.degenerate && m.rms_distance_m <= options_.max_rms_distance_m &&
@@ -222,8 +227,8 @@ std::size_t LoopClosingBackend::scan_end(std::size_t node) const {
 
 const LoopClosingBackend::Submap& LoopClosingBackend::submap_at(std::size_t centre_index) {
   ++submap_uses_;
-  auto cached = std::find_if(submaps_.begin(), submaps_.end(),
-                             [&](const Submap& s) { return s.centre_index == centre_index; });
+  auto cached =
+      std::find_if(submaps_.begin(), submaps_.end(), [&](const Submap& s) { return s.centre_index == centre_index; });
   if (cached != submaps_.end() && still_valid(*cached)) {
     ++counters_.submaps_reused;
     cached->last_used = submap_uses_;

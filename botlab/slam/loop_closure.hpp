@@ -52,13 +52,13 @@ struct LoopClosureOptions {
   // A cached local map is redrawn when the optimisation moved one of its nodes, relative to its
   // anchor, by more than this [m] (a turn counted as the move of a point 10 m away).
   double submap_max_change_m = 0.01;
-  double max_submap_cache_mb = 256.0;  // cached local maps and their fields, at most
+  double max_submap_cache_mb = 256.0;    // cached local maps and their fields, at most
   double submap_meters_per_cell = 0.05;  // the local maps' resolution
   double window_xy_m = 1.5;
   double window_theta_rad = 0.3;
   double min_inlier_fraction = 0.7;
   double max_rms_distance_m = 0.08;
-  double max_xy_std_m = 0.05;      // of the closure's covariance
+  double max_xy_std_m = 0.05;  // of the closure's covariance
   // The newest scan is matched with the endpoints within this many cells of the local map's
   // observed cells at the guess pose (scan_matcher.hpp endpoints_on_observed_cells; -1: all).
   // Off by default: with 2 the closures' fits are honest (RMS 2-7 cm where they were 10-30 cm)
@@ -75,7 +75,7 @@ struct LoopClosureOptions {
   double motion_theta_std_per_m = 0.05;
   double motion_theta_std_per_rad = 0.05;
   PoseGraphOptions graph;
-  ScanMatcherOptions matcher;   // for closures (its window limits are raised to the window above)
+  ScanMatcherOptions matcher;  // for closures (its window limits are raised to the window above)
 
   void check() const;  // throws std::invalid_argument naming the field
 };
@@ -153,9 +153,9 @@ class LoopClosingBackend {
   SensorModelOptions sensor_options_;
   ScanMatcher closure_matcher_;
   PoseGraph graph_;
-  std::vector<double> path_m_;            // per node: path length from the first node
-  std::vector<std::size_t> first_scan_;   // per node: index of its first scan in scans_
-  std::vector<Pose2> front_end_pose_;     // per node: the front end's pose when it was added
+  std::vector<double> path_m_;           // per node: path length from the first node
+  std::vector<std::size_t> first_scan_;  // per node: index of its first scan in scans_
+  std::vector<Pose2> front_end_pose_;    // per node: the front end's pose when it was added
   std::vector<StoredScan> scans_;
   double path_at_last_search_m_ = 0.0;
   std::vector<Submap> submaps_;  // the cache

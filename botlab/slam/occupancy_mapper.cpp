@@ -11,8 +11,8 @@ namespace botlab::slam {
 
 void OccupancyMapperOptions::check() const {
   if (hit_odds < 1 || hit_odds > 127 || miss_odds < 1 || miss_odds > 127) {
-    throw std::invalid_argument("mapper: hit_odds and miss_odds must be in 1..127 (got " +
-                                std::to_string(hit_odds) + ", " + std::to_string(miss_odds) + ")");
+    throw std::invalid_argument("mapper: hit_odds and miss_odds must be in 1..127 (got " + std::to_string(hit_odds) +
+                                ", " + std::to_string(miss_odds) + ")");
   }
   if (obstacle_min_log_odds < 1 || obstacle_min_log_odds > 127) {
     throw std::invalid_argument("mapper: obstacle_min_log_odds must be in 1..127 (got " +

@@ -12,9 +12,8 @@ namespace botlab::slam {
 
 void ParticleFilterOptions::check() const {
   if (num_particles < 1 || num_particles > kMaxParticles) {
-    throw std::invalid_argument("particle filter: num_particles must be in 1.." +
-                                std::to_string(kMaxParticles) + " (got " +
-                                std::to_string(num_particles) + ")");
+    throw std::invalid_argument("particle filter: num_particles must be in 1.." + std::to_string(kMaxParticles) +
+                                " (got " + std::to_string(num_particles) + ")");
   }
   if (!(resample_ess_fraction >= 0.0 && resample_ess_fraction <= 1.0)) {
     throw std::invalid_argument("particle filter: resample_ess_fraction must be in [0, 1]");
@@ -39,7 +38,8 @@ void ParticleFilterOptions::check() const {
     if (!(k.bin_size_m > 0.0 && std::isfinite(k.bin_size_m) && k.bin_size_rad > 0.0 && std::isfinite(k.bin_size_rad))) {
       throw std::invalid_argument("particle filter: kld bin sizes must be positive");
     }
-    if (!(k.epsilon > 0.0 && k.epsilon < 1.0)) throw std::invalid_argument("particle filter: kld epsilon must be in (0, 1)");
+    if (!(k.epsilon > 0.0 && k.epsilon < 1.0))
+      throw std::invalid_argument("particle filter: kld epsilon must be in (0, 1)");
     if (!(k.z_quantile > 0.0 && std::isfinite(k.z_quantile))) {
       throw std::invalid_argument("particle filter: kld z_quantile must be positive");
     }
@@ -60,8 +60,7 @@ double effective_sample_size(const std::vector<Particle>& particles) {
   return sum_sq > 0.0 ? 1.0 / sum_sq : 0.0;
 }
 
-std::vector<std::size_t> low_variance_resample(const std::vector<double>& weights, std::size_t count,
-                                               Rng& rng) {
+std::vector<std::size_t> low_variance_resample(const std::vector<double>& weights, std::size_t count, Rng& rng) {
   std::vector<std::size_t> chosen;
   if (weights.empty() || count == 0) return chosen;
   chosen.reserve(count);
@@ -180,8 +179,7 @@ ParticleFilter::ParticleFilter(ParticleFilterOptions options, uint64_t seed)
   initialize_gaussian({}, 0.0, 0.0, 0.0);
 }
 
-void ParticleFilter::initialize_gaussian(const Pose2& mean, double x_std_m, double y_std_m,
-                                         double theta_std_rad) {
+void ParticleFilter::initialize_gaussian(const Pose2& mean, double x_std_m, double y_std_m, double theta_std_rad) {
   const auto n = static_cast<std::size_t>(options_.num_particles);
   particles_.assign(n, {});
   for (Particle& p : particles_) {
@@ -272,8 +270,7 @@ double tempered_ess(const std::vector<double>& log_prior, const std::vector<doub
 }  // namespace
 
 ParticleFilter::UpdateResult ParticleFilter::update(const std::function<double(const Pose2&)>& log_weight,
-                                                    double likelihood_normalizer,
-                                                    const PoseSampler* injector,
+                                                    double likelihood_normalizer, const PoseSampler* injector,
                                                     const FilterUpdateControl& control) {
   UpdateResult result;
   resampled_ = false;
@@ -298,7 +295,8 @@ ParticleFilter::UpdateResult ParticleFilter::update(const std::function<double(c
   // (bisection; the ESS falls as beta grows for all but contrived weights).
   double beta = 1.0;
   if (control.min_effective_particles > 0.0) {
-    const double target = std::min(control.min_effective_particles, control.max_target_fraction * static_cast<double>(n));
+    const double target =
+        std::min(control.min_effective_particles, control.max_target_fraction * static_cast<double>(n));
     if (tempered_ess(log_prior, log_lik, 1.0) < target) {
       double lo = 0.0, hi = 1.0;
       for (int k = 0; k < 40; ++k) {
@@ -344,8 +342,8 @@ ParticleFilter::UpdateResult ParticleFilter::update(const std::function<double(c
     if (w_slow_ > 0.0) inject_probability = std::max(0.0, 1.0 - w_fast_ / w_slow_);
   }
   // A set larger than KLD's cap (or than the fixed count, e.g. a global start) is resampled too.
-  const std::size_t cap = static_cast<std::size_t>(options_.kld.enabled ? options_.kld.max_particles
-                                                                        : options_.num_particles);
+  const std::size_t cap =
+      static_cast<std::size_t>(options_.kld.enabled ? options_.kld.max_particles : options_.num_particles);
   if (inject_probability > 0.0 || n > cap ||
       result.effective_sample_size < options_.resample_ess_fraction * static_cast<double>(n)) {
     resample(injector, inject_probability, result);
@@ -372,8 +370,8 @@ std::vector<std::size_t> ParticleFilter::kld_resample_indices(const std::vector<
   while (chosen.size() < target) {
     const double u = rng_.uniform(0.0, total);
     auto it = std::upper_bound(cumulative.begin(), cumulative.end(), u);
-    const auto i = static_cast<std::size_t>(std::min<std::ptrdiff_t>(it - cumulative.begin(),
-                                                                   static_cast<std::ptrdiff_t>(weights.size()) - 1));
+    const auto i = static_cast<std::size_t>(
+        std::min<std::ptrdiff_t>(it - cumulative.begin(), static_cast<std::ptrdiff_t>(weights.size()) - 1));
     chosen.push_back(i);
     if (bins.insert(bin_of(particles_[i].pose)).second) {
       target = std::clamp(kld_sample_bound(bins.size(), k.epsilon, k.z_quantile), min_n, max_n);

@@ -37,7 +37,7 @@ namespace botlab::slam {
 
 struct Particle {
   Pose2 pose;
-  Pose2 parent_pose;  // the pose before the last prediction
+  Pose2 parent_pose;    // the pose before the last prediction
   double weight = 0.0;  // normalised: the weights of a set sum to 1
 };
 
@@ -52,11 +52,11 @@ struct AugmentedMclOptions {
 
 struct KldSamplingOptions {
   bool enabled = false;
-  int max_particles = 20000;    // the bound's cap (>= num_particles)
-  double bin_size_m = 0.2;      // histogram bins in x and y [m]
-  double bin_size_rad = 0.2;    // and in heading [rad]
-  double epsilon = 0.05;        // K-L divergence bound
-  double z_quantile = 2.326;    // upper 1 - delta quantile of N(0, 1); 2.326: delta = 0.01
+  int max_particles = 20000;  // the bound's cap (>= num_particles)
+  double bin_size_m = 0.2;    // histogram bins in x and y [m]
+  double bin_size_rad = 0.2;  // and in heading [rad]
+  double epsilon = 0.05;      // K-L divergence bound
+  double z_quantile = 2.326;  // upper 1 - delta quantile of N(0, 1); 2.326: delta = 0.01
 };
 
 // Fox's bound for k occupied bins (1 for k <= 1).
@@ -85,8 +85,7 @@ double effective_sample_size(const std::vector<Particle>& particles);
 
 // Low-variance resampling (PR table 4.4): `count` indices into `weights` (normalised), drawn
 // with one random offset, so particle i is chosen floor(count * w_i) or ceil(count * w_i) times.
-std::vector<std::size_t> low_variance_resample(const std::vector<double>& weights, std::size_t count,
-                                               Rng& rng);
+std::vector<std::size_t> low_variance_resample(const std::vector<double>& weights, std::size_t count, Rng& rng);
 
 // Weighted mean of the highest-weight particles (see ParticleFilterOptions), heading by circular
 // mean. Precondition: particles is not empty.
@@ -144,8 +143,8 @@ class ParticleFilter {
     double effective_sample_size = 0.0;  // after weighting, before any resampling
     double tempering = 1.0;              // the beta applied (1 unless FilterUpdateControl tempers)
     bool resampled = false;
-    std::size_t injected = 0;            // particles replaced by augmented MCL
-    bool degenerate = false;             // no particle had a finite weight: weights reset
+    std::size_t injected = 0;  // particles replaced by augmented MCL
+    bool degenerate = false;   // no particle had a finite weight: weights reset
   };
   // Multiplies each weight by exp(beta * log_weight(pose)) (beta = 1 unless `control` tempers),
   // estimates, then resamples when the ESS is low, when augmented MCL injects, or when the set
@@ -155,9 +154,8 @@ class ParticleFilter {
   // augmented MCL is enabled. `log_weight` is called once per particle, concurrently from up to
   // options().num_threads threads: it must be safe to call from several threads at once (read
   // shared state only) and depend on its argument alone.
-  UpdateResult update(const std::function<double(const Pose2&)>& log_weight,
-                      double likelihood_normalizer, const PoseSampler* injector,
-                      const FilterUpdateControl& control = {});
+  UpdateResult update(const std::function<double(const Pose2&)>& log_weight, double likelihood_normalizer,
+                      const PoseSampler* injector, const FilterUpdateControl& control = {});
 
   // The estimate of the last update (or of the set, if nothing has been weighted since).
   Pose2 estimate() const { return estimate_; }

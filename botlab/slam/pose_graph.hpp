@@ -24,7 +24,7 @@ struct PoseGraphEdge {
   std::size_t to = 0;
   Pose2 measurement;  // the motion from node `from` to node `to`, in `from`'s frame
   Eigen::Matrix3d information = Eigen::Matrix3d::Identity();  // inverse covariance of (x, y, theta)
-  bool loop_closure = false;  // robust loss
+  bool loop_closure = false;                                  // robust loss
 };
 
 struct PoseGraphOptions {

@@ -7,8 +7,7 @@
 namespace botlab::slam {
 
 void PoseHistoryOptions::check() const {
-  for (double v : {max_gap_s, max_speed_mps, max_turn_rate_radps, min_jump_check_dt_s, keep_s,
-                   max_extrapolation_s}) {
+  for (double v : {max_gap_s, max_speed_mps, max_turn_rate_radps, min_jump_check_dt_s, keep_s, max_extrapolation_s}) {
     if (!(v >= 0.0) || !std::isfinite(v)) {
       throw std::invalid_argument("pose history: limits must be finite and >= 0");
     }

@@ -20,7 +20,7 @@ namespace botlab::slam {
 struct PoseHistoryOptions {
   double max_gap_s = 0.5;
   bool repair_jumps = true;
-  double max_speed_mps = 2.0;         // a differential-drive MBot does well under 1 m/s
+  double max_speed_mps = 2.0;  // a differential-drive MBot does well under 1 m/s
   double max_turn_rate_radps = 10.0;
   double min_jump_check_dt_s = 0.02;  // steps shorter than this are judged as if this long
   double keep_s = 10.0;               // poses older than the newest by more are forgotten
@@ -57,7 +57,7 @@ class PoseHistory {
   PoseHistoryOptions options_;
   std::deque<StampedPose2> poses_;  // repaired poses, strictly increasing utime
   std::optional<StampedPose2> last_raw_;
-  Pose2 repair_;                    // repaired = repair_ ∘ raw
+  Pose2 repair_;  // repaired = repair_ ∘ raw
   PoseHistoryCounters counters_;
 };
 

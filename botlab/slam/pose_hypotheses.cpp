@@ -12,7 +12,8 @@ namespace botlab::slam {
 
 void HypothesisOptions::check() const {
   auto positive = [](double v, const char* field) {
-    if (!(v > 0.0) || !std::isfinite(v)) throw std::invalid_argument(std::string("hypotheses: ") + field + " must be positive");
+    if (!(v > 0.0) || !std::isfinite(v))
+      throw std::invalid_argument(std::string("hypotheses: ") + field + " must be positive");
   };
   positive(bin_xy_m, "bin_xy_m");
   positive(merge_xy_m, "merge_xy_m");
@@ -69,7 +70,8 @@ std::vector<PoseHypothesis> cluster_particles(const std::vector<Particle>& parti
     const double u = (wrap_angle(p.theta) + kPi) / (2.0 * kPi);  // [0, 1]
     int64_t t = static_cast<int64_t>(std::floor(u * static_cast<double>(theta_bins)));
     t = ((t % theta_bins) + theta_bins) % theta_bins;
-    return BinKey{static_cast<int64_t>(std::floor(p.x / o.bin_xy_m)), static_cast<int64_t>(std::floor(p.y / o.bin_xy_m)), t};
+    return BinKey{static_cast<int64_t>(std::floor(p.x / o.bin_xy_m)),
+                  static_cast<int64_t>(std::floor(p.y / o.bin_xy_m)), t};
   };
 
   // Particles sorted by bin: the occupied bins in key order, each with its weight.
@@ -187,7 +189,8 @@ std::vector<PoseHypothesis> cluster_particles(const std::vector<Particle>& parti
     h.particles = modes[k].n;
     out.push_back(h);
   }
-  std::stable_sort(out.begin(), out.end(), [](const PoseHypothesis& a, const PoseHypothesis& b) { return a.weight > b.weight; });
+  std::stable_sort(out.begin(), out.end(),
+                   [](const PoseHypothesis& a, const PoseHypothesis& b) { return a.weight > b.weight; });
   return out;
 }
 

@@ -24,10 +24,10 @@ namespace botlab::slam {
 
 struct HypothesisOptions {
   double bin_xy_m = 0.1;
-  double bin_theta_rad = 0.1;   // the heading circle is split into round(2 pi / this) bins
-  double merge_xy_m = 0.2;      // modes this close in position ...
-  double merge_theta_rad = 0.2; // ... and heading are one place
-  void check() const;  // throws std::invalid_argument naming the field
+  double bin_theta_rad = 0.1;    // the heading circle is split into round(2 pi / this) bins
+  double merge_xy_m = 0.2;       // modes this close in position ...
+  double merge_theta_rad = 0.2;  // ... and heading are one place
+  void check() const;            // throws std::invalid_argument naming the field
 };
 
 struct PoseHypothesis {
@@ -36,7 +36,7 @@ struct PoseHypothesis {
   double position_std_m = 0.0;   // sqrt(sum w |p - pose|^2 / sum w) over the mode's particles
   double heading_std_rad = 0.0;  // circular standard deviation sqrt(-2 ln R)
   std::size_t particles = 0;
-  double fit_fraction = -1.0;    // the scan's fit at `pose` when the caller scores it (-1: not scored)
+  double fit_fraction = -1.0;  // the scan's fit at `pose` when the caller scores it (-1: not scored)
 };
 
 // Every mode of the set, heaviest first (weights need not be normalised; all-zero or non-finite

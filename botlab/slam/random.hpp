@@ -18,9 +18,7 @@ class Rng {
   // Uniform in [low, high).
   double uniform(double low, double high) { return low + (high - low) * uniform01(); }
   // Uniform integer in [0, n); n > 0. Multiply-shift (Lemire), bias below 2^-32 for n < 2^32.
-  uint64_t below(uint64_t n) {
-    return static_cast<uint64_t>((static_cast<unsigned __int128>(engine_()) * n) >> 64);
-  }
+  uint64_t below(uint64_t n) { return static_cast<uint64_t>((static_cast<unsigned __int128>(engine_()) * n) >> 64); }
   // Zero-mean normal with standard deviation `stddev` (Box-Muller, both values used).
   double gaussian(double stddev) {
     if (has_spare_) {

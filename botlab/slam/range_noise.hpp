@@ -23,12 +23,12 @@
 namespace botlab::slam {
 
 struct RangeNoiseOptions {
-  double min_half_chord_m = 0.03;     // a and c: the nearest hit endpoints at least this far from b
-  double max_half_chord_m = 0.15;     // ... and at most this far (farther: not one surface)
-  int max_index_step = 8;             // ... at most this many rays away in the scan
-  double min_cos_incidence = 0.5;     // rays more than 60 degrees off the surface normal skipped
-  double max_mid_offset = 0.25;       // b's projection must lie within 0.5 +- this of the chord
-  uint64_t min_samples = 30;          // fewer pooled samples: no estimate
+  double min_half_chord_m = 0.03;  // a and c: the nearest hit endpoints at least this far from b
+  double max_half_chord_m = 0.15;  // ... and at most this far (farther: not one surface)
+  int max_index_step = 8;          // ... at most this many rays away in the scan
+  double min_cos_incidence = 0.5;  // rays more than 60 degrees off the surface normal skipped
+  double max_mid_offset = 0.25;    // b's projection must lie within 0.5 +- this of the chord
+  uint64_t min_samples = 30;       // fewer pooled samples: no estimate
 
   void check() const;  // throws std::invalid_argument
 };

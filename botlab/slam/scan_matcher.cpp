@@ -130,8 +130,8 @@ ScanMatchResult ScanMatcher::match(const LikelihoodField& field, const std::vect
     return none;
   }
   const double cell = field.distance_lattice().meters_per_cell;
-  const double theta_step =
-      std::clamp(cell / std::max(percentile90_range(endpoints), cell), options_.min_theta_step_rad, options_.max_theta_step_rad);
+  const double theta_step = std::clamp(cell / std::max(percentile90_range(endpoints), cell),
+                                       options_.min_theta_step_rad, options_.max_theta_step_rad);
   Lattice3 fine{cell, theta_step, static_cast<int>(std::ceil(window.xy_m / cell)),
                 static_cast<int>(std::ceil(window.theta_rad / theta_step))};
   const double fine_count = std::pow(2.0 * fine.half_xy + 1.0, 2) * (2.0 * fine.half_theta + 1.0);
@@ -166,8 +166,9 @@ ScanMatchResult ScanMatcher::refine(const LikelihoodField& field, const std::vec
   const ceres::Grid2D<float, 1> grid(lattice.values, 0, lattice.rows, 0, lattice.cols);
   const EndpointDistances::Interpolator interpolator(grid);
   const double inv_cell = 1.0 / lattice.meters_per_cell;
-  auto* functor = new EndpointDistances{&interpolator, &endpoints, inv_cell, -lattice.origin.x * inv_cell + lattice.offset,
-                                        -lattice.origin.y * inv_cell + lattice.offset};
+  auto* functor =
+      new EndpointDistances{&interpolator, &endpoints, inv_cell, -lattice.origin.x * inv_cell + lattice.offset,
+                            -lattice.origin.y * inv_cell + lattice.offset};
   const int n = static_cast<int>(endpoints.size());
   double pose[3] = {start.x, start.y, start.theta};
   ceres::Problem::Options problem_options;
@@ -189,7 +190,8 @@ ScanMatchResult ScanMatcher::refine(const LikelihoodField& field, const std::vec
   problem.Evaluate(ceres::Problem::EvaluateOptions(), &cost, &residuals, nullptr, &jacobian);
   Eigen::MatrixXd j = Eigen::MatrixXd::Zero(n, 3);
   for (int row = 0; row < jacobian.num_rows; ++row) {
-    for (int k = jacobian.rows[static_cast<std::size_t>(row)]; k < jacobian.rows[static_cast<std::size_t>(row) + 1]; ++k) {
+    for (int k = jacobian.rows[static_cast<std::size_t>(row)]; k < jacobian.rows[static_cast<std::size_t>(row) + 1];
+         ++k) {
       j(row, jacobian.cols[static_cast<std::size_t>(k)]) = jacobian.values[static_cast<std::size_t>(k)];
     }
   }
@@ -214,8 +216,8 @@ ScanMatchResult ScanMatcher::refine(const LikelihoodField& field, const std::vec
   const double largest = translational.eigenvalues()(1), smallest = translational.eigenvalues()(0);
   result.degenerate = !(largest > 0.0) || smallest < options_.degenerate_eigen_ratio * largest;
   result.weak_direction = {translational.eigenvectors()(0, 0), translational.eigenvectors()(1, 0)};
-  result.usable = result.endpoints >= options_.min_endpoints &&
-                  result.inlier_fraction() >= options_.min_inlier_fraction;
+  result.usable =
+      result.endpoints >= options_.min_endpoints && result.inlier_fraction() >= options_.min_inlier_fraction;
   return result;
 }
 
@@ -227,7 +229,8 @@ std::vector<Point2> endpoints_on_observed_cells(const OccupancyGrid& map, const 
     const CellIndex c = map.world_to_cell(pose.transform(p));
     bool observed = false;
     for (int dy = -radius_cells; dy <= radius_cells && !observed; ++dy) {
-      for (int dx = -radius_cells; dx <= radius_cells && !observed; ++dx) observed = map.log_odds({c.x + dx, c.y + dy}) != 0;
+      for (int dx = -radius_cells; dx <= radius_cells && !observed; ++dx)
+        observed = map.log_odds({c.x + dx, c.y + dy}) != 0;
     }
     if (observed) kept.push_back(p);
   }

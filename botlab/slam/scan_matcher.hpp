@@ -62,24 +62,26 @@ struct ScanMatcherOptions {
 };
 
 struct ScanMatchWindow {
-  double xy_m = 0.0;     // half-width in x and in y
+  double xy_m = 0.0;  // half-width in x and in y
   double theta_rad = 0.0;
 };
 
 struct ScanMatchResult {
-  Pose2 pose;                    // the refined pose
-  Pose2 search_pose;             // the correlative search's best lattice pose
+  Pose2 pose;                                                // the refined pose
+  Pose2 search_pose;                                         // the correlative search's best lattice pose
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity();  // of (x, y, theta) [m^2, rad^2]
-  double search_log_likelihood = 0.0;  // the best lattice pose's summed per-ray log-likelihood
+  double search_log_likelihood = 0.0;                        // the best lattice pose's summed per-ray log-likelihood
   std::size_t endpoints = 0;
-  std::size_t inliers = 0;             // endpoints within inlier_distance_m after refinement
-  double rms_distance_m = 0.0;         // of the refined endpoints' clipped distances
-  std::size_t candidates = 0;          // lattice poses scored
-  bool degenerate = false;             // constrained along one direction only (see header)
-  Point2 weak_direction;               // unit vector of the least-constrained direction
-  bool usable = false;                 // enough endpoints and inliers
+  std::size_t inliers = 0;      // endpoints within inlier_distance_m after refinement
+  double rms_distance_m = 0.0;  // of the refined endpoints' clipped distances
+  std::size_t candidates = 0;   // lattice poses scored
+  bool degenerate = false;      // constrained along one direction only (see header)
+  Point2 weak_direction;        // unit vector of the least-constrained direction
+  bool usable = false;          // enough endpoints and inliers
 
-  double inlier_fraction() const { return endpoints ? static_cast<double>(inliers) / static_cast<double>(endpoints) : 0.0; }
+  double inlier_fraction() const {
+    return endpoints ? static_cast<double>(inliers) / static_cast<double>(endpoints) : 0.0;
+  }
 };
 
 class ScanMatcher {

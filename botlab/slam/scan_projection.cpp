@@ -9,8 +9,7 @@
 namespace botlab::slam {
 
 void ScanFilterOptions::check() const {
-  if (!(std::isfinite(min_range_m) && std::isfinite(max_range_m) && min_range_m >= 0.0 &&
-        max_range_m > min_range_m)) {
+  if (!(std::isfinite(min_range_m) && std::isfinite(max_range_m) && min_range_m >= 0.0 && max_range_m > min_range_m)) {
     throw std::invalid_argument("scan ranges: need 0 <= min_range_m < max_range_m (finite)");
   }
 }

@@ -17,8 +17,8 @@
 namespace botlab::slam {
 
 struct ScanFilterOptions {
-  double min_range_m = 0.12;   // shorter rays hit the robot itself or are noise
-  double max_range_m = 5.0;    // longer rays are not hits
+  double min_range_m = 0.12;  // shorter rays hit the robot itself or are noise
+  double max_range_m = 5.0;   // longer rays are not hits
   bool clear_beyond_max_range = false;
 
   void check() const;  // throws std::invalid_argument unless 0 <= min < max, finite
@@ -31,12 +31,12 @@ struct ScanRay {
 };
 
 struct ScanRayCounts {
-  uint64_t used = 0;            // rays projected (hits + free-space rays)
+  uint64_t used = 0;  // rays projected (hits + free-space rays)
   uint64_t hits = 0;
-  uint64_t non_finite = 0;      // NaN or infinite range, dropped
-  uint64_t no_return = 0;       // range exactly 0, dropped
-  uint64_t too_short = 0;       // 0 < range < min_range_m, dropped
-  uint64_t beyond_max = 0;      // range > max_range_m (free-space ray or dropped)
+  uint64_t non_finite = 0;  // NaN or infinite range, dropped
+  uint64_t no_return = 0;   // range exactly 0, dropped
+  uint64_t too_short = 0;   // 0 < range < min_range_m, dropped
+  uint64_t beyond_max = 0;  // range > max_range_m (free-space ray or dropped)
 
   ScanRayCounts& operator+=(const ScanRayCounts& o);
 };

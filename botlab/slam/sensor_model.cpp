@@ -30,8 +30,7 @@ void SensorModelOptions::check() const {
   require(max_distance_m > 0.0 && std::isfinite(max_distance_m), "max_distance_m must be positive");
   require(occupied_min_log_odds >= 1 && occupied_min_log_odds <= 127, "occupied_min_log_odds must be in 1..127");
   require(ray_stride >= 1, "ray_stride must be >= 1");
-  require(log_likelihood_scale > 0.0 && std::isfinite(log_likelihood_scale),
-          "log_likelihood_scale must be positive");
+  require(log_likelihood_scale > 0.0 && std::isfinite(log_likelihood_scale), "log_likelihood_scale must be positive");
 }
 
 namespace {
@@ -39,15 +38,13 @@ namespace {
 double endpoint_log_likelihood(const SensorModelOptions& o, double distance_m) {
   const double d = std::min(distance_m, o.max_distance_m);
   constexpr double kInvSqrtTwoPi = 0.398942280401432677940;
-  const double gaussian = kInvSqrtTwoPi / o.sigma_hit_m *
-                          std::exp(-0.5 * d * d / (o.sigma_hit_m * o.sigma_hit_m));
+  const double gaussian = kInvSqrtTwoPi / o.sigma_hit_m * std::exp(-0.5 * d * d / (o.sigma_hit_m * o.sigma_hit_m));
   return std::log(o.z_hit * gaussian + o.z_random / o.z_max_m);
 }
 
 }  // namespace
 
-LikelihoodField::LikelihoodField(const SensorModelOptions& options)
-    : options_(options) {
+LikelihoodField::LikelihoodField(const SensorModelOptions& options) : options_(options) {
   options_.check();
   far_ = endpoint_log_likelihood(options_, options_.max_distance_m);
 }
@@ -61,7 +58,8 @@ void LikelihoodField::rebuild(const OccupancyGrid& map) {
   const auto max_k = static_cast<std::size_t>(std::floor(max_cells * max_cells));
   log_lik_by_k_.resize(max_k + 1);
   for (std::size_t k = 0; k <= max_k; ++k) {
-    log_lik_by_k_[k] = static_cast<float>(endpoint_log_likelihood(options_, std::sqrt(static_cast<double>(k)) * meters_per_cell_));
+    log_lik_by_k_[k] =
+        static_cast<float>(endpoint_log_likelihood(options_, std::sqrt(static_cast<double>(k)) * meters_per_cell_));
   }
   // distanceTransform measures to the nearest zero pixel: obstacles are 0, the rest 1. The exact
   // transform gives sqrt(k) for integer squared distances k.
@@ -106,7 +104,8 @@ bool LikelihoodField::corner_on_face(const OccupancyGrid& map, int x, int y) con
   bool occupied = false, free = false;
   for (int cy = std::max(y - 1, 0); cy <= std::min(y, height_ - 1); ++cy) {
     for (int cx = std::max(x - 1, 0); cx <= std::min(x, width_ - 1); ++cx) {
-      const CellOdds v = cells[static_cast<std::size_t>(cy) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(cx)];
+      const CellOdds v =
+          cells[static_cast<std::size_t>(cy) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(cx)];
       occupied |= v >= options_.occupied_min_log_odds;
       free |= v < 0;
     }
@@ -146,7 +145,8 @@ LikelihoodField::Update LikelihoodField::update(const OccupancyGrid& map, const 
   bool obstacles_changed = false;
   for (const CellIndex& c : changed) {
     if (!map.contains(c)) continue;
-    const std::size_t i = static_cast<std::size_t>(c.y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(c.x);
+    const std::size_t i =
+        static_cast<std::size_t>(c.y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(c.x);
     const uint8_t not_obstacle = cells[i] >= options_.occupied_min_log_odds ? 0 : 1;
     if (not_obstacle != free_mask_[i]) {
       free_mask_[i] = not_obstacle;
@@ -158,7 +158,8 @@ LikelihoodField::Update LikelihoodField::update(const OccupancyGrid& map, const 
     for (int y = c.y; y <= c.y + 1; ++y) {  // the cell's four corners
       for (int x = c.x; x <= c.x + 1; ++x) {
         const uint8_t off_face = corner_on_face(map, x, y) ? 0 : 1;
-        uint8_t& m = corner_mask_[static_cast<std::size_t>(y) * static_cast<std::size_t>(cols) + static_cast<std::size_t>(x)];
+        uint8_t& m =
+            corner_mask_[static_cast<std::size_t>(y) * static_cast<std::size_t>(cols) + static_cast<std::size_t>(x)];
         if (m == off_face) continue;
         m = off_face;
         mark(x, y);
@@ -206,13 +207,15 @@ void LikelihoodField::recompute_samples(const std::vector<uint8_t>& mask, int co
   window_.resize(static_cast<std::size_t>(sw) * static_cast<std::size_t>(sh));
   bool any_source = false;
   for (int y = 0; y < sh; ++y) {
-    const uint8_t* src = &mask[static_cast<std::size_t>(sy0 + y) * static_cast<std::size_t>(cols) + static_cast<std::size_t>(sx0)];
+    const uint8_t* src =
+        &mask[static_cast<std::size_t>(sy0 + y) * static_cast<std::size_t>(cols) + static_cast<std::size_t>(sx0)];
     std::copy(src, src + sw, &window_[static_cast<std::size_t>(y) * static_cast<std::size_t>(sw)]);
     any_source = any_source || std::find(src, src + sw, uint8_t{0}) != src + sw;
   }
   cv::Mat distances;
   if (any_source) {
-    cv::distanceTransform(cv::Mat(sh, sw, CV_8UC1, window_.data()), distances, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+    cv::distanceTransform(cv::Mat(sh, sw, CV_8UC1, window_.data()), distances, cv::DIST_L2, cv::DIST_MASK_PRECISE,
+                          CV_32F);
   }
   write_cells(any_source ? reinterpret_cast<const float*>(distances.data) : nullptr, sx0, sy0, sw, x0, y0, x1, y1,
               any_source);
@@ -226,10 +229,11 @@ void LikelihoodField::write_cells(const float* d, int bx, int by, int stride, in
   for (int y = y0; y < y1; ++y) {
     for (int x = x0; x < x1; ++x) {
       const double d_cells =
-          has_obstacle ? std::min(static_cast<double>(d[static_cast<std::size_t>(y - by) * static_cast<std::size_t>(stride) +
-                                                      static_cast<std::size_t>(x - bx)]),
-                                  max_cells + 1.0)
-                       : max_cells + 1.0;
+          has_obstacle
+              ? std::min(static_cast<double>(d[static_cast<std::size_t>(y - by) * static_cast<std::size_t>(stride) +
+                                               static_cast<std::size_t>(x - bx)]),
+                         max_cells + 1.0)
+              : max_cells + 1.0;
       const auto k = static_cast<std::size_t>(std::lround(d_cells * d_cells));
       const std::size_t j = (static_cast<std::size_t>(y) + 1) * pw + static_cast<std::size_t>(x) + 1;
       distance_m_.values[j] = static_cast<float>(std::min(d_cells * meters_per_cell_, options_.max_distance_m));
@@ -247,11 +251,13 @@ const LikelihoodField::PaddedTable& LikelihoodField::centre_distances() const {
   cv::distanceTransform(free_mask, centre_cells, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
   const auto* centre = reinterpret_cast<const float*>(centre_cells.data);
   const std::size_t pw = static_cast<std::size_t>(width_) + 2;
-  centre_distance_m_ = {std::vector<float>(pw * (static_cast<std::size_t>(height_) + 2), static_cast<float>(options_.max_distance_m)),
-                        options_.max_distance_m, width_ + 2, height_ + 2};
+  centre_distance_m_ = {
+      std::vector<float>(pw * (static_cast<std::size_t>(height_) + 2), static_cast<float>(options_.max_distance_m)),
+      options_.max_distance_m, width_ + 2, height_ + 2};
   for (int y = 0; y < height_; ++y) {
     for (int x = 0; x < width_; ++x) {
-      const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x);
+      const std::size_t i =
+          static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x);
       const double d_m = has_obstacle_ ? static_cast<double>(centre[i]) * meters_per_cell_ : options_.max_distance_m;
       centre_distance_m_.values[(static_cast<std::size_t>(y) + 1) * pw + static_cast<std::size_t>(x) + 1] =
           static_cast<float>(std::min(d_m, options_.max_distance_m));
@@ -263,7 +269,8 @@ const LikelihoodField::PaddedTable& LikelihoodField::centre_distances() const {
 void LikelihoodField::fill_tables(const float* d, int cols, int rows, bool has_obstacle) {
   const int pw = cols + 2, ph = rows + 2;
   const std::size_t padded = static_cast<std::size_t>(pw) * static_cast<std::size_t>(ph);
-  distance_m_ = {std::vector<float>(padded, static_cast<float>(options_.max_distance_m)), options_.max_distance_m, pw, ph};
+  distance_m_ = {std::vector<float>(padded, static_cast<float>(options_.max_distance_m)), options_.max_distance_m, pw,
+                 ph};
   log_lik_ = {std::vector<float>(padded, static_cast<float>(far_)), far_, pw, ph};
   write_cells(d, 0, 0, cols, 0, 0, cols, rows, has_obstacle);
 }
@@ -278,12 +285,14 @@ double LikelihoodField::lookup(const PaddedTable& table, double u, double v) con
   if (!(u >= 0.0 && v >= 0.0 && u < pw - 1 && v < table.height - 1)) return table.outside;  // also NaN
   const int x0 = static_cast<int>(u), y0 = static_cast<int>(v);
   const double ax = u - x0, ay = v - y0;
-  const float* c = &table.values[static_cast<std::size_t>(y0) * static_cast<std::size_t>(pw) + static_cast<std::size_t>(x0)];
+  const float* c =
+      &table.values[static_cast<std::size_t>(y0) * static_cast<std::size_t>(pw) + static_cast<std::size_t>(x0)];
   return (1.0 - ay) * ((1.0 - ax) * c[0] + ax * c[1]) + ay * ((1.0 - ax) * c[pw] + ax * c[pw + 1]);
 }
 
 double LikelihoodField::lookup(const PaddedTable& table, double offset, Point2 world) const {
-  return lookup(table, (world.x - origin_.x) / meters_per_cell_ + offset, (world.y - origin_.y) / meters_per_cell_ + offset);
+  return lookup(table, (world.x - origin_.x) / meters_per_cell_ + offset,
+                (world.y - origin_.y) / meters_per_cell_ + offset);
 }
 
 double LikelihoodField::log_likelihood_at(Point2 world) const {
@@ -298,7 +307,8 @@ double LikelihoodField::distance_at(Point2 world) const {
   const double gx = std::floor((world.x - origin_.x) / meters_per_cell_);
   const double gy = std::floor((world.y - origin_.y) / meters_per_cell_);
   if (!(gx >= 0 && gy >= 0 && gx < width_ && gy < height_)) return options_.max_distance_m;
-  return centre_distances().values[(static_cast<std::size_t>(gy) + 1) * static_cast<std::size_t>(width_ + 2) + static_cast<std::size_t>(gx) + 1];
+  return centre_distances().values[(static_cast<std::size_t>(gy) + 1) * static_cast<std::size_t>(width_ + 2) +
+                                   static_cast<std::size_t>(gx) + 1];
 }
 
 #if BOTLAB_SLAM_X86_KERNELS
@@ -342,7 +352,9 @@ double sum_sse2(const KernelTable& t, const Point2* points, std::size_t& next, s
     const __m128i index = _mm_cvttpd_epi32(_mm_add_pd(_mm_mul_pd(y0, row), x0));  // exact integers
     const float* a = t.values + _mm_cvtsi128_si32(index);
     const float* b = t.values + _mm_cvtsi128_si32(_mm_shuffle_epi32(index, 1));
-    const auto pair = [](const float* q) { return _mm_castsi128_ps(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(q))); };
+    const auto pair = [](const float* q) {
+      return _mm_castsi128_ps(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(q)));
+    };
     const __m128 top = _mm_unpacklo_ps(pair(a), pair(b));  // a00 b00 a01 b01
     const __m128 bottom = _mm_unpacklo_ps(pair(a + t.width), pair(b + t.width));
     const __m128d c00 = _mm_cvtps_pd(top), c01 = _mm_cvtps_pd(_mm_movehl_ps(top, top));
@@ -390,9 +402,9 @@ __attribute__((target("avx2"))) double sum_avx2(const KernelTable& t, const Poin
     const std::size_t groups = std::min(kGroups, (count - i) / 4);
     for (std::size_t g = 0; g < groups; ++g) {
       const double* xy = &points[i + 4 * g].x;
-      const __m256d p01 = _mm256_loadu_pd(xy), p23 = _mm256_loadu_pd(xy + 4);  // x0 y0 x1 y1, x2 y2 x3 y3
-      const __m256d even = _mm256_permute2f128_pd(p01, p23, 0x20);            // x0 y0 x2 y2
-      const __m256d odd = _mm256_permute2f128_pd(p01, p23, 0x31);             // x1 y1 x3 y3
+      const __m256d p01 = _mm256_loadu_pd(xy), p23 = _mm256_loadu_pd(xy + 4);                // x0 y0 x1 y1, x2 y2 x3 y3
+      const __m256d even = _mm256_permute2f128_pd(p01, p23, 0x20);                           // x0 y0 x2 y2
+      const __m256d odd = _mm256_permute2f128_pd(p01, p23, 0x31);                            // x1 y1 x3 y3
       const __m256d px = _mm256_unpacklo_pd(even, odd), py = _mm256_unpackhi_pd(even, odd);  // x0 x1 x2 x3
       const __m256d u = _mm256_sub_pd(_mm256_add_pd(vu0, _mm256_mul_pd(vc, px)), _mm256_mul_pd(vs, py));
       const __m256d v = _mm256_add_pd(_mm256_add_pd(vv0, _mm256_mul_pd(vs, px)), _mm256_mul_pd(vc, py));
@@ -414,7 +426,9 @@ __attribute__((target("avx2"))) double sum_avx2(const KernelTable& t, const Poin
       const float* b = t.values + q.index[1];
       const float* e = t.values + q.index[2];
       const float* f = t.values + q.index[3];
-      const auto pair = [](const float* p) { return _mm_castsi128_ps(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(p))); };
+      const auto pair = [](const float* p) {
+        return _mm_castsi128_ps(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(p)));
+      };
       const __m128 top_ab = _mm_unpacklo_ps(pair(a), pair(b)), top_ef = _mm_unpacklo_ps(pair(e), pair(f));
       const __m128 bot_ab = _mm_unpacklo_ps(pair(a + t.width), pair(b + t.width));
       const __m128 bot_ef = _mm_unpacklo_ps(pair(e + t.width), pair(f + t.width));
@@ -479,8 +493,8 @@ double LikelihoodField::sum_log_likelihood_from(const std::vector<Point2>& endpo
 }
 
 LikelihoodField::Lattice LikelihoodField::distance_lattice() const {
-  return {distance_m_.values.data(), distance_m_.width, distance_m_.height, offset_, meters_per_cell_, origin_,
-          distance_m_.outside};
+  return {distance_m_.values.data(), distance_m_.width, distance_m_.height, offset_,
+          meters_per_cell_,          origin_,           distance_m_.outside};
 }
 
 SensorModel::SensorModel(SensorModelOptions options) : options_(options) { options_.check(); }

@@ -43,15 +43,15 @@ namespace botlab::slam {
 enum class LikelihoodFieldKind { kCellCentres, kObservedFaces };
 
 struct SensorModelOptions {
-  double sigma_hit_m = 0.05;        // spread of endpoints around walls
-  double z_hit = 0.9;               // weight of the Gaussian part
-  double z_random = 0.1;            // weight of the uniform part, over [0, z_max_m]
-  double z_max_m = 5.0;             // range of the uniform part (the lidar's max range)
-  double max_distance_m = 0.5;      // distances beyond this count as this
-  int occupied_min_log_odds = 1;    // a cell with log-odds >= this is an obstacle (1..127)
-  int ray_stride = 1;               // use every ray_stride-th hit ray (1 = all)
+  double sigma_hit_m = 0.05;      // spread of endpoints around walls
+  double z_hit = 0.9;             // weight of the Gaussian part
+  double z_random = 0.1;          // weight of the uniform part, over [0, z_max_m]
+  double z_max_m = 5.0;           // range of the uniform part (the lidar's max range)
+  double max_distance_m = 0.5;    // distances beyond this count as this
+  int occupied_min_log_odds = 1;  // a cell with log-odds >= this is an obstacle (1..127)
+  int ray_stride = 1;             // use every ray_stride-th hit ray (1 = all)
   double log_likelihood_scale = 0.1;
-  bool bilinear = true;             // interpolate the field between its samples
+  bool bilinear = true;                                           // interpolate the field between its samples
   LikelihoodFieldKind field = LikelihoodFieldKind::kCellCentres;  // see above
 
   void check() const;  // throws std::invalid_argument naming the bad value
@@ -130,7 +130,7 @@ class LikelihoodField {
   struct PaddedTable {
     std::vector<float> values;
     double outside = 0.0;
-    int width = 0;   // padded
+    int width = 0;  // padded
     int height = 0;
   };
   // The table at padded-lattice coordinates (u, v) (samples at integers), interpolated as the
@@ -144,12 +144,13 @@ class LikelihoodField {
   double lookup(const PaddedTable& table, double offset, Point2 world) const;
   // Writes the tables' samples [x0, x1) x [y0, y1) of the lattice (cells or corners) from
   // distances [cells] given for the box starting at (bx, by) with row length `stride`.
-  void write_cells(const float* distances, int bx, int by, int stride, int x0, int y0, int x1, int y1, bool has_obstacle);
+  void write_cells(const float* distances, int bx, int by, int stride, int x0, int y0, int x1, int y1,
+                   bool has_obstacle);
   // Fills distance_m_ and log_lik_ from lattice distances [samples] (cols x rows).
   void fill_tables(const float* distance_samples, int cols, int rows, bool has_obstacle);
 
   SensorModelOptions options_;
-  int width_ = 0;   // of the map
+  int width_ = 0;  // of the map
   int height_ = 0;
   double meters_per_cell_ = 0.05;
   Point2 origin_;
@@ -158,7 +159,7 @@ class LikelihoodField {
   // centres (the centre of cell 0 is padded sample 1), 1 with samples at corners.
   double offset_ = 0.5;
   std::vector<float> log_lik_by_k_;  // per-ray log-likelihood at sqrt(k) samples, k up to the clip
-  PaddedTable distance_m_;  // the scored distance, clipped to max_distance_m
+  PaddedTable distance_m_;           // the scored distance, clipped to max_distance_m
   PaddedTable log_lik_;
   // kObservedFaces: centre to nearest occupied centre (distance_at), computed on first use.
   const PaddedTable& centre_distances() const;
@@ -187,8 +188,7 @@ class SensorModel {
 
   // Tempered log-likelihood (log_likelihood_scale * sum of per-ray terms) of endpoints given in
   // the robot frame, for the robot at `pose` in the field's map.
-  double log_weight(const LikelihoodField& field, const std::vector<Point2>& endpoints_robot,
-                    const Pose2& pose) const;
+  double log_weight(const LikelihoodField& field, const std::vector<Point2>& endpoints_robot, const Pose2& pose) const;
 
   const SensorModelOptions& options() const { return options_; }
 

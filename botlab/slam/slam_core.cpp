@@ -131,8 +131,8 @@ SlamCore::SlamCore(SlamOptions options, std::optional<OccupancyGrid> prior_map)
       injector_ = space.sampler();
       if (options_.initialize_over_free_space) {
         Rng rng(options_.seed ^ 0x676c6f62616cULL);  // its own stream: the filter's draws are unchanged
-        filter_.initialize_poses(space.spread(static_cast<std::size_t>(options_.global.initial_particles),
-                                              options_.global.stratified, rng));
+        filter_.initialize_poses(
+            space.spread(static_cast<std::size_t>(options_.global.initial_particles), options_.global.stratified, rng));
         hypotheses_.emplace(map_, field_, space, options_.hypotheses, options_.seed ^ 0x687970ULL);
       }
     }
@@ -274,9 +274,7 @@ void SlamCore::finalize_ray_times(bool at_end) {
   for (WaitingScan& w : waiting_) {
     if (w.times_final) continue;
     switch (options_.ray_timing.mode) {
-      case Mode::kLogged:
-        w.times_final = true;
-        break;
+      case Mode::kLogged: w.times_final = true; break;
       case Mode::kSpreadOverPeriod: {
         // Each scan's ray times use the period before it; the first scan's, the period after it.
         const auto next = std::find_if(waiting_.begin(), waiting_.end(),
@@ -370,8 +368,9 @@ ScanOutcome SlamCore::process(LidarScan& scan) {
     const bool has_field = options_.mode != SlamMode::kActionOnly && counters_.field_rebuilds > 0;
     std::vector<Point2> endpoints = has_field ? sensor_model_.select_endpoints(robot_rays) : std::vector<Point2>{};
     if (sparse_scans_ && options_.mode == SlamMode::kFullSlam && options_.matching.mapped_territory_radius_cells >= 0) {
-      endpoints = endpoints_on_observed_cells(map_, endpoints, filter_.estimate(), options_.matching.mapped_territory_radius_cells,
-                                      options_.matching.matcher.min_endpoints);
+      endpoints = endpoints_on_observed_cells(map_, endpoints, filter_.estimate(),
+                                              options_.matching.mapped_territory_radius_cells,
+                                              options_.matching.matcher.min_endpoints);
     }
     ScanOutcome proposal_outcome;
     const std::optional<ScanMatchedProposal> proposal = propose(endpoints, motion, proposal_outcome);
@@ -390,15 +389,14 @@ ScanOutcome SlamCore::process(LidarScan& scan) {
             const double correction = proposal ? proposal->log_weight_correction(pose) : 0.0;
             return sensor_model_.log_weight(field_, endpoints, pose) + correction;
           },
-          normalizer,
-          injector_ ? &*injector_ : nullptr, control);
+          normalizer, injector_ ? &*injector_ : nullptr, control);
       ++counters_.filter_updates;
       counters_.resamples += r.resampled;
       counters_.injected_particles += r.injected;
       counters_.degenerate_updates += r.degenerate;
     }
     estimate = filter_.estimate();
-    std::size_t fitting = 0;  // endpoints within the confidence test's fit distance
+    std::size_t fitting = 0;             // endpoints within the confidence test's fit distance
     for (const Point2& p : endpoints) {  // the scan-to-map residual, before this scan's update
       const double d = field_.interpolated_distance_m(estimate.transform(p));
       counters_.residual_sum_sq_m2 += d * d;
@@ -411,13 +409,13 @@ ScanOutcome SlamCore::process(LidarScan& scan) {
       if (hypotheses_) {
         hypotheses_->add_scan(source_pose, endpoints);
         if (!confidence_.status().confident) {
-          hypotheses = hypotheses_->update(filter_.weighted_particles(), field_, endpoints, options_.confidence.fit_distance_m);
+          hypotheses =
+              hypotheses_->update(filter_.weighted_particles(), field_, endpoints, options_.confidence.fit_distance_m);
         }
       }
-      confidence = confidence_.update(filter_.weighted_particles(), estimate,
-                                      static_cast<double>(fitting) / static_cast<double>(endpoints.size()),
-                                      hypotheses.empty() ? nullptr : &count_places,
-                                      hypotheses.empty() ? nullptr : &hypotheses.front());
+      confidence = confidence_.update(
+          filter_.weighted_particles(), estimate, static_cast<double>(fitting) / static_cast<double>(endpoints.size()),
+          hypotheses.empty() ? nullptr : &count_places, hypotheses.empty() ? nullptr : &hypotheses.front());
       if (confidence->searched) {
         look_alikes = hypotheses_->last_search();
         const std::vector<Pose2> with_rivals = hypotheses_->with_rivals(filter_.weighted_particles());

@@ -89,7 +89,7 @@ struct ScanMatchingOptions {
   // proposal's prior: standard deviations per metre travelled and per radian turned since the
   // previous scan. The defaults cover 5 % odometry (the Radish imports' synthesized noise).
   double prior_xy_std_per_m = 0.05;
-  double prior_theta_std_per_m = 0.05;     // [rad/m]
+  double prior_theta_std_per_m = 0.05;  // [rad/m]
   double prior_theta_std_per_rad = 0.05;
   // A match farther from the prior than this squared Mahalanobis distance under the sum of both
   // covariances (3 degrees of freedom: 16.3 is the 99.9 % point) is an outlier, a scan matched in
@@ -147,7 +147,7 @@ struct SlamOptions {
   // Localization only: spread the particles over the prior map's free space instead (global
   // localization; use_global_localization() sets it with the filter options that go with it).
   bool initialize_over_free_space = false;
-  GlobalLocalizationOptions global;  // the spread, and the free space augmented MCL injects into
+  GlobalLocalizationOptions global;          // the spread, and the free space augmented MCL injects into
   LocalizationConfidenceOptions confidence;  // localization only
   HypothesisTrackerOptions hypotheses;       // global localization: modes and look-alike places
   // The lidar's pose in the robot (odometry) frame: rays start from robot pose ∘ lidar_pose.
@@ -161,14 +161,14 @@ struct SlamOptions {
   ParticleFilterOptions filter;
   ScanMatchingOptions matching;
   MapGrowthOptions growth;
-  LoopClosureOptions loop;  // full SLAM's pose-graph back end (loop_closure.hpp)
-  PoseHistoryOptions odometry;   // jump repair on by default
+  LoopClosureOptions loop;                   // full SLAM's pose-graph back end (loop_closure.hpp)
+  PoseHistoryOptions odometry;               // jump repair on by default
   PoseHistoryOptions reference{0.5, false};  // logged poses are taken as they are
-  double map_period_s = 1.0;     // a map is due at most this often (robot clock)
+  double map_period_s = 1.0;                 // a map is due at most this often (robot clock)
   // ... and at most at this many bytes per second of the robot clock, one byte per cell (0: no
   // budget): a map of N cells is due every max(map_period_s, N / map_bytes_per_s) (map_schedule.hpp).
   double map_bytes_per_s = 250000.0;
-  double max_wait_s = 1.0;       // how long a scan may wait for its poses
+  double max_wait_s = 1.0;  // how long a scan may wait for its poses
 
   void check() const;  // checks every part; throws std::invalid_argument
 };
@@ -176,26 +176,26 @@ struct SlamOptions {
 struct SlamCounters {
   uint64_t scans_received = 0;
   uint64_t scans_processed = 0;
-  uint64_t scans_inconsistent = 0;   // rejected by scan_problem (array lengths)
-  uint64_t scans_unpaired = 0;       // no pose for their times, dropped
-  uint64_t scans_out_of_order = 0;   // not later than the previous scan, dropped
+  uint64_t scans_inconsistent = 0;  // rejected by scan_problem (array lengths)
+  uint64_t scans_unpaired = 0;      // no pose for their times, dropped
+  uint64_t scans_out_of_order = 0;  // not later than the previous scan, dropped
   ScanRayCounts rays;
   uint64_t filter_updates = 0;
   uint64_t resamples = 0;
   uint64_t injected_particles = 0;
   uint64_t degenerate_updates = 0;
-  uint64_t respreads = 0;            // global localization started over (see SlamOptions::global)
-  uint64_t field_rebuilds = 0;        // whole-field recomputations
-  uint64_t field_tile_updates = 0;    // scans whose field changes were applied tile by tile
-  int64_t sparse_from_scan = -1;      // the scan (0-based, processed) where matching engaged; -1: never
-  uint64_t scan_matches = 0;          // scans matched for the proposal
-  uint64_t scan_matches_used = 0;     // ... whose match was usable and moved the particles
+  uint64_t respreads = 0;                // global localization started over (see SlamOptions::global)
+  uint64_t field_rebuilds = 0;           // whole-field recomputations
+  uint64_t field_tile_updates = 0;       // scans whose field changes were applied tile by tile
+  int64_t sparse_from_scan = -1;         // the scan (0-based, processed) where matching engaged; -1: never
+  uint64_t scan_matches = 0;             // scans matched for the proposal
+  uint64_t scan_matches_used = 0;        // ... whose match was usable and moved the particles
   uint64_t scan_matches_degenerate = 0;  // ... constrained along one direction only
   uint64_t scan_matches_rejected = 0;    // usable matches too far from the prior (outliers)
   uint64_t map_growths = 0;
-  uint64_t loop_closures = 0;         // closures that corrected the frame
-  uint64_t map_redraws = 0;           // ... and moved some node enough for the map to be redrawn
-  uint64_t scans_beyond_map = 0;      // scans with hits outside a map that could grow no more
+  uint64_t loop_closures = 0;     // closures that corrected the frame
+  uint64_t map_redraws = 0;       // ... and moved some node enough for the map to be redrawn
+  uint64_t scans_beyond_map = 0;  // scans with hits outside a map that could grow no more
   // Ray timing kAuto: scans per RayTimingChoice (logged, spread, logged-irregular, logged-partial-turn).
   uint64_t ray_timing[4] = {0, 0, 0, 0};
   // Scan-to-map residual: each scored endpoint, placed with the scan's estimate, against the
@@ -206,19 +206,19 @@ struct SlamCounters {
 };
 
 struct ScanOutcome {
-  TimestampUs utime = 0;       // the scan's utime, which the pose is for (robot clock)
+  TimestampUs utime = 0;  // the scan's utime, which the pose is for (robot clock)
   Pose2 pose;
-  std::size_t particles = 0;   // in the filter after the scan (0 in mapping only)
+  std::size_t particles = 0;  // in the filter after the scan (0 in mapping only)
   // Localization only, after a filter update: the convergence test's verdict on this scan.
   std::optional<ConfidenceStatus> confidence;
   // Global localization while not confident: the particle set's modes, heaviest first, and the
   // look-alike search when this scan ran one.
   std::vector<PoseHypothesis> hypotheses;
   std::optional<LookAlikeResult> look_alikes;
-  bool map_due = false;        // a map should be published with this pose
-  double update_time_ms = 0.0; // processing time of this scan (measurement, not an input)
+  bool map_due = false;                  // a map should be published with this pose
+  double update_time_ms = 0.0;           // processing time of this scan (measurement, not an input)
   std::optional<ScanMatchResult> match;  // full SLAM: the scan match behind the proposal
-  bool loop_closed = false;    // full SLAM: a loop closed with this scan (the map was redrawn)
+  bool loop_closed = false;              // full SLAM: a loop closed with this scan (the map was redrawn)
 };
 
 class SlamCore {
@@ -281,14 +281,14 @@ class SlamCore {
   std::vector<TimestampUs> backend_scan_utimes_;  // per scan given to the back end
   LocalizationConfidence confidence_;
   std::optional<PoseSampler> injector_;
-  std::optional<FreeSpace> free_space_;  // localization only, with augmented MCL or a global start
+  std::optional<FreeSpace> free_space_;          // localization only, with augmented MCL or a global start
   std::optional<HypothesisTracker> hypotheses_;  // global localization
   OccupancyGrid map_;
   PoseHistory odometry_;
   PoseHistory reference_;
   struct WaitingScan {
     LidarScan scan;
-    bool times_final = false;  // ray times assigned (spread timing needs the next scan's utime)
+    bool times_final = false;                   // ray times assigned (spread timing needs the next scan's utime)
     std::optional<TimestampUs> previous_utime;  // the scan received before it
   };
   // Assigns the ray times of the waiting scans that can be decided now (RayTimingOptions).
@@ -300,8 +300,8 @@ class SlamCore {
   bool max_range_chosen_ = false;
   ScanPeriodEstimator scan_period_;
   std::deque<WaitingScan> waiting_;
-  std::optional<TimestampUs> last_scan_utime_;   // newest scan received
-  std::optional<Pose2> last_source_pose_;        // pose source at the last processed scan
+  std::optional<TimestampUs> last_scan_utime_;  // newest scan received
+  std::optional<Pose2> last_source_pose_;       // pose source at the last processed scan
   std::optional<TimestampUs> last_map_utime_;
   SlamCounters counters_;
 };

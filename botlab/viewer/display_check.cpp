@@ -38,7 +38,8 @@ bool unix_socket_accepts(const std::string& path, bool abstract_namespace) {
   const std::size_t offset = abstract_namespace ? 1 : 0;  // abstract names start with a NUL byte
   if (path.size() + offset >= sizeof(addr.sun_path)) return false;
   std::memcpy(addr.sun_path + offset, path.data(), path.size());
-  const auto len = static_cast<socklen_t>(offsetof(sockaddr_un, sun_path) + offset + path.size() + (abstract_namespace ? 0 : 1));
+  const auto len =
+      static_cast<socklen_t>(offsetof(sockaddr_un, sun_path) + offset + path.size() + (abstract_namespace ? 0 : 1));
   return try_connect(AF_UNIX, SOCK_STREAM, reinterpret_cast<const sockaddr*>(&addr), len, 1000);
 }
 
@@ -66,7 +67,8 @@ std::optional<std::string> display_problem(const char* display, const char* wayl
     const std::string rest = colon == std::string::npos ? "" : x.substr(colon + 1);
     char* end = nullptr;
     const long number = rest.empty() ? -1 : std::strtol(rest.c_str(), &end, 10);
-    if (colon == std::string::npos || number < 0 || number > 60000 || end == rest.c_str() || (*end != '\0' && *end != '.')) {
+    if (colon == std::string::npos || number < 0 || number > 60000 || end == rest.c_str() ||
+        (*end != '\0' && *end != '.')) {
       return "DISPLAY='" + x + "' is not of the form [host]:N[.S]";
     }
     if (host.empty() || host == "unix") {

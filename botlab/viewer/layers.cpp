@@ -70,10 +70,14 @@ void LayerVisibility::set_named(const std::string& comma_separated, bool on) {
 
 void LayerVisibility::apply(const std::string& show, const std::string& hide) {
   const std::vector<std::string> shown_names = split(show), hidden_names = split(hide);
-  auto has = [](const std::vector<std::string>& v, const std::string& n) { return std::find(v.begin(), v.end(), n) != v.end(); };
-  if (has(shown_names, "all") && has(hidden_names, "all")) throw std::invalid_argument("'all' given to both --show and --hide");
+  auto has = [](const std::vector<std::string>& v, const std::string& n) {
+    return std::find(v.begin(), v.end(), n) != v.end();
+  };
+  if (has(shown_names, "all") && has(hidden_names, "all"))
+    throw std::invalid_argument("'all' given to both --show and --hide");
   for (const std::string& n : shown_names) {
-    if (n != "all" && has(hidden_names, n)) throw std::invalid_argument("layer '" + n + "' given to both --show and --hide");
+    if (n != "all" && has(hidden_names, n))
+      throw std::invalid_argument("layer '" + n + "' given to both --show and --hide");
   }
   if (has(hidden_names, "all")) set_named("all", false);
   if (has(shown_names, "all")) set_named("all", true);

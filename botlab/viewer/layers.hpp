@@ -26,8 +26,8 @@ inline constexpr std::size_t kNumLayers = 13;
 
 struct LayerInfo {
   Layer layer;
-  const char* name;         // for --show / --hide
-  char key;                 // window shortcut that toggles it
+  const char* name;  // for --show / --hide
+  char key;          // window shortcut that toggles it
   bool default_on;
   const char* description;  // for --help and the help overlay
 };

@@ -10,9 +10,7 @@ void MapLayerOptions::check() const {
   if (max_hole_cells < 0) throw std::invalid_argument("max_hole_cells must be >= 0");
 }
 
-MapLayers::MapLayers(MapLayerOptions options) : options_(std::move(options)), distances_() {
-  options_.check();
-}
+MapLayers::MapLayers(MapLayerOptions options) : options_(std::move(options)), distances_() { options_.check(); }
 
 bool MapLayers::update(const Scene& scene) {
   if (!scene.map) {

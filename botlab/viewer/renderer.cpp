@@ -177,8 +177,8 @@ void Renderer::build_cell_image(const Scene& scene, const MapLayers& layers) {
   cells_.setTo(cv::Scalar::all(0));
   mask_.setTo(cv::Scalar::all(key.map ? 1 : 0));
   const auto& odds = map.cells();
-  const bool distances = key.distances && layers.distances().width() == map.width() &&
-                         layers.distances().height() == map.height();
+  const bool distances =
+      key.distances && layers.distances().width() == map.width() && layers.distances().height() == map.height();
   const double a = options_.distance_alpha;
   for (int y = 0; y < map.height(); ++y) {
     auto* out = cells_.ptr<cv::Vec3b>(y);
@@ -280,12 +280,15 @@ void Renderer::draw_lidar(const Scene& scene, const ViewTransform& view) {
   cv::Mat under = frame_(roi);
   cv::Mat over = under.clone();
   const cv::Point2d shift(roi.x, roi.y);
-  for (const auto& [a, b] : segments) cv::line(over, fixed(a - shift), fixed(b - shift), scalar(colours::kLidar), 1, cv::LINE_AA, kShift);
+  for (const auto& [a, b] : segments)
+    cv::line(over, fixed(a - shift), fixed(b - shift), scalar(colours::kLidar), 1, cv::LINE_AA, kShift);
   cv::addWeighted(over, options_.lidar_alpha, under, 1.0 - options_.lidar_alpha, 0.0, under);
   for (const slam::ScanRay& r : rays) {
     if (!r.hit) continue;
     const cv::Point2d p = view.to_pixel(r.end);
-    if (inside(p, size, 4)) cv::circle(frame_, fixed(p), static_cast<int>(1.5 * kFixed), scalar(colours::kLidar), cv::FILLED, cv::LINE_AA, kShift);
+    if (inside(p, size, 4))
+      cv::circle(frame_, fixed(p), static_cast<int>(1.5 * kFixed), scalar(colours::kLidar), cv::FILLED, cv::LINE_AA,
+                 kShift);
   }
 }
 
@@ -346,7 +349,8 @@ void Renderer::draw_path(const std::vector<Pose2>& path, const ViewTransform& vi
     const cv::Point2d q = view.to_pixel(points[i]);
     if (!finite(q) || !inside(q, size, 10)) continue;
     const bool last = i + 1 == points.size();
-    cv::circle(frame_, fixed(q), static_cast<int>((last ? 6 : 3) * kFixed), colour, last ? 2 : cv::FILLED, cv::LINE_AA, kShift);
+    cv::circle(frame_, fixed(q), static_cast<int>((last ? 6 : 3) * kFixed), colour, last ? 2 : cv::FILLED, cv::LINE_AA,
+               kShift);
   }
 }
 
@@ -406,7 +410,7 @@ std::vector<Renderer::LegendItem> Renderer::legend_items(const Scene& scene, con
 // The heads-up display: each panel in its corner, drawn over the map (line height from the font).
 void Renderer::draw_hud(const Scene& scene, const MapLayers& layers, const ViewTransform& view, const Annotations& a) {
   const int line_h = static_cast<int>(std::lround(40.0 * options_.font_scale));  // 18 px at 0.45
-  const int bottom = a.slider ? frame_.rows - 40 : frame_.rows - 8;  // above the slider, if any
+  const int bottom = a.slider ? frame_.rows - 40 : frame_.rows - 8;              // above the slider, if any
   const cv::Rect info_panel = draw_info_panel(scene, layers, a, line_h);
   draw_notes_panel(a, info_panel, line_h);
   draw_legend(scene, layers, a, bottom, line_h);
@@ -437,7 +441,8 @@ cv::Rect Renderer::draw_info_panel(const Scene& scene, const MapLayers& layers, 
     const cv::Vec3b c = e.state == ExplorationInfo::kStateCompleted ? colours::kTruth
                         : e.state == ExplorationInfo::kStateFailed  ? colours::kSlam
                                                                     : colours::kPath;
-    info.push_back({"exploration " + exploration_state_name(e.state) + " (" + exploration_status_name(e.status) + ")", c});
+    info.push_back(
+        {"exploration " + exploration_state_name(e.state) + " (" + exploration_status_name(e.status) + ")", c});
   }
   if (a.cursor) {
     std::string s = format("cursor x %.3f", a.cursor->x) + format("  y %.3f m", a.cursor->y);
@@ -481,7 +486,8 @@ void Renderer::draw_notes_panel(const Annotations& a, const cv::Rect& info_panel
   if ((panel & info_panel).area() > 0) panel.y = info_panel.br().y + 4;  // below the info, not over it
   darken(frame_, panel);
   for (std::size_t i = 0; i < notes.size(); ++i) {
-    text(frame_, notes[i].first, {panel.x + 10, panel.y + 6 + static_cast<int>(i + 1) * line_h - 4}, notes[i].second, fs);
+    text(frame_, notes[i].first, {panel.x + 10, panel.y + 6 + static_cast<int>(i + 1) * line_h - 4}, notes[i].second,
+         fs);
   }
 }
 
@@ -509,23 +515,21 @@ void Renderer::draw_legend(const Scene& scene, const MapLayers& layers, const An
           cv::rectangle(frame_, cv::Rect(x + k * 13, mid - 5, 11, 11), scalar(c), cv::FILLED);
         }
         break;
-      case K::kSwatch:
-        cv::rectangle(frame_, cv::Rect(x, mid - 5, 36, 11), scalar(it.colour), cv::FILLED);
-        break;
+      case K::kSwatch: cv::rectangle(frame_, cv::Rect(x, mid - 5, 36, 11), scalar(it.colour), cv::FILLED); break;
       case K::kGradient:
         for (int k = 0; k < 36; ++k) {
           const cv::Vec3b c = distance_lut_.at<cv::Vec3b>(k * 255 / 35);
           cv::line(frame_, {x + k, mid - 5}, {x + k, mid + 5}, scalar(c), 1);
         }
         break;
-      case K::kLine:
-        cv::line(frame_, {x, mid}, {x + 36, mid}, scalar(it.colour), 2, cv::LINE_AA);
-        break;
+      case K::kLine: cv::line(frame_, {x, mid}, {x + 36, mid}, scalar(it.colour), 2, cv::LINE_AA); break;
       case K::kDashed:
-        for (int k = 0; k < 36; k += 12) cv::line(frame_, {x + k, mid}, {x + k + 7, mid}, scalar(it.colour), 2, cv::LINE_AA);
+        for (int k = 0; k < 36; k += 12)
+          cv::line(frame_, {x + k, mid}, {x + k + 7, mid}, scalar(it.colour), 2, cv::LINE_AA);
         break;
       case K::kDot:
-        for (int k = 0; k < 3; ++k) cv::circle(frame_, {x + 6 + 12 * k, mid}, 2, scalar(it.colour), cv::FILLED, cv::LINE_AA);
+        for (int k = 0; k < 3; ++k)
+          cv::circle(frame_, {x + 6 + 12 * k, mid}, 2, scalar(it.colour), cv::FILLED, cv::LINE_AA);
         break;
       case K::kRing:
         cv::circle(frame_, {x + 10, mid}, 6, scalar(it.colour), 2, cv::LINE_AA);
@@ -563,7 +567,8 @@ void Renderer::draw_slider(const Annotations& a) {
   cv::rectangle(frame_, s.track, scalar(colours::kGrid), cv::FILLED);
   const int filled = static_cast<int>(std::lround(std::clamp(*a.slider, 0.0, 1.0) * s.track.width));
   cv::rectangle(frame_, cv::Rect(s.track.x, s.track.y, filled, s.track.height), scalar(colours::kPath), cv::FILLED);
-  cv::circle(frame_, {s.track.x + filled, s.track.y + s.track.height / 2}, 7, scalar(colours::kText), cv::FILLED, cv::LINE_AA);
+  cv::circle(frame_, {s.track.x + filled, s.track.y + s.track.height / 2}, 7, scalar(colours::kText), cv::FILLED,
+             cv::LINE_AA);
   text(frame_, a.slider_start, {8, s.track.y + 8}, colours::kText, fs);
   text(frame_, a.slider_end, {size.width - 8 - text_width(a.slider_end, fs), s.track.y + 8}, colours::kText, fs);
 }
@@ -621,7 +626,8 @@ const cv::Mat& Renderer::render(const Scene& scene, const MapLayers& layers, con
     for (const Point2& p : *scene.tour) {
       const cv::Point2d q = view.to_pixel(p);
       if (finite(q) && inside(q, frame_.size(), 10)) {
-        cv::circle(frame_, fixed(q), static_cast<int>(3 * kFixed), scalar(colours::kTour), cv::FILLED, cv::LINE_AA, kShift);
+        cv::circle(frame_, fixed(q), static_cast<int>(3 * kFixed), scalar(colours::kTour), cv::FILLED, cv::LINE_AA,
+                   kShift);
       }
     }
   }

@@ -24,19 +24,19 @@ namespace botlab::viewer {
 
 // Colours (OpenCV BGR), for the legend and for tests.
 namespace colours {
-inline const cv::Vec3b kBackground{58, 52, 46};  // outside the map
-inline const cv::Vec3b kSlam{40, 40, 225};       // red
-inline const cv::Vec3b kOdometry{215, 110, 20};  // blue
-inline const cv::Vec3b kTruth{50, 175, 50};      // green
-inline const cv::Vec3b kParticles{205, 50, 200}; // magenta
-inline const cv::Vec3b kPath{235, 215, 0};       // cyan
-inline const cv::Vec3b kGoal{255, 255, 255};     // white (the user's goal and its path)
-inline const cv::Vec3b kFrontier{0, 135, 255};   // orange
-inline const cv::Vec3b kTour{120, 220, 255};     // light orange: the frontier tour
-inline const cv::Vec3b kLidar{0, 215, 245};      // yellow
+inline const cv::Vec3b kBackground{58, 52, 46};   // outside the map
+inline const cv::Vec3b kSlam{40, 40, 225};        // red
+inline const cv::Vec3b kOdometry{215, 110, 20};   // blue
+inline const cv::Vec3b kTruth{50, 175, 50};       // green
+inline const cv::Vec3b kParticles{205, 50, 200};  // magenta
+inline const cv::Vec3b kPath{235, 215, 0};        // cyan
+inline const cv::Vec3b kGoal{255, 255, 255};      // white (the user's goal and its path)
+inline const cv::Vec3b kFrontier{0, 135, 255};    // orange
+inline const cv::Vec3b kTour{120, 220, 255};      // light orange: the frontier tour
+inline const cv::Vec3b kLidar{0, 215, 245};       // yellow
 inline const cv::Vec3b kGrid{95, 95, 95};
 inline const cv::Vec3b kText{245, 245, 245};
-inline const cv::Vec3b kNote{60, 200, 255};      // amber: something is missing or wrong
+inline const cv::Vec3b kNote{60, 200, 255};  // amber: something is missing or wrong
 const cv::Vec3b& of(PoseSource source);
 }  // namespace colours
 
@@ -48,35 +48,36 @@ inline cv::Vec3b map_colour(int log_odds) {
 
 struct RenderOptions {
   LayerVisibility layers;
-  double distance_scale_m = 0.5;   // distance colours run from red at 0 to blue at this [m]; farther cells keep the map colour
-  double distance_alpha = 0.6;     // opacity of the distance colours over free cells
-  double robot_radius_m = 0.1;     // size of the pose markers (the MBot's radius) [m]
+  double distance_scale_m =
+      0.5;  // distance colours run from red at 0 to blue at this [m]; farther cells keep the map colour
+  double distance_alpha = 0.6;  // opacity of the distance colours over free cells
+  double robot_radius_m = 0.1;  // size of the pose markers (the MBot's radius) [m]
   double particle_radius_px = 2.0;
-  double lidar_alpha = 0.45;       // opacity of the rays (their endpoints are opaque)
-  double font_scale = 0.45;        // OpenCV Hershey simplex; 0.45 is ~10 px high
+  double lidar_alpha = 0.45;  // opacity of the rays (their endpoints are opaque)
+  double font_scale = 0.45;   // OpenCV Hershey simplex; 0.45 is ~10 px high
 
   void check() const;  // throws std::invalid_argument naming the bad field
 };
 
 // What the program adds on top of the scene.
 struct Annotations {
-  std::string title;                 // e.g. the log's name or the LCM URL
-  std::string time_line;             // e.g. "t 12.3 / 24.8 s  x1  playing"
-  std::vector<std::string> notes;    // missing channels, damaged log: drawn in amber, top right
-  std::string status;                // the latest action's result (goal sent, ...), top right
-  std::optional<Point2> cursor;      // world point under the mouse: its cell is described
-  std::optional<Point2> goal;        // the user's last goal and the path planned to it
+  std::string title;               // e.g. the log's name or the LCM URL
+  std::string time_line;           // e.g. "t 12.3 / 24.8 s  x1  playing"
+  std::vector<std::string> notes;  // missing channels, damaged log: drawn in amber, top right
+  std::string status;              // the latest action's result (goal sent, ...), top right
+  std::optional<Point2> cursor;    // world point under the mouse: its cell is described
+  std::optional<Point2> goal;      // the user's last goal and the path planned to it
   std::vector<Pose2> goal_path;
-  std::optional<double> slider;      // playback position in [0, 1]: draws the time slider
-  std::string slider_start, slider_end;  // labels at the slider's ends
-  bool help = false;                 // draw the help overlay
+  std::optional<double> slider;                                 // playback position in [0, 1]: draws the time slider
+  std::string slider_start, slider_end;                         // labels at the slider's ends
+  bool help = false;                                            // draw the help overlay
   std::vector<std::pair<std::string, std::string>> help_lines;  // key, what it does
 };
 
 // Where the time slider is, for the program's mouse handling.
 struct SliderLayout {
-  cv::Rect track;     // the bar itself
-  cv::Rect hit_area;  // a taller band around it that takes clicks
+  cv::Rect track;                   // the bar itself
+  cv::Rect hit_area;                // a taller band around it that takes clicks
   double fraction_at(int x) const;  // clicked x -> position in [0, 1]
 };
 SliderLayout slider_layout(cv::Size image_size);

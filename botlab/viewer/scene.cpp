@@ -41,8 +41,8 @@ bool PoseTrack::add(const StampedPose2& pose, const TraceOptions& options) {
 }
 
 std::string exploration_state_name(int state) {
-  static const char* const kNames[] = {"INITIALIZING", "EXPLORING_MAP", "RETURNING_HOME",
-                                       "COMPLETED_EXPLORATION", "FAILED_EXPLORATION"};
+  static const char* const kNames[] = {"INITIALIZING", "EXPLORING_MAP", "RETURNING_HOME", "COMPLETED_EXPLORATION",
+                                       "FAILED_EXPLORATION"};
   if (state >= 0 && state < 5) return kNames[state];
   return "state " + std::to_string(state);
 }

@@ -68,7 +68,7 @@ std::string exploration_status_name(int status);
 
 // The latest lidar scan, projected into the map frame ray by ray.
 struct SceneScan {
-  TimestampUs utime = 0;         // the scan's utime (robot clock)
+  TimestampUs utime = 0;                       // the scan's utime (robot clock)
   PoseSource pose_source = PoseSource::kSlam;  // whose poses placed it
   std::vector<slam::ScanRay> rays;
 };
@@ -108,7 +108,7 @@ struct WorldBox {
   double min_x = 0, min_y = 0, max_x = 0, max_y = 0;
   bool empty = true;
 
-  void add(Point2 p);          // non-finite points are ignored
+  void add(Point2 p);  // non-finite points are ignored
   void add(const WorldBox& b);
   double width() const { return empty ? 0.0 : max_x - min_x; }
   double height() const { return empty ? 0.0 : max_y - min_y; }

@@ -46,9 +46,8 @@ struct CommandSetup {
 };
 
 std::unique_ptr<RtrCommandSource> make_rtr_source(const CliSettings& s) {
-  std::vector<Pose2> path = s.rtr_waypoints_path.empty()
-                                ? square_waypoints(s.rtr_square_side_m, s.rtr_laps)
-                                : read_waypoints_file(s.rtr_waypoints_path);
+  std::vector<Pose2> path = s.rtr_waypoints_path.empty() ? square_waypoints(s.rtr_square_side_m, s.rtr_laps)
+                                                         : read_waypoints_file(s.rtr_waypoints_path);
   RtrSourceOptions o;
   o.pose_source = s.rtr_pose == "true" ? RtrPoseSource::kTruePose : RtrPoseSource::kOdometry;
   o.start_pose = s.sim.start_pose;
@@ -65,9 +64,8 @@ CommandSetup make_command_source(const CliSettings& s, lcm::LCM* lcm) {
         std::fprintf(stderr, "botlab-sim: warning: %s: %s\n", s.cmd_log_path.c_str(), p.c_str());
       }
       if (log.undecodable > 0) {
-        std::fprintf(stderr, "botlab-sim: warning: %s: %llu %s events do not decode\n",
-                     s.cmd_log_path.c_str(), static_cast<unsigned long long>(log.undecodable),
-                     channels::kMotorCommand);
+        std::fprintf(stderr, "botlab-sim: warning: %s: %llu %s events do not decode\n", s.cmd_log_path.c_str(),
+                     static_cast<unsigned long long>(log.undecodable), channels::kMotorCommand);
       }
     }
     setup.source = std::make_unique<CommandList>(std::move(log.commands));
@@ -78,8 +76,8 @@ CommandSetup make_command_source(const CliSettings& s, lcm::LCM* lcm) {
   } else if (s.script == "square") {
     setup.source = std::make_unique<CommandList>(square_script(s.square));
   } else if (!s.constant.empty()) {
-    setup.source = std::make_unique<CommandList>(
-        constant_script(s.constant[0], s.constant[1], s.duration_s, s.command_rate_hz));
+    setup.source =
+        std::make_unique<CommandList>(constant_script(s.constant[0], s.constant[1], s.duration_s, s.command_rate_hz));
   } else if (lcm != nullptr) {
     auto live = std::make_unique<LcmCommandSource>(*lcm, channels::kMotorCommand);
     setup.live = live.get();
@@ -92,13 +90,12 @@ CommandSetup make_command_source(const CliSettings& s, lcm::LCM* lcm) {
   return setup;
 }
 
-void print_summary(const Simulation& sim, const LastOdometry& odometry,
-                   const CommandSetup& commands, double wall_s) {
+void print_summary(const Simulation& sim, const LastOdometry& odometry, const CommandSetup& commands, double wall_s) {
   const LcmCommandSource* live = commands.live;
   const SimStats& st = sim.stats();
   const double sim_s = us_to_seconds(sim.now_us());
-  std::fprintf(stderr, "botlab-sim: %.2f s simulated in %.2f s wall (%.0fx real time)\n", sim_s,
-               wall_s, wall_s > 0.0 ? sim_s / wall_s : 0.0);
+  std::fprintf(stderr, "botlab-sim: %.2f s simulated in %.2f s wall (%.0fx real time)\n", sim_s, wall_s,
+               wall_s > 0.0 ? sim_s / wall_s : 0.0);
   std::fprintf(stderr,
                "botlab-sim: commands accepted %llu, ignored (non-finite or absurd) %llu; "
                "watchdog stops %llu; collisions %llu (%.3f s in contact); lidar scans %llu\n",
@@ -118,18 +115,17 @@ void print_summary(const Simulation& sim, const LastOdometry& odometry,
   if (commands.rtr != nullptr) {
     const RtrController& c = commands.rtr->controller();
     if (const auto done_us = commands.rtr->done_at_us()) {
-      std::fprintf(stderr, "botlab-sim: RTR path of %zu waypoints done at %.2f s\n",
-                   c.num_waypoints(), us_to_seconds(*done_us));
+      std::fprintf(stderr, "botlab-sim: RTR path of %zu waypoints done at %.2f s\n", c.num_waypoints(),
+                   us_to_seconds(*done_us));
     } else {
-      std::fprintf(stderr, "botlab-sim: RTR path not done: %s, waypoint %zu of %zu\n",
-                   to_string(c.phase()), c.target_index() + 1, c.num_waypoints());
+      std::fprintf(stderr, "botlab-sim: RTR path not done: %s, waypoint %zu of %zu\n", to_string(c.phase()),
+                   c.target_index() + 1, c.num_waypoints());
     }
   }
   const Pose2& t = sim.true_pose();
   const Pose2& o = odometry.pose();
-  std::fprintf(stderr,
-               "botlab-sim: final true pose (%.3f, %.3f, %.3f), odometry (%.3f, %.3f, %.3f)\n",
-               t.x, t.y, t.theta, o.x, o.y, o.theta);
+  std::fprintf(stderr, "botlab-sim: final true pose (%.3f, %.3f, %.3f), odometry (%.3f, %.3f, %.3f)\n", t.x, t.y,
+               t.theta, o.x, o.y, o.theta);
 }
 
 int run(const CliSettings& s) {
@@ -155,9 +151,8 @@ int run(const CliSettings& s) {
   std::optional<MessageObserver> live_out;
   if (lcm) {
     // Commands taken from this LCM are on it already; publishing them again would feed them back.
-    live_out.emplace(lcm_publisher(*lcm), commands.live != nullptr
-                                              ? MessageObserver::Commands::kSkip
-                                              : MessageObserver::Commands::kPublish);
+    live_out.emplace(lcm_publisher(*lcm),
+                     commands.live != nullptr ? MessageObserver::Commands::kSkip : MessageObserver::Commands::kPublish);
     sim.add_observer(*live_out);
   }
   LastOdometry odometry;
@@ -182,8 +177,9 @@ int run(const CliSettings& s) {
 }  // namespace botlab::sim
 
 int main(int argc, char** argv) {
-  CLI::App app{"botlab-sim: simulated MBot (world, robot, sensors, firmware core) on a simulated "
-               "clock; writes BotLab LCM channels to a log or a live LCM"};
+  CLI::App app{
+      "botlab-sim: simulated MBot (world, robot, sensors, firmware core) on a simulated "
+      "clock; writes BotLab LCM channels to a log or a live LCM"};
   botlab::sim::CliSettings settings;
   botlab::sim::add_options(app, settings);
   try {

@@ -31,8 +31,7 @@ SlipEvent slip_event_from(const std::string& text) {
     values.push_back(value);
   }
   if (values.size() != 4) {
-    throw std::invalid_argument("--slip-event '" + text +
-                                "' needs 4 numbers: start_s,duration_s,left,right");
+    throw std::invalid_argument("--slip-event '" + text + "' needs 4 numbers: start_s,duration_s,left,right");
   }
   return {values[0], values[1], values[2], values[3]};
 }
@@ -47,12 +46,8 @@ void add_options(CLI::App& app, CliSettings& s) {
   app.add_option("--world", s.world_path, "World: a BotLab .map (log-odds > 0 are walls)")
       ->required()
       ->check(CLI::ExistingFile);
-  app.add_option("--start", s.start, "Start pose x,y,theta [m, m, rad] (default 0,0,0)")
-      ->delimiter(',')
-      ->expected(3);
-  app.add_option("--duration", s.duration_s, "Simulated time to run [s]")
-      ->required()
-      ->check(CLI::PositiveNumber);
+  app.add_option("--start", s.start, "Start pose x,y,theta [m, m, rad] (default 0,0,0)")->delimiter(',')->expected(3);
+  app.add_option("--duration", s.duration_s, "Simulated time to run [s]")->required()->check(CLI::PositiveNumber);
   app.add_option("--seed", s.sim.seed, "Seed of every noise source");
   app.add_option("--out", s.out_path, "Write an LCM log (timestamps = simulated time)");
   app.add_option("--lcm-url", s.lcm_url,
@@ -62,21 +57,18 @@ void add_options(CLI::App& app, CliSettings& s) {
                                  "Replay the MBOT_MOTOR_COMMAND messages of this log, timed "
                                  "from its first event")
                       ->check(CLI::ExistingFile);
-  auto* script = app.add_option("--script", s.script, "Built-in command script")
-                     ->check(CLI::IsMember({"square"}));
-  auto* constant = app.add_option("--constant", s.constant,
-                                  "Constant command v,w [m/s, rad/s] for the whole run")
+  auto* script = app.add_option("--script", s.script, "Built-in command script")->check(CLI::IsMember({"square"}));
+  auto* constant = app.add_option("--constant", s.constant, "Constant command v,w [m/s, rad/s] for the whole run")
                        ->delimiter(',')
                        ->expected(2);
   auto* rtr_square = app.add_option("--rtr-square", s.rtr_square_side_m,
                                     "Closed loop: the RTR controller drives a counter-clockwise "
                                     "square of this side [m] from the start pose, --laps times")
                          ->check(CLI::PositiveNumber);
-  auto* rtr_waypoints =
-      app.add_option("--rtr-waypoints", s.rtr_waypoints_path,
-                     "Closed loop: the RTR controller follows the waypoints of this file, one "
-                     "'x y theta' [m m rad] per line, in the start pose's frame ('#' comments)")
-          ->check(CLI::ExistingFile);
+  auto* rtr_waypoints = app.add_option("--rtr-waypoints", s.rtr_waypoints_path,
+                                       "Closed loop: the RTR controller follows the waypoints of this file, one "
+                                       "'x y theta' [m m rad] per line, in the start pose's frame ('#' comments)")
+                            ->check(CLI::ExistingFile);
   app.add_option("--laps", s.rtr_laps, "Laps of --rtr-square")->check(CLI::PositiveNumber);
   app.add_option("--rtr-pose", s.rtr_pose,
                  "Pose the RTR controller follows: odometry (the firmware's ODOMETRY, dead "
@@ -117,19 +109,16 @@ void add_options(CLI::App& app, CliSettings& s) {
 
   auto* motors = app.add_option_group("Motors", "Duty -> wheel speed (motor_model.hpp)");
   motors->add_option("--motor-time-constant-s", o.motors.time_constant_s);
-  motors->add_option("--motor-noise-fraction", o.motors.noise_fraction,
-                     "Speed noise std / steady-state speed");
+  motors->add_option("--motor-noise-fraction", o.motors.noise_fraction, "Speed noise std / steady-state speed");
   motors->add_option("--battery-voltage-v", o.motors.battery_voltage_v);
-  motors->add_option("--nominal-voltage-v", o.motors.nominal_voltage_v,
-                     "Voltage the motor fits hold at");
-  motors->add_option("--left-motor-fit", s.left_motor_fit,
-                     "fwd_slope,fwd_intercept,bwd_slope,bwd_intercept [m/s per duty, m/s] "
-                     "(default: the report's fit)")
+  motors->add_option("--nominal-voltage-v", o.motors.nominal_voltage_v, "Voltage the motor fits hold at");
+  motors
+      ->add_option("--left-motor-fit", s.left_motor_fit,
+                   "fwd_slope,fwd_intercept,bwd_slope,bwd_intercept [m/s per duty, m/s] "
+                   "(default: the report's fit)")
       ->delimiter(',')
       ->expected(4);
-  motors->add_option("--right-motor-fit", s.right_motor_fit, "As --left-motor-fit")
-      ->delimiter(',')
-      ->expected(4);
+  motors->add_option("--right-motor-fit", s.right_motor_fit, "As --left-motor-fit")->delimiter(',')->expected(4);
 
   auto* slip = app.add_option_group("Slip", "Wheel slip (robot_body.hpp)");
   slip->add_option("--left-slip", o.slip.left_fraction, "Constant slip fraction");
@@ -137,21 +126,16 @@ void add_options(CLI::App& app, CliSettings& s) {
   slip->add_option("--slip-event", s.slip_events,
                    "start_s,duration_s,left,right: extra slip fractions for a while (repeatable)");
   slip->add_option("--slip-noise-std", o.slip.noise_std, "Random slip fraction std");
-  slip->add_option("--slip-noise-std-per-mps2", o.slip.noise_std_per_mps2,
-                   "Extra std per m/s^2 of wheel acceleration");
-  slip->add_option("--slip-noise-std-per-radps", o.slip.noise_std_per_radps,
-                   "Extra std per rad/s of turn rate");
-  slip->add_option("--slip-noise-correlation-s", o.slip.noise_correlation_s,
-                   "Correlation time of the random slip [s]");
+  slip->add_option("--slip-noise-std-per-mps2", o.slip.noise_std_per_mps2, "Extra std per m/s^2 of wheel acceleration");
+  slip->add_option("--slip-noise-std-per-radps", o.slip.noise_std_per_radps, "Extra std per rad/s of turn rate");
+  slip->add_option("--slip-noise-correlation-s", o.slip.noise_correlation_s, "Correlation time of the random slip [s]");
 
   auto* sensors = app.add_option_group("Sensors", "Encoders, IMU, lidar");
   sensors->add_option("--gear-ratio", o.encoders.gear_ratio);
   sensors->add_option("--encoder-counts-per-motor-rev", o.encoders.counts_per_motor_rev);
-  sensors->add_option("--gyro-noise-density", o.imu.gyro_noise_density_radps_per_sqrthz,
-                      "[rad/s/sqrt(Hz)]");
+  sensors->add_option("--gyro-noise-density", o.imu.gyro_noise_density_radps_per_sqrthz, "[rad/s/sqrt(Hz)]");
   sensors->add_option("--gyro-bias-radps", o.imu.gyro_bias_radps, "Mean gyro bias");
-  sensors->add_option("--gyro-bias-std-radps", o.imu.gyro_bias_std_radps,
-                      "Spread of the per-run gyro bias");
+  sensors->add_option("--gyro-bias-std-radps", o.imu.gyro_bias_std_radps, "Spread of the per-run gyro bias");
   sensors->add_flag("--no-lidar", s.no_lidar, "No lidar (no LIDAR channel)");
   sensors->add_option("--lidar-rays", o.lidar.rays_per_scan, "Rays per scan");
   sensors->add_option("--lidar-rate-hz", o.lidar.scan_rate_hz, "Scans per second");
@@ -220,12 +204,10 @@ void finish(const CLI::App& app, CliSettings& s) {
     o.motors.right = fit_from(s.right_motor_fit, "--right-motor-fit");
   }
   for (const std::string& e : s.slip_events) o.slip.events.push_back(slip_event_from(e));
-  if (!(std::isfinite(s.command_timeout_s) && s.command_timeout_s > 0.0 &&
-        s.command_timeout_s < 1e6)) {
+  if (!(std::isfinite(s.command_timeout_s) && s.command_timeout_s > 0.0 && s.command_timeout_s < 1e6)) {
     throw std::invalid_argument("--command-timeout-s must be in (0, 1e6) s");
   }
-  o.firmware.drive.command_timeout_us =
-      static_cast<uint64_t>(std::llround(s.command_timeout_s * 1e6));
+  o.firmware.drive.command_timeout_us = static_cast<uint64_t>(std::llround(s.command_timeout_s * 1e6));
   if (o.firmware.drive.command_timeout_us == 0) {
     throw std::invalid_argument("--command-timeout-s must be at least 1 us");
   }

@@ -22,16 +22,16 @@ struct CliSettings {
   std::string lcm_url;
   // Command source: exactly one of these, or none with --lcm-url (commands from the LCM).
   std::string cmd_log_path;
-  double rtr_square_side_m = 0.0;   // > 0: RTR controller around a square (rtr_source.hpp)
-  std::string rtr_waypoints_path;   // RTR controller along the waypoints of this file
-  int rtr_laps = 1;                 // laps of --rtr-square
+  double rtr_square_side_m = 0.0;     // > 0: RTR controller around a square (rtr_source.hpp)
+  std::string rtr_waypoints_path;     // RTR controller along the waypoints of this file
+  int rtr_laps = 1;                   // laps of --rtr-square
   std::string rtr_pose = "odometry";  // the pose the RTR controller uses: odometry or true
   RtrOptions rtr;
-  std::string script;               // "square"
-  std::vector<double> constant;     // v, w
+  std::string script;            // "square"
+  std::vector<double> constant;  // v, w
   SquareScriptOptions square;
-  double command_rate_hz = 20.0;    // scripted commands (square and constant)
-  double real_time_factor = 0.0;    // 0 = as fast as possible
+  double command_rate_hz = 20.0;  // scripted commands (square and constant)
+  double real_time_factor = 0.0;  // 0 = as fast as possible
   bool real_time_factor_given = false;
   bool quiet = false;
   std::string noise_preset = "realistic";  // NoisePreset, applied by finish()

@@ -4,8 +4,7 @@
 
 namespace botlab::sim {
 
-RealTimePacer::RealTimePacer(double factor)
-    : factor_(factor), start_(std::chrono::steady_clock::now()) {}
+RealTimePacer::RealTimePacer(double factor) : factor_(factor), start_(std::chrono::steady_clock::now()) {}
 
 void RealTimePacer::wait_until(TimestampUs sim_us) {
   if (!(factor_ > 0.0)) return;
@@ -30,9 +29,8 @@ void ProgressLine::update(TimestampUs sim_us) {
   last_print_ = now;
   const double wall_s = std::chrono::duration<double>(now - start_).count();
   const double sim_s = us_to_seconds(sim_us);
-  std::fprintf(out_, "botlab-sim: %.1f / %.1f s simulated (%.0f%%), %.0fx real time\n", sim_s,
-               us_to_seconds(total_us_), 100.0 * sim_s / us_to_seconds(total_us_),
-               wall_s > 0.0 ? sim_s / wall_s : 0.0);
+  std::fprintf(out_, "botlab-sim: %.1f / %.1f s simulated (%.0f%%), %.0fx real time\n", sim_s, us_to_seconds(total_us_),
+               100.0 * sim_s / us_to_seconds(total_us_), wall_s > 0.0 ? sim_s / wall_s : 0.0);
   std::fflush(out_);
 }
 

@@ -29,8 +29,7 @@ const World& room() {
   return w;
 }
 
-const std::string kObstacleMap =
-    std::string(BOTLAB_SHARED_DATA_DIR) + "/botlab/maps/obstacle_slam_10mx10m_5cm.map";
+const std::string kObstacleMap = std::string(BOTLAB_SHARED_DATA_DIR) + "/botlab/maps/obstacle_slam_10mx10m_5cm.map";
 
 enum class Variant { kFull, kNoLidar, kWithLog, kIdealNoise, kPressingOnWall };
 
@@ -38,11 +37,9 @@ void simulate(benchmark::State& state, const World& world, Variant variant) {
   SimOptions options;
   if (variant == Variant::kIdealNoise) apply_noise_preset(NoisePreset::kIdeal, options);
   options.lidar.enabled = variant != Variant::kNoLidar;
-  std::vector<MotorCommand> script = variant == Variant::kPressingOnWall
-                                         ? constant_script(0.5, 0.0, kRunS, 20.0)
-                                         : square_script({});
-  const std::string log_path =
-      (std::filesystem::temp_directory_path() / "botlab_sim_bench.log").string();
+  std::vector<MotorCommand> script =
+      variant == Variant::kPressingOnWall ? constant_script(0.5, 0.0, kRunS, 20.0) : square_script({});
+  const std::string log_path = (std::filesystem::temp_directory_path() / "botlab_sim_bench.log").string();
   uint64_t messages = 0;
   for (auto _ : state) {
     CommandList commands(script);
@@ -62,8 +59,7 @@ void simulate(benchmark::State& state, const World& world, Variant variant) {
   state.counters["sim_s_per_cpu_s"] =
       benchmark::Counter(kRunS * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   if (messages > 0) {
-    state.counters["messages_per_s"] =
-        benchmark::Counter(static_cast<double>(messages), benchmark::Counter::kIsRate);
+    state.counters["messages_per_s"] = benchmark::Counter(static_cast<double>(messages), benchmark::Counter::kIsRate);
   }
 }
 
@@ -94,11 +90,9 @@ BENCHMARK_CAPTURE(BM_Room, full, Variant::kFull)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Room, no_lidar, Variant::kNoLidar)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Room, with_log, Variant::kWithLog)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Room, ideal_noise, Variant::kIdealNoise)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Room, pressing_on_wall, Variant::kPressingOnWall)
-    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Room, pressing_on_wall, Variant::kPressingOnWall)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ObstacleArena, full, Variant::kFull)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_ObstacleArena, with_log, Variant::kWithLog)
-    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ObstacleArena, with_log, Variant::kWithLog)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CastScan)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

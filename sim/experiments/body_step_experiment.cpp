@@ -22,8 +22,7 @@ class Recorder : public SimObserver {
     if (has_last_) {
       const double dt = t - last_t_;
       rate = turn_ ? angle_diff(truth.theta, last_.theta) / dt
-                   : ((truth.x - last_.x) * std::cos(last_.theta) +
-                      (truth.y - last_.y) * std::sin(last_.theta)) / dt;
+                   : ((truth.x - last_.x) * std::cos(last_.theta) + (truth.y - last_.y) * std::sin(last_.theta)) / dt;
     }
     has_last_ = true;
     last_ = truth;
@@ -57,11 +56,10 @@ double expected_speed_mps(const SimOptions& o, double command_mps) {
   const double duty = o.firmware.drive.wheel.duty_limit;
   const auto wheel = [&](const WheelMotorFit& fit, double radius_m) {
     const WheelMotor motor(fit, o.motors, NoiseSource(0, NoiseStream::kLeftMotor));
-    return std::min(limit, motor.steady_state_speed_mps(duty)) * radius_m /
-           o.motors.fit_wheel_radius_m;
+    return std::min(limit, motor.steady_state_speed_mps(duty)) * radius_m / o.motors.fit_wheel_radius_m;
   };
-  return 0.5 * (wheel(o.motors.left, o.robot.left_wheel_radius_m) +
-                wheel(o.motors.right, o.robot.right_wheel_radius_m));
+  return 0.5 *
+         (wheel(o.motors.left, o.robot.left_wheel_radius_m) + wheel(o.motors.right, o.robot.right_wheel_radius_m));
 }
 
 }  // namespace
@@ -72,17 +70,15 @@ BodyStepResult run_body_step_experiment(const RunSetup& setup) {
     bool turn;
     double value;
     bool pid;
-  } steps[] = {{false, 0.25, false}, {false, 0.5, false}, {false, 1.0, false},
-               {true, kPi / 8.0, false}, {true, kPi / 2.0, false}, {true, kPi, false},
-               {true, kPi / 8.0, true}};
+  } steps[] = {{false, 0.25, false},     {false, 0.5, false}, {false, 1.0, false},    {true, kPi / 8.0, false},
+               {true, kPi / 2.0, false}, {true, kPi, false},  {true, kPi / 8.0, true}};
   for (const auto& step : steps) {
     BodyStepRun run;
     run.turn = step.turn;
     run.command = step.value;
     run.gains = step.pid ? "ff-pid" : "report";
     char name[32];
-    std::snprintf(name, sizeof name, "%s%.2f%s", step.turn ? "w" : "v", step.value,
-                  step.pid ? "_ff-pid" : "");
+    std::snprintf(name, sizeof name, "%s%.2f%s", step.turn ? "w" : "v", step.value, step.pid ? "_ff-pid" : "");
     run.name = name;
     const bool observed = step.turn && step.value == kPi;
     SimOptions o = base_options(setup, {-5.0, 0.0, 0.0});
@@ -93,8 +89,8 @@ BodyStepResult run_body_step_experiment(const RunSetup& setup) {
       o.firmware.drive.wheel.kd = 0.1f;
     }
     run.expected = step.turn ? step.value : expected_speed_mps(o, step.value);
-    CommandList commands(constant_script(step.turn ? 0.0 : step.value, step.turn ? step.value : 0.0,
-                                         result.hold_s, 20.0));
+    CommandList commands(
+        constant_script(step.turn ? 0.0 : step.value, step.turn ? step.value : 0.0, result.hold_s, 20.0));
     Simulation sim(open_arena(), o, commands);
     if (observed) {
       for (SimObserver* obs : setup.observers) sim.add_observer(*obs);
@@ -121,8 +117,7 @@ BodyStepResult run_body_step_experiment(const RunSetup& setup) {
       }
     }
     run.final_x_error_m = std::abs(s.odometry_x_m.back() - s.true_x_m.back());
-    run.final_heading_error_rad =
-        std::abs(angle_diff(s.odometry_heading_rad.back(), s.true_heading_rad.back()));
+    run.final_heading_error_rad = std::abs(angle_diff(s.odometry_heading_rad.back(), s.true_heading_rad.back()));
     run.series = rec.series;
     result.runs.push_back(std::move(run));
   }

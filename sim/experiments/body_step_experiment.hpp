@@ -19,21 +19,21 @@ namespace botlab::sim::experiments {
 
 struct BodyStepSeries {
   std::vector<double> t_s;
-  std::vector<double> command;          // v [m/s] or w [rad/s], whichever the step sets
-  std::vector<double> true_x_m, odometry_x_m;                    // start frame
-  std::vector<double> true_heading_rad, odometry_heading_rad;    // wrapped to (-pi, pi]
-  std::vector<double> true_rate;        // true forward speed [m/s] or turn rate [rad/s]
+  std::vector<double> command;                                 // v [m/s] or w [rad/s], whichever the step sets
+  std::vector<double> true_x_m, odometry_x_m;                  // start frame
+  std::vector<double> true_heading_rad, odometry_heading_rad;  // wrapped to (-pi, pi]
+  std::vector<double> true_rate;                               // true forward speed [m/s] or turn rate [rad/s]
 };
 
 struct BodyStepRun {
-  std::string name;        // "v0.25", ..., "w3.14"
-  bool turn = false;       // a turn-rate step
-  double command = 0.0;    // [m/s] or [rad/s]
-  std::string gains;       // "report" or "ff-pid"
-  double expected = 0.0;   // what the robot can do (above), [m/s] or [rad/s]
-  double reached = 0.0;    // mean true rate over the step's last 1.5 s
-  double rise_time_s = -1.0;  // 10% to 90% of `reached`
-  double final_x_error_m = 0.0;        // |odometry - truth| at the end of the run
+  std::string name;              // "v0.25", ..., "w3.14"
+  bool turn = false;             // a turn-rate step
+  double command = 0.0;          // [m/s] or [rad/s]
+  std::string gains;             // "report" or "ff-pid"
+  double expected = 0.0;         // what the robot can do (above), [m/s] or [rad/s]
+  double reached = 0.0;          // mean true rate over the step's last 1.5 s
+  double rise_time_s = -1.0;     // 10% to 90% of `reached`
+  double final_x_error_m = 0.0;  // |odometry - truth| at the end of the run
   double final_heading_error_rad = 0.0;
   BodyStepSeries series;
 };

@@ -63,8 +63,9 @@ int main(int argc, char** argv) {
       {"global-localization",
        [&localization](const RunSetup& s) { return ex::global_localization_output(s, localization); }},
   };
-  CLI::App app{"botlab-sim-experiment: run one of the report's experiments on the simulator; "
-               "writes NAME.log, NAME*.csv and NAME.json into --out-dir"};
+  CLI::App app{
+      "botlab-sim-experiment: run one of the report's experiments on the simulator; "
+      "writes NAME.log, NAME*.csv and NAME.json into --out-dir"};
   std::string name;
   std::string out_dir;
   std::string noise = "realistic";
@@ -80,7 +81,8 @@ int main(int argc, char** argv) {
   app.add_option("--world", localization.world_paths,
                  "global-localization: a world .map (repeat; default: obstacle_slam and convex from the shared "
                  "data, the 7x7 and 8x6 mazes)")
-      ->check(CLI::ExistingFile)->group("global-localization");
+      ->check(CLI::ExistingFile)
+      ->group("global-localization");
   std::vector<std::string> maze_specs;
   bool symmetric_room = false;
   app.add_option("--maze", maze_specs,
@@ -91,34 +93,52 @@ int main(int argc, char** argv) {
                "global-localization: add the room mirror-symmetric about both axes (every pose has a twin)")
       ->group("global-localization");
   app.add_option("--trials", localization.trials_per_world, "global-localization: random starts per world")
-      ->check(CLI::PositiveNumber)->capture_default_str()->group("global-localization");
-  app.add_option("--first-trial", localization.first_trial,
-                 "global-localization: index of the first trial (trial t of world w has seed SEED * 1000003 + w * 1000 + t)")
-      ->check(CLI::Range(0, 999))->capture_default_str()->group("global-localization");
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str()
+      ->group("global-localization");
+  app.add_option(
+         "--first-trial", localization.first_trial,
+         "global-localization: index of the first trial (trial t of world w has seed SEED * 1000003 + w * 1000 + t)")
+      ->check(CLI::Range(0, 999))
+      ->capture_default_str()
+      ->group("global-localization");
   app.add_option("--duration", localization.duration_s, "global-localization: simulated seconds per trial")
-      ->check(CLI::PositiveNumber)->capture_default_str()->group("global-localization");
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str()
+      ->group("global-localization");
   botlab::slam::SlamOptions& gl = localization.slam;
-  app.add_option("--global-particles", gl.global.initial_particles, "global-localization: particles of the initial spread")
-      ->capture_default_str()->group("global-localization");
+  app.add_option("--global-particles", gl.global.initial_particles,
+                 "global-localization: particles of the initial spread")
+      ->capture_default_str()
+      ->group("global-localization");
   app.add_option("--num-particles", gl.filter.num_particles, "global-localization: least particles (KLD-sampling)")
-      ->capture_default_str()->group("global-localization");
+      ->capture_default_str()
+      ->group("global-localization");
   app.add_option("--global-min-ess", gl.global.min_effective_particles, "global-localization: tempering's ESS target")
-      ->capture_default_str()->group("global-localization");
+      ->capture_default_str()
+      ->group("global-localization");
   app.add_option("--global-max-ess-fraction", gl.global.max_ess_fraction, "global-localization: tempering's ESS cap")
-      ->capture_default_str()->group("global-localization");
+      ->capture_default_str()
+      ->group("global-localization");
   app.add_flag("--all-records", localization.all_records, "global-localization: per-scan CSV rows of every trial")
       ->group("global-localization");
   app.add_option("--roughen-xy", gl.global.roughen_xy_m, "global-localization: roughening [m]")
-      ->capture_default_str()->group("global-localization");
+      ->capture_default_str()
+      ->group("global-localization");
   app.add_option("--roughen-theta", gl.global.roughen_theta_rad, "global-localization: roughening [rad]")
-      ->capture_default_str()->group("global-localization");
+      ->capture_default_str()
+      ->group("global-localization");
   app.add_option("--look-alike-evidence", gl.hypotheses.look_alikes.distinct_evidence_nats,
                  "global-localization: a look-alike is told apart when the recent scans' tempered log-likelihood there "
                  "is this far below the winner's [nats] (0: never), unless the filter believed in it")
-      ->check(CLI::NonNegativeNumber)->capture_default_str()->group("global-localization");
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str()
+      ->group("global-localization");
   app.add_option("--look-alike-min-deficit", gl.hypotheses.look_alikes.distinct_min_mean_deficit,
                  "global-localization: ... and its score at least this far below (log-likelihood per endpoint)")
-      ->check(CLI::NonNegativeNumber)->capture_default_str()->group("global-localization");
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str()
+      ->group("global-localization");
   CLI11_PARSE(app, argc, argv);
   gl.filter.kld.max_particles = std::max(gl.filter.kld.max_particles, gl.global.initial_particles);
   try {
@@ -153,8 +173,7 @@ int main(int argc, char** argv) {
     json["noise"] = noise;
     std::ofstream(stem + ".json") << json.dump(2) << '\n';
     std::printf("%s\n", out.summary.c_str());
-    std::printf("wrote %s.log, %s.json and %zu CSV files\n", stem.c_str(), stem.c_str(),
-                out.tables.size());
+    std::printf("wrote %s.log, %s.json and %zu CSV files\n", stem.c_str(), stem.c_str(), out.tables.size());
     return out.claims_hold ? 0 : 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "botlab-sim-experiment: error: %s\n", e.what());

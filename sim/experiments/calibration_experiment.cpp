@@ -18,8 +18,8 @@ FitComparison compare(double true_slope, double true_intercept, const mbot_affin
   return c;
 }
 
-CalibrationSweepResult sweep(const RunSetup& setup, const std::string& name,
-                             const mbot_calib_sweep_params_t& params, bool observed) {
+CalibrationSweepResult sweep(const RunSetup& setup, const std::string& name, const mbot_calib_sweep_params_t& params,
+                             bool observed) {
   SimOptions o = base_options(setup, {0.0, 0.0, 0.0});
   o.lidar.enabled = false;
   o.firmware.calibration_sweep = params;
@@ -29,12 +29,9 @@ CalibrationSweepResult sweep(const RunSetup& setup, const std::string& name,
     for (SimObserver* obs : setup.observers) sim.add_observer(*obs);
   }
   const long magnitudes = std::lround(params.max_duty / params.duty_step);
-  const double expected_s =
-      2.0 * static_cast<double>(magnitudes) * (params.settle_s + params.measure_s);
-  run_until(sim, seconds_to_us(expected_s + 5.0), [&] {
-    return sim.now_us() > 0 &&
-           sim.firmware().calibration_sweep().state != MBOT_CALIB_SWEEP_RUNNING;
-  });
+  const double expected_s = 2.0 * static_cast<double>(magnitudes) * (params.settle_s + params.measure_s);
+  run_until(sim, seconds_to_us(expected_s + 5.0),
+            [&] { return sim.now_us() > 0 && sim.firmware().calibration_sweep().state != MBOT_CALIB_SWEEP_RUNNING; });
   const mbot_calib_sweep_t& s = sim.firmware().calibration_sweep();
   if (s.state != MBOT_CALIB_SWEEP_DONE) {
     throw std::runtime_error("calibration sweep '" + name + "' did not finish with a valid fit");
@@ -50,8 +47,7 @@ CalibrationSweepResult sweep(const RunSetup& setup, const std::string& name,
   r.left_backward = compare(l.backward_slope_mps_per_duty, l.backward_intercept_mps, s.result.left.backward);
   r.right_forward = compare(rt.forward_slope_mps_per_duty, rt.forward_intercept_mps, s.result.right.forward);
   r.right_backward = compare(rt.backward_slope_mps_per_duty, rt.backward_intercept_mps, s.result.right.backward);
-  for (const FitComparison* c :
-       {&r.left_forward, &r.left_backward, &r.right_forward, &r.right_backward}) {
+  for (const FitComparison* c : {&r.left_forward, &r.left_backward, &r.right_forward, &r.right_backward}) {
     r.worst_error = std::max({r.worst_error, std::abs(c->slope_error), std::abs(c->intercept_error)});
   }
   for (std::size_t i = 0; i < s.n_done; ++i) {
@@ -68,7 +64,7 @@ mbot_calib_sweep_params_t experiment_sweep_params() {
   mbot_calib_sweep_params_t p = mbot_calib_sweep_default_params();
   p.duty_step = 0.025f;  // 64 samples, MBOT_CALIB_SWEEP_MAX_SAMPLES
   p.max_duty = 0.8f;
-  p.settle_s = 0.6f;     // 6 motor time constants
+  p.settle_s = 0.6f;  // 6 motor time constants
   p.measure_s = 4.0f;
   return p;
 }

@@ -19,29 +19,29 @@
 namespace botlab::sim::experiments {
 
 struct FitComparison {
-  double true_slope = 0.0;             // [m/s per duty]
+  double true_slope = 0.0;  // [m/s per duty]
   double fitted_slope = 0.0;
   double true_intercept_mps = 0.0;
   double fitted_intercept_mps = 0.0;
-  double slope_error = 0.0;            // (fitted - true) / |true|
-  double intercept_error = 0.0;        // (fitted - true) / |true|
+  double slope_error = 0.0;      // (fitted - true) / |true|
+  double intercept_error = 0.0;  // (fitted - true) / |true|
 };
 
 struct CalibrationSweepResult {
-  std::string name;                    // "firmware" or "experiment"
+  std::string name;  // "firmware" or "experiment"
   mbot_calib_sweep_params_t params{};
   mbot_calib_sweep_state_t state = MBOT_CALIB_SWEEP_IDLE;
-  double duration_s = 0.0;             // simulated time the sweep took
+  double duration_s = 0.0;  // simulated time the sweep took
   FitComparison left_forward, left_backward, right_forward, right_backward;
-  double worst_error = 0.0;            // largest |slope_error| or |intercept_error|
-  std::vector<double> duty;            // the sweep's samples, as the firmware measured them
+  double worst_error = 0.0;  // largest |slope_error| or |intercept_error|
+  std::vector<double> duty;  // the sweep's samples, as the firmware measured them
   std::vector<double> left_mps;
   std::vector<double> right_mps;
 };
 
 struct CalibrationResult {
-  CalibrationSweepResult firmware;     // mbot_calib_sweep_default_params()
-  CalibrationSweepResult experiment;   // the longer sweep; its run goes to the observers
+  CalibrationSweepResult firmware;    // mbot_calib_sweep_default_params()
+  CalibrationSweepResult experiment;  // the longer sweep; its run goes to the observers
 };
 
 mbot_calib_sweep_params_t experiment_sweep_params();

@@ -31,8 +31,8 @@ CsvTable::CsvTable(std::vector<std::string> columns) : columns_(std::move(column
 
 void CsvTable::add(std::vector<double> row) {
   if (row.size() != columns_.size()) {
-    throw std::invalid_argument("csv table: row of " + std::to_string(row.size()) +
-                                " values for " + std::to_string(columns_.size()) + " columns");
+    throw std::invalid_argument("csv table: row of " + std::to_string(row.size()) + " values for " +
+                                std::to_string(columns_.size()) + " columns");
   }
   rows_.push_back(std::move(row));
 }
@@ -53,9 +53,8 @@ void CsvTable::write(const std::string& path) const {
   if (!out) throw std::runtime_error("cannot write " + path);
 }
 
-StepMeasures measure_step(const std::vector<double>& t_s, const std::vector<double>& value,
-                          double t_step_s, double t_end_s, double setpoint,
-                          const StepMeasureOptions& o) {
+StepMeasures measure_step(const std::vector<double>& t_s, const std::vector<double>& value, double t_step_s,
+                          double t_end_s, double setpoint, const StepMeasureOptions& o) {
   if (t_s.size() != value.size()) throw std::invalid_argument("step: sizes differ");
   if (!(std::abs(setpoint) > 0.0)) throw std::invalid_argument("step: setpoint must not be 0");
   StepMeasures m;

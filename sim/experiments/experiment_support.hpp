@@ -80,8 +80,7 @@ struct StepMeasureOptions {
 };
 
 // Throws std::invalid_argument for setpoint 0, mismatched sizes or an empty window.
-StepMeasures measure_step(const std::vector<double>& t_s, const std::vector<double>& value,
-                          double t_step_s, double t_end_s, double setpoint,
-                          const StepMeasureOptions& options = {});
+StepMeasures measure_step(const std::vector<double>& t_s, const std::vector<double>& value, double t_step_s,
+                          double t_end_s, double setpoint, const StepMeasureOptions& options = {});
 
 }  // namespace botlab::sim::experiments

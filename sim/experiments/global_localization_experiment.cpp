@@ -71,8 +71,8 @@ std::vector<Pose2> random_route(const OccupancyGrid& map, const planning::Distan
     const Point2& b = points[i];
     const Point2& next = i + 1 < points.size() ? points[i + 1] : b;
     const Point2& prev = points[i - 1];
-    const double heading = i + 1 < points.size() ? std::atan2(next.y - b.y, next.x - b.x)
-                                                 : std::atan2(b.y - prev.y, b.x - prev.x);
+    const double heading =
+        i + 1 < points.size() ? std::atan2(next.y - b.y, next.x - b.x) : std::atan2(b.y - prev.y, b.x - prev.x);
     route.push_back({b.x, b.y, heading});
   }
   return route;
@@ -196,8 +196,7 @@ GlobalLocalizationExperimentOptions default_global_localization_experiment() {
 GlobalLocalizationTrial run_global_localization_trial(const OccupancyGrid& map, const std::string& world_name,
                                                       int trial, uint64_t seed,
                                                       const GlobalLocalizationExperimentOptions& o,
-                                                      const std::vector<SimObserver*>& observers,
-                                                      bool keep_records) {
+                                                      const std::vector<SimObserver*>& observers, bool keep_records) {
   const planning::DistanceGrid grid(map);  // unknown cells are obstacles: starts and goals are in the known map
   const std::vector<CellIndex> cells = clear_cells(grid, map, o.start_clearance_m);
   if (cells.empty()) {
@@ -317,7 +316,7 @@ GlobalLocalizationWorldSummary summarize(const std::string& world, const std::ve
 }
 
 GlobalLocalizationResult run_global_localization_experiment(const RunSetup& setup,
-                                                           const GlobalLocalizationExperimentOptions& options) {
+                                                            const GlobalLocalizationExperimentOptions& options) {
   GlobalLocalizationResult result;
   result.options = options;
   result.options.noise = setup.noise;
@@ -428,10 +427,29 @@ ExperimentOutput global_localization_output(const RunSetup& setup, const GlobalL
   CsvTable trials({"world_index", "trial", "seed", "start_x", "start_y", "start_theta", "confident_scan",
                    "error_at_confident_m", "error_at_confident_rad", "stayed_correct", "max_error_after_m",
                    "rms_error_after_m", "false_confident_scans", "truth_converged_scan", "success", "max_particles"});
-  CsvTable scans({"world_index", "trial", "scan", "t_s", "error_m", "error_rad", "confident", "near_position_std_m",
-                       "near_heading_std_rad", "weight_near", "fit_fraction", "particles", "hypotheses",
-                  "mode_weight", "ambiguous", "places", "searched", "winner_score", "rival_score", "rival_x",
-                  "rival_y", "rival_theta", "rival_error_m"});
+  CsvTable scans({"world_index",
+                  "trial",
+                  "scan",
+                  "t_s",
+                  "error_m",
+                  "error_rad",
+                  "confident",
+                  "near_position_std_m",
+                  "near_heading_std_rad",
+                  "weight_near",
+                  "fit_fraction",
+                  "particles",
+                  "hypotheses",
+                  "mode_weight",
+                  "ambiguous",
+                  "places",
+                  "searched",
+                  "winner_score",
+                  "rival_score",
+                  "rival_x",
+                  "rival_y",
+                  "rival_theta",
+                  "rival_error_m"});
   std::vector<std::string> names;
   for (const auto& w : result.worlds) names.push_back(w.world);
   for (const GlobalLocalizationTrial& t : result.trials) {
@@ -439,16 +457,32 @@ ExperimentOutput global_localization_output(const RunSetup& setup, const GlobalL
     trials.add({w, static_cast<double>(t.trial), static_cast<double>(t.seed), t.start.x, t.start.y, t.start.theta,
                 t.confident_scan ? *t.confident_scan : -1.0, t.error_at_confident_m, t.error_at_confident_rad,
                 t.stayed_correct ? 1.0 : 0.0, t.max_error_after_m, t.rms_error_after_m,
-                static_cast<double>(t.false_confident_scans),
-                t.truth_converged_scan ? *t.truth_converged_scan : -1.0, t.success ? 1.0 : 0.0,
-                static_cast<double>(t.max_particles)});
+                static_cast<double>(t.false_confident_scans), t.truth_converged_scan ? *t.truth_converged_scan : -1.0,
+                t.success ? 1.0 : 0.0, static_cast<double>(t.max_particles)});
     for (const ScanRecord& r : t.records) {
-      scans.add({w, static_cast<double>(t.trial), static_cast<double>(r.scan), r.t_s, r.error_m, r.error_rad, r.confident ? 1.0 : 0.0,
-                      std::isfinite(r.position_std_m) ? r.position_std_m : -1.0,
-                      std::isfinite(r.heading_std_rad) ? r.heading_std_rad : -1.0, r.weight_near,
-                      r.fit_fraction, static_cast<double>(r.particles), static_cast<double>(r.hypotheses),
-                      r.mode_weight, r.ambiguous ? 1.0 : 0.0, static_cast<double>(r.places), r.searched ? 1.0 : 0.0,
-                      r.winner_score, r.rival_score, r.rival.x, r.rival.y, r.rival.theta, r.rival_error_m});
+      scans.add({w,
+                 static_cast<double>(t.trial),
+                 static_cast<double>(r.scan),
+                 r.t_s,
+                 r.error_m,
+                 r.error_rad,
+                 r.confident ? 1.0 : 0.0,
+                 std::isfinite(r.position_std_m) ? r.position_std_m : -1.0,
+                 std::isfinite(r.heading_std_rad) ? r.heading_std_rad : -1.0,
+                 r.weight_near,
+                 r.fit_fraction,
+                 static_cast<double>(r.particles),
+                 static_cast<double>(r.hypotheses),
+                 r.mode_weight,
+                 r.ambiguous ? 1.0 : 0.0,
+                 static_cast<double>(r.places),
+                 r.searched ? 1.0 : 0.0,
+                 r.winner_score,
+                 r.rival_score,
+                 r.rival.x,
+                 r.rival.y,
+                 r.rival.theta,
+                 r.rival_error_m});
     }
   }
   out.tables.emplace_back("-trials", std::move(trials));
@@ -465,10 +499,9 @@ ExperimentOutput global_localization_output(const RunSetup& setup, const GlobalL
     std::snprintf(line, sizeof line,
                   "\n  %-28s success %3d/%-3d (%.1f%%), confident %d, false confidence %d, ambiguous %d (at end %d); "
                   "scans to confident median %.1f p95 %.1f max %.0f; RMS after %.3f m; SLAM %.2f ms/scan",
-                  s.world.c_str(), s.successes, s.trials, s.trials ? 100.0 * s.successes / s.trials : 0.0,
-                  s.confident, s.false_confidence_trials, s.ambiguous_trials, s.ambiguous_at_end, s.scans_median,
-                  s.scans_p95, s.scans_max,
-                  s.rms_after_median_m, s.cpu_per_scan_ms);
+                  s.world.c_str(), s.successes, s.trials, s.trials ? 100.0 * s.successes / s.trials : 0.0, s.confident,
+                  s.false_confidence_trials, s.ambiguous_trials, s.ambiguous_at_end, s.scans_median, s.scans_p95,
+                  s.scans_max, s.rms_after_median_m, s.cpu_per_scan_ms);
     out.summary += line;
   }
   for (const GlobalLocalizationWorldSummary& s : result.worlds) {
@@ -478,4 +511,3 @@ ExperimentOutput global_localization_output(const RunSetup& setup, const GlobalL
 }
 
 }  // namespace botlab::sim::experiments
-

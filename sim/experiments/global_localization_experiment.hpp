@@ -51,10 +51,10 @@ struct GlobalLocalizationExperimentOptions {
   double plan_radius_m = 0.17;     // A* robot radius (botlab explore's)
   double min_goal_distance_m = 0.5;
   NoisePreset noise = NoisePreset::kRealistic;  // run_global_localization_experiment: the setup's
-  RtrOptions controller;           // see default_global_localization_experiment()
-  slam::SlamOptions slam;          // see default_global_localization_experiment()
-  bool gyro = true;                // SLAM's heading changes from the gyro
-  bool all_records = false;        // per-scan records of every trial (default: each world's first)
+  RtrOptions controller;                        // see default_global_localization_experiment()
+  slam::SlamOptions slam;                       // see default_global_localization_experiment()
+  bool gyro = true;                             // SLAM's heading changes from the gyro
+  bool all_records = false;                     // per-scan records of every trial (default: each world's first)
   slam::GyroOdometryOptions gyro_options;
 };
 
@@ -64,74 +64,74 @@ struct GlobalLocalizationExperimentOptions {
 GlobalLocalizationExperimentOptions default_global_localization_experiment();
 
 struct ScanRecord {
-  int scan = 0;                  // 1-based
-  double t_s = 0.0;              // scan utime [s of simulated time]
+  int scan = 0;      // 1-based
+  double t_s = 0.0;  // scan utime [s of simulated time]
   Pose2 estimate;
   Pose2 truth;
   double error_m = 0.0;
-  double error_rad = 0.0;        // |heading difference|
+  double error_rad = 0.0;  // |heading difference|
   bool confident = false;
-  double position_std_m = 0.0;   // of the weighted set near the estimate (CloudSpread::near_*)
+  double position_std_m = 0.0;  // of the weighted set near the estimate (CloudSpread::near_*)
   double heading_std_rad = 0.0;
   double weight_near = 0.0;
   double fit_fraction = 0.0;
-  std::size_t particles = 0;     // after the scan (resampled)
+  std::size_t particles = 0;  // after the scan (resampled)
   // Hypotheses (while not confident) and the look-alike search (issue 17).
-  int hypotheses = 0;            // modes of the weighted set
-  double mode_weight = 0.0;      // the heaviest mode's share
-  bool ambiguous = false;        // the last look-alike search found more than one place
-  int places = 0;                // places that search found (0: none yet)
-  bool searched = false;         // a search ran on this scan
-  double winner_score = -1.0;    // its fine scores (-1: no search on this scan)
-  double rival_score = -1.0;     // the best rival's (-1: none)
-  Pose2 rival;                   // the best rival's pose
-  double rival_error_m = -1.0;   // the best rival's distance from the truth
+  int hypotheses = 0;           // modes of the weighted set
+  double mode_weight = 0.0;     // the heaviest mode's share
+  bool ambiguous = false;       // the last look-alike search found more than one place
+  int places = 0;               // places that search found (0: none yet)
+  bool searched = false;        // a search ran on this scan
+  double winner_score = -1.0;   // its fine scores (-1: no search on this scan)
+  double rival_score = -1.0;    // the best rival's (-1: none)
+  Pose2 rival;                  // the best rival's pose
+  double rival_error_m = -1.0;  // the best rival's distance from the truth
 };
 
 struct GlobalLocalizationTrial {
-  std::string world;             // file stem
+  std::string world;  // file stem
   int trial = 0;
   uint64_t seed = 0;
   Pose2 start;
-  int scans = 0;                 // processed
+  int scans = 0;  // processed
   std::optional<int> confident_scan;
-  double confident_time_s = -1.0;       // since the first scan
+  double confident_time_s = -1.0;  // since the first scan
   double error_at_confident_m = -1.0;
   double error_at_confident_rad = -1.0;
-  bool correct_at_confident = false;    // within tolerance then
-  double fit_at_confident = -1.0;       // the scan's fit fraction then (LocalizationConfidence)
-  double min_fit_after = -1.0;          // the least fit fraction from then on
-  bool stayed_correct = false;          // within tolerance at every scan from confident_scan on
-  double max_error_after_m = 0.0;       // from confident_scan on
+  bool correct_at_confident = false;  // within tolerance then
+  double fit_at_confident = -1.0;     // the scan's fit fraction then (LocalizationConfidence)
+  double min_fit_after = -1.0;        // the least fit fraction from then on
+  bool stayed_correct = false;        // within tolerance at every scan from confident_scan on
+  double max_error_after_m = 0.0;     // from confident_scan on
   double max_error_after_rad = 0.0;
   double rms_error_after_m = 0.0;
-  int false_confident_scans = 0;        // confident while outside the tolerance
+  int false_confident_scans = 0;  // confident while outside the tolerance
   int confidence_losses = 0;
   std::optional<int> truth_converged_scan;  // first scan from which the error stays within tolerance
-  std::optional<int> ambiguous_scan;    // first scan reported ambiguous (look-alike places found)
-  int ambiguous_scans = 0;              // scans reported ambiguous
-  int max_places = 0;                   // the most places a look-alike search found
-  int searches = 0;                     // look-alike searches
+  std::optional<int> ambiguous_scan;        // first scan reported ambiguous (look-alike places found)
+  int ambiguous_scans = 0;                  // scans reported ambiguous
+  int max_places = 0;                       // the most places a look-alike search found
+  int searches = 0;                         // look-alike searches
   bool ambiguous_at_end = false;
   bool success = false;
-  std::size_t max_particles = 0;        // the most any scan weighted (the initial spread)
-  std::size_t final_particles = 0;      // after the last scan
-  double driven_m = 0.0;                // true path length
+  std::size_t max_particles = 0;    // the most any scan weighted (the initial spread)
+  std::size_t final_particles = 0;  // after the last scan
+  double driven_m = 0.0;            // true path length
   uint64_t collisions = 0;
-  double cpu_s = 0.0;                   // SLAM's processing time
-  std::vector<ScanRecord> records;      // each world's first trial (or all: all_records)
+  double cpu_s = 0.0;               // SLAM's processing time
+  std::vector<ScanRecord> records;  // each world's first trial (or all: all_records)
 };
 
 struct GlobalLocalizationWorldSummary {
   std::string world;
   int trials = 0;
   int successes = 0;
-  int confident = 0;                 // became confident at all
-  int within_target = 0;             // confident within target_scans
-  int false_confidence_trials = 0;   // any false-confident scan
-  int wrong_at_confidence = 0;       // outside the tolerance when it became confident
-  int ambiguous_trials = 0;          // reported ambiguous at some scan
-  int ambiguous_at_end = 0;          // ... and still at the end
+  int confident = 0;                // became confident at all
+  int within_target = 0;            // confident within target_scans
+  int false_confidence_trials = 0;  // any false-confident scan
+  int wrong_at_confidence = 0;      // outside the tolerance when it became confident
+  int ambiguous_trials = 0;         // reported ambiguous at some scan
+  int ambiguous_at_end = 0;         // ... and still at the end
   // Over the trials that became confident (-1 when none did).
   double scans_median = -1.0, scans_p95 = -1.0, scans_max = -1.0;
   double rms_after_median_m = -1.0;  // median over trials of the RMS error after convergence
@@ -159,7 +159,7 @@ GlobalLocalizationWorldSummary summarize(const std::string& world, const std::ve
 // Trial t of world w has seed setup.seed * 1000003 + w * 1000 + t. Throws InputError for an
 // unreadable world, std::invalid_argument when a world has no valid start.
 GlobalLocalizationResult run_global_localization_experiment(const RunSetup& setup,
-                                                           const GlobalLocalizationExperimentOptions& options);
+                                                            const GlobalLocalizationExperimentOptions& options);
 
 nlohmann::json to_json(const GlobalLocalizationResult& result);
 

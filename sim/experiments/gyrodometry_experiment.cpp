@@ -30,9 +30,7 @@ class Recorder : public SimObserver {
     gyro_updates += tick.gyro_heading ? 1 : 0;
   }
   // TRUE_POSE comes right after the tick at the same time (100 Hz both).
-  void on_true_pose(const StampedPose2& p) override {
-    series.true_heading_rad.push_back(start_.between(p.pose).theta);
-  }
+  void on_true_pose(const StampedPose2& p) override { series.true_heading_rad.push_back(start_.between(p.pose).theta); }
   GyrodometrySeries series;
   uint64_t gyro_updates = 0;
 
@@ -55,8 +53,7 @@ double error_at(const GyrodometrySeries& s, const std::vector<double>& estimate,
 
 }  // namespace
 
-GyrodometryResult run_gyrodometry_experiment(const RunSetup& setup,
-                                             const GyrodometryOptions& options) {
+GyrodometryResult run_gyrodometry_experiment(const RunSetup& setup, const GyrodometryOptions& options) {
   GyrodometryResult result;
   result.options = options;
   for (std::size_t k = 0; k < options.thresholds_rad.size(); ++k) {
@@ -80,17 +77,15 @@ GyrodometryResult run_gyrodometry_experiment(const RunSetup& setup,
     for (const SlipEvent& b : options.bumps) {
       const double before = b.start_s - 0.1;
       const double after = b.start_s + b.duration_s + 0.3;
-      run.plain_bump_error_rad += std::abs(error_at(s, s.plain_heading_rad, after) -
-                                           error_at(s, s.plain_heading_rad, before));
-      run.gyro_bump_error_rad += std::abs(error_at(s, s.gyro_heading_rad, after) -
-                                          error_at(s, s.gyro_heading_rad, before));
+      run.plain_bump_error_rad +=
+          std::abs(error_at(s, s.plain_heading_rad, after) - error_at(s, s.plain_heading_rad, before));
+      run.gyro_bump_error_rad +=
+          std::abs(error_at(s, s.gyro_heading_rad, after) - error_at(s, s.gyro_heading_rad, before));
     }
     run.ratio = run.gyro_bump_error_rad > 0.0 ? run.plain_bump_error_rad / run.gyro_bump_error_rad
                                               : std::numeric_limits<double>::infinity();
-    run.plain_final_error_rad =
-        std::abs(angle_diff(s.plain_heading_rad.back(), s.true_heading_rad.back()));
-    run.gyro_final_error_rad =
-        std::abs(angle_diff(s.gyro_heading_rad.back(), s.true_heading_rad.back()));
+    run.plain_final_error_rad = std::abs(angle_diff(s.plain_heading_rad.back(), s.true_heading_rad.back()));
+    run.gyro_final_error_rad = std::abs(angle_diff(s.gyro_heading_rad.back(), s.true_heading_rad.back()));
     run.series = rec.series;
     result.runs.push_back(std::move(run));
   }

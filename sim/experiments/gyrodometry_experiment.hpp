@@ -31,28 +31,27 @@ namespace botlab::sim::experiments {
 struct GyrodometryOptions {
   double speed_mps = 0.25;
   double duration_s = 10.0;
-  std::vector<SlipEvent> bumps = {
-      {2.0037, 0.05, 1.0, 0.0}, {4.5071, 0.05, 1.0, 0.0}, {7.0113, 0.05, 1.0, 0.0}};
+  std::vector<SlipEvent> bumps = {{2.0037, 0.05, 1.0, 0.0}, {4.5071, 0.05, 1.0, 0.0}, {7.0113, 0.05, 1.0, 0.0}};
   std::vector<float> thresholds_rad = {MBOT_GYRODOMETRY_REPORT_THRESHOLD_RAD,
                                        MBOT_GYRODOMETRY_THRESHOLD_RAD};  // report, firmware default
 };
 
 struct GyrodometrySeries {
   std::vector<double> t_s;
-  std::vector<double> true_heading_rad;    // in the odometry frame (relative to the start)
-  std::vector<double> plain_heading_rad;   // wheel odometry alone
-  std::vector<double> gyro_heading_rad;    // the firmware's gyrodometry (ODOMETRY)
-  std::vector<double> gyro_used;           // 1 where gyrodometry took the gyro's heading
+  std::vector<double> true_heading_rad;   // in the odometry frame (relative to the start)
+  std::vector<double> plain_heading_rad;  // wheel odometry alone
+  std::vector<double> gyro_heading_rad;   // the firmware's gyrodometry (ODOMETRY)
+  std::vector<double> gyro_used;          // 1 where gyrodometry took the gyro's heading
 };
 
 struct GyrodometryRun {
   float threshold_rad = 0.0f;
   double plain_bump_error_rad = 0.0;  // sum over bumps of |change of the heading error|
   double gyro_bump_error_rad = 0.0;
-  double ratio = 0.0;                 // plain / gyrodometry (inf if the latter is 0)
-  double plain_final_error_rad = 0.0; // |heading error| at the end
+  double ratio = 0.0;                  // plain / gyrodometry (inf if the latter is 0)
+  double plain_final_error_rad = 0.0;  // |heading error| at the end
   double gyro_final_error_rad = 0.0;
-  uint64_t gyro_updates = 0;          // updates on which the gyro's heading was taken
+  uint64_t gyro_updates = 0;  // updates on which the gyro's heading was taken
   GyrodometrySeries series;
 };
 
@@ -61,7 +60,6 @@ struct GyrodometryResult {
   std::vector<GyrodometryRun> runs;  // per threshold; the last one's run goes to the observers
 };
 
-GyrodometryResult run_gyrodometry_experiment(const RunSetup& setup,
-                                             const GyrodometryOptions& options = {});
+GyrodometryResult run_gyrodometry_experiment(const RunSetup& setup, const GyrodometryOptions& options = {});
 
 }  // namespace botlab::sim::experiments

@@ -39,7 +39,8 @@ T number(const std::string& spec, const std::string& text, const char* field) {
   } catch (const std::exception&) {
     used = 0;
   }
-  if (text.empty() || used != text.size() || text[0] == '-') bad(spec, std::string(field) + " '" + text + "' is not a number");
+  if (text.empty() || used != text.size() || text[0] == '-')
+    bad(spec, std::string(field) + " '" + text + "' is not a number");
   return value;
 }
 

@@ -15,7 +15,7 @@
 namespace botlab::sim::experiments {
 
 struct LocalizationWorld {
-  std::string name;         // file stem
+  std::string name;  // file stem
   std::string description;
   OccupancyGrid grid;
 };

@@ -19,8 +19,7 @@ class Recorder : public SimObserver {
     series.command_v_mps.push_back(last_command_.a);
     series.command_w_radps.push_back(last_command_.b);
     series.measured_v_mps.push_back(0.5 * (tick.left.measured_mps + tick.right.measured_mps));
-    series.measured_w_radps.push_back((tick.right.measured_mps - tick.left.measured_mps) /
-                                      wheel_base_m_);
+    series.measured_w_radps.push_back((tick.right.measured_mps - tick.left.measured_mps) / wheel_base_m_);
     series.target.push_back(static_cast<int>(source_.controller().target_index()));
   }
   // TRUE_POSE follows each tick at the same time (both 100 Hz).
@@ -35,8 +34,7 @@ class Recorder : public SimObserver {
 };
 
 RtrRun run_rtr(const RunSetup& setup, const std::vector<Pose2>& path, RtrPoseSource pose_source,
-               const RtrOptions& controller, double duration_s, int laps, bool observed,
-               bool lidar) {
+               const RtrOptions& controller, double duration_s, int laps, bool observed, bool lidar) {
   SimOptions o = base_options(setup, {0.0, 0.0, 0.0});
   o.lidar.enabled = lidar;
   RtrSourceOptions ro;
@@ -105,18 +103,16 @@ RectangleResult run_odometry_rectangle_experiment(const RunSetup& setup) {
   RectangleResult r;
   RtrOptions precise;
   precise.distance_threshold_m = 0.01;
-  r.run = run_rtr(setup, rectangle_waypoints(r.width_m, r.height_m, r.laps),
-                  RtrPoseSource::kOdometry, precise, 90.0, r.laps, true, true);
+  r.run = run_rtr(setup, rectangle_waypoints(r.width_m, r.height_m, r.laps), RtrPoseSource::kOdometry, precise, 90.0,
+                  r.laps, true, true);
   return r;
 }
 
 SquareResult run_rtr_square_experiment(const RunSetup& setup) {
   SquareResult r;
   const std::vector<Pose2> path = square_waypoints(r.side_m, r.laps);
-  r.on_odometry = run_rtr(setup, path, RtrPoseSource::kOdometry, RtrOptions{}, r.duration_s,
-                          r.laps, true, true);
-  r.on_true_pose = run_rtr(setup, path, RtrPoseSource::kTruePose, RtrOptions{}, r.duration_s,
-                           r.laps, false, false);
+  r.on_odometry = run_rtr(setup, path, RtrPoseSource::kOdometry, RtrOptions{}, r.duration_s, r.laps, true, true);
+  r.on_true_pose = run_rtr(setup, path, RtrPoseSource::kTruePose, RtrOptions{}, r.duration_s, r.laps, false, false);
   return r;
 }
 

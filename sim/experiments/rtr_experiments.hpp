@@ -21,15 +21,15 @@ namespace botlab::sim::experiments {
 
 struct RtrSeries {
   std::vector<double> t_s;
-  std::vector<Pose2> truth;     // in the start frame
+  std::vector<Pose2> truth;  // in the start frame
   std::vector<Pose2> odometry;
   std::vector<double> command_v_mps, command_w_radps;    // the last command the firmware took
   std::vector<double> measured_v_mps, measured_w_radps;  // from the firmware's wheel speeds
-  std::vector<int> target;      // the controller's waypoint index
+  std::vector<int> target;                               // the controller's waypoint index
 };
 
 struct OdometryErrors {
-  double rms_position_m = 0.0;   // odometry vs truth over the run
+  double rms_position_m = 0.0;  // odometry vs truth over the run
   double max_position_m = 0.0;
   double final_position_m = 0.0;
   double final_heading_rad = 0.0;  // |odometry - truth| heading at the end
@@ -38,11 +38,11 @@ struct OdometryErrors {
 struct RtrRun {
   RtrPoseSource pose_source = RtrPoseSource::kOdometry;
   bool done = false;
-  double done_s = -1.0;                  // when the controller finished the path
-  Pose2 final_truth;                     // start frame
+  double done_s = -1.0;  // when the controller finished the path
+  Pose2 final_truth;     // start frame
   Pose2 final_odometry;
   OdometryErrors errors;
-  std::vector<double> lap_end_s;         // when each lap's last waypoint was reached
+  std::vector<double> lap_end_s;                 // when each lap's last waypoint was reached
   std::vector<double> lap_end_truth_distance_m;  // true distance from the start at each lap end
   uint64_t collisions = 0;
   uint64_t watchdog_stops = 0;
@@ -60,7 +60,7 @@ struct SquareResult {
   double side_m = 1.0;
   int laps = 4;
   double duration_s = 150.0;
-  RtrRun on_odometry;   // goes to the observers
+  RtrRun on_odometry;  // goes to the observers
   RtrRun on_true_pose;
 };
 

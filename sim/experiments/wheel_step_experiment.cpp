@@ -114,12 +114,10 @@ WheelStepResult run_wheel_step_experiment(const RunSetup& setup, const WheelStep
       const double t0 = plan.step_start_s[i];
       const double t1 = t0 + options.step_s;
       for (bool left : {true, false}) {
-        const StepMeasures m = measure_step(
-            run.series.t_s, left ? run.series.left_mean_mps : run.series.right_mean_mps, t0, t1,
-            options.steps_mps[i], mo);
+        const StepMeasures m = measure_step(run.series.t_s, left ? run.series.left_mean_mps : run.series.right_mean_mps,
+                                            t0, t1, options.steps_mps[i], mo);
         (left ? run.left : run.right).push_back(m);
-        run.worst_steady_state_error =
-            std::max(run.worst_steady_state_error, std::abs(m.steady_state_error));
+        run.worst_steady_state_error = std::max(run.worst_steady_state_error, std::abs(m.steady_state_error));
         run.worst_overshoot = std::max(run.worst_overshoot, m.overshoot);
         if (m.settling_time_s < 0.0 || run.worst_settling_time_s < 0.0) {
           run.worst_settling_time_s = -1.0;

@@ -48,7 +48,7 @@ struct WheelStepOptions {
 
 struct WheelStepSeries {
   std::vector<double> t_s;
-  std::vector<double> command_mps;  // the commanded wheel speed (both wheels)
+  std::vector<double> command_mps;                    // the commanded wheel speed (both wheels)
   std::vector<double> left_mean_mps, right_mean_mps;  // ensemble means of the true speed
   // The first run's own: true speed, the firmware's encoder speed, duty.
   std::vector<double> left_true_mps, right_true_mps;
@@ -58,11 +58,11 @@ struct WheelStepSeries {
 
 struct WheelStepRun {
   WheelGains gains;
-  std::vector<StepMeasures> left;   // one per step
+  std::vector<StepMeasures> left;  // one per step
   std::vector<StepMeasures> right;
   double worst_steady_state_error = 0.0;  // largest |steady_state_error|
   double worst_overshoot = 0.0;
-  double worst_settling_time_s = 0.0;     // -1 if some step never settles
+  double worst_settling_time_s = 0.0;  // -1 if some step never settles
   // The report's claim, "steady-state error < 2% within 0.5 s, overshoot < 10%": every step
   // settles into the 2% band within 0.5 s, and overshoots by less than 10%.
   bool meets_claim = false;
@@ -75,7 +75,6 @@ struct WheelStepResult {
   std::vector<WheelStepRun> runs;
 };
 
-WheelStepResult run_wheel_step_experiment(const RunSetup& setup,
-                                          const WheelStepOptions& options = {});
+WheelStepResult run_wheel_step_experiment(const RunSetup& setup, const WheelStepOptions& options = {});
 
 }  // namespace botlab::sim::experiments

@@ -9,7 +9,7 @@
 namespace botlab::sim {
 namespace {
 
-constexpr double kHalfHeightM = 1.0;        // prism half height along z (see the header)
+constexpr double kHalfHeightM = 1.0;         // prism half height along z (see the header)
 constexpr double kContactToleranceM = 1e-6;  // bisection stops this close to contact [m]
 constexpr double kMprTolerance = 1e-10;      // libccd portal refinement tolerance [m]
 
@@ -27,8 +27,7 @@ void circle_support(const void* obj, const ccd_vec3_t* dir, ccd_vec3_t* out) {
   const double n = std::sqrt(dx * dx + dy * dy);
   const double ux = n > 0.0 ? dx / n : 0.0;
   const double uy = n > 0.0 ? dy / n : 0.0;
-  ccdVec3Set(out, c->x + c->radius * ux, c->y + c->radius * uy,
-             ccdVec3Z(dir) >= 0.0 ? kHalfHeightM : -kHalfHeightM);
+  ccdVec3Set(out, c->x + c->radius * ux, c->y + c->radius * uy, ccdVec3Z(dir) >= 0.0 ? kHalfHeightM : -kHalfHeightM);
 }
 
 void square_support(const void* obj, const ccd_vec3_t* dir, ccd_vec3_t* out) {
@@ -62,16 +61,14 @@ ccd_t make_ccd() {
 
 }  // namespace
 
-FootprintCollider::FootprintCollider(const World& world, double radius_m)
-    : world_(world), radius_m_(radius_m) {
+FootprintCollider::FootprintCollider(const World& world, double radius_m) : world_(world), radius_m_(radius_m) {
   if (!std::isfinite(radius_m) || radius_m <= 0.0) {
     throw std::invalid_argument("footprint radius must be finite and > 0 [m]");
   }
   max_substep_m_ = 0.25 * std::min(radius_m_, world_.meters_per_cell());
 }
 
-void FootprintCollider::walls_near(Point2 lo, Point2 hi, double radius_m,
-                                   std::vector<Point2>& out) const {
+void FootprintCollider::walls_near(Point2 lo, Point2 hi, double radius_m, std::vector<Point2>& out) const {
   out.clear();
   const CellIndex a = world_.cell_at({lo.x - radius_m, lo.y - radius_m});
   const CellIndex b = world_.cell_at({hi.x + radius_m, hi.y + radius_m});
@@ -82,8 +79,8 @@ void FootprintCollider::walls_near(Point2 lo, Point2 hi, double radius_m,
   }
 }
 
-bool FootprintCollider::circle_overlaps(Point2 center, double radius_m,
-                                        const std::vector<Point2>& walls, std::size_t* hit) const {
+bool FootprintCollider::circle_overlaps(Point2 center, double radius_m, const std::vector<Point2>& walls,
+                                        std::size_t* hit) const {
   const ccd_t ccd = make_ccd();
   const CircleShape circle{center.x, center.y, radius_m};
   const double half = 0.5 * world_.meters_per_cell();
@@ -113,8 +110,7 @@ bool FootprintCollider::near_wall(Point2 center, double distance_m) const {
   return circle_overlaps(center, r, walls, nullptr);
 }
 
-Point2 FootprintCollider::advance(Point2 from, Point2 delta, const std::vector<Point2>& walls,
-                                  bool* blocked) const {
+Point2 FootprintCollider::advance(Point2 from, Point2 delta, const std::vector<Point2>& walls, bool* blocked) const {
   const Point2 to{from.x + delta.x, from.y + delta.y};
   *blocked = circle_overlaps(to, radius_m_, walls, nullptr);
   if (!*blocked) return to;
@@ -123,16 +119,14 @@ Point2 FootprintCollider::advance(Point2 from, Point2 delta, const std::vector<P
   double free = 0.0;                         // `free` tested free
   if (hit >= 1.0) return from;
   // Already touching (pressing on a wall): one test instead of a bisection.
-  if (circle_overlaps({from.x + hit * delta.x, from.y + hit * delta.y}, radius_m_, walls,
-                      nullptr)) {
+  if (circle_overlaps({from.x + hit * delta.x, from.y + hit * delta.y}, radius_m_, walls, nullptr)) {
     return from;
   }
   free = hit;
   hit = 1.0;
   while ((hit - free) * length > kContactToleranceM) {
     const double mid = 0.5 * (free + hit);
-    if (circle_overlaps({from.x + mid * delta.x, from.y + mid * delta.y}, radius_m_, walls,
-                        nullptr)) {
+    if (circle_overlaps({from.x + mid * delta.x, from.y + mid * delta.y}, radius_m_, walls, nullptr)) {
       hit = mid;
     } else {
       free = mid;
@@ -147,14 +141,13 @@ FootprintMove FootprintCollider::move(Point2 start, Point2 displacement) const {
   const double length = std::hypot(displacement.x, displacement.y);
   if (!(length > 0.0)) return result;
   const auto n = static_cast<std::size_t>(std::ceil(length / max_substep_m_));
-  const Point2 step{displacement.x / static_cast<double>(n),
-                    displacement.y / static_cast<double>(n)};
+  const Point2 step{displacement.x / static_cast<double>(n), displacement.y / static_cast<double>(n)};
   std::vector<Point2> walls;
   Point2 at = start;
   for (std::size_t k = 0; k < n; ++k) {
     const Point2 next{at.x + step.x, at.y + step.y};
-    walls_near({std::min(at.x, next.x), std::min(at.y, next.y)},
-               {std::max(at.x, next.x), std::max(at.y, next.y)}, radius_m_, walls);
+    walls_near({std::min(at.x, next.x), std::min(at.y, next.y)}, {std::max(at.x, next.x), std::max(at.y, next.y)},
+               radius_m_, walls);
     if (walls.empty() || !circle_overlaps(next, radius_m_, walls, nullptr)) {
       at = next;
       continue;
@@ -168,8 +161,7 @@ FootprintMove FootprintCollider::move(Point2 start, Point2 displacement) const {
       bool blocked = false;
       at = advance(at, delta, walls, &blocked);
       if (blocked) {
-        result.wall_normal = along_x ? Point2{step.x > 0.0 ? -1.0 : 1.0, 0.0}
-                                     : Point2{0.0, step.y > 0.0 ? -1.0 : 1.0};
+        result.wall_normal = along_x ? Point2{step.x > 0.0 ? -1.0 : 1.0, 0.0} : Point2{0.0, step.y > 0.0 ? -1.0 : 1.0};
       }
     }
   }

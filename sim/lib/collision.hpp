@@ -52,8 +52,7 @@ class FootprintCollider {
  private:
   // Centres of the wall cells whose squares meet the box [lo - r, hi + r].
   void walls_near(Point2 lo, Point2 hi, double radius_m, std::vector<Point2>& out) const;
-  bool circle_overlaps(Point2 center, double radius_m, const std::vector<Point2>& walls,
-                       std::size_t* hit) const;
+  bool circle_overlaps(Point2 center, double radius_m, const std::vector<Point2>& walls, std::size_t* hit) const;
   // The farthest free point on the segment from `from` (free) by `delta`; `walls` must hold
   // every wall cell the footprint can meet on the segment.
   Point2 advance(Point2 from, Point2 delta, const std::vector<Point2>& walls, bool* blocked) const;

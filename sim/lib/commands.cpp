@@ -8,8 +8,7 @@ namespace botlab::sim {
 CommandList::CommandList(std::vector<MotorCommand> commands) : commands_(std::move(commands)) {
   for (std::size_t i = 1; i < commands_.size(); ++i) {
     if (commands_[i].utime < commands_[i - 1].utime) {
-      throw std::invalid_argument("command list: command " + std::to_string(i) +
-                                  " is earlier than the one before it");
+      throw std::invalid_argument("command list: command " + std::to_string(i) + " is earlier than the one before it");
     }
   }
 }
@@ -21,8 +20,6 @@ void CommandList::poll(TimestampUs now_us, std::vector<MotorCommand>& arrived) {
   }
 }
 
-TimestampUs CommandList::last_time_us() const {
-  return commands_.empty() ? TimestampUs{0} : commands_.back().utime;
-}
+TimestampUs CommandList::last_time_us() const { return commands_.empty() ? TimestampUs{0} : commands_.back().utime; }
 
 }  // namespace botlab::sim

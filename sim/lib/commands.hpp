@@ -17,9 +17,9 @@ namespace botlab::sim {
 // (step responses, calibration sweeps).
 struct MotorCommand {
   enum class Kind {
-    kBodyVelocity,  // a = v [m/s] forward, b = w [rad/s] counter-clockwise
-    kWheelSpeeds,   // a = left, b = right wheel speed [m/s]
-    kWheelDuties,   // a = left, b = right PWM duty in [-1, 1], open loop
+    kBodyVelocity,    // a = v [m/s] forward, b = w [rad/s] counter-clockwise
+    kWheelSpeeds,     // a = left, b = right wheel speed [m/s]
+    kWheelDuties,     // a = left, b = right PWM duty in [-1, 1], open loop
     kCalibrationRun,  // start the firmware's calibration mode (the PWM sweep); a, b unused
   };
   TimestampUs utime = 0;  // arrival time on the simulated clock [us]
@@ -36,9 +36,7 @@ struct MotorCommand {
   static MotorCommand wheel_duties(TimestampUs utime, double left, double right) {
     return {utime, Kind::kWheelDuties, left, right};
   }
-  static MotorCommand calibration_run(TimestampUs utime) {
-    return {utime, Kind::kCalibrationRun, 0.0, 0.0};
-  }
+  static MotorCommand calibration_run(TimestampUs utime) { return {utime, Kind::kCalibrationRun, 0.0, 0.0}; }
 };
 
 class CommandSource {

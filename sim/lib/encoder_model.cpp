@@ -15,8 +15,7 @@ void check(const EncoderOptions& o) {
 }
 
 WheelEncoder::WheelEncoder(const EncoderOptions& options)
-    : ticks_per_rad_((check(options), static_cast<double>(options.ticks_per_wheel_rev())) /
-                     (2.0 * kPi)) {}
+    : ticks_per_rad_((check(options), static_cast<double>(options.ticks_per_wheel_rev())) / (2.0 * kPi)) {}
 
 void WheelEncoder::advance(double angle_rad) {
   angle_rad_ += angle_rad;

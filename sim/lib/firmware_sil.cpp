@@ -17,22 +17,17 @@ bool positive(double v) { return std::isfinite(v) && v > 0.0; }
 
 mbot_drive_command_kind_t drive_kind(MotorCommand::Kind kind) {
   switch (kind) {
-    case MotorCommand::Kind::kWheelSpeeds:
-      return MBOT_DRIVE_CMD_WHEEL_VEL;
-    case MotorCommand::Kind::kWheelDuties:
-      return MBOT_DRIVE_CMD_WHEEL_DUTY;
+    case MotorCommand::Kind::kWheelSpeeds: return MBOT_DRIVE_CMD_WHEEL_VEL;
+    case MotorCommand::Kind::kWheelDuties: return MBOT_DRIVE_CMD_WHEEL_DUTY;
     case MotorCommand::Kind::kBodyVelocity:
-    case MotorCommand::Kind::kCalibrationRun:
-      break;
+    case MotorCommand::Kind::kCalibrationRun: break;
   }
   return MBOT_DRIVE_CMD_BODY_VEL;
 }
 
 }  // namespace
 
-TimestampUs FirmwareOptions::period_us() const {
-  return static_cast<TimestampUs>(std::llround(1e6 / loop_rate_hz));
-}
+TimestampUs FirmwareOptions::period_us() const { return static_cast<TimestampUs>(std::llround(1e6 / loop_rate_hz)); }
 
 void check(const FirmwareOptions& o) {
   require(positive(o.loop_rate_hz) && o.loop_rate_hz <= 1e5, "loop rate must be in (0, 1e5] Hz");
@@ -54,8 +49,7 @@ void check(const FirmwareOptions& o) {
 }
 
 FirmwareSil::FirmwareSil(const FirmwareOptions& options)
-    : options_((check(options), options)),
-      dt_s_(static_cast<float>(us_to_seconds(options.period_us()))) {
+    : options_((check(options), options)), dt_s_(static_cast<float>(us_to_seconds(options.period_us()))) {
   // check() has run mbot_drive_init on the same arguments, so this cannot fail.
   (void)mbot_drive_init(&drive_, &options_.drive, &options_.calibration);
   mbot_tick_totals_init(&totals_);
@@ -64,8 +58,7 @@ FirmwareSil::FirmwareSil(const FirmwareOptions& options)
 
 bool FirmwareSil::within_limits(const MotorCommand& c) const {
   if (c.kind != MotorCommand::Kind::kBodyVelocity) return true;  // the drive limits the rest
-  return !(std::abs(c.a) > options_.max_command_trans_v_mps) &&
-         !(std::abs(c.b) > options_.max_command_angular_v_radps);
+  return !(std::abs(c.a) > options_.max_command_trans_v_mps) && !(std::abs(c.b) > options_.max_command_angular_v_radps);
 }
 
 bool FirmwareSil::accept(const MotorCommand& c, uint64_t now) {
@@ -74,8 +67,7 @@ bool FirmwareSil::accept(const MotorCommand& c, uint64_t now) {
     if (sweeping) return false;
     // firmware.c's sweep_begin: the parameters were checked by check(), so this starts.
     const mbot_calib_fit_params_t fit = mbot_calib_fit_default_params();
-    if (mbot_calib_sweep_start(&sweep_, &options_.calibration_sweep, &fit,
-                               &options_.drive.left_encoder,
+    if (mbot_calib_sweep_start(&sweep_, &options_.calibration_sweep, &fit, &options_.drive.left_encoder,
                                &options_.drive.right_encoder) != MBOT_OK) {
       return false;
     }
@@ -101,8 +93,7 @@ FirmwareTick FirmwareSil::tick(TimestampUs now_us, const FirmwareInputs& inputs,
   ++counters_.ticks;
 
   // 1, 2. Sensors.
-  mbot_tick_totals_update(&totals_, &options_.drive, inputs.left_raw_ticks,
-                          inputs.right_raw_ticks, now);
+  mbot_tick_totals_update(&totals_, &options_.drive, inputs.left_raw_ticks, inputs.right_raw_ticks, now);
   const auto gyro = static_cast<float>(inputs.gyro_z_radps);
   imu_yaw_rad_ = mbot_wrap_angle(imu_yaw_rad_ + gyro * dt_s_);
 
@@ -112,13 +103,11 @@ FirmwareTick FirmwareSil::tick(TimestampUs now_us, const FirmwareInputs& inputs,
   }
 
   // 4. The drive loop.
-  const mbot_drive_inputs_t in = {inputs.left_raw_ticks, inputs.right_raw_ticks, gyro, true,
-                                  dt_s_, now};
+  const mbot_drive_inputs_t in = {inputs.left_raw_ticks, inputs.right_raw_ticks, gyro, true, dt_s_, now};
   const mbot_status_t st = mbot_drive_step(&drive_, &in);
   if (st != MBOT_OK) {
     // Inputs here are finite and dt fixed and positive: a refusal is a bug, so stop the run.
-    throw std::logic_error(std::string("mbot_drive_step refused its input: ") +
-                           mbot_status_str(st));
+    throw std::logic_error(std::string("mbot_drive_step refused its input: ") + mbot_status_str(st));
   }
 
   out.odometry = {drive_.pose.x_m, drive_.pose.y_m, drive_.pose.theta_rad};
@@ -135,8 +124,7 @@ FirmwareTick FirmwareSil::tick(TimestampUs now_us, const FirmwareInputs& inputs,
   // 5. Calibration mode replaces the drive's duties (mbot_fw_loop).
   if (sweep_.state == MBOT_CALIB_SWEEP_RUNNING) {
     float duty = 0.0f;
-    (void)mbot_calib_sweep_step(&sweep_, inputs.left_raw_ticks, inputs.right_raw_ticks, dt_s_,
-                                &duty);
+    (void)mbot_calib_sweep_step(&sweep_, inputs.left_raw_ticks, inputs.right_raw_ticks, dt_s_, &duty);
     out.left.duty = duty;
     out.right.duty = duty;
     out.calibrating = true;

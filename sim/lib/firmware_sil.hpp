@@ -55,9 +55,9 @@ struct FirmwareOptions {
 void check(const FirmwareOptions& options);
 
 struct FirmwareInputs {
-  int32_t left_raw_ticks = 0;   // the encoder counters as wired (polarity not applied)
+  int32_t left_raw_ticks = 0;  // the encoder counters as wired (polarity not applied)
   int32_t right_raw_ticks = 0;
-  double gyro_z_radps = 0.0;    // IMU sample
+  double gyro_z_radps = 0.0;  // IMU sample
 };
 
 struct WheelTelemetry {
@@ -68,15 +68,15 @@ struct WheelTelemetry {
 
 struct FirmwareTick {
   TimestampUs utime = 0;
-  Pose2 odometry;              // gyrodometry pose, odometry frame (starts at 0, 0, 0)
+  Pose2 odometry;  // gyrodometry pose, odometry frame (starts at 0, 0, 0)
   WheelTelemetry left;
   WheelTelemetry right;
-  int64_t left_ticks = 0;      // host tick totals, polarity applied (forward counts up)
+  int64_t left_ticks = 0;  // host tick totals, polarity applied (forward counts up)
   int64_t right_ticks = 0;
-  int32_t left_delta = 0;      // change since the previous tick
+  int32_t left_delta = 0;  // change since the previous tick
   int32_t right_delta = 0;
   double gyro_z_radps = 0.0;
-  double imu_yaw_rad = 0.0;    // the firmware's integrated gyro
+  double imu_yaw_rad = 0.0;       // the firmware's integrated gyro
   bool watchdog_stopped = false;  // the watchdog stopped the motors this tick
   bool gyro_heading = false;      // gyrodometry took the gyro's heading change this tick
   bool calibrating = false;       // the calibration sweep set the duties this tick
@@ -96,8 +96,7 @@ class FirmwareSil {
 
   // One loop iteration at now_us with the sensors' current values and the commands that
   // arrived since the previous tick. Ticks come every period_us().
-  FirmwareTick tick(TimestampUs now_us, const FirmwareInputs& inputs,
-                    const std::vector<MotorCommand>& commands);
+  FirmwareTick tick(TimestampUs now_us, const FirmwareInputs& inputs, const std::vector<MotorCommand>& commands);
 
   const FirmwareCounters& counters() const { return counters_; }
   // The last calibration sweep: IDLE before any, RUNNING, then DONE (result valid), FAILED or

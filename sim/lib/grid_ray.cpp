@@ -32,9 +32,7 @@ Axis make_axis(double start_cells, int cell, double direction, double meters_per
 
 // True when the ray, now in column (or row) `cell` moving by `step`, can never enter the grid's
 // range [0, size) again.
-bool leaving(int cell, int step, int size) {
-  return (cell < 0 && step <= 0) || (cell >= size && step >= 0);
-}
+bool leaving(int cell, int step, int size) { return (cell < 0 && step <= 0) || (cell >= size && step >= 0); }
 
 }  // namespace
 

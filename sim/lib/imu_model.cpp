@@ -3,12 +3,10 @@
 #include <cmath>
 #include <stdexcept>
 
-
 namespace botlab::sim {
 
 void check(const ImuOptions& o) {
-  if (!std::isfinite(o.gyro_noise_density_radps_per_sqrthz) ||
-      o.gyro_noise_density_radps_per_sqrthz < 0.0) {
+  if (!std::isfinite(o.gyro_noise_density_radps_per_sqrthz) || o.gyro_noise_density_radps_per_sqrthz < 0.0) {
     throw std::invalid_argument("IMU options: gyro noise density must be >= 0");
   }
   if (!std::isfinite(o.gyro_bias_radps)) {
@@ -26,8 +24,7 @@ ImuModel::ImuModel(const ImuOptions& options, uint64_t seed)
                   NoiseSource(seed, NoiseStream::kGyroBias).gaussian(options.gyro_bias_std_radps)) {}
 
 void ImuModel::integrate(double yaw_rate_radps, double forward_speed_mps, double dt_s) {
-  const double dyaw = (yaw_rate_radps + bias_radps_) * dt_s +
-                      noise_.gaussian(noise_density_ * std::sqrt(dt_s));
+  const double dyaw = (yaw_rate_radps + bias_radps_) * dt_s + noise_.gaussian(noise_density_ * std::sqrt(dt_s));
   angle_rad_ += dyaw;
   last_rate_radps_ = dyaw / dt_s;
   accel_x_mps2_ = (forward_speed_mps - speed_mps_) / dt_s;

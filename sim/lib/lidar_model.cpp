@@ -21,10 +21,8 @@ void check(const LidarOptions& o) {
   require(std::isfinite(o.min_range_m) && o.min_range_m >= 0.0, "min range must be >= 0 [m]");
   require(std::isfinite(o.max_range_m) && o.max_range_m > o.min_range_m,
           "max range must be finite and > min range [m]");
-  require(std::isfinite(o.range_noise_std_m) && o.range_noise_std_m >= 0.0,
-          "range noise must be >= 0 [m]");
-  require(std::isfinite(o.dropout_probability) && o.dropout_probability >= 0.0 &&
-              o.dropout_probability <= 1.0,
+  require(std::isfinite(o.range_noise_std_m) && o.range_noise_std_m >= 0.0, "range noise must be >= 0 [m]");
+  require(std::isfinite(o.dropout_probability) && o.dropout_probability >= 0.0 && o.dropout_probability <= 1.0,
           "dropout probability must be in [0, 1]");
   require(std::isfinite(o.return_intensity), "return intensity must be finite");
   // One ray per microsecond at most: ray times are whole microseconds and must increase.
@@ -40,9 +38,8 @@ LidarModel::LidarModel(const LidarOptions& options, const World& world, uint64_t
       thetas_rad_(static_cast<std::size_t>(options.rays_per_scan)) {
   const double n = options.rays_per_scan;
   for (int i = 0; i < options.rays_per_scan; ++i) {
-    thetas_rad_[static_cast<std::size_t>(i)] = options.head_turns_clockwise
-                                                   ? 2.0 * kPi * (i + 0.5) / n
-                                                   : 2.0 * kPi * (1.0 - (i + 0.5) / n);
+    thetas_rad_[static_cast<std::size_t>(i)] =
+        options.head_turns_clockwise ? 2.0 * kPi * (i + 0.5) / n : 2.0 * kPi * (1.0 - (i + 0.5) / n);
   }
   current_.rays.reserve(thetas_rad_.size());
 }
@@ -56,8 +53,7 @@ LidarRay LidarModel::take_ray(int64_t ray, const Pose2& pose) {
   LidarRay r;
   r.theta_rad = thetas_rad_[static_cast<std::size_t>(index)];
   r.utime = ray_time_us(ray);
-  const RayHit hit =
-      cast_ray(world_, {pose.x, pose.y}, pose.theta - r.theta_rad, options_.max_range_m);
+  const RayHit hit = cast_ray(world_, {pose.x, pose.y}, pose.theta - r.theta_rad, options_.max_range_m);
   // Draw noise for every ray, so the noise of one ray never depends on another's outcome.
   const double noisy = hit.range_m + range_noise_.gaussian(options_.range_noise_std_m);
   const bool dropped = dropout_noise_.bernoulli(options_.dropout_probability);
@@ -68,9 +64,8 @@ LidarRay LidarModel::take_ray(int64_t ray, const Pose2& pose) {
   return r;
 }
 
-void LidarModel::sweep(TimestampUs t0_us, const Pose2& pose0, TimestampUs t1_us,
-                       const Pose2& pose1, std::vector<LidarScan>& completed,
-                       std::vector<std::pair<int, LidarRay>>* taken) {
+void LidarModel::sweep(TimestampUs t0_us, const Pose2& pose0, TimestampUs t1_us, const Pose2& pose1,
+                       std::vector<LidarScan>& completed, std::vector<std::pair<int, LidarRay>>* taken) {
   const double span_us = static_cast<double>(t1_us - t0_us);
   for (TimestampUs t = ray_time_us(next_ray_); t < t1_us; t = ray_time_us(next_ray_)) {
     const double fraction = span_us > 0.0 ? static_cast<double>(t - t0_us) / span_us : 0.0;

@@ -65,8 +65,7 @@ class LidarModel {
   // When `taken` is given, every ray taken is also appended to it as it is taken, with its index
   // within its scan (for a device that streams rays as they are measured).
   void sweep(TimestampUs t0_us, const Pose2& pose0, TimestampUs t1_us, const Pose2& pose1,
-             std::vector<LidarScan>& completed,
-             std::vector<std::pair<int, LidarRay>>* taken = nullptr);
+             std::vector<LidarScan>& completed, std::vector<std::pair<int, LidarRay>>* taken = nullptr);
   int rays_per_scan() const { return options_.rays_per_scan; }
   // The time of the next ray to be taken [us].
   TimestampUs next_ray_time_us() const { return ray_time_us(next_ray_); }

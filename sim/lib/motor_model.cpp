@@ -29,8 +29,7 @@ void check(const MotorOptions& o) {
   check_fit(o.left, "left");
   check_fit(o.right, "right");
   require(positive(o.time_constant_s), "time constant must be > 0 [s]");
-  require(std::isfinite(o.noise_fraction) && o.noise_fraction >= 0.0,
-          "noise fraction must be >= 0");
+  require(std::isfinite(o.noise_fraction) && o.noise_fraction >= 0.0, "noise fraction must be >= 0");
   require(positive(o.battery_voltage_v), "battery voltage must be > 0 [V]");
   require(positive(o.nominal_voltage_v), "nominal voltage must be > 0 [V]");
   require(positive(o.fit_wheel_radius_m), "fit wheel radius must be > 0 [m]");

@@ -22,27 +22,27 @@
 namespace botlab::sim {
 
 struct WheelMotorFit {
-  double forward_slope_mps_per_duty = 1.0;  // > 0
-  double forward_intercept_mps = 0.0;       // <= 0: zero speed at duty -intercept/slope
-  double backward_slope_mps_per_duty = 1.0; // > 0
-  double backward_intercept_mps = 0.0;      // >= 0
+  double forward_slope_mps_per_duty = 1.0;   // > 0
+  double forward_intercept_mps = 0.0;        // <= 0: zero speed at duty -intercept/slope
+  double backward_slope_mps_per_duty = 1.0;  // > 0
+  double backward_intercept_mps = 0.0;       // >= 0
 };
 
 struct MotorOptions {
   // Default plant: the course report's fits (mbot_core params.h), backward mirrored, so the
   // default robot matches the firmware's default calibration at the nominal voltage.
-  WheelMotorFit left{MBOT_CALIB_LEFT_FWD_SLOPE, MBOT_CALIB_LEFT_FWD_INTERCEPT_MPS,
-                     MBOT_CALIB_LEFT_FWD_SLOPE, -MBOT_CALIB_LEFT_FWD_INTERCEPT_MPS};
-  WheelMotorFit right{MBOT_CALIB_RIGHT_FWD_SLOPE, MBOT_CALIB_RIGHT_FWD_INTERCEPT_MPS,
-                      MBOT_CALIB_RIGHT_FWD_SLOPE, -MBOT_CALIB_RIGHT_FWD_INTERCEPT_MPS};
+  WheelMotorFit left{MBOT_CALIB_LEFT_FWD_SLOPE, MBOT_CALIB_LEFT_FWD_INTERCEPT_MPS, MBOT_CALIB_LEFT_FWD_SLOPE,
+                     -MBOT_CALIB_LEFT_FWD_INTERCEPT_MPS};
+  WheelMotorFit right{MBOT_CALIB_RIGHT_FWD_SLOPE, MBOT_CALIB_RIGHT_FWD_INTERCEPT_MPS, MBOT_CALIB_RIGHT_FWD_SLOPE,
+                      -MBOT_CALIB_RIGHT_FWD_INTERCEPT_MPS};
   // Lag of the loaded wheel (motor, gearbox and its share of the robot's inertia). Assumed, not
   // measured. With the report's wheel gains (kd 0.4 on the error) and the 1560-tick encoders,
   // the firmware's 100 Hz loop chatters for lags below ~0.07 s and drives 6% (0.05 s) to 15%
   // (0.03 s) too fast at low speed; the report's tuning implies a plant at least this slow.
-  double time_constant_s = 0.1;      // [s]
-  double noise_fraction = 0.02;      // speed noise std / |steady-state speed|, >= 0
-  double battery_voltage_v = 12.0;   // MBot Classic 12 V pack, > 0
-  double nominal_voltage_v = 12.0;   // voltage the fits were measured at, > 0
+  double time_constant_s = 0.1;     // [s]
+  double noise_fraction = 0.02;     // speed noise std / |steady-state speed|, >= 0
+  double battery_voltage_v = 12.0;  // MBot Classic 12 V pack, > 0
+  double nominal_voltage_v = 12.0;  // voltage the fits were measured at, > 0
   // Speeds are angular speed x this radius [m] (above), > 0.
   double fit_wheel_radius_m = MBOT_CLASSIC_WHEEL_RADIUS_M;
 };

@@ -18,12 +18,9 @@ uint64_t derive_seed(uint64_t run_seed, NoiseStream stream) {
   return splitmix64(splitmix64(run_seed) ^ static_cast<uint64_t>(stream));
 }
 
-NoiseSource::NoiseSource(uint64_t run_seed, NoiseStream stream)
-    : engine_(derive_seed(run_seed, stream)) {}
+NoiseSource::NoiseSource(uint64_t run_seed, NoiseStream stream) : engine_(derive_seed(run_seed, stream)) {}
 
-double NoiseSource::uniform01() {
-  return static_cast<double>(engine_() >> 11) * 0x1.0p-53;
-}
+double NoiseSource::uniform01() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
 
 double NoiseSource::gaussian(double std_dev) {
   if (std_dev == 0.0) return 0.0;

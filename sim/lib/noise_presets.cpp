@@ -8,9 +8,7 @@ std::optional<NoisePreset> parse_noise_preset(std::string_view name) {
   return std::nullopt;
 }
 
-const char* to_string(NoisePreset preset) {
-  return preset == NoisePreset::kIdeal ? "ideal" : "realistic";
-}
+const char* to_string(NoisePreset preset) { return preset == NoisePreset::kIdeal ? "ideal" : "realistic"; }
 
 void apply_noise_preset(NoisePreset preset, SimOptions& o) {
   // Realistic is what the options structs hold by default.

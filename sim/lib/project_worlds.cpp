@@ -52,8 +52,6 @@ ProjectWorld open_arena() {
 
 }  // namespace
 
-std::vector<ProjectWorld> project_worlds() {
-  return {room_boxes(), corridor_loop(), open_arena()};
-}
+std::vector<ProjectWorld> project_worlds() { return {room_boxes(), corridor_loop(), open_arena()}; }
 
 }  // namespace botlab::sim

@@ -11,9 +11,9 @@
 namespace botlab::sim {
 
 struct ProjectWorld {
-  std::string name;         // file stem
+  std::string name;  // file stem
   std::string description;
-  Pose2 start;              // a free start pose
+  Pose2 start;  // a free start pose
   OccupancyGrid grid;
 };
 

@@ -42,9 +42,7 @@ Pose2 integrate_arc(const Pose2& pose, double v_mps, double w_radps, double dt_s
 }
 
 RobotBody::RobotBody(const World& world, const RobotOptions& options, const Pose2& start)
-    : options_((check(options), options)),
-      collider_(world, options.footprint_radius_m),
-      pose_(start) {}
+    : options_((check(options), options)), collider_(world, options.footprint_radius_m), pose_(start) {}
 
 BodyStep RobotBody::step(double left_ground_mps, double right_ground_mps, double dt_s) {
   const double v = 0.5 * (left_ground_mps + right_ground_mps);

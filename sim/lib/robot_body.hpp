@@ -42,8 +42,8 @@ struct RobotOptions {
   // realistic robot above.
   double left_wheel_radius_m = kNominalWheelRadiusM * (1.0 + kRealisticLeftRadiusError);    // > 0
   double right_wheel_radius_m = kNominalWheelRadiusM * (1.0 + kRealisticRightRadiusError);  // > 0
-  double track_width_m = kNominalTrackWidthM + kRealisticTrackWidthErrorM;  // contact points, > 0
-  double footprint_radius_m = 0.1;  // collision circle, > 0
+  double track_width_m = kNominalTrackWidthM + kRealisticTrackWidthErrorM;                  // contact points, > 0
+  double footprint_radius_m = 0.1;                                                          // collision circle, > 0
 };
 
 void check(const RobotOptions& options);

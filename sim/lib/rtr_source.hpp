@@ -24,8 +24,8 @@ enum class RtrPoseSource { kOdometry, kTruePose };
 
 struct RtrSourceOptions {
   RtrPoseSource pose_source = RtrPoseSource::kOdometry;
-  Pose2 start_pose;        // the true start pose (SimOptions::start_pose), for kTruePose
-  RtrOptions controller;   // gains, thresholds, velocity limits (defaults: BotLab's)
+  Pose2 start_pose;       // the true start pose (SimOptions::start_pose), for kTruePose
+  RtrOptions controller;  // gains, thresholds, velocity limits (defaults: BotLab's)
 };
 
 // The corners of a counter-clockwise square of side_m, `laps` times, starting and ending at

@@ -11,8 +11,7 @@ namespace {
 bool positive(double v) { return std::isfinite(v) && v > 0.0; }
 
 // Appends commands (v, w) every 1/rate_hz from *t_us for duration_s; advances *t_us.
-void hold(std::vector<MotorCommand>& out, TimestampUs* t_us, double duration_s, double rate_hz,
-          double v, double w) {
+void hold(std::vector<MotorCommand>& out, TimestampUs* t_us, double duration_s, double rate_hz, double v, double w) {
   const TimestampUs end_us = *t_us + seconds_to_us(duration_s);
   const double period_us = 1e6 / rate_hz;
   const TimestampUs start_us = *t_us;
@@ -27,8 +26,8 @@ void hold(std::vector<MotorCommand>& out, TimestampUs* t_us, double duration_s, 
 }  // namespace
 
 std::vector<MotorCommand> square_script(const SquareScriptOptions& o) {
-  if (!positive(o.side_m) || !positive(o.speed_mps) || !positive(o.turn_rate_radps) ||
-      o.laps <= 0 || !positive(o.rate_hz)) {
+  if (!positive(o.side_m) || !positive(o.speed_mps) || !positive(o.turn_rate_radps) || o.laps <= 0 ||
+      !positive(o.rate_hz)) {
     throw std::invalid_argument("square script: side, speed, turn rate, laps and rate must be > 0");
   }
   std::vector<MotorCommand> out;
@@ -44,8 +43,8 @@ std::vector<MotorCommand> square_script(const SquareScriptOptions& o) {
   return out;
 }
 
-std::vector<MotorCommand> constant_script(double trans_v_mps, double angular_v_radps,
-                                          double duration_s, double rate_hz) {
+std::vector<MotorCommand> constant_script(double trans_v_mps, double angular_v_radps, double duration_s,
+                                          double rate_hz) {
   if (!positive(duration_s) || !positive(rate_hz)) {
     throw std::invalid_argument("constant script: duration and rate must be > 0");
   }

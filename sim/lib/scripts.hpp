@@ -23,7 +23,7 @@ struct SquareScriptOptions {
 std::vector<MotorCommand> square_script(const SquareScriptOptions& options);
 
 // The same command at rate_hz from time 0 to duration_s, then one stop command.
-std::vector<MotorCommand> constant_script(double trans_v_mps, double angular_v_radps,
-                                          double duration_s, double rate_hz);
+std::vector<MotorCommand> constant_script(double trans_v_mps, double angular_v_radps, double duration_s,
+                                          double rate_hz);
 
 }  // namespace botlab::sim

@@ -9,9 +9,7 @@
 namespace botlab::sim {
 namespace {
 
-TimestampUs period_us(double rate_hz) {
-  return static_cast<TimestampUs>(std::llround(1e6 / rate_hz));
-}
+TimestampUs period_us(double rate_hz) { return static_cast<TimestampUs>(std::llround(1e6 / rate_hz)); }
 
 }  // namespace
 
@@ -23,13 +21,10 @@ void check(const SimOptions& o) {
   check(o.imu);
   check(o.lidar);
   check(o.firmware);
-  if (!(std::isfinite(o.physics_rate_hz) && o.physics_rate_hz >= o.firmware.loop_rate_hz &&
-        o.physics_rate_hz <= 1e6)) {
-    throw std::invalid_argument(
-        "physics rate must be at least the firmware loop rate and at most 1e6 Hz");
+  if (!(std::isfinite(o.physics_rate_hz) && o.physics_rate_hz >= o.firmware.loop_rate_hz && o.physics_rate_hz <= 1e6)) {
+    throw std::invalid_argument("physics rate must be at least the firmware loop rate and at most 1e6 Hz");
   }
-  if (!(std::isfinite(o.true_pose_rate_hz) && o.true_pose_rate_hz > 0.0 &&
-        o.true_pose_rate_hz <= 1e6)) {
+  if (!(std::isfinite(o.true_pose_rate_hz) && o.true_pose_rate_hz > 0.0 && o.true_pose_rate_hz <= 1e6)) {
     throw std::invalid_argument("true pose rate must be in (0, 1e6] Hz");
   }
 }
@@ -89,8 +84,8 @@ Simulation::Simulation(const World& world, const SimOptions& options, CommandSou
   where << "start pose (" << s.x << ", " << s.y << ", " << s.theta << ")";
   if (!world.in_grid({s.x, s.y})) {
     const Point2 hi = world.max_corner();
-    where << " lies outside the world, which spans x [" << world.origin().x << ", " << hi.x
-          << "), y [" << world.origin().y << ", " << hi.y << ") m";
+    where << " lies outside the world, which spans x [" << world.origin().x << ", " << hi.x << "), y ["
+          << world.origin().y << ", " << hi.y << ") m";
     throw std::invalid_argument(where.str());
   }
   parts_ = std::make_unique<Parts>(world, options_);
@@ -98,8 +93,7 @@ Simulation::Simulation(const World& world, const SimOptions& options, CommandSou
   if (parts_->body.collider().overlaps({s.x, s.y}, &cell)) {
     const Point2 c = world.cell_center(cell);
     where << " is inside a wall: the footprint (radius " << options_.robot.footprint_radius_m
-          << " m) overlaps wall cell (" << cell.x << ", " << cell.y << ") centred at (" << c.x
-          << ", " << c.y << ")";
+          << " m) overlaps wall cell (" << cell.x << ", " << cell.y << ") centred at (" << c.x << ", " << c.y << ")";
     throw std::invalid_argument(where.str());
   }
 }
@@ -115,8 +109,7 @@ const SimStats& Simulation::stats() const { return parts_->stats; }
 const FirmwareSil& Simulation::firmware() const { return parts_->firmware; }
 
 TimestampUs Simulation::next_event_us() const {
-  return std::min({now_us_ + parts_->physics_step_us, parts_->next_firmware_us,
-                   parts_->next_true_pose_us});
+  return std::min({now_us_ + parts_->physics_step_us, parts_->next_firmware_us, parts_->next_true_pose_us});
 }
 
 void Simulation::start() {
@@ -137,8 +130,8 @@ void Simulation::run_until(TimestampUs end_us) {
     if (now_us_ == p.next_true_pose_us) {
       for (SimObserver* o : observers_) o->on_true_pose({now_us_, p.body.pose()});
       ++p.true_poses;
-      p.next_true_pose_us = static_cast<TimestampUs>(
-          std::llround(static_cast<double>(p.true_poses) * p.true_pose_period_us));
+      p.next_true_pose_us =
+          static_cast<TimestampUs>(std::llround(static_cast<double>(p.true_poses) * p.true_pose_period_us));
     }
   }
 }
@@ -160,9 +153,8 @@ void Simulation::physics_step(TimestampUs to_us) {
   const double right_radius_m = options_.robot.right_wheel_radius_m;
   const double to_rim_left = left_radius_m / options_.motors.fit_wheel_radius_m;
   const double to_rim_right = right_radius_m / options_.motors.fit_wheel_radius_m;
-  const WheelSlip slip =
-      p.slip.step(now_us_, dt_s, p.left_motor.drive_accel_mps2() * to_rim_left,
-                  p.right_motor.drive_accel_mps2() * to_rim_right, p.yaw_rate_radps);
+  const WheelSlip slip = p.slip.step(now_us_, dt_s, p.left_motor.drive_accel_mps2() * to_rim_left,
+                                     p.right_motor.drive_accel_mps2() * to_rim_right, p.yaw_rate_radps);
   const double left_rim = left_radps * left_radius_m;
   const double right_rim = right_radps * right_radius_m;
   const double left_ground = left_rim * (1.0 - slip.left);
@@ -181,8 +173,7 @@ void Simulation::physics_step(TimestampUs to_us) {
       const CollisionEvent event{to_us, p.body.pose(), step.move.wall_normal};
       for (SimObserver* o : observers_) o->on_collision(event);
     }
-  } else if (p.in_contact &&
-             !p.body.collider().near_wall({p.body.pose().x, p.body.pose().y}, kContactReleaseM)) {
+  } else if (p.in_contact && !p.body.collider().near_wall({p.body.pose().x, p.body.pose().y}, kContactReleaseM)) {
     p.in_contact = false;
   }
 
@@ -216,17 +207,15 @@ void Simulation::firmware_tick() {
   }
   const ImuSample imu = p.imu.read(now_us_);
   const FirmwareInputs inputs{raw_counter(p.left_encoder.ticks(), p.firmware.left_polarity()),
-                              raw_counter(p.right_encoder.ticks(), p.firmware.right_polarity()),
-                              imu.gyro_z_radps};
+                              raw_counter(p.right_encoder.ticks(), p.firmware.right_polarity()), imu.gyro_z_radps};
   const FirmwareTick tick = p.firmware.tick(now_us_, inputs, p.arrived);
   p.left_duty = tick.left.duty;
   p.right_duty = tick.right.duty;
   p.stats.firmware = p.firmware.counters();
 
-  const EncoderReading enc{now_us_, tick.left_ticks, tick.right_ticks, tick.left_delta,
-                           tick.right_delta};
-  const ImuReading reading{now_us_, tick.gyro_z_radps, tick.imu_yaw_rad, imu.accel_x_mps2,
-                           imu.accel_y_mps2, imu.accel_z_mps2};
+  const EncoderReading enc{now_us_, tick.left_ticks, tick.right_ticks, tick.left_delta, tick.right_delta};
+  const ImuReading reading{now_us_,          tick.gyro_z_radps, tick.imu_yaw_rad,
+                           imu.accel_x_mps2, imu.accel_y_mps2,  imu.accel_z_mps2};
   for (SimObserver* o : observers_) {
     o->on_odometry(now_us_, tick.odometry);
     o->on_encoders(enc);

@@ -19,19 +19,14 @@ bool fraction(double v) { return std::isfinite(v) && v >= 0.0 && v <= 1.0; }
 }  // namespace
 
 void check(const SlipOptions& o) {
-  require(fraction(o.left_fraction) && o.left_fraction < 1.0,
-          "slip options: left slip fraction must be in [0, 1)");
-  require(fraction(o.right_fraction) && o.right_fraction < 1.0,
-          "slip options: right slip fraction must be in [0, 1)");
+  require(fraction(o.left_fraction) && o.left_fraction < 1.0, "slip options: left slip fraction must be in [0, 1)");
+  require(fraction(o.right_fraction) && o.right_fraction < 1.0, "slip options: right slip fraction must be in [0, 1)");
   for (const SlipEvent& e : o.events) {
-    require(std::isfinite(e.start_s) && e.start_s >= 0.0,
-            "slip event: start must be >= 0 [s]");
+    require(std::isfinite(e.start_s) && e.start_s >= 0.0, "slip event: start must be >= 0 [s]");
     require(positive(e.duration_s), "slip event: duration must be > 0 [s]");
-    require(fraction(e.left_fraction) && fraction(e.right_fraction),
-            "slip event: slip fractions must be in [0, 1]");
+    require(fraction(e.left_fraction) && fraction(e.right_fraction), "slip event: slip fractions must be in [0, 1]");
   }
-  require(non_negative(o.noise_std) && o.noise_std <= 1.0,
-          "slip options: slip noise std must be in [0, 1]");
+  require(non_negative(o.noise_std) && o.noise_std <= 1.0, "slip options: slip noise std must be in [0, 1]");
   require(non_negative(o.noise_std_per_mps2) && o.noise_std_per_mps2 <= 1.0,
           "slip options: slip noise std per m/s^2 must be in [0, 1]");
   require(non_negative(o.noise_std_per_radps) && o.noise_std_per_radps <= 1.0,
@@ -77,8 +72,8 @@ void SlipModel::set_dt(double dt_s) {
   demand_gain_ = 1.0 - std::exp(-dt_s / kSlipDemandTimeConstantS);
 }
 
-WheelSlip SlipModel::step(TimestampUs t_us, double dt_s, double left_accel_mps2,
-                          double right_accel_mps2, double turn_rate_radps) {
+WheelSlip SlipModel::step(TimestampUs t_us, double dt_s, double left_accel_mps2, double right_accel_mps2,
+                          double turn_rate_radps) {
   WheelSlip s = scripted_slip_at(options_, t_us);
   if (options_.has_noise()) {
     set_dt(dt_s);

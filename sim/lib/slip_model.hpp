@@ -30,10 +30,10 @@ namespace botlab::sim {
 inline constexpr double kSlipDemandTimeConstantS = 0.1;
 
 struct SlipEvent {
-  double start_s = 0.0;        // simulated time the event starts [s], >= 0
-  double duration_s = 0.0;     // > 0
-  double left_fraction = 0.0;  // in [0, 1]
-  double right_fraction = 0.0; // in [0, 1]
+  double start_s = 0.0;         // simulated time the event starts [s], >= 0
+  double duration_s = 0.0;      // > 0
+  double left_fraction = 0.0;   // in [0, 1]
+  double right_fraction = 0.0;  // in [0, 1]
 };
 
 struct SlipOptions {
@@ -42,14 +42,12 @@ struct SlipOptions {
   std::vector<SlipEvent> events;
   // Random slip (the rule above). Defaults: the "realistic" preset (noise_presets.hpp), chosen
   // so that slip alone moves a straight 10 m drive's odometry a few cm from the truth.
-  double noise_std = 0.0015;            // slip fraction std at constant speed, >= 0
-  double noise_std_per_mps2 = 0.004;    // extra std per m/s^2 of rim acceleration, >= 0
-  double noise_std_per_radps = 0.002;   // extra std per rad/s of turn rate, >= 0
-  double noise_correlation_s = 0.05;    // OU correlation time [s], > 0
+  double noise_std = 0.0015;           // slip fraction std at constant speed, >= 0
+  double noise_std_per_mps2 = 0.004;   // extra std per m/s^2 of rim acceleration, >= 0
+  double noise_std_per_radps = 0.002;  // extra std per rad/s of turn rate, >= 0
+  double noise_correlation_s = 0.05;   // OU correlation time [s], > 0
 
-  bool has_noise() const {
-    return noise_std > 0.0 || noise_std_per_mps2 > 0.0 || noise_std_per_radps > 0.0;
-  }
+  bool has_noise() const { return noise_std > 0.0 || noise_std_per_mps2 > 0.0 || noise_std_per_radps > 0.0; }
 };
 
 // Throws std::invalid_argument naming the first field out of range.
@@ -79,14 +77,14 @@ class SlipModel {
   SlipOptions options_;
   NoiseSource left_noise_;
   NoiseSource right_noise_;
-  double left_state_ = 0.0;   // OU state, unit variance
+  double left_state_ = 0.0;  // OU state, unit variance
   double right_state_ = 0.0;
   double left_accel_mps2_ = 0.0;  // low-passed demands
   double right_accel_mps2_ = 0.0;
   double turn_rate_radps_ = 0.0;
-  double last_dt_s_ = -1.0;       // the step the two factors below are for
-  double keep_ = 0.0;             // exp(-dt / noise_correlation_s)
-  double demand_gain_ = 0.0;      // 1 - exp(-dt / kSlipDemandTimeConstantS)
+  double last_dt_s_ = -1.0;   // the step the two factors below are for
+  double keep_ = 0.0;         // exp(-dt / noise_correlation_s)
+  double demand_gain_ = 0.0;  // 1 - exp(-dt / kSlipDemandTimeConstantS)
 };
 
 }  // namespace botlab::sim

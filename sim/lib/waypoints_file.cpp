@@ -27,17 +27,16 @@ std::vector<Pose2> parse_waypoints_text(std::string text, const std::string& sou
     const int line_number = static_cast<int>(i + 1);
     const std::vector<std::string_view> tokens = split_tokens(line);
     if (tokens.size() != 3) {
-      throw InputError(source_name, line_number,
-                       "expected 3 numbers \"x y theta\" [m m rad], found " +
-                           std::to_string(tokens.size()) + " tokens");
+      throw InputError(
+          source_name, line_number,
+          "expected 3 numbers \"x y theta\" [m m rad], found " + std::to_string(tokens.size()) + " tokens");
     }
     double v[3] = {0.0, 0.0, 0.0};
     for (std::size_t k = 0; k < 3; ++k) {
       if (!parse_double(tokens[k], v[k])) {
         static const char* const kNames[3] = {"x", "y", "theta"};
         throw InputError(source_name, line_number,
-                         std::string(kNames[k]) + " '" + std::string(tokens[k]) +
-                             "' is not a finite number");
+                         std::string(kNames[k]) + " '" + std::string(tokens[k]) + "' is not a finite number");
       }
     }
     out.push_back({v[0], v[1], v[2]});

@@ -28,8 +28,8 @@ class World {
   bool in_grid(Point2 p) const;
   // Wall test; cells outside the grid are never walls.
   bool is_wall(int x, int y) const {
-    return in_grid(x, y) && walls_[static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) +
-                                   static_cast<std::size_t>(x)] != 0;
+    return in_grid(x, y) &&
+           walls_[static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x)] != 0;
   }
   // The cell containing a point (floor division; may lie outside the grid).
   CellIndex cell_at(Point2 p) const;

@@ -4,8 +4,7 @@
 
 namespace botlab::sim {
 
-GridBuilder::GridBuilder(double width_m, double height_m, double meters_per_cell, Point2 origin,
-                         CellOdds fill)
+GridBuilder::GridBuilder(double width_m, double height_m, double meters_per_cell, Point2 origin, CellOdds fill)
     : grid_(static_cast<int>(std::lround(width_m / meters_per_cell)),
             static_cast<int>(std::lround(height_m / meters_per_cell)), meters_per_cell, origin) {
   for (CellOdds& c : grid_.mutable_cells()) c = fill;
@@ -22,8 +21,8 @@ GridBuilder& GridBuilder::fill_rect(Point2 lo, Point2 hi, CellOdds value) {
 }
 
 GridBuilder& GridBuilder::room(Point2 inner_lo, Point2 inner_hi, double thickness_m) {
-  fill_rect({inner_lo.x - thickness_m, inner_lo.y - thickness_m},
-            {inner_hi.x + thickness_m, inner_hi.y + thickness_m}, kWallOdds);
+  fill_rect({inner_lo.x - thickness_m, inner_lo.y - thickness_m}, {inner_hi.x + thickness_m, inner_hi.y + thickness_m},
+            kWallOdds);
   return fill_rect(inner_lo, inner_hi, kFreeOdds);
 }
 

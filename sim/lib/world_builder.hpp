@@ -15,8 +15,7 @@ class GridBuilder {
  public:
   // A grid of width_m x height_m (rounded to whole cells) with its lower-left corner at
   // `origin`, every cell set to `fill`.
-  GridBuilder(double width_m, double height_m, double meters_per_cell, Point2 origin,
-              CellOdds fill);
+  GridBuilder(double width_m, double height_m, double meters_per_cell, Point2 origin, CellOdds fill);
 
   // Sets the cells whose centres lie in [lo, hi) (world coordinates [m]).
   GridBuilder& fill_rect(Point2 lo, Point2 hi, CellOdds value);

@@ -28,8 +28,7 @@ CommandLog read_command_log(const std::string& path) {
   }
   for (const LogProblem& p : reader.problems()) out.problems.push_back(describe(p));
   if (out.commands.empty()) {
-    throw InputError(path, 0, std::string("no decodable ") + channels::kMotorCommand +
-                                  " message in the log");
+    throw InputError(path, 0, std::string("no decodable ") + channels::kMotorCommand + " message in the log");
   }
   std::stable_sort(out.commands.begin(), out.commands.end(),
                    [](const MotorCommand& a, const MotorCommand& b) { return a.utime < b.utime; });

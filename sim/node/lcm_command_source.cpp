@@ -9,8 +9,7 @@
 
 namespace botlab::sim {
 
-LcmCommandSource::LcmCommandSource(lcm::LCM& lcm, const std::string& channel)
-    : lcm_(lcm.getUnderlyingLCM()) {
+LcmCommandSource::LcmCommandSource(lcm::LCM& lcm, const std::string& channel) : lcm_(lcm.getUnderlyingLCM()) {
   if (lcm_ != nullptr) {
     subscription_ = lcm_subscribe(lcm_, channel.c_str(), &LcmCommandSource::on_message, this);
   }
@@ -22,8 +21,7 @@ LcmCommandSource::~LcmCommandSource() { lcm_unsubscribe(lcm_, subscription_); }
 void LcmCommandSource::on_message(const lcm_recv_buf_t* buffer, const char*, void* self) {
   auto* source = static_cast<LcmCommandSource*>(self);
   lcmtypes::mbot_motor_command_t msg;
-  if (msg.decode(buffer->data, 0, static_cast<int>(buffer->data_size)) !=
-      static_cast<int>(buffer->data_size)) {
+  if (msg.decode(buffer->data, 0, static_cast<int>(buffer->data_size)) != static_cast<int>(buffer->data_size)) {
     ++source->undecodable_;
     return;
   }
@@ -33,8 +31,7 @@ void LcmCommandSource::on_message(const lcm_recv_buf_t* buffer, const char*, voi
 void LcmCommandSource::poll(TimestampUs now_us, std::vector<MotorCommand>& arrived) {
   now_us_ = now_us;
   arrived_ = &arrived;
-  while (lcm_handle_timeout(lcm_, 0) > 0) {
-  }
+  while (lcm_handle_timeout(lcm_, 0) > 0) {}
   arrived_ = nullptr;
 }
 

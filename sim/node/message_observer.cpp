@@ -35,9 +35,7 @@ void MessageObserver::on_encoders(const EncoderReading& r) {
   publish(r.utime, channels::kEncoders, to_encoder_message(r));
 }
 
-void MessageObserver::on_imu(const ImuReading& r) {
-  publish(r.utime, channels::kImu, to_imu_message(r));
-}
+void MessageObserver::on_imu(const ImuReading& r) { publish(r.utime, channels::kImu, to_imu_message(r)); }
 
 void MessageObserver::on_odometry(TimestampUs utime, const Pose2& pose) {
   publish(utime, channels::kOdometry, to_odometry_message(utime, pose));

@@ -20,8 +20,8 @@ class LCM;
 
 namespace botlab::sim {
 
-using PublishFn = std::function<void(TimestampUs delivery_us, const std::string& channel,
-                                     const std::vector<uint8_t>& data)>;
+using PublishFn =
+    std::function<void(TimestampUs delivery_us, const std::string& channel, const std::vector<uint8_t>& data)>;
 
 // Writes to a log; the event timestamps are the delivery times (simulated time).
 PublishFn log_publisher(LogWriter& writer);

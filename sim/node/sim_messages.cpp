@@ -61,10 +61,8 @@ lcmtypes::mbot_motor_command_t to_motor_command_message(const MotorCommand& comm
   return m;
 }
 
-MotorCommand from_motor_command_message(const lcmtypes::mbot_motor_command_t& msg,
-                                        TimestampUs arrival_us) {
-  return MotorCommand::body_velocity(arrival_us, static_cast<double>(msg.trans_v),
-                                     static_cast<double>(msg.angular_v));
+MotorCommand from_motor_command_message(const lcmtypes::mbot_motor_command_t& msg, TimestampUs arrival_us) {
+  return MotorCommand::body_velocity(arrival_us, static_cast<double>(msg.trans_v), static_cast<double>(msg.angular_v));
 }
 
 }  // namespace botlab::sim

@@ -25,7 +25,6 @@ lcmtypes::lidar_t to_lidar_message(const LidarScan& scan);
 // BotLab message.
 lcmtypes::mbot_motor_command_t to_motor_command_message(const MotorCommand& command);
 // A received command, stamped with its arrival time on the simulated clock.
-MotorCommand from_motor_command_message(const lcmtypes::mbot_motor_command_t& msg,
-                                        TimestampUs arrival_us);
+MotorCommand from_motor_command_message(const lcmtypes::mbot_motor_command_t& msg, TimestampUs arrival_us);
 
 }  // namespace botlab::sim

@@ -36,29 +36,24 @@ uint16_t angle_q6(double theta_rad) {
 
 void EmulatorOptions::check() const {
   require(baud > 0, "baud", "must be > 0");
-  require(std::isfinite(scan_rate_hz) && scan_rate_hz > 0 && scan_rate_hz <= 50, "scan_rate_hz",
-          "must be in (0, 50]");
+  require(std::isfinite(scan_rate_hz) && scan_rate_hz > 0 && scan_rate_hz <= 50, "scan_rate_hz", "must be in (0, 50]");
   require(standard_sample_us > 0, "standard_sample_us", "must be > 0");
   require(express_sample_us > 0, "express_sample_us", "must be > 0");
   require(reset_time_us >= 0, "reset_time_us", "must be >= 0");
   require(lidar.max_range_m <= 16.0, "lidar.max_range_m", "must be <= 16 m (the protocol's 14-bit mm)");
   // A UART byte is 10 bits (8N1): a mode's bytes per second times 10 must fit the baud rate.
   const double standard_bytes_per_s = proto::kNodeBytes * 1e6 / standard_sample_us;
-  const double express_bytes_per_s =
-      proto::kCapsuleBytes * 1e6 / (proto::kSamplesPerCapsule * express_sample_us);
+  const double express_bytes_per_s = proto::kCapsuleBytes * 1e6 / (proto::kSamplesPerCapsule * express_sample_us);
   require(10.0 * standard_bytes_per_s <= baud, "standard_sample_us",
-          "too short for " + std::to_string(baud) + " baud (" +
-              std::to_string(static_cast<int>(standard_bytes_per_s)) + " B/s needed, " +
-              std::to_string(baud / 10) + " B/s carried)");
+          "too short for " + std::to_string(baud) + " baud (" + std::to_string(static_cast<int>(standard_bytes_per_s)) +
+              " B/s needed, " + std::to_string(baud / 10) + " B/s carried)");
   require(10.0 * express_bytes_per_s <= baud, "express_sample_us",
-          "too short for " + std::to_string(baud) + " baud (" +
-              std::to_string(static_cast<int>(express_bytes_per_s)) + " B/s needed, " +
-              std::to_string(baud / 10) + " B/s carried)");
+          "too short for " + std::to_string(baud) + " baud (" + std::to_string(static_cast<int>(express_bytes_per_s)) +
+              " B/s needed, " + std::to_string(baud / 10) + " B/s carried)");
   botlab::sim::check(lidar);
 }
 
-EmulatedRplidar::EmulatedRplidar(EmulatorOptions options, const World& world, PoseAt pose_at,
-                                 TimestampUs now)
+EmulatedRplidar::EmulatedRplidar(EmulatorOptions options, const World& world, PoseAt pose_at, TimestampUs now)
     : options_((options.check(), std::move(options))),
       world_(world),
       pose_at_(std::move(pose_at)),
@@ -87,9 +82,7 @@ proto::DeviceInfo EmulatedRplidar::device_info() const {
   return info;
 }
 
-bool EmulatedRplidar::motor_spinning() const {
-  return options_.model == DeviceModel::kA2 ? pwm_ > 0 : !dtr_asserted_;
-}
+bool EmulatedRplidar::motor_spinning() const { return options_.model == DeviceModel::kA2 ? pwm_ > 0 : !dtr_asserted_; }
 
 void EmulatedRplidar::power_cycle(TimestampUs now) {
   sweep_to(now);
@@ -195,14 +188,9 @@ void EmulatedRplidar::handle(const proto::Request& r, TimestampUs now) {
       return;
     }
     case cmd::kScan:
-    case cmd::kForceScan:
-      start_scan(Scan::kStandard, now);
-      return;
-    case cmd::kExpressScan:
-      start_scan(Scan::kExpress, now);
-      return;
-    default:
-      break;
+    case cmd::kForceScan: start_scan(Scan::kStandard, now); return;
+    case cmd::kExpressScan: start_scan(Scan::kExpress, now); return;
+    default: break;
   }
   ++stats_.ignored_requests;
 }
@@ -317,10 +305,9 @@ void EmulatedRplidar::advance(TimestampUs now, std::vector<uint8_t>& out) {
   if (banner_due_ && now >= rebooting_until_) {
     banner_due_ = false;
     const auto info = device_info();
-    const std::string banner = "RP LIDAR System.\r\nFirmware Ver " + std::to_string(info.firmware_major) +
-                               "." + std::to_string(info.firmware_minor) + " - rc0, HW Ver " +
-                               std::to_string(info.hardware) + "\r\nModel: " +
-                               std::to_string(info.model) + "\r\n";
+    const std::string banner = "RP LIDAR System.\r\nFirmware Ver " + std::to_string(info.firmware_major) + "." +
+                               std::to_string(info.firmware_minor) + " - rc0, HW Ver " + std::to_string(info.hardware) +
+                               "\r\nModel: " + std::to_string(info.model) + "\r\n";
     line_free_ = std::max(line_free_, rebooting_until_);
     queue(std::vector<uint8_t>(banner.begin(), banner.end()), rebooting_until_);
   }

@@ -44,15 +44,15 @@ enum class DeviceModel { kA1, kA2 };
 
 struct EmulatorOptions {
   DeviceModel model = DeviceModel::kA1;
-  int baud = 115200;                   // > 0: wire time of every byte
-  double scan_rate_hz = 10.0;          // (0, 50]: head turns per second
-  uint16_t standard_sample_us = 500;   // > 0: one sample in SCAN (the A1 datasheet's 2000 Hz)
-  uint16_t express_sample_us = 250;    // > 0: one sample in EXPRESS_SCAN (4000 Hz)
-  LidarOptions lidar;                  // noise, ranges, dropout (rays and rate are set per mode)
-  uint64_t seed = 1;                   // lidar noise and garbage bytes
-  TimestampUs reset_time_us = 300'000; // >= 0: silence after RESET before the banner
-  void check() const;  // throws std::invalid_argument naming the field (also: a mode's bytes per
-                       // second beyond what the baud rate carries)
+  int baud = 115200;                    // > 0: wire time of every byte
+  double scan_rate_hz = 10.0;           // (0, 50]: head turns per second
+  uint16_t standard_sample_us = 500;    // > 0: one sample in SCAN (the A1 datasheet's 2000 Hz)
+  uint16_t express_sample_us = 250;     // > 0: one sample in EXPRESS_SCAN (4000 Hz)
+  LidarOptions lidar;                   // noise, ranges, dropout (rays and rate are set per mode)
+  uint64_t seed = 1;                    // lidar noise and garbage bytes
+  TimestampUs reset_time_us = 300'000;  // >= 0: silence after RESET before the banner
+  void check() const;                   // throws std::invalid_argument naming the field (also: a mode's bytes per
+                                        // second beyond what the baud rate carries)
 };
 
 // A ray as it was sent, for comparing what a driver publishes with what was cast.

@@ -40,8 +40,8 @@ unsigned long parse_count(const std::string& text, const std::string& whole, uns
     used = 0;
   }
   if (used != text.size() || text.empty() || text[0] == '-' || v > max) {
-    throw std::invalid_argument("fault '" + whole + "': expected a count 0.." + std::to_string(max) +
-                                ", got '" + text + "'");
+    throw std::invalid_argument("fault '" + whole + "': expected a count 0.." + std::to_string(max) + ", got '" + text +
+                                "'");
   }
   return v;
 }
@@ -110,9 +110,8 @@ std::string describe(const Fault& f) {
   return "?";
 }
 
-EmulatorRunner::EmulatorRunner(EmulatorOptions options, const World& world,
-                               EmulatedRplidar::PoseAt pose_at, std::string link_path,
-                               std::function<void(const std::string&)> log, TimestampUs now)
+EmulatorRunner::EmulatorRunner(EmulatorOptions options, const World& world, EmulatedRplidar::PoseAt pose_at,
+                               std::string link_path, std::function<void(const std::string&)> log, TimestampUs now)
     : device_(std::move(options), world, std::move(pose_at), now),
       link_path_(std::move(link_path)),
       log_(std::move(log)) {

@@ -25,11 +25,11 @@ namespace botlab::sim::rplidar {
 struct Fault {
   enum class Kind { kGarbage, kDrop, kStall, kUnplug, kHealth, kDtr };
   Kind kind = Kind::kGarbage;
-  size_t bytes = 0;        // garbage, drop
-  double seconds = 0.0;    // stall, unplug
+  size_t bytes = 0;            // garbage, drop
+  double seconds = 0.0;        // stall, unplug
   proto::DeviceHealth health;  // health
-  bool sticky = false;     // health: not cleared by RESET
-  bool dtr = false;        // dtr
+  bool sticky = false;         // health: not cleared by RESET
+  bool dtr = false;            // dtr
 };
 
 // Throws std::invalid_argument naming what is wrong with the text.
@@ -40,9 +40,8 @@ class EmulatorRunner {
  public:
   // link_path: the symlink standing for the device ("" for none). log: one line per event (the
   // device path at every plug-in, faults applied).
-  EmulatorRunner(EmulatorOptions options, const World& world, EmulatedRplidar::PoseAt pose_at,
-                 std::string link_path, std::function<void(const std::string&)> log,
-                 TimestampUs now);
+  EmulatorRunner(EmulatorOptions options, const World& world, EmulatedRplidar::PoseAt pose_at, std::string link_path,
+                 std::function<void(const std::string&)> log, TimestampUs now);
 
   void step(TimestampUs now);
   TimestampUs next_step_time() const;

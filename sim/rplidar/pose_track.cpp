@@ -9,9 +9,7 @@ namespace botlab::sim::rplidar {
 
 PoseTrack::PoseTrack(Pose2 fixed) : times_s_{0.0}, poses_{fixed} {}
 
-PoseTrack PoseTrack::from_file(const std::string& path) {
-  return from_text(read_text_file(path, 64u << 20), path);
-}
+PoseTrack PoseTrack::from_file(const std::string& path) { return from_text(read_text_file(path, 64u << 20), path); }
 
 PoseTrack PoseTrack::from_text(std::string text, const std::string& source) {
   PoseTrack track;
@@ -35,8 +33,9 @@ PoseTrack PoseTrack::from_text(std::string text, const std::string& source) {
       }
     }
     if (!track.times_s_.empty() && v[0] <= track.times_s_.back()) {
-      throw InputError(source, line_no, "times must increase (" + quoted(tokens[0]) + " after " +
-                                            format_shortest(track.times_s_.back()) + ")");
+      throw InputError(
+          source, line_no,
+          "times must increase (" + quoted(tokens[0]) + " after " + format_shortest(track.times_s_.back()) + ")");
     }
     track.times_s_.push_back(v[0]);
     track.poses_.push_back({v[1], v[2], v[3]});

@@ -24,8 +24,7 @@ volatile std::sig_atomic_t g_stop = 0;
 void on_signal(int) { g_stop = 1; }
 
 int64_t wall_us() {
-  return std::chrono::duration_cast<std::chrono::microseconds>(
-             std::chrono::system_clock::now().time_since_epoch())
+  return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch())
       .count();
 }
 
@@ -66,8 +65,9 @@ class TruthLog {
 
 int main(int argc, char** argv) {
   namespace emu = botlab::sim::rplidar;
-  CLI::App app{"rplidar_emulator: an emulated Slamtec RPLidar A1/A2 on a pseudo-terminal, "
-               "its scans cast by the simulator's lidar model in a world"};
+  CLI::App app{
+      "rplidar_emulator: an emulated Slamtec RPLidar A1/A2 on a pseudo-terminal, "
+      "its scans cast by the simulator's lidar model in a world"};
   emu::EmulatorOptions o;
   o.lidar.max_range_m = 12.0;
   std::string world_path;
@@ -83,30 +83,24 @@ int main(int argc, char** argv) {
   app.add_option("--world", world_path, "World: a BotLab .map file (occupied cells are walls)")
       ->required()
       ->check(CLI::ExistingFile);
-  app.add_option("--pose", pose, "Lidar pose x,y,theta [m, m, rad] in the world")
-      ->delimiter(',')
-      ->expected(3);
+  app.add_option("--pose", pose, "Lidar pose x,y,theta [m, m, rad] in the world")->delimiter(',')->expected(3);
   app.add_option("--trajectory", trajectory_path,
                  "Poses over time instead: lines 't x y theta' (s since start, m, m, rad)")
       ->check(CLI::ExistingFile);
-  const std::map<std::string, emu::DeviceModel> models{{"a1", emu::DeviceModel::kA1},
-                                                       {"a2", emu::DeviceModel::kA2}};
-  app.add_option("--model", o.model,
-                 "a1 (motor by DTR, no GET_ACC_BOARD_FLAG) or a2 (motor by SET_MOTOR_PWM)")
+  const std::map<std::string, emu::DeviceModel> models{{"a1", emu::DeviceModel::kA1}, {"a2", emu::DeviceModel::kA2}};
+  app.add_option("--model", o.model, "a1 (motor by DTR, no GET_ACC_BOARD_FLAG) or a2 (motor by SET_MOTOR_PWM)")
       ->transform(CLI::CheckedTransformer(models, CLI::ignore_case))
       ->default_str("a1");
   app.add_option("--baud", o.baud, "Wire time of each byte (10 bits) at this rate")
       ->capture_default_str()
       ->check(CLI::Range(1200, 4000000));
   app.add_option("--scan-rate", o.scan_rate_hz, "Head turns per second")->capture_default_str();
-  app.add_option("--standard-sample-us", o.standard_sample_us, "Sample time in SCAN mode [us]")
-      ->capture_default_str();
+  app.add_option("--standard-sample-us", o.standard_sample_us, "Sample time in SCAN mode [us]")->capture_default_str();
   app.add_option("--express-sample-us", o.express_sample_us, "Sample time in EXPRESS_SCAN mode [us]")
       ->capture_default_str();
   app.add_option("--seed", o.seed, "Seed of the range noise, dropouts and garbage bytes")->capture_default_str();
   app.add_option("--range-noise-m", o.lidar.range_noise_std_m, "Range noise std [m]")->capture_default_str();
-  app.add_option("--dropout", o.lidar.dropout_probability, "Per-ray probability of no return")
-      ->capture_default_str();
+  app.add_option("--dropout", o.lidar.dropout_probability, "Per-ray probability of no return")->capture_default_str();
   app.add_option("--max-range-m", o.lidar.max_range_m, "Longest return [m] (at most 16)")->capture_default_str();
   app.add_option("--link", link_path,
                  "Keep a symlink here to the current terminal (a udev-style name that survives unplugs)");
@@ -114,8 +108,7 @@ int main(int argc, char** argv) {
                  "T=FAULT: at T seconds after start, one of garbage:N, drop:N, stall:S, unplug:S, "
                  "health:good|warning|error[:CODE[:sticky]], dtr:0|1 (repeatable)");
   app.add_flag("--control-stdin", control_stdin, "Read faults as commands, one per line, on standard input");
-  app.add_option("--truth-log", truth_log_path,
-                 "Write every ray sent as lidar_t (one per revolution) to this LCM log");
+  app.add_option("--truth-log", truth_log_path, "Write every ray sent as lidar_t (one per revolution) to this LCM log");
   app.add_option("--truth-channel", truth_channel, "Channel of the truth log")->capture_default_str();
   app.add_option("--duration", duration_s, "Stop after this many seconds (0: until Ctrl-C)")
       ->capture_default_str()
@@ -136,19 +129,14 @@ int main(int argc, char** argv) {
       if (used != eq || !(t >= 0)) throw std::invalid_argument("--fault '" + spec + "': T must be seconds >= 0");
       schedule.emplace_back(t, emu::parse_fault(spec.substr(eq + 1)));
     }
-    std::stable_sort(schedule.begin(), schedule.end(),
-                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::stable_sort(schedule.begin(), schedule.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     const auto world = botlab::sim::World::from_map_file(world_path);
-    const emu::PoseTrack track = trajectory_path.empty()
-                                     ? emu::PoseTrack({pose[0], pose[1], pose[2]})
-                                     : emu::PoseTrack::from_file(trajectory_path);
+    const emu::PoseTrack track = trajectory_path.empty() ? emu::PoseTrack({pose[0], pose[1], pose[2]})
+                                                         : emu::PoseTrack::from_file(trajectory_path);
     const int64_t start = wall_us();
-    auto log = [](const std::string& line) {
-      std::fprintf(stderr, "rplidar_emulator: %s\n", line.c_str());
-    };
+    auto log = [](const std::string& line) { std::fprintf(stderr, "rplidar_emulator: %s\n", line.c_str()); };
     emu::EmulatorRunner runner(
-        o, world, [&](botlab::TimestampUs t) { return track.at(static_cast<double>(t - start) * 1e-6); },
-        link_path,
+        o, world, [&](botlab::TimestampUs t) { return track.at(static_cast<double>(t - start) * 1e-6); }, link_path,
         [&](const std::string& line) {
           log(line);
           if (line.rfind("device ", 0) == 0) {
@@ -162,10 +150,9 @@ int main(int argc, char** argv) {
       truth = std::make_unique<TruthLog>(truth_log_path, truth_channel);
       runner.device().set_ray_observer([&](const emu::SentRay& r) { truth->add(r); });
     }
-    log(std::string("model ") + (o.model == emu::DeviceModel::kA2 ? "A2" : "A1") + ", " +
-        std::to_string(o.baud) + " baud, " + std::to_string(runner.device().rays_per_turn(false)) +
-        " rays a turn (standard), " + std::to_string(runner.device().rays_per_turn(true)) +
-        " (express), " + std::to_string(o.scan_rate_hz) + " Hz");
+    log(std::string("model ") + (o.model == emu::DeviceModel::kA2 ? "A2" : "A1") + ", " + std::to_string(o.baud) +
+        " baud, " + std::to_string(runner.device().rays_per_turn(false)) + " rays a turn (standard), " +
+        std::to_string(runner.device().rays_per_turn(true)) + " (express), " + std::to_string(o.scan_rate_hz) + " Hz");
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
     std::signal(SIGPIPE, SIG_IGN);
@@ -213,11 +200,10 @@ int main(int argc, char** argv) {
       }
     }
     const auto& s = runner.device().stats();
-    log("stopped: " + std::to_string(s.nodes_sent) + " nodes, " + std::to_string(s.capsules_sent) +
-        " capsules, " + std::to_string(s.bytes_sent) + " B sent, " + std::to_string(s.requests) +
-        " requests (" + std::to_string(s.ignored_requests) + " ignored), garbage " +
-        std::to_string(s.garbage_bytes) + " B, dropped " + std::to_string(s.dropped_bytes) +
-        " B, stalled samples " + std::to_string(s.stalled_samples) + ", resets " +
+    log("stopped: " + std::to_string(s.nodes_sent) + " nodes, " + std::to_string(s.capsules_sent) + " capsules, " +
+        std::to_string(s.bytes_sent) + " B sent, " + std::to_string(s.requests) + " requests (" +
+        std::to_string(s.ignored_requests) + " ignored), garbage " + std::to_string(s.garbage_bytes) + " B, dropped " +
+        std::to_string(s.dropped_bytes) + " B, stalled samples " + std::to_string(s.stalled_samples) + ", resets " +
         std::to_string(s.resets) + ", unplugs " + std::to_string(runner.unplugs()) + ", overflow " +
         std::to_string(runner.overflow_bytes()) + " B");
   } catch (const std::exception& e) {

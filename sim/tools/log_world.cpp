@@ -110,9 +110,12 @@ LogWorld world_from_scans(const std::vector<slam::LidarScan>& scans, const Truth
   }
   result.world = close_unobserved(result.drawn);
   for (CellOdds v : result.drawn.cells()) {
-    if (v < 0) ++result.stats.free_cells;
-    else if (v > 0) ++result.stats.wall_cells;
-    else ++result.stats.closed_cells;
+    if (v < 0)
+      ++result.stats.free_cells;
+    else if (v > 0)
+      ++result.stats.wall_cells;
+    else
+      ++result.stats.closed_cells;
   }
   return result;
 }

@@ -42,9 +42,9 @@ struct LogWorldStats {
   std::size_t scans_drawn = 0;
   std::size_t scans_without_truth = 0;  // some ray's time outside the truth: not drawn
   slam::ScanRayCounts rays;
-  std::size_t free_cells = 0;       // cells of the world that are free
-  std::size_t wall_cells = 0;       // seen occupied (log-odds > 0)
-  std::size_t closed_cells = 0;     // never observed (log-odds 0), made walls
+  std::size_t free_cells = 0;    // cells of the world that are free
+  std::size_t wall_cells = 0;    // seen occupied (log-odds > 0)
+  std::size_t closed_cells = 0;  // never observed (log-odds 0), made walls
 };
 
 struct LogWorld {

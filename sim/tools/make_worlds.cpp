@@ -39,7 +39,7 @@ struct FromLogArgs {
   std::string lidar_channel = botlab::channels::kLidar;
   std::string truth_channel = botlab::channels::kTruePose;
   int pixels_per_cell = 2;
-  double robot_radius_m = 0.1;  // the simulator's footprint, for the start's clearance
+  double robot_radius_m = 0.1;     // the simulator's footprint, for the start's clearance
   double start_clearance_m = 0.3;  // the start: the first scan pose at least this far from walls
   botlab::sim::LogWorldOptions world;
 };
@@ -83,9 +83,12 @@ LoggedRun read_run(const FromLogArgs& a) {
     }
   }
   run.problems = reader.problems().size();
-  for (const botlab::LogProblem& p : reader.problems()) std::cerr << "botlab-sim-worlds: warning: " << a.log << ": " << botlab::describe(p) << "\n";
+  for (const botlab::LogProblem& p : reader.problems())
+    std::cerr << "botlab-sim-worlds: warning: " << a.log << ": " << botlab::describe(p) << "\n";
   if (run.scans.empty()) throw botlab::InputError(a.log, 0, "no lidar_t scans on channel '" + a.lidar_channel + "'");
-  if (run.truth.empty()) throw botlab::InputError(a.log, 0, "no pose_xyt_t poses on channel '" + a.truth_channel + "' to draw the scans from");
+  if (run.truth.empty())
+    throw botlab::InputError(a.log, 0,
+                             "no pose_xyt_t poses on channel '" + a.truth_channel + "' to draw the scans from");
   return run;
 }
 
@@ -135,15 +138,28 @@ int from_log(const FromLogArgs& a) {
   nlohmann::json j = {
       {"log", a.log},
       {"map", a.out_map},
-      {"cells", {{"width", w.world.width()}, {"height", w.world.height()}, {"meters_per_cell", w.world.meters_per_cell()},
-                 {"origin", {w.world.origin().x, w.world.origin().y}}}},
+      {"cells",
+       {{"width", w.world.width()},
+        {"height", w.world.height()},
+        {"meters_per_cell", w.world.meters_per_cell()},
+        {"origin", {w.world.origin().x, w.world.origin().y}}}},
       {"size_m", {w.world.width() * w.world.meters_per_cell(), w.world.height() * w.world.meters_per_cell()}},
-      {"free_cells", s.free_cells}, {"wall_cells_seen", s.wall_cells}, {"closed_cells", s.closed_cells},
+      {"free_cells", s.free_cells},
+      {"wall_cells_seen", s.wall_cells},
+      {"closed_cells", s.closed_cells},
       {"free_area_m2", static_cast<double>(s.free_cells) * w.world.meters_per_cell() * w.world.meters_per_cell()},
-      {"scans", {{"in_log", run.scans.size()}, {"drawn", s.scans_drawn}, {"without_truth", s.scans_without_truth},
-                 {"undecodable", run.undecodable}}},
-      {"rays", {{"used", s.rays.used}, {"hits", s.rays.hits}, {"no_return", s.rays.no_return},
-                {"too_short", s.rays.too_short}, {"beyond_max", s.rays.beyond_max}, {"non_finite", s.rays.non_finite}}},
+      {"scans",
+       {{"in_log", run.scans.size()},
+        {"drawn", s.scans_drawn},
+        {"without_truth", s.scans_without_truth},
+        {"undecodable", run.undecodable}}},
+      {"rays",
+       {{"used", s.rays.used},
+        {"hits", s.rays.hits},
+        {"no_return", s.rays.no_return},
+        {"too_short", s.rays.too_short},
+        {"beyond_max", s.rays.beyond_max},
+        {"non_finite", s.rays.non_finite}}},
       {"max_range_m", a.world.scan.max_range_m},
       {"start", {start->x, start->y, start->theta}},
       {"start_scan", start_scan},
@@ -154,13 +170,16 @@ int from_log(const FromLogArgs& a) {
     out << j.dump(2) << "\n";
     if (!out.flush()) throw std::runtime_error(a.json + ": cannot write");
   }
-  std::printf("%s: %d x %d cells (%.1f m x %.1f m), %zu free (%.0f m^2), %zu seen occupied, %zu never observed (walls)\n",
-              a.out_map.c_str(), w.world.width(), w.world.height(), w.world.width() * w.world.meters_per_cell(),
-              w.world.height() * w.world.meters_per_cell(), s.free_cells, j["free_area_m2"].get<double>(), s.wall_cells,
-              s.closed_cells);
-  std::printf("scans drawn %zu of %zu (%zu without truth, %zu undecodable); start %.9g,%.9g,%.9g (scan %zu, clearance %.3f m%s)\n",
-              s.scans_drawn, run.scans.size(), s.scans_without_truth, run.undecodable, start->x, start->y, start->theta,
-              start_scan, clearance, clearance > a.robot_radius_m ? "" : ": NOT clear for the robot");
+  std::printf(
+      "%s: %d x %d cells (%.1f m x %.1f m), %zu free (%.0f m^2), %zu seen occupied, %zu never observed (walls)\n",
+      a.out_map.c_str(), w.world.width(), w.world.height(), w.world.width() * w.world.meters_per_cell(),
+      w.world.height() * w.world.meters_per_cell(), s.free_cells, j["free_area_m2"].get<double>(), s.wall_cells,
+      s.closed_cells);
+  std::printf(
+      "scans drawn %zu of %zu (%zu without truth, %zu undecodable); start %.9g,%.9g,%.9g (scan %zu, clearance %.3f "
+      "m%s)\n",
+      s.scans_drawn, run.scans.size(), s.scans_without_truth, run.undecodable, start->x, start->y, start->theta,
+      start_scan, clearance, clearance > a.robot_radius_m ? "" : ": NOT clear for the robot");
   return 0;
 }
 
@@ -172,9 +191,12 @@ int main(int argc, char** argv) {
   app.add_option("--out-dir", out_dir, "Write the project's worlds (NAME.map) into this directory")
       ->check(CLI::ExistingDirectory);
   FromLogArgs a;
-  CLI::App* cmd = app.add_subcommand("from-log", "A world from a log: LIDAR drawn at TRUE_POSE, never-observed cells closed");
-  cmd->add_option("log", a.log, "BotLab log with lidar_t scans and pose_xyt_t truth (e.g. from botlab-log import-carmen)")
-      ->required()->check(CLI::ExistingFile);
+  CLI::App* cmd =
+      app.add_subcommand("from-log", "A world from a log: LIDAR drawn at TRUE_POSE, never-observed cells closed");
+  cmd->add_option("log", a.log,
+                  "BotLab log with lidar_t scans and pose_xyt_t truth (e.g. from botlab-log import-carmen)")
+      ->required()
+      ->check(CLI::ExistingFile);
   cmd->add_option("-o,--out", a.out_map, "The world (.map)")->required();
   cmd->add_option("--png", a.png, "Picture of the world with the logged path (green) and start (cyan)");
   cmd->add_option("--json", a.json, "Report: size, cells, scans, rays, start and its clearance");
@@ -183,10 +205,13 @@ int main(int argc, char** argv) {
   cmd->add_option("--meters-per-cell", a.world.meters_per_cell, "World resolution [m]")->capture_default_str();
   cmd->add_option("--max-range", a.world.scan.max_range_m, "Longer rays are dropped [m]")->capture_default_str();
   cmd->add_option("--min-range", a.world.scan.min_range_m, "Shorter rays are dropped [m]")->capture_default_str();
-  cmd->add_option("--wall-margin-cells", a.world.wall_margin_cells, "Closed cells around the observed box")->capture_default_str();
+  cmd->add_option("--wall-margin-cells", a.world.wall_margin_cells, "Closed cells around the observed box")
+      ->capture_default_str();
   cmd->add_option("--pixels-per-cell", a.pixels_per_cell, "PNG scale")->capture_default_str()->check(CLI::Range(1, 16));
-  cmd->add_option("--robot-radius", a.robot_radius_m, "Footprint radius for the start's clearance check [m]")->capture_default_str();
-  cmd->add_option("--start-clearance", a.start_clearance_m, "The start is the first scan pose at least this far from every wall [m]")
+  cmd->add_option("--robot-radius", a.robot_radius_m, "Footprint radius for the start's clearance check [m]")
+      ->capture_default_str();
+  cmd->add_option("--start-clearance", a.start_clearance_m,
+                  "The start is the first scan pose at least this far from every wall [m]")
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   try {
@@ -198,8 +223,8 @@ int main(int argc, char** argv) {
     for (const auto& world : botlab::sim::project_worlds()) {
       const std::string path = out_dir + "/" + world.name + ".map";
       botlab::write_map_file(world.grid, path);
-      std::printf("%s: %s (start %g, %g, %g)\n", path.c_str(), world.description.c_str(),
-                  world.start.x, world.start.y, world.start.theta);
+      std::printf("%s: %s (start %g, %g, %g)\n", path.c_str(), world.description.c_str(), world.start.x, world.start.y,
+                  world.start.theta);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "botlab-sim-worlds: error: %s\n", e.what());

@@ -16,9 +16,7 @@
 namespace botlab::sim::twin {
 
 namespace {
-double now_s() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
+double now_s() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 }  // namespace
 
 HelperProcess::HelperProcess(std::string name, const std::vector<std::string>& argv, const std::string& stderr_path)
@@ -83,8 +81,10 @@ void HelperProcess::drain(int wait_ms) {
 }
 
 std::vector<std::string> HelperProcess::read_lines(int wait_ms) {
-  if (lines_.empty()) drain(wait_ms);
-  else drain(0);
+  if (lines_.empty())
+    drain(wait_ms);
+  else
+    drain(0);
   std::vector<std::string> out;
   out.swap(lines_);
   return out;

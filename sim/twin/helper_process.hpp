@@ -25,7 +25,7 @@ class HelperProcess {
   // Waits up to timeout_s for a line starting with `prefix` (lines before it are kept for
   // read_lines()); returns the rest of that line, nullopt on timeout or exit.
   std::optional<std::string> wait_for(const std::string& prefix, double timeout_s);
-  bool running();                 // false once it has exited (reaped)
+  bool running();  // false once it has exited (reaped)
   std::string exit_description() const;
   int stdout_fd() const { return out_fd_; }
   const std::string& name() const { return name_; }

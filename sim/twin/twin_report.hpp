@@ -11,7 +11,7 @@
 namespace botlab::sim::twin {
 
 struct PoseErrors {
-  size_t compared = 0;            // estimates within the truth's time span
+  size_t compared = 0;  // estimates within the truth's time span
   double rms_position_m = 0.0;
   double max_position_m = 0.0;
   double final_position_m = 0.0;  // of the last estimate compared
@@ -27,8 +27,8 @@ PoseErrors pose_errors(const std::vector<StampedPose2>& estimates, const std::ve
                        const Pose2& to_world = {});
 
 struct MapMeasures {
-  evaluation::MapAgreement agreement;   // the SLAM map's cells against the world's, same frame
-  evaluation::AlignedAgreement aligned; // the same after the best small rigid motion
+  evaluation::MapAgreement agreement;      // the SLAM map's cells against the world's, same frame
+  evaluation::AlignedAgreement aligned;    // the same after the best small rigid motion
   double world_free_known_fraction = 0.0;  // world free cells inside the map's bounds that the map knows
 };
 

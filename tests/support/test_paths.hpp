@@ -33,10 +33,10 @@ inline std::filesystem::path scratch_dir(const std::string& name) {
 }  // namespace botlab::test
 
 // Skips the current test with a clear message when the shared BotLab data is missing.
-#define BOTLAB_REQUIRE_SHARED_DATA()                                                          \
-  do {                                                                                        \
-    if (!std::filesystem::exists(::botlab::test::botlab_data(""))) {                          \
-      GTEST_SKIP() << "real BotLab data not found at " << ::botlab::test::botlab_data("")      \
-                   << " (set BOTLAB_SHARED_DATA to the folder holding botlab/)";              \
-    }                                                                                         \
+#define BOTLAB_REQUIRE_SHARED_DATA()                                                      \
+  do {                                                                                    \
+    if (!std::filesystem::exists(::botlab::test::botlab_data(""))) {                      \
+      GTEST_SKIP() << "real BotLab data not found at " << ::botlab::test::botlab_data("") \
+                   << " (set BOTLAB_SHARED_DATA to the folder holding botlab/)";          \
+    }                                                                                     \
   } while (0)

@@ -135,9 +135,9 @@ struct Recorder {
   std::optional<lcmtypes::occupancy_grid_t> last_map;
   uint64_t lidar_scans = 0;
   TimestampUs first_lidar_us = 0, last_lidar_us = 0;
-  int8_t exploration_state = -1;          // the latest EXPLORATION_STATUS
-  int8_t exploration_end_state = -1;      // the first completed or failed one
-  std::string exploration_history;        // the states in order, "exploring > returning home > ..."
+  int8_t exploration_state = -1;      // the latest EXPLORATION_STATUS
+  int8_t exploration_end_state = -1;  // the first completed or failed one
+  std::string exploration_history;    // the states in order, "exploring > returning home > ..."
   TimestampUs exploration_done_us = 0;
 
   void on(const lcm::ReceiveBuffer& rbuf, const std::string& channel) {
@@ -180,7 +180,8 @@ struct Recorder {
 class PlantThread {
  public:
   // speed_path: the board's speed lines are kept there (emulated s, wall s, slipped s).
-  PlantThread(tw::HelperProcess& board, emu::EmulatorRunner& lidar, tw::TruthTrack& truth, const std::string& speed_path)
+  PlantThread(tw::HelperProcess& board, emu::EmulatorRunner& lidar, tw::TruthTrack& truth,
+              const std::string& speed_path)
       : board_(board), lidar_(lidar), truth_(truth), speed_log_(speed_path), thread_([this] { run(); }) {}
   ~PlantThread() { join(); }
 
@@ -265,14 +266,20 @@ class PlantThread {
 };
 
 nlohmann::json to_json(const tw::PoseErrors& e) {
-  return {{"compared", e.compared}, {"rms_position_m", e.rms_position_m}, {"max_position_m", e.max_position_m},
-          {"final_position_m", e.final_position_m}, {"rms_heading_rad", e.rms_heading_rad},
+  return {{"compared", e.compared},
+          {"rms_position_m", e.rms_position_m},
+          {"max_position_m", e.max_position_m},
+          {"final_position_m", e.final_position_m},
+          {"rms_heading_rad", e.rms_heading_rad},
           {"max_heading_rad", e.max_heading_rad}};
 }
 
 nlohmann::json to_json(const botlab::evaluation::MapAgreement& m) {
-  return {{"agreement", m.agreement()}, {"known_in_both", m.known_in_both}, {"occupied_in_both", m.occupied_in_both},
-          {"free_in_both", m.free_in_both}, {"map_occupied_world_free", m.a_occupied_b_free},
+  return {{"agreement", m.agreement()},
+          {"known_in_both", m.known_in_both},
+          {"occupied_in_both", m.occupied_in_both},
+          {"free_in_both", m.free_in_both},
+          {"map_occupied_world_free", m.a_occupied_b_free},
           {"map_free_world_occupied", m.a_free_b_occupied}};
 }
 
@@ -338,11 +345,11 @@ int run_twin(const TwinCli& c) {
   const std::string lcm_url = *url_word;
   char start_text[96];
   std::snprintf(start_text, sizeof start_text, "%.17g,%.17g,%.17g", start.x, start.y, start.theta);
-  tw::HelperProcess board("board",
-                          {paths.node, paths.harness + "/twin/board.mjs", "--uf2", paths.uf2, "--plant", paths.plant,
-                           "--pty", paths.pty, "--world", c.world, "--start", start_text, "--seed",
-                           std::to_string(c.seed), "--noise", c.noise},
-                          (out / "board.err").string());
+  tw::HelperProcess board(
+      "board",
+      {paths.node, paths.harness + "/twin/board.mjs", "--uf2", paths.uf2, "--plant", paths.plant, "--pty", paths.pty,
+       "--world", c.world, "--start", start_text, "--seed", std::to_string(c.seed), "--noise", c.noise},
+      (out / "board.err").string());
   const auto board_device = board.wait_for("board ", 60.0);
   if (!board_device) {
     throw std::runtime_error("the emulated board did not start: " + board.exit_description() + " (" +
@@ -358,7 +365,8 @@ int run_twin(const TwinCli& c) {
   std::ofstream lidar_log(out / "lidar_emulator.log");
   emu::EmulatorRunner lidar(
       lidar_options, lidar_world, [&](TimestampUs t) { return truth.at(t).value_or(start); }, "",
-      [&](const std::string& line) { lidar_log << line << "\n" << std::flush; }, wall_us());
+      [&](const std::string& line) { lidar_log << line << "\n"
+                                               << std::flush; }, wall_us());
 
   // The robot's configuration with the emulated devices and the twin's LCM.
   config.lcm_url = lcm_url;
@@ -381,10 +389,9 @@ int run_twin(const TwinCli& c) {
 
   Recorder recorder;
   recorder.log = std::make_unique<botlab::LogWriter>((out / "twin.log").string());
-  rb::RobotSession session(config, c.quiet ? rb::RobotSession::Log([](const std::string&) {}) : rb::RobotSession::Log(say),
-                           [&](const lcm::ReceiveBuffer& rbuf, const std::string& channel, double) {
-                             recorder.on(rbuf, channel);
-                           });
+  rb::RobotSession session(
+      config, c.quiet ? rb::RobotSession::Log([](const std::string&) {}) : rb::RobotSession::Log(say),
+      [&](const lcm::ReceiveBuffer& rbuf, const std::string& channel, double) { recorder.on(rbuf, channel); });
   if (c.quiet) session.set_status_sink([](const std::string&) {});
   PlantThread plant(board, lidar, truth, (out / "board_speed.txt").string());
   // The board first runs on its own until it keeps up with the wall clock (node compiles the
@@ -441,7 +448,8 @@ int run_twin(const TwinCli& c) {
     }
     if (plant.board_ended() || !board.running()) {
       ok = false;
-      end_reason = "the emulated board stopped: " + board.exit_description() + " (" + (out / "board.err").string() + ")";
+      end_reason =
+          "the emulated board stopped: " + board.exit_description() + " (" + (out / "board.err").string() + ")";
       break;
     }
     if (!hub.running()) {
@@ -471,12 +479,14 @@ int run_twin(const TwinCli& c) {
     }
     // The square.
     if (c.square_side_m > 0 && moving && square_pid < 0 && square_status < 0) {
-      square_pid = spawn_logged({drive_square, "--lcm-url", lcm_url, "--side", std::to_string(c.square_side_m), "--loops",
-                                 std::to_string(c.square_loops), "--start", std::to_string(start.x) + "," +
-                                 std::to_string(start.y) + "," + std::to_string(start.theta)},
-                                (out / "programs" / "drive_square.log").string());
+      square_pid =
+          spawn_logged({drive_square, "--lcm-url", lcm_url, "--side", std::to_string(c.square_side_m), "--loops",
+                        std::to_string(c.square_loops), "--start",
+                        std::to_string(start.x) + "," + std::to_string(start.y) + "," + std::to_string(start.theta)},
+                       (out / "programs" / "drive_square.log").string());
       if (square_pid < 0) throw std::runtime_error("cannot run " + drive_square);
-      say("drive_square: a " + std::to_string(c.square_side_m) + " m square, " + std::to_string(c.square_loops) + " loop(s)");
+      say("drive_square: a " + std::to_string(c.square_side_m) + " m square, " + std::to_string(c.square_loops) +
+          " loop(s)");
     }
     if (square_pid > 0 && waitpid(square_pid, &square_status, WNOHANG) == square_pid) square_pid = -1;
     if (recorder.exploration_done_us > 0 && wall_us() - recorder.exploration_done_us > 2'000'000) {
@@ -545,24 +555,26 @@ int run_twin(const TwinCli& c) {
   report["slam_pose_vs_truth"] = to_json(slam_errors);
   report["odometry_vs_truth"] = to_json(odometry_errors);
   const double lidar_span_s = 1e-6 * static_cast<double>(recorder.last_lidar_us - recorder.first_lidar_us);
-  report["lidar"] = {{"scans", recorder.lidar_scans},
-                     {"scan_rate_hz", recorder.lidar_scans > 1 ? static_cast<double>(recorder.lidar_scans - 1) / lidar_span_s : 0.0},
-                     {"emulator_unplugs", lidar.unplugs()}, {"emulator_overflow_bytes", lidar.overflow_bytes()}};
+  report["lidar"] = {
+      {"scans", recorder.lidar_scans},
+      {"scan_rate_hz", recorder.lidar_scans > 1 ? static_cast<double>(recorder.lidar_scans - 1) / lidar_span_s : 0.0},
+      {"emulator_unplugs", lidar.unplugs()},
+      {"emulator_overflow_bytes", lidar.overflow_bytes()}};
   const std::vector<double>& lags = session.status().slam_lags_s();
   report["slam_lag_ms"] = {{"poses_matched", lags.size()},
                            {"p50", lags.empty() ? 0.0 : 1000.0 * *botlab::percentile(lags, 0.5)},
                            {"p90", lags.empty() ? 0.0 : 1000.0 * *botlab::percentile(lags, 0.9)}};
   nlohmann::json programs = nlohmann::json::array();
   for (const auto& p : session.supervisor().programs()) {
-    programs.push_back({{"name", p.spec.name}, {"starts", p.starts}, {"state", rb::to_string(p.state)},
-                        {"last_exit", p.last_exit}});
+    programs.push_back(
+        {{"name", p.spec.name}, {"starts", p.starts}, {"state", rb::to_string(p.state)}, {"last_exit", p.last_exit}});
   }
   report["programs"] = programs;
   if (recorder.exploration_state >= 0) {
     // exploration_status_t's STATE_* numbers: 0 initializing, 1 exploring, 2 returning home,
     // 3 completed, 4 failed.
-    report["exploration_state"] = recorder.exploration_end_state >= 0 ? recorder.exploration_end_state
-                                                                      : recorder.exploration_state;
+    report["exploration_state"] =
+        recorder.exploration_end_state >= 0 ? recorder.exploration_end_state : recorder.exploration_state;
     report["exploration_states"] = recorder.exploration_history;
   }
   std::string map_text = "no SLAM_MAP received";
@@ -577,7 +589,8 @@ int run_twin(const TwinCli& c) {
       botlab::write_map_file(*grid, (out / "map.map").string());
       botlab::write_png(botlab::render_grid(*grid), (out / "map.png").string());
       char text[160];
-      std::snprintf(text, sizeof text, "map agreement %.1f%% (%llu cells known in both), %.1f%% of the world's free cells known",
+      std::snprintf(text, sizeof text,
+                    "map agreement %.1f%% (%llu cells known in both), %.1f%% of the world's free cells known",
                     100.0 * m.agreement.agreement(), static_cast<unsigned long long>(m.agreement.known_in_both),
                     100.0 * m.world_free_known_fraction);
       map_text = text;
@@ -587,13 +600,13 @@ int run_twin(const TwinCli& c) {
   }
   std::ofstream(out / "report.json") << report.dump(2) << "\n";
   char summary[512];
-  std::snprintf(summary, sizeof summary,
-                "%.1f s wall, %.1f s emulated (%.2f x real time); %s; SLAM_POSE vs truth rms %.3f m / %.3f rad "
-                "(max %.3f m, %zu poses); odometry rms %.3f m; lidar %.2f Hz; wrote %s/{twin.log,map.map,map.png,report.json}",
-                wall_s, emulated_s, board_wall_s > 0 ? emulated_s / board_wall_s : 0.0, map_text.c_str(),
-                slam_errors.rms_position_m, slam_errors.rms_heading_rad, slam_errors.max_position_m,
-                slam_errors.compared, odometry_errors.rms_position_m,
-                report["lidar"]["scan_rate_hz"].get<double>(), out.string().c_str());
+  std::snprintf(
+      summary, sizeof summary,
+      "%.1f s wall, %.1f s emulated (%.2f x real time); %s; SLAM_POSE vs truth rms %.3f m / %.3f rad "
+      "(max %.3f m, %zu poses); odometry rms %.3f m; lidar %.2f Hz; wrote %s/{twin.log,map.map,map.png,report.json}",
+      wall_s, emulated_s, board_wall_s > 0 ? emulated_s / board_wall_s : 0.0, map_text.c_str(),
+      slam_errors.rms_position_m, slam_errors.rms_heading_rad, slam_errors.max_position_m, slam_errors.compared,
+      odometry_errors.rms_position_m, report["lidar"]["scan_rate_hz"].get<double>(), out.string().c_str());
   say(summary);
   return ok ? 0 : 1;
 }
@@ -602,13 +615,13 @@ int run_twin(const TwinCli& c) {
 
 std::function<int()> botlab::cli::add_twin_command(CLI::App& app) {
   auto c = std::make_shared<TwinCli>();
-  CLI::App* cmd = app.add_subcommand(
-      "twin",
-      "The robot's programs, as `botlab robot` runs them from the same configuration, against an "
-      "emulated robot: the firmware UF2 in rp2040js on the simulator's robot in a world, and the "
-      "emulated RPLidar, each on a pseudo-terminal; LCM over tcpq to a hub on 127.0.0.1. Writes "
-      "twin.log, map.map, map.png and report.json. Exit 0 when the run ended as planned, 1 on a "
-      "failure, 77 when the emulator or the firmware image is unavailable");
+  CLI::App* cmd =
+      app.add_subcommand("twin",
+                         "The robot's programs, as `botlab robot` runs them from the same configuration, against an "
+                         "emulated robot: the firmware UF2 in rp2040js on the simulator's robot in a world, and the "
+                         "emulated RPLidar, each on a pseudo-terminal; LCM over tcpq to a hub on 127.0.0.1. Writes "
+                         "twin.log, map.map, map.png and report.json. Exit 0 when the run ended as planned, 1 on a "
+                         "failure, 77 when the emulator or the firmware image is unavailable");
   cmd->add_option("--world", c->world, "World: a BotLab .map")->required()->check(CLI::ExistingFile);
   cmd->add_option("--config", c->config_path, "Robot configuration (as for botlab robot; devices and URL replaced)")
       ->check(CLI::ExistingFile);

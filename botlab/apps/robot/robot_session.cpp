@@ -121,8 +121,9 @@ bool RobotSession::step(int wait_ms) {
 
 void RobotSession::publish_zero_motor_command() {
   lcmtypes::mbot_motor_command_t stop;
-  stop.utime = std::chrono::duration_cast<std::chrono::microseconds>(
-                   std::chrono::system_clock::now().time_since_epoch()).count();
+  stop.utime =
+      std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch())
+          .count();
   stop.trans_v = 0.0f;
   stop.angular_v = 0.0f;
   lcm_->publish(channels::kMotorCommand, &stop);

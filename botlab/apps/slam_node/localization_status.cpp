@@ -11,8 +11,8 @@ std::string describe(const ConfidenceEvent& e, const slam::LocalizationConfidenc
   std::snprintf(line, sizeof line,
                 "slam: localization %s at scan %llu (%.2f s): pose (%.3f, %.3f, %.3f), %.0f%% of the weight within "
                 "%.2f m / %.2f rad (spread there %.3f m / %.3f rad), fit %.0f%%, %zu particles",
-                e.confident ? "confident" : "lost confidence", static_cast<unsigned long long>(e.scan), e.t_s,
-                e.pose.x, e.pose.y, e.pose.theta, 100.0 * e.spread.weight_near, o.near_radius_m, o.near_heading_rad,
+                e.confident ? "confident" : "lost confidence", static_cast<unsigned long long>(e.scan), e.t_s, e.pose.x,
+                e.pose.y, e.pose.theta, 100.0 * e.spread.weight_near, o.near_radius_m, o.near_heading_rad,
                 e.spread.near_position_std_m, e.spread.near_heading_std_rad, 100.0 * e.fit_fraction,
                 e.spread.particles);
   return line;
@@ -21,7 +21,8 @@ std::string describe(const ConfidenceEvent& e, const slam::LocalizationConfidenc
 std::string describe(const HypothesesRecord& r, std::size_t shown) {
   char head[96];
   std::snprintf(head, sizeof head, "slam: hypotheses at scan %llu (%.2f s): %zu mode%s",
-                static_cast<unsigned long long>(r.scan), r.t_s, r.hypotheses.size(), r.hypotheses.size() == 1 ? "" : "s");
+                static_cast<unsigned long long>(r.scan), r.t_s, r.hypotheses.size(),
+                r.hypotheses.size() == 1 ? "" : "s");
   std::string line = head;
   for (std::size_t i = 0; i < r.hypotheses.size() && i < shown; ++i) {
     const slam::PoseHypothesis& h = r.hypotheses[i];
@@ -159,12 +160,18 @@ nlohmann::json ConfidenceTracker::to_json() const {
                               {"min", fit_scans_ ? fit_min_ : -1.0},
                               {"mean", fit_scans_ ? fit_sum_ / static_cast<double>(fit_scans_) : -1.0}};
   const slam::LocalizationConfidenceOptions& o = options_;
-  j["options"] = {{"max_position_std_m", o.max_position_std_m}, {"max_heading_std_rad", o.max_heading_std_rad},
-                  {"near_radius_m", o.near_radius_m},           {"near_heading_rad", o.near_heading_rad},
-                  {"min_weight_near", o.min_weight_near},       {"scans_to_confirm", o.scans_to_confirm},
-                  {"lose_factor", o.lose_factor},               {"min_weight_near_to_keep", o.min_weight_near_to_keep},
-                  {"scans_to_lose", o.scans_to_lose},           {"fit_distance_m", o.fit_distance_m},
-                  {"min_fit_fraction", o.min_fit_fraction},     {"min_fit_fraction_to_keep", o.min_fit_fraction_to_keep}};
+  j["options"] = {{"max_position_std_m", o.max_position_std_m},
+                  {"max_heading_std_rad", o.max_heading_std_rad},
+                  {"near_radius_m", o.near_radius_m},
+                  {"near_heading_rad", o.near_heading_rad},
+                  {"min_weight_near", o.min_weight_near},
+                  {"scans_to_confirm", o.scans_to_confirm},
+                  {"lose_factor", o.lose_factor},
+                  {"min_weight_near_to_keep", o.min_weight_near_to_keep},
+                  {"scans_to_lose", o.scans_to_lose},
+                  {"fit_distance_m", o.fit_distance_m},
+                  {"min_fit_fraction", o.min_fit_fraction},
+                  {"min_fit_fraction_to_keep", o.min_fit_fraction_to_keep}};
   return j;
 }
 

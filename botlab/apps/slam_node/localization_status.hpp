@@ -35,8 +35,8 @@ struct HypothesesRecord {
 struct AmbiguityEvent {
   uint64_t scan = 0;
   double t_s = 0.0;
-  int places = 1;                          // 1: the look-alikes were ruled out
-  std::vector<slam::LookAlikePlace> poses; // the winner first, then its rivals
+  int places = 1;                           // 1: the look-alikes were ruled out
+  std::vector<slam::LookAlikePlace> poses;  // the winner first, then its rivals
 };
 // "slam: hypotheses at scan 10 (0.90 s): 2 modes; (0.512, -0.204, 1.571) 61% fit 98%, (...) 39% fit 97%"
 std::string describe(const HypothesesRecord& record, std::size_t shown = 3);
@@ -68,7 +68,7 @@ class ConfidenceTracker {
 
   // {"confident_at_scan", "confident_at_s" (null when never), "confident_at_end", "scans",
   //  "events": [...], "particles": {"first" (weighted by the first scan), "max", "final" (after the
-//  last scan)}, "fit_while_confident": {"scans",
+  //  last scan)}, "fit_while_confident": {"scans",
   //  "min", "mean"}, "ambiguity": [{"scan", "t_s", "places", "poses": [[x, y, theta, score]...]}],
   //  "ambiguous_at_end", "hypotheses": [{"scan", "t_s", "modes": [{"pose", "weight", "fit_fraction",
   //  "position_std_m", "heading_std_rad", "particles"}]}], "options": {...}}

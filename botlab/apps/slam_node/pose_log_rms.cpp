@@ -116,7 +116,10 @@ nlohmann::json to_json(const evaluation::TruthReference& r) {
       lo = std::min(lo, w.fit.lag_s);
       hi = std::max(hi, w.fit.lag_s);
     }
-    j["windowed_lag"] = {{"windows", r.windowed_lags.size()}, {"window_s", evaluation::kWindowedLagWindowS}, {"min_lag_s", lo}, {"max_lag_s", hi}};
+    j["windowed_lag"] = {{"windows", r.windowed_lags.size()},
+                         {"window_s", evaluation::kWindowedLagWindowS},
+                         {"min_lag_s", lo},
+                         {"max_lag_s", hi}};
   }
   if (r.retimed) {
     j["retimed"] = {{"knots", r.retimed->knots},
@@ -188,20 +191,25 @@ CLI::App* add_rms_subcommand(CLI::App& app, RmsCommand& c) {
                   "log-time: event timestamps; lidar-offset: utime + LIDAR median offset; lag-corrected: robot clock, "
                   "truth moved by a constant lag fitted on heading rates; retimed: robot clock, truth re-timed by "
                   "frame index; all")
-      ->check(CLI::IsMember({"all", "log-time", "lidar-offset", "lag-corrected", "retimed"}))->capture_default_str();
+      ->check(CLI::IsMember({"all", "log-time", "lidar-offset", "lag-corrected", "retimed"}))
+      ->capture_default_str();
   sub->add_option("--align", c.align,
                   "first-pose: move the truth so its first pose matches (truth in its own frame); best-fit: by the "
                   "rigid motion that best fits the positions (absolute trajectory error)")
-      ->check(CLI::IsMember({"none", "first-pose", "best-fit"}))->capture_default_str();
+      ->check(CLI::IsMember({"none", "first-pose", "best-fit"}))
+      ->capture_default_str();
   sub->add_option("--truth-point", c.truth_point,
                   "auto: find the truth's tracked point from the odometry's turns in place and move the truth to the "
                   "rotation centre (aligned at the first pose)")
-      ->check(CLI::IsMember({"none", "auto"}))->capture_default_str();
+      ->check(CLI::IsMember({"none", "auto"}))
+      ->capture_default_str();
   sub->add_option("--max-truth-gap", c.max_truth_gap_s,
                   "Interpolate the truth over gaps up to this [s]; estimates inside longer gaps are skipped")
-      ->check(CLI::PositiveNumber)->capture_default_str();
-  sub->add_option("--errors-csv", c.errors_csv,
-                  "Write every compared estimate (utime on the clock, estimate, truth, errors) as CSV; needs one --clock");
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  sub->add_option(
+      "--errors-csv", c.errors_csv,
+      "Write every compared estimate (utime on the clock, estimate, truth, errors) as CSV; needs one --clock");
   sub->add_flag("--json", c.json, "Print JSON");
   return sub;
 }
@@ -215,9 +223,9 @@ void run_rms_command(const RmsCommand& c, std::ostream& out, std::ostream& err) 
     }
   }
   const auto odometry = logged.channels.find(c.odometry);
-  const evaluation::TruthReference reference =
-      evaluation::prepare_truth(logged.channels.at(c.truth),
-                                odometry == logged.channels.end() ? nullptr : &odometry->second, logged.lidar_offset_us);
+  const evaluation::TruthReference reference = evaluation::prepare_truth(
+      logged.channels.at(c.truth), odometry == logged.channels.end() ? nullptr : &odometry->second,
+      logged.lidar_offset_us);
   evaluation::CompareSettings settings;
   settings.alignment = evaluation::alignment_named(c.align);
   settings.at_rotation_centre = c.truth_point == "auto";
@@ -226,19 +234,23 @@ void run_rms_command(const RmsCommand& c, std::ostream& out, std::ostream& err) 
     throw InputError(c.log_path, 0, "--truth-point auto needs " + c.odometry + " with turns in place");
   }
   if (!c.errors_csv.empty() && c.clock == "all") throw InputError(c.log_path, 0, "--errors-csv needs one --clock");
-  nlohmann::json j = {{"log", c.log_path}, {"channel", c.channel}, {"truth", c.truth},
-                      {"truth_reference", to_json(reference)}, {"max_truth_gap_s", c.max_truth_gap_s},
+  nlohmann::json j = {{"log", c.log_path},
+                      {"channel", c.channel},
+                      {"truth", c.truth},
+                      {"truth_reference", to_json(reference)},
+                      {"max_truth_gap_s", c.max_truth_gap_s},
                       {"at_rotation_centre", settings.at_rotation_centre}};
   j["alignment"] = evaluation::alignment_name(settings);
   if (!c.json) {
     char line[300];
-    std::snprintf(line, sizeof line, "truth: %zu samples; constant lag %s; retimed rate error %s\n",
-                  reference.truth.size(),
-                  reference.lag ? (std::to_string(reference.lag->lag_s) + " s").c_str() : "none",
-                  reference.retimed ? (std::to_string(reference.retimed->rms_rate_error_radps) + " rad/s").c_str() : "none");
+    std::snprintf(
+        line, sizeof line, "truth: %zu samples; constant lag %s; retimed rate error %s\n", reference.truth.size(),
+        reference.lag ? (std::to_string(reference.lag->lag_s) + " s").c_str() : "none",
+        reference.retimed ? (std::to_string(reference.retimed->rms_rate_error_radps) + " rad/s").c_str() : "none");
     out << line;
     if (settings.at_rotation_centre) {
-      std::snprintf(line, sizeof line, "truth tracked point (%.4f, %.4f) m in the robot frame, aligned at the first pose\n",
+      std::snprintf(line, sizeof line,
+                    "truth tracked point (%.4f, %.4f) m in the robot frame, aligned at the first pose\n",
                     reference.tracked_point->x, reference.tracked_point->y);
       out << line;
     }
@@ -246,7 +258,8 @@ void run_rms_command(const RmsCommand& c, std::ostream& out, std::ostream& err) 
   for (evaluation::PoseClock clock : evaluation::kPoseClocks) {
     if (c.clock != "all" && c.clock != evaluation::clock_name(clock)) continue;
     if (!evaluation::has_clock(reference, clock)) {
-      if (c.clock != "all") throw InputError(c.log_path, 0, std::string("no ") + evaluation::clock_name(clock) + " clock in this log");
+      if (c.clock != "all")
+        throw InputError(c.log_path, 0, std::string("no ") + evaluation::clock_name(clock) + " clock in this log");
       continue;
     }
     settings.clock = clock;

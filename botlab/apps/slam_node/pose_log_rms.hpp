@@ -18,9 +18,10 @@
 namespace botlab {
 
 struct LoggedPoses {
-  std::map<std::string, std::vector<evaluation::LoggedPose>> channels;  // pose_xyt_t / odometry_t channels read, in log order
-  std::map<std::string, uint64_t> event_counts;              // every channel of the log
-  std::optional<TimestampUs> lidar_offset_us;               // median over the LIDAR channel
+  std::map<std::string, std::vector<evaluation::LoggedPose>>
+      channels;                                  // pose_xyt_t / odometry_t channels read, in log order
+  std::map<std::string, uint64_t> event_counts;  // every channel of the log
+  std::optional<TimestampUs> lidar_offset_us;    // median over the LIDAR channel
   std::vector<LogProblem> problems;
   uint64_t undecodable = 0;
 };

@@ -26,14 +26,14 @@ struct SlamProgramOptions {
   bool mapping_only = false;
   bool action_only = false;
   std::string localization_map;
-  std::string pose_clock = "auto";     // auto | robot | log: the clock of --pose-channel's utime
+  std::string pose_clock = "auto";  // auto | robot | log: the clock of --pose-channel's utime
   std::string convention = "clockwise";
-  std::string ray_timing = "auto";     // auto | logged | spread (slam::RayTimingOptions)
+  std::string ray_timing = "auto";       // auto | logged | spread (slam::RayTimingOptions)
   std::string utime_marks = "scan-end";  // scan-end | scan-start (spread timing)
-  std::string truth_align = "none";    // none | first-pose | best-fit
-  std::vector<double> initial_pose;    // x y theta
-  std::vector<double> map_origin;      // x y; default: the map centred on the start
-  std::vector<double> lidar_pose;      // x y theta of the lidar in the robot frame
+  std::string truth_align = "none";      // none | first-pose | best-fit
+  std::vector<double> initial_pose;      // x y theta
+  std::vector<double> map_origin;        // x y; default: the map centred on the start
+  std::vector<double> lidar_pose;        // x y theta of the lidar in the robot frame
   // The 2017 Sweep logs' rays were measured 0.05 s before their spread times (see the SLAM
   // README: the value of least scan-to-map residual).
   double ray_time_offset_s = -0.05;

@@ -59,8 +59,9 @@ void write_picture(const OfflineOptions& options, const OccupancyGrid& grid, con
     legend_y += 16;
   };
   if (truth && !truth->empty()) {
-    const std::optional<Pose2> align = evaluation::truth_alignment(on_log_clock(ours), on_log_clock(*truth),
-                                                             {evaluation::TrajectoryCompareOptions{}.max_truth_gap_s, options.truth_alignment, {}});
+    const std::optional<Pose2> align = evaluation::truth_alignment(
+        on_log_clock(ours), on_log_clock(*truth),
+        {evaluation::TrajectoryCompareOptions{}.max_truth_gap_s, options.truth_alignment, {}});
     std::vector<Pose2> poses;
     for (const LoggedPose& p : *truth) poses.push_back(align.value_or(Pose2{}).compose(p.pose));
     draw_trajectory(image, grid, poses, {0, 150, 0}, options.png_pixels_per_cell);
@@ -83,18 +84,20 @@ void write_trajectory(const std::string& path, const slam::SlamCore& core, const
   if (!out) throw std::runtime_error(path + ": cannot open for writing the trajectory");
   out << "utime,x_m,y_m,theta_rad\n";
   out.precision(9);
-  for (const StampedPose2& p : poses) out << p.utime << ',' << p.pose.x << ',' << p.pose.y << ',' << p.pose.theta << '\n';
+  for (const StampedPose2& p : poses)
+    out << p.utime << ',' << p.pose.x << ',' << p.pose.y << ',' << p.pose.theta << '\n';
   if (!out.flush()) throw std::runtime_error(path + ": write failed");
 }
 
 // Our estimates from the `scan`-th (1-based) on against the truth, on every clock, with the
 // truth as logged (an alignment fitted to these estimates would hide a wrong convergence).
-AfterConfidentReport accuracy_after(const std::vector<LoggedPose>& poses, uint64_t scan, const TruthReference& reference,
-                                    evaluation::TrajectoryAlignment alignment) {
-  const std::vector<LoggedPose> after(poses.begin() + static_cast<std::ptrdiff_t>(std::min<uint64_t>(scan - 1, poses.size())),
-                                      poses.end());
+AfterConfidentReport accuracy_after(const std::vector<LoggedPose>& poses, uint64_t scan,
+                                    const TruthReference& reference, evaluation::TrajectoryAlignment alignment) {
+  const std::vector<LoggedPose> after(
+      poses.begin() + static_cast<std::ptrdiff_t>(std::min<uint64_t>(scan - 1, poses.size())), poses.end());
   CompareSettings settings;
-  settings.alignment = alignment == evaluation::TrajectoryAlignment::kBestFit ? evaluation::TrajectoryAlignment::kNone : alignment;
+  settings.alignment =
+      alignment == evaluation::TrajectoryAlignment::kBestFit ? evaluation::TrajectoryAlignment::kNone : alignment;
   AfterConfidentReport a;
   a.from_scan = scan;
   a.alignment = alignment_name(settings);
@@ -134,7 +137,8 @@ TruthMapReport truth_map_agreement(const OfflineOptions& options, const SlamNode
     return t;
   }
   std::unordered_map<TimestampUs, Pose2> truth_at_scan;  // by the scan's utime (robot clock)
-  for (const evaluation::PoseResidual& p : errors.residuals) truth_at_scan.emplace(p.utime - *reference.lidar_offset_us, p.truth);
+  for (const evaluation::PoseResidual& p : errors.residuals)
+    truth_at_scan.emplace(p.utime - *reference.lidar_offset_us, p.truth);
   evaluation::TruthMapOptions o;
   o.scan = core.options().scan;
   o.scan.max_range_m = core.max_range_m();
@@ -249,7 +253,8 @@ Replay replay_log(const OfflineOptions& options, SlamNode& node, std::optional<C
   };
   hooks.event = [&](const LogEvent& event) {
     if (!writer) return;
-    const bool clashes = event.channel == ch.pose_out || event.channel == ch.map_out || event.channel == ch.particles_out;
+    const bool clashes =
+        event.channel == ch.pose_out || event.channel == ch.map_out || event.channel == ch.particles_out;
     writer->write(event.timestamp_us, clashes ? event.channel + options.input_suffix : event.channel, event.data);
   };
   hooks.progress = [&](uint64_t consumed, uint64_t size) { progress.update(consumed, size); };
@@ -291,14 +296,15 @@ OfflineReport run_report(const OfflineOptions& options, const SlamNode& node, co
     r.reference_channel = node.options().channels.reference;
   }
   r.scan_matching_enabled = slam_options.matching.enabled;
-  if (const auto& backend = core.backend()) r.loop_closure = LoopClosureReport{slam_options.loop.enabled, backend->counters()};
+  if (const auto& backend = core.backend())
+    r.loop_closure = LoopClosureReport{slam_options.loop.enabled, backend->counters()};
   r.final_map_width = core.map().width();
   r.final_map_height = core.map().height();
   r.published = replay.published;
   if (core.has_map()) {
-    r.map_schedule = MapScheduleReport{slam_options.map_period_s, slam_options.map_bytes_per_s,
-                                       slam::map_interval_s(slam_options.map_period_s, slam_options.map_bytes_per_s,
-                                                            core.map().num_cells())};
+    r.map_schedule = MapScheduleReport{
+        slam_options.map_period_s, slam_options.map_bytes_per_s,
+        slam::map_interval_s(slam_options.map_period_s, slam_options.map_bytes_per_s, core.map().num_cells())};
   }
   r.ray_timing = {slam_options.ray_timing.mode, core.steady_scan_period_us(), core.median_scan_gap_us()};
   r.confidence = confidence;
@@ -339,7 +345,8 @@ AccuracyReport accuracy_of(const OfflineOptions& options, const SlamChannels& ch
   a.truth = options.truth_channel;
   a.alignment = alignment_name(settings);
   // The retimed truth itself, as an estimate at our scan times: the floor of each clock.
-  const std::vector<LoggedPose> perfect = retimed_truth_at(c.online, reference, at_rotation_centre, settings.max_truth_gap_s);
+  const std::vector<LoggedPose> perfect =
+      retimed_truth_at(c.online, reference, at_rotation_centre, settings.max_truth_gap_s);
   for (PoseClock clock : evaluation::kPoseClocks) {
     if (!has_clock(reference, clock)) continue;
     settings.clock = clock;
@@ -379,8 +386,10 @@ void add_truth_accuracy(OfflineReport& r, const OfflineOptions& options, const S
   // the first pose, and aligned by the best fit (the frame of a prior map is not the truth's).
   if (reference.tracked_point) {
     using evaluation::TrajectoryAlignment;
-    r.accuracy_at_rotation_centre = accuracy_of(options, ch, compared, reference, true, TrajectoryAlignment::kFirstPose);
-    r.accuracy_at_rotation_centre_best_fit = accuracy_of(options, ch, compared, reference, true, TrajectoryAlignment::kBestFit);
+    r.accuracy_at_rotation_centre =
+        accuracy_of(options, ch, compared, reference, true, TrajectoryAlignment::kFirstPose);
+    r.accuracy_at_rotation_centre_best_fit =
+        accuracy_of(options, ch, compared, reference, true, TrajectoryAlignment::kBestFit);
     r.accuracy_at_rotation_centre->truth_tracked_point_m = *reference.tracked_point;
     r.accuracy_at_rotation_centre_best_fit->truth_tracked_point_m = *reference.tracked_point;
   }
@@ -390,7 +399,8 @@ void add_truth_accuracy(OfflineReport& r, const OfflineOptions& options, const S
 void add_final_state(OfflineReport& r, const OfflineOptions& options, const slam::SlamCore& core,
                      const std::vector<LoggedPose>& poses) {
   if (!options.compare_map.empty() && core.has_map()) {
-    r.compare_map = CompareMapReport{options.compare_map, evaluation::align_maps(core.map(), read_map_file(options.compare_map))};
+    r.compare_map =
+        CompareMapReport{options.compare_map, evaluation::align_maps(core.map(), read_map_file(options.compare_map))};
   }
   if (poses.empty()) return;
   std::vector<StampedPose2> ours;

@@ -20,28 +20,28 @@ namespace botlab {
 
 struct OfflineOptions {
   std::string log_path;
-  std::string out_log;     // empty: none
-  std::string map_out;     // .map of the final map; empty: none
-  std::string png;         // map + trajectories; empty: none
+  std::string out_log;  // empty: none
+  std::string map_out;  // .map of the final map; empty: none
+  std::string png;      // map + trajectories; empty: none
   // CSV `utime,x_m,y_m,theta_rad` of the final trajectory: the back end's optimised poses when
   // it engaged (full SLAM on sparse scans), else the online poses; empty: none.
   std::string trajectory_out;
-  std::string report;      // JSON report; empty: none
-  std::string compare_map; // .map the final map is compared with (as is, and aligned); empty: none
+  std::string report;       // JSON report; empty: none
+  std::string compare_map;  // .map the final map is compared with (as is, and aligned); empty: none
   // With a truth channel: the final map's agreement with the map drawn from the truth's poses
   // (evaluation/truth_map.hpp), in the report as accuracy.map_agreement_with_truth_map.
   bool truth_map_agreement = true;
   std::string truth_channel = channels::kTruePose;
   evaluation::TrajectoryAlignment truth_alignment = evaluation::TrajectoryAlignment::kNone;
   std::string input_suffix = "_INPUT";
-  bool progress = true;    // a progress line on stderr
+  bool progress = true;  // a progress line on stderr
   int png_pixels_per_cell = 3;
 };
 
 struct OfflineResult {
-  std::vector<evaluation::LoggedPose> poses;        // ours; log_us is the timestamp they were written with
+  std::vector<evaluation::LoggedPose> poses;       // ours; log_us is the timestamp they were written with
   std::vector<ConfidenceEvent> confidence_events;  // localization only (also printed on stdout)
-  OfflineReport report;                             // --report writes to_json(report)
+  OfflineReport report;                            // --report writes to_json(report)
 };
 
 // Which channels a mode needs, and why; throws InputError naming the log, the missing channel

@@ -16,12 +16,16 @@ nlohmann::json update_time_percentile(const std::vector<double>& times_ms, doubl
 }
 
 nlohmann::json ray_counts_json(const slam::ScanRayCounts& r) {
-  return {{"used", r.used}, {"hits", r.hits}, {"non_finite", r.non_finite}, {"no_return", r.no_return},
-          {"too_short", r.too_short}, {"beyond_max", r.beyond_max}};
+  return {{"used", r.used},           {"hits", r.hits},           {"non_finite", r.non_finite},
+          {"no_return", r.no_return}, {"too_short", r.too_short}, {"beyond_max", r.beyond_max}};
 }
 
 nlohmann::json history_json(const slam::PoseHistoryCounters& c) {
-  return {{"messages", c.added}, {"duplicates", c.duplicates}, {"out_of_order", c.out_of_order}, {"gaps", c.gaps}, {"jumps", c.jumps}};
+  return {{"messages", c.added},
+          {"duplicates", c.duplicates},
+          {"out_of_order", c.out_of_order},
+          {"gaps", c.gaps},
+          {"jumps", c.jumps}};
 }
 
 nlohmann::json agreement_json(const evaluation::MapAgreement& m) {
@@ -101,36 +105,49 @@ void add_counts(nlohmann::json& r, const OfflineReport& report) {
   r["odometry"] = history_json(report.odometry);
   r["odometry"]["undecodable"] = n.odometry_undecodable;
   if (const auto& g = report.gyro) {
-    r["odometry"]["gyro"] = {{"channel", g->channel}, {"samples", g->counters.gyro_samples},
-                             {"undecodable", n.imu_undecodable}, {"intervals_gyro", g->counters.intervals_gyro},
+    r["odometry"]["gyro"] = {{"channel", g->channel},
+                             {"samples", g->counters.gyro_samples},
+                             {"undecodable", n.imu_undecodable},
+                             {"intervals_gyro", g->counters.intervals_gyro},
                              {"intervals_odometry", g->counters.intervals_odometry},
-                             {"intervals_no_gyro", g->counters.intervals_no_gyro}, {"bias_radps", g->bias_radps}};
+                             {"intervals_no_gyro", g->counters.intervals_no_gyro},
+                             {"bias_radps", g->bias_radps}};
   }
   if (report.reference_poses) {
     r["reference_poses"] = history_json(*report.reference_poses);
     r["reference_poses"]["channel"] = report.reference_channel;
     r["reference_poses"]["undecodable"] = n.reference_undecodable;
   }
-  r["filter"] = {{"updates", c.filter_updates}, {"resamples", c.resamples}, {"injected", c.injected_particles},
-                 {"degenerate", c.degenerate_updates}, {"field_rebuilds", c.field_rebuilds},
-                 {"field_tile_updates", c.field_tile_updates}};
-  r["scan_matching"] = {{"enabled", report.scan_matching_enabled}, {"engaged_from_scan", c.sparse_from_scan},
+  r["filter"] = {{"updates", c.filter_updates},        {"resamples", c.resamples},
+                 {"injected", c.injected_particles},   {"degenerate", c.degenerate_updates},
+                 {"field_rebuilds", c.field_rebuilds}, {"field_tile_updates", c.field_tile_updates}};
+  r["scan_matching"] = {{"enabled", report.scan_matching_enabled},
+                        {"engaged_from_scan", c.sparse_from_scan},
                         {"matched", c.scan_matches},
-                        {"used", c.scan_matches_used}, {"degenerate", c.scan_matches_degenerate},
+                        {"used", c.scan_matches_used},
+                        {"degenerate", c.scan_matches_degenerate},
                         {"rejected_outliers", c.scan_matches_rejected}};
   if (const auto& loop = report.loop_closure) {
     const slam::LoopClosureCounters& l = loop->counters;
-    r["loop_closure"] = {{"enabled", loop->enabled}, {"nodes", l.nodes}, {"searches", l.searches},
-                         {"candidates_tried", l.candidates_tried}, {"closures", l.closures},
-                         {"optimizations", l.optimizations}, {"map_redraws", c.map_redraws},
-                         {"submaps_drawn", l.submaps_drawn}, {"submaps_reused", l.submaps_reused}};
+    r["loop_closure"] = {{"enabled", loop->enabled},
+                         {"nodes", l.nodes},
+                         {"searches", l.searches},
+                         {"candidates_tried", l.candidates_tried},
+                         {"closures", l.closures},
+                         {"optimizations", l.optimizations},
+                         {"map_redraws", c.map_redraws},
+                         {"submaps_drawn", l.submaps_drawn},
+                         {"submaps_reused", l.submaps_reused}};
   }
-  r["map_growth"] = {{"growths", c.map_growths}, {"scans_beyond_map", c.scans_beyond_map},
+  r["map_growth"] = {{"growths", c.map_growths},
+                     {"scans_beyond_map", c.scans_beyond_map},
                      {"final_cells", {report.final_map_width, report.final_map_height}}};
   r["published"] = nlohmann::json::object();  // what the node published (the output log's additions)
-  for (const auto& [channel, p] : report.published) r["published"][channel] = {{"messages", p.messages}, {"bytes", p.bytes}};
+  for (const auto& [channel, p] : report.published)
+    r["published"][channel] = {{"messages", p.messages}, {"bytes", p.bytes}};
   if (const auto& s = report.map_schedule) {
-    r["map_schedule"] = {{"map_period_s", s->map_period_s}, {"map_bytes_per_s", s->map_bytes_per_s},
+    r["map_schedule"] = {{"map_period_s", s->map_period_s},
+                         {"map_bytes_per_s", s->map_bytes_per_s},
                          {"final_map_interval_s", s->final_map_interval_s}};
   }
   r["ray_timing"] = ray_timing_json(report.ray_timing, c);
@@ -145,8 +162,10 @@ void add_accuracy(nlohmann::json& r, const OfflineReport& report) {
   if (report.truth_reference) r["truth_reference"] = to_json(*report.truth_reference);
   if (report.accuracy) r["accuracy"] = accuracy_json(*report.accuracy);
   if (report.truth_map) r["accuracy"]["map_agreement_with_truth_map"] = truth_map_json(*report.truth_map);
-  if (report.after_confident) r["localization_confidence"]["accuracy_after_confident"] = after_confident_json(*report.after_confident);
-  if (report.accuracy_at_rotation_centre) r["accuracy_truth_at_rotation_centre"] = accuracy_json(*report.accuracy_at_rotation_centre);
+  if (report.after_confident)
+    r["localization_confidence"]["accuracy_after_confident"] = after_confident_json(*report.after_confident);
+  if (report.accuracy_at_rotation_centre)
+    r["accuracy_truth_at_rotation_centre"] = accuracy_json(*report.accuracy_at_rotation_centre);
   if (report.accuracy_at_rotation_centre_best_fit) {
     r["accuracy_truth_at_rotation_centre_best_fit"] = accuracy_json(*report.accuracy_at_rotation_centre_best_fit);
   }

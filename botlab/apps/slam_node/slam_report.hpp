@@ -89,22 +89,22 @@ struct OfflineReport {
   std::optional<slam::PoseHistoryCounters> reference_poses;  // mapping only
   std::string reference_channel;
   bool scan_matching_enabled = false;
-  std::optional<LoopClosureReport> loop_closure;             // full SLAM's back end
+  std::optional<LoopClosureReport> loop_closure;  // full SLAM's back end
   int final_map_width = 0, final_map_height = 0;
-  std::map<std::string, PublishedCount> published;          // by channel
-  std::optional<MapScheduleReport> map_schedule;             // when there is a map
+  std::map<std::string, PublishedCount> published;  // by channel
+  std::optional<MapScheduleReport> map_schedule;    // when there is a map
   RayTimingReport ray_timing;
-  std::optional<ConfidenceTracker> confidence;               // localization only
-  std::vector<double> update_time_ms;                        // per processed scan
+  std::optional<ConfidenceTracker> confidence;  // localization only
+  std::vector<double> update_time_ms;           // per processed scan
   double wall_time_s = 0.0;
   std::vector<LogProblem> log_problems;
   std::optional<TimestampUs> lidar_clock_offset_us;
   // With a truth channel and estimates:
   std::optional<evaluation::TruthReference> truth_reference;
   std::optional<AccuracyReport> accuracy;
-  std::optional<TruthMapReport> truth_map;  // in the JSON under accuracy
-  std::optional<AfterConfidentReport> after_confident;  // in the JSON under localization_confidence
-  std::optional<AccuracyReport> accuracy_at_rotation_centre;           // first-pose aligned
+  std::optional<TruthMapReport> truth_map;                    // in the JSON under accuracy
+  std::optional<AfterConfidentReport> after_confident;        // in the JSON under localization_confidence
+  std::optional<AccuracyReport> accuracy_at_rotation_centre;  // first-pose aligned
   std::optional<AccuracyReport> accuracy_at_rotation_centre_best_fit;
   std::optional<CompareMapReport> compare_map;
   std::optional<double> drift_from_first_pose_m;

@@ -60,8 +60,7 @@ std::string driver_state_name(DriverState state) {
 }
 
 int64_t wall_clock_utime_us() {
-  return std::chrono::duration_cast<std::chrono::microseconds>(
-             std::chrono::system_clock::now().time_since_epoch())
+  return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch())
       .count();
 }
 
@@ -84,8 +83,7 @@ void DriverOptions::check() const {
   parser.check();
 }
 
-DriverLink::DriverLink(DriverOptions options, DriverHandlers handlers,
-                       std::function<int64_t()> utime_now_us)
+DriverLink::DriverLink(DriverOptions options, DriverHandlers handlers, std::function<int64_t()> utime_now_us)
     : options_((options.check(), std::move(options))),
       handlers_(std::move(handlers)),
       utime_now_us_(std::move(utime_now_us)),
@@ -186,16 +184,14 @@ void DriverLink::begin_startup(Clock::time_point now) {
 
 void DriverLink::request_health(Clock::time_point now) {
   port_.flush_input();
-  ask(encode_request({command::kGetHealth, {}}), data_type::kHealth,
-      DriverState::kAwaitHealth, options_.response_timeout, now);
+  ask(encode_request({command::kGetHealth, {}}), data_type::kHealth, DriverState::kAwaitHealth,
+      options_.response_timeout, now);
 }
 
 void DriverLink::on_timeout(Clock::time_point now) {
   switch (state_) {
     case DriverState::kSettling:
-    case DriverState::kResetting:
-      request_health(now);
-      return;
+    case DriverState::kResetting: request_health(now); return;
     case DriverState::kAwaitAccBoard:
       // An A1 does not know the request: no answer means no PWM motor control.
       ++stats_.unanswered_requests;
@@ -220,16 +216,14 @@ void DriverLink::on_timeout(Clock::time_point now) {
     case DriverState::kAwaitScanStart:
     case DriverState::kScanning: {
       ++stats_.stalls;
-      const auto since = state_ == DriverState::kAwaitScanStart ? "since the scan request"
-                                                                 : "since the last one";
+      const auto since = state_ == DriverState::kAwaitScanStart ? "since the scan request" : "since the last one";
       event("no revolution for " + ms_text(options_.stall_timeout) + " " + since +
             " (motor stalled or stream unusable); restarting the scan");
       begin_startup(now);
       return;
     }
     case DriverState::kClosed:
-    case DriverState::kFailed:
-      return;
+    case DriverState::kFailed: return;
   }
 }
 
@@ -265,12 +259,11 @@ void DriverLink::handle(const Response& response, TimestampUs received_us, Clock
     if (state_ != DriverState::kAwaitInfo) return;
     info_ = *info;
     char line[160];
-    std::snprintf(line, sizeof line, "device: model 0x%02X, firmware %u.%02u, hardware %u, serial %s",
-                  info->model, info->firmware_major, info->firmware_minor, info->hardware,
-                  info->serial_hex().c_str());
+    std::snprintf(line, sizeof line, "device: model 0x%02X, firmware %u.%02u, hardware %u, serial %s", info->model,
+                  info->firmware_major, info->firmware_minor, info->hardware, info->serial_hex().c_str());
     event(line);
-    ask(encode_request({command::kGetSampleRate, {}}),
-        data_type::kSampleRate, DriverState::kAwaitSampleRate, options_.response_timeout, now);
+    ask(encode_request({command::kGetSampleRate, {}}), data_type::kSampleRate, DriverState::kAwaitSampleRate,
+        options_.response_timeout, now);
     return;
   }
   if (const auto* rate = std::get_if<SampleRate>(&response)) {
@@ -316,8 +309,8 @@ void DriverLink::on_health(const DeviceHealth& health, Clock::time_point now) {
   } else {
     ++stats_.health_errors;
     if (reset_used_) {
-      failure_ = "device health error, code " + hex16(health.error_code) +
-                 ", again after a reset: the lidar needs attention";
+      failure_ =
+          "device health error, code " + hex16(health.error_code) + ", again after a reset: the lidar needs attention";
       event(failure_);
       motor_off();
       port_.close();
@@ -325,8 +318,7 @@ void DriverLink::on_health(const DeviceHealth& health, Clock::time_point now) {
       deadline_ = Clock::time_point::max();
       return;
     }
-    event("health " + health_name(health.status) + ", code " + hex16(health.error_code) +
-          "; sending RESET");
+    event("health " + health_name(health.status) + ", code " + hex16(health.error_code) + "; sending RESET");
     reset_used_ = true;
     ++stats_.resets;
     parser_.reset();
@@ -335,24 +327,24 @@ void DriverLink::on_health(const DeviceHealth& health, Clock::time_point now) {
     deadline_ = now + options_.reset_wait;
     return;
   }
-  ask(encode_request({command::kGetInfo, {}}), data_type::kDeviceInfo,
-      DriverState::kAwaitInfo, options_.response_timeout, now);
+  ask(encode_request({command::kGetInfo, {}}), data_type::kDeviceInfo, DriverState::kAwaitInfo,
+      options_.response_timeout, now);
 }
 
 void DriverLink::after_sample_rate(Clock::time_point now) {
   if (options_.motor == MotorControl::kAuto && !pwm_motor_) {
-    ask(get_acc_board_flag_request(), data_type::kAccBoardFlag,
-        DriverState::kAwaitAccBoard, options_.acc_board_timeout, now);
+    ask(get_acc_board_flag_request(), data_type::kAccBoardFlag, DriverState::kAwaitAccBoard, options_.acc_board_timeout,
+        now);
     return;
   }
   start_scan(now);
 }
 
 void DriverLink::motor_on() {
-  const bool pwm = options_.motor == MotorControl::kPwm ||
-                   (options_.motor == MotorControl::kAuto && pwm_motor_.value_or(false));
-  const bool dtr = options_.motor == MotorControl::kDtr ||
-                   (options_.motor == MotorControl::kAuto && !pwm_motor_.value_or(false));
+  const bool pwm =
+      options_.motor == MotorControl::kPwm || (options_.motor == MotorControl::kAuto && pwm_motor_.value_or(false));
+  const bool dtr =
+      options_.motor == MotorControl::kDtr || (options_.motor == MotorControl::kAuto && !pwm_motor_.value_or(false));
   if (pwm) {
     const auto request = set_motor_pwm_request(options_.motor_pwm);
     const IoResult r = port_.write_all(request.data(), request.size());
@@ -370,14 +362,13 @@ void DriverLink::motor_on() {
 
 void DriverLink::motor_off() {
   if (!port_.is_open()) return;
-  const bool pwm = options_.motor == MotorControl::kPwm ||
-                   (options_.motor == MotorControl::kAuto && pwm_motor_.value_or(false));
+  const bool pwm =
+      options_.motor == MotorControl::kPwm || (options_.motor == MotorControl::kAuto && pwm_motor_.value_or(false));
   if (pwm) {
     const auto request = set_motor_pwm_request(0);
     port_.write_all(request.data(), request.size());
   }
-  if (options_.motor == MotorControl::kDtr ||
-      (options_.motor == MotorControl::kAuto && !pwm_motor_.value_or(false))) {
+  if (options_.motor == MotorControl::kDtr || (options_.motor == MotorControl::kAuto && !pwm_motor_.value_or(false))) {
     std::string error;
     port_.set_dtr(true, &error);
   }
@@ -386,8 +377,7 @@ void DriverLink::motor_off() {
 void DriverLink::start_scan(Clock::time_point now) {
   motor_on();
   AssemblerOptions a;
-  const uint16_t period = options_.mode == ScanMode::kExpress ? sample_rate_->express_us
-                                                              : sample_rate_->standard_us;
+  const uint16_t period = options_.mode == ScanMode::kExpress ? sample_rate_->express_us : sample_rate_->standard_us;
   if (period == 0) {
     lose_connection("the device reports a sample time of 0 us", now);
     return;

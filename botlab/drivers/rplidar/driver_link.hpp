@@ -44,15 +44,15 @@ struct DriverOptions {
   int baud = 115200;                    // > 0: A1 115200, A2 256000
   ScanMode mode = ScanMode::kStandard;
   MotorControl motor = MotorControl::kAuto;
-  uint16_t motor_pwm = kDefaultMotorPwm;  // 1..1023, for kPwm
-  int min_quality = 0;                    // 0..63: weaker SCAN returns become "no return"
-  float express_quality = 47.0f;          // intensity of an express return (no quality on the wire)
-  std::chrono::milliseconds response_timeout{500};  // > 0: per request
-  int request_attempts = 3;                         // >= 1
+  uint16_t motor_pwm = kDefaultMotorPwm;             // 1..1023, for kPwm
+  int min_quality = 0;                               // 0..63: weaker SCAN returns become "no return"
+  float express_quality = 47.0f;                     // intensity of an express return (no quality on the wire)
+  std::chrono::milliseconds response_timeout{500};   // > 0: per request
+  int request_attempts = 3;                          // >= 1
   std::chrono::milliseconds acc_board_timeout{200};  // > 0: an A1 does not answer at all
-  std::chrono::milliseconds stop_settle{20};   // >= 0: after STOP, before the input is flushed
-  std::chrono::milliseconds reset_wait{1000};  // >= 0: after RESET, before the next request
-  std::chrono::milliseconds stall_timeout{1000};  // > 0
+  std::chrono::milliseconds stop_settle{20};         // >= 0: after STOP, before the input is flushed
+  std::chrono::milliseconds reset_wait{1000};        // >= 0: after RESET, before the next request
+  std::chrono::milliseconds stall_timeout{1000};     // > 0
   std::chrono::milliseconds reconnect_initial{100};  // > 0
   std::chrono::milliseconds reconnect_max{2000};     // >= reconnect_initial
   ResponseParserOptions parser;
@@ -71,23 +71,23 @@ struct DriverStats {
   uint64_t resets = 0;
   uint64_t stalls = 0;
   uint64_t scan_starts = 0;
-  uint64_t revolutions = 0;  // handed to the owner
-  ResponseParserStats parser;    // summed over every connection
-  AssemblerStats assembler;      // summed over every scan
+  uint64_t revolutions = 0;    // handed to the owner
+  ResponseParserStats parser;  // summed over every connection
+  AssemblerStats assembler;    // summed over every scan
   uint64_t reconnects() const { return connects > 0 ? connects - 1 : 0; }
 };
 
 enum class DriverState {
-  kClosed,        // waiting to (re)open the device
-  kSettling,      // STOP sent, waiting stop_settle
+  kClosed,    // waiting to (re)open the device
+  kSettling,  // STOP sent, waiting stop_settle
   kAwaitHealth,
-  kResetting,     // RESET sent, waiting reset_wait
+  kResetting,  // RESET sent, waiting reset_wait
   kAwaitInfo,
   kAwaitSampleRate,
   kAwaitAccBoard,
   kAwaitScanStart,  // scan requested, waiting for its first revolution
   kScanning,
-  kFailed           // the device reported an error again after a reset: give up
+  kFailed  // the device reported an error again after a reset: give up
 };
 std::string driver_state_name(DriverState state);
 
@@ -127,8 +127,8 @@ class DriverLink {
   void try_open(Clock::time_point now);
   void lose_connection(const std::string& why, Clock::time_point now);
   bool send(const std::vector<uint8_t>& bytes, Clock::time_point now);
-  void ask(const std::vector<uint8_t>& request, uint8_t answer_type,
-           DriverState waiting, std::chrono::milliseconds timeout, Clock::time_point now);
+  void ask(const std::vector<uint8_t>& request, uint8_t answer_type, DriverState waiting,
+           std::chrono::milliseconds timeout, Clock::time_point now);
   void begin_startup(Clock::time_point now);
   void request_health(Clock::time_point now);
   void on_timeout(Clock::time_point now);

@@ -19,8 +19,7 @@ struct LatencyStats {
 
 // One line: state, byte and revolution rates over interval_s (now minus before), the publish
 // latency of the interval, and the error totals.
-std::string format_driver_stats(const DriverStats& now, const DriverStats& before,
-                                const LatencyStats& interval_latency, double interval_s,
-                                DriverState state);
+std::string format_driver_stats(const DriverStats& now, const DriverStats& before, const LatencyStats& interval_latency,
+                                double interval_s, DriverState state);
 
 }  // namespace botlab::rplidar

@@ -23,14 +23,12 @@ lcmtypes::lidar_t to_lidar_message(const Revolution& rev) {
   return msg;
 }
 
-LidarNode::LidarNode(lcm::LCM& lcm, LidarNodeOptions options,
-                     std::function<void(const std::string&)> log,
+LidarNode::LidarNode(lcm::LCM& lcm, LidarNodeOptions options, std::function<void(const std::string&)> log,
                      std::function<int64_t()> utime_now_us)
     : lcm_(lcm),
       options_(std::move(options)),
       utime_now_us_(utime_now_us),
-      driver_(options_.driver,
-              DriverHandlers{[this](Revolution&& rev) { publish(std::move(rev)); }, std::move(log)},
+      driver_(options_.driver, DriverHandlers{[this](Revolution&& rev) { publish(std::move(rev)); }, std::move(log)},
               utime_now_us) {}
 
 void LidarNode::publish(Revolution&& rev) {
@@ -56,8 +54,7 @@ void LidarNode::spin_once(std::chrono::milliseconds max_wait) {
   if (deadline <= now) {
     wait = std::chrono::milliseconds(0);
   } else if (deadline - now < wait) {
-    wait = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - now) +
-           std::chrono::milliseconds(1);
+    wait = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - now) + std::chrono::milliseconds(1);
   }
   if (driver_.fd() >= 0) {
     pollfd p{driver_.fd(), POLLIN, 0};

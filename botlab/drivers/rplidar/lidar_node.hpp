@@ -26,8 +26,7 @@ struct LidarNodeOptions {
 class LidarNode {
  public:
   // log gets one line per driver event; may be empty.
-  LidarNode(lcm::LCM& lcm, LidarNodeOptions options,
-            std::function<void(const std::string&)> log = {},
+  LidarNode(lcm::LCM& lcm, LidarNodeOptions options, std::function<void(const std::string&)> log = {},
             std::function<int64_t()> utime_now_us = wall_clock_utime_us);
 
   // Waits at most max_wait (less when the driver has timed work due) for the device, then

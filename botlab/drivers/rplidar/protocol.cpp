@@ -13,8 +13,8 @@ void put_u16(uint8_t* p, uint16_t v) {
   p[1] = static_cast<uint8_t>(v >> 8);
 }
 uint32_t u32(const uint8_t* p) {
-  return static_cast<uint32_t>(p[0]) | (static_cast<uint32_t>(p[1]) << 8) |
-         (static_cast<uint32_t>(p[2]) << 16) | (static_cast<uint32_t>(p[3]) << 24);
+  return static_cast<uint32_t>(p[0]) | (static_cast<uint32_t>(p[1]) << 8) | (static_cast<uint32_t>(p[2]) << 16) |
+         (static_cast<uint32_t>(p[3]) << 24);
 }
 void put_u32(uint8_t* p, uint32_t v) {
   for (int i = 0; i < 4; ++i) p[i] = static_cast<uint8_t>((v >> (8 * i)) & 0xFF);
@@ -34,8 +34,7 @@ std::vector<uint8_t> encode_request(const Request& request) {
   std::vector<uint8_t> out{kSyncByte, request.command};
   if (!has_payload(request.command)) {
     if (!request.payload.empty()) {
-      throw std::invalid_argument("rplidar request " + command_name(request.command) +
-                                  " carries no payload");
+      throw std::invalid_argument("rplidar request " + command_name(request.command) + " carries no payload");
     }
     return out;
   }
@@ -48,9 +47,7 @@ std::vector<uint8_t> encode_request(const Request& request) {
   return out;
 }
 
-std::vector<uint8_t> express_scan_request() {
-  return encode_request({command::kExpressScan, {0, 0, 0, 0, 0}});
-}
+std::vector<uint8_t> express_scan_request() { return encode_request({command::kExpressScan, {0, 0, 0, 0, 0}}); }
 
 std::vector<uint8_t> set_motor_pwm_request(uint16_t pwm) {
   if (pwm > kMaxMotorPwm) pwm = kMaxMotorPwm;
@@ -59,9 +56,7 @@ std::vector<uint8_t> set_motor_pwm_request(uint16_t pwm) {
   return encode_request({command::kSetMotorPwm, payload});
 }
 
-std::vector<uint8_t> get_acc_board_flag_request() {
-  return encode_request({command::kGetAccBoardFlag, {0, 0, 0, 0}});
-}
+std::vector<uint8_t> get_acc_board_flag_request() { return encode_request({command::kGetAccBoardFlag, {0, 0, 0, 0}}); }
 
 std::string command_name(uint8_t cmd) {
   switch (cmd) {
@@ -192,9 +187,7 @@ std::array<uint8_t, kHealthBytes> encode_health(const DeviceHealth& v) {
   return out;
 }
 
-DeviceHealth decode_health(const uint8_t* b) {
-  return {static_cast<HealthStatus>(b[0]), u16(b + 1)};
-}
+DeviceHealth decode_health(const uint8_t* b) { return {static_cast<HealthStatus>(b[0]), u16(b + 1)}; }
 
 std::array<uint8_t, kSampleRateBytes> encode_sample_rate(const SampleRate& v) {
   std::array<uint8_t, kSampleRateBytes> out{};
@@ -292,11 +285,9 @@ uint32_t angle_diff_q6(uint16_t from_q6, uint16_t to_q6) {
                           : static_cast<uint32_t>(kFullTurnQ6 + to_q6 - from_q6);
 }
 
-std::array<ExpressSample, kSamplesPerCapsule> capsule_samples(const Capsule& c,
-                                                              uint16_t next_start_angle_q6) {
+std::array<ExpressSample, kSamplesPerCapsule> capsule_samples(const Capsule& c, uint16_t next_start_angle_q6) {
   const double start_deg = c.start_angle_q6 / 64.0;
-  const double step_deg = angle_diff_q6(c.start_angle_q6, next_start_angle_q6) / 64.0 /
-                          kSamplesPerCapsule;
+  const double step_deg = angle_diff_q6(c.start_angle_q6, next_start_angle_q6) / 64.0 / kSamplesPerCapsule;
   const auto wrap = [](double a) {
     a = std::fmod(a, 360.0);
     return a < 0 ? a + 360.0 : a;

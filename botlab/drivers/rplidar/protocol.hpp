@@ -77,7 +77,7 @@ struct Request {
 // The bytes of a request. Commands >= 0x80 carry a size byte, the payload (<= 255 bytes) and
 // the checksum; the others carry nothing (a payload given to them throws std::invalid_argument).
 std::vector<uint8_t> encode_request(const Request& request);
-std::vector<uint8_t> express_scan_request();           // working mode 0 (legacy capsules)
+std::vector<uint8_t> express_scan_request();               // working mode 0 (legacy capsules)
 std::vector<uint8_t> set_motor_pwm_request(uint16_t pwm);  // pwm clamped to kMaxMotorPwm
 std::vector<uint8_t> get_acc_board_flag_request();
 std::string command_name(uint8_t command);  // "SCAN", ..., or "0x3C"
@@ -85,8 +85,8 @@ std::string command_name(uint8_t command);  // "SCAN", ..., or "0x3C"
 struct RequestParserStats {
   uint64_t bytes = 0;
   uint64_t requests = 0;
-  uint64_t skipped_bytes = 0;   // not the start of a request (no A5 where one was due)
-  uint64_t bad_checksums = 0;   // requests with payload whose checksum did not match (dropped)
+  uint64_t skipped_bytes = 0;  // not the start of a request (no A5 where one was due)
+  uint64_t bad_checksums = 0;  // requests with payload whose checksum did not match (dropped)
 };
 
 // The device end: turns host bytes into requests. Garbage before an A5 is skipped and counted;
@@ -129,8 +129,8 @@ struct DeviceInfo {
   std::array<uint8_t, 16> serial{};
   std::string serial_hex() const;  // 32 upper-case hex digits
   bool operator==(const DeviceInfo& o) const {
-    return model == o.model && firmware_minor == o.firmware_minor &&
-           firmware_major == o.firmware_major && hardware == o.hardware && serial == o.serial;
+    return model == o.model && firmware_minor == o.firmware_minor && firmware_major == o.firmware_major &&
+           hardware == o.hardware && serial == o.serial;
   }
 };
 
@@ -140,17 +140,13 @@ std::string health_name(HealthStatus status);
 struct DeviceHealth {
   HealthStatus status = HealthStatus::kGood;  // decoded values above 2 are kept as they are
   uint16_t error_code = 0;
-  bool operator==(const DeviceHealth& o) const {
-    return status == o.status && error_code == o.error_code;
-  }
+  bool operator==(const DeviceHealth& o) const { return status == o.status && error_code == o.error_code; }
 };
 
 struct SampleRate {
   uint16_t standard_us = 0;  // one sample in SCAN mode [us]
   uint16_t express_us = 0;   // one sample in EXPRESS_SCAN mode [us]
-  bool operator==(const SampleRate& o) const {
-    return standard_us == o.standard_us && express_us == o.express_us;
-  }
+  bool operator==(const SampleRate& o) const { return standard_us == o.standard_us && express_us == o.express_us; }
 };
 
 struct AccBoardFlags {
@@ -171,13 +167,12 @@ AccBoardFlags decode_acc_board_flags(const uint8_t* bytes);
 // ---- SCAN measurement nodes ----
 
 struct MeasurementNode {
-  bool start = false;         // S: the first node of a new revolution
-  uint8_t quality = 0;        // 6 bits
-  uint16_t angle_q6 = 0;      // [1/64 deg] clockwise, 15 bits
-  uint16_t distance_q2 = 0;   // [1/4 mm], 0 = no measurement
+  bool start = false;        // S: the first node of a new revolution
+  uint8_t quality = 0;       // 6 bits
+  uint16_t angle_q6 = 0;     // [1/64 deg] clockwise, 15 bits
+  uint16_t distance_q2 = 0;  // [1/4 mm], 0 = no measurement
   bool operator==(const MeasurementNode& o) const {
-    return start == o.start && quality == o.quality && angle_q6 == o.angle_q6 &&
-           distance_q2 == o.distance_q2;
+    return start == o.start && quality == o.quality && angle_q6 == o.angle_q6 && distance_q2 == o.distance_q2;
   }
 };
 
@@ -220,7 +215,6 @@ uint32_t angle_diff_q6(uint16_t from_q6, uint16_t to_q6);
 // The 32 samples of `capsule` in measurement order (cabin 0 distance 1 first). Sample k's angle
 // is w_i + AngleDiff(w_i, w_i+1) * k / 32 - dtheta_k, w_i this capsule's start angle and w_i+1
 // the next capsule's (the protocol's formula; k counts from 0, so sample 0 lies at w_i).
-std::array<ExpressSample, kSamplesPerCapsule> capsule_samples(const Capsule& capsule,
-                                                              uint16_t next_start_angle_q6);
+std::array<ExpressSample, kSamplesPerCapsule> capsule_samples(const Capsule& capsule, uint16_t next_start_angle_q6);
 
 }  // namespace botlab::rplidar

@@ -15,14 +15,12 @@ void ResponseParserOptions::check() const {
   const auto require = [](bool ok, const char* field, const char* what) {
     if (!ok) throw std::invalid_argument(std::string("rplidar parser options: ") + field + " " + what);
   };
-  require(std::isfinite(max_node_step_deg) && max_node_step_deg > 0 && max_node_step_deg < 180,
-          "max_node_step_deg", "must be in (0, 180)");
-  require(std::isfinite(max_node_backstep_deg) && max_node_backstep_deg >= 0 &&
-              max_node_backstep_deg < 180,
+  require(std::isfinite(max_node_step_deg) && max_node_step_deg > 0 && max_node_step_deg < 180, "max_node_step_deg",
+          "must be in (0, 180)");
+  require(std::isfinite(max_node_backstep_deg) && max_node_backstep_deg >= 0 && max_node_backstep_deg < 180,
           "max_node_backstep_deg", "must be in [0, 180)");
   require(resync_nodes >= 2 && resync_nodes <= 64, "resync_nodes", "must be in 2..64");
-  require(std::isfinite(max_capsule_step_deg) && max_capsule_step_deg > 0 &&
-              max_capsule_step_deg < 360,
+  require(std::isfinite(max_capsule_step_deg) && max_capsule_step_deg > 0 && max_capsule_step_deg < 360,
           "max_capsule_step_deg", "must be in (0, 360)");
 }
 

@@ -30,7 +30,7 @@ struct ResponseParserOptions {
   double max_node_backstep_deg = 2.0;   // >= 0: tolerated backward jitter between nodes
   int resync_nodes = 3;                 // >= 2: nodes that must agree to re-acquire a lost stream
   double max_capsule_step_deg = 120.0;  // > 0: largest forward step between capsule start angles
-  void check() const;  // throws std::invalid_argument naming the field
+  void check() const;                   // throws std::invalid_argument naming the field
 };
 
 struct NodePacket {
@@ -44,8 +44,7 @@ struct CapsulePacket {
 };
 
 using Response =
-    std::variant<Descriptor, DeviceInfo, DeviceHealth, SampleRate, AccBoardFlags, NodePacket,
-                 CapsulePacket>;
+    std::variant<Descriptor, DeviceInfo, DeviceHealth, SampleRate, AccBoardFlags, NodePacket, CapsulePacket>;
 
 struct ResponseParserStats {
   uint64_t bytes = 0;              // fed in
@@ -58,15 +57,15 @@ struct ResponseParserStats {
   uint64_t single_responses = 0;
   uint64_t nodes = 0;
   uint64_t capsules = 0;
-  uint64_t node_check_failures = 0;     // a node in the stream failed its own checks
+  uint64_t node_check_failures = 0;       // a node in the stream failed its own checks
   uint64_t node_continuity_failures = 0;  // a node that passed but did not follow the one before
   uint64_t capsule_sync_failures = 0;     // a capsule in the stream with wrong sync nibbles
   uint64_t capsule_checksum_failures = 0;
   uint64_t capsule_continuity_failures = 0;
   uint64_t resyncs = 0;  // a lost stream taken up again
   uint64_t losses() const {
-    return node_check_failures + node_continuity_failures + capsule_sync_failures +
-           capsule_checksum_failures + capsule_continuity_failures;
+    return node_check_failures + node_continuity_failures + capsule_sync_failures + capsule_checksum_failures +
+           capsule_continuity_failures;
   }
 };
 

@@ -17,8 +17,7 @@ SampleClock::SampleClock(double sample_period_us, TimestampUs window_us)
 void SampleClock::reset() { window_.clear(); }
 
 void SampleClock::observe(int64_t last_sample, TimestampUs received_us, double wire_us) {
-  const double offset = static_cast<double>(received_us) - wire_us -
-                        static_cast<double>(last_sample) * period_us_;
+  const double offset = static_cast<double>(received_us) - wire_us - static_cast<double>(last_sample) * period_us_;
   while (!window_.empty() && window_.back().second >= offset) window_.pop_back();
   window_.emplace_back(received_us, offset);
   while (window_.front().first < received_us - window_us_) window_.pop_front();
@@ -26,16 +25,15 @@ void SampleClock::observe(int64_t last_sample, TimestampUs received_us, double w
 
 TimestampUs SampleClock::time_of(int64_t index) const {
   if (window_.empty()) return 0;
-  return static_cast<TimestampUs>(
-      std::llround(window_.front().second + static_cast<double>(index) * period_us_));
+  return static_cast<TimestampUs>(std::llround(window_.front().second + static_cast<double>(index) * period_us_));
 }
 
 void AssemblerOptions::check() const {
   const auto require = [](bool ok, const char* field, const char* what) {
     if (!ok) throw std::invalid_argument(std::string("rplidar assembler options: ") + field + " " + what);
   };
-  require(std::isfinite(sample_period_us) && sample_period_us > 0 && sample_period_us < 1e6,
-          "sample_period_us", "must be in (0, 1e6)");
+  require(std::isfinite(sample_period_us) && sample_period_us > 0 && sample_period_us < 1e6, "sample_period_us",
+          "must be in (0, 1e6)");
   require(baud > 0, "baud", "must be > 0");
   require(clock_window_us > 0, "clock_window_us", "must be > 0");
   require(min_quality >= 0 && min_quality <= 63, "min_quality", "must be in 0..63");
@@ -78,8 +76,7 @@ void ScanAssembler::assign_times(Revolution& rev) {
     const auto frozen = frozen_origins_us_.find(e);
     const double origin = frozen != frozen_origins_us_.end() ? frozen->second : clock_.origin_us();
     const int64_t sample = rev.rays[i].utime;
-    TimestampUs t = static_cast<TimestampUs>(
-        std::llround(origin + static_cast<double>(sample) * clock_.period_us()));
+    TimestampUs t = static_cast<TimestampUs>(std::llround(origin + static_cast<double>(sample) * clock_.period_us()));
     if (i > 0 && t <= previous) t = previous + 1;
     rev.rays[i].utime = t;
     previous = t;
@@ -87,8 +84,8 @@ void ScanAssembler::assign_times(Revolution& rev) {
   rev.utime = rev.rays.empty() ? 0 : rev.rays.front().utime;
 }
 
-void ScanAssembler::add_sample(double angle_deg, float range_m, float intensity, int64_t sample,
-                               bool new_revolution, std::vector<Revolution>& done) {
+void ScanAssembler::add_sample(double angle_deg, float range_m, float intensity, int64_t sample, bool new_revolution,
+                               std::vector<Revolution>& done) {
   if (new_revolution) {
     if (in_revolution_ && !current_.rays.empty()) {
       ++stats_.revolutions;
@@ -116,16 +113,16 @@ bool ScanAssembler::bridge_gap(double angle_deg, TimestampUs received_us, int64_
   if (forward >= 180.0) return false;
   const int64_t jump = std::max<int64_t>(1, std::llround(forward / step_deg_));
   const double turn_us = 360.0 / step_deg_ * options_.sample_period_us;
-  const double unexplained_us = static_cast<double>(received_us - last_.received_us) -
-                                static_cast<double>(jump) * options_.sample_period_us;
+  const double unexplained_us =
+      static_cast<double>(received_us - last_.received_us) - static_cast<double>(jump) * options_.sample_period_us;
   if (unexplained_us > 0.75 * turn_us) return false;  // whole turns may have been lost
   next_sample = last_.sample + jump;
   ++stats_.gaps_bridged;
   return true;
 }
 
-void ScanAssembler::note_progress(double angle_deg, int64_t sample, TimestampUs received_us,
-                                  bool contiguous, int samples_between) {
+void ScanAssembler::note_progress(double angle_deg, int64_t sample, TimestampUs received_us, bool contiguous,
+                                  int samples_between) {
   if (contiguous && last_.valid) {
     const double forward = std::fmod(angle_deg - last_.angle_deg + 720.0, 360.0);
     const double step = forward / samples_between;
@@ -140,13 +137,11 @@ void ScanAssembler::drop_current() {
   current_epochs_.clear();
 }
 
-void ScanAssembler::add_node(const NodePacket& packet, TimestampUs received_us,
-                             std::vector<Revolution>& done) {
+void ScanAssembler::add_node(const NodePacket& packet, TimestampUs received_us, std::vector<Revolution>& done) {
   const double angle_deg = packet.node.angle_q6 / 64.0;
   // The start node itself may be among the lost bytes: across a gap, an angle that fell by more
   // than half a turn also begins a revolution.
-  const bool wrapped_across_gap =
-      !packet.contiguous && have_prev_raw_angle_ && angle_deg + 180.0 < prev_raw_angle_deg_;
+  const bool wrapped_across_gap = !packet.contiguous && have_prev_raw_angle_ && angle_deg + 180.0 < prev_raw_angle_deg_;
   if (!packet.contiguous) {
     current_.gaps = true;
     if (!bridge_gap(angle_deg, received_us, next_sample_)) note_gap();
@@ -162,12 +157,10 @@ void ScanAssembler::add_node(const NodePacket& packet, TimestampUs received_us,
     ++stats_.low_quality_rays;
     range_m = 0.0f;
   }
-  add_sample(angle_deg, range_m, static_cast<float>(n.quality), index,
-             n.start || wrapped_across_gap, done);
+  add_sample(angle_deg, range_m, static_cast<float>(n.quality), index, n.start || wrapped_across_gap, done);
 }
 
-void ScanAssembler::add_capsule(const CapsulePacket& packet, TimestampUs received_us,
-                                std::vector<Revolution>& done) {
+void ScanAssembler::add_capsule(const CapsulePacket& packet, TimestampUs received_us, std::vector<Revolution>& done) {
   const Capsule& c = packet.capsule;
   const double angle_deg = c.start_angle_q6 / 64.0;
   if (!packet.contiguous || c.start) {
@@ -198,8 +191,8 @@ void ScanAssembler::add_capsule(const CapsulePacket& packet, TimestampUs receive
       have_prev_raw_angle_ = true;
       prev_raw_angle_deg_ = s.raw_angle_deg;
       const float range_m = static_cast<float>(s.distance_mm / 1000.0);
-      add_sample(s.angle_deg, range_m, range_m > 0 ? options_.express_quality : 0.0f,
-                 pending_first_sample_ + k, wrapped, done);
+      add_sample(s.angle_deg, range_m, range_m > 0 ? options_.express_quality : 0.0f, pending_first_sample_ + k,
+                 wrapped, done);
     }
   }
   pending_capsule_ = c;

@@ -48,7 +48,7 @@ struct ScanRay {
 };
 
 struct Revolution {
-  TimestampUs utime = 0;  // the first ray's time
+  TimestampUs utime = 0;      // the first ray's time
   std::vector<ScanRay> rays;  // in measurement order (angles ascending)
   bool gaps = false;          // bytes were lost during it: some rays are missing
 };
@@ -74,12 +74,12 @@ class SampleClock {
 };
 
 struct AssemblerOptions {
-  double sample_period_us = 500.0;  // > 0: from GET_SAMPLERATE for the scan mode
-  int baud = 115200;                // > 0: for the wire time of a packet
+  double sample_period_us = 500.0;          // > 0: from GET_SAMPLERATE for the scan mode
+  int baud = 115200;                        // > 0: for the wire time of a packet
   TimestampUs clock_window_us = 1'000'000;  // > 0: the SampleClock's window
-  int min_quality = 0;       // 0..63: nodes of lower quality are reported as no return
-  float express_quality = 47.0f;  // intensity of an express return (capsules carry no quality)
-  void check() const;  // throws std::invalid_argument naming the field
+  int min_quality = 0;                      // 0..63: nodes of lower quality are reported as no return
+  float express_quality = 47.0f;            // intensity of an express return (capsules carry no quality)
+  void check() const;                       // throws std::invalid_argument naming the field
 };
 
 struct AssemblerStats {
@@ -99,28 +99,26 @@ class ScanAssembler {
   // A new scan session (after the scan request): drops whatever is in progress.
   void restart();
   void add_node(const NodePacket& packet, TimestampUs received_us, std::vector<Revolution>& done);
-  void add_capsule(const CapsulePacket& packet, TimestampUs received_us,
-                   std::vector<Revolution>& done);
+  void add_capsule(const CapsulePacket& packet, TimestampUs received_us, std::vector<Revolution>& done);
 
   const AssemblerStats& stats() const { return stats_; }
   const AssemblerOptions& options() const { return options_; }
 
  private:
-  void add_sample(double angle_deg, float range_m, float intensity, int64_t sample,
-                  bool new_revolution, std::vector<Revolution>& done);
+  void add_sample(double angle_deg, float range_m, float intensity, int64_t sample, bool new_revolution,
+                  std::vector<Revolution>& done);
   void note_gap();
   bool bridge_gap(double angle_deg, TimestampUs received_us, int64_t& next_sample);
-  void note_progress(double angle_deg, int64_t sample, TimestampUs received_us, bool contiguous,
-                     int samples_between);
+  void note_progress(double angle_deg, int64_t sample, TimestampUs received_us, bool contiguous, int samples_between);
   void drop_current();
   void assign_times(Revolution& rev);
 
   AssemblerOptions options_;
   double wire_us_per_byte_;
   SampleClock clock_;
-  int64_t next_sample_ = 0;  // sample count since the clock's reset
-  bool in_revolution_ = false;  // `current_` began at a revolution start
-  Revolution current_;  // its rays' utime hold sample numbers until assign_times()
+  int64_t next_sample_ = 0;          // sample count since the clock's reset
+  bool in_revolution_ = false;       // `current_` began at a revolution start
+  Revolution current_;               // its rays' utime hold sample numbers until assign_times()
   std::vector<int> current_epochs_;  // the clock epoch of each ray of current_
   int epoch_ = 0;
   std::map<int, double> frozen_origins_us_;  // of epochs ended by a gap

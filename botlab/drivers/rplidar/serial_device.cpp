@@ -44,8 +44,8 @@ bool SerialDevice::open(const std::string& path, int baud, std::string* error) {
     return false;
   }
   // Raw mode (what cfmakeraw does), 8N1, receiver on, modem status lines ignored, no flow control.
-  tio.c_iflag &= ~static_cast<tcflag_t>(IGNBRK | BRKINT | PARMRK | ISTRIP | INLCR | IGNCR | ICRNL |
-                                        IXON | IXOFF | IXANY);
+  tio.c_iflag &=
+      ~static_cast<tcflag_t>(IGNBRK | BRKINT | PARMRK | ISTRIP | INLCR | IGNCR | ICRNL | IXON | IXOFF | IXANY);
   tio.c_oflag &= ~static_cast<tcflag_t>(OPOST);
   tio.c_lflag &= ~static_cast<tcflag_t>(ECHO | ECHONL | ICANON | ISIG | IEXTEN);
   tio.c_cflag &= ~static_cast<tcflag_t>(CSIZE | PARENB | CSTOPB | CRTSCTS | CBAUD);
@@ -59,7 +59,7 @@ bool SerialDevice::open(const std::string& path, int baud, std::string* error) {
     ::close(fd);
     return false;
   }
-  ioctl(fd, TIOCEXCL);          // a second reader would split the byte stream
+  ioctl(fd, TIOCEXCL);           // a second reader would split the byte stream
   ioctl(fd, TCFLSH, TCIOFLUSH);  // bytes from before this session are not ours
   fd_ = fd;
   return true;
@@ -94,8 +94,8 @@ IoResult SerialDevice::write_all(const uint8_t* data, size_t len, int timeout_ms
     }
     if (n < 0 && errno == EINTR) continue;
     if (n < 0 && errno != EAGAIN && errno != EWOULDBLOCK) return closed_because("write", errno);
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
-        deadline - std::chrono::steady_clock::now());
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     if (left.count() <= 0) return closed_because("write timed out", 0);
     pollfd p{fd_, POLLOUT, 0};
     poll(&p, 1, static_cast<int>(left.count()));

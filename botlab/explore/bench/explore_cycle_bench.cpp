@@ -63,7 +63,8 @@ std::vector<Pose2> serpentine() {
     const Point2 a = centres[i], b = centres[i + 1];
     const double len = std::hypot(b.x - a.x, b.y - a.y);
     const double theta = std::atan2(b.y - a.y, b.x - a.x);
-    for (double s = 0.0; s < len; s += 0.2) poses.push_back({a.x + s / len * (b.x - a.x), a.y + s / len * (b.y - a.y), theta});
+    for (double s = 0.0; s < len; s += 0.2)
+      poses.push_back({a.x + s / len * (b.x - a.x), a.y + s / len * (b.y - a.y), theta});
   }
   return poses;
 }
@@ -73,7 +74,8 @@ void draw_scan(const sim::World& world, const Pose2& pose, slam::OccupancyMapper
   for (int i = 0; i < 300; ++i) {
     const double angle = pose.theta + 2.0 * M_PI * i / 300.0;
     const sim::RayHit h = sim::cast_ray(world, {pose.x, pose.y}, angle, 12.0);
-    rays.push_back({{pose.x, pose.y}, {pose.x + h.range_m * std::cos(angle), pose.y + h.range_m * std::sin(angle)}, h.hit});
+    rays.push_back(
+        {{pose.x, pose.y}, {pose.x + h.range_m * std::cos(angle), pose.y + h.range_m * std::sin(angle)}, h.hit});
   }
   mapper.update(map, rays);
 }

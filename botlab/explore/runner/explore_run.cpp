@@ -203,12 +203,13 @@ class ExplorationRun {
     bus_.attach(slam_node_);
     bus_.attach(follower_);
     bus_.attach(exploration_);
-    bus_.subscribe(channels::kMotorCommand, [this](TimestampUs t, const std::string&, const std::vector<uint8_t>& data) {
-      if (const auto msg = decode_message<lcmtypes::mbot_motor_command_t>(data)) {
-        commands_.add(sim::MotorCommand::body_velocity(t, msg->trans_v, msg->angular_v));
-      }
-      return std::vector<NodeMessage>{};
-    });
+    bus_.subscribe(channels::kMotorCommand,
+                   [this](TimestampUs t, const std::string&, const std::vector<uint8_t>& data) {
+                     if (const auto msg = decode_message<lcmtypes::mbot_motor_command_t>(data)) {
+                       commands_.add(sim::MotorCommand::body_velocity(t, msg->trans_v, msg->angular_v));
+                     }
+                     return std::vector<NodeMessage>{};
+                   });
     setup_s_ = wall_s();
   }
 

@@ -38,17 +38,17 @@ namespace botlab::explore {
 
 struct ExploreRunOptions {
   std::string world_path;
-  std::optional<Pose2> start;   // default (0, 0, 0)
+  std::optional<Pose2> start;  // default (0, 0, 0)
   uint64_t seed = 1;
-  std::string out_dir;          // run.log, map.map, map.png, report.json; empty: none written
-  double max_sim_time_s = 1800.0;  // simulated time limit [s]
+  std::string out_dir;                 // run.log, map.map, map.png, report.json; empty: none written
+  double max_sim_time_s = 1800.0;      // simulated time limit [s]
   double settle_after_finish_s = 1.0;  // simulated time run on after COMPLETED / FAILED
-  bool log_particles = true;    // SLAM_PARTICLES in the run log (~14 kB per scan at 300 particles)
-  bool slam_gyro = true;        // SLAM takes odometry's heading changes from MBOT_IMU's gyro
-  sim::SimOptions sim;          // seed and start pose are set from the fields above
-  slam::SlamOptions slam;       // seed, initial pose and map placement are set by the run
+  bool log_particles = true;           // SLAM_PARTICLES in the run log (~14 kB per scan at 300 particles)
+  bool slam_gyro = true;               // SLAM takes odometry's heading changes from MBOT_IMU's gyro
+  sim::SimOptions sim;                 // seed and start pose are set from the fields above
+  slam::SlamOptions slam;              // seed, initial pose and map placement are set by the run
   ExplorerOptions explorer;
-  RtrOptions controller;        // intermediate waypoints
+  RtrOptions controller;                     // intermediate waypoints
   double final_distance_threshold_m = 0.01;  // the last waypoint of each path [m]
   // Speed shaping (issue 16): RtrOptions::shape_speed (through gentle waypoints, slower for the
   // heading error and the turn ahead) and the follower's clearance limit from SLAM_MAP
@@ -90,9 +90,9 @@ struct ExploreReport {
   Pose2 start;
   uint64_t seed = 0;
   ExplorationState final_state = ExplorationState::kInitializing;
-  std::string failure_reason;          // empty unless FAILED (or the time limit)
+  std::string failure_reason;  // empty unless FAILED (or the time limit)
   bool time_limit_reached = false;
-  Coverage coverage;                   // of the reachable free space of the true world
+  Coverage coverage;  // of the reachable free space of the true world
   // Reachable free cells on the true world's grid edge: the world is not closed (the simulator's
   // off-grid space is open, and the frontier there is never explored). 0 for a closed world.
   std::size_t open_edge_cells = 0;
@@ -110,7 +110,7 @@ struct ExploreReport {
   evaluation::MapAgreement agreement_off_wall_faces;
   double final_distance_to_home_m = 0.0;            // true final pose to the true start
   double final_estimated_distance_to_home_m = 0.0;  // SLAM's final pose to home
-  double final_slam_error_m = 0.0;     // SLAM's final pose to the truth
+  double final_slam_error_m = 0.0;                  // SLAM's final pose to the truth
   uint64_t collisions = 0;
   uint64_t contact_steps = 0;
   double sim_time_s = 0.0;
@@ -118,7 +118,7 @@ struct ExploreReport {
   // of the set-up before it (reading the world, building the nodes).
   double wall_time_s = 0.0;
   double setup_wall_time_s = 0.0;
-  double driven_m = 0.0;               // true path length
+  double driven_m = 0.0;  // true path length
   std::vector<StateTime> states;
   ExplorerCounters explorer;
   std::vector<TargetBlacklist::Entry> blacklist;
@@ -138,11 +138,11 @@ struct ExploreReport {
 // What a run leaves besides the report, for pictures and tests.
 struct ExploreRunArtifacts {
   OccupancyGrid world;
-  OccupancyGrid map;                   // the final SLAM map
-  std::vector<Point2> true_path;       // TRUE_POSE every 0.1 s
-  std::vector<Point2> slam_path;       // SLAM_POSE
-  std::vector<Frontier> frontiers;     // the explorer's last frontiers
-  std::vector<Point2> targets;         // the frontier targets the explorer chose, in order
+  OccupancyGrid map;                // the final SLAM map
+  std::vector<Point2> true_path;    // TRUE_POSE every 0.1 s
+  std::vector<Point2> slam_path;    // SLAM_POSE
+  std::vector<Frontier> frontiers;  // the explorer's last frontiers
+  std::vector<Point2> targets;      // the frontier targets the explorer chose, in order
 };
 
 using ProgressFn = std::function<void(const ExploreProgress&)>;

@@ -14,7 +14,9 @@ namespace {
 // p50 / p99 / max of a series [ms] (statistics.hpp's percentile rule); nulls when empty.
 nlohmann::json spread_ms(const std::vector<double>& ms) {
   auto value = [](std::optional<double> v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
-  return {{"p50", value(percentile(ms, 0.5))}, {"p99", value(percentile(ms, 0.99))}, {"max", value(percentile(ms, 1.0))},
+  return {{"p50", value(percentile(ms, 0.5))},
+          {"p99", value(percentile(ms, 0.99))},
+          {"max", value(percentile(ms, 1.0))},
           {"count", ms.size()}};
 }
 
@@ -29,10 +31,14 @@ nlohmann::json timing_json(const ExploreReport& r) {
     targets.push_back(c.targets_ms);
     total.push_back(c.total_ms);
   }
-  return {{"explorer_cycle_ms", {{"map_in_and_holes", spread_ms(holes)}, {"distance_grid", spread_ms(distance)},
-                                 {"frontiers", spread_ms(frontiers)}, {"cost_field", spread_ms(cost)},
-                                 {"targets_and_planning", spread_ms(targets)}, {"of_which_astar", spread_ms(astar)},
-                                 {"total", spread_ms(total)}}},
+  return {{"explorer_cycle_ms",
+           {{"map_in_and_holes", spread_ms(holes)},
+            {"distance_grid", spread_ms(distance)},
+            {"frontiers", spread_ms(frontiers)},
+            {"cost_field", spread_ms(cost)},
+            {"targets_and_planning", spread_ms(targets)},
+            {"of_which_astar", spread_ms(astar)},
+            {"total", spread_ms(total)}}},
           {"slam_scan_ms", spread_ms(r.slam_scan_ms)}};
 }
 
@@ -80,8 +86,8 @@ nlohmann::json report_to_json(const ExploreReport& r) {
   j["speedup"] = r.speedup();
   j["driven_m"] = r.driven_m;
   j["coverage_lower_bound_m"] = r.coverage_lower_bound_m;
-  j["driven_over_lower_bound"] = r.coverage_lower_bound_m > 0.0 ? nlohmann::json(r.driven_m / r.coverage_lower_bound_m)
-                                                                 : nlohmann::json(nullptr);
+  j["driven_over_lower_bound"] =
+      r.coverage_lower_bound_m > 0.0 ? nlohmann::json(r.driven_m / r.coverage_lower_bound_m) : nlohmann::json(nullptr);
   j["coverage_geodesic_lower_bound_m"] = r.coverage_geodesic_lower_bound_m;
   j["driven_over_geodesic_lower_bound"] = r.coverage_geodesic_lower_bound_m > 0.0
                                               ? nlohmann::json(r.driven_m / r.coverage_geodesic_lower_bound_m)
@@ -99,13 +105,20 @@ nlohmann::json report_to_json(const ExploreReport& r) {
   }
   j["frontiers_over_time"] = {{"columns", {"time_s", "frontiers", "frontier_cells"}}, {"samples", series}};
   j["states"] = states;
-  j["explorer"] = {{"map_updates", c.map_updates},         {"pose_updates", c.pose_updates},
-                   {"paths_sent", c.paths_sent},           {"targets_chosen", c.targets_chosen},
-                   {"targets_explored", c.targets_explored}, {"targets_reached", c.targets_reached},
+  j["explorer"] = {{"map_updates", c.map_updates},
+                   {"pose_updates", c.pose_updates},
+                   {"paths_sent", c.paths_sent},
+                   {"targets_chosen", c.targets_chosen},
+                   {"targets_explored", c.targets_explored},
+                   {"targets_reached", c.targets_reached},
                    {"targets_dropped", c.targets_dropped},
-                   {"replans_blocked", c.replans_blocked}, {"planning_failures", c.planning_failures},
-                   {"home_plans", c.home_plans}, {"home_fallback_plans", c.home_fallback_plans},           {"tours_planned", c.tours_planned},
-                   {"targets_switched", c.targets_switched}, {"frontier_cells_given_up", c.frontier_cells_given_up}};
+                   {"replans_blocked", c.replans_blocked},
+                   {"planning_failures", c.planning_failures},
+                   {"home_plans", c.home_plans},
+                   {"home_fallback_plans", c.home_fallback_plans},
+                   {"tours_planned", c.tours_planned},
+                   {"targets_switched", c.targets_switched},
+                   {"frontier_cells_given_up", c.frontier_cells_given_up}};
   j["blacklist"] = blacklist;
   j["frontiers_left"] = r.frontiers_left;
   j["unreachable_frontiers_left"] = r.unreachable_frontiers_left;
@@ -127,16 +140,15 @@ void write_report_json(const ExploreReport& report, const std::string& path) {
   if (!out) throw std::runtime_error("cannot write " + path);
 }
 
-void write_run_image(const ExploreRunArtifacts& artifacts, const ExploreReport& report,
-                     const ExplorerOptions& explorer, const std::string& path) {
+void write_run_image(const ExploreRunArtifacts& artifacts, const ExploreReport& report, const ExplorerOptions& explorer,
+                     const std::string& path) {
   GridImageOptions o;
   o.pixels_per_cell = 4;
   const OccupancyGrid& map = artifacts.map;
   cv::Mat image = render_grid(map, o);
   const double px_per_m = o.pixels_per_cell / map.meters_per_cell();
   auto px = [&](Point2 p) { return world_to_pixel(map, p, o); };
-  const cv::Scalar red(40, 40, 220), green(60, 170, 60), blue(220, 120, 30), magenta(200, 40, 200),
-      cyan(200, 200, 40);
+  const cv::Scalar red(40, 40, 220), green(60, 170, 60), blue(220, 120, 30), magenta(200, 40, 200), cyan(200, 200, 40);
   for (const Frontier& f : artifacts.frontiers) {
     for (const CellIndex& c : f.cells) {
       const cv::Point centre = px(map.cell_center(c));

@@ -18,7 +18,7 @@ void write_report_json(const ExploreReport& report, const std::string& path);
 // The final SLAM map (4 pixels per cell) with the true path driven (green), SLAM's path (blue),
 // the frontiers left (red), blacklisted targets (magenta rings, blacklist radius) and home
 // (cyan). Throws std::runtime_error when the file cannot be written.
-void write_run_image(const ExploreRunArtifacts& artifacts, const ExploreReport& report,
-                     const ExplorerOptions& explorer, const std::string& path);
+void write_run_image(const ExploreRunArtifacts& artifacts, const ExploreReport& report, const ExplorerOptions& explorer,
+                     const std::string& path);
 
 }  // namespace botlab::explore

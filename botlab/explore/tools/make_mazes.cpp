@@ -20,9 +20,8 @@ int main(int argc, char** argv) {
       const botlab::explore::Maze maze = botlab::explore::generate_maze(spec);
       const std::string path = (std::filesystem::path(out_dir) / (spec.name + ".map")).string();
       botlab::write_map_file(maze.grid, path);
-      std::cout << path << ": " << maze.grid.width() << " x " << maze.grid.height() << " cells, "
-                << maze.dead_ends << " dead ends, " << maze.loops << " loops; start 0,0,0; "
-                << spec.description << "\n";
+      std::cout << path << ": " << maze.grid.width() << " x " << maze.grid.height() << " cells, " << maze.dead_ends
+                << " dead ends, " << maze.loops << " loops; start 0,0,0; " << spec.description << "\n";
     }
   } catch (const std::exception& e) {
     std::cerr << "botlab-mazes: error: " << e.what() << "\n";

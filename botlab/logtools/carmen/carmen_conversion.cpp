@@ -45,8 +45,8 @@ class LowerBounds {
     }
   }
   double before(int line) const {
-    auto it = std::lower_bound(entries_.begin(), entries_.end(), line,
-                               [](const Entry& e, int l) { return e.line < l; });
+    auto it =
+        std::lower_bound(entries_.begin(), entries_.end(), line, [](const Entry& e, int l) { return e.line < l; });
     return it == entries_.begin() ? -kInf : std::prev(it)->bound_s;
   }
 
@@ -184,9 +184,7 @@ ConvertedLog convert_carmen_log(const CarmenLog& log, const CarmenImportOptions&
       threshold = options.no_return_range_m;
       s.no_return_rule = "fixed: " + format_number(threshold) + " m";
       break;
-    case CarmenImportOptions::NoReturn::kNone:
-      s.no_return_rule = "none";
-      break;
+    case CarmenImportOptions::NoReturn::kNone: s.no_return_rule = "none"; break;
   }
   s.no_return_threshold_m = threshold;
 
@@ -262,9 +260,10 @@ ConvertedLog convert_carmen_log(const CarmenLog& log, const CarmenImportOptions&
     }
     const std::size_t pairs = log.odometry.size() > 0 ? log.odometry.size() - 1 : 0;
     if (log.odometry.size() < 2) {
-      s.odometry_reason = "auto: the log has no ODOM time series (" + std::to_string(log.odometry.size()) +
-                          " ODOM lines)";
-    } else if (non_positive > 0 || static_cast<double>(increasing) < kLoggedOdometryIncreasingFraction * static_cast<double>(pairs)) {
+      s.odometry_reason =
+          "auto: the log has no ODOM time series (" + std::to_string(log.odometry.size()) + " ODOM lines)";
+    } else if (non_positive > 0 ||
+               static_cast<double>(increasing) < kLoggedOdometryIncreasingFraction * static_cast<double>(pairs)) {
       s.odometry_reason = "auto: the ODOM lines are not a time series (" + std::to_string(pairs - increasing) + " of " +
                           std::to_string(pairs) + " times do not increase, " + std::to_string(non_positive) +
                           " are <= 0): a corrected log";
@@ -332,7 +331,8 @@ ConvertedLog convert_carmen_log(const CarmenLog& log, const CarmenImportOptions&
 
   s.span_s = us_to_seconds(scan_utimes.back() - scan_utimes.front());
   std::vector<double> periods;
-  for (std::size_t i = 1; i < scan_utimes.size(); ++i) periods.push_back(us_to_seconds(scan_utimes[i] - scan_utimes[i - 1]));
+  for (std::size_t i = 1; i < scan_utimes.size(); ++i)
+    periods.push_back(us_to_seconds(scan_utimes[i] - scan_utimes[i - 1]));
   s.median_scan_period_s = median(periods).value_or(0.0);
   return out;
 }

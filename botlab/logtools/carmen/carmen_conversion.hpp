@@ -87,31 +87,31 @@ struct ImportSummary {
   uint64_t lines = 0;
   uint64_t comment_lines = 0;
   uint64_t blank_lines = 0;
-  std::map<std::string, uint64_t> not_converted;    // message type -> lines
+  std::map<std::string, uint64_t> not_converted;  // message type -> lines
   std::map<std::string, uint64_t> skipped_by_reason;
   std::vector<std::string> problems;  // "FILE:LINE: ..." in file order, the first 10000
   uint64_t problem_count = 0;         // all of them
 
   std::string laser_message;  // "FLASER" or "ROBOTLASER1"
   uint64_t scans_in_file = 0;
-  uint64_t scans = 0;         // converted
+  uint64_t scans = 0;                     // converted
   std::map<std::size_t, uint64_t> beams;  // beams per scan -> scans
   double max_reading_m = 0.0;
   std::string no_return_rule;
   double no_return_threshold_m = 0.0;  // +inf when none
   uint64_t rays = 0;
-  uint64_t no_return_rays = 0;   // at or beyond the threshold, written as 0
-  uint64_t invalid_rays = 0;     // NaN / infinite / negative, written as 0
-  uint64_t zero_rays = 0;        // logged as 0
+  uint64_t no_return_rays = 0;  // at or beyond the threshold, written as 0
+  uint64_t invalid_rays = 0;    // NaN / infinite / negative, written as 0
+  uint64_t zero_rays = 0;       // logged as 0
   uint64_t scans_without_returns = 0;
 
-  std::string pose_reference;    // "laser" or "robot"
+  std::string pose_reference;             // "laser" or "robot"
   uint64_t laser_pose_is_robot_pose = 0;  // scans whose laser and robot pose fields are equal
-  double laser_offset_max_m = 0.0;    // max |position of laser pose in robot pose's frame|
-  double laser_offset_max_rad = 0.0;  // max |heading difference|
-  Pose2 laser_offset_median;          // per component, robot frame
+  double laser_offset_max_m = 0.0;        // max |position of laser pose in robot pose's frame|
+  double laser_offset_max_rad = 0.0;      // max |heading difference|
+  Pose2 laser_offset_median;              // per component, robot frame
 
-  std::string odometry_source;   // "synthesized" or "logged"
+  std::string odometry_source;  // "synthesized" or "logged"
   std::string odometry_reason;
   OdometryNoiseOptions noise;
   uint64_t seed = 0;
@@ -122,7 +122,7 @@ struct ImportSummary {
 
   std::string clock;  // "ipc" or "logger"
   std::vector<StreamTiming> timing;
-  double span_s = 0.0;            // first to last scan
+  double span_s = 0.0;  // first to last scan
   double median_scan_period_s = 0.0;
 };
 

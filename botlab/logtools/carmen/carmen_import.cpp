@@ -136,14 +136,18 @@ nlohmann::json to_json(const CarmenImportResult& r) {
       {"rays", s.rays},
       {"max_reading_m", s.max_reading_m},
       {"no_return_rule", s.no_return_rule},
-      {"no_return_threshold_m", std::isfinite(s.no_return_threshold_m) ? nlohmann::json(s.no_return_threshold_m) : nlohmann::json(nullptr)},
+      {"no_return_threshold_m",
+       std::isfinite(s.no_return_threshold_m) ? nlohmann::json(s.no_return_threshold_m) : nlohmann::json(nullptr)},
       {"no_return_rays", s.no_return_rays},
       {"invalid_rays", s.invalid_rays},
       {"zero_rays", s.zero_rays},
       {"scans_without_returns", s.scans_without_returns},
       {"pose_reference", s.pose_reference},
       {"laser_pose_is_robot_pose", s.laser_pose_is_robot_pose},
-      {"laser_offset", {{"max_m", s.laser_offset_max_m}, {"max_rad", s.laser_offset_max_rad}, {"median", pose_json(s.laser_offset_median)}}},
+      {"laser_offset",
+       {{"max_m", s.laser_offset_max_m},
+        {"max_rad", s.laser_offset_max_rad},
+        {"median", pose_json(s.laser_offset_median)}}},
       {"odometry_source", s.odometry_source},
       {"odometry_reason", s.odometry_reason},
       {"odometry_noise",
@@ -177,16 +181,17 @@ std::string format_import_warnings(const ImportSummary& s, std::size_t max_probl
 std::string format_import_summary(const CarmenImportResult& r) {
   const ImportSummary& s = r.summary;
   std::ostringstream out;
-  out << "imported " << s.input << " -> " << r.output << " (" << r.output_bytes << " bytes, " << r.events
-      << " events, " << fixed(r.wall_s, 2) << " s)\n";
+  out << "imported " << s.input << " -> " << r.output << " (" << r.output_bytes << " bytes, " << r.events << " events, "
+      << fixed(r.wall_s, 2) << " s)\n";
   out << "  scans:      " << s.scans << " " << s.laser_message << " of " << s.scans_in_file << " in the file; beams";
   for (const auto& [n, count] : s.beams) out << " " << n << " (" << count << " scans)";
   out << "\n";
   out << "  rays:       " << s.rays << ", no return (written as 0): " << s.no_return_rays << " at or beyond "
-      << (std::isfinite(s.no_return_threshold_m) ? fixed(s.no_return_threshold_m, 2) + " m" : std::string("no threshold"))
+      << (std::isfinite(s.no_return_threshold_m) ? fixed(s.no_return_threshold_m, 2) + " m"
+                                                 : std::string("no threshold"))
       << " [" << s.no_return_rule << "], " << s.invalid_rays << " unusable, " << s.zero_rays
-      << " logged as 0; largest reading " << fixed(s.max_reading_m, 2) << " m; scans with no return at all: "
-      << s.scans_without_returns << "\n";
+      << " logged as 0; largest reading " << fixed(s.max_reading_m, 2)
+      << " m; scans with no return at all: " << s.scans_without_returns << "\n";
   out << "  TRUE_POSE:  " << s.true_poses << " (" << s.true_pose_source << ")\n";
   out << "  ODOMETRY:   " << s.odometry_poses << " " << s.odometry_source << " (" << s.odometry_reason << ")";
   if (s.odometry_source == "synthesized") {
@@ -212,10 +217,12 @@ std::string format_import_summary(const CarmenImportResult& r) {
         << " repaired (" << st.repair.repeated << " repeated, " << st.repair.backwards << " backwards; "
         << st.repair.groups << " groups spread, " << st.repair.moved << " moved, max shift "
         << fixed(st.repair.max_shift_s, 3) << " s";
-    if (st.repair.extrapolated_last_group) out << ", last group at the median step " << fixed(st.repair.extrapolation_step_s, 3) << " s";
+    if (st.repair.extrapolated_last_group)
+      out << ", last group at the median step " << fixed(st.repair.extrapolation_step_s, 3) << " s";
     out << ")\n";
   }
-  out << "  span:       " << fixed(s.span_s, 3) << " s, median scan period " << fixed(s.median_scan_period_s, 3) << " s\n";
+  out << "  span:       " << fixed(s.span_s, 3) << " s, median scan period " << fixed(s.median_scan_period_s, 3)
+      << " s\n";
   out << "  lines:      " << s.lines << " (" << s.comment_lines << " comments, " << s.blank_lines << " blank)";
   if (!s.not_converted.empty()) {
     out << "; not converted:";

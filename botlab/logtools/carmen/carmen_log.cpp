@@ -46,9 +46,11 @@ class FieldReader {
     if (parse_double(t, v)) return v;
     double any = 0.0;
     if (parse_any_number(t, any)) {
-      fail("non-finite field", std::string("field ") + std::to_string(index) + " (" + what + "): expected a finite number, found " + quoted(t));
+      fail("non-finite field", std::string("field ") + std::to_string(index) + " (" + what +
+                                   "): expected a finite number, found " + quoted(t));
     } else {
-      fail("non-numeric field", std::string("field ") + std::to_string(index) + " (" + what + "): expected a number, found " + quoted(t));
+      fail("non-numeric field",
+           std::string("field ") + std::to_string(index) + " (" + what + "): expected a number, found " + quoted(t));
     }
     return 0.0;
   }
@@ -89,7 +91,8 @@ class FieldReader {
     const bool fewer = tokens_.size() < expected;
     fail(fewer ? "too few fields" : "too many fields",
          what + " needs " + std::to_string(expected) + " fields, found " + std::to_string(tokens_.size()) +
-             (fewer ? " (a truncated line, or a wrong beam count)" : " (a wrong beam count, or two lines run together)"));
+             (fewer ? " (a truncated line, or a wrong beam count)"
+                    : " (a wrong beam count, or two lines run together)"));
     return false;
   }
 
@@ -176,8 +179,9 @@ void CarmenParser::parse_line(std::string_view line, int line_number, bool unter
     log_.problems.push_back({line_number, std::move(reason), std::move(message), skipped});
   };
   if (truncated) {
-    problem("truncated line", std::string(type.substr(0, 40)) +
-                                  ": the compressed file ends inside this line (truncated); the line is skipped",
+    problem("truncated line",
+            std::string(type.substr(0, 40)) +
+                ": the compressed file ends inside this line (truncated); the line is skipped",
             true);
     return;
   }
@@ -264,8 +268,8 @@ void CarmenParser::parse_line(std::string_view line, int line_number, bool unter
     // taken for one; only the 6-field form has a time.
     const bool has_trailer = type == "PARAM" ? n == 6 : n >= 4;
     if (has_trailer && parse_double(tokens[n - 3], ipc) && parse_double(tokens[n - 1], logger)) {
-      log_.anchors.push_back({line_number,
-                              {{ipc, printed_resolution(tokens[n - 3])}, {logger, printed_resolution(tokens[n - 1])}}});
+      log_.anchors.push_back(
+          {line_number, {{ipc, printed_resolution(tokens[n - 3])}, {logger, printed_resolution(tokens[n - 1])}}});
     }
     return;
   }
@@ -277,13 +281,15 @@ void CarmenParser::parse_line(std::string_view line, int line_number, bool unter
   }
   if (invalid > 0) {
     log_.invalid_ranges += invalid;
-    problem("invalid range", std::string(type) + ": " + std::to_string(invalid) +
-                                 " readings are not usable ranges (NaN, infinite or negative; first: " + flagged +
-                                 "); written as no return",
+    problem("invalid range",
+            std::string(type) + ": " + std::to_string(invalid) +
+                " readings are not usable ranges (NaN, infinite or negative; first: " + flagged +
+                "); written as no return",
             false);
   }
   if (unterminated) {
-    problem("no final newline", std::string(type) + ": the file ends without a newline; this last line parsed completely and was kept",
+    problem("no final newline",
+            std::string(type) + ": the file ends without a newline; this last line parsed completely and was kept",
             false);
   }
 }

@@ -53,11 +53,11 @@ struct LaserRecord {
   enum class Kind { kFlaser, kRobotLaser1 };
   Kind kind = Kind::kFlaser;
   int line = 0;
-  std::vector<float> ranges_m;     // as read; NaN where the reading was not a usable range
-  double start_angle_rad = 0.0;    // first beam, counter-clockwise in the laser frame
-  double angle_step_rad = 0.0;     // between consecutive beams, counter-clockwise
-  double max_range_m = 0.0;        // ROBOTLASER1's maximum_range; 0 for FLASER (not given)
-  Pose2 laser_pose;                // corrected or odometry, as the log holds it
+  std::vector<float> ranges_m;   // as read; NaN where the reading was not a usable range
+  double start_angle_rad = 0.0;  // first beam, counter-clockwise in the laser frame
+  double angle_step_rad = 0.0;   // between consecutive beams, counter-clockwise
+  double max_range_m = 0.0;      // ROBOTLASER1's maximum_range; 0 for FLASER (not given)
+  Pose2 laser_pose;              // corrected or odometry, as the log holds it
   Pose2 robot_pose;
   LineTimes times;
 };
@@ -84,19 +84,19 @@ struct ClockAnchor {
 
 struct LineProblem {
   int line = 0;
-  std::string reason;   // short, for counting: "truncated line", "non-numeric field", ...
-  std::string message;  // the full explanation (without FILE:LINE:)
+  std::string reason;        // short, for counting: "truncated line", "non-numeric field", ...
+  std::string message;       // the full explanation (without FILE:LINE:)
   bool line_skipped = true;  // false: the line was kept, a reading flagged
 };
 
 struct CarmenLog {
-  std::string file;  // for messages
-  std::vector<LaserRecord> lasers;       // FLASER and ROBOTLASER1, in file order
-  std::vector<OdometryRecord> odometry;  // ODOM, in file order
-  std::vector<TruePoseRecord> true_poses;  // TRUEPOS, in file order
-  std::vector<ClockAnchor> anchors;      // other timestamped lines, in file order
+  std::string file;                               // for messages
+  std::vector<LaserRecord> lasers;                // FLASER and ROBOTLASER1, in file order
+  std::vector<OdometryRecord> odometry;           // ODOM, in file order
+  std::vector<TruePoseRecord> true_poses;         // TRUEPOS, in file order
+  std::vector<ClockAnchor> anchors;               // other timestamped lines, in file order
   std::map<std::string, uint64_t> not_converted;  // message type -> lines skipped unread
-  std::vector<LineProblem> problems;     // in file order
+  std::vector<LineProblem> problems;              // in file order
   uint64_t lines = 0;
   uint64_t comment_lines = 0;
   uint64_t blank_lines = 0;

@@ -17,8 +17,8 @@
 namespace botlab::carmen {
 
 struct TextLine {
-  std::string text;       // without the '\n' (and a trailing '\r' removed)
-  int number = 0;         // 1-based
+  std::string text;           // without the '\n' (and a trailing '\r' removed)
+  int number = 0;             // 1-based
   bool unterminated = false;  // the file ends inside this line (no '\n' after it)
   bool truncated = false;     // ... because the compressed stream was cut short
 };

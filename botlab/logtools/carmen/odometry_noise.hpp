@@ -36,10 +36,10 @@
 namespace botlab::carmen {
 
 struct OdometryNoiseOptions {
-  double trans_std_per_m = 0.05;    // sigma of trans per metre driven [m/m] (5 %)
-  double rot_std_per_rad = 0.05;    // sigma of rot1, rot2 per radian turned [rad/rad] (5 %)
-  double rot_std_per_m = 0.0;       // sigma of rot1, rot2 per metre driven [rad/m]
-  double trans_std_per_rad = 0.0;   // sigma of trans per radian turned [m/rad]
+  double trans_std_per_m = 0.05;          // sigma of trans per metre driven [m/m] (5 %)
+  double rot_std_per_rad = 0.05;          // sigma of rot1, rot2 per radian turned [rad/rad] (5 %)
+  double rot_std_per_m = 0.0;             // sigma of rot1, rot2 per metre driven [rad/m]
+  double trans_std_per_rad = 0.0;         // sigma of trans per radian turned [m/rad]
   double min_trans_for_heading_m = 0.01;  // shorter moves are pure rotations [m]
 
   void check() const;  // throws std::invalid_argument naming the field (negative, non-finite)

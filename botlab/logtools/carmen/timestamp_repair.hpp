@@ -37,11 +37,11 @@ struct TimedReading {
 
 struct TimestampRepair {
   std::vector<TimestampUs> utimes;  // one per reading, strictly increasing
-  uint64_t repeated = 0;    // readings equal to an earlier group's start (not later)
-  uint64_t backwards = 0;   // readings earlier than the previous reading
-  uint64_t groups = 0;      // groups of >= 2 readings spread
-  uint64_t moved = 0;       // readings whose utime differs from their printed value by > 1 us
-  uint64_t rounding_bumps = 0;  // utimes bumped by 1 us after rounding
+  uint64_t repeated = 0;            // readings equal to an earlier group's start (not later)
+  uint64_t backwards = 0;           // readings earlier than the previous reading
+  uint64_t groups = 0;              // groups of >= 2 readings spread
+  uint64_t moved = 0;               // readings whose utime differs from their printed value by > 1 us
+  uint64_t rounding_bumps = 0;      // utimes bumped by 1 us after rounding
   bool extrapolated_last_group = false;
   double extrapolation_step_s = 0.0;  // the step used for a last group
   double max_shift_s = 0.0;           // largest |utime - printed value|

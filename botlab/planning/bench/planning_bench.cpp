@@ -118,8 +118,7 @@ void register_problems(const std::string& set) {
     }
     for (std::size_t i = 0; i < queries.size(); ++i) {
       const std::string bench_name = "Astar/" + set + "/" + name + "/q" + std::to_string(i + 1);
-      benchmark::RegisterBenchmark(bench_name.c_str(), BM_Astar, grid, queries[i])
-          ->Unit(benchmark::kMicrosecond);
+      benchmark::RegisterBenchmark(bench_name.c_str(), BM_Astar, grid, queries[i])->Unit(benchmark::kMicrosecond);
     }
   }
 }

@@ -73,13 +73,13 @@
 namespace {
 
 namespace slam = botlab::slam;
+using benchmark::Counter;
 using botlab::CellIndex;
 using botlab::CellOdds;
 using botlab::kPi;
 using botlab::OccupancyGrid;
 using botlab::Point2;
 using botlab::Pose2;
-using benchmark::Counter;
 
 constexpr double kCellM = 0.05;
 constexpr double kMaxRangeM = 10.0;
@@ -130,10 +130,11 @@ std::vector<Segment> office_walls(uint64_t seed) {
   walls.push_back({{1.0, -1.6}, {1.0, -kOfficeHalfM}});
   walls.push_back({{-2.6, -1.6}, {-2.6, -kOfficeHalfM}});
   // Furniture: desks and cabinets in the rooms, at seeded places around nominal ones.
-  const double furniture[][4] = {  // centre x, y, half sizes
-      {-3.4, 3.2, 0.6, 0.35}, {-1.6, 2.0, 0.3, 0.3},  {0.6, 3.6, 0.7, 0.3},   {1.4, 1.6, 0.25, 0.25},
-      {3.5, 3.0, 0.4, 0.8},   {-3.8, -3.4, 0.4, 0.6}, {-1.0, -3.2, 0.6, 0.3}, {2.6, -3.6, 0.8, 0.35},
-      {3.9, -2.4, 0.3, 0.3},  {-0.2, -2.4, 0.2, 0.2}};
+  const double furniture[][4] = {// centre x, y, half sizes
+                                 {-3.4, 3.2, 0.6, 0.35}, {-1.6, 2.0, 0.3, 0.3},  {0.6, 3.6, 0.7, 0.3},
+                                 {1.4, 1.6, 0.25, 0.25}, {3.5, 3.0, 0.4, 0.8},   {-3.8, -3.4, 0.4, 0.6},
+                                 {-1.0, -3.2, 0.6, 0.3}, {2.6, -3.6, 0.8, 0.35}, {3.9, -2.4, 0.3, 0.3},
+                                 {-0.2, -2.4, 0.2, 0.2}};
   for (const auto& f : furniture) {
     const double cx = f[0] + rng.uniform(-0.15, 0.15), cy = f[1] + rng.uniform(-0.15, 0.15);
     add_box(walls, {cx - f[2], cy - f[3]}, {cx + f[2], cy + f[3]});
@@ -405,7 +406,8 @@ void BM_LikelihoodFieldUpdate(benchmark::State& state) {
 BENCHMARK(BM_LikelihoodFieldUpdate)
     ->ArgNames({"cells", "scans_before", "faces"})
     ->ArgsProduct({kMapSizes, {0, 8}, {0, 1}})
-    ->MeasureProcessCPUTime()->Unit(benchmark::kMicrosecond);
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kMicrosecond);
 
 // ---- Scan matching ------------------------------------------------------------------------------
 
@@ -460,7 +462,8 @@ void BM_ScanMatch(benchmark::State& state) {
 BENCHMARK(BM_ScanMatch)
     ->ArgNames({"loop_window", "cells"})
     ->ArgsProduct({{0, 1}, {200, 1600}})
-    ->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kMillisecond);
 
 // ---- Loop closure -------------------------------------------------------------------------------
 
@@ -541,8 +544,8 @@ struct LoopScene {
   std::vector<Pose2> front_end;
   std::vector<slam::ProjectedScan> scans;
   std::vector<std::vector<Point2>> endpoints;
-  std::size_t lap_end = 0;  // the first scan of the return
-  std::vector<CallKind> kinds;  // per scan of the return
+  std::size_t lap_end = 0;                               // the first scan of the return
+  std::vector<CallKind> kinds;                           // per scan of the return
   std::optional<slam::LoopClosingBackend> after_return;  // the back end at the end of the run
 };
 
@@ -565,8 +568,8 @@ LoopScene make_loop_scene(const slam::LoopClosureOptions& options) {
   }
   s.lap_end = static_cast<std::size_t>(56.0 / 0.5);
   for (std::size_t k = 0; k < s.lap_end; ++k) {
-    const auto r = s.after_lap.add_scan(s.correction_after_lap.compose(s.front_end[k]), s.scans[k], s.endpoints[k],
-                                        std::nullopt);
+    const auto r =
+        s.after_lap.add_scan(s.correction_after_lap.compose(s.front_end[k]), s.scans[k], s.endpoints[k], std::nullopt);
     if (r.correction) s.correction_after_lap = r.correction->compose(s.correction_after_lap);
   }
   slam::LoopClosingBackend backend = s.after_lap;
@@ -611,8 +614,8 @@ void BM_LoopClosure(benchmark::State& state) {
       const CallKind expected = scene.kinds[k - scene.lap_end];
       const slam::LoopClosureCounters before = backend.counters();
       if (expected == timed) state.ResumeTiming();
-      const auto r = backend.add_scan(correction.compose(scene.front_end[k]), scene.scans[k], scene.endpoints[k],
-                                      std::nullopt);
+      const auto r =
+          backend.add_scan(correction.compose(scene.front_end[k]), scene.scans[k], scene.endpoints[k], std::nullopt);
       if (expected == timed) state.PauseTiming();
       if (r.correction) correction = r.correction->compose(correction);
       const slam::LoopClosureCounters& after = backend.counters();
@@ -641,12 +644,7 @@ void BM_LoopClosure(benchmark::State& state) {
   state.counters["submaps_reused"] = per_call(work.submaps_reused);
   state.counters["optimizations"] = per_call(work.optimizations);
 }
-BENCHMARK(BM_LoopClosure)
-    ->ArgName("closing")
-    ->Arg(0)
-    ->Arg(1)
-    ->MeasureProcessCPUTime()
-    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LoopClosure)->ArgName("closing")->Arg(0)->Arg(1)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
 
 // The map redrawn from the optimised graph after the closures (every scan of the run, lap and
 // return), into an N x N map (as SlamCore redraws its map, which it then rebuilds the field of:
@@ -785,7 +783,8 @@ BENCHMARK(BM_ParticleFilterUpdate)
     ->ArgNames({"particles", "threads"})
     ->ArgsProduct({{1000, 10000}, {1, 0}})
     ->UseRealTime()
-    ->MeasureProcessCPUTime()->Unit(benchmark::kMicrosecond);
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kMicrosecond);
 
 void BM_ImprovedProposal(benchmark::State& state) {
   const int particles = static_cast<int>(state.range(0));
@@ -815,7 +814,6 @@ BENCHMARK(BM_ImprovedProposal)
     ->Arg(10000)
     ->MeasureProcessCPUTime()
     ->Unit(benchmark::kMicrosecond);
-
 
 // ---- The whole front end, per scan ---------------------------------------------------------------
 
@@ -867,7 +865,7 @@ const std::vector<CoreInput>& core_inputs() {
 
 void BM_SlamCoreScan(benchmark::State& state) {
   const int cells = static_cast<int>(state.range(0));
-  slam::SlamOptions options;  // full SLAM
+  slam::SlamOptions options;                                                         // full SLAM
   if (state.range(2) == 1) slam::assume_grid_world(options.mapper, options.sensor);  // the faces field
   options.map = {cells, cells, kCellM, {-0.5 * cells * kCellM, -0.5 * cells * kCellM}};
   options.initial_pose = corridor_pose(0);

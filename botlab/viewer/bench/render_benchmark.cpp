@@ -42,7 +42,8 @@ Scene synthetic_scene() {
   scene.map_version = 1;
   std::normal_distribution<double> noise(0.0, 0.05);
   std::vector<Particle> particles;
-  for (int i = 0; i < 500; ++i) particles.push_back({{1.0 + noise(rng), 0.5 + noise(rng), 0.3 + noise(rng)}, 1.0 / 500});
+  for (int i = 0; i < 500; ++i)
+    particles.push_back({{1.0 + noise(rng), 0.5 + noise(rng), 0.3 + noise(rng)}, 1.0 / 500});
   scene.particles = particles;
   std::vector<Pose2> path;
   for (int i = 0; i < 20; ++i) path.push_back({1.0 + 0.25 * i, 0.5 + 0.1 * i, 0.0});

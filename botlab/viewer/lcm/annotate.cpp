@@ -51,8 +51,9 @@ Annotations frame_annotations(const std::string& title, const PlaybackState& pla
   }
   a.notes = layer_notes(feeder, layers, channels_in_log);
   if (!log_problems.empty()) {
-    a.notes.push_back("log damaged: " + std::to_string(log_problems.size()) + (log_problems.size() == 1 ? " problem" : " problems") +
-                      ", first " + describe(log_problems.front()));
+    a.notes.push_back("log damaged: " + std::to_string(log_problems.size()) +
+                      (log_problems.size() == 1 ? " problem" : " problems") + ", first " +
+                      describe(log_problems.front()));
   }
   return a;
 }

@@ -76,8 +76,9 @@ HeadlessReport render_log_png(const std::string& log_path, const std::string& pn
   if (at_s && (!std::isfinite(*at_s) || *at_s < 0.0)) throw InputError(log_path, 0, "--at must be >= 0 seconds");
   if (at_s && *at_s > duration + 1e-6) {
     char buf[160];
-    std::snprintf(buf, sizeof(buf), "--at %.3f s is beyond the end of the log (its last event is %.3f s after the first)",
-                  *at_s, duration);
+    std::snprintf(buf, sizeof(buf),
+                  "--at %.3f s is beyond the end of the log (its last event is %.3f s after the first)", *at_s,
+                  duration);
     throw InputError(log_path, 0, buf);
   }
   const double t = at_s.value_or(duration);
@@ -143,7 +144,8 @@ HeadlessReport render_log_video(const std::string& log_path, const std::string& 
     const Scene& scene = feeder.scene();
     layers.update(scene);
     playback.position_s = t;
-    const Annotations a = frame_annotations(title, playback, feeder, options.render.layers, &channels, overview.problems);
+    const Annotations a =
+        frame_annotations(title, playback, feeder, options.render.layers, &channels, overview.problems);
     writer.write(renderer.render(scene, layers, view, a));
     report.notes = a.notes;
     report.rendered_at_s = t;

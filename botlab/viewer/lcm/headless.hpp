@@ -17,9 +17,9 @@
 namespace botlab::viewer {
 
 struct HeadlessOptions {
-  cv::Size size{1000, 800};             // frame size [px]
-  std::optional<WorldBox> view_box;     // world rectangle to show; default: fit the content
-  double min_view_extent_m = 2.0;       // a fitted view shows at least this much on each side
+  cv::Size size{1000, 800};          // frame size [px]
+  std::optional<WorldBox> view_box;  // world rectangle to show; default: fit the content
+  double min_view_extent_m = 2.0;    // a fitted view shows at least this much on each side
   FeederOptions feeder;
   MapLayerOptions map_layers;
   RenderOptions render;
@@ -28,18 +28,18 @@ struct HeadlessOptions {
 };
 
 struct VideoOptions {
-  double fps = 10.0;    // video frames per second (of video time)
-  double speed = 1.0;   // seconds of log per second of video
-  void check() const;   // throws std::invalid_argument: fps in (0, 120], speed in (0, 1000]
+  double fps = 10.0;   // video frames per second (of video time)
+  double speed = 1.0;  // seconds of log per second of video
+  void check() const;  // throws std::invalid_argument: fps in (0, 120], speed in (0, 1000]
 };
 
 struct HeadlessReport {
   uint64_t frames = 0;
   double log_duration_s = 0.0;
-  double rendered_at_s = 0.0;  // the last frame's log time
-  double wall_s = 0.0;         // time spent reading, rendering and writing
-  std::vector<std::string> notes;   // of the last frame: missing channels, rejected messages
-  std::vector<LogProblem> problems; // log damage (also summarised in the notes)
+  double rendered_at_s = 0.0;        // the last frame's log time
+  double wall_s = 0.0;               // time spent reading, rendering and writing
+  std::vector<std::string> notes;    // of the last frame: missing channels, rejected messages
+  std::vector<LogProblem> problems;  // log damage (also summarised in the notes)
 };
 
 // The view of a headless frame: the options' view box when given, else a fit of `content` (at

@@ -74,12 +74,14 @@ void LogPlayer::seek(double t_s) {
   t_s = std::clamp(t_s, 0.0, duration_s());
   const std::size_t end = end_index(t_s);
   if (end >= next_) {
-    for (std::size_t i = next_; i < end; ++i) feeder_.handle(events_[i].channel, events_[i].data, events_[i].timestamp_us);
+    for (std::size_t i = next_; i < end; ++i)
+      feeder_.handle(events_[i].channel, events_[i].data, events_[i].timestamp_us);
   } else {
     // Rebuild: only the last message of each latest-state channel matters (two for the lidar,
     // whose ray timing may use the period between scans); poses are all needed for the traces.
     const ViewerChannels& ch = feeder_.options().channels;
-    std::map<std::string, int> wanted = {{ch.map, 1}, {ch.particles, 1}, {ch.path, 1}, {ch.exploration, 1}, {ch.lidar, 2}};
+    std::map<std::string, int> wanted = {
+        {ch.map, 1}, {ch.particles, 1}, {ch.path, 1}, {ch.exploration, 1}, {ch.lidar, 2}};
     for (PoseSource s : {PoseSource::kSlam, PoseSource::kOdometry, PoseSource::kTruth}) wanted.erase(ch.of(s));
     std::vector<bool> keep(end, false);
     for (std::size_t i = end; i-- > 0;) {

@@ -15,8 +15,10 @@
 #include "lcmtypes/particles_t.hpp"
 #include "lcmtypes/pose_xyt_t.hpp"
 
-static_assert(botlab::viewer::ExplorationInfo::kStateCompleted == lcmtypes::exploration_status_t::STATE_COMPLETED_EXPLORATION &&
-                  botlab::viewer::ExplorationInfo::kStateFailed == lcmtypes::exploration_status_t::STATE_FAILED_EXPLORATION,
+static_assert(botlab::viewer::ExplorationInfo::kStateCompleted ==
+                      lcmtypes::exploration_status_t::STATE_COMPLETED_EXPLORATION &&
+                  botlab::viewer::ExplorationInfo::kStateFailed ==
+                      lcmtypes::exploration_status_t::STATE_FAILED_EXPLORATION,
               "the viewer's exploration state codes are exploration_status_t's");
 
 namespace botlab::viewer {
@@ -272,7 +274,8 @@ std::vector<std::string> layer_notes(SceneFeeder& feeder, const LayerVisibility&
   need(layers.shown(Layer::kPath), scene.path.has_value(), ch.path, "path");
   need(layers.shown(Layer::kExploration), scene.exploration.has_value(), ch.exploration, "exploration state");
   need(layers.shown(Layer::kLidar), scene.scan.has_value() || !feeder.scan_problem().empty(), ch.lidar, "lidar");
-  if (layers.shown(Layer::kLidar) && !feeder.scan_problem().empty()) notes.push_back("lidar hidden: " + feeder.scan_problem());
+  if (layers.shown(Layer::kLidar) && !feeder.scan_problem().empty())
+    notes.push_back("lidar hidden: " + feeder.scan_problem());
   for (const std::string& p : feeder.problems()) notes.push_back(p);
   return notes;
 }

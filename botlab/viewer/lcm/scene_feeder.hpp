@@ -65,7 +65,7 @@ struct FeederOptions {
   slam::ScanFilterOptions scan_filter;  // SLAM's defaults: rays of 0.12 - 5 m
   Pose2 lidar_pose;                     // the lidar in the robot frame
   ScanPose scan_pose = ScanPose::kAuto;
-  bool truth_on_log_clock = true;       // TRUE_POSE utime is the logging computer's clock
+  bool truth_on_log_clock = true;  // TRUE_POSE utime is the logging computer's clock
 
   void check() const;  // throws std::invalid_argument naming the bad field
 };

@@ -30,8 +30,7 @@ static bool write_u8(const mbot_bhi160b_bus_t *bus, uint8_t reg, uint8_t value) 
 
 bool mbot_bhi160b_detect(const mbot_bhi160b_bus_t *bus) {
   uint8_t id = 0u;
-  return bus != NULL && bus->read(bus->ctx, MBOT_BHI160B_REG_PRODUCT_ID, &id, 1u) &&
-         id == MBOT_BHI160B_PRODUCT_ID;
+  return bus != NULL && bus->read(bus->ctx, MBOT_BHI160B_REG_PRODUCT_ID, &id, 1u) && id == MBOT_BHI160B_PRODUCT_ID;
 }
 
 static mbot_bhi160b_result_t upload(mbot_bhi160b_t *dev, const mbot_bhi160b_patch_t *patch) {
@@ -52,15 +51,13 @@ static mbot_bhi160b_result_t upload(mbot_bhi160b_t *dev, const mbot_bhi160b_patc
   }
   uint8_t crc[4];
   if (!bus->read(bus->ctx, MBOT_BHI160B_REG_UPLOAD_CRC, crc, 4u)) return MBOT_BHI160B_BUS_ERROR;
-  dev->crc_chip = (uint32_t)crc[0] | ((uint32_t)crc[1] << 8) | ((uint32_t)crc[2] << 16) |
-                  ((uint32_t)crc[3] << 24);
+  dev->crc_chip = (uint32_t)crc[0] | ((uint32_t)crc[1] << 8) | ((uint32_t)crc[2] << 16) | ((uint32_t)crc[3] << 24);
   if (dev->crc_chip != patch->crc) {
     (void)write_u8(bus, MBOT_BHI160B_REG_CHIP_CONTROL, 0u); /* leave upload mode, CPU halted */
     return MBOT_BHI160B_CRC_MISMATCH;
   }
-  return write_u8(bus, MBOT_BHI160B_REG_CHIP_CONTROL, MBOT_BHI160B_CHIP_CTRL_CPU_RUN)
-             ? MBOT_BHI160B_OK
-             : MBOT_BHI160B_BUS_ERROR;
+  return write_u8(bus, MBOT_BHI160B_REG_CHIP_CONTROL, MBOT_BHI160B_CHIP_CTRL_CPU_RUN) ? MBOT_BHI160B_OK
+                                                                                      : MBOT_BHI160B_BUS_ERROR;
 }
 
 /* Parses buf[0..n) into pending and the totals; keeps a cut event in carry. */
@@ -133,10 +130,9 @@ static bool read_fifo(mbot_bhi160b_t *dev) {
 static bool set_sensor(mbot_bhi160b_t *dev, uint8_t sensor_id, uint16_t range) {
   const mbot_bhi160b_bus_t *bus = &dev->bus;
   const uint16_t rate = dev->config.rate_hz;
-  const uint8_t params[8] = {(uint8_t)rate, (uint8_t)(rate >> 8), 0u, 0u, 0u, 0u,
+  const uint8_t params[8] = {(uint8_t)rate,  (uint8_t)(rate >> 8), 0u, 0u, 0u, 0u,
                              (uint8_t)range, (uint8_t)(range >> 8)};
-  const uint8_t request =
-      (uint8_t)(MBOT_BHI160B_PARAM_SENSOR_CONFIG(sensor_id) | MBOT_BHI160B_PARAM_WRITE_FLAG);
+  const uint8_t request = (uint8_t)(MBOT_BHI160B_PARAM_SENSOR_CONFIG(sensor_id) | MBOT_BHI160B_PARAM_WRITE_FLAG);
   if (!bus->write(bus->ctx, MBOT_BHI160B_REG_PARAM_WRITE, params, sizeof params) ||
       !write_u8(bus, MBOT_BHI160B_REG_PARAM_PAGE, MBOT_BHI160B_PARAM_PAGE_SENSORS) ||
       !write_u8(bus, MBOT_BHI160B_REG_PARAM_REQUEST, request)) {
@@ -152,8 +148,7 @@ static bool set_sensor(mbot_bhi160b_t *dev, uint8_t sensor_id, uint16_t range) {
     }
     bus->delay_us(bus->ctx, ACK_POLL_US);
   }
-  return write_u8(bus, MBOT_BHI160B_REG_PARAM_REQUEST, 0u) &&
-         write_u8(bus, MBOT_BHI160B_REG_PARAM_PAGE, 0u) && acked;
+  return write_u8(bus, MBOT_BHI160B_REG_PARAM_REQUEST, 0u) && write_u8(bus, MBOT_BHI160B_REG_PARAM_PAGE, 0u) && acked;
 }
 
 static mbot_bhi160b_result_t start(mbot_bhi160b_t *dev, const uint8_t *image, size_t len) {
@@ -187,9 +182,8 @@ static mbot_bhi160b_result_t start(mbot_bhi160b_t *dev, const uint8_t *image, si
   return MBOT_BHI160B_OK;
 }
 
-mbot_bhi160b_result_t mbot_bhi160b_start(mbot_bhi160b_t *dev, const mbot_bhi160b_bus_t *bus,
-                                         const uint8_t *image, size_t len,
-                                         const mbot_bhi160b_config_t *config) {
+mbot_bhi160b_result_t mbot_bhi160b_start(mbot_bhi160b_t *dev, const mbot_bhi160b_bus_t *bus, const uint8_t *image,
+                                         size_t len, const mbot_bhi160b_config_t *config) {
   if (dev == NULL || bus == NULL) return MBOT_BHI160B_NOT_FOUND;
   memset(dev, 0, sizeof *dev);
   dev->bus = *bus;

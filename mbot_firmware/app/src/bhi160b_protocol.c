@@ -12,8 +12,7 @@ static uint32_t le32(const uint8_t *p) {
   return (uint32_t)p[0] | ((uint32_t)p[1] << 8) | ((uint32_t)p[2] << 16) | ((uint32_t)p[3] << 24);
 }
 
-mbot_bhi160b_patch_status_t mbot_bhi160b_patch_parse(const uint8_t *image, size_t len,
-                                                     mbot_bhi160b_patch_t *out) {
+mbot_bhi160b_patch_status_t mbot_bhi160b_patch_parse(const uint8_t *image, size_t len, mbot_bhi160b_patch_t *out) {
   if (image == NULL || len == 0u) return MBOT_BHI160B_PATCH_EMPTY;
   if (len < MBOT_BHI160B_PATCH_HEADER_BYTES + 4u) return MBOT_BHI160B_PATCH_TOO_SHORT;
   if (image[0] != MBOT_BHI160B_PATCH_MAGIC0 || image[1] != MBOT_BHI160B_PATCH_MAGIC1) {
@@ -51,8 +50,7 @@ const char *mbot_bhi160b_patch_status_str(mbot_bhi160b_patch_status_t status) {
   return "unknown patch status";
 }
 
-size_t mbot_bhi160b_patch_bus_bytes(const mbot_bhi160b_patch_t *patch, size_t offset,
-                                    uint8_t *out, size_t cap) {
+size_t mbot_bhi160b_patch_bus_bytes(const mbot_bhi160b_patch_t *patch, size_t offset, uint8_t *out, size_t cap) {
   if (patch == NULL || out == NULL || offset % 4u != 0u || offset >= patch->payload_bytes) {
     return 0u;
   }
@@ -85,9 +83,17 @@ size_t mbot_bhi160b_event_bytes(uint8_t id) {
                            ? (uint8_t)(id - MBOT_BHI160B_ID_WAKEUP_OFFSET)
                            : id;
   switch (base) {
-    case 1u: case 2u: case 3u: case 4u: case 9u: case 10u: return 8u; /* vectors */
-    case 11u: case 15u: case 20u: return 11u;                          /* quaternions */
-    case 14u: case 16u: return 14u;                                    /* uncalibrated */
+    case 1u:
+    case 2u:
+    case 3u:
+    case 4u:
+    case 9u:
+    case 10u: return 8u; /* vectors */
+    case 11u:
+    case 15u:
+    case 20u: return 11u; /* quaternions */
+    case 14u:
+    case 16u: return 14u; /* uncalibrated */
     default: return 0u;
   }
 }
@@ -97,8 +103,8 @@ static void add_vector(int32_t sum[3], uint32_t *count, const uint8_t *event) {
   *count += 1u;
 }
 
-mbot_bhi160b_parse_end_t mbot_bhi160b_parse(const uint8_t *bytes, size_t n,
-                                            mbot_bhi160b_events_t *ev, size_t *consumed) {
+mbot_bhi160b_parse_end_t mbot_bhi160b_parse(const uint8_t *bytes, size_t n, mbot_bhi160b_events_t *ev,
+                                            size_t *consumed) {
   size_t at = 0u;
   mbot_bhi160b_parse_end_t end = MBOT_BHI160B_PARSE_ALL;
   while (at < n) {
@@ -115,11 +121,9 @@ mbot_bhi160b_parse_end_t mbot_bhi160b_parse(const uint8_t *bytes, size_t n,
     const uint8_t *e = bytes + at;
     if (id == MBOT_BHI160B_ID_PADDING) {
       ev->padding_bytes += 1u;
-    } else if (id == MBOT_BHI160B_ID_GYRO ||
-               id == MBOT_BHI160B_ID_GYRO + MBOT_BHI160B_ID_WAKEUP_OFFSET) {
+    } else if (id == MBOT_BHI160B_ID_GYRO || id == MBOT_BHI160B_ID_GYRO + MBOT_BHI160B_ID_WAKEUP_OFFSET) {
       add_vector(ev->gyro_sum, &ev->gyro_count, e);
-    } else if (id == MBOT_BHI160B_ID_ACCEL ||
-               id == MBOT_BHI160B_ID_ACCEL + MBOT_BHI160B_ID_WAKEUP_OFFSET) {
+    } else if (id == MBOT_BHI160B_ID_ACCEL || id == MBOT_BHI160B_ID_ACCEL + MBOT_BHI160B_ID_WAKEUP_OFFSET) {
       add_vector(ev->accel_sum, &ev->accel_count, e);
     } else if (id == MBOT_BHI160B_ID_META || id == MBOT_BHI160B_ID_META_WAKEUP) {
       ev->meta_events += 1u;

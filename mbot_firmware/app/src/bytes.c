@@ -20,13 +20,10 @@ void mbot_put_f32le(uint8_t *out, float v) {
   mbot_put_u32le(out, bits);
 }
 
-uint16_t mbot_get_u16le(const uint8_t *in) {
-  return (uint16_t)((uint16_t)in[0] | (uint16_t)((uint16_t)in[1] << 8));
-}
+uint16_t mbot_get_u16le(const uint8_t *in) { return (uint16_t)((uint16_t)in[0] | (uint16_t)((uint16_t)in[1] << 8)); }
 
 uint32_t mbot_get_u32le(const uint8_t *in) {
-  return (uint32_t)in[0] | ((uint32_t)in[1] << 8) | ((uint32_t)in[2] << 16) |
-         ((uint32_t)in[3] << 24);
+  return (uint32_t)in[0] | ((uint32_t)in[1] << 8) | ((uint32_t)in[2] << 16) | ((uint32_t)in[3] << 24);
 }
 
 float mbot_get_f32le(const uint8_t *in) {

@@ -52,8 +52,7 @@ static mbot_calibration_t fits_from_array(const float v[8]) {
   return c;
 }
 
-void mbot_calib_record_encode(const mbot_calibration_t *calib,
-                              uint8_t out[MBOT_CALIB_RECORD_SIZE]) {
+void mbot_calib_record_encode(const mbot_calibration_t *calib, uint8_t out[MBOT_CALIB_RECORD_SIZE]) {
   float v[8];
   fits_to_array(calib, v);
   mbot_put_u32le(out + OFFSET_MAGIC, MBOT_CALIB_RECORD_MAGIC);
@@ -70,10 +69,8 @@ static bool all_bytes_are(const uint8_t *in, size_t n, uint8_t value) {
   return true;
 }
 
-mbot_calib_status_t mbot_calib_record_decode(const uint8_t in[MBOT_CALIB_RECORD_SIZE],
-                                             mbot_calibration_t *calib) {
-  if (all_bytes_are(in, MBOT_CALIB_RECORD_SIZE, 0xFFu) ||
-      all_bytes_are(in, MBOT_CALIB_RECORD_SIZE, 0x00u)) {
+mbot_calib_status_t mbot_calib_record_decode(const uint8_t in[MBOT_CALIB_RECORD_SIZE], mbot_calibration_t *calib) {
+  if (all_bytes_are(in, MBOT_CALIB_RECORD_SIZE, 0xFFu) || all_bytes_are(in, MBOT_CALIB_RECORD_SIZE, 0x00u)) {
     return MBOT_CALIB_BLANK;
   }
   if (mbot_get_u32le(in + OFFSET_MAGIC) != MBOT_CALIB_RECORD_MAGIC) return MBOT_CALIB_BAD_MAGIC;

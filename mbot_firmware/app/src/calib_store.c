@@ -18,6 +18,5 @@ bool mbot_calib_store_save(const mbot_calibration_t *calib) {
   mbot_calib_record_encode(calib, record);
   if (!mbot_board_storage_write(MBOT_CALIB_RECORD_FRAM_ADDR, record, sizeof record)) return false;
   mbot_calibration_t readback;
-  return mbot_calib_store_load(&readback) == MBOT_CALIB_OK &&
-         memcmp(&readback, calib, sizeof readback) == 0;
+  return mbot_calib_store_load(&readback) == MBOT_CALIB_OK && memcmp(&readback, calib, sizeof readback) == 0;
 }

@@ -35,19 +35,17 @@ float mbot_calib_sweep_duty_at(float duty_step, size_t k) {
 
 static bool pos_finite(float v) { return isfinite(v) && v > 0.0f; }
 
-mbot_status_t mbot_calib_sweep_start(mbot_calib_sweep_t *sweep,
-                                     const mbot_calib_sweep_params_t *params,
+mbot_status_t mbot_calib_sweep_start(mbot_calib_sweep_t *sweep, const mbot_calib_sweep_params_t *params,
                                      const mbot_calib_fit_params_t *fit_params,
                                      const mbot_encoder_params_t *left_encoder,
                                      const mbot_encoder_params_t *right_encoder) {
-  if (sweep == NULL || params == NULL || fit_params == NULL || left_encoder == NULL ||
-      right_encoder == NULL) {
+  if (sweep == NULL || params == NULL || fit_params == NULL || left_encoder == NULL || right_encoder == NULL) {
     return MBOT_ERR_NULL;
   }
-  if (!pos_finite(params->duty_step) || params->duty_step > 1.0f ||
-      !isfinite(params->max_duty) || params->max_duty < params->duty_step ||
-      params->max_duty > 1.0f || !pos_finite(params->settle_s) || !pos_finite(params->measure_s) ||
-      !mbot_encoder_params_valid(left_encoder) || !mbot_encoder_params_valid(right_encoder)) {
+  if (!pos_finite(params->duty_step) || params->duty_step > 1.0f || !isfinite(params->max_duty) ||
+      params->max_duty < params->duty_step || params->max_duty > 1.0f || !pos_finite(params->settle_s) ||
+      !pos_finite(params->measure_s) || !mbot_encoder_params_valid(left_encoder) ||
+      !mbot_encoder_params_valid(right_encoder)) {
     return MBOT_ERR_BAD_PARAM;
   }
   const long magnitudes = lroundf(params->max_duty / params->duty_step);
@@ -73,16 +71,14 @@ void mbot_calib_sweep_abort(mbot_calib_sweep_t *sweep) {
 static void sweep_finish(mbot_calib_sweep_t *s) {
   mbot_calibration_t c = s->result;
   s->left_status = mbot_calib_fit_wheel(s->duty, s->left_mps, s->n_done, &s->fit_params, &c.left);
-  s->right_status =
-      mbot_calib_fit_wheel(s->duty, s->right_mps, s->n_done, &s->fit_params, &c.right);
-  const bool ok = s->left_status == MBOT_OK && s->right_status == MBOT_OK &&
-                  mbot_calibration_is_valid(&c);
+  s->right_status = mbot_calib_fit_wheel(s->duty, s->right_mps, s->n_done, &s->fit_params, &c.right);
+  const bool ok = s->left_status == MBOT_OK && s->right_status == MBOT_OK && mbot_calibration_is_valid(&c);
   if (ok) s->result = c;
   s->state = ok ? MBOT_CALIB_SWEEP_DONE : MBOT_CALIB_SWEEP_FAILED;
 }
 
-mbot_calib_sweep_state_t mbot_calib_sweep_step(mbot_calib_sweep_t *sweep, int32_t left_ticks,
-                                               int32_t right_ticks, float dt_s, float *duty) {
+mbot_calib_sweep_state_t mbot_calib_sweep_step(mbot_calib_sweep_t *sweep, int32_t left_ticks, int32_t right_ticks,
+                                               float dt_s, float *duty) {
   mbot_calib_sweep_t *s = sweep;
   *duty = 0.0f;
   if (s->state != MBOT_CALIB_SWEEP_RUNNING) return s->state;

@@ -45,8 +45,7 @@ static void put_version(text_t *t) {
 
 static uint32_t rx_errors(const mbot_firmware_t *fw) {
   const mbot_parser_stats_t *s = &fw->parser.stats;
-  return s->bad_length_checksum + s->oversize + s->bad_payload_checksum + s->unknown_topic +
-         fw->decode_failures;
+  return s->bad_length_checksum + s->oversize + s->bad_payload_checksum + s->unknown_topic + fw->decode_failures;
 }
 
 static void put_calibration(text_t *t, const mbot_firmware_t *fw) {
@@ -65,8 +64,7 @@ static void put_calibration(text_t *t, const mbot_firmware_t *fw) {
   put(t, "\r\n");
 }
 
-static void remember(mbot_console_t *c, const mbot_firmware_t *fw,
-                     const mbot_console_link_t *link) {
+static void remember(mbot_console_t *c, const mbot_firmware_t *fw, const mbot_console_link_t *link) {
   c->timeouts = fw->drive.timeouts;
   c->imu_errors = fw->imu_errors;
   c->rx_errors = rx_errors(fw);
@@ -94,8 +92,7 @@ static void put_imu(text_t *t, const mbot_fw_boot_info_t *info) {
   }
 }
 
-size_t mbot_console_boot(mbot_console_t *c, const mbot_firmware_t *fw, uint64_t now_us,
-                         char *out, size_t cap) {
+size_t mbot_console_boot(mbot_console_t *c, const mbot_firmware_t *fw, uint64_t now_us, char *out, size_t cap) {
   text_t t = {out, cap, 0u, false};
   if (cap > 0u) out[0] = '\0';
   put(&t, "\r\n" MBOT_FW_BANNER_TEXT "\r\nfirmware ");
@@ -119,8 +116,7 @@ size_t mbot_console_boot(mbot_console_t *c, const mbot_firmware_t *fw, uint64_t 
 }
 
 /* "<kind>: <what> +<delta> (total <n>)" when a counter grew. */
-static void put_growth_as(text_t *t, const char *kind, const char *what, uint32_t before,
-                          uint32_t now) {
+static void put_growth_as(text_t *t, const char *kind, const char *what, uint32_t before, uint32_t now) {
   if (now == before) return;
   put(t, kind);
   put(t, ": ");
@@ -136,9 +132,8 @@ static void put_growth(text_t *t, const char *what, uint32_t before, uint32_t no
   put_growth_as(t, "fault", what, before, now);
 }
 
-size_t mbot_console_update(mbot_console_t *c, const mbot_firmware_t *fw,
-                           const mbot_console_link_t *link, uint64_t now_us, char *out,
-                           size_t cap) {
+size_t mbot_console_update(mbot_console_t *c, const mbot_firmware_t *fw, const mbot_console_link_t *link,
+                           uint64_t now_us, char *out, size_t cap) {
   if (cap > 0u) out[0] = '\0';
   if (now_us < c->next_check_us) return 0u;
   while (c->next_check_us <= now_us) c->next_check_us += MBOT_CONSOLE_PERIOD_US;
@@ -148,8 +143,7 @@ size_t mbot_console_update(mbot_console_t *c, const mbot_firmware_t *fw,
   put_growth(&t, "frame errors from the host", c->rx_errors, rx_errors(fw));
   put_growth(&t, "frames dropped, host link full", c->tx_dropped_full, link->tx_dropped_full);
   put_growth(&t, "bytes lost from the host", c->rx_lost, link->rx_lost);
-  put_growth_as(&t, "note", "host input paused by flow control, nothing lost", c->rx_paused,
-                link->rx_paused);
+  put_growth_as(&t, "note", "host input paused by flow control, nothing lost", c->rx_paused, link->rx_paused);
   if (fw->calib_valid != c->calib_valid || fw->calib_status != c->calib_status) {
     put_calibration(&t, fw);
   }

@@ -14,6 +14,4 @@ uint32_t mbot_crc32_update(uint32_t crc, const uint8_t *data, size_t n) {
   return crc;
 }
 
-uint32_t mbot_crc32(const uint8_t *data, size_t n) {
-  return mbot_crc32_update(MBOT_CRC32_INIT, data, n);
-}
+uint32_t mbot_crc32(const uint8_t *data, size_t n) { return mbot_crc32_update(MBOT_CRC32_INIT, data, n); }

@@ -29,11 +29,10 @@ static float clampf(float v, float lo, float hi) {
   return v;
 }
 
-mbot_status_t mbot_drive_init(mbot_drive_t *drive, const mbot_drive_config_t *config,
-                              const mbot_calibration_t *calib) {
+mbot_status_t mbot_drive_init(mbot_drive_t *drive, const mbot_drive_config_t *config, const mbot_calibration_t *calib) {
   if (drive == NULL || config == NULL) return MBOT_ERR_NULL;
-  if (!pos_finite(config->wheel_base_m) || !pos_finite(config->max_wheel_mps) ||
-      config->command_timeout_us == 0u || !mbot_gyrodometry_params_valid(&config->gyrodometry)) {
+  if (!pos_finite(config->wheel_base_m) || !pos_finite(config->max_wheel_mps) || config->command_timeout_us == 0u ||
+      !mbot_gyrodometry_params_valid(&config->gyrodometry)) {
     return MBOT_ERR_BAD_PARAM;
   }
   if (calib != NULL && !mbot_calibration_is_valid(calib)) return MBOT_ERR_BAD_PARAM;
@@ -75,18 +74,16 @@ mbot_status_t mbot_drive_init(mbot_drive_t *drive, const mbot_drive_config_t *co
   return MBOT_OK;
 }
 
-mbot_status_t mbot_drive_command(mbot_drive_t *drive, mbot_drive_command_kind_t kind, float a,
-                                 float b, uint64_t now_us) {
+mbot_status_t mbot_drive_command(mbot_drive_t *drive, mbot_drive_command_kind_t kind, float a, float b,
+                                 uint64_t now_us) {
   if (drive == NULL) return MBOT_ERR_NULL;
   if (!isfinite(a) || !isfinite(b)) return MBOT_ERR_NONFINITE;
   switch (kind) {
     case MBOT_DRIVE_CMD_NONE:
     case MBOT_DRIVE_CMD_BODY_VEL:
     case MBOT_DRIVE_CMD_WHEEL_VEL:
-    case MBOT_DRIVE_CMD_WHEEL_DUTY:
-      break;
-    default:
-      return MBOT_ERR_BAD_PARAM;
+    case MBOT_DRIVE_CMD_WHEEL_DUTY: break;
+    default: return MBOT_ERR_BAD_PARAM;
   }
   drive->command = kind;
   drive->command_a = a;
@@ -120,17 +117,14 @@ static void drive_outputs_stopped(mbot_drive_t *d) {
 }
 
 /* Closed-loop wheel speeds: limit, then one controller step per wheel. */
-static mbot_status_t drive_wheel_speeds(mbot_drive_t *d, float left_mps, float right_mps,
-                                        float dt_s) {
+static mbot_status_t drive_wheel_speeds(mbot_drive_t *d, float left_mps, float right_mps, float dt_s) {
   mbot_status_t st = mbot_limit_wheel_speeds(&left_mps, &right_mps, d->config.max_wheel_mps, NULL);
   if (st != MBOT_OK) return st;
   float left_duty = 0.0f;
   float right_duty = 0.0f;
-  st = mbot_wheel_controller_update(&d->left_controller, left_mps, d->left_speed_mps, dt_s,
-                                    &left_duty);
+  st = mbot_wheel_controller_update(&d->left_controller, left_mps, d->left_speed_mps, dt_s, &left_duty);
   if (st == MBOT_OK) {
-    st = mbot_wheel_controller_update(&d->right_controller, right_mps, d->right_speed_mps, dt_s,
-                                      &right_duty);
+    st = mbot_wheel_controller_update(&d->right_controller, right_mps, d->right_speed_mps, dt_s, &right_duty);
   }
   if (st != MBOT_OK) return st;
   d->left_setpoint_mps = left_mps;
@@ -145,13 +139,12 @@ static mbot_status_t drive_apply_command(mbot_drive_t *d, float dt_s) {
     case MBOT_DRIVE_CMD_BODY_VEL: {
       float left_mps = 0.0f;
       float right_mps = 0.0f;
-      const mbot_status_t st = mbot_body_to_wheels(d->command_a, d->command_b,
-                                                   d->config.wheel_base_m, &left_mps, &right_mps);
+      const mbot_status_t st =
+          mbot_body_to_wheels(d->command_a, d->command_b, d->config.wheel_base_m, &left_mps, &right_mps);
       if (st != MBOT_OK) return st;
       return drive_wheel_speeds(d, left_mps, right_mps, dt_s);
     }
-    case MBOT_DRIVE_CMD_WHEEL_VEL:
-      return drive_wheel_speeds(d, d->command_a, d->command_b, dt_s);
+    case MBOT_DRIVE_CMD_WHEEL_VEL: return drive_wheel_speeds(d, d->command_a, d->command_b, dt_s);
     case MBOT_DRIVE_CMD_WHEEL_DUTY:
       mbot_wheel_controller_reset(&d->left_controller);
       mbot_wheel_controller_reset(&d->right_controller);
@@ -160,8 +153,7 @@ static mbot_status_t drive_apply_command(mbot_drive_t *d, float dt_s) {
       d->left_duty = clampf(d->command_a, -1.0f, 1.0f);
       d->right_duty = clampf(d->command_b, -1.0f, 1.0f);
       return MBOT_OK;
-    case MBOT_DRIVE_CMD_NONE:
-      break;
+    case MBOT_DRIVE_CMD_NONE: break;
   }
   drive_outputs_stopped(d);
   return MBOT_OK;
@@ -177,18 +169,14 @@ mbot_status_t mbot_drive_step(mbot_drive_t *drive, const mbot_drive_inputs_t *in
 
   float dsl_m = 0.0f;
   float dsr_m = 0.0f;
-  (void)mbot_encoder_update(&d->left_encoder, in->left_ticks, in->dt_s, &dsl_m,
-                            &d->left_speed_mps);
-  (void)mbot_encoder_update(&d->right_encoder, in->right_ticks, in->dt_s, &dsr_m,
-                            &d->right_speed_mps);
-  (void)mbot_wheels_to_body(d->left_speed_mps, d->right_speed_mps, d->config.wheel_base_m,
-                            &d->v_mps, &d->w_radps);
+  (void)mbot_encoder_update(&d->left_encoder, in->left_ticks, in->dt_s, &dsl_m, &d->left_speed_mps);
+  (void)mbot_encoder_update(&d->right_encoder, in->right_ticks, in->dt_s, &dsr_m, &d->right_speed_mps);
+  (void)mbot_wheels_to_body(d->left_speed_mps, d->right_speed_mps, d->config.wheel_base_m, &d->v_mps, &d->w_radps);
 
   mbot_status_t pose_st;
   if (in->gyro_valid && isfinite(in->gyro_z_radps)) {
-    pose_st = mbot_gyrodometry_update(&d->gyrodometry, &d->pose, dsl_m, dsr_m,
-                                      in->gyro_z_radps * in->dt_s, d->config.wheel_base_m,
-                                      &d->heading_source);
+    pose_st = mbot_gyrodometry_update(&d->gyrodometry, &d->pose, dsl_m, dsr_m, in->gyro_z_radps * in->dt_s,
+                                      d->config.wheel_base_m, &d->heading_source);
   } else {
     d->heading_source = MBOT_HEADING_FROM_ODOMETRY;
     pose_st = mbot_odometry_update(&d->pose, dsl_m, dsr_m, d->config.wheel_base_m);

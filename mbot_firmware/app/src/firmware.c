@@ -17,8 +17,7 @@
  * payload_len 0 means the encoder refused the message: nothing is sent. */
 static void send_framed(uint16_t topic, uint8_t frame[FRAME_CAP], size_t payload_len) {
   if (payload_len == 0u) return;
-  const size_t n = mbot_frame_encode(topic, frame + MBOT_FRAME_HEADER_BYTES, payload_len, frame,
-                                     FRAME_CAP);
+  const size_t n = mbot_frame_encode(topic, frame + MBOT_FRAME_HEADER_BYTES, payload_len, frame, FRAME_CAP);
   if (n > 0u) (void)mbot_board_link_send(frame, n);
 }
 
@@ -42,12 +41,10 @@ static void send_banner(void) {
 
 /* Which storage state the calibration in use corresponds to. */
 static mbot_calib_source_t calib_source(const mbot_firmware_t *fw) {
-  return (fw->calib_valid && fw->calib_status == MBOT_CALIB_OK) ? MBOT_CALIB_SOURCE_STORED
-                                                                : MBOT_CALIB_SOURCE_DEFAULTS;
+  return (fw->calib_valid && fw->calib_status == MBOT_CALIB_OK) ? MBOT_CALIB_SOURCE_STORED : MBOT_CALIB_SOURCE_DEFAULTS;
 }
 
-static void send_calib_data(const mbot_firmware_t *fw, uint16_t request_id,
-                            mbot_calib_write_result_t result) {
+static void send_calib_data(const mbot_firmware_t *fw, uint16_t request_id, mbot_calib_write_result_t result) {
   mbot_msg_calib_data_t m;
   m.request_id = request_id;
   m.source = calib_source(fw);
@@ -61,23 +58,19 @@ static void send_calib_data(const mbot_firmware_t *fw, uint16_t request_id,
 static void send_status(const mbot_firmware_t *fw, uint64_t now_us) {
   const mbot_msg_status_t m = mbot_fw_status(fw, now_us);
   uint8_t frame[FRAME_CAP];
-  send_framed(MBOT_TOPIC_STATUS, frame,
-              mbot_msg_status_encode(&m, frame + MBOT_FRAME_HEADER_BYTES, PAYLOAD_CAP));
+  send_framed(MBOT_TOPIC_STATUS, frame, mbot_msg_status_encode(&m, frame + MBOT_FRAME_HEADER_BYTES, PAYLOAD_CAP));
 }
 
 static void publish_telemetry(const mbot_firmware_t *fw, uint64_t now_us) {
   const int64_t utime = host_time_us(fw, now_us);
   uint8_t frame[FRAME_CAP];
   const mbot_msg_odometry_t odo = mbot_telemetry_odometry(&fw->drive, utime);
-  send_framed(MBOT_TOPIC_ODOMETRY, frame,
-              mbot_msg_odometry_encode(&odo, frame + MBOT_FRAME_HEADER_BYTES, PAYLOAD_CAP));
+  send_framed(MBOT_TOPIC_ODOMETRY, frame, mbot_msg_odometry_encode(&odo, frame + MBOT_FRAME_HEADER_BYTES, PAYLOAD_CAP));
   const mbot_msg_encoders_t enc = mbot_telemetry_encoders(&fw->ticks, utime);
-  send_framed(MBOT_TOPIC_ENCODERS, frame,
-              mbot_msg_encoders_encode(&enc, frame + MBOT_FRAME_HEADER_BYTES, PAYLOAD_CAP));
+  send_framed(MBOT_TOPIC_ENCODERS, frame, mbot_msg_encoders_encode(&enc, frame + MBOT_FRAME_HEADER_BYTES, PAYLOAD_CAP));
   if (fw->imu_ok) {
     const mbot_msg_imu_t imu = mbot_telemetry_imu(&fw->imu, fw->imu_yaw_rad, utime);
-    send_framed(MBOT_TOPIC_IMU, frame,
-                mbot_msg_imu_encode(&imu, frame + MBOT_FRAME_HEADER_BYTES, PAYLOAD_CAP));
+    send_framed(MBOT_TOPIC_IMU, frame, mbot_msg_imu_encode(&imu, frame + MBOT_FRAME_HEADER_BYTES, PAYLOAD_CAP));
   }
 }
 
@@ -92,8 +85,7 @@ static void drive_rebuild(mbot_firmware_t *fw) {
 }
 
 /* A new calibration from a calib write or a finished sweep: check, use, store, answer. */
-static void calibration_offer(mbot_firmware_t *fw, const mbot_calibration_t *c,
-                              uint16_t request_id) {
+static void calibration_offer(mbot_firmware_t *fw, const mbot_calibration_t *c, uint16_t request_id) {
   if (!mbot_calibration_is_valid(c)) {
     send_calib_data(fw, request_id, MBOT_CALIB_WRITE_REJECTED);
     return;
@@ -104,13 +96,10 @@ static void calibration_offer(mbot_firmware_t *fw, const mbot_calibration_t *c,
   const bool stored = mbot_calib_store_save(c);
   /* calib_status now describes the record behind the calibration in use. */
   fw->calib_status = stored ? MBOT_CALIB_OK : MBOT_CALIB_NO_DEVICE;
-  send_calib_data(fw, request_id,
-                  stored ? MBOT_CALIB_WRITE_ACCEPTED : MBOT_CALIB_WRITE_STORAGE_FAILED);
+  send_calib_data(fw, request_id, stored ? MBOT_CALIB_WRITE_ACCEPTED : MBOT_CALIB_WRITE_STORAGE_FAILED);
 }
 
-static bool sweep_running(const mbot_firmware_t *fw) {
-  return fw->sweep.state == MBOT_CALIB_SWEEP_RUNNING;
-}
+static bool sweep_running(const mbot_firmware_t *fw) { return fw->sweep.state == MBOT_CALIB_SWEEP_RUNNING; }
 
 static void sweep_finish(mbot_firmware_t *fw) {
   if (fw->sweep.state == MBOT_CALIB_SWEEP_DONE) {
@@ -148,8 +137,7 @@ bool mbot_fw_boot(mbot_firmware_t *fw, const mbot_fw_boot_info_t *info, uint64_t
   fw->calib_status = mbot_calib_store_load(&fw->calib);
   fw->calib_valid = fw->calib_status == MBOT_CALIB_OK;
   if (!fw->calib_valid) fw->calib = mbot_calibration_default();
-  if (mbot_drive_init(&fw->drive, &fw->drive_config, fw->calib_valid ? &fw->calib : NULL) !=
-      MBOT_OK) {
+  if (mbot_drive_init(&fw->drive, &fw->drive_config, fw->calib_valid ? &fw->calib : NULL) != MBOT_OK) {
     return false;
   }
   mbot_calib_sweep_init(&fw->sweep);
@@ -191,8 +179,7 @@ static void dispatch(mbot_firmware_t *fw, const mbot_frame_view_t *f, uint64_t n
         fw->ignored_commands += 1u;
         break;
       }
-      (void)mbot_drive_command(&fw->drive, MBOT_DRIVE_CMD_BODY_VEL, m.trans_v_mps,
-                               m.angular_v_radps, now_us);
+      (void)mbot_drive_command(&fw->drive, MBOT_DRIVE_CMD_BODY_VEL, m.trans_v_mps, m.angular_v_radps, now_us);
       break;
     }
     case MBOT_TOPIC_WHEEL_SPEED_CMD: {
@@ -203,8 +190,7 @@ static void dispatch(mbot_firmware_t *fw, const mbot_frame_view_t *f, uint64_t n
         fw->ignored_commands += 1u;
         break;
       }
-      (void)mbot_drive_command(&fw->drive, MBOT_DRIVE_CMD_WHEEL_VEL, m.left_mps, m.right_mps,
-                               now_us);
+      (void)mbot_drive_command(&fw->drive, MBOT_DRIVE_CMD_WHEEL_VEL, m.left_mps, m.right_mps, now_us);
       break;
     }
     case MBOT_TOPIC_WHEEL_DUTY_CMD: {
@@ -215,8 +201,7 @@ static void dispatch(mbot_firmware_t *fw, const mbot_frame_view_t *f, uint64_t n
         mbot_calib_sweep_abort(&fw->sweep);
         sweep_finish(fw);
       }
-      (void)mbot_drive_command(&fw->drive, MBOT_DRIVE_CMD_WHEEL_DUTY, m.left_duty, m.right_duty,
-                               now_us);
+      (void)mbot_drive_command(&fw->drive, MBOT_DRIVE_CMD_WHEEL_DUTY, m.left_duty, m.right_duty, now_us);
       break;
     }
     case MBOT_TOPIC_RESET_ODOMETRY: {
@@ -247,8 +232,7 @@ static void dispatch(mbot_firmware_t *fw, const mbot_frame_view_t *f, uint64_t n
       if (st == MBOT_PROTO_OK) sweep_begin(fw, m.request_id);
       break;
     }
-    default:
-      break; /* unknown topics are counted by the parser; our own outbound topics are ignored */
+    default: break; /* unknown topics are counted by the parser; our own outbound topics are ignored */
   }
   if (st != MBOT_PROTO_OK) fw->decode_failures += 1u;
 }
@@ -272,8 +256,7 @@ void mbot_fw_loop(mbot_firmware_t *fw, uint64_t now_us) {
     /* Clamped to 32 bits (71 minutes) before the float conversion: a 64-bit integer to float
      * conversion would pull double-precision routines into the M0+ build. */
     const uint64_t interval64_us = now_us - fw->last_loop_us;
-    const uint32_t interval_us =
-        interval64_us > UINT32_MAX ? UINT32_MAX : (uint32_t)interval64_us;
+    const uint32_t interval_us = interval64_us > UINT32_MAX ? UINT32_MAX : (uint32_t)interval64_us;
     if (interval_us > fw->loop_interval_max_us) fw->loop_interval_max_us = interval_us;
     dt_s = (float)interval_us * 1e-6f;
   }
@@ -299,8 +282,7 @@ void mbot_fw_loop(mbot_firmware_t *fw, uint64_t now_us) {
   (void)mbot_drive_step(&fw->drive, &in);
   if (sweep_running(fw)) {
     float duty = 0.0f;
-    const mbot_calib_sweep_state_t state = mbot_calib_sweep_step(&fw->sweep, left, right, dt_s,
-                                                                 &duty);
+    const mbot_calib_sweep_state_t state = mbot_calib_sweep_step(&fw->sweep, left, right, dt_s, &duty);
     mbot_board_set_duty(duty, duty);
     if (state != MBOT_CALIB_SWEEP_RUNNING) sweep_finish(fw);
   } else {
@@ -316,15 +298,13 @@ void mbot_fw_loop(mbot_firmware_t *fw, uint64_t now_us) {
 
 void mbot_fw_note_loop_cycles(mbot_firmware_t *fw, uint32_t cycles) {
   mbot_exec_stats_add(&fw->exec, cycles);
-  const uint64_t period_cycles =
-      (uint64_t)fw->info.loop_period_us * (fw->info.cpu_hz / 1000000u);
+  const uint64_t period_cycles = (uint64_t)fw->info.loop_period_us * (fw->info.cpu_hz / 1000000u);
   if (cycles > period_cycles) fw->loop_overruns += 1u;
 }
 
 mbot_led_code_t mbot_fw_led_code(const mbot_firmware_t *fw) {
   const bool imu_found = fw->info.imu_kind != MBOT_IMU_KIND_NONE;
-  return mbot_led_select(!imu_found, imu_found && !fw->info.imu_present,
-                         fw->calib_status == MBOT_CALIB_NO_DEVICE,
+  return mbot_led_select(!imu_found, imu_found && !fw->info.imu_present, fw->calib_status == MBOT_CALIB_NO_DEVICE,
                          !fw->calib_valid, sweep_running(fw));
 }
 

@@ -1,7 +1,7 @@
 #include "mbot_app/led_pattern.h"
 
-mbot_led_code_t mbot_led_select(bool imu_missing, bool imu_not_loaded, bool fram_missing,
-                                bool calib_invalid, bool calibrating) {
+mbot_led_code_t mbot_led_select(bool imu_missing, bool imu_not_loaded, bool fram_missing, bool calib_invalid,
+                                bool calibrating) {
   if (imu_missing) return MBOT_LED_IMU_MISSING;
   if (imu_not_loaded) return MBOT_LED_IMU_NOT_LOADED;
   if (fram_missing) return MBOT_LED_FRAM_MISSING;

@@ -39,6 +39,4 @@ uint32_t mbot_exec_stats_mean(const mbot_exec_stats_t *st) {
   return (uint32_t)(st->sum_cycles / st->count);
 }
 
-uint32_t mbot_down_counter24_elapsed(uint32_t start, uint32_t end) {
-  return (start - end) & 0x00FFFFFFu;
-}
+uint32_t mbot_down_counter24_elapsed(uint32_t start, uint32_t end) { return (start - end) & 0x00FFFFFFu; }

@@ -2,15 +2,13 @@
 
 /* Indexed by (previous state << 2) | new state; 2 marks a two-step jump. */
 static const int8_t k_step[16] = {
-    /* from 00 */ 0, +1, -1, 2,
-    /* from 01 */ -1, 0, 2, +1,
-    /* from 10 */ +1, 2, 0, -1,
-    /* from 11 */ 2, -1, +1, 0,
+    /* from 00 */ 0,  +1, -1, 2,
+    /* from 01 */ -1, 0,  2,  +1,
+    /* from 10 */ +1, 2,  0,  -1,
+    /* from 11 */ 2,  -1, +1, 0,
 };
 
-static uint8_t state_of(uint32_t a, uint32_t b) {
-  return (uint8_t)(((a != 0u) ? 2u : 0u) | ((b != 0u) ? 1u : 0u));
-}
+static uint8_t state_of(uint32_t a, uint32_t b) { return (uint8_t)(((a != 0u) ? 2u : 0u) | ((b != 0u) ? 1u : 0u)); }
 
 void mbot_quadrature_init(mbot_quadrature_t *q, uint32_t a, uint32_t b) {
   q->state = state_of(a, b);

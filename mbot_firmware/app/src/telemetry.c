@@ -17,8 +17,8 @@ void mbot_tick_totals_init(mbot_tick_totals_t *t) {
   t->started = false;
 }
 
-void mbot_tick_totals_update(mbot_tick_totals_t *t, const mbot_drive_config_t *config,
-                             int32_t left_raw, int32_t right_raw, uint64_t now_us) {
+void mbot_tick_totals_update(mbot_tick_totals_t *t, const mbot_drive_config_t *config, int32_t left_raw,
+                             int32_t right_raw, uint64_t now_us) {
   if (!t->started) {
     t->started = true;
     t->left_raw_last = left_raw;
@@ -26,10 +26,8 @@ void mbot_tick_totals_update(mbot_tick_totals_t *t, const mbot_drive_config_t *c
     t->last_us = now_us;
     return;
   }
-  t->left_delta = config->left_encoder.polarity *
-                  mbot_encoder_tick_delta(t->left_raw_last, left_raw);
-  t->right_delta = config->right_encoder.polarity *
-                   mbot_encoder_tick_delta(t->right_raw_last, right_raw);
+  t->left_delta = config->left_encoder.polarity * mbot_encoder_tick_delta(t->left_raw_last, left_raw);
+  t->right_delta = config->right_encoder.polarity * mbot_encoder_tick_delta(t->right_raw_last, right_raw);
   t->left_ticks += t->left_delta;
   t->right_ticks += t->right_delta;
   t->left_raw_last = left_raw;
@@ -95,8 +93,8 @@ static mbot_wheel_calib_t wheel_of(const mbot_msg_wheel_fits_t *f) {
   return w;
 }
 
-void mbot_telemetry_fits(const mbot_calibration_t *calib, mbot_msg_wheel_fits_t *left,
-                         mbot_msg_wheel_fits_t *right, uint8_t *valid_mask) {
+void mbot_telemetry_fits(const mbot_calibration_t *calib, mbot_msg_wheel_fits_t *left, mbot_msg_wheel_fits_t *right,
+                         uint8_t *valid_mask) {
   *left = fits_of(&calib->left);
   *right = fits_of(&calib->right);
   uint8_t mask = 0u;

@@ -31,15 +31,12 @@ mbot_calib_fit_params_t mbot_calib_fit_default_params(void) {
 
 static bool fit_params_valid(const mbot_calib_fit_params_t *p) {
   return isfinite(p->min_abs_duty) && p->min_abs_duty >= 0.0f && p->min_abs_duty < 1.0f &&
-         isfinite(p->min_abs_speed_mps) && p->min_abs_speed_mps >= 0.0f &&
-         isfinite(p->top_fraction) && p->top_fraction > 0.0f && p->top_fraction <= 1.0f &&
-         p->min_samples >= 2u;
+         isfinite(p->min_abs_speed_mps) && p->min_abs_speed_mps >= 0.0f && isfinite(p->top_fraction) &&
+         p->top_fraction > 0.0f && p->top_fraction <= 1.0f && p->min_samples >= 2u;
 }
 
-mbot_status_t mbot_calib_fit_direction(const float *duty, const float *speed_mps, size_t n,
-                                       mbot_direction_t direction,
-                                       const mbot_calib_fit_params_t *params,
-                                       mbot_affine_fit_t *fit, size_t *n_used) {
+mbot_status_t mbot_calib_fit_direction(const float *duty, const float *speed_mps, size_t n, mbot_direction_t direction,
+                                       const mbot_calib_fit_params_t *params, mbot_affine_fit_t *fit, size_t *n_used) {
   if (n_used != NULL) *n_used = 0;
   if (duty == NULL || speed_mps == NULL || params == NULL || fit == NULL) return MBOT_ERR_NULL;
   if (direction != MBOT_DIR_FORWARD && direction != MBOT_DIR_BACKWARD) return MBOT_ERR_BAD_PARAM;
@@ -62,8 +59,7 @@ mbot_status_t mbot_calib_fit_direction(const float *duty, const float *speed_mps
   for (size_t i = 0; i < n; ++i) {
     const float d = s * duty[i];
     const float v = s * speed_mps[i];
-    if (d > 0.0f && d >= params->min_abs_duty && d <= max_kept_duty &&
-        v >= params->min_abs_speed_mps && v > 0.0f) {
+    if (d > 0.0f && d >= params->min_abs_duty && d <= max_kept_duty && v >= params->min_abs_speed_mps && v > 0.0f) {
       ++count;
       sum_d += duty[i];
       sum_v += speed_mps[i];
@@ -80,8 +76,7 @@ mbot_status_t mbot_calib_fit_direction(const float *duty, const float *speed_mps
   for (size_t i = 0; i < n; ++i) {
     const float d = s * duty[i];
     const float v = s * speed_mps[i];
-    if (d > 0.0f && d >= params->min_abs_duty && d <= max_kept_duty &&
-        v >= params->min_abs_speed_mps && v > 0.0f) {
+    if (d > 0.0f && d >= params->min_abs_duty && d <= max_kept_duty && v >= params->min_abs_speed_mps && v > 0.0f) {
       const float dd = duty[i] - mean_d;
       sxx += dd * dd;
       sxy += dd * (speed_mps[i] - mean_v);
@@ -98,23 +93,18 @@ mbot_status_t mbot_calib_fit_direction(const float *duty, const float *speed_mps
 }
 
 mbot_status_t mbot_calib_fit_wheel(const float *duty, const float *speed_mps, size_t n,
-                                   const mbot_calib_fit_params_t *params,
-                                   mbot_wheel_calib_t *calib) {
+                                   const mbot_calib_fit_params_t *params, mbot_wheel_calib_t *calib) {
   if (calib == NULL) return MBOT_ERR_NULL;
   mbot_wheel_calib_t out;
-  mbot_status_t st =
-      mbot_calib_fit_direction(duty, speed_mps, n, MBOT_DIR_FORWARD, params, &out.forward, NULL);
+  mbot_status_t st = mbot_calib_fit_direction(duty, speed_mps, n, MBOT_DIR_FORWARD, params, &out.forward, NULL);
   if (st != MBOT_OK) return st;
-  st = mbot_calib_fit_direction(duty, speed_mps, n, MBOT_DIR_BACKWARD, params, &out.backward,
-                                NULL);
+  st = mbot_calib_fit_direction(duty, speed_mps, n, MBOT_DIR_BACKWARD, params, &out.backward, NULL);
   if (st != MBOT_OK) return st;
   *calib = out;
   return MBOT_OK;
 }
 
-float mbot_affine_fit_zero_speed_duty(const mbot_affine_fit_t *fit) {
-  return -fit->intercept_mps / fit->slope;
-}
+float mbot_affine_fit_zero_speed_duty(const mbot_affine_fit_t *fit) { return -fit->intercept_mps / fit->slope; }
 
 bool mbot_affine_fit_is_valid(const mbot_affine_fit_t *fit, mbot_direction_t direction) {
   if (fit == NULL) return false;
@@ -131,8 +121,7 @@ bool mbot_wheel_calib_is_valid(const mbot_wheel_calib_t *calib) {
 }
 
 bool mbot_calibration_is_valid(const mbot_calibration_t *calib) {
-  return calib != NULL && mbot_wheel_calib_is_valid(&calib->left) &&
-         mbot_wheel_calib_is_valid(&calib->right);
+  return calib != NULL && mbot_wheel_calib_is_valid(&calib->left) && mbot_wheel_calib_is_valid(&calib->right);
 }
 
 float mbot_calib_feedforward(const mbot_wheel_calib_t *calib, float speed_mps) {

@@ -14,8 +14,8 @@ mbot_encoder_params_t mbot_encoder_default_params(void) {
 }
 
 bool mbot_encoder_params_valid(const mbot_encoder_params_t *p) {
-  return p != NULL && p->ticks_per_rev > 0 && isfinite(p->wheel_radius_m) &&
-         p->wheel_radius_m > 0.0f && (p->polarity == 1 || p->polarity == -1);
+  return p != NULL && p->ticks_per_rev > 0 && isfinite(p->wheel_radius_m) && p->wheel_radius_m > 0.0f &&
+         (p->polarity == 1 || p->polarity == -1);
 }
 
 /* Unsigned subtraction is defined modulo 2^N; converting the result back to signed is done by
@@ -51,8 +51,7 @@ void mbot_encoder_reset(mbot_encoder_t *enc) {
   enc->has_last = false;
 }
 
-mbot_status_t mbot_encoder_update(mbot_encoder_t *enc, int32_t ticks, float dt_s, float *ds_m,
-                                  float *speed_mps) {
+mbot_status_t mbot_encoder_update(mbot_encoder_t *enc, int32_t ticks, float dt_s, float *ds_m, float *speed_mps) {
   if (enc == NULL) return MBOT_ERR_NULL;
   if (!isfinite(dt_s) || !(dt_s > 0.0f)) return MBOT_ERR_BAD_DT;
   float ds = 0.0f;

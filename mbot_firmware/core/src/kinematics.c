@@ -5,8 +5,7 @@
 
 static int base_ok(float b) { return isfinite(b) && b > 0.0f; }
 
-mbot_status_t mbot_body_to_wheels(float v_mps, float w_radps, float wheel_base_m,
-                                  float *left_mps, float *right_mps) {
+mbot_status_t mbot_body_to_wheels(float v_mps, float w_radps, float wheel_base_m, float *left_mps, float *right_mps) {
   if (left_mps == NULL || right_mps == NULL) return MBOT_ERR_NULL;
   if (!base_ok(wheel_base_m)) return MBOT_ERR_BAD_PARAM;
   if (!isfinite(v_mps) || !isfinite(w_radps)) return MBOT_ERR_NONFINITE;
@@ -19,8 +18,7 @@ mbot_status_t mbot_body_to_wheels(float v_mps, float w_radps, float wheel_base_m
   return MBOT_OK;
 }
 
-mbot_status_t mbot_wheels_to_body(float left_mps, float right_mps, float wheel_base_m,
-                                  float *v_mps, float *w_radps) {
+mbot_status_t mbot_wheels_to_body(float left_mps, float right_mps, float wheel_base_m, float *v_mps, float *w_radps) {
   if (v_mps == NULL || w_radps == NULL) return MBOT_ERR_NULL;
   if (!base_ok(wheel_base_m)) return MBOT_ERR_BAD_PARAM;
   if (!isfinite(left_mps) || !isfinite(right_mps)) return MBOT_ERR_NONFINITE;
@@ -32,8 +30,7 @@ mbot_status_t mbot_wheels_to_body(float left_mps, float right_mps, float wheel_b
   return MBOT_OK;
 }
 
-mbot_status_t mbot_limit_wheel_speeds(float *left_mps, float *right_mps, float max_wheel_mps,
-                                      float *scale) {
+mbot_status_t mbot_limit_wheel_speeds(float *left_mps, float *right_mps, float max_wheel_mps, float *scale) {
   if (left_mps == NULL || right_mps == NULL) return MBOT_ERR_NULL;
   if (!isfinite(max_wheel_mps) || !(max_wheel_mps > 0.0f)) return MBOT_ERR_BAD_PARAM;
   if (!isfinite(*left_mps) || !isfinite(*right_mps)) return MBOT_ERR_NONFINITE;

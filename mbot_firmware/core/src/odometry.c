@@ -13,8 +13,7 @@ float mbot_wrap_angle(float angle_rad) {
   return a;
 }
 
-mbot_status_t mbot_odometry_increment(float dsl_m, float dsr_m, float wheel_base_m, float *ds_m,
-                                      float *dtheta_rad) {
+mbot_status_t mbot_odometry_increment(float dsl_m, float dsr_m, float wheel_base_m, float *ds_m, float *dtheta_rad) {
   if (ds_m == NULL || dtheta_rad == NULL) return MBOT_ERR_NULL;
   if (!isfinite(wheel_base_m) || !(wheel_base_m > 0.0f)) return MBOT_ERR_BAD_PARAM;
   if (!isfinite(dsl_m) || !isfinite(dsr_m)) return MBOT_ERR_NONFINITE;
@@ -43,8 +42,7 @@ mbot_status_t mbot_pose_integrate(mbot_pose2_t *pose, float ds_m, float dtheta_r
   return MBOT_OK;
 }
 
-mbot_status_t mbot_odometry_update(mbot_pose2_t *pose, float dsl_m, float dsr_m,
-                                   float wheel_base_m) {
+mbot_status_t mbot_odometry_update(mbot_pose2_t *pose, float dsl_m, float dsr_m, float wheel_base_m) {
   float ds = 0.0f;
   float dtheta = 0.0f;
   const mbot_status_t st = mbot_odometry_increment(dsl_m, dsr_m, wheel_base_m, &ds, &dtheta);

@@ -31,18 +31,15 @@ static float clampf(float v, float limit) {
 
 mbot_status_t mbot_wheel_controller_params_check(const mbot_wheel_controller_params_t *p) {
   if (p == NULL) return MBOT_ERR_NULL;
-  const bool ok = nonneg_finite(p->kp) && nonneg_finite(p->ki) && nonneg_finite(p->kd) &&
-                  pos_finite(p->setpoint_cutoff_hz) && pos_finite(p->derivative_cutoff_hz) &&
-                  pos_finite(p->speed_cutoff_hz) && pos_finite(p->duty_limit) &&
-                  p->duty_limit <= 1.0f && pos_finite(p->speed_input_limit_mps) &&
-                  nonneg_finite(p->stop_snap_mps) &&
-                  (p->mode == MBOT_WHEEL_MODE_FF_PD || p->mode == MBOT_WHEEL_MODE_FF_ONLY ||
-                   p->mode == MBOT_WHEEL_MODE_PD_ONLY);
+  const bool ok =
+      nonneg_finite(p->kp) && nonneg_finite(p->ki) && nonneg_finite(p->kd) && pos_finite(p->setpoint_cutoff_hz) &&
+      pos_finite(p->derivative_cutoff_hz) && pos_finite(p->speed_cutoff_hz) && pos_finite(p->duty_limit) &&
+      p->duty_limit <= 1.0f && pos_finite(p->speed_input_limit_mps) && nonneg_finite(p->stop_snap_mps) &&
+      (p->mode == MBOT_WHEEL_MODE_FF_PD || p->mode == MBOT_WHEEL_MODE_FF_ONLY || p->mode == MBOT_WHEEL_MODE_PD_ONLY);
   return ok ? MBOT_OK : MBOT_ERR_BAD_PARAM;
 }
 
-mbot_status_t mbot_wheel_controller_init(mbot_wheel_controller_t *ctrl,
-                                         const mbot_wheel_controller_params_t *params,
+mbot_status_t mbot_wheel_controller_init(mbot_wheel_controller_t *ctrl, const mbot_wheel_controller_params_t *params,
                                          const mbot_wheel_calib_t *calib) {
   if (ctrl == NULL || params == NULL) return MBOT_ERR_NULL;
   const mbot_status_t st = mbot_wheel_controller_params_check(params);
@@ -80,8 +77,8 @@ void mbot_wheel_controller_reset(mbot_wheel_controller_t *ctrl) {
   ctrl->d_duty = 0.0f;
 }
 
-mbot_status_t mbot_wheel_controller_update(mbot_wheel_controller_t *ctrl, float setpoint_mps,
-                                           float measured_mps, float dt_s, float *duty) {
+mbot_status_t mbot_wheel_controller_update(mbot_wheel_controller_t *ctrl, float setpoint_mps, float measured_mps,
+                                           float dt_s, float *duty) {
   if (ctrl == NULL) return MBOT_ERR_NULL;
   if (duty != NULL) *duty = ctrl->duty;
   if (!pos_finite(dt_s)) return MBOT_ERR_BAD_DT;
@@ -121,8 +118,7 @@ mbot_status_t mbot_wheel_controller_update(mbot_wheel_controller_t *ctrl, float 
       const float candidate = integral + error * dt_s;
       const float i_candidate = clampf(p->ki * candidate, p->duty_limit);
       const float u = ff_duty + p_duty + d_duty + i_candidate;
-      const bool pushes_further = (u > p->duty_limit && error > 0.0f) ||
-                                  (u < -p->duty_limit && error < 0.0f);
+      const bool pushes_further = (u > p->duty_limit && error > 0.0f) || (u < -p->duty_limit && error < 0.0f);
       if (!pushes_further) integral = i_candidate / p->ki;
       i_duty = p->ki * integral;
     }

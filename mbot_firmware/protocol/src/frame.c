@@ -8,8 +8,7 @@ uint8_t mbot_frame_checksum(const uint8_t *bytes, size_t n) {
   return (uint8_t)(255u - sum);
 }
 
-size_t mbot_frame_encode(uint16_t topic, const uint8_t *payload, size_t payload_len, uint8_t *out,
-                         size_t out_cap) {
+size_t mbot_frame_encode(uint16_t topic, const uint8_t *payload, size_t payload_len, uint8_t *out, size_t out_cap) {
   if (out == NULL || (payload == NULL && payload_len > 0u)) return 0;
   if (payload_len > MBOT_FRAME_MAX_PAYLOAD_BYTES) return 0;
   const size_t frame_len = MBOT_FRAME_BYTES(payload_len);

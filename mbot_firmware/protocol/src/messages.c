@@ -25,10 +25,15 @@ const char *mbot_imu_kind_str(uint8_t imu_kind) {
 }
 
 const char *mbot_imu_load_str(uint8_t imu_load) {
-  static const char *const names[MBOT_IMU_LOAD_MAX + 1u] = {
-      "in use", "not found", "no patch in this build", "patch invalid",
-      "patch built for another ROM", "upload CRC mismatch", "patch did not start",
-      "sensor configuration not acknowledged", "I2C error"};
+  static const char *const names[MBOT_IMU_LOAD_MAX + 1u] = {"in use",
+                                                            "not found",
+                                                            "no patch in this build",
+                                                            "patch invalid",
+                                                            "patch built for another ROM",
+                                                            "upload CRC mismatch",
+                                                            "patch did not start",
+                                                            "sensor configuration not acknowledged",
+                                                            "I2C error"};
   return imu_load <= MBOT_IMU_LOAD_MAX ? names[imu_load] : "unknown";
 }
 
@@ -47,18 +52,15 @@ static mbot_proto_status_t first_error(mbot_proto_status_t a, mbot_proto_status_
 
 static bool duty_in_range(float duty) { return duty >= -1.0f && duty <= 1.0f; }
 
-static bool calib_source_valid(uint8_t s) {
-  return s == MBOT_CALIB_SOURCE_DEFAULTS || s == MBOT_CALIB_SOURCE_STORED;
-}
+static bool calib_source_valid(uint8_t s) { return s == MBOT_CALIB_SOURCE_DEFAULTS || s == MBOT_CALIB_SOURCE_STORED; }
 
 static bool calib_write_result_valid(uint8_t r) {
-  return r == MBOT_CALIB_WRITE_NONE || r == MBOT_CALIB_WRITE_ACCEPTED ||
-         r == MBOT_CALIB_WRITE_REJECTED || r == MBOT_CALIB_WRITE_STORAGE_FAILED;
+  return r == MBOT_CALIB_WRITE_NONE || r == MBOT_CALIB_WRITE_ACCEPTED || r == MBOT_CALIB_WRITE_REJECTED ||
+         r == MBOT_CALIB_WRITE_STORAGE_FAILED;
 }
 
 static mbot_proto_status_t wheel_fits_status(const mbot_msg_wheel_fits_t *w) {
-  const float v[4] = {w->forward.slope, w->forward.intercept_mps, w->backward.slope,
-                      w->backward.intercept_mps};
+  const float v[4] = {w->forward.slope, w->forward.intercept_mps, w->backward.slope, w->backward.intercept_mps};
   return finite_status(v, 4);
 }
 
@@ -74,8 +76,7 @@ static size_t banner_text_len(const char *text) {
 }
 
 /* Common refusals of every decoder, before any byte is read. */
-static mbot_proto_status_t decode_args(const uint8_t *buf, size_t len, const void *msg,
-                                       size_t size) {
+static mbot_proto_status_t decode_args(const uint8_t *buf, size_t len, const void *msg, size_t size) {
   if (buf == NULL || msg == NULL) return MBOT_PROTO_ERR_NULL;
   return len == size ? MBOT_PROTO_OK : MBOT_PROTO_ERR_LENGTH;
 }
@@ -115,8 +116,7 @@ size_t mbot_msg_timesync_encode(const mbot_msg_timesync_t *msg, uint8_t *buf, si
   return MBOT_MSG_TIMESYNC_BYTES;
 }
 
-mbot_proto_status_t mbot_msg_timesync_decode(const uint8_t *buf, size_t len,
-                                             mbot_msg_timesync_t *msg) {
+mbot_proto_status_t mbot_msg_timesync_decode(const uint8_t *buf, size_t len, mbot_msg_timesync_t *msg) {
   const mbot_proto_status_t st = decode_args(buf, len, msg, MBOT_MSG_TIMESYNC_BYTES);
   if (st != MBOT_PROTO_OK) return st;
   const uint8_t *p = buf;
@@ -141,8 +141,7 @@ size_t mbot_msg_odometry_encode(const mbot_msg_odometry_t *msg, uint8_t *buf, si
   return MBOT_MSG_ODOMETRY_BYTES;
 }
 
-mbot_proto_status_t mbot_msg_odometry_decode(const uint8_t *buf, size_t len,
-                                             mbot_msg_odometry_t *msg) {
+mbot_proto_status_t mbot_msg_odometry_decode(const uint8_t *buf, size_t len, mbot_msg_odometry_t *msg) {
   mbot_proto_status_t st = decode_args(buf, len, msg, MBOT_MSG_ODOMETRY_BYTES);
   if (st != MBOT_PROTO_OK) return st;
   const uint8_t *p = buf;
@@ -163,8 +162,7 @@ static mbot_proto_status_t reset_odometry_status(const mbot_msg_reset_odometry_t
   return finite_status(v, 3);
 }
 
-size_t mbot_msg_reset_odometry_encode(const mbot_msg_reset_odometry_t *msg, uint8_t *buf,
-                                      size_t cap) {
+size_t mbot_msg_reset_odometry_encode(const mbot_msg_reset_odometry_t *msg, uint8_t *buf, size_t cap) {
   if (!encode_args(msg, buf, cap, MBOT_MSG_RESET_ODOMETRY_BYTES)) return 0;
   if (reset_odometry_status(msg) != MBOT_PROTO_OK) return 0;
   uint8_t *p = put_f32(buf, msg->x_m);
@@ -173,8 +171,7 @@ size_t mbot_msg_reset_odometry_encode(const mbot_msg_reset_odometry_t *msg, uint
   return MBOT_MSG_RESET_ODOMETRY_BYTES;
 }
 
-mbot_proto_status_t mbot_msg_reset_odometry_decode(const uint8_t *buf, size_t len,
-                                                   mbot_msg_reset_odometry_t *msg) {
+mbot_proto_status_t mbot_msg_reset_odometry_decode(const uint8_t *buf, size_t len, mbot_msg_reset_odometry_t *msg) {
   mbot_proto_status_t st = decode_args(buf, len, msg, MBOT_MSG_RESET_ODOMETRY_BYTES);
   if (st != MBOT_PROTO_OK) return st;
   const uint8_t *p = buf;
@@ -194,8 +191,7 @@ static mbot_proto_status_t velocity_cmd_status(const mbot_msg_velocity_cmd_t *m)
   return finite_status(v, 2);
 }
 
-size_t mbot_msg_velocity_cmd_encode(const mbot_msg_velocity_cmd_t *msg, uint8_t *buf,
-                                    size_t cap) {
+size_t mbot_msg_velocity_cmd_encode(const mbot_msg_velocity_cmd_t *msg, uint8_t *buf, size_t cap) {
   if (!encode_args(msg, buf, cap, MBOT_MSG_VELOCITY_CMD_BYTES)) return 0;
   if (velocity_cmd_status(msg) != MBOT_PROTO_OK) return 0;
   uint8_t *p = put_i64(buf, msg->utime_us);
@@ -204,8 +200,7 @@ size_t mbot_msg_velocity_cmd_encode(const mbot_msg_velocity_cmd_t *msg, uint8_t 
   return MBOT_MSG_VELOCITY_CMD_BYTES;
 }
 
-mbot_proto_status_t mbot_msg_velocity_cmd_decode(const uint8_t *buf, size_t len,
-                                                 mbot_msg_velocity_cmd_t *msg) {
+mbot_proto_status_t mbot_msg_velocity_cmd_decode(const uint8_t *buf, size_t len, mbot_msg_velocity_cmd_t *msg) {
   mbot_proto_status_t st = decode_args(buf, len, msg, MBOT_MSG_VELOCITY_CMD_BYTES);
   if (st != MBOT_PROTO_OK) return st;
   const uint8_t *p = buf;
@@ -278,8 +273,7 @@ size_t mbot_msg_encoders_encode(const mbot_msg_encoders_t *msg, uint8_t *buf, si
   return MBOT_MSG_ENCODERS_BYTES;
 }
 
-mbot_proto_status_t mbot_msg_encoders_decode(const uint8_t *buf, size_t len,
-                                             mbot_msg_encoders_t *msg) {
+mbot_proto_status_t mbot_msg_encoders_decode(const uint8_t *buf, size_t len, mbot_msg_encoders_t *msg) {
   const mbot_proto_status_t st = decode_args(buf, len, msg, MBOT_MSG_ENCODERS_BYTES);
   if (st != MBOT_PROTO_OK) return st;
   const uint8_t *p = buf;
@@ -298,12 +292,10 @@ static mbot_proto_status_t wheel_duty_cmd_status(const mbot_msg_wheel_duty_cmd_t
   const float v[2] = {m->left_duty, m->right_duty};
   const mbot_proto_status_t st = finite_status(v, 2);
   if (st != MBOT_PROTO_OK) return st;
-  return duty_in_range(m->left_duty) && duty_in_range(m->right_duty) ? MBOT_PROTO_OK
-                                                                     : MBOT_PROTO_ERR_RANGE;
+  return duty_in_range(m->left_duty) && duty_in_range(m->right_duty) ? MBOT_PROTO_OK : MBOT_PROTO_ERR_RANGE;
 }
 
-size_t mbot_msg_wheel_duty_cmd_encode(const mbot_msg_wheel_duty_cmd_t *msg, uint8_t *buf,
-                                      size_t cap) {
+size_t mbot_msg_wheel_duty_cmd_encode(const mbot_msg_wheel_duty_cmd_t *msg, uint8_t *buf, size_t cap) {
   if (!encode_args(msg, buf, cap, MBOT_MSG_WHEEL_DUTY_CMD_BYTES)) return 0;
   if (wheel_duty_cmd_status(msg) != MBOT_PROTO_OK) return 0;
   uint8_t *p = put_i64(buf, msg->utime_us);
@@ -312,8 +304,7 @@ size_t mbot_msg_wheel_duty_cmd_encode(const mbot_msg_wheel_duty_cmd_t *msg, uint
   return MBOT_MSG_WHEEL_DUTY_CMD_BYTES;
 }
 
-mbot_proto_status_t mbot_msg_wheel_duty_cmd_decode(const uint8_t *buf, size_t len,
-                                                   mbot_msg_wheel_duty_cmd_t *msg) {
+mbot_proto_status_t mbot_msg_wheel_duty_cmd_decode(const uint8_t *buf, size_t len, mbot_msg_wheel_duty_cmd_t *msg) {
   mbot_proto_status_t st = decode_args(buf, len, msg, MBOT_MSG_WHEEL_DUTY_CMD_BYTES);
   if (st != MBOT_PROTO_OK) return st;
   const uint8_t *p = buf;
@@ -333,8 +324,7 @@ static mbot_proto_status_t wheel_speed_cmd_status(const mbot_msg_wheel_speed_cmd
   return finite_status(v, 2);
 }
 
-size_t mbot_msg_wheel_speed_cmd_encode(const mbot_msg_wheel_speed_cmd_t *msg, uint8_t *buf,
-                                       size_t cap) {
+size_t mbot_msg_wheel_speed_cmd_encode(const mbot_msg_wheel_speed_cmd_t *msg, uint8_t *buf, size_t cap) {
   if (!encode_args(msg, buf, cap, MBOT_MSG_WHEEL_SPEED_CMD_BYTES)) return 0;
   if (wheel_speed_cmd_status(msg) != MBOT_PROTO_OK) return 0;
   uint8_t *p = put_i64(buf, msg->utime_us);
@@ -343,8 +333,7 @@ size_t mbot_msg_wheel_speed_cmd_encode(const mbot_msg_wheel_speed_cmd_t *msg, ui
   return MBOT_MSG_WHEEL_SPEED_CMD_BYTES;
 }
 
-mbot_proto_status_t mbot_msg_wheel_speed_cmd_decode(const uint8_t *buf, size_t len,
-                                                    mbot_msg_wheel_speed_cmd_t *msg) {
+mbot_proto_status_t mbot_msg_wheel_speed_cmd_decode(const uint8_t *buf, size_t len, mbot_msg_wheel_speed_cmd_t *msg) {
   mbot_proto_status_t st = decode_args(buf, len, msg, MBOT_MSG_WHEEL_SPEED_CMD_BYTES);
   if (st != MBOT_PROTO_OK) return st;
   const uint8_t *p = buf;
@@ -359,15 +348,13 @@ mbot_proto_status_t mbot_msg_wheel_speed_cmd_decode(const uint8_t *buf, size_t l
 
 /* ---- calibration request ---- */
 
-size_t mbot_msg_calib_request_encode(const mbot_msg_calib_request_t *msg, uint8_t *buf,
-                                     size_t cap) {
+size_t mbot_msg_calib_request_encode(const mbot_msg_calib_request_t *msg, uint8_t *buf, size_t cap) {
   if (!encode_args(msg, buf, cap, MBOT_MSG_CALIB_REQUEST_BYTES)) return 0;
   put_u16(buf, msg->request_id);
   return MBOT_MSG_CALIB_REQUEST_BYTES;
 }
 
-mbot_proto_status_t mbot_msg_calib_request_decode(const uint8_t *buf, size_t len,
-                                                  mbot_msg_calib_request_t *msg) {
+mbot_proto_status_t mbot_msg_calib_request_decode(const uint8_t *buf, size_t len, mbot_msg_calib_request_t *msg) {
   const mbot_proto_status_t st = decode_args(buf, len, msg, MBOT_MSG_CALIB_REQUEST_BYTES);
   if (st != MBOT_PROTO_OK) return st;
   const uint8_t *p = buf;
@@ -378,8 +365,7 @@ mbot_proto_status_t mbot_msg_calib_request_decode(const uint8_t *buf, size_t len
 /* ---- calibration data ---- */
 
 static mbot_proto_status_t calib_data_status(const mbot_msg_calib_data_t *m) {
-  const mbot_proto_status_t st =
-      first_error(wheel_fits_status(&m->left), wheel_fits_status(&m->right));
+  const mbot_proto_status_t st = first_error(wheel_fits_status(&m->left), wheel_fits_status(&m->right));
   if (st != MBOT_PROTO_OK) return st;
   const bool ok = calib_source_valid(m->source) && calib_write_result_valid(m->write_result) &&
                   (m->valid_mask & ~MBOT_CALIB_VALID_ALL) == 0u;
@@ -398,8 +384,7 @@ size_t mbot_msg_calib_data_encode(const mbot_msg_calib_data_t *msg, uint8_t *buf
   return MBOT_MSG_CALIB_DATA_BYTES;
 }
 
-mbot_proto_status_t mbot_msg_calib_data_decode(const uint8_t *buf, size_t len,
-                                               mbot_msg_calib_data_t *msg) {
+mbot_proto_status_t mbot_msg_calib_data_decode(const uint8_t *buf, size_t len, mbot_msg_calib_data_t *msg) {
   mbot_proto_status_t st = decode_args(buf, len, msg, MBOT_MSG_CALIB_DATA_BYTES);
   if (st != MBOT_PROTO_OK) return st;
   const uint8_t *p = buf;
@@ -430,8 +415,7 @@ size_t mbot_msg_calib_write_encode(const mbot_msg_calib_write_t *msg, uint8_t *b
   return MBOT_MSG_CALIB_WRITE_BYTES;
 }
 
-mbot_proto_status_t mbot_msg_calib_write_decode(const uint8_t *buf, size_t len,
-                                                mbot_msg_calib_write_t *msg) {
+mbot_proto_status_t mbot_msg_calib_write_decode(const uint8_t *buf, size_t len, mbot_msg_calib_write_t *msg) {
   mbot_proto_status_t st = decode_args(buf, len, msg, MBOT_MSG_CALIB_WRITE_BYTES);
   if (st != MBOT_PROTO_OK) return st;
   const uint8_t *p = buf;
@@ -479,8 +463,7 @@ size_t mbot_msg_status_encode(const mbot_msg_status_t *msg, uint8_t *buf, size_t
   return MBOT_MSG_STATUS_BYTES;
 }
 
-mbot_proto_status_t mbot_msg_status_decode(const uint8_t *buf, size_t len,
-                                           mbot_msg_status_t *msg) {
+mbot_proto_status_t mbot_msg_status_decode(const uint8_t *buf, size_t len, mbot_msg_status_t *msg) {
   const mbot_proto_status_t st = decode_args(buf, len, msg, MBOT_MSG_STATUS_BYTES);
   if (st != MBOT_PROTO_OK) return st;
   const uint8_t *p = buf;
@@ -534,8 +517,7 @@ size_t mbot_msg_boot_banner_encode(const mbot_msg_boot_banner_t *msg, uint8_t *b
   return MBOT_MSG_BOOT_BANNER_BYTES;
 }
 
-mbot_proto_status_t mbot_msg_boot_banner_decode(const uint8_t *buf, size_t len,
-                                                mbot_msg_boot_banner_t *msg) {
+mbot_proto_status_t mbot_msg_boot_banner_decode(const uint8_t *buf, size_t len, mbot_msg_boot_banner_t *msg) {
   const mbot_proto_status_t st = decode_args(buf, len, msg, MBOT_MSG_BOOT_BANNER_BYTES);
   if (st != MBOT_PROTO_OK) return st;
   const uint8_t *p = buf;

@@ -83,9 +83,7 @@ bool mbot_parser_feed(mbot_parser_t *parser, const uint8_t *data, size_t len, si
       ++p->stats.bytes_in;
     }
     switch (step(p, p->scan - p->start)) {
-      case STEP_MORE:
-        ++p->scan;
-        break;
+      case STEP_MORE: ++p->scan; break;
       case STEP_REJECT:
         /* Drop the candidate's first byte only; everything after it is examined again. */
         ++p->stats.skipped_bytes;

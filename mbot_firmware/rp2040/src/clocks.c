@@ -27,38 +27,35 @@
 
 #define XOSC_STARTUP_DELAY ((BOARD_XOSC_HZ / 1000u + 255u) / 256u)
 #define PLL_SYS_REFDIV 1u
-#define PLL_SYS_FBDIV 125u   /* 12 MHz * 125 = 1500 MHz VCO */
+#define PLL_SYS_FBDIV 125u /* 12 MHz * 125 = 1500 MHz VCO */
 #define PLL_SYS_POSTDIV1 6u
-#define PLL_SYS_POSTDIV2 2u  /* 1500 MHz / (6 * 2) = 125 MHz */
+#define PLL_SYS_POSTDIV2 2u /* 1500 MHz / (6 * 2) = 125 MHz */
 #define PLL_USB_FBDIV 100u  /* 12 MHz * 100 = 1200 MHz VCO */
 #define PLL_USB_POSTDIV1 5u
-#define PLL_USB_POSTDIV2 5u  /* 1200 MHz / 25 = 48 MHz */
+#define PLL_USB_POSTDIV2 5u /* 1200 MHz / 25 = 48 MHz */
 #define WATCHDOG_TICK_CYCLES (BOARD_XOSC_HZ / 1000000u)
 
-_Static_assert(BOARD_XOSC_HZ / PLL_SYS_REFDIV * PLL_SYS_FBDIV / (PLL_SYS_POSTDIV1 * PLL_SYS_POSTDIV2)
-                   == BOARD_CLK_SYS_HZ,
+_Static_assert(BOARD_XOSC_HZ / PLL_SYS_REFDIV * PLL_SYS_FBDIV / (PLL_SYS_POSTDIV1 * PLL_SYS_POSTDIV2) ==
+                   BOARD_CLK_SYS_HZ,
                "PLL_SYS settings do not give BOARD_CLK_SYS_HZ");
 
 static void xosc_start(void) {
   REG32(XOSC_CTRL) = XOSC_CTRL_FREQ_RANGE_1_15MHZ;
   REG32(XOSC_STARTUP) = XOSC_STARTUP_DELAY;
   REG32(XOSC_CTRL) = XOSC_CTRL_FREQ_RANGE_1_15MHZ | (XOSC_CTRL_ENABLE_VALUE << XOSC_CTRL_ENABLE_LSB);
-  while ((REG32(XOSC_STATUS) & XOSC_STATUS_STABLE) == 0u) {
-  }
+  while ((REG32(XOSC_STATUS) & XOSC_STATUS_STABLE) == 0u) {}
 }
 
-_Static_assert(BOARD_XOSC_HZ * PLL_USB_FBDIV / (PLL_USB_POSTDIV1 * PLL_USB_POSTDIV2) == 48000000u,
+_Static_assert(BOARD_XOSC_HZ* PLL_USB_FBDIV / (PLL_USB_POSTDIV1 * PLL_USB_POSTDIV2) == 48000000u,
                "PLL_USB settings do not give 48 MHz");
 
 /* 2.18.2: reset, dividers, power up VCO and PLL, wait for lock, post dividers, power them up. */
-static void pll_start(uint32_t base, uint32_t reset_bit, uint32_t fbdiv, uint32_t postdiv1,
-                      uint32_t postdiv2) {
+static void pll_start(uint32_t base, uint32_t reset_bit, uint32_t fbdiv, uint32_t postdiv1, uint32_t postdiv2) {
   resets_cycle(reset_bit);
   REG32(PLL_CS(base)) = 1u; /* REFDIV */
   REG32(PLL_FBDIV_INT(base)) = fbdiv;
   REG32_CLR(PLL_PWR(base)) = PLL_PWR_PD | PLL_PWR_VCOPD;
-  while ((REG32(PLL_CS(base)) & PLL_CS_LOCK) == 0u) {
-  }
+  while ((REG32(PLL_CS(base)) & PLL_CS_LOCK) == 0u) {}
   REG32(PLL_PRIM(base)) = (postdiv1 << PLL_PRIM_POSTDIV1_LSB) | (postdiv2 << PLL_PRIM_POSTDIV2_LSB);
   REG32_CLR(PLL_PWR(base)) = PLL_PWR_POSTDIVPD;
 }
@@ -73,24 +70,19 @@ void clocks_init(void) {
   xosc_start();
 
   REG32_CLR(CLK_SYS_CTRL) = CLK_SYS_CTRL_SRC_BITS;
-  while ((REG32(CLK_SYS_SELECTED) & 0x1u) == 0u) {
-  }
+  while ((REG32(CLK_SYS_SELECTED) & 0x1u) == 0u) {}
   REG32(CLK_REF_CTRL) = CLK_REF_CTRL_SRC_XOSC << CLK_REF_CTRL_SRC_LSB;
-  while ((REG32(CLK_REF_SELECTED) & (1u << CLK_REF_CTRL_SRC_XOSC)) == 0u) {
-  }
+  while ((REG32(CLK_REF_SELECTED) & (1u << CLK_REF_CTRL_SRC_XOSC)) == 0u) {}
   REG32(CLK_REF_DIV) = 1u << CLK_DIV_INT_LSB;
 
   pll_sys_start();
 
   REG32(CLK_SYS_DIV) = 1u << CLK_DIV_INT_LSB;
   REG32(CLK_SYS_CTRL) = CLK_SYS_CTRL_AUXSRC_PLL_SYS << CLK_SYS_CTRL_AUXSRC_LSB;
-  REG32(CLK_SYS_CTRL) =
-      (CLK_SYS_CTRL_AUXSRC_PLL_SYS << CLK_SYS_CTRL_AUXSRC_LSB) | CLK_SYS_CTRL_SRC_AUX;
-  while ((REG32(CLK_SYS_SELECTED) & (1u << CLK_SYS_CTRL_SRC_AUX)) == 0u) {
-  }
+  REG32(CLK_SYS_CTRL) = (CLK_SYS_CTRL_AUXSRC_PLL_SYS << CLK_SYS_CTRL_AUXSRC_LSB) | CLK_SYS_CTRL_SRC_AUX;
+  while ((REG32(CLK_SYS_SELECTED) & (1u << CLK_SYS_CTRL_SRC_AUX)) == 0u) {}
 
-  REG32(CLK_PERI_CTRL) =
-      CLK_PERI_CTRL_ENABLE | (CLK_PERI_CTRL_AUXSRC_CLK_SYS << CLK_PERI_CTRL_AUXSRC_LSB);
+  REG32(CLK_PERI_CTRL) = CLK_PERI_CTRL_ENABLE | (CLK_PERI_CTRL_AUXSRC_CLK_SYS << CLK_PERI_CTRL_AUXSRC_LSB);
 
   pll_start(PLL_USB_BASE, RESET_PLL_USB, PLL_USB_FBDIV, PLL_USB_POSTDIV1, PLL_USB_POSTDIV2);
   REG32_CLR(CLK_USB_CTRL) = CLK_USB_CTRL_ENABLE;

@@ -20,10 +20,8 @@ void encoders_init(void) {
   gpio_init_input(BOARD_RIGHT_ENC_A_PIN, GPIO_PULL_UP);
   gpio_init_input(BOARD_RIGHT_ENC_B_PIN, GPIO_PULL_UP);
   const uint32_t levels = gpio_read_all();
-  mbot_quadrature_init(&g_left, level(levels, BOARD_LEFT_ENC_A_PIN),
-                       level(levels, BOARD_LEFT_ENC_B_PIN));
-  mbot_quadrature_init(&g_right, level(levels, BOARD_RIGHT_ENC_A_PIN),
-                       level(levels, BOARD_RIGHT_ENC_B_PIN));
+  mbot_quadrature_init(&g_left, level(levels, BOARD_LEFT_ENC_A_PIN), level(levels, BOARD_LEFT_ENC_B_PIN));
+  mbot_quadrature_init(&g_right, level(levels, BOARD_RIGHT_ENC_A_PIN), level(levels, BOARD_RIGHT_ENC_B_PIN));
   gpio_enable_edge_irq(BOARD_LEFT_ENC_A_PIN);
   gpio_enable_edge_irq(BOARD_LEFT_ENC_B_PIN);
   gpio_enable_edge_irq(BOARD_RIGHT_ENC_A_PIN);
@@ -50,11 +48,9 @@ void isr_io_bank0(void) {
   const uint32_t pins = gpio_take_edge_events();
   const uint32_t levels = gpio_read_all();
   if (pins & LEFT_PINS) {
-    mbot_quadrature_update(&g_left, level(levels, BOARD_LEFT_ENC_A_PIN),
-                           level(levels, BOARD_LEFT_ENC_B_PIN));
+    mbot_quadrature_update(&g_left, level(levels, BOARD_LEFT_ENC_A_PIN), level(levels, BOARD_LEFT_ENC_B_PIN));
   }
   if (pins & RIGHT_PINS) {
-    mbot_quadrature_update(&g_right, level(levels, BOARD_RIGHT_ENC_A_PIN),
-                           level(levels, BOARD_RIGHT_ENC_B_PIN));
+    mbot_quadrature_update(&g_right, level(levels, BOARD_RIGHT_ENC_A_PIN), level(levels, BOARD_RIGHT_ENC_B_PIN));
   }
 }

@@ -31,15 +31,14 @@
 
 static void i2c_disable(void) {
   REG32(I2C_ENABLE(I2C)) = 0u;
-  while ((REG32(I2C_ENABLE_STATUS(I2C)) & I2C_ENABLE_ENABLE) != 0u) {
-  }
+  while ((REG32(I2C_ENABLE_STATUS(I2C)) & I2C_ENABLE_ENABLE) != 0u) {}
 }
 
 void i2c_init(void) {
   resets_cycle(RESET_I2C0);
   i2c_disable();
-  REG32(I2C_CON(I2C)) = I2C_CON_MASTER_MODE | I2C_CON_SPEED_FAST | I2C_CON_RESTART_EN |
-                        I2C_CON_SLAVE_DISABLE | I2C_CON_TX_EMPTY_CTRL;
+  REG32(I2C_CON(I2C)) =
+      I2C_CON_MASTER_MODE | I2C_CON_SPEED_FAST | I2C_CON_RESTART_EN | I2C_CON_SLAVE_DISABLE | I2C_CON_TX_EMPTY_CTRL;
   REG32(I2C_FS_SCL_HCNT(I2C)) = I2C_FS_HCNT;
   REG32(I2C_FS_SCL_LCNT(I2C)) = I2C_FS_LCNT;
   REG32(I2C_FS_SPKLEN(I2C)) = I2C_SPKLEN;
@@ -58,8 +57,7 @@ static uint32_t command_word(const uint8_t *wdata, size_t wn, size_t rn, size_t 
   return word;
 }
 
-i2c_result_t i2c_transfer(uint8_t addr, const uint8_t *wdata, size_t wn, uint8_t *rdata,
-                          size_t rn) {
+i2c_result_t i2c_transfer(uint8_t addr, const uint8_t *wdata, size_t wn, uint8_t *rdata, size_t rn) {
   if (wn + rn == 0u) return I2C_OK;
   i2c_disable();
   REG32(I2C_TAR(I2C)) = addr;

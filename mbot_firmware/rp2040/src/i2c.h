@@ -9,15 +9,14 @@
 
 typedef enum i2c_result {
   I2C_OK = 0,
-  I2C_NACK = 1,     /* address or data not acknowledged (TX_ABRT) */
-  I2C_TIMEOUT = 2   /* bus stuck or device stretching beyond the transfer's time budget */
+  I2C_NACK = 1,   /* address or data not acknowledged (TX_ABRT) */
+  I2C_TIMEOUT = 2 /* bus stuck or device stretching beyond the transfer's time budget */
 } i2c_result_t;
 
 void i2c_init(void);
 
 /* One transaction: START, addr+W, wdata[0..wn), then, if rn > 0, RESTART, addr+R, rn bytes into
  * rdata; STOP at the end. wn + rn >= 1. */
-i2c_result_t i2c_transfer(uint8_t addr, const uint8_t *wdata, size_t wn, uint8_t *rdata,
-                          size_t rn);
+i2c_result_t i2c_transfer(uint8_t addr, const uint8_t *wdata, size_t wn, uint8_t *rdata, size_t rn);
 
 #endif

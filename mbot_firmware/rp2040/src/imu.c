@@ -16,13 +16,13 @@
 #define ICM_REG_BANK_SEL 0x7Fu    /* in every bank; bank number in bits 5:4 */
 /* User bank 2 */
 #define ICM_B2_GYRO_SMPLRT_DIV 0x00u
-#define ICM_B2_GYRO_CONFIG_1 0x01u   /* DLPFCFG 5:3, FS_SEL 2:1, FCHOICE 0 */
+#define ICM_B2_GYRO_CONFIG_1 0x01u /* DLPFCFG 5:3, FS_SEL 2:1, FCHOICE 0 */
 #define ICM_B2_ACCEL_SMPLRT_DIV_2 0x11u
-#define ICM_B2_ACCEL_CONFIG 0x14u    /* DLPFCFG 5:3, FS_SEL 2:1, FCHOICE 0 */
+#define ICM_B2_ACCEL_CONFIG 0x14u /* DLPFCFG 5:3, FS_SEL 2:1, FCHOICE 0 */
 
 #define ICM_PWR_MGMT_1_CLKSEL_AUTO 0x01u
 #define ICM_CONFIG_DLPF3_FS1 ((3u << 3) | (1u << 1) | 1u) /* DLPF ~51 Hz, range 1, DLPF on */
-#define ICM_SMPLRT_DIV_102HZ 10u                           /* 1125 Hz / (1 + 10) */
+#define ICM_SMPLRT_DIV_102HZ 10u                          /* 1125 Hz / (1 + 10) */
 
 /* Sensitivities for range 1: gyro 65.5 LSB per dps, accel 8192 LSB per g; temperature
  * T = (raw - RoomTemp_Offset) / 333.87 + 21 degC with RoomTemp_Offset = 0. */
@@ -39,9 +39,7 @@ static bool write_reg(uint8_t reg, uint8_t value) {
   return i2c_transfer(g_addr, bytes, 2u, NULL, 0u) == I2C_OK;
 }
 
-static bool read_regs(uint8_t reg, uint8_t *out, size_t n) {
-  return i2c_transfer(g_addr, &reg, 1u, out, n) == I2C_OK;
-}
+static bool read_regs(uint8_t reg, uint8_t *out, size_t n) { return i2c_transfer(g_addr, &reg, 1u, out, n) == I2C_OK; }
 
 static bool select_bank(uint8_t bank) { return write_reg(ICM_REG_BANK_SEL, (uint8_t)(bank << 4)); }
 

@@ -45,8 +45,7 @@ static void bhi_delay_us(void *ctx, uint32_t us) {
   timer_delay_us(us);
 }
 
-static const mbot_bhi160b_bus_t g_bhi_bus = {NULL, bhi_write, bhi_read, bhi_int_asserted,
-                                             bhi_delay_us};
+static const mbot_bhi160b_bus_t g_bhi_bus = {NULL, bhi_write, bhi_read, bhi_int_asserted, bhi_delay_us};
 
 bool imus_init(uint8_t *kind, uint8_t *load) {
   gpio_init_input(BOARD_IMU_INT_PIN, GPIO_PULL_DOWN);
@@ -56,8 +55,7 @@ bool imus_init(uint8_t *kind, uint8_t *load) {
     g_bhi_addr = addrs[i];
     if (!mbot_bhi160b_detect(&g_bhi_bus)) continue;
     const size_t len = (size_t)(mbot_bhi160b_patch_end - mbot_bhi160b_patch_start);
-    const mbot_bhi160b_result_t r =
-        mbot_bhi160b_start(&g_bhi, &g_bhi_bus, mbot_bhi160b_patch_start, len, NULL);
+    const mbot_bhi160b_result_t r = mbot_bhi160b_start(&g_bhi, &g_bhi_bus, mbot_bhi160b_patch_start, len, NULL);
     g_kind = MBOT_IMU_KIND_BHI160B;
     *kind = g_kind;
     *load = (uint8_t)r;

@@ -94,12 +94,10 @@ int main(void) {
   uint8_t imu_load = 0u;
   const bool imu_present = imus_init(&imu_kind, &imu_load);
 
-  const mbot_fw_boot_info_t info = {BOARD_LOOP_PERIOD_US, BOARD_CLK_SYS_HZ, imu_present,
-                                    imu_kind, imu_load};
+  const mbot_fw_boot_info_t info = {BOARD_LOOP_PERIOD_US, BOARD_CLK_SYS_HZ, imu_present, imu_kind, imu_load};
   if (!mbot_fw_boot(&g_fw, &info, timer_now_us())) led_fault_blink();
   char boot_text[8u * MBOT_CONSOLE_LINE_BYTES];
-  const size_t boot_len = mbot_console_boot(&g_console, &g_fw, timer_now_us(), boot_text,
-                                            sizeof boot_text);
+  const size_t boot_len = mbot_console_boot(&g_console, &g_fw, timer_now_us(), boot_text, sizeof boot_text);
   (void)usb_console_write(boot_text, boot_len);
 
   mbot_loop_schedule_t schedule;

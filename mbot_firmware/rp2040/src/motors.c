@@ -20,7 +20,7 @@ _Static_assert(((BOARD_LEFT_PWM_PIN >> 1) & 7u) == PWM_SLICE && (BOARD_LEFT_PWM_
                "left motor must be PWM slice 1 channel A");
 _Static_assert(((BOARD_RIGHT_PWM_PIN >> 1) & 7u) == PWM_SLICE && (BOARD_RIGHT_PWM_PIN & 1u) == 1u,
                "right motor must be PWM slice 1 channel B");
-_Static_assert(PWM_WRAP_COUNTS * BOARD_PWM_HZ == BOARD_CLK_SYS_HZ && PWM_WRAP_COUNTS <= 65536u,
+_Static_assert(PWM_WRAP_COUNTS* BOARD_PWM_HZ == BOARD_CLK_SYS_HZ && PWM_WRAP_COUNTS <= 65536u,
                "PWM frequency must divide clk_sys into a 16-bit period");
 
 static uint32_t duty_to_level(float magnitude) {

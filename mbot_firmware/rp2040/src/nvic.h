@@ -15,9 +15,7 @@ static inline uint32_t irq_save(void) {
   return primask;
 }
 
-static inline void irq_restore(uint32_t primask) {
-  __asm__ volatile("msr primask, %0" ::"r"(primask) : "memory");
-}
+static inline void irq_restore(uint32_t primask) { __asm__ volatile("msr primask, %0" ::"r"(primask) : "memory"); }
 
 static inline void cpu_wfi(void) { __asm__ volatile("wfi" ::: "memory"); }
 

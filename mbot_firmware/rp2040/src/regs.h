@@ -64,20 +64,20 @@
 #define CLK_USB_CTRL (CLOCKS_BASE + 0x54u)
 #define CLK_USB_DIV (CLOCKS_BASE + 0x58u)
 #define CLK_USB_CTRL_ENABLE (1u << 11)
-#define CLK_USB_CTRL_AUXSRC_LSB 5u       /* 0 clksrc_pll_usb */
+#define CLK_USB_CTRL_AUXSRC_LSB 5u /* 0 clksrc_pll_usb */
 #define CLK_USB_CTRL_AUXSRC_PLL_USB 0u
-#define CLK_REF_CTRL_SRC_LSB 0u           /* 0 rosc_clksrc_ph, 1 aux, 2 xosc_clksrc */
+#define CLK_REF_CTRL_SRC_LSB 0u /* 0 rosc_clksrc_ph, 1 aux, 2 xosc_clksrc */
 #define CLK_REF_CTRL_SRC_BITS 0x3u
 #define CLK_REF_CTRL_SRC_XOSC 2u
-#define CLK_SYS_CTRL_SRC_BITS 0x1u       /* 0 clk_ref, 1 clksrc_clk_sys_aux */
+#define CLK_SYS_CTRL_SRC_BITS 0x1u /* 0 clk_ref, 1 clksrc_clk_sys_aux */
 #define CLK_SYS_CTRL_SRC_AUX 1u
-#define CLK_SYS_CTRL_AUXSRC_LSB 5u       /* 0 clksrc_pll_sys */
+#define CLK_SYS_CTRL_AUXSRC_LSB 5u /* 0 clksrc_pll_sys */
 #define CLK_SYS_CTRL_AUXSRC_BITS (0x7u << 5)
 #define CLK_SYS_CTRL_AUXSRC_PLL_SYS 0u
 #define CLK_PERI_CTRL_ENABLE (1u << 11)
-#define CLK_PERI_CTRL_AUXSRC_LSB 5u      /* 0 clk_sys */
+#define CLK_PERI_CTRL_AUXSRC_LSB 5u /* 0 clk_sys */
 #define CLK_PERI_CTRL_AUXSRC_CLK_SYS 0u
-#define CLK_DIV_INT_LSB 8u               /* CLK_x_DIV: integer part in bits 31:8 */
+#define CLK_DIV_INT_LSB 8u /* CLK_x_DIV: integer part in bits 31:8 */
 
 /* ---- 2.16 Crystal oscillator: XOSC ---- */
 #define XOSC_CTRL (XOSC_BASE + 0x00u)
@@ -107,14 +107,14 @@
 
 /* ---- 2.19.6.1 IO user bank: IO_BANK0 (GPIOn_CTRL at 8n + 4; interrupt registers) ---- */
 #define IO_BANK0_GPIO_CTRL(n) (IO_BANK0_BASE + 8u * (n) + 4u)
-#define IO_BANK0_INTR(i) (IO_BANK0_BASE + 0x0F0u + 4u * (i))       /* raw, 8 GPIOs per word */
+#define IO_BANK0_INTR(i) (IO_BANK0_BASE + 0x0F0u + 4u * (i)) /* raw, 8 GPIOs per word */
 #define IO_BANK0_PROC0_INTE(i) (IO_BANK0_BASE + 0x100u + 4u * (i))
 #define IO_BANK0_PROC0_INTS(i) (IO_BANK0_BASE + 0x120u + 4u * (i))
 #define GPIO_FUNC_UART 2u
 #define GPIO_FUNC_I2C 3u
 #define GPIO_FUNC_PWM 4u
 #define GPIO_FUNC_SIO 5u
-#define GPIO_IRQ_EDGE_LOW 0x4u  /* per-GPIO 4-bit field: level low, level high, edge low, high */
+#define GPIO_IRQ_EDGE_LOW 0x4u /* per-GPIO 4-bit field: level low, level high, edge low, high */
 #define GPIO_IRQ_EDGE_HIGH 0x8u
 
 /* ---- 2.19.6.3 Pad control: PADS_BANK0 (GPIOn at 4 + 4n) ---- */
@@ -142,7 +142,7 @@
 #define PWM_CH_CC(s) (PWM_BASE + 0x14u * (s) + 0x0Cu)
 #define PWM_CH_TOP(s) (PWM_BASE + 0x14u * (s) + 0x10u)
 #define PWM_CSR_EN (1u << 0)
-#define PWM_DIV_INT_LSB 4u   /* DIV: 8.4 fixed point, INT bits 11:4, FRAC bits 3:0 */
+#define PWM_DIV_INT_LSB 4u /* DIV: 8.4 fixed point, INT bits 11:4, FRAC bits 3:0 */
 #define PWM_CC_A_LSB 0u
 #define PWM_CC_B_LSB 16u
 
@@ -170,7 +170,7 @@
 #define UART_IFLS(b) ((b) + 0x34u)
 #define UART_IMSC(b) ((b) + 0x38u)
 #define UART_ICR(b) ((b) + 0x44u)
-#define UART_DR_ERROR_BITS 0xF00u  /* OE BE PE FE of the byte just read */
+#define UART_DR_ERROR_BITS 0xF00u /* OE BE PE FE of the byte just read */
 #define UART_FR_TXFF (1u << 5)
 #define UART_FR_RXFE (1u << 4)
 #define UART_LCR_H_WLEN_8 (3u << 5)
@@ -245,20 +245,20 @@
 #define USB_EP_STALL_ARM_EP0_IN (1u << 0)
 #define USB_EP_STALL_ARM_EP0_OUT (1u << 1)
 #define USB_DPRAM_BYTES 4096u
-#define USB_DPRAM_EP_IN_CTRL(n) (USBCTRL_DPRAM_BASE + 0x08u + 8u * ((n) - 1u))  /* n >= 1 */
-#define USB_DPRAM_EP_OUT_CTRL(n) (USBCTRL_DPRAM_BASE + 0x0Cu + 8u * ((n) - 1u))
+#define USB_DPRAM_EP_IN_CTRL(n) (USBCTRL_DPRAM_BASE + 0x08u + 8u * ((n)-1u)) /* n >= 1 */
+#define USB_DPRAM_EP_OUT_CTRL(n) (USBCTRL_DPRAM_BASE + 0x0Cu + 8u * ((n)-1u))
 #define USB_DPRAM_EP_IN_BUF_CTRL(n) (USBCTRL_DPRAM_BASE + 0x80u + 8u * (n))
 #define USB_DPRAM_EP_OUT_BUF_CTRL(n) (USBCTRL_DPRAM_BASE + 0x84u + 8u * (n))
-#define USB_DPRAM_EP0_BUF 0x100u          /* offset of EP0's buffer, shared by IN and OUT */
+#define USB_DPRAM_EP0_BUF 0x100u /* offset of EP0's buffer, shared by IN and OUT */
 #define USB_EP_CTRL_ENABLE (1u << 31)
 #define USB_EP_CTRL_DOUBLE_BUFFERED (1u << 30)
 #define USB_EP_CTRL_INTERRUPT_PER_BUFF (1u << 29)
-#define USB_EP_CTRL_TYPE_LSB 26u          /* 2 bulk, 3 interrupt */
-#define USB_BUF_CTRL_FULL (1u << 15)      /* per 16-bit half; buffer 1 in bits 31:16 */
+#define USB_EP_CTRL_TYPE_LSB 26u     /* 2 bulk, 3 interrupt */
+#define USB_BUF_CTRL_FULL (1u << 15) /* per 16-bit half; buffer 1 in bits 31:16 */
 #define USB_BUF_CTRL_LAST (1u << 14)
 #define USB_BUF_CTRL_DATA1_PID (1u << 13)
-#define USB_BUF_CTRL_RESET (1u << 12)     /* lower half only: buffer selector back to 0 */
-#define USB_BUF_CTRL_STALL (1u << 11)     /* lower half only, both buffers */
+#define USB_BUF_CTRL_RESET (1u << 12) /* lower half only: buffer selector back to 0 */
+#define USB_BUF_CTRL_STALL (1u << 11) /* lower half only, both buffers */
 #define USB_BUF_CTRL_AVAILABLE (1u << 10)
 #define USB_BUF_CTRL_LEN_MASK 0x3FFu
 

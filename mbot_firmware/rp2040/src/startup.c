@@ -40,23 +40,41 @@ typedef void (*vector_t)(void);
 __attribute__((section(".vectors"), used)) static const vector_t g_vectors[16u + IRQ_COUNT] = {
     [0] = (vector_t)(uintptr_t)&__stack_top,
     [1] = reset_handler,
-    [2] = fault_handler,      /* NMI */
-    [3] = fault_handler,      /* HardFault */
-    [11] = fault_handler,     /* SVCall */
-    [14] = fault_handler,     /* PendSV */
-    [15] = fault_handler,     /* SysTick (its interrupt is never enabled) */
-    [16 + 0] = isr_timer_0,   /* TIMER_IRQ_0 */
-    [16 + 1] = fault_handler, [16 + 2] = fault_handler, [16 + 3] = fault_handler,
-    [16 + 4] = fault_handler, [16 + 5] = isr_usbctrl,   /* USBCTRL_IRQ */
+    [2] = fault_handler,    /* NMI */
+    [3] = fault_handler,    /* HardFault */
+    [11] = fault_handler,   /* SVCall */
+    [14] = fault_handler,   /* PendSV */
+    [15] = fault_handler,   /* SysTick (its interrupt is never enabled) */
+    [16 + 0] = isr_timer_0, /* TIMER_IRQ_0 */
+    [16 + 1] = fault_handler,
+    [16 + 2] = fault_handler,
+    [16 + 3] = fault_handler,
+    [16 + 4] = fault_handler,
+    [16 + 5] = isr_usbctrl, /* USBCTRL_IRQ */
     [16 + 6] = fault_handler,
-    [16 + 7] = fault_handler, [16 + 8] = fault_handler, [16 + 9] = fault_handler,
-    [16 + 10] = fault_handler, [16 + 11] = fault_handler, [16 + 12] = fault_handler,
+    [16 + 7] = fault_handler,
+    [16 + 8] = fault_handler,
+    [16 + 9] = fault_handler,
+    [16 + 10] = fault_handler,
+    [16 + 11] = fault_handler,
+    [16 + 12] = fault_handler,
     [16 + 13] = isr_io_bank0, /* IO_IRQ_BANK0 */
-    [16 + 14] = fault_handler, [16 + 15] = fault_handler, [16 + 16] = fault_handler,
-    [16 + 17] = fault_handler, [16 + 18] = fault_handler, [16 + 19] = fault_handler,
-    [16 + 20] = isr_uart0,    /* UART0_IRQ */
-    [16 + 21] = fault_handler, [16 + 22] = fault_handler, [16 + 23] = fault_handler,
-    [16 + 24] = fault_handler, [16 + 25] = fault_handler, [16 + 26] = fault_handler,
-    [16 + 27] = fault_handler, [16 + 28] = fault_handler, [16 + 29] = fault_handler,
-    [16 + 30] = fault_handler, [16 + 31] = fault_handler,
+    [16 + 14] = fault_handler,
+    [16 + 15] = fault_handler,
+    [16 + 16] = fault_handler,
+    [16 + 17] = fault_handler,
+    [16 + 18] = fault_handler,
+    [16 + 19] = fault_handler,
+    [16 + 20] = isr_uart0, /* UART0_IRQ */
+    [16 + 21] = fault_handler,
+    [16 + 22] = fault_handler,
+    [16 + 23] = fault_handler,
+    [16 + 24] = fault_handler,
+    [16 + 25] = fault_handler,
+    [16 + 26] = fault_handler,
+    [16 + 27] = fault_handler,
+    [16 + 28] = fault_handler,
+    [16 + 29] = fault_handler,
+    [16 + 30] = fault_handler,
+    [16 + 31] = fault_handler,
 };

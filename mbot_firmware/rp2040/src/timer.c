@@ -27,8 +27,7 @@ uint64_t timer_now_us(void) {
 
 void timer_delay_us(uint32_t us) {
   const uint64_t end = timer_now_us() + us;
-  while (timer_now_us() < end) {
-  }
+  while (timer_now_us() < end) {}
 }
 
 /* An alarm fires when the low 32 bits of the time equal its value (4.6.3), so it is armed with

@@ -31,8 +31,8 @@
 #define BULK_IN_BUF(f) (0x280u + 0x100u * (f))
 #define BULK_TYPE 2u
 #define INTERRUPT_TYPE 3u
-#define DEV_INTS (USB_INT_BUFF_STATUS | USB_INT_BUS_RESET | USB_INT_SETUP_REQ | \
-                  USB_INT_DEV_SUSPEND | USB_INT_DEV_RESUME_FROM_HOST)
+#define DEV_INTS \
+  (USB_INT_BUFF_STATUS | USB_INT_BUS_RESET | USB_INT_SETUP_REQ | USB_INT_DEV_SUSPEND | USB_INT_DEV_RESUME_FROM_HOST)
 
 typedef struct usb_function {
   mbot_ring_t tx;
@@ -93,17 +93,14 @@ static void ep0_do(mbot_usb_ep0_action_t a) {
       if (a.len > 0u) dpram_write(USB_DPRAM_EP0_BUF, a.data, a.len);
       buffer_arm(USB_DPRAM_EP_IN_BUF_CTRL(0u), 0u, (uint16_t)(USB_BUF_CTRL_FULL | pid | a.len));
       break;
-    case MBOT_USB_EP0_RECEIVE:
-      buffer_arm(USB_DPRAM_EP_OUT_BUF_CTRL(0u), 0u, (uint16_t)(pid | a.len));
-      break;
+    case MBOT_USB_EP0_RECEIVE: buffer_arm(USB_DPRAM_EP_OUT_BUF_CTRL(0u), 0u, (uint16_t)(pid | a.len)); break;
     case MBOT_USB_EP0_STALL:
       REG32(USB_EP_STALL_ARM) = USB_EP_STALL_ARM_EP0_IN | USB_EP_STALL_ARM_EP0_OUT;
       REG32(USB_DPRAM_EP_IN_BUF_CTRL(0u)) = USB_BUF_CTRL_STALL;
       REG32(USB_DPRAM_EP_OUT_BUF_CTRL(0u)) = USB_BUF_CTRL_STALL;
       break;
     case MBOT_USB_EP0_NONE:
-    default:
-      break;
+    default: break;
   }
 }
 
@@ -114,8 +111,7 @@ static void service_in(unsigned f) {
   const unsigned ep = MBOT_USB_EP_BULK(f);
   if (!mbot_usb_configured(&g_dev) || mbot_usb_halted(&g_dev, ep, true)) return;
   const uint32_t ctrl_addr = USB_DPRAM_EP_IN_BUF_CTRL(ep);
-  while (mbot_usb_bulk_take_done(&fn->in, available_bits(REG32(ctrl_addr))) >= 0) {
-  }
+  while (mbot_usb_bulk_take_done(&fn->in, available_bits(REG32(ctrl_addr))) >= 0) {}
   uint16_t len = 0u;
   while (mbot_usb_bulk_in_plan(&fn->in, mbot_ring_used(&fn->tx), MBOT_USB_BULK_SIZE, &len)) {
     uint8_t buffer = 0u;
@@ -124,8 +120,7 @@ static void service_in(unsigned f) {
     uint8_t packet[MBOT_USB_BULK_SIZE];
     const size_t n = mbot_ring_read(&fn->tx, packet, len);
     dpram_write(BULK_IN_BUF(f) + 64u * buffer, packet, n);
-    buffer_arm(ctrl_addr, buffer,
-               (uint16_t)(USB_BUF_CTRL_FULL | (pid != 0u ? USB_BUF_CTRL_DATA1_PID : 0u) | n));
+    buffer_arm(ctrl_addr, buffer, (uint16_t)(USB_BUF_CTRL_FULL | (pid != 0u ? USB_BUF_CTRL_DATA1_PID : 0u) | n));
   }
 }
 
@@ -149,8 +144,7 @@ static void service_out(unsigned f) {
     uint8_t buffer = 0u;
     uint8_t pid = 0u;
     (void)mbot_usb_bulk_arm(&fn->out, MBOT_USB_BULK_SIZE, &buffer, &pid);
-    buffer_arm(ctrl_addr, buffer,
-               (uint16_t)((pid != 0u ? USB_BUF_CTRL_DATA1_PID : 0u) | MBOT_USB_BULK_SIZE));
+    buffer_arm(ctrl_addr, buffer, (uint16_t)((pid != 0u ? USB_BUF_CTRL_DATA1_PID : 0u) | MBOT_USB_BULK_SIZE));
     fn->throttled = false;
   }
   if (mbot_usb_bulk_can_arm(&fn->out) && fn->out.armed == 0u && !fn->throttled) {
@@ -171,12 +165,9 @@ static void configure_endpoints(bool on) {
     const unsigned bulk = MBOT_USB_EP_BULK(f);
     const uint32_t common = on ? USB_EP_CTRL_ENABLE | USB_EP_CTRL_INTERRUPT_PER_BUFF : 0u;
     const uint32_t dbl = on ? USB_EP_CTRL_DOUBLE_BUFFERED : 0u;
-    REG32(USB_DPRAM_EP_IN_CTRL(notify)) =
-        on ? common | (INTERRUPT_TYPE << USB_EP_CTRL_TYPE_LSB) | NOTIFY_BUF(f) : 0u;
-    REG32(USB_DPRAM_EP_OUT_CTRL(bulk)) =
-        on ? common | dbl | (BULK_TYPE << USB_EP_CTRL_TYPE_LSB) | BULK_OUT_BUF(f) : 0u;
-    REG32(USB_DPRAM_EP_IN_CTRL(bulk)) =
-        on ? common | dbl | (BULK_TYPE << USB_EP_CTRL_TYPE_LSB) | BULK_IN_BUF(f) : 0u;
+    REG32(USB_DPRAM_EP_IN_CTRL(notify)) = on ? common | (INTERRUPT_TYPE << USB_EP_CTRL_TYPE_LSB) | NOTIFY_BUF(f) : 0u;
+    REG32(USB_DPRAM_EP_OUT_CTRL(bulk)) = on ? common | dbl | (BULK_TYPE << USB_EP_CTRL_TYPE_LSB) | BULK_OUT_BUF(f) : 0u;
+    REG32(USB_DPRAM_EP_IN_CTRL(bulk)) = on ? common | dbl | (BULK_TYPE << USB_EP_CTRL_TYPE_LSB) | BULK_IN_BUF(f) : 0u;
     REG32(USB_DPRAM_EP_IN_BUF_CTRL(notify)) = 0u;
     endpoint_reset(bulk, true);
     endpoint_reset(bulk, false);
@@ -326,9 +317,7 @@ size_t usb_data_read(uint8_t *out, size_t cap) {
   return n;
 }
 
-bool usb_data_rx_pending(void) {
-  return g_enabled && mbot_ring_used(&g_fn[MBOT_USB_CDC_DATA].rx) > 0u;
-}
+bool usb_data_rx_pending(void) { return g_enabled && mbot_ring_used(&g_fn[MBOT_USB_CDC_DATA].rx) > 0u; }
 
 bool usb_console_write(const char *text, size_t n) {
   if (!g_enabled) return false;

@@ -29,15 +29,15 @@ typedef struct usb_stats {
   uint32_t suspends;
   uint32_t resumes;
   uint32_t configurations;
-  uint32_t data_tx_no_host;    /* frames dropped: not configured or DTR low */
-  uint32_t data_tx_full;       /* frames dropped: TX ring full (host reading too slowly) */
-  uint32_t console_tx_full;    /* console writes dropped: ring full */
-  uint32_t data_rx_throttled;  /* times the OUT endpoint was left NAKing: RX ring too full */
-  uint32_t data_rx_lost;       /* received bytes that did not fit (never expected: flow control) */
+  uint32_t data_tx_no_host;   /* frames dropped: not configured or DTR low */
+  uint32_t data_tx_full;      /* frames dropped: TX ring full (host reading too slowly) */
+  uint32_t console_tx_full;   /* console writes dropped: ring full */
+  uint32_t data_rx_throttled; /* times the OUT endpoint was left NAKing: RX ring too full */
+  uint32_t data_rx_lost;      /* received bytes that did not fit (never expected: flow control) */
   bool configured;
   bool suspended;
   bool data_dtr;
-  uint32_t data_opens;          /* DTR rising edges on the data function */
+  uint32_t data_opens; /* DTR rising edges on the data function */
 } usb_stats_t;
 
 /* Resets the controller, connects (D+ pull-up). clk_usb must run at 48 MHz (clocks_init). */

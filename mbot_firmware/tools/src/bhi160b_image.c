@@ -40,8 +40,8 @@ static int digit_value(char c) {
   return 99;
 }
 
-bool mbot_c_array_parse(const char *text, size_t n, uint8_t *out, size_t cap, size_t *len,
-                        char *error, size_t error_cap) {
+bool mbot_c_array_parse(const char *text, size_t n, uint8_t *out, size_t cap, size_t *len, char *error,
+                        size_t error_cap) {
   size_t at = 0u;
   unsigned line = 1u;
   *len = 0u;

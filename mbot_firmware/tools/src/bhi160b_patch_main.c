@@ -35,14 +35,12 @@ static int convert(const char *in_path, const char *out_path) {
   uint8_t *image = raw;
   size_t len = size;
   uint8_t *parsed = NULL;
-  const bool binary = size >= 2u && raw[0] == MBOT_BHI160B_PATCH_MAGIC0 &&
-                      raw[1] == MBOT_BHI160B_PATCH_MAGIC1;
+  const bool binary = size >= 2u && raw[0] == MBOT_BHI160B_PATCH_MAGIC0 && raw[1] == MBOT_BHI160B_PATCH_MAGIC1;
   if (!binary) {
     parsed = malloc(MAX_PATCH_BYTES);
     char error[160];
     if (parsed == NULL ||
-        !mbot_c_array_parse((const char *)raw, size, parsed, MAX_PATCH_BYTES, &len, error,
-                            sizeof error)) {
+        !mbot_c_array_parse((const char *)raw, size, parsed, MAX_PATCH_BYTES, &len, error, sizeof error)) {
       fprintf(stderr, "%s: not a BHI160B patch image nor a C array of one: %s\n", in_path,
               parsed == NULL ? "out of memory" : error);
       free(parsed);
@@ -55,15 +53,13 @@ static int convert(const char *in_path, const char *out_path) {
   const mbot_bhi160b_patch_status_t st = mbot_bhi160b_patch_parse(image, len, &patch);
   int rc = 0;
   if (st != MBOT_BHI160B_PATCH_OK) {
-    fprintf(stderr, "%s: BHI160B patch refused: %s (%zu bytes)\n", in_path,
-            mbot_bhi160b_patch_status_str(st), len);
+    fprintf(stderr, "%s: BHI160B patch refused: %s (%zu bytes)\n", in_path, mbot_bhi160b_patch_status_str(st), len);
     rc = 1;
   } else if (!mbot_write_file(out_path, image, len)) {
     rc = 1;
   } else {
-    printf("BHI160B patch %s (%s): %zu bytes, payload %zu, header CRC 0x%08lx, ROM %s\n",
-           in_path, binary ? "raw image" : "C array", len, patch.payload_bytes,
-           (unsigned long)patch.crc,
+    printf("BHI160B patch %s (%s): %zu bytes, payload %zu, header CRC 0x%08lx, ROM %s\n", in_path,
+           binary ? "raw image" : "C array", len, patch.payload_bytes, (unsigned long)patch.crc,
            patch.expected_rom == MBOT_BHI160B_ROM_DI03   ? "DI03 (BHI160B)"
            : patch.expected_rom == MBOT_BHI160B_ROM_DI01 ? "DI01 (BHI160)"
                                                          : "any");
@@ -91,8 +87,8 @@ int main(int argc, char **argv) {
     if (*end != '\0') return usage();
     uint8_t *image = malloc(16u + payload);
     if (image == NULL) return 1;
-    const bool ok = mbot_bhi160b_test_image(payload, (uint32_t)seed, bad, image) &&
-                    mbot_write_file(argv[2], image, 16u + payload);
+    const bool ok =
+        mbot_bhi160b_test_image(payload, (uint32_t)seed, bad, image) && mbot_write_file(argv[2], image, 16u + payload);
     free(image);
     return ok ? 0 : 1;
   }

@@ -21,8 +21,7 @@ int main(int argc, char **argv) {
   const bool ok = mbot_boot2_patch(code, size, image);
   free(code);
   if (!ok) {
-    fprintf(stderr, "%s: %zu bytes of boot2 code, at most %u fit\n", argv[1], size,
-            (unsigned)MBOT_BOOT2_CODE_MAX);
+    fprintf(stderr, "%s: %zu bytes of boot2 code, at most %u fit\n", argv[1], size, (unsigned)MBOT_BOOT2_CODE_MAX);
     return 1;
   }
   return mbot_write_file(argv[2], image, sizeof image) ? 0 : 1;

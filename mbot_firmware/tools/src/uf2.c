@@ -20,13 +20,10 @@ const char *mbot_uf2_status_str(mbot_uf2_status_t status) {
   return "unknown";
 }
 
-size_t mbot_uf2_block_count(size_t bin_size) {
-  return (bin_size + MBOT_UF2_PAYLOAD_SIZE - 1u) / MBOT_UF2_PAYLOAD_SIZE;
-}
+size_t mbot_uf2_block_count(size_t bin_size) { return (bin_size + MBOT_UF2_PAYLOAD_SIZE - 1u) / MBOT_UF2_PAYLOAD_SIZE; }
 
-mbot_uf2_status_t mbot_uf2_encode(const uint8_t *bin, size_t bin_size, uint32_t base_addr,
-                                  uint32_t family_id, uint8_t *out, size_t out_cap,
-                                  size_t *out_size) {
+mbot_uf2_status_t mbot_uf2_encode(const uint8_t *bin, size_t bin_size, uint32_t base_addr, uint32_t family_id,
+                                  uint8_t *out, size_t out_cap, size_t *out_size) {
   *out_size = 0u;
   if (bin_size == 0u) return MBOT_UF2_EMPTY;
   if (base_addr % MBOT_UF2_PAYLOAD_SIZE != 0u) return MBOT_UF2_BAD_ALIGNMENT;
@@ -44,8 +41,7 @@ mbot_uf2_status_t mbot_uf2_encode(const uint8_t *bin, size_t bin_size, uint32_t 
     mbot_put_u32le(b + 24, (uint32_t)count);
     mbot_put_u32le(b + 28, family_id);
     const size_t offset = i * MBOT_UF2_PAYLOAD_SIZE;
-    const size_t n = (bin_size - offset < MBOT_UF2_PAYLOAD_SIZE) ? bin_size - offset
-                                                                 : MBOT_UF2_PAYLOAD_SIZE;
+    const size_t n = (bin_size - offset < MBOT_UF2_PAYLOAD_SIZE) ? bin_size - offset : MBOT_UF2_PAYLOAD_SIZE;
     memset(b + 32, 0xFF, MBOT_UF2_PAYLOAD_SIZE);
     memcpy(b + 32, bin + offset, n);
     mbot_put_u32le(b + 508, MBOT_UF2_MAGIC_END);
@@ -55,8 +51,7 @@ mbot_uf2_status_t mbot_uf2_encode(const uint8_t *bin, size_t bin_size, uint32_t 
 }
 
 mbot_uf2_status_t mbot_uf2_parse_block(const uint8_t *block, mbot_uf2_block_t *out) {
-  if (mbot_get_u32le(block + 0) != MBOT_UF2_MAGIC_START0 ||
-      mbot_get_u32le(block + 4) != MBOT_UF2_MAGIC_START1 ||
+  if (mbot_get_u32le(block + 0) != MBOT_UF2_MAGIC_START0 || mbot_get_u32le(block + 4) != MBOT_UF2_MAGIC_START1 ||
       mbot_get_u32le(block + 508) != MBOT_UF2_MAGIC_END) {
     return MBOT_UF2_BAD_MAGIC;
   }
@@ -70,9 +65,8 @@ mbot_uf2_status_t mbot_uf2_parse_block(const uint8_t *block, mbot_uf2_block_t *o
   return MBOT_UF2_OK;
 }
 
-mbot_uf2_status_t mbot_uf2_decode(const uint8_t *uf2, size_t uf2_size, uint32_t family_id,
-                                  uint32_t *base_addr, uint8_t *out, size_t out_cap,
-                                  size_t *out_size) {
+mbot_uf2_status_t mbot_uf2_decode(const uint8_t *uf2, size_t uf2_size, uint32_t family_id, uint32_t *base_addr,
+                                  uint8_t *out, size_t out_cap, size_t *out_size) {
   *out_size = 0u;
   if (uf2_size == 0u) return MBOT_UF2_EMPTY;
   if (uf2_size % MBOT_UF2_BLOCK_SIZE != 0u) return MBOT_UF2_BAD_SIZE;

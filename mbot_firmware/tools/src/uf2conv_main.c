@@ -24,19 +24,16 @@ static int check(const char *path) {
   uint8_t *payload = malloc(cap);
   uint32_t base = 0u;
   size_t n = 0u;
-  const mbot_uf2_status_t st = payload == NULL
-                                   ? MBOT_UF2_NO_SPACE
-                                   : mbot_uf2_decode(uf2, size, MBOT_UF2_FAMILY_RP2040, &base,
-                                                     payload, cap, &n);
+  const mbot_uf2_status_t st =
+      payload == NULL ? MBOT_UF2_NO_SPACE : mbot_uf2_decode(uf2, size, MBOT_UF2_FAMILY_RP2040, &base, payload, cap, &n);
   free(payload);
   free(uf2);
   if (st != MBOT_UF2_OK) {
     fprintf(stderr, "%s: %s\n", path, mbot_uf2_status_str(st));
     return 1;
   }
-  printf("%s: %zu blocks, base 0x%08lx, %zu payload bytes, family 0x%08lx\n", path,
-         n / MBOT_UF2_PAYLOAD_SIZE, (unsigned long)base, n,
-         (unsigned long)MBOT_UF2_FAMILY_RP2040);
+  printf("%s: %zu blocks, base 0x%08lx, %zu payload bytes, family 0x%08lx\n", path, n / MBOT_UF2_PAYLOAD_SIZE,
+         (unsigned long)base, n, (unsigned long)MBOT_UF2_FAMILY_RP2040);
   return 0;
 }
 
@@ -53,9 +50,9 @@ static int convert(const char *in_path, const char *out_path, const char *base_t
   const size_t cap = mbot_uf2_block_count(size) * MBOT_UF2_BLOCK_SIZE;
   uint8_t *uf2 = malloc(cap > 0u ? cap : 1u);
   size_t n = 0u;
-  const mbot_uf2_status_t st =
-      uf2 == NULL ? MBOT_UF2_NO_SPACE
-                  : mbot_uf2_encode(bin, size, (uint32_t)base, MBOT_UF2_FAMILY_RP2040, uf2, cap, &n);
+  const mbot_uf2_status_t st = uf2 == NULL
+                                   ? MBOT_UF2_NO_SPACE
+                                   : mbot_uf2_encode(bin, size, (uint32_t)base, MBOT_UF2_FAMILY_RP2040, uf2, cap, &n);
   free(bin);
   int rc = 0;
   if (st != MBOT_UF2_OK) {

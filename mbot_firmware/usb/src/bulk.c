@@ -31,8 +31,7 @@ int mbot_usb_bulk_take_done(mbot_usb_bulk_t *b, uint8_t available_bits) {
   return done;
 }
 
-bool mbot_usb_bulk_in_plan(const mbot_usb_bulk_t *b, uint32_t queued, uint16_t max_packet,
-                           uint16_t *len) {
+bool mbot_usb_bulk_in_plan(const mbot_usb_bulk_t *b, uint32_t queued, uint16_t max_packet, uint16_t *len) {
   if (!mbot_usb_bulk_can_arm(b)) return false;
   if (queued > 0u) {
     *len = queued > max_packet ? max_packet : (uint16_t)queued;

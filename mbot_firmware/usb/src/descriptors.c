@@ -1,39 +1,49 @@
 #include "mbot_usb/descriptors.h"
 
-#define LO(x) ((uint8_t)((x) & 0xFFu))
+#define LO(x) ((uint8_t)((x)&0xFFu))
 #define HI(x) ((uint8_t)(((x) >> 8) & 0xFFu))
 
 static const uint8_t g_device[MBOT_USB_DEVICE_DESC_BYTES] = {
-    MBOT_USB_DEVICE_DESC_BYTES, MBOT_USB_DESC_DEVICE,
-    0x00, 0x02,       /* bcdUSB 2.00 */
-    0xEF, 0x02, 0x01, /* miscellaneous / common class / interface association */
+    MBOT_USB_DEVICE_DESC_BYTES,
+    MBOT_USB_DESC_DEVICE,
+    0x00,
+    0x02, /* bcdUSB 2.00 */
+    0xEF,
+    0x02,
+    0x01, /* miscellaneous / common class / interface association */
     MBOT_USB_EP0_SIZE,
-    LO(MBOT_USB_VID), HI(MBOT_USB_VID),
-    LO(MBOT_USB_PID), HI(MBOT_USB_PID),
-    LO(MBOT_USB_BCD_DEVICE), HI(MBOT_USB_BCD_DEVICE),
-    MBOT_USB_STR_MANUFACTURER, MBOT_USB_STR_PRODUCT, MBOT_USB_STR_SERIAL,
+    LO(MBOT_USB_VID),
+    HI(MBOT_USB_VID),
+    LO(MBOT_USB_PID),
+    HI(MBOT_USB_PID),
+    LO(MBOT_USB_BCD_DEVICE),
+    HI(MBOT_USB_BCD_DEVICE),
+    MBOT_USB_STR_MANUFACTURER,
+    MBOT_USB_STR_PRODUCT,
+    MBOT_USB_STR_SERIAL,
     1, /* bNumConfigurations */
 };
 
 /* One CDC ACM function (66 bytes): IAD, communication interface with its class-specific header,
  * call management, ACM and union descriptors and the notification endpoint, then the data
  * interface with its bulk OUT and IN endpoints. */
-#define CDC_FUNCTION(f)                                                                         \
-  8, MBOT_USB_DESC_IAD, (uint8_t)(2u * (f)), 2, 0x02, 0x02, 0x00, 0,                            \
-  9, MBOT_USB_DESC_INTERFACE, (uint8_t)(2u * (f)), 0, 1, 0x02, 0x02, 0x00, MBOT_USB_STR_CDC,    \
-  5, MBOT_USB_DESC_CS_INTERFACE, 0x00, 0x20, 0x01,                 /* header, CDC 1.20 */       \
-  5, MBOT_USB_DESC_CS_INTERFACE, 0x01, 0x00, (uint8_t)(2u * (f) + 1u), /* call management */   \
-  4, MBOT_USB_DESC_CS_INTERFACE, 0x02, 0x02,  /* ACM: line coding + serial state requests */    \
-  5, MBOT_USB_DESC_CS_INTERFACE, 0x06, (uint8_t)(2u * (f)), (uint8_t)(2u * (f) + 1u), /* union */ \
-  7, MBOT_USB_DESC_ENDPOINT, (uint8_t)(0x80u | MBOT_USB_EP_NOTIFY(f)), 0x03,                    \
-  MBOT_USB_NOTIFY_SIZE, 0, 16,                                                                  \
-  9, MBOT_USB_DESC_INTERFACE, (uint8_t)(2u * (f) + 1u), 0, 2, 0x0A, 0x00, 0x00, 0,              \
-  7, MBOT_USB_DESC_ENDPOINT, (uint8_t)MBOT_USB_EP_BULK(f), 0x02, MBOT_USB_BULK_SIZE, 0, 0,      \
-  7, MBOT_USB_DESC_ENDPOINT, (uint8_t)(0x80u | MBOT_USB_EP_BULK(f)), 0x02, MBOT_USB_BULK_SIZE, 0, 0
+#define CDC_FUNCTION(f)                                                                                               \
+  8, MBOT_USB_DESC_IAD, (uint8_t)(2u * (f)), 2, 0x02, 0x02, 0x00, 0, 9, MBOT_USB_DESC_INTERFACE, (uint8_t)(2u * (f)), \
+      0, 1, 0x02, 0x02, 0x00, MBOT_USB_STR_CDC, 5, MBOT_USB_DESC_CS_INTERFACE, 0x00, 0x20,                            \
+      0x01,                                                                /* header, CDC 1.20 */                     \
+      5, MBOT_USB_DESC_CS_INTERFACE, 0x01, 0x00, (uint8_t)(2u * (f) + 1u), /* call management */                      \
+      4, MBOT_USB_DESC_CS_INTERFACE, 0x02, 0x02, /* ACM: line coding + serial state requests */                       \
+      5, MBOT_USB_DESC_CS_INTERFACE, 0x06, (uint8_t)(2u * (f)), (uint8_t)(2u * (f) + 1u), /* union */                 \
+      7, MBOT_USB_DESC_ENDPOINT, (uint8_t)(0x80u | MBOT_USB_EP_NOTIFY(f)), 0x03, MBOT_USB_NOTIFY_SIZE, 0, 16, 9,      \
+      MBOT_USB_DESC_INTERFACE, (uint8_t)(2u * (f) + 1u), 0, 2, 0x0A, 0x00, 0x00, 0, 7, MBOT_USB_DESC_ENDPOINT,        \
+      (uint8_t)MBOT_USB_EP_BULK(f), 0x02, MBOT_USB_BULK_SIZE, 0, 0, 7, MBOT_USB_DESC_ENDPOINT,                        \
+      (uint8_t)(0x80u | MBOT_USB_EP_BULK(f)), 0x02, MBOT_USB_BULK_SIZE, 0, 0
 
 static const uint8_t g_config[MBOT_USB_CONFIG_DESC_BYTES] = {
-    9, MBOT_USB_DESC_CONFIGURATION,
-    LO(MBOT_USB_CONFIG_DESC_BYTES), HI(MBOT_USB_CONFIG_DESC_BYTES),
+    9,
+    MBOT_USB_DESC_CONFIGURATION,
+    LO(MBOT_USB_CONFIG_DESC_BYTES),
+    HI(MBOT_USB_CONFIG_DESC_BYTES),
     MBOT_USB_INTERFACE_COUNT,
     1,    /* bConfigurationValue */
     0,    /* iConfiguration */
@@ -55,9 +65,7 @@ static const char *const g_strings[MBOT_USB_STR_COUNT] = {
 const uint8_t *mbot_usb_device_descriptor(void) { return g_device; }
 const uint8_t *mbot_usb_config_descriptor(void) { return g_config; }
 
-const char *mbot_usb_string_text(uint8_t index) {
-  return index < MBOT_USB_STR_COUNT ? g_strings[index] : NULL;
-}
+const char *mbot_usb_string_text(uint8_t index) { return index < MBOT_USB_STR_COUNT ? g_strings[index] : NULL; }
 
 size_t mbot_usb_string_descriptor(uint8_t index, uint8_t *out, size_t cap) {
   if (index == MBOT_USB_STR_LANGID) {

@@ -89,15 +89,12 @@ void mbot_usb_on_resume(mbot_usb_device_t *d) {
 bool mbot_usb_configured(const mbot_usb_device_t *d) { return d->configuration != 0u; }
 
 bool mbot_usb_dtr(const mbot_usb_device_t *d, unsigned f) {
-  return f < MBOT_USB_CDC_COUNT && mbot_usb_configured(d) &&
-         (d->cdc[f].control_lines & MBOT_USB_CDC_DTR) != 0u;
+  return f < MBOT_USB_CDC_COUNT && mbot_usb_configured(d) && (d->cdc[f].control_lines & MBOT_USB_CDC_DTR) != 0u;
 }
 
 static uint32_t halt_bit(unsigned ep, bool in) { return 1u << (ep + (in ? 16u : 0u)); }
 
-bool mbot_usb_halted(const mbot_usb_device_t *d, unsigned ep, bool in) {
-  return (d->halted & halt_bit(ep, in)) != 0u;
-}
+bool mbot_usb_halted(const mbot_usb_device_t *d, unsigned ep, bool in) { return (d->halted & halt_bit(ep, in)) != 0u; }
 
 /* ---- the outcome of a request ---- */
 
@@ -133,8 +130,7 @@ static reply_t get_descriptor(mbot_usb_device_t *d, const mbot_usb_setup_t *s) {
       if (n == 0u) return stall();
       return in_data(d->string, (uint16_t)n);
     }
-    default:
-      return stall(); /* device qualifier, other-speed configuration, interface, ... */
+    default: return stall(); /* device qualifier, other-speed configuration, interface, ... */
   }
 }
 
@@ -172,8 +168,7 @@ static reply_t standard_device(mbot_usb_device_t *d, const mbot_usb_setup_t *s, 
         }
       }
       return status_only();
-    default:
-      return stall(); /* CLEAR/SET_FEATURE (remote wakeup, test mode), SET_DESCRIPTOR, ... */
+    default: return stall(); /* CLEAR/SET_FEATURE (remote wakeup, test mode), SET_DESCRIPTOR, ... */
   }
 }
 
@@ -192,8 +187,7 @@ static reply_t standard_interface(mbot_usb_device_t *d, const mbot_usb_setup_t *
     case REQ_SET_INTERFACE:
       if (in || s->value != 0u || s->length != 0u) return stall();
       return status_only();
-    default:
-      return stall();
+    default: return stall();
   }
 }
 
@@ -222,8 +216,7 @@ static reply_t standard_endpoint(mbot_usb_device_t *d, const mbot_usb_setup_t *s
         d->changes |= MBOT_USB_CHANGED_HALT;
       }
       return status_only();
-    default:
-      return stall();
+    default: return stall();
   }
 }
 
@@ -258,8 +251,7 @@ static reply_t cdc_class(mbot_usb_device_t *d, const mbot_usb_setup_t *s, bool i
       if (in || s->length != 0u) return stall();
       cdc->breaks += 1u;
       return status_only();
-    default:
-      return stall();
+    default: return stall();
   }
 }
 
@@ -286,8 +278,8 @@ static bool apply_out_data(mbot_usb_device_t *d) {
   c.stop_bits = p[4];
   c.parity = p[5];
   c.data_bits = p[6];
-  const bool bits_ok = c.data_bits == 5u || c.data_bits == 6u || c.data_bits == 7u ||
-                       c.data_bits == 8u || c.data_bits == 16u;
+  const bool bits_ok =
+      c.data_bits == 5u || c.data_bits == 6u || c.data_bits == 7u || c.data_bits == 8u || c.data_bits == 16u;
   if (c.baud == 0u || c.stop_bits > 2u || c.parity > 4u || !bits_ok) return false;
   d->cdc[s->index / 2u].coding = c;
   return true;
@@ -295,8 +287,7 @@ static bool apply_out_data(mbot_usb_device_t *d) {
 
 /* ---- endpoint 0 stages ---- */
 
-static mbot_usb_ep0_action_t action(mbot_usb_ep0_action_kind_t kind, const uint8_t *data,
-                                    uint16_t len, uint8_t pid) {
+static mbot_usb_ep0_action_t action(mbot_usb_ep0_action_kind_t kind, const uint8_t *data, uint16_t len, uint8_t pid) {
   mbot_usb_ep0_action_t a = {kind, data, len, pid};
   return a;
 }
@@ -351,8 +342,7 @@ mbot_usb_ep0_action_t mbot_usb_on_setup(mbot_usb_device_t *d, const uint8_t raw[
       if (in) break; /* a host-to-device request sent as IN is malformed */
       return status_in(d);
     case R_STALL:
-    default:
-      break;
+    default: break;
   }
   d->stats.stalled_requests += 1u;
   d->address_pending = false;
@@ -361,8 +351,7 @@ mbot_usb_ep0_action_t mbot_usb_on_setup(mbot_usb_device_t *d, const uint8_t raw[
 
 mbot_usb_ep0_action_t mbot_usb_on_ep0_in_done(mbot_usb_device_t *d) {
   switch (d->ep0) {
-    case MBOT_USB_EP0_DATA_IN:
-      return next_in_packet(d);
+    case MBOT_USB_EP0_DATA_IN: return next_in_packet(d);
     case MBOT_USB_EP0_STATUS_IN:
       if (d->address_pending) {
         d->address = d->pending_address;
@@ -370,17 +359,13 @@ mbot_usb_ep0_action_t mbot_usb_on_ep0_in_done(mbot_usb_device_t *d) {
       }
       d->ep0 = MBOT_USB_EP0_IDLE;
       return action(MBOT_USB_EP0_NONE, NULL, 0u, 0u);
-    default:
-      return action(MBOT_USB_EP0_NONE, NULL, 0u, 0u);
+    default: return action(MBOT_USB_EP0_NONE, NULL, 0u, 0u);
   }
 }
 
-mbot_usb_ep0_action_t mbot_usb_on_ep0_out_done(mbot_usb_device_t *d, const uint8_t *data,
-                                                size_t len) {
+mbot_usb_ep0_action_t mbot_usb_on_ep0_out_done(mbot_usb_device_t *d, const uint8_t *data, size_t len) {
   switch (d->ep0) {
-    case MBOT_USB_EP0_STATUS_OUT:
-      d->ep0 = MBOT_USB_EP0_IDLE;
-      return action(MBOT_USB_EP0_NONE, NULL, 0u, 0u);
+    case MBOT_USB_EP0_STATUS_OUT: d->ep0 = MBOT_USB_EP0_IDLE; return action(MBOT_USB_EP0_NONE, NULL, 0u, 0u);
     case MBOT_USB_EP0_DATA_OUT: {
       if (d->out_len + len > sizeof d->out_data || d->out_len + len > d->setup.length) {
         d->stats.stalled_requests += 1u;
@@ -398,7 +383,6 @@ mbot_usb_ep0_action_t mbot_usb_on_ep0_out_done(mbot_usb_device_t *d, const uint8
       }
       return status_in(d);
     }
-    default:
-      return action(MBOT_USB_EP0_NONE, NULL, 0u, 0u);
+    default: return action(MBOT_USB_EP0_NONE, NULL, 0u, 0u);
   }
 }

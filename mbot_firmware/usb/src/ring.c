@@ -17,9 +17,7 @@ bool mbot_ring_init(mbot_ring_t *r, uint8_t *storage, uint32_t capacity) {
 
 uint32_t mbot_ring_used(const mbot_ring_t *r) { return r->head - r->tail; }
 
-uint32_t mbot_ring_free(const mbot_ring_t *r) {
-  return r->buf == NULL ? 0u : r->mask + 1u - (r->head - r->tail);
-}
+uint32_t mbot_ring_free(const mbot_ring_t *r) { return r->buf == NULL ? 0u : r->mask + 1u - (r->head - r->tail); }
 
 bool mbot_ring_write(mbot_ring_t *r, const uint8_t *bytes, size_t n) {
   if (n > mbot_ring_free(r)) {

@@ -38,14 +38,11 @@ struct Recorder {
   void on_encoders(const lcm::ReceiveBuffer*, const std::string&, const lcmtypes::mbot_encoder_t* m) {
     encoders.push_back(*m);
   }
-  void on_imu(const lcm::ReceiveBuffer*, const std::string&, const lcmtypes::mbot_imu_t* m) {
-    imu.push_back(*m);
-  }
+  void on_imu(const lcm::ReceiveBuffer*, const std::string&, const lcmtypes::mbot_imu_t* m) { imu.push_back(*m); }
   void on_odometry(const lcm::ReceiveBuffer*, const std::string&, const lcmtypes::odometry_t* m) {
     odometry.push_back(*m);
   }
-  void on_status(const lcm::ReceiveBuffer*, const std::string&,
-                 const lcmtypes::mbot_firmware_status_t* m) {
+  void on_status(const lcm::ReceiveBuffer*, const std::string&, const lcmtypes::mbot_firmware_status_t* m) {
     status.push_back(*m);
   }
 };
@@ -131,9 +128,8 @@ TEST_F(Bridge, FirmwareMessagesArePublishedOnLcm) {
   firmware_->send(MBOT_TOPIC_STATUS, status, mbot_msg_status_encode);
   firmware_->send(MBOT_TOPIC_STATUS, status, mbot_msg_status_encode);  // unchanged: said once
 
-  ASSERT_TRUE(run_until([&] {
-    return !rec_.encoders.empty() && !rec_.imu.empty() && !rec_.odometry.empty() && !rec_.status.empty();
-  }));
+  ASSERT_TRUE(run_until(
+      [&] { return !rec_.encoders.empty() && !rec_.imu.empty() && !rec_.odometry.empty() && !rec_.status.empty(); }));
   const auto& e = rec_.encoders[0];
   EXPECT_EQ(e.utime, 100);
   EXPECT_EQ(e.leftticks, 123456789012);
@@ -196,8 +192,8 @@ TEST_F(Bridge, LcmCommandsReachTheFirmwareAsFrames) {
     return false;
   };
   ASSERT_TRUE(run_until([&] {
-    return firmware_->count(MBOT_TOPIC_VELOCITY_CMD) == 1 &&
-           firmware_->count(MBOT_TOPIC_RESET_ODOMETRY) == 1 && relayed_sync();
+    return firmware_->count(MBOT_TOPIC_VELOCITY_CMD) == 1 && firmware_->count(MBOT_TOPIC_RESET_ODOMETRY) == 1 &&
+           relayed_sync();
   }));
   const auto v = firmware_->decoded(MBOT_TOPIC_VELOCITY_CMD, mbot_msg_velocity_cmd_decode).at(0);
   EXPECT_EQ(v.utime_us, 77);
@@ -280,7 +276,7 @@ TEST_F(Bridge, GarbageAndBadFramesAreCountedAndTheFlowGoesOn) {
         firmware_->write({0xFF, 0xFE, len[0], len[1], mbot_frame_checksum(len, 2)});
         break;
       }
-      case 9: firmware_->send_frame(4321, {1, 2, 3}); break;                 // unknown topic
+      case 9: firmware_->send_frame(4321, {1, 2, 3}); break;                    // unknown topic
       case 11: firmware_->send_frame(MBOT_TOPIC_VELOCITY_CMD, payload); break;  // wrong way
       case 13: firmware_->send_frame(odo, std::vector<uint8_t>(7, 0)); break;   // wrong length
       default: break;

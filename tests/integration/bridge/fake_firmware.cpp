@@ -59,8 +59,7 @@ void FakeFirmware::write(const std::vector<uint8_t>& bytes) {
 
 void FakeFirmware::send_frame(uint16_t topic, const std::vector<uint8_t>& payload) {
   std::vector<uint8_t> frame(MBOT_FRAME_BYTES(payload.size()));
-  ASSERT_EQ(mbot_frame_encode(topic, payload.data(), payload.size(), frame.data(), frame.size()),
-            frame.size());
+  ASSERT_EQ(mbot_frame_encode(topic, payload.data(), payload.size(), frame.data(), frame.size()), frame.size());
   write(frame);
 }
 

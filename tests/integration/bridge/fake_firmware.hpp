@@ -43,8 +43,7 @@ class FakeFirmware {
   size_t count(uint16_t topic) const;
   // The decoded payloads of every received frame of one topic.
   template <class Msg>
-  std::vector<Msg> decoded(uint16_t topic,
-                           mbot_proto_status_t (*decode)(const uint8_t*, size_t, Msg*)) const {
+  std::vector<Msg> decoded(uint16_t topic, mbot_proto_status_t (*decode)(const uint8_t*, size_t, Msg*)) const {
     std::vector<Msg> out;
     for (const auto& f : received_) {
       Msg m;

@@ -47,8 +47,8 @@ std::string simulate(const fs::path& dir, double duration_s, const std::string& 
   const std::string log = (dir / "sim.log").string();
   const std::string world = (test::source_dir() / "data/worlds/room_boxes_5mx4m_5cm.map").string();
   const auto r = test::run_command(BOTLAB_SIM_EXE, "--world '" + world + "' --start 0,0,0 --duration " +
-                                                       std::to_string(duration_s) + " --seed 2 --script square --out '" + log +
-                                                       "' " + extra);
+                                                       std::to_string(duration_s) +
+                                                       " --seed 2 --script square --out '" + log + "' " + extra);
   EXPECT_EQ(r.exit_code, 0) << r.output;
   return log;
 }
@@ -89,7 +89,8 @@ void expect_each_translated_once(const std::vector<LogEvent>& rec) {
   ASSERT_EQ(botlab_imu.size(), mbot_imu.size());
   for (std::size_t i = 0; i < botlab_imu.size(); ++i) {
     EXPECT_EQ(mbot_imu[i].utime, botlab_imu[i].utime);
-    EXPECT_NEAR(mbot_imu[i].gyro[2], botlab_imu[i].gyro[2] / 57.29577951308232, 1e-6 + 1e-6 * std::abs(mbot_imu[i].gyro[2]));
+    EXPECT_NEAR(mbot_imu[i].gyro[2], botlab_imu[i].gyro[2] / 57.29577951308232,
+                1e-6 + 1e-6 * std::abs(mbot_imu[i].gyro[2]));
     EXPECT_EQ(mbot_imu[i].angles_rpy[2], botlab_imu[i].tb_angles[2]);
   }
   ASSERT_EQ(odo.size(), mbot_odo.size());
@@ -122,11 +123,9 @@ TEST(MbotCompatLive, BothWaysOnOneMemqLcmTranslatesEachMessageOnce) {
   ASSERT_NE(all, nullptr);
   for (const LogEvent& e : sim) {
     ASSERT_EQ(lcm.publish(e.channel, e.data.data(), static_cast<unsigned>(e.data.size())), 0);
-    while (lcm.handleTimeout(0) > 0) {
-    }
+    while (lcm.handleTimeout(0) > 0) {}
   }
-  while (lcm.handleTimeout(10) > 0) {
-  }
+  while (lcm.handleTimeout(10) > 0) {}
   lcm_unsubscribe(lcm.getUnderlyingLCM(), all);
 
   uint64_t translated = 0;
@@ -151,7 +150,8 @@ TEST(MbotCompatLive, SimulatorRunRecordedThroughMbotCompatOverTcpqAsSeparateProg
   const fs::path hub_script = test::source_dir() / "tests/pil/harness/twin/hub.mjs";
   if (test::run_command("node", "--version").exit_code != 0 || !fs::exists(hub_script))
     GTEST_SKIP() << "node (for the tcpq hub on 127.0.0.1, " << hub_script << ") is not available";
-  if (test::run_command("sh", "-c 'command -v lcm-logger'").exit_code != 0) GTEST_SKIP() << "lcm-logger is not installed";
+  if (test::run_command("sh", "-c 'command -v lcm-logger'").exit_code != 0)
+    GTEST_SKIP() << "lcm-logger is not installed";
   const fs::path dir = test::scratch_dir("mbot_compat_tcpq");
   test::Child hub({"node", hub_script.string()}, dir / "hub.out", true);
   ASSERT_TRUE(hub.started());
@@ -159,14 +159,15 @@ TEST(MbotCompatLive, SimulatorRunRecordedThroughMbotCompatOverTcpqAsSeparateProg
   ASSERT_TRUE(url) << hub.output();
   const fs::path recording = dir / "recording.log";
   test::Child logger({"lcm-logger", "--lcm-url=" + *url, "-f", recording.string()}, dir / "logger.out");
-  test::Child compat({BOTLAB_COMPAT_EXE, "--lcm-url", *url, "--to", "both", "--status-period", "0.2"}, dir / "compat.out");
+  test::Child compat({BOTLAB_COMPAT_EXE, "--lcm-url", *url, "--to", "both", "--status-period", "0.2"},
+                     dir / "compat.out");
   ASSERT_TRUE(compat.wait_for(std::regex("listening on"), 20.0)) << compat.output();
   ASSERT_TRUE(compat.wait_for(std::regex(R"(\| in 0 \|)"), 20.0)) << compat.output();
   std::this_thread::sleep_for(std::chrono::milliseconds(500));  // the logger's subscription
   const std::string world = (test::source_dir() / "data/worlds/room_boxes_5mx4m_5cm.map").string();
-  const auto sim = test::run_command(BOTLAB_SIM_EXE, "--world '" + world +
-                                                         "' --start 0,0,0 --duration 3 --seed 2 --script square --lcm-url '" +
-                                                         *url + "'");
+  const auto sim = test::run_command(
+      BOTLAB_SIM_EXE,
+      "--world '" + world + "' --start 0,0,0 --duration 3 --seed 2 --script square --lcm-url '" + *url + "'");
   ASSERT_EQ(sim.exit_code, 0) << sim.output;
   // Until mbot_compat has heard everything (its count stops changing for a second).
   long heard = -2;

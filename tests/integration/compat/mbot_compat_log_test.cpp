@@ -64,7 +64,9 @@ class MbotCompatLogs : public ::testing::Test {
     dir_ = test::scratch_dir("mbot_compat_logs");
     const std::string world = (test::source_dir() / "data/worlds/room_boxes_5mx4m_5cm.map").string();
     sim_log_ = (dir_ / "sim.log").string();
-    const auto sim = run_command(BOTLAB_SIM_EXE, "--world '" + world + "' --start 0,0,0 --duration 16 --seed 3 --script square --out '" + sim_log_ + "'");
+    const auto sim = run_command(
+        BOTLAB_SIM_EXE,
+        "--world '" + world + "' --start 0,0,0 --duration 16 --seed 3 --script square --out '" + sim_log_ + "'");
     ASSERT_EQ(sim.exit_code, 0) << sim.output;
     mbot_log_ = (dir_ / "mbot.log").string();
     const auto to_mbot = run_command(BOTLAB_COMPAT_EXE, "--log '" + sim_log_ + "' --to mbot --out '" + mbot_log_ + "'");
@@ -73,7 +75,8 @@ class MbotCompatLogs : public ::testing::Test {
     stock_log_ = (dir_ / "stock.log").string();
     test::write_stock_log(mbot_log_, stock_log_, true);
     back_log_ = (dir_ / "back.log").string();
-    const auto to_botlab = run_command(BOTLAB_COMPAT_EXE, "--log '" + stock_log_ + "' --to botlab --out '" + back_log_ + "'");
+    const auto to_botlab =
+        run_command(BOTLAB_COMPAT_EXE, "--log '" + stock_log_ + "' --to botlab --out '" + back_log_ + "'");
     ASSERT_EQ(to_botlab.exit_code, 0) << to_botlab.output;
   }
   static void TearDownTestSuite() { fs::remove_all(dir_); }
@@ -187,7 +190,8 @@ TEST_F(MbotCompatLogs, TheTranslatedStockLogReplaysInSlamBotguiAndBotlabLog) {
   // the simulator's own log: both end near the truth.
   auto final_error_m = [&](const std::string& in, const std::string& extra) -> double {
     const std::string out = (dir_ / (fs::path(in).stem().string() + "_slam.log")).string();
-    const auto r = run_command(BOTLAB_SLAM_EXE, "--log '" + in + "' --grid-world --seed 1 --out '" + out + "' " + extra);
+    const auto r =
+        run_command(BOTLAB_SLAM_EXE, "--log '" + in + "' --grid-world --seed 1 --out '" + out + "' " + extra);
     EXPECT_EQ(r.exit_code, 0) << r.output;
     const auto log = read_log_file(out);
     const auto slam = events_of<lcmtypes::pose_xyt_t>(log, "SLAM_POSE");
@@ -207,7 +211,8 @@ TEST_F(MbotCompatLogs, TheTranslatedStockLogReplaysInSlamBotguiAndBotlabLog) {
   };
   const double original = final_error_m(sim_log_, "");
   const double translated = final_error_m(back_log_, "--lidar-convention counterclockwise");
-  std::printf("final SLAM_POSE error vs TRUE_POSE: simulator log %.4f m, translated stock log %.4f m\n", original, translated);
+  std::printf("final SLAM_POSE error vs TRUE_POSE: simulator log %.4f m, translated stock log %.4f m\n", original,
+              translated);
   EXPECT_LT(original, 0.05);
   EXPECT_LT(translated, 0.05);
   // Read with the wrong convention the mirrored scans do not fit the odometry: worse.

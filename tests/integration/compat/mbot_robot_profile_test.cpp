@@ -34,8 +34,13 @@ TEST(MbotRobotOnStockMessages, BotlabRobotLocalizesOnAStockMbotsMessagesAndStops
   const fs::path dir = test::scratch_dir("mbot_robot_profile");
   // The stand-in robot's log: a 12 s square, in the current set only, without commands.
   const std::string world = (test::source_dir() / "data/worlds/room_boxes_5mx4m_5cm.map").string();
-  const std::string sim = (dir / "sim.log").string(), both = (dir / "both.log").string(), stock = (dir / "stock.log").string();
-  ASSERT_EQ(test::run_command(BOTLAB_SIM_EXE, "--world '" + world + "' --start 0,0,0 --duration 12 --seed 5 --script square --out '" + sim + "'").exit_code, 0);
+  const std::string sim = (dir / "sim.log").string(), both = (dir / "both.log").string(),
+                    stock = (dir / "stock.log").string();
+  ASSERT_EQ(test::run_command(
+                BOTLAB_SIM_EXE,
+                "--world '" + world + "' --start 0,0,0 --duration 12 --seed 5 --script square --out '" + sim + "'")
+                .exit_code,
+            0);
   ASSERT_EQ(test::run_command(BOTLAB_COMPAT_EXE, "--log '" + sim + "' --to mbot --out '" + both + "'").exit_code, 0);
   test::write_stock_log(both, stock, false);
 

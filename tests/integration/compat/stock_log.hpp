@@ -18,7 +18,9 @@
 namespace botlab::test {
 
 inline void write_stock_log(const std::string& both_sets_log, const std::string& out, bool keep_commands) {
-  const auto is = [](const LogEvent& e, int64_t hash) { return read_fingerprint(e.data) == static_cast<uint64_t>(hash); };
+  const auto is = [](const LogEvent& e, int64_t hash) {
+    return read_fingerprint(e.data) == static_cast<uint64_t>(hash);
+  };
   LogWriter stock(out);
   for (const LogEvent& e : read_log_file(both_sets_log)) {
     const bool keep = (e.channel == "MBOT_ODOMETRY") || (e.channel == "TRUE_POSE") ||

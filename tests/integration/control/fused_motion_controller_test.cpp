@@ -29,8 +29,7 @@ struct LastCommand {
 };
 
 void drain(lcm::LCM& lcm) {
-  while (lcm.handleTimeout(0) > 0) {
-  }
+  while (lcm.handleTimeout(0) > 0) {}
 }
 
 struct DriveResult {
@@ -50,11 +49,12 @@ DriveResult drive(const Pose2& start, const Pose2& odom_in_map, const std::vecto
 
   lcmtypes::robot_path_t path{};
   path.utime = 1;
-  for (const Pose2& g : goals) path.path.push_back({1, static_cast<float>(g.x), static_cast<float>(g.y), static_cast<float>(g.theta)});
+  for (const Pose2& g : goals)
+    path.path.push_back({1, static_cast<float>(g.x), static_cast<float>(g.y), static_cast<float>(g.theta)});
   path.path_length = static_cast<int32_t>(path.path.size());
 
   const Pose2 map_to_odom = odom_in_map.inverse();
-  Pose2 truth = start;  // map frame
+  Pose2 truth = start;                          // map frame
   std::deque<lcmtypes::pose_xyt_t> slam_queue;  // published 0.1 s after their utime
   const int64_t dt_us = 10000;
   bool path_sent = false;

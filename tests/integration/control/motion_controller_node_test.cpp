@@ -28,8 +28,7 @@ struct Recorder {
 };
 
 void drain(lcm::LCM& lcm) {
-  while (lcm.handleTimeout(0) > 0) {
-  }
+  while (lcm.handleTimeout(0) > 0) {}
 }
 
 lcmtypes::robot_path_t square_path(int64_t utime) {

@@ -31,8 +31,8 @@ nlohmann::json read_json(const fs::path& path) {
 
 TEST(BotlabExplore, ExploresTheSmallMazeAndComesHome) {
   const fs::path out = botlab::test::scratch_dir("explore_small_maze");
-  const auto r = botlab::test::run_command(BOTLAB_EXE, "explore --world " + small_maze() + " --seed 3 --out " +
-                                                           out.string() + " --max-time 300");
+  const auto r = botlab::test::run_command(
+      BOTLAB_EXE, "explore --world " + small_maze() + " --seed 3 --out " + out.string() + " --max-time 300");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("COMPLETED_EXPLORATION"), std::string::npos) << r.output;
 
@@ -53,7 +53,8 @@ TEST(BotlabExplore, ExploresTheSmallMazeAndComesHome) {
     EXPECT_GE(s["time_s"].get<double>(), last_time);
     last_time = s["time_s"].get<double>();
   }
-  EXPECT_EQ(states, (std::vector<std::string>{"INITIALIZING", "EXPLORING_MAP", "RETURNING_HOME", "COMPLETED_EXPLORATION"}));
+  EXPECT_EQ(states,
+            (std::vector<std::string>{"INITIALIZING", "EXPLORING_MAP", "RETURNING_HOME", "COMPLETED_EXPLORATION"}));
 
   // The other outputs: the final map, its picture, and a log with every channel.
   const OccupancyGrid map = read_map_file((out / "map.map").string());
@@ -61,8 +62,8 @@ TEST(BotlabExplore, ExploresTheSmallMazeAndComesHome) {
   EXPECT_GT(fs::file_size(out / "map.png"), 1000u);
   std::set<std::string> channels;
   for (const LogEvent& e : read_log_file((out / "run.log").string())) channels.insert(e.channel);
-  for (const char* ch : {"LIDAR", "ODOMETRY", "MBOT_ENCODERS", "MBOT_IMU", "TRUE_POSE", "MBOT_MOTOR_COMMAND", "SLAM_POSE",
-                         "SLAM_MAP", "CONTROLLER_PATH", "EXPLORATION_STATUS"}) {
+  for (const char* ch : {"LIDAR", "ODOMETRY", "MBOT_ENCODERS", "MBOT_IMU", "TRUE_POSE", "MBOT_MOTOR_COMMAND",
+                         "SLAM_POSE", "SLAM_MAP", "CONTROLLER_PATH", "EXPLORATION_STATUS"}) {
     EXPECT_TRUE(channels.count(ch)) << ch;
   }
 }
@@ -135,8 +136,8 @@ OccupancyGrid room_world(int w, int h, bool closed_east) {
 TEST(BotlabExplore, AStartInAClosedRoomCompletesWithNothingToExplore) {
   const fs::path dir = botlab::test::scratch_dir("explore_closed_room");
   write_map_file(room_world(14, 14, true), (dir / "room.map").string());
-  const auto r = botlab::test::run_command(BOTLAB_EXE, "explore --world " + (dir / "room.map").string() +
-                                                           " --max-time 60 --out " + (dir / "run").string());
+  const auto r = botlab::test::run_command(
+      BOTLAB_EXE, "explore --world " + (dir / "room.map").string() + " --max-time 60 --out " + (dir / "run").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("COMPLETED_EXPLORATION"), std::string::npos) << r.output;
   const nlohmann::json j = read_json(dir / "run" / "report.json");
@@ -149,8 +150,8 @@ TEST(BotlabExplore, AStartInAClosedRoomCompletesWithNothingToExplore) {
 TEST(BotlabExplore, AWorldOpenToItsEdgeIsReportedAsNotClosed) {
   const fs::path dir = botlab::test::scratch_dir("explore_open_world");
   write_map_file(room_world(30, 14, false), (dir / "open.map").string());
-  const auto r = botlab::test::run_command(BOTLAB_EXE, "explore --world " + (dir / "open.map").string() +
-                                                           " --max-time 30 --out " + (dir / "run").string());
+  const auto r = botlab::test::run_command(
+      BOTLAB_EXE, "explore --world " + (dir / "open.map").string() + " --max-time 30 --out " + (dir / "run").string());
   EXPECT_NE(r.output.find("the world is not closed"), std::string::npos) << r.output;
   const nlohmann::json j = read_json(dir / "run" / "report.json");
   EXPECT_FALSE(j["world_closed"].get<bool>());

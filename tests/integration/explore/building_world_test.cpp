@@ -16,7 +16,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path radish(const std::string& name) { return botlab::test::shared_data_dir() / "radish" / (name + "-corrected.log.gz"); }
+fs::path radish(const std::string& name) {
+  return botlab::test::shared_data_dir() / "radish" / (name + "-corrected.log.gz");
+}
 
 nlohmann::json read_json(const fs::path& path) {
   std::ifstream in(path);
@@ -27,13 +29,13 @@ nlohmann::json read_json(const fs::path& path) {
 nlohmann::json make_world(const std::string& dataset, const fs::path& dir, const std::string& import_args,
                           const std::string& world_args) {
   const fs::path log = dir / (dataset + ".log");
-  const auto imported = botlab::test::run_command(BOTLAB_LOG_EXE, "import-carmen " + radish(dataset).string() + " -o " +
-                                                                      log.string() + " " + import_args);
+  const auto imported = botlab::test::run_command(
+      BOTLAB_LOG_EXE, "import-carmen " + radish(dataset).string() + " -o " + log.string() + " " + import_args);
   EXPECT_EQ(imported.exit_code, 0) << imported.output;
-  const auto made = botlab::test::run_command(BOTLAB_SIM_WORLDS_EXE, "from-log " + log.string() + " -o " +
-                                                                         (dir / "world.map").string() + " --png " +
-                                                                         (dir / "world.png").string() + " --json " +
-                                                                         (dir / "world.json").string() + " " + world_args);
+  const auto made = botlab::test::run_command(
+      BOTLAB_SIM_WORLDS_EXE, "from-log " + log.string() + " -o " + (dir / "world.map").string() + " --png " +
+                                 (dir / "world.png").string() + " --json " + (dir / "world.json").string() + " " +
+                                 world_args);
   EXPECT_EQ(made.exit_code, 0) << made.output;
   return read_json(dir / "world.json");
 }
@@ -77,9 +79,9 @@ TEST(BuildingWorld, ExploresASmallBuildingCutFromFreiburg079) {
   const auto& s = w["start"];
   const std::string start = std::to_string(s[0].get<double>()) + "," + std::to_string(s[1].get<double>()) + "," +
                             std::to_string(s[2].get<double>());
-  const auto r = botlab::test::run_command(BOTLAB_EXE, "explore --world " + (dir / "world.map").string() + " --start " +
-                                                           start + " --seed 1 --max-time 600 --no-particles --quiet --out " +
-                                                           (dir / "run").string());
+  const auto r = botlab::test::run_command(
+      BOTLAB_EXE, "explore --world " + (dir / "world.map").string() + " --start " + start +
+                      " --seed 1 --max-time 600 --no-particles --quiet --out " + (dir / "run").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const nlohmann::json report = read_json(dir / "run" / "report.json");
   EXPECT_EQ(report["final_state"], "COMPLETED_EXPLORATION");

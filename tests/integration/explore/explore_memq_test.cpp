@@ -76,14 +76,13 @@ TEST(ExploreOverLcm, SeparateNodesOnMemqExploreTheSmallMazeAndComeHome) {
     simulation.run_until(t);  // the command source handles the LCM at every firmware tick
   }
   for (int i = 0; i < 100; ++i) simulation.run_until(t += 10000);  // let the robot stop
-  while (lcm.handleTimeout(0) > 0) {
-  }
+  while (lcm.handleTimeout(0) > 0) {}
 
   const explore::Explorer& explorer = exploration.explorer();
   EXPECT_EQ(explorer.state(), explore::ExplorationState::kCompleted) << explorer.status().failure_reason;
   using S = lcmtypes::exploration_status_t;
-  EXPECT_EQ(status.states, (std::vector<int8_t>{S::STATE_EXPLORING_MAP, S::STATE_RETURNING_HOME,
-                                                S::STATE_COMPLETED_EXPLORATION}));
+  EXPECT_EQ(status.states,
+            (std::vector<int8_t>{S::STATE_EXPLORING_MAP, S::STATE_RETURNING_HOME, S::STATE_COMPLETED_EXPLORATION}));
   EXPECT_EQ(simulation.stats().collisions, 0u);
   EXPECT_LE(distance(simulation.true_pose(), Pose2{}), 0.05);
   const explore::ReachableSpace reachable = explore::reachable_free_space(truth, {0, 0}, 0.1);

@@ -21,9 +21,9 @@ namespace {
 // rectangle, gyrodometry, robot-frame steps, the square x 4 and its velocities, particles along
 // the square, SLAM vs odometry pose error, obstacle distances, an A* path with the driven path,
 // an explored map.
-const char* const kFigures[] = {"calibration",      "wheel-steps", "odometry-rectangle", "gyrodometry",
-                                "body-steps",       "rtr-square",  "particles-square",   "pose-error",
-                                "obstacle-distances", "astar-path", "explored-map"};
+const char* const kFigures[] = {"calibration",        "wheel-steps", "odometry-rectangle", "gyrodometry",
+                                "body-steps",         "rtr-square",  "particles-square",   "pose-error",
+                                "obstacle-distances", "astar-path",  "explored-map"};
 
 std::string read_text(const std::filesystem::path& path) {
   std::ifstream in(path);

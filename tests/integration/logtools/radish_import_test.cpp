@@ -26,12 +26,12 @@ test::CommandResult run(const std::string& args) { return test::run_command(BOTL
 
 std::filesystem::path radish(const std::string& name) { return test::shared_data_dir() / "radish" / name; }
 
-#define REQUIRE_RADISH()                                                                        \
-  do {                                                                                          \
-    if (!std::filesystem::exists(radish(""))) {                                                 \
-      GTEST_SKIP() << "Radish data not found at " << radish("")                                 \
-                   << " (set BOTLAB_SHARED_DATA to the folder holding radish/)";                \
-    }                                                                                           \
+#define REQUIRE_RADISH()                                                         \
+  do {                                                                           \
+    if (!std::filesystem::exists(radish(""))) {                                  \
+      GTEST_SKIP() << "Radish data not found at " << radish("")                  \
+                   << " (set BOTLAB_SHARED_DATA to the folder holding radish/)"; \
+    }                                                                            \
   } while (0)
 
 struct Dataset {

@@ -68,13 +68,18 @@ TEST(RealLogs, RewriteIsByteExact) {
 
 TEST(RealLogs, EveryChannelTypeIsRecognisedExceptLcmInternals) {
   BOTLAB_REQUIRE_SHARED_DATA();
-  const std::map<std::string, std::string> expected = {
-      {"LIDAR", "lidar_t"},         {"ODOMETRY", "odometry_t"},
-      {"MBOT_ENCODERS", "mbot_encoder_t"}, {"MBOT_IMU", "mbot_imu_t"},
-      {"MBOT_MOTOR_COMMAND", "mbot_motor_command_t"}, {"MBOT_TIMESYNC", "timestamp_t"},
-      {"TRUE_POSE", "pose_xyt_t"},  {"SLAM_POSE", "pose_xyt_t"},
-      {"SLAM_MAP", "occupancy_grid_t"}, {"SLAM_PARTICLES", "particles_t"},
-      {"CONTROLLER_PATH", "robot_path_t"}, {"PATH_RECIEVED", "message_received_t"}};
+  const std::map<std::string, std::string> expected = {{"LIDAR", "lidar_t"},
+                                                       {"ODOMETRY", "odometry_t"},
+                                                       {"MBOT_ENCODERS", "mbot_encoder_t"},
+                                                       {"MBOT_IMU", "mbot_imu_t"},
+                                                       {"MBOT_MOTOR_COMMAND", "mbot_motor_command_t"},
+                                                       {"MBOT_TIMESYNC", "timestamp_t"},
+                                                       {"TRUE_POSE", "pose_xyt_t"},
+                                                       {"SLAM_POSE", "pose_xyt_t"},
+                                                       {"SLAM_MAP", "occupancy_grid_t"},
+                                                       {"SLAM_PARTICLES", "particles_t"},
+                                                       {"CONTROLLER_PATH", "robot_path_t"},
+                                                       {"PATH_RECIEVED", "message_received_t"}};
   for (const char* name : kLogs) {
     SCOPED_TRACE(name);
     const LogSummary s = summarize_log(log_path(name));

@@ -61,8 +61,7 @@ Messages replay_live(lcm::LCM& lcm, const Messages& inputs, const std::set<std::
   }
   for (const NodeMessage& m : inputs) {
     lcm.publish(m.channel, m.data.data(), static_cast<unsigned int>(m.data.size()));
-    while (lcm.handleTimeout(0) > 0) {
-    }
+    while (lcm.handleTimeout(0) > 0) {}
   }
   for (lcm_subscription_t* s : subscriptions) lcm_unsubscribe(lcm.getUnderlyingLCM(), s);
   return recorder.messages;
@@ -91,7 +90,8 @@ void expect_same(const Messages& live, const Messages& twin, const std::string& 
 }
 
 std::size_t count(const Messages& m, const std::string& channel) {
-  return static_cast<std::size_t>(std::count_if(m.begin(), m.end(), [&](const NodeMessage& x) { return x.channel == channel; }));
+  return static_cast<std::size_t>(
+      std::count_if(m.begin(), m.end(), [&](const NodeMessage& x) { return x.channel == channel; }));
 }
 
 // slam --lcm-url on a log's messages publishes what slam --log wrote for that log (the same
@@ -159,8 +159,8 @@ TEST(LiveTwins, BotlabExploreNodesLivePublishWhatTheyPublishedOnSimulatedTime) {
   const std::set<std::string> exploration_out{channels::kControllerPath, channels::kExplorationStatus};
   const Messages exploration_twin = on_channels(events, exploration_out);
   EXPECT_GT(count(exploration_twin, channels::kControllerPath), 2u);
-  expect_same(replay_live(exploration, on_channels(events, inputs_of(exploration)), exploration_out),
-              exploration_twin, "exploration");
+  expect_same(replay_live(exploration, on_channels(events, inputs_of(exploration)), exploration_out), exploration_twin,
+              "exploration");
   EXPECT_EQ(exploration.explorer().state(), explore::ExplorationState::kCompleted);
 
   PathFollowerNode follower(n.follower);  // the runner's motion control
@@ -186,7 +186,8 @@ class BusCommands : public sim::CommandSource {
 // motion_controller --pose-channel ODOMETRY on simulated time (the simulator and the node on one
 // MessageBus) drives a square; the node live, handed the run's messages, publishes the same.
 TEST(LiveTwins, MotionControllerLivePublishesWhatItPublishedOnSimulatedTime) {
-  const sim::World world = sim::World::from_map_file((test::source_dir() / "data/worlds/room_boxes_5mx4m_5cm.map").string());
+  const sim::World world =
+      sim::World::from_map_file((test::source_dir() / "data/worlds/room_boxes_5mx4m_5cm.map").string());
   sim::SimOptions so;
   so.seed = 9;
   so.lidar.enabled = false;
@@ -209,9 +210,9 @@ TEST(LiveTwins, MotionControllerLivePublishesWhatItPublishedOnSimulatedTime) {
     }
     return Messages{};
   });
-  sim::MessageObserver observer([&](TimestampUs t, const std::string& channel, const std::vector<uint8_t>& data) {
-    bus.publish(t, channel, data);
-  }, sim::MessageObserver::Commands::kSkip);
+  sim::MessageObserver observer([&](TimestampUs t, const std::string& channel,
+                                    const std::vector<uint8_t>& data) { bus.publish(t, channel, data); },
+                                sim::MessageObserver::Commands::kSkip);
   simulation.add_observer(observer);
   lcmtypes::robot_path_t path{};
   path.utime = 1;

@@ -39,9 +39,8 @@ TEST(AstarTestCli, Botlab2017ProblemsAllPass) {
   const auto dir = botlab::test::scratch_dir("astar_test_2017");
   const auto json = dir / "report.json";
   const auto paths = dir / "paths.txt";
-  const auto [code, out] =
-      run_astar_test("--data-dir " + botlab::test::botlab_data("astar").string() + " --json " +
-                     json.string() + " --paths-out " + paths.string());
+  const auto [code, out] = run_astar_test("--data-dir " + botlab::test::botlab_data("astar").string() + " --json " +
+                                          json.string() + " --paths-out " + paths.string());
   EXPECT_EQ(code, 0) << out;
   const auto report = read_json(json);
   EXPECT_TRUE(report["clean"].get<bool>());
@@ -85,8 +84,8 @@ TEST(AstarTestCli, Botlab2020WellFormedProblemsPassAndTheMalformedOneIsReported)
   const auto dir = botlab::test::scratch_dir("astar_test_2020");
   const auto json = dir / "report.json";
   const auto poses = botlab::test::botlab_data("astar-w20/convex_poses.txt").string();
-  const auto [code, out] = run_astar_test(
-      "--data-dir " + botlab::test::botlab_data("astar-w20").string() + " --json " + json.string());
+  const auto [code, out] =
+      run_astar_test("--data-dir " + botlab::test::botlab_data("astar-w20").string() + " --json " + json.string());
   EXPECT_EQ(code, 1) << out;  // not clean: one input file is malformed
   EXPECT_NE(out.find("ERROR convex"), std::string::npos) << out;
   EXPECT_NE(out.find(poses + ":4: query 3 has 4 values; expected 5"), std::string::npos) << out;

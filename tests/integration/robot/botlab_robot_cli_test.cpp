@@ -109,8 +109,7 @@ TEST_F(BotlabRobotCli, StartsRestartsAndStopsInReverseOrderAfterZeroingTheMotors
   const std::string record = read_file(dir_ / "record");
   EXPECT_EQ(count_lines_starting(record, "start slam"), 2) << record;
   EXPECT_EQ(count_lines_starting(record, "start"), 5) << record;
-  EXPECT_EQ(record.substr(record.find("stop")),
-            "stop motion_controller\nstop slam\nstop lidar\nstop bridge\n")
+  EXPECT_EQ(record.substr(record.find("stop")), "stop motion_controller\nstop slam\nstop lidar\nstop bridge\n")
       << printed;
   EXPECT_NE(printed.find("slam: exit 1; restart 1 of 5 in 0.1 s (last output: \"slam: lost its device\")"),
             std::string::npos)
@@ -151,5 +150,6 @@ TEST_F(BotlabRobotCli, UnknownKeysAreErrorsNamingKeyAndLine) {
   std::ofstream(config_path) << "lcm_url = \"memq://\"\n[lidar]\ndevice = \"/dev/ttyUSB0\"\nbaudrate = 256000\n";
   const auto r = botlab::test::run_command(BOTLAB_EXE, "robot --config " + config_path.string());
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.output.find(config_path.string() + ":4: unknown key 'baudrate' in [lidar]"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(config_path.string() + ":4: unknown key 'baudrate' in [lidar]"), std::string::npos)
+      << r.output;
 }

@@ -51,7 +51,8 @@ class EmulatorProcess {
 };
 
 bool wait_for(const std::filesystem::path& p) {
-  for (int i = 0; i < 200 && !std::filesystem::exists(p); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  for (int i = 0; i < 200 && !std::filesystem::exists(p); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
   return std::filesystem::exists(p);
 }
 
@@ -77,13 +78,14 @@ class RplidarCli : public ::testing::Test {
   std::string world_;
 };
 
-void run_and_compare(const std::string& mode, const std::string& model, const std::string& baud,
-                     const std::vector<std::string>& faults, const RplidarCli& t,
-                     const std::function<void(const test::CommandResult&, const testing::MatchReport&,
-                                              size_t)>& check) {
+void run_and_compare(
+    const std::string& mode, const std::string& model, const std::string& baud, const std::vector<std::string>& faults,
+    const RplidarCli& t,
+    const std::function<void(const test::CommandResult&, const testing::MatchReport&, size_t)>& check) {
   const std::string dev = t.path("ttyRPLIDAR_" + mode);
-  std::vector<std::string> args{"--world", "", "--pose", "0.3,0.1,1.0", "--model", model, "--baud", baud,
-                                "--link", dev, "--duration", "6", "--truth-log", t.path("truth_" + mode + ".log")};
+  std::vector<std::string> args{
+      "--world", "",       "--pose", "0.3,0.1,1.0", "--model", model,         "--baud",
+      baud,      "--link", dev,      "--duration",  "6",       "--truth-log", t.path("truth_" + mode + ".log")};
   args[1] = (test::source_dir() / "data/worlds/room_boxes_5mx4m_5cm.map").string();
   for (const auto& f : faults) {
     args.push_back("--fault");
@@ -123,9 +125,8 @@ TEST_F(RplidarCli, BothModesOverTheProgramsMatchTheTruthLog) {
 }
 
 TEST_F(RplidarCli, ScheduledFaultsAreSurvivedAndCounted) {
-  run_and_compare("standard", "a1", "115200",
-                  {"1.0=garbage:700", "1.5=drop:3", "2.0=unplug:0.5", "3.2=stall:1.2"}, *this,
-                  [](const test::CommandResult& r, const testing::MatchReport& report, size_t n) {
+  run_and_compare("standard", "a1", "115200", {"1.0=garbage:700", "1.5=drop:3", "2.0=unplug:0.5", "3.2=stall:1.2"},
+                  *this, [](const test::CommandResult& r, const testing::MatchReport& report, size_t n) {
                     EXPECT_EQ(r.exit_code, 0) << r.output;
                     EXPECT_GE(n, 15u) << r.output;
                     EXPECT_TRUE(report.first_problem.empty()) << report.first_problem << "\n" << r.output;
@@ -137,8 +138,8 @@ TEST_F(RplidarCli, ScheduledFaultsAreSurvivedAndCounted) {
 
 TEST_F(RplidarCli, PersistentHealthErrorExitsNonZeroNamingTheCode) {
   const std::string dev = path("ttyRPLIDAR_health");
-  EmulatorProcess emulator({"--world", world_, "--link", dev, "--duration", "5", "--fault",
-                            "0=health:error:0x1234:sticky"});
+  EmulatorProcess emulator(
+      {"--world", world_, "--link", dev, "--duration", "5", "--fault", "0=health:error:0x1234:sticky"});
   ASSERT_TRUE(emulator.started());
   ASSERT_TRUE(wait_for(dev));
   const auto r = test::run_command(RPLIDAR_DRIVER_EXE, "--device " + dev + " --duration 8 --lcm-url memq://");

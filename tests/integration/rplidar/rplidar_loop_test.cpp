@@ -27,9 +27,7 @@ namespace emu = sim::rplidar;
 
 struct Recorder {
   std::vector<lcmtypes::lidar_t> scans;
-  void on_lidar(const lcm::ReceiveBuffer*, const std::string&, const lcmtypes::lidar_t* m) {
-    scans.push_back(*m);
-  }
+  void on_lidar(const lcm::ReceiveBuffer*, const std::string&, const lcmtypes::lidar_t* m) { scans.push_back(*m); }
 };
 
 class RplidarLoop : public ::testing::Test {
@@ -153,8 +151,8 @@ TEST_F(RplidarLoop, StandardScanGivesTheSimulatorsRaysBack) {
   EXPECT_GT(zeros, 0u);
   EXPECT_LT(report.max_time_error_us, 2000.0);
   std::printf("standard: %llu scans, max angle error %.2e rad, range %.2e m, time %.0f us (mean %.0f)\n",
-              static_cast<unsigned long long>(report.scans), report.max_angle_error_rad,
-              report.max_range_error_m, report.max_time_error_us,
+              static_cast<unsigned long long>(report.scans), report.max_angle_error_rad, report.max_range_error_m,
+              report.max_time_error_us,
               report.sum_time_error_us / static_cast<double>(std::max<uint64_t>(1, report.matched)));
   EXPECT_EQ(stats().parser.skipped_bytes, 0u);
   EXPECT_EQ(stats().stalls, 0u);
@@ -170,8 +168,8 @@ TEST_F(RplidarLoop, ExpressScanGivesTheSimulatorsRaysBack) {
   // The A2's motor was started by SET_MOTOR_PWM at the default duty.
   EXPECT_EQ(emulator_->device().motor_pwm(), kDefaultMotorPwm);
   std::printf("express: %llu scans, max angle error %.2e rad, range %.2e m, time %.0f us\n",
-              static_cast<unsigned long long>(report.scans), report.max_angle_error_rad,
-              report.max_range_error_m, report.max_time_error_us);
+              static_cast<unsigned long long>(report.scans), report.max_angle_error_rad, report.max_range_error_m,
+              report.max_time_error_us);
   node_->driver().shutdown();
   run_until([] { return false; }, 0s);
   emulator_->step(wall_clock_utime_us());

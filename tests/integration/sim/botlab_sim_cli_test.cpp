@@ -31,8 +31,7 @@ const std::string kSharedData = botlab::test::shared_data_dir().string();  // ho
 const std::string kObstacleMap = kSharedData + "/botlab/maps/obstacle_slam_10mx10m_5cm.map";
 const std::string kRealLog = kSharedData + "/botlab/logs/sweep_drive_square_10mx10m_5cm.log";
 const std::string kRoom = std::string(BOTLAB_SOURCE_DIR) + "/data/worlds/room_boxes_5mx4m_5cm.map";
-const std::string kCorridor =
-    std::string(BOTLAB_SOURCE_DIR) + "/data/worlds/corridor_loop_8mx6m_5cm.map";
+const std::string kCorridor = std::string(BOTLAB_SOURCE_DIR) + "/data/worlds/corridor_loop_8mx6m_5cm.map";
 
 using Result = botlab::test::CommandResult;
 
@@ -109,8 +108,7 @@ TEST(BotlabSim, ReplaysTheCommandsOfARealRobotLog) {
     GTEST_SKIP() << "shared data not found: " << kRealLog;
   }
   const std::string out = temp_path("replay.log");
-  const Result r = run("--world " + kObstacleMap + " --duration 10 --cmd-log " + kRealLog +
-                       " --out " + out);
+  const Result r = run("--world " + kObstacleMap + " --duration 10 --cmd-log " + kRealLog + " --out " + out);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(contains(r.output, "commands accepted")) << r.output;
   expect_robot_channels(check_log(out), 10.0);
@@ -136,8 +134,10 @@ TEST(BotlabSim, ProjectWorldRunIsDeterministic) {
 TEST(BotlabSim, LiveLcmPublishesTheSameChannels) {
   // LCM's file:// provider in write mode stands in for a network: no traffic leaves the host.
   const std::string out = temp_path("live.log");
-  const Result r = run("--world " + kRoom + " --duration 3 --script square --real-time-factor 0 "
-                       "--lcm-url 'file://" + out + "?mode=w'");
+  const Result r = run("--world " + kRoom +
+                       " --duration 3 --script square --real-time-factor 0 "
+                       "--lcm-url 'file://" +
+                       out + "?mode=w'");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   expect_robot_channels(check_log(out), 3.0);
   fs::remove(out);
@@ -205,8 +205,10 @@ TEST(BotlabSim, ReplayingASimulatedLogsCommandsReproducesItsTruePose) {
 
 TEST(BotlabSim, RtrSquareOnOdometryClosesInTheOdometryFrame) {
   const std::string out = temp_path("rtr_square.log");
-  const Result r = run("--world " + kRoom + " --duration 45 --seed 2 --rtr-square 1 --laps 1 "
-                       "--no-lidar --out " + out);
+  const Result r = run("--world " + kRoom +
+                       " --duration 45 --seed 2 --rtr-square 1 --laps 1 "
+                       "--no-lidar --out " +
+                       out);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(contains(r.output, "RTR path of 4 waypoints done at")) << r.output;
   EXPECT_TRUE(contains(r.output, "watchdog stops 0")) << r.output;
@@ -216,20 +218,21 @@ TEST(BotlabSim, RtrSquareOnOdometryClosesInTheOdometryFrame) {
 TEST(BotlabSim, BadWaypointsFileNamesFileAndLine) {
   const std::string path = temp_path("waypoints.txt");
   std::ofstream(path) << "# x y theta\n0.5 0 1.57\n0.5 0.5\n";
-  const Result r = run("--world " + kRoom + " --duration 5 --rtr-waypoints " + path +
-                       " --out " + temp_path("x.log"));
+  const Result r = run("--world " + kRoom + " --duration 5 --rtr-waypoints " + path + " --out " + temp_path("x.log"));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_TRUE(contains(r.output, path + ":3:")) << r.output;
-  const Result both = run("--world " + kRoom + " --duration 5 --rtr-waypoints " + path +
-                          " --rtr-square 1 --out " + temp_path("x.log"));
+  const Result both =
+      run("--world " + kRoom + " --duration 5 --rtr-waypoints " + path + " --rtr-square 1 --out " + temp_path("x.log"));
   EXPECT_NE(both.exit_code, 0);  // one command source only
   fs::remove(path);
 }
 
 TEST(BotlabSim, IdealNoiseKeepsOdometryOnTheTruthAndExplicitOptionsWin) {
   const std::string out = temp_path("ideal.log");
-  const Result r = run("--world " + kRoom + " --duration 26 --script square --noise ideal "
-                       "--no-lidar --out " + out);
+  const Result r = run("--world " + kRoom +
+                       " --duration 26 --script square --noise ideal "
+                       "--no-lidar --out " +
+                       out);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto events = botlab::read_log_file(out);
   std::optional<lcmtypes::odometry_t> odometry;
@@ -245,8 +248,10 @@ TEST(BotlabSim, IdealNoiseKeepsOdometryOnTheTruthAndExplicitOptionsWin) {
   EXPECT_NEAR(odometry->x, truth->x, 5e-4);  // start (0, 0, 0): the frames coincide
   EXPECT_NEAR(odometry->y, truth->y, 5e-4);
   // An explicit option overrides the preset: a 2% larger left tyre turns the robot right.
-  const Result big = run("--world " + kRoom + " --duration 26 --script square --noise ideal "
-                         "--left-wheel-radius-m 0.0427 --no-lidar --out " + out);
+  const Result big = run("--world " + kRoom +
+                         " --duration 26 --script square --noise ideal "
+                         "--left-wheel-radius-m 0.0427 --no-lidar --out " +
+                         out);
   ASSERT_EQ(big.exit_code, 0) << big.output;
   float final_truth_theta = 0.0f;
   float final_odometry_theta = 0.0f;
@@ -271,23 +276,21 @@ TEST(BotlabSim, ConfigFileWithAnUnknownKeyIsRejected) {
 }
 
 TEST(BotlabSim, MissingOrMalformedWorldIsAnError) {
-  const Result missing = run("--world /nonexistent.map --duration 1 --script square --out " +
-                             temp_path("x.log"));
+  const Result missing = run("--world /nonexistent.map --duration 1 --script square --out " + temp_path("x.log"));
   EXPECT_NE(missing.exit_code, 0);
   EXPECT_TRUE(contains(missing.output, "/nonexistent.map")) << missing.output;
 
   const std::string bad = temp_path("bad.map");
   std::ofstream(bad) << "0 0 2 2 0.05\n0 0\n0 zero\n";
-  const Result malformed = run("--world " + bad + " --duration 1 --script square --out " +
-                               temp_path("x.log"));
+  const Result malformed = run("--world " + bad + " --duration 1 --script square --out " + temp_path("x.log"));
   EXPECT_EQ(malformed.exit_code, 1);
   EXPECT_TRUE(contains(malformed.output, bad + ":3:")) << malformed.output;
   fs::remove(bad);
 }
 
 TEST(BotlabSim, StartPoseInAWallIsAnError) {
-  const Result r = run("--world " + kRoom + " --start 2.45,0,0 --duration 1 --script square --out " +
-                       temp_path("x.log"));
+  const Result r =
+      run("--world " + kRoom + " --start 2.45,0,0 --duration 1 --script square --out " + temp_path("x.log"));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_TRUE(contains(r.output, "inside a wall")) << r.output;
 }
@@ -306,11 +309,8 @@ TEST(BotlabSim, GeneratorReproducesTheCommittedWorlds) {
   fs::create_directories(dir);
   const std::string cmd = std::string(BOTLAB_SIM_WORLDS_EXE) + " --out-dir " + dir.string() + " > /dev/null";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
-  for (const auto& name :
-       {"room_boxes_5mx4m_5cm.map", "corridor_loop_8mx6m_5cm.map", "open_arena_12mx12m_5cm.map"}) {
-    EXPECT_EQ(slurp((dir / name).string()),
-              slurp(std::string(BOTLAB_SOURCE_DIR) + "/data/worlds/" + name))
-        << name;
+  for (const auto& name : {"room_boxes_5mx4m_5cm.map", "corridor_loop_8mx6m_5cm.map", "open_arena_12mx12m_5cm.map"}) {
+    EXPECT_EQ(slurp((dir / name).string()), slurp(std::string(BOTLAB_SOURCE_DIR) + "/data/worlds/" + name)) << name;
   }
   fs::remove_all(dir);
 }

@@ -37,8 +37,8 @@ TEST(CalibrationExperiment, TheLongSweepRecoversEveryTrueFitWithin2Percent) {
     // The firmware's own sweep (0.6 s settle: 6 motor time constants, 0.5 s windows, 36 s):
     // slopes within 1%, intercepts within 5% (the 2% motor noise on a 0.07 m/s intercept;
     // seeds 1-8 measured 2.1-5.0% worst). A 0.2 s settle was biased ~11% low.
-    for (const FitComparison* f : {&r.firmware.left_forward, &r.firmware.left_backward,
-                                   &r.firmware.right_forward, &r.firmware.right_backward}) {
+    for (const FitComparison* f :
+         {&r.firmware.left_forward, &r.firmware.left_backward, &r.firmware.right_forward, &r.firmware.right_backward}) {
       EXPECT_LT(std::abs(f->slope_error), 0.015) << "seed " << seed;
     }
     EXPECT_LT(r.firmware.worst_error, 0.06) << "seed " << seed;
@@ -77,8 +77,8 @@ TEST(OdometryRectangleExperiment, OdometryClosesTheRectangleAndTheTruthIsCentime
   ASSERT_TRUE(r.run.done);
   EXPECT_LT(from_start(r.run.final_odometry), 0.02);  // 1 cm waypoints
   EXPECT_EQ(r.run.lap_end_s.size(), 2u);
-  EXPECT_GT(r.run.errors.final_position_m, 0.01);   // the realistic robot's odometry drifts
-  EXPECT_LT(r.run.errors.final_position_m, 0.15);   // but by centimetres on 2.2 m of driving
+  EXPECT_GT(r.run.errors.final_position_m, 0.01);  // the realistic robot's odometry drifts
+  EXPECT_LT(r.run.errors.final_position_m, 0.15);  // but by centimetres on 2.2 m of driving
   EXPECT_LT(r.run.errors.rms_position_m, 0.08);
   EXPECT_EQ(r.run.collisions, 0u);
   RunSetup ideal;
@@ -159,12 +159,12 @@ fs::path scratch(const std::string& name) {
 
 TEST(ExperimentProgram, RtrSquareLogIsExactlyTheBotlabSimCommandsLog) {
   const fs::path dir = scratch("rtr");
-  const Command e = shell(std::string(BOTLAB_SIM_EXPERIMENT_EXE) + " rtr-square --seed 3 --out-dir " +
-                          dir.string());
+  const Command e = shell(std::string(BOTLAB_SIM_EXPERIMENT_EXE) + " rtr-square --seed 3 --out-dir " + dir.string());
   ASSERT_EQ(e.exit_code, 0) << e.output;
   const Command s = shell(std::string(BOTLAB_SIM_EXE) + " --world " + BOTLAB_SOURCE_DIR +
                           "/data/worlds/open_arena_12mx12m_5cm.map --rtr-square 1 --laps 4 "
-                          "--duration 150 --seed 3 --quiet --out " + (dir / "cli.log").string());
+                          "--duration 150 --seed 3 --quiet --out " +
+                          (dir / "cli.log").string());
   ASSERT_EQ(s.exit_code, 0) << s.output;
   const auto slurp = [](const fs::path& p) {
     std::ifstream in(p, std::ios::binary);
@@ -184,8 +184,7 @@ TEST(ExperimentPlots, PlotScriptWritesAPngWithDebiansMatplotlib) {
                     "python3-numpy, as scripts/setup.sh does): plot not checked";
   }
   const fs::path dir = scratch("plot");
-  const Command e = shell(std::string(BOTLAB_SIM_EXPERIMENT_EXE) + " gyrodometry --out-dir " +
-                          dir.string());
+  const Command e = shell(std::string(BOTLAB_SIM_EXPERIMENT_EXE) + " gyrodometry --out-dir " + dir.string());
   ASSERT_EQ(e.exit_code, 0) << e.output;
   const Command p = shell("/usr/bin/python3 " + std::string(BOTLAB_SOURCE_DIR) +
                           "/scripts/experiments/plot.py gyrodometry " + dir.string());

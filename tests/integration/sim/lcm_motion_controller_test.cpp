@@ -41,11 +41,9 @@ TEST(LcmInOneProcess, MotionControllerNodeDrivesTheSimulatorAlongAPublishedPath)
   int confirmations = 0;
   lcm_subscription_t* confirm = lcm_subscribe(
       lcm.getUnderlyingLCM(), channels::kMessageConfirm,
-      [](const lcm_recv_buf_t*, const char*, void* n) { ++*static_cast<int*>(n); },
-      &confirmations);
+      [](const lcm_recv_buf_t*, const char*, void* n) { ++*static_cast<int*>(n); }, &confirmations);
 
-  const World world = World::from_map_file(std::string(BOTLAB_SOURCE_DIR) +
-                                           "/data/worlds/room_boxes_5mx4m_5cm.map");
+  const World world = World::from_map_file(std::string(BOTLAB_SOURCE_DIR) + "/data/worlds/room_boxes_5mx4m_5cm.map");
   SimOptions o;
   o.seed = 9;
   o.lidar.enabled = false;

@@ -32,7 +32,8 @@ void expect_trials_localize(const OccupancyGrid& map, const std::string& name, c
   ex::GlobalLocalizationExperimentOptions o = ex::default_global_localization_experiment();
   o.duration_s = 6.0;
   for (std::size_t i = 0; i < seeds.size(); ++i) {
-    const ex::GlobalLocalizationTrial t = ex::run_global_localization_trial(map, name, static_cast<int>(i), seeds[i], o);
+    const ex::GlobalLocalizationTrial t =
+        ex::run_global_localization_trial(map, name, static_cast<int>(i), seeds[i], o);
     SCOPED_TRACE(name + " seed " + std::to_string(seeds[i]));
     EXPECT_GE(t.scans, 55);  // 6 s of 10 Hz scans
     ASSERT_TRUE(t.confident_scan.has_value());
@@ -173,8 +174,9 @@ TEST(GlobalLocalizationSim, ATrialIsAFunctionOfItsSeed) {
 }
 
 std::vector<std::string> global_args(int seed, bool look_alikes = true) {
-  std::vector<std::string> args{"--log", real_log(kSquare), "--localization-only", real_map(kStaffMap),
-                                "--global-localization", "--seed", std::to_string(seed)};
+  std::vector<std::string> args{
+      "--log",  real_log(kSquare),   "--localization-only", real_map(kStaffMap), "--global-localization",
+      "--seed", std::to_string(seed)};
   if (!look_alikes) args.insert(args.end(), {"--look-alikes", "false"});
   return args;
 }
@@ -202,7 +204,8 @@ TEST(GlobalLocalizationRealLog, TheHalfTurnedHexagonIsAmbiguousNeverWronglyConfi
     const nlohmann::json& first = c.at("ambiguity").at(0);
     EXPECT_LE(first.at("scan").get<int>(), 20);
     ASSERT_EQ(first.at("places").get<int>(), 2);
-    const double turn = angle_diff(first.at("poses").at(0).at(2).get<double>(), first.at("poses").at(1).at(2).get<double>());
+    const double turn =
+        angle_diff(first.at("poses").at(0).at(2).get<double>(), first.at("poses").at(1).at(2).get<double>());
     EXPECT_GT(std::abs(turn), kPi - 0.2);  // the two places: a pose and its half turn
     EXPECT_FALSE(c.at("hypotheses").empty());
   }
@@ -263,8 +266,8 @@ TEST(GlobalLocalizationProgram, GlobalLocalizationNeedsAMapAndSaneOptions) {
   EXPECT_THROW(parse_slam_args({"--log", real_log(kSquare), "--localization-only", real_map(kStaffMap),
                                 "--global-localization", "--confidence-keep-fit", "0.99"}),
                std::invalid_argument);  // above --confidence-min-fit
-  const SlamProgramOptions o = parse_slam_args({"--log", real_log(kSquare), "--localization-only", real_map(kStaffMap),
-                                                "--global-localization", "--no-kld"});
+  const SlamProgramOptions o = parse_slam_args(
+      {"--log", real_log(kSquare), "--localization-only", real_map(kStaffMap), "--global-localization", "--no-kld"});
   EXPECT_TRUE(o.slam.initialize_over_free_space);
   EXPECT_TRUE(o.slam.filter.augmented.enabled);
   EXPECT_FALSE(o.slam.filter.kld.enabled);
@@ -287,8 +290,9 @@ TEST(GlobalLocalizationRealLog, LiveModeSaysSoToo) {
   BOTLAB_REQUIRE_SHARED_DATA();
   lcm::LCM lcm("memq://");
   ASSERT_TRUE(lcm.good());
-  SlamProgramOptions o = parse_slam_args({"--lcm-url", "memq://", "--localization-only", real_map(kStaffMap),
-                                          "--global-localization", "--no-particles", "--seed", "1", "--look-alikes", "false"});
+  SlamProgramOptions o =
+      parse_slam_args({"--lcm-url", "memq://", "--localization-only", real_map(kStaffMap), "--global-localization",
+                       "--no-particles", "--seed", "1", "--look-alikes", "false"});
   std::ostringstream status;
   LiveSlam live(lcm, o.node, o.slam, read_map_file(real_map(kStaffMap)), &status);
   struct LastPose {
@@ -303,8 +307,7 @@ TEST(GlobalLocalizationRealLog, LiveModeSaysSoToo) {
   for (const LogEvent& e : read_log_file(real_log(kSquare))) {
     if (e.channel != "LIDAR" && e.channel != "ODOMETRY") continue;
     lcm.publish(e.channel, e.data.data(), static_cast<unsigned int>(e.data.size()));
-    while (lcm.handleTimeout(0) > 0) {
-    }
+    while (lcm.handleTimeout(0) > 0) {}
   }
   ASSERT_NE(live.confidence(), nullptr);
   const auto first = live.confidence()->first_confident();

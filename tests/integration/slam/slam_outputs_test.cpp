@@ -38,7 +38,8 @@ LogSpan span_of(const std::string& path) {
 
 TEST(SlamOutputs, ABuildingLogsOutputLogIsProportionateAndEndsWithTheFinalMap) {
   if (!std::filesystem::exists(radish("aces-corrected.log.gz"))) {
-    GTEST_SKIP() << "Radish data not found at " << radish("") << " (set BOTLAB_SHARED_DATA to the folder holding radish/)";
+    GTEST_SKIP() << "Radish data not found at " << radish("")
+                 << " (set BOTLAB_SHARED_DATA to the folder holding radish/)";
   }
   const std::filesystem::path dir = scratch_dir("slam_outputs_aces");
   const std::string in = (dir / "aces.log").string(), out = (dir / "aces.out.log").string();
@@ -88,7 +89,8 @@ TEST(SlamOutputs, ABuildingLogsOutputLogIsProportionateAndEndsWithTheFinalMap) {
     published_messages += p.at("messages").get<uint64_t>();
   }
   EXPECT_EQ(output_events, input.events + published_messages);
-  EXPECT_LE(std::filesystem::file_size(out), std::filesystem::file_size(in) + published_bytes + 64 * published_messages);
+  EXPECT_LE(std::filesystem::file_size(out),
+            std::filesystem::file_size(in) + published_bytes + 64 * published_messages);
   EXPECT_LT(std::filesystem::file_size(out), 300u * 1000u * 1000u);
 
   // The final map against the map drawn from TRUE_POSE, every processed scan drawn.
@@ -100,7 +102,8 @@ TEST(SlamOutputs, ABuildingLogsOutputLogIsProportionateAndEndsWithTheFinalMap) {
 
   // Mapping only from TRUE_POSE itself, every ray at its logged time (the scan's instant), draws
   // the truth map: the measure's own floor is exact agreement.
-  const nlohmann::json truth_run = run_slam({"--log", in, "--mapping-only", "--pose-channel", "TRUE_POSE", "--ray-timing", "logged"});
+  const nlohmann::json truth_run =
+      run_slam({"--log", in, "--mapping-only", "--pose-channel", "TRUE_POSE", "--ray-timing", "logged"});
   const nlohmann::json& t = truth_run.at("accuracy").at("map_agreement_with_truth_map");
   EXPECT_GT(t.at("known_in_both").get<uint64_t>(), 100000u);
   EXPECT_GE(t.at("agreement").get<double>(), 0.9999);

@@ -131,8 +131,8 @@ TEST(SlamProgram, DamagedLogsAreReportedAndProcessingContinues) {
 TEST(SlamProgram, UndecodableScansAndOdometryJumpsAreCountedAndSurvived) {
   BOTLAB_REQUIRE_SHARED_DATA();
   int lidar_seen = 0, odometry_seen = 0;
-  const std::string log = edited_copy(
-      real_log(kSquare), (scratch_dir("slam_bad_messages") / "bad.log").string(), [&](LogEvent& e) {
+  const std::string log =
+      edited_copy(real_log(kSquare), (scratch_dir("slam_bad_messages") / "bad.log").string(), [&](LogEvent& e) {
         if (e.channel == "LIDAR" && ++lidar_seen % 10 == 0) {
           e.data[8 + 8 + 3] ^= 0x40;  // num_ranges no longer matches the arrays: does not decode
         }
@@ -268,12 +268,12 @@ TEST(SlamProgram, LiveModeOnMemqPublishesPosesMapsAndParticles) {
     std::map<std::string, int>* counts;
     void on(const lcm::ReceiveBuffer*, const std::string& channel) { ++(*counts)[channel]; }
   } counter{&received};
-  for (const char* channel : {"SLAM_POSE", "SLAM_MAP", "SLAM_PARTICLES"}) lcm.subscribe(channel, &Counter::on, &counter);
+  for (const char* channel : {"SLAM_POSE", "SLAM_MAP", "SLAM_PARTICLES"})
+    lcm.subscribe(channel, &Counter::on, &counter);
   for (const LogEvent& e : read_log_file(real_log(kSquare))) {
     if (e.channel != "LIDAR" && e.channel != "ODOMETRY") continue;
     lcm.publish(e.channel, e.data.data(), static_cast<unsigned int>(e.data.size()));
-    while (lcm.handleTimeout(0) > 0) {
-    }
+    while (lcm.handleTimeout(0) > 0) {}
   }
   EXPECT_GT(received["SLAM_POSE"], 100);
   EXPECT_EQ(received["SLAM_PARTICLES"], received["SLAM_POSE"]);

@@ -35,7 +35,8 @@ void expect_better_than_staff_and_odometry(const nlohmann::json& r, double margi
   for (const char* section : {kAsLogged, kCentre, kCentreBestFit}) {
     for (const char* clock : {"log-time", "lag-corrected", "retimed"}) {
       EXPECT_LT(rms(r, clock, "slam", section), rms(r, clock, kStaff, section) - margin_m) << section << " " << clock;
-      EXPECT_LT(rms(r, clock, "slam", section), rms(r, clock, kOdometry, section) - margin_m) << section << " " << clock;
+      EXPECT_LT(rms(r, clock, "slam", section), rms(r, clock, kOdometry, section) - margin_m)
+          << section << " " << clock;
     }
     // The lidar-offset clock rewards lag: the truth itself, retimed, scores no better there.
     EXPECT_GT(rms(r, "lidar-offset", kPerfect, section), rms(r, "lidar-offset", kStaff, section)) << section;
@@ -49,9 +50,10 @@ TEST(SlamRealLogs, FullSlamOnTheSquareBeatsStaffSlamAndOdometry) {
   BOTLAB_REQUIRE_SHARED_DATA();
   const auto dir = scratch_dir("slam_square_full");
   const std::string map = (dir / "square.map").string();
-  const nlohmann::json r = run_slam({"--log", real_log(kSquare), "--map-out", map, "--compare-map",
-                                     real_map("drive_square_10mx10m_5cm")});
-  EXPECT_EQ(r["scans"]["processed"].get<int>(), r["scans"]["received"].get<int>() - 1);  // the last has no odometry after it
+  const nlohmann::json r =
+      run_slam({"--log", real_log(kSquare), "--map-out", map, "--compare-map", real_map("drive_square_10mx10m_5cm")});
+  EXPECT_EQ(r["scans"]["processed"].get<int>(),
+            r["scans"]["received"].get<int>() - 1);  // the last has no odometry after it
   expect_better_than_staff_and_odometry(r, 0.003);
   // Absolute bounds a little above what is achieved (the brief's target: 0.05 m).
   EXPECT_LT(rms(r, "retimed", "slam", kCentre), 0.030);
@@ -66,8 +68,8 @@ TEST(SlamRealLogs, FullSlamOnTheSquareBeatsStaffSlamAndOdometry) {
   EXPECT_GT(r["map_agreement"]["aligned_agreement"].get<double>(), 0.950);
   const LoggedMap staff = extract_map(real_log(kSquare), "SLAM_MAP", std::nullopt);
   EXPECT_GT(evaluation::compare_maps(read_map_file(map), staff.grid).agreement(), 0.93);
-  const double staff_aligned = evaluation::align_maps(staff.grid, read_map_file(real_map("drive_square_10mx10m_5cm")))
-                                   .agreement.agreement();
+  const double staff_aligned =
+      evaluation::align_maps(staff.grid, read_map_file(real_map("drive_square_10mx10m_5cm"))).agreement.agreement();
   EXPECT_GT(r["map_agreement"]["aligned_agreement"].get<double>(), staff_aligned + 0.005);
 }
 
@@ -125,8 +127,8 @@ TEST(SlamRealLogs, ClockwiseConventionIsTheRightOne) {
     double disagreement[2];
     for (int wrong = 0; wrong < 2; ++wrong) {
       const std::string map = (dir / (std::string(c.log) + std::to_string(wrong) + ".map")).string();
-      std::vector<std::string> args{"--log", real_log(c.log), "--map-out", map, "--lidar-convention",
-                                    wrong ? "counterclockwise" : "clockwise"};
+      std::vector<std::string> args{"--log", real_log(c.log),      "--map-out",
+                                    map,     "--lidar-convention", wrong ? "counterclockwise" : "clockwise"};
       args.insert(args.end(), c.extra.begin(), c.extra.end());
       run_slam(args);
       disagreement[wrong] = 1.0 - agreement(map, real_map(c.staff));

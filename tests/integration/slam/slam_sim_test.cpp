@@ -54,8 +54,8 @@ TEST(SlamSimulated, FullSlamOnObstacleSlamMeetsTheTargetWithTheGridWorldSettings
   BOTLAB_REQUIRE_SHARED_DATA();
   for (const uint64_t seed : {1u, 2u}) {
     const std::string log = simulate_obstacle_loop(seed, 50.0);
-    const nlohmann::json grid = run_slam({"--log", log, "--boundary-margin", "auto", "--likelihood-field", "faces",
-                                          "--rot-var-per-trans2", "0.01"});
+    const nlohmann::json grid = run_slam(
+        {"--log", log, "--boundary-margin", "auto", "--likelihood-field", "faces", "--rot-var-per-trans2", "0.01"});
     const nlohmann::json botlab = run_slam({"--log", log});
     EXPECT_EQ(grid.at("scans").at("processed").get<int>(), grid.at("scans").at("received").get<int>());
     // Measured over seeds 1-5: 2.6-2.9 mm with the grid-world settings, 25-39 mm with BotLab's

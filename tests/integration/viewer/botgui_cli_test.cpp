@@ -50,7 +50,9 @@ TEST(BotguiPng, MapParticlesPathPosesLidarAndFrontierAreWhereTheyShouldBe) {
   // The frontier along the unknown block's left edge.
   EXPECT_EQ(pixel(image, view, map.cell_center({47, 33})), colours::kFrontier);
   // The particle cloud, the path's first and second segments.
-  EXPECT_LE(colour_distance(pixel(image, view, {SyntheticLog::kParticleX, SyntheticLog::kParticleY}), colours::kParticles), 10);
+  EXPECT_LE(
+      colour_distance(pixel(image, view, {SyntheticLog::kParticleX, SyntheticLog::kParticleY}), colours::kParticles),
+      10);
   EXPECT_LE(colour_distance(pixel(image, view, {0.4, 0.6}), colours::kPath), 40);
   EXPECT_LE(colour_distance(pixel(image, view, {1.6, 0.0}), colours::kPath), 40);
   // The SLAM pose (drawn over the identical true pose): ring of 0.1 m around (0.5, 0).
@@ -99,8 +101,9 @@ TEST(BotguiPng, LayersWhoseChannelsAreMissingAreHiddenWithANote) {
   const std::string png = (fs::path(log).parent_path() / "truth.png").string();
   const auto r = botgui("--log " + log + " --png " + png + kViewArgs);
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  for (const char* note : {"no SLAM_MAP in the log: map, distances, frontiers hidden", "no SLAM_PARTICLES in the log: particles hidden",
-                           "no LIDAR in the log: lidar hidden", "no CONTROLLER_PATH in the log: path hidden"}) {
+  for (const char* note :
+       {"no SLAM_MAP in the log: map, distances, frontiers hidden", "no SLAM_PARTICLES in the log: particles hidden",
+        "no LIDAR in the log: lidar hidden", "no CONTROLLER_PATH in the log: path hidden"}) {
     EXPECT_TRUE(contains(r.output, note)) << note << "\n" << r.output;
   }
   EXPECT_FALSE(contains(r.output, "no TRUE_POSE"));

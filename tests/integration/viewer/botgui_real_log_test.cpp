@@ -106,7 +106,7 @@ TEST(BotguiRealLog, ClockwiseLidarHitsLandOnWalls) {
     for (const LogEvent& e : read_log_file(square_log())) {
       if (e.channel == "LIDAR") {
         const Scene& scene = feeder.scene();
-        for (const slam::ScanRay& ray : scene.scan && scene.map ? scene.scan->rays : std::vector<slam::ScanRay>{}) {
+        for (const slam::ScanRay& ray : scene.scan&& scene.map ? scene.scan->rays : std::vector<slam::ScanRay>{}) {
           if (!ray.hit) continue;
           ++hits;
           const CellIndex c = scene.map->world_to_cell(ray.end);

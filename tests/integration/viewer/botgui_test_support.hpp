@@ -19,7 +19,9 @@ namespace botlab::viewer::test {
 
 using botlab::test::SyntheticLog;
 
-inline botlab::test::CommandResult botgui(const std::string& args) { return botlab::test::run_command(BOTGUI_EXE, args); }
+inline botlab::test::CommandResult botgui(const std::string& args) {
+  return botlab::test::run_command(BOTGUI_EXE, args);
+}
 
 inline std::string synthetic_log(const std::string& name, const std::vector<std::string>& channels = {}) {
   const auto path = (botlab::test::scratch_dir(name) / "synthetic.log").string();

@@ -18,8 +18,8 @@ namespace fs = std::filesystem;
 
 bool have_xvfb_run() { return std::system("command -v xvfb-run > /dev/null 2>&1") == 0; }
 
-#define REQUIRE_XVFB()                                                                              \
-  do {                                                                                              \
+#define REQUIRE_XVFB()                                                                                               \
+  do {                                                                                                               \
     if (!have_xvfb_run()) GTEST_SKIP() << "xvfb-run not found (apt-get install xvfb xauth): window mode not tested"; \
   } while (0)
 
@@ -31,7 +31,9 @@ void expect_final_state(const std::string& png, const std::string& log) {
   HeadlessOptions o;
   o.size = {900, 700};
   const ViewTransform view = headless_view(o, content_box(final_scene(log, feeder)));
-  EXPECT_LE(colour_distance(pixel(image, view, {SyntheticLog::kParticleX, SyntheticLog::kParticleY}), colours::kParticles), 10);
+  EXPECT_LE(
+      colour_distance(pixel(image, view, {SyntheticLog::kParticleX, SyntheticLog::kParticleY}), colours::kParticles),
+      10);
   EXPECT_LE(colour_distance(pixel(image, view, {0.5, -0.4}), colours::kLidar), 10);
   EXPECT_EQ(pixel(image, view, SyntheticLog::full_map().cell_center({45, 10})), map_colour(-100));
   EXPECT_EQ(pixel(image, view, SyntheticLog::full_map().cell_center({59, 10})), map_colour(100));
@@ -39,7 +41,8 @@ void expect_final_state(const std::string& png, const std::string& log) {
 
 TEST(BotguiWindow, WithoutADisplayItFailsAndSuggestsHeadlessRendering) {
   const std::string log = synthetic_log("botgui_no_display");
-  const auto r = botlab::test::run_command("env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(BOTGUI_EXE), "--log " + log);
+  const auto r =
+      botlab::test::run_command("env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(BOTGUI_EXE), "--log " + log);
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_TRUE(contains(r.output, "no display: neither DISPLAY nor WAYLAND_DISPLAY is set")) << r.output;
   EXPECT_TRUE(contains(r.output, "--png OUT.png")) << r.output;
@@ -69,8 +72,9 @@ TEST(BotguiWindow, ShowsLiveLcmTrafficUnderXvfb) {
   const std::string log = synthetic_log("botgui_xvfb_live");
   const std::string png = (fs::path(log).parent_path() / "live.png").string();
   const std::size_t events = read_log_file(log).size();
-  const auto r = botlab::test::run_command("xvfb-run -a " + std::string(BOTGUI_EXE),
-                                           "--lcm-url 'file://" + log + "?speed=0' --size 900x700 --quit-after 3 --save-on-quit " + png);
+  const auto r = botlab::test::run_command(
+      "xvfb-run -a " + std::string(BOTGUI_EXE),
+      "--lcm-url 'file://" + log + "?speed=0' --size 900x700 --quit-after 3 --save-on-quit " + png);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(contains(r.output, ", " + std::to_string(events) + " LCM messages")) << r.output;
   expect_final_state(png, log);

@@ -50,9 +50,12 @@ TEST(CalibRecord, EverySingleByteCorruptionIsRefused) {
     mbot_calibration_t out;
     const mbot_calib_status_t st = mbot_calib_record_decode(bad, &out);
     EXPECT_NE(st, MBOT_CALIB_OK) << "byte " << i;
-    if (i < 4) EXPECT_EQ(st, MBOT_CALIB_BAD_MAGIC) << i;
-    else if (i < 8) EXPECT_EQ(st, MBOT_CALIB_BAD_VERSION) << i;
-    else EXPECT_EQ(st, MBOT_CALIB_BAD_CRC) << i;
+    if (i < 4)
+      EXPECT_EQ(st, MBOT_CALIB_BAD_MAGIC) << i;
+    else if (i < 8)
+      EXPECT_EQ(st, MBOT_CALIB_BAD_VERSION) << i;
+    else
+      EXPECT_EQ(st, MBOT_CALIB_BAD_CRC) << i;
   }
 }
 

@@ -25,8 +25,7 @@ class ConsoleTest : public ::testing::Test {
     board().left.enc = config.left_encoder;
     board().right.enc = config.right_encoder;
   }
-  std::string boot(bool imu = true, uint8_t kind = MBOT_IMU_KIND_ICM20948,
-                   uint8_t load = MBOT_IMU_LOAD_OK) {
+  std::string boot(bool imu = true, uint8_t kind = MBOT_IMU_KIND_ICM20948, uint8_t load = MBOT_IMU_LOAD_OK) {
     if (!imu && kind == MBOT_IMU_KIND_ICM20948) kind = MBOT_IMU_KIND_NONE;
     const mbot_fw_boot_info_t info = {kPeriodUs, 125000000u, imu, kind, load};
     EXPECT_TRUE(mbot_fw_boot(&fw_, &info, now_us_));
@@ -83,17 +82,14 @@ TEST_F(ConsoleTest, BootTextReportsMissingImuAndFram) {
 }
 
 TEST_F(ConsoleTest, BootTextSaysWhichImuAndWhyABhi160bIsNotLoaded) {
-  EXPECT_NE(boot(true, MBOT_IMU_KIND_BHI160B).find("imu: present (BHI160B, patch loaded)"),
-            std::string::npos);
+  EXPECT_NE(boot(true, MBOT_IMU_KIND_BHI160B).find("imu: present (BHI160B, patch loaded)"), std::string::npos);
   const std::string text = boot(false, MBOT_IMU_KIND_BHI160B, MBOT_BHI160B_NO_PATCH);
-  EXPECT_NE(text.find("fault: imu not loaded: BHI160B, no patch in this build"), std::string::npos)
-      << text;
+  EXPECT_NE(text.find("fault: imu not loaded: BHI160B, no patch in this build"), std::string::npos) << text;
   EXPECT_EQ(text.find("imu missing"), std::string::npos) << text;
 }
 
 TEST_F(ConsoleTest, BootTextThatDoesNotFitIsNotCut) {
-  const mbot_fw_boot_info_t info = {kPeriodUs, 125000000u, true, MBOT_IMU_KIND_ICM20948,
-                                    MBOT_IMU_LOAD_OK};
+  const mbot_fw_boot_info_t info = {kPeriodUs, 125000000u, true, MBOT_IMU_KIND_ICM20948, MBOT_IMU_LOAD_OK};
   ASSERT_TRUE(mbot_fw_boot(&fw_, &info, now_us_));
   char text[40];
   EXPECT_EQ(mbot_console_boot(&console_, &fw_, now_us_, text, sizeof text), 0u);
@@ -105,8 +101,7 @@ TEST_F(ConsoleTest, ATimeoutIsReportedOnceAtTheNextCheck) {
   EXPECT_EQ(step(900000u), "") << "nothing to report, and nothing before the first check";
   send_velocity(0.2f);
   const std::string lines = step(1100000u);
-  EXPECT_NE(lines.find("fault: command timeouts (motors stopped) +1 (total 1)"), std::string::npos)
-      << lines;
+  EXPECT_NE(lines.find("fault: command timeouts (motors stopped) +1 (total 1)"), std::string::npos) << lines;
   EXPECT_EQ(step(2000000u), "") << "reported once";
 }
 
@@ -119,8 +114,8 @@ TEST_F(ConsoleTest, LinkDropsAndFrameErrorsAreCounted) {
   const std::string lines = step(1000000u);
   EXPECT_NE(lines.find("fault: frames dropped, host link full +5 (total 5)"), std::string::npos) << lines;
   EXPECT_NE(lines.find("fault: frame errors from the host +1 (total 1)"), std::string::npos) << lines;
-  EXPECT_NE(lines.find("note: host input paused by flow control, nothing lost +2 (total 2)"),
-            std::string::npos) << lines;
+  EXPECT_NE(lines.find("note: host input paused by flow control, nothing lost +2 (total 2)"), std::string::npos)
+      << lines;
 }
 
 TEST_F(ConsoleTest, AnnounceRepeatsTheBootFramesInOrder) {
@@ -140,8 +135,7 @@ TEST_F(ConsoleTest, AnnounceRepeatsTheBootFramesInOrder) {
     n -= used;
     topics.push_back(f.topic);
   }
-  EXPECT_EQ(topics, (std::vector<uint16_t>{MBOT_TOPIC_BOOT_BANNER, MBOT_TOPIC_CALIB_DATA,
-                                           MBOT_TOPIC_STATUS}));
+  EXPECT_EQ(topics, (std::vector<uint16_t>{MBOT_TOPIC_BOOT_BANNER, MBOT_TOPIC_CALIB_DATA, MBOT_TOPIC_STATUS}));
 }
 
 }  // namespace

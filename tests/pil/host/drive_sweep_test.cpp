@@ -48,8 +48,7 @@ TEST(Drive, FollowsAVelocityCommandAndStopsHalfASecondAfterTheLastOne) {
   const mbot_calibration_t c = mbot_calibration_default();
   Rig rig(&c);
   for (int i = 0; i < 150; ++i) {  // 1.5 s of commands at 100 Hz
-    ASSERT_EQ(mbot_drive_command(&rig.drive, MBOT_DRIVE_CMD_BODY_VEL, 0.3f, 0.0f, rig.now_us),
-              MBOT_OK);
+    ASSERT_EQ(mbot_drive_command(&rig.drive, MBOT_DRIVE_CMD_BODY_VEL, 0.3f, 0.0f, rig.now_us), MBOT_OK);
     rig.step();
   }
   EXPECT_NEAR(rig.drive.v_mps, 0.3f, 0.1f);
@@ -80,8 +79,7 @@ TEST(Drive, WithoutCalibrationItDrivesFeedbackOnly) {
 TEST(Drive, RefusesBadCommandsAndBadCalibration) {
   const mbot_calibration_t c = mbot_calibration_default();
   Rig rig(&c);
-  EXPECT_EQ(mbot_drive_command(&rig.drive, MBOT_DRIVE_CMD_BODY_VEL, NAN, 0.0f, 0u),
-            MBOT_ERR_NONFINITE);
+  EXPECT_EQ(mbot_drive_command(&rig.drive, MBOT_DRIVE_CMD_BODY_VEL, NAN, 0.0f, 0u), MBOT_ERR_NONFINITE);
   EXPECT_EQ(rig.drive.command, MBOT_DRIVE_CMD_NONE);
   EXPECT_FALSE(rig.drive.watchdog.has_command);
   mbot_calibration_t bad = c;
@@ -118,8 +116,7 @@ mbot_calib_sweep_state_t run_sweep(mbot_calib_sweep_t* sweep, WheelModel& left, 
                                    const mbot_drive_config_t& config) {
   const mbot_calib_sweep_params_t p = mbot_calib_sweep_default_params();
   const mbot_calib_fit_params_t fit = mbot_calib_fit_default_params();
-  EXPECT_EQ(mbot_calib_sweep_start(sweep, &p, &fit, &config.left_encoder, &config.right_encoder),
-            MBOT_OK);
+  EXPECT_EQ(mbot_calib_sweep_start(sweep, &p, &fit, &config.left_encoder, &config.right_encoder), MBOT_OK);
   float duty = 0.0f;
   mbot_calib_sweep_state_t st = MBOT_CALIB_SWEEP_RUNNING;
   for (int i = 0; i < 5000 && st == MBOT_CALIB_SWEEP_RUNNING; ++i) {

@@ -59,15 +59,12 @@ class FirmwareTest : public ::testing::Test {
     board().right.enc = config.right_encoder;
   }
 
-  void boot(bool imu = true, uint8_t kind = MBOT_IMU_KIND_ICM20948,
-            uint8_t load = MBOT_IMU_LOAD_OK) {
+  void boot(bool imu = true, uint8_t kind = MBOT_IMU_KIND_ICM20948, uint8_t load = MBOT_IMU_LOAD_OK) {
     if (!imu && kind == MBOT_IMU_KIND_ICM20948) kind = MBOT_IMU_KIND_NONE;
     const mbot_fw_boot_info_t info = {kPeriodUs, kCpuHz, imu, kind, load};
     ASSERT_TRUE(mbot_fw_boot(&fw_, &info, now_us_));
   }
-  void send(const std::vector<uint8_t>& bytes) {
-    mbot_fw_receive(&fw_, bytes.data(), bytes.size(), now_us_);
-  }
+  void send(const std::vector<uint8_t>& bytes) { mbot_fw_receive(&fw_, bytes.data(), bytes.size(), now_us_); }
   void run_for(uint64_t duration_us) {
     const uint64_t end = now_us_ + duration_us;
     while (now_us_ < end) {
@@ -107,14 +104,11 @@ TEST_F(FirmwareTest, BootsWithBannerCalibrationAndStatusAndBlankStorageMeansFeed
   EXPECT_EQ(frames[1].topic, MBOT_TOPIC_CALIB_DATA);
   EXPECT_EQ(frames[2].topic, MBOT_TOPIC_STATUS);
   mbot_msg_boot_banner_t banner;
-  ASSERT_EQ(mbot_msg_boot_banner_decode(frames[0].payload.data(), frames[0].payload.size(),
-                                        &banner),
-            MBOT_PROTO_OK);
+  ASSERT_EQ(mbot_msg_boot_banner_decode(frames[0].payload.data(), frames[0].payload.size(), &banner), MBOT_PROTO_OK);
   EXPECT_EQ(banner.protocol_version, MBOT_PROTOCOL_VERSION);
   EXPECT_STREQ(banner.text, "mbot-botlab 0.1.0 rp2040");
   mbot_msg_status_t status;
-  ASSERT_EQ(mbot_msg_status_decode(frames[2].payload.data(), frames[2].payload.size(), &status),
-            MBOT_PROTO_OK);
+  ASSERT_EQ(mbot_msg_status_decode(frames[2].payload.data(), frames[2].payload.size(), &status), MBOT_PROTO_OK);
   EXPECT_FALSE(status.calib_valid);
   EXPECT_EQ(status.calib_source, MBOT_CALIB_SOURCE_DEFAULTS);
   EXPECT_EQ(status.loop_period_us, kPeriodUs);
@@ -162,8 +156,7 @@ TEST_F(FirmwareTest, VelocityCommandsDriveAndTheWatchdogStopsTheMotors) {
   const auto odo = of_topic(frames, MBOT_TOPIC_ODOMETRY);
   ASSERT_EQ(odo.size(), 100u);
   mbot_msg_odometry_t last;
-  ASSERT_EQ(mbot_msg_odometry_decode(odo.back().payload.data(), odo.back().payload.size(), &last),
-            MBOT_PROTO_OK);
+  ASSERT_EQ(mbot_msg_odometry_decode(odo.back().payload.data(), odo.back().payload.size(), &last), MBOT_PROTO_OK);
   EXPECT_GT(last.x_m, 0.05f);
   EXPECT_EQ(of_topic(frames, MBOT_TOPIC_ENCODERS).size(), 100u);
   EXPECT_EQ(of_topic(frames, MBOT_TOPIC_IMU).size(), 100u);
@@ -206,8 +199,7 @@ TEST_F(FirmwareTest, ACalibrationWriteIsCheckedStoredAndUsed) {
   auto reply = of_topic(take_frames(), MBOT_TOPIC_CALIB_DATA);
   ASSERT_EQ(reply.size(), 1u);
   mbot_msg_calib_data_t d;
-  ASSERT_EQ(mbot_msg_calib_data_decode(reply[0].payload.data(), reply[0].payload.size(), &d),
-            MBOT_PROTO_OK);
+  ASSERT_EQ(mbot_msg_calib_data_decode(reply[0].payload.data(), reply[0].payload.size(), &d), MBOT_PROTO_OK);
   EXPECT_EQ(d.request_id, 7u);
   EXPECT_EQ(d.write_result, MBOT_CALIB_WRITE_ACCEPTED);
   EXPECT_EQ(d.source, MBOT_CALIB_SOURCE_STORED);
@@ -222,8 +214,7 @@ TEST_F(FirmwareTest, ACalibrationWriteIsCheckedStoredAndUsed) {
   send(frame_of(MBOT_TOPIC_CALIB_WRITE, mbot_msg_calib_write_encode, w));
   reply = of_topic(take_frames(), MBOT_TOPIC_CALIB_DATA);
   ASSERT_EQ(reply.size(), 1u);
-  ASSERT_EQ(mbot_msg_calib_data_decode(reply[0].payload.data(), reply[0].payload.size(), &d),
-            MBOT_PROTO_OK);
+  ASSERT_EQ(mbot_msg_calib_data_decode(reply[0].payload.data(), reply[0].payload.size(), &d), MBOT_PROTO_OK);
   EXPECT_EQ(d.write_result, MBOT_CALIB_WRITE_REJECTED);
   EXPECT_FLOAT_EQ(fw_.calib.left.forward.slope, 1.0f);  // unchanged
 }
@@ -244,8 +235,7 @@ TEST_F(FirmwareTest, CalibrationModeSweepsFitsStoresAndReports) {
   const auto reply = of_topic(take_frames(), MBOT_TOPIC_CALIB_DATA);
   ASSERT_EQ(reply.size(), 1u);
   mbot_msg_calib_data_t d;
-  ASSERT_EQ(mbot_msg_calib_data_decode(reply[0].payload.data(), reply[0].payload.size(), &d),
-            MBOT_PROTO_OK);
+  ASSERT_EQ(mbot_msg_calib_data_decode(reply[0].payload.data(), reply[0].payload.size(), &d), MBOT_PROTO_OK);
   EXPECT_EQ(d.request_id, 42u);
   EXPECT_EQ(d.write_result, MBOT_CALIB_WRITE_ACCEPTED);
   EXPECT_NEAR(d.right.forward.slope, 0.8f, 0.05f);
@@ -269,8 +259,7 @@ TEST_F(FirmwareTest, ADutyCommandAbortsCalibrationMode) {
   const auto reply = of_topic(take_frames(), MBOT_TOPIC_CALIB_DATA);
   ASSERT_EQ(reply.size(), 1u);
   mbot_msg_calib_data_t d;
-  ASSERT_EQ(mbot_msg_calib_data_decode(reply[0].payload.data(), reply[0].payload.size(), &d),
-            MBOT_PROTO_OK);
+  ASSERT_EQ(mbot_msg_calib_data_decode(reply[0].payload.data(), reply[0].payload.size(), &d), MBOT_PROTO_OK);
   EXPECT_EQ(d.write_result, MBOT_CALIB_WRITE_REJECTED);
   EXPECT_FALSE(fw_.calib_valid);
 }
@@ -284,8 +273,7 @@ TEST_F(FirmwareTest, TimesyncShiftsMessageTimesAndLoopStatsAreReported) {
   const auto odo = of_topic(take_frames(), MBOT_TOPIC_ODOMETRY);
   ASSERT_EQ(odo.size(), 1u);
   mbot_msg_odometry_t m;
-  ASSERT_EQ(mbot_msg_odometry_decode(odo[0].payload.data(), odo[0].payload.size(), &m),
-            MBOT_PROTO_OK);
+  ASSERT_EQ(mbot_msg_odometry_decode(odo[0].payload.data(), odo[0].payload.size(), &m), MBOT_PROTO_OK);
   EXPECT_EQ(m.utime_us, 1700000000000000 + static_cast<int64_t>(kPeriodUs));
   mbot_fw_note_loop_cycles(&fw_, 2000000u);  // 16 ms at 125 MHz: longer than the period
   const mbot_msg_status_t s = mbot_fw_status(&fw_, now_us_);

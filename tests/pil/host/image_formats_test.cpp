@@ -89,8 +89,8 @@ TEST(Uf2, EveryBlockHasTheRp2040Layout) {
   ASSERT_EQ(count, 4u);
   std::vector<uint8_t> uf2(count * MBOT_UF2_BLOCK_SIZE);
   size_t n = 0;
-  ASSERT_EQ(mbot_uf2_encode(bin.data(), bin.size(), MBOT_UF2_RP2040_FLASH_BASE,
-                            MBOT_UF2_FAMILY_RP2040, uf2.data(), uf2.size(), &n),
+  ASSERT_EQ(mbot_uf2_encode(bin.data(), bin.size(), MBOT_UF2_RP2040_FLASH_BASE, MBOT_UF2_FAMILY_RP2040, uf2.data(),
+                            uf2.size(), &n),
             MBOT_UF2_OK);
   ASSERT_EQ(n, uf2.size());
   for (size_t i = 0; i < count; ++i) {
@@ -115,15 +115,13 @@ TEST(Uf2, RoundTripsABinary) {
   const auto bin = random_bytes(34567, 5);
   std::vector<uint8_t> uf2(mbot_uf2_block_count(bin.size()) * MBOT_UF2_BLOCK_SIZE);
   size_t n = 0;
-  ASSERT_EQ(mbot_uf2_encode(bin.data(), bin.size(), MBOT_UF2_RP2040_FLASH_BASE,
-                            MBOT_UF2_FAMILY_RP2040, uf2.data(), uf2.size(), &n),
+  ASSERT_EQ(mbot_uf2_encode(bin.data(), bin.size(), MBOT_UF2_RP2040_FLASH_BASE, MBOT_UF2_FAMILY_RP2040, uf2.data(),
+                            uf2.size(), &n),
             MBOT_UF2_OK);
   std::vector<uint8_t> back(uf2.size() / 2);
   uint32_t base = 0;
   size_t got = 0;
-  ASSERT_EQ(mbot_uf2_decode(uf2.data(), n, MBOT_UF2_FAMILY_RP2040, &base, back.data(),
-                            back.size(), &got),
-            MBOT_UF2_OK);
+  ASSERT_EQ(mbot_uf2_decode(uf2.data(), n, MBOT_UF2_FAMILY_RP2040, &base, back.data(), back.size(), &got), MBOT_UF2_OK);
   EXPECT_EQ(base, MBOT_UF2_RP2040_FLASH_BASE);
   ASSERT_GE(got, bin.size());
   EXPECT_EQ(0, std::memcmp(back.data(), bin.data(), bin.size()));
@@ -133,15 +131,14 @@ TEST(Uf2, DecodeRejectsEachBrokenRule) {
   const auto bin = random_bytes(600, 2);
   std::vector<uint8_t> good(3 * MBOT_UF2_BLOCK_SIZE);
   size_t n = 0;
-  ASSERT_EQ(mbot_uf2_encode(bin.data(), bin.size(), MBOT_UF2_RP2040_FLASH_BASE,
-                            MBOT_UF2_FAMILY_RP2040, good.data(), good.size(), &n),
+  ASSERT_EQ(mbot_uf2_encode(bin.data(), bin.size(), MBOT_UF2_RP2040_FLASH_BASE, MBOT_UF2_FAMILY_RP2040, good.data(),
+                            good.size(), &n),
             MBOT_UF2_OK);
   std::vector<uint8_t> out(1024);
   uint32_t base = 0;
   size_t got = 0;
   auto decode = [&](std::vector<uint8_t> f) {
-    return mbot_uf2_decode(f.data(), f.size(), MBOT_UF2_FAMILY_RP2040, &base, out.data(),
-                           out.size(), &got);
+    return mbot_uf2_decode(f.data(), f.size(), MBOT_UF2_FAMILY_RP2040, &base, out.data(), out.size(), &got);
   };
   auto with_word = [&](size_t block, size_t offset, uint32_t v) {
     auto f = good;
@@ -160,11 +157,10 @@ TEST(Uf2, DecodeRejectsEachBrokenRule) {
   truncated.pop_back();
   EXPECT_EQ(decode(truncated), MBOT_UF2_BAD_SIZE);
   uint8_t small[512];
-  EXPECT_EQ(mbot_uf2_encode(bin.data(), bin.size(), 0x10000080u, MBOT_UF2_FAMILY_RP2040, small,
-                            sizeof small, &n),
+  EXPECT_EQ(mbot_uf2_encode(bin.data(), bin.size(), 0x10000080u, MBOT_UF2_FAMILY_RP2040, small, sizeof small, &n),
             MBOT_UF2_BAD_ALIGNMENT);
-  EXPECT_EQ(mbot_uf2_encode(bin.data(), bin.size(), MBOT_UF2_RP2040_FLASH_BASE,
-                            MBOT_UF2_FAMILY_RP2040, small, sizeof small, &n),
+  EXPECT_EQ(mbot_uf2_encode(bin.data(), bin.size(), MBOT_UF2_RP2040_FLASH_BASE, MBOT_UF2_FAMILY_RP2040, small,
+                            sizeof small, &n),
             MBOT_UF2_NO_SPACE);
 }
 
@@ -176,14 +172,16 @@ TEST(CArray, ReadsBoschStyleArraysWithCommentsAndSuffixes) {
   uint8_t out[16];
   size_t n = 0;
   char err[128];
-  ASSERT_TRUE(mbot_c_array_parse(text.data(), text.size(), out, sizeof out, &n, err, sizeof err))
-      << err;
+  ASSERT_TRUE(mbot_c_array_parse(text.data(), text.size(), out, sizeof out, &n, err, sizeof err)) << err;
   const std::vector<uint8_t> want = {0x2a, 0x65, 0x00, 255, 7, 8};
   EXPECT_EQ(std::vector<uint8_t>(out, out + n), want);
 }
 
 TEST(CArray, NamesTheLineOfEachError) {
-  const struct { std::string text; std::string message; } cases[] = {
+  const struct {
+    std::string text;
+    std::string message;
+  } cases[] = {
       {"int a;\n", "line 2: no '{'"},
       {"x = {\n 1,\n 256 };", "line 3: value above 255"},
       {"x = {\n 1 2 };", "line 2: expected ',' or '}'"},
@@ -195,8 +193,7 @@ TEST(CArray, NamesTheLineOfEachError) {
     uint8_t out[8];
     size_t n = 0;
     char err[128] = "";
-    EXPECT_FALSE(mbot_c_array_parse(c.text.data(), c.text.size(), out, sizeof out, &n, err,
-                                    sizeof err));
+    EXPECT_FALSE(mbot_c_array_parse(c.text.data(), c.text.size(), out, sizeof out, &n, err, sizeof err));
     EXPECT_EQ(std::string(err).rfind(c.message, 0), 0u) << err;
   }
   uint8_t small[2];

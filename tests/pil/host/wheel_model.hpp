@@ -9,11 +9,11 @@
 #include "mbot_core/encoder.h"
 
 struct WheelModel {
-  float slope = 0.95f;           // m/s per duty
-  float deadband_duty = 0.07f;   // zero speed up to this |duty|
+  float slope = 0.95f;          // m/s per duty
+  float deadband_duty = 0.07f;  // zero speed up to this |duty|
   float tau_s = 0.05f;
   float speed_mps = 0.0f;
-  double travel_ticks = 0.0;     // polarity-applied
+  double travel_ticks = 0.0;  // polarity-applied
   mbot_encoder_params_t enc = mbot_encoder_default_params();
 
   float steady_speed(float duty) const {
@@ -28,7 +28,5 @@ struct WheelModel {
     travel_ticks += speed_mps * dt_s / m_per_tick;
   }
 
-  int32_t raw_ticks() const {
-    return static_cast<int32_t>(std::llround(travel_ticks)) * enc.polarity;
-  }
+  int32_t raw_ticks() const { return static_cast<int32_t>(std::llround(travel_ticks)) * enc.polarity; }
 };

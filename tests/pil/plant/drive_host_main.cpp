@@ -45,8 +45,8 @@ std::string parse_segment(const std::string& text, Segment& out) {
   std::istringstream in(text);
   char c1 = 0;
   char c2 = 0;
-  if (!(in >> out.trans_v_mps >> c1 >> out.angular_v_radps >> c2 >> out.duration_s) ||
-      c1 != ',' || c2 != ',' || !(in >> std::ws).eof() || out.duration_s <= 0.0) {
+  if (!(in >> out.trans_v_mps >> c1 >> out.angular_v_radps >> c2 >> out.duration_s) || c1 != ',' || c2 != ',' ||
+      !(in >> std::ws).eof() || out.duration_s <= 0.0) {
     return "segment must be v_mps,w_radps,seconds with seconds > 0: " + text;
   }
   return {};
@@ -55,8 +55,7 @@ std::string parse_segment(const std::string& text, Segment& out) {
 class OdometryPrinter {
  public:
   void on_odometry(const lcm::ReceiveBuffer*, const std::string&, const lcmtypes::odometry_t* m) {
-    std::printf("odometry %lld %.9g %.9g %.9g\n", static_cast<long long>(m->utime), m->x, m->y,
-                m->theta);
+    std::printf("odometry %lld %.9g %.9g %.9g\n", static_cast<long long>(m->utime), m->x, m->y, m->theta);
     ++count;
     last_wall = Clock::now();
   }
@@ -65,16 +64,16 @@ class OdometryPrinter {
 };
 
 int64_t wall_utime() {
-  return std::chrono::duration_cast<std::chrono::microseconds>(
-             std::chrono::system_clock::now().time_since_epoch())
+  return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch())
       .count();
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"mbot-pil-drive-host: drives a script of velocity segments over LCM "
-               "(MBOT_MOTOR_COMMAND) and prints the ODOMETRY it receives"};
+  CLI::App app{
+      "mbot-pil-drive-host: drives a script of velocity segments over LCM "
+      "(MBOT_MOTOR_COMMAND) and prints the ODOMETRY it receives"};
   std::string lcm_url;
   std::vector<std::string> segment_texts;
   double rate_hz = 20.0;
@@ -83,10 +82,8 @@ int main(int argc, char** argv) {
   std::string clock_name = "wall";
   double odometry_rate_hz = 100.0;
   app.add_option("--lcm-url", lcm_url, "LCM URL, e.g. tcpq://127.0.0.1:PORT")->required();
-  app.add_option("--segment", segment_texts, "v_mps,w_radps,seconds (repeat, in order)")
-      ->required();
-  app.add_option("--rate-hz", rate_hz, "Command rate")->capture_default_str()->check(
-      CLI::Range(1.0, 1000.0));
+  app.add_option("--segment", segment_texts, "v_mps,w_radps,seconds (repeat, in order)")->required();
+  app.add_option("--rate-hz", rate_hz, "Command rate")->capture_default_str()->check(CLI::Range(1.0, 1000.0));
   app.add_option("--link-timeout", link_timeout_s, "Seconds to wait for the first ODOMETRY")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
@@ -116,8 +113,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   OdometryPrinter printer;
-  lcm::Subscription* odometry =
-      lcm.subscribe(botlab::channels::kOdometry, &OdometryPrinter::on_odometry, &printer);
+  lcm::Subscription* odometry = lcm.subscribe(botlab::channels::kOdometry, &OdometryPrinter::on_odometry, &printer);
 
   const auto deadline = Clock::now() + std::chrono::duration<double>(link_timeout_s);
   while (printer.count == 0) {

@@ -25,8 +25,9 @@ void reply(const std::string& line) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"mbot-pil-plant: the simulated MBot (motors, slip, body, encoders, IMU) stepped by "
-               "the PIL harness over stdin/stdout (tests/pil/plant/plant_protocol.hpp)"};
+  CLI::App app{
+      "mbot-pil-plant: the simulated MBot (motors, slip, body, encoders, IMU) stepped by "
+      "the PIL harness over stdin/stdout (tests/pil/plant/plant_protocol.hpp)"};
   botlab::sim::SimOptions options;
   std::string noise = "realistic";
   app.add_option("--seed", options.seed, "Seed of every noise stream")->capture_default_str();
@@ -42,13 +43,12 @@ int main(int argc, char** argv) {
   if (!start.empty()) options.start_pose = botlab::Pose2{start[0], start[1], start[2]};
 
   try {
-    botlab::pil::RobotPlant plant = world_path.empty()
-        ? botlab::pil::RobotPlant(options)
-        : botlab::pil::RobotPlant(options, botlab::sim::World::from_map_file(world_path));
+    botlab::pil::RobotPlant plant =
+        world_path.empty() ? botlab::pil::RobotPlant(options)
+                           : botlab::pil::RobotPlant(options, botlab::sim::World::from_map_file(world_path));
     reply(botlab::pil::format_hello({options.seed, noise, options.encoders.ticks_per_wheel_rev(),
-                                     botlab::sim::kNominalWheelRadiusM,
-                                     botlab::sim::kNominalTrackWidthM, options.motors.left,
-                                     options.motors.right}));
+                                     botlab::sim::kNominalWheelRadiusM, botlab::sim::kNominalTrackWidthM,
+                                     options.motors.left, options.motors.right}));
     std::string line;
     while (std::getline(std::cin, line)) {
       std::string error;
@@ -63,14 +63,9 @@ int main(int argc, char** argv) {
           reply(botlab::pil::format_edges(plant.now_us(), edges));
           break;
         }
-        case botlab::pil::RequestKind::kImu:
-          reply(botlab::pil::format_imu(plant.read_imu()));
-          break;
-        case botlab::pil::RequestKind::kTruth:
-          reply(botlab::pil::format_truth(plant.truth()));
-          break;
-        case botlab::pil::RequestKind::kQuit:
-          return 0;
+        case botlab::pil::RequestKind::kImu: reply(botlab::pil::format_imu(plant.read_imu())); break;
+        case botlab::pil::RequestKind::kTruth: reply(botlab::pil::format_truth(plant.truth())); break;
+        case botlab::pil::RequestKind::kQuit: return 0;
       }
     }
   } catch (const std::exception& e) {

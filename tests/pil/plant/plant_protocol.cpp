@@ -60,18 +60,21 @@ std::optional<Request> parse_request(std::string_view line, std::string* error) 
     if (!parse_number(f[1], r.dt_us) || r.dt_us < 1 || r.dt_us > kMaxStepUs) {
       return fail(error, "step: dt_us must be an integer in [1, 1000000]");
     }
-    if (!parse_number(f[2], r.m0_duty) || !parse_number(f[3], r.m1_duty) ||
-        !std::isfinite(r.m0_duty) || !std::isfinite(r.m1_duty) || std::abs(r.m0_duty) > 1.0 ||
-        std::abs(r.m1_duty) > 1.0) {
+    if (!parse_number(f[2], r.m0_duty) || !parse_number(f[3], r.m1_duty) || !std::isfinite(r.m0_duty) ||
+        !std::isfinite(r.m1_duty) || std::abs(r.m0_duty) > 1.0 || std::abs(r.m1_duty) > 1.0) {
       return fail(error, "step: duties must be numbers in [-1, 1]");
     }
     return r;
   }
   if (f.size() != 1) return fail(error, "unknown request or extra fields: " + std::string(line));
-  if (f[0] == "imu") r.kind = RequestKind::kImu;
-  else if (f[0] == "truth") r.kind = RequestKind::kTruth;
-  else if (f[0] == "quit") r.kind = RequestKind::kQuit;
-  else return fail(error, "unknown request: " + std::string(line));
+  if (f[0] == "imu")
+    r.kind = RequestKind::kImu;
+  else if (f[0] == "truth")
+    r.kind = RequestKind::kTruth;
+  else if (f[0] == "quit")
+    r.kind = RequestKind::kQuit;
+  else
+    return fail(error, "unknown request: " + std::string(line));
   return r;
 }
 
@@ -80,12 +83,10 @@ std::string format_hello(const PlantInfo& info) {
     return number(f.forward_slope_mps_per_duty) + "," + number(f.forward_intercept_mps) + "," +
            number(f.backward_slope_mps_per_duty) + "," + number(f.backward_intercept_mps);
   };
-  return "mbot-pil-plant " + std::to_string(kPlantProtocolVersion) +
-         " seed=" + std::to_string(info.seed) + " noise=" + info.noise +
-         " ticks_per_rev=" + std::to_string(info.ticks_per_rev) +
-         " wheel_radius_m=" + number(info.wheel_radius_m) +
-         " track_width_m=" + number(info.track_width_m) + " left_fit=" + fit(info.left_fit) +
-         " right_fit=" + fit(info.right_fit);
+  return "mbot-pil-plant " + std::to_string(kPlantProtocolVersion) + " seed=" + std::to_string(info.seed) +
+         " noise=" + info.noise + " ticks_per_rev=" + std::to_string(info.ticks_per_rev) +
+         " wheel_radius_m=" + number(info.wheel_radius_m) + " track_width_m=" + number(info.track_width_m) +
+         " left_fit=" + fit(info.left_fit) + " right_fit=" + fit(info.right_fit);
 }
 
 std::string format_edges(int64_t t_us, const std::vector<EncoderEdge>& edges) {
@@ -111,8 +112,7 @@ std::string format_imu(const sim::ImuSample& s) {
 std::string format_truth(const PlantTruth& t) {
   std::string out = "truth";
   append(out, t.t_us);
-  for (const double v : {t.pose.x, t.pose.y, t.pose.theta, t.path_m, t.left.motor_mps,
-                         t.right.motor_mps}) {
+  for (const double v : {t.pose.x, t.pose.y, t.pose.theta, t.path_m, t.left.motor_mps, t.right.motor_mps}) {
     append(out, v);
   }
   append(out, t.left.forward_ticks);

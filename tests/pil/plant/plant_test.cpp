@@ -155,9 +155,8 @@ TEST(PlantProtocol, ParsesRequests) {
 }
 
 TEST(PlantProtocol, RefusesMalformedRequests) {
-  for (const char* bad : {"", "step", "step 0 0 0", "step 1000001 0 0", "step 10 1.5 0",
-                          "step 10 nan 0", "step 10 0 0 0", "step 1.5 0 0", "step 10  0 0",
-                          "imu 3", "fly"}) {
+  for (const char* bad : {"", "step", "step 0 0 0", "step 1000001 0 0", "step 10 1.5 0", "step 10 nan 0",
+                          "step 10 0 0 0", "step 1.5 0 0", "step 10  0 0", "imu 3", "fly"}) {
     std::string error;
     EXPECT_FALSE(parse_request(bad, &error).has_value()) << bad;
     EXPECT_FALSE(error.empty()) << bad;
@@ -175,8 +174,7 @@ TEST(PlantProtocol, FormatsRepliesExactly) {
   t.pose = {1.0 / 3.0, 0.0, -2.5};
   t.left.forward_ticks = -4;
   EXPECT_EQ(format_truth(t), "truth 7 0.3333333333333333 0 -2.5 0 0 0 -4 0");
-  EXPECT_EQ(format_hello({9, "ideal", 1560, 0.04183, 0.15572, {1.0, -0.07, 1.0, 0.07},
-                          {0.5, -0.25, 0.75, 0.125}}),
+  EXPECT_EQ(format_hello({9, "ideal", 1560, 0.04183, 0.15572, {1.0, -0.07, 1.0, 0.07}, {0.5, -0.25, 0.75, 0.125}}),
             "mbot-pil-plant 1 seed=9 noise=ideal ticks_per_rev=1560 wheel_radius_m=0.04183 "
             "track_width_m=0.15572 left_fit=1,-0.07,1,0.07 right_fit=0.5,-0.25,0.75,0.125");
 }

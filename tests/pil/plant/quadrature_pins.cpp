@@ -16,8 +16,8 @@ QuadraturePins::QuadraturePins(int encoder, int raw_sign, double ticks_per_rad)
   }
 }
 
-void QuadraturePins::step(double angle0_rad, double angle1_rad, int64_t ticks0, int64_t ticks1,
-                          int64_t step_ns, std::vector<EncoderEdge>& out) const {
+void QuadraturePins::step(double angle0_rad, double angle1_rad, int64_t ticks0, int64_t ticks1, int64_t step_ns,
+                          std::vector<EncoderEdge>& out) const {
   if (ticks1 == ticks0) return;
   const double span_rad = angle1_rad - angle0_rad;
   const int64_t dir = ticks1 > ticks0 ? 1 : -1;
@@ -27,16 +27,14 @@ void QuadraturePins::step(double angle0_rad, double angle1_rad, int64_t ticks0, 
     const double boundary_rad = static_cast<double>(dir > 0 ? count : count + 1) / ticks_per_rad_;
     double fraction = span_rad != 0.0 ? (boundary_rad - angle0_rad) / span_rad : 1.0;
     fraction = std::clamp(fraction, 0.0, 1.0);
-    const auto offset_ns =
-        static_cast<int64_t>(std::llround(fraction * static_cast<double>(step_ns)));
+    const auto offset_ns = static_cast<int64_t>(std::llround(fraction * static_cast<double>(step_ns)));
     out.push_back({offset_ns, encoder_, quadrature_state(raw_sign_ * count)});
   }
 }
 
 void sort_edges(std::vector<EncoderEdge>& edges) {
-  std::stable_sort(edges.begin(), edges.end(), [](const EncoderEdge& a, const EncoderEdge& b) {
-    return a.offset_ns < b.offset_ns;
-  });
+  std::stable_sort(edges.begin(), edges.end(),
+                   [](const EncoderEdge& a, const EncoderEdge& b) { return a.offset_ns < b.offset_ns; });
 }
 
 }  // namespace botlab::pil

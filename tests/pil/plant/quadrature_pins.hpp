@@ -28,8 +28,8 @@ class QuadraturePins {
   // Appends the edges of a step of step_ns in which the wheel turned from angle0_rad to
   // angle1_rad and the encoder's forward tick count went from ticks0 to ticks1 (as the encoder
   // model counted them: the counts are authoritative, the angles only place the edges in time).
-  void step(double angle0_rad, double angle1_rad, int64_t ticks0, int64_t ticks1,
-            int64_t step_ns, std::vector<EncoderEdge>& out) const;
+  void step(double angle0_rad, double angle1_rad, int64_t ticks0, int64_t ticks1, int64_t step_ns,
+            std::vector<EncoderEdge>& out) const;
 
  private:
   int encoder_;

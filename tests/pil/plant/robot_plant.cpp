@@ -19,8 +19,7 @@ struct RobotPlant::Parts {
         world(std::move(w)),
         body(world, o.robot, o.start_pose),
         left_motor(o.motors.left, o.motors, sim::NoiseSource(o.seed, sim::NoiseStream::kLeftMotor)),
-        right_motor(o.motors.right, o.motors,
-                    sim::NoiseSource(o.seed, sim::NoiseStream::kRightMotor)),
+        right_motor(o.motors.right, o.motors, sim::NoiseSource(o.seed, sim::NoiseStream::kRightMotor)),
         left_encoder(o.encoders),
         right_encoder(o.encoders),
         slip(o.slip, o.seed),
@@ -57,8 +56,7 @@ RobotPlant::RobotPlant(const sim::SimOptions& options, sim::World world)
 
 RobotPlant::~RobotPlant() = default;
 
-const std::vector<EncoderEdge>& RobotPlant::step(TimestampUs dt_us, double m0_duty,
-                                                 double m1_duty) {
+const std::vector<EncoderEdge>& RobotPlant::step(TimestampUs dt_us, double m0_duty, double m1_duty) {
   if (dt_us <= 0) throw std::invalid_argument("plant step: dt must be > 0 us");
   Parts& p = *parts_;
   const double dt_s = us_to_seconds(dt_us);
@@ -80,9 +78,8 @@ const std::vector<EncoderEdge>& RobotPlant::step(TimestampUs dt_us, double m0_du
   const sim::SimOptions& o = p.options;
   const double to_rim_left = o.robot.left_wheel_radius_m / o.motors.fit_wheel_radius_m;
   const double to_rim_right = o.robot.right_wheel_radius_m / o.motors.fit_wheel_radius_m;
-  const sim::WheelSlip slip =
-      p.slip.step(p.now_us, dt_s, p.left_motor.drive_accel_mps2() * to_rim_left,
-                  p.right_motor.drive_accel_mps2() * to_rim_right, p.yaw_rate_radps);
+  const sim::WheelSlip slip = p.slip.step(p.now_us, dt_s, p.left_motor.drive_accel_mps2() * to_rim_left,
+                                          p.right_motor.drive_accel_mps2() * to_rim_right, p.yaw_rate_radps);
   p.left_ground_mps = left_radps * o.robot.left_wheel_radius_m * (1.0 - slip.left);
   p.right_ground_mps = right_radps * o.robot.right_wheel_radius_m * (1.0 - slip.right);
   const sim::BodyStep body = p.body.step(p.left_ground_mps, p.right_ground_mps, dt_s);
@@ -93,10 +90,8 @@ const std::vector<EncoderEdge>& RobotPlant::step(TimestampUs dt_us, double m0_du
 
   p.edges.clear();
   const int64_t step_ns = dt_us * 1000;
-  p.left_pins.step(left_angle0, p.left_encoder.angle_rad(), left_ticks0, p.left_encoder.ticks(),
-                   step_ns, p.edges);
-  p.right_pins.step(right_angle0, p.right_encoder.angle_rad(), right_ticks0,
-                    p.right_encoder.ticks(), step_ns, p.edges);
+  p.left_pins.step(left_angle0, p.left_encoder.angle_rad(), left_ticks0, p.left_encoder.ticks(), step_ns, p.edges);
+  p.right_pins.step(right_angle0, p.right_encoder.angle_rad(), right_ticks0, p.right_encoder.ticks(), step_ns, p.edges);
   sort_edges(p.edges);
   return p.edges;
 }

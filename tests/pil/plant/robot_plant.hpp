@@ -28,9 +28,9 @@ struct WheelState {
 };
 
 struct PlantTruth {
-  TimestampUs t_us = 0;   // plant time since start
-  Pose2 pose;             // true pose, starting at (0, 0, 0) (or the start pose in a world)
-  double path_m = 0.0;    // distance the robot's centre travelled, sum of |ds|
+  TimestampUs t_us = 0;  // plant time since start
+  Pose2 pose;            // true pose, starting at (0, 0, 0) (or the start pose in a world)
+  double path_m = 0.0;   // distance the robot's centre travelled, sum of |ds|
   WheelState left;
   WheelState right;
 };

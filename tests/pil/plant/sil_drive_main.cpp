@@ -47,9 +47,10 @@ class ErrorTracker : public botlab::sim::SimObserver {
     odometry_.erase(odometry_.begin(), std::next(it));
   }
   void print() const {
-    std::printf("sil max_position_error_m=%.9g max_heading_error_rad=%.9g "
-                "final_position_error_m=%.9g final_heading_error_rad=%.9g path_m=%.9g\n",
-                max_position_m_, max_heading_rad_, position_m_, heading_rad_, path_m_);
+    std::printf(
+        "sil max_position_error_m=%.9g max_heading_error_rad=%.9g "
+        "final_position_error_m=%.9g final_heading_error_rad=%.9g path_m=%.9g\n",
+        max_position_m_, max_heading_rad_, position_m_, heading_rad_, path_m_);
   }
 
  private:
@@ -65,21 +66,20 @@ class ErrorTracker : public botlab::sim::SimObserver {
 
 std::string fit_text(const mbot_wheel_calib_t& w) {
   char buf[96];
-  std::snprintf(buf, sizeof buf, "%.9g,%.9g,%.9g,%.9g", w.forward.slope, w.forward.intercept_mps,
-                w.backward.slope, w.backward.intercept_mps);
+  std::snprintf(buf, sizeof buf, "%.9g,%.9g,%.9g,%.9g", w.forward.slope, w.forward.intercept_mps, w.backward.slope,
+                w.backward.intercept_mps);
   return buf;
 }
 
 int run_calibration(const botlab::sim::SimOptions& options, double start_s) {
   try {
     const botlab::sim::World world = botlab::pil::open_floor_world();
-    botlab::sim::CommandList source(
-        {botlab::sim::MotorCommand::calibration_run(botlab::seconds_to_us(start_s))});
+    botlab::sim::CommandList source({botlab::sim::MotorCommand::calibration_run(botlab::seconds_to_us(start_s))});
     botlab::sim::Simulation sim(world, options, source);
     const TimestampUs limit_us = botlab::seconds_to_us(start_s + 60.0);
     auto state = [&] { return sim.firmware().calibration_sweep().state; };
-    while (sim.now_us() < limit_us && (sim.now_us() <= botlab::seconds_to_us(start_s) ||
-                                       state() == MBOT_CALIB_SWEEP_RUNNING)) {
+    while (sim.now_us() < limit_us &&
+           (sim.now_us() <= botlab::seconds_to_us(start_s) || state() == MBOT_CALIB_SWEEP_RUNNING)) {
       sim.run_until(sim.now_us() + 10000);
     }
     const mbot_calib_sweep_t& sweep = sim.firmware().calibration_sweep();
@@ -98,8 +98,9 @@ int run_calibration(const botlab::sim::SimOptions& options, double start_s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"mbot-pil-sil-drive: the simulator's software-in-the-loop run of a PIL drive "
-               "script; prints its odometry error against the ground truth"};
+  CLI::App app{
+      "mbot-pil-sil-drive: the simulator's software-in-the-loop run of a PIL drive "
+      "script; prints its odometry error against the ground truth"};
   botlab::sim::SimOptions options;
   std::string noise = "realistic";
   std::vector<std::string> segment_texts;
@@ -110,10 +111,8 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::IsMember({"ideal", "realistic"}));
   bool calibrate = false;
-  auto* segments = app.add_option("--segment", segment_texts,
-                                  "v_mps,w_radps,seconds (repeat, in order)");
-  app.add_flag("--calibrate", calibrate, "Run the firmware's calibration sweep instead")
-      ->excludes(segments);
+  auto* segments = app.add_option("--segment", segment_texts, "v_mps,w_radps,seconds (repeat, in order)");
+  app.add_flag("--calibrate", calibrate, "Run the firmware's calibration sweep instead")->excludes(segments);
   app.add_option("--start-s", start_s, "Time of the first command")->capture_default_str();
   app.add_option("--command-period-s", period_s, "Seconds between commands")
       ->capture_default_str()
@@ -143,8 +142,7 @@ int main(int argc, char** argv) {
     }
     const long count = std::lround(seconds / period_s);
     for (long i = 0; i < count; ++i, t_s += period_s) {
-      commands.push_back(
-          botlab::sim::MotorCommand::body_velocity(botlab::seconds_to_us(t_s), v, w));
+      commands.push_back(botlab::sim::MotorCommand::body_velocity(botlab::seconds_to_us(t_s), v, w));
     }
   }
   try {

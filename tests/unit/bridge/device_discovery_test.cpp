@@ -40,8 +40,8 @@ class FakeHost : public ::testing::Test {
     write(d / "idProduct", pid);
   }
   void tty(const std::string& tty_name, const std::string& usb_name, int interface_number) {
-    const fs::path itf = root / "sys" / "devices" / "pci0" / "usb1" / usb_name /
-                         (usb_name + ":1." + std::to_string(interface_number));
+    const fs::path itf =
+        root / "sys" / "devices" / "pci0" / "usb1" / usb_name / (usb_name + ":1." + std::to_string(interface_number));
     char number[3];
     std::snprintf(number, sizeof number, "%02x", interface_number);
     write(itf / "bInterfaceNumber", number);
@@ -70,8 +70,8 @@ TEST_F(FakeHost, FindsInterfaceTwoOfTheBoardNotItsConsoleNorOtherDevices) {
   usb_device("1-2", "10c4", "ea60");  // the lidar's CP210x
   tty("ttyUSB0", "1-2", 0);
   usb_device("1-1", "2e8a", "000b");
-  tty("ttyACM0", "1-1", 0);  // the board's console
-  tty("ttyACM1", "1-1", 2);  // the board's data port
+  tty("ttyACM0", "1-1", 0);           // the board's console
+  tty("ttyACM1", "1-1", 2);           // the board's data port
   usb_device("1-3", "2e8a", "000a");  // a plain Pico (one CDC) is not the board
   tty("ttyACM2", "1-3", 2);
   fs::create_directories(root / "sys" / "class" / "tty" / "tty0");  // no device link

@@ -136,8 +136,8 @@ TEST(GridTraversal, NonFiniteOrHugePointsVisitNothingAndSaySo) {
 TEST(GridTraversal, VisitorReturningFalseStopsEarly) {
   const GridFrame g{{-1.0, -1.0}, 0.5};
   int calls = 0;
-  const TraversalEnd end = traverse_segment(g, {-0.9, -0.9}, {0.1, -0.9}, CornerRule::kSupercover,
-                                            [&](CellIndex) { return ++calls < 2; });
+  const TraversalEnd end =
+      traverse_segment(g, {-0.9, -0.9}, {0.1, -0.9}, CornerRule::kSupercover, [&](CellIndex) { return ++calls < 2; });
   EXPECT_EQ(end, TraversalEnd::kStopped);
   EXPECT_EQ(calls, 2);
   EXPECT_EQ(traverse_segment(g, {-0.9, -0.9}, {0.1, -0.9}, CornerRule::kExact, [](CellIndex) { return true; }),
@@ -224,8 +224,8 @@ void for_random_segments(Check check) {
   std::uniform_int_distribution<int> coord(-12, 36);  // quarter units: many corners and lines
   for (int trial = 0; trial < 4000; ++trial) {
     const RandomSegment s{coord(rng), coord(rng), coord(rng), coord(rng)};
-    SCOPED_TRACE(::testing::Message() << "(" << s.a().x << "," << s.a().y << ") -> (" << s.b().x << ","
-                                      << s.b().y << ")");
+    SCOPED_TRACE(::testing::Message() << "(" << s.a().x << "," << s.a().y << ") -> (" << s.b().x << "," << s.b().y
+                                      << ")");
     check(s);
     if (::testing::Test::HasFatalFailure()) return;
   }
@@ -290,7 +290,8 @@ TEST(GridTraversal, RunExactMatchesTheGenerator) {
     while (t.next(c)) out.emplace_back(c.cell.x, c.cell.y);
     return out;
   };
-  for_random_segments([&](const RandomSegment& s) { ASSERT_EQ(exact(s.a(), s.b()), by_generator(kUnit, s.a(), s.b())); });
+  for_random_segments(
+      [&](const RandomSegment& s) { ASSERT_EQ(exact(s.a(), s.b()), by_generator(kUnit, s.a(), s.b())); });
   const GridFrame frame{{-3.21, 4.05}, 0.05};
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> coordinate(-10.0, 10.0);

@@ -25,8 +25,8 @@ TEST(Statistics, PercentileInterpolatesLinearlyBetweenClosestRanks) {
   EXPECT_EQ(percentile(v, 0.0), 10.0);
   EXPECT_EQ(percentile(v, 1.0), 50.0);
   EXPECT_EQ(percentile(v, 0.5), 30.0);
-  EXPECT_DOUBLE_EQ(*percentile(v, 0.9), 46.0);   // position 3.6: 40 + 0.6 * 10
-  EXPECT_DOUBLE_EQ(*percentile(v, 0.125), 15.0); // position 0.5
+  EXPECT_DOUBLE_EQ(*percentile(v, 0.9), 46.0);    // position 3.6: 40 + 0.6 * 10
+  EXPECT_DOUBLE_EQ(*percentile(v, 0.125), 15.0);  // position 0.5
   // Monotone in the fraction, and within the range of the values.
   double previous = -std::numeric_limits<double>::infinity();
   for (int k = 0; k <= 100; ++k) {
@@ -69,7 +69,7 @@ TEST(Statistics, BadFractionOrNaNIsAProgrammingError) {
 
 TEST(Statistics, MedianOfMicrosecondsRoundsToTheNearestMicrosecond) {
   EXPECT_EQ(median_us({160000, 159000, 161000}), 160000);
-  EXPECT_EQ(median_us({100, 103}), 102);    // 101.5, a half away from zero
+  EXPECT_EQ(median_us({100, 103}), 102);  // 101.5, a half away from zero
   EXPECT_EQ(median_us({-100, -103}), -102);
   // Unix-epoch magnitudes (a utime of 0 against a log timestamp) stay exact.
   EXPECT_EQ(median_us({1700000000123456, 1700000000123458}), 1700000000123457);

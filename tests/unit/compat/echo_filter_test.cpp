@@ -17,7 +17,7 @@ TEST(CompatEchoFilter, EachPublishedCopyIsRecognisedOnceOnItsOwnChannel) {
   EXPECT_FALSE(f.take_echo("ODOMETRY", b));       // other bytes
   EXPECT_TRUE(f.take_echo("ODOMETRY", a));
   EXPECT_TRUE(f.take_echo("ODOMETRY", a));
-  EXPECT_FALSE(f.take_echo("ODOMETRY", a));       // both copies heard
+  EXPECT_FALSE(f.take_echo("ODOMETRY", a));  // both copies heard
   EXPECT_EQ(f.remembered(), 0u);
 }
 

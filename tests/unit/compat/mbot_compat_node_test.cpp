@@ -52,14 +52,17 @@ mbot_lcm_msgs::mbot_imu_t stock_imu(int64_t utime) {
 TEST(MbotCompatNode, EveryTranslatedOrRenamedPairOfTheTableHasARouteEachWay) {
   MbotCompatNode node(to(CompatDirection::kBoth));
   std::set<std::string> routes;
-  for (const auto& s : node.routes()) routes.insert(s.from_channel + " " + s.from_type + " -> " + s.to_channel + " " + s.to_type);
+  for (const auto& s : node.routes())
+    routes.insert(s.from_channel + " " + s.from_type + " -> " + s.to_channel + " " + s.to_type);
   std::size_t expected = 0;
   for (const auto& p : compat::channel_pairs()) {
     if (p.correspondence == compat::Correspondence::kShared) continue;
     expected += 2;
     const std::string mbot_type = "mbot_lcm_msgs." + p.mbot_type;
-    EXPECT_TRUE(routes.count(p.mbot_channel + " " + mbot_type + " -> " + p.botlab_channel + " " + p.botlab_type)) << p.mbot_channel;
-    EXPECT_TRUE(routes.count(p.botlab_channel + " " + p.botlab_type + " -> " + p.mbot_channel + " " + mbot_type)) << p.botlab_channel;
+    EXPECT_TRUE(routes.count(p.mbot_channel + " " + mbot_type + " -> " + p.botlab_channel + " " + p.botlab_type))
+        << p.mbot_channel;
+    EXPECT_TRUE(routes.count(p.botlab_channel + " " + p.botlab_type + " -> " + p.mbot_channel + " " + mbot_type))
+        << p.botlab_channel;
   }
   EXPECT_EQ(routes.size(), expected);
 }

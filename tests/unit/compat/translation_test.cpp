@@ -46,7 +46,8 @@ TEST(CompatQuaternion, AnglesRoundTripAndQuaternionsAreUnitWithNonNegativeW) {
         EXPECT_NEAR(norm, 1.0, 1e-6);
         EXPECT_GE(q[0], 0.0f);
         const auto back = rpy_from_quaternion(q);
-        for (int i = 0; i < 3; ++i) EXPECT_NEAR(back[i], rpy[i], 2e-4) << roll << " " << pitch << " " << yaw << " axis " << i;
+        for (int i = 0; i < 3; ++i)
+          EXPECT_NEAR(back[i], rpy[i], 2e-4) << roll << " " << pitch << " " << yaw << " axis " << i;
       }
     }
   }
@@ -129,8 +130,10 @@ MbotEncoders raw_deltas_for(double vx, double wz, const CompatOptions& o) {
   const double w_left = (vx - b * wz) / r, w_right = (-vx - b * wz) / r;
   MbotEncoders m;
   m.utime = 1000;
-  m.delta_ticks[o.left_motor_slot] = static_cast<int32_t>(std::lround(o.encoder_polarity[o.left_motor_slot] * w_left * dt * ticks_per_rad));
-  m.delta_ticks[o.right_motor_slot] = static_cast<int32_t>(std::lround(o.encoder_polarity[o.right_motor_slot] * w_right * dt * ticks_per_rad));
+  m.delta_ticks[o.left_motor_slot] =
+      static_cast<int32_t>(std::lround(o.encoder_polarity[o.left_motor_slot] * w_left * dt * ticks_per_rad));
+  m.delta_ticks[o.right_motor_slot] =
+      static_cast<int32_t>(std::lround(o.encoder_polarity[o.right_motor_slot] * w_right * dt * ticks_per_rad));
   m.ticks = {m.delta_ticks[0] * 10LL, m.delta_ticks[1] * 10LL, m.delta_ticks[2] * 10LL};
   m.delta_time_us = 10000;
   return m;
@@ -233,7 +236,8 @@ TEST(CompatExploration, EveryStateAndStatusGoesBothWaysByMeaning) {
   o.team_number = 12;
   for (int s = 0; s < 5; ++s) {
     for (int p = 0; p < 3; ++p) {
-      const MbotExplorationStatus m{100, kMbotExplorationNumbering.state_codes[s], kMbotExplorationNumbering.progress_codes[p]};
+      const MbotExplorationStatus m{100, kMbotExplorationNumbering.state_codes[s],
+                                    kMbotExplorationNumbering.progress_codes[p]};
       const auto b = exploration_to_botlab(m, o);
       ASSERT_TRUE(b.ok());
       EXPECT_EQ(b.message->team_number, 12);

@@ -10,8 +10,7 @@ namespace {
 
 Pose2 step(const Pose2& p, VelocityCommand c, double dt) {
   const double th = p.theta + c.w_radps * dt / 2;
-  return {p.x + c.v_mps * dt * std::cos(th), p.y + c.v_mps * dt * std::sin(th),
-          wrap_angle(p.theta + c.w_radps * dt)};
+  return {p.x + c.v_mps * dt * std::cos(th), p.y + c.v_mps * dt * std::sin(th), wrap_angle(p.theta + c.w_radps * dt)};
 }
 
 struct DriveResult {

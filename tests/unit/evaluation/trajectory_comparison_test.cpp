@@ -13,8 +13,8 @@ Pose2 apply(const Pose2& p, double forward_m, double turn_rad) {
 
 TEST(TrajectoryErrors, RmsOfKnownOffsetsAgainstInterpolatedTruth) {
   const std::vector<StampedPose2> truth{{0, {0, 0, 0}}, {100000, {1, 0, 0}}};
-  const std::vector<StampedPose2> est{{50000, {0.5 + 0.03, 0.04, 0.1}}, {100000, {1.0 - 0.03, -0.04, -0.1}},
-                                      {200000, {9, 9, 9}}};
+  const std::vector<StampedPose2> est{
+      {50000, {0.5 + 0.03, 0.04, 0.1}}, {100000, {1.0 - 0.03, -0.04, -0.1}}, {200000, {9, 9, 9}}};
   const TrajectoryErrors e = compare_trajectories(est, truth);
   EXPECT_EQ(e.compared, 2u);
   EXPECT_EQ(e.skipped, 1u);
@@ -54,8 +54,10 @@ TEST(TrajectoryErrors, TrackedPointIsFoundFromTurnsInPlaceAndRemoved) {
   Pose2 pose;
   for (int i = 0; i < 400; ++i) {
     const double t = i * 0.01;
-    if (t < 1.0 || (t >= 2.0 && t < 2.5)) pose = apply(pose, 0.003, 0.0);
-    else pose = apply(pose, 0.0, 0.01);  // 1 rad/s in place
+    if (t < 1.0 || (t >= 2.0 && t < 2.5))
+      pose = apply(pose, 0.003, 0.0);
+    else
+      pose = apply(pose, 0.0, 0.01);  // 1 rad/s in place
     robot.push_back({seconds_to_us(t), pose});
   }
   const Pose2 zero_at_point = Pose2{point.x, point.y, 0.0}.inverse();

@@ -19,10 +19,10 @@ using test::Segment;
 
 // A 6 m x 4 m room with an L-shaped wall and a pillar (so that every rigid motion shows), in the
 // truth's frame.
-const std::vector<Segment> kWalls{
-    {{-3.0, -2.0}, {3.0, -2.0}},  {{3.0, -2.0}, {3.0, 2.0}},   {{3.0, 2.0}, {-3.0, 2.0}},   {{-3.0, 2.0}, {-3.0, -2.0}},
-    {{-1.0, 2.0}, {-1.0, 0.6}},   {{-1.0, 0.6}, {0.2, 0.6}},   {{1.5, -0.9}, {1.9, -0.9}},  {{1.9, -0.9}, {1.9, -0.5}},
-    {{1.9, -0.5}, {1.5, -0.5}},   {{1.5, -0.5}, {1.5, -0.9}}};
+const std::vector<Segment> kWalls{{{-3.0, -2.0}, {3.0, -2.0}}, {{3.0, -2.0}, {3.0, 2.0}},  {{3.0, 2.0}, {-3.0, 2.0}},
+                                  {{-3.0, 2.0}, {-3.0, -2.0}}, {{-1.0, 2.0}, {-1.0, 0.6}}, {{-1.0, 0.6}, {0.2, 0.6}},
+                                  {{1.5, -0.9}, {1.9, -0.9}},  {{1.9, -0.9}, {1.9, -0.5}}, {{1.9, -0.5}, {1.5, -0.5}},
+                                  {{1.5, -0.5}, {1.5, -0.9}}};
 
 double cast(Point2 o, double angle) { return test::cast_ray(kWalls, o, angle); }
 
@@ -71,7 +71,8 @@ OccupancyGrid estimate_map(const std::vector<Pose2>& estimate) {
 // The estimate against the truth at the scan times; the best-fit motion.
 Pose2 best_fit(const std::vector<Pose2>& estimate) {
   std::vector<PoseResidual> compared;
-  for (int k = 0; k < kScans; ++k) compared.push_back({seconds_to_us(0.2 * k), estimate[static_cast<std::size_t>(k)], truth_at(k)});
+  for (int k = 0; k < kScans; ++k)
+    compared.push_back({seconds_to_us(0.2 * k), estimate[static_cast<std::size_t>(k)], truth_at(k)});
   const AbsoluteTrajectoryError ate = absolute_trajectory_error(compared);
   EXPECT_TRUE(ate.enough_poses());
   return ate.truth_to_estimate;

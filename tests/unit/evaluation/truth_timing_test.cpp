@@ -75,7 +75,8 @@ TEST(TruthTiming, RetimingRecoversBurstyVaryingLatency) {
   EXPECT_LT(rms_s, 0.02);
   EXPECT_GT(constant_rms_s, 5 * rms_s);
   EXPECT_LT(retimed->rms_rate_error_radps, retimed->initial_rms_rate_error_radps / 3);
-  for (std::size_t k = 1; k < retimed->poses.size(); ++k) EXPECT_GT(retimed->poses[k].utime, retimed->poses[k - 1].utime);
+  for (std::size_t k = 1; k < retimed->poses.size(); ++k)
+    EXPECT_GT(retimed->poses[k].utime, retimed->poses[k - 1].utime);
   // Windows show the lag is not constant.
   const auto windows = windowed_truth_lags(truth, odo, 3.0, 1.0);
   ASSERT_FALSE(windows.empty());

@@ -104,7 +104,7 @@ TEST(Explorer, ReturnsHomeWhenNoFrontierIsLeftAndCompletesAtRestWithinTolerance)
   ASSERT_TRUE(last.path);
   EXPECT_TRUE(last.path->empty());  // stop
   EXPECT_EQ(states(e), (std::vector<ExplorationState>{ExplorationState::kInitializing, ExplorationState::kExploringMap,
-                                                       ExplorationState::kReturningHome, ExplorationState::kCompleted}));
+                                                      ExplorationState::kReturningHome, ExplorationState::kCompleted}));
   EXPECT_TRUE(e.finished());
   // Terminal: nothing more happens.
   EXPECT_FALSE(e.on_map(t, half_known_room()).path);
@@ -175,8 +175,8 @@ TEST(Explorer, ReplansWhenTheMapBlocksThePathAhead) {
   // The new path is clear on the new map, with the planner's rule.
   OccupancyGrid filled = blocked;
   planning::DistanceGrid grid(filled);
-  planning::Clearance rule = planning::Clearance::for_endpoints(grid, e.options().planner.robot_radius_m,
-                                                                {0.3, 1.0}, {out.path->back().x, out.path->back().y});
+  planning::Clearance rule = planning::Clearance::for_endpoints(grid, e.options().planner.robot_radius_m, {0.3, 1.0},
+                                                                {out.path->back().x, out.path->back().y});
   std::vector<Point2> points;
   for (const Pose2& p : *out.path) points.push_back({p.x, p.y});
   EXPECT_TRUE(rule.path_is_clear(points));
@@ -192,10 +192,10 @@ TEST(Explorer, AnUnreachableFrontierIsBlacklistedAndExplorationCompletes) {
   // blacklisted when the frontier is still there; then the robot returns home and completes,
   // the frontier left over.
   OccupancyGrid g = box_grid(80, 40, -100, true);
-  fill_rect(g, 60, 0, 60, 39, 100);   // the room's right wall at x = 60
-  fill_rect(g, 61, 1, 78, 38, 0);     // unknown outside
-  fill_rect(g, 60, 19, 60, 20, -100); // the gap
-  fill_rect(g, 61, 15, 64, 24, -100); // seen through it
+  fill_rect(g, 60, 0, 60, 39, 100);    // the room's right wall at x = 60
+  fill_rect(g, 61, 1, 78, 38, 0);      // unknown outside
+  fill_rect(g, 60, 19, 60, 20, -100);  // the gap
+  fill_rect(g, 61, 15, 64, 24, -100);  // seen through it
   Explorer e;
   e.on_pose(0, at(0.5, 1.0));
   TimestampUs t = kSecond;
@@ -259,8 +259,8 @@ TEST(Explorer, BlacklistsATargetReachedWhoseFrontierRemains) {
 // and ends at home.
 TEST(Explorer, OrdersTheFrontiersAsATourEndingAtHome) {
   OccupancyGrid corridor = box_grid(120, 20, -100, true);  // 6 m x 1 m
-  fill_rect(corridor, 1, 1, 10, 18, 0);                     // unknown at the left end
-  fill_rect(corridor, 109, 1, 118, 18, 0);                  // ... and at the right end
+  fill_rect(corridor, 1, 1, 10, 18, 0);                    // unknown at the left end
+  fill_rect(corridor, 109, 1, 118, 18, 0);                 // ... and at the right end
   Explorer e;
   e.on_pose(0, at(2.5, 0.5));  // 1.95 m from the left frontier, 2.95 m from the right one
   ASSERT_TRUE(e.on_map(kSecond / 10, corridor).path);

@@ -93,7 +93,7 @@ OccupancyGrid two_frontier_world() {
   fill_rect(g, 41, 4, 41, 11, 0);             // unknown beyond its right end: frontier B
   fill_rect(g, 1, 14, 78, 21, -100);          // upper corridor (beyond the wall y 12..13)
   fill_rect(g, 1, 22, 10, 22, 0);             // unknown strip above its left end: frontier A
-  fill_rect(g, 70, 4, 78, 21, -100);          // a connection at the far right... 
+  fill_rect(g, 70, 4, 78, 21, -100);          // a connection at the far right...
   fill_rect(g, 41, 4, 69, 11, 0);             // ...through unknown: so A is unreachable for now
   return g;
 }
@@ -103,11 +103,11 @@ TEST(FrontierTargets, ChoosesByPathCostNotStraightLineDistance) {
   // reachable the long way round; frontier B is 1.5 m along the corridor. B must win.
   OccupancyGrid g(60, 40, 0.05, {0.0, 0.0});
   fill_rect(g, 0, 0, 59, 39, 100);
-  fill_rect(g, 1, 1, 58, 10, -100);   // lower corridor y 1..10, the robot at its left end
-  fill_rect(g, 1, 13, 58, 24, -100);  // upper room y 13..24, behind the wall y 11..12
-  fill_rect(g, 50, 11, 58, 12, -100); // the two join at the right end only
-  fill_rect(g, 3, 25, 12, 25, 0);     // frontier A: unknown above the upper room's left part
-  fill_rect(g, 33, 0, 37, 0, 0);      // frontier B: an unknown gap in the corridor's floor wall
+  fill_rect(g, 1, 1, 58, 10, -100);    // lower corridor y 1..10, the robot at its left end
+  fill_rect(g, 1, 13, 58, 24, -100);   // upper room y 13..24, behind the wall y 11..12
+  fill_rect(g, 50, 11, 58, 12, -100);  // the two join at the right end only
+  fill_rect(g, 3, 25, 12, 25, 0);      // frontier A: unknown above the upper room's left part
+  fill_rect(g, 33, 0, 37, 0, 0);       // frontier B: an unknown gap in the corridor's floor wall
   const planning::DistanceGrid grid(g);
   planning::AstarPlanner planner(planner_options(0.1));
   const Point2 robot = centre(g, 6, 6);
@@ -136,7 +136,7 @@ TEST(FrontierTargets, ChoosesByPathCostNotStraightLineDistance) {
   }
   EXPECT_GT(frontiers[nearest_index].centroid.y, 1.1);  // A (y = 1.2 m) is the straight-line nearest
   EXPECT_NE(choice.best->frontier, nearest_index);
-  EXPECT_LT(chosen.centroid.y, 0.2);                    // B, in the lower corridor's floor
+  EXPECT_LT(chosen.centroid.y, 0.2);  // B, in the lower corridor's floor
   // Its target is reachable, safe, near the frontier and not on it.
   EXPECT_TRUE(field.reachable(choice.best->cell));
   EXPECT_GE(grid.distance_m(choice.best->cell), to.min_clearance_m);

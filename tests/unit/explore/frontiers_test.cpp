@@ -17,9 +17,7 @@ FrontierOptions no_minimum() {
   return o;
 }
 
-bool has_cell(const Frontier& f, CellIndex c) {
-  return std::find(f.cells.begin(), f.cells.end(), c) != f.cells.end();
-}
+bool has_cell(const Frontier& f, CellIndex c) { return std::find(f.cells.begin(), f.cells.end(), c) != f.cells.end(); }
 
 TEST(Frontiers, FreeCellsWithAnUnknownFourNeighbourFormOneFrontier) {
   // Free room open to unknown space on its right side.
@@ -103,7 +101,7 @@ TEST(Frontiers, MinimumLengthDropsShortFrontiers) {
   FrontierOptions o;
   o.min_length_m = 0.15;  // exactly 3 cells of 0.05 m: kept
   EXPECT_EQ(find_frontiers(g, o).size(), 1u);
-  o.min_length_m = 0.2;   // BotLab-sized minimum: dropped
+  o.min_length_m = 0.2;  // BotLab-sized minimum: dropped
   EXPECT_TRUE(find_frontiers(g, o).empty());
 }
 

@@ -41,8 +41,10 @@ void random_edit(OccupancyGrid& g, std::mt19937& rng) {
     for (int y = cy - rad; y <= cy + rad; ++y) {
       for (int x = cx - rad; x <= cx + rad; ++x) {
         if (!g.contains({x, y})) continue;
-        if (k == 3) g.set_log_odds({x, y}, 0);
-        else g.set_log_odds({x, y}, u(rng) < 0.1 ? CellOdds{0} : CellOdds{-90});
+        if (k == 3)
+          g.set_log_odds({x, y}, 0);
+        else
+          g.set_log_odds({x, y}, u(rng) < 0.1 ? CellOdds{0} : CellOdds{-90});
       }
     }
   } else if (k == 1) {
@@ -50,7 +52,8 @@ void random_edit(OccupancyGrid& g, std::mt19937& rng) {
     const bool horizontal = u(rng) < 0.5;
     for (int s = 0; s < len; ++s) g.set_log_odds({cx + (horizontal ? s : 0), cy + (horizontal ? 0 : s)}, 90);
   } else {
-    for (int i = 0; i < 15; ++i) g.set_log_odds({xs(rng), ys(rng)}, values[std::uniform_int_distribution<int>(0, 2)(rng)]);
+    for (int i = 0; i < 15; ++i)
+      g.set_log_odds({xs(rng), ys(rng)}, values[std::uniform_int_distribution<int>(0, 2)(rng)]);
   }
 }
 
@@ -89,9 +92,7 @@ TEST(MapUpdates, HoleFilledMapAndFrontiersEqualTheFullRecomputationAfterRandomEd
 TEST(MapUpdates, HolesMergingIntoUnknownSpaceAreEmptied) {
   // A 2-cell hole next to a wall cell; the wall cell becomes unknown and joins the hole to the
   // unknown space on its left: the hole is no longer a hole.
-  OccupancyGrid raw = test::ascii_grid({"???#......",
-                                        "???#..??..",
-                                        "???#......"});
+  OccupancyGrid raw = test::ascii_grid({"???#......", "???#..??..", "???#......"});
   HoleFilledMap holes(9);
   holes.update(raw);
   EXPECT_EQ(holes.map().log_odds({6, 1}), -1);

@@ -136,8 +136,10 @@ struct FakeBhi {
       case 0x70: return static_cast<uint8_t>(rom & 0xFF);
       case 0x71: return static_cast<uint8_t>(rom >> 8);
       case 0x90: return product_id;
-      case 0x97: case 0x98: case 0x99: case 0x9A:
-        return static_cast<uint8_t>(upload_crc() >> (8 * (reg - 0x97)));
+      case 0x97:
+      case 0x98:
+      case 0x99:
+      case 0x9A: return static_cast<uint8_t>(upload_crc() >> (8 * (reg - 0x97)));
       default: return regs[reg];
     }
   }
@@ -146,12 +148,8 @@ struct FakeBhi {
 mbot_bhi160b_bus_t bus_of(FakeBhi& chip) {
   mbot_bhi160b_bus_t bus;
   bus.ctx = &chip;
-  bus.write = [](void* c, uint8_t r, const uint8_t* d, size_t n) {
-    return static_cast<FakeBhi*>(c)->write(r, d, n);
-  };
-  bus.read = [](void* c, uint8_t r, uint8_t* o, size_t n) {
-    return static_cast<FakeBhi*>(c)->read(r, o, n);
-  };
+  bus.write = [](void* c, uint8_t r, const uint8_t* d, size_t n) { return static_cast<FakeBhi*>(c)->write(r, d, n); };
+  bus.read = [](void* c, uint8_t r, uint8_t* o, size_t n) { return static_cast<FakeBhi*>(c)->read(r, o, n); };
   bus.int_asserted = [](void* c) { return static_cast<FakeBhi*>(c)->int_level(); };
   bus.delay_us = [](void*, uint32_t) {};
   return bus;
@@ -170,12 +168,10 @@ TEST(Bhi160bPatch, AcceptsAWellFormedHeaderAndNamesEachDefect) {
   auto bad = img;
   bad[1] = 0x66;
   EXPECT_EQ(mbot_bhi160b_patch_parse(bad.data(), bad.size(), &p), MBOT_BHI160B_PATCH_BAD_MAGIC);
-  EXPECT_EQ(mbot_bhi160b_patch_parse(img.data(), img.size() - 1, &p),
-            MBOT_BHI160B_PATCH_BAD_LENGTH);
+  EXPECT_EQ(mbot_bhi160b_patch_parse(img.data(), img.size() - 1, &p), MBOT_BHI160B_PATCH_BAD_LENGTH);
   bad = img;
   bad[3] = 0x10;  // bits 12:11 = 2: DI02
-  EXPECT_EQ(mbot_bhi160b_patch_parse(bad.data(), bad.size(), &p),
-            MBOT_BHI160B_PATCH_UNSUPPORTED_ROM);
+  EXPECT_EQ(mbot_bhi160b_patch_parse(bad.data(), bad.size(), &p), MBOT_BHI160B_PATCH_UNSUPPORTED_ROM);
   bad[3] = 0x00;  // any ROM
   ASSERT_EQ(mbot_bhi160b_patch_parse(bad.data(), bad.size(), &p), MBOT_BHI160B_PATCH_OK);
   EXPECT_EQ(p.expected_rom, 0u);
@@ -197,13 +193,13 @@ TEST(Bhi160bParse, EventsOfEveryKnownSizeAndTheScale) {
   auto g = vector_event(4, 100, -200, 32767);
   auto a = vector_event(1, 0, 0, 8192);
   s.insert(s.end(), g.begin(), g.end());
-  s.insert(s.end(), {252, 0x10, 0x27});            // timestamp LSW
-  s.insert(s.end(), {254, 12, 4, 0});              // meta: FIFO overflow
+  s.insert(s.end(), {252, 0x10, 0x27});  // timestamp LSW
+  s.insert(s.end(), {254, 12, 4, 0});    // meta: FIFO overflow
   s.insert(s.end(), a.begin(), a.end());
-  auto gw = vector_event(36, 10, 20, 30);          // gyro, wake-up FIFO
+  auto gw = vector_event(36, 10, 20, 30);  // gyro, wake-up FIFO
   s.insert(s.end(), gw.begin(), gw.end());
   std::vector<uint8_t> q(11, 0);
-  q[0] = 15;                                       // game rotation vector
+  q[0] = 15;  // game rotation vector
   s.insert(s.end(), q.begin(), q.end());
   mbot_bhi160b_events_t ev{};
   size_t used = 0;
@@ -266,8 +262,7 @@ TEST_F(Bhi160bStart, UploadsThePayloadWordReversedChecksTheCrcAndConfigures) {
 
 TEST_F(Bhi160bStart, ABadCrcNeverStartsTheCpu) {
   auto img = make_patch(256, 4, /*bad_crc=*/true);
-  EXPECT_EQ(mbot_bhi160b_start(&dev, &bus, img.data(), img.size(), nullptr),
-            MBOT_BHI160B_CRC_MISMATCH);
+  EXPECT_EQ(mbot_bhi160b_start(&dev, &bus, img.data(), img.size(), nullptr), MBOT_BHI160B_CRC_MISMATCH);
   EXPECT_EQ(chip.received.size(), 256u);
   EXPECT_FALSE(chip.cpu_started);
   EXPECT_EQ(chip.regs[0x34], 0u);
@@ -281,15 +276,12 @@ TEST_F(Bhi160bStart, RefusalsBeforeAnyUpload) {
   EXPECT_EQ(mbot_bhi160b_start(&dev, &bus, nullptr, 0, nullptr), MBOT_BHI160B_NO_PATCH);
   auto img = make_patch(64, 5);
   img[0] = 0;
-  EXPECT_EQ(mbot_bhi160b_start(&dev, &bus, img.data(), img.size(), nullptr),
-            MBOT_BHI160B_PATCH_INVALID);
+  EXPECT_EQ(mbot_bhi160b_start(&dev, &bus, img.data(), img.size(), nullptr), MBOT_BHI160B_PATCH_INVALID);
   img = make_patch(64, 5);
   chip.rom = MBOT_BHI160B_ROM_DI01;
-  EXPECT_EQ(mbot_bhi160b_start(&dev, &bus, img.data(), img.size(), nullptr),
-            MBOT_BHI160B_ROM_MISMATCH);
+  EXPECT_EQ(mbot_bhi160b_start(&dev, &bus, img.data(), img.size(), nullptr), MBOT_BHI160B_ROM_MISMATCH);
   chip.product_id = 0x81;
-  EXPECT_EQ(mbot_bhi160b_start(&dev, &bus, img.data(), img.size(), nullptr),
-            MBOT_BHI160B_NOT_FOUND);
+  EXPECT_EQ(mbot_bhi160b_start(&dev, &bus, img.data(), img.size(), nullptr), MBOT_BHI160B_NOT_FOUND);
   EXPECT_TRUE(chip.received.empty());
   EXPECT_FALSE(chip.reset_requested);
 }
@@ -297,18 +289,15 @@ TEST_F(Bhi160bStart, RefusalsBeforeAnyUpload) {
 TEST_F(Bhi160bStart, FailuresAfterTheUploadAreNamed) {
   auto img = make_patch(128, 6);
   chip.nack_upload_write = 2;
-  EXPECT_EQ(mbot_bhi160b_start(&dev, &bus, img.data(), img.size(), nullptr),
-            MBOT_BHI160B_BUS_ERROR);
+  EXPECT_EQ(mbot_bhi160b_start(&dev, &bus, img.data(), img.size(), nullptr), MBOT_BHI160B_BUS_ERROR);
   FakeBhi silent;
   silent.start_on_run = false;
   mbot_bhi160b_bus_t b2 = bus_of(silent);
-  EXPECT_EQ(mbot_bhi160b_start(&dev, &b2, img.data(), img.size(), nullptr),
-            MBOT_BHI160B_NOT_STARTED);
+  EXPECT_EQ(mbot_bhi160b_start(&dev, &b2, img.data(), img.size(), nullptr), MBOT_BHI160B_NOT_STARTED);
   FakeBhi deaf;
   deaf.ack_params = false;
   mbot_bhi160b_bus_t b3 = bus_of(deaf);
-  EXPECT_EQ(mbot_bhi160b_start(&dev, &b3, img.data(), img.size(), nullptr),
-            MBOT_BHI160B_CONFIG_FAILED);
+  EXPECT_EQ(mbot_bhi160b_start(&dev, &b3, img.data(), img.size(), nullptr), MBOT_BHI160B_CONFIG_FAILED);
 }
 
 TEST_F(Bhi160bStart, PollsReadTheWindowBoundedAndSamplesAverage) {
@@ -350,15 +339,15 @@ TEST_F(Bhi160bStart, AnUnknownIdDropsTheRestOfItsTransferOnly) {
   auto img = make_patch(64, 9);
   ASSERT_EQ(mbot_bhi160b_start(&dev, &bus, img.data(), img.size(), nullptr), MBOT_BHI160B_OK);
   chip.push(vector_event(4, 0, 0, 1000));
-  chip.push({99, 1, 2, 3});                 // no known size: the rest cannot be parsed
-  chip.push(vector_event(4, 0, 0, 5000));   // lost with it
+  chip.push({99, 1, 2, 3});                // no known size: the rest cannot be parsed
+  chip.push(vector_event(4, 0, 0, 5000));  // lost with it
   ASSERT_TRUE(mbot_bhi160b_poll(&dev));
-  EXPECT_EQ(dev.transfer_left, 0u);         // the transfer is still read to its end
+  EXPECT_EQ(dev.transfer_left, 0u);  // the transfer is still read to its end
   EXPECT_EQ(dev.stats.unknown_id_stops, 1u);
   mbot_board_imu_t s{};
   ASSERT_TRUE(mbot_bhi160b_sample(&dev, &s));
   EXPECT_NEAR(s.gyro_radps[2], mbot_bhi160b_gyro_radps(1000.0f, 500), 1e-6f);
-  chip.push(vector_event(4, 0, 0, 2000));   // the next transfer parses normally
+  chip.push(vector_event(4, 0, 0, 2000));  // the next transfer parses normally
   ASSERT_TRUE(mbot_bhi160b_poll(&dev));
   ASSERT_TRUE(mbot_bhi160b_sample(&dev, &s));
   EXPECT_NEAR(s.gyro_radps[2], mbot_bhi160b_gyro_radps(2000.0f, 500), 1e-6f);
@@ -383,8 +372,7 @@ TEST_F(Bhi160bStart, SameEventsWhateverTheReadBudget) {
     cfg.max_bytes_per_poll = budget;
     ASSERT_EQ(mbot_bhi160b_start(&dev, &b, img.data(), img.size(), &cfg), MBOT_BHI160B_OK);
     for (auto& e : events) c.push(e);
-    for (int i = 0; i < 2000 && (c.int_level() || dev.transfer_left > 0); ++i)
-      ASSERT_TRUE(mbot_bhi160b_poll(&dev));
+    for (int i = 0; i < 2000 && (c.int_level() || dev.transfer_left > 0); ++i) ASSERT_TRUE(mbot_bhi160b_poll(&dev));
     const auto& got = dev.stats.events;
     if (first) {
       reference = got;

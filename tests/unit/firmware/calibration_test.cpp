@@ -79,8 +79,7 @@ TEST(Calibration, FitRecoversSlopeAndInterceptWithin2PercentAcrossSeeds) {
   for (unsigned seed = 1; seed <= 10; ++seed) {
     const Sweep s = make_sweep(m, seed, 0.002f);
     mbot_wheel_calib_t c;
-    ASSERT_EQ(mbot_calib_fit_wheel(s.duty.data(), s.speed.data(), s.duty.size(), &p, &c),
-              MBOT_OK);
+    ASSERT_EQ(mbot_calib_fit_wheel(s.duty.data(), s.speed.data(), s.duty.size(), &p, &c), MBOT_OK);
     EXPECT_LT(rel_err(c.forward.slope, m.forward.slope), 0.02f) << "seed " << seed;
     EXPECT_LT(rel_err(c.forward.intercept_mps, m.forward.intercept_mps), 0.02f) << seed;
     EXPECT_LT(rel_err(c.backward.slope, m.backward.slope), 0.02f) << "seed " << seed;
@@ -98,13 +97,11 @@ TEST(Calibration, FitUsesExactlyTheSamplesTheRuleKeeps) {
   size_t expected = 0;
   for (size_t i = 0; i < s.duty.size(); ++i) {
     const float d = s.duty[i];
-    if (d >= p.min_abs_duty && d <= p.top_fraction * top && s.speed[i] >= p.min_abs_speed_mps)
-      ++expected;
+    if (d >= p.min_abs_duty && d <= p.top_fraction * top && s.speed[i] >= p.min_abs_speed_mps) ++expected;
   }
   mbot_affine_fit_t fit;
   size_t used = 0;
-  ASSERT_EQ(mbot_calib_fit_direction(s.duty.data(), s.speed.data(), s.duty.size(),
-                                     MBOT_DIR_FORWARD, &p, &fit, &used),
+  ASSERT_EQ(mbot_calib_fit_direction(s.duty.data(), s.speed.data(), s.duty.size(), MBOT_DIR_FORWARD, &p, &fit, &used),
             MBOT_OK);
   EXPECT_EQ(used, expected);
   EXPECT_GT(used, 100u);
@@ -118,9 +115,9 @@ TEST(Calibration, WithoutExclusionTheEndsBiasTheFit) {
   all.min_abs_speed_mps = 0.0f;
   all.top_fraction = 1.0f;
   mbot_affine_fit_t fit;
-  ASSERT_EQ(mbot_calib_fit_direction(s.duty.data(), s.speed.data(), s.duty.size(),
-                                     MBOT_DIR_FORWARD, &all, &fit, nullptr),
-            MBOT_OK);
+  ASSERT_EQ(
+      mbot_calib_fit_direction(s.duty.data(), s.speed.data(), s.duty.size(), MBOT_DIR_FORWARD, &all, &fit, nullptr),
+      MBOT_OK);
   EXPECT_GT(rel_err(fit.slope, m.forward.slope), 0.02f);
 }
 
@@ -130,23 +127,18 @@ TEST(Calibration, FitRefusesBadInput) {
   size_t used = 99;
   const float d2[] = {0.3f, 0.5f, 1.0f};  // 1.0 is above the top fraction: 2 kept, 3 needed
   const float v2[] = {0.2f, 0.4f, 0.9f};
-  EXPECT_EQ(mbot_calib_fit_direction(d2, v2, 3, MBOT_DIR_FORWARD, &p, &fit, &used),
-            MBOT_ERR_TOO_FEW_SAMPLES);
+  EXPECT_EQ(mbot_calib_fit_direction(d2, v2, 3, MBOT_DIR_FORWARD, &p, &fit, &used), MBOT_ERR_TOO_FEW_SAMPLES);
   EXPECT_EQ(used, 2u);
   const float dn[] = {0.3f, 0.5f, kNan, 0.7f};
   const float vn[] = {0.2f, 0.4f, 0.5f, 0.6f};
-  EXPECT_EQ(mbot_calib_fit_direction(dn, vn, 4, MBOT_DIR_FORWARD, &p, &fit, &used),
-            MBOT_ERR_NONFINITE);
+  EXPECT_EQ(mbot_calib_fit_direction(dn, vn, 4, MBOT_DIR_FORWARD, &p, &fit, &used), MBOT_ERR_NONFINITE);
   const float dsame[] = {0.5f, 0.5f, 0.5f, 0.5f, 1.0f};
   const float vsame[] = {0.4f, 0.41f, 0.39f, 0.4f, 0.9f};  // the 1.0 is above the top fraction
-  EXPECT_EQ(mbot_calib_fit_direction(dsame, vsame, 5, MBOT_DIR_FORWARD, &p, &fit, &used),
-            MBOT_ERR_DEGENERATE);
+  EXPECT_EQ(mbot_calib_fit_direction(dsame, vsame, 5, MBOT_DIR_FORWARD, &p, &fit, &used), MBOT_ERR_DEGENERATE);
   mbot_calib_fit_params_t bad = p;
   bad.top_fraction = 0.0f;
-  EXPECT_EQ(mbot_calib_fit_direction(dn, vn, 4, MBOT_DIR_FORWARD, &bad, &fit, &used),
-            MBOT_ERR_BAD_PARAM);
-  EXPECT_EQ(mbot_calib_fit_direction(nullptr, vn, 4, MBOT_DIR_FORWARD, &p, &fit, &used),
-            MBOT_ERR_NULL);
+  EXPECT_EQ(mbot_calib_fit_direction(dn, vn, 4, MBOT_DIR_FORWARD, &bad, &fit, &used), MBOT_ERR_BAD_PARAM);
+  EXPECT_EQ(mbot_calib_fit_direction(nullptr, vn, 4, MBOT_DIR_FORWARD, &p, &fit, &used), MBOT_ERR_NULL);
   EXPECT_FLOAT_EQ(fit.slope, 1.5f);  // untouched by every refusal
   EXPECT_FLOAT_EQ(fit.intercept_mps, -0.1f);
 }
@@ -175,8 +167,7 @@ TEST(Calibration, FeedforwardInvertsTheFit) {
     // The mirrored default is symmetric.
     EXPECT_FLOAT_EQ(mbot_calib_feedforward(c, -0.4f), -mbot_calib_feedforward(c, 0.4f));
     // speed = slope * duty + intercept, so a tiny speed asks for about the deadband duty.
-    EXPECT_NEAR(mbot_calib_feedforward(c, 1e-6f), mbot_affine_fit_zero_speed_duty(&c->forward),
-                1e-5f);
+    EXPECT_NEAR(mbot_calib_feedforward(c, 1e-6f), mbot_affine_fit_zero_speed_duty(&c->forward), 1e-5f);
   }
 }
 
@@ -194,11 +185,7 @@ TEST(Calibration, ValidityRefusesImplausibleFits) {
   EXPECT_TRUE(mbot_affine_fit_is_valid(&good, MBOT_DIR_FORWARD));
   EXPECT_FALSE(mbot_affine_fit_is_valid(&good, MBOT_DIR_BACKWARD));  // deadband on wrong side
   const mbot_affine_fit_t bad[] = {
-      {kNan, -0.07f},
-      {1.0f, kNan},
-      {0.0f, 0.0f},
-      {-1.0f, 0.07f},
-      {MBOT_CALIB_SLOPE_MAX * 2.0f, -0.07f},
+      {kNan, -0.07f}, {1.0f, kNan}, {0.0f, 0.0f}, {-1.0f, 0.07f}, {MBOT_CALIB_SLOPE_MAX * 2.0f, -0.07f},
       {1.0f, -0.8f},  // zero speed at duty 0.8: beyond the deadband limit
       {1.0f, 0.1f},   // forward wheel would move at negative duty
   };

@@ -23,8 +23,7 @@ TEST(Encoder, DefaultsAreMbotClassic) {
 TEST(Encoder, OneRevolutionIsOneCircumference) {
   mbot_encoder_params_t p = mbot_encoder_default_params();
   EXPECT_NEAR(mbot_encoder_ticks_to_m(&p, p.ticks_per_rev), 2.0f * kPi * p.wheel_radius_m, 1e-6f);
-  EXPECT_NEAR(mbot_encoder_ticks_to_m(&p, -p.ticks_per_rev), -2.0f * kPi * p.wheel_radius_m,
-              1e-6f);
+  EXPECT_NEAR(mbot_encoder_ticks_to_m(&p, -p.ticks_per_rev), -2.0f * kPi * p.wheel_radius_m, 1e-6f);
   p.polarity = -1;
   EXPECT_NEAR(mbot_encoder_ticks_to_m(&p, p.ticks_per_rev), -2.0f * kPi * p.wheel_radius_m, 1e-6f);
 }

@@ -80,8 +80,7 @@ TEST(Lowpass, RejectsNonFiniteInputAndBadDtKeepingState) {
 TEST(Lowpass, OverflowKeepsPreviousOutput) {
   mbot_lowpass_t f;
   ASSERT_EQ(mbot_lowpass_init(&f, 10.0f, -std::numeric_limits<float>::max()), MBOT_OK);
-  EXPECT_EQ(mbot_lowpass_update(&f, std::numeric_limits<float>::max(), 0.01f),
-            MBOT_ERR_NONFINITE);
+  EXPECT_EQ(mbot_lowpass_update(&f, std::numeric_limits<float>::max(), 0.01f), MBOT_ERR_NONFINITE);
   EXPECT_TRUE(std::isfinite(f.y));
 }
 

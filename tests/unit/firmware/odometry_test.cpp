@@ -62,8 +62,7 @@ TEST(Odometry, SquareCloses) {
   for (int side = 0; side < 4; ++side) {
     for (int i = 0; i < 100; ++i) ASSERT_EQ(mbot_odometry_update(&pose, 0.01f, 0.01f, kB), MBOT_OK);
     for (int i = 0; i < 50; ++i) {
-      ASSERT_EQ(mbot_odometry_update(&pose, -0.5f * kB * turn_step, 0.5f * kB * turn_step, kB),
-                MBOT_OK);
+      ASSERT_EQ(mbot_odometry_update(&pose, -0.5f * kB * turn_step, 0.5f * kB * turn_step, kB), MBOT_OK);
     }
   }
   EXPECT_NEAR(pose.x_m, 0.0f, 1e-4f);
@@ -155,12 +154,10 @@ TEST(Gyrodometry, ThresholdIsOnThePerUpdateDifference) {
   const mbot_gyrodometry_params_t p = mbot_gyrodometry_default_params();
   float out = 0.0f;
   mbot_heading_source_t src = MBOT_HEADING_FROM_ODOMETRY;
-  ASSERT_EQ(mbot_gyrodometry_select(&p, 0.01f, 0.01f, 0.0f, 0.9f * p.threshold_rad, &out, &src),
-            MBOT_OK);
+  ASSERT_EQ(mbot_gyrodometry_select(&p, 0.01f, 0.01f, 0.0f, 0.9f * p.threshold_rad, &out, &src), MBOT_OK);
   EXPECT_EQ(src, MBOT_HEADING_FROM_ODOMETRY);
   EXPECT_EQ(out, 0.0f);
-  ASSERT_EQ(mbot_gyrodometry_select(&p, 0.01f, 0.01f, 0.0f, 1.1f * p.threshold_rad, &out, &src),
-            MBOT_OK);
+  ASSERT_EQ(mbot_gyrodometry_select(&p, 0.01f, 0.01f, 0.0f, 1.1f * p.threshold_rad, &out, &src), MBOT_OK);
   EXPECT_EQ(src, MBOT_HEADING_FROM_GYRO);
   EXPECT_EQ(out, 1.1f * p.threshold_rad);
   EXPECT_FLOAT_EQ(p.threshold_rad, 0.005f);
@@ -169,13 +166,10 @@ TEST(Gyrodometry, ThresholdIsOnThePerUpdateDifference) {
 TEST(Gyrodometry, RefusesNonFiniteInputAndBadParams) {
   mbot_gyrodometry_params_t p = mbot_gyrodometry_default_params();
   mbot_pose2_t pose{1.0f, 2.0f, 0.5f};
-  EXPECT_EQ(mbot_gyrodometry_update(&p, &pose, 0.01f, 0.01f, kNan, kB, nullptr),
-            MBOT_ERR_NONFINITE);
-  EXPECT_EQ(mbot_gyrodometry_update(&p, &pose, kNan, 0.01f, 0.0f, kB, nullptr),
-            MBOT_ERR_NONFINITE);
+  EXPECT_EQ(mbot_gyrodometry_update(&p, &pose, 0.01f, 0.01f, kNan, kB, nullptr), MBOT_ERR_NONFINITE);
+  EXPECT_EQ(mbot_gyrodometry_update(&p, &pose, kNan, 0.01f, 0.0f, kB, nullptr), MBOT_ERR_NONFINITE);
   p.threshold_rad = 0.0f;
-  EXPECT_EQ(mbot_gyrodometry_update(&p, &pose, 0.01f, 0.01f, 0.0f, kB, nullptr),
-            MBOT_ERR_BAD_PARAM);
+  EXPECT_EQ(mbot_gyrodometry_update(&p, &pose, 0.01f, 0.01f, 0.0f, kB, nullptr), MBOT_ERR_BAD_PARAM);
   EXPECT_EQ(pose.x_m, 1.0f);
   EXPECT_EQ(pose.theta_rad, 0.5f);
 }

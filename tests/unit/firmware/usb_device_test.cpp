@@ -19,16 +19,21 @@ struct Transfer {
   bool status_done = false;
 };
 
-std::vector<uint8_t> setup_bytes(uint8_t type, uint8_t req, uint16_t value, uint16_t index,
-                                 uint16_t length) {
-  return {type, req, uint8_t(value & 0xFF), uint8_t(value >> 8), uint8_t(index & 0xFF),
-          uint8_t(index >> 8), uint8_t(length & 0xFF), uint8_t(length >> 8)};
+std::vector<uint8_t> setup_bytes(uint8_t type, uint8_t req, uint16_t value, uint16_t index, uint16_t length) {
+  return {type,
+          req,
+          uint8_t(value & 0xFF),
+          uint8_t(value >> 8),
+          uint8_t(index & 0xFF),
+          uint8_t(index >> 8),
+          uint8_t(length & 0xFF),
+          uint8_t(length >> 8)};
 }
 
 // A host's control transfer: SETUP, data stage (IN, or OUT from `out`), status stage, with the
 // PID checks a host's controller makes.
-Transfer control(mbot_usb_device_t& d, uint8_t type, uint8_t req, uint16_t value, uint16_t index,
-                 uint16_t length, const std::vector<uint8_t>& out = {}) {
+Transfer control(mbot_usb_device_t& d, uint8_t type, uint8_t req, uint16_t value, uint16_t index, uint16_t length,
+                 const std::vector<uint8_t>& out = {}) {
   Transfer t;
   const auto raw = setup_bytes(type, req, value, index, length);
   mbot_usb_ep0_action_t a = mbot_usb_on_setup(&d, raw.data());
@@ -132,7 +137,9 @@ TEST(UsbDescriptors, ConfigurationIsTwoCdcAcmFunctionsOnInterfaces0123) {
   EXPECT_EQ(c[4], 4);  // interfaces
   EXPECT_EQ(c[5], 1);
   EXPECT_EQ(c[7] & 0x80, 0x80);
-  struct Itf { int number, cls, sub, eps, str; };
+  struct Itf {
+    int number, cls, sub, eps, str;
+  };
   std::vector<Itf> itfs;
   std::vector<std::pair<int, int>> iads;  // first interface, count
   std::vector<std::pair<int, int>> eps;   // address, attributes
@@ -159,8 +166,7 @@ TEST(UsbDescriptors, ConfigurationIsTwoCdcAcmFunctionsOnInterfaces0123) {
       case 0x24:
         if (c[i + 2] == 0x06) union_masters.push_back(c[i + 3]);
         break;
-      default:
-        ADD_FAILURE() << "unexpected descriptor type " << int(c[i + 1]);
+      default: ADD_FAILURE() << "unexpected descriptor type " << int(c[i + 1]);
     }
     i += len;
   }
@@ -179,8 +185,7 @@ TEST(UsbDescriptors, ConfigurationIsTwoCdcAcmFunctionsOnInterfaces0123) {
     EXPECT_EQ(data.eps, 2);
   }
   EXPECT_EQ(union_masters, (std::vector<int>{0, 2}));
-  EXPECT_EQ(eps, (std::vector<std::pair<int, int>>{
-                     {0x81, 3}, {0x02, 2}, {0x82, 2}, {0x83, 3}, {0x04, 2}, {0x84, 2}}));
+  EXPECT_EQ(eps, (std::vector<std::pair<int, int>>{{0x81, 3}, {0x02, 2}, {0x82, 2}, {0x83, 3}, {0x04, 2}, {0x84, 2}}));
 }
 
 TEST(UsbDescriptors, StringsAreUtf16WithLanguageTable) {
@@ -201,8 +206,7 @@ TEST_F(UsbDevice, EnumeratesAsLinuxDoes) {
   EXPECT_EQ(cfg.packets, 3) << "64 + 64 + 13";
   EXPECT_TRUE(cfg.status_done);
   EXPECT_EQ(control(d, kIn, 6, 0x0200, 0, 128).packets, 2) << "exactly wLength: no ZLP";
-  EXPECT_EQ(ascii_of_string_descriptor(control(d, kIn, 6, 0x0304, 0x0409, 255).data),
-            "Board CDC 2x");
+  EXPECT_EQ(ascii_of_string_descriptor(control(d, kIn, 6, 0x0304, 0x0409, 255).data), "Board CDC 2x");
   EXPECT_EQ(control(d, kIn, 8, 0, 0, 1).data, std::vector<uint8_t>{1});
   EXPECT_EQ(control(d, kIn, 0, 0, 0, 2).data, (std::vector<uint8_t>{0, 0}));
   EXPECT_EQ(d.stats.stalled_requests, 0u);
@@ -230,8 +234,7 @@ TEST_F(UsbDevice, CdcLineCodingAndControlLines) {
   ASSERT_TRUE(control(d, kClassItf, 0x20, 0, 2, 7, coding).status_done);
   EXPECT_EQ(d.cdc[1].coding.baud, 921600u);
   EXPECT_EQ(control(d, kClassItfIn, 0x21, 0, 2, 7).data, coding);
-  EXPECT_EQ(control(d, kClassItfIn, 0x21, 0, 0, 7).data,
-            (std::vector<uint8_t>{0x00, 0xC2, 0x01, 0x00, 0, 0, 8}))
+  EXPECT_EQ(control(d, kClassItfIn, 0x21, 0, 0, 7).data, (std::vector<uint8_t>{0x00, 0xC2, 0x01, 0x00, 0, 0, 8}))
       << "the console keeps its own (default 115200 8N1)";
   ASSERT_TRUE(control(d, kClassItf, 0x23, 100, 0, 0).status_done);
   EXPECT_EQ(d.cdc[0].breaks, 1u);
@@ -260,7 +263,11 @@ TEST_F(UsbDevice, ResetAndConfigurationZeroDropTheHost) {
 
 TEST_F(UsbDevice, UnsupportedAndMalformedRequestsStallAndTheNextSetupWorks) {
   enumerate();
-  struct Case { const char* what; uint8_t type, req; uint16_t value, index, length; };
+  struct Case {
+    const char* what;
+    uint8_t type, req;
+    uint16_t value, index, length;
+  };
   const Case cases[] = {
       {"device qualifier (full speed only)", kIn, 6, 0x0600, 0, 10},
       {"other speed configuration", kIn, 6, 0x0700, 0, 9},

@@ -21,21 +21,19 @@ constexpr float kDt = 0.01f;  // 100 Hz control loop
 //   speed' = (gain * (duty - deadband * sign(duty)) - speed) / tau  for |duty| > deadband,
 //   speed' = -speed / tau                                           inside the deadband.
 struct Motor {
-  float gain;        // m/s per unit duty
-  float deadband;    // duty
+  float gain;      // m/s per unit duty
+  float deadband;  // duty
   float tau_s;
   float speed_mps = 0.0f;
   double position_m = 0.0;
 
   void step(float duty, float dt_s) {
     const float a = std::fabs(duty);
-    const float target =
-        a > deadband ? gain * (duty - std::copysign(deadband, duty)) : 0.0f;
+    const float target = a > deadband ? gain * (duty - std::copysign(deadband, duty)) : 0.0f;
     const float decay = std::exp(-dt_s / tau_s);
     const float next = target + (speed_mps - target) * decay;
     // Exact position integral of the exponential approach over the step.
-    position_m +=
-        static_cast<double>(target * dt_s + (speed_mps - target) * tau_s * (1.0f - decay));
+    position_m += static_cast<double>(target * dt_s + (speed_mps - target) * tau_s * (1.0f - decay));
     speed_mps = next;
   }
 };
@@ -59,16 +57,14 @@ struct Trace {
   }
 };
 
-Trace run(const mbot_wheel_controller_params_t &p, Motor motor, float setpoint_mps,
-          float duration_s) {
+Trace run(const mbot_wheel_controller_params_t &p, Motor motor, float setpoint_mps, float duration_s) {
   mbot_wheel_controller_t c;
   EXPECT_EQ(mbot_wheel_controller_init(&c, &p, &kCalib), MBOT_OK);
   Trace tr;
   const int steps = static_cast<int>(std::lround(duration_s / kDt));
   for (int k = 0; k < steps; ++k) {
     float duty = 0.0f;
-    EXPECT_EQ(mbot_wheel_controller_update(&c, setpoint_mps, motor.speed_mps, kDt, &duty),
-              MBOT_OK);
+    EXPECT_EQ(mbot_wheel_controller_update(&c, setpoint_mps, motor.speed_mps, kDt, &duty), MBOT_OK);
     motor.step(duty, kDt);
     tr.speed.push_back(motor.speed_mps);
     tr.duty.push_back(duty);
@@ -136,8 +132,7 @@ TEST(WheelController, WithIntegralActionStepsSettleWithin2PercentIn0p5s) {
 
 TEST(WheelController, SaturationHoldsForHugeSetpoints) {
   const mbot_wheel_controller_params_t p = mbot_wheel_controller_default_params();
-  for (float sp : {1e6f, 1e30f, std::numeric_limits<float>::max(),
-                   -std::numeric_limits<float>::max()}) {
+  for (float sp : {1e6f, 1e30f, std::numeric_limits<float>::max(), -std::numeric_limits<float>::max()}) {
     mbot_wheel_controller_t c;
     ASSERT_EQ(mbot_wheel_controller_init(&c, &p, &kCalib), MBOT_OK);
     Motor m = weak_motor();
@@ -183,11 +178,10 @@ TEST(WheelController, RejectsNonFiniteInputAndBadDtKeepingState) {
     float sp, meas, dt;
     mbot_status_t want;
   };
-  const Case cases[] = {
-      {kNan, 0.1f, kDt, MBOT_ERR_NONFINITE}, {0.4f, kNan, kDt, MBOT_ERR_NONFINITE},
-      {kInf, 0.1f, kDt, MBOT_ERR_NONFINITE}, {0.4f, -kInf, kDt, MBOT_ERR_NONFINITE},
-      {0.4f, 0.1f, 0.0f, MBOT_ERR_BAD_DT},   {0.4f, 0.1f, -kDt, MBOT_ERR_BAD_DT},
-      {0.4f, 0.1f, kNan, MBOT_ERR_BAD_DT},   {0.4f, 0.1f, kInf, MBOT_ERR_BAD_DT}};
+  const Case cases[] = {{kNan, 0.1f, kDt, MBOT_ERR_NONFINITE}, {0.4f, kNan, kDt, MBOT_ERR_NONFINITE},
+                        {kInf, 0.1f, kDt, MBOT_ERR_NONFINITE}, {0.4f, -kInf, kDt, MBOT_ERR_NONFINITE},
+                        {0.4f, 0.1f, 0.0f, MBOT_ERR_BAD_DT},   {0.4f, 0.1f, -kDt, MBOT_ERR_BAD_DT},
+                        {0.4f, 0.1f, kNan, MBOT_ERR_BAD_DT},   {0.4f, 0.1f, kInf, MBOT_ERR_BAD_DT}};
   for (const Case &cs : cases) {
     duty = 123.0f;
     EXPECT_EQ(mbot_wheel_controller_update(&c, cs.sp, cs.meas, cs.dt, &duty), cs.want);
@@ -255,9 +249,7 @@ TEST(WheelController, InitRefusesBadParamsAndCalibration) {
   EXPECT_TRUE(refused([](mbot_wheel_controller_params_t &p) { p.duty_limit = 0.0f; }));
   EXPECT_TRUE(refused([](mbot_wheel_controller_params_t &p) { p.setpoint_cutoff_hz = 0.0f; }));
   EXPECT_TRUE(refused([](mbot_wheel_controller_params_t &p) { p.speed_input_limit_mps = -1.0f; }));
-  EXPECT_TRUE(refused([](mbot_wheel_controller_params_t &p) {
-    p.mode = static_cast<mbot_wheel_mode_t>(7);
-  }));
+  EXPECT_TRUE(refused([](mbot_wheel_controller_params_t &p) { p.mode = static_cast<mbot_wheel_mode_t>(7); }));
   mbot_wheel_calib_t bad = kCalib;
   bad.forward.slope = -1.0f;
   EXPECT_EQ(mbot_wheel_controller_init(&c, &good, &bad), MBOT_ERR_BAD_PARAM);

@@ -162,8 +162,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadLine{"zero beams", "FLASER 0 0 0 0 0 0 0 2.0 h 2.0\n", "bad count", "num_readings"},
         BadLine{"odom short", "ODOM 1 2 0.3 0 0 2.0 h 2.0\n", "too few fields", "ODOM"},
         BadLine{"odom inf", "ODOM 1 inf 0.3 0 0 0 2.0 h 2.0\n", "non-finite field", "odom y"},
-        BadLine{"robotlaser remissions", "ROBOTLASER1 0 -1.5 3 0.01 30 0.01 0 2 4.5 5.5 3 1 1 0 0 0 0 0 0 0 0 0 0 0 2 h 2\n",
-                "too few fields", "3 remissions"}),
+        BadLine{"robotlaser remissions",
+                "ROBOTLASER1 0 -1.5 3 0.01 30 0.01 0 2 4.5 5.5 3 1 1 0 0 0 0 0 0 0 0 0 0 0 2 h 2\n", "too few fields",
+                "3 remissions"}),
     [](const ::testing::TestParamInfo<BadLine>& param_info) {
       std::string n = param_info.param.name;
       for (char& c : n) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
@@ -272,9 +273,7 @@ TEST(CarmenLog, CorruptGzipStopsWithTheFileNamed) {
   }
 }
 
-TEST(CarmenLog, MissingFileIsAnInputError) {
-  EXPECT_THROW(read_carmen_log("/nonexistent/dir/x.log.gz"), InputError);
-}
+TEST(CarmenLog, MissingFileIsAnInputError) { EXPECT_THROW(read_carmen_log("/nonexistent/dir/x.log.gz"), InputError); }
 
 }  // namespace
 }  // namespace botlab::carmen

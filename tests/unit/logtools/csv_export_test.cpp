@@ -147,8 +147,7 @@ TEST(CsvExport, ParticlesHaveOneRowPerParticleWithExactWeights) {
   EXPECT_EQ(e.result.messages, 2u);
   EXPECT_EQ(e.result.rows, 4u);
   ASSERT_EQ(e.lines.size(), 5u);
-  EXPECT_EQ(e.lines[0],
-            "log_timestamp_us,utime,num_particles,index,x,y,theta,parent_x,parent_y,parent_theta,weight");
+  EXPECT_EQ(e.lines[0], "log_timestamp_us,utime,num_particles,index,x,y,theta,parent_x,parent_y,parent_theta,weight");
   for (int i = 0; i < 3; ++i) {
     const auto f = fields(e.lines[static_cast<std::size_t>(i) + 1]);
     ASSERT_EQ(f.size(), 11u) << e.lines[static_cast<std::size_t>(i) + 1];

@@ -67,7 +67,8 @@ TEST(TimestampRepair, CoarseClockIsPlacedWithinItsDigitsAndAfterPreciseEarlierLi
   const auto out = repair_timestamps(r);
   expect_strictly_increasing(out.utimes);
   const double step = (1134865000.0 - bound) / 4.0;
-  for (int i = 0; i < 4; ++i) EXPECT_NEAR(us_to_seconds(out.utimes[static_cast<std::size_t>(i)]), bound + i * step, 1e-5);
+  for (int i = 0; i < 4; ++i)
+    EXPECT_NEAR(us_to_seconds(out.utimes[static_cast<std::size_t>(i)]), bound + i * step, 1e-5);
   EXPECT_NEAR(us_to_seconds(out.utimes[4]), 1134865000.0, 1e-5);
   EXPECT_NEAR(us_to_seconds(out.utimes[5]), 1134865000.0 + step, 1e-5);
   EXPECT_EQ(out.repeated, 4u);

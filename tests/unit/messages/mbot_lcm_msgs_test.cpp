@@ -100,7 +100,8 @@ class MbotLcmMsgsReference : public ::testing::Test {
   }
 
   std::string reference(const std::string& args) {
-    const auto r = botlab::test::run_command(BOTLAB_PYTHON3, "'" + script_.string() + "' '" + out_.string() + "' " + args);
+    const auto r =
+        botlab::test::run_command(BOTLAB_PYTHON3, "'" + script_.string() + "' '" + out_.string() + "' " + args);
     EXPECT_EQ(r.exit_code, 0) << r.output;
     return r.output;
   }
@@ -180,10 +181,8 @@ TEST_F(MbotLcmMsgsReference, OurEncodingsDecodeFieldForFieldWithTheReference) {
   enc.delta_ticks[2] = 0;
   enc.delta_time = 10000;
   messages.emplace_back("mbot_encoders_t", encoded_hex(enc));
-  expected.push_back({{"utime", 7},
-                      {"ticks", {int64_t{1} << 40, -5, 3}},
-                      {"delta_ticks", {100000, -4, 0}},
-                      {"delta_time", 10000}});
+  expected.push_back(
+      {{"utime", 7}, {"ticks", {int64_t{1} << 40, -5, 3}}, {"delta_ticks", {100000, -4, 0}}, {"delta_time", 10000}});
 
   mbot_lcm_msgs::mbot_imu_t imu;
   imu.utime = 8;
@@ -277,7 +276,8 @@ TEST_F(MbotLcmMsgsReference, OurEncodingsDecodeFieldForFieldWithTheReference) {
   reset.slam_map_location = "maps/current.map";
   reset.retain_pose = 1;
   messages.emplace_back("mbot_slam_reset_t", encoded_hex(reset));
-  expected.push_back({{"utime", 16}, {"slam_mode", 2}, {"slam_map_location", "maps/current.map"}, {"retain_pose", true}});
+  expected.push_back(
+      {{"utime", 16}, {"slam_mode", 2}, {"slam_map_location", "maps/current.map"}, {"retain_pose", true}});
 
   mbot_lcm_msgs::mbot_apriltag_array_t tags;
   tags.utime = 17;
@@ -292,8 +292,12 @@ TEST_F(MbotLcmMsgsReference, OurEncodingsDecodeFieldForFieldWithTheReference) {
                       {"detections",
                        {{{"tag_id", 23},
                          {"pose",
-                          {{"utime", 0}, {"x", 0.0}, {"y", 0.0}, {"z", 0.75},
-                           {"angles_rpy", {0.0, 0.0, 0.0}}, {"angles_quat", {1.0, 0.0, 0.0, 0.0}}}}}}}});
+                          {{"utime", 0},
+                           {"x", 0.0},
+                           {"y", 0.0},
+                           {"z", 0.75},
+                           {"angles_rpy", {0.0, 0.0, 0.0}},
+                           {"angles_quat", {1.0, 0.0, 0.0, 0.0}}}}}}}});
 
   std::string input;
   for (const auto& [type, hex] : messages) input += type + " " + hex + "\n";
@@ -308,8 +312,8 @@ TEST_F(MbotLcmMsgsReference, OurEncodingsDecodeFieldForFieldWithTheReference) {
     EXPECT_EQ(answer["type"], messages[i].first);
     ASSERT_TRUE(answer["decoded"].get<bool>()) << messages[i].first << ": " << answer.dump();
     EXPECT_TRUE(answer["roundtrip"].get<bool>()) << messages[i].first << " re-encodes differently";
-    EXPECT_EQ(answer["value"], expected[i]) << messages[i].first << "\n theirs: " << answer["value"].dump()
-                                           << "\n ours:   " << expected[i].dump();
+    EXPECT_EQ(answer["value"], expected[i])
+        << messages[i].first << "\n theirs: " << answer["value"].dump() << "\n ours:   " << expected[i].dump();
     ++i;
   }
   EXPECT_EQ(i, messages.size());

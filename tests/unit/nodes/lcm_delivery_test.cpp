@@ -36,8 +36,8 @@ uint32_t get_u32(const std::vector<uint8_t>& in, std::size_t at) {
 }
 
 struct HubResult {
-  int publishes = 0;           // complete PUBLISH messages from the client
-  bool clean_end = false;      // end of file, not a reset
+  int publishes = 0;       // complete PUBLISH messages from the client
+  bool clean_end = false;  // end of file, not a reset
   std::string error;
 };
 

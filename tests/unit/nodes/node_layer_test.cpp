@@ -57,8 +57,8 @@ TEST(MessageBus, AttachedNodesHearTheirChannelsOnceEachInAttachmentOrderWithTheB
   EXPECT_EQ(first.seen, (std::vector<std::string>{"A:x@7"}));
   EXPECT_EQ(second.seen, (std::vector<std::string>{"A:x@7", "FIRST_OUT:A@7"}));
   // A, then the replies in the order the handlers ran, then what the replies caused.
-  EXPECT_EQ(log, (std::vector<std::string>{"A=x@7", "FIRST_OUT=A@7", "SECOND_OUT=A@7", "SECOND_OUT=FIRST_OUT@7",
-                                           "C=y@9"}));
+  EXPECT_EQ(log,
+            (std::vector<std::string>{"A=x@7", "FIRST_OUT=A@7", "SECOND_OUT=A@7", "SECOND_OUT=FIRST_OUT@7", "C=y@9"}));
   EXPECT_EQ(first.finished, 0);  // a live or simulated run never ends the node
 }
 
@@ -112,8 +112,7 @@ struct Recorded {
 };
 
 void drain(lcm::LCM& lcm) {
-  while (lcm.handleTimeout(0) > 0) {
-  }
+  while (lcm.handleTimeout(0) > 0) {}
 }
 
 TEST(LcmNodeAdapter, RunsANodeLiveOnMemqOnItsExactChannelsAndPublishesItsReplies) {
@@ -155,8 +154,8 @@ TEST(SpinLcm, HandlesUntilStoppedAndRunsEachPass) {
   lcm.publish("IN", "a", 1);
   lcm.publish("IN", "b", 1);
   int passes = 0;
-  EXPECT_TRUE(spin_lcm(lcm, [&] { return node.seen.size() >= 2 || passes > 100; }, [&] { ++passes; },
-                       std::chrono::milliseconds(10)));
+  EXPECT_TRUE(spin_lcm(
+      lcm, [&] { return node.seen.size() >= 2 || passes > 100; }, [&] { ++passes; }, std::chrono::milliseconds(10)));
   EXPECT_EQ(node.seen.size(), 2u);
   EXPECT_GE(passes, 2);
 }

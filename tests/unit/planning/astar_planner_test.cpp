@@ -36,8 +36,7 @@ bool move_allowed(const Clearance& rule, CellIndex from, CellIndex to) {
 }
 
 // Least cost from s to t over passable cells (plain Dijkstra, no heuristic); infinity if none.
-double dijkstra_cost(const DistanceGrid& grid, const Clearance& rule, const AstarOptions& o,
-                     CellIndex s, CellIndex t) {
+double dijkstra_cost(const DistanceGrid& grid, const Clearance& rule, const AstarOptions& o, CellIndex s, CellIndex t) {
   const int w = grid.width(), h = grid.height();
   std::vector<double> best(static_cast<std::size_t>(w) * h, INFINITY);
   using Item = std::pair<double, int>;
@@ -55,8 +54,8 @@ double dijkstra_cost(const DistanceGrid& grid, const Clearance& rule, const Asta
         if (dx == 0 && dy == 0) continue;
         const CellIndex n{c.x + dx, c.y + dy};
         if (!move_allowed(rule, c, n)) continue;
-        const double step = (dx != 0 && dy != 0 ? kSqrt2 : 1.0) * grid.meters_per_cell() +
-                            entry_cost(o, grid.distance_m(n));
+        const double step =
+            (dx != 0 && dy != 0 ? kSqrt2 : 1.0) * grid.meters_per_cell() + entry_cost(o, grid.distance_m(n));
         const std::size_t ni = grid.index(n);
         if (cost + step < best[ni]) {
           best[ni] = cost + step;
@@ -69,8 +68,8 @@ double dijkstra_cost(const DistanceGrid& grid, const Clearance& rule, const Asta
 }
 
 // The cell path is connected by allowed moves, starts and ends right, and costs what it says.
-void expect_valid_cell_path(const DistanceGrid& grid, const Clearance& rule, const AstarOptions& o,
-                            const PlanResult& r, CellIndex s, CellIndex t) {
+void expect_valid_cell_path(const DistanceGrid& grid, const Clearance& rule, const AstarOptions& o, const PlanResult& r,
+                            CellIndex s, CellIndex t) {
   ASSERT_FALSE(r.cells.empty());
   EXPECT_EQ(r.cells.front(), s);
   EXPECT_EQ(r.cells.back(), t);
@@ -81,16 +80,14 @@ void expect_valid_cell_path(const DistanceGrid& grid, const Clearance& rule, con
     ASSERT_LE(std::abs(a.y - b.y), 1);
     ASSERT_FALSE(a == b);
     ASSERT_TRUE(move_allowed(rule, a, b)) << "move " << a.x << "," << a.y << " -> " << b.x << "," << b.y;
-    cost += (a.x != b.x && a.y != b.y ? kSqrt2 : 1.0) * grid.meters_per_cell() +
-            entry_cost(o, grid.distance_m(b));
+    cost += (a.x != b.x && a.y != b.y ? kSqrt2 : 1.0) * grid.meters_per_cell() + entry_cost(o, grid.distance_m(b));
   }
   EXPECT_NEAR(cost, r.cost_m, 1e-9 * (1.0 + cost));
 }
 
 Point2 random_point_in(const DistanceGrid& grid, std::mt19937& rng) {
   std::uniform_real_distribution<double> ux(0.0, grid.width()), uy(0.0, grid.height());
-  return {grid.origin().x + ux(rng) * grid.meters_per_cell(),
-          grid.origin().y + uy(rng) * grid.meters_per_cell()};
+  return {grid.origin().x + ux(rng) * grid.meters_per_cell(), grid.origin().y + uy(rng) * grid.meters_per_cell()};
 }
 
 // Random maps from sparse to dense for the radius (denser ones split the map, so both outcomes
@@ -200,7 +197,7 @@ TEST(Astar, NoCornerCutting) {
 }
 
 TEST(Astar, EachFailureIsAValue) {
-  OccupancyGrid map = free_grid(40, 40);  // 2 m x 2 m
+  OccupancyGrid map = free_grid(40, 40);                        // 2 m x 2 m
   for (int y = 0; y < 40; ++y) map.set_log_odds({20, y}, 100);  // a wall splits the map
   const DistanceGrid grid(map);
   AstarPlanner planner;
@@ -274,15 +271,12 @@ TEST(Astar, StartPointClearInABlockedCellIsExempt) {
   AstarPlanner planner;
   const PlanResult ok = planner.plan(grid, {0.40, 0.325}, {0.10, 0.325});
   ASSERT_EQ(ok.status, PlanStatus::kPathFound);
-  EXPECT_TRUE(Clearance::for_endpoints(grid, 0.1, {0.40, 0.325}, {0.10, 0.325})
-                  .path_is_clear(ok.waypoints));
+  EXPECT_TRUE(Clearance::for_endpoints(grid, 0.1, {0.40, 0.325}, {0.10, 0.325}).path_is_clear(ok.waypoints));
   // At cell 8's right edge the robot is 1.5 cells from the wall: refused.
-  EXPECT_EQ(planner.plan(grid, {0.4499, 0.325}, {0.10, 0.325}).status,
-            PlanStatus::kStartNotTraversable);
+  EXPECT_EQ(planner.plan(grid, {0.4499, 0.325}, {0.10, 0.325}).status, PlanStatus::kStartNotTraversable);
   // The same for goals.
   EXPECT_EQ(planner.plan(grid, {0.10, 0.325}, {0.40, 0.325}).status, PlanStatus::kPathFound);
-  EXPECT_EQ(planner.plan(grid, {0.10, 0.325}, {0.4499, 0.325}).status,
-            PlanStatus::kGoalNotTraversable);
+  EXPECT_EQ(planner.plan(grid, {0.10, 0.325}, {0.4499, 0.325}).status, PlanStatus::kGoalNotTraversable);
 }
 
 TEST(Astar, StartAndGoalInOneCell) {

@@ -44,8 +44,7 @@ void expect_matches_brute_force(const OccupancyGrid& map, const DistanceGridOpti
       ASSERT_EQ(grid.squared_cells({x, y}), expected[i]) << "cell " << x << "," << y;
       const float want = expected[i] == kNoObstacleSquaredCells
                              ? std::numeric_limits<float>::infinity()
-                             : static_cast<float>(std::sqrt(static_cast<double>(expected[i])) *
-                                                  map.meters_per_cell());
+                             : static_cast<float>(std::sqrt(static_cast<double>(expected[i])) * map.meters_per_cell());
       ASSERT_EQ(grid.distance_m({x, y}), want) << "cell " << x << "," << y;
     }
   }
@@ -115,8 +114,8 @@ TEST(DistanceGrid, RejectsBadThreshold) {
 }
 
 TEST(MaxBlockedSquaredCells, TiesAreBlockedWithDecimalInputs) {
-  EXPECT_EQ(max_blocked_squared_cells(0.1, 0.05), 4);   // exactly 2 cells is not clear
-  EXPECT_EQ(max_blocked_squared_cells(0.0, 0.05), 0);   // only obstacles
+  EXPECT_EQ(max_blocked_squared_cells(0.1, 0.05), 4);  // exactly 2 cells is not clear
+  EXPECT_EQ(max_blocked_squared_cells(0.0, 0.05), 0);  // only obstacles
   EXPECT_EQ(max_blocked_squared_cells(0.15, 0.05), 9);
   EXPECT_EQ(max_blocked_squared_cells(0.3, 0.1), 9);    // 0.3 / 0.1 = 2.9999999999999996
   EXPECT_EQ(max_blocked_squared_cells(0.07, 0.05), 1);  // sqrt(2) cells = 0.0707 m is clear

@@ -31,7 +31,9 @@ std::vector<std::pair<std::size_t, CellOdds>> random_edits(const OccupancyGrid& 
   std::uniform_int_distribution<int> value(0, 2);
   const CellOdds values[3] = {-100, 0, 100};
   std::vector<std::pair<std::size_t, CellOdds>> edits;
-  auto at = [&](int x, int y) { return static_cast<std::size_t>(y) * static_cast<std::size_t>(map.width()) + static_cast<std::size_t>(x); };
+  auto at = [&](int x, int y) {
+    return static_cast<std::size_t>(y) * static_cast<std::size_t>(map.width()) + static_cast<std::size_t>(x);
+  };
   const int k = kind(rng);
   if (k == 0) {  // scattered cells of any value
     for (int i = 0; i < 20; ++i) edits.push_back({at(xs(rng), ys(rng)), values[value(rng)]});
@@ -102,7 +104,8 @@ TEST(DistanceGridUpdate, WorkIsLocalOnALargeMap) {
   // A 600 x 600 corridor world; revealing a small blob touches a window around it, not the map.
   OccupancyGrid map(600, 600, 0.05);
   for (int y = 0; y < 600; ++y) {
-    for (int x = 0; x < 600; ++x) map.set_log_odds({x, y}, (x % 40 < 30 && y % 40 < 30) ? CellOdds{100} : CellOdds{-100});
+    for (int x = 0; x < 600; ++x)
+      map.set_log_odds({x, y}, (x % 40 < 30 && y % 40 < 30) ? CellOdds{100} : CellOdds{-100});
   }
   DistanceGrid grid(map);
   std::vector<std::size_t> touched;

@@ -49,20 +49,17 @@ TEST(GridSegment, AxisAlignedInOrder) {
 
 TEST(GridSegment, DiagonalThroughCornersVisitsSideCells) {
   // Centre to centre along the diagonal: passes exactly through (1,1) and (2,2).
-  EXPECT_EQ(as_set(visited({0.5, 0.5}, {2.5, 2.5})),
-            (CellSet{{0, 0}, {1, 0}, {0, 1}, {1, 1}, {2, 1}, {1, 2}, {2, 2}}));
+  EXPECT_EQ(as_set(visited({0.5, 0.5}, {2.5, 2.5})), (CellSet{{0, 0}, {1, 0}, {0, 1}, {1, 1}, {2, 1}, {1, 2}, {2, 2}}));
   EXPECT_EQ(as_set(visited({1.5, 0.5}, {0.5, 1.5})), (CellSet{{1, 0}, {0, 0}, {1, 1}, {0, 1}}));
 }
 
 TEST(GridSegment, SteepLine) {
   // From (0.5, 0.5) to (1.5, 4.5): crosses x = 1 at y = 2.5, between cells (0,2) and (1,2).
-  EXPECT_EQ(as_set(visited({0.5, 0.5}, {1.5, 4.5})),
-            (CellSet{{0, 0}, {0, 1}, {0, 2}, {1, 2}, {1, 3}, {1, 4}}));
+  EXPECT_EQ(as_set(visited({0.5, 0.5}, {1.5, 4.5})), (CellSet{{0, 0}, {0, 1}, {0, 2}, {1, 2}, {1, 3}, {1, 4}}));
 }
 
 TEST(GridSegment, AlongAGridLineTouchesBothSides) {
-  EXPECT_EQ(as_set(visited({0.5, 2.0}, {2.5, 2.0})),
-            (CellSet{{0, 2}, {1, 2}, {2, 2}, {0, 1}, {1, 1}, {2, 1}}));
+  EXPECT_EQ(as_set(visited({0.5, 2.0}, {2.5, 2.0})), (CellSet{{0, 2}, {1, 2}, {2, 2}, {0, 1}, {1, 1}, {2, 1}}));
   EXPECT_EQ(as_set(visited({1.0, 0.5}, {1.0, 1.5})), (CellSet{{1, 0}, {1, 1}, {0, 0}, {0, 1}}));
 }
 
@@ -77,9 +74,7 @@ TEST(GridSegment, WorldGeometryAndEarlyStop) {
   const GridGeometry g{{-1.0, -1.0}, 0.5};
   EXPECT_EQ(as_set(visited({-0.9, -0.9}, {0.1, -0.9}, g)), (CellSet{{0, 0}, {1, 0}, {2, 0}}));
   int calls = 0;
-  const bool completed = for_each_segment_cell(g, {-0.9, -0.9}, {0.1, -0.9}, [&](CellIndex) {
-    return ++calls < 2;
-  });
+  const bool completed = for_each_segment_cell(g, {-0.9, -0.9}, {0.1, -0.9}, [&](CellIndex) { return ++calls < 2; });
   EXPECT_FALSE(completed);
   EXPECT_EQ(calls, 2);
 }
@@ -134,8 +129,7 @@ TEST(GridSegment, SoundAndTightAgainstBruteForce) {
         if (square_meets_open_segment(cx, cy, ax4, ay4, bx4, by4)) want.insert({cx, cy});
       }
     }
-    SCOPED_TRACE(::testing::Message() << "(" << a.x << "," << a.y << ") -> (" << b.x << ","
-                                      << b.y << ")");
+    SCOPED_TRACE(::testing::Message() << "(" << a.x << "," << a.y << ") -> (" << b.x << "," << b.y << ")");
     // Sound: every touched cell is visited.
     for (const auto& c : want) ASSERT_TRUE(got.count(c)) << "missed " << c.first << "," << c.second;
     // Tight: nothing else, except cells sharing a start point that is a grid vertex.

@@ -56,8 +56,7 @@ TEST(PosesFile, WrongCount) {
 
 TEST(PosesFile, WrongNumberOfValues) {
   // The published astar-w20/convex_poses.txt: its third query has four numbers.
-  expect_error("4\n0 0 0 1 1\n0 0 0 3 0\n0.5 0 0 0\n0 3 0 0 0", 4,
-               "query 3 has 4 values; expected 5");
+  expect_error("4\n0 0 0 1 1\n0 0 0 3 0\n0.5 0 0 0\n0 3 0 0 0", 4, "query 3 has 4 values; expected 5");
   expect_error("1\n0 0 0 1 1 7\n", 2, "query 1 has 6 values");
   expect_error("1\n\n", 2, "query 1 has 0 values");
 }

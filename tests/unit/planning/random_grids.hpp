@@ -8,9 +8,8 @@
 namespace botlab::planning::test {
 
 // Each cell occupied (+100) with p_occupied, unknown (0) with p_unknown, else free (-100).
-inline OccupancyGrid random_grid(int width, int height, double p_occupied, double p_unknown,
-                                 uint32_t seed, double meters_per_cell = 0.05,
-                                 Point2 origin = {-1.0, -2.0}) {
+inline OccupancyGrid random_grid(int width, int height, double p_occupied, double p_unknown, uint32_t seed,
+                                 double meters_per_cell = 0.05, Point2 origin = {-1.0, -2.0}) {
   OccupancyGrid grid(width, height, meters_per_cell, origin);
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);

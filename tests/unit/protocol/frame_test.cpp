@@ -64,15 +64,13 @@ TEST_P(ByteSplit, LengthAndTopicAreSplitAsAndAndShift) {
 }
 
 INSTANTIATE_TEST_SUITE_P(At255_256_511, ByteSplit,
-                         ::testing::Values(SplitCase{255, 0xFF, 0x00, 0x00},
-                                           SplitCase{256, 0x00, 0x01, 0xFE},
+                         ::testing::Values(SplitCase{255, 0xFF, 0x00, 0x00}, SplitCase{256, 0x00, 0x01, 0xFE},
                                            // 511: the length checksum is 0xFF, a sync byte
                                            SplitCase{511, 0xFF, 0x01, 0xFF}));
 
 TEST(FrameEncode, CarriesEmptyAndMaximalPayloads) {
   EXPECT_EQ(mbot_test::make_frame(201, {}).size(), MBOT_FRAME_OVERHEAD_BYTES);
-  EXPECT_EQ(mbot_test::make_frame(201, Bytes(MBOT_FRAME_MAX_PAYLOAD_BYTES, 0xAB)).size(),
-            MBOT_FRAME_MAX_BYTES);
+  EXPECT_EQ(mbot_test::make_frame(201, Bytes(MBOT_FRAME_MAX_PAYLOAD_BYTES, 0xAB)).size(), MBOT_FRAME_MAX_BYTES);
 }
 
 TEST(FrameEncode, RefusesWithoutWriting) {
@@ -93,8 +91,7 @@ TEST(FrameEncode, FramesInPlace) {
   const Bytes payload = {9, 8, 7, 6, 5, 0xFF, 0xFE};
   Bytes buf(MBOT_FRAME_BYTES(payload.size()));
   std::copy(payload.begin(), payload.end(), buf.begin() + MBOT_FRAME_HEADER_BYTES);
-  ASSERT_EQ(mbot_frame_encode(300, buf.data() + MBOT_FRAME_HEADER_BYTES, payload.size(), buf.data(),
-                              buf.size()),
+  ASSERT_EQ(mbot_frame_encode(300, buf.data() + MBOT_FRAME_HEADER_BYTES, payload.size(), buf.data(), buf.size()),
             buf.size());
   EXPECT_EQ(buf, mbot_test::make_frame(300, payload));
 }

@@ -14,11 +14,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     std::abort();
   }
   const mbot_test::Bytes payload(data, data + size);
-  for (uint16_t topic : {MBOT_TOPIC_TIMESYNC, MBOT_TOPIC_ODOMETRY, MBOT_TOPIC_RESET_ODOMETRY,
-                         MBOT_TOPIC_VELOCITY_CMD, MBOT_TOPIC_IMU, MBOT_TOPIC_ENCODERS,
-                         MBOT_TOPIC_WHEEL_DUTY_CMD, MBOT_TOPIC_WHEEL_SPEED_CMD,
-                         MBOT_TOPIC_CALIB_REQUEST, MBOT_TOPIC_CALIB_DATA, MBOT_TOPIC_CALIB_WRITE,
-                         MBOT_TOPIC_CALIB_RUN,
+  for (uint16_t topic : {MBOT_TOPIC_TIMESYNC, MBOT_TOPIC_ODOMETRY, MBOT_TOPIC_RESET_ODOMETRY, MBOT_TOPIC_VELOCITY_CMD,
+                         MBOT_TOPIC_IMU, MBOT_TOPIC_ENCODERS, MBOT_TOPIC_WHEEL_DUTY_CMD, MBOT_TOPIC_WHEEL_SPEED_CMD,
+                         MBOT_TOPIC_CALIB_REQUEST, MBOT_TOPIC_CALIB_DATA, MBOT_TOPIC_CALIB_WRITE, MBOT_TOPIC_CALIB_RUN,
                          MBOT_TOPIC_STATUS, MBOT_TOPIC_BOOT_BANNER}) {
     const auto again = mbot_test::reencode_payload(topic, payload);
     if (again && *again != payload) {

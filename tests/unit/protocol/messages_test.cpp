@@ -62,20 +62,18 @@ mbot_msg_wheel_fits_t fits(float fs, float fi, float bs, float bi) {
 // Per message type: codec, a sample with a distinct value in every field (extremes included,
 // so swapped, truncated or sign-mangled fields show), its expected wire bytes, and the floats
 // that must be finite.
-#define MESSAGE_TRAITS(Name, name, TOPIC, BYTES)                                     \
-  struct Name {                                                                      \
-    using Msg = mbot_msg_##name##_t;                                                 \
-    static constexpr uint16_t kTopic = TOPIC;                                        \
-    static constexpr size_t kBytes = BYTES;                                          \
-    static size_t encode(const Msg* m, uint8_t* b, size_t c) {                       \
-      return mbot_msg_##name##_encode(m, b, c);                                      \
-    }                                                                                \
-    static mbot_proto_status_t decode(const uint8_t* b, size_t n, Msg* m) {          \
-      return mbot_msg_##name##_decode(b, n, m);                                      \
-    }                                                                                \
-    static Msg sample();                                                             \
-    static Bytes wire(const Msg& m);                                                 \
-    static std::vector<float*> floats(Msg& m);                                       \
+#define MESSAGE_TRAITS(Name, name, TOPIC, BYTES)                                                           \
+  struct Name {                                                                                            \
+    using Msg = mbot_msg_##name##_t;                                                                       \
+    static constexpr uint16_t kTopic = TOPIC;                                                              \
+    static constexpr size_t kBytes = BYTES;                                                                \
+    static size_t encode(const Msg* m, uint8_t* b, size_t c) { return mbot_msg_##name##_encode(m, b, c); } \
+    static mbot_proto_status_t decode(const uint8_t* b, size_t n, Msg* m) {                                \
+      return mbot_msg_##name##_decode(b, n, m);                                                            \
+    }                                                                                                      \
+    static Msg sample();                                                                                   \
+    static Bytes wire(const Msg& m);                                                                       \
+    static std::vector<float*> floats(Msg& m);                                                             \
   }
 
 MESSAGE_TRAITS(Timesync, timesync, MBOT_TOPIC_TIMESYNC, MBOT_MSG_TIMESYNC_BYTES);
@@ -112,12 +110,16 @@ Bytes VelocityCmd::wire(const Msg& m) { return Wire().i64(m.utime_us).f32(m.tran
 std::vector<float*> VelocityCmd::floats(Msg& m) { return {&m.trans_v_mps, &m.angular_v_radps}; }
 
 Imu::Msg Imu::sample() {
-  return {kI64Max, {0.1f, -0.2f, 0.3f}, {9.81f, -0.5f, 0.02f}, {20.0f, -30.0f, 40.5f},
-          {0.01f, -0.02f, 1.57f}, 31.5f};
+  return {kI64Max, {0.1f, -0.2f, 0.3f}, {9.81f, -0.5f, 0.02f}, {20.0f, -30.0f, 40.5f}, {0.01f, -0.02f, 1.57f}, 31.5f};
 }
 Bytes Imu::wire(const Msg& m) {
-  return Wire().i64(m.utime_us).f32s(m.gyro_radps, 3).f32s(m.accel_mps2, 3).f32s(m.mag_ut, 3)
-      .f32s(m.tb_angles_rad, 3).f32(m.temp_c);
+  return Wire()
+      .i64(m.utime_us)
+      .f32s(m.gyro_radps, 3)
+      .f32s(m.accel_mps2, 3)
+      .f32s(m.mag_ut, 3)
+      .f32s(m.tb_angles_rad, 3)
+      .f32(m.temp_c);
 }
 std::vector<float*> Imu::floats(Msg& m) {
   std::vector<float*> f;
@@ -129,12 +131,16 @@ std::vector<float*> Imu::floats(Msg& m) {
 }
 
 Encoders::Msg Encoders::sample() {
-  return {42, kI64Min, kI64Max, std::numeric_limits<int32_t>::min(), 12345,
-          std::numeric_limits<uint32_t>::max()};
+  return {42, kI64Min, kI64Max, std::numeric_limits<int32_t>::min(), 12345, std::numeric_limits<uint32_t>::max()};
 }
 Bytes Encoders::wire(const Msg& m) {
-  return Wire().i64(m.utime_us).i64(m.left_ticks).i64(m.right_ticks).i32(m.left_delta_ticks)
-      .i32(m.right_delta_ticks).u32(m.delta_time_us);
+  return Wire()
+      .i64(m.utime_us)
+      .i64(m.left_ticks)
+      .i64(m.right_ticks)
+      .i32(m.left_delta_ticks)
+      .i32(m.right_delta_ticks)
+      .u32(m.delta_time_us);
 }
 std::vector<float*> Encoders::floats(Msg&) { return {}; }
 
@@ -156,13 +162,15 @@ std::vector<float*> fit_floats(mbot_msg_wheel_fits_t& l, mbot_msg_wheel_fits_t& 
 }
 
 CalibData::Msg CalibData::sample() {
-  return {513, MBOT_CALIB_SOURCE_STORED, MBOT_CALIB_WRITE_STORAGE_FAILED,
-          fits(0.9977f, -0.07f, 0.9901f, 0.071f), fits(0.97f, -0.0633f, 0.96f, 0.064f),
+  return {513,
+          MBOT_CALIB_SOURCE_STORED,
+          MBOT_CALIB_WRITE_STORAGE_FAILED,
+          fits(0.9977f, -0.07f, 0.9901f, 0.071f),
+          fits(0.97f, -0.0633f, 0.96f, 0.064f),
           MBOT_CALIB_VALID_LEFT_FORWARD | MBOT_CALIB_VALID_RIGHT_BACKWARD};
 }
 Bytes CalibData::wire(const Msg& m) {
-  return Wire().u16(m.request_id).u8(m.source).u8(m.write_result).fits(m.left).fits(m.right)
-      .u8(m.valid_mask);
+  return Wire().u16(m.request_id).u8(m.source).u8(m.write_result).fits(m.left).fits(m.right).u8(m.valid_mask);
 }
 std::vector<float*> CalibData::floats(Msg& m) { return fit_floats(m.left, m.right); }
 
@@ -196,13 +204,31 @@ Status::Msg Status::sample() {
   return m;
 }
 Bytes Status::wire(const Msg& m) {
-  return Wire().i64(m.utime_us).u64(m.uptime_us).u32(m.loop_period_us).u32(m.loop_period_max_us)
-      .u32(m.exec_time_max_us).u32(m.exec_time_max_cycles).u32(m.loop_overruns)
-      .u32(m.rx.skipped_bytes).u32(m.rx.bad_length_checksum).u32(m.rx.oversize)
-      .u32(m.rx.bad_payload_checksum).u32(m.rx.unknown_topic).u32(m.rx.decode_failures)
-      .u32(m.command_timeouts).u32(m.imu_errors).u8(m.fw_version_major).u8(m.fw_version_minor)
-      .u8(m.fw_version_patch).u8(m.protocol_version).u8(m.calib_source)
-      .u8(m.calib_valid ? 1 : 0).u8(m.time_synced ? 1 : 0).u8(m.imu_kind).u8(m.imu_load);
+  return Wire()
+      .i64(m.utime_us)
+      .u64(m.uptime_us)
+      .u32(m.loop_period_us)
+      .u32(m.loop_period_max_us)
+      .u32(m.exec_time_max_us)
+      .u32(m.exec_time_max_cycles)
+      .u32(m.loop_overruns)
+      .u32(m.rx.skipped_bytes)
+      .u32(m.rx.bad_length_checksum)
+      .u32(m.rx.oversize)
+      .u32(m.rx.bad_payload_checksum)
+      .u32(m.rx.unknown_topic)
+      .u32(m.rx.decode_failures)
+      .u32(m.command_timeouts)
+      .u32(m.imu_errors)
+      .u8(m.fw_version_major)
+      .u8(m.fw_version_minor)
+      .u8(m.fw_version_patch)
+      .u8(m.protocol_version)
+      .u8(m.calib_source)
+      .u8(m.calib_valid ? 1 : 0)
+      .u8(m.time_synced ? 1 : 0)
+      .u8(m.imu_kind)
+      .u8(m.imu_load);
 }
 std::vector<float*> Status::floats(Msg&) { return {}; }
 
@@ -226,9 +252,8 @@ std::vector<float*> BootBanner::floats(Msg&) { return {}; }
 template <class T>
 class MessageCodec : public ::testing::Test {};
 
-using AllMessages = ::testing::Types<Timesync, Odometry, ResetOdometry, VelocityCmd, Imu, Encoders,
-                                     WheelDutyCmd, WheelSpeedCmd, CalibRequest, CalibData,
-                                     CalibWrite, Status, BootBanner>;
+using AllMessages = ::testing::Types<Timesync, Odometry, ResetOdometry, VelocityCmd, Imu, Encoders, WheelDutyCmd,
+                                     WheelSpeedCmd, CalibRequest, CalibData, CalibWrite, Status, BootBanner>;
 TYPED_TEST_SUITE(MessageCodec, AllMessages);
 
 TYPED_TEST(MessageCodec, EncodesTheDocumentedLayout) {
@@ -395,8 +420,8 @@ TEST(MessageRules, BannerTextIsPrintableTerminatedAndPadded) {
 }
 
 TEST(MessageRules, StatusStringsExist) {
-  for (auto st : {MBOT_PROTO_OK, MBOT_PROTO_ERR_NULL, MBOT_PROTO_ERR_LENGTH, MBOT_PROTO_ERR_NONFINITE,
-                  MBOT_PROTO_ERR_RANGE}) {
+  for (auto st :
+       {MBOT_PROTO_OK, MBOT_PROTO_ERR_NULL, MBOT_PROTO_ERR_LENGTH, MBOT_PROTO_ERR_NONFINITE, MBOT_PROTO_ERR_RANGE}) {
     EXPECT_STRNE(mbot_proto_status_str(st), "unknown status");
   }
 }

@@ -74,8 +74,7 @@ TEST_F(Parser, FindsTheSyncAfterARepeated0xFF) {
   // 0xFF 0xFF 0xFE: the first 0xFF is not followed by 0xFE; the second starts the frame.
   EXPECT_EQ(feed(concat({{0xFF}, frame_of(kOdom)})), (std::vector<ParsedFrame>{kOdom}));
   EXPECT_EQ(stats().skipped_bytes, 1u);
-  EXPECT_EQ(feed(concat({{0xFF, 0xFF, 0xFF, 0xFE, 0xFF}, frame_of(kImu)})),
-            (std::vector<ParsedFrame>{kImu}));
+  EXPECT_EQ(feed(concat({{0xFF, 0xFF, 0xFF, 0xFE, 0xFF}, frame_of(kImu)})), (std::vector<ParsedFrame>{kImu}));
   EXPECT_EQ(stats().skipped_bytes, 6u);
 }
 
@@ -90,8 +89,7 @@ TEST_F(Parser, BadLengthChecksumIsCountedAndTheNextFrameParsed) {
 TEST_F(Parser, OversizeIsRejectedRightAfterTheLengthChecksum) {
   const uint16_t len = MBOT_FRAME_MAX_PAYLOAD_BYTES + 1;
   const Bytes len_bytes = {static_cast<uint8_t>(len & 0xFF), static_cast<uint8_t>(len >> 8)};
-  const Bytes header = {0xFF, 0xFE, len_bytes[0], len_bytes[1],
-                        mbot_frame_checksum(len_bytes.data(), 2)};
+  const Bytes header = {0xFF, 0xFE, len_bytes[0], len_bytes[1], mbot_frame_checksum(len_bytes.data(), 2)};
   EXPECT_TRUE(feed(header).empty());
   EXPECT_EQ(stats().oversize, 1u);
   EXPECT_EQ(mbot_parser_held_bytes(&parser_), 0u) << "nothing of the header is kept waiting";
@@ -156,8 +154,7 @@ TEST_F(Parser, FramesSwallowedByALongCandidateAllComeOut) {
 TEST_F(Parser, UnknownTopicsAreReturnedAndCounted) {
   const ParsedFrame unknown{999, payload_of(5, 7)};
   ASSERT_FALSE(mbot_topic_is_known(999));
-  EXPECT_EQ(feed(concat({frame_of(unknown), frame_of(kOdom)})),
-            (std::vector<ParsedFrame>{unknown, kOdom}));
+  EXPECT_EQ(feed(concat({frame_of(unknown), frame_of(kOdom)})), (std::vector<ParsedFrame>{unknown, kOdom}));
   EXPECT_EQ(stats().unknown_topic, 1u);
   EXPECT_EQ(stats().frames, 2u);
 }
@@ -165,8 +162,7 @@ TEST_F(Parser, UnknownTopicsAreReturnedAndCounted) {
 TEST_F(Parser, EveryFedByteIsAccountedFor) {
   Bytes bad = frame_of(kImu);
   bad[20] ^= 1;
-  const Bytes stream =
-      concat({{0x01, 0xFF}, frame_of(kOdom), bad, {0xFF, 0xFE, 0x00}, frame_of(kEnc), {0xFF, 0xFE}});
+  const Bytes stream = concat({{0x01, 0xFF}, frame_of(kOdom), bad, {0xFF, 0xFE, 0x00}, frame_of(kEnc), {0xFF, 0xFE}});
   const auto frames = feed(stream);
   size_t frame_bytes = 0;
   for (const auto& f : frames) frame_bytes += MBOT_FRAME_BYTES(f.payload.size());

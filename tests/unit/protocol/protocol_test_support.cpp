@@ -39,8 +39,7 @@ std::vector<ParsedFrame> feed_chunked(mbot_parser_t& parser, const Bytes& data, 
 namespace {
 
 template <class Msg>
-std::optional<Bytes> reencode(const Bytes& payload,
-                              mbot_proto_status_t (*decode)(const uint8_t*, size_t, Msg*),
+std::optional<Bytes> reencode(const Bytes& payload, mbot_proto_status_t (*decode)(const uint8_t*, size_t, Msg*),
                               size_t (*encode)(const Msg*, uint8_t*, size_t)) {
   Msg msg;
   if (decode(payload.data(), payload.size(), &msg) != MBOT_PROTO_OK) return std::nullopt;
@@ -55,26 +54,19 @@ std::optional<Bytes> reencode_payload(uint16_t topic, const Bytes& p) {
   switch (topic) {
     case MBOT_TOPIC_TIMESYNC: return reencode(p, mbot_msg_timesync_decode, mbot_msg_timesync_encode);
     case MBOT_TOPIC_ODOMETRY: return reencode(p, mbot_msg_odometry_decode, mbot_msg_odometry_encode);
-    case MBOT_TOPIC_RESET_ODOMETRY:
-      return reencode(p, mbot_msg_reset_odometry_decode, mbot_msg_reset_odometry_encode);
-    case MBOT_TOPIC_VELOCITY_CMD:
-      return reencode(p, mbot_msg_velocity_cmd_decode, mbot_msg_velocity_cmd_encode);
+    case MBOT_TOPIC_RESET_ODOMETRY: return reencode(p, mbot_msg_reset_odometry_decode, mbot_msg_reset_odometry_encode);
+    case MBOT_TOPIC_VELOCITY_CMD: return reencode(p, mbot_msg_velocity_cmd_decode, mbot_msg_velocity_cmd_encode);
     case MBOT_TOPIC_IMU: return reencode(p, mbot_msg_imu_decode, mbot_msg_imu_encode);
     case MBOT_TOPIC_ENCODERS: return reencode(p, mbot_msg_encoders_decode, mbot_msg_encoders_encode);
-    case MBOT_TOPIC_WHEEL_DUTY_CMD:
-      return reencode(p, mbot_msg_wheel_duty_cmd_decode, mbot_msg_wheel_duty_cmd_encode);
+    case MBOT_TOPIC_WHEEL_DUTY_CMD: return reencode(p, mbot_msg_wheel_duty_cmd_decode, mbot_msg_wheel_duty_cmd_encode);
     case MBOT_TOPIC_WHEEL_SPEED_CMD:
       return reencode(p, mbot_msg_wheel_speed_cmd_decode, mbot_msg_wheel_speed_cmd_encode);
     case MBOT_TOPIC_CALIB_REQUEST:
-    case MBOT_TOPIC_CALIB_RUN:
-      return reencode(p, mbot_msg_calib_request_decode, mbot_msg_calib_request_encode);
-    case MBOT_TOPIC_CALIB_DATA:
-      return reencode(p, mbot_msg_calib_data_decode, mbot_msg_calib_data_encode);
-    case MBOT_TOPIC_CALIB_WRITE:
-      return reencode(p, mbot_msg_calib_write_decode, mbot_msg_calib_write_encode);
+    case MBOT_TOPIC_CALIB_RUN: return reencode(p, mbot_msg_calib_request_decode, mbot_msg_calib_request_encode);
+    case MBOT_TOPIC_CALIB_DATA: return reencode(p, mbot_msg_calib_data_decode, mbot_msg_calib_data_encode);
+    case MBOT_TOPIC_CALIB_WRITE: return reencode(p, mbot_msg_calib_write_decode, mbot_msg_calib_write_encode);
     case MBOT_TOPIC_STATUS: return reencode(p, mbot_msg_status_decode, mbot_msg_status_encode);
-    case MBOT_TOPIC_BOOT_BANNER:
-      return reencode(p, mbot_msg_boot_banner_decode, mbot_msg_boot_banner_encode);
+    case MBOT_TOPIC_BOOT_BANNER: return reencode(p, mbot_msg_boot_banner_decode, mbot_msg_boot_banner_encode);
     default: return std::nullopt;
   }
 }
@@ -94,9 +86,7 @@ bool same_stats(const mbot_parser_stats_t& a, const mbot_parser_stats_t& b) {
 }
 
 // Chunk sizes 1..16 drawn from the data itself, so a fuzzer explores chunkings too.
-size_t chunk_at(const uint8_t* data, size_t len, size_t i) {
-  return len == 0 ? 1 : 1u + data[i % len] % 16u;
-}
+size_t chunk_at(const uint8_t* data, size_t len, size_t i) { return len == 0 ? 1 : 1u + data[i % len] % 16u; }
 
 enum class Chunking { kAllAtOnce, kByteByByte, kFromData };
 
@@ -133,8 +123,7 @@ Run run(const uint8_t* data, size_t len, Chunking chunking) {
       if (view.payload_len > MBOT_FRAME_MAX_PAYLOAD_BYTES) return fail("oversize frame returned");
       // Re-encoding gives the frame with valid checksums; finding it in the input proves the
       // returned frame was really there, checksums included, and after the previous one.
-      const size_t n_frame = mbot_frame_encode(view.topic, view.payload, view.payload_len,
-                                               frame.data(), frame.size());
+      const size_t n_frame = mbot_frame_encode(view.topic, view.payload, view.payload_len, frame.data(), frame.size());
       const uint8_t* at = std::search(data + search_from, data + len, frame.data(), frame.data() + n_frame);
       if (n_frame == 0 || at == data + len) return fail("returned frame is not in the input after the previous one");
       search_from = static_cast<size_t>(at - data) + n_frame;

@@ -44,7 +44,6 @@ std::optional<Bytes> reencode_payload(uint16_t topic, const Bytes& payload);
 //    and counters;
 //  - a payload that decodes re-encodes to the same bytes.
 // Returns "" when all hold, else what broke. stats (may be null) receives the counters.
-std::string check_parser_promises(const uint8_t* data, size_t len,
-                                  mbot_parser_stats_t* stats = nullptr);
+std::string check_parser_promises(const uint8_t* data, size_t len, mbot_parser_stats_t* stats = nullptr);
 
 }  // namespace mbot_test

@@ -232,8 +232,8 @@ TEST(ParserRandomized, MutatedStreamsLoseOnlyWhatTheChecksumCannotCatch) {
     intact_total += intact.size();
     intact_lost += missing(intact, feed_and_flush(s, 0));
   }
-  std::printf("mutated streams: %zu damaged frames, %zu of %zu intact frames lost\n", damaged,
-              intact_lost, intact_total);
+  std::printf("mutated streams: %zu damaged frames, %zu of %zu intact frames lost\n", damaged, intact_lost,
+              intact_total);
   EXPECT_LE(intact_lost, damaged / 128) << "seed " << seed;
 }
 
@@ -261,8 +261,7 @@ TEST(ParserRandomized, FramesWithGarbageBetweenComeOut) {
     extra += got.size() + m - sent.size();
     sent_total += sent.size();
   }
-  std::printf("garbage between frames: %zu of %zu frames lost, %zu bogus frames\n", lost,
-              sent_total, extra);
+  std::printf("garbage between frames: %zu of %zu frames lost, %zu bogus frames\n", lost, sent_total, extra);
   EXPECT_LE(lost, sent_total / 10'000) << "seed " << seed;
   EXPECT_LE(extra, sent_total / 10'000) << "seed " << seed;
 }

@@ -55,7 +55,8 @@ enabled = true
 [logger]
 enabled = true
 file = "run.lcmlog"
-)", "robot.toml");
+)",
+                                                   "robot.toml");
   EXPECT_EQ(c.restart.max_restarts, 2);
   EXPECT_DOUBLE_EQ(c.restart.restart_delay_s, 0.5);
   EXPECT_DOUBLE_EQ(c.restart.stop_timeout_s, 1.0);
@@ -84,15 +85,19 @@ TEST(RobotConfig, UnknownKeysAreErrorsNamingTheKeyAndLine) {
   EXPECT_NE(in_section.find("robot.toml:4: unknown key 'buad' in [bridge]"), std::string::npos) << in_section;
   EXPECT_NE(in_section.find("baud"), std::string::npos) << "the known keys are listed: " << in_section;
   // A device key where there is no device, a section that does not exist.
-  EXPECT_NE(error_of("[slam]\ndevice = \"/dev/x\"\n").find("robot.toml:2: unknown key 'device' in [slam]"), std::string::npos);
+  EXPECT_NE(error_of("[slam]\ndevice = \"/dev/x\"\n").find("robot.toml:2: unknown key 'device' in [slam]"),
+            std::string::npos);
   EXPECT_NE(error_of("[planner]\nenabled = true\n").find("robot.toml:1: unknown key 'planner'"), std::string::npos);
 }
 
 TEST(RobotConfig, WrongTypesAndRangesAreErrorsNamingTheField) {
-  EXPECT_NE(error_of("[bridge]\nbaud = \"fast\"\n").find("robot.toml:2: bridge.baud: expected an integer"), std::string::npos);
-  EXPECT_NE(error_of("[supervisor]\nmax_restarts = -1\n").find("robot.toml:2: supervisor.max_restarts: expected an integer in [0, 1000]"),
+  EXPECT_NE(error_of("[bridge]\nbaud = \"fast\"\n").find("robot.toml:2: bridge.baud: expected an integer"),
             std::string::npos);
-  EXPECT_NE(error_of("[slam]\nenabled = 1\n").find("robot.toml:2: slam.enabled: expected true or false"), std::string::npos);
+  EXPECT_NE(error_of("[supervisor]\nmax_restarts = -1\n")
+                .find("robot.toml:2: supervisor.max_restarts: expected an integer in [0, 1000]"),
+            std::string::npos);
+  EXPECT_NE(error_of("[slam]\nenabled = 1\n").find("robot.toml:2: slam.enabled: expected true or false"),
+            std::string::npos);
   EXPECT_NE(error_of("\n\n[slam]\noptions = { a = { b = 1 } }\n").find("robot.toml:4: slam.options.a: expected"),
             std::string::npos);
   EXPECT_NE(error_of("[slam]\noptions = { \"--seed\" = 1 }\n").find("without the leading --"), std::string::npos);

@@ -177,7 +177,8 @@ TEST_F(SupervisorTest, AProgramThatFailsAtItsFirstStartStopsTheBringUp) {
   ASSERT_TRUE(poll_until(s, [&] { return s.failed(); }));
   EXPECT_NE(s.failure().find("failed at start (exit 127"), std::string::npos) << s.failure();
   bool said_why = false;
-  for (const auto& line : log_) said_why |= line.find("cannot run") != std::string::npos && line.find("No such file") != std::string::npos;
+  for (const auto& line : log_)
+    said_why |= line.find("cannot run") != std::string::npos && line.find("No such file") != std::string::npos;
   EXPECT_TRUE(said_why) << "the log says the program could not be run";
   s.poll();
   EXPECT_EQ(s.program("missing").starts, 1);

@@ -32,7 +32,12 @@ struct Device {
   explicit Device(DeviceModel model = DeviceModel::kA1) {
     options.model = model;
     options.lidar.dropout_probability = 0.0;
-    device = std::make_unique<EmulatedRplidar>(options, world, [](TimestampUs) { return Pose2{0.1, 0.2, 0.3}; }, now);
+    device = std::make_unique<EmulatedRplidar>(
+        options, world,
+        [](TimestampUs) {
+          return Pose2{0.1, 0.2, 0.3};
+        },
+        now);
     device->set_ray_observer([this](const SentRay& r) { sent.push_back(r); });
   }
   void request(const std::vector<uint8_t>& bytes) { device->receive(bytes.data(), bytes.size(), now); }

@@ -11,9 +11,8 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace botlab::rplidar;
   if (size < 2) return 0;
-  static const uint8_t kTypes[] = {data_type::kMeasurement, data_type::kCapsule,
-                                   data_type::kHealth,      data_type::kDeviceInfo,
-                                   data_type::kSampleRate,  data_type::kAccBoardFlag};
+  static const uint8_t kTypes[] = {data_type::kMeasurement, data_type::kCapsule,    data_type::kHealth,
+                                   data_type::kDeviceInfo,  data_type::kSampleRate, data_type::kAccBoardFlag};
   ResponseParser parser;
   parser.expect(kTypes[data[0] % 6]);
   ScanAssembler assembler(AssemblerOptions{});
@@ -33,8 +32,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     }
   }
   const auto& s = parser.stats();
-  if (s.bytes != s.packet_bytes + s.skipped_bytes + s.unsolicited_bytes + s.abandoned_bytes +
-                     parser.buffered()) {
+  if (s.bytes != s.packet_bytes + s.skipped_bytes + s.unsolicited_bytes + s.abandoned_bytes + parser.buffered()) {
     std::abort();
   }
   return 0;

@@ -45,7 +45,10 @@ void mutate(std::vector<uint8_t>& bytes, std::mt19937_64& rng) {
     const size_t at = rng() % bytes.size();
     switch (rng() % 4) {
       case 0: bytes[at] ^= static_cast<uint8_t>(1u << (rng() % 8)); break;
-      case 1: bytes.erase(bytes.begin() + static_cast<long>(at), bytes.begin() + static_cast<long>(std::min(bytes.size(), at + 1 + rng() % 7))); break;
+      case 1:
+        bytes.erase(bytes.begin() + static_cast<long>(at),
+                    bytes.begin() + static_cast<long>(std::min(bytes.size(), at + 1 + rng() % 7)));
+        break;
       case 2: bytes.insert(bytes.begin() + static_cast<long>(at), bytes[at]); break;
       default: bytes.insert(bytes.begin() + static_cast<long>(at), static_cast<uint8_t>(rng())); break;
     }
@@ -60,9 +63,8 @@ struct FuzzTotals {
 
 void run_case(const std::vector<uint8_t>& bytes, std::mt19937_64& rng, FuzzTotals& totals) {
   ResponseParser parser;
-  static const uint8_t kTypes[] = {data_type::kMeasurement, data_type::kCapsule,
-                                   data_type::kHealth,      data_type::kDeviceInfo,
-                                   data_type::kSampleRate,  data_type::kAccBoardFlag};
+  static const uint8_t kTypes[] = {data_type::kMeasurement, data_type::kCapsule,    data_type::kHealth,
+                                   data_type::kDeviceInfo,  data_type::kSampleRate, data_type::kAccBoardFlag};
   parser.expect(kTypes[rng() % 6]);
   ScanAssembler assembler(AssemblerOptions{static_cast<double>(100 + rng() % 900)});
   std::vector<Response> out;
@@ -90,8 +92,7 @@ void run_case(const std::vector<uint8_t>& bytes, std::mt19937_64& rng, FuzzTotal
   }
   const auto& s = parser.stats();
   ASSERT_EQ(s.bytes, bytes.size());
-  ASSERT_EQ(s.bytes, s.packet_bytes + s.skipped_bytes + s.unsolicited_bytes + s.abandoned_bytes +
-                         parser.buffered());
+  ASSERT_EQ(s.bytes, s.packet_bytes + s.skipped_bytes + s.unsolicited_bytes + s.abandoned_bytes + parser.buffered());
   ASSERT_LE(s.resyncs, s.losses() + s.descriptors);
   for (const auto& rev : revs) {
     ASSERT_FALSE(rev.rays.empty());
@@ -138,10 +139,8 @@ TEST(RplidarParserFuzz, RandomAndMutatedStreamsNeverBreakTheParsers) {
   EXPECT_GT(totals.packets, 10'000u);
   EXPECT_GT(totals.revolutions, 100u);
   std::printf("fuzz: %llu bytes, %llu packets, %llu revolutions, %llu requests\n",
-              static_cast<unsigned long long>(totals.bytes),
-              static_cast<unsigned long long>(totals.packets),
-              static_cast<unsigned long long>(totals.revolutions),
-              static_cast<unsigned long long>(rs.requests));
+              static_cast<unsigned long long>(totals.bytes), static_cast<unsigned long long>(totals.packets),
+              static_cast<unsigned long long>(totals.revolutions), static_cast<unsigned long long>(rs.requests));
 }
 
 }  // namespace

@@ -17,8 +17,7 @@ TEST(RplidarRequest, CommandsWithoutPayloadAreTwoBytes) {
 
 TEST(RplidarRequest, PayloadRequestsCarrySizeAndXorChecksum) {
   // The protocol document's express scan request: A5 82 05 00 00 00 00 00 22.
-  EXPECT_EQ(express_scan_request(),
-            (std::vector<uint8_t>{0xA5, 0x82, 0x05, 0, 0, 0, 0, 0, 0x22}));
+  EXPECT_EQ(express_scan_request(), (std::vector<uint8_t>{0xA5, 0x82, 0x05, 0, 0, 0, 0, 0, 0x22}));
   const auto pwm = set_motor_pwm_request(660);  // 0x0294
   ASSERT_EQ(pwm.size(), 6u);
   EXPECT_EQ(pwm[2], 2);
@@ -84,9 +83,8 @@ TEST(RplidarSingleResponses, RoundTrip) {
 }
 
 TEST(RplidarNode, RoundTripsEveryFieldAtItsLimits) {
-  for (const MeasurementNode& n :
-       {MeasurementNode{true, 63, kFullTurnQ6, 0xFFFF}, MeasurementNode{false, 0, 0, 0},
-        MeasurementNode{false, 47, 12345, 4000}}) {
+  for (const MeasurementNode& n : {MeasurementNode{true, 63, kFullTurnQ6, 0xFFFF}, MeasurementNode{false, 0, 0, 0},
+                                   MeasurementNode{false, 47, 12345, 4000}}) {
     MeasurementNode back;
     ASSERT_EQ(decode_node(encode_node(n).data(), back), NodeCheck::kOk);
     EXPECT_EQ(back, n);
@@ -194,7 +192,7 @@ TEST(RplidarCapsule, AngleDiffWrapsThroughZero) {
   EXPECT_EQ(angle_diff_q6(10, 10), 0u);
   Capsule c;
   c.start_angle_q6 = 350 * 64;
-  c.cabins[0].dtheta_q3 = {-16, 0};  // -2 deg: sample 0 at 352
+  c.cabins[0].dtheta_q3 = {-16, 0};           // -2 deg: sample 0 at 352
   const auto s = capsule_samples(c, 6 * 64);  // 16 deg over 32 samples: 0.5 deg per sample
   EXPECT_DOUBLE_EQ(s[0].angle_deg, 352.0);
   EXPECT_DOUBLE_EQ(s[20].raw_angle_deg, 0.0);

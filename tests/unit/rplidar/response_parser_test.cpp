@@ -21,8 +21,7 @@ std::vector<T> only(const std::vector<Response>& rs) {
   return out;
 }
 
-std::vector<Response> feed_in_chunks(ResponseParser& p, const std::vector<uint8_t>& bytes,
-                                     size_t chunk) {
+std::vector<Response> feed_in_chunks(ResponseParser& p, const std::vector<uint8_t>& bytes, size_t chunk) {
   std::vector<Response> out;
   for (size_t i = 0; i < bytes.size(); i += chunk) {
     p.feed(bytes.data() + i, std::min(chunk, bytes.size() - i), out);
@@ -32,8 +31,7 @@ std::vector<Response> feed_in_chunks(ResponseParser& p, const std::vector<uint8_
 
 void expect_accounted(const ResponseParser& p) {
   const auto& s = p.stats();
-  EXPECT_EQ(s.bytes, s.packet_bytes + s.skipped_bytes + s.unsolicited_bytes + s.abandoned_bytes +
-                         p.buffered());
+  EXPECT_EQ(s.bytes, s.packet_bytes + s.skipped_bytes + s.unsolicited_bytes + s.abandoned_bytes + p.buffered());
 }
 
 TEST(RplidarParser, SingleAnswersAfterStaleBytes) {

@@ -33,8 +33,7 @@ TEST(RplidarSampleClock, OldPacketsLeaveTheWindow) {
 
 // Feeds SCAN nodes of samples [first, first + count) as if each arrived wire time after its
 // sample, sample i taken at t0 + 500 i.
-std::vector<Revolution> feed_nodes(ScanAssembler& a, int first, int count, int per_turn,
-                                   TimestampUs t0) {
+std::vector<Revolution> feed_nodes(ScanAssembler& a, int first, int count, int per_turn, TimestampUs t0) {
   std::vector<Revolution> done;
   const auto nodes = testing::scan_nodes(first, count, per_turn);
   for (int i = 0; i < count; ++i) {
@@ -94,7 +93,7 @@ TEST(RplidarAssembler, RestartDropsThePartialTurn) {
   ScanAssembler a(AssemblerOptions{});
   feed_nodes(a, 0, 250, 200, 0);
   a.restart();
-  EXPECT_EQ(a.stats().partial_revolutions, 1u);  // the 50 rays of the second turn
+  EXPECT_EQ(a.stats().partial_revolutions, 1u);               // the 50 rays of the second turn
   const auto revs = feed_nodes(a, 10, 400, 200, 10'000'000);  // starts mid-turn again
   EXPECT_EQ(revs.size(), 1u);
   EXPECT_EQ(a.stats().partial_revolutions, 2u);  // the 190 rays before the first start flag

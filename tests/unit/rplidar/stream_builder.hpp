@@ -41,8 +41,8 @@ inline Capsule express_capsule(int c, int per_turn) {
   Capsule cap;
   const int first = 32 * c;
   cap.start = c == 0;
-  cap.start_angle_q6 = static_cast<uint16_t>(
-      std::lround(std::fmod(360.0 * (first + 0.5) / per_turn, 360.0) * 64) % kFullTurnQ6);
+  cap.start_angle_q6 =
+      static_cast<uint16_t>(std::lround(std::fmod(360.0 * (first + 0.5) / per_turn, 360.0) * 64) % kFullTurnQ6);
   for (int k = 0; k < kSamplesPerCapsule; ++k) {
     cap.cabins[static_cast<size_t>(k / 2)].distance_mm[static_cast<size_t>(k % 2)] =
         static_cast<uint16_t>(200 + (first + k) % 10000);

@@ -15,8 +15,7 @@ constexpr TimestampUs kPeriod = 10000;  // 100 Hz
 
 // Runs the firmware alone (sensors still) for `ticks` ticks from tick `first`, handing it
 // `commands` on the first of them; returns the last tick.
-FirmwareTick run_ticks(FirmwareSil& fw, int first, int ticks,
-                       const std::vector<MotorCommand>& commands) {
+FirmwareTick run_ticks(FirmwareSil& fw, int first, int ticks, const std::vector<MotorCommand>& commands) {
   FirmwareTick t;
   for (int i = 0; i < ticks; ++i) {
     const TimestampUs now = (first + i) * kPeriod;
@@ -61,20 +60,18 @@ TEST(FirmwareSil, WatchdogStopsTheMotorsHalfASecondAfterTheLastCommand) {
 TEST(FirmwareSil, NonFiniteAndAbsurdCommandsAreIgnoredAndCounted) {
   FirmwareSil fw{FirmwareOptions{}};
   const double nan = std::nan("");
-  const FirmwareTick t = run_ticks(fw, 0, 3,
-                                   {MotorCommand::body_velocity(0, nan, 0.0),
-                                    MotorCommand::body_velocity(0, 0.1, INFINITY),
-                                    MotorCommand::body_velocity(0, 1e6, 0.0),
-                                    MotorCommand::body_velocity(0, 0.0, -1e6),
-                                    MotorCommand::wheel_duties(0, nan, 0.5)});
+  const FirmwareTick t =
+      run_ticks(fw, 0, 3,
+                {MotorCommand::body_velocity(0, nan, 0.0), MotorCommand::body_velocity(0, 0.1, INFINITY),
+                 MotorCommand::body_velocity(0, 1e6, 0.0), MotorCommand::body_velocity(0, 0.0, -1e6),
+                 MotorCommand::wheel_duties(0, nan, 0.5)});
   EXPECT_EQ(fw.counters().commands_rejected, 5u);
   EXPECT_EQ(fw.counters().commands_accepted, 0u);
   EXPECT_EQ(t.left.duty, 0.0);  // rejected commands do not move the robot
   EXPECT_EQ(t.right.duty, 0.0);
 
   // A bad command in a good stream changes nothing: the last good setpoint stays.
-  fw.tick(3 * kPeriod, {},
-          {MotorCommand::body_velocity(0, 0.2, 0.0), MotorCommand::body_velocity(0, nan, nan)});
+  fw.tick(3 * kPeriod, {}, {MotorCommand::body_velocity(0, 0.2, 0.0), MotorCommand::body_velocity(0, nan, nan)});
   const FirmwareTick after = fw.tick(4 * kPeriod, {}, {});
   EXPECT_FLOAT_EQ(static_cast<float>(after.left.setpoint_mps), 0.2f);
   EXPECT_TRUE(std::isfinite(after.left.duty));

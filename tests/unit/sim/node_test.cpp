@@ -98,7 +98,7 @@ TEST(MessageObserver, LogHoldsBotLabChannelsWithKnownTypesInTimeOrder) {
   EXPECT_EQ(counts[channels::kEncoders], 201);
   EXPECT_EQ(counts[channels::kImu], 201);
   EXPECT_EQ(counts[channels::kTruePose], 201);
-  EXPECT_EQ(counts[channels::kLidar], 20);  // the 20th completes at 1.99967 s
+  EXPECT_EQ(counts[channels::kLidar], 20);         // the 20th completes at 1.99967 s
   EXPECT_EQ(counts[channels::kMotorCommand], 41);  // the script's 20 Hz commands, 0 to 2 s
   std::filesystem::remove(path);
 }
@@ -106,15 +106,13 @@ TEST(MessageObserver, LogHoldsBotLabChannelsWithKnownTypesInTimeOrder) {
 TEST(MessageObserver, LogsReceivedBodyCommandsAtTheirTickWithTheirOwnUtime) {
   const World room = testing::square_room(2.0);
   // Arrive between ticks (the firmware sees each at the next 10 ms tick); one wheel command.
-  CommandList commands({MotorCommand::body_velocity(3000, 0.1, 0.2),
-                        MotorCommand::wheel_speeds(4000, 0.1, 0.1),
+  CommandList commands({MotorCommand::body_velocity(3000, 0.1, 0.2), MotorCommand::wheel_speeds(4000, 0.1, 0.1),
                         MotorCommand::body_velocity(25000, std::nan(""), 0.0)});
   SimOptions o;
   o.lidar.enabled = false;
   Simulation sim(room, o, commands);
   std::vector<std::pair<TimestampUs, lcmtypes::mbot_motor_command_t>> logged;
-  MessageObserver out([&](TimestampUs t, const std::string& channel,
-                          const std::vector<uint8_t>& data) {
+  MessageObserver out([&](TimestampUs t, const std::string& channel, const std::vector<uint8_t>& data) {
     if (channel != channels::kMotorCommand) return;
     auto m = decode_message<lcmtypes::mbot_motor_command_t>(data);
     ASSERT_TRUE(m.has_value());

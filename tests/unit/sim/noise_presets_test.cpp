@@ -96,8 +96,7 @@ TEST(NoisePresets, RealisticIsTheDefaultAndIdealUndoesEveryPart) {
 TEST(NoisePresets, IdealOdometryEqualsTheTruth) {
   const World room = testing::square_room(2.5);
   for (uint64_t seed : {1, 2}) {
-    const OdometryErrors e = run(room, preset(NoisePreset::kIdeal, seed), square_script({}),
-                                 26000000);
+    const OdometryErrors e = run(room, preset(NoisePreset::kIdeal, seed), square_script({}), 26000000);
     // Up to the encoders' tick quantum (0.17 mm of travel) and the firmware's float arithmetic.
     EXPECT_LT(e.max_m, 5e-4) << seed;
     EXPECT_LT(e.max_heading_rad, 2.5e-3) << seed;
@@ -107,8 +106,7 @@ TEST(NoisePresets, IdealOdometryEqualsTheTruth) {
 TEST(NoisePresets, RealisticOdometryDriftsPlausiblyOnTheSquare) {
   const World room = testing::square_room(2.5);
   for (uint64_t seed : {1, 2, 3}) {
-    const OdometryErrors e = run(room, preset(NoisePreset::kRealistic, seed), square_script({}),
-                                 26000000);
+    const OdometryErrors e = run(room, preset(NoisePreset::kRealistic, seed), square_script({}), 26000000);
     // The real BotLab log's raw odometry: 0.086 m RMS over its 25 s square.
     EXPECT_GT(e.rms_m, 0.04) << seed;
     EXPECT_LT(e.rms_m, 0.15) << seed;

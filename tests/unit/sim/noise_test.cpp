@@ -10,8 +10,8 @@ namespace {
 
 TEST(Noise, StreamsOfOneSeedAreDistinctAndReproducible) {
   std::set<uint64_t> seeds;
-  for (auto s : {NoiseStream::kLeftMotor, NoiseStream::kRightMotor, NoiseStream::kGyro,
-                 NoiseStream::kGyroBias, NoiseStream::kLidarRange, NoiseStream::kLidarDropout}) {
+  for (auto s : {NoiseStream::kLeftMotor, NoiseStream::kRightMotor, NoiseStream::kGyro, NoiseStream::kGyroBias,
+                 NoiseStream::kLidarRange, NoiseStream::kLidarDropout}) {
     seeds.insert(derive_seed(7, s));
     EXPECT_EQ(derive_seed(7, s), derive_seed(7, s));
   }

@@ -57,7 +57,7 @@ TEST(RtrCommandSource, TruePoseModeUsesTheStartFrame) {
   std::vector<MotorCommand> arrived;
   source.poll(10000, arrived);
   ASSERT_EQ(arrived.size(), 2u);
-  EXPECT_GT(arrived[1].a, 0.0);           // at the start frame's origin, facing the waypoint
+  EXPECT_GT(arrived[1].a, 0.0);  // at the start frame's origin, facing the waypoint
   EXPECT_NEAR(arrived[1].b, 0.0, 1e-12);
 }
 
@@ -91,8 +91,7 @@ TEST(RtrCommandSource, DrivesTheSquareOnTheTruePose) {
 
 TEST(RtrCommandSource, RejectsAnEmptyOrNonFinitePath) {
   EXPECT_THROW(RtrCommandSource({}, RtrSourceOptions{}), std::invalid_argument);
-  EXPECT_THROW(RtrCommandSource({{std::nan(""), 0.0, 0.0}}, RtrSourceOptions{}),
-               std::invalid_argument);
+  EXPECT_THROW(RtrCommandSource({{std::nan(""), 0.0, 0.0}}, RtrSourceOptions{}), std::invalid_argument);
   RtrSourceOptions bad;
   bad.controller.kw = -1.0;
   EXPECT_THROW(RtrCommandSource({{1.0, 0.0, 0.0}}, bad), std::invalid_argument);
@@ -119,8 +118,7 @@ std::string error_of(const std::string& text) {
 TEST(WaypointsFile, BadLinesAreErrorsNamingFileAndLine) {
   EXPECT_NE(error_of("1 2 3\n1 2\n").find("w.txt:2:"), std::string::npos) << error_of("1 2 3\n1 2\n");
   EXPECT_NE(error_of("1 2 3 4\n").find("w.txt:1:"), std::string::npos);
-  EXPECT_NE(error_of("1 2 3\n\n1 2 x\n").find("w.txt:3: theta 'x'"), std::string::npos)
-      << error_of("1 2 3\n\n1 2 x\n");
+  EXPECT_NE(error_of("1 2 3\n\n1 2 x\n").find("w.txt:3: theta 'x'"), std::string::npos) << error_of("1 2 3\n\n1 2 x\n");
   EXPECT_NE(error_of("nan 0 0\n").find("w.txt:1: x 'nan'"), std::string::npos);
   EXPECT_NE(error_of("1e999 0 0\n").find("w.txt:1:"), std::string::npos);
   EXPECT_NE(error_of("1,2,3\n").find("w.txt:1:"), std::string::npos);

@@ -53,8 +53,7 @@ TEST(CommandList, DeliversCommandsOnceWhenTheirTimeComes) {
 }
 
 TEST(CommandList, RejectsCommandsOutOfOrder) {
-  EXPECT_THROW(CommandList({MotorCommand::body_velocity(100, 0.0, 0.0),
-                            MotorCommand::body_velocity(50, 0.0, 0.0)}),
+  EXPECT_THROW(CommandList({MotorCommand::body_velocity(100, 0.0, 0.0), MotorCommand::body_velocity(50, 0.0, 0.0)}),
                std::invalid_argument);
 }
 

@@ -18,7 +18,9 @@ namespace {
 // Records every output as bytes, to compare runs exactly.
 class Recorder : public SimObserver {
  public:
-  void on_encoders(const EncoderReading& r) override { add('E', r.utime, {double(r.left_ticks), double(r.right_ticks)}); }
+  void on_encoders(const EncoderReading& r) override {
+    add('E', r.utime, {double(r.left_ticks), double(r.right_ticks)});
+  }
   void on_imu(const ImuReading& r) override { add('I', r.utime, {r.gyro_z_radps, r.yaw_rad}); }
   void on_odometry(TimestampUs t, const Pose2& p) override { add('O', t, {p.x, p.y, p.theta}); }
   void on_lidar(const LidarScan& s) override {
@@ -88,7 +90,7 @@ TEST(Simulation, PublishesEveryChannelAtItsRate) {
   EXPECT_EQ(odometry, 601u);  // 100 Hz over 6 s, from t = 0
   EXPECT_EQ(encoders, 601u);
   EXPECT_EQ(r.poses.size(), 601u);  // 100 Hz
-  EXPECT_EQ(r.scans, 60);     // 10 Hz, each complete 1/300 of a turn before the next starts
+  EXPECT_EQ(r.scans, 60);           // 10 Hz, each complete 1/300 of a turn before the next starts
 }
 
 TEST(Simulation, StartPoseInsideAWallIsAClearError) {
@@ -186,13 +188,13 @@ SlipHeadings drive_with_slip(float gyrodometry_threshold_rad) {
 TEST(Simulation, SlipCorruptsWheelOdometryButNotTheGyro) {
   // Gyrodometry off (a threshold no update reaches): ODOMETRY is the wheels' alone.
   const SlipHeadings wheels = drive_with_slip(10.0f);
-  EXPECT_GT(wheels.truth, 0.2);                    // the slipping left wheel turned the robot left
+  EXPECT_GT(wheels.truth, 0.2);                     // the slipping left wheel turned the robot left
   EXPECT_NEAR(wheels.imu_yaw, wheels.truth, 0.01);  // the gyro saw it
-  EXPECT_LT(std::abs(wheels.odometry), 0.05);      // the wheels did not
+  EXPECT_LT(std::abs(wheels.odometry), 0.05);       // the wheels did not
   // The firmware's default threshold (5 mrad per update; half grip at 0.3 m/s differs by
   // ~9.6 mrad per update): gyrodometry takes the gyro's heading while the wheel slips.
   const SlipHeadings fused = drive_with_slip(mbot_gyrodometry_default_params().threshold_rad);
-  EXPECT_NEAR(fused.truth, wheels.truth, 1e-9);     // same run otherwise
+  EXPECT_NEAR(fused.truth, wheels.truth, 1e-9);  // same run otherwise
   EXPECT_NEAR(fused.odometry, fused.truth, 0.03);
 }
 

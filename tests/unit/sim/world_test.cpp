@@ -23,7 +23,7 @@ TEST(World, OnlyPositiveLogOddsAreWalls) {
   EXPECT_FALSE(w.is_wall(0, 0));
   EXPECT_FALSE(w.is_wall(1, 0));
   EXPECT_TRUE(w.is_wall(2, 0));
-  EXPECT_FALSE(w.is_wall(3, 0));   // outside the grid
+  EXPECT_FALSE(w.is_wall(3, 0));  // outside the grid
   EXPECT_FALSE(w.is_wall(-1, 0));
   EXPECT_EQ(w.wall_count(), 1u);
   EXPECT_EQ(w.cell_at({-0.874, 2.01}), (CellIndex{2, 0}));
@@ -31,9 +31,7 @@ TEST(World, OnlyPositiveLogOddsAreWalls) {
   EXPECT_FALSE(w.in_grid(Point2{-0.84, 2.04}));
 }
 
-TEST(World, MissingFileIsAnInputError) {
-  EXPECT_THROW(World::from_map_file("/nonexistent/world.map"), InputError);
-}
+TEST(World, MissingFileIsAnInputError) { EXPECT_THROW(World::from_map_file("/nonexistent/world.map"), InputError); }
 
 TEST(World, GridBuilderFillsWholeCells) {
   GridBuilder b(1.0, 1.0, 0.05, {0.0, 0.0}, kFreeOdds);

@@ -21,7 +21,8 @@ std::vector<Particle> cloud(const Pose2& mean, double xy_std, double theta_std, 
   Rng rng(seed);
   std::vector<Particle> out(static_cast<std::size_t>(n));
   for (Particle& p : out) {
-    p.pose = {mean.x + rng.gaussian(xy_std), mean.y + rng.gaussian(xy_std), wrap_angle(mean.theta + rng.gaussian(theta_std))};
+    p.pose = {mean.x + rng.gaussian(xy_std), mean.y + rng.gaussian(xy_std),
+              wrap_angle(mean.theta + rng.gaussian(theta_std))};
     p.weight = weight;
   }
   return out;
@@ -54,7 +55,8 @@ TEST(MeasureCloud, HeadingSpreadIsCircularAcrossPlusMinusPi) {
 }
 
 TEST(MeasureCloud, BimodalCloudHasLittleWeightNearItsMean) {
-  const std::vector<Particle> two = joined(cloud({0.0, 0.0, 0.0}, 0.01, 0.01, 1000, 3), cloud({1.0, 0.0, 0.0}, 0.01, 0.01, 1000, 4));
+  const std::vector<Particle> two =
+      joined(cloud({0.0, 0.0, 0.0}, 0.01, 0.01, 1000, 3), cloud({1.0, 0.0, 0.0}, 0.01, 0.01, 1000, 4));
   const CloudSpread s = measure_cloud(two, measure_cloud(two, {}, 0.1, 0.1).mean, 0.1, 0.1);
   EXPECT_NEAR(s.mean.x, 0.5, 0.01);
   EXPECT_NEAR(s.position_std_m, 0.5, 0.01);
@@ -66,7 +68,8 @@ TEST(MeasureCloud, BimodalCloudHasLittleWeightNearItsMean) {
 }
 
 TEST(MeasureCloud, WeightsCountAndAllZeroWeightsCountEqually) {
-  std::vector<Particle> p = joined(cloud({0.0, 0.0, 0.0}, 0.0, 0.0, 1, 5, 0.9), cloud({1.0, 0.0, 0.0}, 0.0, 0.0, 1, 6, 0.1));
+  std::vector<Particle> p =
+      joined(cloud({0.0, 0.0, 0.0}, 0.0, 0.0, 1, 5, 0.9), cloud({1.0, 0.0, 0.0}, 0.0, 0.0, 1, 6, 0.1));
   EXPECT_NEAR(measure_cloud(p, {}, 0.1, 0.1).mean.x, 0.1, 1e-12);
   EXPECT_NEAR(measure_cloud(p, {}, 0.1, 0.1).weight_near, 0.9, 1e-12);
   for (Particle& q : p) q.weight = 0.0;
@@ -106,13 +109,15 @@ TEST(LocalizationConfidence, SpreadCloudIsNeverConfident) {
 
 TEST(LocalizationConfidence, BimodalCloudIsNotConfidentWhereverTheEstimateIs) {
   // Two tight modes (a symmetric room), 80/20: neither the mean nor the heavier mode holds 95%.
-  const std::vector<Particle> two = joined(cloud({0.0, 0.0, 0.0}, 0.01, 0.01, 800, 30), cloud({2.0, 1.0, kPi}, 0.01, 0.01, 200, 31));
+  const std::vector<Particle> two =
+      joined(cloud({0.0, 0.0, 0.0}, 0.01, 0.01, 800, 30), cloud({2.0, 1.0, kPi}, 0.01, 0.01, 200, 31));
   for (const Pose2& estimate : {measure_cloud(two, {}, 0.1, 0.1).mean, Pose2{0.0, 0.0, 0.0}}) {
     LocalizationConfidence test;
     for (int i = 0; i < 10; ++i) EXPECT_FALSE(test.update(two, estimate).confident);
   }
   // A 2% remnant of the other mode does not hold it back (the weight test's limit is 95%).
-  const std::vector<Particle> mostly = joined(cloud({0.0, 0.0, 0.0}, 0.01, 0.01, 980, 32), cloud({2.0, 1.0, kPi}, 0.01, 0.01, 20, 33));
+  const std::vector<Particle> mostly =
+      joined(cloud({0.0, 0.0, 0.0}, 0.01, 0.01, 980, 32), cloud({2.0, 1.0, kPi}, 0.01, 0.01, 20, 33));
   LocalizationConfidence test;
   for (int i = 0; i < 3; ++i) test.update(mostly, {0.0, 0.0, 0.0});
   EXPECT_TRUE(test.status().confident);

@@ -37,7 +37,7 @@ TEST(GyroOdometry, HeadingFollowsTheGyroWithItsBiasRemoved) {
   EXPECT_NEAR(fused.back().pose.theta, truth.theta, 0.05);  // the odometry is 0.2 rad short
   EXPECT_LT(std::abs(fused.back().pose.theta - truth.theta), std::abs(odometry.theta - truth.theta) / 4);
   EXPECT_NEAR(distance(fused.back().pose, truth), 0.0, 0.01);
-  EXPECT_EQ(fusion.counters().dropped, 151u);  // the repeats
+  EXPECT_EQ(fusion.counters().dropped, 151u);        // the repeats
   EXPECT_GE(fusion.counters().intervals_gyro, 50u);  // every interval of the turn
 }
 

@@ -22,7 +22,8 @@ std::vector<Particle> cloud(const Pose2& mean, double xy_std, double theta_std, 
   Rng rng(seed);
   std::vector<Particle> out(static_cast<std::size_t>(n));
   for (Particle& p : out) {
-    p.pose = {mean.x + rng.gaussian(xy_std), mean.y + rng.gaussian(xy_std), wrap_angle(mean.theta + rng.gaussian(theta_std))};
+    p.pose = {mean.x + rng.gaussian(xy_std), mean.y + rng.gaussian(xy_std),
+              wrap_angle(mean.theta + rng.gaussian(theta_std))};
     p.weight = weight;
   }
   return out;
@@ -49,8 +50,8 @@ TEST(PoseHypotheses, TwoPlacesAreTwoModesWithTheirWeights) {
 }
 
 TEST(PoseHypotheses, WeightsDecideTheOrderNotTheCounts) {
-  const std::vector<Particle> set =
-      joined(cloud({0.0, 0.0, 0.0}, 0.02, 0.02, 100, 3, 0.8 / 100), cloud({3.0, 0.0, 0.0}, 0.02, 0.02, 900, 4, 0.2 / 900));
+  const std::vector<Particle> set = joined(cloud({0.0, 0.0, 0.0}, 0.02, 0.02, 100, 3, 0.8 / 100),
+                                           cloud({3.0, 0.0, 0.0}, 0.02, 0.02, 900, 4, 0.2 / 900));
   const std::vector<PoseHypothesis> h = cluster_particles(set, {});
   ASSERT_EQ(h.size(), 2u);
   EXPECT_NEAR(h[0].pose.x, 0.0, 0.01);
@@ -73,8 +74,9 @@ TEST(PoseHypotheses, OneSpotWithOppositeHeadingsIsTwoPlaces) {
 }
 
 TEST(PoseHypotheses, TheResultDoesNotDependOnTheParticleOrder) {
-  std::vector<Particle> set = joined(joined(cloud({0.0, 0.0, 0.0}, 0.05, 0.05, 400, 8), cloud({1.0, 0.0, 1.0}, 0.05, 0.05, 300, 9)),
-                                     cloud({0.0, 2.0, -2.0}, 0.05, 0.05, 300, 10));
+  std::vector<Particle> set =
+      joined(joined(cloud({0.0, 0.0, 0.0}, 0.05, 0.05, 400, 8), cloud({1.0, 0.0, 1.0}, 0.05, 0.05, 300, 9)),
+             cloud({0.0, 2.0, -2.0}, 0.05, 0.05, 300, 10));
   const std::vector<PoseHypothesis> a = cluster_particles(set, {});
   std::reverse(set.begin(), set.end());
   std::rotate(set.begin(), set.begin() + 123, set.end());
@@ -90,7 +92,8 @@ TEST(PoseHypotheses, TheResultDoesNotDependOnTheParticleOrder) {
 
 TEST(PoseHypotheses, EmptyAndZeroWeightSetsAndOptions) {
   EXPECT_TRUE(cluster_particles({}, {}).empty());
-  std::vector<Particle> set = joined(cloud({0.0, 0.0, 0.0}, 0.01, 0.01, 10, 11, 0.0), cloud({2.0, 0.0, 0.0}, 0.01, 0.01, 30, 12, 0.0));
+  std::vector<Particle> set =
+      joined(cloud({0.0, 0.0, 0.0}, 0.01, 0.01, 10, 11, 0.0), cloud({2.0, 0.0, 0.0}, 0.01, 0.01, 30, 12, 0.0));
   const std::vector<PoseHypothesis> h = cluster_particles(set, {});
   ASSERT_EQ(h.size(), 2u);
   EXPECT_NEAR(h[0].weight, 0.75, 1e-12);  // all-zero weights: every particle counts once
@@ -145,8 +148,7 @@ struct Scene {
   OccupancyGrid map;
   LikelihoodField field;
   FreeSpace space;
-  explicit Scene(OccupancyGrid g)
-      : map(std::move(g)), field(field_for(map)), space(map, field, 0.05) {}
+  explicit Scene(OccupancyGrid g) : map(std::move(g)), field(field_for(map)), space(map, field, 0.05) {}
   static LikelihoodField field_for(const OccupancyGrid& g) {
     LikelihoodField f;
     f.rebuild(g);
@@ -217,7 +219,7 @@ TEST(LookAlikes, KeyframesAreSpacedByMotionAndCapped) {
   LookAlikeSearch search(s.map, s.field, s.space, o);
   const Pose2 p{0.0, -0.5, 0.0};
   for (int i = 0; i < 10; ++i) search.add_scan(p, cast_scan(s.map, p, 36));  // standing still
-  EXPECT_EQ(search.keyframes(), 2u);  // the first and the newest
+  EXPECT_EQ(search.keyframes(), 2u);                                         // the first and the newest
   drive(search, s.map, p, 10, {0.12, 0.0, 0.0});
   EXPECT_EQ(search.keyframes(), 4u);
   o.distinct_ratio = 0.5;

@@ -35,10 +35,13 @@ void expect_same_samples(const LikelihoodField& a, const LikelihoodField& b, con
   ASSERT_EQ(la.offset, lb.offset) << where;
   for (int row = 0; row < la.rows; ++row) {
     for (int col = 0; col < la.cols; ++col) {
-      const std::size_t i = static_cast<std::size_t>(row) * static_cast<std::size_t>(la.cols) + static_cast<std::size_t>(col);
+      const std::size_t i =
+          static_cast<std::size_t>(row) * static_cast<std::size_t>(la.cols) + static_cast<std::size_t>(col);
       ASSERT_EQ(bits(la.values[i]), bits(lb.values[i])) << where << ": distance sample " << col << "," << row;
-      const Point2 p{la.origin.x + (col - la.offset) * la.meters_per_cell, la.origin.y + (row - la.offset) * la.meters_per_cell};
-      ASSERT_EQ(a.log_likelihood_at(p), b.log_likelihood_at(p)) << where << ": log-likelihood sample " << col << "," << row;
+      const Point2 p{la.origin.x + (col - la.offset) * la.meters_per_cell,
+                     la.origin.y + (row - la.offset) * la.meters_per_cell};
+      ASSERT_EQ(a.log_likelihood_at(p), b.log_likelihood_at(p))
+          << where << ": log-likelihood sample " << col << "," << row;
     }
   }
   for (int y = 0; y < map.height(); ++y) {
@@ -115,7 +118,8 @@ TEST(LikelihoodFieldUpdateProperty, EqualsRebuildAfterRandomEditsOfEveryKind) {
         // A cluster (a scan's new stretch of wall or floor) of random states ...
         const CellIndex centre = random_cell(rng, map);
         for (int k = 0; k < 30; ++k) {
-          const CellIndex c{centre.x + static_cast<int>(rng.below(15)) - 7, centre.y + static_cast<int>(rng.below(15)) - 7};
+          const CellIndex c{centre.x + static_cast<int>(rng.below(15)) - 7,
+                            centre.y + static_cast<int>(rng.below(15)) - 7};
           if (!map.contains(c)) continue;
           map.set_log_odds(c, value_in_state(rng, static_cast<int>(rng.below(3)), fc.occupied_min_log_odds));
           changed.push_back(c);
@@ -139,8 +143,9 @@ TEST(LikelihoodFieldUpdateProperty, EqualsRebuildAfterRandomEditsOfEveryKind) {
         by_tiles += u == LikelihoodField::Update::kTiles;
         LikelihoodField full(options_of(fc));
         full.rebuild(map);
-        expect_same_samples(incremental, full, map,
-                            std::string(fc.name) + ", seed " + std::to_string(seed) + ", round " + std::to_string(round));
+        expect_same_samples(
+            incremental, full, map,
+            std::string(fc.name) + ", seed " + std::to_string(seed) + ", round " + std::to_string(round));
         if (HasFatalFailure()) return;
       }
       EXPECT_GE(by_tiles, 20) << fc.name << ": small edits are applied by tiles, not rebuilt";

@@ -89,7 +89,7 @@ TEST(MapInterval, ArenaMapsKeepThePeriodBuildingMapsAreSpacedByTheBudget) {
   EXPECT_EQ(slam::map_interval_s(defaults.map_period_s, defaults.map_bytes_per_s, 500 * 500), 1.0);
   EXPECT_GE(slam::map_interval_s(defaults.map_period_s, defaults.map_bytes_per_s, 1600 * 1600), 10.0);
   EXPECT_DOUBLE_EQ(slam::map_interval_s(0.5, 100000.0, 1000000), 10.0);
-  EXPECT_EQ(slam::map_interval_s(0.5, 0.0, 100000000), 0.5);  // no budget
+  EXPECT_EQ(slam::map_interval_s(0.5, 0.0, 100000000), 0.5);       // no budget
   EXPECT_EQ(slam::map_interval_s(20.0, 100000.0, 1000000), 20.0);  // the period is longer
 
   slam::SlamOptions bad;
@@ -119,7 +119,8 @@ TEST(MapSchedule, ABuildingSizedMapStaysUnderTheByteBudget) {
   for (std::size_t i = 1; i < maps.size(); ++i) {
     const double gap_s = us_to_seconds(maps[i].utime - maps[i - 1].utime);
     EXPECT_GE(gap_s, static_cast<double>(maps[i].cells) / defaults.map_bytes_per_s);
-    EXPECT_LT(gap_s, static_cast<double>(maps[i].cells) / defaults.map_bytes_per_s + us_to_seconds(kScanPeriodUs) + 1e-6);
+    EXPECT_LT(gap_s,
+              static_cast<double>(maps[i].cells) / defaults.map_bytes_per_s + us_to_seconds(kScanPeriodUs) + 1e-6);
   }
   // Without the budget the same run publishes every second: 25 times the bytes.
   slam::SlamOptions unlimited;
@@ -140,7 +141,9 @@ NodeRun run_node(double seconds) {
   o.mode = slam::SlamMode::kMappingOnly;
   SlamNode node(node_options, o);
   NodeRun run;
-  auto keep = [&](const std::vector<NodeMessage>& out) { run.messages.insert(run.messages.end(), out.begin(), out.end()); };
+  auto keep = [&](const std::vector<NodeMessage>& out) {
+    run.messages.insert(run.messages.end(), out.begin(), out.end());
+  };
   const TimestampUs end = seconds_to_us(seconds);
   for (TimestampUs t = 0; t <= end; t += kScanPeriodUs / 4) {
     lcmtypes::pose_xyt_t pose;

@@ -35,14 +35,13 @@ TEST(OccupancyMapper, OneUpdatePerCellPerScanAndHitsWin) {
   OccupancyGrid grid = unit_grid();
   OccupancyMapper mapper(odds(3, 1));
   // Three rays through cell (2, 0): one ends there, two pass through it; two rays share (0, 0).
-  const std::vector<ScanRay> rays{{{0.5, 0.5}, {4.5, 0.5}, true},
-                                  {{0.5, 0.5}, {2.5, 0.5}, true},
-                                  {{0.5, 0.2}, {5.5, 0.2}, true}};
+  const std::vector<ScanRay> rays{
+      {{0.5, 0.5}, {4.5, 0.5}, true}, {{0.5, 0.5}, {2.5, 0.5}, true}, {{0.5, 0.2}, {5.5, 0.2}, true}};
   mapper.update(grid, rays);
   EXPECT_EQ(grid.log_odds({0, 0}), -1);  // passed by three rays, changed once
   EXPECT_EQ(grid.log_odds({1, 0}), -1);
-  EXPECT_EQ(grid.log_odds({2, 0}), 3);   // a hit beats the misses of the same scan
-  EXPECT_EQ(grid.log_odds({4, 0}), 3);   // hit by one ray, passed by another
+  EXPECT_EQ(grid.log_odds({2, 0}), 3);  // a hit beats the misses of the same scan
+  EXPECT_EQ(grid.log_odds({4, 0}), 3);  // hit by one ray, passed by another
   EXPECT_EQ(grid.log_odds({3, 0}), -1);
   EXPECT_EQ(grid.log_odds({5, 0}), 3);
   // The next scan updates the same cells again, once each.
@@ -156,9 +155,9 @@ TEST(OccupancyMapper, WallFaceOnACellBoundaryDoesNotThickenTheWallWithAMargin) {
     thin_front_free += margin.log_odds({front, y}) < 0;
     thin_wall_occupied += margin.log_odds({wall, y}) > 0;
   }
-  EXPECT_GE(thick, 6);                 // the bug, as BotLab's rule has it
-  EXPECT_EQ(thin_front_free, 8);       // fixed: every front cell free
-  EXPECT_EQ(thin_wall_occupied, 8);    // and every wall cell occupied
+  EXPECT_GE(thick, 6);               // the bug, as BotLab's rule has it
+  EXPECT_EQ(thin_front_free, 8);     // fixed: every front cell free
+  EXPECT_EQ(thin_wall_occupied, 8);  // and every wall cell occupied
 }
 
 // The automatic margin follows the range noise estimated from the scans, up to its cap.

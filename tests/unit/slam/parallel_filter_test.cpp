@@ -138,7 +138,7 @@ TEST(ParticleFilterOptions, ThreadCountIsChecked) {
 }
 
 struct FilterRun {
-  std::vector<Particle> particles;          // after every step, all steps concatenated
+  std::vector<Particle> particles;  // after every step, all steps concatenated
   std::vector<Pose2> estimates;
   std::vector<ParticleFilter::UpdateResult> results;
 };
@@ -185,9 +185,8 @@ FilterRun run_filter(int threads, bool global) {
     filter.predict(decompose_motion(biased_from, biased_to, ao.min_trans_for_heading_m), action);
     const std::vector<Point2> endpoints = scan_endpoints(map, truth(k), 240);
     const double normalizer = so.log_likelihood_scale * static_cast<double>(endpoints.size());
-    run.results.push_back(filter.update(
-        [&](const Pose2& pose) { return sensor.log_weight(field, endpoints, pose); }, normalizer,
-        &injector, control));
+    run.results.push_back(filter.update([&](const Pose2& pose) { return sensor.log_weight(field, endpoints, pose); },
+                                        normalizer, &injector, control));
     run.estimates.push_back(filter.estimate());
     run.particles.insert(run.particles.end(), filter.particles().begin(), filter.particles().end());
     run.particles.insert(run.particles.end(), filter.weighted_particles().begin(), filter.weighted_particles().end());

@@ -14,7 +14,7 @@ TEST(PoseHistory, InterpolatesBetweenPosesAndHoldsBriefly) {
   EXPECT_NEAR(mid->x, 0.05, 1e-12);
   EXPECT_NEAR(mid->theta, 0.1, 1e-12);
   EXPECT_FALSE(h.at(-1));
-  EXPECT_TRUE(h.at(100000 + 200000));   // held within max_extrapolation_s
+  EXPECT_TRUE(h.at(100000 + 200000));  // held within max_extrapolation_s
   EXPECT_FALSE(h.at(100000 + 300000));
 }
 

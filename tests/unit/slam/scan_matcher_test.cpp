@@ -19,8 +19,8 @@ constexpr double kCell = 0.05;
 
 // A map of `width_m` x `height_m` with the lower-left corner at `origin`, every cell free.
 OccupancyGrid free_map(double width_m, double height_m, Point2 origin) {
-  OccupancyGrid map(static_cast<int>(std::lround(width_m / kCell)), static_cast<int>(std::lround(height_m / kCell)), kCell,
-                    origin);
+  OccupancyGrid map(static_cast<int>(std::lround(width_m / kCell)), static_cast<int>(std::lround(height_m / kCell)),
+                    kCell, origin);
   for (auto& c : map.mutable_cells()) c = -50;
   return map;
 }

@@ -64,7 +64,7 @@ TEST(ScanProjection, MovingScanWhileRotatingLandsWallsWhereTheyAre) {
   for (int i = 0; i < 41; ++i) {
     const TimestampUs t = i * 5000;  // 0 .. 0.2 s
     const double heading = kTurnRate * us_to_seconds(t);
-    const double sensor_angle = -0.6 + 0.03 * i;           // clockwise sensor angle
+    const double sensor_angle = -0.6 + 0.03 * i;  // clockwise sensor angle
     const double world_angle = heading - sensor_angle;
     scan.ranges_m.push_back(static_cast<float>(2.0 / std::cos(world_angle)));
     scan.angles_rad.push_back(static_cast<float>(sensor_angle));
@@ -115,7 +115,8 @@ TEST(ScanTiming, AutoKeepsPlausibleLoggedTimesAndSpreadsCollapsedOnes) {
   ASSERT_EQ(timing.mode, RayTimingOptions::Mode::kAuto);
   LidarScan sim = scan_of(std::vector<float>(300, 1.0f), std::vector<float>(300, 0.0f));
   sim.utime = 5'000'000;
-  for (int k = 0; k < 300; ++k) sim.ray_times_us[static_cast<std::size_t>(k)] = sim.utime + (k * 1'000'000 + 1500) / 3000;
+  for (int k = 0; k < 300; ++k)
+    sim.ray_times_us[static_cast<std::size_t>(k)] = sim.utime + (k * 1'000'000 + 1500) / 3000;
   const std::vector<TimestampUs> simulated = sim.ray_times_us;
   EXPECT_TRUE(logged_ray_times_plausible(sim, 100'000));
   EXPECT_FALSE(assign_ray_times(sim, timing, 100'000));

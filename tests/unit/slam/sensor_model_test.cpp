@@ -64,7 +64,8 @@ TEST(SensorModel, TruePoseScoresHighestAmongOffsets) {
   const Pose2 truth{0.3, -0.4, 0.5};
   const auto endpoints = room_endpoints(truth);
   const double best = model.log_weight(field, endpoints, truth);
-  for (const Pose2& off : {Pose2{0.35, -0.4, 0.5}, Pose2{0.3, -0.3, 0.5}, Pose2{0.3, -0.4, 0.55}, Pose2{0.1, -0.4, 0.5}}) {
+  for (const Pose2& off :
+       {Pose2{0.35, -0.4, 0.5}, Pose2{0.3, -0.3, 0.5}, Pose2{0.3, -0.4, 0.55}, Pose2{0.1, -0.4, 0.5}}) {
     EXPECT_GT(best, model.log_weight(field, endpoints, off)) << off.x << " " << off.y << " " << off.theta;
   }
 }
@@ -98,8 +99,8 @@ TEST(LikelihoodField, ObservedFacesFieldIsZeroOnTheFaceAndGrowsOnBothSides) {
   LikelihoodField field(o);
   field.rebuild(wall_seen_from_the_left());
   EXPECT_NEAR(field.interpolated_distance_m({0.5, 0.013}), 0.0, 1e-6);
-  EXPECT_NEAR(field.interpolated_distance_m({0.48, 0.013}), 0.02, 1e-6);   // in front
-  EXPECT_NEAR(field.interpolated_distance_m({0.52, 0.013}), 0.02, 1e-6);   // inside the wall
+  EXPECT_NEAR(field.interpolated_distance_m({0.48, 0.013}), 0.02, 1e-6);  // in front
+  EXPECT_NEAR(field.interpolated_distance_m({0.52, 0.013}), 0.02, 1e-6);  // inside the wall
   // The unseen back face (x = 0.55, unknown beyond) is no surface: behind the wall the distance
   // keeps growing from the observed face.
   EXPECT_NEAR(field.interpolated_distance_m({0.55, 0.013}), 0.05, 1e-6);

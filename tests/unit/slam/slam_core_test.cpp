@@ -19,9 +19,9 @@ using evaluation::TrajectoryErrors;
 // a 5 cm grid at -5, -5) with a pillar, and a clockwise lidar that sees it.
 using test::Segment;
 const std::vector<Segment> kWalls{{{-1.925, -1.425}, {1.925, -1.425}}, {{1.925, -1.425}, {1.925, 1.425}},
-                                  {{1.925, 1.425}, {-1.925, 1.425}}, {{-1.925, 1.425}, {-1.925, -1.425}},
-                                  {{0.775, 0.275}, {1.175, 0.275}},   {{1.175, 0.275}, {1.175, 0.675}},
-                                  {{1.175, 0.675}, {0.775, 0.675}},   {{0.775, 0.675}, {0.775, 0.275}}};
+                                  {{1.925, 1.425}, {-1.925, 1.425}},   {{-1.925, 1.425}, {-1.925, -1.425}},
+                                  {{0.775, 0.275}, {1.175, 0.275}},    {{1.175, 0.275}, {1.175, 0.675}},
+                                  {{1.175, 0.675}, {0.775, 0.675}},    {{0.775, 0.675}, {0.775, 0.275}}};
 
 double cast(Point2 o, double angle) { return test::cast_ray(kWalls, o, angle); }
 
@@ -50,15 +50,15 @@ struct CoreRun {
 
 // Feeds `seconds` of odometry (100 Hz, `odometry_of(truth)`) and scans (5 Hz) to a core.
 CoreRun run_core(SlamCore& core, const std::function<Pose2(TimestampUs)>& truth,
-             const std::function<Pose2(TimestampUs)>& odometry, double seconds, bool reference_is_truth) {
+                 const std::function<Pose2(TimestampUs)>& odometry, double seconds, bool reference_is_truth) {
   CoreRun run;
 
   const TimestampUs period = 200000;
   const TimestampUs end = seconds_to_us(seconds);
   TimestampUs next_scan = 0;
   for (TimestampUs t = 0; t <= end; t += 10000) {
-    std::vector<ScanOutcome> out = reference_is_truth ? core.add_reference_pose({t, truth(t)})
-                                                      : core.add_odometry({t, odometry(t)});
+    std::vector<ScanOutcome> out =
+        reference_is_truth ? core.add_reference_pose({t, truth(t)}) : core.add_odometry({t, odometry(t)});
     if (t >= next_scan + period) {
       auto more = core.add_scan(make_scan(truth, next_scan, period, 180));
       out.insert(out.end(), more.begin(), more.end());
@@ -137,7 +137,8 @@ TEST(SlamCore, WrongAngleConventionMirrorsTheMap) {
 // Drives an ellipse around the pillar; odometry over-reads translation by 4 % and rotation by 3 %.
 Pose2 ellipse(TimestampUs t) {
   const double s = us_to_seconds(t) * 0.5;
-  return {-0.4 + 1.0 * std::cos(s) - 1.0, 0.7 * std::sin(s), wrap_angle(std::atan2(0.7 * std::cos(s), -1.0 * std::sin(s)))};
+  return {-0.4 + 1.0 * std::cos(s) - 1.0, 0.7 * std::sin(s),
+          wrap_angle(std::atan2(0.7 * std::cos(s), -1.0 * std::sin(s)))};
 }
 Pose2 biased_odometry(TimestampUs t) {
   // Integrate the truth's increments with scale errors.

@@ -76,8 +76,8 @@ TEST(MapMeasures, AgreementCountsCellsKnownInBoth) {
     for (int x = 0; x < 10; ++x) world.set_log_odds({x, y}, (x == 0 || y == 0 || x == 9 || y == 9) ? 100 : -100);
   }
   botlab::OccupancyGrid map = world;
-  for (int x = 0; x < 10; ++x) map.set_log_odds({x, 5}, 0);         // a row unknown
-  for (int x = 1; x < 9; ++x) map.set_log_odds({x, 3}, 50);         // a row wrongly occupied
+  for (int x = 0; x < 10; ++x) map.set_log_odds({x, 5}, 0);  // a row unknown
+  for (int x = 1; x < 9; ++x) map.set_log_odds({x, 3}, 50);  // a row wrongly occupied
   const tw::MapMeasures m = tw::map_measures(map, world);
   EXPECT_EQ(m.agreement.known_in_both, 90u);
   EXPECT_EQ(m.agreement.a_occupied_b_free, 8u);

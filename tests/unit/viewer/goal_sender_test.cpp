@@ -13,7 +13,9 @@ using test::SyntheticLog;
 
 struct PathReceiver {
   std::vector<lcmtypes::robot_path_t> paths;
-  void on_path(const lcm::ReceiveBuffer*, const std::string&, const lcmtypes::robot_path_t* msg) { paths.push_back(*msg); }
+  void on_path(const lcm::ReceiveBuffer*, const std::string&, const lcmtypes::robot_path_t* msg) {
+    paths.push_back(*msg);
+  }
 };
 
 // Publishes on the test's LCM, as botgui does on its live one.
@@ -38,7 +40,8 @@ TEST(GoalSender, PublishesThePlannedPathOnThePathChannel) {
   lcm.subscribe("CONTROLLER_PATH", &PathReceiver::on_path, &rx);
   MapLayers layers;
   planning::AstarPlanner planner;
-  const GoalOutcome out = send_goal(room_with_robot(), layers, planner, {0.5, 0.5}, publisher(lcm), "CONTROLLER_PATH", 77);
+  const GoalOutcome out =
+      send_goal(room_with_robot(), layers, planner, {0.5, 0.5}, publisher(lcm), "CONTROLLER_PATH", 77);
   ASSERT_TRUE(out.sent) << out.status;
   EXPECT_NE(out.status.find("goal (0.50, 0.50): "), std::string::npos) << out.status;
   EXPECT_NE(out.status.find("sent on CONTROLLER_PATH"), std::string::npos) << out.status;
@@ -69,7 +72,8 @@ TEST(GoalSender, GoalsThatCannotBePlannedAreNotSent) {
   EXPECT_EQ(send_goal(no_pose, layers, planner, {0.5, 0.5}, publisher(lcm), "CONTROLLER_PATH", 1).status,
             "goal (0.50, 0.50) ignored: no robot pose yet");
   // Inside the box obstacle (cells x 6..9, y 4..7).
-  const GoalOutcome wall = send_goal(room_with_robot(), layers, planner, {-0.6, -0.7}, publisher(lcm), "CONTROLLER_PATH", 1);
+  const GoalOutcome wall =
+      send_goal(room_with_robot(), layers, planner, {-0.6, -0.7}, publisher(lcm), "CONTROLLER_PATH", 1);
   EXPECT_EQ(wall.status, "goal (-0.60, -0.70): no path (goal_not_traversable)");
   EXPECT_TRUE(wall.path.empty());
   EXPECT_FALSE(wall.sent);

@@ -50,10 +50,12 @@ TEST(Layers, NamedListsAndAll) {
 TEST(Layers, ShowAndHideApplyAllFirstThenNames) {
   LayerVisibility only_map;
   only_map.apply("map", "all");
-  for (const LayerInfo& info : layer_table()) EXPECT_EQ(only_map.shown(info.layer), info.layer == Layer::kMap) << info.name;
+  for (const LayerInfo& info : layer_table())
+    EXPECT_EQ(only_map.shown(info.layer), info.layer == Layer::kMap) << info.name;
   LayerVisibility all_but_lidar;
   all_but_lidar.apply("all", "lidar");
-  for (const LayerInfo& info : layer_table()) EXPECT_EQ(all_but_lidar.shown(info.layer), info.layer != Layer::kLidar) << info.name;
+  for (const LayerInfo& info : layer_table())
+    EXPECT_EQ(all_but_lidar.shown(info.layer), info.layer != Layer::kLidar) << info.name;
   LayerVisibility v;
   EXPECT_THROW(v.apply("map", "map"), std::invalid_argument);
   EXPECT_THROW(v.apply("all", "all"), std::invalid_argument);

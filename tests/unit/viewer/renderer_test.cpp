@@ -92,7 +92,8 @@ TEST_F(RendererTest, EveryPixelShowsTheCellUnderItsCentreOrTheBackground) {
 TEST_F(RendererTest, ParticlesPathPosesAndLidarAreWhereTheViewPutsThem) {
   const cv::Mat image = draw(LayerVisibility{} /* defaults */).clone();
   // A particle cloud (all at one point here).
-  EXPECT_LE(colour_distance(at(image, px({SyntheticLog::kParticleX, SyntheticLog::kParticleY})), colours::kParticles), 2);
+  EXPECT_LE(colour_distance(at(image, px({SyntheticLog::kParticleX, SyntheticLog::kParticleY})), colours::kParticles),
+            2);
   // The path's first segment, halfway.
   EXPECT_LE(colour_distance(at(image, px({0.4, 0.6})), colours::kPath), 40);
   // The SLAM pose ring (radius 0.1 m) to the left of the robot, and its heading line ahead.

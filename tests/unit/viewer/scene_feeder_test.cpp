@@ -205,7 +205,8 @@ TEST(LayerNotes, MissingChannelsAreNamedWithTheirLayers) {
   // A hidden layer needs nothing.
   LayerVisibility no_particles;
   no_particles.set(Layer::kParticles, false);
-  for (const auto& n : layer_notes(feeder, no_particles, &channels)) EXPECT_EQ(n.find("SLAM_PARTICLES"), std::string::npos);
+  for (const auto& n : layer_notes(feeder, no_particles, &channels))
+    EXPECT_EQ(n.find("SLAM_PARTICLES"), std::string::npos);
 }
 
 TEST(Annotate, TitleTimeAndSlider) {

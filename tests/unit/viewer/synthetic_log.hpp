@@ -62,9 +62,7 @@ struct SyntheticLog {
   }
   static std::vector<Pose2> path() { return {{-0.8, 0.6, 0.0}, {1.6, 0.6, 0.0}, {1.6, -0.6, -1.5707963}}; }
 
-  static lcmtypes::pose_xyt_t pose_message(TimestampUs utime, const Pose2& p) {
-    return to_pose_message({utime, p});
-  }
+  static lcmtypes::pose_xyt_t pose_message(TimestampUs utime, const Pose2& p) { return to_pose_message({utime, p}); }
 
   // Writes the log; `channels` limits it to those channels (empty: all).
   static void write(const std::string& log_path, const std::vector<std::string>& channels = {}) {

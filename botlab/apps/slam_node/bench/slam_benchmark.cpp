@@ -30,7 +30,8 @@
 namespace {
 
 // ../shared/data from the source root, or BOTLAB_SHARED_DATA (as the tests read it).
-const std::string kData = std::getenv("BOTLAB_SHARED_DATA") ? std::getenv("BOTLAB_SHARED_DATA") : BOTLAB_SHARED_DATA_DIR;
+const std::string kData =
+    std::getenv("BOTLAB_SHARED_DATA") ? std::getenv("BOTLAB_SHARED_DATA") : BOTLAB_SHARED_DATA_DIR;
 const std::string kLog = kData + "/botlab/logs/sweep_drive_square_10mx10m_5cm.log";
 const std::string kMap = kData + "/botlab/maps/drive_square_10mx10m_5cm.map";
 
@@ -131,7 +132,8 @@ void BM_FilterUpdateOverLog(benchmark::State& state) {
       }
       if (!odometry) continue;
       if (last_odometry) {
-        filter.predict(slam::decompose_motion(*last_odometry, *odometry, options.action.min_trans_for_heading_m), action);
+        filter.predict(slam::decompose_motion(*last_odometry, *odometry, options.action.min_trans_for_heading_m),
+                       action);
       }
       last_odometry = odometry;
       const std::vector<botlab::Point2> endpoints = sensor.select_endpoints(
@@ -165,7 +167,12 @@ void BM_SlamProgramOverLog(benchmark::State& state) {
 }
 
 BENCHMARK(BM_SlamCoreOverLog)  // Arg: particles; the filter on all cores (the default)
-    ->Arg(100)->Arg(300)->Arg(500)->Arg(1000)->Arg(3000)->Arg(10000)
+    ->Arg(100)
+    ->Arg(300)
+    ->Arg(500)
+    ->Arg(1000)
+    ->Arg(3000)
+    ->Arg(10000)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 // Args: particles, filter threads (0: all cores).

@@ -44,7 +44,8 @@ nlohmann::json percentile(const std::vector<double>& values, double fraction) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"rplidar_latency_report: rplidar_driver's scan rate and latency from its log and the emulator's truth log"};
+  CLI::App app{
+      "rplidar_latency_report: rplidar_driver's scan rate and latency from its log and the emulator's truth log"};
   std::string driver_log, truth_log, channel = "LIDAR", truth_channel = "LIDAR_TRUTH", label;
   app.add_option("--driver-log", driver_log, "The driver's LCM log")->required()->check(CLI::ExistingFile);
   app.add_option("--truth-log", truth_log, "The emulator's truth log")->required()->check(CLI::ExistingFile);

@@ -88,14 +88,14 @@ typedef struct mbot_bhi160b_stats {
 typedef struct mbot_bhi160b {
   mbot_bhi160b_bus_t bus;
   mbot_bhi160b_config_t config;
-  mbot_bhi160b_result_t result;   /* of the last start */
-  uint32_t crc_expected;          /* header CRC, and what the chip computed */
+  mbot_bhi160b_result_t result; /* of the last start */
+  uint32_t crc_expected;        /* header CRC, and what the chip computed */
   uint32_t crc_chip;
-  uint16_t transfer_left;         /* bytes of the current FIFO transfer not yet read */
-  uint16_t transfer_offset;       /* bytes of it already read */
+  uint16_t transfer_left;   /* bytes of the current FIFO transfer not yet read */
+  uint16_t transfer_offset; /* bytes of it already read */
   uint8_t carry[MBOT_BHI160B_MAX_EVENT_BYTES];
-  uint8_t carry_bytes;            /* an event cut at the previous read's end */
-  mbot_bhi160b_events_t pending;  /* parsed since the last sample */
+  uint8_t carry_bytes;           /* an event cut at the previous read's end */
+  mbot_bhi160b_events_t pending; /* parsed since the last sample */
   bool have_sample;
   mbot_board_imu_t sample;
   uint16_t polls_without_gyro;
@@ -107,9 +107,8 @@ bool mbot_bhi160b_detect(const mbot_bhi160b_bus_t *bus);
 
 /* Start-up as described above with the patch image[0..len) (len 0: no patch in this build).
  * config NULL means the defaults. The result is also kept in dev->result. */
-mbot_bhi160b_result_t mbot_bhi160b_start(mbot_bhi160b_t *dev, const mbot_bhi160b_bus_t *bus,
-                                         const uint8_t *image, size_t len,
-                                         const mbot_bhi160b_config_t *config);
+mbot_bhi160b_result_t mbot_bhi160b_start(mbot_bhi160b_t *dev, const mbot_bhi160b_bus_t *bus, const uint8_t *image,
+                                         size_t len, const mbot_bhi160b_config_t *config);
 
 /* Reads what the FIFO holds (see above); false on a bus error. Only after a successful start. */
 bool mbot_bhi160b_poll(mbot_bhi160b_t *dev);

@@ -35,23 +35,23 @@ extern "C" {
 /* ---- registers (7-bit I2C address 0x28, or 0x29 with SA0 high) ---- */
 #define MBOT_BHI160B_ADDR_LOW 0x28u
 #define MBOT_BHI160B_ADDR_HIGH 0x29u
-#define MBOT_BHI160B_REG_BUFFER 0x00u          /* FIFO window 0x00..0x31 (50 bytes) */
+#define MBOT_BHI160B_REG_BUFFER 0x00u /* FIFO window 0x00..0x31 (50 bytes) */
 #define MBOT_BHI160B_BUFFER_BYTES 50u
-#define MBOT_BHI160B_REG_CHIP_CONTROL 0x34u    /* bit 0 CPU run request, bit 1 host upload */
+#define MBOT_BHI160B_REG_CHIP_CONTROL 0x34u /* bit 0 CPU run request, bit 1 host upload */
 #define MBOT_BHI160B_REG_HOST_STATUS 0x35u
 #define MBOT_BHI160B_REG_INT_STATUS 0x36u
 #define MBOT_BHI160B_REG_CHIP_STATUS 0x37u
 #define MBOT_BHI160B_REG_BYTES_REMAINING 0x38u /* 0x38 LSB, 0x39 MSB */
 #define MBOT_BHI160B_REG_PARAM_ACK 0x3Au
 #define MBOT_BHI160B_REG_PARAM_PAGE 0x54u
-#define MBOT_BHI160B_REG_PARAM_WRITE 0x5Cu     /* 8-byte parameter write buffer 0x5C..0x63 */
-#define MBOT_BHI160B_REG_PARAM_REQUEST 0x64u   /* bit 7 = write */
-#define MBOT_BHI160B_REG_ROM_VERSION 0x70u     /* 2 bytes, little-endian */
+#define MBOT_BHI160B_REG_PARAM_WRITE 0x5Cu   /* 8-byte parameter write buffer 0x5C..0x63 */
+#define MBOT_BHI160B_REG_PARAM_REQUEST 0x64u /* bit 7 = write */
+#define MBOT_BHI160B_REG_ROM_VERSION 0x70u   /* 2 bytes, little-endian */
 #define MBOT_BHI160B_REG_PRODUCT_ID 0x90u
 #define MBOT_BHI160B_REG_REVISION_ID 0x91u
-#define MBOT_BHI160B_REG_UPLOAD_ADDR 0x94u     /* 0x94 LSB, 0x95 MSB */
+#define MBOT_BHI160B_REG_UPLOAD_ADDR 0x94u /* 0x94 LSB, 0x95 MSB */
 #define MBOT_BHI160B_REG_UPLOAD_DATA 0x96u
-#define MBOT_BHI160B_REG_UPLOAD_CRC 0x97u      /* 4 bytes, little-endian */
+#define MBOT_BHI160B_REG_UPLOAD_CRC 0x97u /* 4 bytes, little-endian */
 #define MBOT_BHI160B_REG_RESET_REQUEST 0x9Bu
 
 #define MBOT_BHI160B_PRODUCT_ID 0x83u
@@ -88,33 +88,31 @@ extern "C" {
 
 typedef enum mbot_bhi160b_patch_status {
   MBOT_BHI160B_PATCH_OK = 0,
-  MBOT_BHI160B_PATCH_EMPTY = 1,           /* no image (the build had no patch) */
-  MBOT_BHI160B_PATCH_TOO_SHORT = 2,       /* shorter than the header plus one word */
-  MBOT_BHI160B_PATCH_BAD_MAGIC = 3,       /* bytes 0..1 are not 2A 65 */
-  MBOT_BHI160B_PATCH_BAD_LENGTH = 4,      /* payload not a multiple of 4 bytes */
-  MBOT_BHI160B_PATCH_UNSUPPORTED_ROM = 5  /* built for the DI02 ROM, which Bosch does not support */
+  MBOT_BHI160B_PATCH_EMPTY = 1,          /* no image (the build had no patch) */
+  MBOT_BHI160B_PATCH_TOO_SHORT = 2,      /* shorter than the header plus one word */
+  MBOT_BHI160B_PATCH_BAD_MAGIC = 3,      /* bytes 0..1 are not 2A 65 */
+  MBOT_BHI160B_PATCH_BAD_LENGTH = 4,     /* payload not a multiple of 4 bytes */
+  MBOT_BHI160B_PATCH_UNSUPPORTED_ROM = 5 /* built for the DI02 ROM, which Bosch does not support */
 } mbot_bhi160b_patch_status_t;
 
 typedef struct mbot_bhi160b_patch {
   const uint8_t *payload; /* points into the image */
   size_t payload_bytes;
-  uint32_t crc;           /* header bytes 4..7 */
-  uint16_t flags;         /* header bytes 2..3 */
-  uint16_t expected_rom;  /* 0 (any), MBOT_BHI160B_ROM_DI01 or MBOT_BHI160B_ROM_DI03 */
+  uint32_t crc;          /* header bytes 4..7 */
+  uint16_t flags;        /* header bytes 2..3 */
+  uint16_t expected_rom; /* 0 (any), MBOT_BHI160B_ROM_DI01 or MBOT_BHI160B_ROM_DI03 */
 } mbot_bhi160b_patch_t;
 
 /* Checks the header of image[0..len) (in the order of the enum) and fills *out on success.
  * image may be NULL only when len == 0 (-> EMPTY). */
-mbot_bhi160b_patch_status_t mbot_bhi160b_patch_parse(const uint8_t *image, size_t len,
-                                                     mbot_bhi160b_patch_t *out);
+mbot_bhi160b_patch_status_t mbot_bhi160b_patch_parse(const uint8_t *image, size_t len, mbot_bhi160b_patch_t *out);
 
 /* Short English text for a status, e.g. "bad magic"; never NULL. */
 const char *mbot_bhi160b_patch_status_str(mbot_bhi160b_patch_status_t status);
 
 /* Copies the payload bytes from offset (a multiple of 4) as they go on the bus, each 4-byte word
  * reversed, at most cap bytes (rounded down to whole words). Returns the bytes written. */
-size_t mbot_bhi160b_patch_bus_bytes(const mbot_bhi160b_patch_t *patch, size_t offset,
-                                    uint8_t *out, size_t cap);
+size_t mbot_bhi160b_patch_bus_bytes(const mbot_bhi160b_patch_t *patch, size_t offset, uint8_t *out, size_t cap);
 
 /* ---- FIFO events ---- */
 
@@ -124,15 +122,15 @@ size_t mbot_bhi160b_event_bytes(uint8_t id);
 /* What a run of FIFO bytes contained. Sums are kept so the caller can average several samples
  * of one sensor delivered between two reads. */
 typedef struct mbot_bhi160b_events {
-  int32_t gyro_sum[3];   /* raw int16 sums of the gyroscope events (either FIFO) */
+  int32_t gyro_sum[3]; /* raw int16 sums of the gyroscope events (either FIFO) */
   uint32_t gyro_count;
   int32_t accel_sum[3];
   uint32_t accel_count;
-  uint32_t other_events;     /* known events of sensors not used here */
+  uint32_t other_events; /* known events of sensors not used here */
   uint32_t timestamp_events;
   uint32_t meta_events;
-  uint32_t fifo_overflows;   /* meta event FIFO overflow */
-  uint32_t initialized;      /* meta event "initialized" (after the CPU starts the patch) */
+  uint32_t fifo_overflows; /* meta event FIFO overflow */
+  uint32_t initialized;    /* meta event "initialized" (after the CPU starts the patch) */
   uint32_t padding_bytes;
 } mbot_bhi160b_events_t;
 
@@ -144,8 +142,8 @@ typedef enum mbot_bhi160b_parse_end {
 
 /* Parses whole events from bytes[0..n) into *events (added to what it holds); *consumed says
  * how many bytes were used. */
-mbot_bhi160b_parse_end_t mbot_bhi160b_parse(const uint8_t *bytes, size_t n,
-                                            mbot_bhi160b_events_t *events, size_t *consumed);
+mbot_bhi160b_parse_end_t mbot_bhi160b_parse(const uint8_t *bytes, size_t n, mbot_bhi160b_events_t *events,
+                                            size_t *consumed);
 
 /* SI value of a raw vector component for a dynamic range (g or deg/s). */
 float mbot_bhi160b_accel_mps2(float raw, uint16_t range_g);

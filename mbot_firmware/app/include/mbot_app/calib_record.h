@@ -33,13 +33,13 @@ extern "C" {
 
 /* Why a stored calibration was or was not loaded; the value is reported in the status message. */
 typedef enum mbot_calib_status {
-  MBOT_CALIB_OK = 0,            /* record valid, fits loaded */
-  MBOT_CALIB_BLANK = 1,         /* every byte 0xFF or every byte 0x00: never calibrated */
-  MBOT_CALIB_BAD_MAGIC = 2,     /* not a calibration record */
-  MBOT_CALIB_BAD_VERSION = 3,   /* a record of another format version or length */
-  MBOT_CALIB_BAD_CRC = 4,       /* damaged record */
-  MBOT_CALIB_INVALID_FIT = 5,   /* intact record whose fits fail mbot_calibration_is_valid */
-  MBOT_CALIB_NO_DEVICE = 6      /* the FRAM did not answer on I2C (set by the board layer) */
+  MBOT_CALIB_OK = 0,          /* record valid, fits loaded */
+  MBOT_CALIB_BLANK = 1,       /* every byte 0xFF or every byte 0x00: never calibrated */
+  MBOT_CALIB_BAD_MAGIC = 2,   /* not a calibration record */
+  MBOT_CALIB_BAD_VERSION = 3, /* a record of another format version or length */
+  MBOT_CALIB_BAD_CRC = 4,     /* damaged record */
+  MBOT_CALIB_INVALID_FIT = 5, /* intact record whose fits fail mbot_calibration_is_valid */
+  MBOT_CALIB_NO_DEVICE = 6    /* the FRAM did not answer on I2C (set by the board layer) */
 } mbot_calib_status_t;
 
 /* Short constant English name, e.g. "blank (never calibrated)"; never NULL. */
@@ -47,13 +47,11 @@ const char *mbot_calib_status_str(mbot_calib_status_t status);
 
 /* Writes the record for calib into out[MBOT_CALIB_RECORD_SIZE]. Does not check validity: the
  * calibration mode only stores fits that passed mbot_calibration_is_valid. */
-void mbot_calib_record_encode(const mbot_calibration_t *calib,
-                              uint8_t out[MBOT_CALIB_RECORD_SIZE]);
+void mbot_calib_record_encode(const mbot_calibration_t *calib, uint8_t out[MBOT_CALIB_RECORD_SIZE]);
 
 /* Checks in[MBOT_CALIB_RECORD_SIZE] in the order blank, magic, version/length, CRC, fit
  * validity, and writes *calib only when the result is MBOT_CALIB_OK. */
-mbot_calib_status_t mbot_calib_record_decode(const uint8_t in[MBOT_CALIB_RECORD_SIZE],
-                                             mbot_calibration_t *calib);
+mbot_calib_status_t mbot_calib_record_decode(const uint8_t in[MBOT_CALIB_RECORD_SIZE], mbot_calibration_t *calib);
 
 #ifdef __cplusplus
 }

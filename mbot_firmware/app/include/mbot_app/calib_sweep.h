@@ -33,10 +33,10 @@ extern "C" {
 #define MBOT_CALIB_SWEEP_MAX_SAMPLES 64u
 
 typedef struct mbot_calib_sweep_params {
-  float duty_step;  /* in (0, 1] */
-  float max_duty;   /* in [duty_step, 1]; 2 * round(max_duty / duty_step) <= MAX_SAMPLES */
-  float settle_s;   /* > 0 */
-  float measure_s;  /* > 0 */
+  float duty_step; /* in (0, 1] */
+  float max_duty;  /* in [duty_step, 1]; 2 * round(max_duty / duty_step) <= MAX_SAMPLES */
+  float settle_s;  /* > 0 */
+  float measure_s; /* > 0 */
 } mbot_calib_sweep_params_t;
 
 /* duty_step 0.05, max_duty 0.8, settle 0.6 s, measure 0.5 s: 32 samples in 35.2 s. The settle is
@@ -47,8 +47,8 @@ mbot_calib_sweep_params_t mbot_calib_sweep_default_params(void);
 typedef enum mbot_calib_sweep_state {
   MBOT_CALIB_SWEEP_IDLE = 0,
   MBOT_CALIB_SWEEP_RUNNING = 1,
-  MBOT_CALIB_SWEEP_DONE = 2,    /* result valid */
-  MBOT_CALIB_SWEEP_FAILED = 3,  /* see left_status / right_status */
+  MBOT_CALIB_SWEEP_DONE = 2,   /* result valid */
+  MBOT_CALIB_SWEEP_FAILED = 3, /* see left_status / right_status */
   MBOT_CALIB_SWEEP_ABORTED = 4
 } mbot_calib_sweep_state_t;
 
@@ -58,17 +58,17 @@ typedef struct mbot_calib_sweep {
   mbot_encoder_params_t left_encoder;
   mbot_encoder_params_t right_encoder;
   mbot_calib_sweep_state_t state;
-  size_t n_total;         /* samples in the whole sweep */
-  size_t n_done;          /* samples measured so far */
-  bool measuring;         /* false: settling */
-  float phase_s;          /* time in the current settle or measure phase */
+  size_t n_total; /* samples in the whole sweep */
+  size_t n_done;  /* samples measured so far */
+  bool measuring; /* false: settling */
+  float phase_s;  /* time in the current settle or measure phase */
   int32_t start_left_ticks;
   int32_t start_right_ticks;
   float duty[MBOT_CALIB_SWEEP_MAX_SAMPLES];
   float left_mps[MBOT_CALIB_SWEEP_MAX_SAMPLES];
   float right_mps[MBOT_CALIB_SWEEP_MAX_SAMPLES];
-  mbot_calibration_t result;   /* meaningful when DONE */
-  mbot_status_t left_status;   /* fit status per wheel, MBOT_OK when that fit succeeded */
+  mbot_calibration_t result; /* meaningful when DONE */
+  mbot_status_t left_status; /* fit status per wheel, MBOT_OK when that fit succeeded */
   mbot_status_t right_status;
 } mbot_calib_sweep_t;
 
@@ -80,8 +80,7 @@ float mbot_calib_sweep_duty_at(float duty_step, size_t k);
 
 /* Starts a sweep (RUNNING) with the given parameters; refuses invalid params or encoder params
  * (MBOT_ERR_BAD_PARAM) and leaves the sweep as it was then. */
-mbot_status_t mbot_calib_sweep_start(mbot_calib_sweep_t *sweep,
-                                     const mbot_calib_sweep_params_t *params,
+mbot_status_t mbot_calib_sweep_start(mbot_calib_sweep_t *sweep, const mbot_calib_sweep_params_t *params,
                                      const mbot_calib_fit_params_t *fit_params,
                                      const mbot_encoder_params_t *left_encoder,
                                      const mbot_encoder_params_t *right_encoder);
@@ -93,8 +92,8 @@ void mbot_calib_sweep_abort(mbot_calib_sweep_t *sweep);
  * call. Writes the duty both wheels must get until the next call (0 unless RUNNING, and 0 once
  * the sweep ends in this call) and returns the state after this call. A non-finite or
  * non-positive dt is ignored (duty of the current sample kept, no time passes). */
-mbot_calib_sweep_state_t mbot_calib_sweep_step(mbot_calib_sweep_t *sweep, int32_t left_ticks,
-                                               int32_t right_ticks, float dt_s, float *duty);
+mbot_calib_sweep_state_t mbot_calib_sweep_step(mbot_calib_sweep_t *sweep, int32_t left_ticks, int32_t right_ticks,
+                                               float dt_s, float *duty);
 
 #ifdef __cplusplus
 }

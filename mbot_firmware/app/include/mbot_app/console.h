@@ -26,7 +26,7 @@ typedef struct mbot_console_link {
   uint32_t tx_dropped_no_host; /* host link closed (USB: no DTR) */
   uint32_t tx_dropped_full;    /* queue full */
   uint32_t rx_lost;
-  uint32_t rx_paused;          /* host input paused by flow control (USB NAKs; nothing lost) */
+  uint32_t rx_paused; /* host input paused by flow control (USB NAKs; nothing lost) */
 } mbot_console_link_t;
 
 typedef struct mbot_console {
@@ -43,13 +43,11 @@ typedef struct mbot_console {
 
 /* The boot text for fw (booted) into out (NUL-terminated); returns its length (0 if cap is too
  * small for all of it). Starts the change tracking. */
-size_t mbot_console_boot(mbot_console_t *c, const mbot_firmware_t *fw, uint64_t now_us,
-                         char *out, size_t cap);
+size_t mbot_console_boot(mbot_console_t *c, const mbot_firmware_t *fw, uint64_t now_us, char *out, size_t cap);
 
 /* Lines for what changed since the last check (nothing before the next check time). */
-size_t mbot_console_update(mbot_console_t *c, const mbot_firmware_t *fw,
-                           const mbot_console_link_t *link, uint64_t now_us, char *out,
-                           size_t cap);
+size_t mbot_console_update(mbot_console_t *c, const mbot_firmware_t *fw, const mbot_console_link_t *link,
+                           uint64_t now_us, char *out, size_t cap);
 
 #ifdef __cplusplus
 }

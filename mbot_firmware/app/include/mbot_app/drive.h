@@ -35,10 +35,10 @@ extern "C" {
 #endif
 
 typedef enum mbot_drive_command_kind {
-  MBOT_DRIVE_CMD_NONE = 0,       /* stopped */
-  MBOT_DRIVE_CMD_BODY_VEL = 1,   /* a = v [m/s], b = w [rad/s] */
-  MBOT_DRIVE_CMD_WHEEL_VEL = 2,  /* a = left, b = right wheel speed [m/s] */
-  MBOT_DRIVE_CMD_WHEEL_DUTY = 3  /* a = left, b = right duty in [-1, 1], open loop */
+  MBOT_DRIVE_CMD_NONE = 0,      /* stopped */
+  MBOT_DRIVE_CMD_BODY_VEL = 1,  /* a = v [m/s], b = w [rad/s] */
+  MBOT_DRIVE_CMD_WHEEL_VEL = 2, /* a = left, b = right wheel speed [m/s] */
+  MBOT_DRIVE_CMD_WHEEL_DUTY = 3 /* a = left, b = right duty in [-1, 1], open loop */
 } mbot_drive_command_kind_t;
 
 typedef struct mbot_drive_config {
@@ -47,8 +47,8 @@ typedef struct mbot_drive_config {
   mbot_wheel_controller_params_t wheel; /* mode FF_PD, FF_ONLY or PD_ONLY as wanted with a valid
                                            calibration; forced to PD_ONLY without one */
   mbot_gyrodometry_params_t gyrodometry;
-  float wheel_base_m;         /* track width, > 0 */
-  float max_wheel_mps;        /* setpoint limit per wheel, > 0 */
+  float wheel_base_m;          /* track width, > 0 */
+  float max_wheel_mps;         /* setpoint limit per wheel, > 0 */
   uint64_t command_timeout_us; /* > 0 */
 } mbot_drive_config_t;
 
@@ -58,12 +58,12 @@ typedef struct mbot_drive_config {
 mbot_drive_config_t mbot_drive_default_config(void);
 
 typedef struct mbot_drive_inputs {
-  int32_t left_ticks;   /* free-running encoder counters, raw (polarity applied here) */
+  int32_t left_ticks; /* free-running encoder counters, raw (polarity applied here) */
   int32_t right_ticks;
-  float gyro_z_radps;   /* counter-clockwise rate about the robot's z axis */
-  bool gyro_valid;      /* false: the IMU did not answer this step */
-  float dt_s;           /* time since the previous step, > 0 */
-  uint64_t now_us;      /* monotonic clock, for the watchdog */
+  float gyro_z_radps; /* counter-clockwise rate about the robot's z axis */
+  bool gyro_valid;    /* false: the IMU did not answer this step */
+  float dt_s;         /* time since the previous step, > 0 */
+  uint64_t now_us;    /* monotonic clock, for the watchdog */
 } mbot_drive_inputs_t;
 
 typedef struct mbot_drive {
@@ -86,21 +86,20 @@ typedef struct mbot_drive {
   float right_setpoint_mps;
   float left_duty;
   float right_duty;
-  float v_mps;          /* body velocity from the wheel speeds */
+  float v_mps; /* body velocity from the wheel speeds */
   float w_radps;
-  bool timed_out;       /* the watchdog stopped the motors in this step */
-  uint32_t timeouts;    /* steps in which the watchdog stopped the motors, since init */
+  bool timed_out;    /* the watchdog stopped the motors in this step */
+  uint32_t timeouts; /* steps in which the watchdog stopped the motors, since init */
   mbot_heading_source_t heading_source;
 } mbot_drive_t;
 
 /* Validates the config (MBOT_ERR_BAD_PARAM) and starts stopped at pose (0, 0, 0). calib may be
  * NULL (no valid calibration: PD_ONLY); a non-NULL calib must pass mbot_calibration_is_valid. */
-mbot_status_t mbot_drive_init(mbot_drive_t *drive, const mbot_drive_config_t *config,
-                              const mbot_calibration_t *calib);
+mbot_status_t mbot_drive_init(mbot_drive_t *drive, const mbot_drive_config_t *config, const mbot_calibration_t *calib);
 
 /* Accepts a command at time now_us and feeds the watchdog. MBOT_DRIVE_CMD_NONE stops. */
-mbot_status_t mbot_drive_command(mbot_drive_t *drive, mbot_drive_command_kind_t kind, float a,
-                                 float b, uint64_t now_us);
+mbot_status_t mbot_drive_command(mbot_drive_t *drive, mbot_drive_command_kind_t kind, float a, float b,
+                                 uint64_t now_us);
 
 /* Drops the current command: duty 0 from the next step until a new command. */
 void mbot_drive_stop(mbot_drive_t *drive);

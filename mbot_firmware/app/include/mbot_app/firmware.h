@@ -65,21 +65,21 @@ typedef struct mbot_firmware {
   mbot_fw_boot_info_t info;
   mbot_drive_config_t drive_config;
   mbot_drive_t drive;
-  mbot_calibration_t calib;         /* in use for feedforward when calib_valid */
+  mbot_calibration_t calib; /* in use for feedforward when calib_valid */
   bool calib_valid;
   mbot_calib_status_t calib_status; /* result of the boot-time load */
   mbot_calib_sweep_t sweep;
   uint16_t sweep_request_id;
   mbot_parser_t parser;
   uint32_t decode_failures;
-  uint32_t ignored_commands;        /* motion commands ignored during calibration */
+  uint32_t ignored_commands; /* motion commands ignored during calibration */
   int64_t time_offset_us;
   bool time_synced;
   mbot_tick_totals_t ticks;
   mbot_board_imu_t imu;
-  bool imu_ok;                      /* the last read succeeded */
+  bool imu_ok; /* the last read succeeded */
   uint32_t imu_errors;
-  float imu_yaw_rad;                /* integrated gyro z */
+  float imu_yaw_rad; /* integrated gyro z */
   uint64_t last_loop_us;
   bool loop_started;
   uint32_t loop_interval_max_us;

@@ -39,8 +39,8 @@ typedef enum mbot_led_code {
 #define MBOT_LED_FAULT_HALF_US 50000u
 
 /* The code to show for the given conditions (most severe wins, table above). */
-mbot_led_code_t mbot_led_select(bool imu_missing, bool imu_not_loaded, bool fram_missing,
-                                bool calib_invalid, bool calibrating);
+mbot_led_code_t mbot_led_select(bool imu_missing, bool imu_not_loaded, bool fram_missing, bool calib_invalid,
+                                bool calibrating);
 
 /* Number of blinks per period for a blink code (0 for the flashing calibration pattern). */
 uint32_t mbot_led_blinks(mbot_led_code_t code);

@@ -36,9 +36,9 @@ uint64_t mbot_loop_schedule_advance(mbot_loop_schedule_t *s, uint64_t now_us);
 
 typedef struct mbot_exec_stats {
   uint32_t last_cycles;
-  uint32_t max_cycles;  /* worst case since start-up (or the last reset) */
+  uint32_t max_cycles; /* worst case since start-up (or the last reset) */
   uint64_t sum_cycles;
-  uint32_t count;       /* iterations measured */
+  uint32_t count; /* iterations measured */
 } mbot_exec_stats_t;
 
 void mbot_exec_stats_reset(mbot_exec_stats_t *st);

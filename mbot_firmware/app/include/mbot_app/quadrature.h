@@ -16,9 +16,9 @@ extern "C" {
 #endif
 
 typedef struct mbot_quadrature {
-  uint8_t state;    /* last (A << 1) | B */
-  int32_t count;    /* free-running, wraps modulo 2^32 (mbot_encoder_tick_delta handles it) */
-  uint32_t errors;  /* two-step jumps seen */
+  uint8_t state;   /* last (A << 1) | B */
+  int32_t count;   /* free-running, wraps modulo 2^32 (mbot_encoder_tick_delta handles it) */
+  uint32_t errors; /* two-step jumps seen */
 } mbot_quadrature_t;
 
 void mbot_quadrature_init(mbot_quadrature_t *q, uint32_t a, uint32_t b);

@@ -20,9 +20,9 @@ extern "C" {
 typedef struct mbot_tick_totals {
   int64_t left_ticks;
   int64_t right_ticks;
-  int32_t left_raw_last;  /* raw counters at the previous update */
+  int32_t left_raw_last; /* raw counters at the previous update */
   int32_t right_raw_last;
-  int32_t left_delta;     /* polarity-applied change in the last update */
+  int32_t left_delta; /* polarity-applied change in the last update */
   int32_t right_delta;
   uint64_t last_us;
   uint32_t delta_time_us;
@@ -32,20 +32,19 @@ typedef struct mbot_tick_totals {
 void mbot_tick_totals_init(mbot_tick_totals_t *t);
 
 /* Folds in the raw counters read at now_us (the first call only seeds). */
-void mbot_tick_totals_update(mbot_tick_totals_t *t, const mbot_drive_config_t *config,
-                             int32_t left_raw, int32_t right_raw, uint64_t now_us);
+void mbot_tick_totals_update(mbot_tick_totals_t *t, const mbot_drive_config_t *config, int32_t left_raw,
+                             int32_t right_raw, uint64_t now_us);
 
 mbot_msg_odometry_t mbot_telemetry_odometry(const mbot_drive_t *drive, int64_t utime_us);
 mbot_msg_encoders_t mbot_telemetry_encoders(const mbot_tick_totals_t *t, int64_t utime_us);
 
 /* IMU message: gyro and accel as measured, no magnetometer (zeros), roll and pitch from the
  * accelerometer's gravity direction, yaw = yaw_rad (the integrated gyro z), temperature. */
-mbot_msg_imu_t mbot_telemetry_imu(const mbot_board_imu_t *sample, float yaw_rad,
-                                  int64_t utime_us);
+mbot_msg_imu_t mbot_telemetry_imu(const mbot_board_imu_t *sample, float yaw_rad, int64_t utime_us);
 
 /* The calibration as the protocol carries it, with the validity bit of each fit. */
-void mbot_telemetry_fits(const mbot_calibration_t *calib, mbot_msg_wheel_fits_t *left,
-                         mbot_msg_wheel_fits_t *right, uint8_t *valid_mask);
+void mbot_telemetry_fits(const mbot_calibration_t *calib, mbot_msg_wheel_fits_t *left, mbot_msg_wheel_fits_t *right,
+                         uint8_t *valid_mask);
 
 /* Inverse of the above for a received calib write. */
 mbot_calibration_t mbot_telemetry_calibration_from(const mbot_msg_wheel_fits_t *left,

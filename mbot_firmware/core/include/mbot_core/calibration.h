@@ -25,8 +25,8 @@ extern "C" {
 #endif
 
 typedef enum mbot_direction {
-  MBOT_DIR_FORWARD = 0,  /* duty > 0 */
-  MBOT_DIR_BACKWARD = 1  /* duty < 0 */
+  MBOT_DIR_FORWARD = 0, /* duty > 0 */
+  MBOT_DIR_BACKWARD = 1 /* duty < 0 */
 } mbot_direction_t;
 
 typedef struct mbot_affine_fit {
@@ -66,15 +66,12 @@ mbot_calib_fit_params_t mbot_calib_fit_default_params(void);
  * min_samples kept samples (MBOT_ERR_TOO_FEW_SAMPLES), or kept duties without spread
  * (MBOT_ERR_DEGENERATE). The result is not range-checked: pass it to mbot_affine_fit_is_valid.
  * n_used (may be NULL) receives the number of kept samples, also on refusal. */
-mbot_status_t mbot_calib_fit_direction(const float *duty, const float *speed_mps, size_t n,
-                                       mbot_direction_t direction,
-                                       const mbot_calib_fit_params_t *params,
-                                       mbot_affine_fit_t *fit, size_t *n_used);
+mbot_status_t mbot_calib_fit_direction(const float *duty, const float *speed_mps, size_t n, mbot_direction_t direction,
+                                       const mbot_calib_fit_params_t *params, mbot_affine_fit_t *fit, size_t *n_used);
 
 /* Both directions of one wheel from one sweep; *calib is written only if both fits succeed. */
 mbot_status_t mbot_calib_fit_wheel(const float *duty, const float *speed_mps, size_t n,
-                                   const mbot_calib_fit_params_t *params,
-                                   mbot_wheel_calib_t *calib);
+                                   const mbot_calib_fit_params_t *params, mbot_wheel_calib_t *calib);
 
 /* Duty in [-1, 1] at which the fit predicts zero speed: -intercept / slope. */
 float mbot_affine_fit_zero_speed_duty(const mbot_affine_fit_t *fit);

@@ -15,12 +15,12 @@ extern "C" {
 
 typedef enum mbot_status {
   MBOT_OK = 0,
-  MBOT_ERR_NULL = 1,             /* a required pointer was NULL */
-  MBOT_ERR_NONFINITE = 2,        /* an input was NaN or infinite */
-  MBOT_ERR_BAD_DT = 3,           /* dt_s was not a finite number > 0 */
-  MBOT_ERR_BAD_PARAM = 4,        /* a parameter failed its documented range check */
-  MBOT_ERR_TOO_FEW_SAMPLES = 5,  /* a fit had fewer usable samples than required */
-  MBOT_ERR_DEGENERATE = 6        /* a fit's usable samples had no spread in duty */
+  MBOT_ERR_NULL = 1,            /* a required pointer was NULL */
+  MBOT_ERR_NONFINITE = 2,       /* an input was NaN or infinite */
+  MBOT_ERR_BAD_DT = 3,          /* dt_s was not a finite number > 0 */
+  MBOT_ERR_BAD_PARAM = 4,       /* a parameter failed its documented range check */
+  MBOT_ERR_TOO_FEW_SAMPLES = 5, /* a fit had fewer usable samples than required */
+  MBOT_ERR_DEGENERATE = 6       /* a fit's usable samples had no spread in duty */
 } mbot_status_t;
 
 /* Short constant English name of a status, e.g. "non-finite input"; never NULL. */

@@ -48,8 +48,7 @@ void mbot_encoder_reset(mbot_encoder_t *enc);
  * travel [m] and mean speed [m/s] since that read (0 and 0 on the first call after init/reset).
  * Refuses a dt not finite and > 0 (MBOT_ERR_BAD_DT) without consuming the count. ds_m and
  * speed_mps may be NULL. */
-mbot_status_t mbot_encoder_update(mbot_encoder_t *enc, int32_t ticks, float dt_s, float *ds_m,
-                                  float *speed_mps);
+mbot_status_t mbot_encoder_update(mbot_encoder_t *enc, int32_t ticks, float dt_s, float *ds_m, float *speed_mps);
 
 #ifdef __cplusplus
 }

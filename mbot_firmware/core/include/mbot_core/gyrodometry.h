@@ -29,26 +29,21 @@ typedef struct mbot_gyrodometry_params {
   float min_motion_m;  /* stationary if |dsl| and |dsr| are both below this, >= 0 */
 } mbot_gyrodometry_params_t;
 
-typedef enum mbot_heading_source {
-  MBOT_HEADING_FROM_ODOMETRY = 0,
-  MBOT_HEADING_FROM_GYRO = 1
-} mbot_heading_source_t;
+typedef enum mbot_heading_source { MBOT_HEADING_FROM_ODOMETRY = 0, MBOT_HEADING_FROM_GYRO = 1 } mbot_heading_source_t;
 
 mbot_gyrodometry_params_t mbot_gyrodometry_default_params(void);
 bool mbot_gyrodometry_params_valid(const mbot_gyrodometry_params_t *params);
 
 /* The heading change [rad] to use for one update, by the rule above. source may be NULL.
  * Refuses non-finite inputs and invalid params; outputs untouched then. */
-mbot_status_t mbot_gyrodometry_select(const mbot_gyrodometry_params_t *params, float dsl_m,
-                                      float dsr_m, float dtheta_odometry_rad,
-                                      float dtheta_gyro_rad, float *dtheta_rad,
+mbot_status_t mbot_gyrodometry_select(const mbot_gyrodometry_params_t *params, float dsl_m, float dsr_m,
+                                      float dtheta_odometry_rad, float dtheta_gyro_rad, float *dtheta_rad,
                                       mbot_heading_source_t *source);
 
 /* One pose update from wheel travel [m] and the gyro's heading change [rad] over the same
  * interval; the pose is unchanged on refusal. source may be NULL. */
-mbot_status_t mbot_gyrodometry_update(const mbot_gyrodometry_params_t *params,
-                                      mbot_pose2_t *pose, float dsl_m, float dsr_m,
-                                      float dtheta_gyro_rad, float wheel_base_m,
+mbot_status_t mbot_gyrodometry_update(const mbot_gyrodometry_params_t *params, mbot_pose2_t *pose, float dsl_m,
+                                      float dsr_m, float dtheta_gyro_rad, float wheel_base_m,
                                       mbot_heading_source_t *source);
 
 #ifdef __cplusplus

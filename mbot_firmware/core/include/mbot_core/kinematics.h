@@ -12,17 +12,14 @@ extern "C" {
 
 /* Refuse non-finite velocities (MBOT_ERR_NONFINITE) and a track width that is not finite and
  * > 0 (MBOT_ERR_BAD_PARAM); outputs untouched then. */
-mbot_status_t mbot_body_to_wheels(float v_mps, float w_radps, float wheel_base_m,
-                                  float *left_mps, float *right_mps);
-mbot_status_t mbot_wheels_to_body(float left_mps, float right_mps, float wheel_base_m,
-                                  float *v_mps, float *w_radps);
+mbot_status_t mbot_body_to_wheels(float v_mps, float w_radps, float wheel_base_m, float *left_mps, float *right_mps);
+mbot_status_t mbot_wheels_to_body(float left_mps, float right_mps, float wheel_base_m, float *v_mps, float *w_radps);
 
 /* If either |wheel speed| exceeds max_wheel_mps, scales both by the same factor in (0, 1) so the
  * larger one equals max_wheel_mps: the path curvature w/v is kept, only the pace drops. Leaves
  * speeds within the limit unchanged. scale (may be NULL) receives the factor used (1 if none).
  * Refuses non-finite speeds and a limit that is not finite and > 0. */
-mbot_status_t mbot_limit_wheel_speeds(float *left_mps, float *right_mps, float max_wheel_mps,
-                                      float *scale);
+mbot_status_t mbot_limit_wheel_speeds(float *left_mps, float *right_mps, float max_wheel_mps, float *scale);
 
 #ifdef __cplusplus
 }

@@ -24,15 +24,13 @@ float mbot_wrap_angle(float angle_rad);
 
 /* Robot-frame increment (ds [m], dtheta [rad]) from left/right wheel travel [m]. Refuses
  * non-finite travel and a track width that is not finite and > 0. */
-mbot_status_t mbot_odometry_increment(float dsl_m, float dsr_m, float wheel_base_m, float *ds_m,
-                                      float *dtheta_rad);
+mbot_status_t mbot_odometry_increment(float dsl_m, float dsr_m, float wheel_base_m, float *ds_m, float *dtheta_rad);
 
 /* Applies one increment to the pose (midpoint rule above). Refuses non-finite input or pose. */
 mbot_status_t mbot_pose_integrate(mbot_pose2_t *pose, float ds_m, float dtheta_rad);
 
 /* mbot_odometry_increment then mbot_pose_integrate; the pose is unchanged on refusal. */
-mbot_status_t mbot_odometry_update(mbot_pose2_t *pose, float dsl_m, float dsr_m,
-                                   float wheel_base_m);
+mbot_status_t mbot_odometry_update(mbot_pose2_t *pose, float dsl_m, float dsr_m, float wheel_base_m);
 
 #ifdef __cplusplus
 }

@@ -18,8 +18,7 @@ extern "C" {
 #define MBOT_CLASSIC_GEAR_RATIO 78
 /* Encoder counts per motor revolution; 20 for the MBot Classic encoder (others have up to 48). */
 #define MBOT_CLASSIC_ENCODER_COUNTS_PER_MOTOR_REV 20
-#define MBOT_CLASSIC_TICKS_PER_WHEEL_REV \
-  (MBOT_CLASSIC_GEAR_RATIO * MBOT_CLASSIC_ENCODER_COUNTS_PER_MOTOR_REV)
+#define MBOT_CLASSIC_TICKS_PER_WHEEL_REV (MBOT_CLASSIC_GEAR_RATIO * MBOT_CLASSIC_ENCODER_COUNTS_PER_MOTOR_REV)
 
 /* ---- Open-loop calibration (report) ----
  * Convention: wheel speed [m/s] = slope [m/s per unit duty] * duty + intercept [m/s].
@@ -31,9 +30,9 @@ extern "C" {
 #define MBOT_CALIB_RIGHT_FWD_INTERCEPT_MPS (-0.0633f)
 
 /* Plausibility limits for a calibration to be accepted (mbot_calibration_is_valid). */
-#define MBOT_CALIB_SLOPE_MIN 0.1f          /* m/s per unit duty */
-#define MBOT_CALIB_SLOPE_MAX 10.0f         /* m/s per unit duty */
-#define MBOT_CALIB_DEADBAND_MAX_DUTY 0.5f  /* largest accepted |zero-speed duty| */
+#define MBOT_CALIB_SLOPE_MIN 0.1f         /* m/s per unit duty */
+#define MBOT_CALIB_SLOPE_MAX 10.0f        /* m/s per unit duty */
+#define MBOT_CALIB_DEADBAND_MAX_DUTY 0.5f /* largest accepted |zero-speed duty| */
 /* A fit may put its zero crossing slightly on the wrong side of duty 0 (no deadband + noise);
  * accept that up to this much duty. */
 #define MBOT_CALIB_DEADBAND_TOL_DUTY 0.02f
@@ -47,13 +46,13 @@ extern "C" {
 #define MBOT_CALIB_FIT_MIN_SAMPLES 3u
 
 /* ---- Wheel speed controller (report) ---- */
-#define MBOT_WHEEL_KP 1.0f    /* duty per (m/s) of speed error */
-#define MBOT_WHEEL_KI 0.0f    /* duty per (m) of integrated speed error; the report uses none */
-#define MBOT_WHEEL_KD 0.4f    /* duty per (m/s^2) of speed-error rate */
+#define MBOT_WHEEL_KP 1.0f /* duty per (m/s) of speed error */
+#define MBOT_WHEEL_KI 0.0f /* duty per (m) of integrated speed error; the report uses none */
+#define MBOT_WHEEL_KD 0.4f /* duty per (m/s^2) of speed-error rate */
 #define MBOT_WHEEL_SETPOINT_CUTOFF_HZ 10.0f
 #define MBOT_WHEEL_DERIVATIVE_CUTOFF_HZ 10.0f
 #define MBOT_WHEEL_SPEED_CUTOFF_HZ 10.0f
-#define MBOT_WHEEL_DUTY_LIMIT 0.85f          /* |duty| output bound */
+#define MBOT_WHEEL_DUTY_LIMIT 0.85f            /* |duty| output bound */
 #define MBOT_WHEEL_SPEED_INPUT_LIMIT_MPS 10.0f /* inputs are clamped to +-this (robot max ~1) */
 /* A zero setpoint snaps the filtered setpoint to exactly 0 once it is within this band, so a
  * stop command ends in zero feedforward duty instead of a duty parked at the deadband edge. */

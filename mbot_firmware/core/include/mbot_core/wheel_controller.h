@@ -50,15 +50,15 @@ typedef enum mbot_wheel_mode {
 /* "PD" includes the integral term when ki > 0. */
 
 typedef struct mbot_wheel_controller_params {
-  float kp;                     /* duty per (m/s), >= 0 */
-  float ki;                     /* duty per (m), >= 0 */
-  float kd;                     /* duty per (m/s^2), >= 0 */
-  float setpoint_cutoff_hz;     /* > 0 */
-  float derivative_cutoff_hz;   /* > 0 */
-  float speed_cutoff_hz;        /* > 0 */
-  float duty_limit;             /* output bound, in (0, 1] */
-  float speed_input_limit_mps;  /* setpoint and measurement are clamped to +-this, > 0 */
-  float stop_snap_mps;          /* >= 0; see MBOT_WHEEL_STOP_SNAP_MPS */
+  float kp;                    /* duty per (m/s), >= 0 */
+  float ki;                    /* duty per (m), >= 0 */
+  float kd;                    /* duty per (m/s^2), >= 0 */
+  float setpoint_cutoff_hz;    /* > 0 */
+  float derivative_cutoff_hz;  /* > 0 */
+  float speed_cutoff_hz;       /* > 0 */
+  float duty_limit;            /* output bound, in (0, 1] */
+  float speed_input_limit_mps; /* setpoint and measurement are clamped to +-this, > 0 */
+  float stop_snap_mps;         /* >= 0; see MBOT_WHEEL_STOP_SNAP_MPS */
   mbot_wheel_mode_t mode;
 } mbot_wheel_controller_params_t;
 
@@ -69,7 +69,7 @@ typedef struct mbot_wheel_controller {
   mbot_lowpass_t speed_filter;      /* m/s */
   mbot_lowpass_t derivative_filter; /* m/s^2 */
   float prev_error_mps;
-  float integral_m;                 /* integral of the error, m */
+  float integral_m; /* integral of the error, m */
   /* Last accepted update, for logging: the output and its parts before saturation. */
   float duty;
   float ff_duty;
@@ -87,8 +87,7 @@ mbot_status_t mbot_wheel_controller_params_check(const mbot_wheel_controller_par
 /* Copies params and calib and starts at rest (all filters, error and output 0). calib may be
  * NULL only in PD_ONLY mode; otherwise it must pass mbot_wheel_calib_is_valid
  * (MBOT_ERR_BAD_PARAM). Nothing is written on refusal. */
-mbot_status_t mbot_wheel_controller_init(mbot_wheel_controller_t *ctrl,
-                                         const mbot_wheel_controller_params_t *params,
+mbot_status_t mbot_wheel_controller_init(mbot_wheel_controller_t *ctrl, const mbot_wheel_controller_params_t *params,
                                          const mbot_wheel_calib_t *calib);
 
 /* Back to rest, keeping params and calibration. */
@@ -99,8 +98,8 @@ void mbot_wheel_controller_reset(mbot_wheel_controller_t *ctrl);
  * non-finite inputs (MBOT_ERR_NONFINITE) or a dt not finite and > 0 (MBOT_ERR_BAD_DT): the state
  * is then unchanged and *duty receives the previous output. A zero setpoint with the robot at
  * rest gives exactly zero duty once the filters have decayed. */
-mbot_status_t mbot_wheel_controller_update(mbot_wheel_controller_t *ctrl, float setpoint_mps,
-                                           float measured_mps, float dt_s, float *duty);
+mbot_status_t mbot_wheel_controller_update(mbot_wheel_controller_t *ctrl, float setpoint_mps, float measured_mps,
+                                           float dt_s, float *duty);
 
 #ifdef __cplusplus
 }

@@ -37,8 +37,7 @@ uint8_t mbot_frame_checksum(const uint8_t *bytes, size_t n);
  * with payload_len > 0, payload_len > MBOT_FRAME_MAX_PAYLOAD_BYTES, or out_cap is too small.
  * payload may overlap out; in particular it may already sit at out + MBOT_FRAME_HEADER_BYTES
  * (in-place framing, so a sender needs one buffer, not two). */
-size_t mbot_frame_encode(uint16_t topic, const uint8_t *payload, size_t payload_len, uint8_t *out,
-                         size_t out_cap);
+size_t mbot_frame_encode(uint16_t topic, const uint8_t *payload, size_t payload_len, uint8_t *out, size_t out_cap);
 
 #ifdef __cplusplus
 }

@@ -91,18 +91,18 @@ typedef struct mbot_msg_imu {
 #define MBOT_MSG_ENCODERS_BYTES 36u
 typedef struct mbot_msg_encoders {
   int64_t utime_us;
-  int64_t left_ticks;        /* cumulative, polarity applied: positive drives the robot forward */
+  int64_t left_ticks; /* cumulative, polarity applied: positive drives the robot forward */
   int64_t right_ticks;
-  int32_t left_delta_ticks;  /* since the previous encoders message */
+  int32_t left_delta_ticks; /* since the previous encoders message */
   int32_t right_delta_ticks;
-  uint32_t delta_time_us;    /* firmware time since the previous encoders message */
+  uint32_t delta_time_us; /* firmware time since the previous encoders message */
 } mbot_msg_encoders_t;
 
 /* ---- MBOT_TOPIC_WHEEL_DUTY_CMD (230), host -> firmware ---- */
 #define MBOT_MSG_WHEEL_DUTY_CMD_BYTES 16u
 typedef struct mbot_msg_wheel_duty_cmd {
   int64_t utime_us;
-  float left_duty;  /* in [-1, 1]; positive drives the robot forward */
+  float left_duty; /* in [-1, 1]; positive drives the robot forward */
   float right_duty;
 } mbot_msg_wheel_duty_cmd_t;
 
@@ -110,14 +110,14 @@ typedef struct mbot_msg_wheel_duty_cmd {
 #define MBOT_MSG_WHEEL_SPEED_CMD_BYTES 16u
 typedef struct mbot_msg_wheel_speed_cmd {
   int64_t utime_us;
-  float left_mps;  /* wheel surface speed; positive drives the robot forward */
+  float left_mps; /* wheel surface speed; positive drives the robot forward */
   float right_mps;
 } mbot_msg_wheel_speed_cmd_t;
 
 /* ---- Calibration: speed [m/s] = slope * duty + intercept_mps per wheel and direction, the
  * convention of mbot_core/calibration.h (forward fit for duty > 0, backward for duty < 0). ---- */
 typedef struct mbot_msg_fit {
-  float slope;         /* m/s per unit duty */
+  float slope; /* m/s per unit duty */
   float intercept_mps;
 } mbot_msg_fit_t;
 
@@ -159,7 +159,7 @@ typedef struct mbot_msg_calib_data {
   uint8_t write_result;       /* an mbot_calib_write_result_t */
   mbot_msg_wheel_fits_t left; /* the fits in use after the request or write */
   mbot_msg_wheel_fits_t right;
-  uint8_t valid_mask;         /* MBOT_CALIB_VALID_* bits; no other bit may be set */
+  uint8_t valid_mask; /* MBOT_CALIB_VALID_* bits; no other bit may be set */
 } mbot_msg_calib_data_t;
 
 /* ---- MBOT_TOPIC_CALIB_WRITE (302), host -> firmware; answered by one calib data ---- */
@@ -207,17 +207,17 @@ typedef struct mbot_msg_status {
   uint32_t exec_time_max_cycles; /* the same worst case in CPU cycles */
   uint32_t loop_overruns;        /* loops whose execution took longer than loop_period_us */
   mbot_msg_rx_errors_t rx;
-  uint32_t command_timeouts;     /* times the command watchdog stopped the motors */
-  uint32_t imu_errors;           /* failed IMU reads */
+  uint32_t command_timeouts; /* times the command watchdog stopped the motors */
+  uint32_t imu_errors;       /* failed IMU reads */
   uint8_t fw_version_major;
   uint8_t fw_version_minor;
   uint8_t fw_version_patch;
-  uint8_t protocol_version;      /* MBOT_PROTOCOL_VERSION the firmware was built with */
-  uint8_t calib_source;          /* an mbot_calib_source_t: the calibration in use */
-  bool calib_valid;              /* the calibration in use passed the validity check */
-  bool time_synced;              /* a timesync arrived since boot */
-  uint8_t imu_kind;              /* MBOT_IMU_KIND_* */
-  uint8_t imu_load;              /* MBOT_IMU_LOAD_OK or why the IMU is not in use (above) */
+  uint8_t protocol_version; /* MBOT_PROTOCOL_VERSION the firmware was built with */
+  uint8_t calib_source;     /* an mbot_calib_source_t: the calibration in use */
+  bool calib_valid;         /* the calibration in use passed the validity check */
+  bool time_synced;         /* a timesync arrived since boot */
+  uint8_t imu_kind;         /* MBOT_IMU_KIND_* */
+  uint8_t imu_load;         /* MBOT_IMU_LOAD_OK or why the IMU is not in use (above) */
 } mbot_msg_status_t;
 
 /* ---- MBOT_TOPIC_BOOT_BANNER (311), firmware -> host, once after every boot ---- */
@@ -239,57 +239,43 @@ typedef struct mbot_msg_boot_banner {
 #define MBOT_MSG_MAX_PAYLOAD_BYTES MBOT_MSG_STATUS_BYTES
 
 size_t mbot_msg_timesync_encode(const mbot_msg_timesync_t *msg, uint8_t *buf, size_t cap);
-mbot_proto_status_t mbot_msg_timesync_decode(const uint8_t *buf, size_t len,
-                                             mbot_msg_timesync_t *msg);
+mbot_proto_status_t mbot_msg_timesync_decode(const uint8_t *buf, size_t len, mbot_msg_timesync_t *msg);
 
 size_t mbot_msg_odometry_encode(const mbot_msg_odometry_t *msg, uint8_t *buf, size_t cap);
-mbot_proto_status_t mbot_msg_odometry_decode(const uint8_t *buf, size_t len,
-                                             mbot_msg_odometry_t *msg);
+mbot_proto_status_t mbot_msg_odometry_decode(const uint8_t *buf, size_t len, mbot_msg_odometry_t *msg);
 
-size_t mbot_msg_reset_odometry_encode(const mbot_msg_reset_odometry_t *msg, uint8_t *buf,
-                                      size_t cap);
-mbot_proto_status_t mbot_msg_reset_odometry_decode(const uint8_t *buf, size_t len,
-                                                   mbot_msg_reset_odometry_t *msg);
+size_t mbot_msg_reset_odometry_encode(const mbot_msg_reset_odometry_t *msg, uint8_t *buf, size_t cap);
+mbot_proto_status_t mbot_msg_reset_odometry_decode(const uint8_t *buf, size_t len, mbot_msg_reset_odometry_t *msg);
 
 size_t mbot_msg_velocity_cmd_encode(const mbot_msg_velocity_cmd_t *msg, uint8_t *buf, size_t cap);
-mbot_proto_status_t mbot_msg_velocity_cmd_decode(const uint8_t *buf, size_t len,
-                                                 mbot_msg_velocity_cmd_t *msg);
+mbot_proto_status_t mbot_msg_velocity_cmd_decode(const uint8_t *buf, size_t len, mbot_msg_velocity_cmd_t *msg);
 
 size_t mbot_msg_imu_encode(const mbot_msg_imu_t *msg, uint8_t *buf, size_t cap);
 mbot_proto_status_t mbot_msg_imu_decode(const uint8_t *buf, size_t len, mbot_msg_imu_t *msg);
 
 size_t mbot_msg_encoders_encode(const mbot_msg_encoders_t *msg, uint8_t *buf, size_t cap);
-mbot_proto_status_t mbot_msg_encoders_decode(const uint8_t *buf, size_t len,
-                                             mbot_msg_encoders_t *msg);
+mbot_proto_status_t mbot_msg_encoders_decode(const uint8_t *buf, size_t len, mbot_msg_encoders_t *msg);
 
-size_t mbot_msg_wheel_duty_cmd_encode(const mbot_msg_wheel_duty_cmd_t *msg, uint8_t *buf,
-                                      size_t cap);
-mbot_proto_status_t mbot_msg_wheel_duty_cmd_decode(const uint8_t *buf, size_t len,
-                                                   mbot_msg_wheel_duty_cmd_t *msg);
+size_t mbot_msg_wheel_duty_cmd_encode(const mbot_msg_wheel_duty_cmd_t *msg, uint8_t *buf, size_t cap);
+mbot_proto_status_t mbot_msg_wheel_duty_cmd_decode(const uint8_t *buf, size_t len, mbot_msg_wheel_duty_cmd_t *msg);
 
-size_t mbot_msg_wheel_speed_cmd_encode(const mbot_msg_wheel_speed_cmd_t *msg, uint8_t *buf,
-                                       size_t cap);
-mbot_proto_status_t mbot_msg_wheel_speed_cmd_decode(const uint8_t *buf, size_t len,
-                                                    mbot_msg_wheel_speed_cmd_t *msg);
+size_t mbot_msg_wheel_speed_cmd_encode(const mbot_msg_wheel_speed_cmd_t *msg, uint8_t *buf, size_t cap);
+mbot_proto_status_t mbot_msg_wheel_speed_cmd_decode(const uint8_t *buf, size_t len, mbot_msg_wheel_speed_cmd_t *msg);
 
 size_t mbot_msg_calib_request_encode(const mbot_msg_calib_request_t *msg, uint8_t *buf, size_t cap);
-mbot_proto_status_t mbot_msg_calib_request_decode(const uint8_t *buf, size_t len,
-                                                  mbot_msg_calib_request_t *msg);
+mbot_proto_status_t mbot_msg_calib_request_decode(const uint8_t *buf, size_t len, mbot_msg_calib_request_t *msg);
 
 size_t mbot_msg_calib_data_encode(const mbot_msg_calib_data_t *msg, uint8_t *buf, size_t cap);
-mbot_proto_status_t mbot_msg_calib_data_decode(const uint8_t *buf, size_t len,
-                                               mbot_msg_calib_data_t *msg);
+mbot_proto_status_t mbot_msg_calib_data_decode(const uint8_t *buf, size_t len, mbot_msg_calib_data_t *msg);
 
 size_t mbot_msg_calib_write_encode(const mbot_msg_calib_write_t *msg, uint8_t *buf, size_t cap);
-mbot_proto_status_t mbot_msg_calib_write_decode(const uint8_t *buf, size_t len,
-                                                mbot_msg_calib_write_t *msg);
+mbot_proto_status_t mbot_msg_calib_write_decode(const uint8_t *buf, size_t len, mbot_msg_calib_write_t *msg);
 
 size_t mbot_msg_status_encode(const mbot_msg_status_t *msg, uint8_t *buf, size_t cap);
 mbot_proto_status_t mbot_msg_status_decode(const uint8_t *buf, size_t len, mbot_msg_status_t *msg);
 
 size_t mbot_msg_boot_banner_encode(const mbot_msg_boot_banner_t *msg, uint8_t *buf, size_t cap);
-mbot_proto_status_t mbot_msg_boot_banner_decode(const uint8_t *buf, size_t len,
-                                                mbot_msg_boot_banner_t *msg);
+mbot_proto_status_t mbot_msg_boot_banner_decode(const uint8_t *buf, size_t len, mbot_msg_boot_banner_t *msg);
 
 #ifdef __cplusplus
 }

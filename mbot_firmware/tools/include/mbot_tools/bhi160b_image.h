@@ -17,8 +17,8 @@ extern "C" {
  * separated by commas (a trailing comma allowed) up to '}'; C comments anywhere. Writes at most
  * cap bytes to out and their count to *len. On failure returns false with a message naming the
  * line in error[0..error_cap). */
-bool mbot_c_array_parse(const char *text, size_t n, uint8_t *out, size_t cap, size_t *len,
-                        char *error, size_t error_cap);
+bool mbot_c_array_parse(const char *text, size_t n, uint8_t *out, size_t cap, size_t *len, char *error,
+                        size_t error_cap);
 
 /* CRC-32 as zlib computes it (reflected polynomial 0xEDB88320, init and final xor 0xFFFFFFFF).
  * The PIL's BHI160B model computes its upload CRC this way, so made-up patches carry it. The

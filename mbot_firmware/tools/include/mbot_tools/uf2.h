@@ -35,15 +35,15 @@ extern "C" {
 
 typedef enum mbot_uf2_status {
   MBOT_UF2_OK = 0,
-  MBOT_UF2_EMPTY = 1,           /* nothing to convert, or a file with no blocks */
-  MBOT_UF2_NO_SPACE = 2,        /* output buffer too small */
-  MBOT_UF2_BAD_ALIGNMENT = 3,   /* base address not 256-byte aligned */
-  MBOT_UF2_BAD_SIZE = 4,        /* file length not a multiple of 512 */
+  MBOT_UF2_EMPTY = 1,         /* nothing to convert, or a file with no blocks */
+  MBOT_UF2_NO_SPACE = 2,      /* output buffer too small */
+  MBOT_UF2_BAD_ALIGNMENT = 3, /* base address not 256-byte aligned */
+  MBOT_UF2_BAD_SIZE = 4,      /* file length not a multiple of 512 */
   MBOT_UF2_BAD_MAGIC = 5,
-  MBOT_UF2_BAD_FAMILY = 6,      /* family flag missing or another family id */
-  MBOT_UF2_BAD_PAYLOAD = 7,     /* payload size not 256 */
-  MBOT_UF2_BAD_NUMBERING = 8,   /* block numbers not 0..count-1 in order, or counts differ */
-  MBOT_UF2_NOT_CONTIGUOUS = 9   /* target addresses not base + 256 * block number */
+  MBOT_UF2_BAD_FAMILY = 6,    /* family flag missing or another family id */
+  MBOT_UF2_BAD_PAYLOAD = 7,   /* payload size not 256 */
+  MBOT_UF2_BAD_NUMBERING = 8, /* block numbers not 0..count-1 in order, or counts differ */
+  MBOT_UF2_NOT_CONTIGUOUS = 9 /* target addresses not base + 256 * block number */
 } mbot_uf2_status_t;
 
 const char *mbot_uf2_status_str(mbot_uf2_status_t status);
@@ -54,9 +54,8 @@ size_t mbot_uf2_block_count(size_t bin_size);
 /* Converts bin[0..bin_size) to be flashed at base_addr into out (capacity out_cap bytes, at
  * least 512 * mbot_uf2_block_count(bin_size)); the last payload is padded with 0xFF (erased
  * flash). *out_size receives the bytes written. */
-mbot_uf2_status_t mbot_uf2_encode(const uint8_t *bin, size_t bin_size, uint32_t base_addr,
-                                  uint32_t family_id, uint8_t *out, size_t out_cap,
-                                  size_t *out_size);
+mbot_uf2_status_t mbot_uf2_encode(const uint8_t *bin, size_t bin_size, uint32_t base_addr, uint32_t family_id,
+                                  uint8_t *out, size_t out_cap, size_t *out_size);
 
 /* The fields of one block (header, as laid out above). */
 typedef struct mbot_uf2_block {
@@ -75,9 +74,8 @@ mbot_uf2_status_t mbot_uf2_parse_block(const uint8_t *block, mbot_uf2_block_t *o
 /* Checks a whole file as this project writes it (every rule above: sizes, magics, family,
  * numbering, contiguous 256-byte payloads) and copies the payloads, in order, to out (capacity
  * out_cap). *base_addr receives block 0's target address and *out_size the payload bytes. */
-mbot_uf2_status_t mbot_uf2_decode(const uint8_t *uf2, size_t uf2_size, uint32_t family_id,
-                                  uint32_t *base_addr, uint8_t *out, size_t out_cap,
-                                  size_t *out_size);
+mbot_uf2_status_t mbot_uf2_decode(const uint8_t *uf2, size_t uf2_size, uint32_t family_id, uint32_t *base_addr,
+                                  uint8_t *out, size_t out_cap, size_t *out_size);
 
 #ifdef __cplusplus
 }

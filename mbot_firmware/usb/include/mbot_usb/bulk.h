@@ -45,8 +45,7 @@ int mbot_usb_bulk_take_done(mbot_usb_bulk_t *b, uint8_t available_bits);
 
 /* IN: whether to arm a packet now with queued bytes waiting, and its length (<= max_packet; 0
  * for the zero-length packet after a full one). */
-bool mbot_usb_bulk_in_plan(const mbot_usb_bulk_t *b, uint32_t queued, uint16_t max_packet,
-                           uint16_t *len);
+bool mbot_usb_bulk_in_plan(const mbot_usb_bulk_t *b, uint32_t queued, uint16_t max_packet, uint16_t *len);
 
 /* OUT: whether one more buffer may be handed over with ring_free bytes free in the receive ring. */
 bool mbot_usb_bulk_out_may_arm(const mbot_usb_bulk_t *b, uint32_t ring_free, uint16_t max_packet);

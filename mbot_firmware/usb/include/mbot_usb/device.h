@@ -100,9 +100,9 @@ typedef struct mbot_usb_device {
   uint8_t configuration; /* 0: not configured */
   bool suspended;
   mbot_usb_cdc_t cdc[MBOT_USB_CDC_COUNT];
-  uint32_t halted;          /* bit n: OUT endpoint n halted, bit 16 + n: IN endpoint n */
-  uint32_t halt_changed;    /* the same bits, for the board: which endpoints to reset */
-  uint32_t changes;         /* MBOT_USB_CHANGED_* */
+  uint32_t halted;       /* bit n: OUT endpoint n halted, bit 16 + n: IN endpoint n */
+  uint32_t halt_changed; /* the same bits, for the board: which endpoints to reset */
+  uint32_t changes;      /* MBOT_USB_CHANGED_* */
   mbot_usb_stats_t stats;
   /* endpoint 0 */
   mbot_usb_ep0_state_t ep0;
@@ -131,8 +131,7 @@ mbot_usb_ep0_action_t mbot_usb_on_setup(mbot_usb_device_t *d, const uint8_t raw[
 mbot_usb_ep0_action_t mbot_usb_on_ep0_in_done(mbot_usb_device_t *d);
 
 /* The EP0 OUT buffer armed last received len bytes. */
-mbot_usb_ep0_action_t mbot_usb_on_ep0_out_done(mbot_usb_device_t *d, const uint8_t *data,
-                                                size_t len);
+mbot_usb_ep0_action_t mbot_usb_on_ep0_out_done(mbot_usb_device_t *d, const uint8_t *data, size_t len);
 
 bool mbot_usb_configured(const mbot_usb_device_t *d);
 
