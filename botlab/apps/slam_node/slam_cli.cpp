@@ -330,6 +330,19 @@ void add_lidar_and_matching_options(CLI::App& app, SlamProgramOptions& o) {
   app.add_option("--loop-search-radius", s.loop.search_radius_m, "Loop candidates within this distance [m]")
       ->capture_default_str()
       ->group("Scan matching");
+  app.add_option("--loop-search-every", s.loop.search_every_m, "Loop closures are searched every this much path [m]")
+      ->capture_default_str()
+      ->group("Scan matching");
+  app.add_option("--loop-max-candidates", s.loop.max_candidates, "Loop candidates tried per search (the nearest)")
+      ->capture_default_str()
+      ->group("Scan matching");
+  app.add_option("--loop-node-distance", s.loop.node_distance_m, "A scan becomes a graph node after this motion [m]")
+      ->capture_default_str()
+      ->group("Scan matching");
+  app.add_option("--loop-redraw-min-shift", s.loop.redraw_min_shift_m,
+                 "The map is redrawn after a closure that moved some node this much [m]")
+      ->capture_default_str()
+      ->group("Scan matching");
   app.add_option("--loop-window", s.loop.window_xy_m, "Loop search window half-width [m]")
       ->capture_default_str()
       ->group("Scan matching");
