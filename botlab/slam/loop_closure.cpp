@@ -173,7 +173,9 @@ std::optional<PoseGraphEdge> LoopClosingBackend::find_closure(std::size_t newest
     if (std::find(tried_centres.begin(), tried_centres.end(), centre_index) != tried_centres.end()) continue;
     tried_centres.push_back(centre_index);
     ++counters_.candidates_tried;
-    const Submap& submap = submap_at(centre_index);
+    const double max_path_m = options_.submap_excludes_recent_path ? path_m_[newest] - options_.min_loop_path_m
+                                                                   : std::numeric_limits<double>::infinity();
+    const Submap& submap = submap_at(centre_index, max_path_m);
     // The newest node's pose in the submap's (anchor's) frame.
     const Pose2 guess = graph_.pose(submap.anchor).between(current);
     // Only the endpoints that fall on the local map's observed part (near the guess: within the
@@ -225,17 +227,40 @@ std::size_t LoopClosingBackend::scan_end(std::size_t node) const {
   return node + 1 < first_scan_.size() ? first_scan_[node + 1] : scans_.size();
 }
 
-const LoopClosingBackend::Submap& LoopClosingBackend::submap_at(std::size_t centre_index) {
+SubmapNodes closure_submap_nodes(const std::vector<double>& path_m, std::size_t centre_index, double max_path_m,
+                                 double submap_stride_m, double submap_path_m) {
+  SubmapNodes nodes;
+  const double centre_m = (static_cast<double>(centre_index) + 0.5) * submap_stride_m;
+  // Path lengths only grow: the nodes form a contiguous range.
+  const auto begin = std::lower_bound(path_m.begin(), path_m.end(), centre_m - submap_path_m);
+  const auto end = std::upper_bound(begin, path_m.end(), std::min(centre_m + submap_path_m, max_path_m));
+  if (begin >= end) return nodes;
+  nodes.empty = false;
+  nodes.first = static_cast<std::size_t>(begin - path_m.begin());
+  nodes.last = static_cast<std::size_t>(end - path_m.begin()) - 1;
+  nodes.anchor = nodes.first;
+  for (std::size_t k = nodes.first; k <= nodes.last; ++k) {
+    if (std::abs(path_m[k] - centre_m) < std::abs(path_m[nodes.anchor] - centre_m)) nodes.anchor = k;
+  }
+  return nodes;
+}
+
+const LoopClosingBackend::Submap& LoopClosingBackend::submap_at(std::size_t centre_index, double max_path_m) {
   ++submap_uses_;
+  const SubmapNodes nodes =
+      closure_submap_nodes(path_m_, centre_index, max_path_m, options_.submap_stride_m, options_.submap_path_m);
+  // The candidate that chose this centre is one of its nodes.
+  if (nodes.empty) throw std::logic_error("loop closure: no node near a submap centre");
   auto cached =
       std::find_if(submaps_.begin(), submaps_.end(), [&](const Submap& s) { return s.centre_index == centre_index; });
-  if (cached != submaps_.end() && still_valid(*cached)) {
+  if (cached != submaps_.end() && cached->first_node == nodes.first && cached->last_node == nodes.last &&
+      still_valid(*cached)) {
     ++counters_.submaps_reused;
     cached->last_used = submap_uses_;
     return *cached;
   }
   if (cached != submaps_.end()) submaps_.erase(cached);
-  Submap drawn = draw_submap(centre_index);
+  Submap drawn = draw_submap(centre_index, nodes);
   drawn.last_used = submap_uses_;
   ++counters_.submaps_drawn;
   // Least recently used out until the new one fits (the new one is kept even when alone too big).
@@ -252,28 +277,12 @@ const LoopClosingBackend::Submap& LoopClosingBackend::submap_at(std::size_t cent
   return submaps_.back();
 }
 
-LoopClosingBackend::Submap LoopClosingBackend::draw_submap(std::size_t centre_index) const {
+LoopClosingBackend::Submap LoopClosingBackend::draw_submap(std::size_t centre_index, const SubmapNodes& nodes) const {
   Submap submap;
   submap.centre_index = centre_index;
-  const double centre_m = (static_cast<double>(centre_index) + 0.5) * options_.submap_stride_m;
-  // Nodes within submap_path_m of the centre (path lengths only grow: a contiguous range).
-  bool any = false;
-  double nearest = std::numeric_limits<double>::infinity();
-  for (std::size_t k = 0; k < graph_.size(); ++k) {
-    const double offset = std::abs(path_m_[k] - centre_m);
-    if (offset > options_.submap_path_m) {
-      if (any) break;
-      continue;
-    }
-    if (!any) submap.first_node = k;
-    any = true;
-    submap.last_node = k;
-    if (offset < nearest) {
-      nearest = offset;
-      submap.anchor = k;
-    }
-  }
-  if (!any) throw std::logic_error("loop closure: no node near a submap centre");  // the candidate is one
+  submap.first_node = nodes.first;
+  submap.last_node = nodes.last;
+  submap.anchor = nodes.anchor;
   submap.scan_end = scan_end(submap.last_node);
   const Pose2& anchor = graph_.pose(submap.anchor);
   Point2 lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()}, hi{-lo.x, -lo.y};

@@ -13,7 +13,8 @@
 // Loop closure (after each new node, every search_every_m of travel): candidates are older nodes
 // at least min_loop_path_m back along the path and within search_radius_m of the newest node's
 // pose; for the nearest few, the scans of the nodes within submap_path_m of the candidate along
-// the path are drawn into a local map (OccupancyMapper, the front end's rules), and the newest
+// the path (and, with submap_excludes_recent_path, at least min_loop_path_m behind the newest
+// node) are drawn into a local map (OccupancyMapper, the front end's rules), and the newest
 // scan is matched in it (scan_matcher.hpp: correlative search over a window of +-window_xy_m,
 // +-window_theta_rad, then refinement). A match is a closure only when it fits well
 // (inlier fraction, RMS distance), is not degenerate, and its covariance is small; it becomes an
@@ -70,6 +71,15 @@ struct LoopClosureOptions {
   // this much [m]: smaller corrections leave the map within a cell of the graph, and a redraw
   // costs the whole trajectory's scans.
   double redraw_min_shift_m = 0.05;
+  // A closure's local map holds only nodes at least min_loop_path_m of path behind the newest
+  // node (closure_submap_nodes), never the newest node's own recent path. Off by default: with
+  // the recent path in the local map, a "closure" also finds the front end's own pose again and
+  // acts as a stiff edge over the last metres (a closure that confirms the drift: on the aces
+  // import with min_loop_path_m 5 such edges were 0.2 m / 2 deg off the truth), yet measured
+  // with the default 10 m (seed 1, optimised, scan time) it changed aces not at all, csail seeds
+  // 1-4 from a mean ATE 0.156 to 0.151 m, and freiburg-079 from 0.064 to 0.285 m (agreement
+  // 0.950 -> 0.926): those edges hold freiburg's dense graph together.
+  bool submap_excludes_recent_path = false;
   // Sequential edges without a usable match: standard deviations per metre and radian of motion.
   double motion_xy_std_per_m = 0.05;
   double motion_theta_std_per_m = 0.05;
@@ -90,6 +100,19 @@ struct LoopClosureCounters {
   std::size_t submaps_drawn = 0;   // local maps drawn (a cache miss, or a stale one redrawn)
   std::size_t submaps_reused = 0;  // candidates matched in a cached local map
 };
+
+// The nodes of a closure's local map: those within submap_path_m of path of the centre
+// (centre_index + 0.5) * submap_stride_m and at most max_path_m along the path (the newest node's
+// path minus min_loop_path_m), and the anchor, the one nearest the centre. `path_m` holds each
+// node's path length from the first (non-decreasing). Empty when no node qualifies.
+struct SubmapNodes {
+  std::size_t first = 0;
+  std::size_t last = 0;
+  std::size_t anchor = 0;
+  bool empty = true;
+};
+SubmapNodes closure_submap_nodes(const std::vector<double>& path_m, std::size_t centre_index, double max_path_m,
+                                 double submap_stride_m, double submap_path_m);
 
 class LoopClosingBackend {
  public:
@@ -139,13 +162,14 @@ class LoopClosingBackend {
     std::size_t last_used = 0;
   };
   std::optional<PoseGraphEdge> find_closure(std::size_t newest, const std::vector<Point2>& endpoints);
-  // The local map around centre `centre_index`: from the cache when it is still the shape of the
-  // graph, drawn (and cached) otherwise.
-  const Submap& submap_at(std::size_t centre_index);
+  // The local map around centre `centre_index` with the nodes no later along the path than
+  // `max_path_m`: from the cache when it holds those nodes in the shape of the graph, drawn (and
+  // cached) otherwise.
+  const Submap& submap_at(std::size_t centre_index, double max_path_m);
   // One past the last scan of `node` in scans_.
   std::size_t scan_end(std::size_t node) const;
-  // Draws the submap around the given centre from the current graph.
-  Submap draw_submap(std::size_t centre_index) const;
+  // Draws the submap of `nodes` around the given centre from the current graph.
+  Submap draw_submap(std::size_t centre_index, const SubmapNodes& nodes) const;
   bool still_valid(const Submap& submap) const;
 
   LoopClosureOptions options_;

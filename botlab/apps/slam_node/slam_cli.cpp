@@ -339,6 +339,10 @@ void add_lidar_and_matching_options(CLI::App& app, SlamProgramOptions& o) {
   app.add_option("--loop-node-distance", s.loop.node_distance_m, "A scan becomes a graph node after this motion [m]")
       ->capture_default_str()
       ->group("Scan matching");
+  app.add_option("--loop-exclude-recent", s.loop.submap_excludes_recent_path,
+                 "Closure submaps hold only nodes at least --loop-min-path behind the newest (true/false)")
+      ->capture_default_str()
+      ->group("Scan matching");
   app.add_option("--loop-redraw-min-shift", s.loop.redraw_min_shift_m,
                  "The map is redrawn after a closure that moved some node this much [m]")
       ->capture_default_str()

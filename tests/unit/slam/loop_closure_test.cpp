@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "botlab/slam/sensor_model.hpp"
@@ -147,6 +148,38 @@ TEST(LoopClosure, SubmapsAreDrawnOnceAndReusedWhileTheGraphKeepsTheirShape) {
   const LoopRun uncached = run_ring(20.0, no_cache);
   EXPECT_EQ(uncached.counters.closures, run.counters.closures);
   EXPECT_LT(rms_position_error(uncached.optimised, run.optimised), 1e-6);
+}
+
+// The nodes of a closure's local map: those near its centre, and with submap_excludes_recent_path
+// none of the newest node's own recent path (a scan matched against a map with its own scans in
+// it finds the front end's pose again).
+TEST(LoopClosure, ASubmapHoldsOnlyNodesAtLeastTheLoopPathBehindTheNewest) {
+  std::vector<double> path_m;
+  for (int k = 0; k <= 100; ++k) path_m.push_back(0.3 * k);  // nodes 0.3 m apart, newest at 30 m
+  const double stride = 3.0, half_length = 6.0, max_path = path_m.back() - 10.0;
+  for (std::size_t centre = 0; centre < 10; ++centre) {
+    SCOPED_TRACE("centre " + std::to_string(centre));
+    const double centre_m = (static_cast<double>(centre) + 0.5) * stride;
+    const SubmapNodes limited = closure_submap_nodes(path_m, centre, max_path, stride, half_length);
+    const SubmapNodes whole = closure_submap_nodes(path_m, centre, 1e9, stride, half_length);
+    ASSERT_FALSE(whole.empty);
+    EXPECT_LE(path_m[limited.last], max_path);
+    EXPECT_EQ(limited.empty, centre_m - half_length > max_path);
+    if (limited.empty) continue;
+    EXPECT_EQ(limited.first, whole.first);
+    EXPECT_GE(path_m[limited.first], centre_m - half_length - 1e-9);
+    EXPECT_LE(path_m[whole.last], centre_m + half_length + 1e-9);
+    // Every node up to the limit is in, and the anchor is the node nearest the centre.
+    if (whole.last > limited.last) {
+      EXPECT_GT(path_m[limited.last + 1], max_path);
+    } else {
+      EXPECT_EQ(limited.last, whole.last);
+    }
+    for (std::size_t k = limited.first; k <= limited.last; ++k) {
+      EXPECT_LE(std::abs(path_m[limited.anchor] - centre_m), std::abs(path_m[k] - centre_m) + 1e-12);
+    }
+  }
+  EXPECT_TRUE(closure_submap_nodes({}, 0, 10.0, stride, half_length).empty);
 }
 
 TEST(LoopClosure, OptionsNameTheBadField) {
