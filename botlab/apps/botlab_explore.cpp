@@ -64,6 +64,10 @@ void add_explore_options(CLI::App& cmd, ExploreCli& c) {
   cmd.add_option("--tour-replan-period", c.run.explorer.tour.replan_period_s,
                  "While driving, plan the frontier tour again this often [s]")
       ->capture_default_str();
+  cmd.add_option("--tour-horizon", c.run.explorer.tour.horizon_m,
+                 "Settle the path cost field this far [m] before planning the tour, further only when the tour "
+                 "starts beyond it (0: the whole field)")
+      ->capture_default_str();
   cmd.add_flag("!--keep-seen-frontiers", c.run.explorer.give_up_seen_frontier_cells,
                "Do not give up frontier cells a reached target saw and could not resolve (before issue 16)");
   cmd.add_option("--home-fallback-radius", c.run.explorer.home_fallback_radius_m,

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <limits>
 #include <stdexcept>
 
@@ -15,36 +16,64 @@ namespace {
 double dist(Point2 a, Point2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
 Point2 point_of(const Pose2& p) { return {p.x, p.y}; }
 double seconds_between(TimestampUs from, TimestampUs to) { return us_to_seconds(to - from); }
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 using Clock = std::chrono::steady_clock;
 double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
-// The closest point to p on segment a-b, as the fraction along it.
-double project(Point2 a, Point2 b, Point2 p) {
+// CPU time of the calling thread [ms] (POSIX CLOCK_THREAD_CPUTIME_ID).
+double thread_cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
+}
+
+// The point of a polyline nearest p: on segment `segment` (joining points segment and
+// segment + 1), at `point`. Ties go to the earlier segment.
+struct PathProjection {
+  std::size_t segment = 0;
+  Point2 point;
+};
+
+Point2 closest_point_on_segment(Point2 a, Point2 b, Point2 p) {
   const double dx = b.x - a.x;
   const double dy = b.y - a.y;
   const double len_sq = dx * dx + dy * dy;
-  if (len_sq <= 0.0) return 0.0;
-  return std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len_sq, 0.0, 1.0);
+  const double t = len_sq <= 0.0 ? 0.0 : std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len_sq, 0.0, 1.0);
+  return {a.x + t * dx, a.y + t * dy};
 }
 
-// Index of the path segment closest to p (segment i joins points i and i + 1).
-std::size_t closest_segment(const std::vector<Point2>& path, Point2 p) {
-  std::size_t best = 0;
-  double best_d = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
-    const double t = project(path[i], path[i + 1], p);
-    const Point2 q{path[i].x + t * (path[i + 1].x - path[i].x), path[i].y + t * (path[i + 1].y - path[i].y)};
+// path.size() >= 2.
+PathProjection project_on_path(const std::vector<Point2>& path, Point2 p) {
+  PathProjection best{0, closest_point_on_segment(path[0], path[1], p)};
+  double best_d = dist(p, best.point);
+  for (std::size_t i = 1; i + 1 < path.size(); ++i) {
+    const Point2 q = closest_point_on_segment(path[i], path[i + 1], p);
     const double d = dist(p, q);
     if (d < best_d) {
       best_d = d;
-      best = i;
+      best = {i, q};
     }
   }
   return best;
 }
 
 }  // namespace
+
+CycleStageSeries stage_series(const std::vector<ExplorerCycle>& cycles) {
+  CycleStageSeries s;
+  for (const ExplorerCycle& c : cycles) {
+    s.holes.push_back(c.holes_ms);
+    s.distance_grid.push_back(c.distance_grid_ms);
+    s.frontiers.push_back(c.frontiers_ms);
+    s.cost_field.push_back(c.cost_field_ms);
+    s.targets.push_back(c.targets_ms);
+    s.astar.push_back(c.astar_ms);
+    s.total.push_back(c.total_ms);
+    s.total_cpu.push_back(c.total_cpu_ms);
+  }
+  return s;
+}
 
 const char* to_string(ExplorationState state) {
   switch (state) {
@@ -74,6 +103,7 @@ void TourOptions::check() const {
   require(std::isfinite(switch_margin_m) && switch_margin_m >= 0.0, "switch_margin_m must be >= 0");
   require(std::isfinite(switch_fraction) && switch_fraction >= 0.0, "switch_fraction must be >= 0");
   require(max_nodes >= 1, "max_nodes must be >= 1");
+  require(std::isfinite(horizon_m) && horizon_m >= 0.0, "horizon_m must be >= 0 (0: the whole field)");
 }
 
 void ExplorerOptions::check() const {
@@ -177,9 +207,7 @@ void Explorer::check_time(TimestampUs utime, ExplorerOutput& out) {
 double Explorer::remaining_path_m() const {
   if (path_.size() < 2 || !pose_) return 0.0;
   const Point2 p = point_of(pose_->pose);
-  const std::size_t i = closest_segment(path_, p);
-  const double t = project(path_[i], path_[i + 1], p);
-  const Point2 q{path_[i].x + t * (path_[i + 1].x - path_[i].x), path_[i].y + t * (path_[i + 1].y - path_[i].y)};
+  const auto [i, q] = project_on_path(path_, p);
   double remaining = dist(p, q) + dist(q, path_[i + 1]);
   for (std::size_t k = i + 1; k + 1 < path_.size(); ++k) remaining += dist(path_[k], path_[k + 1]);
   return remaining;
@@ -189,10 +217,7 @@ bool Explorer::path_ahead_is_clear() const {
   if (path_.size() < 2 || !pose_) return true;
   // From the robot's projection on the path, not the robot itself: this asks whether the map has
   // changed the path, not whether the robot has strayed a little from it.
-  const Point2 p = point_of(pose_->pose);
-  const std::size_t i = closest_segment(path_, p);
-  const double t = project(path_[i], path_[i + 1], p);
-  const Point2 q{path_[i].x + t * (path_[i + 1].x - path_[i].x), path_[i].y + t * (path_[i + 1].y - path_[i].y)};
+  const auto [i, q] = project_on_path(path_, point_of(pose_->pose));
   std::vector<Point2> ahead{q};
   ahead.insert(ahead.end(), path_.begin() + static_cast<std::ptrdiff_t>(i) + 1, path_.end());
   const planning::Clearance rule =
@@ -290,6 +315,7 @@ ExplorerOutput Explorer::on_map(TimestampUs utime, const OccupancyGrid& map) {
   ExplorerCycle cycle;
   cycle.utime = utime;
   const Clock::time_point start = Clock::now();
+  const double start_cpu_ms = thread_cpu_ms();
   Clock::time_point t = start;
   if (options_.incremental_updates) {
     const std::vector<std::size_t>& changed = holes_.update(map);
@@ -328,6 +354,7 @@ ExplorerOutput Explorer::on_map(TimestampUs utime, const OccupancyGrid& map) {
   cycle.astar_ms = step_astar_ms_;
   cycle.cost_field_cells = field_.reached_cells();
   cycle.total_ms = ms_since(start);
+  cycle.total_cpu_ms = thread_cpu_ms() - start_cpu_ms;
   cycles_.push_back(cycle);
   return out;
 }
@@ -388,9 +415,12 @@ bool Explorer::field_allows_exploring(TimestampUs utime, ExplorerOutput& out) {
 bool Explorer::keep_or_drop_target(TimestampUs utime, ExplorerOutput& out, std::optional<TargetChoice>& choice) {
   const double frontier_distance = distance_to_frontiers(frontiers_, map_, target_->point);
   const bool frontier_gone = frontier_distance > options_.targets.search_radius_m + 2.0 * map_.meters_per_cell();
-  field_.settle_cell(target_->cell);
-  const bool still_safe = field_.reachable(target_->cell) &&
-                          static_cast<double>(grid_.distance_m(target_->cell)) >= options_.targets.min_clearance_m;
+  // Reachable: along the path when it is still clear (no field needed: settling it as far as a
+  // distant target would cost a search of much of the building on every map), else by the field.
+  const bool path_clear = path_ahead_is_clear();
+  const bool reachable = path_clear || (field_.settle_cell(target_->cell), field_.reachable(target_->cell));
+  const bool still_safe =
+      reachable && static_cast<double>(grid_.distance_m(target_->cell)) >= options_.targets.min_clearance_m;
   const bool tour_due = options_.tour.enabled &&
                         (!last_tour_us_ || seconds_between(*last_tour_us_, utime) >= options_.tour.replan_period_s);
   if (frontier_gone) {
@@ -409,7 +439,7 @@ bool Explorer::keep_or_drop_target(TimestampUs utime, ExplorerOutput& out, std::
       choice.reset();  // the frontier list changed
     }
     drop_target();
-  } else if (!path_ahead_is_clear()) {
+  } else if (!path_clear) {
     ++status_.counters.replans_blocked;
     std::vector<Point2> path;
     planning::PlanStatus plan_status;
@@ -527,42 +557,96 @@ TargetChoice Explorer::next_choice(TimestampUs utime, const std::optional<Fronti
 TargetChoice Explorer::tour_choice(TimestampUs utime, const std::optional<FrontierTarget>& keep) {
   ++status_.counters.tours_planned;
   last_tour_us_ = utime;
-  field_.settle_below(std::numeric_limits<double>::infinity());
-  TargetChoice choice = choose_frontier_target(frontiers_, grid_, field_, blacklist_, options_.targets);
-  // The nodes: the robot, the current target (kept unless...), the cheapest other targets, home.
-  std::vector<FrontierTarget> targets;
-  for (const std::optional<FrontierTarget>& t : choice.per_frontier) {
-    if (!t) continue;
-    if (keep && dist(t->point, keep->point) <= options_.targets.search_radius_m) continue;  // that is keep
-    targets.push_back(*t);
+  double horizon_m = options_.tour.horizon_m > 0.0 ? options_.tour.horizon_m : kInfinity;
+  TargetChoice choice;
+  for (;;) {
+    field_.settle_below(horizon_m);
+    const std::vector<TourStop> stops = tour_stops(keep, choice);
+    status_.tour.clear();
+    status_.tour_length_m = 0.0;
+    if (stops.empty()) {  // every frontier decided, none with a target
+      choice.best.reset();
+      return choice;
+    }
+    const std::vector<std::size_t> order = order_stops(stops, keep.has_value());
+    const TourStop& first = stops[order[1] - 1];  // order[1] is a stop: home, when there, is last
+    if (first.exact) {
+      choice.best = first.target;
+      return choice;
+    }
+    // The best tour starts beyond the settled field: settle further and plan again.
+    horizon_m = std::max(1.5 * horizon_m, 1.25 * first.target.path_cost_m + 0.5);
   }
-  std::stable_sort(targets.begin(), targets.end(),
-                   [](const FrontierTarget& a, const FrontierTarget& b) { return a.path_cost_m < b.path_cost_m; });
+}
+
+std::vector<Explorer::TourStop> Explorer::tour_stops(const std::optional<FrontierTarget>& keep, TargetChoice& choice) {
+  choice = TargetChoice{};
+  choice.per_frontier.assign(frontiers_.size(), std::nullopt);
+  const Point2 start = field_.start();
+  const double radius_m = options_.targets.search_radius_m;
+  std::vector<TourStop> stops;
+  for (std::size_t i = 0; i < frontiers_.size() && field_.usable(); ++i) {
+    const Frontier& f = frontiers_[i];
+    double nearest_m = kInfinity;        // from the field's start
+    CellIndex middle = f.cells.front();  // the frontier cell nearest its centroid
+    double middle_m = kInfinity;
+    for (const CellIndex& c : f.cells) {
+      const Point2 p = grid_.cell_center(c);
+      nearest_m = std::min(nearest_m, dist(p, start));
+      if (dist(p, f.centroid) < middle_m) {
+        middle_m = dist(p, f.centroid);
+        middle = c;
+      }
+    }
+    // A target's path cost is at least its straight-line distance (less a hair for rounding).
+    const double straight_bound_m = std::max(0.0, nearest_m - radius_m) * (1.0 - 1e-9);
+    bool decided = false;
+    double least_m = field_.lower_bound_m();
+    std::optional<FrontierTarget> t;
+    if (field_.complete() || straight_bound_m < field_.lower_bound_m()) {
+      t = settled_target(target_candidates(f, grid_, options_.targets), f, i, grid_, field_, blacklist_,
+                         options_.targets, decided, least_m);
+    }
+    if (decided) {
+      ++(t ? choice.reachable : choice.unreachable);
+      choice.per_frontier[i] = t;
+      if (!t || (keep && dist(t->point, keep->point) <= radius_m)) continue;  // none, or that is keep
+      stops.push_back({*t, true});
+    } else {
+      ++choice.skipped;
+      const double bound_m = std::max(straight_bound_m, least_m);
+      stops.push_back({FrontierTarget{i, middle, grid_.cell_center(middle), bound_m, 0.0, 0.0}, false});
+    }
+  }
+  if (!field_.usable()) choice.unreachable = frontiers_.size();
+  std::stable_sort(stops.begin(), stops.end(),
+                   [](const TourStop& a, const TourStop& b) { return a.target.path_cost_m < b.target.path_cost_m; });
   const std::size_t limit = static_cast<std::size_t>(options_.tour.max_nodes) - (keep ? 1 : 0);
-  if (targets.size() > limit) targets.resize(limit);
-  if (keep) {
+  if (stops.size() > limit) stops.resize(limit);
+  if (keep && !stops.empty()) {
     FrontierTarget k = *keep;
-    k.path_cost_m = field_.cost_m(k.cell);
-    targets.insert(targets.begin(), k);
+    // Settled: its cost; else the least it can be.
+    k.path_cost_m =
+        field_.settled(k.cell) ? field_.cost_m(k.cell) : std::max(field_.lower_bound_m(), dist(k.point, start));
+    stops.insert(stops.begin(), {k, true});
   }
-  status_.tour.clear();
-  status_.tour_length_m = 0.0;
-  if (targets.empty()) {
-    choice.best.reset();
-    return choice;
-  }
+  return stops;
+}
+
+std::vector<std::size_t> Explorer::order_stops(const std::vector<TourStop>& stops, bool keep_first) {
   const Point2 robot = field_.origin();
   const bool to_home = options_.tour.end_at_home && home_.has_value();
-  const std::size_t n = targets.size() + 1 + (to_home ? 1 : 0);
+  const std::size_t n = stops.size() + 1 + (to_home ? 1 : 0);
   std::vector<Point2> points{robot};
   std::vector<double> costs{0.0};
-  for (const FrontierTarget& t : targets) {
-    points.push_back(t.point);
-    costs.push_back(t.path_cost_m);
+  for (const TourStop& s : stops) {
+    points.push_back(s.target.point);
+    costs.push_back(s.target.path_cost_m);
   }
   if (to_home) {
     const Point2 h = point_of(*home_);
-    const double c = field_.cost_m(grid_.world_to_cell(h));
+    const CellIndex hc = grid_.world_to_cell(h);
+    const double c = field_.settled(hc) ? field_.cost_m(hc) : std::max(field_.lower_bound_m(), dist(robot, h));
     points.push_back(h);
     costs.push_back(std::isfinite(c) ? c : dist(robot, h));
   }
@@ -576,7 +660,7 @@ TargetChoice Explorer::tour_choice(TimestampUs utime, const std::optional<Fronti
   TourConstraints free_order;
   free_order.fixed_end = to_home;
   std::vector<std::size_t> tour = plan_tour(legs, free_order);
-  if (keep) {
+  if (keep_first) {
     TourConstraints through_keep = free_order;
     through_keep.fixed_first = 1;
     const std::vector<std::size_t> kept = plan_tour(legs, through_keep);
@@ -586,8 +670,7 @@ TargetChoice Explorer::tour_choice(TimestampUs utime, const std::optional<Fronti
   }
   for (std::size_t k = 1; k < tour.size(); ++k) status_.tour.push_back(points[tour[k]]);
   status_.tour_length_m = tour_length(legs, tour);
-  choice.best = targets[tour[1] - 1];  // tour[1] is a target: home, when there, is last
-  return choice;
+  return tour;
 }
 
 void Explorer::home_step(TimestampUs utime, ExplorerOutput& out) {

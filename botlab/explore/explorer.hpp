@@ -69,13 +69,24 @@ planning::AstarOptions default_explorer_planner();
 // robot drives, the tour is planned again every replan_period_s (frontiers change as it maps);
 // the target changes only when the tour through it is longer than the best tour by more than
 // max(switch_margin_m, switch_fraction x its length).
+//
+// Bounded (issue 16: a cycle's cost must not grow with the building): the field is settled only
+// up to horizon_m of path cost. A frontier whose candidate cells (frontier_targets.hpp) are all
+// settled gets its exact target; one beyond (some candidate unsettled) enters the tour as a
+// provisional stop at its frontier cell nearest its centroid, with the least cost its target can
+// have (max of its straight-line bound and the least cost of its candidates, settled or not).
+// When the best tour's first stop is provisional, the horizon grows (1.5x, at least past that
+// stop's bound) and the tour is planned again, so the robot is only ever sent to an exact
+// target; a complete field makes every stop exact (horizon_m = 0: complete at once, the tour
+// before the bound).
 struct TourOptions {
   bool enabled = true;           // false: the frontier with the best score (frontier_targets.hpp)
   bool end_at_home = true;       // the tour ends at home (exploration does)
   double replan_period_s = 5.0;  // [s] of simulated (input) time
   double switch_margin_m = 2.0;
   double switch_fraction = 0.15;
-  int max_nodes = 80;  // frontiers in a tour: those with the cheapest targets
+  int max_nodes = 80;       // frontiers in a tour: those with the cheapest targets
+  double horizon_m = 10.0;  // [m of path cost] the field settled before planning (0: all of it)
 
   void check() const;  // throws std::invalid_argument naming the bad field
 };
@@ -172,11 +183,18 @@ struct ExplorerCycle {
   double targets_ms = 0.0;     // target choice (settling the field as far as it needs), A*, path checks
   double astar_ms = 0.0;       // of targets_ms: the A* plans (to targets and home)
   double total_ms = 0.0;
+  double total_cpu_ms = 0.0;         // the same update in CPU time of the calling thread (wall time under load is more)
   std::size_t changed_cells = 0;     // cells of the planning map that changed (all when full)
   std::size_t cost_field_cells = 0;  // cells of the path cost field settled
   std::size_t frontiers = 0;
   std::size_t frontier_cells = 0;
 };
+
+// The cycles' stage times as one series per stage [ms], in cycle order (for percentiles).
+struct CycleStageSeries {
+  std::vector<double> holes, distance_grid, frontiers, cost_field, targets, astar, total, total_cpu;
+};
+CycleStageSeries stage_series(const std::vector<ExplorerCycle>& cycles);
 
 // What to do after an input.
 struct ExplorerOutput {
@@ -237,6 +255,16 @@ class Explorer {
   // kept unless the best tour is much shorter.
   TargetChoice next_choice(TimestampUs utime, const std::optional<FrontierTarget>& keep);
   TargetChoice tour_choice(TimestampUs utime, const std::optional<FrontierTarget>& keep);
+  // A stop of a tour: a frontier's exact target, or a provisional one beyond the settled field.
+  struct TourStop {
+    FrontierTarget target;
+    bool exact = true;
+  };
+  // The stops on the field as settled so far (exact and provisional, the cheapest max_nodes,
+  // `keep` first), counting reachable and unreachable frontiers in `choice`.
+  std::vector<TourStop> tour_stops(const std::optional<FrontierTarget>& keep, TargetChoice& choice);
+  // Orders the stops as a tour from the field's origin (then home); the order of stop indices.
+  std::vector<std::size_t> order_stops(const std::vector<TourStop>& stops, bool keep_first);
 
   ExplorerOptions options_;
   planning::AstarPlanner planner_;

@@ -38,6 +38,14 @@ bool TargetBlacklist::contains(Point2 point) const {
   return false;
 }
 
+namespace {
+
+// A candidate's distance to the frontier in whole cells (rounded), so that a cell a hair nearer
+// does not outweigh a cheaper one.
+int whole_cells(int nearest_sq) { return static_cast<int>(std::lround(std::sqrt(static_cast<double>(nearest_sq)))); }
+
+}  // namespace
+
 std::vector<TargetCandidate> target_candidates(const Frontier& frontier, const planning::DistanceGrid& grid,
                                                const TargetOptions& options) {
   const double m = grid.meters_per_cell();
@@ -99,8 +107,7 @@ std::optional<FrontierTarget> select_target(const std::vector<TargetCandidate>& 
     if (!field.reachable(k.cell)) continue;
     const Point2 p = grid.cell_center(k.cell);
     if (blacklist.contains(p)) continue;
-    // Distance in whole cells (rounded), so a cell a hair nearer does not outweigh a cheaper one.
-    const int cells = static_cast<int>(std::lround(std::sqrt(static_cast<double>(k.nearest_sq))));
+    const int cells = whole_cells(k.nearest_sq);
     const double cost = field.cost_m(k.cell);
     if (best && (cells > best_cells || (cells == best_cells && cost >= best->path_cost_m))) continue;
     best = FrontierTarget{index, k.cell, p, cost, std::sqrt(static_cast<double>(k.nearest_sq)) * grid.meters_per_cell(),
@@ -109,6 +116,36 @@ std::optional<FrontierTarget> select_target(const std::vector<TargetCandidate>& 
   }
   if (best) best->score_m = best->path_cost_m - options.size_weight * frontier.length_m;
   return best;
+}
+
+std::optional<FrontierTarget> settled_target(const std::vector<TargetCandidate>& candidates, const Frontier& frontier,
+                                             std::size_t index, const planning::DistanceGrid& grid,
+                                             const PathCostField& field, const TargetBlacklist& blacklist,
+                                             const TargetOptions& options, bool& decided, double& least_cost_m) {
+  decided = true;
+  least_cost_m = std::numeric_limits<double>::infinity();
+  if (field.complete()) return select_target(candidates, frontier, index, grid, field, blacklist, options);
+  std::vector<TargetCandidate> settled;
+  int least_unsettled_cells = INT_MAX;
+  for (const TargetCandidate& k : candidates) {
+    if (blacklist.contains(grid.cell_center(k.cell))) continue;
+    if (field.settled(k.cell)) {
+      settled.push_back(k);
+      least_cost_m = std::min(least_cost_m, field.cost_m(k.cell));
+    } else {
+      least_unsettled_cells = std::min(least_unsettled_cells, whole_cells(k.nearest_sq));
+      least_cost_m = std::min(least_cost_m, field.lower_bound_m());
+    }
+  }
+  std::optional<FrontierTarget> best = select_target(settled, frontier, index, grid, field, blacklist, options);
+  if (least_unsettled_cells == INT_MAX) return best;  // every candidate settled (or none)
+  int best_cells = INT_MAX;
+  for (const TargetCandidate& k : settled) {
+    if (best && k.cell.x == best->cell.x && k.cell.y == best->cell.y) best_cells = whole_cells(k.nearest_sq);
+  }
+  decided = best && (best_cells < least_unsettled_cells ||
+                     (best_cells == least_unsettled_cells && best->path_cost_m < field.lower_bound_m()));
+  return decided ? best : std::nullopt;
 }
 
 std::optional<FrontierTarget> frontier_target(const Frontier& frontier, std::size_t index,

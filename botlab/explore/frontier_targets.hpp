@@ -86,6 +86,17 @@ std::optional<FrontierTarget> select_target(const std::vector<TargetCandidate>& 
                                             const PathCostField& field, const TargetBlacklist& blacklist,
                                             const TargetOptions& options);
 
+// The target of a frontier on a partly settled field (PathCostField::settle_below): select_target's
+// answer on the complete field when the settled part already decides it (`decided` true: every
+// candidate settled, the field complete, or the best settled candidate nearer the frontier than
+// every unsettled one, or as near and cheaper than any unsettled cell can be). Otherwise nullopt,
+// `decided` false, and `least_cost_m` the least cost the target can have (the least settled
+// candidate cost, or the field's lower bound).
+std::optional<FrontierTarget> settled_target(const std::vector<TargetCandidate>& candidates, const Frontier& frontier,
+                                             std::size_t index, const planning::DistanceGrid& grid,
+                                             const PathCostField& field, const TargetBlacklist& blacklist,
+                                             const TargetOptions& options, bool& decided, double& least_cost_m);
+
 // The target of one frontier, or nullopt when none of its nearby cells is reachable, safe and
 // not blacklisted.
 std::optional<FrontierTarget> frontier_target(const Frontier& frontier, std::size_t index,

@@ -1,5 +1,7 @@
 #include "botlab/explore/frontiers.hpp"
 
+#include "botlab/explore/grid_neighbours.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -7,9 +9,6 @@
 
 namespace botlab::explore {
 namespace {
-
-constexpr int kDx4[4] = {1, -1, 0, 0};
-constexpr int kDy4[4] = {0, 0, 1, -1};
 
 std::size_t index_of(const OccupancyGrid& map, int x, int y) {
   return static_cast<std::size_t>(y) * static_cast<std::size_t>(map.width()) + static_cast<std::size_t>(x);
@@ -37,17 +36,11 @@ std::size_t fill_unknown_holes(OccupancyGrid& map, int max_hole_cells, CellOdds 
       const std::size_t i = stack.back();
       stack.pop_back();
       region.push_back(i);
-      const int x = static_cast<int>(i % static_cast<std::size_t>(w));
-      const int y = static_cast<int>(i / static_cast<std::size_t>(w));
-      for (int k = 0; k < 4; ++k) {
-        const int nx = x + kDx4[k];
-        const int ny = y + kDy4[k];
-        if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
-        const std::size_t n = index_of(map, nx, ny);
-        if (cells[n] != 0 || visited[n]) continue;
+      for_each_neighbour4(i, w, h, [&](std::size_t n) {
+        if (cells[n] != 0 || visited[n]) return;
         visited[n] = 1;
         stack.push_back(n);
-      }
+      });
     }
     if (region.size() <= static_cast<std::size_t>(max_hole_cells)) {
       for (std::size_t i : region) cells[i] = fill;
@@ -65,11 +58,9 @@ void FrontierOptions::check() const {
 
 bool is_frontier_cell(const OccupancyGrid& map, CellIndex c) {
   if (!map.contains(c) || map.log_odds(c) >= 0) return false;
-  for (int k = 0; k < 4; ++k) {
-    const CellIndex n{c.x + kDx4[k], c.y + kDy4[k]};
-    if (map.contains(n) && map.log_odds(n) == 0) return true;
-  }
-  return false;
+  const std::vector<CellOdds>& cells = map.cells();
+  return any_neighbour4(index_of(map, c.x, c.y), map.width(), map.height(),
+                        [&](std::size_t n) { return cells[n] == 0; });
 }
 
 std::vector<Frontier> find_frontiers(const OccupancyGrid& map, const FrontierOptions& options) {
@@ -84,14 +75,7 @@ std::vector<Frontier> find_frontiers(const OccupancyGrid& map, const FrontierOpt
     for (int x = 0; x < w; ++x) {
       const std::size_t i = index_of(map, x, y);
       if (cells[i] >= 0) continue;
-      for (int k = 0; k < 4; ++k) {
-        const int nx = x + kDx4[k];
-        const int ny = y + kDy4[k];
-        if (nx >= 0 && ny >= 0 && nx < w && ny < h && cells[index_of(map, nx, ny)] == 0) {
-          frontier[i] = 1;
-          break;
-        }
-      }
+      frontier[i] = any_neighbour4(i, w, h, [&](std::size_t n) { return cells[n] == 0; }) ? 1 : 0;
     }
   }
 

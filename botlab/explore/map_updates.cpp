@@ -5,11 +5,10 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "botlab/explore/grid_neighbours.hpp"
+
 namespace botlab::explore {
 namespace {
-
-constexpr int kDx4[4] = {1, -1, 0, 0};
-constexpr int kDy4[4] = {0, 0, 1, -1};
 
 std::vector<std::size_t> all_cells(const OccupancyGrid& map) {
   std::vector<std::size_t> all(map.num_cells());
@@ -74,15 +73,8 @@ const std::vector<std::size_t>& HoleFilledMap::update(const OccupancyGrid& raw) 
   const int w = raw.width();
   const int h = raw.height();
   for (std::size_t c : raw_changed) {
-    const int x = static_cast<int>(c % static_cast<std::size_t>(w));
-    const int y = static_cast<int>(c / static_cast<std::size_t>(w));
     evaluate_region(c);
-    for (int k = 0; k < 4; ++k) {
-      const int nx = x + kDx4[k];
-      const int ny = y + kDy4[k];
-      if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
-      evaluate_region(static_cast<std::size_t>(ny) * static_cast<std::size_t>(w) + static_cast<std::size_t>(nx));
-    }
+    for_each_neighbour4(c, w, h, [&](std::size_t n) { evaluate_region(n); });
   }
   return changed_;
 }
@@ -103,16 +95,7 @@ void HoleFilledMap::evaluate_region(std::size_t seed) {
       stamp_ = 1;
     }
   };
-  auto neighbours = [&](std::size_t i, auto&& visit) {
-    const int x = static_cast<int>(i % static_cast<std::size_t>(w));
-    const int y = static_cast<int>(i / static_cast<std::size_t>(w));
-    for (int k = 0; k < 4; ++k) {
-      const int nx = x + kDx4[k];
-      const int ny = y + kDy4[k];
-      if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
-      visit(static_cast<std::size_t>(ny) * static_cast<std::size_t>(w) + static_cast<std::size_t>(nx));
-    }
-  };
+  auto neighbours = [&](std::size_t i, auto&& visit) { for_each_neighbour4(i, w, h, visit); };
   // The region, up to one cell more than a hole may have.
   next_stamp();
   const std::size_t limit = static_cast<std::size_t>(max_hole_cells_);

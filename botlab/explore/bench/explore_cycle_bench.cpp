@@ -4,8 +4,10 @@
 // 12 m are drawn with SLAM's occupancy mapper from the true pose, then Explorer::on_map runs one
 // whole map update (holes, distance grid, frontiers, path cost field, target choice and A*).
 // Timed: on_map only. ExploreCycle/incremental updates where the map changed (the default),
-// ExploreCycle/full recomputes everything per map (--full-recompute). Counters: per-stage p50 and
-// p99 over the run's cycles [ms] (Explorer::cycles()). One iteration is one map; a run is the
+// ExploreCycle/incremental_whole_field_tour the same with the tour on the whole field
+// (--tour-horizon 0), ExploreCycle/full recomputes everything per map (--full-recompute).
+// Counters: per-stage p50 and p99 over the run's cycles [ms wall] (Explorer::cycles()),
+// and the whole update's p50 / p99 in thread CPU time (cpu_*). One iteration is one map; a run is the
 // first 300 maps (60 m of the drive, fixed) so both variants see the same maps.
 // Run: explore_cycle_bench --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
@@ -82,11 +84,12 @@ void draw_scan(const sim::World& world, const Pose2& pose, slam::OccupancyMapper
 
 double pct(std::vector<double> v, double f) { return percentile(std::move(v), f).value_or(0.0); }
 
-void BM_ExploreCycle(benchmark::State& state, bool incremental) {
+void BM_ExploreCycle(benchmark::State& state, bool incremental, double tour_horizon_m) {
   static const sim::World world = building();
   static const std::vector<Pose2> poses = serpentine();
   explore::ExplorerOptions options;
   options.incremental_updates = incremental;
+  options.tour.horizon_m = tour_horizon_m;
   explore::Explorer explorer(options);
   slam::OccupancyMapper mapper;
   OccupancyGrid map(world.width(), world.height(), world.meters_per_cell(), world.origin());
@@ -101,29 +104,30 @@ void BM_ExploreCycle(benchmark::State& state, bool incremental) {
     state.ResumeTiming();
     benchmark::DoNotOptimize(explorer.on_map(utime, map));
   }
-  std::vector<double> holes, distance, frontiers, cost, targets, total;
-  for (const explore::ExplorerCycle& c : explorer.cycles()) {
-    holes.push_back(c.holes_ms);
-    distance.push_back(c.distance_grid_ms);
-    frontiers.push_back(c.frontiers_ms);
-    cost.push_back(c.cost_field_ms);
-    targets.push_back(c.targets_ms);
-    total.push_back(c.total_ms);
-  }
-  state.counters["holes_p50_ms"] = pct(holes, 0.5);
-  state.counters["dist_p50_ms"] = pct(distance, 0.5);
-  state.counters["dist_p99_ms"] = pct(distance, 0.99);
-  state.counters["front_p50_ms"] = pct(frontiers, 0.5);
-  state.counters["cost_p50_ms"] = pct(cost, 0.5);
-  state.counters["cost_p99_ms"] = pct(cost, 0.99);
-  state.counters["targ_p50_ms"] = pct(targets, 0.5);
-  state.counters["targ_p99_ms"] = pct(targets, 0.99);
-  state.counters["total_p50_ms"] = pct(total, 0.5);
-  state.counters["total_p99_ms"] = pct(total, 0.99);
+  const explore::CycleStageSeries s = explore::stage_series(explorer.cycles());
+  state.counters["holes_p50_ms"] = pct(s.holes, 0.5);
+  state.counters["dist_p50_ms"] = pct(s.distance_grid, 0.5);
+  state.counters["dist_p99_ms"] = pct(s.distance_grid, 0.99);
+  state.counters["front_p50_ms"] = pct(s.frontiers, 0.5);
+  state.counters["cost_p50_ms"] = pct(s.cost_field, 0.5);
+  state.counters["cost_p99_ms"] = pct(s.cost_field, 0.99);
+  state.counters["targ_p50_ms"] = pct(s.targets, 0.5);
+  state.counters["targ_p99_ms"] = pct(s.targets, 0.99);
+  state.counters["total_p50_ms"] = pct(s.total, 0.5);
+  state.counters["total_p99_ms"] = pct(s.total, 0.99);
+  state.counters["cpu_p50_ms"] = pct(s.total_cpu, 0.5);
+  state.counters["cpu_p99_ms"] = pct(s.total_cpu, 0.99);
 }
 
-BENCHMARK_CAPTURE(BM_ExploreCycle, incremental, true)->Iterations(300)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_ExploreCycle, full, false)->Iterations(300)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ExploreCycle, incremental, true, explore::TourOptions{}.horizon_m)
+    ->Iterations(300)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ExploreCycle, incremental_whole_field_tour, true, 0.0)
+    ->Iterations(300)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ExploreCycle, full, false, explore::TourOptions{}.horizon_m)
+    ->Iterations(300)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

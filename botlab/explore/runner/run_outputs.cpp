@@ -21,24 +21,16 @@ nlohmann::json spread_ms(const std::vector<double>& ms) {
 }
 
 nlohmann::json timing_json(const ExploreReport& r) {
-  std::vector<double> holes, distance, frontiers, cost, targets, astar, total;
-  for (const ExplorerCycle& c : r.cycles) {
-    astar.push_back(c.astar_ms);
-    holes.push_back(c.holes_ms);
-    distance.push_back(c.distance_grid_ms);
-    frontiers.push_back(c.frontiers_ms);
-    cost.push_back(c.cost_field_ms);
-    targets.push_back(c.targets_ms);
-    total.push_back(c.total_ms);
-  }
+  const CycleStageSeries s = stage_series(r.cycles);
   return {{"explorer_cycle_ms",
-           {{"map_in_and_holes", spread_ms(holes)},
-            {"distance_grid", spread_ms(distance)},
-            {"frontiers", spread_ms(frontiers)},
-            {"cost_field", spread_ms(cost)},
-            {"targets_and_planning", spread_ms(targets)},
-            {"of_which_astar", spread_ms(astar)},
-            {"total", spread_ms(total)}}},
+           {{"map_in_and_holes", spread_ms(s.holes)},
+            {"distance_grid", spread_ms(s.distance_grid)},
+            {"frontiers", spread_ms(s.frontiers)},
+            {"cost_field", spread_ms(s.cost_field)},
+            {"targets_and_planning", spread_ms(s.targets)},
+            {"of_which_astar", spread_ms(s.astar)},
+            {"total", spread_ms(s.total)},
+            {"total_cpu", spread_ms(s.total_cpu)}}},
           {"slam_scan_ms", spread_ms(r.slam_scan_ms)}};
 }
 
