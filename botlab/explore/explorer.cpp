@@ -17,6 +17,7 @@ double dist(Point2 a, Point2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
 Point2 point_of(const Pose2& p) { return {p.x, p.y}; }
 double seconds_between(TimestampUs from, TimestampUs to) { return us_to_seconds(to - from); }
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
+double squared(double v) { return v * v; }
 
 using Clock = std::chrono::steady_clock;
 double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
@@ -150,7 +151,8 @@ Explorer::Explorer(ExplorerOptions options)
       blacklist_(options_.blacklist_radius_m),
       home_(options_.home),
       holes_(options_.max_hole_cells),
-      tracker_(options_.frontiers) {
+      tracker_(options_.frontiers),
+      candidates_(options_.targets) {
   status_.visits.push_back({ExplorationState::kInitializing, 0});
 }
 
@@ -324,6 +326,7 @@ ExplorerOutput Explorer::on_map(TimestampUs utime, const OccupancyGrid& map) {
     cycle.holes_ms = ms_since(t);
     t = Clock::now();
     grid_.update(map_, changed);
+    candidates_.note_changes(grid_, changed, holes_.full());
     cycle.distance_grid_ms = ms_since(t);
     t = Clock::now();
     frontiers_ = tracker_.update(map_, changed);
@@ -335,6 +338,7 @@ ExplorerOutput Explorer::on_map(TimestampUs utime, const OccupancyGrid& map) {
     cycle.holes_ms = ms_since(t);
     t = Clock::now();
     grid_.update(map_);
+    candidates_.note_changes(grid_, {}, true);
     cycle.distance_grid_ms = ms_since(t);
     t = Clock::now();
     frontiers_ = find_frontiers(map_, options_.frontiers);
@@ -587,25 +591,27 @@ std::vector<Explorer::TourStop> Explorer::tour_stops(const std::optional<Frontie
   std::vector<TourStop> stops;
   for (std::size_t i = 0; i < frontiers_.size() && field_.usable(); ++i) {
     const Frontier& f = frontiers_[i];
-    double nearest_m = kInfinity;        // from the field's start
+    double nearest_sq = kInfinity;       // from the field's start [m^2]
     CellIndex middle = f.cells.front();  // the frontier cell nearest its centroid
-    double middle_m = kInfinity;
+    double middle_sq = kInfinity;
     for (const CellIndex& c : f.cells) {
       const Point2 p = grid_.cell_center(c);
-      nearest_m = std::min(nearest_m, dist(p, start));
-      if (dist(p, f.centroid) < middle_m) {
-        middle_m = dist(p, f.centroid);
+      nearest_sq = std::min(nearest_sq, squared(p.x - start.x) + squared(p.y - start.y));
+      const double to_centroid_sq = squared(p.x - f.centroid.x) + squared(p.y - f.centroid.y);
+      if (to_centroid_sq < middle_sq) {
+        middle_sq = to_centroid_sq;
         middle = c;
       }
     }
+    const double nearest_m = std::sqrt(nearest_sq);
     // A target's path cost is at least its straight-line distance (less a hair for rounding).
     const double straight_bound_m = std::max(0.0, nearest_m - radius_m) * (1.0 - 1e-9);
     bool decided = false;
     double least_m = field_.lower_bound_m();
     std::optional<FrontierTarget> t;
     if (field_.complete() || straight_bound_m < field_.lower_bound_m()) {
-      t = settled_target(target_candidates(f, grid_, options_.targets), f, i, grid_, field_, blacklist_,
-                         options_.targets, decided, least_m);
+      t = settled_target(candidates_.candidates(f, grid_), f, i, grid_, field_, blacklist_, options_.targets, decided,
+                         least_m);
     }
     if (decided) {
       ++(t ? choice.reachable : choice.unreachable);

@@ -281,6 +281,7 @@ class Explorer {
   PathCostField field_;
   HoleFilledMap holes_;
   FrontierTracker tracker_;
+  CandidateCache candidates_;  // the frontiers' target candidates, kept while their neighbourhood is unchanged
   std::vector<ExplorerCycle> cycles_;
   std::vector<Point2> target_history_;
   std::unordered_map<std::size_t, CellOdds> given_up_;  // cell index -> its log-odds when given up

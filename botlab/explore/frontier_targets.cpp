@@ -97,6 +97,84 @@ std::vector<TargetCandidate> target_candidates(const Frontier& frontier, const p
   return out;
 }
 
+CandidateCache::CandidateCache(TargetOptions options) : options_(options) { options_.check(); }
+
+void CandidateCache::note_changes(const planning::DistanceGrid& grid, const std::vector<std::size_t>& changed,
+                                  bool all) {
+  ++update_;
+  const int w = grid.width();
+  const int h = grid.height();
+  if (w != width_ || h != height_) {
+    width_ = w;
+    height_ = h;
+    tiles_x_ = (w + kTile - 1) / kTile;
+    tile_changed_.assign(static_cast<std::size_t>(tiles_x_) * static_cast<std::size_t>((h + kTile - 1) / kTile), 0);
+    entries_.clear();
+    const double m = grid.meters_per_cell();
+    margin_cells_ = static_cast<int>(std::ceil(options_.search_radius_m / m)) +
+                    static_cast<int>(std::ceil(options_.min_clearance_m / m)) + 2;
+  }
+  if (all) {
+    std::fill(tile_changed_.begin(), tile_changed_.end(), update_);
+  } else {
+    const std::size_t width = static_cast<std::size_t>(w);
+    for (const std::size_t i : changed) {
+      const std::size_t tx = (i % width) / kTile;
+      const std::size_t ty = (i / width) / kTile;
+      tile_changed_[ty * static_cast<std::size_t>(tiles_x_) + tx] = update_;
+    }
+  }
+  if (update_ % 64 == 0) {  // drop what has not been asked for in a while
+    for (auto it = entries_.begin(); it != entries_.end();) {
+      it = it->second.last_used + 64 < update_ ? entries_.erase(it) : std::next(it);
+    }
+  }
+}
+
+bool CandidateCache::unchanged_since(const Frontier& frontier, uint64_t update) const {
+  int x0 = width_, y0 = height_, x1 = -1, y1 = -1;
+  for (const CellIndex& c : frontier.cells) {
+    x0 = std::min(x0, c.x);
+    y0 = std::min(y0, c.y);
+    x1 = std::max(x1, c.x);
+    y1 = std::max(y1, c.y);
+  }
+  const int tx0 = std::max(0, x0 - margin_cells_) / kTile;
+  const int ty0 = std::max(0, y0 - margin_cells_) / kTile;
+  const int tx1 = std::min(width_ - 1, x1 + margin_cells_) / kTile;
+  const int ty1 = std::min(height_ - 1, y1 + margin_cells_) / kTile;
+  for (int ty = ty0; ty <= ty1; ++ty) {
+    for (int tx = tx0; tx <= tx1; ++tx) {
+      if (tile_changed_[static_cast<std::size_t>(ty) * static_cast<std::size_t>(tiles_x_) +
+                        static_cast<std::size_t>(tx)] > update) {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+const std::vector<TargetCandidate>& CandidateCache::candidates(const Frontier& frontier,
+                                                               const planning::DistanceGrid& grid) {
+  if (grid.width() != width_ || grid.height() != height_) {
+    throw std::invalid_argument("CandidateCache: the grid's size differs from the one noted (note_changes first)");
+  }
+  Entry& e = entries_[grid.index(frontier.cells.front())];
+  const bool same_cells = e.cells.size() == frontier.cells.size() &&
+                          std::equal(e.cells.begin(), e.cells.end(), frontier.cells.begin(),
+                                     [](CellIndex a, CellIndex b) { return a.x == b.x && a.y == b.y; });
+  e.last_used = update_;
+  if (e.computed > 0 && same_cells && unchanged_since(frontier, e.computed)) {
+    ++hits_;
+    return e.candidates;
+  }
+  ++misses_;
+  e.cells = frontier.cells;
+  e.candidates = target_candidates(frontier, grid, options_);
+  e.computed = update_;
+  return e.candidates;
+}
+
 std::optional<FrontierTarget> select_target(const std::vector<TargetCandidate>& candidates, const Frontier& frontier,
                                             std::size_t index, const planning::DistanceGrid& grid,
                                             const PathCostField& field, const TargetBlacklist& blacklist,
@@ -275,14 +353,14 @@ TargetChoice choose_frontier_target(const std::vector<Frontier>& frontiers, cons
 }
 
 double distance_to_frontiers(const std::vector<Frontier>& frontiers, const OccupancyGrid& map, Point2 p) {
-  double best = std::numeric_limits<double>::infinity();
+  double best_sq = std::numeric_limits<double>::infinity();
   for (const Frontier& f : frontiers) {
     for (const CellIndex& c : f.cells) {
       const Point2 q = map.cell_center(c);
-      best = std::min(best, std::hypot(q.x - p.x, q.y - p.y));
+      best_sq = std::min(best_sq, (q.x - p.x) * (q.x - p.x) + (q.y - p.y) * (q.y - p.y));
     }
   }
-  return best;
+  return std::sqrt(best_sq);
 }
 
 }  // namespace botlab::explore

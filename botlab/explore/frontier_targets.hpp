@@ -19,8 +19,10 @@
 // size_weight metres per metre of frontier. Ties go to the lower frontier index. Targets near a
 // blacklisted point are not considered.
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "botlab/common/occupancy_grid.hpp"
@@ -79,6 +81,44 @@ struct TargetCandidate {
 };
 std::vector<TargetCandidate> target_candidates(const Frontier& frontier, const planning::DistanceGrid& grid,
                                                const TargetOptions& options);
+// A frontier's candidates kept across map updates (issue 16: the tour looks at every frontier
+// near the robot on every plan). They depend only on the frontier's cells and on the grid within
+// search_radius_m + min_clearance_m (+ 2 cells) of them, so they are reused while the frontier has
+// the same cells and no map cell changed in that neighbourhood (changes are kept per tile of
+// 16 x 16 cells, so a change anywhere in a tile counts for all of it). Equal to
+// target_candidates at every call (unit test).
+class CandidateCache {
+ public:
+  explicit CandidateCache(TargetOptions options = {});
+  // Called after every map update with the grid's cells that changed (an index list, any
+  // superset; all of them when the geometry changed).
+  void note_changes(const planning::DistanceGrid& grid, const std::vector<std::size_t>& changed, bool all);
+  const std::vector<TargetCandidate>& candidates(const Frontier& frontier, const planning::DistanceGrid& grid);
+  std::size_t hits() const { return hits_; }
+  std::size_t misses() const { return misses_; }
+
+ private:
+  static constexpr int kTile = 16;
+  struct Entry {
+    std::vector<CellIndex> cells;
+    std::vector<TargetCandidate> candidates;
+    uint64_t computed = 0;   // the update it was computed at
+    uint64_t last_used = 0;  // entries unused for a while are dropped
+  };
+  bool unchanged_since(const Frontier& frontier, uint64_t update) const;
+
+  TargetOptions options_;
+  int width_ = 0;
+  int height_ = 0;
+  int tiles_x_ = 0;
+  int margin_cells_ = 0;
+  uint64_t update_ = 0;
+  std::vector<uint64_t> tile_changed_;              // the last update that changed a cell of the tile
+  std::unordered_map<std::size_t, Entry> entries_;  // by the grid index of the frontier's first cell
+  std::size_t hits_ = 0;
+  std::size_t misses_ = 0;
+};
+
 // The target among the candidates: reachable, not blacklisted, nearest the frontier in whole
 // cells, then cheapest.
 std::optional<FrontierTarget> select_target(const std::vector<TargetCandidate>& candidates, const Frontier& frontier,

@@ -52,20 +52,40 @@ void MazeSpec::check() const {
           "the start cell must be in the maze");
 }
 
-Maze generate_maze(const MazeSpec& spec) {
-  spec.check();
-  const int nc = spec.columns;
-  const int nr = spec.rows;
-  // Walls: east[i][j] between (i, j) and (i + 1, j); north[i][j] between (i, j) and (i, j + 1).
-  std::vector<uint8_t> east(static_cast<std::size_t>(nc * nr), 1);
-  std::vector<uint8_t> north(static_cast<std::size_t>(nc * nr), 1);
-  auto at = [nc](int i, int j) { return static_cast<std::size_t>(j * nc + i); };
+namespace {
 
-  SplitMix64 rng(spec.seed);
-  // Randomized depth-first search from the start cell.
+// The walls between maze cells: east[at(i, j)] between (i, j) and (i + 1, j); north[at(i, j)]
+// between (i, j) and (i, j + 1). 1: a wall.
+struct MazeWalls {
+  int nc = 0;
+  int nr = 0;
+  std::vector<uint8_t> east;
+  std::vector<uint8_t> north;
+
+  MazeWalls(int columns, int rows)
+      : nc(columns),
+        nr(rows),
+        east(static_cast<std::size_t>(columns * rows), 1),
+        north(static_cast<std::size_t>(columns * rows), 1) {}
+  std::size_t at(int i, int j) const { return static_cast<std::size_t>(j * nc + i); }
+  // Open sides of cell (i, j) inside the maze.
+  int open_sides(int i, int j) const {
+    int s = 0;
+    if (i + 1 < nc && !east[at(i, j)]) ++s;
+    if (i > 0 && !east[at(i - 1, j)]) ++s;
+    if (j + 1 < nr && !north[at(i, j)]) ++s;
+    if (j > 0 && !north[at(i, j - 1)]) ++s;
+    return s;
+  }
+};
+
+// A perfect maze: randomized depth-first search from the start cell.
+void carve_perfect_maze(const MazeSpec& spec, SplitMix64& rng, MazeWalls& walls) {
+  const int nc = walls.nc;
+  const int nr = walls.nr;
   std::vector<uint8_t> visited(static_cast<std::size_t>(nc * nr), 0);
   std::vector<std::pair<int, int>> stack{{spec.start_column, spec.start_row}};
-  visited[at(spec.start_column, spec.start_row)] = 1;
+  visited[walls.at(spec.start_column, spec.start_row)] = 1;
   constexpr int kDi[4] = {1, -1, 0, 0};
   constexpr int kDj[4] = {0, 0, 1, -1};
   while (!stack.empty()) {
@@ -75,7 +95,7 @@ Maze generate_maze(const MazeSpec& spec) {
     for (int k = 0; k < 4; ++k) {
       const int ni = i + kDi[k];
       const int nj = j + kDj[k];
-      if (ni >= 0 && nj >= 0 && ni < nc && nj < nr && !visited[at(ni, nj)]) options[n++] = k;
+      if (ni >= 0 && nj >= 0 && ni < nc && nj < nr && !visited[walls.at(ni, nj)]) options[n++] = k;
     }
     if (n == 0) {
       stack.pop_back();
@@ -84,32 +104,23 @@ Maze generate_maze(const MazeSpec& spec) {
     const int k = options[rng.below(static_cast<uint64_t>(n))];
     const int ni = i + kDi[k];
     const int nj = j + kDj[k];
-    if (k == 0) east[at(i, j)] = 0;
-    if (k == 1) east[at(ni, nj)] = 0;
-    if (k == 2) north[at(i, j)] = 0;
-    if (k == 3) north[at(ni, nj)] = 0;
-    visited[at(ni, nj)] = 1;
+    if (k == 0) walls.east[walls.at(i, j)] = 0;
+    if (k == 1) walls.east[walls.at(ni, nj)] = 0;
+    if (k == 2) walls.north[walls.at(i, j)] = 0;
+    if (k == 3) walls.north[walls.at(ni, nj)] = 0;
+    visited[walls.at(ni, nj)] = 1;
     stack.push_back({ni, nj});
   }
+}
 
-  Maze maze;
-  maze.spec = spec;
-  // Dead ends of the perfect maze (before loops).
-  auto open_sides = [&](int i, int j) {
-    int s = 0;
-    if (i + 1 < nc && !east[at(i, j)]) ++s;
-    if (i > 0 && !east[at(i - 1, j)]) ++s;
-    if (j + 1 < nr && !north[at(i, j)]) ++s;
-    if (j > 0 && !north[at(i, j - 1)]) ++s;
-    return s;
-  };
-
-  // Loops: remove a fraction of the remaining interior walls (a random subset, Fisher-Yates).
+// Loops: removes a fraction of the remaining interior walls (a random subset, Fisher-Yates);
+// returns how many.
+int add_loops(const MazeSpec& spec, SplitMix64& rng, MazeWalls& walls) {
   std::vector<std::pair<int, std::size_t>> interior;  // (0 east / 1 north, index)
-  for (int j = 0; j < nr; ++j) {
-    for (int i = 0; i < nc; ++i) {
-      if (i + 1 < nc && east[at(i, j)]) interior.push_back({0, at(i, j)});
-      if (j + 1 < nr && north[at(i, j)]) interior.push_back({1, at(i, j)});
+  for (int j = 0; j < walls.nr; ++j) {
+    for (int i = 0; i < walls.nc; ++i) {
+      if (i + 1 < walls.nc && walls.east[walls.at(i, j)]) interior.push_back({0, walls.at(i, j)});
+      if (j + 1 < walls.nr && walls.north[walls.at(i, j)]) interior.push_back({1, walls.at(i, j)});
     }
   }
   for (std::size_t k = interior.size(); k > 1; --k) {
@@ -118,45 +129,62 @@ Maze generate_maze(const MazeSpec& spec) {
   const auto removed =
       static_cast<std::size_t>(std::floor(spec.loop_fraction * static_cast<double>(interior.size()) + 1e-9));
   for (std::size_t k = 0; k < removed; ++k) {
-    (interior[k].first == 0 ? east : north)[interior[k].second] = 0;
+    (interior[k].first == 0 ? walls.east : walls.north)[interior[k].second] = 0;
   }
-  maze.loops = static_cast<int>(removed);
-  for (int j = 0; j < nr; ++j) {
-    for (int i = 0; i < nc; ++i) maze.dead_ends += open_sides(i, j) == 1 ? 1 : 0;
-  }
+  return static_cast<int>(removed);
+}
 
-  // Raster, in cells: corridor c, wall w, pitch p = c + w, margin g.
+// The maze as a grid, in cells: corridor c, wall w, pitch p = c + w, margin g; the start cell's
+// centre at the world origin.
+OccupancyGrid raster(const MazeSpec& spec, const MazeWalls& walls) {
   const double m = spec.meters_per_cell;
   const int c = whole_cells(spec.corridor_m, m);
   const int w = whole_cells(spec.wall_m, m);
   const int g = whole_cells(spec.margin_m, m);
   const int p = c + w;
-  const int width = g + w + nc * p + g;
-  const int height = g + w + nr * p + g;
-  // The start cell's centre at the world origin; corridor widths of an odd number of cells put
-  // it on a cell centre, even ones on a cell corner.
+  const int width = g + w + walls.nc * p + g;
+  const int height = g + w + walls.nr * p + g;
+  // Corridor widths of an odd number of cells put the start on a cell centre, even ones on a
+  // cell corner.
   const double start_x = (g + w + spec.start_column * p) * m + spec.corridor_m / 2.0;
   const double start_y = (g + w + spec.start_row * p) * m + spec.corridor_m / 2.0;
   // Rounded to 1e-9 m so the origin prints as the decimal it is (e.g. -2.65, not -2.6500000000000004).
   auto tidy = [](double v) { return std::round(v * 1e9) / 1e9; };
-  maze.grid = OccupancyGrid(width, height, m, {tidy(-start_x), tidy(-start_y)});
+  OccupancyGrid grid(width, height, m, {tidy(-start_x), tidy(-start_y)});
   auto fill = [&](int x0, int y0, int x1, int y1, CellOdds v) {  // [x0, x1) x [y0, y1)
     for (int y = y0; y < y1; ++y) {
-      for (int x = x0; x < x1; ++x) maze.grid.set_log_odds({x, y}, v);
+      for (int x = x0; x < x1; ++x) grid.set_log_odds({x, y}, v);
     }
   };
   constexpr CellOdds kWall = 127;
   constexpr CellOdds kFree = -127;
   fill(g, g, width - g, height - g, kWall);
-  for (int j = 0; j < nr; ++j) {
-    for (int i = 0; i < nc; ++i) {
+  for (int j = 0; j < walls.nr; ++j) {
+    for (int i = 0; i < walls.nc; ++i) {
       const int x0 = g + w + i * p;
       const int y0 = g + w + j * p;
       fill(x0, y0, x0 + c, y0 + c, kFree);
-      if (i + 1 < nc && !east[at(i, j)]) fill(x0 + c, y0, x0 + p, y0 + c, kFree);
-      if (j + 1 < nr && !north[at(i, j)]) fill(x0, y0 + c, x0 + c, y0 + p, kFree);
+      if (i + 1 < walls.nc && !walls.east[walls.at(i, j)]) fill(x0 + c, y0, x0 + p, y0 + c, kFree);
+      if (j + 1 < walls.nr && !walls.north[walls.at(i, j)]) fill(x0, y0 + c, x0 + c, y0 + p, kFree);
     }
   }
+  return grid;
+}
+
+}  // namespace
+
+Maze generate_maze(const MazeSpec& spec) {
+  spec.check();
+  MazeWalls walls(spec.columns, spec.rows);
+  SplitMix64 rng(spec.seed);
+  carve_perfect_maze(spec, rng, walls);
+  Maze maze;
+  maze.spec = spec;
+  maze.loops = add_loops(spec, rng, walls);
+  for (int j = 0; j < walls.nr; ++j) {
+    for (int i = 0; i < walls.nc; ++i) maze.dead_ends += walls.open_sides(i, j) == 1 ? 1 : 0;
+  }
+  maze.grid = raster(spec, walls);
   maze.start = {0.0, 0.0, 0.0};
   return maze;
 }

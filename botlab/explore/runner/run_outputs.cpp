@@ -22,6 +22,8 @@ nlohmann::json spread_ms(const std::vector<double>& ms) {
 
 nlohmann::json timing_json(const ExploreReport& r) {
   const CycleStageSeries s = stage_series(r.cycles);
+  std::vector<double> cells;  // per map update (not ms: the same spread)
+  for (const ExplorerCycle& c : r.cycles) cells.push_back(static_cast<double>(c.cost_field_cells));
   return {{"explorer_cycle_ms",
            {{"map_in_and_holes", spread_ms(s.holes)},
             {"distance_grid", spread_ms(s.distance_grid)},
@@ -31,7 +33,39 @@ nlohmann::json timing_json(const ExploreReport& r) {
             {"of_which_astar", spread_ms(s.astar)},
             {"total", spread_ms(s.total)},
             {"total_cpu", spread_ms(s.total_cpu)}}},
+          {"cost_field_cells_settled", spread_ms(cells)},
           {"slam_scan_ms", spread_ms(r.slam_scan_ms)}};
+}
+
+// Frontier count over time: every map update's frontiers (and frontier cells), at most one
+// sample per simulated second.
+nlohmann::json frontiers_over_time_json(const std::vector<ExplorerCycle>& cycles) {
+  nlohmann::json series = nlohmann::json::array();
+  double next_s = 0.0;
+  for (const ExplorerCycle& cycle : cycles) {
+    const double t = us_to_seconds(cycle.utime);
+    if (t + 1e-9 < next_s) continue;
+    series.push_back({t, cycle.frontiers, cycle.frontier_cells});
+    next_s = t + 1.0;
+  }
+  return {{"columns", {"time_s", "frontiers", "frontier_cells"}}, {"samples", series}};
+}
+
+nlohmann::json counters_json(const ExplorerCounters& c) {
+  return {{"map_updates", c.map_updates},
+          {"pose_updates", c.pose_updates},
+          {"paths_sent", c.paths_sent},
+          {"targets_chosen", c.targets_chosen},
+          {"targets_explored", c.targets_explored},
+          {"targets_reached", c.targets_reached},
+          {"targets_dropped", c.targets_dropped},
+          {"replans_blocked", c.replans_blocked},
+          {"planning_failures", c.planning_failures},
+          {"home_plans", c.home_plans},
+          {"home_fallback_plans", c.home_fallback_plans},
+          {"tours_planned", c.tours_planned},
+          {"targets_switched", c.targets_switched},
+          {"frontier_cells_given_up", c.frontier_cells_given_up}};
 }
 
 }  // namespace
@@ -44,7 +78,6 @@ nlohmann::json report_to_json(const ExploreReport& r) {
   for (const auto& e : r.blacklist) {
     blacklist.push_back({{"x", e.point.x}, {"y", e.point.y}, {"reason", e.reason}, {"time_s", us_to_seconds(e.utime)}});
   }
-  const auto& c = r.explorer;
   const auto& a = r.agreement;
   json j;
   j["world"] = r.world_path;
@@ -85,32 +118,9 @@ nlohmann::json report_to_json(const ExploreReport& r) {
                                               ? nlohmann::json(r.driven_m / r.coverage_geodesic_lower_bound_m)
                                               : nlohmann::json(nullptr);
   j["timing"] = timing_json(r);
-  // Frontier count over time: every map update's frontiers (and frontier cells), at most one
-  // sample per simulated second.
-  json series = json::array();
-  double next_s = 0.0;
-  for (const ExplorerCycle& cycle : r.cycles) {
-    const double t = us_to_seconds(cycle.utime);
-    if (t + 1e-9 < next_s) continue;
-    series.push_back({t, cycle.frontiers, cycle.frontier_cells});
-    next_s = t + 1.0;
-  }
-  j["frontiers_over_time"] = {{"columns", {"time_s", "frontiers", "frontier_cells"}}, {"samples", series}};
+  j["frontiers_over_time"] = frontiers_over_time_json(r.cycles);
   j["states"] = states;
-  j["explorer"] = {{"map_updates", c.map_updates},
-                   {"pose_updates", c.pose_updates},
-                   {"paths_sent", c.paths_sent},
-                   {"targets_chosen", c.targets_chosen},
-                   {"targets_explored", c.targets_explored},
-                   {"targets_reached", c.targets_reached},
-                   {"targets_dropped", c.targets_dropped},
-                   {"replans_blocked", c.replans_blocked},
-                   {"planning_failures", c.planning_failures},
-                   {"home_plans", c.home_plans},
-                   {"home_fallback_plans", c.home_fallback_plans},
-                   {"tours_planned", c.tours_planned},
-                   {"targets_switched", c.targets_switched},
-                   {"frontier_cells_given_up", c.frontier_cells_given_up}};
+  j["explorer"] = counters_json(r.explorer);
   j["blacklist"] = blacklist;
   j["frontiers_left"] = r.frontiers_left;
   j["unreachable_frontiers_left"] = r.unreachable_frontiers_left;

@@ -2,6 +2,9 @@
 // map equals fill_unknown_holes of the raw map, the tracked frontiers equal find_frontiers.
 #include "botlab/explore/map_updates.hpp"
 
+#include "botlab/explore/frontier_targets.hpp"
+#include "botlab/planning/distance_grid.hpp"
+
 #include <random>
 
 #include <gtest/gtest.h>
@@ -87,6 +90,38 @@ TEST(MapUpdates, HoleFilledMapAndFrontiersEqualTheFullRecomputationAfterRandomEd
     }
   }
   EXPECT_EQ(incremental_updates, 8 * 39);
+}
+
+// The cached candidates of every frontier equal target_candidates after every random edit, and
+// the cache is used (frontiers away from an edit keep theirs).
+TEST(MapUpdates, CachedTargetCandidatesEqualTheirRecomputationAfterRandomEdits) {
+  std::size_t hits = 0;
+  for (uint32_t seed = 1; seed <= 6; ++seed) {
+    OccupancyGrid raw = exploring_map(80 + static_cast<int>(seed) * 3, 60, seed);
+    HoleFilledMap holes(9);
+    FrontierTracker tracker;
+    planning::DistanceGrid grid;
+    CandidateCache cache;
+    std::mt19937 rng(seed * 7919u);
+    for (int round = 0; round < 30; ++round) {
+      if (round > 0) random_edit(raw, rng);
+      const std::vector<std::size_t>& changed = holes.update(raw);
+      grid.update(holes.map(), changed);
+      cache.note_changes(grid, changed, holes.full());
+      for (const Frontier& f : tracker.update(holes.map(), changed)) {
+        const std::vector<TargetCandidate> expected = target_candidates(f, grid, TargetOptions{});
+        const std::vector<TargetCandidate>& cached = cache.candidates(f, grid);
+        ASSERT_EQ(cached.size(), expected.size()) << "seed " << seed << " round " << round;
+        for (std::size_t k = 0; k < expected.size(); ++k) {
+          ASSERT_EQ(cached[k].cell.x, expected[k].cell.x);
+          ASSERT_EQ(cached[k].cell.y, expected[k].cell.y);
+          ASSERT_EQ(cached[k].nearest_sq, expected[k].nearest_sq);
+        }
+      }
+    }
+    hits += cache.hits();
+  }
+  EXPECT_GT(hits, 0u);
 }
 
 TEST(MapUpdates, HolesMergingIntoUnknownSpaceAreEmptied) {
