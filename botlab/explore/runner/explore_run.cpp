@@ -57,8 +57,14 @@ class TruthRecorder : public sim::SimObserver {
       next_sample_us_ = p.utime + 100000;
     }
   }
+  void on_collision(const sim::CollisionEvent& e) override {
+    collisions_.push_back(
+        {us_to_seconds(e.utime), e.pose, slam_pose_ ? std::optional<Pose2>(*slam_pose_) : std::nullopt});
+  }
   std::vector<Point2> path_;
   std::optional<Pose2> last_;
+  const std::optional<Pose2>* slam_pose_ = nullptr;  // the run's last SLAM pose
+  std::vector<ExploreReport::CollisionRecord> collisions_;
   double driven_m_ = 0.0;
   TimestampUs next_sample_us_ = 0;
 };
@@ -178,6 +184,7 @@ class ExplorationRun {
     }
     simulation_.add_observer(observer_);
     simulation_.add_observer(truth_recorder_);
+    truth_recorder_.slam_pose_ = &last_slam_pose_;
   }
 
   double wall_s() const { return std::chrono::duration<double>(SteadyClock::now() - wall_start_).count(); }
@@ -274,6 +281,7 @@ class ExplorationRun {
     }
     r.collisions = simulation_.stats().collisions;
     r.contact_steps = simulation_.stats().contact_steps;
+    r.collision_events = truth_recorder_.collisions_;
     r.sim_time_s = us_to_seconds(simulation_.now_us());
     r.driven_m = truth_recorder_.driven_m_;
     for (const StateVisit& v : explorer.status().visits) r.states.push_back({v.state, us_to_seconds(v.utime)});

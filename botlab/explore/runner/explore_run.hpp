@@ -113,6 +113,14 @@ struct ExploreReport {
   double final_slam_error_m = 0.0;                  // SLAM's final pose to the truth
   uint64_t collisions = 0;
   uint64_t contact_steps = 0;
+  // Where and when each collision began (the simulator's CollisionEvent), with SLAM's last pose
+  // then (its error shows whether the robot was lost or the plan ran too close).
+  struct CollisionRecord {
+    double time_s = 0.0;
+    Pose2 true_pose;
+    std::optional<Pose2> slam_pose;
+  };
+  std::vector<CollisionRecord> collision_events;
   double sim_time_s = 0.0;
   // Measured, not inputs (excluded from determinism): the wall time of the simulation loop, and
   // of the set-up before it (reading the world, building the nodes).

@@ -105,6 +105,15 @@ nlohmann::json report_to_json(const ExploreReport& r) {
   j["final_slam_error_m"] = r.final_slam_error_m;
   j["collisions"] = r.collisions;
   j["contact_steps"] = r.contact_steps;
+  j["collision_events"] = json::array();
+  for (const ExploreReport::CollisionRecord& e : r.collision_events) {
+    json event = {{"time_s", e.time_s}, {"true_pose", {e.true_pose.x, e.true_pose.y, e.true_pose.theta}}};
+    if (e.slam_pose) {
+      event["slam_pose"] = {e.slam_pose->x, e.slam_pose->y, e.slam_pose->theta};
+      event["slam_error_m"] = distance(*e.slam_pose, e.true_pose);
+    }
+    j["collision_events"].push_back(event);
+  }
   j["sim_time_s"] = r.sim_time_s;
   j["wall_time_s"] = r.wall_time_s;
   j["setup_wall_time_s"] = r.setup_wall_time_s;
@@ -175,6 +184,9 @@ void write_run_image(const ExploreRunArtifacts& artifacts, const ExploreReport& 
     cv::circle(image, px(e.point), static_cast<int>(explorer.blacklist_radius_m * px_per_m), magenta, 1, cv::LINE_AA);
   }
   cv::circle(image, px({report.start.x, report.start.y}), static_cast<int>(0.1 * px_per_m), cyan, 2, cv::LINE_AA);
+  for (const ExploreReport::CollisionRecord& e : report.collision_events) {  // red rings, 0.3 m
+    cv::circle(image, px({e.true_pose.x, e.true_pose.y}), static_cast<int>(0.3 * px_per_m), red, 2, cv::LINE_AA);
+  }
   write_png(image, path);
 }
 

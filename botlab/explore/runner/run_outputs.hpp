@@ -16,8 +16,8 @@ nlohmann::json report_to_json(const ExploreReport& report);
 void write_report_json(const ExploreReport& report, const std::string& path);
 
 // The final SLAM map (4 pixels per cell) with the true path driven (green), SLAM's path (blue),
-// the frontiers left (red), blacklisted targets (magenta rings, blacklist radius) and home
-// (cyan). Throws std::runtime_error when the file cannot be written.
+// the frontiers left (red), blacklisted targets (magenta rings, blacklist radius), home (cyan)
+// and where collisions began (red rings, 0.3 m). Throws std::runtime_error when the file cannot be written.
 void write_run_image(const ExploreRunArtifacts& artifacts, const ExploreReport& report, const ExplorerOptions& explorer,
                      const std::string& path);
 
