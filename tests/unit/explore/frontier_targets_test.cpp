@@ -378,3 +378,69 @@ TEST(FrontierTargets, ALazyFieldSettlesOnlyWhatTheChoiceNeeds) {
 
 }  // namespace
 }  // namespace botlab::explore
+
+namespace botlab::explore {
+namespace {
+
+// settled_target on a partly settled field: whenever it says the settled part decides a
+// frontier's target, the target is the one the complete field gives (same cell and cost, or none
+// for both); at random horizons on random maps, and some frontiers are decided before the field
+// is complete.
+TEST(FrontierTargets, ASettledTargetEqualsTheCompleteFieldsTarget) {
+  int decided_early = 0;
+  int undecided = 0;
+  for (uint32_t seed = 1; seed <= 30; ++seed) {
+    std::mt19937 rng(seed * 31u);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    OccupancyGrid g(80, 60, 0.05, {0.0, 0.0});
+    for (int y = 0; y < 60; ++y) {
+      for (int x = 0; x < 80; ++x) {
+        const bool wall = (x % 20 == 0 && y % 15 > 3) || (y % 30 == 0 && x % 20 > 4);
+        g.set_log_odds({x, y}, wall || u(rng) < 0.01 ? CellOdds{100} : CellOdds{-100});
+      }
+    }
+    for (int k = 0; k < 12; ++k) {
+      const int cx = static_cast<int>(u(rng) * 80), cy = static_cast<int>(u(rng) * 60);
+      fill_rect(g, std::max(0, cx - 3), std::max(0, cy - 2), std::min(79, cx + 3), std::min(59, cy + 2), 0);
+    }
+    const planning::DistanceGrid grid(g);
+    planning::AstarPlanner planner(planner_options(0.1));
+    const Point2 start{0.2 + u(rng) * 3.6, 0.2 + u(rng) * 2.6};
+    PathCostField complete;
+    complete.compute(grid, planner, start, 0.3);
+    if (!complete.usable()) continue;
+    TargetOptions to;
+    to.min_clearance_m = 0.15;
+    TargetBlacklist blacklist(0.3);
+    if (seed % 3 == 0) blacklist.add({u(rng) * 4.0, u(rng) * 3.0}, "test", 0);
+    const auto frontiers = find_frontiers(g);
+    PathCostField partial;
+    partial.begin(grid, planner, start, 0.3);
+    partial.settle_below(0.5 + u(rng) * 3.0);
+    for (std::size_t i = 0; i < frontiers.size(); ++i) {
+      const std::vector<TargetCandidate> candidates = target_candidates(frontiers[i], grid, to);
+      bool decided = false;
+      double least_m = 0.0;
+      const auto t = settled_target(candidates, frontiers[i], i, grid, partial, blacklist, to, decided, least_m);
+      const auto expected = select_target(candidates, frontiers[i], i, grid, complete, blacklist, to);
+      if (!decided) {
+        ++undecided;
+        EXPECT_FALSE(t.has_value());
+        if (expected) {
+          EXPECT_LE(least_m, expected->path_cost_m) << "seed " << seed << " frontier " << i;
+        }
+        continue;
+      }
+      if (!partial.complete()) ++decided_early;
+      ASSERT_EQ(t.has_value(), expected.has_value()) << "seed " << seed << " frontier " << i;
+      if (!t) continue;
+      EXPECT_EQ(t->cell, expected->cell) << "seed " << seed << " frontier " << i;
+      EXPECT_EQ(t->path_cost_m, expected->path_cost_m) << "seed " << seed << " frontier " << i;
+    }
+  }
+  EXPECT_GT(decided_early, 10);
+  EXPECT_GT(undecided, 10);
+}
+
+}  // namespace
+}  // namespace botlab::explore
