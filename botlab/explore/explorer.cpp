@@ -194,6 +194,7 @@ void Explorer::stop(ExplorerOutput& out, TimestampUs utime) {
 
 void Explorer::drop_target() {
   target_.reset();
+  narrow_target_ = false;
   status_.target.reset();
   arrived_us_.reset();
 }
@@ -222,8 +223,8 @@ bool Explorer::path_ahead_is_clear() const {
   const auto [i, q] = project_on_path(path_, point_of(pose_->pose));
   std::vector<Point2> ahead{q};
   ahead.insert(ahead.end(), path_.begin() + static_cast<std::ptrdiff_t>(i) + 1, path_.end());
-  const planning::Clearance rule =
-      planning::Clearance::for_endpoints(grid_, options_.planner.robot_radius_m, q, path_.back());
+  const double radius_m = narrow_target_ ? options_.home_fallback_radius_m : options_.planner.robot_radius_m;
+  const planning::Clearance rule = planning::Clearance::for_endpoints(grid_, radius_m, q, path_.back());
   return rule.path_is_clear(ahead);
 }
 
@@ -447,7 +448,7 @@ bool Explorer::keep_or_drop_target(TimestampUs utime, ExplorerOutput& out, std::
     ++status_.counters.replans_blocked;
     std::vector<Point2> path;
     planning::PlanStatus plan_status;
-    if (plan_to(target_->point, path, plan_status)) {
+    if (plan_to(target_->point, path, plan_status, target_planner())) {
       send(std::move(path), out, utime);
       return true;
     }
@@ -469,8 +470,21 @@ bool Explorer::keep_or_drop_target(TimestampUs utime, ExplorerOutput& out, std::
   return false;
 }
 
+TargetChoice Explorer::narrow_choice(TimestampUs utime) {
+  TargetChoice choice;
+  const double r = options_.home_fallback_radius_m;
+  if (frontiers_.empty() || !(r > 0.0 && r < options_.planner.robot_radius_m)) return choice;
+  field_.begin(grid_, home_fallback_planner_, point_of(pose_->pose), options_.escape_radius_m);
+  if (!field_.usable()) return choice;
+  choice = next_choice(utime, std::nullopt);
+  narrow_target_ = choice.best.has_value();
+  return choice;
+}
+
 void Explorer::choose_target(TimestampUs utime, ExplorerOutput& out, TargetChoice choice) {
   const Point2 robot = point_of(pose_->pose);
+  narrow_target_ = false;
+  if (!choice.best) choice = narrow_choice(utime);
   for (int attempt = 0; attempt < options_.max_targets_per_update && choice.best; ++attempt) {
     const FrontierTarget candidate = *choice.best;
     if (dist(candidate.point, robot) <= options_.arrival_tolerance_m) {
@@ -485,7 +499,8 @@ void Explorer::choose_target(TimestampUs utime, ExplorerOutput& out, TargetChoic
     }
     std::vector<Point2> path;
     planning::PlanStatus plan_status;
-    if (plan_to(candidate.point, path, plan_status)) {
+    if (plan_to(candidate.point, path, plan_status, target_planner())) {
+      if (narrow_target_) ++status_.counters.narrow_targets;
       target_ = candidate;
       status_.target = candidate.point;
       target_history_.push_back(candidate.point);

@@ -114,7 +114,11 @@ struct ExplorerOptions {
   // A home plan that fails at planner.robot_radius_m is tried again at this clearance radius
   // (0: not): the robot drove here, so a way back exists, but SLAM's map may since have moved a
   // door jamb a cell inwards. Above the 0.10 m footprint; the follower slows near walls. Used
-  // only when below planner.robot_radius_m.
+  // only when below planner.robot_radius_m. The same radius serves exploration when frontiers
+  // are left but none is reachable at planner.robot_radius_m: the next target is then chosen on a
+  // path cost field and planned at this radius (a "narrow" target, followed and checked at it),
+  // before the robot gives up and goes home (freiburg-079 seed 3 went home with 92 % explored,
+  // its way back through a door SLAM had narrowed).
   double home_fallback_radius_m = 0.13;
   int max_blocked_updates = 5;  // maps in a row with the robot boxed in: failed
   double max_time_s = 0.0;      // exploring + returning longer than this: failed (0: no limit)
@@ -155,6 +159,7 @@ struct ExplorerCounters {
   uint64_t planning_failures = 0;        // A* failures (targets and home)
   uint64_t home_plans = 0;
   uint64_t home_fallback_plans = 0;  // home plans found only at home_fallback_radius_m
+  uint64_t narrow_targets = 0;       // frontier targets reachable only at home_fallback_radius_m
 };
 
 struct ExplorerStatus {
@@ -243,6 +248,11 @@ class Explorer {
   void home_step(TimestampUs utime, ExplorerOutput& out);
   bool plan_to(Point2 goal, std::vector<Point2>& path, planning::PlanStatus& status,
                planning::AstarPlanner* planner = nullptr);
+  // The planner for the current target: the fallback one for a narrow target, else nullptr (the default).
+  planning::AstarPlanner* target_planner() { return narrow_target_ ? &home_fallback_planner_ : nullptr; }
+  // No frontier reachable: the choice on a field at home_fallback_radius_m (narrow_target_ set when
+  // it has a target).
+  TargetChoice narrow_choice(TimestampUs utime);
   bool path_ahead_is_clear() const;
   double remaining_path_m() const;
   void drop_target();
@@ -291,6 +301,7 @@ class Explorer {
 
   std::vector<Point2> path_;  // the path sent last (empty: none or stop)
   std::optional<FrontierTarget> target_;
+  bool narrow_target_ = false;             // target_ was planned at home_fallback_radius_m
   std::optional<TimestampUs> arrived_us_;  // when the robot first came within arrival tolerance
   double best_remaining_m_ = 0.0;
   TimestampUs last_progress_us_ = 0;

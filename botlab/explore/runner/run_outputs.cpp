@@ -63,6 +63,7 @@ nlohmann::json counters_json(const ExplorerCounters& c) {
           {"planning_failures", c.planning_failures},
           {"home_plans", c.home_plans},
           {"home_fallback_plans", c.home_fallback_plans},
+          {"narrow_targets", c.narrow_targets},
           {"tours_planned", c.tours_planned},
           {"targets_switched", c.targets_switched},
           {"frontier_cells_given_up", c.frontier_cells_given_up}};
