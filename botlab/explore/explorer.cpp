@@ -473,7 +473,12 @@ bool Explorer::keep_or_drop_target(TimestampUs utime, ExplorerOutput& out, std::
 TargetChoice Explorer::narrow_choice(TimestampUs utime) {
   TargetChoice choice;
   const double r = options_.home_fallback_radius_m;
-  if (frontiers_.empty() || !(r > 0.0 && r < options_.planner.robot_radius_m)) return choice;
+  if (frontiers_.empty() || !(r > 0.0 && r < options_.planner.robot_radius_m) || !home_) return choice;
+  // Only when the map has sealed the robot in (home, where it came from, is not reachable at the
+  // planning radius either): frontiers behind narrow gaps elsewhere are left, as before.
+  const CellIndex home_cell = grid_.world_to_cell(point_of(*home_));
+  field_.settle_cell(home_cell);
+  if (field_.reachable(home_cell)) return choice;
   field_.begin(grid_, home_fallback_planner_, point_of(pose_->pose), options_.escape_radius_m);
   if (!field_.usable()) return choice;
   choice = next_choice(utime, std::nullopt);

@@ -115,10 +115,11 @@ struct ExplorerOptions {
   // (0: not): the robot drove here, so a way back exists, but SLAM's map may since have moved a
   // door jamb a cell inwards. Above the 0.10 m footprint; the follower slows near walls. Used
   // only when below planner.robot_radius_m. The same radius serves exploration when frontiers
-  // are left but none is reachable at planner.robot_radius_m: the next target is then chosen on a
-  // path cost field and planned at this radius (a "narrow" target, followed and checked at it),
-  // before the robot gives up and goes home (freiburg-079 seed 3 went home with 92 % explored,
-  // its way back through a door SLAM had narrowed).
+  // are left, none is reachable at planner.robot_radius_m and neither is home (the map has sealed
+  // the robot in): the next target is then chosen on a path cost field and planned at this radius
+  // (a "narrow" target, followed and checked at it), before the robot gives up and goes home
+  // (freiburg-079 seed 3 went home with 92 % explored, its way back through a door SLAM had
+  // narrowed). Frontiers behind narrow gaps while home is reachable are left, as before.
   double home_fallback_radius_m = 0.13;
   int max_blocked_updates = 5;  // maps in a row with the robot boxed in: failed
   double max_time_s = 0.0;      // exploring + returning longer than this: failed (0: no limit)

@@ -217,14 +217,17 @@ TEST(Explorer, AnUnreachableFrontierIsBlacklistedAndExplorationCompletes) {
 TEST(Explorer, AFrontierReachableOnlyAtTheFallbackRadiusIsExploredNotLeft) {
   // As above, but the gap is five cells (0.25 m): closed at the 0.17 m planning radius (its middle
   // cell is 0.15 m from the jambs), open at the 0.13 m fallback radius (SLAM narrowing a door by
-  // a cell looks like this). With no frontier reachable at 0.17 m the robot is sent through it
-  // at 0.13 m (a narrow target) instead of going home.
+  // a cell looks like this) and home lies beyond it: the map has sealed the robot in. With no
+  // frontier reachable at 0.17 m, and not home either, the robot is sent through the gap at
+  // 0.13 m (a narrow target) instead of going home.
   OccupancyGrid g = box_grid(80, 40, -100, true);
   fill_rect(g, 60, 0, 60, 39, 100);
   fill_rect(g, 61, 1, 78, 38, 0);
   fill_rect(g, 60, 18, 60, 22, -100);  // the gap, five cells
   fill_rect(g, 61, 10, 70, 30, -100);  // seen through it
-  Explorer e;
+  ExplorerOptions sealed;
+  sealed.home = Pose2{3.3, 1.0, 0.0};
+  Explorer e(sealed);
   e.on_pose(0, at(0.5, 1.0));
   TimestampUs t = kSecond;
   bool beyond = false;
@@ -239,8 +242,9 @@ TEST(Explorer, AFrontierReachableOnlyAtTheFallbackRadiusIsExploredNotLeft) {
   EXPECT_TRUE(beyond);
   EXPECT_EQ(e.state(), ExplorationState::kExploringMap);
   EXPECT_GE(e.status().counters.narrow_targets, 1u);
-  // Without the fallback the same room is left with its frontier, as in the test above.
-  ExplorerOptions no_fallback;
+  // Without the fallback the same room is left with its frontier, as in the test above; and so
+  // it is with home in the room (not sealed in).
+  ExplorerOptions no_fallback = sealed;
   no_fallback.home_fallback_radius_m = 0.0;
   Explorer strict(no_fallback);
   strict.on_pose(0, at(0.5, 1.0));
@@ -252,6 +256,16 @@ TEST(Explorer, AFrontierReachableOnlyAtTheFallbackRadiusIsExploredNotLeft) {
   }
   EXPECT_EQ(strict.state(), ExplorationState::kReturningHome);
   EXPECT_EQ(strict.status().counters.narrow_targets, 0u);
+  Explorer home_inside;
+  home_inside.on_pose(0, at(0.5, 1.0));
+  t = kSecond;
+  for (int i = 0; i < 30 && home_inside.state() != ExplorationState::kReturningHome && !home_inside.finished(); ++i) {
+    home_inside.on_map(t, g);
+    if (const auto target = home_inside.status().target) t = hold(home_inside, t, at(target->x, target->y), 15);
+    t += kSecond / 10;
+  }
+  EXPECT_EQ(home_inside.state(), ExplorationState::kReturningHome);
+  EXPECT_EQ(home_inside.status().counters.narrow_targets, 0u);
 }
 
 TEST(Explorer, DropsATargetWhoseFrontierDisappearedAndMovesOn) {
