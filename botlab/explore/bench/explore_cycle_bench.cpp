@@ -105,18 +105,16 @@ void BM_ExploreCycle(benchmark::State& state, bool incremental, double tour_hori
     benchmark::DoNotOptimize(explorer.on_map(utime, map));
   }
   const explore::CycleStageSeries s = explore::stage_series(explorer.cycles());
-  state.counters["holes_p50_ms"] = pct(s.holes, 0.5);
-  state.counters["dist_p50_ms"] = pct(s.distance_grid, 0.5);
-  state.counters["dist_p99_ms"] = pct(s.distance_grid, 0.99);
-  state.counters["front_p50_ms"] = pct(s.frontiers, 0.5);
-  state.counters["cost_p50_ms"] = pct(s.cost_field, 0.5);
-  state.counters["cost_p99_ms"] = pct(s.cost_field, 0.99);
-  state.counters["targ_p50_ms"] = pct(s.targets, 0.5);
-  state.counters["targ_p99_ms"] = pct(s.targets, 0.99);
-  state.counters["total_p50_ms"] = pct(s.total, 0.5);
-  state.counters["total_p99_ms"] = pct(s.total, 0.99);
-  state.counters["cpu_p50_ms"] = pct(s.total_cpu, 0.5);
-  state.counters["cpu_p99_ms"] = pct(s.total_cpu, 0.99);
+  const struct {
+    const char* name;
+    const std::vector<double>& ms;
+    double fraction;
+  } counters[] = {
+      {"holes_p50_ms", s.holes, 0.5},     {"dist_p50_ms", s.distance_grid, 0.5}, {"dist_p99_ms", s.distance_grid, 0.99},
+      {"front_p50_ms", s.frontiers, 0.5}, {"cost_p50_ms", s.cost_field, 0.5},    {"cost_p99_ms", s.cost_field, 0.99},
+      {"targ_p50_ms", s.targets, 0.5},    {"targ_p99_ms", s.targets, 0.99},      {"total_p50_ms", s.total, 0.5},
+      {"total_p99_ms", s.total, 0.99},    {"cpu_p50_ms", s.total_cpu, 0.5},      {"cpu_p99_ms", s.total_cpu, 0.99}};
+  for (const auto& c : counters) state.counters[c.name] = pct(c.ms, c.fraction);
 }
 
 BENCHMARK_CAPTURE(BM_ExploreCycle, incremental, true, explore::TourOptions{}.horizon_m)

@@ -214,6 +214,23 @@ TEST(Explorer, AnUnreachableFrontierIsBlacklistedAndExplorationCompletes) {
   EXPECT_EQ(e.state(), ExplorationState::kCompleted);
 }
 
+// Drives an explorer on a fixed map as the tests above do: the robot is put at each target in
+// turn, until it returns home, finishes or (stop_beyond_x_m) a target lies beyond that x.
+// Returns whether such a target came.
+bool drive_on(Explorer& e, const OccupancyGrid& g, double stop_beyond_x_m = 1e9) {
+  e.on_pose(0, at(0.5, 1.0));
+  TimestampUs t = kSecond;
+  for (int i = 0; i < 30 && e.state() != ExplorationState::kReturningHome && !e.finished(); ++i) {
+    e.on_map(t, g);
+    if (const auto target = e.status().target) {
+      if (target->x > stop_beyond_x_m) return true;
+      t = hold(e, t, at(target->x, target->y), 15);
+    }
+    t += kSecond / 10;
+  }
+  return false;
+}
+
 TEST(Explorer, AFrontierReachableOnlyAtTheFallbackRadiusIsExploredNotLeft) {
   // As above, but the gap is five cells (0.25 m): closed at the 0.17 m planning radius (its middle
   // cell is 0.15 m from the jambs), open at the 0.13 m fallback radius (SLAM narrowing a door by
@@ -228,18 +245,7 @@ TEST(Explorer, AFrontierReachableOnlyAtTheFallbackRadiusIsExploredNotLeft) {
   ExplorerOptions sealed;
   sealed.home = Pose2{3.3, 1.0, 0.0};
   Explorer e(sealed);
-  e.on_pose(0, at(0.5, 1.0));
-  TimestampUs t = kSecond;
-  bool beyond = false;
-  for (int i = 0; i < 30 && e.state() != ExplorationState::kReturningHome && !e.finished() && !beyond; ++i) {
-    e.on_map(t, g);
-    if (const auto target = e.status().target) {
-      beyond = target->x > 3.05;
-      t = hold(e, t, at(target->x, target->y), 15);
-    }
-    t += kSecond / 10;
-  }
-  EXPECT_TRUE(beyond);
+  EXPECT_TRUE(drive_on(e, g, 3.05));
   EXPECT_EQ(e.state(), ExplorationState::kExploringMap);
   EXPECT_GE(e.status().counters.narrow_targets, 1u);
   // Without the fallback the same room is left with its frontier, as in the test above; and so
@@ -247,23 +253,11 @@ TEST(Explorer, AFrontierReachableOnlyAtTheFallbackRadiusIsExploredNotLeft) {
   ExplorerOptions no_fallback = sealed;
   no_fallback.home_fallback_radius_m = 0.0;
   Explorer strict(no_fallback);
-  strict.on_pose(0, at(0.5, 1.0));
-  t = kSecond;
-  for (int i = 0; i < 30 && strict.state() != ExplorationState::kReturningHome && !strict.finished(); ++i) {
-    strict.on_map(t, g);
-    if (const auto target = strict.status().target) t = hold(strict, t, at(target->x, target->y), 15);
-    t += kSecond / 10;
-  }
+  drive_on(strict, g);
   EXPECT_EQ(strict.state(), ExplorationState::kReturningHome);
   EXPECT_EQ(strict.status().counters.narrow_targets, 0u);
   Explorer home_inside;
-  home_inside.on_pose(0, at(0.5, 1.0));
-  t = kSecond;
-  for (int i = 0; i < 30 && home_inside.state() != ExplorationState::kReturningHome && !home_inside.finished(); ++i) {
-    home_inside.on_map(t, g);
-    if (const auto target = home_inside.status().target) t = hold(home_inside, t, at(target->x, target->y), 15);
-    t += kSecond / 10;
-  }
+  drive_on(home_inside, g);
   EXPECT_EQ(home_inside.state(), ExplorationState::kReturningHome);
   EXPECT_EQ(home_inside.status().counters.narrow_targets, 0u);
 }
