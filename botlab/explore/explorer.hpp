@@ -69,13 +69,24 @@ planning::AstarOptions default_explorer_planner();
 // robot drives, the tour is planned again every replan_period_s (frontiers change as it maps);
 // the target changes only when the tour through it is longer than the best tour by more than
 // max(switch_margin_m, switch_fraction x its length).
+//
+// Bounded (issue 16: a cycle's cost must not grow with the building): the field is settled only
+// up to horizon_m of path cost. A frontier whose candidate cells (frontier_targets.hpp) are all
+// settled gets its exact target; one beyond (some candidate unsettled) enters the tour as a
+// provisional stop at its frontier cell nearest its centroid, with the least cost its target can
+// have (max of its straight-line bound and the least cost of its candidates, settled or not).
+// When the best tour's first stop is provisional, the horizon grows (1.5x, at least past that
+// stop's bound) and the tour is planned again, so the robot is only ever sent to an exact
+// target; a complete field makes every stop exact (horizon_m = 0: complete at once, the tour
+// before the bound).
 struct TourOptions {
   bool enabled = true;           // false: the frontier with the best score (frontier_targets.hpp)
   bool end_at_home = true;       // the tour ends at home (exploration does)
   double replan_period_s = 5.0;  // [s] of simulated (input) time
   double switch_margin_m = 2.0;
   double switch_fraction = 0.15;
-  int max_nodes = 80;  // frontiers in a tour: those with the cheapest targets
+  int max_nodes = 80;       // frontiers in a tour: those with the cheapest targets
+  double horizon_m = 10.0;  // [m of path cost] the field settled before planning (0: all of it)
 
   void check() const;  // throws std::invalid_argument naming the bad field
 };
@@ -103,7 +114,12 @@ struct ExplorerOptions {
   // A home plan that fails at planner.robot_radius_m is tried again at this clearance radius
   // (0: not): the robot drove here, so a way back exists, but SLAM's map may since have moved a
   // door jamb a cell inwards. Above the 0.10 m footprint; the follower slows near walls. Used
-  // only when below planner.robot_radius_m.
+  // only when below planner.robot_radius_m. The same radius serves exploration when frontiers
+  // are left, none is reachable at planner.robot_radius_m and neither is home (the map has sealed
+  // the robot in): the next target is then chosen on a path cost field and planned at this radius
+  // (a "narrow" target, followed and checked at it), before the robot gives up and goes home
+  // (freiburg-079 seed 3 went home with 92 % explored, its way back through a door SLAM had
+  // narrowed). Frontiers behind narrow gaps while home is reachable are left, as before.
   double home_fallback_radius_m = 0.13;
   int max_blocked_updates = 5;  // maps in a row with the robot boxed in: failed
   double max_time_s = 0.0;      // exploring + returning longer than this: failed (0: no limit)
@@ -144,6 +160,7 @@ struct ExplorerCounters {
   uint64_t planning_failures = 0;        // A* failures (targets and home)
   uint64_t home_plans = 0;
   uint64_t home_fallback_plans = 0;  // home plans found only at home_fallback_radius_m
+  uint64_t narrow_targets = 0;       // frontier targets reachable only at home_fallback_radius_m
 };
 
 struct ExplorerStatus {
@@ -172,11 +189,18 @@ struct ExplorerCycle {
   double targets_ms = 0.0;     // target choice (settling the field as far as it needs), A*, path checks
   double astar_ms = 0.0;       // of targets_ms: the A* plans (to targets and home)
   double total_ms = 0.0;
+  double total_cpu_ms = 0.0;         // the same update in CPU time of the calling thread (wall time under load is more)
   std::size_t changed_cells = 0;     // cells of the planning map that changed (all when full)
   std::size_t cost_field_cells = 0;  // cells of the path cost field settled
   std::size_t frontiers = 0;
   std::size_t frontier_cells = 0;
 };
+
+// The cycles' stage times as one series per stage [ms], in cycle order (for percentiles).
+struct CycleStageSeries {
+  std::vector<double> holes, distance_grid, frontiers, cost_field, targets, astar, total, total_cpu;
+};
+CycleStageSeries stage_series(const std::vector<ExplorerCycle>& cycles);
 
 // What to do after an input.
 struct ExplorerOutput {
@@ -225,6 +249,11 @@ class Explorer {
   void home_step(TimestampUs utime, ExplorerOutput& out);
   bool plan_to(Point2 goal, std::vector<Point2>& path, planning::PlanStatus& status,
                planning::AstarPlanner* planner = nullptr);
+  // The planner for the current target: the fallback one for a narrow target, else nullptr (the default).
+  planning::AstarPlanner* target_planner() { return narrow_target_ ? &home_fallback_planner_ : nullptr; }
+  // No frontier reachable: the choice on a field at home_fallback_radius_m (narrow_target_ set when
+  // it has a target).
+  TargetChoice narrow_choice(TimestampUs utime);
   bool path_ahead_is_clear() const;
   double remaining_path_m() const;
   void drop_target();
@@ -237,6 +266,16 @@ class Explorer {
   // kept unless the best tour is much shorter.
   TargetChoice next_choice(TimestampUs utime, const std::optional<FrontierTarget>& keep);
   TargetChoice tour_choice(TimestampUs utime, const std::optional<FrontierTarget>& keep);
+  // A stop of a tour: a frontier's exact target, or a provisional one beyond the settled field.
+  struct TourStop {
+    FrontierTarget target;
+    bool exact = true;
+  };
+  // The stops on the field as settled so far (exact and provisional, the cheapest max_nodes,
+  // `keep` first), counting reachable and unreachable frontiers in `choice`.
+  std::vector<TourStop> tour_stops(const std::optional<FrontierTarget>& keep, TargetChoice& choice);
+  // Orders the stops as a tour from the field's origin (then home); the order of stop indices.
+  std::vector<std::size_t> order_stops(const std::vector<TourStop>& stops, bool keep_first);
 
   ExplorerOptions options_;
   planning::AstarPlanner planner_;
@@ -253,6 +292,7 @@ class Explorer {
   PathCostField field_;
   HoleFilledMap holes_;
   FrontierTracker tracker_;
+  CandidateCache candidates_;  // the frontiers' target candidates, kept while their neighbourhood is unchanged
   std::vector<ExplorerCycle> cycles_;
   std::vector<Point2> target_history_;
   std::unordered_map<std::size_t, CellOdds> given_up_;  // cell index -> its log-odds when given up
@@ -262,6 +302,7 @@ class Explorer {
 
   std::vector<Point2> path_;  // the path sent last (empty: none or stop)
   std::optional<FrontierTarget> target_;
+  bool narrow_target_ = false;             // target_ was planned at home_fallback_radius_m
   std::optional<TimestampUs> arrived_us_;  // when the robot first came within arrival tolerance
   double best_remaining_m_ = 0.0;
   TimestampUs last_progress_us_ = 0;

@@ -21,25 +21,52 @@ nlohmann::json spread_ms(const std::vector<double>& ms) {
 }
 
 nlohmann::json timing_json(const ExploreReport& r) {
-  std::vector<double> holes, distance, frontiers, cost, targets, astar, total;
-  for (const ExplorerCycle& c : r.cycles) {
-    astar.push_back(c.astar_ms);
-    holes.push_back(c.holes_ms);
-    distance.push_back(c.distance_grid_ms);
-    frontiers.push_back(c.frontiers_ms);
-    cost.push_back(c.cost_field_ms);
-    targets.push_back(c.targets_ms);
-    total.push_back(c.total_ms);
-  }
+  const CycleStageSeries s = stage_series(r.cycles);
+  std::vector<double> cells;  // per map update (not ms: the same spread)
+  for (const ExplorerCycle& c : r.cycles) cells.push_back(static_cast<double>(c.cost_field_cells));
   return {{"explorer_cycle_ms",
-           {{"map_in_and_holes", spread_ms(holes)},
-            {"distance_grid", spread_ms(distance)},
-            {"frontiers", spread_ms(frontiers)},
-            {"cost_field", spread_ms(cost)},
-            {"targets_and_planning", spread_ms(targets)},
-            {"of_which_astar", spread_ms(astar)},
-            {"total", spread_ms(total)}}},
+           {{"map_in_and_holes", spread_ms(s.holes)},
+            {"distance_grid", spread_ms(s.distance_grid)},
+            {"frontiers", spread_ms(s.frontiers)},
+            {"cost_field", spread_ms(s.cost_field)},
+            {"targets_and_planning", spread_ms(s.targets)},
+            {"of_which_astar", spread_ms(s.astar)},
+            {"total", spread_ms(s.total)},
+            {"total_cpu", spread_ms(s.total_cpu)}}},
+          {"cost_field_cells_settled", spread_ms(cells)},
           {"slam_scan_ms", spread_ms(r.slam_scan_ms)}};
+}
+
+// Frontier count over time: every map update's frontiers (and frontier cells), at most one
+// sample per simulated second.
+nlohmann::json frontiers_over_time_json(const std::vector<ExplorerCycle>& cycles) {
+  nlohmann::json series = nlohmann::json::array();
+  double next_s = 0.0;
+  for (const ExplorerCycle& cycle : cycles) {
+    const double t = us_to_seconds(cycle.utime);
+    if (t + 1e-9 < next_s) continue;
+    series.push_back({t, cycle.frontiers, cycle.frontier_cells});
+    next_s = t + 1.0;
+  }
+  return {{"columns", {"time_s", "frontiers", "frontier_cells"}}, {"samples", series}};
+}
+
+nlohmann::json counters_json(const ExplorerCounters& c) {
+  return {{"map_updates", c.map_updates},
+          {"pose_updates", c.pose_updates},
+          {"paths_sent", c.paths_sent},
+          {"targets_chosen", c.targets_chosen},
+          {"targets_explored", c.targets_explored},
+          {"targets_reached", c.targets_reached},
+          {"targets_dropped", c.targets_dropped},
+          {"replans_blocked", c.replans_blocked},
+          {"planning_failures", c.planning_failures},
+          {"home_plans", c.home_plans},
+          {"home_fallback_plans", c.home_fallback_plans},
+          {"narrow_targets", c.narrow_targets},
+          {"tours_planned", c.tours_planned},
+          {"targets_switched", c.targets_switched},
+          {"frontier_cells_given_up", c.frontier_cells_given_up}};
 }
 
 }  // namespace
@@ -52,7 +79,6 @@ nlohmann::json report_to_json(const ExploreReport& r) {
   for (const auto& e : r.blacklist) {
     blacklist.push_back({{"x", e.point.x}, {"y", e.point.y}, {"reason", e.reason}, {"time_s", us_to_seconds(e.utime)}});
   }
-  const auto& c = r.explorer;
   const auto& a = r.agreement;
   json j;
   j["world"] = r.world_path;
@@ -80,6 +106,15 @@ nlohmann::json report_to_json(const ExploreReport& r) {
   j["final_slam_error_m"] = r.final_slam_error_m;
   j["collisions"] = r.collisions;
   j["contact_steps"] = r.contact_steps;
+  j["collision_events"] = json::array();
+  for (const ExploreReport::CollisionRecord& e : r.collision_events) {
+    json event = {{"time_s", e.time_s}, {"true_pose", {e.true_pose.x, e.true_pose.y, e.true_pose.theta}}};
+    if (e.slam_pose) {
+      event["slam_pose"] = {e.slam_pose->x, e.slam_pose->y, e.slam_pose->theta};
+      event["slam_error_m"] = distance(*e.slam_pose, e.true_pose);
+    }
+    j["collision_events"].push_back(event);
+  }
   j["sim_time_s"] = r.sim_time_s;
   j["wall_time_s"] = r.wall_time_s;
   j["setup_wall_time_s"] = r.setup_wall_time_s;
@@ -93,32 +128,9 @@ nlohmann::json report_to_json(const ExploreReport& r) {
                                               ? nlohmann::json(r.driven_m / r.coverage_geodesic_lower_bound_m)
                                               : nlohmann::json(nullptr);
   j["timing"] = timing_json(r);
-  // Frontier count over time: every map update's frontiers (and frontier cells), at most one
-  // sample per simulated second.
-  json series = json::array();
-  double next_s = 0.0;
-  for (const ExplorerCycle& cycle : r.cycles) {
-    const double t = us_to_seconds(cycle.utime);
-    if (t + 1e-9 < next_s) continue;
-    series.push_back({t, cycle.frontiers, cycle.frontier_cells});
-    next_s = t + 1.0;
-  }
-  j["frontiers_over_time"] = {{"columns", {"time_s", "frontiers", "frontier_cells"}}, {"samples", series}};
+  j["frontiers_over_time"] = frontiers_over_time_json(r.cycles);
   j["states"] = states;
-  j["explorer"] = {{"map_updates", c.map_updates},
-                   {"pose_updates", c.pose_updates},
-                   {"paths_sent", c.paths_sent},
-                   {"targets_chosen", c.targets_chosen},
-                   {"targets_explored", c.targets_explored},
-                   {"targets_reached", c.targets_reached},
-                   {"targets_dropped", c.targets_dropped},
-                   {"replans_blocked", c.replans_blocked},
-                   {"planning_failures", c.planning_failures},
-                   {"home_plans", c.home_plans},
-                   {"home_fallback_plans", c.home_fallback_plans},
-                   {"tours_planned", c.tours_planned},
-                   {"targets_switched", c.targets_switched},
-                   {"frontier_cells_given_up", c.frontier_cells_given_up}};
+  j["explorer"] = counters_json(r.explorer);
   j["blacklist"] = blacklist;
   j["frontiers_left"] = r.frontiers_left;
   j["unreachable_frontiers_left"] = r.unreachable_frontiers_left;
@@ -173,6 +185,9 @@ void write_run_image(const ExploreRunArtifacts& artifacts, const ExploreReport& 
     cv::circle(image, px(e.point), static_cast<int>(explorer.blacklist_radius_m * px_per_m), magenta, 1, cv::LINE_AA);
   }
   cv::circle(image, px({report.start.x, report.start.y}), static_cast<int>(0.1 * px_per_m), cyan, 2, cv::LINE_AA);
+  for (const ExploreReport::CollisionRecord& e : report.collision_events) {  // red rings, 0.3 m
+    cv::circle(image, px({e.true_pose.x, e.true_pose.y}), static_cast<int>(0.3 * px_per_m), red, 2, cv::LINE_AA);
+  }
   write_png(image, path);
 }
 

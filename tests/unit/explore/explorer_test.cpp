@@ -214,6 +214,54 @@ TEST(Explorer, AnUnreachableFrontierIsBlacklistedAndExplorationCompletes) {
   EXPECT_EQ(e.state(), ExplorationState::kCompleted);
 }
 
+// Drives an explorer on a fixed map as the tests above do: the robot is put at each target in
+// turn, until it returns home, finishes or (stop_beyond_x_m) a target lies beyond that x.
+// Returns whether such a target came.
+bool drive_on(Explorer& e, const OccupancyGrid& g, double stop_beyond_x_m = 1e9) {
+  e.on_pose(0, at(0.5, 1.0));
+  TimestampUs t = kSecond;
+  for (int i = 0; i < 30 && e.state() != ExplorationState::kReturningHome && !e.finished(); ++i) {
+    e.on_map(t, g);
+    if (const auto target = e.status().target) {
+      if (target->x > stop_beyond_x_m) return true;
+      t = hold(e, t, at(target->x, target->y), 15);
+    }
+    t += kSecond / 10;
+  }
+  return false;
+}
+
+TEST(Explorer, AFrontierReachableOnlyAtTheFallbackRadiusIsExploredNotLeft) {
+  // As above, but the gap is five cells (0.25 m): closed at the 0.17 m planning radius (its middle
+  // cell is 0.15 m from the jambs), open at the 0.13 m fallback radius (SLAM narrowing a door by
+  // a cell looks like this) and home lies beyond it: the map has sealed the robot in. With no
+  // frontier reachable at 0.17 m, and not home either, the robot is sent through the gap at
+  // 0.13 m (a narrow target) instead of going home.
+  OccupancyGrid g = box_grid(80, 40, -100, true);
+  fill_rect(g, 60, 0, 60, 39, 100);
+  fill_rect(g, 61, 1, 78, 38, 0);
+  fill_rect(g, 60, 18, 60, 22, -100);  // the gap, five cells
+  fill_rect(g, 61, 10, 70, 30, -100);  // seen through it
+  ExplorerOptions sealed;
+  sealed.home = Pose2{3.3, 1.0, 0.0};
+  Explorer e(sealed);
+  EXPECT_TRUE(drive_on(e, g, 3.05));
+  EXPECT_EQ(e.state(), ExplorationState::kExploringMap);
+  EXPECT_GE(e.status().counters.narrow_targets, 1u);
+  // Without the fallback the same room is left with its frontier, as in the test above; and so
+  // it is with home in the room (not sealed in).
+  ExplorerOptions no_fallback = sealed;
+  no_fallback.home_fallback_radius_m = 0.0;
+  Explorer strict(no_fallback);
+  drive_on(strict, g);
+  EXPECT_EQ(strict.state(), ExplorationState::kReturningHome);
+  EXPECT_EQ(strict.status().counters.narrow_targets, 0u);
+  Explorer home_inside;
+  drive_on(home_inside, g);
+  EXPECT_EQ(home_inside.state(), ExplorationState::kReturningHome);
+  EXPECT_EQ(home_inside.status().counters.narrow_targets, 0u);
+}
+
 TEST(Explorer, DropsATargetWhoseFrontierDisappearedAndMovesOn) {
   Explorer e;
   e.on_pose(0, at(0.5, 1.0));
