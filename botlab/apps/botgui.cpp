@@ -569,6 +569,9 @@ int main(int argc, char** argv) {
   ViewerChannels& ch = o.headless.feeder.channels;
   app.add_option("--map-channel", ch.map, "occupancy_grid_t")->capture_default_str()->group("Channels");
   app.add_option("--particles-channel", ch.particles, "particles_t")->capture_default_str()->group("Channels");
+  app.add_option("--hypotheses-channel", ch.hypotheses, "particles_t: global localization's hypotheses")
+      ->capture_default_str()
+      ->group("Channels");
   app.add_option("--slam-pose-channel", ch.slam_pose, "pose_xyt_t")->capture_default_str()->group("Channels");
   app.add_option("--odometry-channel", ch.odometry, "odometry_t")->capture_default_str()->group("Channels");
   app.add_option("--true-pose-channel", ch.true_pose, "pose_xyt_t")->capture_default_str()->group("Channels");

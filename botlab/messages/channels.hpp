@@ -22,4 +22,7 @@ inline constexpr char kExplorationTour[] =
     "EXPLORATION_TOUR";                                   // robot_path_t: frontier targets in tour order, then home
 inline constexpr char kFirmwareStatus[] = "MBOT_STATUS";  // mbot_firmware_status_t
 
+// particles_t: global localization's hypotheses (the modes: pose, weight) while unsure.
+inline constexpr char kSlamHypotheses[] = "SLAM_HYPOTHESES";
+
 }  // namespace botlab::channels

@@ -138,6 +138,20 @@ std::vector<NodeMessage> SlamNode::publish(std::vector<slam::ScanOutcome> outcom
       }
       out.push_back({options_.channels.particles_out, encode_message(msg)});
     }
+    if (options_.publish_hypotheses && (!o.hypotheses.empty() || hypotheses_shown_)) {
+      lcmtypes::particles_t msg;
+      msg.utime = o.utime;
+      msg.num_particles = static_cast<int32_t>(o.hypotheses.size());
+      for (const slam::PoseHypothesis& h : o.hypotheses) {
+        lcmtypes::particle_t q;
+        q.pose = pose_message(o.utime, h.pose);
+        q.parent_pose = q.pose;
+        q.weight = h.weight;
+        msg.particles.push_back(q);
+      }
+      out.push_back({options_.channels.hypotheses_out, encode_message(msg)});
+      hypotheses_shown_ = !o.hypotheses.empty();
+    }
     if (o.map_due) {
       out.push_back({options_.channels.map_out, encode_message(to_grid_message(core_.map(), o.utime))});
       last_map_utime_ = o.utime;

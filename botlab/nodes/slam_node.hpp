@@ -6,7 +6,8 @@
 // In:  LIDAR (lidar_t), ODOMETRY (odometry_t) and, with use_gyro, MBOT_IMU (mbot_imu_t); in
 //      mapping only LIDAR and the reference pose channel (pose_xyt_t; default SLAM_POSE).
 // Out: SLAM_POSE (pose_xyt_t, utime = the scan's utime, robot clock) and SLAM_PARTICLES
-//      (particles_t) for every processed scan, SLAM_MAP (occupancy_grid_t) when a map is due
+//      (particles_t) for every processed scan, SLAM_HYPOTHESES (particles_t) while global
+//      localization is unsure, SLAM_MAP (occupancy_grid_t) when a map is due
 //      (slam/map_schedule.hpp), and at finish() the final map, stamped with the last scan, when
 //      the schedule had not published it yet: an offline run always ends with its last map.
 // Clocks: LIDAR and ODOMETRY are paired by utime (both robot clock). A reference channel on the
@@ -34,6 +35,7 @@ struct SlamChannels {
   std::string pose_out = channels::kSlamPose;
   std::string map_out = channels::kSlamMap;
   std::string particles_out = channels::kSlamParticles;
+  std::string hypotheses_out = channels::kSlamHypotheses;
 };
 
 struct SlamNodeOptions {
@@ -41,6 +43,9 @@ struct SlamNodeOptions {
   slam::AngleConvention lidar_convention = slam::AngleConvention::kClockwise;
   bool reference_on_log_clock = false;  // true for TRUE_POSE (OptiTrack, logged on the laptop)
   bool publish_particles = true;
+  // Global localization: SLAM_HYPOTHESES (particles_t, one particle per mode: its pose and share
+  // of the weight) for every scan while unsure, then one empty message when the modes are gone.
+  bool publish_hypotheses = true;
   // Odometry's heading changes taken from the gyro (slam::GyroOdometry on the IMU channel):
   // on sweep_drive_square full SLAM's RMS error drops by a fifth (see the SLAM README). Off
   // unless asked; the slam program turns it on.
@@ -96,6 +101,7 @@ class SlamNode : public Node {
   std::deque<TimestampUs> recent_offsets_us_;
   std::vector<slam::ScanOutcome> last_outcomes_;
   std::optional<TimestampUs> last_scan_utime_;  // the newest processed scan
+  bool hypotheses_shown_ = false;               // the last SLAM_HYPOTHESES message was not empty
   std::optional<TimestampUs> last_map_utime_;   // the scan the newest published map is for
   SlamNodeCounters counters_;
 };

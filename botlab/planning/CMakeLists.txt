@@ -4,6 +4,7 @@ add_library(botlab_planning STATIC
   astar.cpp
   astar_harness.cpp
   clearance.cpp
+  disambiguation_viewpoint.cpp
   distance_grid.cpp
   path_simplify.cpp
   poses_file.cpp

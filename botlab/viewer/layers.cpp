@@ -28,6 +28,7 @@ const std::array<LayerInfo, kNumLayers>& layer_table() {
       {Layer::kGrid, "grid", 'g', false, "1 m grid lines"},
       {Layer::kLidar, "lidar", 'l', true, "lidar rays (LIDAR)"},
       {Layer::kParticles, "particles", 'p', true, "particles (SLAM_PARTICLES)"},
+      {Layer::kHypotheses, "hypotheses", 'y', true, "global localization's hypotheses while unsure (SLAM_HYPOTHESES)"},
       {Layer::kTraces, "traces", 't', true, "pose traces"},
       {Layer::kPath, "path", 'c', true, "planned path (CONTROLLER_PATH)"},
       {Layer::kSlamPose, "slam", '1', true, "SLAM pose (SLAM_POSE)"},

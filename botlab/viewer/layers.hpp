@@ -14,6 +14,7 @@ enum class Layer {
   kGrid,
   kLidar,
   kParticles,
+  kHypotheses,
   kTraces,
   kPath,
   kSlamPose,
@@ -22,7 +23,7 @@ enum class Layer {
   kExploration,
   kHud,
 };
-inline constexpr std::size_t kNumLayers = 13;
+inline constexpr std::size_t kNumLayers = 14;
 
 struct LayerInfo {
   Layer layer;

@@ -338,6 +338,29 @@ void Renderer::draw_particles(const Scene& scene, const ViewTransform& view) {
   }
 }
 
+// Each hypothesis: a ring whose area grows with its weight (radius from the robot's radius at
+// weight 0 to four times it at weight 1), a heading line, and its weight in percent beside it.
+double hypothesis_radius_m(double robot_radius_m, double weight) {
+  return robot_radius_m * (1.0 + 3.0 * std::sqrt(std::clamp(weight, 0.0, 1.0)));
+}
+
+void Renderer::draw_hypotheses(const Scene& scene, const ViewTransform& view) {
+  const cv::Scalar c = scalar(colours::kHypothesis);
+  for (const Particle& h : *scene.hypotheses) {
+    const cv::Point2d q = view.to_pixel({h.pose.x, h.pose.y});
+    if (!finite(q) || !inside(q, frame_.size(), 80) || !std::isfinite(h.weight)) continue;
+    const double w = std::clamp(h.weight, 0.0, 1.0);
+    const double r = std::max(5.0, hypothesis_radius_m(options_.robot_radius_m, w) * view.pixels_per_meter());
+    cv::circle(frame_, fixed(q), static_cast<int>(r * kFixed), c, 2, cv::LINE_AA, kShift);
+    const cv::Point2d tip = q + cv::Point2d(std::cos(h.pose.theta), -std::sin(h.pose.theta)) * r;
+    cv::line(frame_, fixed(q), fixed(tip), c, 2, cv::LINE_AA, kShift);
+    char label[16];
+    std::snprintf(label, sizeof label, "%.0f%%", 100.0 * w);
+    text(frame_, label, {static_cast<int>(q.x + r + 3), static_cast<int>(q.y - 3)}, colours::kHypothesis,
+         options_.font_scale);
+  }
+}
+
 void Renderer::draw_path(const std::vector<Pose2>& path, const ViewTransform& view, const cv::Scalar& colour,
                          bool dashed) {
   std::vector<Point2> points;
@@ -388,6 +411,10 @@ std::vector<Renderer::LegendItem> Renderer::legend_items(const Scene& scene, con
   }
   if (scene.particles && !scene.particles->empty() && shown.shown(Layer::kParticles)) {
     items.push_back({K::kDot, colours::kParticles, count(scene.particles->size(), "particle", "particles")});
+  }
+  if (scene.hypotheses && !scene.hypotheses->empty() && shown.shown(Layer::kHypotheses)) {
+    items.push_back(
+        {K::kRing, colours::kHypothesis, count(scene.hypotheses->size(), "hypothesis", "hypotheses") + " (unsure)"});
   }
   if (scene.tour && !scene.tour->empty() && shown.shown(Layer::kExploration)) {
     items.push_back({K::kLine, colours::kTour, "tour (" + count(scene.tour->size(), "stop", "stops") + ")"});
@@ -617,6 +644,7 @@ const cv::Mat& Renderer::render(const Scene& scene, const MapLayers& layers, con
     }
   }
   if (scene.particles && shown.shown(Layer::kParticles)) draw_particles(scene, view);
+  if (scene.hypotheses && shown.shown(Layer::kHypotheses)) draw_hypotheses(scene, view);
   if (scene.tour && scene.tour->size() > 0 && shown.shown(Layer::kExploration)) {
     // The frontier tour from the robot: dashed legs between targets (straight lines, not paths).
     std::vector<Point2> legs;

@@ -37,6 +37,8 @@ inline const cv::Vec3b kLidar{0, 215, 245};       // yellow
 inline const cv::Vec3b kGrid{95, 95, 95};
 inline const cv::Vec3b kText{245, 245, 245};
 inline const cv::Vec3b kNote{60, 200, 255};  // amber: something is missing or wrong
+// Light blue: global localization's hypotheses.
+inline const cv::Vec3b kHypothesis{255, 160, 60};
 const cv::Vec3b& of(PoseSource source);
 }  // namespace colours
 
@@ -82,6 +84,10 @@ struct SliderLayout {
 };
 SliderLayout slider_layout(cv::Size image_size);
 
+// The radius [m] of a hypothesis's ring of weight w in [0, 1]: robot_radius_m * (1 + 3 sqrt(w))
+// (a heavier place, a larger ring; the weight is also written beside it).
+double hypothesis_radius_m(double robot_radius_m, double weight);
+
 class Renderer {
  public:
   explicit Renderer(RenderOptions options = {});
@@ -103,6 +109,7 @@ class Renderer {
   void draw_polyline(const std::vector<Point2>& points, const ViewTransform& view, const cv::Scalar& colour,
                      int thickness, bool dashed = false);
   void draw_particles(const Scene& scene, const ViewTransform& view);
+  void draw_hypotheses(const Scene& scene, const ViewTransform& view);
   void draw_path(const std::vector<Pose2>& path, const ViewTransform& view, const cv::Scalar& colour, bool dashed);
   void draw_pose(const Pose2& pose, const ViewTransform& view, PoseSource source);
   void draw_hud(const Scene& scene, const MapLayers& layers, const ViewTransform& view, const Annotations& a);

@@ -89,6 +89,11 @@ struct Scene {
   std::optional<std::vector<Particle>> particles;  // nullopt until a particles message
   TimestampUs particles_utime = 0;
 
+  // Global localization's hypotheses (the particle set's modes, weight = share of the set's
+  // weight) while the filter is unsure; empty once it is confident. nullopt until a message.
+  std::optional<std::vector<Particle>> hypotheses;
+  TimestampUs hypotheses_utime = 0;
+
   std::optional<std::vector<Pose2>> path;  // the latest planned path (may be empty: "stop")
   TimestampUs path_utime = 0;
 

@@ -122,6 +122,18 @@ int main(int argc, char** argv) {
       ->group("global-localization");
   app.add_flag("--all-records", localization.all_records, "global-localization: per-scan CSV rows of every trial")
       ->group("global-localization");
+  app.add_flag("--disambiguate", localization.disambiguate,
+               "global-localization: while SLAM is ambiguous, drive to where the look-alike places' expected scans "
+               "differ most (active disambiguation)")
+      ->group("global-localization");
+  app.add_option("--viewpoint-max-travel", localization.viewpoint.max_travel_m,
+                 "global-localization --disambiguate: viewpoints within this path length [m]")
+      ->capture_default_str()
+      ->group("global-localization");
+  app.add_option("--viewpoint-min-difference", localization.viewpoint.min_difference,
+                 "global-localization --disambiguate: a useful viewpoint: this fraction of the expected rays differ")
+      ->capture_default_str()
+      ->group("global-localization");
   app.add_option("--roughen-xy", gl.global.roughen_xy_m, "global-localization: roughening [m]")
       ->capture_default_str()
       ->group("global-localization");

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <stdexcept>
 
 #include "botlab/common/map_file.hpp"
@@ -114,6 +115,8 @@ class LocalizationObserver : public SimObserver {
   }
 
   void finish() { handle(core_.finish()); }
+  // Called after each processed scan with the truth at its utime and the newest truth.
+  std::function<void(const slam::ScanOutcome&, const Pose2& truth_at_scan, const StampedPose2& truth_now)> on_outcome;
   std::vector<ScanRecord> records;
   double cpu_s = 0.0;
   double driven_m() const { return driven_m_; }
@@ -168,6 +171,7 @@ class LocalizationObserver : public SimObserver {
         }
       }
       records.push_back(r);
+      if (on_outcome) on_outcome(o, *truth, truth_.back());
     }
   }
 
@@ -176,6 +180,75 @@ class LocalizationObserver : public SimObserver {
   slam::GyroOdometry gyro_;
   std::vector<StampedPose2> truth_;
   double driven_m_ = 0.0;
+};
+
+// Route in the start frame (RTR's) from world poses.
+std::vector<Pose2> in_start_frame(const Pose2& start, std::vector<Pose2> route) {
+  const Pose2 to_start = start.inverse();
+  for (Pose2& w : route) w = to_start.compose(w);
+  return route;
+}
+
+// Active disambiguation (see the header): drives to a viewpoint while SLAM is ambiguous.
+class Disambiguator {
+ public:
+  Disambiguator(const OccupancyGrid& map, const planning::DistanceGrid& grid, const std::vector<CellIndex>& cells,
+                const GlobalLocalizationExperimentOptions& o, const Pose2& start, RtrCommandSource& source,
+                uint64_t seed)
+      : map_(map), grid_(grid), cells_(cells), options_(o), start_(start), source_(source), rng_(seed) {}
+
+  void on_outcome(const slam::ScanOutcome& outcome, const Pose2& truth_at_scan, const StampedPose2& truth_now) {
+    if (leg_started_us_) {
+      const bool timed_out = truth_now.utime - *leg_started_us_ > seconds_to_us(options_.leg_timeout_s);
+      if (!source_.done() && !timed_out) return;
+      leg_started_us_.reset();
+      resume(truth_now.pose);
+    }
+    if (!outcome.confidence || outcome.confidence->confident || !outcome.look_alikes ||
+        outcome.look_alikes->rivals.empty()) {
+      return;
+    }
+    std::vector<planning::PlaceHypothesis> places{{outcome.look_alikes->winner.pose, 1.0}};
+    for (const slam::LookAlikePlace& p : outcome.look_alikes->rivals) places.push_back({p.pose, 1.0});
+    const std::optional<planning::Viewpoint> v = planning::choose_viewpoint(map_, grid_, places, options_.viewpoint);
+    if (!v) {
+      ++no_viewpoint;
+      return;
+    }
+    // The path in the robot's frame at the scan, put on the map where the robot truly was then.
+    std::vector<Pose2> route;
+    for (std::size_t i = 1; i < v->path_robot.size(); ++i) {
+      const Point2& b = v->path_robot[i];
+      const Point2& a = v->path_robot[i - 1];
+      route.push_back(truth_at_scan.compose({b.x, b.y, std::atan2(b.y - a.y, b.x - a.x)}));
+    }
+    if (route.empty()) return;
+    source_.replace_path(in_start_frame(start_, route));
+    leg_started_us_ = truth_now.utime;
+    ++legs;
+    planned_m += v->path_length_m;
+  }
+
+  int legs = 0;
+  int no_viewpoint = 0;
+  double planned_m = 0.0;
+
+ private:
+  void resume(const Pose2& from) {
+    const double length_m = 1.5 * options_.controller.limits.max_v_mps * options_.duration_s;
+    std::vector<Pose2> route = random_route(map_, grid_, cells_, from, length_m, options_, rng_);
+    if (route.empty()) route.push_back(from);
+    source_.replace_path(in_start_frame(start_, route));
+  }
+
+  const OccupancyGrid& map_;
+  const planning::DistanceGrid& grid_;
+  const std::vector<CellIndex>& cells_;
+  const GlobalLocalizationExperimentOptions& options_;
+  Pose2 start_;
+  RtrCommandSource& source_;
+  slam::Rng rng_;
+  std::optional<TimestampUs> leg_started_us_;
 };
 
 std::string stem_of(const std::string& path) { return std::filesystem::path(path).stem().string(); }
@@ -213,8 +286,7 @@ GlobalLocalizationTrial run_global_localization_trial(const OccupancyGrid& map, 
   const double speed_mps = o.controller.limits.max_v_mps;
   std::vector<Pose2> route = random_route(map, grid, cells, t.start, 1.5 * speed_mps * o.duration_s, o, rng);
   if (route.empty()) route.push_back(t.start);  // no reachable goal: the robot stays
-  const Pose2 to_start = t.start.inverse();
-  for (Pose2& w : route) w = to_start.compose(w);  // RTR waypoints are in the start frame
+  route = in_start_frame(t.start, route);       // RTR waypoints are in the start frame
 
   SimOptions so;
   apply_noise_preset(o.noise, so);
@@ -234,9 +306,18 @@ GlobalLocalizationTrial run_global_localization_trial(const OccupancyGrid& map, 
   slam_options.seed = seed;
   slam::SlamCore core(slam_options, map);
   LocalizationObserver loc(core, o);
+  Disambiguator disambiguator(map, grid, cells, o, t.start, source, seed ^ 0x4449534dULL);
+  if (o.disambiguate) {
+    loc.on_outcome = [&disambiguator](const slam::ScanOutcome& out, const Pose2& at_scan, const StampedPose2& now) {
+      disambiguator.on_outcome(out, at_scan, now);
+    };
+  }
   sim.add_observer(loc);
   sim.run_until(seconds_to_us(o.duration_s));
   loc.finish();
+  t.disambiguation_legs = disambiguator.legs;
+  t.no_viewpoint = disambiguator.no_viewpoint;
+  t.disambiguation_m = disambiguator.planned_m;
 
   const std::vector<ScanRecord>& r = loc.records;
   t.scans = static_cast<int>(r.size());
@@ -279,6 +360,7 @@ GlobalLocalizationTrial run_global_localization_trial(const OccupancyGrid& map, 
     }
     t.rms_error_after_m = std::sqrt(sum2 / static_cast<double>(r.end() - first));
     t.success = *t.confident_scan <= o.target_scans && t.stayed_correct;
+    t.right_by_end = t.stayed_correct;
   }
   if (keep_records) t.records = r;
   return t;
@@ -297,6 +379,9 @@ GlobalLocalizationWorldSummary summarize(const std::string& world, const std::ve
     s.false_confidence_trials += t.false_confident_scans > 0;
     s.ambiguous_trials += t.ambiguous_scan.has_value();
     s.ambiguous_at_end += t.ambiguous_at_end;
+    s.right_by_end += t.right_by_end;
+    s.disambiguation_legs += t.disambiguation_legs;
+    s.trials_with_legs += t.disambiguation_legs > 0;
     cpu += t.cpu_s;
     total_scans += t.scans;
     if (!t.confident_scan) continue;
@@ -317,6 +402,7 @@ GlobalLocalizationWorldSummary summarize(const std::string& world, const std::ve
 
 GlobalLocalizationResult run_global_localization_experiment(const RunSetup& setup,
                                                             const GlobalLocalizationExperimentOptions& options) {
+  if (options.disambiguate) options.viewpoint.check();  // once, naming the field
   GlobalLocalizationResult result;
   result.options = options;
   result.options.noise = setup.noise;
@@ -353,6 +439,10 @@ nlohmann::json to_json(const GlobalLocalizationWorldSummary& s) {
           {"wrong_at_confidence", s.wrong_at_confidence},
           {"ambiguous_trials", s.ambiguous_trials},
           {"ambiguous_at_end", s.ambiguous_at_end},
+          {"right_by_end", s.right_by_end},
+          {"right_by_end_rate", rate(s.right_by_end)},
+          {"disambiguation_legs", s.disambiguation_legs},
+          {"trials_with_disambiguation_legs", s.trials_with_legs},
           {"scans_to_confident", {{"median", s.scans_median}, {"p95", s.scans_p95}, {"max", s.scans_max}}},
           {"rms_error_after_confident_median_m", s.rms_after_median_m},
           {"slam_cpu_per_scan_ms", s.cpu_per_scan_ms}};
@@ -384,6 +474,10 @@ nlohmann::json to_json(const GlobalLocalizationTrial& t) {
           {"ambiguous_at_end", t.ambiguous_at_end},
           {"max_places", t.max_places},
           {"look_alike_searches", t.searches},
+          {"disambiguation_legs", t.disambiguation_legs},
+          {"no_viewpoint", t.no_viewpoint},
+          {"disambiguation_planned_m", t.disambiguation_m},
+          {"right_by_end", t.right_by_end},
           {"success", t.success},
           {"max_particles", t.max_particles},
           {"final_particles", t.final_particles},
@@ -414,7 +508,8 @@ nlohmann::json to_json(const GlobalLocalizationResult& result) {
                    {"augmented_mcl", o.slam.filter.augmented.enabled},
                    {"likelihood_scale", o.slam.sensor.log_likelihood_scale},
                    {"ray_stride", o.slam.sensor.ray_stride},
-                   {"gyro", o.gyro}};
+                   {"gyro", o.gyro},
+                   {"disambiguate", o.disambiguate}};
   j["trials"] = nlohmann::json::array();
   for (const auto& t : result.trials) j["trials"].push_back(to_json(t));
   return j;
@@ -487,7 +582,7 @@ ExperimentOutput global_localization_output(const RunSetup& setup, const GlobalL
   }
   out.tables.emplace_back("-trials", std::move(trials));
   out.tables.emplace_back("-scans", std::move(scans));
-  char line[320];
+  char line[480];
   out.summary = "global localization, " + std::to_string(options.trials_per_world) + " random starts per world, " +
                 "success = confident within " + std::to_string(options.target_scans) + " scans and within " +
                 std::to_string(options.tolerance_m).substr(0, 4) + " m / " +
@@ -497,11 +592,13 @@ ExperimentOutput global_localization_output(const RunSetup& setup, const GlobalL
   out.claims_hold = !result.worlds.empty();
   for (const GlobalLocalizationWorldSummary& s : rows) {
     std::snprintf(line, sizeof line,
-                  "\n  %-28s success %3d/%-3d (%.1f%%), confident %d, false confidence %d, ambiguous %d (at end %d); "
+                  "\n  %-28s success %3d/%-3d (%.1f%%), confident %d, right by the end %d, false confidence %d, "
+                  "ambiguous %d (at end %d), disambiguation legs %d (in %d trials); "
                   "scans to confident median %.1f p95 %.1f max %.0f; RMS after %.3f m; SLAM %.2f ms/scan",
                   s.world.c_str(), s.successes, s.trials, s.trials ? 100.0 * s.successes / s.trials : 0.0, s.confident,
-                  s.false_confidence_trials, s.ambiguous_trials, s.ambiguous_at_end, s.scans_median, s.scans_p95,
-                  s.scans_max, s.rms_after_median_m, s.cpu_per_scan_ms);
+                  s.right_by_end, s.false_confidence_trials, s.ambiguous_trials, s.ambiguous_at_end,
+                  s.disambiguation_legs, s.trials_with_legs, s.scans_median, s.scans_p95, s.scans_max,
+                  s.rms_after_median_m, s.cpu_per_scan_ms);
     out.summary += line;
   }
   for (const GlobalLocalizationWorldSummary& s : result.worlds) {

@@ -16,6 +16,15 @@
 //    the simulator stamps them; realistic noise (sim/lib/noise_presets.hpp);
 //  - measured at every processed scan: the estimate's error against TRUE_POSE interpolated at
 //    the scan's utime (the simulator has one clock, the lidar sits at the rotation centre).
+//  - active disambiguation (disambiguate, issue 17): whenever SLAM reports the look-alike search
+//    ambiguous (ScanOutcome::look_alikes with rivals) and the robot is not already on such a leg,
+//    planning::choose_viewpoint picks a relative motion after which the places' expected scans
+//    differ most (from the winner and the rivals, equally weighted), and the robot drives it
+//    instead of its random route: the motion's path, in the robot's frame at that scan, is put
+//    on the map by the true pose then (what odometry would do over the leg's metre or two; the
+//    choice itself uses only SLAM's places and the map). When the leg is done (or after
+//    leg_timeout_s) the robot drives a new random route from where it is. No viewpoint (a
+//    symmetric world): the random route goes on.
 // Per trial: the scan at which the test first became confident (1 = the first processed scan),
 // the error then, whether the error stayed within tolerance_m and tolerance_rad at every scan
 // from then to the end, the scans on which the test said confident while the error was
@@ -32,6 +41,7 @@
 
 #include "botlab/common/pose2.hpp"
 #include "botlab/control/rtr_controller.hpp"
+#include "botlab/planning/disambiguation_viewpoint.hpp"
 #include "botlab/slam/gyro_odometry.hpp"
 #include "botlab/slam/slam_core.hpp"
 #include "sim/experiments/experiment_outputs.hpp"
@@ -56,6 +66,9 @@ struct GlobalLocalizationExperimentOptions {
   bool gyro = true;                             // SLAM's heading changes from the gyro
   bool all_records = false;                     // per-scan records of every trial (default: each world's first)
   slam::GyroOdometryOptions gyro_options;
+  bool disambiguate = false;  // drive to where the look-alike places differ (see the header)
+  planning::ViewpointOptions viewpoint;
+  double leg_timeout_s = 20.0;  // a disambiguation leg is given up after this long
 };
 
 // Global localization (slam::use_global_localization) with per-ray times as logged and the
@@ -113,6 +126,10 @@ struct GlobalLocalizationTrial {
   int max_places = 0;                       // the most places a look-alike search found
   int searches = 0;                         // look-alike searches
   bool ambiguous_at_end = false;
+  int disambiguation_legs = 0;    // viewpoints driven to
+  int no_viewpoint = 0;           // ambiguous searches for which no useful viewpoint was found
+  double disambiguation_m = 0.0;  // the legs' planned path lengths, summed
+  bool right_by_end = false;      // confident within the trial and within tolerance from then on
   bool success = false;
   std::size_t max_particles = 0;    // the most any scan weighted (the initial spread)
   std::size_t final_particles = 0;  // after the last scan
@@ -132,6 +149,9 @@ struct GlobalLocalizationWorldSummary {
   int wrong_at_confidence = 0;      // outside the tolerance when it became confident
   int ambiguous_trials = 0;         // reported ambiguous at some scan
   int ambiguous_at_end = 0;         // ... and still at the end
+  int right_by_end = 0;             // confident within the trial (any scan) and right from then on
+  int disambiguation_legs = 0;      // over the trials
+  int trials_with_legs = 0;
   // Over the trials that became confident (-1 when none did).
   double scans_median = -1.0, scans_p95 = -1.0, scans_max = -1.0;
   double rms_after_median_m = -1.0;  // median over trials of the RMS error after convergence

@@ -20,14 +20,27 @@ std::vector<Pose2> square_waypoints(double side_m, int laps) {
   return out;
 }
 
-RtrCommandSource::RtrCommandSource(std::vector<Pose2> waypoints, const RtrSourceOptions& options)
-    : waypoints_(std::move(waypoints)), options_(options), controller_(options.controller) {
-  if (waypoints_.empty()) throw std::invalid_argument("RTR path: no waypoints");
-  for (const Pose2& w : waypoints_) {
+namespace {
+void check_path(const std::vector<Pose2>& waypoints) {
+  if (waypoints.empty()) throw std::invalid_argument("RTR path: no waypoints");
+  for (const Pose2& w : waypoints) {
     if (!std::isfinite(w.x) || !std::isfinite(w.y) || !std::isfinite(w.theta)) {
       throw std::invalid_argument("RTR path: waypoints must be finite");
     }
   }
+}
+}  // namespace
+
+RtrCommandSource::RtrCommandSource(std::vector<Pose2> waypoints, const RtrSourceOptions& options)
+    : waypoints_(std::move(waypoints)), options_(options), controller_(options.controller) {
+  check_path(waypoints_);
+}
+
+void RtrCommandSource::replace_path(std::vector<Pose2> waypoints) {
+  check_path(waypoints);
+  waypoints_ = std::move(waypoints);
+  path_replaced_ = true;
+  done_at_us_.reset();
 }
 
 void RtrCommandSource::poll(TimestampUs now_us, std::vector<MotorCommand>& arrived) {
@@ -51,12 +64,12 @@ void RtrCommandSource::on_true_pose(const StampedPose2& pose) {
 
 void RtrCommandSource::on_pose(TimestampUs utime, const Pose2& pose) {
   double dt_s = 0.0;
-  if (!last_pose_us_) {
+  if (!last_pose_us_ || path_replaced_) {
     // set_path takes the path from the first waypoint not already reached from here.
     controller_.set_path(waypoints_, pose);
-  } else {
-    dt_s = us_to_seconds(utime - *last_pose_us_);
+    path_replaced_ = false;
   }
+  if (last_pose_us_) dt_s = us_to_seconds(utime - *last_pose_us_);
   last_pose_us_ = utime;
   // On the first pose dt is 0: the velocity limiter holds its (zero) output, which still
   // starts the firmware's watchdog clock.

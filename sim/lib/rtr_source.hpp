@@ -42,6 +42,10 @@ class RtrCommandSource : public CommandSource, public SimObserver {
   void on_odometry(TimestampUs utime, const Pose2& pose) override;
   void on_true_pose(const StampedPose2& pose) override;
 
+  // Follows `waypoints` (start frame) from the next pose on instead of the path so far (the
+  // controller starts it as set_path does). Throws std::invalid_argument as the constructor.
+  void replace_path(std::vector<Pose2> waypoints);
+
   const RtrController& controller() const { return controller_; }
   bool done() const { return controller_.done(); }
   // When the controller first reported the path done, if it has.
@@ -55,6 +59,7 @@ class RtrCommandSource : public CommandSource, public SimObserver {
   RtrSourceOptions options_;
   RtrController controller_;
   std::optional<TimestampUs> last_pose_us_;
+  bool path_replaced_ = false;
   std::vector<MotorCommand> pending_;
   std::optional<TimestampUs> done_at_us_;
   uint64_t commands_sent_ = 0;

@@ -80,8 +80,8 @@ void LogPlayer::seek(double t_s) {
     // Rebuild: only the last message of each latest-state channel matters (two for the lidar,
     // whose ray timing may use the period between scans); poses are all needed for the traces.
     const ViewerChannels& ch = feeder_.options().channels;
-    std::map<std::string, int> wanted = {
-        {ch.map, 1}, {ch.particles, 1}, {ch.path, 1}, {ch.exploration, 1}, {ch.lidar, 2}};
+    std::map<std::string, int> wanted = {{ch.map, 1},  {ch.particles, 1},   {ch.hypotheses, 1},
+                                         {ch.path, 1}, {ch.exploration, 1}, {ch.lidar, 2}};
     for (PoseSource s : {PoseSource::kSlam, PoseSource::kOdometry, PoseSource::kTruth}) wanted.erase(ch.of(s));
     std::vector<bool> keep(end, false);
     for (std::size_t i = end; i-- > 0;) {

@@ -80,7 +80,7 @@ bool SceneFeeder::is_viewer_channel(const std::string& channel) const {
   const ViewerChannels& c = options_.channels;
   return channel == c.map || channel == c.particles || channel == c.slam_pose || channel == c.odometry ||
          channel == c.true_pose || channel == c.path || channel == c.exploration || channel == c.lidar ||
-         channel == c.tour;
+         channel == c.tour || channel == c.hypotheses;
 }
 
 void SceneFeeder::observe_time(TimestampUs time_us) {
@@ -127,6 +127,14 @@ bool SceneFeeder::handle(const std::string& channel, const std::vector<uint8_t>&
       for (const auto& p : msg->particles) particles.push_back({from_message(p.pose).pose, p.weight});
       scene_.particles = std::move(particles);
       scene_.particles_utime = msg->utime;
+    }
+  } else if (channel == ch.hypotheses) {
+    if (const auto msg = decode<lcmtypes::particles_t>(channel, data, "particles_t")) {
+      std::vector<Particle> hypotheses;
+      hypotheses.reserve(msg->particles.size());
+      for (const auto& p : msg->particles) hypotheses.push_back({from_message(p.pose).pose, p.weight});
+      scene_.hypotheses = std::move(hypotheses);
+      scene_.hypotheses_utime = msg->utime;
     }
   } else if (channel == ch.path) {
     if (const auto msg = decode<lcmtypes::robot_path_t>(channel, data, "robot_path_t")) {

@@ -1,7 +1,8 @@
 #pragma once
 // The viewer's edge: LCM messages (live, or events of a log) in, viewer::Scene out. Channels
 // and their types are BotLab's (botlab/messages/channels.hpp), each overridable:
-//   SLAM_MAP occupancy_grid_t, SLAM_PARTICLES particles_t, SLAM_POSE / ODOMETRY / TRUE_POSE
+//   SLAM_MAP occupancy_grid_t, SLAM_PARTICLES particles_t, SLAM_HYPOTHESES particles_t (global
+//   localization's modes: pose, weight), SLAM_POSE / ODOMETRY / TRUE_POSE
 //   pose_xyt_t (odometry_t has the same fingerprint), CONTROLLER_PATH robot_path_t,
 //   EXPLORATION_STATUS exploration_status_t, LIDAR lidar_t.
 // Every event advances the scene's clock (its log or receive time); messages of other channels
@@ -40,6 +41,7 @@ namespace botlab::viewer {
 struct ViewerChannels {
   std::string map = channels::kSlamMap;
   std::string particles = channels::kSlamParticles;
+  std::string hypotheses = channels::kSlamHypotheses;
   std::string slam_pose = channels::kSlamPose;
   std::string odometry = channels::kOdometry;
   std::string true_pose = channels::kTruePose;

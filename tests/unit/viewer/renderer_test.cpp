@@ -115,6 +115,40 @@ TEST_F(RendererTest, TheTourIsDrawnWithTheExplorationLayer) {
   EXPECT_EQ(at(hidden, px(stop)), map_colour(-100));
 }
 
+TEST_F(RendererTest, HypothesesAreRingsSizedByWeightWithTheirShare) {
+  // Two places the filter is unsure between: a heavy one and a light one, facing +x.
+  const Pose2 heavy{-0.5, 0.5, 0.0}, light{1.5, -0.6, 0.0};
+  scene.hypotheses = std::vector<Particle>{{heavy, 0.8}, {light, 0.2}};
+  const double r_heavy = hypothesis_radius_m(renderer.options().robot_radius_m, 0.8);
+  const double r_light = hypothesis_radius_m(renderer.options().robot_radius_m, 0.2);
+  ASSERT_GT(r_heavy, r_light + 0.05);
+  const cv::Mat hidden = draw(only("map")).clone();
+  const cv::Mat image = draw(only("map,hypotheses")).clone();
+  // Each ring at its radius to the left of its place (the heading line points right).
+  EXPECT_LE(colour_distance(at(image, px({heavy.x - r_heavy, heavy.y})), colours::kHypothesis), 60);
+  EXPECT_LE(colour_distance(at(image, px({light.x - r_light, light.y})), colours::kHypothesis), 60);
+  // The light ring is smaller: where the heavy one's radius would put it, the map shows.
+  EXPECT_EQ(at(image, px({light.x - r_heavy, light.y})), at(hidden, px({light.x - r_heavy, light.y})));
+  // The heading line, halfway along it.
+  EXPECT_LE(colour_distance(at(image, px({heavy.x + 0.5 * r_heavy, heavy.y})), colours::kHypothesis), 60);
+  // The weight in percent is written to the right of each ring: some text-coloured pixels there.
+  auto label_pixels = [&](const Pose2& p, double r) {
+    const cv::Point a = px({p.x + r, p.y});
+    int n = 0;
+    for (int y = a.y - 14; y <= a.y; ++y) {
+      for (int x = a.x + 2; x < a.x + 40; ++x) n += colour_distance(at(image, {x, y}), colours::kHypothesis) <= 60;
+    }
+    return n;
+  };
+  EXPECT_GT(label_pixels(heavy, r_heavy), 10);
+  EXPECT_GT(label_pixels(light, r_light), 10);
+  // Hidden with its layer, and an empty list (the filter is confident) draws nothing.
+  EXPECT_GT(colour_distance(at(hidden, px({heavy.x - r_heavy, heavy.y})), colours::kHypothesis), 60);
+  scene.hypotheses = std::vector<Particle>{};
+  const cv::Mat none = draw(only("map,hypotheses")).clone();
+  EXPECT_EQ(cv::norm(none, hidden, cv::NORM_INF), 0.0);
+}
+
 TEST_F(RendererTest, HiddenLayersAreNotDrawn) {
   LayerVisibility v;
   v.set_named("particles,path,slam,lidar", false);

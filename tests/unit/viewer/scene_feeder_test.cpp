@@ -12,6 +12,7 @@
 #include "botlab/viewer/lcm/annotate.hpp"
 #include "botlab/viewer/lcm/log_playback.hpp"
 #include "botlab/viewer/lcm/scene_feeder.hpp"
+#include "lcmtypes/particles_t.hpp"
 #include "synthetic_log.hpp"
 
 namespace botlab::viewer {
@@ -239,6 +240,36 @@ TEST(PathMessage, RoundTripsThroughTheFeeder) {
   ASSERT_TRUE(feeder.scene().path);
   EXPECT_NEAR((*feeder.scene().path)[1].y, 2.0, 1e-6);
   EXPECT_EQ(feeder.scene().path_utime, 42);
+}
+
+TEST(HypothesesMessage, LandsInTheSceneAndAnEmptyOneClearsIt) {
+  lcmtypes::particles_t msg;
+  msg.utime = 9;
+  for (const auto& [x, w] : {std::pair{1.0, 0.7}, std::pair{-2.0, 0.3}}) {
+    lcmtypes::particle_t p;
+    p.pose.x = static_cast<float>(x);
+    p.pose.y = 0.5f;
+    p.pose.theta = 1.0f;
+    p.parent_pose = p.pose;
+    p.weight = w;
+    msg.particles.push_back(p);
+  }
+  msg.num_particles = 2;
+  SceneFeeder feeder;
+  feeder.handle(channels::kSlamHypotheses, encode_message(msg), 9);
+  ASSERT_TRUE(feeder.scene().hypotheses);
+  ASSERT_EQ(feeder.scene().hypotheses->size(), 2u);
+  EXPECT_NEAR((*feeder.scene().hypotheses)[1].pose.x, -2.0, 1e-6);
+  EXPECT_NEAR((*feeder.scene().hypotheses)[0].weight, 0.7, 1e-9);
+  EXPECT_EQ(feeder.scene().hypotheses_utime, 9);
+  EXPECT_FALSE(feeder.scene().particles);  // its own channel, not the particles'
+  msg.particles.clear();
+  msg.num_particles = 0;
+  feeder.handle(channels::kSlamHypotheses, encode_message(msg), 10);
+  ASSERT_TRUE(feeder.scene().hypotheses);
+  EXPECT_TRUE(feeder.scene().hypotheses->empty());
+  feeder.handle(channels::kSlamHypotheses, {1, 2, 3}, 11);
+  EXPECT_FALSE(feeder.problems().empty());
 }
 
 TEST(TourMessage, LandsInTheScene) {
