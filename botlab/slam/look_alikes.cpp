@@ -49,8 +49,12 @@ LookAlikeSearch::LookAlikeSearch(const OccupancyGrid& map, const LikelihoodField
       origin_(map.origin()) {
   options_.check();
   const int step = std::max(1, static_cast<int>(std::lround(options_.coarse_xy_step_m / meters_per_cell_)));
+  free_mask_.assign(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_), 0);
   for (const CellIndex& c : space.cells()) {
     if (c.x % step == 0 && c.y % step == 0) lattice_.push_back(map.cell_center(c));
+    if (c.x >= 0 && c.y >= 0 && c.x < width_ && c.y < height_) {
+      free_mask_[static_cast<std::size_t>(c.y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(c.x)] = 1;
+    }
   }
   fit_mask_.assign(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_), 0);
   for (int y = 0; y < height_; ++y) {
@@ -221,6 +225,7 @@ LookAlikeResult LookAlikeSearch::check(const LikelihoodField& field, const Pose2
   for (const Pose2& c : chosen) {
     LookAlikePlace p = climb(field, points, c);
     if (near(p.pose, result.winner.pose, o.suppression_xy_m, o.suppression_theta_rad)) continue;
+    if (!in_free_space(p.pose)) continue;  // climbed into a wall or the unknown: the robot cannot be there
     for (std::size_t i = 0; i < points.size(); ++i) {
       const double d = field.interpolated_distance_m(p.pose.transform(points[i]));
       p.winner_only += winner_d[i] <= o.distinct_fit_m && d >= o.distinct_miss_m;
@@ -247,6 +252,13 @@ LookAlikeResult LookAlikeSearch::check(const LikelihoodField& field, const Pose2
     if (!same) result.rivals.push_back(p);
   }
   return result;
+}
+
+bool LookAlikeSearch::in_free_space(const Pose2& pose) const {
+  const int x = static_cast<int>(std::floor((pose.x - origin_.x) / meters_per_cell_));
+  const int y = static_cast<int>(std::floor((pose.y - origin_.y) / meters_per_cell_));
+  if (x < 0 || y < 0 || x >= width_ || y >= height_) return false;
+  return free_mask_[static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x)] != 0;
 }
 
 }  // namespace botlab::slam

@@ -26,7 +26,8 @@
 //     weighs by, so that the search and the filter agree on which of two places is better (a
 //     mean of exp(-d^2 / 2 sigma^2), tried first, forgives a wall that is missing altogether and
 //     preferred a quarter-turned maze corner the filter had rightly dropped);
-//  3. a candidate that ends outside the winner's suppression zone is a rival unless the recent
+//  3. a candidate that ends off the free space (climbed into a wall or the unknown: the robot
+//     cannot be there) is dropped; one that ends outside the winner's suppression zone is a rival unless the recent
 //     scans tell it apart: its fine score is below the winner's by distinct_score_margin or more
 //     [log-likelihood per endpoint], or the
 //     endpoints the winner explains (within distinct_fit_m of an
@@ -143,11 +144,13 @@ class LookAlikeSearch {
   double fine_score(const LikelihoodField& field, const std::vector<Point2>& points, const Pose2& pose) const;
   LookAlikePlace climb(const LikelihoodField& field, const std::vector<Point2>& points, const Pose2& start) const;
   std::size_t coarse_hits(const std::vector<Point2>& points, const Pose2& pose) const;
+  bool in_free_space(const Pose2& pose) const;  // on a cell of the free space (`space`)
 
   LookAlikeOptions options_;
   std::deque<Keyframe> keyframes_;
-  std::vector<Point2> lattice_;    // coarse positions (cell centres)
-  std::vector<uint8_t> fit_mask_;  // per map cell: within coarse_fit_distance_m of an obstacle
+  std::vector<Point2> lattice_;     // coarse positions (cell centres)
+  std::vector<uint8_t> fit_mask_;   // per map cell: within coarse_fit_distance_m of an obstacle
+  std::vector<uint8_t> free_mask_;  // per map cell: in the free space the filter spreads over
   int width_ = 0, height_ = 0;
   double meters_per_cell_ = 0.05;
   Point2 origin_;

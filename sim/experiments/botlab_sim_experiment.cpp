@@ -130,6 +130,11 @@ int main(int argc, char** argv) {
                  "global-localization --disambiguate: viewpoints within this path length [m]")
       ->capture_default_str()
       ->group("global-localization");
+  app.add_option(
+         "--viewpoint-radius", localization.viewpoint.robot_radius_m,
+         "global-localization --disambiguate: viewpoints and their paths this clear of walls at every place [m]")
+      ->capture_default_str()
+      ->group("global-localization");
   app.add_option("--viewpoint-min-difference", localization.viewpoint.min_difference,
                  "global-localization --disambiguate: a useful viewpoint: this fraction of the expected rays differ")
       ->capture_default_str()
