@@ -138,7 +138,8 @@ std::vector<NodeMessage> SlamNode::publish(std::vector<slam::ScanOutcome> outcom
       }
       out.push_back({options_.channels.particles_out, encode_message(msg)});
     }
-    if (options_.publish_hypotheses && (!o.hypotheses.empty() || hypotheses_shown_)) {
+    // Scans without a filter update (no confidence verdict) keep the last message standing.
+    if (options_.publish_hypotheses && o.confidence && (!o.hypotheses.empty() || hypotheses_shown_)) {
       lcmtypes::particles_t msg;
       msg.utime = o.utime;
       msg.num_particles = static_cast<int32_t>(o.hypotheses.size());

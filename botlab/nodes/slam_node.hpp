@@ -44,7 +44,7 @@ struct SlamNodeOptions {
   bool reference_on_log_clock = false;  // true for TRUE_POSE (OptiTrack, logged on the laptop)
   bool publish_particles = true;
   // Global localization: SLAM_HYPOTHESES (particles_t, one particle per mode: its pose and share
-  // of the weight) for every scan while unsure, then one empty message when the modes are gone.
+  // of the weight) for every filter update while unsure, then one empty message when it is sure.
   bool publish_hypotheses = true;
   // Odometry's heading changes taken from the gyro (slam::GyroOdometry on the IMU channel):
   // on sweep_drive_square full SLAM's RMS error drops by a fifth (see the SLAM README). Off

@@ -12,6 +12,7 @@
 #include "botlab/common/map_file.hpp"
 #include "botlab/messages/log_file.hpp"
 #include "botlab/messages/message_types.hpp"
+#include "lcmtypes/particles_t.hpp"
 #include "lcmtypes/pose_xyt_t.hpp"
 #include "sim/experiments/global_localization_experiment.hpp"
 #include "sim/experiments/localization_worlds.hpp"
@@ -157,6 +158,38 @@ TEST(GlobalLocalizationSim, FreshMazesAreNeverConfidentlyWrong) {
   EXPECT_GE(right, trials - 1);  // confident (and right) within 10 s in all but at most one
 }
 
+// Active disambiguation (--disambiguate): in a maze with look-alike places the robot drives to
+// a viewpoint where they differ and then decides, never confidently wrong; in the symmetric room
+// no viewpoint can tell the twins apart, so it drives none and stays ambiguous.
+TEST(GlobalLocalizationSim, LookAlikesAreToldApartByDrivingWhereTheyDiffer) {
+  const ex::LocalizationWorld maze = ex::generated_maze("8x6:0.45:202");
+  ex::GlobalLocalizationExperimentOptions o = ex::default_global_localization_experiment();
+  o.duration_s = 20.0;
+  o.disambiguate = true;
+  int legs = 0;
+  for (int trial : {1, 9}) {  // ambiguous from scan 5-6 at seed 1 (botlab-sim-experiment --seed 1)
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    const ex::GlobalLocalizationTrial t =
+        ex::run_global_localization_trial(maze.grid, maze.name, trial, 1000003ULL + trial, o);
+    ASSERT_TRUE(t.ambiguous_scan.has_value());
+    legs += t.disambiguation_legs;
+    EXPECT_EQ(t.false_confident_scans, 0);
+    ASSERT_TRUE(t.confident_scan.has_value());
+    EXPECT_TRUE(t.right_by_end);
+    EXPECT_EQ(t.collisions, 0u);
+    if (t.disambiguation_legs > 0) EXPECT_GT(t.disambiguation_m, 0.3);
+  }
+  EXPECT_GE(legs, 1);
+
+  const ex::LocalizationWorld room = ex::symmetric_room();
+  o.duration_s = 8.0;
+  const ex::GlobalLocalizationTrial t = ex::run_global_localization_trial(room.grid, room.name, 0, 31, o);
+  EXPECT_EQ(t.disambiguation_legs, 0);
+  EXPECT_GT(t.no_viewpoint, 0);
+  EXPECT_FALSE(t.confident_scan.has_value());
+  EXPECT_TRUE(t.ambiguous_at_end);
+}
+
 TEST(GlobalLocalizationSim, ATrialIsAFunctionOfItsSeed) {
   const OccupancyGrid map = read_map_file((source_dir() / "data/worlds/room_boxes_5mx4m_5cm.map").string());
   ex::GlobalLocalizationExperimentOptions o = ex::default_global_localization_experiment();
@@ -255,6 +288,35 @@ TEST(GlobalLocalizationRealLog, TheProgramPrintsTheHypothesesAndTheAmbiguity) {
   for (const nlohmann::json& m : modes) weights += m.at("weight").get<double>();
   EXPECT_LE(weights, 1.0 + 1e-9);
   EXPECT_GE(modes.at(0).at("fit_fraction").get<double>(), 0.0);
+}
+
+// The slam program publishes the hypotheses for botgui (SLAM_HYPOTHESES) while it is unsure: on
+// the real log, which stays ambiguous, one message per filter update with the modes, heaviest
+// first, never an empty one.
+TEST(GlobalLocalizationRealLog, TheHypothesesArePublishedWhileUnsure) {
+  BOTLAB_REQUIRE_SHARED_DATA();
+  const std::string out = (scratch_dir("gloc_hypotheses") / "slam.log").string();
+  std::vector<std::string> args = global_args(1);
+  args.insert(args.end(), {"--out", out});
+  run_slam(args);
+  std::size_t messages = 0, poses = 0;
+  for (const LogEvent& e : read_log_file(out)) {
+    if (e.channel == "SLAM_POSE") ++poses;
+    if (e.channel != "SLAM_HYPOTHESES") continue;
+    ++messages;
+    const auto msg = decode_message<lcmtypes::particles_t>(e.data);
+    ASSERT_TRUE(msg.has_value());
+    ASSERT_FALSE(msg->particles.empty());
+    EXPECT_EQ(msg->num_particles, static_cast<int32_t>(msg->particles.size()));
+    double total = 0.0;
+    for (std::size_t i = 0; i < msg->particles.size(); ++i) {
+      total += msg->particles[i].weight;
+      if (i > 0) EXPECT_LE(msg->particles[i].weight, msg->particles[i - 1].weight + 1e-12);
+    }
+    EXPECT_LE(total, 1.0 + 1e-6);
+  }
+  EXPECT_GT(messages, poses / 2);  // never confident on this log: every filter update has them
+  EXPECT_LE(messages, poses);
 }
 
 TEST(GlobalLocalizationProgram, GlobalLocalizationNeedsAMapAndSaneOptions) {
