@@ -37,8 +37,8 @@ inline const cv::Vec3b kLidar{0, 215, 245};       // yellow
 inline const cv::Vec3b kGrid{95, 95, 95};
 inline const cv::Vec3b kText{245, 245, 245};
 inline const cv::Vec3b kNote{60, 200, 255};  // amber: something is missing or wrong
-// Light blue: global localization's hypotheses.
-inline const cv::Vec3b kHypothesis{255, 160, 60};
+// Lavender: global localization's hypotheses.
+inline const cv::Vec3b kHypothesis{255, 130, 170};
 const cv::Vec3b& of(PoseSource source);
 }  // namespace colours
 

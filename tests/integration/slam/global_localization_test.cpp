@@ -177,7 +177,9 @@ TEST(GlobalLocalizationSim, LookAlikesAreToldApartByDrivingWhereTheyDiffer) {
     ASSERT_TRUE(t.confident_scan.has_value());
     EXPECT_TRUE(t.right_by_end);
     EXPECT_EQ(t.collisions, 0u);
-    if (t.disambiguation_legs > 0) EXPECT_GT(t.disambiguation_m, 0.3);
+    if (t.disambiguation_legs > 0) {
+      EXPECT_GT(t.disambiguation_m, 0.3);
+    }
   }
   EXPECT_GE(legs, 1);
 
@@ -311,7 +313,9 @@ TEST(GlobalLocalizationRealLog, TheHypothesesArePublishedWhileUnsure) {
     double total = 0.0;
     for (std::size_t i = 0; i < msg->particles.size(); ++i) {
       total += msg->particles[i].weight;
-      if (i > 0) EXPECT_LE(msg->particles[i].weight, msg->particles[i - 1].weight + 1e-12);
+      if (i > 0) {
+        EXPECT_LE(msg->particles[i].weight, msg->particles[i - 1].weight + 1e-12);
+      }
     }
     EXPECT_LE(total, 1.0 + 1e-6);
   }
