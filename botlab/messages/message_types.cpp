@@ -106,7 +106,9 @@ const MessageType* expected_type_for_channel(std::string_view channel) {
       {channels::kSlamPose, "pose_xyt_t"},
       {channels::kSlamMap, "occupancy_grid_t"},
       {channels::kSlamParticles, "particles_t"},
+      {channels::kSlamHypotheses, "particles_t"},
       {channels::kExplorationStatus, "exploration_status_t"},
+      {channels::kExplorationTour, "robot_path_t"},
       {channels::kFirmwareStatus, "mbot_firmware_status_t"},
   };
   const auto it = expected.find(channel);

@@ -2,6 +2,10 @@
 // fingerprints, which is what lets the real logs decode.
 #include <gtest/gtest.h>
 
+#include <string>
+#include <utility>
+
+#include "botlab/messages/channels.hpp"
 #include "botlab/messages/message_types.hpp"
 #include "lcmtypes/lidar_t.hpp"
 #include "lcmtypes/mbot_encoder_t.hpp"
@@ -42,6 +46,24 @@ TEST(Fingerprints, OdometryAndPoseShareOneAndTheChannelPicksTheName) {
   EXPECT_EQ(botlab::type_display_name(fp, "ODOMETRY"), "odometry_t");
   EXPECT_EQ(botlab::type_display_name(fp, "TRUE_POSE"), "pose_xyt_t");
   EXPECT_EQ(botlab::type_display_name(fp, "SOMETHING_ELSE"), "pose_xyt_t");
+}
+
+// Every channel the stack publishes has its expected type (log tools name and check them).
+TEST(Fingerprints, EveryPublishedChannelHasItsExpectedType) {
+  const std::pair<const char*, const char*> published[] = {
+      {botlab::channels::kSlamPose, "pose_xyt_t"},
+      {botlab::channels::kSlamMap, "occupancy_grid_t"},
+      {botlab::channels::kSlamParticles, "particles_t"},
+      {botlab::channels::kSlamHypotheses, "particles_t"},
+      {botlab::channels::kExplorationStatus, "exploration_status_t"},
+      {botlab::channels::kExplorationTour, "robot_path_t"},
+      {botlab::channels::kControllerPath, "robot_path_t"},
+  };
+  for (const auto& [channel, type] : published) {
+    const botlab::MessageType* expected = botlab::expected_type_for_channel(channel);
+    ASSERT_NE(expected, nullptr) << channel;
+    EXPECT_EQ(std::string(expected->name), type) << channel;
+  }
 }
 
 TEST(Fingerprints, UnknownFingerprintIsNamedInHex) {
