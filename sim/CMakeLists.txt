@@ -12,7 +12,6 @@ add_library(botlab_sim STATIC
   lib/imu_model.cpp
   lib/lidar_model.cpp
   lib/motor_model.cpp
-  lib/noise.cpp
   lib/noise_presets.cpp
   lib/project_worlds.cpp
   lib/robot_body.cpp

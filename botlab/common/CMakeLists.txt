@@ -6,6 +6,7 @@ add_library(botlab_common STATIC
   map_file.cpp
   occupancy_grid.cpp
   pose2.cpp
+  random.cpp
   statistics.cpp
   text_scan.cpp)
 target_include_directories(botlab_common PUBLIC "${PROJECT_SOURCE_DIR}")

@@ -14,7 +14,7 @@
 // 0.01 m of the others (the truth's own timing dominates); 0.005 was 0.003 m better in full SLAM
 // and 0.005-0.01 m worse in localization, so 0.01 stays.
 #include "botlab/common/pose2.hpp"
-#include "botlab/slam/random.hpp"
+#include "botlab/common/random.hpp"
 
 namespace botlab::slam {
 

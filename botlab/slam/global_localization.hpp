@@ -20,7 +20,7 @@
 #include "botlab/common/occupancy_grid.hpp"
 #include "botlab/common/pose2.hpp"
 #include "botlab/slam/particle_filter.hpp"
-#include "botlab/slam/random.hpp"
+#include "botlab/common/random.hpp"
 #include "botlab/slam/sensor_model.hpp"
 
 namespace botlab::slam {

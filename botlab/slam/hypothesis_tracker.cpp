@@ -21,7 +21,9 @@ void HypothesisTrackerOptions::check() const {
 
 HypothesisTracker::HypothesisTracker(const OccupancyGrid& map, const LikelihoodField& field, const FreeSpace& space,
                                      HypothesisTrackerOptions options, uint64_t seed)
-    : options_((options.check(), options)), search_(map, field, space, options_.look_alikes), rng_(seed) {}
+    : options_((options.check(), options)),
+      search_(map, field, space, options_.look_alikes),
+      rng_(seed, "hypotheses") {}
 
 void HypothesisTracker::add_scan(const Pose2& odometry_pose, const std::vector<Point2>& endpoints_robot) {
   search_.add_scan(odometry_pose, endpoints_robot);

@@ -29,7 +29,7 @@
 #include "botlab/slam/look_alikes.hpp"
 #include "botlab/slam/particle_filter.hpp"
 #include "botlab/slam/pose_hypotheses.hpp"
-#include "botlab/slam/random.hpp"
+#include "botlab/common/random.hpp"
 #include "botlab/slam/sensor_model.hpp"
 
 namespace botlab::slam {
@@ -50,7 +50,7 @@ struct HypothesisTrackerOptions {
 class HypothesisTracker {
  public:
   HypothesisTracker(const OccupancyGrid& map, const LikelihoodField& field, const FreeSpace& space,
-                    HypothesisTrackerOptions options, uint64_t seed);
+                    HypothesisTrackerOptions options, uint64_t seed);  // draws from the run's "hypotheses" stream
 
   // Every scan: its odometry pose and endpoints (robot frame), for the look-alike search.
   void add_scan(const Pose2& odometry_pose, const std::vector<Point2>& endpoints_robot);

@@ -31,7 +31,7 @@
 #include "botlab/common/pose2.hpp"
 #include "botlab/slam/action_model.hpp"
 #include "botlab/slam/parallel_loop.hpp"
-#include "botlab/slam/random.hpp"
+#include "botlab/common/random.hpp"
 
 namespace botlab::slam {
 

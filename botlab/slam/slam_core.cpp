@@ -130,10 +130,10 @@ SlamCore::SlamCore(SlamOptions options, std::optional<OccupancyGrid> prior_map)
       const FreeSpace& space = *free_space_;
       injector_ = space.sampler();
       if (options_.initialize_over_free_space) {
-        Rng rng(options_.seed ^ 0x676c6f62616cULL);  // its own stream: the filter's draws are unchanged
+        Rng rng(options_.seed, "initial_spread");  // its own stream: the filter's draws are unchanged
         filter_.initialize_poses(
             space.spread(static_cast<std::size_t>(options_.global.initial_particles), options_.global.stratified, rng));
-        hypotheses_.emplace(map_, field_, space, options_.hypotheses, options_.seed ^ 0x687970ULL);
+        hypotheses_.emplace(map_, field_, space, options_.hypotheses, options_.seed);
       }
     }
   } else if (options_.mode != SlamMode::kActionOnly) {
@@ -152,7 +152,7 @@ void SlamCore::respread() {
   // fresh spread, every particle with the same weight.
   std::vector<Pose2> poses;
   for (const Particle& p : filter_.particles()) poses.push_back(p.pose);
-  Rng rng(options_.seed ^ (0x726573707265ULL + counters_.respreads));
+  Rng rng(options_.seed, "respread", counters_.respreads);
   const std::vector<Pose2> fresh =
       free_space_->spread(static_cast<std::size_t>(options_.global.initial_particles), options_.global.stratified, rng);
   poses.insert(poses.end(), fresh.begin(), fresh.end());

@@ -55,7 +55,7 @@ double expected_speed_mps(const SimOptions& o, double command_mps) {
   const double limit = std::min<double>(command_mps, o.firmware.drive.max_wheel_mps);
   const double duty = o.firmware.drive.wheel.duty_limit;
   const auto wheel = [&](const WheelMotorFit& fit, double radius_m) {
-    const WheelMotor motor(fit, o.motors, NoiseSource(0, NoiseStream::kLeftMotor));
+    const WheelMotor motor(fit, o.motors, Rng(0, "left_motor"));
     return std::min(limit, motor.steady_state_speed_mps(duty)) * radius_m / o.motors.fit_wheel_radius_m;
   };
   return 0.5 *

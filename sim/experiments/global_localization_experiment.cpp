@@ -11,7 +11,7 @@
 #include "botlab/evaluation/trajectory_comparison.hpp"
 #include "botlab/planning/astar.hpp"
 #include "botlab/planning/distance_grid.hpp"
-#include "botlab/slam/random.hpp"
+#include "botlab/common/random.hpp"
 #include "sim/lib/rtr_source.hpp"
 #include "sim/lib/simulation.hpp"
 
@@ -30,7 +30,7 @@ std::vector<CellIndex> clear_cells(const planning::DistanceGrid& grid, const Occ
   return cells;
 }
 
-Point2 random_point(const std::vector<CellIndex>& cells, const OccupancyGrid& map, slam::Rng& rng) {
+Point2 random_point(const std::vector<CellIndex>& cells, const OccupancyGrid& map, Rng& rng) {
   const CellIndex c = cells[rng.below(cells.size())];
   return map.cell_center(c);
 }
@@ -39,7 +39,7 @@ Point2 random_point(const std::vector<CellIndex>& cells, const OccupancyGrid& ma
 // length_m (or 50 goals have been tried without one found).
 std::vector<Pose2> random_route(const OccupancyGrid& map, const planning::DistanceGrid& grid,
                                 const std::vector<CellIndex>& cells, const Pose2& start, double length_m,
-                                const GlobalLocalizationExperimentOptions& o, slam::Rng& rng) {
+                                const GlobalLocalizationExperimentOptions& o, Rng& rng) {
   planning::AstarOptions ao;
   ao.robot_radius_m = o.plan_radius_m;
   planning::AstarPlanner planner(ao);
@@ -203,7 +203,7 @@ GlobalLocalizationTrial run_global_localization_trial(const OccupancyGrid& map, 
     throw std::invalid_argument("global localization: " + world_name + " has no free cell " +
                                 std::to_string(o.start_clearance_m) + " m clear of walls and unknown space");
   }
-  slam::Rng rng(seed ^ 0x5354415254ULL);
+  Rng rng(seed, "start_and_route");
   const Point2 p = random_point(cells, map, rng);
   GlobalLocalizationTrial t;
   t.world = world_name;

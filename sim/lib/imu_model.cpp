@@ -19,9 +19,8 @@ void check(const ImuOptions& o) {
 
 ImuModel::ImuModel(const ImuOptions& options, uint64_t seed)
     : noise_density_((check(options), options.gyro_noise_density_radps_per_sqrthz)),
-      noise_(seed, NoiseStream::kGyro),
-      bias_radps_(options.gyro_bias_radps +
-                  NoiseSource(seed, NoiseStream::kGyroBias).gaussian(options.gyro_bias_std_radps)) {}
+      noise_(seed, "gyro"),
+      bias_radps_(options.gyro_bias_radps + Rng(seed, "gyro_bias").gaussian(options.gyro_bias_std_radps)) {}
 
 void ImuModel::integrate(double yaw_rate_radps, double forward_speed_mps, double dt_s) {
   const double dyaw = (yaw_rate_radps + bias_radps_) * dt_s + noise_.gaussian(noise_density_ * std::sqrt(dt_s));

@@ -14,7 +14,7 @@
 // datasheet; residual bias spread 0.03 deg/s. Accelerations are the true body accelerations
 // (forward, lateral = v w, and gravity), noise-free.
 #include "botlab/common/time.hpp"
-#include "sim/lib/noise.hpp"
+#include "botlab/common/random.hpp"
 
 namespace botlab::sim {
 
@@ -48,7 +48,7 @@ class ImuModel {
 
  private:
   double noise_density_;
-  NoiseSource noise_;
+  Rng noise_;
   double bias_radps_;
   double angle_rad_ = 0.0;
   double angle_at_last_read_rad_ = 0.0;

@@ -32,8 +32,8 @@ void check(const LidarOptions& o) {
 LidarModel::LidarModel(const LidarOptions& options, const World& world, uint64_t seed)
     : options_((check(options), options)),
       world_(world),
-      range_noise_(seed, NoiseStream::kLidarRange),
-      dropout_noise_(seed, NoiseStream::kLidarDropout),
+      range_noise_(seed, "lidar_range"),
+      dropout_noise_(seed, "lidar_dropout"),
       ray_period_us_(1e6 / (options.scan_rate_hz * options.rays_per_scan)),
       thetas_rad_(static_cast<std::size_t>(options.rays_per_scan)) {
   const double n = options.rays_per_scan;

@@ -22,7 +22,7 @@
 
 #include "botlab/common/pose2.hpp"
 #include "botlab/common/time.hpp"
-#include "sim/lib/noise.hpp"
+#include "botlab/common/random.hpp"
 #include "sim/lib/world.hpp"
 
 namespace botlab::sim {
@@ -76,8 +76,8 @@ class LidarModel {
 
   LidarOptions options_;
   const World& world_;
-  NoiseSource range_noise_;
-  NoiseSource dropout_noise_;
+  Rng range_noise_;
+  Rng dropout_noise_;
   double ray_period_us_;
   std::vector<double> thetas_rad_;
   int64_t next_ray_ = 0;

@@ -35,7 +35,7 @@ void check(const MotorOptions& o) {
   require(positive(o.fit_wheel_radius_m), "fit wheel radius must be > 0 [m]");
 }
 
-WheelMotor::WheelMotor(const WheelMotorFit& fit, const MotorOptions& options, NoiseSource noise)
+WheelMotor::WheelMotor(const WheelMotorFit& fit, const MotorOptions& options, Rng noise)
     : fit_(fit),
       time_constant_s_(options.time_constant_s),
       noise_fraction_(options.noise_fraction),

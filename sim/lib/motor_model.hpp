@@ -17,7 +17,7 @@
 // stationary standard deviation is noise_fraction * |speed_ss|, so a stopped motor is still and
 // the noise does not depend on the step size. A non-finite duty is treated as 0 (motor off).
 #include "mbot_core/params.h"
-#include "sim/lib/noise.hpp"
+#include "botlab/common/random.hpp"
 
 namespace botlab::sim {
 
@@ -52,7 +52,7 @@ void check(const MotorOptions& options);
 
 class WheelMotor {
  public:
-  WheelMotor(const WheelMotorFit& fit, const MotorOptions& options, NoiseSource noise);
+  WheelMotor(const WheelMotorFit& fit, const MotorOptions& options, Rng noise);
 
   // Steady-state rim speed [m/s] for a duty (the rule above, no noise).
   double steady_state_speed_mps(double duty) const;
@@ -71,7 +71,7 @@ class WheelMotor {
   double noise_fraction_;
   double voltage_ratio_;
   double fit_wheel_radius_m_;
-  NoiseSource noise_;
+  Rng noise_;
   double speed_mps_ = 0.0;
   double drive_accel_mps2_ = 0.0;
 };

@@ -32,8 +32,8 @@ void check(const SimOptions& o) {
 struct Simulation::Parts {
   Parts(const World& world, const SimOptions& o)
       : body(world, o.robot, o.start_pose),
-        left_motor(o.motors.left, o.motors, NoiseSource(o.seed, NoiseStream::kLeftMotor)),
-        right_motor(o.motors.right, o.motors, NoiseSource(o.seed, NoiseStream::kRightMotor)),
+        left_motor(o.motors.left, o.motors, Rng(o.seed, "left_motor")),
+        right_motor(o.motors.right, o.motors, Rng(o.seed, "right_motor")),
         left_encoder(o.encoders),
         right_encoder(o.encoders),
         slip(o.slip, o.seed),

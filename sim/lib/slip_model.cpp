@@ -50,9 +50,7 @@ WheelSlip scripted_slip_at(const SlipOptions& o, TimestampUs t_us) {
 }
 
 SlipModel::SlipModel(const SlipOptions& options, uint64_t seed)
-    : options_((check(options), options)),
-      left_noise_(seed, NoiseStream::kLeftSlip),
-      right_noise_(seed, NoiseStream::kRightSlip) {
+    : options_((check(options), options)), left_noise_(seed, "left_slip"), right_noise_(seed, "right_slip") {
   if (options_.has_noise()) {
     // Start in the stationary distribution, so the first seconds are like any others.
     left_state_ = left_noise_.gaussian(1.0);
@@ -60,7 +58,7 @@ SlipModel::SlipModel(const SlipOptions& options, uint64_t seed)
   }
 }
 
-double SlipModel::random_part(NoiseSource& noise, double& state, double keep, double std) {
+double SlipModel::random_part(Rng& noise, double& state, double keep, double std) {
   state = state * keep + std::sqrt(1.0 - keep * keep) * noise.gaussian(1.0);
   return state * std;
 }

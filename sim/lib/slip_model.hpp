@@ -22,7 +22,7 @@
 #include <vector>
 
 #include "botlab/common/time.hpp"
-#include "sim/lib/noise.hpp"
+#include "botlab/common/random.hpp"
 
 namespace botlab::sim {
 
@@ -71,12 +71,12 @@ class SlipModel {
                  double turn_rate_radps);
 
  private:
-  double random_part(NoiseSource& noise, double& state, double keep, double std);
+  double random_part(Rng& noise, double& state, double keep, double std);
   void set_dt(double dt_s);
 
   SlipOptions options_;
-  NoiseSource left_noise_;
-  NoiseSource right_noise_;
+  Rng left_noise_;
+  Rng right_noise_;
   double left_state_ = 0.0;  // OU state, unit variance
   double right_state_ = 0.0;
   double left_accel_mps2_ = 0.0;  // low-passed demands

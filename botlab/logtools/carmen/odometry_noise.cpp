@@ -61,7 +61,7 @@ OdometryMotionStd motion_noise_std(const OdometryMotion& m, const OdometryNoiseO
   return s;
 }
 
-OdometryMotion perturb_motion(const OdometryMotion& m, const OdometryNoiseOptions& o, slam::Rng& rng) {
+OdometryMotion perturb_motion(const OdometryMotion& m, const OdometryNoiseOptions& o, Rng& rng) {
   const OdometryMotionStd s = motion_noise_std(m, o);
   OdometryMotion out = m;
   out.rot1_rad = m.rot1_rad + rng.gaussian(s.rot1_rad);
@@ -85,7 +85,7 @@ std::vector<Pose2> synthesize_odometry(const std::vector<Pose2>& reference, cons
   std::vector<Pose2> odometry;
   odometry.reserve(reference.size());
   if (reference.empty()) return odometry;
-  slam::Rng rng(seed);
+  Rng rng(seed);
   odometry.push_back(reference.front().wrapped());
   for (std::size_t k = 1; k < reference.size(); ++k) {
     const OdometryMotion motion = decompose_motion(reference[k - 1], reference[k], options.min_trans_for_heading_m);

@@ -31,7 +31,7 @@
 #include <vector>
 
 #include "botlab/common/pose2.hpp"
-#include "botlab/slam/random.hpp"
+#include "botlab/common/random.hpp"
 
 namespace botlab::carmen {
 
@@ -61,7 +61,7 @@ struct OdometryMotionStd {
 OdometryMotion decompose_motion(const Pose2& from, const Pose2& to, double min_trans_for_heading_m);
 Pose2 apply_motion(const Pose2& start, const OdometryMotion& motion);  // theta wrapped
 OdometryMotionStd motion_noise_std(const OdometryMotion& motion, const OdometryNoiseOptions& options);
-OdometryMotion perturb_motion(const OdometryMotion& motion, const OdometryNoiseOptions& options, slam::Rng& rng);
+OdometryMotion perturb_motion(const OdometryMotion& motion, const OdometryNoiseOptions& options, Rng& rng);
 
 // Odometry poses, one per reference pose: the first equals reference[0], each next one is the
 // previous odometry pose moved by the perturbed reference motion.

@@ -62,7 +62,7 @@
 #include "botlab/slam/occupancy_mapper.hpp"
 #include "botlab/slam/particle_filter.hpp"
 #include "botlab/slam/pose_graph.hpp"
-#include "botlab/slam/random.hpp"
+#include "botlab/common/random.hpp"
 #include "botlab/slam/scan_matcher.hpp"
 #include "botlab/slam/scan_projection.hpp"
 #include "botlab/slam/sensor_model.hpp"
@@ -116,7 +116,7 @@ void add_wall_with_door(std::vector<Segment>& walls, Point2 a, Point2 b, double 
 // with doorways, pillars in the corridor's walls and furniture in the rooms, the furniture's
 // places jittered by a seeded draw (no two stretches of corridor look alike).
 std::vector<Segment> office_walls(uint64_t seed) {
-  slam::Rng rng(seed);
+  botlab::Rng rng(seed);
   std::vector<Segment> walls;
   add_box(walls, {-kOfficeHalfM, -kOfficeHalfM}, {kOfficeHalfM, kOfficeHalfM});
   // The corridor's walls, each with two doorways.
@@ -152,7 +152,7 @@ std::vector<Segment> office_walls(uint64_t seed) {
 // a doorway and a pillar at seeded places, wherever a room lies inside the map and clear of the
 // office.
 std::vector<Segment> building_walls(int cells, uint64_t seed) {
-  slam::Rng rng(seed);
+  botlab::Rng rng(seed);
   std::vector<Segment> walls;
   const double half = 0.5 * cells * kCellM - 0.2;
   constexpr double kRoomM = 6.0;
@@ -176,7 +176,7 @@ std::vector<Segment> building_walls(int cells, uint64_t seed) {
 
 // A scan at `truth` in the robot frame (lidar at the robot's centre): kRaysPerScan rays over a
 // full turn, noisy ranges; rays shorter than 0.12 m or beyond the maximum range are dropped.
-slam::ProjectedScan scan_at(const std::vector<Segment>& walls, const Pose2& truth, slam::Rng& rng) {
+slam::ProjectedScan scan_at(const std::vector<Segment>& walls, const Pose2& truth, botlab::Rng& rng) {
   slam::ProjectedScan scan;
   for (int i = 0; i < kRaysPerScan; ++i) {
     const double a = 2.0 * kPi * i / kRaysPerScan;
@@ -250,7 +250,7 @@ const std::vector<Segment>& office() {
 // Scans along the corridor, the k-th at corridor_pose(k), robot frame (seeded noise).
 const std::vector<slam::ProjectedScan>& corridor_scans() {
   static const std::vector<slam::ProjectedScan> scans = [] {
-    slam::Rng rng(kSeed + 2);
+    botlab::Rng rng(kSeed + 2);
     std::vector<slam::ProjectedScan> out;
     for (int k = 0; k < 24; ++k) out.push_back(scan_at(office(), corridor_pose(k), rng));
     return out;
@@ -428,7 +428,7 @@ const MatchScene& match_scene(int cells) {
     scene->map = mapped_office(cells, 16);
     scene->field.rebuild(scene->map);
     scene->truth = interpolate(corridor_pose(6), corridor_pose(7), 0.5);
-    slam::Rng rng(kSeed + 3);
+    botlab::Rng rng(kSeed + 3);
     scene->endpoints = slam::SensorModel(sensor_options()).select_endpoints(scan_at(office(), scene->truth, rng));
   }
   return *scene;
@@ -470,7 +470,7 @@ BENCHMARK(BM_ScanMatch)
 // A corridor ring, 2 m wide: outer walls 20 m x 12 m, an inner block 16 m x 8 m, pillars at
 // seeded places along the walls so that no stretch looks like another.
 std::vector<Segment> ring_walls(uint64_t seed) {
-  slam::Rng rng(seed);
+  botlab::Rng rng(seed);
   std::vector<Segment> walls;
   add_box(walls, {-10.0, -6.0}, {10.0, 6.0});
   add_box(walls, {-8.0, -4.0}, {8.0, 4.0});
@@ -560,7 +560,7 @@ LoopScene make_loop_scene(const slam::LoopClosureOptions& options) {
   const std::vector<Segment> walls = ring_walls(kSeed + 4);
   const std::vector<Pose2> truth = ring_path(0.5, 56.0 + 20.0);
   s.front_end = drifted(truth);
-  slam::Rng rng(kSeed + 5);
+  botlab::Rng rng(kSeed + 5);
   const slam::SensorModel model(sensor_options());
   for (const Pose2& p : truth) {
     s.scans.push_back(scan_at(walls, p, rng));
@@ -676,7 +676,7 @@ BENCHMARK(BM_LoopClosureRedraw)
 // the dead-reckoned poses, and every 100th node from the 200th on closed to the nearest node at
 // least half a lap older (noise 2 cm, 0.01 rad): the graph a back end optimises after a closure.
 slam::PoseGraph chain_graph(int nodes, uint64_t seed) {
-  slam::Rng rng(seed);
+  botlab::Rng rng(seed);
   std::vector<Pose2> truth = ring_path(0.3, 0.3 * (nodes + 10));
   truth.resize(static_cast<std::size_t>(nodes));
   slam::PoseGraph graph;
@@ -829,7 +829,7 @@ struct CoreInput {
 const std::vector<CoreInput>& core_inputs() {
   static const std::vector<CoreInput> inputs = [] {
     std::vector<CoreInput> out;
-    slam::Rng rng(kSeed + 10);
+    botlab::Rng rng(kSeed + 10);
     constexpr botlab::TimestampUs kScanPeriodUs = 200000, kOdometryPeriodUs = 20000, kStartUs = 1000000;
     const int scans = static_cast<int>(corridor_scans().size());
     for (int k = 0; k < scans; ++k) {

@@ -113,7 +113,7 @@ TEST(RobotPlant, ReachesTheMotorModelsSteadyState) {
   const sim::SimOptions o = options(sim::NoisePreset::kIdeal);
   RobotPlant plant(o);
   for (int i = 0; i < 2000; ++i) plant.step(1000, 0.4, -0.4);  // 20 time constants
-  const sim::WheelMotor reference(o.motors.left, o.motors, sim::NoiseSource(1, sim::NoiseStream::kLeftMotor));
+  const sim::WheelMotor reference(o.motors.left, o.motors, Rng(1, "left_motor"));
   EXPECT_NEAR(plant.truth().left.motor_mps, reference.steady_state_speed_mps(0.4), 1e-9);
 }
 

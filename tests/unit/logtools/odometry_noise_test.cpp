@@ -94,7 +94,7 @@ TEST(OdometryNoise, AFewMillimetresArePureRotation) {
 // probability about 1e-4; the seed is fixed, so the test is repeatable).
 void expect_statistics(const OdometryMotion& motion, const OdometryNoiseOptions& options) {
   constexpr int kSamples = 40000;
-  slam::Rng rng(2024);
+  Rng rng(2024);
   const OdometryMotionStd model = motion_noise_std(motion, options);
   double sum[3] = {0, 0, 0}, sum_sq[3] = {0, 0, 0};
   for (int i = 0; i < kSamples; ++i) {
@@ -136,7 +136,7 @@ TEST(OdometryNoise, NoiseStatisticsMatchTheModel) {
 }
 
 TEST(OdometryNoise, NoMotionNoNoise) {
-  slam::Rng rng(1);
+  Rng rng(1);
   const OdometryMotion still{};
   const OdometryMotion m = perturb_motion(still, OdometryNoiseOptions{}, rng);
   EXPECT_EQ(m.rot1_rad, 0.0);

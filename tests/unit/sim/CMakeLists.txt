@@ -10,7 +10,6 @@ botlab_add_gtest(sim_unit_tests
     motor_model_test.cpp
     node_test.cpp
     noise_presets_test.cpp
-    noise_test.cpp
     rtr_source_test.cpp
     scripts_test.cpp
     simulation_test.cpp

@@ -14,7 +14,7 @@ MotorOptions quiet() {
 }
 
 WheelMotor left_motor(const MotorOptions& o, uint64_t seed = 1) {
-  return WheelMotor(o.left, o, NoiseSource(seed, NoiseStream::kLeftMotor));
+  return WheelMotor(o.left, o, Rng(seed, "left_motor"));
 }
 
 TEST(WheelMotor, SteadyStateFollowsTheAffineFitWithADeadband) {

@@ -11,7 +11,7 @@
 
 #include "botlab/common/occupancy_grid.hpp"
 #include "botlab/slam/occupancy_mapper.hpp"
-#include "botlab/slam/random.hpp"
+#include "botlab/common/random.hpp"
 #include "botlab/slam/sensor_model.hpp"
 
 namespace botlab::slam {

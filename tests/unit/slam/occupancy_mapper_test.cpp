@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "botlab/slam/random.hpp"
+#include "botlab/common/random.hpp"
 
 namespace botlab::slam {
 namespace {

@@ -206,7 +206,7 @@ TEST(ScanMatcherOptions, RejectsBadValues) {
 
 #include "botlab/slam/improved_proposal.hpp"
 #include "botlab/slam/lidar_scan.hpp"
-#include "botlab/slam/random.hpp"
+#include "botlab/common/random.hpp"
 
 namespace botlab::slam {
 namespace {
