@@ -6,23 +6,13 @@ namespace botlab {
 
 namespace {
 
-constexpr double kCellLimit = 1e9;  // cell coordinates beyond this do not fit an int
-
 int sign(double v) { return v > 0 ? 1 : (v < 0 ? -1 : 0); }
 
 }  // namespace
 
-bool cell_containing(const GridFrame& frame, Point2 world, CellIndex& cell) {
-  const double gx = (world.x - frame.origin.x) / frame.meters_per_cell;
-  const double gy = (world.y - frame.origin.y) / frame.meters_per_cell;
-  if (!(std::abs(gx) < kCellLimit && std::abs(gy) < kCellLimit)) return false;
-  cell = {static_cast<int>(std::floor(gx)), static_cast<int>(std::floor(gy))};
-  return true;
-}
-
 SegmentTraversal::SegmentTraversal(const GridFrame& frame, Point2 start, Point2 end, CornerRule rule) : rule_(rule) {
   CellIndex first;
-  if (!cell_containing(frame, start, first) || !cell_containing(frame, end, end_)) return;
+  if (!frame.cell_containing(start, first) || !frame.cell_containing(end, end_)) return;
   bounded_ = true;
   const double m = frame.meters_per_cell;
   const double ax = (start.x - frame.origin.x) / m;  // endpoints in cell units

@@ -4,8 +4,8 @@
 // ray-stepping primitive of the host code (the SLAM mapper's rays, the planner's clearance
 // checks); the simulator's lidar has its own first-wall caster for speed (sim/lib/grid_ray.hpp).
 //
-// Cells are those of OccupancyGrid (cell (x, y) covers origin + [x, x+1) x [y, y+1) cells, by
-// floor division). Grid-line crossings are ordered by comparing cross products (n_x * |dy|
+// Cells are placed by GridFrame (occupancy_grid.hpp: cell (x, y) covers origin + [x, x+1) x
+// [y, y+1) cells, by floor division). Grid-line crossings are ordered by comparing cross products (n_x * |dy|
 // against n_y * |dx|) rather than accumulated ray parameters, so a segment between cell centres
 // (coordinates k + 0.5 in cell units) is classified exactly.
 //
@@ -14,8 +14,8 @@
 //  - every cell whose interior the segment crosses is visited, in order along the segment,
 //    consecutive cells being the same cell or 8-neighbours;
 //  - cells outside any grid are visited too (the visitor decides what they mean);
-//  - an endpoint that is not finite or lies more than 1e9 cells from the origin visits nothing
-//    (the traversal reports kUnbounded).
+//  - an endpoint without a cell (GridFrame: not finite, or 2^30 cells or more from the origin)
+//    visits nothing (the traversal reports kUnbounded).
 // The corner rule decides the degenerate cases:
 //  - kExact (ray casting, mapping): each cell once, each 4-connected to the previous one, exactly
 //    |dx| + |dy| + 1 cells (dx, dy between the end cells); where the segment passes exactly
@@ -33,18 +33,6 @@
 #include "botlab/common/pose2.hpp"
 
 namespace botlab {
-
-// Grid placement: world position of cell (0, 0)'s lower-left corner and the cell size [m].
-struct GridFrame {
-  Point2 origin;
-  double meters_per_cell = 0.05;
-
-  static GridFrame of(const OccupancyGrid& grid) { return {grid.origin(), grid.meters_per_cell()}; }
-};
-
-// The cell containing a world point, by floor division; false (and `cell` untouched) when the
-// point is not finite or lies more than 1e9 cells from the origin.
-bool cell_containing(const GridFrame& frame, Point2 world, CellIndex& cell);
 
 enum class CornerRule { kExact, kSupercover };
 

@@ -36,22 +36,37 @@ CellState OccupancyGrid::state(CellIndex c) const {
 }
 
 namespace {
-// floor() as an int, saturated so that far-away or non-finite points map to a cell far outside
-// any grid instead of overflowing (undefined behaviour).
-int floor_to_cell(double cells) {
-  constexpr double kFar = 1 << 30;
-  if (std::isnan(cells)) return -static_cast<int>(kFar);
-  return static_cast<int>(std::clamp(std::floor(cells), -kFar, kFar));
+
+// floor(cells) when it lies strictly within kFarCell of 0; otherwise (and for NaN) false.
+bool floor_within(double cells, int& cell) {
+  const double f = std::floor(cells);
+  if (!(std::abs(f) < GridFrame::kFarCell)) return false;
+  cell = static_cast<int>(f);
+  return true;
 }
+
+// floor(cells) as an int, saturated at +-kFarCell (NaN at -kFarCell).
+int saturated_floor(double cells) {
+  int cell = 0;
+  if (floor_within(cells, cell)) return cell;
+  return cells > 0 ? GridFrame::kFarCell : -GridFrame::kFarCell;
+}
+
 }  // namespace
 
-CellIndex OccupancyGrid::world_to_cell(Point2 world) const {
-  return {floor_to_cell((world.x - origin_.x) / meters_per_cell_),
-          floor_to_cell((world.y - origin_.y) / meters_per_cell_)};
+CellIndex GridFrame::world_to_cell(Point2 world) const {
+  return {saturated_floor((world.x - origin.x) / meters_per_cell),
+          saturated_floor((world.y - origin.y) / meters_per_cell)};
 }
 
-Point2 OccupancyGrid::cell_center(CellIndex c) const {
-  return {origin_.x + (c.x + 0.5) * meters_per_cell_, origin_.y + (c.y + 0.5) * meters_per_cell_};
+bool GridFrame::cell_containing(Point2 world, CellIndex& cell) const {
+  CellIndex c;
+  if (!floor_within((world.x - origin.x) / meters_per_cell, c.x) ||
+      !floor_within((world.y - origin.y) / meters_per_cell, c.y)) {
+    return false;
+  }
+  cell = c;
+  return true;
 }
 
 std::optional<GridGrowth> OccupancyGrid::grow_to_contain(Point2 lo, Point2 hi, double margin_m,

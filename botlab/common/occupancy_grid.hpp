@@ -22,6 +22,34 @@ struct CellIndex {
 
 enum class CellState { kFree, kUnknown, kOccupied };
 
+// Where a grid's cells are in the world: the one placement rule of the project (the occupancy
+// grid, the planner's distance grid, the grid traversal and the SLAM likelihood field use it).
+// Cell (x, y) covers the half-open square origin + [x, x+1) x [y, y+1) cells, so the cell of a
+// point is floor division: a point exactly on a border between cells belongs to the cell above
+// or to the right of it, and negative coordinates round down (-0.5 cells is cell -1).
+// A point with a coordinate 2^30 cells or more from the origin (or infinite, or NaN) has no
+// cell: world_to_cell saturates that coordinate to +-kFarCell (NaN to -kFarCell), a cell no grid
+// contains and whose neighbours do not overflow an int, and cell_containing says false.
+struct GridFrame {
+  static constexpr int kFarCell = 1 << 30;
+
+  Point2 origin;                  // world position of cell (0, 0)'s lower-left corner [m]
+  double meters_per_cell = 0.05;  // [m]
+
+  CellIndex world_to_cell(Point2 world) const;
+  // The cell containing a world point into `cell`; false (and `cell` untouched) when the point
+  // has no cell (see above).
+  bool cell_containing(Point2 world, CellIndex& cell) const;
+  // World position of a cell's centre [m].
+  Point2 cell_center(CellIndex c) const {
+    return {origin.x + (c.x + 0.5) * meters_per_cell, origin.y + (c.y + 0.5) * meters_per_cell};
+  }
+  bool operator==(const GridFrame& o) const {
+    return origin.x == o.origin.x && origin.y == o.origin.y && meters_per_cell == o.meters_per_cell;
+  }
+  bool operator!=(const GridFrame& o) const { return !(*this == o); }
+};
+
 // How a grid grew: old cell (x, y) is new cell (x + shift_x, y + shift_y).
 struct GridGrowth {
   int shift_x = 0;
@@ -40,6 +68,7 @@ class OccupancyGrid {
   std::size_t num_cells() const { return cells_.size(); }
   double meters_per_cell() const { return meters_per_cell_; }
   Point2 origin() const { return origin_; }  // world position of cell (0, 0)'s lower-left corner
+  GridFrame frame() const { return {origin_, meters_per_cell_}; }
 
   bool contains(CellIndex c) const { return c.x >= 0 && c.y >= 0 && c.x < width_ && c.y < height_; }
 
@@ -49,11 +78,10 @@ class OccupancyGrid {
   bool set_log_odds(CellIndex c, CellOdds value);
   CellState state(CellIndex c) const;
 
-  // The cell containing a world point (floor division; may lie outside the grid). Points
-  // farther than 2^30 cells away, and NaN, map to cells 2^30 away: never inside the grid.
-  CellIndex world_to_cell(Point2 world) const;
+  // The cell containing a world point, by GridFrame's rule (may lie outside the grid).
+  CellIndex world_to_cell(Point2 world) const { return frame().world_to_cell(world); }
   // World position of a cell's centre.
-  Point2 cell_center(CellIndex c) const;
+  Point2 cell_center(CellIndex c) const { return frame().cell_center(c); }
 
   // Grows the grid where needed so that it covers the world box [lo, hi] grown by margin_m on
   // every side; new cells are unknown and the origin moves by whole cells, so every old cell

@@ -47,7 +47,7 @@ Verdict judge_query(const OccupancyGrid& map, const DistanceGrid& grid, const Pl
   }
   if (!result.found()) return {false, std::string("no path returned (") + to_string(result.status) + ")"};
   if (path.size() < 2) return {false, "the path has fewer than 2 waypoints"};
-  const GridGeometry geometry = geometry_of(map);
+  const GridFrame geometry = map.frame();
   if (geometry.world_to_cell(path.front()) != geometry.world_to_cell(query.start)) {
     return {false, "the path starts at " + point_text(path.front()) + ", outside the start cell"};
   }

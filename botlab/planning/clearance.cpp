@@ -100,7 +100,7 @@ bool waypoint_is_safe_botlab(const OccupancyGrid& map, Point2 waypoint, double r
   if (!std::isfinite(radius_m) || radius_m < 0.0) {
     throw std::invalid_argument("robot radius must be finite and >= 0");
   }
-  const CellIndex c = geometry_of(map).world_to_cell(waypoint);
+  const CellIndex c = map.frame().world_to_cell(waypoint);
   const double radius_cells = radius_m / map.meters_per_cell();
   // Unsafe when an occupied centre is strictly closer than the radius (tolerance 1e-9).
   const double limit = radius_cells * radius_cells * (1.0 - 2e-9);

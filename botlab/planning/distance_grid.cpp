@@ -91,7 +91,7 @@ void DistanceGrid::update(const OccupancyGrid& map) {
   }
   width_ = map.width();
   height_ = map.height();
-  geometry_ = geometry_of(map);
+  geometry_ = map.frame();
   const std::size_t n = map.num_cells();
   squared_cells_.resize(n);
   distance_m_.resize(n);
@@ -154,9 +154,7 @@ DistanceUpdateStats DistanceGrid::update(const OccupancyGrid& map, const std::ve
     stats.window_cells = n;
     return stats;
   };
-  if (map.width() != width_ || map.height() != height_ || geometry_of(map).origin.x != geometry_.origin.x ||
-      geometry_of(map).origin.y != geometry_.origin.y ||
-      geometry_of(map).meters_per_cell != geometry_.meters_per_cell || n == 0) {
+  if (map.width() != width_ || map.height() != height_ || map.frame() != geometry_ || n == 0) {
     return full();
   }
   // The cells whose obstacle state flipped: only they move distances.

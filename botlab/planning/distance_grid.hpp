@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "botlab/common/occupancy_grid.hpp"
-#include "botlab/planning/grid_geometry.hpp"
+#include "botlab/common/occupancy_grid.hpp"
 
 namespace botlab::planning {
 
@@ -88,7 +88,7 @@ class DistanceGrid {
   int height() const { return height_; }
   double meters_per_cell() const { return geometry_.meters_per_cell; }
   Point2 origin() const { return geometry_.origin; }
-  const GridGeometry& geometry() const { return geometry_; }
+  const GridFrame& geometry() const { return geometry_; }
   bool contains(CellIndex c) const { return c.x >= 0 && c.y >= 0 && c.x < width_ && c.y < height_; }
   CellIndex world_to_cell(Point2 world) const { return geometry_.world_to_cell(world); }
   Point2 cell_center(CellIndex c) const { return geometry_.cell_center(c); }
@@ -116,7 +116,7 @@ class DistanceGrid {
   DistanceGridOptions options_;
   int width_ = 0;
   int height_ = 0;
-  GridGeometry geometry_;
+  GridFrame geometry_;
   std::vector<int64_t> squared_cells_;
   std::vector<float> distance_m_;
   // Scratch: column distances [cells], and for the row pass the parabola vertices and the

@@ -2,7 +2,7 @@
 // The cells a straight segment touches, for clearance certificates: the common grid traversal
 // (botlab/common/grid_traversal.hpp: Amanatides & Woo, crossings ordered by cross products) with
 // its conservative corner rule, CornerRule::kSupercover:
-//   - the cells containing either endpoint (floor division, as OccupancyGrid::world_to_cell);
+//   - the cells containing either endpoint (floor division, GridFrame's rule);
 //   - every cell whose interior the segment crosses, in order from a to b;
 //   - where the segment passes exactly through a cell corner (including starting there), both
 //     cells beside the corner as well as the cell beyond it (so a diagonal step between cell
@@ -11,19 +11,18 @@
 #include <utility>
 
 #include "botlab/common/grid_traversal.hpp"
-#include "botlab/planning/grid_geometry.hpp"
+#include "botlab/common/occupancy_grid.hpp"
 
 namespace botlab::planning {
 
 // Calls visit(CellIndex) for the cells the segment a -> b touches (see above), in order along
 // the segment; a cell may be visited twice at degenerate crossings. visit returns false to stop
 // the traversal early. Returns true when every cell was visited: false when the visitor stopped
-// it, or when an endpoint is non-finite or more than 1e9 cells away (nothing is visited then, and
+// it, or when an endpoint has no cell (GridFrame: non-finite or 2^30 cells away) (nothing is visited then, and
 // such a segment is never certified).
 template <class Visitor>
-bool for_each_segment_cell(const GridGeometry& grid, Point2 a, Point2 b, Visitor&& visit) {
-  return traverse_segment(GridFrame{grid.origin, grid.meters_per_cell}, a, b, CornerRule::kSupercover,
-                          std::forward<Visitor>(visit)) == TraversalEnd::kComplete;
+bool for_each_segment_cell(const GridFrame& grid, Point2 a, Point2 b, Visitor&& visit) {
+  return traverse_segment(grid, a, b, CornerRule::kSupercover, std::forward<Visitor>(visit)) == TraversalEnd::kComplete;
 }
 
 }  // namespace botlab::planning

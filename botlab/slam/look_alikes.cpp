@@ -130,10 +130,10 @@ std::size_t LookAlikeSearch::coarse_hits(const std::vector<Point2>& points, cons
   std::size_t hits = 0;
   for (const Point2& p : points) {
     const Point2 w = pose.transform(p);
-    const auto cx = static_cast<int>(std::floor((w.x - origin_.x) / meters_per_cell_));
-    const auto cy = static_cast<int>(std::floor((w.y - origin_.y) / meters_per_cell_));
-    if (cx >= 0 && cy >= 0 && cx < width_ && cy < height_) {
-      hits += fit_mask_[static_cast<std::size_t>(cy) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(cx)];
+    const CellIndex c = GridFrame{origin_, meters_per_cell_}.world_to_cell(w);
+    if (c.x >= 0 && c.y >= 0 && c.x < width_ && c.y < height_) {
+      hits +=
+          fit_mask_[static_cast<std::size_t>(c.y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(c.x)];
     }
   }
   return hits;

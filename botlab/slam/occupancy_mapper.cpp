@@ -56,9 +56,9 @@ namespace {
 bool hit_cell(const GridFrame& frame, const ScanRay& ray, double margin_m, CellIndex& cell) {
   const double dx = ray.end.x - ray.origin.x, dy = ray.end.y - ray.origin.y;
   const double length = std::hypot(dx, dy);
-  if (margin_m <= 0.0 || !(length > 0.0)) return cell_containing(frame, ray.end, cell);
+  if (margin_m <= 0.0 || !(length > 0.0)) return frame.cell_containing(ray.end, cell);
   const double k = margin_m / length;
-  return cell_containing(frame, {ray.end.x + k * dx, ray.end.y + k * dy}, cell);
+  return frame.cell_containing({ray.end.x + k * dx, ray.end.y + k * dy}, cell);
 }
 
 }  // namespace
@@ -97,16 +97,16 @@ MapUpdateStats OccupancyMapper::update(OccupancyGrid& grid, const std::vector<Sc
     }
   };
   // Hits first, so that the misses of this scan cannot touch a hit cell.
-  const GridFrame frame = GridFrame::of(grid);
+  const GridFrame frame = grid.frame();
   CellIndex end_cell, hit;
   for (const ScanRay& ray : world_rays) {
     if (!ray.hit || !hit_cell(frame, ray, stats.boundary_margin_m, hit)) continue;
     apply(hit, options_.hit_odds);
-    stats.hits_moved_beyond += cell_containing(frame, ray.end, end_cell) && !(end_cell == hit);
+    stats.hits_moved_beyond += frame.cell_containing(ray.end, end_cell) && !(end_cell == hit);
   }
   // A hit ray misses the cells before its endpoint's cell, which it hit or leaves unchanged.
   for (const ScanRay& ray : world_rays) {
-    if (!cell_containing(frame, ray.end, end_cell)) continue;
+    if (!frame.cell_containing(ray.end, end_cell)) continue;
     traverse_segment(frame, ray.origin, ray.end, CornerRule::kExact, [&](CellIndex c) {
       if (ray.hit && c == end_cell) return;
       apply(c, -options_.miss_odds);

@@ -304,11 +304,10 @@ double LikelihoodField::interpolated_distance_m(Point2 world) const {
 }
 
 double LikelihoodField::distance_at(Point2 world) const {
-  const double gx = std::floor((world.x - origin_.x) / meters_per_cell_);
-  const double gy = std::floor((world.y - origin_.y) / meters_per_cell_);
-  if (!(gx >= 0 && gy >= 0 && gx < width_ && gy < height_)) return options_.max_distance_m;
-  return centre_distances().values[(static_cast<std::size_t>(gy) + 1) * static_cast<std::size_t>(width_ + 2) +
-                                   static_cast<std::size_t>(gx) + 1];
+  const CellIndex c = GridFrame{origin_, meters_per_cell_}.world_to_cell(world);
+  if (!(c.x >= 0 && c.y >= 0 && c.x < width_ && c.y < height_)) return options_.max_distance_m;
+  return centre_distances().values[(static_cast<std::size_t>(c.y) + 1) * static_cast<std::size_t>(width_ + 2) +
+                                   static_cast<std::size_t>(c.x) + 1];
 }
 
 #if BOTLAB_SLAM_X86_KERNELS

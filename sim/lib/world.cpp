@@ -32,13 +32,8 @@ bool World::in_grid(Point2 p) const {
   return p.x >= origin_.x && p.y >= origin_.y && p.x < hi.x && p.y < hi.y;
 }
 
-CellIndex World::cell_at(Point2 p) const {
-  return {static_cast<int>(std::floor((p.x - origin_.x) / meters_per_cell_)),
-          static_cast<int>(std::floor((p.y - origin_.y) / meters_per_cell_))};
-}
+CellIndex World::cell_at(Point2 p) const { return GridFrame{origin_, meters_per_cell_}.world_to_cell(p); }
 
-Point2 World::cell_center(CellIndex c) const {
-  return {origin_.x + (c.x + 0.5) * meters_per_cell_, origin_.y + (c.y + 0.5) * meters_per_cell_};
-}
+Point2 World::cell_center(CellIndex c) const { return GridFrame{origin_, meters_per_cell_}.cell_center(c); }
 
 }  // namespace botlab::sim

@@ -38,8 +38,8 @@ CellSet supercover(Point2 a, Point2 b, const GridFrame& frame = kUnit) {
 void expect_exact_well_formed(const GridFrame& frame, Point2 a, Point2 b) {
   const auto cells = cells_on_segment(frame, a, b, CornerRule::kExact);
   CellIndex first, last;
-  ASSERT_TRUE(cell_containing(frame, a, first));
-  ASSERT_TRUE(cell_containing(frame, b, last));
+  ASSERT_TRUE(frame.cell_containing(a, first));
+  ASSERT_TRUE(frame.cell_containing(b, last));
   ASSERT_FALSE(cells.empty());
   EXPECT_EQ(cells.front(), first);
   EXPECT_EQ(cells.back(), last);

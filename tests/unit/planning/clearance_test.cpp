@@ -13,7 +13,7 @@ namespace botlab::planning {
 namespace {
 
 bool point_clear_brute_force(const OccupancyGrid& map, Point2 p, double radius_m) {
-  const CellIndex c = geometry_of(map).world_to_cell(p);
+  const CellIndex c = map.frame().world_to_cell(p);
   if (!map.contains(c)) return false;
   for (int y = 0; y < map.height(); ++y) {
     for (int x = 0; x < map.width(); ++x) {

@@ -16,9 +16,9 @@ namespace {
 
 using CellSet = std::set<std::pair<int, int>>;
 
-const GridGeometry kUnit{{0.0, 0.0}, 1.0};  // cell units = metres
+const GridFrame kUnit{{0.0, 0.0}, 1.0};  // cell units = metres
 
-std::vector<CellIndex> visited(Point2 a, Point2 b, const GridGeometry& g = kUnit) {
+std::vector<CellIndex> visited(Point2 a, Point2 b, const GridFrame& g = kUnit) {
   std::vector<CellIndex> out;
   for_each_segment_cell(g, a, b, [&](CellIndex c) {
     out.push_back(c);
@@ -71,7 +71,7 @@ TEST(GridSegment, EndpointOnABoundary) {
 }
 
 TEST(GridSegment, WorldGeometryAndEarlyStop) {
-  const GridGeometry g{{-1.0, -1.0}, 0.5};
+  const GridFrame g{{-1.0, -1.0}, 0.5};
   EXPECT_EQ(as_set(visited({-0.9, -0.9}, {0.1, -0.9}, g)), (CellSet{{0, 0}, {1, 0}, {2, 0}}));
   int calls = 0;
   const bool completed = for_each_segment_cell(g, {-0.9, -0.9}, {0.1, -0.9}, [&](CellIndex) { return ++calls < 2; });
