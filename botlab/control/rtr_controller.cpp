@@ -3,25 +3,30 @@
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+#include <string>
+#include <utility>
 
 namespace botlab {
 namespace {
 constexpr double kHalfTurn = 3.14159265358979323846;
 }  // namespace
 
-void validate(const RtrOptions& o) {
-  for (double v : {o.kw, o.kd, o.distance_threshold_m, o.angle_threshold_rad, o.reorient_threshold_rad}) {
-    if (!(v > 0.0) || !std::isfinite(v)) {
-      throw std::invalid_argument("RTR gains and thresholds must be positive and finite");
+void RtrOptions::check() const {
+  const std::pair<const char*, double> positive[] = {{"kw", kw},
+                                                     {"kd", kd},
+                                                     {"distance_threshold_m", distance_threshold_m},
+                                                     {"angle_threshold_rad", angle_threshold_rad},
+                                                     {"reorient_threshold_rad", reorient_threshold_rad},
+                                                     {"shaping_decel_mps2", shaping_decel_mps2}};
+  for (const auto& [name, value] : positive) {
+    if (!(value > 0.0) || !std::isfinite(value)) {
+      throw std::invalid_argument(std::string("RtrOptions: ") + name + " must be positive and finite");
     }
   }
-  if (o.reorient_threshold_rad <= o.angle_threshold_rad) {
-    throw std::invalid_argument("RTR reorient_threshold_rad must exceed angle_threshold_rad");
+  if (reorient_threshold_rad <= angle_threshold_rad) {
+    throw std::invalid_argument("RtrOptions: reorient_threshold_rad must exceed angle_threshold_rad");
   }
-  if (!(o.shaping_decel_mps2 > 0.0) || !std::isfinite(o.shaping_decel_mps2)) {
-    throw std::invalid_argument("RTR shaping_decel_mps2 must be positive and finite");
-  }
-  validate(o.limits);
+  limits.check();
 }
 
 const char* to_string(RtrPhase phase) {
@@ -35,7 +40,7 @@ const char* to_string(RtrPhase phase) {
   return "?";
 }
 
-RtrController::RtrController(RtrOptions options) : options_(options), limiter_(options.limits) { validate(options_); }
+RtrController::RtrController(RtrOptions options) : options_(options), limiter_(options.limits) { options_.check(); }
 
 bool RtrController::set_path(const std::vector<Pose2>& waypoints, const Pose2& pose) {
   for (const auto& w : waypoints) {

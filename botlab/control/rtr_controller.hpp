@@ -33,10 +33,9 @@ struct RtrOptions {
   //     angle between the segments meeting there (0 at the last waypoint, so kd d still ends it).
   bool shape_speed = false;
   double shaping_decel_mps2 = 0.5;
-};
 
-// Throws std::invalid_argument for non-positive gains or thresholds.
-void validate(const RtrOptions& options);
+  void check() const;  // throws std::invalid_argument naming the field (gains, thresholds, limits)
+};
 
 enum class RtrPhase { kIdle, kTurning, kDriving, kFinalTurn, kDone };
 const char* to_string(RtrPhase phase);

@@ -3,18 +3,24 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
+#include <utility>
 
 namespace botlab {
 
-void validate(const VelocityLimits& l) {
-  for (double v : {l.max_v_mps, l.max_w_radps, l.max_accel_mps2, l.max_angular_accel_radps2}) {
-    if (!(v > 0.0) || !std::isfinite(v)) {
-      throw std::invalid_argument("velocity limits must be positive and finite");
+void VelocityLimits::check() const {
+  const std::pair<const char*, double> fields[] = {{"max_v_mps", max_v_mps},
+                                                   {"max_w_radps", max_w_radps},
+                                                   {"max_accel_mps2", max_accel_mps2},
+                                                   {"max_angular_accel_radps2", max_angular_accel_radps2}};
+  for (const auto& [name, value] : fields) {
+    if (!(value > 0.0) || !std::isfinite(value)) {
+      throw std::invalid_argument(std::string("VelocityLimits: ") + name + " must be positive and finite");
     }
   }
 }
 
-VelocityLimiter::VelocityLimiter(VelocityLimits limits) : limits_(limits) { validate(limits_); }
+VelocityLimiter::VelocityLimiter(VelocityLimits limits) : limits_(limits) { limits_.check(); }
 
 VelocityCommand VelocityLimiter::apply(VelocityCommand desired, double dt_s) {
   if (!std::isfinite(desired.v_mps) || !std::isfinite(desired.w_radps) || !(dt_s > 0.0) || !std::isfinite(dt_s)) {

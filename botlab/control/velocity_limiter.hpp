@@ -12,10 +12,9 @@ struct VelocityLimits {
   double max_w_radps = 2.0;               // |w| bound
   double max_accel_mps2 = 1.0;            // |dv/dt| bound
   double max_angular_accel_radps2 = 6.0;  // |dw/dt| bound
-};
 
-// Throws std::invalid_argument unless every limit is positive and finite.
-void validate(const VelocityLimits& limits);
+  void check() const;  // throws std::invalid_argument naming the first limit not positive and finite
+};
 
 class VelocityLimiter {
  public:

@@ -19,7 +19,7 @@ void GoalPlannerNodeOptions::check() const {
   if (map_channel.empty() || pose_channel.empty() || goal_channel.empty() || path_channel.empty())
     throw std::invalid_argument("goal planner: channel names must not be empty");
   if (names.size() != 4) throw std::invalid_argument("goal planner: the map, pose, goal and path channels must differ");
-  planning::check_options(distances);
+  distances.check();
   planning::AstarPlanner{astar};  // its constructor checks the planner's options
 }
 

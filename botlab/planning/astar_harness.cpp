@@ -99,7 +99,7 @@ std::vector<std::string> find_problems(const std::filesystem::path& dir) {
 ProblemReport run_problem(const std::filesystem::path& dir, const std::string& name, const HarnessOptions& options) {
   if (options.repeats < 1) throw std::invalid_argument("HarnessOptions::repeats must be >= 1");
   AstarPlanner planner(options.astar);
-  check_options(options.distance);
+  options.distance.check();
   const double radius_m = options.astar.robot_radius_m;
 
   ProblemReport report;

@@ -73,15 +73,15 @@ int64_t max_blocked_squared_cells(double radius_m, double meters_per_cell) {
   return static_cast<int64_t>(std::floor(limit));
 }
 
-void check_options(const DistanceGridOptions& options) {
-  if (options.obstacle_min_log_odds < -127 || options.obstacle_min_log_odds > 128) {
+void DistanceGridOptions::check() const {
+  if (obstacle_min_log_odds < -127 || obstacle_min_log_odds > 128) {
     throw std::invalid_argument("DistanceGridOptions::obstacle_min_log_odds must be in [-127, 128], got " +
-                                std::to_string(options.obstacle_min_log_odds));
+                                std::to_string(obstacle_min_log_odds));
   }
 }
 
 DistanceGrid::DistanceGrid(const OccupancyGrid& map, const DistanceGridOptions& options) : options_(options) {
-  check_options(options);
+  options.check();
   update(map);
 }
 

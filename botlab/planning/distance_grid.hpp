@@ -25,10 +25,9 @@ struct DistanceGridOptions {
   // 1 treats unknown cells as free (e.g. to plan into unexplored space); must be in [-127, 128]
   // (-127 makes everything but -128 an obstacle, 128 makes nothing an obstacle).
   int obstacle_min_log_odds = 0;
-};
 
-// Throws std::invalid_argument when obstacle_min_log_odds is outside [-127, 128].
-void check_options(const DistanceGridOptions& options);
+  void check() const;  // throws std::invalid_argument naming the field (outside [-127, 128])
+};
 
 // Squared distance [cells^2] stored for cells with no obstacle anywhere in the grid.
 constexpr int64_t kNoObstacleSquaredCells = INT64_MAX;

@@ -5,7 +5,7 @@
 namespace botlab::viewer {
 
 void MapLayerOptions::check() const {
-  planning::check_options(distances);
+  distances.check();
   frontiers.check();
   if (max_hole_cells < 0) throw std::invalid_argument("max_hole_cells must be >= 0");
 }

@@ -13,9 +13,9 @@ struct EncoderOptions {
   int gear_ratio = MBOT_CLASSIC_GEAR_RATIO;                              // > 0
   int counts_per_motor_rev = MBOT_CLASSIC_ENCODER_COUNTS_PER_MOTOR_REV;  // > 0
   int64_t ticks_per_wheel_rev() const { return static_cast<int64_t>(gear_ratio) * counts_per_motor_rev; }
-};
 
-void check(const EncoderOptions& options);
+  void check() const;  // throws std::invalid_argument naming the first field out of range
+};
 
 class WheelEncoder {
  public:

@@ -29,7 +29,8 @@ mbot_drive_command_kind_t drive_kind(MotorCommand::Kind kind) {
 
 TimestampUs FirmwareOptions::period_us() const { return static_cast<TimestampUs>(std::llround(1e6 / loop_rate_hz)); }
 
-void check(const FirmwareOptions& o) {
+void FirmwareOptions::check() const {
+  const FirmwareOptions& o = *this;
   require(positive(o.loop_rate_hz) && o.loop_rate_hz <= 1e5, "loop rate must be in (0, 1e5] Hz");
   const double period_us = 1e6 / o.loop_rate_hz;
   require(std::abs(period_us - std::round(period_us)) < 1e-9 * period_us,
@@ -49,7 +50,7 @@ void check(const FirmwareOptions& o) {
 }
 
 FirmwareSil::FirmwareSil(const FirmwareOptions& options)
-    : options_((check(options), options)), dt_s_(static_cast<float>(us_to_seconds(options.period_us()))) {
+    : options_((options.check(), options)), dt_s_(static_cast<float>(us_to_seconds(options.period_us()))) {
   // check() has run mbot_drive_init on the same arguments, so this cannot fail.
   (void)mbot_drive_init(&drive_, &options_.drive, &options_.calibration);
   mbot_tick_totals_init(&totals_);

@@ -49,10 +49,9 @@ struct FirmwareOptions {
   mbot_calib_sweep_params_t calibration_sweep = mbot_calib_sweep_default_params();
 
   TimestampUs period_us() const;
-};
 
-// Throws std::invalid_argument naming the first field out of range.
-void check(const FirmwareOptions& options);
+  void check() const;  // throws std::invalid_argument naming the first field out of range
+};
 
 struct FirmwareInputs {
   int32_t left_raw_ticks = 0;  // the encoder counters as wired (polarity not applied)

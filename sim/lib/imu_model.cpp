@@ -5,20 +5,21 @@
 
 namespace botlab::sim {
 
-void check(const ImuOptions& o) {
+void ImuOptions::check() const {
+  const ImuOptions& o = *this;
   if (!std::isfinite(o.gyro_noise_density_radps_per_sqrthz) || o.gyro_noise_density_radps_per_sqrthz < 0.0) {
-    throw std::invalid_argument("IMU options: gyro noise density must be >= 0");
+    throw std::invalid_argument("ImuOptions: gyro_noise_density_radps_per_sqrthz must be finite and >= 0");
   }
   if (!std::isfinite(o.gyro_bias_radps)) {
-    throw std::invalid_argument("IMU options: gyro bias must be finite");
+    throw std::invalid_argument("ImuOptions: gyro_bias_radps must be finite");
   }
   if (!std::isfinite(o.gyro_bias_std_radps) || o.gyro_bias_std_radps < 0.0) {
-    throw std::invalid_argument("IMU options: gyro bias std must be >= 0");
+    throw std::invalid_argument("ImuOptions: gyro_bias_std_radps must be finite and >= 0");
   }
 }
 
 ImuModel::ImuModel(const ImuOptions& options, uint64_t seed)
-    : noise_density_((check(options), options.gyro_noise_density_radps_per_sqrthz)),
+    : noise_density_((options.check(), options.gyro_noise_density_radps_per_sqrthz)),
       noise_(seed, "gyro"),
       bias_radps_(options.gyro_bias_radps + Rng(seed, "gyro_bias").gaussian(options.gyro_bias_std_radps)) {}
 

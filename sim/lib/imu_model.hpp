@@ -22,9 +22,9 @@ struct ImuOptions {
   double gyro_noise_density_radps_per_sqrthz = 2.618e-4;  // >= 0
   double gyro_bias_radps = 0.0;                           // finite
   double gyro_bias_std_radps = 5.2e-4;                    // >= 0
-};
 
-void check(const ImuOptions& options);
+  void check() const;  // throws std::invalid_argument naming the first field out of range
+};
 
 struct ImuSample {
   double gyro_z_radps = 0.0;  // mean measured rate since the previous sample

@@ -15,7 +15,8 @@ void require(bool ok, const std::string& what) {
 
 }  // namespace
 
-void check(const LidarOptions& o) {
+void LidarOptions::check() const {
+  const LidarOptions& o = *this;
   require(o.rays_per_scan > 0, "rays per scan must be > 0");
   require(std::isfinite(o.scan_rate_hz) && o.scan_rate_hz > 0.0, "scan rate must be > 0 [Hz]");
   require(std::isfinite(o.min_range_m) && o.min_range_m >= 0.0, "min range must be >= 0 [m]");
@@ -30,7 +31,7 @@ void check(const LidarOptions& o) {
 }
 
 LidarModel::LidarModel(const LidarOptions& options, const World& world, uint64_t seed)
-    : options_((check(options), options)),
+    : options_((options.check(), options)),
       world_(world),
       range_noise_(seed, "lidar_range"),
       dropout_noise_(seed, "lidar_dropout"),

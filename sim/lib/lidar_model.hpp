@@ -37,9 +37,9 @@ struct LidarOptions {
   double dropout_probability = 0.01;  // in [0, 1]
   double return_intensity = 47.0;     // reported for a valid return (RPLidar quality 47)
   bool head_turns_clockwise = false;  // see above: false keeps the simulator's historic order
-};
 
-void check(const LidarOptions& options);
+  void check() const;  // throws std::invalid_argument naming the first field out of range
+};
 
 struct LidarRay {
   double range_m = 0.0;    // 0 = no return

@@ -25,7 +25,8 @@ void check_fit(const WheelMotorFit& f, const std::string& wheel) {
 
 }  // namespace
 
-void check(const MotorOptions& o) {
+void MotorOptions::check() const {
+  const MotorOptions& o = *this;
   check_fit(o.left, "left");
   check_fit(o.right, "right");
   require(positive(o.time_constant_s), "time constant must be > 0 [s]");
@@ -42,7 +43,7 @@ WheelMotor::WheelMotor(const WheelMotorFit& fit, const MotorOptions& options, Rn
       voltage_ratio_(options.battery_voltage_v / options.nominal_voltage_v),
       fit_wheel_radius_m_(options.fit_wheel_radius_m),
       noise_(noise) {
-  check(options);
+  options.check();
 }
 
 double WheelMotor::steady_state_speed_mps(double duty) const {

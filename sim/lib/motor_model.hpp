@@ -45,10 +45,9 @@ struct MotorOptions {
   double nominal_voltage_v = 12.0;  // voltage the fits were measured at, > 0
   // Speeds are angular speed x this radius [m] (above), > 0.
   double fit_wheel_radius_m = MBOT_CLASSIC_WHEEL_RADIUS_M;
-};
 
-// Throws std::invalid_argument naming the first field out of range.
-void check(const MotorOptions& options);
+  void check() const;  // throws std::invalid_argument naming the first field out of range
+};
 
 class WheelMotor {
  public:

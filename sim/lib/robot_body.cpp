@@ -16,7 +16,8 @@ bool positive(double v) { return std::isfinite(v) && v > 0.0; }
 
 }  // namespace
 
-void check(const RobotOptions& o) {
+void RobotOptions::check() const {
+  const RobotOptions& o = *this;
   require(positive(o.left_wheel_radius_m), "robot options: left wheel radius must be > 0 [m]");
   require(positive(o.right_wheel_radius_m), "robot options: right wheel radius must be > 0 [m]");
   require(positive(o.track_width_m), "robot options: track width must be > 0 [m]");
@@ -42,7 +43,7 @@ Pose2 integrate_arc(const Pose2& pose, double v_mps, double w_radps, double dt_s
 }
 
 RobotBody::RobotBody(const World& world, const RobotOptions& options, const Pose2& start)
-    : options_((check(options), options)), collider_(world, options.footprint_radius_m), pose_(start) {}
+    : options_((options.check(), options)), collider_(world, options.footprint_radius_m), pose_(start) {}
 
 BodyStep RobotBody::step(double left_ground_mps, double right_ground_mps, double dt_s) {
   const double v = 0.5 * (left_ground_mps + right_ground_mps);

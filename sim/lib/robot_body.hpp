@@ -44,9 +44,9 @@ struct RobotOptions {
   double right_wheel_radius_m = kNominalWheelRadiusM * (1.0 + kRealisticRightRadiusError);  // > 0
   double track_width_m = kNominalTrackWidthM + kRealisticTrackWidthErrorM;                  // contact points, > 0
   double footprint_radius_m = 0.1;                                                          // collision circle, > 0
-};
 
-void check(const RobotOptions& options);
+  void check() const;  // throws std::invalid_argument naming the first field out of range
+};
 
 // The pose after driving with constant body speeds v [m/s], w [rad/s] for dt [s], exact arc.
 Pose2 integrate_arc(const Pose2& pose, double v_mps, double w_radps, double dt_s);

@@ -13,19 +13,21 @@ TimestampUs period_us(double rate_hz) { return static_cast<TimestampUs>(std::llr
 
 }  // namespace
 
-void check(const SimOptions& o) {
-  check(o.robot);
-  check(o.motors);
-  check(o.slip);
-  check(o.encoders);
-  check(o.imu);
-  check(o.lidar);
-  check(o.firmware);
+void SimOptions::check() const {
+  const SimOptions& o = *this;
+  o.robot.check();
+  o.motors.check();
+  o.slip.check();
+  o.encoders.check();
+  o.imu.check();
+  o.lidar.check();
+  o.firmware.check();
   if (!(std::isfinite(o.physics_rate_hz) && o.physics_rate_hz >= o.firmware.loop_rate_hz && o.physics_rate_hz <= 1e6)) {
-    throw std::invalid_argument("physics rate must be at least the firmware loop rate and at most 1e6 Hz");
+    throw std::invalid_argument(
+        "SimOptions: physics_rate_hz must be at least firmware.loop_rate_hz and at most 1e6 Hz");
   }
   if (!(std::isfinite(o.true_pose_rate_hz) && o.true_pose_rate_hz > 0.0 && o.true_pose_rate_hz <= 1e6)) {
-    throw std::invalid_argument("true pose rate must be in (0, 1e6] Hz");
+    throw std::invalid_argument("SimOptions: true_pose_rate_hz must be in (0, 1e6] Hz");
   }
 }
 
@@ -75,7 +77,7 @@ struct Simulation::Parts {
 };
 
 Simulation::Simulation(const World& world, const SimOptions& options, CommandSource& commands)
-    : world_(world), options_((check(options), options)), commands_(commands) {
+    : world_(world), options_((options.check(), options)), commands_(commands) {
   const Pose2& s = options_.start_pose;
   if (!std::isfinite(s.x) || !std::isfinite(s.y) || !std::isfinite(s.theta)) {
     throw std::invalid_argument("start pose must be finite");

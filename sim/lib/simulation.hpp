@@ -42,10 +42,9 @@ struct SimOptions {
   ImuOptions imu;
   LidarOptions lidar;
   FirmwareOptions firmware;
-};
 
-// Throws std::invalid_argument naming the first option out of range.
-void check(const SimOptions& options);
+  void check() const;  // throws std::invalid_argument naming the first field out of range
+};
 
 struct SimStats {
   // A contact starts when the footprint presses into a wall and ends when it has moved more than

@@ -18,7 +18,8 @@ bool fraction(double v) { return std::isfinite(v) && v >= 0.0 && v <= 1.0; }
 
 }  // namespace
 
-void check(const SlipOptions& o) {
+void SlipOptions::check() const {
+  const SlipOptions& o = *this;
   require(fraction(o.left_fraction) && o.left_fraction < 1.0, "slip options: left slip fraction must be in [0, 1)");
   require(fraction(o.right_fraction) && o.right_fraction < 1.0, "slip options: right slip fraction must be in [0, 1)");
   for (const SlipEvent& e : o.events) {
@@ -50,7 +51,7 @@ WheelSlip scripted_slip_at(const SlipOptions& o, TimestampUs t_us) {
 }
 
 SlipModel::SlipModel(const SlipOptions& options, uint64_t seed)
-    : options_((check(options), options)), left_noise_(seed, "left_slip"), right_noise_(seed, "right_slip") {
+    : options_((options.check(), options)), left_noise_(seed, "left_slip"), right_noise_(seed, "right_slip") {
   if (options_.has_noise()) {
     // Start in the stationary distribution, so the first seconds are like any others.
     left_state_ = left_noise_.gaussian(1.0);

@@ -48,10 +48,9 @@ struct SlipOptions {
   double noise_correlation_s = 0.05;   // OU correlation time [s], > 0
 
   bool has_noise() const { return noise_std > 0.0 || noise_std_per_mps2 > 0.0 || noise_std_per_radps > 0.0; }
-};
 
-// Throws std::invalid_argument naming the first field out of range.
-void check(const SlipOptions& options);
+  void check() const;  // throws std::invalid_argument naming the first field out of range
+};
 
 struct WheelSlip {
   double left = 0.0;

@@ -50,7 +50,7 @@ void EmulatorOptions::check() const {
   require(10.0 * express_bytes_per_s <= baud, "express_sample_us",
           "too short for " + std::to_string(baud) + " baud (" + std::to_string(static_cast<int>(express_bytes_per_s)) +
               " B/s needed, " + std::to_string(baud / 10) + " B/s carried)");
-  botlab::sim::check(lidar);
+  lidar.check();
 }
 
 EmulatedRplidar::EmulatedRplidar(EmulatorOptions options, const World& world, PoseAt pose_at, TimestampUs now)

@@ -15,7 +15,7 @@ namespace botlab::pil {
 
 struct RobotPlant::Parts {
   Parts(const sim::SimOptions& o, sim::World w)
-      : options((sim::check(o), o)),
+      : options((o.check(), o)),
         world(std::move(w)),
         body(world, o.robot, o.start_pose),
         left_motor(o.motors.left, o.motors, Rng(o.seed, "left_motor")),

@@ -90,13 +90,13 @@ TEST(FirmwareSil, WheelSetpointsAreLimited) {
 TEST(FirmwareSil, RejectsBadOptions) {
   FirmwareOptions o;
   o.loop_rate_hz = 0.0;
-  EXPECT_THROW(check(o), std::invalid_argument);
+  EXPECT_THROW(o.check(), std::invalid_argument);
   o = FirmwareOptions{};
   o.loop_rate_hz = 30.0;  // 33333.3 us: not a whole number of microseconds
-  EXPECT_THROW(check(o), std::invalid_argument);
+  EXPECT_THROW(o.check(), std::invalid_argument);
   o = FirmwareOptions{};
   o.drive.wheel.duty_limit = 2.0f;
-  EXPECT_THROW(check(o), std::invalid_argument);
+  EXPECT_THROW(o.check(), std::invalid_argument);
 }
 
 TEST(FirmwareSil, TickTotalsApplyTheEncoderPolarity) {

@@ -94,13 +94,13 @@ TEST(WheelMotor, NoiseIsProportionalToSpeedAndZeroAtRest) {
 TEST(WheelMotor, RejectsBadOptions) {
   MotorOptions o;
   o.time_constant_s = 0.0;
-  EXPECT_THROW(check(o), std::invalid_argument);
+  EXPECT_THROW(o.check(), std::invalid_argument);
   o = MotorOptions{};
   o.left.forward_intercept_mps = 0.1;
-  EXPECT_THROW(check(o), std::invalid_argument);
+  EXPECT_THROW(o.check(), std::invalid_argument);
   o = MotorOptions{};
   o.battery_voltage_v = -1.0;
-  EXPECT_THROW(check(o), std::invalid_argument);
+  EXPECT_THROW(o.check(), std::invalid_argument);
 }
 
 }  // namespace

@@ -100,16 +100,16 @@ TEST(SlipModel, NonFiniteDemandsDoNotPoisonTheSlip) {
 TEST(SlipModel, RejectsBadOptions) {
   SlipOptions o;
   o.noise_std = -0.1;
-  EXPECT_THROW(check(o), std::invalid_argument);
+  EXPECT_THROW(o.check(), std::invalid_argument);
   o = SlipOptions{};
   o.noise_correlation_s = 0.0;
   EXPECT_THROW(SlipModel(o, 1), std::invalid_argument);
   o = SlipOptions{};
   o.left_fraction = 1.0;
-  EXPECT_THROW(check(o), std::invalid_argument);
+  EXPECT_THROW(o.check(), std::invalid_argument);
   o = SlipOptions{};
   o.events.push_back({0.0, -1.0, 0.5, 0.5});
-  EXPECT_THROW(check(o), std::invalid_argument);
+  EXPECT_THROW(o.check(), std::invalid_argument);
 }
 
 }  // namespace
