@@ -20,6 +20,7 @@
 #include <lcm/lcm-cpp.hpp>
 #include <opencv2/highgui.hpp>
 
+#include "botlab/common/robot_model.hpp"
 #include "botlab/common/grid_image.hpp"
 #include "botlab/viewer/display_check.hpp"
 #include "botlab/viewer/lcm/annotate.hpp"
@@ -52,7 +53,7 @@ struct Options {
   std::string ray_timing = "logged";
   double ray_time_offset_s = 0.0;
   std::string scan_pose = "auto";
-  double robot_radius_m = 0.1;
+  double robot_radius_m = kMbotClassic.planning_radius_m();  // as the explorer plans
   double quit_after_s = 0.0;
   bool paused = false;
   bool quiet = false;
@@ -558,7 +559,8 @@ int main(int argc, char** argv) {
                  "Obstacle distances are coloured up to this [m]")
       ->capture_default_str()
       ->group("View");
-  app.add_option("--robot-radius", o.robot_radius_m, "Goal planning clearance radius [m] (BotLab's 0.1)")
+  app.add_option("--robot-radius", o.robot_radius_m,
+                 "Goal planning clearance radius [m] (the robot's footprint plus clearance, as the explorer: 0.17)")
       ->capture_default_str()
       ->group("View");
   app.add_option("--min-frontier-length", o.headless.map_layers.frontiers.min_length_m,

@@ -1,3 +1,4 @@
+#include "botlab/common/robot_model.hpp"
 #include "botlab/explore/explorer.hpp"
 
 #include <algorithm>
@@ -59,7 +60,7 @@ const char* to_string(ExplorationState state) {
 
 planning::AstarOptions default_explorer_planner() {
   planning::AstarOptions o;
-  o.robot_radius_m = 0.17;
+  o.robot_radius_m = kMbotClassic.planning_radius_m();  // 0.17 m
   o.obstacle_cost_weight_m = 0.5;
   o.obstacle_cost_distance_m = 0.3;
   o.obstacle_cost_exponent = 2.0;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "botlab/common/robot_model.hpp"
 #include "botlab/common/occupancy_grid.hpp"
 #include "botlab/common/pose2.hpp"
 #include "botlab/nodes/node.hpp"
@@ -22,7 +23,8 @@ struct GoalPlannerNodeOptions {
   std::string goal_channel = "GOAL_POSE";
   std::string path_channel = "CONTROLLER_PATH";
   planning::DistanceGridOptions distances;  // BotLab's obstacle rule by default
-  planning::AstarOptions astar;             // robot radius 0.1 m (BotLab's)
+  // The planner; its radius is the robot's footprint plus clearance (RobotModel), as the explorer plans.
+  planning::AstarOptions astar{kMbotClassic.planning_radius_m()};
 
   // Throws std::invalid_argument naming the field: empty or repeated channel names, bad
   // planner options.

@@ -28,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "botlab/common/robot_model.hpp"
 #include "botlab/common/occupancy_grid.hpp"
 #include "botlab/common/pose2.hpp"
 #include "botlab/planning/distance_grid.hpp"
@@ -38,8 +39,9 @@ class Clearance;
 
 struct AstarOptions {
   // Robot radius [m]: a cell is traversable when its obstacle distance exceeds this (exact rule
-  // of max_blocked_squared_cells). BotLab's astar_test uses 0.1 m. Must be finite and >= 0.
-  double robot_radius_m = 0.1;
+  // of max_blocked_squared_cells). BotLab's astar_test uses 0.1 m, the footprint of
+  // RobotModel. Must be finite and >= 0.
+  double robot_radius_m = kMbotClassic.footprint_radius_m;
 
   // Obstacle cost, added for every cell entered whose obstacle distance d [m] is below
   // obstacle_cost_distance_m: obstacle_cost_weight_m * ((D - d) / D)^obstacle_cost_exponent with

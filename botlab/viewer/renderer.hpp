@@ -15,6 +15,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "botlab/common/robot_model.hpp"
 #include "botlab/viewer/layers.hpp"
 #include "botlab/viewer/map_layers.hpp"
 #include "botlab/viewer/scene.hpp"
@@ -50,8 +51,8 @@ struct RenderOptions {
   LayerVisibility layers;
   double distance_scale_m =
       0.5;  // distance colours run from red at 0 to blue at this [m]; farther cells keep the map colour
-  double distance_alpha = 0.6;  // opacity of the distance colours over free cells
-  double robot_radius_m = 0.1;  // size of the pose markers (the MBot's radius) [m]
+  double distance_alpha = 0.6;                              // opacity of the distance colours over free cells
+  double robot_radius_m = kMbotClassic.footprint_radius_m;  // size of the pose markers (the robot's footprint) [m]
   double particle_radius_px = 2.0;
   double lidar_alpha = 0.45;  // opacity of the rays (their endpoints are opaque)
   double font_scale = 0.45;   // OpenCV Hershey simplex; 0.45 is ~10 px high

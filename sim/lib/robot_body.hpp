@@ -17,6 +17,7 @@
 #include "botlab/common/time.hpp"
 #include "mbot_core/params.h"
 #include "sim/lib/collision.hpp"
+#include "botlab/common/robot_model.hpp"
 #include "sim/lib/world.hpp"
 
 namespace botlab::sim {
@@ -43,7 +44,7 @@ struct RobotOptions {
   double left_wheel_radius_m = kNominalWheelRadiusM * (1.0 + kRealisticLeftRadiusError);    // > 0
   double right_wheel_radius_m = kNominalWheelRadiusM * (1.0 + kRealisticRightRadiusError);  // > 0
   double track_width_m = kNominalTrackWidthM + kRealisticTrackWidthErrorM;                  // contact points, > 0
-  double footprint_radius_m = 0.1;                                                          // collision circle, > 0
+  double footprint_radius_m = kMbotClassic.footprint_radius_m;                              // collision circle, > 0
 
   void check() const;  // throws std::invalid_argument naming the first field out of range
 };
