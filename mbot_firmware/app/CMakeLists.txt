@@ -2,7 +2,7 @@
 # host interface (bhi160b*.c, over a bus interface the board implements), the drive loop,
 # calibration mode, message assembly and frame dispatch (firmware.c), which reaches the
 # hardware only through the link-time seam board.h. Built for the host (unit tests in
-# tests/pil/host, with a fake board) and, unchanged, by the RP2040 cross build
+# tests/unit/firmware/app, with a fake board) and, unchanged, by the RP2040 cross build
 # (mbot_firmware/rp2040). Needs the mbot_core and mbot_protocol targets.
 include(${CMAKE_CURRENT_LIST_DIR}/codec.cmake)
 

@@ -1,6 +1,6 @@
 # Included by mbot_firmware/CMakeLists.txt in the host (not cross) build.
 #  - Always: the portable firmware logic (../app, target mbot_fw_app) and the image tools
-#    (../tools: mbot-boot2-patch, mbot-uf2conv), which the host tests in tests/pil/host check.
+#    (../tools: mbot-boot2-patch, mbot-uf2conv), which the host tests in tests/unit/firmware/app check.
 #  - With arm-none-eabi-gcc installed: the firmware itself, as an ExternalProject running this
 #    directory's cross build, so a normal build writes
 #      <build>/mbot_firmware/rp2040/mbot_firmware.{elf,bin,uf2,size.txt}

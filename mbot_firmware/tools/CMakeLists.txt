@@ -1,7 +1,7 @@
 # Host tools for the RP2040 firmware image: mbot-boot2-patch (boot2 CRC), mbot-uf2conv (UF2) and
 # mbot-bhi160b-patch (the BHI160B RAM patch blob).
 # Built by the top-level build (added from mbot_firmware/rp2040/host.cmake, tested in
-# tests/pil/host) and, as a standalone project with the host compiler, by the cross build in
+# tests/unit/firmware/app) and, as a standalone project with the host compiler, by the cross build in
 # mbot_firmware/rp2040, which needs them at build time.
 cmake_minimum_required(VERSION 3.20)
 if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)

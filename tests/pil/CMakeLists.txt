@@ -1,8 +1,7 @@
-# Firmware tests: host unit tests of the portable firmware logic and image tools (host/, labels
-# unit;firmware), the PIL plant and helpers with their unit tests (plant/), and
+# Firmware tests: the PIL plant and helpers with their unit tests (plant/), and
 # processor-in-the-loop tests that run the built UF2 in the rp2040js emulator coupled to the
-# simulator's models (harness/, label pil). See README.md.
-add_subdirectory(host)
+# simulator's models (harness/, label pil). See README.md. The host unit tests of the firmware
+# application and image tools are with the other unit tests, in tests/unit/firmware/app.
 if(TARGET botlab_sim)
   add_subdirectory(plant)
 endif()

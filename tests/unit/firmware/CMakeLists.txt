@@ -23,3 +23,5 @@ botlab_add_gtest(fw_usb_bulk_ring_test SOURCES usb_bulk_ring_test.cpp
 # fake chip.
 botlab_add_gtest(fw_bhi160b_test SOURCES bhi160b_test.cpp
                  LIBS mbot_fw_app LABELS "unit;firmware")
+# The firmware application (mbot_firmware/app) and the image tools (mbot_firmware/tools).
+add_subdirectory(app)

@@ -1,6 +1,6 @@
 /* The board seam: what the portable firmware (firmware.h) needs from the hardware. The RP2040
  * board layer implements these (mbot_firmware/rp2040/src/board_seam.c); host tests link a fake
- * (tests/pil/host/fake_board.c). A link-time seam: no function pointers, no virtual calls. */
+ * (tests/unit/firmware/app/fake_board.cpp). A link-time seam: no function pointers, no virtual calls. */
 #ifndef MBOT_APP_BOARD_H
 #define MBOT_APP_BOARD_H
 
