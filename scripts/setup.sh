@@ -89,16 +89,16 @@ for harness in tests/pil/harness tests/integration/foxglove/client; do
 done
 
 # botlab/foxglove's Python tools (the MCAP exporter: Foxglove's SDK and LCM's log reader; the
-# tests' independent MCAP reader), exactly as pinned, in .venv/ with Debian's Python (reinstalled
-# only when the requirements changed since the last install).
-requirements=botlab/foxglove/requirements.txt
-if [[ -f "$requirements" ]]; then
-  if [[ ! -x .venv/bin/python || ! -f .venv/requirements.installed ]] || ! cmp -s "$requirements" .venv/requirements.installed; then
-    echo "setup: pip install -r $requirements into .venv"
-    /usr/bin/python3 -m venv .venv
-    .venv/bin/pip install --quiet --disable-pip-version-check -r "$requirements"
-    cp "$requirements" .venv/requirements.installed
-  else
-    echo "setup: .venv matches $requirements"
-  fi
+# tests' independent MCAP reader) and the scripts' (lizard, for check_function_length.sh),
+# exactly as pinned, in .venv/ with Debian's Python (reinstalled only when the requirements
+# changed since the last install).
+requirements=(botlab/foxglove/requirements.txt scripts/requirements.txt)
+if [[ ! -x .venv/bin/python || ! -f .venv/requirements.installed ]] ||
+   ! cat "${requirements[@]}" | cmp -s - .venv/requirements.installed; then
+  echo "setup: pip install -r ${requirements[*]} into .venv"
+  /usr/bin/python3 -m venv .venv
+  .venv/bin/pip install --quiet --disable-pip-version-check "${requirements[@]/#/--requirement=}"
+  cat "${requirements[@]}" > .venv/requirements.installed
+else
+  echo "setup: .venv matches ${requirements[*]}"
 fi
