@@ -7,6 +7,8 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
+#include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -101,36 +103,50 @@ void write_picture(const FromLogArgs& a, const botlab::OccupancyGrid& world, con
   botlab::write_png(image, a.png);
 }
 
+// The start of a world drawn from a log: the truth at the first drawn scan whose pose is at
+// least start_clearance_m from every wall of the world (a 180-degree scanner never sees behind
+// its first pose, which can therefore lie against a closed cell), else the first drawn scan's.
+struct LogStart {
+  std::optional<botlab::Pose2> pose;
+  std::size_t scan = 0;
+  double clearance_m = 0.0;  // of `pose` from the walls
+};
+
+LogStart choose_start(const LoggedRun& run, const botlab::OccupancyGrid& world, double start_clearance_m) {
+  botlab::planning::DistanceGridOptions walls_only;
+  walls_only.obstacle_min_log_odds = 1;
+  const botlab::planning::DistanceGrid distances(world, walls_only);
+  auto clearance_at = [&](const botlab::Pose2& p) {
+    const botlab::CellIndex c = world.world_to_cell({p.x, p.y});
+    return world.contains(c) ? static_cast<double>(distances.distance_m(c)) : 0.0;
+  };
+  LogStart start;
+  for (std::size_t k = 0; k < run.scans.size(); ++k) {
+    const std::optional<botlab::Pose2> p = run.truth.at(run.scans[k].utime);
+    if (!p) continue;
+    if (!start.pose) {
+      start.pose = p;
+      start.scan = k;
+    }
+    if (clearance_at(*p) >= start_clearance_m) {
+      start.pose = p;
+      start.scan = k;
+      break;
+    }
+  }
+  if (start.pose) start.clearance_m = clearance_at(*start.pose);
+  return start;
+}
+
 int from_log(const FromLogArgs& a) {
   const LoggedRun run = read_run(a);
   const auto truth_at = [&](botlab::TimestampUs t) { return run.truth.at(t); };
   const botlab::sim::LogWorld w = botlab::sim::world_from_scans(run.scans, truth_at, a.world);
-  // The start: the truth at the first drawn scan whose pose is at least start_clearance_m from
-  // every wall of the world (a 180-degree scanner never sees behind its first pose, which can
-  // therefore lie against a closed cell), else the first drawn scan's.
-  botlab::planning::DistanceGridOptions walls_only;
-  walls_only.obstacle_min_log_odds = 1;
-  const botlab::planning::DistanceGrid distances(w.world, walls_only);
-  auto clearance_at = [&](const botlab::Pose2& p) {
-    const botlab::CellIndex c = w.world.world_to_cell({p.x, p.y});
-    return w.world.contains(c) ? static_cast<double>(distances.distance_m(c)) : 0.0;
-  };
-  std::optional<botlab::Pose2> start;
-  std::size_t start_scan = 0;
-  for (std::size_t k = 0; k < run.scans.size(); ++k) {
-    const std::optional<botlab::Pose2> p = run.truth.at(run.scans[k].utime);
-    if (!p) continue;
-    if (!start) {
-      start = p;
-      start_scan = k;
-    }
-    if (clearance_at(*p) >= a.start_clearance_m) {
-      start = p;
-      start_scan = k;
-      break;
-    }
-  }
-  const double clearance = clearance_at(*start);
+  const LogStart chosen = choose_start(run, w.world, a.start_clearance_m);
+  if (!chosen.pose) throw std::runtime_error(a.log + ": no scan has a truth pose");
+  const std::optional<botlab::Pose2>& start = chosen.pose;
+  const std::size_t start_scan = chosen.scan;
+  const double clearance = chosen.clearance_m;
   botlab::write_map_file(w.world, a.out_map);
   if (!a.png.empty()) write_picture(a, w.world, run.truth_path);
 
