@@ -47,7 +47,7 @@ Verdict judge_query(const OccupancyGrid& map, const DistanceGrid& grid, const Pl
   }
   if (!result.found()) return {false, std::string("no path returned (") + to_string(result.status) + ")"};
   if (path.size() < 2) return {false, "the path has fewer than 2 waypoints"};
-  const GridGeometry geometry = geometry_of(map);
+  const GridFrame geometry = map.frame();
   if (geometry.world_to_cell(path.front()) != geometry.world_to_cell(query.start)) {
     return {false, "the path starts at " + point_text(path.front()) + ", outside the start cell"};
   }
@@ -99,7 +99,7 @@ std::vector<std::string> find_problems(const std::filesystem::path& dir) {
 ProblemReport run_problem(const std::filesystem::path& dir, const std::string& name, const HarnessOptions& options) {
   if (options.repeats < 1) throw std::invalid_argument("HarnessOptions::repeats must be >= 1");
   AstarPlanner planner(options.astar);
-  check_options(options.distance);
+  options.distance.check();
   const double radius_m = options.astar.robot_radius_m;
 
   ProblemReport report;

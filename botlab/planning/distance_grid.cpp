@@ -73,15 +73,15 @@ int64_t max_blocked_squared_cells(double radius_m, double meters_per_cell) {
   return static_cast<int64_t>(std::floor(limit));
 }
 
-void check_options(const DistanceGridOptions& options) {
-  if (options.obstacle_min_log_odds < -127 || options.obstacle_min_log_odds > 128) {
+void DistanceGridOptions::check() const {
+  if (obstacle_min_log_odds < -127 || obstacle_min_log_odds > 128) {
     throw std::invalid_argument("DistanceGridOptions::obstacle_min_log_odds must be in [-127, 128], got " +
-                                std::to_string(options.obstacle_min_log_odds));
+                                std::to_string(obstacle_min_log_odds));
   }
 }
 
 DistanceGrid::DistanceGrid(const OccupancyGrid& map, const DistanceGridOptions& options) : options_(options) {
-  check_options(options);
+  options.check();
   update(map);
 }
 
@@ -91,7 +91,7 @@ void DistanceGrid::update(const OccupancyGrid& map) {
   }
   width_ = map.width();
   height_ = map.height();
-  geometry_ = geometry_of(map);
+  geometry_ = map.frame();
   const std::size_t n = map.num_cells();
   squared_cells_.resize(n);
   distance_m_.resize(n);
@@ -154,9 +154,7 @@ DistanceUpdateStats DistanceGrid::update(const OccupancyGrid& map, const std::ve
     stats.window_cells = n;
     return stats;
   };
-  if (map.width() != width_ || map.height() != height_ || geometry_of(map).origin.x != geometry_.origin.x ||
-      geometry_of(map).origin.y != geometry_.origin.y ||
-      geometry_of(map).meters_per_cell != geometry_.meters_per_cell || n == 0) {
+  if (map.width() != width_ || map.height() != height_ || map.frame() != geometry_ || n == 0) {
     return full();
   }
   // The cells whose obstacle state flipped: only they move distances.

@@ -14,7 +14,7 @@
 // datasheet; residual bias spread 0.03 deg/s. Accelerations are the true body accelerations
 // (forward, lateral = v w, and gravity), noise-free.
 #include "botlab/common/time.hpp"
-#include "sim/lib/noise.hpp"
+#include "botlab/common/random.hpp"
 
 namespace botlab::sim {
 
@@ -22,9 +22,9 @@ struct ImuOptions {
   double gyro_noise_density_radps_per_sqrthz = 2.618e-4;  // >= 0
   double gyro_bias_radps = 0.0;                           // finite
   double gyro_bias_std_radps = 5.2e-4;                    // >= 0
-};
 
-void check(const ImuOptions& options);
+  void check() const;  // throws std::invalid_argument naming the first field out of range
+};
 
 struct ImuSample {
   double gyro_z_radps = 0.0;  // mean measured rate since the previous sample
@@ -48,7 +48,7 @@ class ImuModel {
 
  private:
   double noise_density_;
-  NoiseSource noise_;
+  Rng noise_;
   double bias_radps_;
   double angle_rad_ = 0.0;
   double angle_at_last_read_rad_ = 0.0;

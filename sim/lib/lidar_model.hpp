@@ -22,7 +22,7 @@
 
 #include "botlab/common/pose2.hpp"
 #include "botlab/common/time.hpp"
-#include "sim/lib/noise.hpp"
+#include "botlab/common/random.hpp"
 #include "sim/lib/world.hpp"
 
 namespace botlab::sim {
@@ -37,9 +37,9 @@ struct LidarOptions {
   double dropout_probability = 0.01;  // in [0, 1]
   double return_intensity = 47.0;     // reported for a valid return (RPLidar quality 47)
   bool head_turns_clockwise = false;  // see above: false keeps the simulator's historic order
-};
 
-void check(const LidarOptions& options);
+  void check() const;  // throws std::invalid_argument naming the first field out of range
+};
 
 struct LidarRay {
   double range_m = 0.0;    // 0 = no return
@@ -76,8 +76,8 @@ class LidarModel {
 
   LidarOptions options_;
   const World& world_;
-  NoiseSource range_noise_;
-  NoiseSource dropout_noise_;
+  Rng range_noise_;
+  Rng dropout_noise_;
   double ray_period_us_;
   std::vector<double> thetas_rad_;
   int64_t next_ray_ = 0;

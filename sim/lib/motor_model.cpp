@@ -25,7 +25,8 @@ void check_fit(const WheelMotorFit& f, const std::string& wheel) {
 
 }  // namespace
 
-void check(const MotorOptions& o) {
+void MotorOptions::check() const {
+  const MotorOptions& o = *this;
   check_fit(o.left, "left");
   check_fit(o.right, "right");
   require(positive(o.time_constant_s), "time constant must be > 0 [s]");
@@ -35,14 +36,14 @@ void check(const MotorOptions& o) {
   require(positive(o.fit_wheel_radius_m), "fit wheel radius must be > 0 [m]");
 }
 
-WheelMotor::WheelMotor(const WheelMotorFit& fit, const MotorOptions& options, NoiseSource noise)
+WheelMotor::WheelMotor(const WheelMotorFit& fit, const MotorOptions& options, Rng noise)
     : fit_(fit),
       time_constant_s_(options.time_constant_s),
       noise_fraction_(options.noise_fraction),
       voltage_ratio_(options.battery_voltage_v / options.nominal_voltage_v),
       fit_wheel_radius_m_(options.fit_wheel_radius_m),
       noise_(noise) {
-  check(options);
+  options.check();
 }
 
 double WheelMotor::steady_state_speed_mps(double duty) const {

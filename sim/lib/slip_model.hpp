@@ -22,7 +22,7 @@
 #include <vector>
 
 #include "botlab/common/time.hpp"
-#include "sim/lib/noise.hpp"
+#include "botlab/common/random.hpp"
 
 namespace botlab::sim {
 
@@ -48,10 +48,9 @@ struct SlipOptions {
   double noise_correlation_s = 0.05;   // OU correlation time [s], > 0
 
   bool has_noise() const { return noise_std > 0.0 || noise_std_per_mps2 > 0.0 || noise_std_per_radps > 0.0; }
-};
 
-// Throws std::invalid_argument naming the first field out of range.
-void check(const SlipOptions& options);
+  void check() const;  // throws std::invalid_argument naming the first field out of range
+};
 
 struct WheelSlip {
   double left = 0.0;
@@ -71,12 +70,12 @@ class SlipModel {
                  double turn_rate_radps);
 
  private:
-  double random_part(NoiseSource& noise, double& state, double keep, double std);
+  double random_part(Rng& noise, double& state, double keep, double std);
   void set_dt(double dt_s);
 
   SlipOptions options_;
-  NoiseSource left_noise_;
-  NoiseSource right_noise_;
+  Rng left_noise_;
+  Rng right_noise_;
   double left_state_ = 0.0;  // OU state, unit variance
   double right_state_ = 0.0;
   double left_accel_mps2_ = 0.0;  // low-passed demands

@@ -15,11 +15,11 @@ namespace botlab::pil {
 
 struct RobotPlant::Parts {
   Parts(const sim::SimOptions& o, sim::World w)
-      : options((sim::check(o), o)),
+      : options((o.check(), o)),
         world(std::move(w)),
         body(world, o.robot, o.start_pose),
-        left_motor(o.motors.left, o.motors, sim::NoiseSource(o.seed, sim::NoiseStream::kLeftMotor)),
-        right_motor(o.motors.right, o.motors, sim::NoiseSource(o.seed, sim::NoiseStream::kRightMotor)),
+        left_motor(o.motors.left, o.motors, Rng(o.seed, "left_motor")),
+        right_motor(o.motors.right, o.motors, Rng(o.seed, "right_motor")),
         left_encoder(o.encoders),
         right_encoder(o.encoders),
         slip(o.slip, o.seed),
