@@ -124,6 +124,60 @@ std::vector<double> travel_distances(const DistanceGrid& grid, CellIndex start, 
   return dist;
 }
 
+// Every reachable cell on the candidate lattice (a step of candidate_step_m) at least
+// min_travel_m from `here` whose relative motion is clear at every place, scored by how the
+// places' scans differ there; those that differ at least min_difference, best value first.
+// `scored` counts the clear candidates scored.
+std::vector<Candidate> score_candidates(const OccupancyGrid& map, const DistanceGrid& grid,
+                                        const std::vector<PlaceHypothesis>& places, const ViewpointOptions& options,
+                                        const std::vector<double>& dist, std::size_t& scored) {
+  const Pose2& here = places.front().pose;
+  const Pose2 to_robot = here.inverse();
+  const int step = std::max(1, static_cast<int>(std::lround(options.candidate_step_m / grid.meters_per_cell())));
+  std::vector<Candidate> candidates;
+  for (int y = 0; y < grid.height(); y += step) {
+    for (int x = 0; x < grid.width(); x += step) {
+      const CellIndex c{x, y};
+      const double d = dist[grid.index(c)];
+      if (!std::isfinite(d)) continue;
+      const Point2 p = grid.cell_center(c);
+      if (std::hypot(p.x - here.x, p.y - here.y) < options.min_travel_m) continue;
+      const Pose2 motion = to_robot.compose({p.x, p.y, here.theta});
+      bool clear_everywhere = true;
+      for (std::size_t k = 1; k < places.size() && clear_everywhere; ++k) {
+        const Pose2 there = places[k].pose.compose(motion);
+        clear_everywhere = point_is_clear(grid, {there.x, there.y}, options.robot_radius_m);
+      }
+      if (!clear_everywhere) continue;
+      Candidate cand{c, d, places_difference(map, places, motion, options), 0.0};
+      ++scored;
+      if (cand.difference < options.min_difference) continue;
+      cand.value = cand.difference - options.travel_cost_per_m * d;
+      candidates.push_back(cand);
+    }
+  }
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const Candidate& a, const Candidate& b) { return a.value > b.value; });
+  return candidates;
+}
+
+// Whether a path given in the robot frame is clear when driven from every place but the first.
+bool path_clear_at_other_places(const DistanceGrid& grid, const std::vector<PlaceHypothesis>& places,
+                                const std::vector<Point2>& path_robot, double robot_radius_m) {
+  for (std::size_t k = 1; k < places.size(); ++k) {
+    std::vector<Point2> path_there;
+    for (const Point2& p : path_robot) {
+      const Pose2 q = places[k].pose.compose({p.x, p.y, 0.0});
+      path_there.push_back({q.x, q.y});
+    }
+    if (!Clearance::for_endpoints(grid, robot_radius_m, path_there.front(), path_there.back())
+             .path_is_clear(path_there)) {
+      return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 std::optional<Viewpoint> choose_viewpoint(const OccupancyGrid& map, const DistanceGrid& grid,
@@ -144,34 +198,10 @@ std::optional<Viewpoint> choose_viewpoint(const OccupancyGrid& map, const Distan
   const Pose2 to_robot = here.inverse();
   const CellIndex start = grid.world_to_cell({here.x, here.y});
   const std::vector<double> dist = travel_distances(grid, start, options.robot_radius_m, options.max_travel_m);
-  const int step = std::max(1, static_cast<int>(std::lround(options.candidate_step_m / grid.meters_per_cell())));
 
   Viewpoint result;
   result.difference_here = places_difference(map, places, Pose2{}, options);
-  std::vector<Candidate> candidates;
-  for (int y = 0; y < grid.height(); y += step) {
-    for (int x = 0; x < grid.width(); x += step) {
-      const CellIndex c{x, y};
-      const double d = dist[grid.index(c)];
-      if (!std::isfinite(d)) continue;
-      const Point2 p = grid.cell_center(c);
-      if (std::hypot(p.x - here.x, p.y - here.y) < options.min_travel_m) continue;
-      const Pose2 motion = to_robot.compose({p.x, p.y, here.theta});
-      bool clear_everywhere = true;
-      for (std::size_t k = 1; k < places.size() && clear_everywhere; ++k) {
-        const Pose2 there = places[k].pose.compose(motion);
-        clear_everywhere = point_is_clear(grid, {there.x, there.y}, options.robot_radius_m);
-      }
-      if (!clear_everywhere) continue;
-      Candidate cand{c, d, places_difference(map, places, motion, options), 0.0};
-      ++result.candidates;
-      if (cand.difference < options.min_difference) continue;
-      cand.value = cand.difference - options.travel_cost_per_m * d;
-      candidates.push_back(cand);
-    }
-  }
-  std::stable_sort(candidates.begin(), candidates.end(),
-                   [](const Candidate& a, const Candidate& b) { return a.value > b.value; });
+  const std::vector<Candidate> candidates = score_candidates(map, grid, places, options, dist, result.candidates);
 
   AstarOptions astar;
   astar.robot_radius_m = options.robot_radius_m;
@@ -186,17 +216,7 @@ std::optional<Viewpoint> choose_viewpoint(const OccupancyGrid& map, const Distan
       const Pose2 q = to_robot.compose({p.x, p.y, 0.0});
       path_robot.push_back({q.x, q.y});
     }
-    bool clear_everywhere = true;
-    for (std::size_t k = 1; k < places.size() && clear_everywhere; ++k) {
-      std::vector<Point2> path_there;
-      for (const Point2& p : path_robot) {
-        const Pose2 q = places[k].pose.compose({p.x, p.y, 0.0});
-        path_there.push_back({q.x, q.y});
-      }
-      clear_everywhere = Clearance::for_endpoints(grid, options.robot_radius_m, path_there.front(), path_there.back())
-                             .path_is_clear(path_there);
-    }
-    if (!clear_everywhere) continue;
+    if (!path_clear_at_other_places(grid, places, path_robot, options.robot_radius_m)) continue;
     const Point2 goal = grid.cell_center(cand.cell);
     result.motion = to_robot.compose({goal.x, goal.y, here.theta});
     result.path_robot = std::move(path_robot);

@@ -274,7 +274,7 @@ void add_mapping_options(CLI::App& app, SlamProgramOptions& o) {
       ->group("Mapping");
 }
 
-// The lidar's conventions and ray timing, the scan-matched proposal and loop closure.
+// The lidar's conventions and ray timing, the scan-matched proposal.
 void add_lidar_and_matching_options(CLI::App& app, SlamProgramOptions& o) {
   slam::SlamOptions& s = o.slam;
   app.add_option("--lidar-convention", o.convention,
@@ -321,6 +321,11 @@ void add_lidar_and_matching_options(CLI::App& app, SlamProgramOptions& o) {
                  "Match only endpoints within this many cells of observed map cells (-1: all)")
       ->capture_default_str()
       ->group("Scan matching");
+}
+
+// Full SLAM's pose-graph back end (loop_closure.hpp).
+void add_loop_closure_options(CLI::App& app, SlamProgramOptions& o) {
+  slam::SlamOptions& s = o.slam;
   app.add_option("--loop-closure", s.loop.enabled, "Full SLAM: close loops in a pose graph (true/false)")
       ->capture_default_str()
       ->group("Scan matching");
@@ -404,6 +409,7 @@ void add_slam_options(CLI::App& app, SlamProgramOptions& o) {
   add_model_options(app, o);
   add_mapping_options(app, o);
   add_lidar_and_matching_options(app, o);
+  add_loop_closure_options(app, o);
   add_growth_and_odometry_options(app, o);
 }
 
