@@ -195,7 +195,13 @@ class Disambiguator {
   Disambiguator(const OccupancyGrid& map, const planning::DistanceGrid& grid, const std::vector<CellIndex>& cells,
                 const GlobalLocalizationExperimentOptions& o, const Pose2& start, RtrCommandSource& source,
                 uint64_t seed)
-      : map_(map), grid_(grid), cells_(cells), options_(o), start_(start), source_(source), rng_(seed) {}
+      : map_(map),
+        grid_(grid),
+        cells_(cells),
+        options_(o),
+        start_(start),
+        source_(source),
+        rng_(seed, "disambiguation_route") {}
 
   void on_outcome(const slam::ScanOutcome& outcome, const Pose2& truth_at_scan, const StampedPose2& truth_now) {
     if (leg_started_us_) {
@@ -247,7 +253,7 @@ class Disambiguator {
   const GlobalLocalizationExperimentOptions& options_;
   Pose2 start_;
   RtrCommandSource& source_;
-  slam::Rng rng_;
+  Rng rng_;
   std::optional<TimestampUs> leg_started_us_;
 };
 
@@ -306,7 +312,7 @@ GlobalLocalizationTrial run_global_localization_trial(const OccupancyGrid& map, 
   slam_options.seed = seed;
   slam::SlamCore core(slam_options, map);
   LocalizationObserver loc(core, o);
-  Disambiguator disambiguator(map, grid, cells, o, t.start, source, seed ^ 0x4449534dULL);
+  Disambiguator disambiguator(map, grid, cells, o, t.start, source, seed);
   if (o.disambiguate) {
     loc.on_outcome = [&disambiguator](const slam::ScanOutcome& out, const Pose2& at_scan, const StampedPose2& now) {
       disambiguator.on_outcome(out, at_scan, now);
