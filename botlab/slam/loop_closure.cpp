@@ -168,13 +168,14 @@ std::optional<PoseGraphEdge> LoopClosingBackend::find_closure(std::size_t newest
   std::optional<PoseGraphEdge> best;
   double best_score = -std::numeric_limits<double>::infinity();
   std::vector<std::size_t> tried_centres;
+  // The local maps' nodes end here (submap_excludes_recent_path), the same for every candidate.
+  const double max_path_m = options_.submap_excludes_recent_path ? path_m_[newest] - options_.min_loop_path_m
+                                                                 : std::numeric_limits<double>::infinity();
   for (std::size_t j : chosen) {
     const auto centre_index = static_cast<std::size_t>(std::floor(path_m_[j] / options_.submap_stride_m));
     if (std::find(tried_centres.begin(), tried_centres.end(), centre_index) != tried_centres.end()) continue;
     tried_centres.push_back(centre_index);
     ++counters_.candidates_tried;
-    const double max_path_m = options_.submap_excludes_recent_path ? path_m_[newest] - options_.min_loop_path_m
-                                                                   : std::numeric_limits<double>::infinity();
     const Submap& submap = submap_at(centre_index, max_path_m);
     // The newest node's pose in the submap's (anchor's) frame.
     const Pose2 guess = graph_.pose(submap.anchor).between(current);
