@@ -41,11 +41,23 @@ bool PathCostField::passable(CellIndex c) const {
 double PathCostField::cost_m(CellIndex c) const {
   if (grid_ == nullptr || !grid_->contains(c) || cost_m_.empty()) return kInfinity;
   const std::size_t i = grid_->index(c);
-  return done_[i] ? cost_m_[i] : kInfinity;
+  return is_done(i) ? cost_m_[i] : kInfinity;
 }
 
 bool PathCostField::settled(CellIndex c) const {
-  return grid_ != nullptr && grid_->contains(c) && !done_.empty() && done_[grid_->index(c)] != 0;
+  return grid_ != nullptr && grid_->contains(c) && !done_stamp_.empty() && is_done(grid_->index(c));
+}
+
+double PathCostField::tentative_m(std::size_t i) const { return cost_stamp_[i] == search_ ? cost_m_[i] : kInfinity; }
+
+double PathCostField::obstacle_cost_m(std::size_t i) {
+  const int64_t sq = grid_->all_squared_cells()[i];
+  if (sq < 0 || static_cast<std::size_t>(sq) >= obstacle_cost_by_sq_.size()) {
+    return planner_->obstacle_cost_m(grid_->distances_m()[i]);
+  }
+  double& cost = obstacle_cost_by_sq_[static_cast<std::size_t>(sq)];
+  if (std::isnan(cost)) cost = planner_->obstacle_cost_m(grid_->distances_m()[i]);
+  return cost;
 }
 
 double PathCostField::lower_bound_m() const { return open_.empty() ? kInfinity : open_.top().cost_m; }
@@ -63,26 +75,25 @@ void PathCostField::settle_below(double cost_m) {
 void PathCostField::settle_cell(CellIndex c) {
   if (grid_ == nullptr || !grid_->contains(c)) return;
   const std::size_t i = grid_->index(c);
-  while (!done_[i] && pop_and_expand(kInfinity)) {}
+  while (!is_done(i) && pop_and_expand(kInfinity)) {}
 }
 
 bool PathCostField::pop_and_expand(double below) {
   while (!open_.empty()) {
     const Entry top = open_.top();
     // Stale entries (the cell settled or improved since) are dropped; they say nothing.
-    if (done_[top.index] || top.cost_m > cost_m_[top.index]) {
+    if (is_done(top.index) || top.cost_m > cost_m_[top.index]) {
       open_.pop();
       continue;
     }
     if (!(top.cost_m < below)) return false;
     open_.pop();
-    done_[top.index] = 1;
+    done_stamp_[top.index] = search_;
     ++reached_;
     const planning::DistanceGrid& grid = *grid_;
     const int w = grid.width();
     const int h = grid.height();
     const double m = grid.meters_per_cell();
-    const auto& distances = grid.distances_m();
     const CellIndex c{static_cast<int>(top.index % static_cast<std::size_t>(w)),
                       static_cast<int>(top.index / static_cast<std::size_t>(w))};
     bool open_move[8];
@@ -94,10 +105,11 @@ bool PathCostField::pop_and_expand(double below) {
     for (int k = 0; k < 8; ++k) {
       if (!open_move[k]) continue;
       const std::size_t ni = grid.index({c.x + kDx[k], c.y + kDy[k]});
-      if (done_[ni]) continue;
-      const double next = top.cost_m + (k >= 4 ? kSqrt2 * m : m) + planner_->obstacle_cost_m(distances[ni]);
-      if (next < cost_m_[ni]) {
+      if (is_done(ni)) continue;
+      const double next = top.cost_m + (k >= 4 ? kSqrt2 * m : m) + obstacle_cost_m(ni);
+      if (next < tentative_m(ni)) {
         cost_m_[ni] = next;
+        cost_stamp_[ni] = search_;
         open_.push({next, ni});
       }
     }
@@ -121,8 +133,25 @@ void PathCostField::begin(const planning::DistanceGrid& grid, const planning::As
   const double radius_m = planner.options().robot_radius_m;
   blocked_squared_cells_ = planning::max_blocked_squared_cells(radius_m, grid.meters_per_cell());
   const std::size_t num_cells = static_cast<std::size_t>(grid.width()) * static_cast<std::size_t>(grid.height());
-  cost_m_.assign(num_cells, kInfinity);
-  done_.assign(num_cells, 0);
+  if (cost_m_.size() != num_cells) {
+    cost_m_.assign(num_cells, kInfinity);
+    cost_stamp_.assign(num_cells, 0);
+    done_stamp_.assign(num_cells, 0);
+    search_ = 0;
+  }
+  if (++search_ == 0) {  // wrap-around, every 2^32 searches
+    std::fill(cost_stamp_.begin(), cost_stamp_.end(), 0);
+    std::fill(done_stamp_.begin(), done_stamp_.end(), 0);
+    search_ = 1;
+  }
+  // Obstacle costs by squared distance: below (cost distance / cell)^2 + 1; the rest cost 0.
+  const double cost_cells = planner.options().obstacle_cost_distance_m / grid.meters_per_cell();
+  const auto table_size = static_cast<std::size_t>(std::ceil(cost_cells * cost_cells)) + 2;
+  if (planner.options().obstacle_cost_weight_m > 0.0 && table_size < 4096) {
+    obstacle_cost_by_sq_.assign(table_size, std::numeric_limits<double>::quiet_NaN());
+  } else {
+    obstacle_cost_by_sq_.clear();
+  }
 
   const CellIndex start_cell = grid.world_to_cell(start);
   if (!std::isfinite(start.x) || !std::isfinite(start.y) || !grid.contains(start_cell)) {
@@ -136,6 +165,7 @@ void PathCostField::begin(const planning::DistanceGrid& grid, const planning::As
   if (passable(start_cell)) {
     status_ = CostFieldStatus::kOk;
     cost_m_[grid.index(start_cell)] = 0.0;
+    cost_stamp_[grid.index(start_cell)] = search_;
     open.push({0.0, grid.index(start_cell)});
   } else {
     // Escape seeds: passable cells within the radius, at their straight-line distance.
@@ -151,6 +181,7 @@ void PathCostField::begin(const planning::DistanceGrid& grid, const planning::As
         if (d > escape_radius_m) continue;
         const std::size_t i = grid.index(c);
         cost_m_[i] = d;
+        cost_stamp_[i] = search_;
         open.push({d, i});
         if (d < best) {
           best = d;

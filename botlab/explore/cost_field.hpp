@@ -75,11 +75,21 @@ class PathCostField {
   CostFieldStatus status_ = CostFieldStatus::kStartOutsideMap;
   Point2 start_;
   Point2 origin_;
-  std::vector<double> cost_m_;  // tentative; final where done_
-  std::vector<uint8_t> done_;
+  // Per-cell state of the current search, valid where its stamp is search_ (so begin() costs
+  // nothing per cell: on aces, clearing 1.3 M costs per map was a few ms of every update).
+  std::vector<double> cost_m_;        // tentative where cost_stamp_ == search_; final where also done
+  std::vector<uint32_t> cost_stamp_;  // search number at which cost_m_ was written
+  std::vector<uint32_t> done_stamp_;  // search number at which the cell was settled
+  uint32_t search_ = 0;
   std::size_t reached_ = 0;
-  double obstacle_weight_m_ = 0.0;
   const planning::AstarPlanner* planner_ = nullptr;
+  // The planner's obstacle cost by squared obstacle distance [cells^2] below the cost distance
+  // (the grid's distance is a function of it), filled on first use (NaN: not yet): the same
+  // values without a pow per move.
+  std::vector<double> obstacle_cost_by_sq_;
+  bool is_done(std::size_t i) const { return done_stamp_[i] == search_; }
+  double tentative_m(std::size_t i) const;
+  double obstacle_cost_m(std::size_t i);
   // Open list: the smallest cost on top, ties by the lower cell index (deterministic).
   struct Entry {
     double cost_m;

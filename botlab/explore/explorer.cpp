@@ -73,6 +73,7 @@ CycleStageSeries stage_series(const std::vector<ExplorerCycle>& cycles) {
     s.astar.push_back(c.astar_ms);
     s.total.push_back(c.total_ms);
     s.total_cpu.push_back(c.total_cpu_ms);
+    s.decide_cpu.push_back(c.decide_cpu_ms);
   }
   return s;
 }
@@ -94,6 +95,7 @@ planning::AstarOptions default_explorer_planner() {
   o.obstacle_cost_weight_m = 0.5;
   o.obstacle_cost_distance_m = 0.3;
   o.obstacle_cost_exponent = 2.0;
+  o.simplify_keep_clearance_m = 0.3;
   return o;
 }
 
@@ -354,7 +356,9 @@ ExplorerOutput Explorer::on_map(TimestampUs utime, const OccupancyGrid& map) {
   step_cost_field_ms_ = 0.0;
   step_targets_ms_ = 0.0;
   step_astar_ms_ = 0.0;
+  const double decide_start_cpu_ms = thread_cpu_ms();
   map_step(utime, out);
+  cycle.decide_cpu_ms = thread_cpu_ms() - decide_start_cpu_ms;
   cycle.cost_field_ms = step_cost_field_ms_;
   cycle.targets_ms = step_targets_ms_;
   cycle.astar_ms = step_astar_ms_;

@@ -58,6 +58,10 @@ const char* to_string(ExplorationState state);
 // at 5 cm cells) nearer an obstacle's square than the centre distance; 0.17 m keeps the MBot's
 // 0.10 m footprint off every wall square. (At 5 cm cells, 0.17 m admits cells whose centres are
 // at least sqrt(13) cells = 0.18 m from any obstacle: one lane of a 0.35 m gap, three of 0.45 m.)
+// The waypoints keep the cell path's clearance up to 0.3 m (AstarOptions::simplify_keep_clearance_m):
+// 0.17 m is the least a path may have (a door), not what every shortcut is pulled to; in a
+// corridor the robot stays as far off the walls as the obstacle cost put the cell path, the
+// margin for SLAM's pose error (issue 16: contacts at door jambs with 5 cm of pose error).
 planning::AstarOptions default_explorer_planner();
 
 // The frontier order as a tour (issue 16, frontier_tour.hpp). When a target is chosen, every
@@ -190,6 +194,7 @@ struct ExplorerCycle {
   double astar_ms = 0.0;       // of targets_ms: the A* plans (to targets and home)
   double total_ms = 0.0;
   double total_cpu_ms = 0.0;         // the same update in CPU time of the calling thread (wall time under load is more)
+  double decide_cpu_ms = 0.0;        // of total_cpu_ms: the state's step (cost field, target choice and tour, A*)
   std::size_t changed_cells = 0;     // cells of the planning map that changed (all when full)
   std::size_t cost_field_cells = 0;  // cells of the path cost field settled
   std::size_t frontiers = 0;
@@ -198,7 +203,7 @@ struct ExplorerCycle {
 
 // The cycles' stage times as one series per stage [ms], in cycle order (for percentiles).
 struct CycleStageSeries {
-  std::vector<double> holes, distance_grid, frontiers, cost_field, targets, astar, total, total_cpu;
+  std::vector<double> holes, distance_grid, frontiers, cost_field, targets, astar, total, total_cpu, decide_cpu;
 };
 CycleStageSeries stage_series(const std::vector<ExplorerCycle>& cycles);
 

@@ -19,6 +19,7 @@ void TargetOptions::check() const {
   require(std::isfinite(search_radius_m) && search_radius_m > 0.0, "search_radius_m must be > 0");
   require(std::isfinite(min_clearance_m) && min_clearance_m >= 0.0, "min_clearance_m must be >= 0");
   require(std::isfinite(size_weight) && size_weight >= 0.0, "size_weight must be >= 0");
+  require(std::isfinite(preferred_clearance_m) && preferred_clearance_m >= 0.0, "preferred_clearance_m must be >= 0");
 }
 
 TargetBlacklist::TargetBlacklist(double radius_m) : radius_m_(radius_m) {
@@ -43,6 +44,11 @@ namespace {
 // A candidate's distance to the frontier in whole cells (rounded), so that a cell a hair nearer
 // does not outweigh a cheaper one.
 int whole_cells(int nearest_sq) { return static_cast<int>(std::lround(std::sqrt(static_cast<double>(nearest_sq)))); }
+
+// The field-independent part of the target order: roomy candidates first, then nearest the
+// frontier in whole cells (a frontier cell is never more than a few hundred cells away).
+constexpr int kNotRoomyRank = 1 << 20;
+int rank(const TargetCandidate& k) { return whole_cells(k.nearest_sq) + (k.roomy ? 0 : kNotRoomyRank); }
 
 }  // namespace
 
@@ -90,9 +96,11 @@ std::vector<TargetCandidate> target_candidates(const Frontier& frontier, const p
     const int d_sq = nearest_sq[i];
     nearest_sq[i] = kUnseen;
     if (d_sq < 0 || d_sq == INT_MAX) continue;  // not safe, or sees no frontier cell
-    out.push_back({{static_cast<int>(i % static_cast<std::size_t>(grid.width())),
-                    static_cast<int>(i / static_cast<std::size_t>(grid.width()))},
-                   d_sq});
+    const CellIndex c{static_cast<int>(i % static_cast<std::size_t>(grid.width())),
+                      static_cast<int>(i / static_cast<std::size_t>(grid.width()))};
+    const bool roomy =
+        options.preferred_clearance_m > 0.0 && static_cast<double>(grid.distance_m(c)) >= options.preferred_clearance_m;
+    out.push_back({c, d_sq, roomy});
   }
   return out;
 }
@@ -111,8 +119,9 @@ void CandidateCache::note_changes(const planning::DistanceGrid& grid, const std:
     tile_changed_.assign(static_cast<std::size_t>(tiles_x_) * static_cast<std::size_t>((h + kTile - 1) / kTile), 0);
     entries_.clear();
     const double m = grid.meters_per_cell();
-    margin_cells_ = static_cast<int>(std::ceil(options_.search_radius_m / m)) +
-                    static_cast<int>(std::ceil(options_.min_clearance_m / m)) + 2;
+    margin_cells_ =
+        static_cast<int>(std::ceil(options_.search_radius_m / m)) +
+        static_cast<int>(std::ceil(std::max(options_.min_clearance_m, options_.preferred_clearance_m) / m)) + 2;
   }
   if (all) {
     std::fill(tile_changed_.begin(), tile_changed_.end(), update_);
@@ -185,7 +194,7 @@ std::optional<FrontierTarget> select_target(const std::vector<TargetCandidate>& 
     if (!field.reachable(k.cell)) continue;
     const Point2 p = grid.cell_center(k.cell);
     if (blacklist.contains(p)) continue;
-    const int cells = whole_cells(k.nearest_sq);
+    const int cells = rank(k);
     const double cost = field.cost_m(k.cell);
     if (best && (cells > best_cells || (cells == best_cells && cost >= best->path_cost_m))) continue;
     best = FrontierTarget{index, k.cell, p, cost, std::sqrt(static_cast<double>(k.nearest_sq)) * grid.meters_per_cell(),
@@ -211,7 +220,7 @@ std::optional<FrontierTarget> settled_target(const std::vector<TargetCandidate>&
       settled.push_back(k);
       least_cost_m = std::min(least_cost_m, field.cost_m(k.cell));
     } else {
-      least_unsettled_cells = std::min(least_unsettled_cells, whole_cells(k.nearest_sq));
+      least_unsettled_cells = std::min(least_unsettled_cells, rank(k));
       least_cost_m = std::min(least_cost_m, field.lower_bound_m());
     }
   }
@@ -219,7 +228,7 @@ std::optional<FrontierTarget> settled_target(const std::vector<TargetCandidate>&
   if (least_unsettled_cells == INT_MAX) return best;  // every candidate settled (or none)
   int best_cells = INT_MAX;
   for (const TargetCandidate& k : settled) {
-    if (best && k.cell.x == best->cell.x && k.cell.y == best->cell.y) best_cells = whole_cells(k.nearest_sq);
+    if (best && k.cell.x == best->cell.x && k.cell.y == best->cell.y) best_cells = rank(k);
   }
   decided = best && (best_cells < least_unsettled_cells ||
                      (best_cells == least_unsettled_cells && best->path_cost_m < field.lower_bound_m()));

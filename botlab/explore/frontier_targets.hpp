@@ -38,6 +38,13 @@ struct TargetOptions {
   double search_radius_m = 0.5;  // a target lies within this of one of the frontier's cells
   double min_clearance_m = 0.2;  // a target's obstacle distance is at least this [m]
   double size_weight = 0.5;      // [m of path per m of frontier length], >= 0
+  // Candidates at least this far from every obstacle [m] ("roomy") come before every other
+  // candidate of the frontier (0: off, every candidate alike): nearest the frontier decides only
+  // within a tier, so a frontier seen from open floor gets a target off the walls, and only a
+  // frontier with no roomy candidate (a maze's 0.5 m corridor) a target at min_clearance_m (issue
+  // 16: a target 0.2 m from a ragged wall in SLAM's map, 0.08 m from the true one with SLAM 5 cm
+  // off, was a contact). A field-independent order, so the lazy choice stays exact.
+  double preferred_clearance_m = 0.3;
 
   void check() const;  // throws std::invalid_argument naming the bad field
 };
@@ -74,16 +81,18 @@ struct FrontierTarget {
 
 // A frontier's candidate targets, whatever the path cost field: the cells within search_radius_m
 // of one of its cells that are at least min_clearance_m from every obstacle and see a frontier
-// cell, with the least squared distance [cells^2] to a frontier cell they see; by cell index.
+// cell, with the least squared distance [cells^2] to a frontier cell they see and whether they
+// are roomy (preferred_clearance_m); by cell index.
 struct TargetCandidate {
   CellIndex cell;
   int nearest_sq = 0;
+  bool roomy = false;  // obstacle distance >= preferred_clearance_m (> 0)
 };
 std::vector<TargetCandidate> target_candidates(const Frontier& frontier, const planning::DistanceGrid& grid,
                                                const TargetOptions& options);
 // A frontier's candidates kept across map updates (issue 16: the tour looks at every frontier
 // near the robot on every plan). They depend only on the frontier's cells and on the grid within
-// search_radius_m + min_clearance_m (+ 2 cells) of them, so they are reused while the frontier has
+// search_radius_m + max(min_clearance_m, preferred_clearance_m) (+ 2 cells) of them, so they are reused while the frontier has
 // the same cells and no map cell changed in that neighbourhood (changes are kept per tile of
 // 16 x 16 cells, so a change anywhere in a tile counts for all of it). Equal to
 // target_candidates at every call (unit test).
@@ -119,8 +128,8 @@ class CandidateCache {
   std::size_t misses_ = 0;
 };
 
-// The target among the candidates: reachable, not blacklisted, nearest the frontier in whole
-// cells, then cheapest.
+// The target among the candidates: reachable, not blacklisted, roomy first, then nearest the
+// frontier in whole cells, then cheapest.
 std::optional<FrontierTarget> select_target(const std::vector<TargetCandidate>& candidates, const Frontier& frontier,
                                             std::size_t index, const planning::DistanceGrid& grid,
                                             const PathCostField& field, const TargetBlacklist& blacklist,

@@ -15,6 +15,7 @@
 #include "botlab/common/occupancy_grid.hpp"
 #include "botlab/control/map_frame.hpp"
 #include "botlab/control/rtr_controller.hpp"
+#include "botlab/control/scan_guard.hpp"
 #include "botlab/messages/channels.hpp"
 #include "botlab/nodes/node.hpp"
 
@@ -40,6 +41,12 @@ struct PathFollowerNodeOptions {
   double fast_clearance_m = 0.3;
   double slow_speed_mps = 0.2;
   double clearance_look_ahead_m = 0.2;
+  // Speed from the lidar's own returns (issue 16; with rtr.shape_speed): with a lidar channel
+  // (LIDAR) the forward speed is also limited by ScanGuard (botlab/control/scan_guard.hpp), the
+  // returns placed in the odometry frame at their rays' times: no map latency, no SLAM error.
+  // Empty: no guard.
+  std::string lidar_channel;
+  ScanGuardOptions scan_guard;
 };
 
 // The `motion_controller` program's settings: `rtr` for every waypoint (the last one too), and the
@@ -61,6 +68,7 @@ class PathFollowerNode : public Node {
   std::vector<std::string> input_channels() const override {
     std::vector<std::string> channels{options_.odometry_channel, options_.map_pose_channel, options_.path_channel};
     if (!options_.clearance_map_channel.empty()) channels.push_back(options_.clearance_map_channel);
+    if (!options_.lidar_channel.empty()) channels.push_back(options_.lidar_channel);
     return channels;
   }
   std::vector<NodeMessage> handle(const std::string& channel, const std::vector<uint8_t>& data,
@@ -74,6 +82,7 @@ class PathFollowerNode : public Node {
   const PathFollowerCounters& counters() const { return counters_; }
   // The clearance speed limit [m/s] at `pose` on the latest map (+infinity without one).
   double clearance_speed_limit(const Pose2& pose) const;
+  const ScanGuard& scan_guard() const { return guard_; }
 
  private:
   PathFollowerNodeOptions options_;
@@ -86,6 +95,13 @@ class PathFollowerNode : public Node {
   std::optional<Pose2> map_pose_;
   PathFollowerCounters counters_;
   std::optional<OccupancyGrid> clearance_map_;
+  ScanGuard guard_;
+  std::optional<Pose2> odometry_pose_;  // the last odometry pose (odometry frame)
+  bool add_scan(const std::vector<uint8_t>& data);
+  // handle's two larger cases: a new path (confirmed on the confirm channel), and odometry (a
+  // motor command toward the path). Each appends what it publishes to `out`.
+  void handle_path(const std::string& channel, const std::vector<uint8_t>& data, std::vector<NodeMessage>& out);
+  void handle_odometry(const std::vector<uint8_t>& data, std::vector<NodeMessage>& out);
 };
 
 }  // namespace botlab

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "botlab/planning/clearance.hpp"
+#include "botlab/planning/grid_segment.hpp"
 #include "botlab/planning/path_simplify.hpp"
 
 namespace botlab::planning {
@@ -56,6 +57,8 @@ AstarPlanner::AstarPlanner(const AstarOptions& options) : options_(options) {
           "obstacle_cost_distance_m must be finite and >= 0");
   require(std::isfinite(options.obstacle_cost_exponent) && options.obstacle_cost_exponent >= 0.0,
           "obstacle_cost_exponent must be finite and >= 0");
+  require(std::isfinite(options.simplify_keep_clearance_m) && options.simplify_keep_clearance_m >= 0.0,
+          "simplify_keep_clearance_m must be finite and >= 0");
   require(options.obstacle_cost_weight_m == 0.0 || options.obstacle_cost_distance_m > 0.0,
           "obstacle_cost_distance_m must be > 0 when obstacle_cost_weight_m > 0");
 }
@@ -156,6 +159,13 @@ bool worse(const Entry& a, const Entry& b) {
 // Starts a search: buffers sized for the grid, a new search number, an empty open list.
 void AstarPlanner::begin_search(const DistanceGrid& grid) {
   prepare(grid);
+  if (options_.obstacle_cost_weight_m > 0.0 && table_meters_per_cell_ != grid.meters_per_cell()) {
+    table_meters_per_cell_ = grid.meters_per_cell();
+    const double cost_cells = options_.obstacle_cost_distance_m / grid.meters_per_cell();
+    const double size = std::ceil(cost_cells * cost_cells) + 2.0;
+    obstacle_cost_by_sq_.assign(size < 4096.0 ? static_cast<std::size_t>(size) : 0,
+                                std::numeric_limits<double>::quiet_NaN());
+  }
   if (++search_ == 0) {
     std::fill(seen_.begin(), seen_.end(), 0);
     std::fill(closed_.begin(), closed_.end(), 0);
@@ -216,7 +226,7 @@ void AstarPlanner::expand(const SearchSpace& space, const std::vector<float>& di
     const std::size_t ni = ti + static_cast<std::size_t>(space.offset[k]);
     if (closed_[ni] == search_) continue;
     double g_next = g_here + (k >= 4 ? space.diagonal_m : space.m);
-    if (with_obstacle_cost) g_next += obstacle_cost_m(distances[ni]);
+    if (with_obstacle_cost) g_next += entry_cost_m(space, distances, ni);
     if (seen_[ni] == search_ && g_[ni] <= g_next) continue;
     seen_[ni] = search_;
     g_[ni] = g_next;
@@ -225,6 +235,14 @@ void AstarPlanner::expand(const SearchSpace& space, const std::vector<float>& di
     open_.push_back({space.f_key(g_next + h_next), static_cast<float>(h_next), static_cast<int32_t>(ni)});
     std::push_heap(open_.begin(), open_.end(), worse<OpenEntry>);
   }
+}
+
+double AstarPlanner::entry_cost_m(const SearchSpace& space, const std::vector<float>& distances, std::size_t cell) {
+  const int64_t sq = space.squared_cells[cell];
+  if (sq < 0 || static_cast<std::size_t>(sq) >= obstacle_cost_by_sq_.size()) return obstacle_cost_m(distances[cell]);
+  double& cost = obstacle_cost_by_sq_[static_cast<std::size_t>(sq)];
+  if (std::isnan(cost)) cost = obstacle_cost_m(distances[cell]);
+  return cost;
 }
 
 // The cell path from the parents, its cost, and the waypoints: the exact start, the centres of
@@ -243,7 +261,35 @@ void AstarPlanner::rebuild_path(const DistanceGrid& grid, const Clearance& rule,
   chain.push_back(start);
   for (std::size_t i = 1; i + 1 < result.cells.size(); ++i) chain.push_back(grid.cell_center(result.cells[i]));
   chain.push_back(goal);
-  result.waypoints = options_.simplify ? simplify_path(rule, chain) : std::move(chain);
+  if (!options_.simplify || chain.size() <= 2) {
+    result.waypoints = std::move(chain);
+  } else if (options_.simplify_keep_clearance_m <= options_.robot_radius_m) {
+    result.waypoints = simplify_path(rule, chain);
+  } else {
+    result.waypoints = simplify_keeping_clearance(grid, rule, result.cells, chain);
+  }
+}
+
+// simplify_keep_clearance_m: a shortcut from chain point a to b (chain point k lies in cells[k])
+// must pass the clearance rule and touch only cells at least min(cap, least of cells a..b) from
+// every obstacle, in squared cells as the grid stores them (cap_sq: the least squared distance
+// >= the cap). A step to the next point is taken on trust (simplify_indices), so the result is
+// never less clear than the chain's own segments (a diagonal step touches the cells beside it).
+std::vector<Point2> AstarPlanner::simplify_keeping_clearance(const DistanceGrid& grid, const Clearance& rule,
+                                                             const std::vector<CellIndex>& cells,
+                                                             const std::vector<Point2>& chain) const {
+  const std::vector<int64_t>& squared = grid.all_squared_cells();
+  const double cap_cells = options_.simplify_keep_clearance_m / grid.meters_per_cell();
+  const auto cap_sq = static_cast<int64_t>(std::ceil(cap_cells * cap_cells * (1.0 - 1e-9)));
+  auto visible = [&](std::size_t a, std::size_t b) {
+    int64_t need = cap_sq;
+    for (std::size_t k = a; k <= b; ++k) need = std::min(need, squared[grid.index(cells[k])]);
+    return for_each_segment_cell(grid.geometry(), chain[a], chain[b],
+                                 [&](CellIndex c) { return rule.is_passable(c) && squared[grid.index(c)] >= need; });
+  };
+  std::vector<Point2> out;
+  for (const std::size_t i : simplify_indices(chain.size(), visible)) out.push_back(chain[i]);
+  return out;
 }
 
 PlanResult AstarPlanner::plan(const DistanceGrid& grid, Point2 start, Point2 goal) {

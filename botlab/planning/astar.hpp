@@ -59,6 +59,16 @@ struct AstarOptions {
 
   // Shortcut the cell path into few waypoints (simplify_path). Off: one waypoint per cell.
   bool simplify = true;
+
+  // Shortcuts keep the cell path's clearance up to this distance [m] (0: off, BotLab's string
+  // pulling, which needs only robot_radius_m and so pulls a path tight against every corner it
+  // rounds). On, a shortcut replacing the cells i..j of the cell path is taken only when every
+  // cell it touches is at least min(simplify_keep_clearance_m, the least obstacle distance of
+  // cells i..j) from every obstacle (cell-centre distances, as DistanceGrid): the waypoints stay as
+  // far from the walls as the search (with its obstacle cost) put the cell path. The explorer
+  // sets it (issue 16: a path pulled to the 0.17 m radius left a 5 cm SLAM error no margin at a
+  // door jamb). Must be finite and >= 0.
+  double simplify_keep_clearance_m = 0.0;
 };
 
 enum class PlanStatus {
@@ -123,6 +133,9 @@ class AstarPlanner {
   void expand(const SearchSpace& space, const std::vector<float>& distances, int32_t cell);
   void rebuild_path(const DistanceGrid& grid, const Clearance& rule, Point2 start, Point2 goal,
                     PlanResult& result) const;
+  std::vector<Point2> simplify_keeping_clearance(const DistanceGrid& grid, const Clearance& rule,
+                                                 const std::vector<CellIndex>& cells,
+                                                 const std::vector<Point2>& chain) const;
 
   AstarOptions options_;
   std::vector<double> g_;         // best cost found so far [m], valid where seen_ == search_
@@ -131,6 +144,12 @@ class AstarPlanner {
   std::vector<uint32_t> closed_;  // search number at which the cell was expanded
   std::vector<OpenEntry> open_;   // binary heap (lazy deletion)
   uint32_t search_ = 0;
+  // obstacle_cost_m by squared obstacle distance [cells^2] below the cost distance (the grid's
+  // distance is a function of it), filled on first use (NaN: not yet) for the grid's cell size:
+  // the same values without a pow per move.
+  std::vector<double> obstacle_cost_by_sq_;
+  double table_meters_per_cell_ = 0.0;
+  double entry_cost_m(const SearchSpace& space, const std::vector<float>& distances, std::size_t cell);
 };
 
 }  // namespace botlab::planning

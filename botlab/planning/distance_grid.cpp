@@ -57,6 +57,27 @@ void squared_edt_1d(const int64_t* f, int n, double meters_per_cell, int64_t* ou
   }
 }
 
+// The smallest box holding `cells` (row-major indices of a w-wide grid); empty (x1 < x0) when
+// there are none.
+CellBox bounding_box(const std::vector<std::size_t>& cells, int w, int h) {
+  CellBox box{w, h, -1, -1};
+  for (std::size_t p : cells) {
+    const int px = static_cast<int>(p % static_cast<std::size_t>(w));
+    const int py = static_cast<int>(p / static_cast<std::size_t>(w));
+    box.x0 = std::min(box.x0, px);
+    box.y0 = std::min(box.y0, py);
+    box.x1 = std::max(box.x1, px);
+    box.y1 = std::max(box.y1, py);
+  }
+  return box;
+}
+
+// `box` grown by `margin` cells on every side, clipped to the w x h grid.
+CellBox grown(const CellBox& box, int margin, int w, int h) {
+  return {std::max(0, box.x0 - margin), std::max(0, box.y0 - margin), std::min(w - 1, box.x1 + margin),
+          std::min(h - 1, box.y1 + margin)};
+}
+
 }  // namespace
 
 int64_t max_blocked_squared_cells(double radius_m, double meters_per_cell) {
@@ -157,7 +178,18 @@ DistanceUpdateStats DistanceGrid::update(const OccupancyGrid& map, const std::ve
   if (map.width() != width_ || map.height() != height_ || map.frame() != geometry_ || n == 0) {
     return full();
   }
-  // The cells whose obstacle state flipped: only they move distances.
+  find_flipped_cells(map, changed);
+  stats.flipped_cells = flips_.size();
+  if (flips_.empty()) return stats;
+  double max_old_cells = 0.0;
+  if (!find_affected_cells(max_old_cells)) return full();
+  stats.affected_cells = affected_.size();
+  recompute_affected_cells(map, max_old_cells, stats);
+  return stats;
+}
+
+void DistanceGrid::find_flipped_cells(const OccupancyGrid& map, const std::vector<std::size_t>& changed) {
+  const std::size_t n = map.num_cells();
   const auto& cells = map.cells();
   const int threshold = options_.obstacle_min_log_odds;
   flips_.clear();
@@ -165,12 +197,10 @@ DistanceUpdateStats DistanceGrid::update(const OccupancyGrid& map, const std::ve
     if (i >= n) throw std::invalid_argument("DistanceGrid::update: changed cell index outside the map");
     if ((cells[i] >= threshold) != (squared_cells_[i] == 0)) flips_.push_back(i);
   }
-  stats.flipped_cells = flips_.size();
-  if (flips_.empty()) return stats;
+}
 
-  // The cells whose distance can change (see the header): those within their old distance (plus
-  // a discretisation slack of sqrt(2) cells) of a flipped cell, found by a flood from each flip,
-  // which reaches all of them because the set is star-shaped about the flip.
+bool DistanceGrid::find_affected_cells(double& max_old_cells) {
+  const std::size_t n = squared_cells_.size();
   if (affected_mark_.size() != n) {
     affected_mark_.assign(n, 0);
     visit_mark_.assign(n, 0);
@@ -182,109 +212,110 @@ DistanceUpdateStats DistanceGrid::update(const OccupancyGrid& map, const std::ve
     epoch_ = 1;
   }
   affected_.clear();
+  for (std::size_t f : flips_) {
+    if (!flood_from_flip(f, max_old_cells)) return false;
+  }
+  return true;
+}
+
+bool DistanceGrid::flood_from_flip(std::size_t f, double& max_old_cells) {
   constexpr double kSlackCells = 1.5;
+  const std::size_t n = squared_cells_.size();
   const int w = width_;
   const int h = height_;
-  double max_old_cells = 0.0;
-  for (std::size_t f : flips_) {
-    if (++visit_id_ == 0) {
-      std::fill(visit_mark_.begin(), visit_mark_.end(), 0);
-      visit_id_ = 1;
-    }
-    const int fx = static_cast<int>(f % static_cast<std::size_t>(w));
-    const int fy = static_cast<int>(f / static_cast<std::size_t>(w));
-    stack_.assign(1, f);
-    visit_mark_[f] = visit_id_;
-    while (!stack_.empty()) {
-      const std::size_t p = stack_.back();
-      stack_.pop_back();
-      const int64_t old_sq = squared_cells_[p];
-      if (old_sq == kInf) return full();  // the old map had no obstacle: every cell moves
-      if (affected_mark_[p] != epoch_) {
-        affected_mark_[p] = epoch_;
-        affected_.push_back(p);
-        if (affected_.size() > n / 2) return full();
-        max_old_cells = std::max(max_old_cells, std::sqrt(static_cast<double>(old_sq)));
-      }
-      const int px = static_cast<int>(p % static_cast<std::size_t>(w));
-      const int py = static_cast<int>(p / static_cast<std::size_t>(w));
-      for (int dy = -1; dy <= 1; ++dy) {
-        for (int dx = -1; dx <= 1; ++dx) {
-          const int qx = px + dx;
-          const int qy = py + dy;
-          if ((dx == 0 && dy == 0) || qx < 0 || qy < 0 || qx >= w || qy >= h) continue;
-          const std::size_t q =
-              static_cast<std::size_t>(qy) * static_cast<std::size_t>(w) + static_cast<std::size_t>(qx);
-          if (visit_mark_[q] == visit_id_) continue;
-          visit_mark_[q] = visit_id_;
-          const double to_flip = std::hypot(static_cast<double>(qx - fx), static_cast<double>(qy - fy));
-          const int64_t q_sq = squared_cells_[q];
-          if (q_sq != kInf && to_flip > std::sqrt(static_cast<double>(q_sq)) + kSlackCells) continue;
-          stack_.push_back(q);
-        }
-      }
-    }
+  if (++visit_id_ == 0) {
+    std::fill(visit_mark_.begin(), visit_mark_.end(), 0);
+    visit_id_ = 1;
   }
-  stats.affected_cells = affected_.size();
-
-  // Recompute the affected cells' box, grown by a margin, with the exact transform of the window
-  // alone; a cell's window value is its true distance when no cell outside the window could be
-  // nearer (its distance is at most its distance to the window's outside). Else grow and retry.
-  int bx0 = w, by0 = h, bx1 = -1, by1 = -1;
-  for (std::size_t p : affected_) {
+  const int fx = static_cast<int>(f % static_cast<std::size_t>(w));
+  const int fy = static_cast<int>(f / static_cast<std::size_t>(w));
+  stack_.assign(1, f);
+  visit_mark_[f] = visit_id_;
+  while (!stack_.empty()) {
+    const std::size_t p = stack_.back();
+    stack_.pop_back();
+    const int64_t old_sq = squared_cells_[p];
+    if (old_sq == kInf) return false;  // the old map had no obstacle: every cell moves
+    if (affected_mark_[p] != epoch_) {
+      affected_mark_[p] = epoch_;
+      affected_.push_back(p);
+      if (affected_.size() > n / 2) return false;
+      max_old_cells = std::max(max_old_cells, std::sqrt(static_cast<double>(old_sq)));
+    }
     const int px = static_cast<int>(p % static_cast<std::size_t>(w));
     const int py = static_cast<int>(p / static_cast<std::size_t>(w));
-    bx0 = std::min(bx0, px);
-    by0 = std::min(by0, py);
-    bx1 = std::max(bx1, px);
-    by1 = std::max(by1, py);
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int qx = px + dx;
+        const int qy = py + dy;
+        if ((dx == 0 && dy == 0) || qx < 0 || qy < 0 || qx >= w || qy >= h) continue;
+        const std::size_t q = static_cast<std::size_t>(qy) * static_cast<std::size_t>(w) + static_cast<std::size_t>(qx);
+        if (visit_mark_[q] == visit_id_) continue;
+        visit_mark_[q] = visit_id_;
+        const double to_flip = std::hypot(static_cast<double>(qx - fx), static_cast<double>(qy - fy));
+        const int64_t q_sq = squared_cells_[q];
+        if (q_sq != kInf && to_flip > std::sqrt(static_cast<double>(q_sq)) + kSlackCells) continue;
+        stack_.push_back(q);
+      }
+    }
   }
+  return true;
+}
+
+void DistanceGrid::recompute_affected_cells(const OccupancyGrid& map, double max_old_cells,
+                                            DistanceUpdateStats& stats) {
+  const CellBox box = bounding_box(affected_, width_, height_);
   int margin = static_cast<int>(std::ceil(max_old_cells)) + 2;
   for (;;) {
     ++stats.passes;
-    const int x0 = std::max(0, bx0 - margin);
-    const int y0 = std::max(0, by0 - margin);
-    const int x1 = std::min(w - 1, bx1 + margin);
-    const int y1 = std::min(h - 1, by1 + margin);
-    const int ww = x1 - x0 + 1;
-    const int wh = y1 - y0 + 1;
+    const CellBox window = grown(box, margin, width_, height_);
+    const int ww = window.x1 - window.x0 + 1;
+    const int wh = window.y1 - window.y0 + 1;
     const std::size_t wn = static_cast<std::size_t>(ww) * static_cast<std::size_t>(wh);
     window_sq_.resize(wn);
     window_m_.resize(wn);
-    transform_window(map, x0, y0, ww, wh, window_sq_.data(), window_m_.data());
+    transform_window(map, window.x0, window.y0, ww, wh, window_sq_.data(), window_m_.data());
     stats.window_cells += wn;
-    const bool whole = x0 == 0 && y0 == 0 && x1 == w - 1 && y1 == h - 1;
-    bool exact = true;
-    if (!whole) {
-      for (std::size_t p : affected_) {
-        const int px = static_cast<int>(p % static_cast<std::size_t>(w));
-        const int py = static_cast<int>(p / static_cast<std::size_t>(w));
-        // Cells to the nearest cell outside the window, over the sides that are not the map's edge.
-        int64_t outside = kInf;
-        if (x0 > 0) outside = std::min<int64_t>(outside, px - x0 + 1);
-        if (y0 > 0) outside = std::min<int64_t>(outside, py - y0 + 1);
-        if (x1 < w - 1) outside = std::min<int64_t>(outside, x1 - px + 1);
-        if (y1 < h - 1) outside = std::min<int64_t>(outside, y1 - py + 1);
-        const int64_t sq = window_sq_[static_cast<std::size_t>(py - y0) * static_cast<std::size_t>(ww) +
-                                      static_cast<std::size_t>(px - x0)];
-        if (sq == kInf || sq > outside * outside) {
-          exact = false;
-          break;
-        }
-      }
-    }
-    if (exact) {
-      for (std::size_t p : affected_) {
-        const int px = static_cast<int>(p % static_cast<std::size_t>(w));
-        const int py = static_cast<int>(p / static_cast<std::size_t>(w));
-        const std::size_t k =
-            static_cast<std::size_t>(py - y0) * static_cast<std::size_t>(ww) + static_cast<std::size_t>(px - x0);
-        squared_cells_[p] = window_sq_[k];
-        distance_m_[p] = window_m_[k];
-      }
-      return stats;
+    if (window_is_exact(window)) {
+      copy_window_to_affected_cells(window);
+      return;
     }
     margin *= 2;
+  }
+}
+
+bool DistanceGrid::window_is_exact(const CellBox& window) const {
+  const int w = width_;
+  const int h = height_;
+  const int x0 = window.x0, y0 = window.y0, x1 = window.x1, y1 = window.y1;
+  if (x0 == 0 && y0 == 0 && x1 == w - 1 && y1 == h - 1) return true;  // the whole map
+  const int ww = x1 - x0 + 1;
+  for (std::size_t p : affected_) {
+    const int px = static_cast<int>(p % static_cast<std::size_t>(w));
+    const int py = static_cast<int>(p / static_cast<std::size_t>(w));
+    // Cells to the nearest cell outside the window, over the sides that are not the map's edge.
+    int64_t outside = kInf;
+    if (x0 > 0) outside = std::min<int64_t>(outside, px - x0 + 1);
+    if (y0 > 0) outside = std::min<int64_t>(outside, py - y0 + 1);
+    if (x1 < w - 1) outside = std::min<int64_t>(outside, x1 - px + 1);
+    if (y1 < h - 1) outside = std::min<int64_t>(outside, y1 - py + 1);
+    const int64_t sq = window_sq_[static_cast<std::size_t>(py - y0) * static_cast<std::size_t>(ww) +
+                                  static_cast<std::size_t>(px - x0)];
+    if (sq == kInf || sq > outside * outside) return false;
+  }
+  return true;
+}
+
+void DistanceGrid::copy_window_to_affected_cells(const CellBox& window) {
+  const int w = width_;
+  const int ww = window.x1 - window.x0 + 1;
+  for (std::size_t p : affected_) {
+    const int px = static_cast<int>(p % static_cast<std::size_t>(w));
+    const int py = static_cast<int>(p / static_cast<std::size_t>(w));
+    const std::size_t k = static_cast<std::size_t>(py - window.y0) * static_cast<std::size_t>(ww) +
+                          static_cast<std::size_t>(px - window.x0);
+    squared_cells_[p] = window_sq_[k];
+    distance_m_[p] = window_m_[k];
   }
 }
 

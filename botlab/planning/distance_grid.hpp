@@ -15,7 +15,6 @@
 #include <vector>
 
 #include "botlab/common/occupancy_grid.hpp"
-#include "botlab/common/occupancy_grid.hpp"
 
 namespace botlab::planning {
 
@@ -41,6 +40,14 @@ constexpr int64_t kNoObstacleSquaredCells = INT64_MAX;
 // on the intended side (0.1 m at 0.05 m/cell is exactly 2 cells). Throws std::invalid_argument
 // for a negative or non-finite radius or a non-positive cell size.
 int64_t max_blocked_squared_cells(double radius_m, double meters_per_cell);
+
+// A box of cells [x0, x1] x [y0, y1], bounds included.
+struct CellBox {
+  int x0 = 0;
+  int y0 = 0;
+  int x1 = -1;
+  int y1 = -1;
+};
 
 // What an incremental update did (DistanceGrid::update(map, changed)).
 struct DistanceUpdateStats {
@@ -139,6 +146,22 @@ class DistanceGrid {
   // The exact transform of the window [x0, x0 + ww) x [y0, y0 + wh) of `map`, counting only the
   // obstacles inside it, written row-major (ww per row) to out_sq and out_m.
   void transform_window(const OccupancyGrid& map, int x0, int y0, int ww, int wh, int64_t* out_sq, float* out_m);
+
+  // The steps of update(map, changed).
+  // Into flips_: the cells of `changed` whose obstacle state differs from the stored grid's.
+  void find_flipped_cells(const OccupancyGrid& map, const std::vector<std::size_t>& changed);
+  // Into affected_: the cells whose distance can change, found by a flood from each flip;
+  // `max_old_cells` grows to their largest old distance [cells]. False when the whole map must
+  // be recomputed (the old map had no obstacle, or more than half the map is affected).
+  bool find_affected_cells(double& max_old_cells);
+  bool flood_from_flip(std::size_t flip, double& max_old_cells);
+  // Transforms the affected cells' box grown by a margin, doubling the margin until the window
+  // is exact for every affected cell, and stores their distances.
+  void recompute_affected_cells(const OccupancyGrid& map, double max_old_cells, DistanceUpdateStats& stats);
+  // True when window_sq_ (the transform of `window`) holds every affected cell's true distance:
+  // none is farther from its window obstacle than from the window's outside.
+  bool window_is_exact(const CellBox& window) const;
+  void copy_window_to_affected_cells(const CellBox& window);
 };
 
 }  // namespace botlab::planning

@@ -149,6 +149,7 @@ ExploreRunNodeOptions run_node_options(const ExploreRunOptions& options, const O
   if (options.speed_shaping) {
     n.follower.rtr.shape_speed = true;
     n.follower.clearance_map_channel = channels::kSlamMap;
+    n.follower.lidar_channel = channels::kLidar;
   }
   return n;
 }

@@ -52,7 +52,8 @@ struct ExploreRunOptions {
   double final_distance_threshold_m = 0.01;  // the last waypoint of each path [m]
   // Speed shaping (issue 16): RtrOptions::shape_speed (through gentle waypoints, slower for the
   // heading error and the turn ahead) and the follower's clearance limit from SLAM_MAP
-  // (PathFollowerNodeOptions::clearance_map_channel). false: BotLab's RTR, stop and turn at
+  // (PathFollowerNodeOptions::clearance_map_channel) and from the lidar's own returns
+  // (PathFollowerNodeOptions::lidar_channel, ScanGuard). false: BotLab's RTR, stop and turn at
   // every waypoint.
   bool speed_shaping = true;
   double progress_period_s = 2.0;  // wall time between progress calls

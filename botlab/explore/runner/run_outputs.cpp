@@ -1,5 +1,6 @@
 #include "botlab/explore/runner/run_outputs.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <stdexcept>
 
@@ -20,6 +21,34 @@ nlohmann::json spread_ms(const std::vector<double>& ms) {
           {"count", ms.size()}};
 }
 
+// The map updates with the most CPU time, at most 10, slowest first: what the p99 is made of.
+nlohmann::json slowest_cycles_json(const std::vector<ExplorerCycle>& cycles) {
+  std::vector<std::size_t> order(cycles.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  const std::size_t n = std::min<std::size_t>(10, order.size());
+  std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(n), order.end(),
+                    [&](std::size_t a, std::size_t b) { return cycles[a].total_cpu_ms > cycles[b].total_cpu_ms; });
+  nlohmann::json out = nlohmann::json::array();
+  for (std::size_t k = 0; k < n; ++k) {
+    const ExplorerCycle& c = cycles[order[k]];
+    out.push_back({{"time_s", static_cast<double>(c.utime) * 1e-6},
+                   {"total_cpu_ms", c.total_cpu_ms},
+                   {"decide_cpu_ms", c.decide_cpu_ms},
+                   {"wall_ms",
+                    {{"holes", c.holes_ms},
+                     {"distance_grid", c.distance_grid_ms},
+                     {"frontiers", c.frontiers_ms},
+                     {"cost_field", c.cost_field_ms},
+                     {"targets", c.targets_ms},
+                     {"astar", c.astar_ms},
+                     {"total", c.total_ms}}},
+                   {"changed_cells", c.changed_cells},
+                   {"cost_field_cells", c.cost_field_cells},
+                   {"frontiers", c.frontiers}});
+  }
+  return out;
+}
+
 nlohmann::json timing_json(const ExploreReport& r) {
   const CycleStageSeries s = stage_series(r.cycles);
   std::vector<double> cells;  // per map update (not ms: the same spread)
@@ -32,7 +61,9 @@ nlohmann::json timing_json(const ExploreReport& r) {
             {"targets_and_planning", spread_ms(s.targets)},
             {"of_which_astar", spread_ms(s.astar)},
             {"total", spread_ms(s.total)},
-            {"total_cpu", spread_ms(s.total_cpu)}}},
+            {"total_cpu", spread_ms(s.total_cpu)},
+            {"of_which_decide_cpu", spread_ms(s.decide_cpu)}}},
+          {"slowest_cycles", slowest_cycles_json(r.cycles)},
           {"cost_field_cells_settled", spread_ms(cells)},
           {"slam_scan_ms", spread_ms(r.slam_scan_ms)}};
 }

@@ -1,4 +1,4 @@
 botlab_add_gtest(control_tests
-  SOURCES rtr_controller_test.cpp
+  SOURCES rtr_controller_test.cpp scan_guard_test.cpp
   LIBS botlab_control
   LABELS "unit;control")

@@ -13,6 +13,7 @@
 #include "lcmtypes/mbot_motor_command_t.hpp"
 #include "lcmtypes/odometry_t.hpp"
 #include "lcmtypes/robot_path_t.hpp"
+#include "tests/support/node_messages.hpp"
 
 namespace botlab {
 namespace {
@@ -20,27 +21,20 @@ namespace {
 using explore::test::box_grid;
 using explore::test::fill_rect;
 
-std::vector<uint8_t> pose_bytes(TimestampUs t, double x, double y) {
-  return encode_message(to_pose_message({t, {x, y, 0.0}}));
-}
-
-const NodeMessage* find(const std::vector<NodeMessage>& out, const std::string& channel) {
-  for (const NodeMessage& m : out) {
-    if (m.channel == channel) return &m;
-  }
-  return nullptr;
-}
+using test::find_message;
+using test::odometry_bytes;
+using test::pose_bytes;
 
 TEST(ExplorationNode, PublishesPathsAndBotLabStatusCodes) {
   ExplorationNodeOptions o;
   o.team_number = 7;
   ExplorationNode node(o, {});
-  EXPECT_TRUE(node.handle(channels::kSlamPose, pose_bytes(100, 0.5, 1.0), /*receive_time_us=*/0).empty());
+  EXPECT_TRUE(node.handle(channels::kSlamPose, pose_bytes(100, {0.5, 1.0, 0.0}), /*receive_time_us=*/0).empty());
   OccupancyGrid map = box_grid(60, 40, -100, true);
   fill_rect(map, 41, 1, 58, 38, 0);
   auto out = node.handle(channels::kSlamMap, encode_message(to_grid_message(map, 200)), /*receive_time_us=*/0);
-  const NodeMessage* path = find(out, channels::kControllerPath);
-  const NodeMessage* status = find(out, channels::kExplorationStatus);
+  const NodeMessage* path = find_message(out, channels::kControllerPath);
+  const NodeMessage* status = find_message(out, channels::kExplorationStatus);
   ASSERT_TRUE(path);
   ASSERT_TRUE(status);
   const auto p = decode_message<lcmtypes::robot_path_t>(path->data);
@@ -54,7 +48,7 @@ TEST(ExplorationNode, PublishesPathsAndBotLabStatusCodes) {
   EXPECT_EQ(s->state, lcmtypes::exploration_status_t::STATE_EXPLORING_MAP);
   EXPECT_EQ(s->status, lcmtypes::exploration_status_t::STATUS_IN_PROGRESS);
   // The frontier tour: the one target, then home (the first pose).
-  const NodeMessage* tour = find(out, channels::kExplorationTour);
+  const NodeMessage* tour = find_message(out, channels::kExplorationTour);
   ASSERT_TRUE(tour);
   const auto tm = decode_message<lcmtypes::robot_path_t>(tour->data);
   ASSERT_TRUE(tm);
@@ -80,12 +74,6 @@ TEST(ExplorationNode, PublishesPathsAndBotLabStatusCodes) {
 
 TEST(PathFollowerNode, DrivesInTheMapFrameOnlyOnceItHasASlamPose) {
   PathFollowerNode follower({});
-  auto odometry = [](TimestampUs t, double x) {
-    lcmtypes::odometry_t m{};
-    m.utime = t;
-    m.x = static_cast<float>(x);
-    return encode_message(m);
-  };
   lcmtypes::robot_path_t path{};
   path.utime = 0;
   path.path.push_back(to_pose_message({0, {1.0, 0.0, 0.0}}));
@@ -94,12 +82,12 @@ TEST(PathFollowerNode, DrivesInTheMapFrameOnlyOnceItHasASlamPose) {
   const auto confirm = follower.handle(channels::kControllerPath, encode_message(path), /*receive_time_us=*/0);
   ASSERT_EQ(confirm.size(), 1u);
   EXPECT_EQ(confirm[0].channel, channels::kMessageConfirm);
-  auto out = follower.handle(channels::kOdometry, odometry(10000, 0.0), /*receive_time_us=*/0);
+  auto out = follower.handle(channels::kOdometry, odometry_bytes(10000, {0.0, 0.0, 0.0}), /*receive_time_us=*/0);
   ASSERT_EQ(out.size(), 1u);
   auto c = decode_message<lcmtypes::mbot_motor_command_t>(out[0].data);
   EXPECT_EQ(c->trans_v, 0.0f);  // no SLAM pose yet: no map-frame pose, stand still
-  EXPECT_TRUE(follower.handle(channels::kSlamPose, pose_bytes(10000, 1.0, 0.0), /*receive_time_us=*/0).empty());
-  out = follower.handle(channels::kOdometry, odometry(20000, 0.0), /*receive_time_us=*/0);
+  EXPECT_TRUE(follower.handle(channels::kSlamPose, pose_bytes(10000, {1.0, 0.0, 0.0}), /*receive_time_us=*/0).empty());
+  out = follower.handle(channels::kOdometry, odometry_bytes(20000, {0.0, 0.0, 0.0}), /*receive_time_us=*/0);
   ASSERT_TRUE(follower.map_pose());
   EXPECT_NEAR(follower.map_pose()->x, 1.0, 1e-6);  // odometry 0 is map x = 1
   EXPECT_EQ(follower.counters().paths, 1u);
@@ -143,18 +131,10 @@ TEST(PathFollowerNode, PassesIntermediateWaypointsLooselyAndEndsOnTheLastOneTigh
   o.rtr.kw = 2.5;
   o.final_distance_threshold_m = 0.01;
   PathFollowerNode follower(o);
-  auto odometry = [](TimestampUs t, const Pose2& p) {
-    lcmtypes::odometry_t m{};
-    m.utime = t;
-    m.x = static_cast<float>(p.x);
-    m.y = static_cast<float>(p.y);
-    m.theta = static_cast<float>(p.theta);
-    return encode_message(m);
-  };
   Pose2 pose;
   TimestampUs t = 0;
-  follower.handle(channels::kOdometry, odometry(t, pose), /*receive_time_us=*/0);
-  follower.handle(channels::kSlamPose, pose_bytes(t, 0.0, 0.0), /*receive_time_us=*/0);
+  follower.handle(channels::kOdometry, odometry_bytes(t, pose), /*receive_time_us=*/0);
+  follower.handle(channels::kSlamPose, pose_bytes(t, {0.0, 0.0, 0.0}), /*receive_time_us=*/0);
   lcmtypes::robot_path_t path{};
   for (const Pose2& w : {Pose2{0, 0, 0}, Pose2{1, 0, 0}, Pose2{1, 1, kPi / 2}, Pose2{0.5, 1.5, 2.36}}) {
     path.path.push_back(to_pose_message({0, w}));
@@ -164,7 +144,7 @@ TEST(PathFollowerNode, PassesIntermediateWaypointsLooselyAndEndsOnTheLastOneTigh
   double closest_to_corner = 1e9;
   for (int i = 0; i < 6000 && follower.controller().phase() != RtrPhase::kDone; ++i) {
     t += 10000;
-    const auto out = follower.handle(channels::kOdometry, odometry(t, pose), /*receive_time_us=*/0);
+    const auto out = follower.handle(channels::kOdometry, odometry_bytes(t, pose), /*receive_time_us=*/0);
     ASSERT_EQ(out.size(), 1u);
     const auto c = decode_message<lcmtypes::mbot_motor_command_t>(out[0].data);
     const double dt = 0.01;
@@ -194,18 +174,10 @@ TEST(PathFollowerNode, DrivesSlowerBesideAWallOfTheMap) {
     for (int x = 0; x < 100; ++x) map.set_log_odds({x, y}, -100);
   }
   for (int x = 50; x < 70; ++x) map.set_log_odds({x, 23}, 100);  // cell centres at y = 0.175 m
-  auto odometry = [](TimestampUs t, const Pose2& p) {
-    lcmtypes::odometry_t m{};
-    m.utime = t;
-    m.x = static_cast<float>(p.x);
-    m.y = static_cast<float>(p.y);
-    m.theta = static_cast<float>(p.theta);
-    return encode_message(m);
-  };
   Pose2 pose;
   TimestampUs t = 0;
-  follower.handle(channels::kOdometry, odometry(t, pose), /*receive_time_us=*/0);
-  follower.handle(channels::kSlamPose, pose_bytes(t, 0.0, 0.0), /*receive_time_us=*/0);
+  follower.handle(channels::kOdometry, odometry_bytes(t, pose), /*receive_time_us=*/0);
+  follower.handle(channels::kSlamPose, pose_bytes(t, {0.0, 0.0, 0.0}), /*receive_time_us=*/0);
   follower.handle(channels::kSlamMap, encode_message(to_grid_message(map, t)), /*receive_time_us=*/0);
   lcmtypes::robot_path_t path{};
   for (const Pose2& w : {Pose2{0, 0, 0}, Pose2{3.5, 0, 0}}) path.path.push_back(to_pose_message({0, w}));
@@ -215,7 +187,7 @@ TEST(PathFollowerNode, DrivesSlowerBesideAWallOfTheMap) {
   double beside_max = 0.0;
   for (int i = 0; i < 3000 && follower.controller().phase() != RtrPhase::kDone; ++i) {
     t += 10000;
-    const auto out = follower.handle(channels::kOdometry, odometry(t, pose), /*receive_time_us=*/0);
+    const auto out = follower.handle(channels::kOdometry, odometry_bytes(t, pose), /*receive_time_us=*/0);
     ASSERT_EQ(out.size(), 1u);
     const auto c = decode_message<lcmtypes::mbot_motor_command_t>(out[0].data);
     if (pose.x > 0.5 && pose.x < 1.0) open_max = std::max(open_max, static_cast<double>(c->trans_v));

@@ -116,6 +116,7 @@ TEST(MapUpdates, CachedTargetCandidatesEqualTheirRecomputationAfterRandomEdits) 
           ASSERT_EQ(cached[k].cell.x, expected[k].cell.x);
           ASSERT_EQ(cached[k].cell.y, expected[k].cell.y);
           ASSERT_EQ(cached[k].nearest_sq, expected[k].nearest_sq);
+          ASSERT_EQ(cached[k].roomy, expected[k].roomy);
         }
       }
     }

@@ -6,11 +6,13 @@
 
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <queue>
 #include <random>
 #include <stdexcept>
 
 #include "botlab/planning/clearance.hpp"
+#include "botlab/planning/grid_segment.hpp"
 #include "random_grids.hpp"
 
 namespace botlab::planning {
@@ -353,6 +355,88 @@ TEST(Astar, OptionsCheckedOnce) {
     o.obstacle_cost_distance_m = 0.0;
   });
   EXPECT_NO_THROW(AstarPlanner{AstarOptions{}});
+}
+
+// simplify_keep_clearance_m: the least obstacle distance [m] of the cells a waypoint path touches
+// (supercover of each segment, as Clearance).
+double least_touched_distance_m(const DistanceGrid& grid, const std::vector<Point2>& path) {
+  double least = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    for_each_segment_cell(grid.geometry(), path[i - 1], path[i], [&](CellIndex c) {
+      least = std::min(least, static_cast<double>(grid.distance_m(c)));
+      return true;
+    });
+  }
+  return least;
+}
+
+// The unsimplified waypoint chain of a plan: start, the centres of the cells between, goal.
+std::vector<Point2> cell_chain(const DistanceGrid& grid, const PlanResult& r) {
+  std::vector<Point2> chain{r.waypoints.front()};
+  for (std::size_t i = 1; i + 1 < r.cells.size(); ++i) chain.push_back(grid.cell_center(r.cells[i]));
+  chain.push_back(r.waypoints.back());
+  return chain;
+}
+
+AstarOptions explorer_like(double keep_m) {
+  AstarOptions o;
+  o.robot_radius_m = 0.17;
+  o.obstacle_cost_weight_m = 0.5;
+  o.obstacle_cost_distance_m = 0.3;
+  o.simplify_keep_clearance_m = keep_m;
+  return o;
+}
+
+TEST(AstarKeepClearance, RoundsACornerAsWideAsTheCellPath) {
+  // 4 m x 4 m, the top-left quadrant a wall block: the path from bottom left to top right
+  // rounds its corner at (2, 2). Plain string pulling pulls the middle waypoint to the robot
+  // radius; keeping the clearance keeps the cell path's (the obstacle cost holds it >= ~0.3 m).
+  OccupancyGrid map = free_grid(80, 80);
+  for (int y = 40; y < 80; ++y) {
+    for (int x = 0; x < 40; ++x) map.set_log_odds({x, y}, 100);
+  }
+  const DistanceGrid grid(map);
+  const Point2 s = grid.cell_center({10, 20}), t = grid.cell_center({70, 70});
+  AstarPlanner plain(explorer_like(0.0));
+  AstarPlanner keeping(explorer_like(0.3));
+  const PlanResult a = plain.plan(grid, s, t);
+  const PlanResult b = keeping.plan(grid, s, t);
+  ASSERT_TRUE(a.found());
+  ASSERT_TRUE(b.found());
+  EXPECT_EQ(a.cells, b.cells);  // the same search; only the shortcuts differ
+  const double cell_path_m = least_touched_distance_m(grid, cell_chain(grid, b));
+  EXPECT_GE(cell_path_m, 0.25);
+  EXPECT_LT(least_touched_distance_m(grid, a.waypoints), 0.2);
+  EXPECT_GE(least_touched_distance_m(grid, b.waypoints), std::min(0.3, cell_path_m) - 1e-6);
+  EXPECT_TRUE(Clearance(grid, 0.17).path_is_clear(b.waypoints));
+  EXPECT_LE(b.waypoints.size(), 12u);  // still a few waypoints, not one per cell
+}
+
+TEST(AstarKeepClearance, NeverLessClearThanTheCellPathOnRandomGrids) {
+  AstarPlanner keeping(explorer_like(0.3));
+  int checked = 0;
+  for (uint32_t seed = 0; seed < 30; ++seed) {
+    const DistanceGrid grid(random_grid(90, 90, 0.01, 0.0, seed));
+    const Point2 s = grid.cell_center({5, 5}), t = grid.cell_center({84, 84});
+    const PlanResult r = keeping.plan(grid, s, t);
+    if (!r.found()) continue;
+    ++checked;
+    const Clearance rule = Clearance::for_endpoints(grid, 0.17, s, t);
+    EXPECT_TRUE(rule.path_is_clear(r.waypoints)) << "seed " << seed;
+    const double chain_m = least_touched_distance_m(grid, cell_chain(grid, r));
+    EXPECT_GE(least_touched_distance_m(grid, r.waypoints), std::min(0.3, chain_m) - 1e-6) << "seed " << seed;
+    EXPECT_EQ(r.waypoints.front().x, s.x);
+    EXPECT_EQ(r.waypoints.back().y, t.y);
+  }
+  EXPECT_GT(checked, 10);
+}
+
+TEST(AstarKeepClearance, RejectsABadValue) {
+  AstarOptions o;
+  o.simplify_keep_clearance_m = -0.1;
+  EXPECT_THROW(AstarPlanner{o}, std::invalid_argument);
+  o.simplify_keep_clearance_m = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(AstarPlanner{o}, std::invalid_argument);
 }
 
 }  // namespace
