@@ -9,6 +9,7 @@ add_library(botlab_slam STATIC
   lidar_scan.cpp
   localization_confidence.cpp
   look_alikes.cpp
+  local_constraints.cpp
   loop_closure.cpp
   map_schedule.cpp
   occupancy_mapper.cpp

@@ -56,6 +56,7 @@ const char* ray_timing_choice_name(RayTimingChoice choice) {
     case RayTimingChoice::kSpread: return "spread";
     case RayTimingChoice::kLoggedIrregular: return "logged-irregular";
     case RayTimingChoice::kLoggedPartialTurn: return "logged-partial-turn";
+    case RayTimingChoice::kLoggedRateUnknown: return "logged-rate-unknown";
   }
   return "unknown";
 }
@@ -92,6 +93,12 @@ RayTimingChoice apply_auto_ray_timing(LidarScan& scan, const RayTimingOptions& o
   spread.mode = RayTimingOptions::Mode::kSpreadOverPeriod;
   assign_ray_times(scan, spread, sweep_us);
   return RayTimingChoice::kSpread;
+}
+
+RayTimingChoice apply_auto_ray_timing(LidarScan& scan, const RayTimingOptions& options,
+                                      const ScanPeriodEstimator& arrivals, std::optional<TimestampUs> gap_us) {
+  if (!arrivals.decided()) return RayTimingChoice::kLoggedRateUnknown;
+  return apply_auto_ray_timing(scan, options, arrivals.steady_period_us(), gap_us);
 }
 
 bool assign_ray_times(LidarScan& scan, const RayTimingOptions& options, TimestampUs period_us) {

@@ -40,7 +40,12 @@ std::optional<std::string> scan_problem(const LidarScan& scan);
 // revolution takes 1 / scan rate, so motion during a scan is invisible in the logged times;
 // kSpreadOverPeriod replaces them with times spread evenly over the scan period. The simulator
 // (and a lidar driver that timestamps its rays) writes each ray's real time; kLogged keeps them.
-// kAuto (default) decides scan by scan from what the log shows (choose_ray_timing):
+// kAuto (default) decides each scan when it arrives, from what the log has shown so far, and
+// never holds a scan back to decide (a scan processed late is a pose published late):
+//  - before the arrival rate is known (ScanPeriodEstimator::decided: the first kMinGaps scans)
+//    the logged times are kept (kLoggedRateUnknown): a steady sweep period needs kMinGaps gaps,
+//    and waiting for them delayed the first poses by up to kMinGaps gaps (13 s on the csail
+//    import, scans 3.3 s apart); spreading starts with the first scan after a steady rate is known;
 //  - logged times spanning at least kMinLoggedSpanFraction of the lidar's steady sweep period
 //    (and at most 1.5 periods) are kept: the sensor timed its rays;
 //  - otherwise, when scans arrive at a steady rate (ScanPeriodEstimator) and each covers a full
@@ -107,14 +112,16 @@ enum class RayTimingChoice {
   kSpread,             // spread over the steady sweep period
   kLoggedIrregular,    // scans arrive irregularly: no sweep period to spread over, logged times kept
   kLoggedPartialTurn,  // the scan covers less than a full turn: not a rotating lidar, logged times kept
+  kLoggedRateUnknown,  // the arrival rate is not known yet (the first scans): logged times kept
 };
+inline constexpr std::size_t kRayTimingChoices = 5;
 const char* ray_timing_choice_name(RayTimingChoice choice);
 // The angle the scan's rays sweep [rad]: the sum of the steps between consecutive rays, each
 // taken the short way round, so a 180-degree scan whose angles are wrapped into [0, 2 pi)
 // (1.57 .. 0, 6.28 .. 4.71, as the Radish imports) sweeps pi, not the 2 pi its min and max span.
 double swept_angle_rad(const LidarScan& scan);
-const char* ray_timing_mode_name(
-    RayTimingOptions::Mode mode);  // "auto", "logged", "spread"  // "logged", "spread", "logged-irregular"
+// "auto", "logged", "spread".
+const char* ray_timing_mode_name(RayTimingOptions::Mode mode);
 
 // kAuto's decision for `scan` given the lidar's steady period (nullopt: irregular arrivals) and the
 // scan's gap to the previous one (nullopt for the first), and its application: spreads the times
@@ -122,6 +129,11 @@ const char* ray_timing_mode_name(
 RayTimingChoice apply_auto_ray_timing(LidarScan& scan, const RayTimingOptions& options,
                                       std::optional<TimestampUs> steady_period_us,
                                       std::optional<TimestampUs> gap_us = std::nullopt);
+// The same, given what the arrivals have shown (the estimator with this scan added): kLoggedRateUnknown
+// while `arrivals` is not decided, apply_auto_ray_timing's choice after. Decides at once: a caller
+// never waits for later scans.
+RayTimingChoice apply_auto_ray_timing(LidarScan& scan, const RayTimingOptions& options,
+                                      const ScanPeriodEstimator& arrivals, std::optional<TimestampUs> gap_us);
 
 // True when the scan's logged ray times span a plausible part of `period_us` (kAuto's test).
 bool logged_ray_times_plausible(const LidarScan& scan, TimestampUs period_us);

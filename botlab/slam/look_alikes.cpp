@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -149,6 +150,38 @@ bool near(const Pose2& a, const Pose2& b, double xy_m, double theta_rad) {
   return std::hypot(a.x - b.x, a.y - b.y) <= xy_m && std::abs(angle_diff(a.theta, b.theta)) <= theta_rad;
 }
 
+// The first max_candidates of `candidates` (best first) that are not near the winner (as given
+// or climbed) or near one chosen before.
+std::vector<Pose2> suppress_near_candidates(const std::vector<Pose2>& candidates, const Pose2& winner,
+                                            const Pose2& climbed_winner, const LookAlikeOptions& o) {
+  std::vector<Pose2> chosen;
+  for (const Pose2& c : candidates) {
+    if (chosen.size() >= static_cast<std::size_t>(o.max_candidates)) break;
+    if (near(c, winner, o.suppression_xy_m, o.suppression_theta_rad) ||
+        near(c, climbed_winner, o.suppression_xy_m, o.suppression_theta_rad)) {
+      continue;
+    }
+    bool suppressed = false;
+    for (const Pose2& k : chosen) suppressed = suppressed || near(c, k, o.suppression_xy_m, o.suppression_theta_rad);
+    if (!suppressed) chosen.push_back(c);
+  }
+  return chosen;
+}
+
+// The places of `refined` in order of score, each one not near a better one.
+std::vector<LookAlikePlace> distinct_rivals(std::vector<LookAlikePlace> refined, const LookAlikeOptions& o) {
+  std::stable_sort(refined.begin(), refined.end(),
+                   [](const LookAlikePlace& a, const LookAlikePlace& b) { return a.score > b.score; });
+  std::vector<LookAlikePlace> rivals;
+  for (const LookAlikePlace& p : refined) {
+    bool same = false;
+    for (const LookAlikePlace& k : rivals)
+      same = same || near(p.pose, k.pose, o.suppression_xy_m, o.suppression_theta_rad);
+    if (!same) rivals.push_back(p);
+  }
+  return rivals;
+}
+
 }  // namespace
 
 LookAlikeResult LookAlikeSearch::check(const LikelihoodField& field, const Pose2& winner,
@@ -158,25 +191,46 @@ LookAlikeResult LookAlikeSearch::check(const LikelihoodField& field, const Pose2
   const std::vector<Point2> points = recent_endpoints();
   result.endpoints = points.size();
   result.winner = climb(field, points, winner);
-  // The coarse endpoints: near ones (heading errors move far ones too much), evenly subsampled.
-  std::vector<Point2> near_points;
-  for (const Point2& p : points) {
-    if (std::hypot(p.x, p.y) <= o.coarse_max_range_m) near_points.push_back(p);
-  }
-  std::vector<Point2> coarse;
-  const std::size_t n = near_points.size(), keep = static_cast<std::size_t>(o.coarse_endpoints);
-  for (std::size_t i = 0; i < std::min(n, keep); ++i) coarse.push_back(near_points[n <= keep ? i : i * n / keep]);
+  const std::vector<Point2> coarse = coarse_endpoints(points);
   if (coarse.empty() || o.max_candidates == 0) return result;
   const std::size_t winner_hits = std::max(coarse_hits(coarse, result.winner.pose), coarse_hits(coarse, winner));
   const auto needed = static_cast<std::size_t>(std::ceil(o.coarse_min_ratio * static_cast<double>(winner_hits)));
   const std::size_t allowed_misses = coarse.size() - std::min(needed, coarse.size());
+  const std::vector<Pose2> chosen = suppress_near_candidates(
+      coarse_candidates(coarse, allowed_misses, result.coarse_poses), winner, result.winner.pose, o);
+  result.candidates = chosen.size();
 
+  std::vector<double> winner_d(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    winner_d[i] = field.interpolated_distance_m(result.winner.pose.transform(points[i]));
+  }
+  std::vector<LookAlikePlace> refined;
+  for (const Pose2& c : chosen) {
+    if (auto p = refine_candidate(field, points, winner_d, result.winner, c, believed)) refined.push_back(*p);
+  }
+  result.rivals = distinct_rivals(std::move(refined), o);
+  return result;
+}
+
+std::vector<Point2> LookAlikeSearch::coarse_endpoints(const std::vector<Point2>& points) const {
+  std::vector<Point2> near_points;
+  for (const Point2& p : points) {
+    if (std::hypot(p.x, p.y) <= options_.coarse_max_range_m) near_points.push_back(p);
+  }
+  std::vector<Point2> coarse;
+  const std::size_t n = near_points.size(), keep = static_cast<std::size_t>(options_.coarse_endpoints);
+  for (std::size_t i = 0; i < std::min(n, keep); ++i) coarse.push_back(near_points[n <= keep ? i : i * n / keep]);
+  return coarse;
+}
+
+std::vector<Pose2> LookAlikeSearch::coarse_candidates(const std::vector<Point2>& coarse, std::size_t allowed_misses,
+                                                      std::size_t& coarse_poses) const {
   struct Candidate {
     std::size_t hits;
     Pose2 pose;
   };
   std::vector<Candidate> candidates;
-  const int headings = std::max(1, static_cast<int>(std::lround(2.0 * kPi / o.coarse_theta_step_rad)));
+  const int headings = std::max(1, static_cast<int>(std::lround(2.0 * kPi / options_.coarse_theta_step_rad)));
   std::vector<Point2> rotated(coarse.size());
   const double inv_cell = 1.0 / meters_per_cell_;
   for (int h = 0; h < headings; ++h) {
@@ -186,7 +240,7 @@ LookAlikeResult LookAlikeSearch::check(const LikelihoodField& field, const Pose2
       rotated[i] = {c * coarse[i].x - s * coarse[i].y, s * coarse[i].x + c * coarse[i].y};
     }
     for (const Point2& at : lattice_) {
-      ++result.coarse_poses;
+      ++coarse_poses;
       std::size_t misses = 0, hits = 0;
       for (const Point2& r : rotated) {
         const auto cx = static_cast<int>(std::floor((at.x + r.x - origin_.x) * inv_cell));
@@ -202,56 +256,39 @@ LookAlikeResult LookAlikeSearch::check(const LikelihoodField& field, const Pose2
   }
   std::stable_sort(candidates.begin(), candidates.end(),
                    [](const Candidate& a, const Candidate& b) { return a.hits > b.hits; });
-  std::vector<Pose2> chosen;
-  for (const Candidate& c : candidates) {
-    if (chosen.size() >= static_cast<std::size_t>(o.max_candidates)) break;
-    if (near(c.pose, winner, o.suppression_xy_m, o.suppression_theta_rad) ||
-        near(c.pose, result.winner.pose, o.suppression_xy_m, o.suppression_theta_rad)) {
-      continue;
-    }
-    bool suppressed = false;
-    for (const Pose2& k : chosen)
-      suppressed = suppressed || near(c.pose, k, o.suppression_xy_m, o.suppression_theta_rad);
-    if (!suppressed) chosen.push_back(c.pose);
-  }
-  result.candidates = chosen.size();
-  std::vector<LookAlikePlace> refined;
-  std::vector<double> winner_d(points.size());
+  std::vector<Pose2> poses;
+  poses.reserve(candidates.size());
+  for (const Candidate& c : candidates) poses.push_back(c.pose);
+  return poses;
+}
+
+std::optional<LookAlikePlace> LookAlikeSearch::refine_candidate(const LikelihoodField& field,
+                                                                const std::vector<Point2>& points,
+                                                                const std::vector<double>& winner_d,
+                                                                const LookAlikePlace& winner, const Pose2& candidate,
+                                                                const std::vector<Pose2>& believed) const {
+  const LookAlikeOptions& o = options_;
+  LookAlikePlace p = climb(field, points, candidate);
+  if (near(p.pose, winner.pose, o.suppression_xy_m, o.suppression_theta_rad)) return std::nullopt;
+  if (!in_free_space(p.pose)) return std::nullopt;  // climbed into a wall or the unknown: the robot cannot be there
   for (std::size_t i = 0; i < points.size(); ++i) {
-    winner_d[i] = field.interpolated_distance_m(result.winner.pose.transform(points[i]));
+    const double d = field.interpolated_distance_m(p.pose.transform(points[i]));
+    p.winner_only += winner_d[i] <= o.distinct_fit_m && d >= o.distinct_miss_m;
+    p.place_only += d <= o.distinct_fit_m && winner_d[i] >= o.distinct_miss_m;
   }
+  const double mean_deficit = winner.score - p.score;
+  p.evidence_deficit = field.options().log_likelihood_scale * mean_deficit * static_cast<double>(points.size());
+  for (const Pose2& b : believed) p.believed = p.believed || near(p.pose, b, o.believed_xy_m, o.believed_theta_rad);
   const double needed_distinct = std::max(static_cast<double>(o.distinct_min_endpoints),
                                           o.distinct_min_fraction * static_cast<double>(points.size()));
-  for (const Pose2& c : chosen) {
-    LookAlikePlace p = climb(field, points, c);
-    if (near(p.pose, result.winner.pose, o.suppression_xy_m, o.suppression_theta_rad)) continue;
-    if (!in_free_space(p.pose)) continue;  // climbed into a wall or the unknown: the robot cannot be there
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      const double d = field.interpolated_distance_m(p.pose.transform(points[i]));
-      p.winner_only += winner_d[i] <= o.distinct_fit_m && d >= o.distinct_miss_m;
-      p.place_only += d <= o.distinct_fit_m && winner_d[i] >= o.distinct_miss_m;
-    }
-    const double mean_deficit = result.winner.score - p.score;
-    p.evidence_deficit = field.options().log_likelihood_scale * mean_deficit * static_cast<double>(points.size());
-    for (const Pose2& b : believed) p.believed = p.believed || near(p.pose, b, o.believed_xy_m, o.believed_theta_rad);
-    const bool by_evidence = o.distinct_evidence_nats > 0.0 && !p.believed &&
-                             p.evidence_deficit >= o.distinct_evidence_nats &&
-                             mean_deficit >= o.distinct_min_mean_deficit;
-    const bool told_apart =
-        p.score <= result.winner.score - o.distinct_score_margin || by_evidence ||
-        (static_cast<double>(p.winner_only) >= needed_distinct &&
-         static_cast<double>(p.winner_only) >= o.distinct_ratio * static_cast<double>(p.place_only));
-    if (!told_apart) refined.push_back(p);
-  }
-  std::stable_sort(refined.begin(), refined.end(),
-                   [](const LookAlikePlace& a, const LookAlikePlace& b) { return a.score > b.score; });
-  for (const LookAlikePlace& p : refined) {
-    bool same = false;
-    for (const LookAlikePlace& k : result.rivals)
-      same = same || near(p.pose, k.pose, o.suppression_xy_m, o.suppression_theta_rad);
-    if (!same) result.rivals.push_back(p);
-  }
-  return result;
+  const bool by_evidence = o.distinct_evidence_nats > 0.0 && !p.believed &&
+                           p.evidence_deficit >= o.distinct_evidence_nats &&
+                           mean_deficit >= o.distinct_min_mean_deficit;
+  const bool told_apart = p.score <= winner.score - o.distinct_score_margin || by_evidence ||
+                          (static_cast<double>(p.winner_only) >= needed_distinct &&
+                           static_cast<double>(p.winner_only) >= o.distinct_ratio * static_cast<double>(p.place_only));
+  if (told_apart) return std::nullopt;
+  return p;
 }
 
 bool LookAlikeSearch::in_free_space(const Pose2& pose) const {

@@ -50,6 +50,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <deque>
+#include <optional>
 #include <vector>
 
 #include "botlab/common/occupancy_grid.hpp"
@@ -144,6 +145,20 @@ class LookAlikeSearch {
   double fine_score(const LikelihoodField& field, const std::vector<Point2>& points, const Pose2& pose) const;
   LookAlikePlace climb(const LikelihoodField& field, const std::vector<Point2>& points, const Pose2& start) const;
   std::size_t coarse_hits(const std::vector<Point2>& points, const Pose2& pose) const;
+  // The steps of check().
+  // The endpoints of the coarse search: the near ones (within coarse_max_range_m; heading errors
+  // move far ones too much), evenly subsampled to coarse_endpoints.
+  std::vector<Point2> coarse_endpoints(const std::vector<Point2>& points) const;
+  // Every lattice position at every coarse heading where at most `allowed_misses` of `coarse`
+  // miss the fit mask, most hits first (ties in search order); `coarse_poses` counts the poses tried.
+  std::vector<Pose2> coarse_candidates(const std::vector<Point2>& coarse, std::size_t allowed_misses,
+                                       std::size_t& coarse_poses) const;
+  // `candidate` climbed to its best fine score, or nullopt when it climbs onto the winner, out
+  // of the free space, or to a place the scans tell apart from the winner (`winner_d`: each
+  // point's distance to the map's obstacles with the newest scan at the winner).
+  std::optional<LookAlikePlace> refine_candidate(const LikelihoodField& field, const std::vector<Point2>& points,
+                                                 const std::vector<double>& winner_d, const LookAlikePlace& winner,
+                                                 const Pose2& candidate, const std::vector<Pose2>& believed) const;
   bool in_free_space(const Pose2& pose) const;  // on a cell of the free space (`space`)
 
   LookAlikeOptions options_;

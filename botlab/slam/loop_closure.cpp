@@ -38,6 +38,7 @@ void LoopClosureOptions::check() const {
               non_negative(motion_theta_std_per_rad),
           "motion_*_std_per_* must be >= 0");
   graph.check();
+  local.check();
   matcher.check();
 }
 
@@ -69,11 +70,6 @@ Eigen::Matrix3d in_frame(const Eigen::Matrix3d& covariance, double theta) {
   return r * covariance * r.transpose();
 }
 
-Eigen::Matrix3d information_of(const Eigen::Matrix3d& covariance) {
-  Eigen::Matrix3d info = covariance.inverse();
-  return 0.5 * (info + info.transpose());
-}
-
 }  // namespace
 
 LoopClosingBackend::LoopClosingBackend(LoopClosureOptions options, OccupancyMapperOptions mapper,
@@ -82,7 +78,8 @@ LoopClosingBackend::LoopClosingBackend(LoopClosureOptions options, OccupancyMapp
       mapper_options_(mapper),
       sensor_options_(sensor),
       closure_matcher_(options_.matcher),
-      graph_(options_.graph) {}
+      graph_(options_.graph),
+      local_(options_.local, mapper, sensor) {}
 
 LoopClosingBackend::Result LoopClosingBackend::add_scan(const Pose2& pose, const ProjectedScan& robot_rays,
                                                         const std::vector<Point2>& endpoints,
@@ -99,6 +96,7 @@ LoopClosingBackend::Result LoopClosingBackend::add_scan(const Pose2& pose, const
   }
   if (!make_node) {
     scans_.push_back({last - 1, front_end_pose_.back().between(pose), robot_rays});
+    local_.add_scan(graph_, pose, robot_rays);
     return result;
   }
   const std::size_t node = graph_.add_node(pose);
@@ -109,6 +107,7 @@ LoopClosingBackend::Result LoopClosingBackend::add_scan(const Pose2& pose, const
   if (node == 0) {
     path_m_.push_back(0.0);
     front_end_pose_.push_back(pose);
+    local_.add_node(graph_, node, 0.0, robot_rays, endpoints);
     return result;
   }
   const Pose2 motion = front_end_pose_.back().between(pose);
@@ -124,6 +123,11 @@ LoopClosingBackend::Result LoopClosingBackend::add_scan(const Pose2& pose, const
                                                       : motion_covariance(options_, sequential.measurement);
   sequential.information = information_of(covariance);
   graph_.add_edge(sequential);
+  for (const PoseGraphEdge& e : local_.add_node(graph_, node, path_m_.back(), robot_rays, endpoints)) {
+    graph_.add_edge(e);
+  }
+  counters_.local_matches = local_.counters().matches;
+  counters_.local_constraints = local_.counters().constraints;
 
   if (!options_.enabled || path_m_.back() - path_at_last_search_m_ < options_.search_every_m) return result;
   path_at_last_search_m_ = path_m_.back();

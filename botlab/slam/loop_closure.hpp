@@ -32,6 +32,7 @@
 
 #include "botlab/common/occupancy_grid.hpp"
 #include "botlab/common/pose2.hpp"
+#include "botlab/slam/local_constraints.hpp"
 #include "botlab/slam/occupancy_mapper.hpp"
 #include "botlab/slam/pose_graph.hpp"
 #include "botlab/slam/scan_matcher.hpp"
@@ -85,6 +86,9 @@ struct LoopClosureOptions {
   double motion_theta_std_per_m = 0.05;
   double motion_theta_std_per_rad = 0.05;
   PoseGraphOptions graph;
+  // Intra-submap edges from each node to the anchors of the submaps of its recent path
+  // (local_constraints.hpp): the graph's local stiffness.
+  LocalConstraintOptions local;
   ScanMatcherOptions matcher;  // for closures (its window limits are raised to the window above)
 
   void check() const;  // throws std::invalid_argument naming the field
@@ -97,8 +101,10 @@ struct LoopClosureCounters {
   std::size_t closures = 0;
   std::size_t optimizations = 0;
   std::size_t map_redraws = 0;
-  std::size_t submaps_drawn = 0;   // local maps drawn (a cache miss, or a stale one redrawn)
-  std::size_t submaps_reused = 0;  // candidates matched in a cached local map
+  std::size_t submaps_drawn = 0;      // local maps drawn (a cache miss, or a stale one redrawn)
+  std::size_t submaps_reused = 0;     // candidates matched in a cached local map
+  std::size_t local_matches = 0;      // nodes matched in their recent path's submaps
+  std::size_t local_constraints = 0;  // intra-submap edges added (local_constraints.hpp)
 };
 
 // The nodes of a closure's local map: those within submap_path_m of path of the centre
@@ -137,6 +143,7 @@ class LoopClosingBackend {
 
   const PoseGraph& graph() const { return graph_; }
   const LoopClosureCounters& counters() const { return counters_; }
+  const LocalConstraintCounters& local_counters() const { return local_.counters(); }
   const LoopClosureOptions& options() const { return options_; }
   // The optimised pose of every scan, in input order.
   std::vector<Pose2> scan_poses() const;
@@ -177,6 +184,7 @@ class LoopClosingBackend {
   SensorModelOptions sensor_options_;
   ScanMatcher closure_matcher_;
   PoseGraph graph_;
+  LocalConstraintBuilder local_;
   std::vector<double> path_m_;           // per node: path length from the first node
   std::vector<std::size_t> first_scan_;  // per node: index of its first scan in scans_
   std::vector<Pose2> front_end_pose_;    // per node: the front end's pose when it was added

@@ -267,6 +267,22 @@ double tempered_ess(const std::vector<double>& log_prior, const std::vector<doub
   return sum_sq > 0.0 ? sum * sum / sum_sq : 0.0;
 }
 
+// Adaptive tempering: the largest beta in [0, 1] whose weights keep the ESS at the target
+// (bisection; the ESS falls as beta grows for all but contrived weights); 1 when no target is set.
+double tempering_exponent(const std::vector<double>& log_prior, const std::vector<double>& log_lik,
+                          const FilterUpdateControl& control) {
+  if (!(control.min_effective_particles > 0.0)) return 1.0;
+  const double target =
+      std::min(control.min_effective_particles, control.max_target_fraction * static_cast<double>(log_lik.size()));
+  if (tempered_ess(log_prior, log_lik, 1.0) >= target) return 1.0;
+  double lo = 0.0, hi = 1.0;
+  for (int k = 0; k < 40; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (tempered_ess(log_prior, log_lik, mid) >= target ? lo : hi) = mid;
+  }
+  return lo;
+}
+
 }  // namespace
 
 ParticleFilter::UpdateResult ParticleFilter::update(const std::function<double(const Pose2&)>& log_weight,
@@ -291,21 +307,7 @@ ParticleFilter::UpdateResult ParticleFilter::update(const std::function<double(c
   });
   double quality_sum = 0.0;
   for (std::size_t i = 0; i < n; ++i) quality_sum += quality[i];  // + 0.0 for the skipped: exact
-  // Adaptive tempering: the largest beta in [0, 1] whose weights keep the ESS at the target
-  // (bisection; the ESS falls as beta grows for all but contrived weights).
-  double beta = 1.0;
-  if (control.min_effective_particles > 0.0) {
-    const double target =
-        std::min(control.min_effective_particles, control.max_target_fraction * static_cast<double>(n));
-    if (tempered_ess(log_prior, log_lik, 1.0) < target) {
-      double lo = 0.0, hi = 1.0;
-      for (int k = 0; k < 40; ++k) {
-        const double mid = 0.5 * (lo + hi);
-        (tempered_ess(log_prior, log_lik, mid) >= target ? lo : hi) = mid;
-      }
-      beta = lo;
-    }
-  }
+  const double beta = tempering_exponent(log_prior, log_lik, control);
   result.tempering = beta;
   std::vector<double> log_w(n);
   double max_log_w = -std::numeric_limits<double>::infinity();

@@ -57,6 +57,11 @@ struct RelativePoseError {
 
 PoseGraph::PoseGraph(PoseGraphOptions options) : options_(checked(options)) {}
 
+Eigen::Matrix3d information_of(const Eigen::Matrix3d& covariance) {
+  const Eigen::Matrix3d info = covariance.inverse();
+  return 0.5 * (info + info.transpose());
+}
+
 std::size_t PoseGraph::add_node(const Pose2& pose) {
   poses_.push_back(pose);
   return poses_.size() - 1;

@@ -27,6 +27,9 @@ struct PoseGraphEdge {
   bool loop_closure = false;                                  // robust loss
 };
 
+// An edge's information matrix from its measurement covariance: the inverse, symmetrised.
+Eigen::Matrix3d information_of(const Eigen::Matrix3d& covariance);
+
 struct PoseGraphOptions {
   int max_iterations = 50;
   double huber_scale = 1.0;  // of the loop closures' loss, in standard deviations of their error

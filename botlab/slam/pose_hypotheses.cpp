@@ -57,15 +57,31 @@ struct Moments {
   }
 };
 
-}  // namespace
-
-std::vector<PoseHypothesis> cluster_particles(const std::vector<Particle>& particles, const HypothesisOptions& o) {
-  if (particles.empty()) return {};
+// The particles' weights as the clustering uses them: their own (negative ones as 0), or all
+// 1 when their sum is not a positive finite number.
+std::vector<double> clustering_weights(const std::vector<Particle>& particles) {
   double total = 0.0;
   for (const Particle& p : particles) total += p.weight;
   const bool equal = !(total > 0.0) || !std::isfinite(total);
-  auto weight = [&](const Particle& p) { return equal ? 1.0 : std::max(p.weight, 0.0); };
+  std::vector<double> weights;
+  weights.reserve(particles.size());
+  for (const Particle& p : particles) weights.push_back(equal ? 1.0 : std::max(p.weight, 0.0));
+  return weights;
+}
+
+// The occupied histogram bins (x, y at bin_xy_m, heading at bin_theta_rad, wrapped) in key order.
+struct Bins {
+  int64_t theta_bins = 1;
+  std::vector<BinKey> keys;
+  std::vector<double> weight;                // per bin: its particles' weight
+  std::vector<std::size_t> bin_of_particle;  // index into keys
+};
+
+Bins bin_particles(const std::vector<Particle>& particles, const std::vector<double>& weights,
+                   const HypothesisOptions& o) {
+  Bins bins;
   const int64_t theta_bins = std::max<int64_t>(1, std::llround(2.0 * kPi / o.bin_theta_rad));
+  bins.theta_bins = theta_bins;
   auto key_of = [&](const Pose2& p) {
     const double u = (wrap_angle(p.theta) + kPi) / (2.0 * kPi);  // [0, 1]
     int64_t t = static_cast<int64_t>(std::floor(u * static_cast<double>(theta_bins)));
@@ -73,43 +89,46 @@ std::vector<PoseHypothesis> cluster_particles(const std::vector<Particle>& parti
     return BinKey{static_cast<int64_t>(std::floor(p.x / o.bin_xy_m)),
                   static_cast<int64_t>(std::floor(p.y / o.bin_xy_m)), t};
   };
-
-  // Particles sorted by bin: the occupied bins in key order, each with its weight.
   std::vector<std::pair<BinKey, std::size_t>> keyed;
   keyed.reserve(particles.size());
   for (std::size_t i = 0; i < particles.size(); ++i) keyed.emplace_back(key_of(particles[i].pose), i);
   std::sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) {
     return a.first < b.first || (a.first == b.first && a.second < b.second);
   });
-  std::vector<BinKey> bins;
-  std::vector<double> bin_weight;
-  std::vector<std::size_t> bin_of_particle(particles.size());
+  bins.bin_of_particle.resize(particles.size());
   for (const auto& [key, i] : keyed) {
-    if (bins.empty() || !(bins.back() == key)) {
-      bins.push_back(key);
-      bin_weight.push_back(0.0);
+    if (bins.keys.empty() || !(bins.keys.back() == key)) {
+      bins.keys.push_back(key);
+      bins.weight.push_back(0.0);
     }
-    bin_weight.back() += weight(particles[i]);
-    bin_of_particle[i] = bins.size() - 1;
+    bins.weight.back() += weights[i];
+    bins.bin_of_particle[i] = bins.keys.size() - 1;
   }
+  return bins;
+}
+
+// Each bin's mode: the root reached by moving, from bin to bin, to the densest bin of the
+// 3 x 3 x 3 neighbourhood (heading wrapped; density: the neighbourhood's weight).
+std::vector<std::size_t> hill_climb_roots(const Bins& bins) {
   auto find = [&](const BinKey& k) -> std::ptrdiff_t {
-    const auto it = std::lower_bound(bins.begin(), bins.end(), k);
-    return it != bins.end() && *it == k ? it - bins.begin() : -1;
+    const auto it = std::lower_bound(bins.keys.begin(), bins.keys.end(), k);
+    return it != bins.keys.end() && *it == k ? it - bins.keys.begin() : -1;
   };
-  // The 3 x 3 x 3 neighbourhood of each bin (heading wrapped), found once.
-  const std::size_t nb = bins.size();
+  const int64_t theta_bins = bins.theta_bins;
+  const std::size_t nb = bins.keys.size();
   std::vector<std::vector<std::size_t>> neighbours(nb);
   std::vector<double> density(nb, 0.0);
   for (std::size_t b = 0; b < nb; ++b) {
+    const BinKey& key = bins.keys[b];
     for (int dx = -1; dx <= 1; ++dx) {
       for (int dy = -1; dy <= 1; ++dy) {
         for (int dt = -1; dt <= 1; ++dt) {
           if (theta_bins < 3 && dt != 0) continue;  // the same bin twice
-          const BinKey k{bins[b].x + dx, bins[b].y + dy, ((bins[b].t + dt) % theta_bins + theta_bins) % theta_bins};
+          const BinKey k{key.x + dx, key.y + dy, ((key.t + dt) % theta_bins + theta_bins) % theta_bins};
           const std::ptrdiff_t n = find(k);
           if (n < 0) continue;
           neighbours[b].push_back(static_cast<std::size_t>(n));
-          density[b] += bin_weight[static_cast<std::size_t>(n)];
+          density[b] += bins.weight[static_cast<std::size_t>(n)];
         }
       }
     }
@@ -131,30 +150,52 @@ std::vector<PoseHypothesis> cluster_particles(const std::vector<Particle>& parti
     while (parent[r] != r) r = parent[r];
     root[b] = r;
   }
-  // Modes numbered in bin-key order of their first bin, so ties in weight do not depend on the
-  // particles' order.
+  return root;
+}
+
+struct Modes {
+  std::vector<Moments> moments;
+  std::vector<std::size_t> mode_of_particle;
+};
+
+// The particles' moments per mode, modes numbered in bin-key order of their first bin, so ties
+// in weight do not depend on the particles' order.
+Modes gather_modes(const std::vector<Particle>& particles, const std::vector<double>& weights, const Bins& bins,
+                   const std::vector<std::size_t>& root) {
+  const std::size_t nb = bins.keys.size();
   std::vector<std::ptrdiff_t> mode_of_root(nb, -1);
   std::size_t num_modes = 0;
   for (std::size_t b = 0; b < nb; ++b) {
     if (mode_of_root[root[b]] < 0) mode_of_root[root[b]] = static_cast<std::ptrdiff_t>(num_modes++);
   }
-  std::vector<Moments> modes(num_modes);
-  std::vector<std::size_t> mode_of_particle(particles.size());
+  Modes modes;
+  modes.moments.resize(num_modes);
+  modes.mode_of_particle.resize(particles.size());
   for (std::size_t i = 0; i < particles.size(); ++i) {
-    const auto m = static_cast<std::size_t>(mode_of_root[root[bin_of_particle[i]]]);
-    modes[m].add(weight(particles[i]), particles[i].pose);
-    mode_of_particle[i] = m;
+    const auto m = static_cast<std::size_t>(mode_of_root[root[bins.bin_of_particle[i]]]);
+    modes.moments[m].add(weights[i], particles[i].pose);
+    modes.mode_of_particle[i] = m;
   }
-  // Merge near modes into heavier ones, heaviest first (ties: first found).
+  return modes;
+}
+
+struct MergedModes {
+  std::vector<std::size_t> merged_into;  // per mode: the kept mode it was merged into (itself when kept)
+  std::vector<std::size_t> kept;         // heaviest first
+};
+
+// Merges near modes (merge_xy_m, merge_theta_rad) into heavier ones, heaviest first (ties: first
+// found); the kept modes' moments grow by those merged into them.
+MergedModes merge_near_modes(std::vector<Moments>& modes, const HypothesisOptions& o) {
   std::vector<std::size_t> order(modes.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return modes[a].w > modes[b].w; });
-  std::vector<std::size_t> merged_into(modes.size());
-  std::vector<std::size_t> kept;
+  MergedModes merged;
+  merged.merged_into.resize(modes.size());
   for (std::size_t m : order) {
     const Pose2 mean = modes[m].mean();
     std::size_t target = m;
-    for (std::size_t k : kept) {
+    for (std::size_t k : merged.kept) {
       const Pose2 other = modes[k].mean();
       if (std::hypot(mean.x - other.x, mean.y - other.y) <= o.merge_xy_m &&
           std::abs(angle_diff(mean.theta, other.theta)) <= o.merge_theta_rad) {
@@ -162,36 +203,54 @@ std::vector<PoseHypothesis> cluster_particles(const std::vector<Particle>& parti
         break;
       }
     }
-    merged_into[m] = target;
+    merged.merged_into[m] = target;
     if (target == m) {
-      kept.push_back(m);
+      merged.kept.push_back(m);
     } else {
       modes[target].add(modes[m]);
     }
   }
-  // Spreads about each kept mode's mean.
-  std::vector<double> var(modes.size(), 0.0);
+  return merged;
+}
+
+// One hypothesis per kept mode, with its share of the weight and its spreads, heaviest first.
+std::vector<PoseHypothesis> describe_modes(const std::vector<Particle>& particles, const std::vector<double>& weights,
+                                           const Modes& modes, const MergedModes& merged) {
+  const std::vector<Moments>& moments = modes.moments;
+  std::vector<double> var(moments.size(), 0.0);
   for (std::size_t i = 0; i < particles.size(); ++i) {
-    const std::size_t m = merged_into[mode_of_particle[i]];
-    const Pose2 mean = modes[m].mean();
+    const std::size_t m = merged.merged_into[modes.mode_of_particle[i]];
+    const Pose2 mean = moments[m].mean();
     const double dx = particles[i].pose.x - mean.x, dy = particles[i].pose.y - mean.y;
-    var[m] += weight(particles[i]) * (dx * dx + dy * dy);
+    var[m] += weights[i] * (dx * dx + dy * dy);
   }
   double all = 0.0;
-  for (std::size_t k : kept) all += modes[k].w;
+  for (std::size_t k : merged.kept) all += moments[k].w;
   std::vector<PoseHypothesis> out;
-  for (std::size_t k : kept) {
+  for (std::size_t k : merged.kept) {
     PoseHypothesis h;
-    h.pose = modes[k].mean();
-    h.weight = all > 0.0 ? modes[k].w / all : 0.0;
-    h.position_std_m = modes[k].w > 0.0 ? std::sqrt(var[k] / modes[k].w) : 0.0;
-    h.heading_std_rad = modes[k].circular_std();
-    h.particles = modes[k].n;
+    h.pose = moments[k].mean();
+    h.weight = all > 0.0 ? moments[k].w / all : 0.0;
+    h.position_std_m = moments[k].w > 0.0 ? std::sqrt(var[k] / moments[k].w) : 0.0;
+    h.heading_std_rad = moments[k].circular_std();
+    h.particles = moments[k].n;
     out.push_back(h);
   }
   std::stable_sort(out.begin(), out.end(),
                    [](const PoseHypothesis& a, const PoseHypothesis& b) { return a.weight > b.weight; });
   return out;
+}
+
+}  // namespace
+
+std::vector<PoseHypothesis> cluster_particles(const std::vector<Particle>& particles, const HypothesisOptions& o) {
+  if (particles.empty()) return {};
+  const std::vector<double> weights = clustering_weights(particles);
+  const Bins bins = bin_particles(particles, weights, o);
+  const std::vector<std::size_t> root = hill_climb_roots(bins);
+  Modes modes = gather_modes(particles, weights, bins, root);
+  const MergedModes merged = merge_near_modes(modes.moments, o);
+  return describe_modes(particles, weights, modes, merged);
 }
 
 }  // namespace botlab::slam

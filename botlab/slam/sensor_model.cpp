@@ -113,6 +113,32 @@ bool LikelihoodField::corner_on_face(const OccupancyGrid& map, int x, int y) con
   return occupied && free;
 }
 
+// Per tile of the lattice (cols x rows samples), the box [x0, x1) x [y0, y1) of its changed samples.
+struct LikelihoodField::DirtyTiles {
+  struct Box {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // x1 == 0: the tile is clean
+  };
+  DirtyTiles(int cols_in, int rows_in)
+      : cols(cols_in),
+        rows(rows_in),
+        tiles_x((cols_in + kUpdateTileCells - 1) / kUpdateTileCells),
+        tiles_y((rows_in + kUpdateTileCells - 1) / kUpdateTileCells),
+        boxes(static_cast<std::size_t>(tiles_x) * static_cast<std::size_t>(tiles_y)) {}
+  void mark(int x, int y) {
+    Box& b = boxes[static_cast<std::size_t>(y / kUpdateTileCells) * static_cast<std::size_t>(tiles_x) +
+                   static_cast<std::size_t>(x / kUpdateTileCells)];
+    if (b.x1 == 0) {
+      b = {x, y, x + 1, y + 1};
+      ++count;
+      return;
+    }
+    b = {std::min(b.x0, x), std::min(b.y0, y), std::max(b.x1, x + 1), std::max(b.y1, y + 1)};
+  }
+  int cols, rows, tiles_x, tiles_y;
+  std::vector<Box> boxes;
+  std::size_t count = 0;  // touched tiles
+};
+
 LikelihoodField::Update LikelihoodField::update(const OccupancyGrid& map, const std::vector<CellIndex>& changed) {
   const bool same_geometry = map.width() == width_ && map.height() == height_ &&
                              map.meters_per_cell() == meters_per_cell_ && map.origin().x == origin_.x &&
@@ -122,25 +148,22 @@ LikelihoodField::Update LikelihoodField::update(const OccupancyGrid& map, const 
     return Update::kRebuilt;
   }
   const bool faces = options_.field == LikelihoodFieldKind::kObservedFaces;
-  const int cols = faces ? width_ + 1 : width_, rows = faces ? height_ + 1 : height_;  // the lattice
-  const int tiles_x = (cols + kUpdateTileCells - 1) / kUpdateTileCells;
-  const int tiles_y = (rows + kUpdateTileCells - 1) / kUpdateTileCells;
-  // Per touched tile, the box [x0, x1) x [y0, y1) of its changed samples.
-  struct Box {
-    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
-  };
-  std::vector<Box> dirty(static_cast<std::size_t>(tiles_x) * static_cast<std::size_t>(tiles_y));
-  std::size_t dirty_count = 0;
-  auto mark = [&](int x, int y) {
-    Box& b = dirty[static_cast<std::size_t>(y / kUpdateTileCells) * static_cast<std::size_t>(tiles_x) +
-                   static_cast<std::size_t>(x / kUpdateTileCells)];
-    if (b.x1 == 0) {
-      b = {x, y, x + 1, y + 1};
-      ++dirty_count;
-      return;
-    }
-    b = {std::min(b.x0, x), std::min(b.y0, y), std::max(b.x1, x + 1), std::max(b.y1, y + 1)};
-  };
+  DirtyTiles dirty(faces ? width_ + 1 : width_, faces ? height_ + 1 : height_);
+  const bool obstacles_changed = mark_changed_samples(map, changed, dirty);
+  has_obstacle_ = obstacle_cells_ > 0;
+  if (obstacles_changed) centre_distance_m_.values.clear();  // kObservedFaces: recomputed on use
+  if (dirty.count == 0) return Update::kUnchanged;
+  if (2 * dirty.count > dirty.boxes.size()) {
+    rebuild(map);
+    return Update::kRebuilt;
+  }
+  recompute_dirty_runs(dirty);
+  return Update::kTiles;
+}
+
+bool LikelihoodField::mark_changed_samples(const OccupancyGrid& map, const std::vector<CellIndex>& changed,
+                                           DirtyTiles& dirty) {
+  const bool faces = options_.field == LikelihoodFieldKind::kObservedFaces;
   const std::vector<CellOdds>& cells = map.cells();
   bool obstacles_changed = false;
   for (const CellIndex& c : changed) {
@@ -152,49 +175,46 @@ LikelihoodField::Update LikelihoodField::update(const OccupancyGrid& map, const 
       free_mask_[i] = not_obstacle;
       obstacle_cells_ = not_obstacle ? obstacle_cells_ - 1 : obstacle_cells_ + 1;
       obstacles_changed = true;
-      if (!faces) mark(c.x, c.y);
+      if (!faces) dirty.mark(c.x, c.y);
     }
     if (!faces) continue;
     for (int y = c.y; y <= c.y + 1; ++y) {  // the cell's four corners
       for (int x = c.x; x <= c.x + 1; ++x) {
         const uint8_t off_face = corner_on_face(map, x, y) ? 0 : 1;
-        uint8_t& m =
-            corner_mask_[static_cast<std::size_t>(y) * static_cast<std::size_t>(cols) + static_cast<std::size_t>(x)];
+        uint8_t& m = corner_mask_[static_cast<std::size_t>(y) * static_cast<std::size_t>(dirty.cols) +
+                                  static_cast<std::size_t>(x)];
         if (m == off_face) continue;
         m = off_face;
-        mark(x, y);
+        dirty.mark(x, y);
       }
     }
   }
-  has_obstacle_ = obstacle_cells_ > 0;
-  if (obstacles_changed) centre_distance_m_.values.clear();  // kObservedFaces: recomputed on use
-  if (dirty_count == 0) return Update::kUnchanged;
-  if (2 * dirty_count > dirty.size()) {
-    rebuild(map);
-    return Update::kRebuilt;
-  }
+  return obstacles_changed;
+}
+
+void LikelihoodField::recompute_dirty_runs(const DirtyTiles& dirty) {
   // A changed sample moves the samples within R of it: each row run of touched tiles rewrites
   // the box of its changed samples grown by R (one transform for the run instead of one per
   // tile: the windows of neighbouring tiles overlap by 2R on each side).
   const int reach = static_cast<int>(std::ceil(options_.max_distance_m / meters_per_cell_)) + 1;  // R in samples
-  const std::vector<uint8_t>& mask = faces ? corner_mask_ : free_mask_;
-  for (int ty = 0; ty < tiles_y; ++ty) {
-    const Box* row = &dirty[static_cast<std::size_t>(ty) * static_cast<std::size_t>(tiles_x)];
-    for (int tx = 0; tx < tiles_x;) {
+  const std::vector<uint8_t>& mask = options_.field == LikelihoodFieldKind::kObservedFaces ? corner_mask_ : free_mask_;
+  using Box = DirtyTiles::Box;
+  for (int ty = 0; ty < dirty.tiles_y; ++ty) {
+    const Box* row = &dirty.boxes[static_cast<std::size_t>(ty) * static_cast<std::size_t>(dirty.tiles_x)];
+    for (int tx = 0; tx < dirty.tiles_x;) {
       if (row[tx].x1 == 0) {
         ++tx;
         continue;
       }
       Box run = row[tx];
-      for (++tx; tx < tiles_x && row[tx].x1 != 0; ++tx) {
+      for (++tx; tx < dirty.tiles_x && row[tx].x1 != 0; ++tx) {
         run = {std::min(run.x0, row[tx].x0), std::min(run.y0, row[tx].y0), std::max(run.x1, row[tx].x1),
                std::max(run.y1, row[tx].y1)};
       }
-      recompute_samples(mask, cols, rows, std::max(run.x0 - reach, 0), std::max(run.y0 - reach, 0),
-                        std::min(run.x1 + reach, cols), std::min(run.y1 + reach, rows));
+      recompute_samples(mask, dirty.cols, dirty.rows, std::max(run.x0 - reach, 0), std::max(run.y0 - reach, 0),
+                        std::min(run.x1 + reach, dirty.cols), std::min(run.y1 + reach, dirty.rows));
     }
   }
-  return Update::kTiles;
 }
 
 void LikelihoodField::recompute_samples(const std::vector<uint8_t>& mask, int cols, int rows, int x0, int y0, int x1,

@@ -177,6 +177,11 @@ class LikelihoodField {
   // Recomputes samples [x0, x1) x [y0, y1) of the lattice (cols x rows) from `mask` (0 at the
   // sources: obstacles or faces) read over the box grown by the clip reach.
   void recompute_samples(const std::vector<uint8_t>& mask, int cols, int rows, int x0, int y0, int x1, int y1);
+  // update's steps: the lattice samples whose mask flipped, grouped by tile (returns whether an
+  // obstacle appeared or vanished), then the row runs of touched tiles recomputed.
+  struct DirtyTiles;
+  bool mark_changed_samples(const OccupancyGrid& map, const std::vector<CellIndex>& changed, DirtyTiles& dirty);
+  void recompute_dirty_runs(const DirtyTiles& dirty);
 };
 
 class SensorModel {

@@ -86,6 +86,7 @@ void AutoMaxRangeOptions::check() const {
       !(max_m >= min_m) || !std::isfinite(max_m)) {
     throw std::invalid_argument("slam: auto max range needs 0 < quantile <= 1, factor > 0, 0 < min_m <= max_m");
   }
+  if (scans < 1) throw std::invalid_argument("slam: auto max range scans must be >= 1");
 }
 
 void MapGrowthOptions::check() const {
@@ -243,6 +244,7 @@ std::vector<ScanOutcome> SlamCore::add_scan(LidarScan scan) {
     return {};
   }
   scan_period_.add_scan(scan.utime);
+  pool_max_range(scan);
   const std::optional<TimestampUs> previous_utime = last_scan_utime_;
   last_scan_utime_ = scan.utime;
   waiting_.push_back({std::move(scan), false, previous_utime});
@@ -250,27 +252,23 @@ std::vector<ScanOutcome> SlamCore::add_scan(LidarScan scan) {
   return drain(false);
 }
 
-void SlamCore::choose_max_range() {
-  if (max_range_chosen_) return;
-  max_range_chosen_ = true;
+void SlamCore::pool_max_range(const LidarScan& scan) {
   const AutoMaxRangeOptions& a = options_.auto_max_range;
-  if (!a.enabled) return;
-  std::vector<double> ranges;
-  for (const WaitingScan& w : waiting_) {
-    for (float r : w.scan.ranges_m) {
-      if (std::isfinite(r) && r >= options_.scan.min_range_m) ranges.push_back(r);
-    }
+  if (!a.enabled || max_range_scans_ >= a.scans) return;
+  ++max_range_scans_;
+  for (float r : scan.ranges_m) {
+    if (std::isfinite(r) && r >= options_.scan.min_range_m) max_range_pool_.push_back(r);
   }
   double chosen = a.min_m;
-  if (const std::optional<double> range = percentile(std::move(ranges), a.quantile)) {
+  if (const std::optional<double> range = percentile(max_range_pool_, a.quantile)) {
     chosen = std::clamp(a.factor * *range, a.min_m, a.max_m);
   }
   scan_filter_.max_range_m = std::max(chosen, scan_filter_.min_range_m + 0.01);
+  if (max_range_scans_ >= a.scans) max_range_pool_ = {};
 }
 
 void SlamCore::finalize_ray_times(bool at_end) {
   using Mode = RayTimingOptions::Mode;
-  if (!waiting_.empty() && (scan_period_.decided() || at_end)) choose_max_range();
   for (WaitingScan& w : waiting_) {
     if (w.times_final) continue;
     switch (options_.ray_timing.mode) {
@@ -292,20 +290,10 @@ void SlamCore::finalize_ray_times(bool at_end) {
         break;
       }
       case Mode::kAuto: {
-        // The first scans wait until the arrival rate is known (kMinGaps gaps); at the end of
-        // the input an undecided rate counts as irregular.
-        if (!scan_period_.decided() && !at_end) return;
-        // The first scan's sweep is the gap after it (as spread timing does).
+        // Decided at once from the arrivals so far (this scan's included): no scan waits.
         std::optional<TimestampUs> gap_us;
-        if (w.previous_utime) {
-          gap_us = w.scan.utime - *w.previous_utime;
-        } else {
-          const auto next = std::find_if(waiting_.begin(), waiting_.end(),
-                                         [&](const WaitingScan& o) { return o.scan.utime > w.scan.utime; });
-          if (next != waiting_.end()) gap_us = next->scan.utime - w.scan.utime;
-        }
-        const RayTimingChoice choice =
-            apply_auto_ray_timing(w.scan, options_.ray_timing, scan_period_.steady_period_us(), gap_us);
+        if (w.previous_utime) gap_us = w.scan.utime - *w.previous_utime;
+        const RayTimingChoice choice = apply_auto_ray_timing(w.scan, options_.ray_timing, scan_period_, gap_us);
         ++counters_.ray_timing[static_cast<std::size_t>(choice)];
         w.times_final = true;
         break;
@@ -347,142 +335,24 @@ ScanOutcome SlamCore::process(LidarScan& scan) {
   const Pose2 source_pose = *source.at(scan.utime);
   const Pose2 to_scan_frame = source_pose.inverse();
   // Rays in the robot frame at the scan's utime, each from where the robot was at its own time.
-  if (!max_range_chosen_) choose_max_range();
   const ProjectedScan robot_rays = project_scan(scan, scan_filter_, [&](TimestampUs t) {
     const std::optional<Pose2> p = source.at(t);
     return to_scan_frame.compose(p ? *p : source_pose).compose(options_.lidar_pose);
   });
   counters_.rays += robot_rays.counts;
 
-  Pose2 estimate = source_pose;
-  std::optional<ConfidenceStatus> confidence;
-  std::vector<PoseHypothesis> hypotheses;
-  std::optional<LookAlikeResult> look_alikes;
-  std::optional<ScanMatchResult> match;
-  if (options_.mode != SlamMode::kMappingOnly) {
-    OdometryMotion motion;
-    if (last_source_pose_) {
-      motion = decompose_motion(*last_source_pose_, source_pose, options_.action.min_trans_for_heading_m);
-      filter_.predict(motion, action_model_);
-    }
-    const bool has_field = options_.mode != SlamMode::kActionOnly && counters_.field_rebuilds > 0;
-    std::vector<Point2> endpoints = has_field ? sensor_model_.select_endpoints(robot_rays) : std::vector<Point2>{};
-    if (sparse_scans_ && options_.mode == SlamMode::kFullSlam && options_.matching.mapped_territory_radius_cells >= 0) {
-      endpoints = endpoints_on_observed_cells(map_, endpoints, filter_.estimate(),
-                                              options_.matching.mapped_territory_radius_cells,
-                                              options_.matching.matcher.min_endpoints);
-    }
-    ScanOutcome proposal_outcome;
-    const std::optional<ScanMatchedProposal> proposal = propose(endpoints, motion, proposal_outcome);
-    match = proposal_outcome.match;
-    if (!endpoints.empty()) {
-      const double normalizer = options_.sensor.log_likelihood_scale * static_cast<double>(endpoints.size());
-      FilterUpdateControl control;  // global localization, until the filter is confident
-      if (options_.initialize_over_free_space && !confidence_.status().confident) {
-        control.min_effective_particles = options_.global.min_effective_particles;
-        control.max_target_fraction = options_.global.max_ess_fraction;
-        control.roughen_xy_m = options_.global.roughen_xy_m;
-        control.roughen_theta_rad = options_.global.roughen_theta_rad;
-      }
-      const ParticleFilter::UpdateResult r = filter_.update(
-          [&](const Pose2& pose) {
-            const double correction = proposal ? proposal->log_weight_correction(pose) : 0.0;
-            return sensor_model_.log_weight(field_, endpoints, pose) + correction;
-          },
-          normalizer, injector_ ? &*injector_ : nullptr, control);
-      ++counters_.filter_updates;
-      counters_.resamples += r.resampled;
-      counters_.injected_particles += r.injected;
-      counters_.degenerate_updates += r.degenerate;
-    }
-    estimate = filter_.estimate();
-    std::size_t fitting = 0;             // endpoints within the confidence test's fit distance
-    for (const Point2& p : endpoints) {  // the scan-to-map residual, before this scan's update
-      const double d = field_.interpolated_distance_m(estimate.transform(p));
-      counters_.residual_sum_sq_m2 += d * d;
-      ++counters_.residual_rays;
-      fitting += d <= options_.confidence.fit_distance_m;
-    }
-    if (options_.mode == SlamMode::kLocalizationOnly && !endpoints.empty()) {
-      // Global localization: the modes, and the look-alike search before confidence (issue 17).
-      PlaceCount count_places = [&] { return hypotheses_->count_places(field_); };
-      if (hypotheses_) {
-        hypotheses_->add_scan(source_pose, endpoints);
-        if (!confidence_.status().confident) {
-          hypotheses =
-              hypotheses_->update(filter_.weighted_particles(), field_, endpoints, options_.confidence.fit_distance_m);
-        }
-      }
-      confidence = confidence_.update(
-          filter_.weighted_particles(), estimate, static_cast<double>(fitting) / static_cast<double>(endpoints.size()),
-          hypotheses.empty() ? nullptr : &count_places, hypotheses.empty() ? nullptr : &hypotheses.front());
-      if (confidence->searched) {
-        look_alikes = hypotheses_->last_search();
-        const std::vector<Pose2> with_rivals = hypotheses_->with_rivals(filter_.weighted_particles());
-        if (!with_rivals.empty()) filter_.initialize_poses(with_rivals);
-      }
-      if (options_.initialize_over_free_space && options_.global.respread_when_lost &&
-          (confidence->lost_confidence || confidence->mismatch)) {
-        respread();
-      }
-    }
-  }
+  ScanOutcome outcome;
+  outcome.utime = scan.utime;
+  outcome.pose = source_pose;
+  if (options_.mode != SlamMode::kMappingOnly) localize(robot_rays, source_pose, outcome);
   last_source_pose_ = source_pose;
-
-  bool loop_closed = false;
-  if (backend_ && sparse_scans_) {
-    const std::vector<Point2> backend_endpoints = sensor_model_.select_endpoints(robot_rays);
-    const std::optional<Eigen::Matrix3d> covariance =
-        match && match->usable ? std::optional<Eigen::Matrix3d>(match->covariance) : std::nullopt;
-    const LoopClosingBackend::Result r = backend_->add_scan(estimate, robot_rays, backend_endpoints, covariance);
-    backend_scan_utimes_.push_back(scan.utime);
-    if (r.correction) {
-      // The frame moved: the particles follow it, the map is redrawn from the optimised graph
-      // (this scan included).
-      filter_.transform_particles(*r.correction);
-      estimate = r.correction->compose(estimate).wrapped();
-      ++counters_.loop_closures;
-      if (r.max_node_shift_m >= options_.loop.redraw_min_shift_m) {
-        backend_->redraw(map_, options_.growth.max_cells_per_side);
-        field_.rebuild(map_);
-        ++counters_.field_rebuilds;
-        ++counters_.map_redraws;
-        loop_closed = true;
-      }
-    }
-  }
-  if (!loop_closed && (options_.mode == SlamMode::kFullSlam || options_.mode == SlamMode::kMappingOnly)) {
-    const ProjectedScan world_scan = transform_scan(robot_rays, estimate);
-    const bool grew = grow_map(world_scan);
-    const MapUpdateStats stats = mapper_.update(map_, world_scan.rays);
-    if (options_.mode == SlamMode::kFullSlam && grew) {
-      field_.rebuild(map_);
-      field_flips_.clear();
-      ++counters_.field_rebuilds;
-    } else if (options_.mode == SlamMode::kFullSlam) {
-      // The field follows the map on the scans that change an obstacle, as it always has; the
-      // state flips of scans that changed none (free cells only, which move observed faces)
-      // wait for the next such scan, so the field is the whole rebuild's at the same scans.
-      field_flips_.insert(field_flips_.end(), stats.state_flips.begin(), stats.state_flips.end());
-      if (stats.obstacle_flips > 0) {
-        const LikelihoodField::Update u = field_.update(map_, field_flips_);
-        field_flips_.clear();
-        counters_.field_rebuilds += u == LikelihoodField::Update::kRebuilt;
-        counters_.field_tile_updates += u == LikelihoodField::Update::kTiles;
-      }
-    }
+  outcome.loop_closed = backend_ && sparse_scans_ && add_to_pose_graph(scan.utime, robot_rays, outcome);
+  if (!outcome.loop_closed && (options_.mode == SlamMode::kFullSlam || options_.mode == SlamMode::kMappingOnly)) {
+    update_map(robot_rays, outcome.pose);
   }
   ++counters_.scans_processed;
 
-  ScanOutcome outcome;
-  outcome.utime = scan.utime;
-  outcome.pose = estimate;
   outcome.particles = options_.mode == SlamMode::kMappingOnly ? 0 : filter_.particles().size();
-  outcome.confidence = confidence;
-  outcome.hypotheses = std::move(hypotheses);
-  outcome.look_alikes = std::move(look_alikes);
-  outcome.match = match;
-  outcome.loop_closed = loop_closed;
   const double map_interval = map_interval_s(options_.map_period_s, options_.map_bytes_per_s, map_.num_cells());
   if (has_map() && (!last_map_utime_ || scan.utime - *last_map_utime_ >= seconds_to_us(map_interval))) {
     outcome.map_due = true;
@@ -491,6 +361,128 @@ ScanOutcome SlamCore::process(LidarScan& scan) {
   outcome.update_time_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
   return outcome;
+}
+
+void SlamCore::localize(const ProjectedScan& robot_rays, const Pose2& source_pose, ScanOutcome& outcome) {
+  OdometryMotion motion;
+  if (last_source_pose_) {
+    motion = decompose_motion(*last_source_pose_, source_pose, options_.action.min_trans_for_heading_m);
+    filter_.predict(motion, action_model_);
+  }
+  const bool has_field = options_.mode != SlamMode::kActionOnly && counters_.field_rebuilds > 0;
+  std::vector<Point2> endpoints = has_field ? sensor_model_.select_endpoints(robot_rays) : std::vector<Point2>{};
+  if (sparse_scans_ && options_.mode == SlamMode::kFullSlam && options_.matching.mapped_territory_radius_cells >= 0) {
+    endpoints = endpoints_on_observed_cells(map_, endpoints, filter_.estimate(),
+                                            options_.matching.mapped_territory_radius_cells,
+                                            options_.matching.matcher.min_endpoints);
+  }
+  ScanOutcome proposal_outcome;
+  const std::optional<ScanMatchedProposal> proposal = propose(endpoints, motion, proposal_outcome);
+  outcome.match = proposal_outcome.match;
+  if (!endpoints.empty()) weigh_particles(endpoints, proposal);
+  outcome.pose = filter_.estimate();
+  std::size_t fitting = 0;             // endpoints within the confidence test's fit distance
+  for (const Point2& p : endpoints) {  // the scan-to-map residual, before this scan's update
+    const double d = field_.interpolated_distance_m(outcome.pose.transform(p));
+    counters_.residual_sum_sq_m2 += d * d;
+    ++counters_.residual_rays;
+    fitting += d <= options_.confidence.fit_distance_m;
+  }
+  if (options_.mode == SlamMode::kLocalizationOnly && !endpoints.empty()) {
+    track_global_localization(source_pose, endpoints, fitting, outcome);
+  }
+}
+
+void SlamCore::weigh_particles(const std::vector<Point2>& endpoints,
+                               const std::optional<ScanMatchedProposal>& proposal) {
+  const double normalizer = options_.sensor.log_likelihood_scale * static_cast<double>(endpoints.size());
+  FilterUpdateControl control;  // global localization, until the filter is confident
+  if (options_.initialize_over_free_space && !confidence_.status().confident) {
+    control.min_effective_particles = options_.global.min_effective_particles;
+    control.max_target_fraction = options_.global.max_ess_fraction;
+    control.roughen_xy_m = options_.global.roughen_xy_m;
+    control.roughen_theta_rad = options_.global.roughen_theta_rad;
+  }
+  const ParticleFilter::UpdateResult r = filter_.update(
+      [&](const Pose2& pose) {
+        const double correction = proposal ? proposal->log_weight_correction(pose) : 0.0;
+        return sensor_model_.log_weight(field_, endpoints, pose) + correction;
+      },
+      normalizer, injector_ ? &*injector_ : nullptr, control);
+  ++counters_.filter_updates;
+  counters_.resamples += r.resampled;
+  counters_.injected_particles += r.injected;
+  counters_.degenerate_updates += r.degenerate;
+}
+
+void SlamCore::track_global_localization(const Pose2& source_pose, const std::vector<Point2>& endpoints,
+                                         std::size_t fitting_endpoints, ScanOutcome& outcome) {
+  PlaceCount count_places = [&] { return hypotheses_->count_places(field_); };
+  if (hypotheses_) {
+    hypotheses_->add_scan(source_pose, endpoints);
+    if (!confidence_.status().confident) {
+      outcome.hypotheses =
+          hypotheses_->update(filter_.weighted_particles(), field_, endpoints, options_.confidence.fit_distance_m);
+    }
+  }
+  const std::vector<PoseHypothesis>& hypotheses = outcome.hypotheses;
+  outcome.confidence = confidence_.update(
+      filter_.weighted_particles(), outcome.pose,
+      static_cast<double>(fitting_endpoints) / static_cast<double>(endpoints.size()),
+      hypotheses.empty() ? nullptr : &count_places, hypotheses.empty() ? nullptr : &hypotheses.front());
+  if (outcome.confidence->searched) {
+    outcome.look_alikes = hypotheses_->last_search();
+    const std::vector<Pose2> with_rivals = hypotheses_->with_rivals(filter_.weighted_particles());
+    if (!with_rivals.empty()) filter_.initialize_poses(with_rivals);
+  }
+  if (options_.initialize_over_free_space && options_.global.respread_when_lost &&
+      (outcome.confidence->lost_confidence || outcome.confidence->mismatch)) {
+    respread();
+  }
+}
+
+bool SlamCore::add_to_pose_graph(TimestampUs utime, const ProjectedScan& robot_rays, ScanOutcome& outcome) {
+  const std::vector<Point2> backend_endpoints = sensor_model_.select_endpoints(robot_rays);
+  const std::optional<ScanMatchResult>& match = outcome.match;
+  const std::optional<Eigen::Matrix3d> covariance =
+      match && match->usable ? std::optional<Eigen::Matrix3d>(match->covariance) : std::nullopt;
+  const LoopClosingBackend::Result r = backend_->add_scan(outcome.pose, robot_rays, backend_endpoints, covariance);
+  backend_scan_utimes_.push_back(utime);
+  if (!r.correction) return false;
+  // The frame moved: the particles follow it, the map is redrawn from the optimised graph
+  // (this scan included).
+  filter_.transform_particles(*r.correction);
+  outcome.pose = r.correction->compose(outcome.pose).wrapped();
+  ++counters_.loop_closures;
+  if (r.max_node_shift_m < options_.loop.redraw_min_shift_m) return false;
+  backend_->redraw(map_, options_.growth.max_cells_per_side);
+  field_.rebuild(map_);
+  ++counters_.field_rebuilds;
+  ++counters_.map_redraws;
+  return true;
+}
+
+void SlamCore::update_map(const ProjectedScan& robot_rays, const Pose2& estimate) {
+  const ProjectedScan world_scan = transform_scan(robot_rays, estimate);
+  const bool grew = grow_map(world_scan);
+  const MapUpdateStats stats = mapper_.update(map_, world_scan.rays);
+  if (options_.mode != SlamMode::kFullSlam) return;
+  if (grew) {
+    field_.rebuild(map_);
+    field_flips_.clear();
+    ++counters_.field_rebuilds;
+    return;
+  }
+  // The field follows the map on the scans that change an obstacle, as it always has; the
+  // state flips of scans that changed none (free cells only, which move observed faces)
+  // wait for the next such scan, so the field is the whole rebuild's at the same scans.
+  field_flips_.insert(field_flips_.end(), stats.state_flips.begin(), stats.state_flips.end());
+  if (stats.obstacle_flips > 0) {
+    const LikelihoodField::Update u = field_.update(map_, field_flips_);
+    field_flips_.clear();
+    counters_.field_rebuilds += u == LikelihoodField::Update::kRebuilt;
+    counters_.field_tile_updates += u == LikelihoodField::Update::kTiles;
+  }
 }
 
 std::vector<StampedPose2> SlamCore::optimized_trajectory() const {

@@ -120,8 +120,9 @@ struct MapGrowthOptions {
 };
 
 // The longest range used as a hit, read from the lidar's own data: `quantile` of the valid
-// ranges of the first scans (those that wait for the ray timing's decision) times `factor`,
-// clamped to [min_m, max_m]. A 10 m course arena's lidar never reads much past 3 m (the 2017
+// ranges of the first `scans` scans received times `factor`, clamped to [min_m, max_m]; until
+// `scans` have arrived, each scan uses the value from the scans received so far (no scan waits
+// for the choice: its pose would be published late). A 10 m course arena's lidar never reads much past 3 m (the 2017
 // logs' 99th percentile: 2.0-3.0 m), so its rays keep BotLab's 5 m; a building's lidar reads
 // tens of metres down corridors (aces 26 m, csail 14 m) and gets up to 20 m, beyond which a
 // 5 cm grid's angular resolution, and a cheap lidar's accuracy, are spent.
@@ -131,6 +132,10 @@ struct AutoMaxRangeOptions {
   double factor = 1.5;
   double min_m = 5.0;
   double max_m = 20.0;
+  // 5: the scans the choice was first made from (those that waited for the ray timing's
+  // decision); from the first scan alone, aces' max range came out shorter and its ATE over
+  // seeds 1-8 worse (0.128 -> 0.168 m).
+  int scans = 5;
 
   void check() const;
 };
@@ -196,8 +201,9 @@ struct SlamCounters {
   uint64_t loop_closures = 0;     // closures that corrected the frame
   uint64_t map_redraws = 0;       // ... and moved some node enough for the map to be redrawn
   uint64_t scans_beyond_map = 0;  // scans with hits outside a map that could grow no more
-  // Ray timing kAuto: scans per RayTimingChoice (logged, spread, logged-irregular, logged-partial-turn).
-  uint64_t ray_timing[4] = {0, 0, 0, 0};
+  // Ray timing kAuto: scans per RayTimingChoice (logged, spread, logged-irregular, logged-partial-turn,
+  // logged-rate-unknown).
+  uint64_t ray_timing[kRayTimingChoices] = {};
   // Scan-to-map residual: each scored endpoint, placed with the scan's estimate, against the
   // map before that scan's update (distance to the nearest obstacle, clipped at the sensor
   // model's max_distance_m). A truth-free measure of how well the scans fit together.
@@ -255,7 +261,7 @@ class SlamCore {
   TimestampUs median_scan_gap_us() const { return scan_period_.median_gap_us(); }
   // The max range in use [m] (auto: once chosen) and whether it was chosen from the data.
   double max_range_m() const { return scan_filter_.max_range_m; }
-  bool max_range_from_data() const { return max_range_chosen_ && options_.auto_max_range.enabled; }
+  bool max_range_from_data() const { return max_range_scans_ > 0 && options_.auto_max_range.enabled; }
 
  private:
   const PoseHistory& pose_source() const;
@@ -268,6 +274,21 @@ class SlamCore {
                                              ScanOutcome& outcome);
   // Grows the map when the scan (world frame) leaves it; true when it grew.
   bool grow_map(const ProjectedScan& world_scan);
+  // process's steps, in order. localize: predict, propose, weigh the particles (every mode but
+  // mapping only); sets outcome.pose, .match and, in localization only, .confidence, .hypotheses
+  // and .look_alikes.
+  void localize(const ProjectedScan& robot_rays, const Pose2& source_pose, ScanOutcome& outcome);
+  // The filter's measurement update with the scan's endpoints (and the proposal's correction).
+  void weigh_particles(const std::vector<Point2>& endpoints, const std::optional<ScanMatchedProposal>& proposal);
+  // Localization only: the modes, the confidence test and the look-alike search (issue 17).
+  void track_global_localization(const Pose2& source_pose, const std::vector<Point2>& endpoints,
+                                 std::size_t fitting_endpoints, ScanOutcome& outcome);
+  // Full SLAM on sparse scans: the pose graph gains the scan; after a closure the particles and
+  // outcome.pose follow the optimised frame. True when the map was redrawn.
+  bool add_to_pose_graph(TimestampUs utime, const ProjectedScan& robot_rays, ScanOutcome& outcome);
+  // Full SLAM and mapping only: the scan drawn into the map (grown first if it left it) and the
+  // likelihood field brought up to date.
+  void update_map(const ProjectedScan& robot_rays, const Pose2& estimate);
 
   SlamOptions options_;
   OccupancyMapper mapper_;
@@ -293,11 +314,12 @@ class SlamCore {
   };
   // Assigns the ray times of the waiting scans that can be decided now (RayTimingOptions).
   void finalize_ray_times(bool at_end);
-  // Auto max range: chosen once, from the scans waiting when it is first called.
-  void choose_max_range();
-  ScanFilterOptions scan_filter_;  // options_.scan with the max range in use
-  bool sparse_scans_ = false;      // the scan-matched proposal and the back end are engaged
-  bool max_range_chosen_ = false;
+  // Auto max range: a received scan's ranges join the choice while it reads its first scans.
+  void pool_max_range(const LidarScan& scan);
+  ScanFilterOptions scan_filter_;       // options_.scan with the max range in use
+  bool sparse_scans_ = false;           // the scan-matched proposal and the back end are engaged
+  int max_range_scans_ = 0;             // scans read by the auto max range so far
+  std::vector<double> max_range_pool_;  // their valid ranges [m] (released once chosen)
   ScanPeriodEstimator scan_period_;
   std::deque<WaitingScan> waiting_;
   std::optional<TimestampUs> last_scan_utime_;  // newest scan received

@@ -4,7 +4,10 @@
 
 namespace botlab {
 
-void add_global_localization_options(CLI::App& app, slam::SlamOptions& s, GlobalLocalizationFlags& flags) {
+namespace {
+
+// The initial spread over free space, augmented MCL's tempering and roughening, KLD-sampling.
+void add_spread_options(CLI::App& app, slam::SlamOptions& s, GlobalLocalizationFlags& flags) {
   const char* g = "Global localization";
   app.add_flag("--global-localization", flags.global_localization,
                "Localization only with no initial pose: particles spread over the map's free space, augmented MCL, "
@@ -61,7 +64,10 @@ void add_global_localization_options(CLI::App& app, slam::SlamOptions& s, Global
       ->check(CLI::PositiveNumber)
       ->capture_default_str()
       ->group(g);
+}
 
+// The hypothesis tracker: look-alike places, rival particles, mode clustering.
+void add_hypothesis_options(CLI::App& app, slam::SlamOptions& s) {
   const char* h = "Global localization: hypotheses and look-alike places";
   slam::HypothesisTrackerOptions& t = s.hypotheses;
   app.add_option("--look-alikes", t.search_look_alikes,
@@ -121,7 +127,10 @@ void add_global_localization_options(CLI::App& app, slam::SlamOptions& s, Global
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str()
       ->group(h);
+}
 
+// slam::LocalizationConfidenceOptions: when the estimate is confident, when it is lost.
+void add_confidence_options(CLI::App& app, slam::SlamOptions& s) {
   const char* c = "Localization confidence";
   slam::LocalizationConfidenceOptions& o = s.confidence;
   app.add_option("--confidence-max-position-std", o.max_position_std_m,
@@ -167,6 +176,14 @@ void add_global_localization_options(CLI::App& app, slam::SlamOptions& s, Global
   app.add_option("--confidence-keep-fit", o.min_fit_fraction_to_keep, "Kept while at least this fraction fit")
       ->capture_default_str()
       ->group(c);
+}
+
+}  // namespace
+
+void add_global_localization_options(CLI::App& app, slam::SlamOptions& s, GlobalLocalizationFlags& flags) {
+  add_spread_options(app, s, flags);
+  add_hypothesis_options(app, s);
+  add_confidence_options(app, s);
 }
 
 void resolve_global_localization(const GlobalLocalizationFlags& flags, slam::SlamOptions& s) {

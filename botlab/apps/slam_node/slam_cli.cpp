@@ -313,6 +313,10 @@ void add_lidar_and_matching_options(CLI::App& app, SlamProgramOptions& o) {
                  "Match covariance x this (correlated rays)")
       ->capture_default_str()
       ->group("Scan matching");
+  app.add_option("--match-max-mahalanobis2", s.matching.max_mahalanobis2,
+                 "A match farther from the motion prior than this squared Mahalanobis distance is an outlier")
+      ->capture_default_str()
+      ->group("Scan matching");
   app.add_option("--match-min-inliers", s.matching.matcher.min_inlier_fraction,
                  "A usable match needs this fraction of endpoints near walls")
       ->capture_default_str()
@@ -369,6 +373,29 @@ void add_loop_closure_options(CLI::App& app, SlamProgramOptions& o) {
       ->group("Scan matching");
   app.add_option("--loop-observed-radius", s.loop.observed_radius_cells,
                  "Closures match endpoints within this many cells of the local map's observed cells (-1: all)")
+      ->capture_default_str()
+      ->group("Scan matching");
+  // Intra-submap edges (local_constraints.hpp).
+  app.add_option("--local-constraints", s.loop.local.enabled,
+                 "Edges from each graph node to the submaps of its recent path (true/false)")
+      ->capture_default_str()
+      ->group("Scan matching");
+  app.add_option("--local-submap-path", s.loop.local.submap_path_m, "Path in one local submap [m]")
+      ->capture_default_str()
+      ->group("Scan matching");
+  app.add_option("--local-inflation", s.loop.local.covariance_inflation,
+                 "Local constraints' match covariance inflation")
+      ->capture_default_str()
+      ->group("Scan matching");
+  app.add_option("--local-window", s.loop.local.window_xy_m, "Local constraints' search window half-width [m]")
+      ->capture_default_str()
+      ->group("Scan matching");
+  app.add_option("--local-front-end-measurement", s.loop.local.front_end_measurement,
+                 "Local constraints measure the front end's relative pose, with the match's covariance (true/false)")
+      ->capture_default_str()
+      ->group("Scan matching");
+  app.add_option("--local-skip-degenerate", s.loop.local.skip_degenerate,
+                 "No local constraint from a degenerate (corridor) match (true/false)")
       ->capture_default_str()
       ->group("Scan matching");
 }

@@ -77,6 +77,17 @@ nlohmann::json after_confident_json(const AfterConfidentReport& a) {
   return j;
 }
 
+// Why kAuto chose what it did (the other modes are the user's choice).
+std::string ray_timing_why(const RayTimingReport& t) {
+  if (t.mode != slam::RayTimingOptions::Mode::kAuto) return "chosen on the command line";
+  return std::string(t.steady_scan_period_us
+                         ? "scans arrive at a steady sweep rate: logged ray times kept where they span the sweep "
+                           "or the scan is not a full turn, otherwise spread over the sweep"
+                         : "scans arrive irregularly or more than 1 s apart (no sweep period): logged ray times kept") +
+         "; the first scans, before the arrival rate is known, keep their logged times (no scan waits for the "
+         "decision)";
+}
+
 nlohmann::json ray_timing_json(const RayTimingReport& t, const slam::SlamCounters& c) {
   const auto& steady = t.steady_scan_period_us;
   return {{"mode", slam::ray_timing_mode_name(t.mode)},
@@ -86,9 +97,8 @@ nlohmann::json ray_timing_json(const RayTimingReport& t, const slam::SlamCounter
           {"scans_spread", c.ray_timing[1]},
           {"scans_logged_irregular", c.ray_timing[2]},
           {"scans_logged_partial_turn", c.ray_timing[3]},
-          {"why", steady ? "scans arrive at a steady sweep rate: logged ray times kept where they span the sweep "
-                           "or the scan is not a full turn, otherwise spread over the sweep"
-                         : "scans arrive irregularly or more than 1 s apart (no sweep period): logged ray times kept"}};
+          {"scans_logged_rate_unknown", c.ray_timing[4]},
+          {"why", ray_timing_why(t)}};
 }
 
 // What was read, processed and published, and what each part of SLAM did.
@@ -137,7 +147,9 @@ void add_counts(nlohmann::json& r, const OfflineReport& report) {
                          {"optimizations", l.optimizations},
                          {"map_redraws", c.map_redraws},
                          {"submaps_drawn", l.submaps_drawn},
-                         {"submaps_reused", l.submaps_reused}};
+                         {"submaps_reused", l.submaps_reused},
+                         {"local_matches", l.local_matches},
+                         {"local_constraints", l.local_constraints}};
   }
   r["map_growth"] = {{"growths", c.map_growths},
                      {"scans_beyond_map", c.scans_beyond_map},

@@ -23,9 +23,9 @@ struct TrajectoryBounds {
 
 // Both clocks are asserted (botlab/evaluation/pose_clocks.hpp): `log-time` compares a pose with the
 // truth at the log time it was published, `lidar-offset` with the truth at its own scan's time.
-// On the Radish imports they differ only in the first scans, whose poses are published seconds
-// late while the scan rate is learned (csail's first four: 3-13 s late), which the log-time
-// clock counts as errors of metres.
+// They used to differ in the first scans, whose poses were published seconds late while ray
+// timing `auto` learned the scan rate (csail's first four: 3-13 s late), which the log-time clock
+// counted as errors of metres; now no scan is held back and the clocks agree.
 struct Bounds {
   TrajectoryBounds log_time;
   TrajectoryBounds scan_time;
@@ -75,28 +75,28 @@ void map_building(const std::string& name, const Bounds& bounds) {
   EXPECT_EQ(r.at("scans").at("processed"), r.at("scans").at("received"));
   const double log_time_ate_m = check_clock(name, r, "log-time", bounds.log_time);
   const double scan_time_ate_m = check_clock(name, r, "lidar-offset", bounds.scan_time);
-  // The clocks differ only where poses were published late, which can only add error.
-  EXPECT_LE(scan_time_ate_m, log_time_ate_m + 1e-9);
+  // The clocks differ only where poses are published late: none is.
+  EXPECT_NEAR(scan_time_ate_m, log_time_ate_m, 1e-9);
   const double agreement = r.at("accuracy").at("map_agreement_with_truth_map").at("agreement").get<double>();
   EXPECT_GT(agreement, bounds.agreement);
   EXPECT_GE(r.at("loop_closure").at("closures").get<std::size_t>(), bounds.min_closures);
   std::printf("%s: map agreement %.3f\n", name.c_str(), agreement);
 }
 
-// Measured (seed 1), log-time: 0.028 m / 0.26 deg, 0.124 m / 0.58 deg, ATE 0.141 m;
-// scan time: 0.026 m / 0.24 deg, 0.123 m / 0.55 deg, ATE 0.134 m; agreement 0.960.
+// Measured (seed 1), both clocks, with the local constraints (default): 0.026 m / 0.24 deg,
+// 0.097 m / 0.53 deg, ATE 0.096 m; agreement 0.962 (without: 0.123 m, ATE 0.134 m, 0.960).
 TEST(SlamBuilding, Aces) {
-  map_building("aces", {{0.033, 0.32, 0.16, 0.80, 0.17}, {0.031, 0.30, 0.16, 0.75, 0.165}, 0.95, 5});
+  map_building("aces", {{0.031, 0.30, 0.13, 0.70, 0.125}, {0.031, 0.30, 0.13, 0.70, 0.125}, 0.95, 5});
 }
 
-// Measured (seed 1), log-time: 0.027 m / 0.85 deg, 0.218 m / 1.67 deg, ATE 0.201 m;
-// scan time: 0.024 m / 0.55 deg, 0.139 m / 1.00 deg, ATE 0.184 m; agreement 0.939.
+// Measured (seed 1), both clocks, with the local constraints (default): 0.023 m / 0.53 deg,
+// 0.109 m / 0.83 deg, ATE 0.122 m; agreement 0.947 (without: 0.139 m / 1.00 deg, 0.184 m, 0.939).
 TEST(SlamBuilding, Csail) {
-  map_building("csail", {{0.032, 1.0, 0.25, 2.0, 0.23}, {0.029, 0.70, 0.18, 1.30, 0.22}, 0.93, 15});
+  map_building("csail", {{0.029, 0.70, 0.14, 1.10, 0.16}, {0.029, 0.70, 0.14, 1.10, 0.16}, 0.935, 15});
 }
 
-// Measured (seed 1), both clocks: 0.007 m / 0.39 deg, 0.033 m / 0.66 deg, ATE 0.064 m;
-// agreement 0.950.
+// Measured (seed 1), both clocks, with the local constraints (default): 0.008 m / 0.40 deg,
+// 0.033 m / 0.66 deg, ATE 0.062 m; agreement 0.950 (without: 0.007 m / 0.39 deg, ATE 0.064 m).
 TEST(SlamBuilding, Freiburg079) {
   map_building("freiburg-079", {{0.010, 0.46, 0.040, 0.80, 0.08}, {0.010, 0.46, 0.040, 0.80, 0.08}, 0.945, 50});
 }

@@ -52,8 +52,9 @@ TEST(SlamRealLogs, FullSlamOnTheSquareBeatsStaffSlamAndOdometry) {
   const std::string map = (dir / "square.map").string();
   const nlohmann::json r =
       run_slam({"--log", real_log(kSquare), "--map-out", map, "--compare-map", real_map("drive_square_10mx10m_5cm")});
-  EXPECT_EQ(r["scans"]["processed"].get<int>(),
-            r["scans"]["received"].get<int>() - 1);  // the last has no odometry after it
+  // Every scan is paired: the first, which ray timing auto once spread back to before the first
+  // odometry (it waited for the scan rate), now keeps its logged times.
+  EXPECT_EQ(r["scans"]["processed"].get<int>(), r["scans"]["received"].get<int>());
   expect_better_than_staff_and_odometry(r, 0.003);
   // Absolute bounds a little above what is achieved (the brief's target: 0.05 m).
   EXPECT_LT(rms(r, "retimed", "slam", kCentre), 0.030);

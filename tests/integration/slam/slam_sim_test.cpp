@@ -9,6 +9,8 @@
 // in a simulated log every utime is simulated time and the fitted lag is 0, so that is the
 // robot clock itself (log-time and lidar-offset add the scan's 0.1 s between its first ray,
 // which SLAM_POSE is stamped with, and its delivery).
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "botlab/messages/log_file.hpp"
@@ -67,8 +69,10 @@ TEST(SlamSimulated, FullSlamOnObstacleSlamMeetsTheTargetWithTheGridWorldSettings
 }
 
 // --ray-timing auto (the default) keeps the simulator's per-ray times (ray k at k/3000 s) and
-// spreads the 2017 logs' (1 us apart) over the scan period: the same run as the explicit choice,
-// pose for pose, and a different one from the other choice.
+// spreads the 2017 logs' (1 us apart) over the scan period once their 5 Hz rate is known: the
+// simulated run is the explicit choice's, pose for pose; on the 2017 log the first four scans keep
+// their logged times (processed at once, not held back for the rate), every later one is spread,
+// and the final pose is the explicit spread run's within a centimetre and not the logged run's.
 TEST(SlamSimulated, RayTimingAutoUsesLoggedTimesOnSimulatedLogsAndSpreadsThe2017Ones) {
   BOTLAB_REQUIRE_SHARED_DATA();
   auto final_pose = [](const std::vector<std::string>& args) { return run_slam(args).at("final_pose"); };
@@ -76,8 +80,16 @@ TEST(SlamSimulated, RayTimingAutoUsesLoggedTimesOnSimulatedLogsAndSpreadsThe2017
   EXPECT_EQ(final_pose({"--log", simulated}), final_pose({"--log", simulated, "--ray-timing", "logged"}));
   EXPECT_NE(final_pose({"--log", simulated}), final_pose({"--log", simulated, "--ray-timing", "spread"}));
   const std::string real = real_log("sweep_drive_square_10mx10m_5cm");
-  EXPECT_EQ(final_pose({"--log", real}), final_pose({"--log", real, "--ray-timing", "spread"}));
-  EXPECT_NE(final_pose({"--log", real}), final_pose({"--log", real, "--ray-timing", "logged"}));
+  const nlohmann::json automatic = run_slam({"--log", real});
+  const nlohmann::json& timing = automatic.at("ray_timing");
+  EXPECT_EQ(timing.at("scans_logged_rate_unknown").get<int>(), 4);
+  EXPECT_EQ(timing.at("scans_spread").get<int>(), automatic.at("scans").at("received").get<int>() - 4);
+  const nlohmann::json spread = final_pose({"--log", real, "--ray-timing", "spread"});
+  const nlohmann::json& pose = automatic.at("final_pose");
+  const double dx = pose[0].get<double>() - spread[0].get<double>();
+  const double dy = pose[1].get<double>() - spread[1].get<double>();
+  EXPECT_LT(std::hypot(dx, dy), 0.01);
+  EXPECT_NE(pose, final_pose({"--log", real, "--ray-timing", "logged"}));
 }
 
 }  // namespace

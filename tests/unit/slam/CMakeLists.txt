@@ -2,6 +2,7 @@ botlab_add_gtest(slam_unit_tests
   SOURCES
     action_model_test.cpp
     gyro_odometry_test.cpp
+    local_constraints_test.cpp
     loop_closure_test.cpp
     occupancy_mapper_test.cpp
     particle_filter_test.cpp

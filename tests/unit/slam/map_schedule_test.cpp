@@ -180,24 +180,25 @@ std::vector<TimestampUs> map_utimes(const NodeRun& run) {
 }
 
 TEST(MapSchedule, AnOfflineRunEndsWithItsLastMapEvenBeforeThePeriodElapsed) {
-  // Scans to 2.8 s, the first processed one at 0.2 s: maps due at 0.2, 1.2 and 2.2 s; the last
-  // scan's map (2.8 s) comes at the end.
+  // Scans to 2.8 s, the first processed at once (0 s: ray timing auto no longer holds the first
+  // scans back): maps due at 0, 1 and 2 s; the last scan's map (2.8 s) comes at the end.
   const NodeRun run = run_node(2.8);
   ASSERT_EQ(run.last_pose_utime, seconds_to_us(2.8));
   const std::vector<TimestampUs> maps = map_utimes(run);
   ASSERT_EQ(maps.size(), 4u);
+  EXPECT_EQ(maps[0], 0);
   EXPECT_EQ(maps[1] - maps[0], seconds_to_us(1.0));
   EXPECT_EQ(maps[2] - maps[1], seconds_to_us(1.0));
   EXPECT_EQ(maps[3], seconds_to_us(2.8));
   EXPECT_EQ(run.messages.back().channel, channels::kSlamMap);
 
   // When the last scan's map was due anyway, it is not published twice.
-  const NodeRun due = run_node(3.2);
-  ASSERT_EQ(due.last_pose_utime, seconds_to_us(3.2));
+  const NodeRun due = run_node(3.0);
+  ASSERT_EQ(due.last_pose_utime, seconds_to_us(3.0));
   const std::vector<TimestampUs> due_maps = map_utimes(due);
   ASSERT_EQ(due_maps.size(), 4u);
   EXPECT_EQ(due_maps[3] - due_maps[2], seconds_to_us(1.0));
-  EXPECT_EQ(due_maps[3], seconds_to_us(3.2));
+  EXPECT_EQ(due_maps[3], seconds_to_us(3.0));
 }
 
 }  // namespace

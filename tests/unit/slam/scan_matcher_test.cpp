@@ -366,6 +366,33 @@ TEST(AutoRayTiming, NeverSpreadsOverAGapOfSeconds) {
   EXPECT_NEAR(swept_angle_rad(scan), 2.0 * kPi * 179.0 / 180.0, 1e-4);  // a full turn stays one
 }
 
+// Before the arrival rate is known the logged times are kept and the scan is decided at once;
+// after, the steady-period rule applies.
+TEST(AutoRayTiming, KeepsLoggedTimesUntilTheRateIsKnown) {
+  LidarScan scan;
+  scan.utime = 1'000'000;
+  scan.ranges_m.assign(180, 2.0f);
+  for (int i = 0; i < 180; ++i) scan.angles_rad.push_back(static_cast<float>(2.0 * kPi * (179 - i) / 180.0));
+  scan.ray_times_us.assign(180, scan.utime);
+  const RayTimingOptions options;
+  ScanPeriodEstimator arrivals;
+  for (std::size_t k = 0; k <= ScanPeriodEstimator::kMinGaps; ++k) {
+    arrivals.add_scan(scan.utime);
+    LidarScan s = scan;
+    const RayTimingChoice choice = apply_auto_ray_timing(s, options, arrivals, std::optional<TimestampUs>(200'000));
+    if (k < ScanPeriodEstimator::kMinGaps) {
+      EXPECT_EQ(choice, RayTimingChoice::kLoggedRateUnknown) << k;
+      EXPECT_EQ(s.ray_times_us, scan.ray_times_us);
+    } else {
+      EXPECT_EQ(choice, RayTimingChoice::kSpread);
+      EXPECT_EQ(s.ray_times_us.front(), scan.utime - 200'000);
+    }
+    scan.utime += 200'000;
+    scan.ray_times_us.assign(180, scan.utime);
+  }
+  EXPECT_STREQ(ray_timing_choice_name(RayTimingChoice::kLoggedRateUnknown), "logged-rate-unknown");
+}
+
 TEST(ScanMatchedProposal, IsTheProductOfPriorAndMatch) {
   PoseGaussian prior;
   prior.mean = {1.0, 2.0, 0.5};

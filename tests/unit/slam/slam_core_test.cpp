@@ -1,5 +1,6 @@
 #include "botlab/slam/slam_core.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <stdexcept>
@@ -229,6 +230,61 @@ TEST(SlamCore, CountsInconsistentAndUnpairedScans) {
   EXPECT_EQ(core.counters().scans_inconsistent, 1u);
   EXPECT_EQ(core.counters().scans_unpaired, 1u);
   EXPECT_EQ(core.counters().scans_processed, 0u);
+}
+
+// Ray timing auto decides each scan as it arrives: the first scans (arrival rate not yet known)
+// keep their logged times and are processed by the add_scan call that delivers them, both for a
+// 5 Hz rotating lidar (spread once the steady rate is known) and for scans seconds apart (a
+// log's selection of scans: logged throughout). Before, the first kMinGaps scans waited for the
+// rate: their poses came out up to four gaps late.
+TEST(SlamCore, AutoRayTimingProcessesTheFirstScansAtOnce) {
+  for (const TimestampUs gap : {TimestampUs{200'000}, TimestampUs{3'300'000}}) {
+    SlamOptions o;
+    o.initial_pose = ellipse(gap);
+    ASSERT_EQ(o.ray_timing.mode, RayTimingOptions::Mode::kAuto);
+    SlamCore core(o);
+    const int scans = 12;
+    TimestampUs t = 0;
+    for (int k = 0; k < scans; ++k) {
+      const TimestampUs start = k * gap;
+      for (; t <= start + gap + 10000; t += 10000) core.add_odometry({t, ellipse(t)});  // past its last ray
+      const std::vector<ScanOutcome> out = core.add_scan(make_scan(ellipse, start, gap, 180));
+      ASSERT_EQ(out.size(), 1u) << "gap " << gap << " us, scan " << k << ": not processed when it arrived";
+      EXPECT_EQ(out.front().utime, start + gap);
+    }
+    EXPECT_TRUE(core.finish().empty());
+    const uint64_t* chosen = core.counters().ray_timing;
+    const auto count = [&](RayTimingChoice c) { return chosen[static_cast<std::size_t>(c)]; };
+    EXPECT_EQ(count(RayTimingChoice::kLoggedRateUnknown), ScanPeriodEstimator::kMinGaps);
+    if (gap == 200'000) {
+      EXPECT_EQ(count(RayTimingChoice::kSpread), scans - ScanPeriodEstimator::kMinGaps);
+    } else {
+      EXPECT_EQ(count(RayTimingChoice::kLoggedIrregular), scans - ScanPeriodEstimator::kMinGaps);
+    }
+  }
+}
+
+// The auto max range reads the first `scans` scans as they arrive: each scan uses the value from
+// the scans received so far, and the choice is fixed after them.
+TEST(SlamCore, AutoMaxRangeReadsTheFirstScansWithoutWaiting) {
+  SlamOptions o;
+  o.auto_max_range.min_m = 0.5;
+  ASSERT_EQ(o.auto_max_range.scans, 5);
+  SlamCore core(o);
+  for (int k = 0; k < 7; ++k) {
+    LidarScan scan;
+    scan.utime = (k + 1) * 3'000'000;
+    scan.ranges_m.assign(100, static_cast<float>(k + 1));  // scan k reads k + 1 m everywhere
+    for (int i = 0; i < 100; ++i) scan.angles_rad.push_back(static_cast<float>(2.0 * kPi * (99 - i) / 100.0));
+    scan.ray_times_us.assign(100, scan.utime);
+    core.add_scan(scan);
+    EXPECT_TRUE(core.max_range_from_data());
+    // 1.5 x the 99th percentile of the ranges read: scan k's own while k < 5, then scan 4's (5 m).
+    EXPECT_NEAR(core.max_range_m(), 1.5 * std::min(k + 1, 5), 0.08) << "after scan " << k;
+  }
+  SlamOptions bad;
+  bad.auto_max_range.scans = 0;
+  EXPECT_THROW(SlamCore{bad}, std::invalid_argument);
 }
 
 TEST(SlamCore, AugmentedMclOutsideLocalizationIsRefused) {
