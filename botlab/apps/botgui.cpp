@@ -229,131 +229,136 @@ class WindowApp {
         }()) {}
 
   int run() {
-    std::unique_ptr<lcm::LCM> lcm;
-    LiveInput live_input;
-    std::unique_ptr<LogPlayer> player;
-    SceneFeeder* feeder = nullptr;
-    std::unique_ptr<SceneFeeder> live_feeder;
-    if (!o_.log_path.empty()) {
-      player = std::make_unique<LogPlayer>(o_.log_path, o_.headless.feeder);
-      for (const LogProblem& p : player->problems()) std::cerr << "warning: " << describe(p) << "\n";
-      if (o_.at_s && *o_.at_s > player->duration_s() + 1e-6) {
-        throw std::invalid_argument("--at " + std::to_string(*o_.at_s) + " s is beyond the end of the log (" +
-                                    std::to_string(player->duration_s()) + " s)");
-      }
-      player->seek(o_.at_s.value_or(0.0));
-      feeder = &player->feeder();
-      title_ = log_title(o_.log_path, feeder->scene().start_us);
-      paused_ = o_.paused;
-      speed_ = o_.video.speed;
-    } else {
-      lcm = std::make_unique<lcm::LCM>(o_.lcm_url);
-      if (!lcm->good()) throw std::runtime_error("cannot open LCM at '" + o_.lcm_url + "'");
-      live_feeder = std::make_unique<SceneFeeder>(o_.headless.feeder);
-      feeder = live_feeder.get();
-      live_input.feeder = feeder;
-      lcm->subscribe(".*", &LiveInput::on_message, &live_input);
-      title_ = "LCM " + o_.lcm_url;
-    }
-    const bool live = !player;
-    auto_fit_ = !o_.headless.view_box;  // --view: that rectangle, as the user asked
-
-    cv::namedWindow(kWindow, cv::WINDOW_NORMAL | cv::WINDOW_KEEPRATIO | cv::WINDOW_GUI_NORMAL);
-    cv::resizeWindow(kWindow, o_.headless.size.width, o_.headless.size.height);
-    cv::setMouseCallback(kWindow, on_mouse, &mouse_);
-    bool qt = true;  // Qt's window magnifies on the wheel itself; only other backends need ours
-    try {
-      cv::displayStatusBar(kWindow, "", 1);
-    } catch (const cv::Exception&) {
-      qt = false;
-    }
-    if (!o_.quiet) std::printf("botgui: %s; press h in the window for help\n", title_.c_str());
-
+    open_input();
+    open_window();
     const auto started = Clock::now();
     auto last_tick = started;
-    bool lcm_open = live;
     uint64_t frames = 0;
     while (!quit_) {
       const auto now = Clock::now();
       const double dt = std::chrono::duration<double>(now - last_tick).count();
       last_tick = now;
-      if (live && lcm_open) {
-        // Take what has arrived, for at most 30 ms, then draw.
-        const auto until = Clock::now() + std::chrono::milliseconds(30);
-        while (Clock::now() < until) {
-          const int r = lcm->handleTimeout(0);
-          if (r < 0) {
-            lcm_open = false;
-            set_status("LCM input ended (or failed): showing what arrived");
-          }
-          if (r <= 0) break;
-        }
-      } else if (player && !paused_) {
-        player->seek(player->position_s() + dt * speed_);
-        if (player->position_s() >= player->duration_s()) paused_ = true;
-      }
-      handle_mouse(*feeder, player.get(), lcm.get(), qt);
-      const Scene& scene = feeder->scene();
-      layers_.update(scene);
-      if (auto_fit_) view_ = headless_view(o_.headless, content_box(scene));
-      if (follow_) {
-        if (const auto pose = scene.best_pose()) view_.center_on({pose->pose.x, pose->pose.y});
-      }
-      PlaybackState playback;
-      playback.live = live;
-      playback.show_speed = true;
-      playback.paused = paused_;
-      playback.speed = speed_;
-      if (player) {
-        playback.position_s = player->position_s();
-        playback.duration_s = player->duration_s();
-      }
-      const std::set<std::string>* channels = player ? &player->channels() : nullptr;
-      Annotations a = frame_annotations(title_, playback, *feeder, renderer_.options().layers, channels,
-                                        player ? player->problems() : std::vector<LogProblem>{});
-      if (Clock::now() < status_until_) a.status = status_;
-      a.goal = goal_;
-      a.goal_path = goal_path_;
-      a.cursor = cursor_;
-      a.help = help_;
-      if (help_) a.help_lines = help_lines(renderer_.options().layers, live);
-      const cv::Mat& frame = renderer_.render(scene, layers_, view_, a);
-      cv::imshow(kWindow, frame);
-      shown_ = &frame;
+      advance_input(dt);
+      handle_mouse(*feeder_, player_.get(), lcm_.get(), qt_);
+      show_frame();
       ++frames;
       const int code = cv::waitKeyEx(15);
-      handle_key(code, player.get());
+      handle_key(code, player_.get());
       if (o_.quit_after_s > 0 && std::chrono::duration<double>(Clock::now() - started).count() >= o_.quit_after_s) {
         quit_ = true;
       }
       if (frames > 2 && cv::getWindowProperty(kWindow, cv::WND_PROP_VISIBLE) < 1.0) quit_ = true;  // closed
     }
     if (!o_.save_on_quit.empty()) {
-      const Scene& scene = feeder->scene();
-      write_png(renderer_.render(scene, layers_, view_, last_annotations(*feeder, player.get(), live)),
-                o_.save_on_quit);
+      write_png(renderer_.render(feeder_->scene(), layers_, view_, annotations(playback_position())), o_.save_on_quit);
     }
     cv::destroyAllWindows();
     if (!o_.quiet) {
       const double wall = std::chrono::duration<double>(Clock::now() - started).count();
       std::printf("botgui: %llu frames in %.1f s (%.1f frames/s)%s\n", static_cast<unsigned long long>(frames), wall,
                   wall > 0 ? static_cast<double>(frames) / wall : 0.0,
-                  live ? (", " + std::to_string(live_input.messages) + " LCM messages").c_str() : "");
+                  live_ ? (", " + std::to_string(live_input_.messages) + " LCM messages").c_str() : "");
     }
     return 0;
   }
 
  private:
-  Annotations last_annotations(SceneFeeder& feeder, LogPlayer* player, bool live) {
-    PlaybackState playback;
-    playback.live = live;
-    if (player) {
-      playback.position_s = player->position_s();
-      playback.duration_s = player->duration_s();
+  // The log, played from --at, or the live LCM, every message to the scene feeder.
+  void open_input() {
+    if (!o_.log_path.empty()) {
+      player_ = std::make_unique<LogPlayer>(o_.log_path, o_.headless.feeder);
+      for (const LogProblem& p : player_->problems()) std::cerr << "warning: " << describe(p) << "\n";
+      if (o_.at_s && *o_.at_s > player_->duration_s() + 1e-6) {
+        throw std::invalid_argument("--at " + std::to_string(*o_.at_s) + " s is beyond the end of the log (" +
+                                    std::to_string(player_->duration_s()) + " s)");
+      }
+      player_->seek(o_.at_s.value_or(0.0));
+      feeder_ = &player_->feeder();
+      title_ = log_title(o_.log_path, feeder_->scene().start_us);
+      paused_ = o_.paused;
+      speed_ = o_.video.speed;
+    } else {
+      lcm_ = std::make_unique<lcm::LCM>(o_.lcm_url);
+      if (!lcm_->good()) throw std::runtime_error("cannot open LCM at '" + o_.lcm_url + "'");
+      live_feeder_ = std::make_unique<SceneFeeder>(o_.headless.feeder);
+      feeder_ = live_feeder_.get();
+      live_input_.feeder = feeder_;
+      lcm_->subscribe(".*", &LiveInput::on_message, &live_input_);
+      title_ = "LCM " + o_.lcm_url;
     }
-    Annotations a =
-        frame_annotations(title_, playback, feeder, renderer_.options().layers, player ? &player->channels() : nullptr,
-                          player ? player->problems() : std::vector<LogProblem>{});
+    live_ = !player_;
+    lcm_open_ = live_;
+    auto_fit_ = !o_.headless.view_box;  // --view: that rectangle, as the user asked
+  }
+
+  void open_window() {
+    cv::namedWindow(kWindow, cv::WINDOW_NORMAL | cv::WINDOW_KEEPRATIO | cv::WINDOW_GUI_NORMAL);
+    cv::resizeWindow(kWindow, o_.headless.size.width, o_.headless.size.height);
+    cv::setMouseCallback(kWindow, on_mouse, &mouse_);
+    qt_ = true;
+    try {
+      cv::displayStatusBar(kWindow, "", 1);
+    } catch (const cv::Exception&) {
+      qt_ = false;
+    }
+    if (!o_.quiet) std::printf("botgui: %s; press h in the window for help\n", title_.c_str());
+  }
+
+  // Live: what has arrived, for at most 30 ms. Log: dt [s] of wall time at the playing speed.
+  void advance_input(double dt) {
+    if (live_ && lcm_open_) {
+      const auto until = Clock::now() + std::chrono::milliseconds(30);
+      while (Clock::now() < until) {
+        const int r = lcm_->handleTimeout(0);
+        if (r < 0) {
+          lcm_open_ = false;
+          set_status("LCM input ended (or failed): showing what arrived");
+        }
+        if (r <= 0) break;
+      }
+    } else if (player_ && !paused_) {
+      player_->seek(player_->position_s() + dt * speed_);
+      if (player_->position_s() >= player_->duration_s()) paused_ = true;
+    }
+  }
+
+  // The scene in the view (refitted or following the robot as asked), drawn and shown.
+  void show_frame() {
+    const Scene& scene = feeder_->scene();
+    layers_.update(scene);
+    if (auto_fit_) view_ = headless_view(o_.headless, content_box(scene));
+    if (follow_) {
+      if (const auto pose = scene.best_pose()) view_.center_on({pose->pose.x, pose->pose.y});
+    }
+    PlaybackState playback = playback_position();
+    playback.show_speed = true;
+    playback.paused = paused_;
+    playback.speed = speed_;
+    Annotations a = annotations(playback);
+    if (Clock::now() < status_until_) a.status = status_;
+    a.cursor = cursor_;
+    a.help = help_;
+    if (help_) a.help_lines = help_lines(renderer_.options().layers, live_);
+    const cv::Mat& frame = renderer_.render(scene, layers_, view_, a);
+    cv::imshow(kWindow, frame);
+    shown_ = &frame;
+  }
+
+  PlaybackState playback_position() const {
+    PlaybackState playback;
+    playback.live = live_;
+    if (player_) {
+      playback.position_s = player_->position_s();
+      playback.duration_s = player_->duration_s();
+    }
+    return playback;
+  }
+
+  // The frame's annotations with the goal and its path.
+  Annotations annotations(const PlaybackState& playback) {
+    Annotations a = frame_annotations(title_, playback, *feeder_, renderer_.options().layers,
+                                      player_ ? &player_->channels() : nullptr,
+                                      player_ ? player_->problems() : std::vector<LogProblem>{});
     a.goal = goal_;
     a.goal_path = goal_path_;
     return a;
@@ -500,6 +505,15 @@ class WindowApp {
   }
 
   const Options& o_;
+  // The input: live LCM (lcm_, live_input_, live_feeder_) or a log (player_); feeder_ is its scene.
+  std::unique_ptr<lcm::LCM> lcm_;
+  LiveInput live_input_;
+  std::unique_ptr<LogPlayer> player_;
+  SceneFeeder* feeder_ = nullptr;
+  std::unique_ptr<SceneFeeder> live_feeder_;
+  bool live_ = false;
+  bool lcm_open_ = false;
+  bool qt_ = true;  // Qt's window magnifies on the wheel itself; only other backends need ours
   ViewTransform view_;
   MapLayers layers_;
   Renderer renderer_;
@@ -525,13 +539,8 @@ class WindowApp {
   const cv::Mat* shown_ = nullptr;  // the frame on screen (the renderer's, until it draws again)
 };
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  CLI::App app{
-      "botgui: BotLab's viewer: map, obstacle distances, frontiers, particles, poses and traces, path, exploration "
-      "state, lidar; live from LCM or from a log, in a window or headless (--png, --video)"};
-  Options o;
+// Input (exactly one of --lcm-url and --log) and the headless outputs.
+void add_input_options(CLI::App& app, Options& o) {
   auto* in = app.add_option_group("Input", "exactly one");
   in->add_option("--lcm-url", o.lcm_url,
                  "Live: subscribe to everything on this LCM URL (e.g. udpm://239.255.76.67:7667)");
@@ -547,7 +556,9 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->group("Headless");
   app.add_flag("--quiet", o.quiet, "No progress line or summary")->group("Headless");
+}
 
+void add_view_options(CLI::App& app, Options& o) {
   app.add_option("--size", o.size, "Frame size WIDTHxHEIGHT [px]")->capture_default_str()->group("View");
   app.add_option("--view", o.view, "World rectangle to show x0,y0,x1,y1 [m] (default: fit what is known)")
       ->delimiter(',')
@@ -567,7 +578,9 @@ int main(int argc, char** argv) {
                  "Frontiers shorter than this are not drawn [m]")
       ->capture_default_str()
       ->group("View");
+}
 
+void add_channel_options(CLI::App& app, Options& o) {
   ViewerChannels& ch = o.headless.feeder.channels;
   app.add_option("--map-channel", ch.map, "occupancy_grid_t")->capture_default_str()->group("Channels");
   app.add_option("--particles-channel", ch.particles, "particles_t")->capture_default_str()->group("Channels");
@@ -584,7 +597,10 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->group("Channels");
   app.add_option("--lidar-channel", ch.lidar, "lidar_t")->capture_default_str()->group("Channels");
+}
 
+// How lidar rays are placed, and the window's own options.
+void add_lidar_and_window_options(CLI::App& app, Options& o) {
   app.add_option("--lidar-convention", o.lidar_convention, "Sensor angle direction (BotLab's lidars: clockwise)")
       ->check(CLI::IsMember({"clockwise", "counterclockwise"}))
       ->capture_default_str()
@@ -607,7 +623,36 @@ int main(int argc, char** argv) {
   app.add_flag("--paused", o.paused, "Window: start paused")->group("Window");
   app.add_option("--save-on-quit", o.save_on_quit, "Window: write the last frame as PNG when quitting")
       ->group("Window");
+}
 
+// The headless render, or the window (when there is a display). Returns the exit status.
+int run(const Options& o) {
+  if (!o.png_path.empty() || !o.video_path.empty()) return run_headless(o);
+  if (const auto problem = display_problem()) {
+    std::cerr << "botgui: error: " << *problem << ". Window mode needs a display; render headless instead:\n"
+              << "  botgui --log FILE.log --png OUT.png [--at SECONDS]\n"
+              << "  botgui --log FILE.log --video OUT.mp4 [--fps 10] [--speed 1]\n";
+    return kExitError;
+  }
+  // Debian's OpenCV draws windows with Qt, whose default platform is X11 (xcb): a Wayland-only
+  // session needs Qt's wayland platform (package qtwayland5) asked for explicitly.
+  const char* x_display = std::getenv("DISPLAY");
+  if ((!x_display || !*x_display) && !std::getenv("QT_QPA_PLATFORM")) ::setenv("QT_QPA_PLATFORM", "wayland", 0);
+  WindowApp window(o);
+  return window.run();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "botgui: BotLab's viewer: map, obstacle distances, frontiers, particles, poses and traces, path, exploration "
+      "state, lidar; live from LCM or from a log, in a window or headless (--png, --video)"};
+  Options o;
+  add_input_options(app, o);
+  add_view_options(app, o);
+  add_channel_options(app, o);
+  add_lidar_and_window_options(app, o);
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -617,19 +662,7 @@ int main(int argc, char** argv) {
     return kExitUsage;
   }
   try {
-    if (!o.png_path.empty() || !o.video_path.empty()) return run_headless(o);
-    if (const auto problem = display_problem()) {
-      std::cerr << "botgui: error: " << *problem << ". Window mode needs a display; render headless instead:\n"
-                << "  botgui --log FILE.log --png OUT.png [--at SECONDS]\n"
-                << "  botgui --log FILE.log --video OUT.mp4 [--fps 10] [--speed 1]\n";
-      return kExitError;
-    }
-    // Debian's OpenCV draws windows with Qt, whose default platform is X11 (xcb): a Wayland-only
-    // session needs Qt's wayland platform (package qtwayland5) asked for explicitly.
-    const char* x_display = std::getenv("DISPLAY");
-    if ((!x_display || !*x_display) && !std::getenv("QT_QPA_PLATFORM")) ::setenv("QT_QPA_PLATFORM", "wayland", 0);
-    WindowApp window(o);
-    return window.run();
+    return run(o);
   } catch (const std::exception& e) {
     std::cerr << "botgui: error: " << e.what() << "\n";
     return kExitError;

@@ -159,122 +159,176 @@ std::string strip_log_suffix(const std::string& path) {
   return name.size() > 4 && name.compare(name.size() - 4, 4, ".log") == 0 ? name.substr(0, name.size() - 4) : name;
 }
 
+// `info`, `export`, `map` and `cut`: each subcommand's options (CarmenCommand and
+// botlab::RmsCommand hold their own).
+struct InfoCommand {
+  std::string log_path;
+  bool as_json = false;
+};
+
+struct ExportCommand {
+  std::string log_path, channel, csv_path;
+  botlab::McapExportOptions mcap;
+};
+
+struct MapCommand {
+  std::string log_path;
+  std::string channel = botlab::channels::kSlamMap, out_prefix;
+  std::optional<double> at_s;
+  int pixels_per_cell = 2;
+};
+
+struct CutCommand {
+  std::string log_path;
+  botlab::CutOptions options;
+  std::string out_log, include_list, exclude_list;
+};
+
+CLI::App* add_info_subcommand(CLI::App& app, InfoCommand& c) {
+  auto* info = app.add_subcommand("info", "Per channel: type (by fingerprint), count, rate, span, clock offset");
+  info->add_option("log", c.log_path, "LCM log file")->required()->check(CLI::ExistingFile);
+  info->add_flag("--json", c.as_json, "Print JSON instead of a table");
+  return info;
+}
+
+CLI::App* add_export_subcommand(CLI::App& app, ExportCommand& c) {
+  auto* exp = app.add_subcommand("export",
+                                 "Write one channel as CSV (poses, odometry, encoders, IMU, motor commands, "
+                                 "lidar, paths, particles), or every channel as MCAP for Foxglove");
+  exp->add_option("log", c.log_path, "LCM log file")->required()->check(CLI::ExistingFile);
+  auto* channel_option = exp->add_option("--channel", c.channel, "Channel to export (CSV)");
+  auto* csv_option = exp->add_option("--csv", c.csv_path, "Output CSV file ('-' for standard output)");
+  auto* mcap_option = exp->add_option(
+      "--mcap", c.mcap.mcap_path, "Output MCAP file: every channel, Foxglove's schemas (botlab/foxglove/README.md)");
+  mcap_option->excludes(channel_option)->excludes(csv_option);
+  exp->add_option("--lidar-convention", c.mcap.lidar_convention,
+                  "MCAP: the lidar's angle direction (BotLab's: clockwise; a current MBot's: counterclockwise)")
+      ->check(CLI::IsMember({"clockwise", "counterclockwise"}))
+      ->capture_default_str()
+      ->needs(mcap_option);
+  exp->add_option("--report", c.mcap.report_path, "MCAP: write the summary as JSON here")->needs(mcap_option);
+  return exp;
+}
+
+CLI::App* add_map_subcommand(CLI::App& app, MapCommand& c) {
+  auto* map = app.add_subcommand("map", "Write the last map on a channel (or the one at --at) as .map and .png");
+  map->add_option("log", c.log_path, "LCM log file")->required()->check(CLI::ExistingFile);
+  map->add_option("--channel", c.channel, "Map channel")->capture_default_str();
+  map->add_option("--at", c.at_s, "Seconds after the log's first event: take the last map published by then");
+  map->add_option("-o,--out", c.out_prefix,
+                  "Output prefix: writes PREFIX.map and PREFIX.png (default: the log's name)");
+  map->add_option("--pixels-per-cell", c.pixels_per_cell, "PNG scale")->capture_default_str()->check(CLI::Range(1, 16));
+  return map;
+}
+
+CLI::App* add_cut_subcommand(CLI::App& app, CutCommand& c) {
+  auto* cut = app.add_subcommand("cut", "Copy a time window and a channel selection into a new log");
+  cut->add_option("log", c.log_path, "LCM log file")->required()->check(CLI::ExistingFile);
+  cut->add_option("--from", c.options.from_s, "Start, seconds after the first event (inclusive)");
+  cut->add_option("--to", c.options.to_s, "End, seconds after the first event (inclusive)");
+  cut->add_option("--channels", c.include_list, "Comma-separated channels to keep (default: all)");
+  cut->add_option("--exclude", c.exclude_list, "Comma-separated channels to drop");
+  cut->add_option("-o,--out", c.out_log, "Output log file")->required();
+  return cut;
+}
+
+void run_info_command(const InfoCommand& c) {
+  const auto summary = botlab::summarize_log(c.log_path);
+  if (c.as_json) {
+    std::cout << botlab::to_json(summary).dump(2) << "\n";
+  } else {
+    std::cout << botlab::format_summary(summary);
+  }
+}
+
+// Returns the exit status: 1 when the MCAP exporter failed.
+int run_mcap_export(ExportCommand& c) {
+  c.mcap.log_path = c.log_path;
+  const botlab::McapExportResult result = botlab::export_mcap(c.mcap);
+  warn_problems(result.problems);
+  if (result.exit_code != 0) {
+    std::cerr << "error: the MCAP exporter failed (exit " << result.exit_code << ")\n";
+    return 1;
+  }
+  return 0;
+}
+
+void run_csv_export(const ExportCommand& c) {
+  if (c.channel.empty() || c.csv_path.empty())
+    throw std::invalid_argument("export: give --channel and --csv, or --mcap");
+  botlab::CsvExportResult result;
+  if (c.csv_path == "-") {
+    result = botlab::export_channel_csv(c.log_path, c.channel, std::cout);
+  } else {
+    std::ofstream out(c.csv_path);
+    if (!out) throw std::runtime_error(c.csv_path + ": cannot open for writing");
+    result = botlab::export_channel_csv(c.log_path, c.channel, out);
+    if (!out.flush()) throw std::runtime_error(c.csv_path + ": write failed");
+  }
+  warn_problems(result.problems);
+  if (result.skipped)
+    std::cerr << "warning: " << result.skipped << " events did not decode as " << result.type << " and were skipped\n";
+  std::cerr << "exported " << result.messages - result.skipped << " " << result.type << " messages (" << result.rows
+            << " rows) from " << c.channel << (c.csv_path == "-" ? "" : " to " + c.csv_path) << "\n";
+}
+
+void run_map_command(MapCommand& c) {
+  const auto logged = botlab::extract_map(c.log_path, c.channel, c.at_s);
+  warn_problems(logged.problems);
+  if (c.out_prefix.empty()) c.out_prefix = strip_log_suffix(c.log_path);
+  botlab::write_map_file(logged.grid, c.out_prefix + ".map");
+  botlab::write_png(botlab::render_grid(logged.grid, {c.pixels_per_cell}), c.out_prefix + ".png");
+  std::printf("map %d of %llu on %s at %.3f s (%d x %d cells, %.3f m/cell) -> %s.map, %s.png\n",
+              static_cast<int>(logged.index), static_cast<unsigned long long>(logged.maps_on_channel),
+              c.channel.c_str(), logged.seconds_from_start, logged.grid.width(), logged.grid.height(),
+              logged.grid.meters_per_cell(), c.out_prefix.c_str(), c.out_prefix.c_str());
+  if (logged.maps_rejected)
+    std::cerr << "warning: " << logged.maps_rejected << " maps did not decode and were skipped\n";
+}
+
+void run_cut_command(CutCommand& c) {
+  c.options.include = split_list(c.include_list);
+  c.options.exclude = split_list(c.exclude_list);
+  const auto result = botlab::cut_log(c.log_path, c.out_log, c.options);
+  warn_problems(result.problems);
+  std::printf("wrote %llu of %llu events to %s\n", static_cast<unsigned long long>(result.events_written),
+              static_cast<unsigned long long>(result.events_read), c.out_log.c_str());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"botlab-log: inspect and convert BotLab LCM log files"};
   app.require_subcommand(1);
-
-  std::string log_path;
-  bool as_json = false;
-  auto* info = app.add_subcommand("info", "Per channel: type (by fingerprint), count, rate, span, clock offset");
-  info->add_option("log", log_path, "LCM log file")->required()->check(CLI::ExistingFile);
-  info->add_flag("--json", as_json, "Print JSON instead of a table");
-
-  std::string channel, csv_path;
-  botlab::McapExportOptions mcap_options;
-  auto* exp = app.add_subcommand("export",
-                                 "Write one channel as CSV (poses, odometry, encoders, IMU, motor commands, "
-                                 "lidar, paths, particles), or every channel as MCAP for Foxglove");
-  exp->add_option("log", log_path, "LCM log file")->required()->check(CLI::ExistingFile);
-  auto* channel_option = exp->add_option("--channel", channel, "Channel to export (CSV)");
-  auto* csv_option = exp->add_option("--csv", csv_path, "Output CSV file ('-' for standard output)");
-  auto* mcap_option =
-      exp->add_option("--mcap", mcap_options.mcap_path,
-                      "Output MCAP file: every channel, Foxglove's schemas (botlab/foxglove/README.md)");
-  mcap_option->excludes(channel_option)->excludes(csv_option);
-  exp->add_option("--lidar-convention", mcap_options.lidar_convention,
-                  "MCAP: the lidar's angle direction (BotLab's: clockwise; a current MBot's: counterclockwise)")
-      ->check(CLI::IsMember({"clockwise", "counterclockwise"}))
-      ->capture_default_str()
-      ->needs(mcap_option);
-  exp->add_option("--report", mcap_options.report_path, "MCAP: write the summary as JSON here")->needs(mcap_option);
-
-  std::string map_channel = botlab::channels::kSlamMap, out_prefix;
-  std::optional<double> at_s;
-  int pixels_per_cell = 2;
-  auto* map = app.add_subcommand("map", "Write the last map on a channel (or the one at --at) as .map and .png");
-  map->add_option("log", log_path, "LCM log file")->required()->check(CLI::ExistingFile);
-  map->add_option("--channel", map_channel, "Map channel")->capture_default_str();
-  map->add_option("--at", at_s, "Seconds after the log's first event: take the last map published by then");
-  map->add_option("-o,--out", out_prefix, "Output prefix: writes PREFIX.map and PREFIX.png (default: the log's name)");
-  map->add_option("--pixels-per-cell", pixels_per_cell, "PNG scale")->capture_default_str()->check(CLI::Range(1, 16));
-
-  botlab::CutOptions cut_options;
-  std::string out_log, include_list, exclude_list;
-  auto* cut = app.add_subcommand("cut", "Copy a time window and a channel selection into a new log");
-  cut->add_option("log", log_path, "LCM log file")->required()->check(CLI::ExistingFile);
-  cut->add_option("--from", cut_options.from_s, "Start, seconds after the first event (inclusive)");
-  cut->add_option("--to", cut_options.to_s, "End, seconds after the first event (inclusive)");
-  cut->add_option("--channels", include_list, "Comma-separated channels to keep (default: all)");
-  cut->add_option("--exclude", exclude_list, "Comma-separated channels to drop");
-  cut->add_option("-o,--out", out_log, "Output log file")->required();
-
+  InfoCommand info_command;
+  auto* info = add_info_subcommand(app, info_command);
+  ExportCommand export_command;
+  auto* exp = add_export_subcommand(app, export_command);
+  MapCommand map_command;
+  auto* map = add_map_subcommand(app, map_command);
+  CutCommand cut_command;
+  auto* cut = add_cut_subcommand(app, cut_command);
   botlab::RmsCommand rms_command;
   auto* rms = botlab::add_rms_subcommand(app, rms_command);
-
   CarmenCommand carmen_command;
   auto* import_carmen = add_carmen_subcommand(app, carmen_command);
-
   CLI11_PARSE(app, argc, argv);
 
   try {
     if (*info) {
-      const auto summary = botlab::summarize_log(log_path);
-      if (as_json) {
-        std::cout << botlab::to_json(summary).dump(2) << "\n";
-      } else {
-        std::cout << botlab::format_summary(summary);
-      }
-    } else if (*exp && !mcap_options.mcap_path.empty()) {
-      mcap_options.log_path = log_path;
-      const botlab::McapExportResult result = botlab::export_mcap(mcap_options);
-      warn_problems(result.problems);
-      if (result.exit_code != 0) {
-        std::cerr << "error: the MCAP exporter failed (exit " << result.exit_code << ")\n";
-        return 1;
-      }
+      run_info_command(info_command);
+    } else if (*exp && !export_command.mcap.mcap_path.empty()) {
+      return run_mcap_export(export_command);
     } else if (*exp) {
-      if (channel.empty() || csv_path.empty())
-        throw std::invalid_argument("export: give --channel and --csv, or --mcap");
-      botlab::CsvExportResult result;
-      if (csv_path == "-") {
-        result = botlab::export_channel_csv(log_path, channel, std::cout);
-      } else {
-        std::ofstream out(csv_path);
-        if (!out) throw std::runtime_error(csv_path + ": cannot open for writing");
-        result = botlab::export_channel_csv(log_path, channel, out);
-        if (!out.flush()) throw std::runtime_error(csv_path + ": write failed");
-      }
-      warn_problems(result.problems);
-      if (result.skipped)
-        std::cerr << "warning: " << result.skipped << " events did not decode as " << result.type
-                  << " and were skipped\n";
-      std::cerr << "exported " << result.messages - result.skipped << " " << result.type << " messages (" << result.rows
-                << " rows) from " << channel << (csv_path == "-" ? "" : " to " + csv_path) << "\n";
+      run_csv_export(export_command);
     } else if (*map) {
-      const auto logged = botlab::extract_map(log_path, map_channel, at_s);
-      warn_problems(logged.problems);
-      if (out_prefix.empty()) out_prefix = strip_log_suffix(log_path);
-      botlab::write_map_file(logged.grid, out_prefix + ".map");
-      botlab::write_png(botlab::render_grid(logged.grid, {pixels_per_cell}), out_prefix + ".png");
-      std::printf("map %d of %llu on %s at %.3f s (%d x %d cells, %.3f m/cell) -> %s.map, %s.png\n",
-                  static_cast<int>(logged.index), static_cast<unsigned long long>(logged.maps_on_channel),
-                  map_channel.c_str(), logged.seconds_from_start, logged.grid.width(), logged.grid.height(),
-                  logged.grid.meters_per_cell(), out_prefix.c_str(), out_prefix.c_str());
-      if (logged.maps_rejected)
-        std::cerr << "warning: " << logged.maps_rejected << " maps did not decode and were skipped\n";
+      run_map_command(map_command);
     } else if (*import_carmen) {
       run_carmen_command(carmen_command);
     } else if (*rms) {
       botlab::run_rms_command(rms_command, std::cout, std::cerr);
     } else if (*cut) {
-      cut_options.include = split_list(include_list);
-      cut_options.exclude = split_list(exclude_list);
-      const auto result = botlab::cut_log(log_path, out_log, cut_options);
-      warn_problems(result.problems);
-      std::printf("wrote %llu of %llu events to %s\n", static_cast<unsigned long long>(result.events_written),
-                  static_cast<unsigned long long>(result.events_read), out_log.c_str());
+      run_cut_command(cut_command);
     }
   } catch (const std::exception& e) {
     std::cerr << "botlab-log: error: " << e.what() << "\n";

@@ -102,96 +102,138 @@ cv::Mat render_distances(const planning::DistanceGrid& grid, int pixels_per_cell
   return image;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  CLI::App app{"botlab-map: inspect and render BotLab .map occupancy grids"};
-  app.require_subcommand(1);
-
+// The command line: one subcommand, its options filled in.
+struct MapCommand {
   std::string map_path;
   bool as_json = false;
-  auto* info = app.add_subcommand("info", "Size, origin, resolution and cell counts");
-  info->add_option("map", map_path, ".map file")->required();
-  info->add_flag("--json", as_json, "Print JSON");
-
   std::string png_path;
   int pixels_per_cell = 2;
-  auto* render = app.add_subcommand("render", "Write the map as a PNG (occupied dark, free light, unknown gray)");
-  render->add_option("map", map_path, ".map file")->required();
-  render->add_option("--png", png_path, "Output PNG file")->required();
-  render->add_option("--pixels-per-cell", pixels_per_cell, "Scale")->capture_default_str()->check(CLI::Range(1, 16));
-
   std::string other_path;
-  auto* compare = app.add_subcommand("compare", "Agreement of two maps: same sign on the cells known in both");
-  compare->add_option("map", map_path, "First .map file")->required();
-  compare->add_option("other", other_path, "Second .map file")->required();
-
   std::string csv_path, distance_png;
   planning::DistanceGridOptions distance_options;
-  auto* distances = app.add_subcommand(
+  CLI::App* info = nullptr;
+  CLI::App* render = nullptr;
+  CLI::App* compare = nullptr;
+  CLI::App* distances = nullptr;
+};
+
+void add_subcommands(CLI::App& app, MapCommand& c) {
+  app.require_subcommand(1);
+  c.info = app.add_subcommand("info", "Size, origin, resolution and cell counts");
+  c.info->add_option("map", c.map_path, ".map file")->required();
+  c.info->add_flag("--json", c.as_json, "Print JSON");
+
+  c.render = app.add_subcommand("render", "Write the map as a PNG (occupied dark, free light, unknown gray)");
+  c.render->add_option("map", c.map_path, ".map file")->required();
+  c.render->add_option("--png", c.png_path, "Output PNG file")->required();
+  c.render->add_option("--pixels-per-cell", c.pixels_per_cell, "Scale")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 16));
+
+  c.compare = app.add_subcommand("compare", "Agreement of two maps: same sign on the cells known in both");
+  c.compare->add_option("map", c.map_path, "First .map file")->required();
+  c.compare->add_option("other", c.other_path, "Second .map file")->required();
+
+  c.distances = app.add_subcommand(
       "distances", "Write the planner's obstacle distance grid: metres from each cell to the nearest obstacle");
-  distances->add_option("map", map_path, ".map file")->required();
-  distances
-      ->add_option("--csv", csv_path, "Output CSV: cell_x,cell_y,x_m,y_m,log_odds,distance_m per cell, row y = 0 first")
+  c.distances->add_option("map", c.map_path, ".map file")->required();
+  c.distances
+      ->add_option("--csv", c.csv_path,
+                   "Output CSV: cell_x,cell_y,x_m,y_m,log_odds,distance_m per cell, row y = 0 first")
       ->required();
-  distances->add_option("--png", distance_png, "Also write the distances as a colour image with a colour bar");
-  distances
-      ->add_option("--obstacle-min-log-odds", distance_options.obstacle_min_log_odds,
+  c.distances->add_option("--png", c.distance_png, "Also write the distances as a colour image with a colour bar");
+  c.distances
+      ->add_option("--obstacle-min-log-odds", c.distance_options.obstacle_min_log_odds,
                    "Cells with log-odds >= this are obstacles (0: occupied and unknown, BotLab's rule; "
                    "1: unknown is free)")
       ->check(CLI::Range(-127, 128))
       ->capture_default_str();
-  distances->add_option("--pixels-per-cell", pixels_per_cell, "PNG scale")
+  c.distances->add_option("--pixels-per-cell", c.pixels_per_cell, "PNG scale")
       ->capture_default_str()
       ->check(CLI::Range(1, 16));
+}
 
+void run_distances(const MapCommand& c, const botlab::OccupancyGrid& grid) {
+  const planning::DistanceGrid distance_grid(grid, c.distance_options);
+  write_distance_csv(grid, distance_grid, c.csv_path);
+  std::size_t obstacles = 0;
+  for (int64_t k : distance_grid.all_squared_cells()) obstacles += k == 0;
+  std::printf("%s: %d x %d cells, %zu obstacles (log-odds >= %d), largest distance %.3f m -> %s\n", c.map_path.c_str(),
+              grid.width(), grid.height(), obstacles, c.distance_options.obstacle_min_log_odds,
+              max_finite_distance_m(distance_grid), c.csv_path.c_str());
+  if (!c.distance_png.empty()) {
+    botlab::write_png(render_distances(distance_grid, c.pixels_per_cell), c.distance_png);
+    std::printf("  -> %s\n", c.distance_png.c_str());
+  }
+}
+
+// What `info` reports of a map.
+struct MapInfo {
+  std::string path;
+  int width = 0, height = 0;
+  double meters_per_cell = 0.0;
+  botlab::Point2 origin;
+  std::size_t occupied_cells = 0, free_cells = 0, unknown_cells = 0;
+};
+
+MapInfo map_info(const std::string& path, const botlab::OccupancyGrid& grid) {
+  MapInfo info{path, grid.width(), grid.height(), grid.meters_per_cell(), grid.origin()};
+  for (auto c : grid.cells()) {
+    info.occupied_cells += c > 0;
+    info.free_cells += c < 0;
+  }
+  info.unknown_cells = grid.num_cells() - info.occupied_cells - info.free_cells;
+  return info;
+}
+
+nlohmann::json to_json(const MapInfo& i) {
+  return {{"path", i.path},
+          {"width", i.width},
+          {"height", i.height},
+          {"meters_per_cell", i.meters_per_cell},
+          {"origin", {i.origin.x, i.origin.y}},
+          {"occupied_cells", i.occupied_cells},
+          {"free_cells", i.free_cells},
+          {"unknown_cells", i.unknown_cells}};
+}
+
+void print_info(const MapInfo& i) {
+  std::printf(
+      "%s: %d x %d cells of %.3f m (%.2f m x %.2f m), origin (%.3f, %.3f)\n"
+      "  occupied %zu, free %zu, unknown %zu\n",
+      i.path.c_str(), i.width, i.height, i.meters_per_cell, i.width * i.meters_per_cell, i.height * i.meters_per_cell,
+      i.origin.x, i.origin.y, i.occupied_cells, i.free_cells, i.unknown_cells);
+}
+
+void run_command(const MapCommand& c) {
+  const botlab::OccupancyGrid grid = botlab::read_map_file(c.map_path);
+  if (*c.distances) {
+    run_distances(c, grid);
+  } else if (*c.compare) {
+    std::cout << botlab::evaluation::describe(
+        botlab::evaluation::compare_maps(grid, botlab::read_map_file(c.other_path)));
+  } else if (*c.info) {
+    const MapInfo info = map_info(c.map_path, grid);
+    if (c.as_json) {
+      std::cout << to_json(info).dump(2) << "\n";
+    } else {
+      print_info(info);
+    }
+  } else if (*c.render) {
+    botlab::write_png(botlab::render_grid(grid, {c.pixels_per_cell}), c.png_path);
+    std::printf("%s -> %s\n", c.map_path.c_str(), c.png_path.c_str());
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"botlab-map: inspect and render BotLab .map occupancy grids"};
+  MapCommand command;
+  add_subcommands(app, command);
   CLI11_PARSE(app, argc, argv);
   try {
-    const botlab::OccupancyGrid grid = botlab::read_map_file(map_path);
-    if (*distances) {
-      const planning::DistanceGrid distance_grid(grid, distance_options);
-      write_distance_csv(grid, distance_grid, csv_path);
-      std::size_t obstacles = 0;
-      for (int64_t k : distance_grid.all_squared_cells()) obstacles += k == 0;
-      std::printf("%s: %d x %d cells, %zu obstacles (log-odds >= %d), largest distance %.3f m -> %s\n",
-                  map_path.c_str(), grid.width(), grid.height(), obstacles, distance_options.obstacle_min_log_odds,
-                  max_finite_distance_m(distance_grid), csv_path.c_str());
-      if (!distance_png.empty()) {
-        botlab::write_png(render_distances(distance_grid, pixels_per_cell), distance_png);
-        std::printf("  -> %s\n", distance_png.c_str());
-      }
-    } else if (*compare) {
-      std::cout << botlab::evaluation::describe(
-          botlab::evaluation::compare_maps(grid, botlab::read_map_file(other_path)));
-    } else if (*info) {
-      std::size_t occupied = 0, free_cells = 0;
-      for (auto c : grid.cells()) {
-        occupied += c > 0;
-        free_cells += c < 0;
-      }
-      const std::size_t unknown = grid.num_cells() - occupied - free_cells;
-      if (as_json) {
-        nlohmann::json j = {{"path", map_path},
-                            {"width", grid.width()},
-                            {"height", grid.height()},
-                            {"meters_per_cell", grid.meters_per_cell()},
-                            {"origin", {grid.origin().x, grid.origin().y}},
-                            {"occupied_cells", occupied},
-                            {"free_cells", free_cells},
-                            {"unknown_cells", unknown}};
-        std::cout << j.dump(2) << "\n";
-      } else {
-        std::printf(
-            "%s: %d x %d cells of %.3f m (%.2f m x %.2f m), origin (%.3f, %.3f)\n"
-            "  occupied %zu, free %zu, unknown %zu\n",
-            map_path.c_str(), grid.width(), grid.height(), grid.meters_per_cell(),
-            grid.width() * grid.meters_per_cell(), grid.height() * grid.meters_per_cell(), grid.origin().x,
-            grid.origin().y, occupied, free_cells, unknown);
-      }
-    } else if (*render) {
-      botlab::write_png(botlab::render_grid(grid, {pixels_per_cell}), png_path);
-      std::printf("%s -> %s\n", map_path.c_str(), png_path.c_str());
-    }
+    run_command(command);
   } catch (const std::exception& e) {
     std::cerr << "botlab-map: error: " << e.what() << "\n";
     return 1;

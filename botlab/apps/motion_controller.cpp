@@ -20,17 +20,19 @@
 namespace {
 volatile std::sig_atomic_t g_stop = 0;
 void on_signal(int) { g_stop = 1; }
-}  // namespace
 
-int main(int argc, char** argv) {
-  CLI::App app{"motion_controller: rotate-translate-rotate path following (CONTROLLER_PATH -> MBOT_MOTOR_COMMAND)"};
-  botlab::MotionControllerNodeOptions o;
+struct ControllerProgramOptions {
+  botlab::MotionControllerNodeOptions node;
   std::string lcm_url;
+  std::string pose_channel;
+};
+
+void add_options(CLI::App& app, ControllerProgramOptions& p) {
+  botlab::MotionControllerNodeOptions& o = p.node;
   app.set_config("--config", "", "TOML/INI file with any of these options; unknown keys are errors");
   app.allow_config_extras(CLI::config_extras_mode::error);
-  app.add_option("--lcm-url", lcm_url, "LCM URL (default: LCM's own default, udpm multicast)");
-  std::string pose_channel;
-  app.add_option("--pose-channel", pose_channel,
+  app.add_option("--lcm-url", p.lcm_url, "LCM URL (default: LCM's own default, udpm multicast)");
+  app.add_option("--pose-channel", p.pose_channel,
                  "Follow this one pose channel (ODOMETRY: odometry_t, or a pose_xyt_t channel such as "
                  "SLAM_POSE) instead of ODOMETRY moved into the map frame by SLAM_POSE");
   app.add_option("--kw", o.rtr.kw, "Turn gain [rad/s per rad]")->capture_default_str();
@@ -48,74 +50,96 @@ int main(int argc, char** argv) {
   app.add_option("--max-w", o.rtr.limits.max_w_radps, "[rad/s]")->capture_default_str();
   app.add_option("--max-accel", o.rtr.limits.max_accel_mps2, "[m/s^2]")->capture_default_str();
   app.add_option("--max-angular-accel", o.rtr.limits.max_angular_accel_radps2, "[rad/s^2]")->capture_default_str();
+}
+
+// One of the two nodes; `controller_of` is the controller in charge now, `each_pass` runs after
+// every wait, `summary` is the closing line.
+struct ControllerWiring {
+  std::unique_ptr<botlab::Node> node;
+  std::function<const botlab::RtrController&()> controller_of;
+  std::function<void()> each_pass = [] {};
+  std::function<void()> summary;
+};
+
+// --pose-channel: MotionControllerNode on that one channel.
+ControllerWiring wire_single_channel(botlab::MotionControllerNodeOptions o, const std::string& pose_channel) {
+  ControllerWiring w;
+  o.pose_channel = pose_channel;
+  auto* single = new botlab::MotionControllerNode(o);
+  w.node.reset(single);
+  std::fprintf(stderr, "motion_controller: following %s with poses from %s\n", o.path_channel.c_str(),
+               o.pose_channel.c_str());
+  w.controller_of = [single]() -> const botlab::RtrController& { return single->controller(); };
+  w.summary = [single] {
+    const auto& s = single->stats();
+    std::fprintf(stderr, "motion_controller: %llu poses, %llu paths (%llu rejected), %llu commands\n",
+                 static_cast<unsigned long long>(s.poses), static_cast<unsigned long long>(s.paths),
+                 static_cast<unsigned long long>(s.rejected_paths), static_cast<unsigned long long>(s.commands));
+  };
+  return w;
+}
+
+// The default: PathFollowerNode, ODOMETRY moved into the map frame by SLAM_POSE.
+ControllerWiring wire_fused(const botlab::MotionControllerNodeOptions& o) {
+  ControllerWiring w;
+  const botlab::PathFollowerNodeOptions fused = botlab::standalone_path_follower_options(o.rtr);
+  auto* follower = new botlab::PathFollowerNode(fused);
+  w.node.reset(follower);
+  std::fprintf(stderr, "motion_controller: following %s with %s moved into the map frame by %s\n",
+               fused.path_channel.c_str(), fused.odometry_channel.c_str(), fused.map_pose_channel.c_str());
+  w.controller_of = [follower]() -> const botlab::RtrController& { return follower->controller(); };
+  w.each_pass = [follower, fused, corrected = false]() mutable {
+    if (!corrected && follower->frame().has_correction()) {
+      corrected = true;
+      std::fprintf(stderr, "motion_controller: first %s: following in the map frame\n", fused.map_pose_channel.c_str());
+    }
+  };
+  w.summary = [follower] {
+    const botlab::PathFollowerCounters& s = follower->counters();
+    std::fprintf(stderr, "motion_controller: %llu odometry, %llu map poses, %llu paths, %llu rejected, %llu commands\n",
+                 static_cast<unsigned long long>(s.odometry), static_cast<unsigned long long>(s.map_poses),
+                 static_cast<unsigned long long>(s.paths), static_cast<unsigned long long>(s.rejected),
+                 static_cast<unsigned long long>(s.commands));
+  };
+  return w;
+}
+
+// Runs the node until SIGINT or SIGTERM, printing each change of the controller's RTR phase;
+// throws when LCM fails.
+void run_controller(lcm::LCM& lcm, ControllerWiring& w) {
+  botlab::LcmNodeAdapter live(lcm, *w.node);
+  botlab::RtrPhase shown = w.controller_of().phase();
+  const bool ok = botlab::spin_lcm(
+      lcm, [] { return g_stop != 0; },
+      [&] {
+        const botlab::RtrController& c = w.controller_of();
+        if (c.phase() != shown) {
+          shown = c.phase();
+          std::fprintf(stderr, "motion_controller: %s (waypoint %zu of %zu)\n", botlab::to_string(shown),
+                       c.target_index() + 1, c.num_waypoints());
+        }
+        w.each_pass();
+      });
+  w.summary();
+  if (!ok) throw std::runtime_error("LCM handle failed");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"motion_controller: rotate-translate-rotate path following (CONTROLLER_PATH -> MBOT_MOTOR_COMMAND)"};
+  ControllerProgramOptions options;
+  add_options(app, options);
   CLI11_PARSE(app, argc, argv);
 
   try {
-    lcm::LCM lcm(lcm_url);
-    if (!lcm.good()) throw std::runtime_error("cannot open LCM at '" + lcm_url + "'");
+    lcm::LCM lcm(options.lcm_url);
+    if (!lcm.good()) throw std::runtime_error("cannot open LCM at '" + options.lcm_url + "'");
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
-    // One of the two nodes; `controller_of` is the controller in charge now, `each_pass` runs
-    // after every wait, `summary` is the closing line.
-    std::unique_ptr<botlab::Node> node;
-    std::function<const botlab::RtrController&()> controller_of;
-    std::function<void()> each_pass = [] {};
-    std::function<void()> summary;
-    bool corrected = false;
-    if (!pose_channel.empty()) {
-      o.pose_channel = pose_channel;
-      auto* single = new botlab::MotionControllerNode(o);
-      node.reset(single);
-      std::fprintf(stderr, "motion_controller: following %s with poses from %s\n", o.path_channel.c_str(),
-                   o.pose_channel.c_str());
-      controller_of = [single]() -> const botlab::RtrController& { return single->controller(); };
-      summary = [single] {
-        const auto& s = single->stats();
-        std::fprintf(stderr, "motion_controller: %llu poses, %llu paths (%llu rejected), %llu commands\n",
-                     static_cast<unsigned long long>(s.poses), static_cast<unsigned long long>(s.paths),
-                     static_cast<unsigned long long>(s.rejected_paths), static_cast<unsigned long long>(s.commands));
-      };
-    } else {
-      const botlab::PathFollowerNodeOptions fused = botlab::standalone_path_follower_options(o.rtr);
-      auto* follower = new botlab::PathFollowerNode(fused);
-      node.reset(follower);
-      std::fprintf(stderr, "motion_controller: following %s with %s moved into the map frame by %s\n",
-                   fused.path_channel.c_str(), fused.odometry_channel.c_str(), fused.map_pose_channel.c_str());
-      controller_of = [follower]() -> const botlab::RtrController& { return follower->controller(); };
-      each_pass = [follower, fused, &corrected] {
-        if (!corrected && follower->frame().has_correction()) {
-          corrected = true;
-          std::fprintf(stderr, "motion_controller: first %s: following in the map frame\n",
-                       fused.map_pose_channel.c_str());
-        }
-      };
-      summary = [follower] {
-        const botlab::PathFollowerCounters& s = follower->counters();
-        std::fprintf(stderr,
-                     "motion_controller: %llu odometry, %llu map poses, %llu paths, %llu rejected, %llu commands\n",
-                     static_cast<unsigned long long>(s.odometry), static_cast<unsigned long long>(s.map_poses),
-                     static_cast<unsigned long long>(s.paths), static_cast<unsigned long long>(s.rejected),
-                     static_cast<unsigned long long>(s.commands));
-      };
-    }
-    {
-      botlab::LcmNodeAdapter live(lcm, *node);
-      // Each change of the controller's RTR phase is printed.
-      botlab::RtrPhase shown = controller_of().phase();
-      const bool ok = botlab::spin_lcm(
-          lcm, [] { return g_stop != 0; },
-          [&] {
-            const botlab::RtrController& c = controller_of();
-            if (c.phase() != shown) {
-              shown = c.phase();
-              std::fprintf(stderr, "motion_controller: %s (waypoint %zu of %zu)\n", botlab::to_string(shown),
-                           c.target_index() + 1, c.num_waypoints());
-            }
-            each_pass();
-          });
-      summary();
-      if (!ok) throw std::runtime_error("LCM handle failed");
-    }
+    ControllerWiring wiring = options.pose_channel.empty() ? wire_fused(options.node)
+                                                           : wire_single_channel(options.node, options.pose_channel);
+    run_controller(lcm, wiring);
     const botlab::LcmDelivery delivery = botlab::finish_lcm_delivery(lcm);
     if (delivery.stream && !delivery.delivered)
       std::fprintf(stderr, "motion_controller: warning: %s\n", delivery.problem.c_str());

@@ -73,99 +73,117 @@ std::optional<uint64_t> LogReader::find_sync(uint64_t from) {
 }
 
 std::optional<LogEvent> LogReader::next() {
-  // Records corruption at `start` and moves to the next sync word after `search_from`.
-  // Returns false when no sync word is left.
-  auto resync = [this](uint64_t start, uint64_t search_from, const std::string& why) {
-    const auto sync = find_sync(search_from);
-    const uint64_t resume = sync.value_or(file_size_);
-    problems_.push_back(
-        {LogProblem::Kind::kCorrupt, start, resume - start,
-         why + (sync ? "; resynchronised at byte " + std::to_string(*sync) : "; no further sync word, stopped")});
-    position_ = resume;
-    return sync.has_value();
-  };
-
+  // Each failed attempt moves position_ forward: past damage to the next sync word, or to the
+  // end of the file.
   while (position_ < file_size_) {
-    const uint64_t start = position_;
-    const uint64_t remaining = file_size_ - start;
-    uint8_t header[kHeaderBytes];
-    if (remaining < 4) {
-      problems_.push_back({LogProblem::Kind::kTruncated, start, remaining, "file ends inside an event header"});
-      position_ = file_size_;
-      return std::nullopt;
-    }
-    if (!read_at(start, header, 4)) throw InputError(path_, 0, "read error at byte " + std::to_string(start));
-    if (load_be32(header) != kSyncWord) {
-      if (!resync(start, start + 1, "expected sync word 0xEDA1DA01")) return std::nullopt;
-      continue;
-    }
-    if (remaining < kHeaderBytes) {
-      problems_.push_back({LogProblem::Kind::kTruncated, start, remaining, "file ends inside an event header"});
-      position_ = file_size_;
-      return std::nullopt;
-    }
-    if (!read_at(start, header, kHeaderBytes))
-      throw InputError(path_, 0, "read error at byte " + std::to_string(start));
-    LogEvent event;
-    event.file_offset = start;
-    event.event_number = static_cast<int64_t>(load_be64(header + 4));
-    event.timestamp_us = static_cast<int64_t>(load_be64(header + 12));
-    const auto channel_length = static_cast<int32_t>(load_be32(header + 20));
-    const auto data_length = static_cast<int32_t>(load_be32(header + 24));
-    if (channel_length <= 0 || static_cast<uint32_t>(channel_length) > options_.max_channel_length || data_length < 0 ||
-        static_cast<uint32_t>(data_length) > options_.max_data_length) {
-      if (!resync(start, start + 4,
-                  "implausible event header (channel length " + std::to_string(channel_length) + ", data length " +
-                      std::to_string(data_length) + ")")) {
-        return std::nullopt;
-      }
-      continue;
-    }
-    const uint64_t end =
-        start + kHeaderBytes + static_cast<uint64_t>(channel_length) + static_cast<uint64_t>(data_length);
-    if (end > file_size_) {
-      // Either the last event was cut short, or a damaged length points past the end. A sync
-      // word further on means there is more to read, so it was damage.
-      if (find_sync(start + 4)) {
-        resync(start, start + 4, "event length runs past the end of the file");
-        continue;
-      }
-      problems_.push_back({LogProblem::Kind::kTruncated, start, remaining,
-                           "last event (" + std::to_string(end - start) + " bytes declared, " +
-                               std::to_string(remaining) + " present) is cut short"});
-      position_ = file_size_;
-      return std::nullopt;
-    }
-    event.channel.resize(static_cast<std::size_t>(channel_length));
-    if (!read_at(start + kHeaderBytes, event.channel.data(), event.channel.size())) {
-      throw InputError(path_, 0, "read error at byte " + std::to_string(start));
-    }
-    if (!printable(event.channel)) {
-      if (!resync(start, start + 4, "channel name is not printable text")) return std::nullopt;
-      continue;
-    }
-    if (end + 4 <= file_size_) {
-      uint8_t following[4];
-      if (!read_at(end, following, 4)) throw InputError(path_, 0, "read error at byte " + std::to_string(end));
-      // Not followed by a sync word: if a sync word lies inside the declared extent, the length
-      // is damaged and swallowed the next event, so drop this one and resume there. Otherwise
-      // the event is intact and damage follows it; the next call reports that.
-      if (load_be32(following) != kSyncWord) {
-        const auto sync = find_sync(start + 4);
-        if (sync && *sync < end) {
-          resync(start, start + 4, "event on channel '" + event.channel + "' overruns the next sync word");
-          continue;
-        }
-      }
-    }
-    event.data.resize(static_cast<std::size_t>(data_length));
-    if (!read_at(start + kHeaderBytes + static_cast<uint64_t>(channel_length), event.data.data(), event.data.size())) {
-      throw InputError(path_, 0, "read error at byte " + std::to_string(start));
-    }
-    position_ = end;
-    return event;
+    if (auto event = read_event_at(position_)) return event;
   }
   return std::nullopt;
+}
+
+bool LogReader::resync(uint64_t start, uint64_t search_from, const std::string& why) {
+  const auto sync = find_sync(search_from);
+  const uint64_t resume = sync.value_or(file_size_);
+  problems_.push_back(
+      {LogProblem::Kind::kCorrupt, start, resume - start,
+       why + (sync ? "; resynchronised at byte " + std::to_string(*sync) : "; no further sync word, stopped")});
+  position_ = resume;
+  return sync.has_value();
+}
+
+void LogReader::stop_truncated(uint64_t start, std::string message) {
+  problems_.push_back({LogProblem::Kind::kTruncated, start, file_size_ - start, std::move(message)});
+  position_ = file_size_;
+}
+
+void LogReader::read_or_throw(uint64_t offset, void* dst, uint64_t n, uint64_t event_start) {
+  if (!read_at(offset, dst, n)) throw InputError(path_, 0, "read error at byte " + std::to_string(event_start));
+}
+
+std::optional<LogReader::EventHeader> LogReader::read_header(uint64_t start) {
+  const uint64_t remaining = file_size_ - start;
+  uint8_t header[kHeaderBytes];
+  if (remaining < 4) {
+    stop_truncated(start, "file ends inside an event header");
+    return std::nullopt;
+  }
+  read_or_throw(start, header, 4, start);
+  if (load_be32(header) != kSyncWord) {
+    resync(start, start + 1, "expected sync word 0xEDA1DA01");
+    return std::nullopt;
+  }
+  if (remaining < kHeaderBytes) {
+    stop_truncated(start, "file ends inside an event header");
+    return std::nullopt;
+  }
+  read_or_throw(start, header, kHeaderBytes, start);
+  EventHeader h;
+  h.event_number = static_cast<int64_t>(load_be64(header + 4));
+  h.timestamp_us = static_cast<int64_t>(load_be64(header + 12));
+  const auto channel_length = static_cast<int32_t>(load_be32(header + 20));
+  const auto data_length = static_cast<int32_t>(load_be32(header + 24));
+  if (channel_length <= 0 || static_cast<uint32_t>(channel_length) > options_.max_channel_length || data_length < 0 ||
+      static_cast<uint32_t>(data_length) > options_.max_data_length) {
+    resync(start, start + 4,
+           "implausible event header (channel length " + std::to_string(channel_length) + ", data length " +
+               std::to_string(data_length) + ")");
+    return std::nullopt;
+  }
+  h.channel_length = static_cast<uint64_t>(channel_length);
+  h.data_length = static_cast<uint64_t>(data_length);
+  return h;
+}
+
+bool LogReader::fits_in_file(uint64_t start, uint64_t end) {
+  if (end <= file_size_) return true;
+  // Either the last event was cut short, or a damaged length points past the end. A sync
+  // word further on means there is more to read, so it was damage.
+  if (find_sync(start + 4)) {
+    resync(start, start + 4, "event length runs past the end of the file");
+    return false;
+  }
+  const uint64_t remaining = file_size_ - start;
+  stop_truncated(start, "last event (" + std::to_string(end - start) + " bytes declared, " + std::to_string(remaining) +
+                            " present) is cut short");
+  return false;
+}
+
+bool LogReader::overruns_next_sync(uint64_t start, uint64_t end, const std::string& channel) {
+  if (end + 4 > file_size_) return false;
+  uint8_t following[4];
+  read_or_throw(end, following, 4, end);
+  // Not followed by a sync word: if a sync word lies inside the declared extent, the length
+  // is damaged and swallowed the next event, so drop this one and resume there. Otherwise
+  // the event is intact and damage follows it; the next call reports that.
+  if (load_be32(following) == kSyncWord) return false;
+  const auto sync = find_sync(start + 4);
+  if (sync && *sync < end) {
+    resync(start, start + 4, "event on channel '" + channel + "' overruns the next sync word");
+    return true;
+  }
+  return false;
+}
+
+std::optional<LogEvent> LogReader::read_event_at(uint64_t start) {
+  const std::optional<EventHeader> header = read_header(start);
+  if (!header) return std::nullopt;
+  const uint64_t end = start + kHeaderBytes + header->channel_length + header->data_length;
+  if (!fits_in_file(start, end)) return std::nullopt;
+  LogEvent event;
+  event.file_offset = start;
+  event.event_number = header->event_number;
+  event.timestamp_us = header->timestamp_us;
+  event.channel.resize(static_cast<std::size_t>(header->channel_length));
+  read_or_throw(start + kHeaderBytes, event.channel.data(), event.channel.size(), start);
+  if (!printable(event.channel)) {
+    resync(start, start + 4, "channel name is not printable text");
+    return std::nullopt;
+  }
+  if (overruns_next_sync(start, end, event.channel)) return std::nullopt;
+  event.data.resize(static_cast<std::size_t>(header->data_length));
+  read_or_throw(start + kHeaderBytes + header->channel_length, event.data.data(), event.data.size(), start);
+  position_ = end;
+  return event;
 }
 
 std::vector<LogEvent> read_log_file(const std::string& path, std::vector<LogProblem>* problems,

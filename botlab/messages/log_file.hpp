@@ -68,8 +68,31 @@ class LogReader {
   const std::vector<LogProblem>& problems() const { return problems_; }
 
  private:
+  struct EventHeader {
+    int64_t event_number = 0;
+    int64_t timestamp_us = 0;
+    uint64_t channel_length = 0;  // [bytes], in (0, max_channel_length]
+    uint64_t data_length = 0;     // [bytes], at most max_data_length
+  };
+
   bool read_at(uint64_t offset, void* dst, uint64_t n);
+  // read_at, throwing InputError naming `event_start` on a read error.
+  void read_or_throw(uint64_t offset, void* dst, uint64_t n, uint64_t event_start);
   std::optional<uint64_t> find_sync(uint64_t from);
+  // One attempt at the event at `start`. When there is none, the problem is recorded and
+  // position_ has moved on: to the next sync word, or to the end of the file.
+  std::optional<LogEvent> read_event_at(uint64_t start);
+  // The plausible header at `start` (sync word, event number, time, lengths), or nullopt.
+  std::optional<EventHeader> read_header(uint64_t start);
+  // False when the event's declared extent [start, end) runs past the end of the file.
+  bool fits_in_file(uint64_t start, uint64_t end);
+  // True when the event's length swallowed the next event (a sync word inside [start, end)).
+  bool overruns_next_sync(uint64_t start, uint64_t end, const std::string& channel);
+  // Records corruption at `start` and moves to the next sync word after `search_from`.
+  // Returns false when no sync word is left (position_ is then the end of the file).
+  bool resync(uint64_t start, uint64_t search_from, const std::string& why);
+  // Records that the file ends inside the event at `start`, and stops reading.
+  void stop_truncated(uint64_t start, std::string message);
 
   std::string path_;
   LogReadOptions options_;

@@ -172,93 +172,40 @@ void MbotCompatNodeOptions::check() const {
   if (echo_capacity == 0) throw std::invalid_argument("echo_capacity must be positive");
 }
 
-// Decodes In, runs the plain translation, encodes its result: the shape every route shares.
+using Outcome = MbotCompatNode::Outcome;
+
+// Decodes In, runs the plain translation on it, encodes its result: the shape every route shares.
 template <class In, class Translate>
-static MbotCompatNode::Outcome translate_with(const std::vector<uint8_t>& data, Translate&& translate) {
-  using Kind = MbotCompatNode::Outcome::Kind;
-  MbotCompatNode::Outcome o;
+static Outcome translate_with(const std::vector<uint8_t>& data, TimestampUs receive_time_us,
+                              const Translate& translate) {
+  Outcome o;
   const std::optional<In> in = decode_message<In>(data);
   if (!in) return o;  // kUndecodable
-  const auto t = translate(*in);
+  const auto t = translate(*in, receive_time_us);
   o.note = t.note;
   if (!t.message) {
-    o.kind = Kind::kRefused;
+    o.kind = Outcome::Kind::kRefused;
     return o;
   }
-  o.kind = Kind::kTranslated;
+  o.kind = Outcome::Kind::kTranslated;
   o.data = encode_message(to_lcm(*t.message));
   return o;
 }
 
-using Outcome = MbotCompatNode::Outcome;
-
-Outcome MbotCompatNode::velocity_to_botlab(MbotCompatNode&, const std::vector<uint8_t>& data, TimestampUs) {
-  return translate_with<mbot_lcm_msgs::twist2D_t>(data,
-                                                  [](const auto& in) { return compat::velocity_to_botlab(plain(in)); });
-}
-Outcome MbotCompatNode::velocity_to_mbot(MbotCompatNode&, const std::vector<uint8_t>& data, TimestampUs) {
-  return translate_with<lcmtypes::mbot_motor_command_t>(
-      data, [](const auto& in) { return compat::velocity_to_mbot(plain(in)); });
-}
-Outcome MbotCompatNode::encoders_to_botlab(MbotCompatNode& self, const std::vector<uint8_t>& data, TimestampUs) {
-  return translate_with<mbot_lcm_msgs::mbot_encoders_t>(
-      data, [&](const auto& in) { return compat::encoders_to_botlab(plain(in), self.options_.translation); });
-}
-Outcome MbotCompatNode::encoders_to_mbot(MbotCompatNode& self, const std::vector<uint8_t>& data, TimestampUs) {
-  return translate_with<lcmtypes::mbot_encoder_t>(data, [&](const auto& in) {
-    return compat::encoders_to_mbot(plain(in), self.options_.translation, self.encoder_delta_time_);
-  });
-}
-Outcome MbotCompatNode::imu_to_botlab(MbotCompatNode& self, const std::vector<uint8_t>& data, TimestampUs) {
-  return translate_with<mbot_lcm_msgs::mbot_imu_t>(
-      data, [&](const auto& in) { return compat::imu_to_botlab(plain(in), self.options_.translation); });
-}
-Outcome MbotCompatNode::imu_to_mbot(MbotCompatNode&, const std::vector<uint8_t>& data, TimestampUs) {
-  return translate_with<lcmtypes::mbot_imu_t>(data, [](const auto& in) { return compat::imu_to_mbot(plain(in)); });
-}
-Outcome MbotCompatNode::exploration_to_botlab(MbotCompatNode& self, const std::vector<uint8_t>& data, TimestampUs) {
-  return translate_with<mbot_lcm_msgs::exploration_status_t>(
-      data, [&](const auto& in) { return compat::exploration_to_botlab(plain(in), self.options_.translation); });
-}
-Outcome MbotCompatNode::exploration_to_mbot(MbotCompatNode&, const std::vector<uint8_t>& data, TimestampUs) {
-  return translate_with<lcmtypes::exploration_status_t>(
-      data, [](const auto& in) { return compat::exploration_to_mbot(plain(in)); });
-}
-Outcome MbotCompatNode::reset_to_botlab(MbotCompatNode&, const std::vector<uint8_t>& data, TimestampUs) {
-  return translate_with<mbot_lcm_msgs::pose2D_t>(
-      data, [](const auto& in) { return compat::odometry_reset_to_botlab(plain(in)); });
-}
-Outcome MbotCompatNode::reset_to_mbot(MbotCompatNode&, const std::vector<uint8_t>& data, TimestampUs receive_time_us) {
-  return translate_with<lcmtypes::reset_odometry_t>(
-      data, [&](const auto& in) { return compat::odometry_reset_to_mbot(plain(in), receive_time_us); });
-}
-
-// MBOT_ODOMETRY and ODOMETRY carry the same bytes: checked to decode, then copied.
-MbotCompatNode::Outcome MbotCompatNode::odometry_to_botlab(MbotCompatNode&, const std::vector<uint8_t>& data,
-                                                           TimestampUs) {
+// MBOT_ODOMETRY and ODOMETRY carry the same bytes: checked to decode as In, then copied.
+template <class In>
+static Outcome copy_when_decodes(const std::vector<uint8_t>& data, TimestampUs) {
   Outcome o;
-  if (decode_message<mbot_lcm_msgs::pose2D_t>(data)) {
+  if (decode_message<In>(data)) {
     o.kind = Outcome::Kind::kTranslated;
     o.data = data;
   }
   return o;
 }
 
-MbotCompatNode::Outcome MbotCompatNode::odometry_to_mbot(MbotCompatNode&, const std::vector<uint8_t>& data,
-                                                         TimestampUs) {
-  Outcome o;
-  if (decode_message<lcmtypes::odometry_t>(data)) {
-    o.kind = Outcome::Kind::kTranslated;
-    o.data = data;
-  }
-  return o;
-}
-
-template <class In, class Out>
-void MbotCompatNode::add_route(const std::string& in_channel, const std::string& in_type,
-                               const std::string& out_channel, const std::string& out_type,
-                               Outcome (*run)(MbotCompatNode&, const std::vector<uint8_t>&, TimestampUs)) {
-  routes_.push_back({in_channel, fingerprint_of(In::getHash()), out_channel, run});
+void MbotCompatNode::add_route(const std::string& in_channel, uint64_t in_fingerprint, const std::string& in_type,
+                               const std::string& out_channel, const std::string& out_type, Translation run) {
+  routes_.push_back({in_channel, in_fingerprint, out_channel, std::move(run)});
   CompatRouteStats s;
   s.from_channel = in_channel;
   s.from_type = in_type;
@@ -267,42 +214,67 @@ void MbotCompatNode::add_route(const std::string& in_channel, const std::string&
   stats_.push_back(s);
 }
 
+// A route that decodes In and translates it with `translate(const In&, TimestampUs receive_time_us)`.
+template <class In, class Translate>
+void MbotCompatNode::add_translation(const std::string& in_channel, const std::string& in_type,
+                                     const std::string& out_channel, const std::string& out_type, Translate translate) {
+  add_route(in_channel, fingerprint_of(In::getHash()), in_type, out_channel, out_type,
+            [translate](const std::vector<uint8_t>& data, TimestampUs receive_time_us) {
+              return translate_with<In>(data, receive_time_us, translate);
+            });
+}
+
+template <class In>
+void MbotCompatNode::add_copy(const std::string& in_channel, const std::string& in_type, const std::string& out_channel,
+                              const std::string& out_type) {
+  add_route(in_channel, fingerprint_of(In::getHash()), in_type, out_channel, out_type, &copy_when_decodes<In>);
+}
+
 MbotCompatNode::MbotCompatNode(MbotCompatNodeOptions options)
     : options_((options.check(), std::move(options))), echo_(options_.echo_capacity) {
   namespace b = botlab::channels;
   namespace m = botlab::mbot_channels;
   const bool to_botlab = options_.to != CompatDirection::kToMbot;
   const bool to_mbot = options_.to != CompatDirection::kToBotlab;
+  const compat::CompatOptions& t = options_.translation;  // the node's own copy: lives as long as the routes
   // Type names as botlab-log shows them: the current set's qualified by its package.
   if (to_botlab) {
-    add_route<mbot_lcm_msgs::pose2D_t, lcmtypes::odometry_t>(m::kOdometry, "mbot_lcm_msgs.pose2D_t", b::kOdometry,
-                                                             "odometry_t", &odometry_to_botlab);
-    add_route<mbot_lcm_msgs::twist2D_t, lcmtypes::mbot_motor_command_t>(
-        m::kVelocityCommand, "mbot_lcm_msgs.twist2D_t", b::kMotorCommand, "mbot_motor_command_t", &velocity_to_botlab);
-    add_route<mbot_lcm_msgs::mbot_encoders_t, lcmtypes::mbot_encoder_t>(
-        m::kEncoders, "mbot_lcm_msgs.mbot_encoders_t", b::kEncoders, "mbot_encoder_t", &encoders_to_botlab);
-    add_route<mbot_lcm_msgs::mbot_imu_t, lcmtypes::mbot_imu_t>(m::kImu, "mbot_lcm_msgs.mbot_imu_t", b::kImu,
-                                                               "mbot_imu_t", &imu_to_botlab);
-    add_route<mbot_lcm_msgs::exploration_status_t, lcmtypes::exploration_status_t>(
+    add_copy<mbot_lcm_msgs::pose2D_t>(m::kOdometry, "mbot_lcm_msgs.pose2D_t", b::kOdometry, "odometry_t");
+    add_translation<mbot_lcm_msgs::twist2D_t>(
+        m::kVelocityCommand, "mbot_lcm_msgs.twist2D_t", b::kMotorCommand, "mbot_motor_command_t",
+        [](const auto& in, TimestampUs) { return compat::velocity_to_botlab(plain(in)); });
+    add_translation<mbot_lcm_msgs::mbot_encoders_t>(
+        m::kEncoders, "mbot_lcm_msgs.mbot_encoders_t", b::kEncoders, "mbot_encoder_t",
+        [&t](const auto& in, TimestampUs) { return compat::encoders_to_botlab(plain(in), t); });
+    add_translation<mbot_lcm_msgs::mbot_imu_t>(
+        m::kImu, "mbot_lcm_msgs.mbot_imu_t", b::kImu, "mbot_imu_t",
+        [&t](const auto& in, TimestampUs) { return compat::imu_to_botlab(plain(in), t); });
+    add_translation<mbot_lcm_msgs::exploration_status_t>(
         b::kExplorationStatus, "mbot_lcm_msgs.exploration_status_t", b::kExplorationStatus, "exploration_status_t",
-        &exploration_to_botlab);
-    add_route<mbot_lcm_msgs::pose2D_t, lcmtypes::reset_odometry_t>(
-        m::kOdometryReset, "mbot_lcm_msgs.pose2D_t", b::kResetOdometry, "reset_odometry_t", &reset_to_botlab);
+        [&t](const auto& in, TimestampUs) { return compat::exploration_to_botlab(plain(in), t); });
+    add_translation<mbot_lcm_msgs::pose2D_t>(
+        m::kOdometryReset, "mbot_lcm_msgs.pose2D_t", b::kResetOdometry, "reset_odometry_t",
+        [](const auto& in, TimestampUs) { return compat::odometry_reset_to_botlab(plain(in)); });
   }
   if (to_mbot) {
-    add_route<lcmtypes::odometry_t, mbot_lcm_msgs::pose2D_t>(b::kOdometry, "odometry_t", m::kOdometry,
-                                                             "mbot_lcm_msgs.pose2D_t", &odometry_to_mbot);
-    add_route<lcmtypes::mbot_motor_command_t, mbot_lcm_msgs::twist2D_t>(
-        b::kMotorCommand, "mbot_motor_command_t", m::kVelocityCommand, "mbot_lcm_msgs.twist2D_t", &velocity_to_mbot);
-    add_route<lcmtypes::mbot_encoder_t, mbot_lcm_msgs::mbot_encoders_t>(
-        b::kEncoders, "mbot_encoder_t", m::kEncoders, "mbot_lcm_msgs.mbot_encoders_t", &encoders_to_mbot);
-    add_route<lcmtypes::mbot_imu_t, mbot_lcm_msgs::mbot_imu_t>(b::kImu, "mbot_imu_t", m::kImu,
-                                                               "mbot_lcm_msgs.mbot_imu_t", &imu_to_mbot);
-    add_route<lcmtypes::exploration_status_t, mbot_lcm_msgs::exploration_status_t>(
+    add_copy<lcmtypes::odometry_t>(b::kOdometry, "odometry_t", m::kOdometry, "mbot_lcm_msgs.pose2D_t");
+    add_translation<lcmtypes::mbot_motor_command_t>(
+        b::kMotorCommand, "mbot_motor_command_t", m::kVelocityCommand, "mbot_lcm_msgs.twist2D_t",
+        [](const auto& in, TimestampUs) { return compat::velocity_to_mbot(plain(in)); });
+    compat::DeltaTimeTracker& delta_time = encoder_delta_time_;
+    add_translation<lcmtypes::mbot_encoder_t>(
+        b::kEncoders, "mbot_encoder_t", m::kEncoders, "mbot_lcm_msgs.mbot_encoders_t",
+        [&t, &delta_time](const auto& in, TimestampUs) { return compat::encoders_to_mbot(plain(in), t, delta_time); });
+    add_translation<lcmtypes::mbot_imu_t>(b::kImu, "mbot_imu_t", m::kImu, "mbot_lcm_msgs.mbot_imu_t",
+                                          [](const auto& in, TimestampUs) { return compat::imu_to_mbot(plain(in)); });
+    add_translation<lcmtypes::exploration_status_t>(
         b::kExplorationStatus, "exploration_status_t", b::kExplorationStatus, "mbot_lcm_msgs.exploration_status_t",
-        &exploration_to_mbot);
-    add_route<lcmtypes::reset_odometry_t, mbot_lcm_msgs::pose2D_t>(
-        b::kResetOdometry, "reset_odometry_t", m::kOdometryReset, "mbot_lcm_msgs.pose2D_t", &reset_to_mbot);
+        [](const auto& in, TimestampUs) { return compat::exploration_to_mbot(plain(in)); });
+    add_translation<lcmtypes::reset_odometry_t>(b::kResetOdometry, "reset_odometry_t", m::kOdometryReset,
+                                                "mbot_lcm_msgs.pose2D_t",
+                                                [](const auto& in, TimestampUs receive_time_us) {
+                                                  return compat::odometry_reset_to_mbot(plain(in), receive_time_us);
+                                                });
   }
 }
 
@@ -329,7 +301,7 @@ std::vector<NodeMessage> MbotCompatNode::handle(const std::string& channel, cons
     if (r.in_channel != channel || !fingerprint || r.in_fingerprint != *fingerprint) continue;
     routed = true;
     CompatRouteStats& s = stats_[i];
-    Outcome o = r.run(*this, data, receive_time_us);
+    Outcome o = r.run(data, receive_time_us);
     if (!o.note.empty()) s.last_note = o.note;
     switch (o.kind) {
       case Outcome::Kind::kUndecodable:

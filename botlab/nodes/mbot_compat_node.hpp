@@ -7,6 +7,7 @@
 // node publishes is remembered by an EchoFilter, so when both directions run on one LCM its own
 // output coming back is dropped instead of translated again.
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,9 @@ struct CompatNodeCounters {
 class MbotCompatNode : public Node {
  public:
   explicit MbotCompatNode(MbotCompatNodeOptions options);  // options.check()
+  // The routes refer to the node's own options and encoder state: neither copied nor moved.
+  MbotCompatNode(const MbotCompatNode&) = delete;
+  MbotCompatNode& operator=(const MbotCompatNode&) = delete;
 
   std::vector<std::string> input_channels() const override;
   std::vector<NodeMessage> handle(const std::string& channel, const std::vector<uint8_t>& data,
@@ -65,30 +69,22 @@ class MbotCompatNode : public Node {
   };
 
  private:
+  // One route's translation of one message (received at receive_time_us).
+  using Translation = std::function<Outcome(const std::vector<uint8_t>& data, TimestampUs receive_time_us)>;
   struct Route {
     std::string in_channel;
     uint64_t in_fingerprint = 0;
     std::string out_channel;
-    Outcome (*run)(MbotCompatNode& self, const std::vector<uint8_t>& data, TimestampUs receive_time_us) = nullptr;
+    Translation run;
   };
-  template <class In, class Out>
-  void add_route(const std::string& in_channel, const std::string& in_type, const std::string& out_channel,
-                 const std::string& out_type,
-                 Outcome (*run)(MbotCompatNode&, const std::vector<uint8_t>&, TimestampUs));
-
-  // The translations, one per route (defined in the .cpp).
-  static Outcome odometry_to_botlab(MbotCompatNode&, const std::vector<uint8_t>&, TimestampUs);
-  static Outcome odometry_to_mbot(MbotCompatNode&, const std::vector<uint8_t>&, TimestampUs);
-  static Outcome velocity_to_botlab(MbotCompatNode&, const std::vector<uint8_t>&, TimestampUs);
-  static Outcome velocity_to_mbot(MbotCompatNode&, const std::vector<uint8_t>&, TimestampUs);
-  static Outcome encoders_to_botlab(MbotCompatNode&, const std::vector<uint8_t>&, TimestampUs);
-  static Outcome encoders_to_mbot(MbotCompatNode&, const std::vector<uint8_t>&, TimestampUs);
-  static Outcome imu_to_botlab(MbotCompatNode&, const std::vector<uint8_t>&, TimestampUs);
-  static Outcome imu_to_mbot(MbotCompatNode&, const std::vector<uint8_t>&, TimestampUs);
-  static Outcome exploration_to_botlab(MbotCompatNode&, const std::vector<uint8_t>&, TimestampUs);
-  static Outcome exploration_to_mbot(MbotCompatNode&, const std::vector<uint8_t>&, TimestampUs);
-  static Outcome reset_to_botlab(MbotCompatNode&, const std::vector<uint8_t>&, TimestampUs);
-  static Outcome reset_to_mbot(MbotCompatNode&, const std::vector<uint8_t>&, TimestampUs);
+  void add_route(const std::string& in_channel, uint64_t in_fingerprint, const std::string& in_type,
+                 const std::string& out_channel, const std::string& out_type, Translation run);
+  template <class In, class Translate>
+  void add_translation(const std::string& in_channel, const std::string& in_type, const std::string& out_channel,
+                       const std::string& out_type, Translate translate);
+  template <class In>
+  void add_copy(const std::string& in_channel, const std::string& in_type, const std::string& out_channel,
+                const std::string& out_type);
 
   MbotCompatNodeOptions options_;
   std::vector<Route> routes_;

@@ -3,15 +3,10 @@
 # and defines run_experiment NAME, which runs botlab-sim-experiment, checks its log with
 # botlab-log, and plots with Debian's matplotlib. The build is $BOTLAB_BUILD (default
 # build/release: `cmake --preset release && cmake --build --preset release`).
-set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
-build="${BOTLAB_BUILD:-$root/build/release}"
+source "$(dirname "${BASH_SOURCE[0]}")/script_setup.sh"
 sim_experiment="$build/sim/botlab-sim-experiment"
 botlab_sim="$build/sim/botlab-sim"
 botlab_log="$build/botlab/apps/botlab-log"
-# Debian's interpreter: python3 on PATH may be another one without matplotlib (scripts/setup.sh
-# installs python3-numpy and python3-matplotlib for this one).
-python=/usr/bin/python3
 
 for tool in "$sim_experiment" "$botlab_sim" "$botlab_log"; do
   if [[ ! -x "$tool" ]]; then
@@ -24,15 +19,9 @@ done
 out_dir="$root/out/experiments"
 seed=1
 noise=realistic
-while [[ $# -gt 0 ]]; do
-  case "$1" in
-    --seed) seed="$2"; shift 2 ;;
-    --noise) noise="$2"; shift 2 ;;
-    -h|--help) echo "usage: $(basename "$0") [OUT_DIR] [--seed N] [--noise ideal|realistic]"; exit 0 ;;
-    -*) echo "$(basename "$0"): unknown option $1" >&2; exit 1 ;;
-    *) out_dir="$1"; shift ;;
-  esac
-done
+declare -A value_options=([--seed]=seed [--noise]=noise) flag_options=()
+usage() { echo "usage: $(basename "$0") [OUT_DIR] [--seed N] [--noise ideal|realistic]"; }
+parse_options "$@"
 mkdir -p "$out_dir"
 
 # run_experiment NAME: the experiment's log, CSV and JSON, then botlab-log info on the log (every

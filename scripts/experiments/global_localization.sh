@@ -11,27 +11,14 @@
 #        [--no-sim] (the real log only)
 # Needs the shared data (BOTLAB_SHARED_DATA, default ../shared/data) and a build ($BOTLAB_BUILD,
 # default build/release).
-set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
-build="${BOTLAB_BUILD:-$root/build/release}"
-shared="${BOTLAB_SHARED_DATA:-$root/../shared/data}"
-python=/usr/bin/python3
+source "$(dirname "${BASH_SOURCE[0]}")/script_setup.sh"
 out_dir="$root/out/experiments/global-localization"
 seed=1
 seeds=20
 trials=50
 sim=1
-while [[ $# -gt 0 ]]; do
-  case "$1" in
-    --seed) seed="$2"; shift 2 ;;
-    --seeds) seeds="$2"; shift 2 ;;
-    --trials) trials="$2"; shift 2 ;;
-    --no-sim) sim=0; shift ;;
-    -h|--help) sed -n '2,14p' "$0"; exit 0 ;;
-    -*) echo "$(basename "$0"): unknown option $1" >&2; exit 1 ;;
-    *) out_dir="$1"; shift ;;
-  esac
-done
+declare -A value_options=([--seed]=seed [--seeds]=seeds [--trials]=trials) flag_options=([--no-sim]=sim=0)
+parse_options "$@"
 for tool in sim/botlab-sim-experiment botlab/apps/slam botlab/apps/botlab-log; do
   if [[ ! -x "$build/$tool" ]]; then
     echo "$(basename "$0"): $build/$tool not found: build first or set BOTLAB_BUILD" >&2

@@ -19,10 +19,7 @@
 #        /usr/bin/python3 scripts/experiments/slam_course_logs_table.py out/regress/{old,new-defaults,new-off}
 # Needs the shared data (BOTLAB_SHARED_DATA, default ../shared/data) and a build ($BOTLAB_BUILD,
 # default build/release) for botlab-map and, unless --slam is given, slam.
-set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
-build="${BOTLAB_BUILD:-$root/build/release}"
-shared="${BOTLAB_SHARED_DATA:-$root/../shared/data}"
+source "$(dirname "${BASH_SOURCE[0]}")/script_setup.sh"
 slam="$build/botlab/apps/slam"
 botlab_map="$build/botlab/apps/botlab-map"
 out_dir=""
@@ -30,18 +27,9 @@ label="run"
 seeds=10
 particles=500
 extra=()
-while [[ $# -gt 0 ]]; do
-  case "$1" in
-    --label) label="$2"; shift 2 ;;
-    --slam) slam="$2"; shift 2 ;;
-    --seeds) seeds="$2"; shift 2 ;;
-    --particles) particles="$2"; shift 2 ;;
-    --) shift; extra=("$@"); break ;;
-    -h|--help) sed -n '2,22p' "$0"; exit 0 ;;
-    -*) echo "$(basename "$0"): unknown option $1" >&2; exit 1 ;;
-    *) out_dir="$1"; shift ;;
-  esac
-done
+declare -A value_options=([--label]=label [--slam]=slam [--seeds]=seeds [--particles]=particles) flag_options=()
+takes_extra=1
+parse_options "$@"
 if [[ -z "$out_dir" ]]; then
   echo "$(basename "$0"): give an output folder (see --help)" >&2
   exit 1

@@ -18,10 +18,7 @@
 #          [--datasets "aces csail freiburg-079"] [--floor] [-- EXTRA SLAM OPTIONS...]
 # Needs the shared data (BOTLAB_SHARED_DATA, default ../shared/data) and a build ($BOTLAB_BUILD,
 # default build/release). freiburg-079 (4791 scans) takes minutes; the others well under one.
-set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
-build="${BOTLAB_BUILD:-$root/build/release}"
-shared="${BOTLAB_SHARED_DATA:-$root/../shared/data}"
+source "$(dirname "${BASH_SOURCE[0]}")/script_setup.sh"
 slam="$build/botlab/apps/slam"
 botlab_log="$build/botlab/apps/botlab-log"
 out_dir=""
@@ -30,19 +27,11 @@ seeds=1
 datasets="aces csail freiburg-079"
 extra=()
 floor=0
-while [[ $# -gt 0 ]]; do
-  case "$1" in
-    --label) label="$2"; shift 2 ;;
-    --slam) slam="$2"; shift 2 ;;
-    --seeds) seeds="$2"; shift 2 ;;
-    --datasets) datasets="$2"; shift 2 ;;
-    --floor) floor=1; shift ;;
-    --) shift; extra=("$@"); break ;;
-    -h|--help) sed -n '2,21p' "$0"; exit 0 ;;
-    -*) echo "slam_radish.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
-    *) out_dir="$1"; shift ;;
-  esac
-done
+declare -A value_options=([--label]=label [--slam]=slam [--seeds]=seeds [--datasets]=datasets)
+declare -A flag_options=([--floor]=floor=1)
+takes_extra=1
+unknown_status=2
+parse_options "$@"
 [[ -n "$out_dir" ]] || { echo "slam_radish.sh: OUT_DIR is required (see --help)" >&2; exit 2; }
 [[ -d "$shared/radish" ]] || { echo "slam_radish.sh: no Radish data at $shared/radish (set BOTLAB_SHARED_DATA)" >&2; exit 2; }
 [[ -x "$slam" && -x "$botlab_log" ]] || { echo "slam_radish.sh: build slam and botlab-log first ($build)" >&2; exit 2; }

@@ -11,30 +11,17 @@
 #          [--duration S] [-- EXTRA SLAM OPTIONS...]
 # Needs the shared data (BOTLAB_SHARED_DATA, default ../shared/data) and a build ($BOTLAB_BUILD,
 # default build/release) for botlab-sim and, unless --slam is given, slam.
-set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
-build="${BOTLAB_BUILD:-$root/build/release}"
-shared="${BOTLAB_SHARED_DATA:-$root/../shared/data}"
+source "$(dirname "${BASH_SOURCE[0]}")/script_setup.sh"
 slam="$build/botlab/apps/slam"
 botlab_sim="$build/sim/botlab-sim"
-python=/usr/bin/python3
 out_dir=""
 label="run"
 seeds=5
 duration=120
 extra=()
-while [[ $# -gt 0 ]]; do
-  case "$1" in
-    --label) label="$2"; shift 2 ;;
-    --slam) slam="$2"; shift 2 ;;
-    --seeds) seeds="$2"; shift 2 ;;
-    --duration) duration="$2"; shift 2 ;;
-    --) shift; extra=("$@"); break ;;
-    -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
-    -*) echo "$(basename "$0"): unknown option $1" >&2; exit 1 ;;
-    *) out_dir="$1"; shift ;;
-  esac
-done
+declare -A value_options=([--label]=label [--slam]=slam [--seeds]=seeds [--duration]=duration) flag_options=()
+takes_extra=1
+parse_options "$@"
 if [[ -z "$out_dir" ]]; then
   echo "$(basename "$0"): give an output folder (see --help)" >&2
   exit 1

@@ -36,13 +36,8 @@ SlipEvent slip_event_from(const std::string& text) {
   return {values[0], values[1], values[2], values[3]};
 }
 
-}  // namespace
-
-void add_options(CLI::App& app, CliSettings& s) {
-  app.option_defaults()->always_capture_default();
-  app.set_config("--config", "", "Read options from a TOML/INI file (keys = long option names)");
-  app.allow_config_extras(CLI::config_extras_mode::error);
-
+// The world, the run's length and seed, and where its messages go.
+void add_run_options(CLI::App& app, CliSettings& s) {
   app.add_option("--world", s.world_path, "World: a BotLab .map (log-odds > 0 are walls)")
       ->required()
       ->check(CLI::ExistingFile);
@@ -53,6 +48,10 @@ void add_options(CLI::App& app, CliSettings& s) {
   app.add_option("--lcm-url", s.lcm_url,
                  "Publish live on this LCM (e.g. udpm://239.255.76.67:7667?ttl=0); without "
                  "another command source, take MBOT_MOTOR_COMMAND from it");
+}
+
+// Where the motor commands come from (one source at most) and the scripted sources' settings.
+void add_command_options(CLI::App& app, CliSettings& s) {
   auto* cmd_log = app.add_option("--cmd-log", s.cmd_log_path,
                                  "Replay the MBOT_MOTOR_COMMAND messages of this log, timed "
                                  "from its first event")
@@ -87,6 +86,10 @@ void add_options(CLI::App& app, CliSettings& s) {
       ->check(CLI::PositiveNumber);
   app.add_option("--square-side-m", s.square.side_m, "Side of --script square [m]");
   app.add_option("--square-laps", s.square.laps, "Laps of --script square");
+}
+
+// Wall-clock pacing, output and the noise preset.
+void add_pacing_and_noise_options(CLI::App& app, CliSettings& s) {
   app.add_option("--real-time-factor", s.real_time_factor,
                  "Pace simulated time at this multiple of wall time; 0 = as fast as possible "
                  "(0 unless given, or 1 when commands come from a live LCM)")
@@ -97,7 +100,10 @@ void add_options(CLI::App& app, CliSettings& s) {
                  "noise; sim/lib/noise_presets.hpp) or ideal (none). Options given explicitly "
                  "override the preset")
       ->check(CLI::IsMember({"ideal", "realistic"}));
+}
 
+// The true robot's geometry and rates.
+void add_robot_group(CLI::App& app, CliSettings& s) {
   SimOptions& o = s.sim;
   auto* robot = app.add_option_group("Robot", "The true robot (defaults: MBot Classic)");
   robot->add_option("--left-wheel-radius-m", o.robot.left_wheel_radius_m, "True tyre radius");
@@ -106,7 +112,11 @@ void add_options(CLI::App& app, CliSettings& s) {
   robot->add_option("--footprint-radius-m", o.robot.footprint_radius_m, "Collision circle");
   robot->add_option("--physics-rate-hz", o.physics_rate_hz, "Largest physics step = 1 / this");
   robot->add_option("--true-pose-rate-hz", o.true_pose_rate_hz, "TRUE_POSE rate");
+}
 
+// The motor model.
+void add_motor_group(CLI::App& app, CliSettings& s) {
+  SimOptions& o = s.sim;
   auto* motors = app.add_option_group("Motors", "Duty -> wheel speed (motor_model.hpp)");
   motors->add_option("--motor-time-constant-s", o.motors.time_constant_s);
   motors->add_option("--motor-noise-fraction", o.motors.noise_fraction, "Speed noise std / steady-state speed");
@@ -119,7 +129,11 @@ void add_options(CLI::App& app, CliSettings& s) {
       ->delimiter(',')
       ->expected(4);
   motors->add_option("--right-motor-fit", s.right_motor_fit, "As --left-motor-fit")->delimiter(',')->expected(4);
+}
 
+// Wheel slip.
+void add_slip_group(CLI::App& app, CliSettings& s) {
+  SimOptions& o = s.sim;
   auto* slip = app.add_option_group("Slip", "Wheel slip (robot_body.hpp)");
   slip->add_option("--left-slip", o.slip.left_fraction, "Constant slip fraction");
   slip->add_option("--right-slip", o.slip.right_fraction, "Constant slip fraction");
@@ -129,7 +143,11 @@ void add_options(CLI::App& app, CliSettings& s) {
   slip->add_option("--slip-noise-std-per-mps2", o.slip.noise_std_per_mps2, "Extra std per m/s^2 of wheel acceleration");
   slip->add_option("--slip-noise-std-per-radps", o.slip.noise_std_per_radps, "Extra std per rad/s of turn rate");
   slip->add_option("--slip-noise-correlation-s", o.slip.noise_correlation_s, "Correlation time of the random slip [s]");
+}
 
+// Encoders, IMU and lidar.
+void add_sensor_group(CLI::App& app, CliSettings& s) {
+  SimOptions& o = s.sim;
   auto* sensors = app.add_option_group("Sensors", "Encoders, IMU, lidar");
   sensors->add_option("--gear-ratio", o.encoders.gear_ratio);
   sensors->add_option("--encoder-counts-per-motor-rev", o.encoders.counts_per_motor_rev);
@@ -143,7 +161,11 @@ void add_options(CLI::App& app, CliSettings& s) {
   sensors->add_option("--lidar-max-range-m", o.lidar.max_range_m);
   sensors->add_option("--lidar-noise-m", o.lidar.range_noise_std_m, "Range noise std");
   sensors->add_option("--lidar-dropout", o.lidar.dropout_probability, "Per-ray probability");
+}
 
+// The firmware's control loop.
+void add_firmware_group(CLI::App& app, CliSettings& s) {
+  SimOptions& o = s.sim;
   auto* firmware = app.add_option_group("Firmware", "The control loop (firmware_sil.hpp)");
   firmware->add_option("--firmware-rate-hz", o.firmware.loop_rate_hz, "Control loop rate");
   firmware->add_option("--max-wheel-speed-mps", o.firmware.drive.max_wheel_mps);
@@ -157,6 +179,22 @@ void add_options(CLI::App& app, CliSettings& s) {
   firmware->add_option("--gyrodometry-threshold-rad", o.firmware.drive.gyrodometry.threshold_rad,
                        "Per-loop |gyro - odometry| heading change above which gyrodometry takes "
                        "the gyro's (the firmware's default is the report's)");
+}
+
+}  // namespace
+
+void add_options(CLI::App& app, CliSettings& s) {
+  app.option_defaults()->always_capture_default();
+  app.set_config("--config", "", "Read options from a TOML/INI file (keys = long option names)");
+  app.allow_config_extras(CLI::config_extras_mode::error);
+  add_run_options(app, s);
+  add_command_options(app, s);
+  add_pacing_and_noise_options(app, s);
+  add_robot_group(app, s);
+  add_motor_group(app, s);
+  add_slip_group(app, s);
+  add_sensor_group(app, s);
+  add_firmware_group(app, s);
 }
 
 namespace {

@@ -50,46 +50,42 @@ std::vector<std::string> default_localization_worlds() {
   return worlds;
 }
 
-int main(int argc, char** argv) {
-  namespace ex = botlab::sim::experiments;
-  ex::GlobalLocalizationExperimentOptions localization = ex::default_global_localization_experiment();
-  const std::map<std::string, std::function<ExperimentOutput(const RunSetup&)>> experiments = {
-      {"calibration", ex::calibration_output},
-      {"wheel-steps", ex::wheel_steps_output},
-      {"odometry-rectangle", ex::odometry_rectangle_output},
-      {"gyrodometry", ex::gyrodometry_output},
-      {"body-steps", ex::body_steps_output},
-      {"rtr-square", ex::rtr_square_output},
-      {"global-localization",
-       [&localization](const RunSetup& s) { return ex::global_localization_output(s, localization); }},
-  };
-  CLI::App app{
-      "botlab-sim-experiment: run one of the report's experiments on the simulator; "
-      "writes NAME.log, NAME*.csv and NAME.json into --out-dir"};
+namespace {
+
+namespace ex = botlab::sim::experiments;
+
+// The command line besides the experiments' own options.
+struct CommandLine {
   std::string name;
   std::string out_dir;
   std::string noise = "realistic";
   uint64_t seed = 1;
-  std::vector<std::string> names;
-  for (const auto& e : experiments) names.push_back(e.first);
-  app.add_option("experiment", name, "Experiment")->required()->check(CLI::IsMember(names));
-  app.add_option("--out-dir", out_dir, "Directory for the outputs (created)")->required();
-  app.add_option("--seed", seed, "Seed of every noise source")->capture_default_str();
-  app.add_option("--noise", noise, "Noise preset (sim/lib/noise_presets.hpp)")
+  std::vector<std::string> maze_specs;  // global-localization --maze
+  bool symmetric_room = false;          // global-localization --symmetric-room
+};
+
+void add_common_options(CLI::App& app, const std::vector<std::string>& names, CommandLine& cl) {
+  app.add_option("experiment", cl.name, "Experiment")->required()->check(CLI::IsMember(names));
+  app.add_option("--out-dir", cl.out_dir, "Directory for the outputs (created)")->required();
+  app.add_option("--seed", cl.seed, "Seed of every noise source")->capture_default_str();
+  app.add_option("--noise", cl.noise, "Noise preset (sim/lib/noise_presets.hpp)")
       ->capture_default_str()
       ->check(CLI::IsMember({"ideal", "realistic"}));
+}
+
+// global-localization: the worlds and the trials.
+void add_localization_run_options(CLI::App& app, ex::GlobalLocalizationExperimentOptions& localization,
+                                  CommandLine& cl) {
   app.add_option("--world", localization.world_paths,
                  "global-localization: a world .map (repeat; default: obstacle_slam and convex from the shared "
                  "data, the 7x7 and 8x6 mazes)")
       ->check(CLI::ExistingFile)
       ->group("global-localization");
-  std::vector<std::string> maze_specs;
-  bool symmetric_room = false;
-  app.add_option("--maze", maze_specs,
+  app.add_option("--maze", cl.maze_specs,
                  "global-localization: a generated maze world, COLUMNSxROWS:CORRIDOR_M:SEED[:LOOP_FRACTION] (repeat; "
                  "written to OUT_DIR/worlds/NAME.map and added to the worlds)")
       ->group("global-localization");
-  app.add_flag("--symmetric-room", symmetric_room,
+  app.add_flag("--symmetric-room", cl.symmetric_room,
                "global-localization: add the room mirror-symmetric about both axes (every pose has a twin)")
       ->group("global-localization");
   app.add_option("--trials", localization.trials_per_world, "global-localization: random starts per world")
@@ -106,6 +102,10 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str()
       ->group("global-localization");
+}
+
+// global-localization: the filter, the records and active disambiguation.
+void add_localization_filter_options(CLI::App& app, ex::GlobalLocalizationExperimentOptions& localization) {
   botlab::slam::SlamOptions& gl = localization.slam;
   app.add_option("--global-particles", gl.global.initial_particles,
                  "global-localization: particles of the initial spread")
@@ -156,42 +156,80 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str()
       ->group("global-localization");
+}
+
+// global-localization's worlds: the generated ones (--maze, --symmetric-room), written to
+// OUT_DIR/worlds, after those given (--world), or the default worlds when neither was given.
+void choose_localization_worlds(const CommandLine& cl, ex::GlobalLocalizationExperimentOptions& localization) {
+  std::vector<ex::LocalizationWorld> generated;
+  for (const std::string& spec : cl.maze_specs) generated.push_back(ex::generated_maze(spec));
+  if (cl.symmetric_room) generated.push_back(ex::symmetric_room());
+  if (cl.name == "global-localization" && localization.world_paths.empty() && generated.empty()) {
+    localization.world_paths = default_localization_worlds();
+  }
+  for (const ex::LocalizationWorld& w : generated) {
+    const std::filesystem::path dir = std::filesystem::path(cl.out_dir) / "worlds";
+    std::filesystem::create_directories(dir);
+    const std::string path = (dir / (w.name + ".map")).string();
+    botlab::write_map_file(w.grid, path);
+    std::printf("%s: %s\n", path.c_str(), w.description.c_str());
+    localization.world_paths.push_back(path);
+  }
+}
+
+// Runs the experiment with its main run logged to STEM.log; writes STEM*.csv and STEM.json and
+// prints the summary. Returns the exit status: 0, or 2 when the run's claim does not hold.
+int run_and_write(const std::function<ExperimentOutput(const RunSetup&)>& experiment, const CommandLine& cl) {
+  const std::string stem = (std::filesystem::path(cl.out_dir) / cl.name).string();
+  RunSetup setup;
+  setup.seed = cl.seed;
+  setup.noise = *botlab::sim::parse_noise_preset(cl.noise);
+  botlab::LogWriter writer(stem + ".log");
+  botlab::sim::MessageObserver log(botlab::sim::log_publisher(writer));
+  setup.observers.push_back(&log);
+  const ExperimentOutput out = experiment(setup);
+  writer.flush();
+  for (const auto& [suffix, table] : out.tables) table.write(stem + suffix + ".csv");
+  nlohmann::json json = out.numbers;
+  json["experiment"] = cl.name;
+  json["seed"] = cl.seed;
+  json["noise"] = cl.noise;
+  std::ofstream(stem + ".json") << json.dump(2) << '\n';
+  std::printf("%s\n", out.summary.c_str());
+  std::printf("wrote %s.log, %s.json and %zu CSV files\n", stem.c_str(), stem.c_str(), out.tables.size());
+  return out.claims_hold ? 0 : 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ex::GlobalLocalizationExperimentOptions localization = ex::default_global_localization_experiment();
+  const std::map<std::string, std::function<ExperimentOutput(const RunSetup&)>> experiments = {
+      {"calibration", ex::calibration_output},
+      {"wheel-steps", ex::wheel_steps_output},
+      {"odometry-rectangle", ex::odometry_rectangle_output},
+      {"gyrodometry", ex::gyrodometry_output},
+      {"body-steps", ex::body_steps_output},
+      {"rtr-square", ex::rtr_square_output},
+      {"global-localization",
+       [&localization](const RunSetup& s) { return ex::global_localization_output(s, localization); }},
+  };
+  CLI::App app{
+      "botlab-sim-experiment: run one of the report's experiments on the simulator; "
+      "writes NAME.log, NAME*.csv and NAME.json into --out-dir"};
+  CommandLine cl;
+  std::vector<std::string> names;
+  for (const auto& e : experiments) names.push_back(e.first);
+  add_common_options(app, names, cl);
+  add_localization_run_options(app, localization, cl);
+  add_localization_filter_options(app, localization);
   CLI11_PARSE(app, argc, argv);
+  botlab::slam::SlamOptions& gl = localization.slam;
   gl.filter.kld.max_particles = std::max(gl.filter.kld.max_particles, gl.global.initial_particles);
   try {
-    std::filesystem::create_directories(out_dir);
-    std::vector<ex::LocalizationWorld> generated;
-    for (const std::string& spec : maze_specs) generated.push_back(ex::generated_maze(spec));
-    if (symmetric_room) generated.push_back(ex::symmetric_room());
-    if (name == "global-localization" && localization.world_paths.empty() && generated.empty()) {
-      localization.world_paths = default_localization_worlds();
-    }
-    for (const ex::LocalizationWorld& w : generated) {
-      const std::filesystem::path dir = std::filesystem::path(out_dir) / "worlds";
-      std::filesystem::create_directories(dir);
-      const std::string path = (dir / (w.name + ".map")).string();
-      botlab::write_map_file(w.grid, path);
-      std::printf("%s: %s\n", path.c_str(), w.description.c_str());
-      localization.world_paths.push_back(path);
-    }
-    const std::string stem = (std::filesystem::path(out_dir) / name).string();
-    RunSetup setup;
-    setup.seed = seed;
-    setup.noise = *botlab::sim::parse_noise_preset(noise);
-    botlab::LogWriter writer(stem + ".log");
-    botlab::sim::MessageObserver log(botlab::sim::log_publisher(writer));
-    setup.observers.push_back(&log);
-    const ExperimentOutput out = experiments.at(name)(setup);
-    writer.flush();
-    for (const auto& [suffix, table] : out.tables) table.write(stem + suffix + ".csv");
-    nlohmann::json json = out.numbers;
-    json["experiment"] = name;
-    json["seed"] = seed;
-    json["noise"] = noise;
-    std::ofstream(stem + ".json") << json.dump(2) << '\n';
-    std::printf("%s\n", out.summary.c_str());
-    std::printf("wrote %s.log, %s.json and %zu CSV files\n", stem.c_str(), stem.c_str(), out.tables.size());
-    return out.claims_hold ? 0 : 2;
+    std::filesystem::create_directories(cl.out_dir);
+    choose_localization_worlds(cl, localization);
+    return run_and_write(experiments.at(cl.name), cl);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "botlab-sim-experiment: error: %s\n", e.what());
     return 1;

@@ -254,6 +254,16 @@ CsvTable rtr_table(const RtrSeries& s) {
   return t;
 }
 
+// One line per lap of `r`: "  WHATlap N ends at T s, truth D m from the start".
+std::string lap_lines(const char* what, const RtrRun& r) {
+  std::string lines;
+  for (std::size_t i = 0; i < r.lap_end_s.size(); ++i) {
+    lines += format("  %slap %zu ends at %.1f s, truth %.3f m from the start\n", what, i + 1, r.lap_end_s[i],
+                    r.lap_end_truth_distance_m[i]);
+  }
+  return lines;
+}
+
 std::string rtr_line(const char* what, const RtrRun& r) {
   return format(
       "  %s: %s at %.1f s; end: truth %.3f m from the start, odometry %.3f m; odometry "
@@ -281,10 +291,7 @@ ExperimentOutput odometry_rectangle_output(const RunSetup& setup) {
   out.summary =
       format("%.2f m x %.2f m rectangle, %d laps, RTR on odometry (1 cm waypoints):\n", r.width_m, r.height_m, r.laps) +
       rtr_line("odometry", r.run);
-  for (std::size_t i = 0; i < r.run.lap_end_s.size(); ++i) {
-    out.summary += format("  lap %zu ends at %.1f s, truth %.3f m from the start\n", i + 1, r.run.lap_end_s[i],
-                          r.run.lap_end_truth_distance_m[i]);
-  }
+  out.summary += lap_lines("", r.run);
   out.summary += format("claim: %s", out.claims_hold ? "holds" : "FAILS");
   return out;
 }
@@ -309,10 +316,7 @@ ExperimentOutput rtr_square_output(const RunSetup& setup) {
   out.tables.emplace_back("_true_pose", rtr_table(r.on_true_pose.series));
   out.summary = format("1 m square x %d, RTR (defaults):\n", r.laps) + rtr_line("on odometry ", r.on_odometry) +
                 rtr_line("on TRUE_POSE", r.on_true_pose);
-  for (std::size_t i = 0; i < r.on_odometry.lap_end_s.size(); ++i) {
-    out.summary += format("  on odometry, lap %zu ends at %.1f s, truth %.3f m from the start\n", i + 1,
-                          r.on_odometry.lap_end_s[i], r.on_odometry.lap_end_truth_distance_m[i]);
-  }
+  out.summary += lap_lines("on odometry, ", r.on_odometry);
   out.summary += format("claim: %s", out.claims_hold ? "holds" : "FAILS");
   return out;
 }

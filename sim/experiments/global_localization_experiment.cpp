@@ -257,6 +257,76 @@ class Disambiguator {
   std::optional<TimestampUs> leg_started_us_;
 };
 
+// The cells a trial may start at (clear_cells); throws std::invalid_argument naming the world
+// when there is none.
+std::vector<CellIndex> start_cells(const planning::DistanceGrid& grid, const OccupancyGrid& map,
+                                   const std::string& world_name, const GlobalLocalizationExperimentOptions& o) {
+  std::vector<CellIndex> cells = clear_cells(grid, map, o.start_clearance_m);
+  if (cells.empty()) {
+    throw std::invalid_argument("global localization: " + world_name + " has no free cell " +
+                                std::to_string(o.start_clearance_m) + " m clear of walls and unknown space");
+  }
+  return cells;
+}
+
+// A random start (into `start`) and the random route from it, long enough for the whole run, in
+// the start frame (RTR's waypoints); the start alone when no goal is reachable (the robot stays).
+std::vector<Pose2> draw_start_and_route(const OccupancyGrid& map, const planning::DistanceGrid& grid,
+                                        const std::vector<CellIndex>& cells,
+                                        const GlobalLocalizationExperimentOptions& o, Rng& rng, Pose2& start) {
+  const Point2 p = random_point(cells, map, rng);
+  start = {p.x, p.y, rng.uniform(-kPi, kPi)};
+  const double speed_mps = o.controller.limits.max_v_mps;
+  std::vector<Pose2> route = random_route(map, grid, cells, start, 1.5 * speed_mps * o.duration_s, o, rng);
+  if (route.empty()) route.push_back(start);
+  return in_start_frame(start, route);
+}
+
+// The measures after the first confident scan `first` (see GlobalLocalizationTrial).
+void score_after_confidence(const std::vector<ScanRecord>& r, std::vector<ScanRecord>::const_iterator first,
+                            const GlobalLocalizationExperimentOptions& o, GlobalLocalizationTrial& t) {
+  auto within = [&](const ScanRecord& s) { return s.error_m <= o.tolerance_m && s.error_rad <= o.tolerance_rad; };
+  t.confident_scan = first->scan;
+  t.confident_time_s = first->t_s - r.front().t_s;
+  t.error_at_confident_m = first->error_m;
+  t.error_at_confident_rad = first->error_rad;
+  t.correct_at_confident = within(*first);
+  t.fit_at_confident = first->fit_fraction;
+  t.min_fit_after = first->fit_fraction;
+  t.stayed_correct = true;
+  double sum2 = 0.0;
+  for (auto it = first; it != r.end(); ++it) {
+    t.stayed_correct = t.stayed_correct && within(*it);
+    t.min_fit_after = std::min(t.min_fit_after, it->fit_fraction);
+    t.max_error_after_m = std::max(t.max_error_after_m, it->error_m);
+    t.max_error_after_rad = std::max(t.max_error_after_rad, it->error_rad);
+    sum2 += it->error_m * it->error_m;
+  }
+  t.rms_error_after_m = std::sqrt(sum2 / static_cast<double>(r.end() - first));
+  t.success = *t.confident_scan <= o.target_scans && t.stayed_correct;
+  t.right_by_end = t.stayed_correct;
+}
+
+// A trial's measures from its scan records, scored against the truth within o.tolerance_*.
+void score_scans(const std::vector<ScanRecord>& r, const GlobalLocalizationExperimentOptions& o,
+                 GlobalLocalizationTrial& t) {
+  auto within = [&](const ScanRecord& s) { return s.error_m <= o.tolerance_m && s.error_rad <= o.tolerance_rad; };
+  for (const ScanRecord& s : r) {
+    t.false_confident_scans += s.confident && !within(s);
+    if (s.ambiguous && !t.ambiguous_scan) t.ambiguous_scan = s.scan;
+    t.ambiguous_scans += s.ambiguous;
+    t.max_places = std::max(t.max_places, s.places);
+    t.searches += s.searched;
+  }
+  t.ambiguous_at_end = !r.empty() && r.back().ambiguous;
+  for (std::size_t i = r.size(); i-- > 0;) {
+    if (!within(r[i])) break;
+    t.truth_converged_scan = r[i].scan;
+  }
+  const auto first = std::find_if(r.begin(), r.end(), [](const ScanRecord& s) { return s.confident; });
+  if (first != r.end()) score_after_confidence(r, first, o, t);
+}
+
 std::string stem_of(const std::string& path) { return std::filesystem::path(path).stem().string(); }
 
 }  // namespace
@@ -277,22 +347,13 @@ GlobalLocalizationTrial run_global_localization_trial(const OccupancyGrid& map, 
                                                       const GlobalLocalizationExperimentOptions& o,
                                                       const std::vector<SimObserver*>& observers, bool keep_records) {
   const planning::DistanceGrid grid(map);  // unknown cells are obstacles: starts and goals are in the known map
-  const std::vector<CellIndex> cells = clear_cells(grid, map, o.start_clearance_m);
-  if (cells.empty()) {
-    throw std::invalid_argument("global localization: " + world_name + " has no free cell " +
-                                std::to_string(o.start_clearance_m) + " m clear of walls and unknown space");
-  }
-  Rng rng(seed, "start_and_route");
-  const Point2 p = random_point(cells, map, rng);
+  const std::vector<CellIndex> cells = start_cells(grid, map, world_name, o);
   GlobalLocalizationTrial t;
   t.world = world_name;
   t.trial = trial;
   t.seed = seed;
-  t.start = {p.x, p.y, rng.uniform(-kPi, kPi)};
-  const double speed_mps = o.controller.limits.max_v_mps;
-  std::vector<Pose2> route = random_route(map, grid, cells, t.start, 1.5 * speed_mps * o.duration_s, o, rng);
-  if (route.empty()) route.push_back(t.start);  // no reachable goal: the robot stays
-  route = in_start_frame(t.start, route);       // RTR waypoints are in the start frame
+  Rng rng(seed, "start_and_route");
+  const std::vector<Pose2> route = draw_start_and_route(map, grid, cells, o, rng, t.start);
 
   SimOptions so;
   apply_noise_preset(o.noise, so);
@@ -321,54 +382,19 @@ GlobalLocalizationTrial run_global_localization_trial(const OccupancyGrid& map, 
   sim.add_observer(loc);
   sim.run_until(seconds_to_us(o.duration_s));
   loc.finish();
+
   t.disambiguation_legs = disambiguator.legs;
   t.no_viewpoint = disambiguator.no_viewpoint;
   t.disambiguation_m = disambiguator.planned_m;
-
-  const std::vector<ScanRecord>& r = loc.records;
-  t.scans = static_cast<int>(r.size());
+  t.scans = static_cast<int>(loc.records.size());
   t.cpu_s = loc.cpu_s;
   t.driven_m = loc.driven_m();
   t.collisions = sim.stats().collisions;
   t.max_particles = loc.max_particles;
-  t.final_particles = r.empty() ? 0 : r.back().particles;
+  t.final_particles = loc.records.empty() ? 0 : loc.records.back().particles;
   t.confidence_losses = loc.confidence_losses;
-  auto within = [&](const ScanRecord& s) { return s.error_m <= o.tolerance_m && s.error_rad <= o.tolerance_rad; };
-  for (const ScanRecord& s : r) {
-    t.false_confident_scans += s.confident && !within(s);
-    if (s.ambiguous && !t.ambiguous_scan) t.ambiguous_scan = s.scan;
-    t.ambiguous_scans += s.ambiguous;
-    t.max_places = std::max(t.max_places, s.places);
-    t.searches += s.searched;
-  }
-  t.ambiguous_at_end = !r.empty() && r.back().ambiguous;
-  for (std::size_t i = r.size(); i-- > 0;) {
-    if (!within(r[i])) break;
-    t.truth_converged_scan = r[i].scan;
-  }
-  const auto first = std::find_if(r.begin(), r.end(), [](const ScanRecord& s) { return s.confident; });
-  if (first != r.end()) {
-    t.confident_scan = first->scan;
-    t.confident_time_s = first->t_s - r.front().t_s;
-    t.error_at_confident_m = first->error_m;
-    t.error_at_confident_rad = first->error_rad;
-    t.correct_at_confident = within(*first);
-    t.fit_at_confident = first->fit_fraction;
-    t.min_fit_after = first->fit_fraction;
-    t.stayed_correct = true;
-    double sum2 = 0.0;
-    for (auto it = first; it != r.end(); ++it) {
-      t.stayed_correct = t.stayed_correct && within(*it);
-      t.min_fit_after = std::min(t.min_fit_after, it->fit_fraction);
-      t.max_error_after_m = std::max(t.max_error_after_m, it->error_m);
-      t.max_error_after_rad = std::max(t.max_error_after_rad, it->error_rad);
-      sum2 += it->error_m * it->error_m;
-    }
-    t.rms_error_after_m = std::sqrt(sum2 / static_cast<double>(r.end() - first));
-    t.success = *t.confident_scan <= o.target_scans && t.stayed_correct;
-    t.right_by_end = t.stayed_correct;
-  }
-  if (keep_records) t.records = r;
+  score_scans(loc.records, o, t);
+  if (keep_records) t.records = loc.records;
   return t;
 }
 
@@ -521,13 +547,32 @@ nlohmann::json to_json(const GlobalLocalizationResult& result) {
   return j;
 }
 
-ExperimentOutput global_localization_output(const RunSetup& setup, const GlobalLocalizationExperimentOptions& options) {
-  const GlobalLocalizationResult result = run_global_localization_experiment(setup, options);
-  ExperimentOutput out;
-  out.numbers = to_json(result);
+namespace {
+
+// The index of the trial's world in result.worlds (as a CSV number).
+double world_index(const GlobalLocalizationResult& result, const GlobalLocalizationTrial& t) {
+  const auto it = std::find_if(result.worlds.begin(), result.worlds.end(),
+                               [&](const GlobalLocalizationWorldSummary& w) { return w.world == t.world; });
+  return static_cast<double>(it - result.worlds.begin());
+}
+
+// One row per trial.
+CsvTable trials_table(const GlobalLocalizationResult& result) {
   CsvTable trials({"world_index", "trial", "seed", "start_x", "start_y", "start_theta", "confident_scan",
                    "error_at_confident_m", "error_at_confident_rad", "stayed_correct", "max_error_after_m",
                    "rms_error_after_m", "false_confident_scans", "truth_converged_scan", "success", "max_particles"});
+  for (const GlobalLocalizationTrial& t : result.trials) {
+    trials.add({world_index(result, t), static_cast<double>(t.trial), static_cast<double>(t.seed), t.start.x, t.start.y,
+                t.start.theta, t.confident_scan ? *t.confident_scan : -1.0, t.error_at_confident_m,
+                t.error_at_confident_rad, t.stayed_correct ? 1.0 : 0.0, t.max_error_after_m, t.rms_error_after_m,
+                static_cast<double>(t.false_confident_scans), t.truth_converged_scan ? *t.truth_converged_scan : -1.0,
+                t.success ? 1.0 : 0.0, static_cast<double>(t.max_particles)});
+  }
+  return trials;
+}
+
+// One row per kept scan record of every trial.
+CsvTable scans_table(const GlobalLocalizationResult& result) {
   CsvTable scans({"world_index",
                   "trial",
                   "scan",
@@ -551,15 +596,8 @@ ExperimentOutput global_localization_output(const RunSetup& setup, const GlobalL
                   "rival_y",
                   "rival_theta",
                   "rival_error_m"});
-  std::vector<std::string> names;
-  for (const auto& w : result.worlds) names.push_back(w.world);
   for (const GlobalLocalizationTrial& t : result.trials) {
-    const double w = static_cast<double>(std::find(names.begin(), names.end(), t.world) - names.begin());
-    trials.add({w, static_cast<double>(t.trial), static_cast<double>(t.seed), t.start.x, t.start.y, t.start.theta,
-                t.confident_scan ? *t.confident_scan : -1.0, t.error_at_confident_m, t.error_at_confident_rad,
-                t.stayed_correct ? 1.0 : 0.0, t.max_error_after_m, t.rms_error_after_m,
-                static_cast<double>(t.false_confident_scans), t.truth_converged_scan ? *t.truth_converged_scan : -1.0,
-                t.success ? 1.0 : 0.0, static_cast<double>(t.max_particles)});
+    const double w = world_index(result, t);
     for (const ScanRecord& r : t.records) {
       scans.add({w,
                  static_cast<double>(t.trial),
@@ -586,16 +624,19 @@ ExperimentOutput global_localization_output(const RunSetup& setup, const GlobalL
                  r.rival_error_m});
     }
   }
-  out.tables.emplace_back("-trials", std::move(trials));
-  out.tables.emplace_back("-scans", std::move(scans));
-  char line[480];
-  out.summary = "global localization, " + std::to_string(options.trials_per_world) + " random starts per world, " +
-                "success = confident within " + std::to_string(options.target_scans) + " scans and within " +
-                std::to_string(options.tolerance_m).substr(0, 4) + " m / " +
-                std::to_string(options.tolerance_rad).substr(0, 4) + " rad from then on:";
+  return scans;
+}
+
+// The printed summary: the settings, then one line per world and one for all.
+std::string summary_text(const GlobalLocalizationResult& result, const GlobalLocalizationExperimentOptions& options) {
+  std::string summary = "global localization, " + std::to_string(options.trials_per_world) +
+                        " random starts per world, " + "success = confident within " +
+                        std::to_string(options.target_scans) + " scans and within " +
+                        std::to_string(options.tolerance_m).substr(0, 4) + " m / " +
+                        std::to_string(options.tolerance_rad).substr(0, 4) + " rad from then on:";
   std::vector<GlobalLocalizationWorldSummary> rows = result.worlds;
   rows.push_back(result.all);
-  out.claims_hold = !result.worlds.empty();
+  char line[480];
   for (const GlobalLocalizationWorldSummary& s : rows) {
     std::snprintf(line, sizeof line,
                   "\n  %-28s success %3d/%-3d (%.1f%%), confident %d, right by the end %d, false confidence %d, "
@@ -605,8 +646,21 @@ ExperimentOutput global_localization_output(const RunSetup& setup, const GlobalL
                   s.right_by_end, s.false_confidence_trials, s.ambiguous_trials, s.ambiguous_at_end,
                   s.disambiguation_legs, s.trials_with_legs, s.scans_median, s.scans_p95, s.scans_max,
                   s.rms_after_median_m, s.cpu_per_scan_ms);
-    out.summary += line;
+    summary += line;
   }
+  return summary;
+}
+
+}  // namespace
+
+ExperimentOutput global_localization_output(const RunSetup& setup, const GlobalLocalizationExperimentOptions& options) {
+  const GlobalLocalizationResult result = run_global_localization_experiment(setup, options);
+  ExperimentOutput out;
+  out.numbers = to_json(result);
+  out.tables.emplace_back("-trials", trials_table(result));
+  out.tables.emplace_back("-scans", scans_table(result));
+  out.summary = summary_text(result, options);
+  out.claims_hold = !result.worlds.empty();
   for (const GlobalLocalizationWorldSummary& s : result.worlds) {
     out.claims_hold = out.claims_hold && s.successes >= 0.95 * s.trials;
   }

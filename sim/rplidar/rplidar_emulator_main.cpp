@@ -4,6 +4,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -11,6 +12,10 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -61,15 +66,12 @@ class TruthLog {
   int64_t revolution_ = -1;
 };
 
-}  // namespace
+namespace emu = botlab::sim::rplidar;
 
-int main(int argc, char** argv) {
-  namespace emu = botlab::sim::rplidar;
-  CLI::App app{
-      "rplidar_emulator: an emulated Slamtec RPLidar A1/A2 on a pseudo-terminal, "
-      "its scans cast by the simulator's lidar model in a world"};
+void log_line(const std::string& line) { std::fprintf(stderr, "rplidar_emulator: %s\n", line.c_str()); }
+
+struct CommandLine {
   emu::EmulatorOptions o;
-  o.lidar.max_range_m = 12.0;
   std::string world_path;
   std::vector<double> pose{0.0, 0.0, 0.0};
   std::string trajectory_path;
@@ -80,11 +82,16 @@ int main(int argc, char** argv) {
   bool control_stdin = false;
   double duration_s = 0.0;
   int64_t latency_us = 1000;
-  app.add_option("--world", world_path, "World: a BotLab .map file (occupied cells are walls)")
+};
+
+// Where the lidar is and what it is: the world, its pose, the device model and its timing and noise.
+void add_device_options(CLI::App& app, CommandLine& cl) {
+  emu::EmulatorOptions& o = cl.o;
+  app.add_option("--world", cl.world_path, "World: a BotLab .map file (occupied cells are walls)")
       ->required()
       ->check(CLI::ExistingFile);
-  app.add_option("--pose", pose, "Lidar pose x,y,theta [m, m, rad] in the world")->delimiter(',')->expected(3);
-  app.add_option("--trajectory", trajectory_path,
+  app.add_option("--pose", cl.pose, "Lidar pose x,y,theta [m, m, rad] in the world")->delimiter(',')->expected(3);
+  app.add_option("--trajectory", cl.trajectory_path,
                  "Poses over time instead: lines 't x y theta' (s since start, m, m, rad)")
       ->check(CLI::ExistingFile);
   const std::map<std::string, emu::DeviceModel> models{{"a1", emu::DeviceModel::kA1}, {"a2", emu::DeviceModel::kA2}};
@@ -102,43 +109,138 @@ int main(int argc, char** argv) {
   app.add_option("--range-noise-m", o.lidar.range_noise_std_m, "Range noise std [m]")->capture_default_str();
   app.add_option("--dropout", o.lidar.dropout_probability, "Per-ray probability of no return")->capture_default_str();
   app.add_option("--max-range-m", o.lidar.max_range_m, "Longest return [m] (at most 16)")->capture_default_str();
-  app.add_option("--link", link_path,
+}
+
+// The terminal's link, the faults, the truth log and how long and how the bytes are delivered.
+void add_run_options(CLI::App& app, CommandLine& cl) {
+  app.add_option("--link", cl.link_path,
                  "Keep a symlink here to the current terminal (a udev-style name that survives unplugs)");
-  app.add_option("--fault", fault_specs,
+  app.add_option("--fault", cl.fault_specs,
                  "T=FAULT: at T seconds after start, one of garbage:N, drop:N, stall:S, unplug:S, "
                  "health:good|warning|error[:CODE[:sticky]], dtr:0|1 (repeatable)");
-  app.add_flag("--control-stdin", control_stdin, "Read faults as commands, one per line, on standard input");
-  app.add_option("--truth-log", truth_log_path, "Write every ray sent as lidar_t (one per revolution) to this LCM log");
-  app.add_option("--truth-channel", truth_channel, "Channel of the truth log")->capture_default_str();
-  app.add_option("--duration", duration_s, "Stop after this many seconds (0: until Ctrl-C)")
+  app.add_flag("--control-stdin", cl.control_stdin, "Read faults as commands, one per line, on standard input");
+  app.add_option("--truth-log", cl.truth_log_path,
+                 "Write every ray sent as lidar_t (one per revolution) to this LCM log");
+  app.add_option("--truth-channel", cl.truth_channel, "Channel of the truth log")->capture_default_str();
+  app.add_option("--duration", cl.duration_s, "Stop after this many seconds (0: until Ctrl-C)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--latency-us", latency_us,
+  app.add_option("--latency-us", cl.latency_us,
                  "Deliver bytes in bursts at most this often [us] (USB adapters deliver every 1-16 ms)")
       ->capture_default_str()
       ->check(CLI::Range(static_cast<int64_t>(100), static_cast<int64_t>(100000)));
+}
+
+// The --fault T=FAULT specs in time order (ties in the order given).
+std::vector<std::pair<double, emu::Fault>> fault_schedule(const std::vector<std::string>& specs) {
+  std::vector<std::pair<double, emu::Fault>> schedule;
+  for (const auto& spec : specs) {
+    const auto eq = spec.find('=');
+    if (eq == std::string::npos) throw std::invalid_argument("--fault '" + spec + "': expected T=FAULT");
+    std::size_t used = 0;
+    const double t = std::stod(spec.substr(0, eq), &used);
+    if (used != eq || !(t >= 0)) throw std::invalid_argument("--fault '" + spec + "': T must be seconds >= 0");
+    schedule.emplace_back(t, emu::parse_fault(spec.substr(eq + 1)));
+  }
+  std::stable_sort(schedule.begin(), schedule.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  return schedule;
+}
+
+// Faults typed on standard input, one per line, applied as each line completes; a bad line is
+// logged and ignored.
+class StdinCommands {
+ public:
+  explicit StdinCommands(bool open) : open_(open) {}
+  bool open() const { return open_; }
+
+  // Reads what standard input has and applies its complete lines.
+  void read_and_apply(emu::EmulatorRunner& runner) {
+    char buf[256];
+    const ssize_t n = read(0, buf, sizeof buf);
+    if (n <= 0) {
+      open_ = false;
+      return;
+    }
+    pending_.append(buf, static_cast<size_t>(n));
+    for (std::size_t nl; (nl = pending_.find('\n')) != std::string::npos;) {
+      std::string cmd = pending_.substr(0, nl);
+      pending_.erase(0, nl + 1);
+      while (!cmd.empty() && (cmd.back() == '\r' || cmd.back() == ' ')) cmd.pop_back();
+      if (cmd.empty()) continue;
+      try {
+        runner.apply(emu::parse_fault(cmd), wall_us());
+      } catch (const std::exception& e) {
+        log_line(std::string("ignored command: ") + e.what());
+      }
+    }
+  }
+
+ private:
+  bool open_;
+  std::string pending_;
+};
+
+// Serves the terminal until a signal or --duration, applying the scheduled faults on time and
+// stepping the device at most every latency_us (at once when a request arrives).
+void serve(emu::EmulatorRunner& runner, const std::vector<std::pair<double, emu::Fault>>& schedule,
+           const CommandLine& cl, int64_t start) {
+  std::size_t next_fault = 0;
+  StdinCommands commands(cl.control_stdin);
+  int64_t next_wake = start;
+  while (!g_stop) {
+    const int64_t now = wall_us();
+    if (cl.duration_s > 0 && now - start >= static_cast<int64_t>(cl.duration_s * 1e6)) break;
+    while (next_fault < schedule.size() && now - start >= static_cast<int64_t>(schedule[next_fault].first * 1e6)) {
+      runner.apply(schedule[next_fault].second, now);
+      ++next_fault;
+    }
+    if (now >= next_wake) {
+      runner.step(now);
+      next_wake = std::max(runner.next_step_time(), now + cl.latency_us);
+    }
+    pollfd fds[2] = {{runner.fd(), POLLIN, 0}, {commands.open() ? 0 : -1, POLLIN, 0}};
+    const int64_t wait_us = std::clamp<int64_t>(next_wake - wall_us(), 0, 50'000);
+    timespec ts{static_cast<time_t>(wait_us / 1'000'000), static_cast<long>((wait_us % 1'000'000) * 1000)};
+    if (ppoll(fds, 2, &ts, nullptr) > 0) {
+      if (fds[0].revents & POLLIN) next_wake = 0;  // a request: answer it now
+      if (commands.open() && (fds[1].revents & (POLLIN | POLLHUP))) commands.read_and_apply(runner);
+    }
+  }
+}
+
+std::string describe_stats(const emu::EmulatorRunner& runner) {
+  const auto& s = runner.device().stats();
+  return "stopped: " + std::to_string(s.nodes_sent) + " nodes, " + std::to_string(s.capsules_sent) + " capsules, " +
+         std::to_string(s.bytes_sent) + " B sent, " + std::to_string(s.requests) + " requests (" +
+         std::to_string(s.ignored_requests) + " ignored), garbage " + std::to_string(s.garbage_bytes) + " B, dropped " +
+         std::to_string(s.dropped_bytes) + " B, stalled samples " + std::to_string(s.stalled_samples) + ", resets " +
+         std::to_string(s.resets) + ", unplugs " + std::to_string(runner.unplugs()) + ", overflow " +
+         std::to_string(runner.overflow_bytes()) + " B";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "rplidar_emulator: an emulated Slamtec RPLidar A1/A2 on a pseudo-terminal, "
+      "its scans cast by the simulator's lidar model in a world"};
+  CommandLine cl;
+  cl.o.lidar.max_range_m = 12.0;
+  add_device_options(app, cl);
+  add_run_options(app, cl);
   CLI11_PARSE(app, argc, argv);
 
   try {
-    std::vector<std::pair<double, emu::Fault>> schedule;
-    for (const auto& spec : fault_specs) {
-      const auto eq = spec.find('=');
-      if (eq == std::string::npos) throw std::invalid_argument("--fault '" + spec + "': expected T=FAULT");
-      std::size_t used = 0;
-      const double t = std::stod(spec.substr(0, eq), &used);
-      if (used != eq || !(t >= 0)) throw std::invalid_argument("--fault '" + spec + "': T must be seconds >= 0");
-      schedule.emplace_back(t, emu::parse_fault(spec.substr(eq + 1)));
-    }
-    std::stable_sort(schedule.begin(), schedule.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-    const auto world = botlab::sim::World::from_map_file(world_path);
-    const emu::PoseTrack track = trajectory_path.empty() ? emu::PoseTrack({pose[0], pose[1], pose[2]})
-                                                         : emu::PoseTrack::from_file(trajectory_path);
+    const emu::EmulatorOptions& o = cl.o;
+    const std::vector<std::pair<double, emu::Fault>> schedule = fault_schedule(cl.fault_specs);
+    const auto world = botlab::sim::World::from_map_file(cl.world_path);
+    const emu::PoseTrack track = cl.trajectory_path.empty() ? emu::PoseTrack({cl.pose[0], cl.pose[1], cl.pose[2]})
+                                                            : emu::PoseTrack::from_file(cl.trajectory_path);
     const int64_t start = wall_us();
-    auto log = [](const std::string& line) { std::fprintf(stderr, "rplidar_emulator: %s\n", line.c_str()); };
     emu::EmulatorRunner runner(
-        o, world, [&](botlab::TimestampUs t) { return track.at(static_cast<double>(t - start) * 1e-6); }, link_path,
+        o, world, [&](botlab::TimestampUs t) { return track.at(static_cast<double>(t - start) * 1e-6); }, cl.link_path,
         [&](const std::string& line) {
-          log(line);
+          log_line(line);
           if (line.rfind("device ", 0) == 0) {
             std::printf("%s\n", line.c_str());  // for scripts: "device /dev/pts/N ..."
             std::fflush(stdout);
@@ -146,66 +248,19 @@ int main(int argc, char** argv) {
         },
         start);
     std::unique_ptr<TruthLog> truth;
-    if (!truth_log_path.empty()) {
-      truth = std::make_unique<TruthLog>(truth_log_path, truth_channel);
+    if (!cl.truth_log_path.empty()) {
+      truth = std::make_unique<TruthLog>(cl.truth_log_path, cl.truth_channel);
       runner.device().set_ray_observer([&](const emu::SentRay& r) { truth->add(r); });
     }
-    log(std::string("model ") + (o.model == emu::DeviceModel::kA2 ? "A2" : "A1") + ", " + std::to_string(o.baud) +
-        " baud, " + std::to_string(runner.device().rays_per_turn(false)) + " rays a turn (standard), " +
-        std::to_string(runner.device().rays_per_turn(true)) + " (express), " + std::to_string(o.scan_rate_hz) + " Hz");
+    log_line(std::string("model ") + (o.model == emu::DeviceModel::kA2 ? "A2" : "A1") + ", " + std::to_string(o.baud) +
+             " baud, " + std::to_string(runner.device().rays_per_turn(false)) + " rays a turn (standard), " +
+             std::to_string(runner.device().rays_per_turn(true)) + " (express), " + std::to_string(o.scan_rate_hz) +
+             " Hz");
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
     std::signal(SIGPIPE, SIG_IGN);
-
-    std::size_t next_fault = 0;
-    std::string stdin_line;
-    bool stdin_open = control_stdin;
-    int64_t next_wake = start;
-    while (!g_stop) {
-      const int64_t now = wall_us();
-      if (duration_s > 0 && now - start >= static_cast<int64_t>(duration_s * 1e6)) break;
-      while (next_fault < schedule.size() && now - start >= static_cast<int64_t>(schedule[next_fault].first * 1e6)) {
-        runner.apply(schedule[next_fault].second, now);
-        ++next_fault;
-      }
-      if (now >= next_wake) {
-        runner.step(now);
-        next_wake = std::max(runner.next_step_time(), now + latency_us);
-      }
-      pollfd fds[2] = {{runner.fd(), POLLIN, 0}, {stdin_open ? 0 : -1, POLLIN, 0}};
-      const int64_t wait_us = std::clamp<int64_t>(next_wake - wall_us(), 0, 50'000);
-      timespec ts{static_cast<time_t>(wait_us / 1'000'000), static_cast<long>((wait_us % 1'000'000) * 1000)};
-      if (ppoll(fds, 2, &ts, nullptr) > 0) {
-        if (fds[0].revents & POLLIN) next_wake = 0;  // a request: answer it now
-        if (stdin_open && (fds[1].revents & (POLLIN | POLLHUP))) {
-          char buf[256];
-          const ssize_t n = read(0, buf, sizeof buf);
-          if (n <= 0) {
-            stdin_open = false;
-          } else {
-            stdin_line.append(buf, static_cast<size_t>(n));
-            for (std::size_t nl; (nl = stdin_line.find('\n')) != std::string::npos;) {
-              std::string cmd = stdin_line.substr(0, nl);
-              stdin_line.erase(0, nl + 1);
-              while (!cmd.empty() && (cmd.back() == '\r' || cmd.back() == ' ')) cmd.pop_back();
-              if (cmd.empty()) continue;
-              try {
-                runner.apply(emu::parse_fault(cmd), wall_us());
-              } catch (const std::exception& e) {
-                log(std::string("ignored command: ") + e.what());
-              }
-            }
-          }
-        }
-      }
-    }
-    const auto& s = runner.device().stats();
-    log("stopped: " + std::to_string(s.nodes_sent) + " nodes, " + std::to_string(s.capsules_sent) + " capsules, " +
-        std::to_string(s.bytes_sent) + " B sent, " + std::to_string(s.requests) + " requests (" +
-        std::to_string(s.ignored_requests) + " ignored), garbage " + std::to_string(s.garbage_bytes) + " B, dropped " +
-        std::to_string(s.dropped_bytes) + " B, stalled samples " + std::to_string(s.stalled_samples) + ", resets " +
-        std::to_string(s.resets) + ", unplugs " + std::to_string(runner.unplugs()) + ", overflow " +
-        std::to_string(runner.overflow_bytes()) + " B");
+    serve(runner, schedule, cl, start);
+    log_line(describe_stats(runner));
   } catch (const std::exception& e) {
     std::cerr << "rplidar_emulator: error: " << e.what() << "\n";
     return 1;

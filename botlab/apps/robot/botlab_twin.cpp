@@ -61,8 +61,8 @@ using botlab::Pose2;
 using botlab::StampedPose2;
 using botlab::TimestampUs;
 
-constexpr int kUnavailable = 77;
-constexpr int kProgramNiceIncrement = 5;  // the emulator or the firmware image is missing (tests skip)
+constexpr int kUnavailable = 77;  // the emulator or the firmware image is missing (tests skip)
+constexpr int kProgramNiceIncrement = 5;
 
 volatile std::sig_atomic_t g_stop = 0;
 void on_signal(int) { g_stop = 1; }
@@ -319,6 +319,426 @@ pid_t spawn_logged(const std::vector<std::string>& words, const std::string& out
   return r == 0 ? pid : -1;
 }
 
+std::string pose_text(const Pose2& p) {
+  char text[96];
+  std::snprintf(text, sizeof text, "%.17g,%.17g,%.17g", p.x, p.y, p.theta);
+  return text;
+}
+
+// Wall seconds since the twin started.
+struct WallClock {
+  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+  double elapsed_s() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); }
+};
+
+std::string wait_for_hub(tw::HelperProcess& hub, const fs::path& out) {
+  const auto url_word = hub.wait_for("lcm ", 20.0);
+  if (!url_word) throw std::runtime_error("the LCM hub did not start (" + (out / "hub.err").string() + ")");
+  return *url_word;
+}
+
+std::string wait_for_board(tw::HelperProcess& board, const fs::path& out) {
+  const auto board_device = board.wait_for("board ", 60.0);
+  if (!board_device) {
+    throw std::runtime_error("the emulated board did not start: " + board.exit_description() + " (" +
+                             (out / "board.err").string() + ")");
+  }
+  return *board_device;
+}
+
+emu::EmulatorOptions lidar_emulator_options(const rb::ProgramConfig& lidar_config, uint64_t seed) {
+  emu::EmulatorOptions o;
+  o.model = lidar_config.baud > 115200 ? emu::DeviceModel::kA2 : emu::DeviceModel::kA1;
+  o.baud = lidar_config.baud;
+  o.seed = seed;
+  return o;
+}
+
+// The emulated robot, started in this order: the LCM hub, the board (its data port's pty), then
+// the lidar (its own pty), casting its rays from the board's true pose (`start` until the first).
+struct EmulatedRobot {
+  EmulatedRobot(const TwinCli& c, const HelperPaths& paths, const fs::path& out, const Pose2& start,
+                const botlab::OccupancyGrid& world, const rb::ProgramConfig& lidar_config)
+      : hub("hub", {paths.node, paths.harness + "/twin/hub.mjs"}, (out / "hub.err").string()),
+        lcm_url(wait_for_hub(hub, out)),
+        board("board",
+              {paths.node, paths.harness + "/twin/board.mjs", "--uf2", paths.uf2, "--plant", paths.plant, "--pty",
+               paths.pty, "--world", c.world, "--start", pose_text(start), "--seed", std::to_string(c.seed), "--noise",
+               c.noise},
+              (out / "board.err").string()),
+        board_device(wait_for_board(board, out)),
+        lidar_world(world),
+        lidar_log(out / "lidar_emulator.log"),
+        lidar(
+            lidar_emulator_options(lidar_config, c.seed), lidar_world,
+            [this, start](TimestampUs t) { return truth.at(t).value_or(start); }, "",
+            [this](const std::string& line) { lidar_log << line << "\n"
+                                                        << std::flush; }, wall_us()) {}
+
+  tw::HelperProcess hub;
+  const std::string lcm_url;
+  tw::HelperProcess board;
+  const std::string board_device;
+  tw::TruthTrack truth;
+  const botlab::sim::World lidar_world;
+  std::ofstream lidar_log;
+  emu::EmulatorRunner lidar;
+};
+
+// The robot's configuration with the emulated devices and the twin's LCM; SLAM starts at `start`.
+void wire_config(rb::RobotConfig& config, const EmulatedRobot& robot, const fs::path& out, const Pose2& start) {
+  config.lcm_url = robot.lcm_url;
+  config.program("bridge").device = robot.board_device;
+  config.program("lidar").device = robot.lidar.device_path();
+  config.log_dir = (out / "programs").string();
+  if (config.program("logger").enabled) {
+    say("the configuration's logger is left out: the twin writes every channel to " + (out / "twin.log").string());
+    config.program("logger").enabled = false;
+  }
+  if (start.x != 0 || start.y != 0 || start.theta != 0) {
+    auto& slam_options = config.program("slam").options;
+    for (const std::string& w : {std::string("--initial-pose"), std::to_string(start.x), std::to_string(start.y),
+                                 std::to_string(start.theta)}) {
+      slam_options.push_back(w);
+    }
+  }
+}
+
+// Speed lines of the board in a row with no new slip.
+class SlipWatch {
+ public:
+  explicit SlipWatch(const PlantThread& plant) : lines_seen_(plant.speed_lines()), slipped_seen_(plant.slipped_s()) {}
+  int steady_lines(const PlantThread& plant) {
+    if (plant.speed_lines() != lines_seen_) {
+      lines_seen_ = plant.speed_lines();
+      steady_lines_ = plant.slipped_s() == slipped_seen_ ? steady_lines_ + 1 : 0;
+      slipped_seen_ = plant.slipped_s();
+    }
+    return steady_lines_;
+  }
+
+ private:
+  int lines_seen_;
+  double slipped_seen_;
+  int steady_lines_ = 0;
+};
+
+// The board first runs on its own until it keeps up with the wall clock (node compiles the
+// emulator as it goes, so its first seconds are slow): a second with no slip, at most 20 s.
+void warm_up_board(const PlantThread& plant, tw::HelperProcess& board, const WallClock& clock) {
+  const double give_up_s = clock.elapsed_s() + 20.0;
+  SlipWatch watch(plant);
+  int steady_lines = 0;
+  while (steady_lines < 2 && clock.elapsed_s() < give_up_s && !g_stop && board.running()) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    steady_lines = watch.steady_lines(plant);
+  }
+  char text[128];
+  std::snprintf(text, sizeof text, "board warmed up: %.1f s emulated, %.2f s slipped", plant.emulated_s(),
+                plant.slipped_s());
+  say(text);
+}
+
+// When the robot may move: once SLAM has published for 2 s and the board has not slipped for 2
+// speed lines, or 20 s after the start.
+class MotionGate {
+ public:
+  explicit MotionGate(const PlantThread& plant) : plant_(plant), watch_(plant) {}
+  bool open(bool slam_pose_seen, double elapsed_s) {
+    if (first_slam_pose_us_ == 0 && slam_pose_seen) first_slam_pose_us_ = wall_us();
+    const int steady_lines = watch_.steady_lines(plant_);
+    const bool slam_running = first_slam_pose_us_ > 0 && wall_us() - first_slam_pose_us_ > 2'000'000;
+    return (slam_running && steady_lines >= 2) || elapsed_s > 20.0;
+  }
+
+ private:
+  const PlantThread& plant_;
+  SlipWatch watch_;
+  TimestampUs first_slam_pose_us_ = 0;
+};
+
+// --square: drive_square, started once the robot may move, stopped at the end.
+class SquareDrive {
+ public:
+  SquareDrive(const TwinCli& c, const std::string& lcm_url, const Pose2& start, const fs::path& out)
+      : c_(c),
+        lcm_url_(lcm_url),
+        start_(start),
+        log_path_((out / "programs" / "drive_square.log").string()),
+        program_(rb::resolve_program("drive_square", rb::self_directory())) {}
+
+  void poll(bool moving) {
+    if (c_.square_side_m > 0 && moving && pid_ < 0 && status_ < 0) {
+      pid_ =
+          spawn_logged({program_, "--lcm-url", lcm_url_, "--side", std::to_string(c_.square_side_m), "--loops",
+                        std::to_string(c_.square_loops), "--start",
+                        std::to_string(start_.x) + "," + std::to_string(start_.y) + "," + std::to_string(start_.theta)},
+                       log_path_);
+      if (pid_ < 0) throw std::runtime_error("cannot run " + program_);
+      say("drive_square: a " + std::to_string(c_.square_side_m) + " m square, " + std::to_string(c_.square_loops) +
+          " loop(s)");
+    }
+    if (pid_ > 0 && waitpid(pid_, &status_, WNOHANG) == pid_) pid_ = -1;
+  }
+  void stop() {
+    if (pid_ > 0) {
+      kill(pid_, SIGTERM);
+      waitpid(pid_, &status_, 0);
+    }
+  }
+
+ private:
+  const TwinCli& c_;
+  const std::string lcm_url_;
+  const Pose2 start_;
+  const std::string log_path_;
+  const std::string program_;
+  pid_t pid_ = -1;
+  int status_ = -1;
+};
+
+// How the run ended, and when the robot began to move.
+struct RunOutcome {
+  std::string end_reason = "duration reached";
+  bool ok = true;
+  double motion_start_s = -1.0;      // session seconds; -1: never moved
+  double slipped_at_motion_s = 0.0;  // the board's slip [s] when motion began
+};
+
+// "" while the board and the hub run, else which one stopped and how.
+std::string helper_failure(EmulatedRobot& robot, const PlantThread& plant, const fs::path& out) {
+  if (plant.board_ended() || !robot.board.running()) {
+    return "the emulated board stopped: " + robot.board.exit_description() + " (" + (out / "board.err").string() + ")";
+  }
+  if (!robot.hub.running()) return "the LCM hub stopped: " + robot.hub.exit_description();
+  return "";
+}
+
+// Steps the robot's programs and relays the truth as TRUE_POSE until the duration, the end of
+// exploration, a signal or a failure.
+RunOutcome run_robot(rb::RobotSession& session, EmulatedRobot& robot, PlantThread& plant, const Recorder& recorder,
+                     SquareDrive& square, const WallClock& clock, double duration_s, const fs::path& out) {
+  RunOutcome r;
+  MotionGate gate(plant);
+  bool moving = false;
+  while (true) {
+    if (g_stop) {
+      r.end_reason = "interrupted";
+      break;
+    }
+    if (!session.step(10)) {
+      r.ok = false;
+      r.end_reason = "program failure: " + session.supervisor().failure();
+      break;
+    }
+    for (const StampedPose2& t : plant.take_truth()) {
+      const lcmtypes::pose_xyt_t m = botlab::to_pose_message(t);
+      session.lcm().publish(botlab::channels::kTruePose, &m);
+    }
+    if (const std::string failure = helper_failure(robot, plant, out); !failure.empty()) {
+      r.ok = false;
+      r.end_reason = failure;
+      break;
+    }
+    if (!moving && gate.open(!recorder.slam_poses.empty(), session.elapsed_s())) {
+      moving = true;
+      r.motion_start_s = session.elapsed_s();
+      r.slipped_at_motion_s = plant.slipped_s();
+      char text[128];
+      std::snprintf(text, sizeof text, "motion from %.1f s (board slipped %.2f s so far)", r.motion_start_s,
+                    plant.slipped_s());
+      say(text);
+      session.start_held();
+    }
+    square.poll(moving);
+    if (recorder.exploration_done_us > 0 && wall_us() - recorder.exploration_done_us > 2'000'000) {
+      r.end_reason = "exploration ended";
+      break;
+    }
+    if (clock.elapsed_s() >= duration_s) break;
+  }
+  return r;
+}
+
+// The "done ..." line among a helper's last lines ("" when it printed none).
+std::string done_line(const std::vector<std::string>& lines) {
+  std::string done;
+  for (const std::string& line : lines) {
+    if (line.rfind("done ", 0) == 0) done = line;
+  }
+  return done;
+}
+
+struct ProgramReport {
+  std::string name;
+  int starts = 0;
+  std::string state;
+  std::string last_exit;
+};
+
+// What report.json holds (and the closing line says).
+struct TwinReport {
+  std::string world, config, noise, end_reason;
+  Pose2 start;
+  uint64_t seed = 0;
+  bool ok = true;
+  double wall_time_s = 0.0, emulated_time_s = 0.0, real_time_factor = 0.0;
+  double board_max_lag_ms = -1, board_slipped_s = -1, board_command_timeouts = -1, driven_m = -1;
+  std::string board_done, hub_done;  // the helpers' "done ..." lines
+  size_t truth_samples = 0;
+  std::optional<Pose2> final_true_pose;
+  double final_distance_to_start_m = 0.0;  // with final_true_pose
+  double motion_start_s = -1.0;
+  // A stall of the emulation while the robot moves jumps the board's clock at the next time sync
+  // (gyro rates integrated over the jump, odometry out of step with the lidar): runs that slipped
+  // more than 0.5 s after motion began measure the machine's load more than the robot.
+  double board_slipped_while_moving_s = 0.0;
+  bool timing_ok = true;
+  bool board_time_synced = false;
+  tw::PoseErrors slam_errors, odometry_errors;
+  uint64_t lidar_scans = 0, lidar_unplugs = 0, lidar_overflow_bytes = 0;
+  double lidar_scan_rate_hz = 0.0;
+  size_t slam_poses_matched = 0;
+  double slam_lag_p50_ms = 0.0, slam_lag_p90_ms = 0.0;
+  std::vector<ProgramReport> programs;
+  // exploration_status_t's STATE_* numbers: 0 initializing, 1 exploring, 2 returning home,
+  // 3 completed, 4 failed; the first completed or failed one, else the latest.
+  std::optional<int> exploration_state;
+  std::string exploration_states;  // the states in order, "1 > 2 > 3"
+  std::optional<tw::MapMeasures> map;
+  std::string map_text = "no SLAM_MAP received";
+};
+
+// The helpers' numbers: from their "done" lines, else the plant thread's last speed line.
+void add_board_numbers(TwinReport& r, const PlantThread& plant, const RunOutcome& outcome) {
+  const auto board_kv = key_values(r.board_done);
+  r.emulated_time_s = number_or(board_kv, "emulated_s", plant.emulated_s());
+  const double board_wall_s = number_or(board_kv, "wall_s", plant.board_wall_s());
+  r.real_time_factor = board_wall_s > 0 ? r.emulated_time_s / board_wall_s : 0.0;
+  r.board_max_lag_ms = number_or(board_kv, "max_lag_ms", -1);
+  r.board_slipped_s = number_or(board_kv, "slipped_s", -1);
+  r.board_slipped_while_moving_s =
+      outcome.motion_start_s >= 0 ? number_or(board_kv, "slipped_s", plant.slipped_s()) - outcome.slipped_at_motion_s
+                                  : 0.0;
+  r.timing_ok = r.board_slipped_while_moving_s <= 0.5;
+  r.board_time_synced = number_or(board_kv, "time_synced", -1) == 1;
+  r.board_command_timeouts = number_or(board_kv, "command_timeouts", -1);
+  r.driven_m = number_or(board_kv, "path_m", -1);
+}
+
+// The estimates against the truth, the lidar's rate, SLAM's lag, the programs, exploration.
+void add_robot_measures(TwinReport& r, const Recorder& recorder, const std::vector<StampedPose2>& truth_samples,
+                        const EmulatedRobot& robot, const rb::RobotSession& session) {
+  r.truth_samples = truth_samples.size();
+  if (!truth_samples.empty()) {
+    r.final_true_pose = truth_samples.back().pose;
+    r.final_distance_to_start_m = botlab::distance(*r.final_true_pose, r.start);
+  }
+  r.slam_errors = tw::pose_errors(recorder.slam_poses, truth_samples);
+  r.odometry_errors = tw::pose_errors(recorder.odometry, truth_samples, r.start);
+  const double lidar_span_s = 1e-6 * static_cast<double>(recorder.last_lidar_us - recorder.first_lidar_us);
+  r.lidar_scans = recorder.lidar_scans;
+  r.lidar_scan_rate_hz = recorder.lidar_scans > 1 ? static_cast<double>(recorder.lidar_scans - 1) / lidar_span_s : 0.0;
+  r.lidar_unplugs = robot.lidar.unplugs();
+  r.lidar_overflow_bytes = robot.lidar.overflow_bytes();
+  const std::vector<double>& lags = session.status().slam_lags_s();
+  r.slam_poses_matched = lags.size();
+  r.slam_lag_p50_ms = lags.empty() ? 0.0 : 1000.0 * *botlab::percentile(lags, 0.5);
+  r.slam_lag_p90_ms = lags.empty() ? 0.0 : 1000.0 * *botlab::percentile(lags, 0.9);
+  for (const auto& p : session.supervisor().programs()) {
+    r.programs.push_back({p.spec.name, p.starts, rb::to_string(p.state), p.last_exit});
+  }
+  if (recorder.exploration_state >= 0) {
+    r.exploration_state =
+        recorder.exploration_end_state >= 0 ? recorder.exploration_end_state : recorder.exploration_state;
+    r.exploration_states = recorder.exploration_history;
+  }
+}
+
+// The last SLAM_MAP against the world, written as DIR/map.map and DIR/map.png.
+void add_map(TwinReport& r, const Recorder& recorder, const botlab::OccupancyGrid& world, const fs::path& out) {
+  if (!recorder.last_map) return;
+  std::string error;
+  const auto grid = botlab::grid_from_message(*recorder.last_map, &error);
+  if (!grid) {
+    r.map_text = "bad SLAM_MAP: " + error;
+    return;
+  }
+  r.map = tw::map_measures(*grid, world);
+  botlab::write_map_file(*grid, (out / "map.map").string());
+  botlab::write_png(botlab::render_grid(*grid), (out / "map.png").string());
+  char text[160];
+  std::snprintf(text, sizeof text,
+                "map agreement %.1f%% (%llu cells known in both), %.1f%% of the world's free cells known",
+                100.0 * r.map->agreement.agreement(), static_cast<unsigned long long>(r.map->agreement.known_in_both),
+                100.0 * r.map->world_free_known_fraction);
+  r.map_text = text;
+}
+
+nlohmann::json to_json(const TwinReport& r) {
+  nlohmann::json j;
+  j["world"] = r.world;
+  j["config"] = r.config;
+  j["start"] = {r.start.x, r.start.y, r.start.theta};
+  j["seed"] = r.seed;
+  j["noise"] = r.noise;
+  j["end_reason"] = r.end_reason;
+  j["ok"] = r.ok;
+  j["wall_time_s"] = r.wall_time_s;
+  j["emulated_time_s"] = r.emulated_time_s;
+  j["real_time_factor"] = r.real_time_factor;
+  j["board_max_lag_ms"] = r.board_max_lag_ms;
+  j["board"] = r.board_done;
+  j["hub"] = r.hub_done;
+  j["truth_samples"] = r.truth_samples;
+  if (r.final_true_pose) {
+    j["final_true_pose"] = {r.final_true_pose->x, r.final_true_pose->y, r.final_true_pose->theta};
+    j["final_distance_to_start_m"] = r.final_distance_to_start_m;
+  }
+  j["board_slipped_s"] = r.board_slipped_s;
+  j["motion_start_s"] = r.motion_start_s;
+  j["board_slipped_while_moving_s"] = r.board_slipped_while_moving_s;
+  j["timing_ok"] = r.timing_ok;
+  j["board_time_synced"] = r.board_time_synced;
+  j["board_command_timeouts"] = r.board_command_timeouts;
+  j["driven_m"] = r.driven_m;
+  j["slam_pose_vs_truth"] = to_json(r.slam_errors);
+  j["odometry_vs_truth"] = to_json(r.odometry_errors);
+  j["lidar"] = {{"scans", r.lidar_scans},
+                {"scan_rate_hz", r.lidar_scan_rate_hz},
+                {"emulator_unplugs", r.lidar_unplugs},
+                {"emulator_overflow_bytes", r.lidar_overflow_bytes}};
+  j["slam_lag_ms"] = {{"poses_matched", r.slam_poses_matched}, {"p50", r.slam_lag_p50_ms}, {"p90", r.slam_lag_p90_ms}};
+  nlohmann::json programs = nlohmann::json::array();
+  for (const ProgramReport& p : r.programs) {
+    programs.push_back({{"name", p.name}, {"starts", p.starts}, {"state", p.state}, {"last_exit", p.last_exit}});
+  }
+  j["programs"] = programs;
+  if (r.exploration_state) {
+    j["exploration_state"] = *r.exploration_state;
+    j["exploration_states"] = r.exploration_states;
+  }
+  if (r.map) {
+    j["map"] = {{"vs_world", to_json(r.map->agreement)},
+                {"vs_world_aligned", to_json(r.map->aligned.agreement)},
+                {"alignment", {r.map->aligned.a_to_b.x, r.map->aligned.a_to_b.y, r.map->aligned.a_to_b.theta}},
+                {"world_free_known_fraction", r.map->world_free_known_fraction}};
+  }
+  return j;
+}
+
+std::string summary_line(const TwinReport& r, const fs::path& out) {
+  char summary[512];
+  std::snprintf(
+      summary, sizeof summary,
+      "%.1f s wall, %.1f s emulated (%.2f x real time); %s; SLAM_POSE vs truth rms %.3f m / %.3f rad "
+      "(max %.3f m, %zu poses); odometry rms %.3f m; lidar %.2f Hz; wrote %s/{twin.log,map.map,map.png,report.json}",
+      r.wall_time_s, r.emulated_time_s, r.real_time_factor, r.map_text.c_str(), r.slam_errors.rms_position_m,
+      r.slam_errors.rms_heading_rad, r.slam_errors.max_position_m, r.slam_errors.compared,
+      r.odometry_errors.rms_position_m, r.lidar_scan_rate_hz, out.string().c_str());
+  return summary;
+}
+
 int run_twin(const TwinCli& c) {
   const HelperPaths paths = default_paths(c);
   if (const std::string missing = missing_helpers(paths); !missing.empty()) {
@@ -333,86 +753,21 @@ int run_twin(const TwinCli& c) {
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   std::signal(SIGPIPE, SIG_IGN);
-  const auto wall_start = std::chrono::steady_clock::now();
-  auto wall_elapsed_s = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  };
+  const WallClock clock;
 
-  // The LCM hub, then the board (its data port's pty), then the lidar (its own pty).
-  tw::HelperProcess hub("hub", {paths.node, paths.harness + "/twin/hub.mjs"}, (out / "hub.err").string());
-  const auto url_word = hub.wait_for("lcm ", 20.0);
-  if (!url_word) throw std::runtime_error("the LCM hub did not start (" + (out / "hub.err").string() + ")");
-  const std::string lcm_url = *url_word;
-  char start_text[96];
-  std::snprintf(start_text, sizeof start_text, "%.17g,%.17g,%.17g", start.x, start.y, start.theta);
-  tw::HelperProcess board(
-      "board",
-      {paths.node, paths.harness + "/twin/board.mjs", "--uf2", paths.uf2, "--plant", paths.plant, "--pty", paths.pty,
-       "--world", c.world, "--start", start_text, "--seed", std::to_string(c.seed), "--noise", c.noise},
-      (out / "board.err").string());
-  const auto board_device = board.wait_for("board ", 60.0);
-  if (!board_device) {
-    throw std::runtime_error("the emulated board did not start: " + board.exit_description() + " (" +
-                             (out / "board.err").string() + ")");
-  }
-  tw::TruthTrack truth;
-  rb::ProgramConfig& lidar_config = config.program("lidar");
-  emu::EmulatorOptions lidar_options;
-  lidar_options.model = lidar_config.baud > 115200 ? emu::DeviceModel::kA2 : emu::DeviceModel::kA1;
-  lidar_options.baud = lidar_config.baud;
-  lidar_options.seed = c.seed;
-  const botlab::sim::World lidar_world(world);
-  std::ofstream lidar_log(out / "lidar_emulator.log");
-  emu::EmulatorRunner lidar(
-      lidar_options, lidar_world, [&](TimestampUs t) { return truth.at(t).value_or(start); }, "",
-      [&](const std::string& line) { lidar_log << line << "\n"
-                                               << std::flush; }, wall_us());
-
-  // The robot's configuration with the emulated devices and the twin's LCM.
-  config.lcm_url = lcm_url;
-  config.program("bridge").device = *board_device;
-  lidar_config.device = lidar.device_path();
-  config.log_dir = (out / "programs").string();
-  if (config.program("logger").enabled) {
-    say("the configuration's logger is left out: the twin writes every channel to " + (out / "twin.log").string());
-    config.program("logger").enabled = false;
-  }
-  if (start.x != 0 || start.y != 0 || start.theta != 0) {
-    auto& slam_options = config.program("slam").options;
-    for (const std::string& w : {std::string("--initial-pose"), std::to_string(start.x), std::to_string(start.y),
-                                 std::to_string(start.theta)}) {
-      slam_options.push_back(w);
-    }
-  }
-  say("world " + c.world + ", start " + start_text + ", LCM " + lcm_url + ", board " + *board_device + ", lidar " +
-      lidar.device_path() + "; output in " + out.string());
-
+  // Wire: the emulated robot, the robot's programs on it, the recorder of their LCM.
+  EmulatedRobot robot(c, paths, out, start, world, config.program("lidar"));
+  wire_config(config, robot, out, start);
+  say("world " + c.world + ", start " + pose_text(start) + ", LCM " + robot.lcm_url + ", board " + robot.board_device +
+      ", lidar " + robot.lidar.device_path() + "; output in " + out.string());
   Recorder recorder;
   recorder.log = std::make_unique<botlab::LogWriter>((out / "twin.log").string());
   rb::RobotSession session(
       config, c.quiet ? rb::RobotSession::Log([](const std::string&) {}) : rb::RobotSession::Log(say),
       [&](const lcm::ReceiveBuffer& rbuf, const std::string& channel, double) { recorder.on(rbuf, channel); });
   if (c.quiet) session.set_status_sink([](const std::string&) {});
-  PlantThread plant(board, lidar, truth, (out / "board_speed.txt").string());
-  // The board first runs on its own until it keeps up with the wall clock (node compiles the
-  // emulator as it goes, so its first seconds are slow): a second with no slip, at most 20 s.
-  {
-    const double give_up_s = wall_elapsed_s() + 20.0;
-    int lines_seen = plant.speed_lines();
-    double slipped_seen = plant.slipped_s();
-    int steady_lines = 0;
-    while (steady_lines < 2 && wall_elapsed_s() < give_up_s && !g_stop && board.running()) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
-      if (plant.speed_lines() == lines_seen) continue;
-      lines_seen = plant.speed_lines();
-      steady_lines = plant.slipped_s() == slipped_seen ? steady_lines + 1 : 0;
-      slipped_seen = plant.slipped_s();
-    }
-    char text[128];
-    std::snprintf(text, sizeof text, "board warmed up: %.1f s emulated, %.2f s slipped", plant.emulated_s(),
-                  plant.slipped_s());
-    say(text);
-  }
+  PlantThread plant(robot.board, robot.lidar, robot.truth, (out / "board_speed.txt").string());
+  warm_up_board(plant, robot.board, clock);
   // The emulated devices do not share a robot's CPU: the robot's programs run nicer than them.
   session.set_program_nice_increment(kProgramNiceIncrement);
   // What moves the robot (exploration; the square below) waits until the others run and the
@@ -420,195 +775,34 @@ int run_twin(const TwinCli& c) {
   // time sync (sim/twin/README.md, "Time").
   session.start({"exploration"});
 
-  std::string end_reason = "duration reached";
-  bool ok = true;
-  pid_t square_pid = -1;
-  int square_status = -1;
-  const std::string drive_square = rb::resolve_program("drive_square", rb::self_directory());
-  TimestampUs first_slam_pose_us = 0;
-  bool moving = false;
-  double motion_start_s = -1.0;
-  double slipped_at_motion_s = 0.0;
-  int steady_lines_seen = plant.speed_lines();
-  int steady_lines = 0;
-  double steady_slipped = plant.slipped_s();
-  while (true) {
-    if (g_stop) {
-      end_reason = "interrupted";
-      break;
-    }
-    if (!session.step(10)) {
-      ok = false;
-      end_reason = "program failure: " + session.supervisor().failure();
-      break;
-    }
-    for (const StampedPose2& t : plant.take_truth()) {
-      const lcmtypes::pose_xyt_t m = botlab::to_pose_message(t);
-      session.lcm().publish(botlab::channels::kTruePose, &m);
-    }
-    if (plant.board_ended() || !board.running()) {
-      ok = false;
-      end_reason =
-          "the emulated board stopped: " + board.exit_description() + " (" + (out / "board.err").string() + ")";
-      break;
-    }
-    if (!hub.running()) {
-      ok = false;
-      end_reason = "the LCM hub stopped: " + hub.exit_description();
-      break;
-    }
-    if (first_slam_pose_us == 0 && !recorder.slam_poses.empty()) first_slam_pose_us = wall_us();
-    // Motion once SLAM has published for 2 s and the board has not slipped for 2 s (or 20 s on).
-    if (!moving) {
-      if (plant.speed_lines() != steady_lines_seen) {
-        steady_lines_seen = plant.speed_lines();
-        steady_lines = plant.slipped_s() == steady_slipped ? steady_lines + 1 : 0;
-        steady_slipped = plant.slipped_s();
-      }
-      const bool slam_running = first_slam_pose_us > 0 && wall_us() - first_slam_pose_us > 2'000'000;
-      if ((slam_running && steady_lines >= 2) || session.elapsed_s() > 20.0) {
-        moving = true;
-        motion_start_s = session.elapsed_s();
-        slipped_at_motion_s = plant.slipped_s();
-        char text[128];
-        std::snprintf(text, sizeof text, "motion from %.1f s (board slipped %.2f s so far)", motion_start_s,
-                      plant.slipped_s());
-        say(text);
-        session.start_held();
-      }
-    }
-    // The square.
-    if (c.square_side_m > 0 && moving && square_pid < 0 && square_status < 0) {
-      square_pid =
-          spawn_logged({drive_square, "--lcm-url", lcm_url, "--side", std::to_string(c.square_side_m), "--loops",
-                        std::to_string(c.square_loops), "--start",
-                        std::to_string(start.x) + "," + std::to_string(start.y) + "," + std::to_string(start.theta)},
-                       (out / "programs" / "drive_square.log").string());
-      if (square_pid < 0) throw std::runtime_error("cannot run " + drive_square);
-      say("drive_square: a " + std::to_string(c.square_side_m) + " m square, " + std::to_string(c.square_loops) +
-          " loop(s)");
-    }
-    if (square_pid > 0 && waitpid(square_pid, &square_status, WNOHANG) == square_pid) square_pid = -1;
-    if (recorder.exploration_done_us > 0 && wall_us() - recorder.exploration_done_us > 2'000'000) {
-      end_reason = "exploration ended";
-      break;
-    }
-    if (wall_elapsed_s() >= c.duration_s) break;
-  }
-  say("ending: " + end_reason);
+  // Run.
+  SquareDrive square(c, robot.lcm_url, start, out);
+  const RunOutcome outcome = run_robot(session, robot, plant, recorder, square, clock, c.duration_s, out);
+  say("ending: " + outcome.end_reason);
   session.stop();
-  if (square_pid > 0) {
-    kill(square_pid, SIGTERM);
-    waitpid(square_pid, &square_status, 0);
-  }
+  square.stop();
   plant.join();
-  std::string board_done;
-  for (const std::string& line : board.stop(10.0)) {
-    if (line.rfind("done ", 0) == 0) board_done = line;
-  }
-  std::string hub_done;
-  for (const std::string& line : hub.stop(3.0)) {
-    if (line.rfind("done ", 0) == 0) hub_done = line;
-  }
+  TwinReport report;
+  report.board_done = done_line(robot.board.stop(10.0));
+  report.hub_done = done_line(robot.hub.stop(3.0));
   recorder.log->flush();
-  const double wall_s = wall_elapsed_s();
+  report.wall_time_s = clock.elapsed_s();
 
-  // The report.
-  const std::vector<StampedPose2> truth_samples = truth.samples();
-  const tw::PoseErrors slam_errors = tw::pose_errors(recorder.slam_poses, truth_samples);
-  const tw::PoseErrors odometry_errors = tw::pose_errors(recorder.odometry, truth_samples, start);
-  const auto board_kv = key_values(board_done);
-  const double emulated_s = number_or(board_kv, "emulated_s", plant.emulated_s());
-  const double board_wall_s = number_or(board_kv, "wall_s", plant.board_wall_s());
-  nlohmann::json report;
-  report["world"] = c.world;
-  report["config"] = c.config_path.empty() ? "(defaults)" : c.config_path;
-  report["start"] = {start.x, start.y, start.theta};
-  report["seed"] = c.seed;
-  report["noise"] = c.noise;
-  report["end_reason"] = end_reason;
-  report["ok"] = ok;
-  report["wall_time_s"] = wall_s;
-  report["emulated_time_s"] = emulated_s;
-  report["real_time_factor"] = board_wall_s > 0 ? emulated_s / board_wall_s : 0.0;
-  report["board_max_lag_ms"] = number_or(board_kv, "max_lag_ms", -1);
-  report["board"] = board_done;
-  report["hub"] = hub_done;
-  report["truth_samples"] = truth_samples.size();
-  if (!truth_samples.empty()) {
-    const Pose2& last = truth_samples.back().pose;
-    report["final_true_pose"] = {last.x, last.y, last.theta};
-    report["final_distance_to_start_m"] = botlab::distance(last, start);
-  }
-  report["board_slipped_s"] = number_or(board_kv, "slipped_s", -1);
-  report["motion_start_s"] = motion_start_s;
-  // A stall of the emulation while the robot moves jumps the board's clock at the next time sync
-  // (gyro rates integrated over the jump, odometry out of step with the lidar): runs that slipped
-  // more than 0.5 s after motion began measure the machine's load more than the robot.
-  const double slipped_moving_s =
-      motion_start_s >= 0 ? number_or(board_kv, "slipped_s", plant.slipped_s()) - slipped_at_motion_s : 0.0;
-  report["board_slipped_while_moving_s"] = slipped_moving_s;
-  report["timing_ok"] = slipped_moving_s <= 0.5;
-  report["board_time_synced"] = number_or(board_kv, "time_synced", -1) == 1;
-  report["board_command_timeouts"] = number_or(board_kv, "command_timeouts", -1);
-  report["driven_m"] = number_or(board_kv, "path_m", -1);
-  report["slam_pose_vs_truth"] = to_json(slam_errors);
-  report["odometry_vs_truth"] = to_json(odometry_errors);
-  const double lidar_span_s = 1e-6 * static_cast<double>(recorder.last_lidar_us - recorder.first_lidar_us);
-  report["lidar"] = {
-      {"scans", recorder.lidar_scans},
-      {"scan_rate_hz", recorder.lidar_scans > 1 ? static_cast<double>(recorder.lidar_scans - 1) / lidar_span_s : 0.0},
-      {"emulator_unplugs", lidar.unplugs()},
-      {"emulator_overflow_bytes", lidar.overflow_bytes()}};
-  const std::vector<double>& lags = session.status().slam_lags_s();
-  report["slam_lag_ms"] = {{"poses_matched", lags.size()},
-                           {"p50", lags.empty() ? 0.0 : 1000.0 * *botlab::percentile(lags, 0.5)},
-                           {"p90", lags.empty() ? 0.0 : 1000.0 * *botlab::percentile(lags, 0.9)}};
-  nlohmann::json programs = nlohmann::json::array();
-  for (const auto& p : session.supervisor().programs()) {
-    programs.push_back(
-        {{"name", p.spec.name}, {"starts", p.starts}, {"state", rb::to_string(p.state)}, {"last_exit", p.last_exit}});
-  }
-  report["programs"] = programs;
-  if (recorder.exploration_state >= 0) {
-    // exploration_status_t's STATE_* numbers: 0 initializing, 1 exploring, 2 returning home,
-    // 3 completed, 4 failed.
-    report["exploration_state"] =
-        recorder.exploration_end_state >= 0 ? recorder.exploration_end_state : recorder.exploration_state;
-    report["exploration_states"] = recorder.exploration_history;
-  }
-  std::string map_text = "no SLAM_MAP received";
-  if (recorder.last_map) {
-    std::string error;
-    if (const auto grid = botlab::grid_from_message(*recorder.last_map, &error)) {
-      const tw::MapMeasures m = tw::map_measures(*grid, world);
-      report["map"] = {{"vs_world", to_json(m.agreement)},
-                       {"vs_world_aligned", to_json(m.aligned.agreement)},
-                       {"alignment", {m.aligned.a_to_b.x, m.aligned.a_to_b.y, m.aligned.a_to_b.theta}},
-                       {"world_free_known_fraction", m.world_free_known_fraction}};
-      botlab::write_map_file(*grid, (out / "map.map").string());
-      botlab::write_png(botlab::render_grid(*grid), (out / "map.png").string());
-      char text[160];
-      std::snprintf(text, sizeof text,
-                    "map agreement %.1f%% (%llu cells known in both), %.1f%% of the world's free cells known",
-                    100.0 * m.agreement.agreement(), static_cast<unsigned long long>(m.agreement.known_in_both),
-                    100.0 * m.world_free_known_fraction);
-      map_text = text;
-    } else {
-      map_text = "bad SLAM_MAP: " + error;
-    }
-  }
-  std::ofstream(out / "report.json") << report.dump(2) << "\n";
-  char summary[512];
-  std::snprintf(
-      summary, sizeof summary,
-      "%.1f s wall, %.1f s emulated (%.2f x real time); %s; SLAM_POSE vs truth rms %.3f m / %.3f rad "
-      "(max %.3f m, %zu poses); odometry rms %.3f m; lidar %.2f Hz; wrote %s/{twin.log,map.map,map.png,report.json}",
-      wall_s, emulated_s, board_wall_s > 0 ? emulated_s / board_wall_s : 0.0, map_text.c_str(),
-      slam_errors.rms_position_m, slam_errors.rms_heading_rad, slam_errors.max_position_m, slam_errors.compared,
-      odometry_errors.rms_position_m, report["lidar"]["scan_rate_hz"].get<double>(), out.string().c_str());
-  say(summary);
-  return ok ? 0 : 1;
+  // Report.
+  report.world = c.world;
+  report.config = c.config_path.empty() ? "(defaults)" : c.config_path;
+  report.start = start;
+  report.seed = c.seed;
+  report.noise = c.noise;
+  report.end_reason = outcome.end_reason;
+  report.ok = outcome.ok;
+  report.motion_start_s = outcome.motion_start_s;
+  add_board_numbers(report, plant, outcome);
+  add_robot_measures(report, recorder, robot.truth.samples(), robot, session);
+  add_map(report, recorder, world, out);
+  std::ofstream(out / "report.json") << to_json(report).dump(2) << "\n";
+  say(summary_line(report, out));
+  return outcome.ok ? 0 : 1;
 }
 
 }  // namespace

@@ -26,6 +26,18 @@ std::string fixed(double v, int decimals) {
 
 nlohmann::json pose_json(const Pose2& p) { return {{"x", p.x}, {"y", p.y}, {"theta", p.theta}}; }
 
+// A pose message (pose_xyt_t or odometry_t: utime, x, y, theta) on `channel` at the pose's time.
+template <class Message>
+void write_pose(LogWriter& writer, const char* channel, const StampedPose2& p, CarmenImportResult& result) {
+  Message msg;
+  msg.utime = p.utime;
+  msg.x = static_cast<float>(p.pose.x);
+  msg.y = static_cast<float>(p.pose.y);
+  msg.theta = static_cast<float>(p.pose.theta);
+  writer.write_message(p.utime, channel, msg);
+  ++result.events_by_channel[channel];
+}
+
 }  // namespace
 
 void write_converted_log(const ConvertedLog& converted, const std::string& out_path, CarmenImportResult& result) {
@@ -41,23 +53,9 @@ void write_converted_log(const ConvertedLog& converted, const std::string& out_p
       const TimestampUs to = o < odom.size() ? odom[o].utime : kNever;
       const TimestampUs tl = l < scans.size() ? scans[l].utime : kNever;
       if (tt <= to && tt <= tl) {
-        lcmtypes::pose_xyt_t msg;
-        msg.utime = tt;
-        msg.x = static_cast<float>(truth[t].pose.x);
-        msg.y = static_cast<float>(truth[t].pose.y);
-        msg.theta = static_cast<float>(truth[t].pose.theta);
-        writer.write_message(tt, channels::kTruePose, msg);
-        ++result.events_by_channel[channels::kTruePose];
-        ++t;
+        write_pose<lcmtypes::pose_xyt_t>(writer, channels::kTruePose, truth[t++], result);
       } else if (to <= tl) {
-        lcmtypes::odometry_t msg;
-        msg.utime = to;
-        msg.x = static_cast<float>(odom[o].pose.x);
-        msg.y = static_cast<float>(odom[o].pose.y);
-        msg.theta = static_cast<float>(odom[o].pose.theta);
-        writer.write_message(to, channels::kOdometry, msg);
-        ++result.events_by_channel[channels::kOdometry];
-        ++o;
+        write_pose<lcmtypes::odometry_t>(writer, channels::kOdometry, odom[o++], result);
       } else {
         const OutputScan& s = scans[l];
         lcmtypes::lidar_t msg;

@@ -162,6 +162,132 @@ std::string CarmenLog::where(int line) const { return file + ":" + std::to_strin
 
 CarmenParser::CarmenParser(std::string file_name) { log_.file = std::move(file_name); }
 
+namespace {
+
+// Range readings that were numbers but not usable ranges, counted while a line is read.
+struct InvalidRanges {
+  std::size_t count = 0;
+  std::string first;  // "beam I 'TOKEN'" of the first one
+};
+
+// FLASER num_readings ranges... laser_x laser_y laser_theta odom_x odom_y odom_theta ts host logger_ts
+LaserRecord read_flaser(FieldReader& f, const std::vector<std::string_view>& tokens, InvalidRanges& invalid) {
+  LaserRecord r;
+  r.kind = LaserRecord::Kind::kFlaser;
+  if (tokens.size() < 2) {
+    f.fail("too few fields", "no beam count");
+    return r;
+  }
+  const auto n = static_cast<std::size_t>(f.count(1, "num_readings", 1, kMaxBeams));
+  if (f.expect_fields(2 + n + 9, "FLASER with " + std::to_string(n) + " beams")) {
+    r.ranges_m = f.ranges(2, n, invalid.count, invalid.first);
+    r.laser_pose = f.pose(2 + n, "laser");
+    r.robot_pose = f.pose(2 + n + 3, "odom");
+    r.times = f.times(2 + n + 6);
+    r.start_angle_rad = -kPi / 2.0;
+    r.angle_step_rad = flaser_angle_step_rad(n);
+  }
+  return r;
+}
+
+// ROBOTLASER1 laser_type start_angle fov angular_resolution maximum_range accuracy
+// remission_mode num_readings ranges... num_remissions remissions... laser_pose(3) robot_pose(3)
+// tv rv forward_safety_dist side_safety_dist turn_axis ts host logger_ts
+LaserRecord read_robotlaser1(FieldReader& f, const std::vector<std::string_view>& tokens, InvalidRanges& invalid) {
+  LaserRecord r;
+  r.kind = LaserRecord::Kind::kRobotLaser1;
+  if (tokens.size() < 10) {
+    f.fail("too few fields", "needs at least 10 fields before the ranges, found " + std::to_string(tokens.size()));
+    return r;
+  }
+  f.count(1, "laser_type", std::numeric_limits<int>::min(), std::numeric_limits<int>::max());
+  r.start_angle_rad = f.number(2, "start_angle");
+  f.number(3, "fov");
+  r.angle_step_rad = f.number(4, "angular_resolution");
+  r.max_range_m = f.number(5, "maximum_range");
+  f.number(6, "accuracy");
+  f.count(7, "remission_mode", 0, std::numeric_limits<int>::max());
+  const auto n = static_cast<std::size_t>(f.count(8, "num_readings", 1, kMaxBeams));
+  std::size_t m = 0;
+  if (f.ok() && tokens.size() > 9 + n) {
+    m = static_cast<std::size_t>(f.count(9 + n, "num_remissions", 0, kMaxBeams));
+  }
+  if (f.expect_fields(24 + n + m,
+                      "ROBOTLASER1 with " + std::to_string(n) + " beams and " + std::to_string(m) + " remissions")) {
+    r.ranges_m = f.ranges(9, n, invalid.count, invalid.first);
+    for (std::size_t i = 0; i < m; ++i) f.number(10 + n + i, "remission");
+    const std::size_t p = 10 + n + m;
+    r.laser_pose = f.pose(p, "laser");
+    r.robot_pose = f.pose(p + 3, "robot");
+    for (std::size_t i = 0; i < 5; ++i) f.number(p + 6 + i, "tv/rv/safety/turn_axis");
+    r.times = f.times(p + 11);
+  }
+  return r;
+}
+
+OdometryRecord read_odom(FieldReader& f) {
+  OdometryRecord r;
+  if (f.expect_fields(10, "ODOM (x y theta tv rv accel ts host logger_ts)")) {
+    r.pose = f.pose(1, "odom");
+    f.number(4, "tv");
+    f.number(5, "rv");
+    f.number(6, "accel");
+    r.times = f.times(7);
+  }
+  return r;
+}
+
+TruePoseRecord read_truepos(FieldReader& f) {
+  TruePoseRecord r;
+  if (f.expect_fields(10, "TRUEPOS (true_x true_y true_theta odom_x odom_y odom_theta ts host logger_ts)")) {
+    r.true_pose = f.pose(1, "true");
+    r.odometry_pose = f.pose(4, "odom");
+    r.times = f.times(7);
+  }
+  return r;
+}
+
+// A message the conversion does not read: counted by name (past 100 names, a binary or garbled
+// file, the rest as "(other)"), and its time trailer, when it has one, kept as an anchor.
+void count_unconverted_line(CarmenLog& log, const std::vector<std::string_view>& tokens, int line_number) {
+  const std::string_view type = tokens[0];
+  const std::string name(type.substr(0, 40));
+  ++log.not_converted[log.not_converted.size() < 100 || log.not_converted.count(name) ? name : "(other)"];
+  const std::size_t n = tokens.size();
+  double ipc = 0.0, logger = 0.0;
+  // PARAM name value [ts] host logger_ts: older logs leave out the ts, so its value would be
+  // taken for one; only the 6-field form has a time.
+  const bool has_trailer = type == "PARAM" ? n == 6 : n >= 4;
+  if (has_trailer && parse_double(tokens[n - 3], ipc) && parse_double(tokens[n - 1], logger)) {
+    log.anchors.push_back(
+        {line_number, {{ipc, printed_resolution(tokens[n - 3])}, {logger, printed_resolution(tokens[n - 1])}}});
+  }
+}
+
+// Reads a converted message into its record list; false when the line is not one of them.
+bool read_converted_message(CarmenLog& log, FieldReader& f, const std::vector<std::string_view>& tokens,
+                            int line_number, InvalidRanges& invalid) {
+  const std::string_view type = tokens[0];
+  if (type == "FLASER" || type == "ROBOTLASER1") {
+    LaserRecord r = type == "FLASER" ? read_flaser(f, tokens, invalid) : read_robotlaser1(f, tokens, invalid);
+    r.line = line_number;
+    if (f.ok()) log.lasers.push_back(std::move(r));
+  } else if (type == "ODOM") {
+    OdometryRecord r = read_odom(f);
+    r.line = line_number;
+    if (f.ok()) log.odometry.push_back(r);
+  } else if (type == "TRUEPOS") {
+    TruePoseRecord r = read_truepos(f);
+    r.line = line_number;
+    if (f.ok()) log.true_poses.push_back(r);
+  } else {
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 void CarmenParser::parse_line(std::string_view line, int line_number, bool unterminated, bool truncated) {
   ++log_.lines;
   if (unterminated) log_.missing_final_newline = true;
@@ -187,90 +313,9 @@ void CarmenParser::parse_line(std::string_view line, int line_number, bool unter
   }
 
   FieldReader f(tokens, type);
-  std::size_t invalid = 0;
-  std::string flagged;
-  if (type == "FLASER") {
-    LaserRecord r;
-    r.kind = LaserRecord::Kind::kFlaser;
-    r.line = line_number;
-    if (tokens.size() < 2) {
-      f.fail("too few fields", "no beam count");
-    } else {
-      const auto n = static_cast<std::size_t>(f.count(1, "num_readings", 1, kMaxBeams));
-      if (f.expect_fields(2 + n + 9, "FLASER with " + std::to_string(n) + " beams")) {
-        r.ranges_m = f.ranges(2, n, invalid, flagged);
-        r.laser_pose = f.pose(2 + n, "laser");
-        r.robot_pose = f.pose(2 + n + 3, "odom");
-        r.times = f.times(2 + n + 6);
-        r.start_angle_rad = -kPi / 2.0;
-        r.angle_step_rad = flaser_angle_step_rad(n);
-      }
-    }
-    if (f.ok()) log_.lasers.push_back(std::move(r));
-  } else if (type == "ROBOTLASER1") {
-    LaserRecord r;
-    r.kind = LaserRecord::Kind::kRobotLaser1;
-    r.line = line_number;
-    if (tokens.size() < 10) {
-      f.fail("too few fields", "needs at least 10 fields before the ranges, found " + std::to_string(tokens.size()));
-    } else {
-      f.count(1, "laser_type", std::numeric_limits<int>::min(), std::numeric_limits<int>::max());
-      r.start_angle_rad = f.number(2, "start_angle");
-      f.number(3, "fov");
-      r.angle_step_rad = f.number(4, "angular_resolution");
-      r.max_range_m = f.number(5, "maximum_range");
-      f.number(6, "accuracy");
-      f.count(7, "remission_mode", 0, std::numeric_limits<int>::max());
-      const auto n = static_cast<std::size_t>(f.count(8, "num_readings", 1, kMaxBeams));
-      std::size_t m = 0;
-      if (f.ok() && tokens.size() > 9 + n) {
-        m = static_cast<std::size_t>(f.count(9 + n, "num_remissions", 0, kMaxBeams));
-      }
-      if (f.expect_fields(24 + n + m, "ROBOTLASER1 with " + std::to_string(n) + " beams and " + std::to_string(m) +
-                                          " remissions")) {
-        r.ranges_m = f.ranges(9, n, invalid, flagged);
-        for (std::size_t i = 0; i < m; ++i) f.number(10 + n + i, "remission");
-        const std::size_t p = 10 + n + m;
-        r.laser_pose = f.pose(p, "laser");
-        r.robot_pose = f.pose(p + 3, "robot");
-        for (std::size_t i = 0; i < 5; ++i) f.number(p + 6 + i, "tv/rv/safety/turn_axis");
-        r.times = f.times(p + 11);
-      }
-    }
-    if (f.ok()) log_.lasers.push_back(std::move(r));
-  } else if (type == "ODOM") {
-    OdometryRecord r;
-    r.line = line_number;
-    if (f.expect_fields(10, "ODOM (x y theta tv rv accel ts host logger_ts)")) {
-      r.pose = f.pose(1, "odom");
-      f.number(4, "tv");
-      f.number(5, "rv");
-      f.number(6, "accel");
-      r.times = f.times(7);
-    }
-    if (f.ok()) log_.odometry.push_back(r);
-  } else if (type == "TRUEPOS") {
-    TruePoseRecord r;
-    r.line = line_number;
-    if (f.expect_fields(10, "TRUEPOS (true_x true_y true_theta odom_x odom_y odom_theta ts host logger_ts)")) {
-      r.true_pose = f.pose(1, "true");
-      r.odometry_pose = f.pose(4, "odom");
-      r.times = f.times(7);
-    }
-    if (f.ok()) log_.true_poses.push_back(r);
-  } else {
-    // Counted by name; past 100 names (a binary or garbled file) the rest as "(other)".
-    const std::string name(type.substr(0, 40));
-    ++log_.not_converted[log_.not_converted.size() < 100 || log_.not_converted.count(name) ? name : "(other)"];
-    const std::size_t n = tokens.size();
-    double ipc = 0.0, logger = 0.0;
-    // PARAM name value [ts] host logger_ts: older logs leave out the ts, so its value would be
-    // taken for one; only the 6-field form has a time.
-    const bool has_trailer = type == "PARAM" ? n == 6 : n >= 4;
-    if (has_trailer && parse_double(tokens[n - 3], ipc) && parse_double(tokens[n - 1], logger)) {
-      log_.anchors.push_back(
-          {line_number, {{ipc, printed_resolution(tokens[n - 3])}, {logger, printed_resolution(tokens[n - 1])}}});
-    }
+  InvalidRanges invalid;
+  if (!read_converted_message(log_, f, tokens, line_number, invalid)) {
+    count_unconverted_line(log_, tokens, line_number);
     return;
   }
 
@@ -279,11 +324,11 @@ void CarmenParser::parse_line(std::string_view line, int line_number, bool unter
     problem(f.reason(), f.message() + "; the line is skipped" + ending, true);
     return;
   }
-  if (invalid > 0) {
-    log_.invalid_ranges += invalid;
+  if (invalid.count > 0) {
+    log_.invalid_ranges += invalid.count;
     problem("invalid range",
-            std::string(type) + ": " + std::to_string(invalid) +
-                " readings are not usable ranges (NaN, infinite or negative; first: " + flagged +
+            std::string(type) + ": " + std::to_string(invalid.count) +
+                " readings are not usable ranges (NaN, infinite or negative; first: " + invalid.first +
                 "); written as no return",
             false);
   }

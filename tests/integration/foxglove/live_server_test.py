@@ -16,21 +16,13 @@ import signal
 import socket
 import subprocess
 import sys
-import tempfile
 import time
 
-SKIP = 77
+from case_runner import SKIP, check, run_case
+
 SOURCE = os.environ.get("BOTLAB_SOURCE_DIR", ".")
 CLIENT_DIR = os.path.join(SOURCE, "tests/integration/foxglove/client")
 HUB = os.path.join(SOURCE, "tests/pil/harness/twin/hub.mjs")
-FAILURES = []
-
-
-def check(condition, what):
-    if not condition:
-        FAILURES.append(what)
-        print("FAIL: " + what)
-    return condition
 
 
 class Process:
@@ -133,8 +125,66 @@ def run_live(out_dir, client_args, player_regexp=None, speed=4):
             p.stop(signal.SIGTERM)
 
 
+def case_exploration(out_dir):
+    expected = {"LIDAR": "foxglove.LaserScan", "SLAM_MAP": "foxglove.Grid", "SLAM_POSE": "foxglove.PoseInFrame",
+                "SLAM_PARTICLES": "foxglove.PosesInFrame", "CONTROLLER_PATH": "foxglove.SceneUpdate",
+                "ODOMETRY": "foxglove.PoseInFrame", "TRUE_POSE": "foxglove.PoseInFrame",
+                "/tf": "foxglove.FrameTransform", "EXPLORATION_STATUS": "lcmtypes.exploration_status_t",
+                "MBOT_IMU": "lcmtypes.mbot_imu_t"}
+    result, _ = run_live(out_dir, ["--expect", ",".join(f"{k}={v}" for k, v in expected.items()), "--min", "3",
+                                   "--seconds", "40"])
+    if result:
+        print(json.dumps(result["topics"]))
+        check(not result["problems"], f"client: {result['problems']}")
+        check(result["server"] == "botlab", "serverInfo names the server")
+        status = result.get("exploration_status") or {}
+        check(status.get("state") in (0, 1, 2, 3, 4), f"EXPLORATION_STATUS decodes as JSON: {status}")
+
+
+def case_goal(out_dir):
+    # The exploration's own paths are left out of the replay, so that every CONTROLLER_PATH
+    # the client sees is goal_planner's answer to the goal it published.
+    result, server_out = run_live(out_dir, ["--expect", "SLAM_MAP=foxglove.Grid,SLAM_POSE=foxglove.PoseInFrame",
+                                            "--goal", "0.05,0.0", "--seconds", "40"],
+                                  player_regexp="^(?!CONTROLLER_PATH$).*$")
+    if result:
+        check(not result["problems"], f"client: {result['problems']}")
+        check(result["paths_after_goal"] >= 1, "a path came back for the goal")
+        check(re.search(r"goal_planner: 1 goals, 1 paths", server_out) is not None,
+              "goal_planner planned the goal: " + server_out[-800:])
+        check(re.search(r"1 goals, 1 client messages ignored", server_out) is not None,
+              "the broken goal was ignored, the good one taken: " + server_out[-400:])
+
+
+def case_bad_input(out_dir):
+    port = free_port()
+    first = Process([os.environ["BOTLAB_FOXGLOVE"], "--lcm-url", "memq://", "--port", str(port), "--status-period", "0"],
+                    os.path.join(out_dir, "first.out"))
+    try:
+        check(first.wait_for(r"serving ws://127\.0\.0\.1:", 30) is not None, "the first server started")
+        second = subprocess.run([os.environ["BOTLAB_FOXGLOVE"], "--lcm-url", "memq://", "--port", str(port)],
+                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=60)
+        check(second.returncode == 1, f"a port in use is an error (exit {second.returncode})")
+        check(f"cannot listen on 127.0.0.1:{port}" in second.stdout and "in use" in second.stdout,
+              "the error names the address and says it is in use: " + second.stdout)
+        address = non_loopback_address()
+        if address:
+            with socket.socket() as s:
+                s.settimeout(2)
+                refused = s.connect_ex((address, port)) != 0
+            check(refused, f"nothing listens on {address}:{port} (only loopback by default)")
+        else:
+            print("note: this machine has no non-loopback address to try")
+        with socket.socket() as s:
+            check(s.connect_ex(("127.0.0.1", port)) == 0, "the server listens on loopback")
+        bad = subprocess.run([os.environ["BOTLAB_FOXGLOVE"], "--lcm-url", "memq://", "--port", "70000"],
+                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=60)
+        check(bad.returncode != 0 and "70000" in bad.stdout, "a port number out of range is an error: " + bad.stdout)
+    finally:
+        check(first.stop() == 0, "the first server exited cleanly: " + first.output())
+
+
 def main():
-    case = sys.argv[1]
     if shutil.which("node") is None or not os.path.isdir(os.path.join(CLIENT_DIR, "node_modules", "@foxglove")):
         print(f"SKIP: node or {CLIENT_DIR}/node_modules missing: run scripts/setup.sh")
         return SKIP
@@ -142,68 +192,11 @@ def main():
         print("SKIP: lcm-logplayer (liblcm-bin) missing")
         return SKIP
     os.chdir(CLIENT_DIR)
-    out_dir = tempfile.mkdtemp(prefix=f"botlab_foxglove_{case}_")
-    try:
-        if case == "exploration":
-            expected = {"LIDAR": "foxglove.LaserScan", "SLAM_MAP": "foxglove.Grid", "SLAM_POSE": "foxglove.PoseInFrame",
-                        "SLAM_PARTICLES": "foxglove.PosesInFrame", "CONTROLLER_PATH": "foxglove.SceneUpdate",
-                        "ODOMETRY": "foxglove.PoseInFrame", "TRUE_POSE": "foxglove.PoseInFrame",
-                        "/tf": "foxglove.FrameTransform", "EXPLORATION_STATUS": "lcmtypes.exploration_status_t",
-                        "MBOT_IMU": "lcmtypes.mbot_imu_t"}
-            result, _ = run_live(out_dir, ["--expect", ",".join(f"{k}={v}" for k, v in expected.items()), "--min", "3",
-                                           "--seconds", "40"])
-            if result:
-                print(json.dumps(result["topics"]))
-                check(not result["problems"], f"client: {result['problems']}")
-                check(result["server"] == "botlab", "serverInfo names the server")
-                status = result.get("exploration_status") or {}
-                check(status.get("state") in (0, 1, 2, 3, 4), f"EXPLORATION_STATUS decodes as JSON: {status}")
-        elif case == "goal":
-            # The exploration's own paths are left out of the replay, so that every CONTROLLER_PATH
-            # the client sees is goal_planner's answer to the goal it published.
-            result, server_out = run_live(out_dir, ["--expect", "SLAM_MAP=foxglove.Grid,SLAM_POSE=foxglove.PoseInFrame",
-                                                    "--goal", "0.05,0.0", "--seconds", "40"],
-                                          player_regexp="^(?!CONTROLLER_PATH$).*$")
-            if result:
-                check(not result["problems"], f"client: {result['problems']}")
-                check(result["paths_after_goal"] >= 1, "a path came back for the goal")
-                check(re.search(r"goal_planner: 1 goals, 1 paths", server_out) is not None,
-                      "goal_planner planned the goal: " + server_out[-800:])
-                check(re.search(r"1 goals, 1 client messages ignored", server_out) is not None,
-                      "the broken goal was ignored, the good one taken: " + server_out[-400:])
-        elif case == "bad-input":
-            port = free_port()
-            first = Process([os.environ["BOTLAB_FOXGLOVE"], "--lcm-url", "memq://", "--port", str(port), "--status-period", "0"],
-                            os.path.join(out_dir, "first.out"))
-            try:
-                check(first.wait_for(r"serving ws://127\.0\.0\.1:", 30) is not None, "the first server started")
-                second = subprocess.run([os.environ["BOTLAB_FOXGLOVE"], "--lcm-url", "memq://", "--port", str(port)],
-                                        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=60)
-                check(second.returncode == 1, f"a port in use is an error (exit {second.returncode})")
-                check(f"cannot listen on 127.0.0.1:{port}" in second.stdout and "in use" in second.stdout,
-                      "the error names the address and says it is in use: " + second.stdout)
-                address = non_loopback_address()
-                if address:
-                    with socket.socket() as s:
-                        s.settimeout(2)
-                        refused = s.connect_ex((address, port)) != 0
-                    check(refused, f"nothing listens on {address}:{port} (only loopback by default)")
-                else:
-                    print("note: this machine has no non-loopback address to try")
-                with socket.socket() as s:
-                    check(s.connect_ex(("127.0.0.1", port)) == 0, "the server listens on loopback")
-                bad = subprocess.run([os.environ["BOTLAB_FOXGLOVE"], "--lcm-url", "memq://", "--port", "70000"],
-                                     stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=60)
-                check(bad.returncode != 0 and "70000" in bad.stdout, "a port number out of range is an error: " + bad.stdout)
-            finally:
-                check(first.stop() == 0, "the first server exited cleanly: " + first.output())
-        else:
-            print("unknown case " + case)
-            return 2
-    finally:
-        shutil.rmtree(out_dir, ignore_errors=True)
-    print(f"{case}: {'FAILED, ' + str(len(FAILURES)) + ' problems' if FAILURES else 'passed'}")
-    return 1 if FAILURES else 0
+    return run_case({
+        "exploration": case_exploration,
+        "goal": case_goal,
+        "bad-input": case_bad_input,
+    }, "botlab_foxglove")
 
 
 if __name__ == "__main__":

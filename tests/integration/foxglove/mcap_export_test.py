@@ -10,28 +10,17 @@ BOTLAB_SOURCE_DIR, BOTLAB_SHARED_DATA (optional). Exit 0 pass, 1 fail, 77 skippe
 import json
 import math
 import os
-import shutil
 import subprocess
 import sys
-import tempfile
 
 import lcm
 from mcap.reader import make_reader
 from mcap_protobuf.decoder import DecoderFactory
 
-SKIP = 77
+from case_runner import SKIP, check, run_case
+
 sys.path.insert(0, os.environ["BOTLAB_LCM_PYTHON"])
 import importlib  # noqa: E402
-
-FAILURES = []
-
-
-def check(condition, what):
-    if not condition:
-        FAILURES.append(what)
-        if len(FAILURES) <= 20:
-            print("FAIL: " + what)
-    return condition
 
 
 def lcm_types():
@@ -223,58 +212,62 @@ def simulate(out_dir):
     return log
 
 
+def case_simulator(out_dir):
+    log = simulate(out_dir)
+    mcap_path, report, _ = export(log, out_dir)
+    if mcap_path:
+        compare(log, mcap_path, report)
+
+
+def case_real_square(out_dir):
+    shared = os.environ.get("BOTLAB_SHARED_DATA") or os.path.join(os.environ["BOTLAB_SOURCE_DIR"], "..", "shared", "data")
+    log = os.path.join(shared, "botlab", "logs", "sweep_drive_square_10mx10m_5cm.log")
+    if not os.path.exists(log):
+        print(f"SKIP: real BotLab log not found at {log} (set BOTLAB_SHARED_DATA)")
+        return SKIP
+    mcap_path, report, out = export(log, out_dir)
+    if mcap_path:
+        compare(log, mcap_path, report)
+        check("skipped LCM_SELF_TEST" in out, "the unknown LCM_SELF_TEST channel is listed as skipped")
+        check(report["skipped_unknown_channels"].get("LCM_SELF_TEST", {}).get("events") == 1, "skipped in the report")
+        check(report["timestamps_replaced_by_log_time"].get("SLAM_MAP", 0) > 0,
+              "the logged SLAM_MAP utimes, out of Foxglove's range, are replaced and counted")
+
+
+def case_current_mbot(out_dir):
+    # A log in both sets' messages (mbot_compat --to mbot): both layouts on MBOT_IMU and
+    # MBOT_ENCODERS, each its own MCAP channel under the LCM name.
+    log = simulate(out_dir)
+    both = os.path.join(out_dir, "both.log")
+    r = run([os.environ["BOTLAB_COMPAT"], "--log", log, "--to", "mbot", "--out", both])
+    check(r.returncode == 0, "mbot_compat failed")
+    mcap_path, report, _ = export(both, out_dir)
+    if mcap_path:
+        compare(both, mcap_path, report)
+
+
+def case_damaged(out_dir):
+    # Bytes of garbage in the middle: reported by the project's reader, the rest exported.
+    log = simulate(out_dir)
+    damaged = os.path.join(out_dir, "damaged.log")
+    with open(log, "rb") as f:
+        data = f.read()
+    cut = len(data) // 2
+    with open(damaged, "wb") as f:
+        f.write(data[:cut] + b"\x00garbage\xff" * 7 + data[cut:])
+    mcap_path, report, out = export(damaged, out_dir)
+    check("corrupt" in out, "the damage is reported")
+    if mcap_path:
+        check(report["events"] > 0.99 * sum(1 for _ in lcm.EventLog(log, "r")) - 2, "the events around it exported")
+
+
 def main():
-    case = sys.argv[1]
-    out_dir = tempfile.mkdtemp(prefix=f"botlab_mcap_{case}_")
-    try:
-        if case == "simulator":
-            log = simulate(out_dir)
-            mcap_path, report, _ = export(log, out_dir)
-            if mcap_path:
-                compare(log, mcap_path, report)
-        elif case == "real-square":
-            shared = os.environ.get("BOTLAB_SHARED_DATA") or os.path.join(os.environ["BOTLAB_SOURCE_DIR"], "..", "shared", "data")
-            log = os.path.join(shared, "botlab", "logs", "sweep_drive_square_10mx10m_5cm.log")
-            if not os.path.exists(log):
-                print(f"SKIP: real BotLab log not found at {log} (set BOTLAB_SHARED_DATA)")
-                return SKIP
-            mcap_path, report, out = export(log, out_dir)
-            if mcap_path:
-                compare(log, mcap_path, report)
-                check("skipped LCM_SELF_TEST" in out, "the unknown LCM_SELF_TEST channel is listed as skipped")
-                check(report["skipped_unknown_channels"].get("LCM_SELF_TEST", {}).get("events") == 1, "skipped in the report")
-                check(report["timestamps_replaced_by_log_time"].get("SLAM_MAP", 0) > 0,
-                      "the logged SLAM_MAP utimes, out of Foxglove's range, are replaced and counted")
-        elif case == "current-mbot":
-            # A log in both sets' messages (mbot_compat --to mbot): both layouts on MBOT_IMU and
-            # MBOT_ENCODERS, each its own MCAP channel under the LCM name.
-            log = simulate(out_dir)
-            both = os.path.join(out_dir, "both.log")
-            r = run([os.environ["BOTLAB_COMPAT"], "--log", log, "--to", "mbot", "--out", both])
-            check(r.returncode == 0, "mbot_compat failed")
-            mcap_path, report, _ = export(both, out_dir)
-            if mcap_path:
-                compare(both, mcap_path, report)
-        elif case == "damaged":
-            # Bytes of garbage in the middle: reported by the project's reader, the rest exported.
-            log = simulate(out_dir)
-            damaged = os.path.join(out_dir, "damaged.log")
-            with open(log, "rb") as f:
-                data = f.read()
-            cut = len(data) // 2
-            with open(damaged, "wb") as f:
-                f.write(data[:cut] + b"\x00garbage\xff" * 7 + data[cut:])
-            mcap_path, report, out = export(damaged, out_dir)
-            check("corrupt" in out, "the damage is reported")
-            if mcap_path:
-                check(report["events"] > 0.99 * sum(1 for _ in lcm.EventLog(log, "r")) - 2, "the events around it exported")
-        else:
-            print("unknown case " + case)
-            return 2
-    finally:
-        shutil.rmtree(out_dir, ignore_errors=True)
-    print(f"{case}: {'FAILED, ' + str(len(FAILURES)) + ' problems' if FAILURES else 'passed'}")
-    return 1 if FAILURES else 0
+    return run_case({
+        "simulator": case_simulator,
+        "real-square": case_real_square,
+        "current-mbot": case_current_mbot,
+        "damaged": case_damaged,
+    }, "botlab_mcap", print_limit=20)
 
 
 if __name__ == "__main__":

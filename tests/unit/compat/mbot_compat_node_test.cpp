@@ -22,6 +22,7 @@
 #include "mbot_lcm_msgs/mbot_imu_t.hpp"
 #include "mbot_lcm_msgs/pose2D_t.hpp"
 #include "mbot_lcm_msgs/twist2D_t.hpp"
+#include "tests/support/node_messages.hpp"
 
 namespace botlab {
 namespace {
@@ -103,9 +104,7 @@ TEST(MbotCompatNode, BothWaysOnOneBusTranslatesEachMessageOnceWithoutLoops) {
     ++seen[channel + " " + hex_fingerprint(read_fingerprint(data).value_or(0))];
   });
   bus.attach(node);
-  lcmtypes::odometry_t odo{};
-  odo.utime = 10;
-  odo.x = 1.0f;
+  const std::vector<uint8_t> odo = test::odometry_bytes(10, {1.0, 0.0, 0.0});
   mbot_lcm_msgs::twist2D_t vel{};
   vel.utime = 11;
   vel.vx = 0.2f;
@@ -116,7 +115,7 @@ TEST(MbotCompatNode, BothWaysOnOneBusTranslatesEachMessageOnceWithoutLoops) {
   status.utime = 13;
   status.state = 1;
   for (int i = 0; i < 3; ++i) {
-    bus.publish(100 + i, "ODOMETRY", encode_message(odo));
+    bus.publish(100 + i, "ODOMETRY", odo);
     bus.publish(100 + i, "MBOT_VEL_CMD", encode_message(vel));
     bus.publish(100 + i, "MBOT_IMU", encode_message(botlab_imu(20 + i)));
     bus.publish(100 + i, "MBOT_IMU", encode_message(stock_imu(30 + i)));
