@@ -96,7 +96,7 @@ LoopClosingBackend::Result LoopClosingBackend::add_scan(const Pose2& pose, const
   }
   if (!make_node) {
     scans_.push_back({last - 1, front_end_pose_.back().between(pose), robot_rays});
-    local_.add_scan(graph_, pose, robot_rays);
+    if (!options_.local_maps_node_scans_only) local_.add_scan(graph_, pose, robot_rays);
     return result;
   }
   const std::size_t node = graph_.add_node(pose);
@@ -216,8 +216,7 @@ double pose_change_m(const Pose2& then, const Pose2& now) {
 }  // namespace
 
 bool LoopClosingBackend::still_valid(const Submap& submap) const {
-  const std::size_t end = scan_end(submap.last_node);
-  if (end != submap.scan_end) return false;
+  if (scan_end(submap.last_node) != submap.scan_end && !options_.local_maps_node_scans_only) return false;
   const Pose2& anchor = graph_.pose(submap.anchor);
   for (std::size_t k = submap.first_node; k <= submap.last_node; ++k) {
     if (pose_change_m(submap.relative[k - submap.first_node], anchor.between(graph_.pose(k))) >
@@ -294,7 +293,7 @@ LoopClosingBackend::Submap LoopClosingBackend::draw_submap(std::size_t centre_in
   std::vector<std::vector<ScanRay>> per_scan;
   for (std::size_t k = submap.first_node; k <= submap.last_node; ++k) {
     submap.relative.push_back(anchor.between(graph_.pose(k)));
-    const std::size_t end = scan_end(k);
+    const std::size_t end = options_.local_maps_node_scans_only ? first_scan_[k] + 1 : scan_end(k);
     for (std::size_t s = first_scan_[k]; s < end; ++s) {
       const ProjectedScan local = transform_scan(scans_[s].rays, submap.relative.back().compose(scans_[s].relative));
       const RayBounds b = ray_bounds(local.rays);

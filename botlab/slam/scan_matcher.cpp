@@ -28,6 +28,7 @@ void ScanMatcherOptions::check() const {
   require(positive(min_theta_step_rad) && min_theta_step_rad <= max_theta_step_rad && std::isfinite(max_theta_step_rad),
           "need 0 < min_theta_step_rad <= max_theta_step_rad");
   require(max_refine_iterations >= 1 && max_refine_iterations <= 1000, "max_refine_iterations must be in 1..1000");
+  require(num_threads >= 0 && num_threads <= 256, "num_threads must be in 0..256 (0 = all cores)");
   require(correlation_inflation >= 1.0 && std::isfinite(correlation_inflation), "correlation_inflation must be >= 1");
   require(positive(min_xy_std_m) && positive(min_theta_std_rad), "covariance floors must be positive");
   require(positive(inlier_distance_m), "inlier_distance_m must be positive");
@@ -85,27 +86,41 @@ double percentile90_range(const std::vector<Point2>& endpoints) {
 constexpr double kMaxCandidatesPerLevel = 20000.0;
 
 struct Lattice3 {
-  double step_xy = 0.0, step_theta = 0.0;
+  int step_cells = 1;  // x, y step [field cells]
+  double step_theta = 0.0;
   int half_xy = 0, half_theta = 0;  // steps each side
 };
 
-// The best lattice pose around `centre`; adds the poses scored to `candidates`.
+// The best lattice pose around `centre`; adds the poses scored to `candidates`. The headings are
+// scored on `loop`'s threads (each writes only its own scores), the best chosen sequentially in
+// the order heading, y, x: the result does not depend on the thread count.
 Pose2 search_lattice(const LikelihoodField& field, const std::vector<Point2>& endpoints, const Pose2& centre,
-                     const Lattice3& lattice, double& best_score, std::size_t& candidates) {
+                     const Lattice3& lattice, const ParallelLoop& loop, double& best_score, std::size_t& candidates) {
+  const int side = 2 * lattice.half_xy + 1;
+  const auto headings = static_cast<std::size_t>(2 * lattice.half_theta + 1);
+  std::vector<std::vector<double>> scores(headings);
+  loop.run(headings, 2, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t h = begin; h < end; ++h) {
+      const double theta = centre.theta + (static_cast<int>(h) - lattice.half_theta) * lattice.step_theta;
+      field.sum_log_likelihood_shifts(endpoints, {centre.x, centre.y, theta}, lattice.half_xy, lattice.step_cells,
+                                      scores[h]);
+    }
+  });
+  const double step_xy = lattice.step_cells * field.distance_lattice().meters_per_cell;
   Pose2 best = centre;
   best_score = -std::numeric_limits<double>::infinity();
   for (int it = -lattice.half_theta; it <= lattice.half_theta; ++it) {
-    const double theta = centre.theta + it * lattice.step_theta;
+    const std::vector<double>& heading_scores = scores[static_cast<std::size_t>(it + lattice.half_theta)];
     for (int iy = -lattice.half_xy; iy <= lattice.half_xy; ++iy) {
       for (int ix = -lattice.half_xy; ix <= lattice.half_xy; ++ix) {
-        const Pose2 pose{centre.x + ix * lattice.step_xy, centre.y + iy * lattice.step_xy, theta};
-        const double score = field.sum_log_likelihood(endpoints, pose);
+        const double score =
+            heading_scores[static_cast<std::size_t>((iy + lattice.half_xy) * side + ix + lattice.half_xy)];
         ++candidates;
         // Ties go to the pose nearest the centre (scanned first only for the centre itself).
         if (score > best_score + 1e-12 ||
             (std::abs(score - best_score) <= 1e-12 && std::abs(ix) + std::abs(iy) + std::abs(it) == 0)) {
           best_score = score;
-          best = pose;
+          best = {centre.x + ix * step_xy, centre.y + iy * step_xy, centre.theta + it * lattice.step_theta};
         }
       }
     }
@@ -115,7 +130,7 @@ Pose2 search_lattice(const LikelihoodField& field, const std::vector<Point2>& en
 
 }  // namespace
 
-ScanMatcher::ScanMatcher(ScanMatcherOptions options) : options_(checked(options)) {}
+ScanMatcher::ScanMatcher(ScanMatcherOptions options) : options_(checked(options)), loop_(options_.num_threads) {}
 
 ScanMatchResult ScanMatcher::match(const LikelihoodField& field, const std::vector<Point2>& endpoints,
                                    const Pose2& guess, ScanMatchWindow window) const {
@@ -132,7 +147,7 @@ ScanMatchResult ScanMatcher::match(const LikelihoodField& field, const std::vect
   const double cell = field.distance_lattice().meters_per_cell;
   const double theta_step = std::clamp(cell / std::max(percentile90_range(endpoints), cell),
                                        options_.min_theta_step_rad, options_.max_theta_step_rad);
-  Lattice3 fine{cell, theta_step, static_cast<int>(std::ceil(window.xy_m / cell)),
+  Lattice3 fine{1, theta_step, static_cast<int>(std::ceil(window.xy_m / cell)),
                 static_cast<int>(std::ceil(window.theta_rad / theta_step))};
   const double fine_count = std::pow(2.0 * fine.half_xy + 1.0, 2) * (2.0 * fine.half_theta + 1.0);
   std::size_t candidates = 0;
@@ -142,12 +157,12 @@ ScanMatchResult ScanMatcher::match(const LikelihoodField& field, const std::vect
     // Coarse level: steps `factor` times the fine ones over the whole window (Olson's
     // multi-resolution search, without its exactness guarantee: the refinement follows).
     const int factor = static_cast<int>(std::ceil(std::cbrt(fine_count / kMaxCandidatesPerLevel)));
-    const Lattice3 coarse{cell * factor, theta_step * factor, (fine.half_xy + factor - 1) / factor,
+    const Lattice3 coarse{factor, theta_step * factor, (fine.half_xy + factor - 1) / factor,
                           (fine.half_theta + factor - 1) / factor};
-    centre = search_lattice(field, endpoints, guess, coarse, score, candidates);
+    centre = search_lattice(field, endpoints, guess, coarse, loop_, score, candidates);
     fine.half_xy = fine.half_theta = factor;
   }
-  const Pose2 best = search_lattice(field, endpoints, centre, fine, score, candidates);
+  const Pose2 best = search_lattice(field, endpoints, centre, fine, loop_, score, candidates);
   ScanMatchResult result = refine(field, endpoints, best);
   result.search_pose = best;
   result.search_log_likelihood = score;

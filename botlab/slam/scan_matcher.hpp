@@ -30,6 +30,7 @@
 
 #include "botlab/common/occupancy_grid.hpp"
 #include "botlab/common/pose2.hpp"
+#include "botlab/slam/parallel_loop.hpp"
 #include "botlab/slam/sensor_model.hpp"
 
 namespace botlab::slam {
@@ -57,6 +58,9 @@ struct ScanMatcherOptions {
   std::size_t min_endpoints = 20;
   double min_inlier_fraction = 0.5;
   double degenerate_eigen_ratio = 0.02;
+  // Threads the correlative search scores its headings on (0 = all cores, 1 = the caller's
+  // only): the result is the same for every count.
+  int num_threads = 0;
 
   void check() const;  // throws std::invalid_argument naming the field
 };
@@ -100,6 +104,7 @@ class ScanMatcher {
 
  private:
   ScanMatcherOptions options_;
+  ParallelLoop loop_;
 };
 
 // The endpoints (robot frame) that land, at `pose`, within `radius_cells` of a cell `map` has

@@ -511,6 +511,56 @@ double LikelihoodField::sum_log_likelihood_from(const std::vector<Point2>& endpo
   return sum;
 }
 
+void LikelihoodField::sum_log_likelihood_shifts(const std::vector<Point2>& endpoints, const Pose2& centre, int half,
+                                                int step_cells, std::vector<double>& scores) const {
+  const int side = 2 * half + 1;
+  scores.assign(static_cast<std::size_t>(side) * static_cast<std::size_t>(side), 0.0);
+  if (width_ == 0 || !options_.bilinear) {  // no table, or nearest samples: one sum per pose
+    const double step_m = step_cells * meters_per_cell_;
+    for (int iy = -half; iy <= half; ++iy) {
+      for (int ix = -half; ix <= half; ++ix) {
+        scores[static_cast<std::size_t>((iy + half) * side + ix + half)] =
+            sum_log_likelihood(endpoints, {centre.x + ix * step_m, centre.y + iy * step_m, centre.theta});
+      }
+    }
+    return;
+  }
+  const double inv = 1.0 / meters_per_cell_;
+  const double c = std::cos(centre.theta) * inv, s = std::sin(centre.theta) * inv;
+  const double u0 = (centre.x - origin_.x) * inv + offset_, v0 = (centre.y - origin_.y) * inv + offset_;
+  const PaddedTable& t = log_lik_;
+  const long pw = t.width;
+  for (const Point2& p : endpoints) {
+    const double u = u0 + c * p.x - s * p.y, v = v0 + s * p.x + c * p.y;
+    if (!(std::abs(u) < 1e9 && std::abs(v) < 1e9)) {  // NaN or absurd: outside at every shift
+      for (double& score : scores) score += t.outside;
+      continue;
+    }
+    const double fu = std::floor(u), fv = std::floor(v);
+    const double ax = u - fu, ay = v - fv, bx = 1.0 - ax, by = 1.0 - ay;
+    const long cu = static_cast<long>(fu), cv = static_cast<long>(fv);
+    for (int iy = -half; iy <= half; ++iy) {
+      double* row_scores = &scores[static_cast<std::size_t>((iy + half) * side)];
+      const long y = cv + static_cast<long>(iy) * step_cells;
+      if (y < 0 || y >= t.height - 1) {
+        for (int k = 0; k < side; ++k) row_scores[k] += t.outside;
+        continue;
+      }
+      // The shifts whose sample column x = cu + ix * step lies in [0, pw - 1).
+      const float* top = &t.values[static_cast<std::size_t>(y * pw)];
+      const float* bottom = top + pw;
+      for (int ix = -half; ix <= half; ++ix) {
+        const long x = cu + static_cast<long>(ix) * step_cells;
+        double term = t.outside;
+        if (x >= 0 && x < pw - 1) {
+          term = by * (bx * top[x] + ax * top[x + 1]) + ay * (bx * bottom[x] + ax * bottom[x + 1]);
+        }
+        row_scores[ix + half] += term;
+      }
+    }
+  }
+}
+
 LikelihoodField::Lattice LikelihoodField::distance_lattice() const {
   return {distance_m_.values.data(), distance_m_.width, distance_m_.height, offset_,
           meters_per_cell_,          origin_,           distance_m_.outside};

@@ -106,6 +106,15 @@ class LikelihoodField {
   // time in endpoint order). Both only read the field: safe from several threads at once.
   double sum_log_likelihood(const std::vector<Point2>& endpoints, const Pose2& pose) const;
   double sum_log_likelihood_scalar(const std::vector<Point2>& endpoints, const Pose2& pose) const;
+  // The sums for a square of translations at one heading, the inner loop of a correlative search
+  // (Olson, ICRA 2009, section III: a scan rotated once is slid over the table): scores[(iy + half)
+  // * (2 half + 1) + (ix + half)] is sum_log_likelihood(endpoints, {centre.x + ix * step_cells *
+  // cell, centre.y + iy * step_cells * cell, centre.theta}) for ix, iy in [-half, half], up to
+  // rounding: each endpoint is transformed once, and a shift by whole cells moves only its sample
+  // index, not its interpolation weights (the terms are still added in endpoint order). Only
+  // reads the field.
+  void sum_log_likelihood_shifts(const std::vector<Point2>& endpoints, const Pose2& centre, int half, int step_cells,
+                                 std::vector<double>& scores) const;
 
   // The scored distance table as a lattice, for interpolation elsewhere (the scan matcher's
   // bicubic refinement): `values` is row-major, cols x rows samples including a one-sample

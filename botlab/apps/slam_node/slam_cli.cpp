@@ -375,6 +375,10 @@ void add_loop_closure_options(CLI::App& app, SlamProgramOptions& o) {
                  "Closures match endpoints within this many cells of the local map's observed cells (-1: all)")
       ->capture_default_str()
       ->group("Scan matching");
+  app.add_option("--loop-node-scans-only", s.loop.local_maps_node_scans_only,
+                 "Local maps (closure and local-constraint submaps) from the graph nodes' scans only (true/false)")
+      ->capture_default_str()
+      ->group("Scan matching");
   // Intra-submap edges (local_constraints.hpp).
   app.add_option("--local-constraints", s.loop.local.enabled,
                  "Edges from each graph node to the submaps of its recent path (true/false)")

@@ -92,6 +92,38 @@ TEST(LikelihoodField, VectorSumEqualsThePlainLoopBitForBit) {
   }
 }
 
+TEST(LikelihoodField, ShiftedSumsEqualTheSumAtEachShiftedPose) {
+  const OccupancyGrid map = room();
+  for (const bool bilinear : {true, false}) {
+    SensorModelOptions o;
+    o.bilinear = bilinear;
+    LikelihoodField field(o);
+    field.rebuild(map);
+    const double cell = map.meters_per_cell();
+    Rng rng(9);
+    for (int trial = 0; trial < 40; ++trial) {
+      // Centres inside the room and near or past its edges: some shifts move endpoints off the table.
+      const Pose2 centre{rng.uniform(-2.8, 2.8), rng.uniform(-2.2, 2.2), rng.uniform(-kPi, kPi)};
+      std::vector<Point2> endpoints = scan_endpoints(map, {0.3, -0.2, 0.4}, 91 + trial % 3);
+      if (trial % 5 == 0) endpoints.push_back({std::nan(""), 0.5});
+      if (trial % 7 == 0) endpoints.push_back({-1e6, 1e6});
+      const int half = 1 + trial % 4, step = 1 + trial % 3;
+      std::vector<double> scores;
+      field.sum_log_likelihood_shifts(endpoints, centre, half, step, scores);
+      ASSERT_EQ(scores.size(), static_cast<std::size_t>((2 * half + 1) * (2 * half + 1)));
+      for (int iy = -half; iy <= half; ++iy) {
+        for (int ix = -half; ix <= half; ++ix) {
+          const Pose2 pose{centre.x + ix * step * cell, centre.y + iy * step * cell, centre.theta};
+          const double expected = field.sum_log_likelihood(endpoints, pose);
+          const double got = scores[static_cast<std::size_t>((iy + half) * (2 * half + 1) + ix + half)];
+          EXPECT_NEAR(got, expected, 1e-9 * (1.0 + std::abs(expected)))
+              << "bilinear " << bilinear << " trial " << trial << " shift " << ix << "," << iy;
+        }
+      }
+    }
+  }
+}
+
 TEST(ParallelLoop, CoversEveryIndexOnceForAnyThreadCount) {
   EXPECT_THROW(ParallelLoop(-1), std::invalid_argument);
   EXPECT_EQ(ParallelLoop(1).num_threads(), 1);
