@@ -118,6 +118,122 @@ bool PathCostField::pop_and_expand(double below) {
   return false;
 }
 
+bool PathCostField::known_unreachable(CellIndex c) const {
+  if (grid_ == nullptr || !grid_->contains(c) || flood_stamp_.size() != cost_m_.size()) return false;
+  const std::size_t i = grid_->index(c);
+  return flood_stamp_[i] == search_ && flood_verdicts_[flood_id_[i]] == Reachability::kUnreachable;
+}
+
+Reachability PathCostField::reachability(CellIndex c, std::size_t max_cells) {
+  if (grid_ == nullptr || !grid_->contains(c) || cost_m_.empty() || !usable()) return Reachability::kUnreachable;
+  const std::size_t start = grid_->index(c);
+  if (reached_by_search(start)) return Reachability::kReachable;
+  if (!passable(c)) return Reachability::kUnreachable;  // never entered; every seed is passable
+  if (flood_stamp_.size() != cost_m_.size()) {
+    flood_stamp_.assign(cost_m_.size(), 0);
+    flood_id_.assign(cost_m_.size(), 0);
+  }
+  if (flood_stamp_[start] == search_) return flood_verdicts_[flood_id_[start]];
+  const auto id = static_cast<uint32_t>(flood_verdicts_.size());
+  flood_verdicts_.push_back(Reachability::kUnknown);
+  Reachability& verdict = flood_verdicts_.back();
+  const int w = grid_->width();
+  const int h = grid_->height();
+  flood_queue_.clear();
+  flood_queue_.push_back(start);
+  flood_stamp_[start] = search_;
+  flood_id_[start] = id;
+  for (std::size_t head = 0; head < flood_queue_.size(); ++head) {
+    if (head >= max_cells) return verdict;  // kUnknown: the cells flooded so far say so too
+    const std::size_t u = flood_queue_[head];
+    ++flooded_;
+    const CellIndex cu{static_cast<int>(u % static_cast<std::size_t>(w)),
+                       static_cast<int>(u / static_cast<std::size_t>(w))};
+    bool open_move[8];
+    for (int k = 0; k < 8; ++k) {
+      const CellIndex n{cu.x + kDx[k], cu.y + kDy[k]};
+      const bool inside = n.x >= 0 && n.y >= 0 && n.x < w && n.y < h;
+      open_move[k] = inside && passable(n) && (k < 4 || (open_move[kSideA[k]] && open_move[kSideB[k]]));
+    }
+    for (int k = 0; k < 8; ++k) {
+      if (!open_move[k]) continue;
+      const std::size_t ni = grid_->index({cu.x + kDx[k], cu.y + kDy[k]});
+      if (reached_by_search(ni)) return verdict = Reachability::kReachable;
+      if (flood_stamp_[ni] == search_) {
+        // Another flood's component is this one: its verdict (reachable, or unknown: large).
+        if (flood_id_[ni] != id) return verdict = flood_verdicts_[flood_id_[ni]];
+        continue;
+      }
+      flood_stamp_[ni] = search_;
+      flood_id_[ni] = id;
+      flood_queue_.push_back(ni);
+    }
+  }
+  return verdict = Reachability::kUnreachable;
+}
+
+std::vector<CellIndex> PathCostField::path_to(CellIndex goal) {
+  std::vector<CellIndex> cells;
+  if (status_ != CostFieldStatus::kOk || !settled(goal)) return cells;
+  const int w = grid_->width();
+  const int h = grid_->height();
+  const double m = grid_->meters_per_cell();
+  CellIndex c = goal;
+  cells.push_back(c);
+  // Costs fall strictly along the way (every move costs > 0), so this ends at the start (cost 0).
+  while (cost_m_[grid_->index(c)] > 0.0) {
+    const double here = cost_m_[grid_->index(c)];
+    const double entry = obstacle_cost_m(grid_->index(c));
+    bool open_move[8];
+    bool found = false;
+    for (int k = 0; k < 8; ++k) {
+      const CellIndex n{c.x + kDx[k], c.y + kDy[k]};
+      const bool inside = n.x >= 0 && n.y >= 0 && n.x < w && n.y < h;
+      open_move[k] = inside && passable(n) && (k < 4 || (open_move[kSideA[k]] && open_move[kSideB[k]]));
+    }
+    for (int k = 0; k < 8 && !found; ++k) {
+      if (!open_move[k]) continue;
+      const CellIndex n{c.x + kDx[k], c.y + kDy[k]};
+      const std::size_t ni = grid_->index(n);
+      // The search computed here as cost(n) + move + entry, in that order.
+      if (is_done(ni) && cost_m_[ni] + (k >= 4 ? kSqrt2 * m : m) + entry == here) {
+        c = n;
+        found = true;
+      }
+    }
+    if (!found) return {};  // not reached from the start (cannot happen for a settled cell)
+    cells.push_back(c);
+  }
+  std::reverse(cells.begin(), cells.end());
+  return cells;
+}
+
+void PathCostField::new_search(const planning::DistanceGrid& grid, const planning::AstarPlanner& planner) {
+  const std::size_t num_cells = static_cast<std::size_t>(grid.width()) * static_cast<std::size_t>(grid.height());
+  if (cost_m_.size() != num_cells) {
+    cost_m_.assign(num_cells, kInfinity);
+    cost_stamp_.assign(num_cells, 0);
+    done_stamp_.assign(num_cells, 0);
+    flood_stamp_.clear();  // sized on the first flood
+    flood_id_.clear();
+    search_ = 0;
+  }
+  if (++search_ == 0) {  // wrap-around, every 2^32 searches
+    std::fill(cost_stamp_.begin(), cost_stamp_.end(), 0);
+    std::fill(done_stamp_.begin(), done_stamp_.end(), 0);
+    std::fill(flood_stamp_.begin(), flood_stamp_.end(), 0);
+    search_ = 1;
+  }
+  // Obstacle costs by squared distance: below (cost distance / cell)^2 + 1; the rest cost 0.
+  const double cost_cells = planner.options().obstacle_cost_distance_m / grid.meters_per_cell();
+  const auto table_size = static_cast<std::size_t>(std::ceil(cost_cells * cost_cells)) + 2;
+  if (planner.options().obstacle_cost_weight_m > 0.0 && table_size < 4096) {
+    obstacle_cost_by_sq_.assign(table_size, std::numeric_limits<double>::quiet_NaN());
+  } else {
+    obstacle_cost_by_sq_.clear();
+  }
+}
+
 void PathCostField::begin(const planning::DistanceGrid& grid, const planning::AstarPlanner& planner, Point2 start,
                           double escape_radius_m) {
   if (!(escape_radius_m >= 0.0) || !std::isfinite(escape_radius_m)) {
@@ -129,29 +245,12 @@ void PathCostField::begin(const planning::DistanceGrid& grid, const planning::As
   start_ = start;
   origin_ = start;
   reached_ = 0;
+  flooded_ = 0;
+  flood_verdicts_.clear();
   exempt_index_ = SIZE_MAX;
   const double radius_m = planner.options().robot_radius_m;
   blocked_squared_cells_ = planning::max_blocked_squared_cells(radius_m, grid.meters_per_cell());
-  const std::size_t num_cells = static_cast<std::size_t>(grid.width()) * static_cast<std::size_t>(grid.height());
-  if (cost_m_.size() != num_cells) {
-    cost_m_.assign(num_cells, kInfinity);
-    cost_stamp_.assign(num_cells, 0);
-    done_stamp_.assign(num_cells, 0);
-    search_ = 0;
-  }
-  if (++search_ == 0) {  // wrap-around, every 2^32 searches
-    std::fill(cost_stamp_.begin(), cost_stamp_.end(), 0);
-    std::fill(done_stamp_.begin(), done_stamp_.end(), 0);
-    search_ = 1;
-  }
-  // Obstacle costs by squared distance: below (cost distance / cell)^2 + 1; the rest cost 0.
-  const double cost_cells = planner.options().obstacle_cost_distance_m / grid.meters_per_cell();
-  const auto table_size = static_cast<std::size_t>(std::ceil(cost_cells * cost_cells)) + 2;
-  if (planner.options().obstacle_cost_weight_m > 0.0 && table_size < 4096) {
-    obstacle_cost_by_sq_.assign(table_size, std::numeric_limits<double>::quiet_NaN());
-  } else {
-    obstacle_cost_by_sq_.clear();
-  }
+  new_search(grid, planner);
 
   const CellIndex start_cell = grid.world_to_cell(start);
   if (!std::isfinite(start.x) || !std::isfinite(start.y) || !grid.contains(start_cell)) {

@@ -24,6 +24,13 @@
 
 namespace botlab::explore {
 
+// What a flood of a cell's component says about reaching it (PathCostField::reachability).
+enum class Reachability {
+  kReachable,    // the cell's component holds a cell the search has reached: finite cost on the complete field
+  kUnreachable,  // its component holds no seed: +infinity on the complete field
+  kUnknown,      // the flood grew past its cell limit first
+};
+
 enum class CostFieldStatus {
   kOk,        // the robot's point is passable; paths start there
   kEscaping,  // the robot's point is not clear; paths start at origin(), an escape cell
@@ -52,6 +59,28 @@ class PathCostField {
   // Every cell not yet settled costs at least this [m]; +infinity once the search is complete.
   double lower_bound_m() const;
   bool complete() const { return open_.empty(); }
+  // Whether `c` is reachable on the complete field, without settling it (issue 16: on aces, late
+  // in the run, some 200 frontiers lie behind gaps narrower than the robot; proving their
+  // candidates unreachable by settling took the whole building's field, 230,000 cells, on every
+  // tour). A breadth-first flood of c's connected component of the search's graph (the same
+  // cells and moves: passable cells, 8-connected, no corner cutting; the moves are symmetric, so
+  // the flood from c finds exactly the cells from which c can be reached) stops at the first
+  // cell the search has reached (kReachable: a seed lies in the component), when the component is
+  // exhausted without one (kUnreachable: no seed lies in it, so no cost ever becomes finite), or
+  // after max_cells cells (kUnknown). Verdicts are kept per flooded cell until the next begin(),
+  // so each component is flooded at most once per search. Equal to settling the field
+  // completely where it answers (unit test).
+  Reachability reachability(CellIndex c, std::size_t max_cells);
+  // A verdict already found in this search (no flood): whether c was proven unreachable.
+  bool known_unreachable(CellIndex c) const;
+  std::size_t flooded_cells() const { return flooded_; }
+  // A least-cost cell path from the start cell to the settled cell `goal` (status kOk only;
+  // empty otherwise): from goal back to the start, each step to the first neighbour (in the
+  // search's move order) whose settled cost plus the move's cost is exactly goal's cost, the
+  // value Dijkstra's search assigned it from its predecessor. Its cost is cost_m(goal), the cost
+  // of the path A* finds (the same moves and costs); the cells may differ among equally cheap
+  // paths. For AstarPlanner::path_through.
+  std::vector<CellIndex> path_to(CellIndex goal);
   bool settled(CellIndex c) const;
 
   CostFieldStatus status() const { return status_; }
@@ -59,6 +88,8 @@ class PathCostField {
   // Where paths start: the robot's point, or the escape cell's centre.
   Point2 origin() const { return origin_; }
   Point2 start() const { return start_; }
+  // The planner whose rules and costs the field follows (nullptr before the first begin()).
+  const planning::AstarPlanner* planner() const { return planner_; }
 
   // Path cost [m] from the robot; +infinity for cells not reachable (or outside the grid), and for
   // cells not settled yet (lazy use).
@@ -82,6 +113,16 @@ class PathCostField {
   std::vector<uint32_t> done_stamp_;  // search number at which the cell was settled
   uint32_t search_ = 0;
   std::size_t reached_ = 0;
+  // Floods (reachability): flood_stamp_[i] == search_ marks a cell flooded in this search, with
+  // the verdict of its flood in flood_verdicts_[flood_id_[i]].
+  std::vector<uint32_t> flood_stamp_;
+  std::vector<uint32_t> flood_id_;
+  std::vector<Reachability> flood_verdicts_;
+  std::vector<std::size_t> flood_queue_;
+  std::size_t flooded_ = 0;
+  bool reached_by_search(std::size_t i) const { return cost_stamp_[i] == search_; }
+  // begin()'s bookkeeping: buffers sized for the grid, a new search number, the cost table.
+  void new_search(const planning::DistanceGrid& grid, const planning::AstarPlanner& planner);
   const planning::AstarPlanner* planner_ = nullptr;
   // The planner's obstacle cost by squared obstacle distance [cells^2] below the cost distance
   // (the grid's distance is a function of it), filled on first use (NaN: not yet): the same

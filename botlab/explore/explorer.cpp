@@ -138,6 +138,7 @@ void ExplorerOptions::check() const {
   require(max_home_plan_failures >= 1, "max_home_plan_failures must be >= 1");
   require(non_negative(home_fallback_radius_m), "home_fallback_radius_m must be >= 0 (0: off)");
   require(max_blocked_updates >= 1, "max_blocked_updates must be >= 1");
+  require(field_path_min_m >= 0.0, "field_path_min_m must be >= 0 (+infinity: never)");
   require(non_negative(max_time_s), "max_time_s must be >= 0 (0: no limit)");
   require(!home || (std::isfinite(home->x) && std::isfinite(home->y) && std::isfinite(home->theta)),
           "home must be finite");
@@ -236,7 +237,23 @@ bool Explorer::plan_to(Point2 goal, std::vector<Point2>& path, planning::PlanSta
   const Point2 robot = point_of(pose_->pose);
   const Point2 from = field_.status() == CostFieldStatus::kEscaping ? field_.origin() : robot;
   const Clock::time_point t = Clock::now();
-  const planning::PlanResult result = (planner ? *planner : planner_).plan(grid_, from, goal);
+  planning::AstarPlanner& p = planner ? *planner : planner_;
+  planning::PlanResult result;
+  // A goal the field has settled: its least-cost path is in the field already (the same rules
+  // and costs as A*), no search needed. A planner with a search limit plans by A* (its limit
+  // says how much search a plan may take).
+  const CellIndex goal_cell = grid_.world_to_cell(goal);
+  const bool unlimited = p.options().max_expansions == std::numeric_limits<std::size_t>::max();
+  if (unlimited && field_.status() == CostFieldStatus::kOk && field_.planner() == &p && field_.start().x == robot.x &&
+      field_.start().y == robot.y && field_.settled(goal_cell) &&
+      field_.cost_m(goal_cell) >= options_.field_path_min_m) {
+    std::vector<CellIndex> cells = field_.path_to(goal_cell);
+    if (!cells.empty()) {
+      result = p.path_through(grid_, robot, goal, std::move(cells), field_.cost_m(goal_cell));
+      ++status_.counters.paths_from_field;
+    }
+  }
+  if (!result.found()) result = p.plan(grid_, from, goal);
   step_astar_ms_ += ms_since(t);
   status = result.status;
   if (!result.found()) {
@@ -363,6 +380,8 @@ ExplorerOutput Explorer::on_map(TimestampUs utime, const OccupancyGrid& map) {
   cycle.targets_ms = step_targets_ms_;
   cycle.astar_ms = step_astar_ms_;
   cycle.cost_field_cells = field_.reached_cells();
+  cycle.flooded_cells = field_.flooded_cells();
+  cycle.state = status_.state;
   cycle.total_ms = ms_since(start);
   cycle.total_cpu_ms = thread_cpu_ms() - start_cpu_ms;
   cycles_.push_back(cycle);
@@ -428,7 +447,7 @@ bool Explorer::keep_or_drop_target(TimestampUs utime, ExplorerOutput& out, std::
   // Reachable: along the path when it is still clear (no field needed: settling it as far as a
   // distant target would cost a search of much of the building on every map), else by the field.
   const bool path_clear = path_ahead_is_clear();
-  const bool reachable = path_clear || (field_.settle_cell(target_->cell), field_.reachable(target_->cell));
+  const bool reachable = path_clear || cell_reachable(target_->cell);
   const bool still_safe =
       reachable && static_cast<double>(grid_.distance_m(target_->cell)) >= options_.targets.min_clearance_m;
   const bool tour_due = options_.tour.enabled &&
@@ -475,15 +494,21 @@ bool Explorer::keep_or_drop_target(TimestampUs utime, ExplorerOutput& out, std::
   return false;
 }
 
+bool Explorer::cell_reachable(CellIndex c) {
+  const std::size_t limit = options_.tour.unreachable_flood_cells;
+  const Reachability r = limit > 0 ? field_.reachability(c, limit) : Reachability::kUnknown;
+  if (r != Reachability::kUnknown) return r == Reachability::kReachable;
+  field_.settle_cell(c);
+  return field_.reachable(c);
+}
+
 TargetChoice Explorer::narrow_choice(TimestampUs utime) {
   TargetChoice choice;
   const double r = options_.home_fallback_radius_m;
   if (frontiers_.empty() || !(r > 0.0 && r < options_.planner.robot_radius_m) || !home_) return choice;
   // Only when the map has sealed the robot in (home, where it came from, is not reachable at the
   // planning radius either): frontiers behind narrow gaps elsewhere are left, as before.
-  const CellIndex home_cell = grid_.world_to_cell(point_of(*home_));
-  field_.settle_cell(home_cell);
-  if (field_.reachable(home_cell)) return choice;
+  if (cell_reachable(grid_.world_to_cell(point_of(*home_)))) return choice;
   field_.begin(grid_, home_fallback_planner_, point_of(pose_->pose), options_.escape_radius_m);
   if (!field_.usable()) return choice;
   choice = next_choice(utime, std::nullopt);
@@ -603,9 +628,34 @@ TargetChoice Explorer::tour_choice(TimestampUs utime, const std::optional<Fronti
       choice.best = first.target;
       return choice;
     }
-    // The best tour starts beyond the settled field: settle further and plan again.
+    // The best tour starts beyond the settled field. When that frontier's unsettled candidates
+    // are all unreachable (a flood of their components), it is decided without settling: plan
+    // again. Otherwise settle further and plan again.
+    if (flood_candidates(frontiers_[first.target.frontier])) continue;
     horizon_m = std::max(1.5 * horizon_m, 1.25 * first.target.path_cost_m + 0.5);
   }
+}
+
+const std::vector<TargetCandidate>& Explorer::reachable_candidates(const Frontier& f) {
+  const std::vector<TargetCandidate>& all = candidates_.candidates(f, grid_);
+  if (options_.tour.unreachable_flood_cells == 0 || field_.complete()) return all;
+  reachable_scratch_.clear();
+  for (const TargetCandidate& k : all) {
+    if (!field_.known_unreachable(k.cell)) reachable_scratch_.push_back(k);
+  }
+  return reachable_scratch_;
+}
+
+bool Explorer::flood_candidates(const Frontier& f) {
+  const std::size_t limit = options_.tour.unreachable_flood_cells;
+  if (limit == 0 || field_.complete()) return false;
+  bool any = false;
+  for (const TargetCandidate& k : candidates_.candidates(f, grid_)) {
+    if (field_.settled(k.cell) || field_.known_unreachable(k.cell)) continue;
+    if (field_.reachability(k.cell, limit) != Reachability::kUnreachable) return false;
+    any = true;
+  }
+  return any;
 }
 
 std::vector<Explorer::TourStop> Explorer::tour_stops(const std::optional<FrontierTarget>& keep, TargetChoice& choice) {
@@ -634,9 +684,11 @@ std::vector<Explorer::TourStop> Explorer::tour_stops(const std::optional<Frontie
     bool decided = false;
     double least_m = field_.lower_bound_m();
     std::optional<FrontierTarget> t;
-    if (field_.complete() || straight_bound_m < field_.lower_bound_m()) {
-      t = settled_target(candidates_.candidates(f, grid_), f, i, grid_, field_, blacklist_, options_.targets, decided,
-                         least_m);
+    const std::vector<TargetCandidate>& candidates = reachable_candidates(f);
+    if (candidates.empty()) {
+      decided = true;  // no candidate, or none reachable
+    } else if (field_.complete() || straight_bound_m < field_.lower_bound_m()) {
+      t = settled_target(candidates, f, i, grid_, field_, blacklist_, options_.targets, decided, least_m);
     }
     if (decided) {
       ++(t ? choice.reachable : choice.unreachable);

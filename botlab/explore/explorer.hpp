@@ -91,6 +91,15 @@ struct TourOptions {
   double switch_fraction = 0.15;
   int max_nodes = 80;       // frontiers in a tour: those with the cheapest targets
   double horizon_m = 10.0;  // [m of path cost] the field settled before planning (0: all of it)
+  // When the best tour's first stop is provisional, its frontier's unsettled candidates are
+  // first tested for reachability by a flood of their components of the planning graph
+  // (PathCostField::reachability, at most this many cells per component; 0: off); when all are
+  // unreachable the frontier is decided (no target, or the best settled candidate) and the tour
+  // is planned again without settling further (issue 16: the frontiers behind gaps narrower than
+  // the robot made every late tour on aces settle the whole building). Only the frontier the tour
+  // wants next is flooded. The same targets as on the complete field; the same rule decides
+  // whether home and a current target are reachable before settling the field to them.
+  std::size_t unreachable_flood_cells = 50000;
 
   void check() const;  // throws std::invalid_argument naming the bad field
 };
@@ -140,6 +149,13 @@ struct ExplorerOptions {
   // the tips of the rooms seen through doors kept the explorer going for hours). false: only
   // the target point is blacklisted, as before.
   bool give_up_seen_frontier_cells = true;
+  // A goal the path cost field has settled at a cost of at least this [m] takes the field's
+  // least-cost path (PathCostField::path_to, AstarPlanner::path_through) instead of an A* search
+  // (issue 16: A* across the building took 60-130 ms of CPU on aces, to targets the field had
+  // just settled); nearer goals are planned by A* as before (cheap, and the same paths as before
+  // on small worlds: among equally cheap paths the two may pick different ones). 0: every
+  // settled goal; +infinity: never.
+  double field_path_min_m = 10.0;
 
   void check() const;  // throws std::invalid_argument naming the bad field
 };
@@ -162,6 +178,7 @@ struct ExplorerCounters {
   uint64_t targets_switched = 0;         // the current target given up for a much shorter tour
   uint64_t frontier_cells_given_up = 0;  // seen from a reached target and still frontier cells
   uint64_t planning_failures = 0;        // A* failures (targets and home)
+  uint64_t paths_from_field = 0;         // paths taken from the settled path cost field instead of A*
   uint64_t home_plans = 0;
   uint64_t home_fallback_plans = 0;  // home plans found only at home_fallback_radius_m
   uint64_t narrow_targets = 0;       // frontier targets reachable only at home_fallback_radius_m
@@ -197,6 +214,8 @@ struct ExplorerCycle {
   double decide_cpu_ms = 0.0;        // of total_cpu_ms: the state's step (cost field, target choice and tour, A*)
   std::size_t changed_cells = 0;     // cells of the planning map that changed (all when full)
   std::size_t cost_field_cells = 0;  // cells of the path cost field settled
+  std::size_t flooded_cells = 0;     // cells flooded to prove candidates unreachable (PathCostField::reachability)
+  ExplorationState state = ExplorationState::kInitializing;  // after the update
   std::size_t frontiers = 0;
   std::size_t frontier_cells = 0;
 };
@@ -260,6 +279,9 @@ class Explorer {
   // it has a target).
   TargetChoice narrow_choice(TimestampUs utime);
   bool path_ahead_is_clear() const;
+  // Whether the cell is reachable on the complete field: by a flood of its component
+  // (TourOptions::unreachable_flood_cells), else by settling the field up to it.
+  bool cell_reachable(CellIndex c);
   double remaining_path_m() const;
   void drop_target();
   void check_time(TimestampUs utime, ExplorerOutput& out);
@@ -279,6 +301,12 @@ class Explorer {
   // The stops on the field as settled so far (exact and provisional, the cheapest max_nodes,
   // `keep` first), counting reachable and unreachable frontiers in `choice`.
   std::vector<TourStop> tour_stops(const std::optional<FrontierTarget>& keep, TargetChoice& choice);
+  // The frontier's candidates (CandidateCache) less those proven unreachable
+  // (TourOptions::unreachable_flood_cells); valid until the next call.
+  const std::vector<TargetCandidate>& reachable_candidates(const Frontier& f);
+  // Floods the components of f's unsettled candidates (PathCostField::reachability) until one is
+  // not unreachable; true when every one was newly proven unreachable (the frontier is decided).
+  bool flood_candidates(const Frontier& f);
   // Orders the stops as a tour from the field's origin (then home); the order of stop indices.
   std::vector<std::size_t> order_stops(const std::vector<TourStop>& stops, bool keep_first);
 
@@ -298,6 +326,7 @@ class Explorer {
   HoleFilledMap holes_;
   FrontierTracker tracker_;
   CandidateCache candidates_;  // the frontiers' target candidates, kept while their neighbourhood is unchanged
+  std::vector<TargetCandidate> reachable_scratch_;  // reachable_candidates' answer
   std::vector<ExplorerCycle> cycles_;
   std::vector<Point2> target_history_;
   std::unordered_map<std::size_t, CellOdds> given_up_;  // cell index -> its log-odds when given up

@@ -251,11 +251,17 @@ void AstarPlanner::rebuild_path(const DistanceGrid& grid, const Clearance& rule,
                                 PlanResult& result) const {
   const int w = grid.width();
   const auto goal_index = static_cast<int32_t>(grid.index(grid.world_to_cell(goal)));
+  result.cells.clear();
   result.cost_m = g_[static_cast<std::size_t>(goal_index)];
   for (int32_t i = goal_index; i != -1; i = parent_[static_cast<std::size_t>(i)]) {
     result.cells.push_back(CellIndex{i % w, i / w});
   }
   std::reverse(result.cells.begin(), result.cells.end());
+  rebuild_waypoints(grid, rule, start, goal, result);
+}
+
+void AstarPlanner::rebuild_waypoints(const DistanceGrid& grid, const Clearance& rule, Point2 start, Point2 goal,
+                                     PlanResult& result) const {
   std::vector<Point2> chain;
   chain.reserve(result.cells.size() + 1);
   chain.push_back(start);
@@ -290,6 +296,30 @@ std::vector<Point2> AstarPlanner::simplify_keeping_clearance(const DistanceGrid&
   std::vector<Point2> out;
   for (const std::size_t i : simplify_indices(chain.size(), visible)) out.push_back(chain[i]);
   return out;
+}
+
+PlanResult AstarPlanner::path_through(const DistanceGrid& grid, Point2 start, Point2 goal, std::vector<CellIndex> cells,
+                                      double cost_m) const {
+  const Clearance rule = Clearance::for_endpoints(grid, options_.robot_radius_m, start, goal);
+  auto passable = [&](CellIndex c) { return grid.contains(c) && rule.is_passable(c); };
+  bool joined =
+      !cells.empty() && cells.front() == grid.world_to_cell(start) && cells.back() == grid.world_to_cell(goal);
+  for (std::size_t k = 0; joined && k < cells.size(); ++k) {
+    if (!passable(cells[k])) joined = false;
+    if (!joined || k == 0) continue;
+    const int dx = cells[k].x - cells[k - 1].x;
+    const int dy = cells[k].y - cells[k - 1].y;
+    joined = std::abs(dx) <= 1 && std::abs(dy) <= 1 && (dx != 0 || dy != 0) &&
+             (dx == 0 || dy == 0 ||
+              (passable({cells[k - 1].x + dx, cells[k - 1].y}) && passable({cells[k - 1].x, cells[k - 1].y + dy})));
+  }
+  if (!joined) throw std::invalid_argument("AstarPlanner::path_through: the cells do not join start and goal");
+  PlanResult result;
+  result.status = PlanStatus::kPathFound;
+  result.cells = std::move(cells);
+  result.cost_m = cost_m;
+  rebuild_waypoints(grid, rule, start, goal, result);
+  return result;
 }
 
 PlanResult AstarPlanner::plan(const DistanceGrid& grid, Point2 start, Point2 goal) {

@@ -108,6 +108,16 @@ class AstarPlanner {
   // (so it is not thread-safe; use one planner per thread); results do not depend on history.
   PlanResult plan(const DistanceGrid& grid, Point2 start, Point2 goal);
 
+  // The result plan() gives for a cell path found elsewhere under the same rules (issue 16: the
+  // explorer's path cost field, a Dijkstra search with exactly this planner's moves and costs,
+  // holds a least-cost path to every cell it has settled, so no A* is needed for them): `cells`
+  // runs from start's cell to goal's cell, each step an 8-neighbour move passable under
+  // Clearance::for_endpoints(grid, robot radius, start, goal) without cutting corners; `cost_m`
+  // is its cost. The waypoints are rebuilt and simplified as plan() does. Throws
+  // std::invalid_argument when `cells` does not join the two cells by such moves.
+  PlanResult path_through(const DistanceGrid& grid, Point2 start, Point2 goal, std::vector<CellIndex> cells,
+                          double cost_m) const;
+
   // Sizes the search buffers for grids of this size, so the next plan() on such a grid does not
   // allocate (plan() does it itself when needed; this only moves the cost, e.g. out of timing).
   void prepare(const DistanceGrid& grid);
@@ -133,6 +143,10 @@ class AstarPlanner {
   void expand(const SearchSpace& space, const std::vector<float>& distances, int32_t cell);
   void rebuild_path(const DistanceGrid& grid, const Clearance& rule, Point2 start, Point2 goal,
                     PlanResult& result) const;
+  // The waypoints of result.cells (the exact start, the cell centres between, the exact goal),
+  // simplified as the options say.
+  void rebuild_waypoints(const DistanceGrid& grid, const Clearance& rule, Point2 start, Point2 goal,
+                         PlanResult& result) const;
   std::vector<Point2> simplify_keeping_clearance(const DistanceGrid& grid, const Clearance& rule,
                                                  const std::vector<CellIndex>& cells,
                                                  const std::vector<Point2>& chain) const;

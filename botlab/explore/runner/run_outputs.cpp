@@ -44,6 +44,8 @@ nlohmann::json slowest_cycles_json(const std::vector<ExplorerCycle>& cycles) {
                      {"total", c.total_ms}}},
                    {"changed_cells", c.changed_cells},
                    {"cost_field_cells", c.cost_field_cells},
+                   {"flooded_cells", c.flooded_cells},
+                   {"state", to_string(c.state)},
                    {"frontiers", c.frontiers}});
   }
   return out;
@@ -92,6 +94,7 @@ nlohmann::json counters_json(const ExplorerCounters& c) {
           {"targets_dropped", c.targets_dropped},
           {"replans_blocked", c.replans_blocked},
           {"planning_failures", c.planning_failures},
+          {"paths_from_field", c.paths_from_field},
           {"home_plans", c.home_plans},
           {"home_fallback_plans", c.home_fallback_plans},
           {"narrow_targets", c.narrow_targets},

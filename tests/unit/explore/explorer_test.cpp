@@ -392,6 +392,70 @@ TEST(Explorer, IgnoresNonFiniteAndOutOfOrderPoses) {
   EXPECT_EQ(e.status().counters.pose_updates, 1u);
 }
 
+// A 15 m x 2 m corridor room, fully known, and beside its left end a pocket seen through a gap
+// of two cells in the wall (far too narrow for the robot): the pocket's frontier lies 1 m from
+// the robot in a straight line, and every target candidate of it lies in the pocket.
+OccupancyGrid corridor_with_pocket() {
+  OccupancyGrid g = box_grid(320, 40, -100, true);
+  fill_rect(g, 20, 0, 20, 39, 100);    // the room's left wall
+  fill_rect(g, 0, 0, 19, 39, 100);     // rock ...
+  fill_rect(g, 2, 10, 19, 30, -100);   // ... but the pocket, seen
+  fill_rect(g, 0, 10, 1, 30, 0);       // and unknown beyond it: the frontier at x = 2
+  fill_rect(g, 20, 19, 20, 20, -100);  // the gap
+  return g;
+}
+
+TEST(Explorer, DecidesAFrontierBehindANarrowGapByAFloodNotByTheWholeField) {
+  // Without floods the tour settles the whole room to find the pocket frontier's candidates
+  // unreachable; with them only the 10 m horizon is settled. The same decisions either way.
+  std::vector<std::size_t> settled;
+  for (const std::size_t flood_cells : {std::size_t{0}, std::size_t{50000}}) {
+    ExplorerOptions o;
+    o.tour.unreachable_flood_cells = flood_cells;
+    Explorer e(o);
+    e.on_pose(0, at(1.5, 1.0));
+    e.on_map(kSecond, corridor_with_pocket());
+    EXPECT_EQ(e.state(), ExplorationState::kExploringMap);
+    EXPECT_FALSE(e.status().target);
+    EXPECT_EQ(e.status().frontiers, 1u);
+    EXPECT_EQ(e.status().unreachable_frontiers, 1u);
+    settled.push_back(e.cycles().back().cost_field_cells);
+    if (flood_cells > 0) {
+      EXPECT_GT(e.cycles().back().flooded_cells, 0u);
+    }
+    e.on_map(2 * kSecond, corridor_with_pocket());
+    EXPECT_EQ(e.state(), ExplorationState::kReturningHome);
+  }
+  const std::size_t room_cells = 298u * 38u;
+  EXPECT_GT(settled[0], room_cells * 8 / 10);  // the whole room, less the cells too near its walls
+  EXPECT_LT(settled[1], settled[0] * 3 / 4);
+}
+
+TEST(Explorer, TakesTheFieldsPathToASettledTargetAndItIsClear) {
+  // field_path_min_m 0: every target the field has settled is planned from the field, no A*.
+  ExplorerOptions o;
+  o.field_path_min_m = 0.0;
+  Explorer e(o);
+  e.on_pose(0, at(0.3, 1.0));
+  const ExplorerOutput out = e.on_map(kSecond, half_known_room());
+  ASSERT_TRUE(out.path);
+  EXPECT_EQ(e.status().counters.paths_from_field, 1u);
+  OccupancyGrid g = half_known_room();
+  planning::DistanceGrid grid(g);
+  std::vector<Point2> points;
+  for (const Pose2& p : *out.path) points.push_back({p.x, p.y});
+  EXPECT_EQ(points.front().x, 0.3);
+  EXPECT_EQ(points.back().x, e.status().target->x);
+  EXPECT_TRUE(
+      planning::Clearance::for_endpoints(grid, e.options().planner.robot_radius_m, points.front(), points.back())
+          .path_is_clear(points));
+  Explorer by_astar;  // the default: a near target by A*
+  by_astar.on_pose(0, at(0.3, 1.0));
+  by_astar.on_map(kSecond, half_known_room());
+  EXPECT_EQ(by_astar.status().counters.paths_from_field, 0u);
+  EXPECT_EQ(by_astar.status().target->x, e.status().target->x);
+}
+
 TEST(Explorer, RefusesBadOptions) {
   ExplorerOptions o;
   o.home_tolerance_m = 0.0;
@@ -401,6 +465,9 @@ TEST(Explorer, RefusesBadOptions) {
   EXPECT_THROW(Explorer{o}, std::invalid_argument);
   o = ExplorerOptions{};
   o.planner.robot_radius_m = -1.0;
+  EXPECT_THROW(Explorer{o}, std::invalid_argument);
+  o = ExplorerOptions{};
+  o.field_path_min_m = -1.0;
   EXPECT_THROW(Explorer{o}, std::invalid_argument);
 }
 

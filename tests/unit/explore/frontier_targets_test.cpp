@@ -9,6 +9,7 @@
 #include "botlab/explore/cost_field.hpp"
 #include "botlab/explore/frontier_targets.hpp"
 #include "botlab/planning/astar.hpp"
+#include "botlab/planning/clearance.hpp"
 #include "botlab/planning/distance_grid.hpp"
 
 namespace botlab::explore {
@@ -440,6 +441,183 @@ TEST(FrontierTargets, ASettledTargetEqualsTheCompleteFieldsTarget) {
   }
   EXPECT_GT(decided_early, 10);
   EXPECT_GT(undecided, 10);
+}
+
+}  // namespace
+}  // namespace botlab::explore
+
+namespace botlab::explore {
+namespace {
+
+// Every verdict of PathCostField::reachability against the complete field, on a field settled
+// only to `bound_m` (so most cells are not settled).
+void expect_verdicts_match(const planning::DistanceGrid& grid, const planning::AstarPlanner& planner, Point2 start,
+                           double bound_m, std::size_t max_cells, bool expect_all_known) {
+  PathCostField full;
+  full.compute(grid, planner, start, 0.3);
+  PathCostField lazy;
+  lazy.begin(grid, planner, start, 0.3);
+  lazy.settle_below(bound_m);
+  int reachable = 0, unreachable = 0, unknown = 0;
+  for (int y = 0; y < grid.height(); ++y) {
+    for (int x = 0; x < grid.width(); ++x) {
+      const Reachability r = lazy.reachability({x, y}, max_cells);
+      if (r == Reachability::kUnknown) {
+        ++unknown;
+        continue;
+      }
+      ASSERT_EQ(r == Reachability::kReachable, full.reachable({x, y})) << x << "," << y << " bound " << bound_m;
+      ++(r == Reachability::kReachable ? reachable : unreachable);
+    }
+  }
+  if (expect_all_known) {
+    EXPECT_EQ(unknown, 0);
+  }
+  if (full.usable()) {
+    EXPECT_GT(reachable, 0);
+  }
+  EXPECT_GT(unreachable, 0);
+  // The floods leave the search alone: settled to the end it is the complete field.
+  lazy.settle_below(std::numeric_limits<double>::infinity());
+  EXPECT_EQ(lazy.reached_cells(), full.reached_cells());
+  for (int y = 0; y < grid.height(); ++y) {
+    for (int x = 0; x < grid.width(); ++x) ASSERT_EQ(lazy.cost_m({x, y}), full.cost_m({x, y}));
+  }
+}
+
+TEST(PathCostField, ReachabilityEqualsTheCompleteFieldOnRandomGrids) {
+  // Dense random walls at a 0.1 m radius cut the free space into many components; starts in the
+  // open and on a blocked cell (escape seeds), bounds from none settled to a few metres.
+  for (uint32_t seed = 1; seed <= 6; ++seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    OccupancyGrid g(60, 45, 0.05, {0.0, 0.0});
+    for (int y = 0; y < 45; ++y) {
+      for (int x = 0; x < 60; ++x) g.set_log_odds({x, y}, u(rng) < 0.035 ? CellOdds{100} : CellOdds{-100});
+    }
+    fill_rect(g, 28, 20, 32, 24, -100);  // a clear start
+    g.set_log_odds({10, 10}, 100);       // a start on a wall: escape
+    const planning::DistanceGrid grid(g);
+    planning::AstarPlanner planner(planner_options(0.1));
+    for (const Point2 start : {centre(g, 30, 22), centre(g, 10, 10)}) {
+      for (const double bound_m : {0.0, 0.4, 1.5}) {
+        expect_verdicts_match(grid, planner, start, bound_m, std::numeric_limits<std::size_t>::max(), true);
+        expect_verdicts_match(grid, planner, start, bound_m, 15, false);  // small floods: unknown, or right
+      }
+    }
+  }
+}
+
+TEST(PathCostField, ReachabilityProvesARoomBehindANarrowGapUnreachableWithoutSettling) {
+  // Two rooms; the wall between them has a gap of 3 cells (0.15 m), narrower than the 0.2 m a
+  // 0.1 m radius needs, so the right room is unreachable: the flood fills it, not the left one.
+  OccupancyGrid g = box_grid(61, 30, -100, true);
+  fill_rect(g, 30, 0, 30, 29, 100);
+  fill_rect(g, 30, 14, 30, 16, -100);
+  const planning::DistanceGrid grid(g);
+  planning::AstarPlanner planner(planner_options(0.1));
+  PathCostField field;
+  field.begin(grid, planner, centre(g, 10, 15), 0.3);
+  ASSERT_EQ(field.status(), CostFieldStatus::kOk);
+  EXPECT_EQ(field.reachability({45, 15}, 100000), Reachability::kUnreachable);
+  EXPECT_EQ(field.reached_cells(), 0u);
+  EXPECT_LT(field.flooded_cells(), 30u * 30u);  // at most the right room
+  const std::size_t flooded = field.flooded_cells();
+  EXPECT_EQ(field.reachability({50, 5}, 100000), Reachability::kUnreachable);  // the same component: no flood
+  EXPECT_EQ(field.flooded_cells(), flooded);
+  EXPECT_EQ(field.reachability({20, 20}, 100000), Reachability::kReachable);
+  EXPECT_EQ(field.reachability({45, 15}, 10), Reachability::kUnreachable);  // kept until the next begin()
+  field.begin(grid, planner, centre(g, 10, 15), 0.3);
+  EXPECT_EQ(field.reachability({45, 15}, 10), Reachability::kUnknown);  // a new search floods again
+  field.compute(grid, planner, centre(g, 10, 15), 0.3);
+  EXPECT_FALSE(field.reachable({45, 15}));
+  EXPECT_TRUE(field.reachable({20, 20}));
+}
+
+}  // namespace
+}  // namespace botlab::explore
+
+namespace botlab::explore {
+namespace {
+
+TEST(PathCostField, PathToASettledCellIsALeastCostPathAsAstarPlansIt) {
+  // On random rooms with the explorer's obstacle cost: the field's path to every settled cell is
+  // an 8-connected path without corner cutting whose cost (summed as the planner does) is the
+  // field's cost and A*'s, and path_through makes clear waypoints of it from start to goal.
+  for (uint32_t seed = 1; seed <= 4; ++seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    OccupancyGrid g = box_grid(50, 40, -100, true);
+    for (int y = 1; y < 39; ++y) {
+      for (int x = 1; x < 49; ++x) {
+        if (u(rng) < 0.02) g.set_log_odds({x, y}, 100);
+      }
+    }
+    fill_rect(g, 6, 6, 10, 10, -100);
+    const planning::DistanceGrid grid(g);
+    planning::AstarPlanner planner(planner_options(0.1, 0.5));
+    const Point2 start = centre(g, 8, 8);
+    PathCostField field;
+    field.begin(grid, planner, start, 0.3);
+    field.settle_below(1.2);  // a partly settled field, as the explorer leaves it
+    const planning::Clearance clear(grid, 0.1);
+    int compared = 0;
+    for (int y = 1; y < 39; y += 3) {
+      for (int x = 1; x < 49; x += 3) {
+        if (!field.settled({x, y})) {
+          EXPECT_TRUE(field.path_to({x, y}).empty());
+          continue;
+        }
+        const std::vector<CellIndex> cells = field.path_to({x, y});
+        ASSERT_FALSE(cells.empty());
+        EXPECT_EQ(cells.front(), grid.world_to_cell(start));
+        EXPECT_EQ(cells.back(), (CellIndex{x, y}));
+        double cost = 0.0;
+        for (std::size_t k = 1; k < cells.size(); ++k) {
+          const int dx = cells[k].x - cells[k - 1].x;
+          const int dy = cells[k].y - cells[k - 1].y;
+          ASSERT_TRUE(std::abs(dx) <= 1 && std::abs(dy) <= 1 && (dx != 0 || dy != 0));
+          ASSERT_TRUE(clear.is_passable(cells[k]));
+          if (dx != 0 && dy != 0) {
+            ASSERT_TRUE(clear.is_passable({cells[k - 1].x + dx, cells[k - 1].y}));
+            ASSERT_TRUE(clear.is_passable({cells[k - 1].x, cells[k - 1].y + dy}));
+          }
+          cost += (dx != 0 && dy != 0 ? std::sqrt(2.0) : 1.0) * grid.meters_per_cell() +
+                  planner.obstacle_cost_m(static_cast<double>(grid.distance_m(cells[k])));
+        }
+        EXPECT_NEAR(cost, field.cost_m({x, y}), 1e-9);
+        const Point2 goal = centre(g, x, y);
+        const planning::PlanResult astar = planner.plan(grid, start, goal);
+        ASSERT_TRUE(astar.found());
+        EXPECT_NEAR(astar.cost_m, field.cost_m({x, y}), 1e-9);
+        const planning::PlanResult through = planner.path_through(grid, start, goal, cells, field.cost_m({x, y}));
+        ASSERT_TRUE(through.found());
+        EXPECT_EQ(through.waypoints.front().x, start.x);
+        EXPECT_EQ(through.waypoints.back().x, goal.x);
+        EXPECT_EQ(through.waypoints.back().y, goal.y);
+        EXPECT_TRUE(planning::Clearance::for_endpoints(grid, 0.1, start, goal).path_is_clear(through.waypoints));
+        ++compared;
+      }
+    }
+    EXPECT_GT(compared, 10);
+  }
+}
+
+TEST(AstarPathThrough, RejectsCellsThatDoNotJoinStartAndGoal) {
+  OccupancyGrid g = box_grid(20, 20, -100, true);
+  fill_rect(g, 10, 1, 10, 18, 100);
+  const planning::DistanceGrid grid(g);
+  planning::AstarPlanner planner(planner_options(0.05, 0.0));
+  const Point2 start = centre(g, 4, 4);
+  const Point2 goal = centre(g, 6, 6);
+  EXPECT_NO_THROW(planner.path_through(grid, start, goal, {{4, 4}, {5, 5}, {6, 6}}, 0.0));
+  EXPECT_THROW(planner.path_through(grid, start, goal, {{4, 4}, {6, 6}}, 0.0), std::invalid_argument);  // a jump
+  EXPECT_THROW(planner.path_through(grid, start, goal, {{5, 5}, {6, 6}}, 0.0),
+               std::invalid_argument);  // not from start
+  EXPECT_THROW(planner.path_through(grid, start, goal, {}, 0.0), std::invalid_argument);
+  // Through the wall.
+  EXPECT_THROW(planner.path_through(grid, centre(g, 9, 5), centre(g, 11, 5), {{9, 5}, {10, 5}, {11, 5}}, 0.0),
+               std::invalid_argument);
 }
 
 }  // namespace
