@@ -40,19 +40,38 @@ class HeadingTrack {
 
   std::vector<double>& times() { return t_s_; }
 
-  // Heading rate [rad/s] over [t - w/2, t + w/2]; nullopt unless the track covers it.
-  std::optional<double> rate(double t, double window_s) const {
+  // Where the last lookups were: the first sample after each of the window's two ends. Calls at
+  // increasing times (a sweep over a grid) then step a sample or two instead of searching.
+  struct Cursor {
+    std::size_t after_a = 0, after_b = 0;
+  };
+
+  // Heading rate [rad/s] over [t - w/2, t + w/2]; nullopt unless the track covers it. The same
+  // value with or without a cursor.
+  std::optional<double> rate(double t, double window_s, Cursor* cursor = nullptr) const {
     const double a = t - 0.5 * window_s, b = t + 0.5 * window_s;
     if (t_s_.size() < 2 || a < t_s_.front() || b > t_s_.back()) return std::nullopt;
-    return (at(b) - at(a)) / window_s;
+    Cursor none;
+    Cursor& c = cursor ? *cursor : none;
+    return (at(b, c.after_b) - at(a, c.after_a)) / window_s;
   }
 
  private:
-  double at(double t) const {
-    const auto after = std::upper_bound(t_s_.begin(), t_s_.end(), t);
-    if (after == t_s_.end()) return heading_.back();
-    if (after == t_s_.begin()) return heading_.front();
-    const std::size_t i = static_cast<std::size_t>(after - t_s_.begin());
+  // The first sample after t (std::upper_bound), found from the one after the previous lookup.
+  std::size_t first_after(double t, std::size_t hint) const {
+    constexpr std::size_t kWalk = 8;  // steps walked before falling back to a binary search
+    const auto begin = t_s_.begin();
+    if (hint > t_s_.size() || (hint > 0 && t_s_[hint - 1] > t)) hint = 0;  // behind: search all
+    for (std::size_t k = 0; k < kWalk; ++k, ++hint) {
+      if (hint == t_s_.size() || t_s_[hint] > t) return hint;
+    }
+    return static_cast<std::size_t>(std::upper_bound(begin + static_cast<std::ptrdiff_t>(hint), t_s_.end(), t) - begin);
+  }
+
+  double at(double t, std::size_t& hint) const {
+    const std::size_t i = hint = first_after(t, hint);
+    if (i == t_s_.size()) return heading_.back();
+    if (i == 0) return heading_.front();
     const double span = t_s_[i] - t_s_[i - 1];
     const double f = span > 0.0 ? (t - t_s_[i - 1]) / span : 1.0;
     return heading_[i - 1] + f * (heading_[i] - heading_[i - 1]);
@@ -109,9 +128,10 @@ double mismatch(const HeadingTrack& truth, const std::vector<GridPoint>& grid, d
       std::lower_bound(grid.begin(), grid.end(), from_s, [](const GridPoint& g, double v) { return g.t_s < v; });
   double sum = 0.0;
   std::size_t n = 0, total = 0;
+  HeadingTrack::Cursor cursor;
   for (auto g = first; g != grid.end() && g->t_s <= to_s; ++g) {
     ++total;
-    if (const auto r = truth.rate(g->t_s + lag_s, o.rate_window_s)) {
+    if (const auto r = truth.rate(g->t_s + lag_s, o.rate_window_s, &cursor)) {
       sum += (*r - g->rate_radps) * (*r - g->rate_radps);
       ++n;
     }
