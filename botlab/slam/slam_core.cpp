@@ -104,6 +104,10 @@ namespace {
 SlamOptions checked(SlamOptions options) {
   options.check();
   options.mapper.obstacle_min_log_odds = options.sensor.occupied_min_log_odds;  // the field's obstacles
+  // One thread count for the whole SLAM (--threads): the filter's, also the scan matchers'.
+  for (ScanMatcherOptions* m : {&options.matching.matcher, &options.loop.matcher, &options.loop.local.matcher}) {
+    m->num_threads = options.filter.num_threads;
+  }
   return options;
 }
 

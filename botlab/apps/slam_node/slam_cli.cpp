@@ -103,7 +103,7 @@ void add_filter_options(CLI::App& app, SlamProgramOptions& o) {
       ->capture_default_str()
       ->group("Filter");
   app.add_option("--threads", s.filter.num_threads,
-                 "Threads weighing the particles (0 = all cores; results do not depend on it)")
+                 "Threads weighing the particles and scoring scan matches (0 = all cores; results do not depend on it)")
       ->check(CLI::Range(0, slam::ParticleFilterOptions::kMaxThreads))
       ->capture_default_str()
       ->group("Filter");
