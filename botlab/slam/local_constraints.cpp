@@ -105,7 +105,7 @@ std::vector<PoseGraphEdge> LocalConstraintBuilder::add_node(const PoseGraph& gra
 }
 
 void LocalConstraintBuilder::add_scan(const PoseGraph& graph, const Pose2& pose, const ProjectedScan& robot_rays) {
-  if (!options_.enabled) return;
+  if (!options_.enabled || options_.node_scans_only) return;
   for (Submap& s : submaps_) insert(s, graph.pose(s.anchor), pose, robot_rays);
 }
 

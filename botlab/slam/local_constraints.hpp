@@ -54,6 +54,10 @@ struct LocalConstraintOptions {
   // particle filter said) with the match's covariance, instead of the match's own pose: the
   // stiffness without the match's per-scan jitter.
   bool front_end_measurement = false;
+  // Only the nodes' own scans go into the submaps (add_scan then inserts nothing), as the
+  // closures' local maps are drawn (loop_closure.hpp). Off: on freiburg-079 (seed 1) it saved
+  // ~2 s of 55 s but ATE 0.060 -> 0.065 m and agreement 0.952 -> 0.949.
+  bool node_scans_only = false;
   bool skip_degenerate = true;  // no edge from a match along a featureless corridor
   double min_inlier_fraction = 0.7;
   ScanMatcherOptions matcher;  // its window limits and inflation are set from the fields above
@@ -80,7 +84,8 @@ class LocalConstraintBuilder {
   // frame).
   std::vector<PoseGraphEdge> add_node(const PoseGraph& graph, std::size_t node, double path_m,
                                       const ProjectedScan& robot_rays, const std::vector<Point2>& endpoints);
-  // A scan that rides on the newest node, at `pose` in the graph's frame: inserted only.
+  // A scan that rides on the newest node, at `pose` in the graph's frame: inserted only (nothing
+  // with node_scans_only).
   void add_scan(const PoseGraph& graph, const Pose2& pose, const ProjectedScan& robot_rays);
 
   const LocalConstraintCounters& counters() const { return counters_; }

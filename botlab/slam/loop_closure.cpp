@@ -96,7 +96,7 @@ LoopClosingBackend::Result LoopClosingBackend::add_scan(const Pose2& pose, const
   }
   if (!make_node) {
     scans_.push_back({last - 1, front_end_pose_.back().between(pose), robot_rays});
-    if (!options_.local_maps_node_scans_only) local_.add_scan(graph_, pose, robot_rays);
+    local_.add_scan(graph_, pose, robot_rays);
     return result;
   }
   const std::size_t node = graph_.add_node(pose);

@@ -81,10 +81,10 @@ struct LoopClosureOptions {
   // 1-4 from a mean ATE 0.156 to 0.151 m, and freiburg-079 from 0.064 to 0.285 m (agreement
   // 0.950 -> 0.926): those edges hold freiburg's dense graph together.
   bool submap_excludes_recent_path = false;
-  // The local maps (closure submaps, and the local constraints' submaps) are drawn from the
-  // nodes' own scans only, not from the scans between nodes (which still go into the redrawn
-  // map). Where the scans are sparse (aces, csail: every scan is a node) it changes nothing;
-  // on freiburg-079 (scans 0.1 m apart, a node every 0.3 m) the local maps cost a third.
+  // The closures' local maps are drawn from the nodes' own scans only, not from the scans
+  // between nodes (which still go into the redrawn map). Where the scans are sparse (aces, csail:
+  // every scan is a node) it changes nothing; on freiburg-079 (scans 0.1 m apart, a node every
+  // 0.3 m) a local map costs a third.
   bool local_maps_node_scans_only = true;
   // Sequential edges without a usable match: standard deviations per metre and radian of motion.
   double motion_xy_std_per_m = 0.05;

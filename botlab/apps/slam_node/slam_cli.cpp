@@ -376,7 +376,7 @@ void add_loop_closure_options(CLI::App& app, SlamProgramOptions& o) {
       ->capture_default_str()
       ->group("Scan matching");
   app.add_option("--loop-node-scans-only", s.loop.local_maps_node_scans_only,
-                 "Local maps (closure and local-constraint submaps) from the graph nodes' scans only (true/false)")
+                 "Closures' local maps from the graph nodes' scans only (true/false)")
       ->capture_default_str()
       ->group("Scan matching");
   // Intra-submap edges (local_constraints.hpp).
@@ -385,6 +385,10 @@ void add_loop_closure_options(CLI::App& app, SlamProgramOptions& o) {
       ->capture_default_str()
       ->group("Scan matching");
   app.add_option("--local-submap-path", s.loop.local.submap_path_m, "Path in one local submap [m]")
+      ->capture_default_str()
+      ->group("Scan matching");
+  app.add_option("--local-node-scans-only", s.loop.local.node_scans_only,
+                 "Local-constraint submaps from the graph nodes' scans only (true/false)")
       ->capture_default_str()
       ->group("Scan matching");
   app.add_option("--local-inflation", s.loop.local.covariance_inflation,
