@@ -84,7 +84,7 @@ void map_building(const std::string& name, const Bounds& bounds) {
 }
 
 // Measured (seed 1), both clocks, with the local constraints (default): 0.026 m / 0.24 deg,
-// 0.097 m / 0.53 deg, ATE 0.096 m; agreement 0.962 (without: 0.123 m, ATE 0.134 m, 0.960).
+// 0.100 m / 0.52 deg, ATE 0.094 m; agreement 0.963 (without: 0.123 m, ATE 0.134 m, 0.960).
 TEST(SlamBuilding, Aces) {
   map_building("aces", {{0.031, 0.30, 0.13, 0.70, 0.125}, {0.031, 0.30, 0.13, 0.70, 0.125}, 0.95, 5});
 }
@@ -95,8 +95,9 @@ TEST(SlamBuilding, Csail) {
   map_building("csail", {{0.029, 0.70, 0.14, 1.10, 0.16}, {0.029, 0.70, 0.14, 1.10, 0.16}, 0.935, 15});
 }
 
-// Measured (seed 1), both clocks, with the local constraints (default): 0.008 m / 0.40 deg,
-// 0.033 m / 0.66 deg, ATE 0.062 m; agreement 0.950 (without: 0.007 m / 0.39 deg, ATE 0.064 m).
+// Measured (seed 1), both clocks, with the local constraints (default) and the closures' local
+// maps from the nodes' scans: 0.008 m / 0.40 deg, 0.033 m / 0.68 deg, ATE 0.060 m; agreement
+// 0.952 (without the local constraints: 0.007 m / 0.39 deg, ATE 0.064 m).
 TEST(SlamBuilding, Freiburg079) {
   map_building("freiburg-079", {{0.010, 0.46, 0.040, 0.80, 0.08}, {0.010, 0.46, 0.040, 0.80, 0.08}, 0.945, 50});
 }
