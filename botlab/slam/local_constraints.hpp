@@ -55,8 +55,8 @@ struct LocalConstraintOptions {
   // stiffness without the match's per-scan jitter.
   bool front_end_measurement = false;
   // Only the nodes' own scans go into the submaps (add_scan then inserts nothing), as the
-  // closures' local maps are drawn (loop_closure.hpp). Off: on freiburg-079 (seed 1) it saved
-  // ~2 s of 55 s but ATE 0.060 -> 0.065 m and agreement 0.952 -> 0.949.
+  // closures' local maps are drawn (loop_closure.hpp). Off: cheaper where scans are dense, but
+  // less accurate there (botlab/slam/README.md, "Speed (session 9)").
   bool node_scans_only = false;
   bool skip_degenerate = true;  // no edge from a match along a featureless corridor
   double min_inlier_fraction = 0.7;

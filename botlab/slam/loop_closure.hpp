@@ -82,9 +82,8 @@ struct LoopClosureOptions {
   // 0.950 -> 0.926): those edges hold freiburg's dense graph together.
   bool submap_excludes_recent_path = false;
   // The closures' local maps are drawn from the nodes' own scans only, not from the scans
-  // between nodes (which still go into the redrawn map). Where the scans are sparse (aces, csail:
-  // every scan is a node) it changes nothing; on freiburg-079 (scans 0.1 m apart, a node every
-  // 0.3 m) a local map costs a third.
+  // between nodes (which still go into the redrawn map): where scans come denser than nodes, a
+  // local map costs a fraction (botlab/slam/README.md, "Speed (session 9)").
   bool local_maps_node_scans_only = true;
   // Sequential edges without a usable match: standard deviations per metre and radian of motion.
   double motion_xy_std_per_m = 0.05;
