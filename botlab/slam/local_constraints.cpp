@@ -29,8 +29,7 @@ namespace {
 
 LocalConstraintOptions checked(LocalConstraintOptions o) {
   o.check();
-  o.matcher.max_window_xy_m = std::max(o.matcher.max_window_xy_m, o.window_xy_m);
-  o.matcher.max_window_theta_rad = std::max(o.matcher.max_window_theta_rad, o.window_theta_rad);
+  o.matcher.admit_window(o.window_xy_m, o.window_theta_rad);
   o.matcher.correlation_inflation = o.covariance_inflation;
   o.matcher.min_inlier_fraction = o.min_inlier_fraction;
   return o;

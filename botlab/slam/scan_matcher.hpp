@@ -23,6 +23,7 @@
 //  Degeneracy: the eigenvalues of the translational block of J^T J (per endpoint); a ratio of the
 //  smallest to the largest below `degenerate_eigen_ratio` means the scene constrains the position
 //  along one direction only (a featureless corridor): the result says so and gives that direction.
+#include <algorithm>
 #include <cstddef>
 #include <vector>
 
@@ -63,6 +64,11 @@ struct ScanMatcherOptions {
   int num_threads = 0;
 
   void check() const;  // throws std::invalid_argument naming the field
+  // Raises the window limits so that a search window of these half-widths is not clamped.
+  void admit_window(double xy_m, double theta_rad) {
+    max_window_xy_m = std::max(max_window_xy_m, xy_m);
+    max_window_theta_rad = std::max(max_window_theta_rad, theta_rad);
+  }
 };
 
 struct ScanMatchWindow {
