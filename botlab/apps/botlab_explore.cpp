@@ -68,6 +68,14 @@ void add_explore_options(CLI::App& cmd, ExploreCli& c) {
                  "Settle the path cost field this far [m] before planning the tour, further only when the tour "
                  "starts beyond it (0: the whole field)")
       ->capture_default_str();
+  cmd.add_option("--unreachable-flood-cells", c.run.explorer.tour.unreachable_flood_cells,
+                 "A tour's far first stop is first tested for reachability by a flood of at most this many cells "
+                 "(0: settle the field out to it instead)")
+      ->capture_default_str();
+  cmd.add_option("--field-path-min", c.run.explorer.field_path_min_m,
+                 "Targets at least this far by path cost [m] take the settled field's path instead of an A* search")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd.add_flag("!--keep-seen-frontiers", c.run.explorer.give_up_seen_frontier_cells,
                "Do not give up frontier cells a reached target saw and could not resolve (before issue 16)");
   cmd.add_option("--home-fallback-radius", c.run.explorer.home_fallback_radius_m,
