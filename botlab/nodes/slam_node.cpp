@@ -109,10 +109,13 @@ std::vector<slam::ScanOutcome> SlamNode::add_odometry(const std::vector<StampedP
 std::vector<NodeMessage> SlamNode::finish() {
   std::vector<slam::ScanOutcome> outcomes =
       options_.use_gyro ? add_odometry(gyro_.finish()) : std::vector<slam::ScanOutcome>{};
+  const uint64_t redraws_before = core_.counters().map_redraws;
   std::vector<slam::ScanOutcome> more = core_.finish();
   outcomes.insert(outcomes.end(), more.begin(), more.end());
   std::vector<NodeMessage> out = publish(std::move(outcomes));
-  if (core_.has_map() && last_scan_utime_ && last_map_utime_ != last_scan_utime_) {
+  // The final map, unless the last scan's map is it (the final optimisation may redraw it).
+  const bool redrawn = core_.counters().map_redraws != redraws_before;
+  if (core_.has_map() && last_scan_utime_ && (last_map_utime_ != last_scan_utime_ || redrawn)) {
     out.push_back({options_.channels.map_out, encode_message(to_grid_message(core_.map(), *last_scan_utime_))});
     last_map_utime_ = last_scan_utime_;
   }

@@ -10,6 +10,20 @@
 
 namespace botlab::slam {
 
+void FinalOptimizationOptions::check() const {
+  auto require = [](bool ok, const char* what) {
+    if (!ok) throw std::invalid_argument(std::string("final optimization: ") + what);
+  };
+  require(passes >= 0 && passes <= 20, "passes must be in [0, 20]");
+  require(search_radius_m > 0.0 && std::isfinite(search_radius_m), "search_radius_m must be positive");
+  require(min_path_gap_m >= 0.0 && std::isfinite(min_path_gap_m), "min_path_gap_m must be >= 0");
+  require(max_submaps_per_node >= 1, "max_submaps_per_node must be >= 1");
+  require(observed_radius_cells >= -1 && observed_radius_cells <= 100, "observed_radius_cells must be in [-1, 100]");
+  require(covariance_inflation >= 1.0 && std::isfinite(covariance_inflation), "covariance_inflation must be >= 1");
+  require(window_xy_m > 0.0 && std::isfinite(window_xy_m) && window_theta_rad > 0.0 && std::isfinite(window_theta_rad),
+          "the window must be positive");
+}
+
 void LoopClosureOptions::check() const {
   auto require = [](bool ok, const char* what) {
     if (!ok) throw std::invalid_argument(std::string("loop closure: ") + what);
@@ -39,6 +53,7 @@ void LoopClosureOptions::check() const {
           "motion_*_std_per_* must be >= 0");
   graph.check();
   local.check();
+  final_optimization.check();
   matcher.check();
 }
 
@@ -47,6 +62,7 @@ namespace {
 LoopClosureOptions checked(LoopClosureOptions o) {
   o.check();
   o.matcher.admit_window(o.window_xy_m, o.window_theta_rad);
+  o.matcher.admit_window(o.final_optimization.window_xy_m, o.final_optimization.window_theta_rad);
   o.matcher.min_inlier_fraction = o.min_inlier_fraction;
   return o;
 }
@@ -103,6 +119,7 @@ LoopClosingBackend::Result LoopClosingBackend::add_scan(const Pose2& pose, const
   result.new_node = true;
   first_scan_.push_back(scans_.size());
   scans_.push_back({node, Pose2{}, robot_rays});
+  node_endpoints_.push_back(endpoints);
   if (node == 0) {
     path_m_.push_back(0.0);
     front_end_pose_.push_back(pose);
@@ -180,30 +197,102 @@ std::optional<PoseGraphEdge> LoopClosingBackend::find_closure(std::size_t newest
     tried_centres.push_back(centre_index);
     ++counters_.candidates_tried;
     const Submap& submap = submap_at(centre_index, max_path_m);
-    // The newest node's pose in the submap's (anchor's) frame.
-    const Pose2 guess = graph_.pose(submap.anchor).between(current);
-    // Only the endpoints that fall on the local map's observed part (near the guess: within the
-    // window): the rest of what the scan sees is not in this map and would pull the match.
-    const int radius_cells = options_.observed_radius_cells;
-    const std::vector<Point2> observed =
-        radius_cells < 0
-            ? endpoints
-            : endpoints_on_observed_cells(submap.map, endpoints, guess, radius_cells, options_.matcher.min_endpoints);
-    const ScanMatchResult m =
-        closure_matcher_.match(submap.field, observed, guess, {options_.window_xy_m, options_.window_theta_rad});
-    const bool good = m.usable && !m.degenerate && m.rms_distance_m <= options_.max_rms_distance_m &&
-                      std::sqrt(std::max(m.covariance(0, 0), m.covariance(1, 1))) <= options_.max_xy_std_m;
-    if (!good || m.search_log_likelihood <= best_score) continue;
-    best_score = m.search_log_likelihood;
-    PoseGraphEdge e;
-    e.from = submap.anchor;
-    e.to = newest;
-    e.measurement = m.pose;  // in the anchor's frame, as is the match's covariance
-    e.information = information_of(m.covariance);
-    e.loop_closure = true;
-    best = e;
+    const std::optional<ClosureMatch> c = match_in_submap(
+        submap, newest, endpoints, {options_.window_xy_m, options_.window_theta_rad}, options_.observed_radius_cells);
+    if (!c || c->score <= best_score) continue;
+    best_score = c->score;
+    best = c->edge;
   }
   return best;
+}
+
+std::optional<LoopClosingBackend::ClosureMatch> LoopClosingBackend::match_in_submap(
+    const Submap& submap, std::size_t node, const std::vector<Point2>& endpoints, const ScanMatchWindow& window,
+    int observed_radius_cells) const {
+  // The node's pose in the submap's (anchor's) frame.
+  const Pose2 guess = graph_.pose(submap.anchor).between(graph_.pose(node));
+  // Only the endpoints that fall on the local map's observed part (near the guess: within the
+  // window): the rest of what the scan sees is not in this map and would pull the match.
+  const int radius_cells = observed_radius_cells;
+  const std::vector<Point2> observed =
+      radius_cells < 0
+          ? endpoints
+          : endpoints_on_observed_cells(submap.map, endpoints, guess, radius_cells, options_.matcher.min_endpoints);
+  const ScanMatchResult m = closure_matcher_.match(submap.field, observed, guess, window);
+  const bool good = m.usable && !m.degenerate && m.rms_distance_m <= options_.max_rms_distance_m &&
+                    std::sqrt(std::max(m.covariance(0, 0), m.covariance(1, 1))) <= options_.max_xy_std_m;
+  if (!good) return std::nullopt;
+  ClosureMatch c;
+  c.edge.from = submap.anchor;
+  c.edge.to = node;
+  c.edge.measurement = m.pose;  // in the anchor's frame, as is the match's covariance
+  c.edge.information = information_of(m.covariance);
+  c.edge.loop_closure = true;
+  c.score = m.search_log_likelihood;
+  return c;
+}
+
+std::vector<std::size_t> LoopClosingBackend::final_centres(std::size_t node) const {
+  const FinalOptimizationOptions& f = options_.final_optimization;
+  const double stride = options_.submap_stride_m;
+  // Per centre, the distance of its nearest node to `node`.
+  std::vector<std::pair<double, std::size_t>> nearest;
+  for (std::size_t j = 0; j < graph_.size(); ++j) {
+    const double d = distance(graph_.pose(j), graph_.pose(node));
+    if (d > f.search_radius_m) continue;
+    const auto centre = static_cast<std::size_t>(std::floor(path_m_[j] / stride));
+    const double centre_m = (static_cast<double>(centre) + 0.5) * stride;
+    // The stretch [centre - submap_path_m, centre + submap_path_m] keeps its distance.
+    if (std::abs(path_m_[node] - centre_m) < options_.submap_path_m + f.min_path_gap_m) continue;
+    auto it = std::find_if(nearest.begin(), nearest.end(), [&](const auto& p) { return p.second == centre; });
+    if (it == nearest.end()) {
+      nearest.emplace_back(d, centre);
+    } else {
+      it->first = std::min(it->first, d);
+    }
+  }
+  std::sort(nearest.begin(), nearest.end());
+  std::vector<std::size_t> centres;
+  for (std::size_t k = 0; k < nearest.size() && k < f.max_submaps_per_node; ++k) centres.push_back(nearest[k].second);
+  return centres;
+}
+
+std::size_t LoopClosingBackend::final_pass(std::size_t online_edges, FinalOptimizationResult& result) {
+  const FinalOptimizationOptions& f = options_.final_optimization;
+  graph_.truncate_edges(online_edges);  // the previous pass's closures out
+  // Every node's matches against the graph as the previous pass left it, then one optimisation.
+  std::vector<PoseGraphEdge> closures;
+  for (std::size_t node = 0; node < graph_.size(); ++node) {
+    for (std::size_t centre : final_centres(node)) {
+      ++result.matches;
+      const Submap& submap = submap_at(centre, std::numeric_limits<double>::infinity());
+      const std::optional<ClosureMatch> c = match_in_submap(
+          submap, node, node_endpoints_[node], {f.window_xy_m, f.window_theta_rad}, f.observed_radius_cells);
+      if (!c) continue;
+      closures.push_back(c->edge);
+      closures.back().information /= f.covariance_inflation;
+    }
+  }
+  for (const PoseGraphEdge& e : closures) graph_.add_edge(e);
+  const std::vector<Pose2> before = graph_.poses();
+  graph_.optimize();
+  ++counters_.optimizations;
+  for (std::size_t k = 0; k < before.size(); ++k) {
+    result.max_node_shift_m = std::max(result.max_node_shift_m, distance(before[k], graph_.pose(k)));
+  }
+  return closures.size();
+}
+
+FinalOptimizationResult LoopClosingBackend::finish() {
+  FinalOptimizationResult result;
+  if (!options_.enabled || graph_.size() < 2) return result;
+  const std::size_t online_edges = graph_.edges().size();
+  for (int pass = 0; pass < options_.final_optimization.passes; ++pass) {
+    result.closures = final_pass(online_edges, result);
+  }
+  counters_.final_matches = result.matches;
+  counters_.final_closures = result.closures;
+  return result;
 }
 
 namespace {

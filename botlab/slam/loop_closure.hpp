@@ -41,6 +41,40 @@
 
 namespace botlab::slam {
 
+// The final optimisation at the end of the input (LoopClosingBackend::finish): where the online
+// search matched only the newest node every search_every_m against the nearest old stretches,
+// the final one matches EVERY node against the closure submaps (drawn from the optimised graph)
+// of the stretches of path that pass near it, before or after, in a small window around the
+// graph's pose, and optimises with those closures; repeated `passes` times, each pass drawing its
+// submaps from the previous pass's graph and replacing the previous pass's edges. This is the
+// batch step a full SLAM system ends with (Cartographer's final optimisation, Hess et al. 2016,
+// section V; the scan-to-map constraints of every node of Konolige et al. 2010's SPA graphs).
+struct FinalOptimizationOptions {
+  int passes = 2;                        // 0: off (the graph stays as the last online closure left it)
+  double search_radius_m = 3.0;          // stretches with a node within this distance of the node
+  double min_path_gap_m = 4.0;           // between the node and the nearest end of a submap's stretch
+  std::size_t max_submaps_per_node = 3;  // the nearest stretches are tried
+  // Correlative window around the graph's pose [m, rad]: after the online closures the graph is
+  // consistent to a few centimetres (+-0.3 m / +-0.1 rad measured no better and cost 4x the time).
+  double window_xy_m = 0.2;
+  double window_theta_rad = 0.07;
+  // The closures' covariance, the closure matcher's, is inflated this much more: a node has
+  // edges to several submaps whose errors are correlated (drawn from the same graph).
+  double covariance_inflation = 1000.0;
+  // The node's scan is matched with the endpoints within this many cells of the submap's observed
+  // cells at the guess (endpoints_on_observed_cells; -1: all, as the online closures): a submap
+  // covers only part of what the scan sees, and the small window keeps the rule safe.
+  int observed_radius_cells = 1;
+
+  void check() const;  // throws std::invalid_argument naming the field
+};
+
+struct FinalOptimizationResult {
+  std::size_t matches = 0;        // node-to-submap matches tried, all passes
+  std::size_t closures = 0;       // edges of the last pass
+  double max_node_shift_m = 0.0;  // the largest move of any node over all passes
+};
+
 struct LoopClosureOptions {
   bool enabled = true;
   double node_distance_m = 0.3;
@@ -93,6 +127,7 @@ struct LoopClosureOptions {
   // Intra-submap edges from each node to the anchors of the submaps of its recent path
   // (local_constraints.hpp): the graph's local stiffness.
   LocalConstraintOptions local;
+  FinalOptimizationOptions final_optimization;
   ScanMatcherOptions matcher;  // for closures (its window limits are raised to the window above)
 
   void check() const;  // throws std::invalid_argument naming the field
@@ -109,6 +144,8 @@ struct LoopClosureCounters {
   std::size_t submaps_reused = 0;     // candidates matched in a cached local map
   std::size_t local_matches = 0;      // nodes matched in their recent path's submaps
   std::size_t local_constraints = 0;  // intra-submap edges added (local_constraints.hpp)
+  std::size_t final_matches = 0;      // the final optimisation's node-to-submap matches
+  std::size_t final_closures = 0;     // and its closure edges (last pass)
 };
 
 // The nodes of a closure's local map: those within submap_path_m of path of the centre
@@ -140,6 +177,10 @@ class LoopClosingBackend {
   // (robot frame) and the front end's scan match covariance, if it had one.
   Result add_scan(const Pose2& pose, const ProjectedScan& robot_rays, const std::vector<Point2>& endpoints,
                   const std::optional<Eigen::Matrix3d>& match_covariance);
+
+  // End of input: the final optimisation (FinalOptimizationOptions; nothing when loop closure or
+  // the final passes are off, or the graph has fewer than two nodes).
+  FinalOptimizationResult finish();
 
   // Every scan drawn into `map` (cleared first; grown as needed within max_cells_per_side) from
   // the optimised node poses, with the front end's mapper rules.
@@ -173,6 +214,21 @@ class LoopClosingBackend {
     std::size_t last_used = 0;
   };
   std::optional<PoseGraphEdge> find_closure(std::size_t newest, const std::vector<Point2>& endpoints);
+  // A closure edge and the search log-likelihood of its match (which ranks candidates).
+  struct ClosureMatch {
+    PoseGraphEdge edge;
+    double score = 0.0;
+  };
+  // The match of `node`'s scan in `submap` around the graph's pose within the window (with the
+  // endpoints near the submap's observed cells, or all for a radius of -1), as a closure edge
+  // anchor -> node when it passes the closure tests.
+  std::optional<ClosureMatch> match_in_submap(const Submap& submap, std::size_t node,
+                                              const std::vector<Point2>& endpoints, const ScanMatchWindow& window,
+                                              int observed_radius_cells) const;
+  // The final pass's submap centres for `node`: the nearest max_submaps_per_node stretches.
+  std::vector<std::size_t> final_centres(std::size_t node) const;
+  // One final pass: closures for every node, then the optimisation; the edges it added.
+  std::size_t final_pass(std::size_t online_edges, FinalOptimizationResult& result);
   // The local map around centre `centre_index` with the nodes no later along the path than
   // `max_path_m`: from the cache when it holds those nodes in the shape of the graph, drawn (and
   // cached) otherwise.
@@ -189,9 +245,10 @@ class LoopClosingBackend {
   ScanMatcher closure_matcher_;
   PoseGraph graph_;
   LocalConstraintBuilder local_;
-  std::vector<double> path_m_;           // per node: path length from the first node
-  std::vector<std::size_t> first_scan_;  // per node: index of its first scan in scans_
-  std::vector<Pose2> front_end_pose_;    // per node: the front end's pose when it was added
+  std::vector<double> path_m_;                       // per node: path length from the first node
+  std::vector<std::size_t> first_scan_;              // per node: index of its first scan in scans_
+  std::vector<Pose2> front_end_pose_;                // per node: the front end's pose when it was added
+  std::vector<std::vector<Point2>> node_endpoints_;  // per node: its scan's scored endpoints (robot frame)
   std::vector<StoredScan> scans_;
   double path_at_last_search_m_ = 0.0;
   std::vector<Submap> submaps_;  // the cache

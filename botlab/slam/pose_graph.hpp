@@ -53,6 +53,10 @@ class PoseGraph {
   // Adds an edge between existing nodes (throws std::out_of_range otherwise, and
   // std::invalid_argument for an information matrix that is not symmetric positive definite).
   void add_edge(const PoseGraphEdge& edge);
+  // Drops every edge after the first `count` (the ones added since the graph had that many).
+  void truncate_edges(std::size_t count) {
+    if (count < edges_.size()) edges_.resize(count);
+  }
 
   // Optimises every node but the first; poses() holds the result.
   PoseGraphSummary optimize();

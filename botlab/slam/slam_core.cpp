@@ -308,7 +308,22 @@ void SlamCore::finalize_ray_times(bool at_end) {
 
 std::vector<ScanOutcome> SlamCore::finish() {
   finalize_ray_times(true);
-  return drain(true);
+  std::vector<ScanOutcome> outcomes = drain(true);
+  if (backend_ && sparse_scans_) finish_pose_graph();
+  return outcomes;
+}
+
+void SlamCore::finish_pose_graph() {
+  const std::size_t newest = backend_->graph().size() - 1;
+  const Pose2 before = backend_->graph().pose(newest);
+  const FinalOptimizationResult r = backend_->finish();
+  if (r.matches == 0) return;
+  filter_.transform_particles(backend_->graph().pose(newest).compose(before.inverse()));
+  if (r.max_node_shift_m < options_.loop.redraw_min_shift_m) return;
+  backend_->redraw(map_, options_.growth.max_cells_per_side);
+  field_.rebuild(map_);
+  ++counters_.field_rebuilds;
+  ++counters_.map_redraws;
 }
 
 std::vector<ScanOutcome> SlamCore::drain(bool at_end) {

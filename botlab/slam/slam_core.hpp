@@ -237,7 +237,9 @@ class SlamCore {
   std::vector<ScanOutcome> add_odometry(const StampedPose2& odometry);
   std::vector<ScanOutcome> add_reference_pose(const StampedPose2& pose);
   std::vector<ScanOutcome> add_scan(LidarScan scan);
-  // End of input: processes the waiting scans that can still be paired.
+  // End of input: processes the waiting scans that can still be paired, then (full SLAM with the
+  // back end engaged) the back end's final optimisation, which moves the optimised trajectory,
+  // the map (redrawn) and the particles, not the poses already reported.
   std::vector<ScanOutcome> finish();
 
   bool has_map() const { return options_.mode != SlamMode::kActionOnly; }
@@ -314,6 +316,7 @@ class SlamCore {
   };
   // Assigns the ray times of the waiting scans that can be decided now (RayTimingOptions).
   void finalize_ray_times(bool at_end);
+  void finish_pose_graph();
   // Auto max range: a received scan's ranges join the choice while it reads its first scans.
   void pool_max_range(const LidarScan& scan);
   ScanFilterOptions scan_filter_;       // options_.scan with the max range in use

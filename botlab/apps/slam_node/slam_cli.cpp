@@ -327,6 +327,40 @@ void add_lidar_and_matching_options(CLI::App& app, SlamProgramOptions& o) {
       ->group("Scan matching");
 }
 
+// The back end's final optimisation (loop_closure.hpp, FinalOptimizationOptions).
+void add_final_optimization_options(CLI::App& app, SlamProgramOptions& o) {
+  slam::SlamOptions& s = o.slam;
+  app.add_option("--final-passes", s.loop.final_optimization.passes,
+                 "Final optimisation at the end of input: passes matching every node in the submaps near it (0: off)")
+      ->capture_default_str()
+      ->group("Scan matching");
+  app.add_option("--final-search-radius", s.loop.final_optimization.search_radius_m,
+                 "Final optimisation: submaps with a node within this distance [m]")
+      ->capture_default_str()
+      ->group("Scan matching");
+  app.add_option("--final-max-submaps", s.loop.final_optimization.max_submaps_per_node,
+                 "Final optimisation: submaps matched per node (the nearest)")
+      ->capture_default_str()
+      ->group("Scan matching");
+  app.add_option("--final-inflation", s.loop.final_optimization.covariance_inflation,
+                 "Final optimisation: its closures' covariance times this (on the closure matcher's)")
+      ->capture_default_str()
+      ->group("Scan matching");
+  app.add_option(
+         "--final-observed-radius", s.loop.final_optimization.observed_radius_cells,
+         "Final optimisation: match only endpoints within this many cells of the submap's observed cells (-1: all)")
+      ->capture_default_str()
+      ->group("Scan matching");
+  app.add_option("--final-window", s.loop.final_optimization.window_xy_m,
+                 "Final optimisation: search window half-width [m]")
+      ->capture_default_str()
+      ->group("Scan matching");
+  app.add_option("--final-window-theta", s.loop.final_optimization.window_theta_rad,
+                 "Final optimisation: search window half-width in heading [rad]")
+      ->capture_default_str()
+      ->group("Scan matching");
+}
+
 // Full SLAM's pose-graph back end (loop_closure.hpp).
 void add_loop_closure_options(CLI::App& app, SlamProgramOptions& o) {
   slam::SlamOptions& s = o.slam;
@@ -445,6 +479,7 @@ void add_slam_options(CLI::App& app, SlamProgramOptions& o) {
   add_mapping_options(app, o);
   add_lidar_and_matching_options(app, o);
   add_loop_closure_options(app, o);
+  add_final_optimization_options(app, o);
   add_growth_and_odometry_options(app, o);
 }
 

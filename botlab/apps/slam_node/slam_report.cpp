@@ -149,7 +149,9 @@ void add_counts(nlohmann::json& r, const OfflineReport& report) {
                          {"submaps_drawn", l.submaps_drawn},
                          {"submaps_reused", l.submaps_reused},
                          {"local_matches", l.local_matches},
-                         {"local_constraints", l.local_constraints}};
+                         {"local_constraints", l.local_constraints},
+                         {"final_matches", l.final_matches},
+                         {"final_closures", l.final_closures}};
   }
   r["map_growth"] = {{"growths", c.map_growths},
                      {"scans_beyond_map", c.scans_beyond_map},

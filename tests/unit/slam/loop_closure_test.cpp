@@ -88,12 +88,15 @@ double rms_position_error(const std::vector<Pose2>& estimate, const std::vector<
 
 struct LoopRun {
   std::vector<Pose2> truth, front_end, optimised;
+  std::vector<Pose2> before_finish;  // the optimised poses before the final optimisation
   LoopClosureCounters counters;
+  FinalOptimizationResult final_result;
   std::size_t closures_signalled = 0;
 };
 
-// The front end's poses are corrected as the back end says after each closure, as SlamCore does.
-LoopRun run_ring(double extra_m, LoopClosureOptions options = {}) {
+// The front end's poses are corrected as the back end says after each closure, as SlamCore does;
+// with `finish`, the final optimisation runs at the end, as SlamCore::finish does.
+LoopRun run_ring(double extra_m, LoopClosureOptions options = {}, bool finish = false) {
   LoopRun run;
   const std::vector<Segment> walls = ring_world();
   run.truth = ring_path(0.5, extra_m);
@@ -109,6 +112,8 @@ LoopRun run_ring(double extra_m, LoopClosureOptions options = {}) {
     if (r.closed_loop) ++run.closures_signalled;
     if (r.correction) correction = r.correction->compose(correction);
   }
+  run.before_finish = backend.scan_poses();
+  if (finish) run.final_result = backend.finish();
   run.optimised = backend.scan_poses();
   run.counters = backend.counters();
   return run;
@@ -182,12 +187,53 @@ TEST(LoopClosure, ASubmapHoldsOnlyNodesAtLeastTheLoopPathBehindTheNewest) {
   EXPECT_TRUE(closure_submap_nodes({}, 0, 10.0, stride, half_length).empty);
 }
 
+// The final optimisation matches every node in the submaps of the other passes near it: on a
+// ring driven 1.4 times, every node of the second pass and of the first pass's start gets edges.
+TEST(LoopClosure, TheFinalOptimisationTiesEveryRevisitedNodeAndKeepsTheClosedRing) {
+  const LoopRun run = run_ring(20.0, {}, true);
+  EXPECT_GT(run.final_result.matches, 40u);
+  EXPECT_GT(run.final_result.closures, 20u);
+  EXPECT_EQ(run.counters.final_closures, run.final_result.closures);
+  const double before = rms_position_error(run.before_finish, run.truth);
+  const double after = rms_position_error(run.optimised, run.truth);
+  EXPECT_LT(after, 0.10);
+  EXPECT_LT(after, before + 0.005) << "before the final optimisation " << before;
+  // Off, finish() leaves the graph as the online closures left it.
+  LoopClosureOptions off;
+  off.final_optimization.passes = 0;
+  const LoopRun kept = run_ring(20.0, off, true);
+  EXPECT_EQ(kept.final_result.matches, 0u);
+  EXPECT_LT(rms_position_error(kept.optimised, kept.before_finish), 1e-12);
+}
+
+// With no closure searched online, the final optimisation alone (with a window as wide as the
+// online search's) closes the ring.
+TEST(LoopClosure, TheFinalOptimisationAloneClosesARingTheOnlineSearchNeverTried) {
+  LoopClosureOptions options;
+  options.search_every_m = 1e3;
+  options.final_optimization.window_xy_m = 1.5;
+  options.final_optimization.window_theta_rad = 0.3;
+  options.final_optimization.passes = 3;
+  const LoopRun run = run_ring(8.0, options, true);
+  EXPECT_EQ(run.counters.closures, 0u);
+  const double before = rms_position_error(run.before_finish, run.truth);
+  const double after = rms_position_error(run.optimised, run.truth);
+  EXPECT_GT(before, 0.25);
+  EXPECT_LT(after, 0.10) << "before " << before;
+}
+
 TEST(LoopClosure, OptionsNameTheBadField) {
   LoopClosureOptions o;
   o.submap_stride_m = 10.0;  // more than submap_path_m
   EXPECT_THROW(o.check(), std::invalid_argument);
   o = {};
   o.max_submap_cache_mb = -1.0;
+  EXPECT_THROW(o.check(), std::invalid_argument);
+  o = {};
+  o.final_optimization.passes = -1;
+  EXPECT_THROW(o.check(), std::invalid_argument);
+  o = {};
+  o.final_optimization.window_xy_m = 0.0;
   EXPECT_THROW(o.check(), std::invalid_argument);
 }
 
