@@ -18,6 +18,7 @@ void FinalOptimizationOptions::check() const {
   require(search_radius_m > 0.0 && std::isfinite(search_radius_m), "search_radius_m must be positive");
   require(min_path_gap_m >= 0.0 && std::isfinite(min_path_gap_m), "min_path_gap_m must be >= 0");
   require(max_submaps_per_node >= 1, "max_submaps_per_node must be >= 1");
+  require(node_spacing_m >= 0.0 && std::isfinite(node_spacing_m), "node_spacing_m must be >= 0");
   require(observed_radius_cells >= -1 && observed_radius_cells <= 100, "observed_radius_cells must be in [-1, 100]");
   require(covariance_inflation >= 1.0 && std::isfinite(covariance_inflation), "covariance_inflation must be >= 1");
   require(window_xy_m > 0.0 && std::isfinite(window_xy_m) && window_theta_rad > 0.0 && std::isfinite(window_theta_rad),
@@ -262,7 +263,11 @@ std::size_t LoopClosingBackend::final_pass(std::size_t online_edges, FinalOptimi
   graph_.truncate_edges(online_edges);  // the previous pass's closures out
   // Every node's matches against the graph as the previous pass left it, then one optimisation.
   std::vector<PoseGraphEdge> closures;
+  double last_matched_path_m = -std::numeric_limits<double>::infinity();
   for (std::size_t node = 0; node < graph_.size(); ++node) {
+    // Where nodes come denser than node_spacing_m of path, every few is matched.
+    if (path_m_[node] - last_matched_path_m < f.node_spacing_m) continue;
+    last_matched_path_m = path_m_[node];
     for (std::size_t centre : final_centres(node)) {
       ++result.matches;
       const Submap& submap = submap_at(centre, std::numeric_limits<double>::infinity());

@@ -43,7 +43,7 @@ namespace botlab::slam {
 
 // The final optimisation at the end of the input (LoopClosingBackend::finish): where the online
 // search matched only the newest node every search_every_m against the nearest old stretches,
-// the final one matches EVERY node against the closure submaps (drawn from the optimised graph)
+// the final one matches every node (every node_spacing_m of path) against the closure submaps (drawn from the optimised graph)
 // of the stretches of path that pass near it, before or after, in a small window around the
 // graph's pose, and optimises with those closures; repeated `passes` times, each pass drawing its
 // submaps from the previous pass's graph and replacing the previous pass's edges. This is the
@@ -54,6 +54,9 @@ struct FinalOptimizationOptions {
   double search_radius_m = 3.0;          // stretches with a node within this distance of the node
   double min_path_gap_m = 4.0;           // between the node and the nearest end of a submap's stretch
   std::size_t max_submaps_per_node = 3;  // the nearest stretches are tried
+  // Nodes matched at least this far apart along the path: where nodes come dense (freiburg-079,
+  // 0.3 m) every second is enough (ATE unchanged at half the time); sparse logs match every node.
+  double node_spacing_m = 0.6;
   // Correlative window around the graph's pose [m, rad]: after the online closures the graph is
   // consistent to a few centimetres (+-0.3 m / +-0.1 rad measured no better and cost 4x the time).
   double window_xy_m = 0.2;

@@ -314,6 +314,13 @@ std::vector<ScanOutcome> SlamCore::finish() {
 }
 
 void SlamCore::finish_pose_graph() {
+  const auto started = std::chrono::steady_clock::now();
+  finish_pose_graph_steps();
+  final_optimization_ms_ =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+}
+
+void SlamCore::finish_pose_graph_steps() {
   const std::size_t newest = backend_->graph().size() - 1;
   const Pose2 before = backend_->graph().pose(newest);
   const FinalOptimizationResult r = backend_->finish();

@@ -255,6 +255,9 @@ class SlamCore {
   // smoothed trajectory full SLAM is evaluated on (Kuemmerle et al. 2009); the poses published
   // per scan are the online (filtered) estimate. Empty when the back end never engaged.
   std::vector<StampedPose2> optimized_trajectory() const;
+  // The final optimisation's processing time, map redraw included (a measurement, not an input;
+  // 0 until finish() ran it).
+  double final_optimization_ms() const { return final_optimization_ms_; }
   const PoseHistoryCounters& odometry_counters() const { return odometry_.counters(); }
   const PoseHistoryCounters& reference_counters() const { return reference_.counters(); }
   const SlamOptions& options() const { return options_; }
@@ -316,10 +319,12 @@ class SlamCore {
   };
   // Assigns the ray times of the waiting scans that can be decided now (RayTimingOptions).
   void finalize_ray_times(bool at_end);
-  void finish_pose_graph();
+  void finish_pose_graph();  // times finish_pose_graph_steps
+  void finish_pose_graph_steps();
   // Auto max range: a received scan's ranges join the choice while it reads its first scans.
   void pool_max_range(const LidarScan& scan);
-  ScanFilterOptions scan_filter_;       // options_.scan with the max range in use
+  ScanFilterOptions scan_filter_;  // options_.scan with the max range in use
+  double final_optimization_ms_ = 0.0;
   bool sparse_scans_ = false;           // the scan-matched proposal and the back end are engaged
   int max_range_scans_ = 0;             // scans read by the auto max range so far
   std::vector<double> max_range_pool_;  // their valid ranges [m] (released once chosen)

@@ -338,6 +338,10 @@ void add_final_optimization_options(CLI::App& app, SlamProgramOptions& o) {
                  "Final optimisation: submaps with a node within this distance [m]")
       ->capture_default_str()
       ->group("Scan matching");
+  app.add_option("--final-node-spacing", s.loop.final_optimization.node_spacing_m,
+                 "Final optimisation: nodes matched at least this far apart along the path [m]")
+      ->capture_default_str()
+      ->group("Scan matching");
   app.add_option("--final-max-submaps", s.loop.final_optimization.max_submaps_per_node,
                  "Final optimisation: submaps matched per node (the nearest)")
       ->capture_default_str()

@@ -297,7 +297,8 @@ OfflineReport run_report(const OfflineOptions& options, const SlamNode& node, co
   }
   r.scan_matching_enabled = slam_options.matching.enabled;
   if (const auto& backend = core.backend())
-    r.loop_closure = LoopClosureReport{slam_options.loop.enabled, backend->counters()};
+    r.loop_closure =
+        LoopClosureReport{slam_options.loop.enabled, backend->counters(), core.final_optimization_ms() / 1e3};
   r.final_map_width = core.map().width();
   r.final_map_height = core.map().height();
   r.published = replay.published;

@@ -151,7 +151,8 @@ void add_counts(nlohmann::json& r, const OfflineReport& report) {
                          {"local_matches", l.local_matches},
                          {"local_constraints", l.local_constraints},
                          {"final_matches", l.final_matches},
-                         {"final_closures", l.final_closures}};
+                         {"final_closures", l.final_closures},
+                         {"final_optimization_s", loop->final_optimization_s}};
   }
   r["map_growth"] = {{"growths", c.map_growths},
                      {"scans_beyond_map", c.scans_beyond_map},

@@ -65,6 +65,7 @@ struct GyroReport {
 struct LoopClosureReport {
   bool enabled = false;
   slam::LoopClosureCounters counters;
+  double final_optimization_s = 0.0;  // processing time of the final optimisation (measured)
 };
 
 struct RayTimingReport {
