@@ -87,14 +87,14 @@ void map_building(const std::string& name, const Bounds& bounds) {
 }
 
 // Measured (seed 1), both clocks, with the local constraints and the final optimisation
-// (defaults): 0.027 m / 0.23 deg, 0.097 m / 0.51 deg, ATE 0.085 m; agreement 0.965 (without the
+// (defaults): 0.027 m / 0.23 deg, 0.097 m / 0.51 deg, ATE 0.087 m; agreement 0.965 (without the
 // final optimisation: ATE 0.094 m, 0.963; without both: 0.123 m, ATE 0.134 m, 0.960).
 TEST(SlamBuilding, Aces) {
   map_building("aces", {{0.031, 0.30, 0.13, 0.70, 0.125}, {0.031, 0.30, 0.13, 0.70, 0.125}, 0.95, 5});
 }
 
 // Measured (seed 1), both clocks, with the local constraints and the final optimisation
-// (defaults): 0.023 m / 0.53 deg, 0.106 m / 0.81 deg, ATE 0.114 m; agreement 0.949 (without the
+// (defaults): 0.023 m / 0.53 deg, 0.106 m / 0.82 deg, ATE 0.113 m; agreement 0.949 (without the
 // final optimisation: 0.109 m, ATE 0.122 m, 0.947; without both: 0.139 m / 1.00 deg, 0.184 m, 0.939).
 TEST(SlamBuilding, Csail) {
   map_building("csail", {{0.029, 0.70, 0.14, 1.10, 0.16}, {0.029, 0.70, 0.14, 1.10, 0.16}, 0.935, 15});
@@ -102,7 +102,7 @@ TEST(SlamBuilding, Csail) {
 
 // Measured (seed 1), both clocks, with the local constraints, the closures' local maps from the
 // nodes' scans and the final optimisation (defaults): 0.008 m / 0.40 deg, 0.033 m / 0.68 deg,
-// ATE 0.060 m; agreement 0.951 (0.952 without the final optimisation; without the local
+// ATE 0.059 m; agreement 0.951 (0.952 without the final optimisation; without the local
 // constraints: 0.007 m / 0.39 deg, ATE 0.064 m).
 TEST(SlamBuilding, Freiburg079) {
   map_building("freiburg-079", {{0.010, 0.46, 0.040, 0.80, 0.08}, {0.010, 0.46, 0.040, 0.80, 0.08}, 0.945, 50});
