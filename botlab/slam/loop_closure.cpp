@@ -94,6 +94,7 @@ LoopClosingBackend::LoopClosingBackend(LoopClosureOptions options, OccupancyMapp
       mapper_options_(mapper),
       sensor_options_(sensor),
       closure_matcher_(options_.matcher),
+      parallel_(options_.matcher.num_threads),
       graph_(options_.graph),
       local_(options_.local, mapper, sensor) {}
 
@@ -262,30 +263,61 @@ std::size_t LoopClosingBackend::final_pass(std::size_t online_edges, FinalOptimi
   const FinalOptimizationOptions& f = options_.final_optimization;
   graph_.truncate_edges(online_edges);  // the previous pass's closures out
   // Every node's matches against the graph as the previous pass left it, then one optimisation.
-  std::vector<PoseGraphEdge> closures;
+  // Where nodes come denser than node_spacing_m of path, every few is matched.
+  std::vector<std::size_t> nodes;
   double last_matched_path_m = -std::numeric_limits<double>::infinity();
   for (std::size_t node = 0; node < graph_.size(); ++node) {
-    // Where nodes come denser than node_spacing_m of path, every few is matched.
     if (path_m_[node] - last_matched_path_m < f.node_spacing_m) continue;
     last_matched_path_m = path_m_[node];
-    for (std::size_t centre : final_centres(node)) {
-      ++result.matches;
-      const Submap& submap = submap_at(centre, std::numeric_limits<double>::infinity());
-      const std::optional<ClosureMatch> c = match_in_submap(
-          submap, node, node_endpoints_[node], {f.window_xy_m, f.window_theta_rad}, f.observed_radius_cells);
-      if (!c) continue;
-      closures.push_back(c->edge);
-      closures.back().information /= f.covariance_inflation;
-    }
+    nodes.push_back(node);
   }
-  for (const PoseGraphEdge& e : closures) graph_.add_edge(e);
+  std::vector<std::vector<std::size_t>> centres(nodes.size());
+  parallel_.run(nodes.size(), 16, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k) centres[k] = final_centres(nodes[k]);
+  });
+  // The matches (node, centre) in node order; run a submap at a time, its nodes on every core
+  // (each match reads the graph and the submap and writes only its own slot).
+  struct Job {
+    std::size_t node, centre;
+    std::optional<ClosureMatch> match;
+  };
+  std::vector<Job> jobs;
+  for (std::size_t k = 0; k < nodes.size(); ++k) {
+    for (std::size_t c : centres[k]) jobs.push_back({nodes[k], c, std::nullopt});
+  }
+  std::vector<std::size_t> order(jobs.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return jobs[a].centre < jobs[b].centre; });
+  for (std::size_t first = 0; first < order.size();) {
+    std::size_t last = first;
+    while (last < order.size() && jobs[order[last]].centre == jobs[order[first]].centre) ++last;
+    const Submap& submap = submap_at(jobs[order[first]].centre, std::numeric_limits<double>::infinity());
+    parallel_.run(last - first, 1, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t k = first + begin; k < first + end; ++k) {
+        Job& job = jobs[order[k]];
+        job.match = match_in_submap(submap, job.node, node_endpoints_[job.node], {f.window_xy_m, f.window_theta_rad},
+                                    f.observed_radius_cells);
+      }
+    });
+    first = last;
+  }
+  result.matches += jobs.size();
+  std::size_t closures = 0;
+  for (const Job& job : jobs) {
+    if (!job.match) continue;
+    PoseGraphEdge e = job.match->edge;
+    e.information /= f.covariance_inflation;
+    graph_.add_edge(e);
+    ++closures;
+  }
   const std::vector<Pose2> before = graph_.poses();
   graph_.optimize();
   ++counters_.optimizations;
   for (std::size_t k = 0; k < before.size(); ++k) {
     result.max_node_shift_m = std::max(result.max_node_shift_m, distance(before[k], graph_.pose(k)));
   }
-  return closures.size();
+  return closures;
 }
 
 FinalOptimizationResult LoopClosingBackend::finish() {

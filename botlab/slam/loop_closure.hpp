@@ -34,6 +34,7 @@
 #include "botlab/common/pose2.hpp"
 #include "botlab/slam/local_constraints.hpp"
 #include "botlab/slam/occupancy_mapper.hpp"
+#include "botlab/slam/parallel_loop.hpp"
 #include "botlab/slam/pose_graph.hpp"
 #include "botlab/slam/scan_matcher.hpp"
 #include "botlab/slam/scan_projection.hpp"
@@ -246,6 +247,7 @@ class LoopClosingBackend {
   OccupancyMapperOptions mapper_options_;
   SensorModelOptions sensor_options_;
   ScanMatcher closure_matcher_;
+  ParallelLoop parallel_;  // the final passes' matches, on the matcher's thread count
   PoseGraph graph_;
   LocalConstraintBuilder local_;
   std::vector<double> path_m_;                       // per node: path length from the first node

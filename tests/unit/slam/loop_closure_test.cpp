@@ -206,6 +206,21 @@ TEST(LoopClosure, TheFinalOptimisationTiesEveryRevisitedNodeAndKeepsTheClosedRin
   EXPECT_LT(rms_position_error(kept.optimised, kept.before_finish), 1e-12);
 }
 
+// The final passes run their matches on the matcher's threads: the same graph for any count.
+TEST(LoopClosure, TheFinalOptimisationIsTheSameOnOneAndTwoThreads) {
+  LoopClosureOptions one, two;
+  one.matcher.num_threads = 1;
+  two.matcher.num_threads = 2;
+  const LoopRun a = run_ring(20.0, one, true), b = run_ring(20.0, two, true);
+  ASSERT_EQ(a.optimised.size(), b.optimised.size());
+  EXPECT_EQ(a.final_result.closures, b.final_result.closures);
+  for (std::size_t k = 0; k < a.optimised.size(); ++k) {
+    EXPECT_EQ(a.optimised[k].x, b.optimised[k].x) << k;
+    EXPECT_EQ(a.optimised[k].y, b.optimised[k].y) << k;
+    EXPECT_EQ(a.optimised[k].theta, b.optimised[k].theta) << k;
+  }
+}
+
 // With no closure searched online, the final optimisation alone (with a window as wide as the
 // online search's) closes the ring.
 TEST(LoopClosure, TheFinalOptimisationAloneClosesARingTheOnlineSearchNeverTried) {
