@@ -43,6 +43,9 @@ void add_explore_options(CLI::App& cmd, ExploreCli& c) {
   cmd.add_option("--num-particles", c.particles, "SLAM particles (default 300)")->check(CLI::Range(1, 200000));
   cmd.add_flag("--gyro,!--no-gyro", c.run.slam_gyro, "SLAM takes heading changes from the gyro (MBOT_IMU)")
       ->capture_default_str();
+  cmd.add_option("--slam-field-every-scan", c.run.slam.field_follows_every_scan,
+                 "SLAM's likelihood field follows every scan's map changes (true/false)")
+      ->capture_default_str();
   cmd.add_option("--ray-stride", c.run.slam.sensor.ray_stride, "SLAM scores every n-th ray")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

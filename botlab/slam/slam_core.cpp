@@ -499,11 +499,12 @@ void SlamCore::update_map(const ProjectedScan& robot_rays, const Pose2& estimate
     ++counters_.field_rebuilds;
     return;
   }
-  // The field follows the map on the scans that change an obstacle, as it always has; the
+  // The field follows the map on the scans that change an obstacle, as it always has (or on
+  // every scan that changes a cell, with field_follows_every_scan); the
   // state flips of scans that changed none (free cells only, which move observed faces)
   // wait for the next such scan, so the field is the whole rebuild's at the same scans.
   field_flips_.insert(field_flips_.end(), stats.state_flips.begin(), stats.state_flips.end());
-  if (stats.obstacle_flips > 0) {
+  if (stats.obstacle_flips > 0 || (options_.field_follows_every_scan && !field_flips_.empty())) {
     const LikelihoodField::Update u = field_.update(map_, field_flips_);
     field_flips_.clear();
     counters_.field_rebuilds += u == LikelihoodField::Update::kRebuilt;

@@ -174,6 +174,11 @@ struct SlamOptions {
   // budget): a map of N cells is due every max(map_period_s, N / map_bytes_per_s) (map_schedule.hpp).
   double map_bytes_per_s = 250000.0;
   double max_wait_s = 1.0;  // how long a scan may wait for its poses
+  // Full SLAM: the likelihood field follows every scan's cell state flips. false (the default,
+  // the filter's behaviour on every log measured): the field is updated on the scans that flip an
+  // obstacle, and the free-only flips (which move the observed faces) wait for the next such
+  // scan. botlab explore sets it (botlab/explore/README.md, "The field after every scan").
+  bool field_follows_every_scan = false;
 
   void check() const;  // checks every part; throws std::invalid_argument
 };
