@@ -177,7 +177,8 @@ struct SlamOptions {
   // Full SLAM: the likelihood field follows every scan's cell state flips. false (the default,
   // the filter's behaviour on every log measured): the field is updated on the scans that flip an
   // obstacle, and the free-only flips (which move the observed faces) wait for the next such
-  // scan. botlab explore sets it (botlab/explore/README.md, "The field after every scan").
+  // scan. `botlab explore --slam-field-every-scan true` sets it (measured, not the default:
+  // botlab/explore/README.md, "The field after every scan").
   bool field_follows_every_scan = false;
 
   void check() const;  // checks every part; throws std::invalid_argument

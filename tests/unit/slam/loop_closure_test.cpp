@@ -201,7 +201,7 @@ TEST(LoopClosure, TheFinalOptimisationTiesEveryRevisitedNodeAndKeepsTheClosedRin
   // Off, finish() leaves the graph as the online closures left it.
   LoopClosureOptions off;
   off.final_optimization.passes = 0;
-  const LoopRun kept = run_ring(20.0, off, true);
+  const LoopRun kept = run_ring(8.0, off, true);  // 8 m past the start: revisited, and cheaper
   EXPECT_EQ(kept.final_result.matches, 0u);
   EXPECT_LT(rms_position_error(kept.optimised, kept.before_finish), 1e-12);
 }
@@ -211,7 +211,8 @@ TEST(LoopClosure, TheFinalOptimisationIsTheSameOnOneAndTwoThreads) {
   LoopClosureOptions one, two;
   one.matcher.num_threads = 1;
   two.matcher.num_threads = 2;
-  const LoopRun a = run_ring(20.0, one, true), b = run_ring(20.0, two, true);
+  const LoopRun a = run_ring(8.0, one, true), b = run_ring(8.0, two, true);
+  EXPECT_GT(a.final_result.closures, 0u);
   ASSERT_EQ(a.optimised.size(), b.optimised.size());
   EXPECT_EQ(a.final_result.closures, b.final_result.closures);
   for (std::size_t k = 0; k < a.optimised.size(); ++k) {
