@@ -209,12 +209,15 @@ TEST(LoopClosure, TheFinalOptimisationTiesEveryRevisitedNodeAndKeepsTheClosedRin
   const double after = rms_position_error(run.optimised, run.truth);
   EXPECT_LT(after, 0.10);
   EXPECT_LT(after, before + 0.005) << "before the final optimisation " << before;
-  // Off, finish() leaves the graph as the online closures left it.
+  // Off, finish() leaves the graph as the online closures left it (a second ring run: release
+  // tier only).
+#ifndef BOTLAB_TEST_UNDER_SANITIZER
   LoopClosureOptions off;
   off.final_optimization.passes = 0;
   const LoopRun kept = run_ring(8.0, off, true);  // 8 m past the start: revisited, and cheaper
   EXPECT_EQ(kept.final_result.matches, 0u);
   EXPECT_LT(rms_position_error(kept.optimised, kept.before_finish), 1e-12);
+#endif
 }
 
 // The final passes run their matches on the matcher's threads: the same graph for any count.
