@@ -326,7 +326,10 @@ void SlamCore::finish_pose_graph_steps() {
   const FinalOptimizationResult r = backend_->finish();
   if (r.matches == 0) return;
   filter_.transform_particles(backend_->graph().pose(newest).compose(before.inverse()));
-  if (r.max_node_shift_m < options_.loop.redraw_min_shift_m) return;
+  if (r.max_node_shift_m >= options_.loop.redraw_min_shift_m) redraw_from_graph();
+}
+
+void SlamCore::redraw_from_graph() {
   backend_->redraw(map_, options_.growth.max_cells_per_side);
   field_.rebuild(map_);
   ++counters_.field_rebuilds;
@@ -481,10 +484,7 @@ bool SlamCore::add_to_pose_graph(TimestampUs utime, const ProjectedScan& robot_r
   outcome.pose = r.correction->compose(outcome.pose).wrapped();
   ++counters_.loop_closures;
   if (r.max_node_shift_m < options_.loop.redraw_min_shift_m) return false;
-  backend_->redraw(map_, options_.growth.max_cells_per_side);
-  field_.rebuild(map_);
-  ++counters_.field_rebuilds;
-  ++counters_.map_redraws;
+  redraw_from_graph();
   return true;
 }
 

@@ -327,6 +327,7 @@ class SlamCore {
   void finalize_ray_times(bool at_end);
   void finish_pose_graph();  // times finish_pose_graph_steps
   void finish_pose_graph_steps();
+  void redraw_from_graph();  // the map and its field from the optimised graph
   // Auto max range: a received scan's ranges join the choice while it reads its first scans.
   void pool_max_range(const LidarScan& scan);
   ScanFilterOptions scan_filter_;  // options_.scan with the max range in use
