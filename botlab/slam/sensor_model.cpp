@@ -476,6 +476,81 @@ __attribute__((target("avx2"))) double sum_avx2(const KernelTable& t, const Poin
 }  // namespace
 #endif
 
+namespace {
+
+// The bilinear weights of one endpoint's sample: fractions a, and b = 1 - a.
+struct RowWeights {
+  double ax, ay, bx, by;
+};
+
+// scores[k] += the bilinear term at column x0 + k * step of the rows top and bottom, for k in
+// [0, count): the operations and their order of LikelihoodField::lookup (bilinear) for each term.
+void add_row_shift_terms_plain(const float* top, const float* bottom, long x0, long step, const RowWeights& w,
+                               double* scores, long count) {
+  for (long k = 0; k < count; ++k) {
+    const long x = x0 + k * step;
+    scores[k] += w.by * (w.bx * top[x] + w.ax * top[x + 1]) + w.ay * (w.bx * bottom[x] + w.ax * bottom[x + 1]);
+  }
+}
+
+#if BOTLAB_SLAM_X86_KERNELS
+// The same for step 1, four columns at a time in AVX2 lanes (the CPU must have AVX2: the caller
+// checks): each lane does the plain loop's IEEE operations in its order (no FMA), so each score
+// gets the same bits.
+__attribute__((target("avx2"))) void add_row_shift_terms_avx2(const float* top, const float* bottom, long x0, long step,
+                                                              const RowWeights& w, double* scores, long count) {
+  if (step != 1) {
+    add_row_shift_terms_plain(top, bottom, x0, step, w, scores, count);
+    return;
+  }
+  const __m256d ax = _mm256_set1_pd(w.ax), ay = _mm256_set1_pd(w.ay);
+  const __m256d bx = _mm256_set1_pd(w.bx), by = _mm256_set1_pd(w.by);
+  long k = 0;
+  for (; k + 4 <= count; k += 4) {
+    const long x = x0 + k;
+    const __m256d c00 = _mm256_cvtps_pd(_mm_loadu_ps(top + x)), c01 = _mm256_cvtps_pd(_mm_loadu_ps(top + x + 1));
+    const __m256d c10 = _mm256_cvtps_pd(_mm_loadu_ps(bottom + x));
+    const __m256d c11 = _mm256_cvtps_pd(_mm_loadu_ps(bottom + x + 1));
+    const __m256d upper = _mm256_add_pd(_mm256_mul_pd(bx, c00), _mm256_mul_pd(ax, c01));
+    const __m256d lower = _mm256_add_pd(_mm256_mul_pd(bx, c10), _mm256_mul_pd(ax, c11));
+    const __m256d term = _mm256_add_pd(_mm256_mul_pd(by, upper), _mm256_mul_pd(ay, lower));
+    _mm256_storeu_pd(scores + k, _mm256_add_pd(_mm256_loadu_pd(scores + k), term));
+  }
+  if (k == count) return;
+  // The last 1-3 columns in masked lanes (a masked lane neither reads nor writes memory; the
+  // window's sides are odd, so nearly every row has such a tail).
+  const long rest = count - k;
+  const __m128i lanes = _mm_setr_epi32(0, 1, 2, 3);
+  const __m128i mask32 = _mm_cmplt_epi32(lanes, _mm_set1_epi32(static_cast<int>(rest)));
+  const __m256i mask64 = _mm256_cvtepi32_epi64(mask32);
+  const long x = x0 + k;
+  const __m256d c00 = _mm256_cvtps_pd(_mm_maskload_ps(top + x, mask32));
+  const __m256d c01 = _mm256_cvtps_pd(_mm_maskload_ps(top + x + 1, mask32));
+  const __m256d c10 = _mm256_cvtps_pd(_mm_maskload_ps(bottom + x, mask32));
+  const __m256d c11 = _mm256_cvtps_pd(_mm_maskload_ps(bottom + x + 1, mask32));
+  const __m256d upper = _mm256_add_pd(_mm256_mul_pd(bx, c00), _mm256_mul_pd(ax, c01));
+  const __m256d lower = _mm256_add_pd(_mm256_mul_pd(bx, c10), _mm256_mul_pd(ax, c11));
+  const __m256d term = _mm256_add_pd(_mm256_mul_pd(by, upper), _mm256_mul_pd(ay, lower));
+  _mm256_maskstore_pd(scores + k, mask64, _mm256_add_pd(_mm256_maskload_pd(scores + k, mask64), term));
+}
+#endif
+
+using RowShiftTerms = void (*)(const float*, const float*, long, long, const RowWeights&, double*, long);
+
+RowShiftTerms pick_row_shift_terms() {
+#if BOTLAB_SLAM_X86_KERNELS
+  static const bool has_avx2 = __builtin_cpu_supports("avx2");
+  if (has_avx2) return add_row_shift_terms_avx2;
+#endif
+  return add_row_shift_terms_plain;
+}
+
+// Integer division rounding toward minus and plus infinity (d > 0).
+long floor_div(long n, long d) { return n >= 0 ? n / d : -((-n + d - 1) / d); }
+long ceil_div(long n, long d) { return n >= 0 ? (n + d - 1) / d : -((-n) / d); }
+
+}  // namespace
+
 double LikelihoodField::sum_log_likelihood(const std::vector<Point2>& endpoints, const Pose2& pose) const {
   if (width_ == 0) return far_ * static_cast<double>(endpoints.size());
   const double inv = 1.0 / meters_per_cell_;
@@ -530,6 +605,7 @@ void LikelihoodField::sum_log_likelihood_shifts(const std::vector<Point2>& endpo
   const double u0 = (centre.x - origin_.x) * inv + offset_, v0 = (centre.y - origin_.y) * inv + offset_;
   const PaddedTable& t = log_lik_;
   const long pw = t.width;
+  const RowShiftTerms row_terms = pick_row_shift_terms();
   for (const Point2& p : endpoints) {
     const double u = u0 + c * p.x - s * p.y, v = v0 + s * p.x + c * p.y;
     if (!(std::abs(u) < 1e9 && std::abs(v) < 1e9)) {  // NaN or absurd: outside at every shift
@@ -537,26 +613,24 @@ void LikelihoodField::sum_log_likelihood_shifts(const std::vector<Point2>& endpo
       continue;
     }
     const double fu = std::floor(u), fv = std::floor(v);
-    const double ax = u - fu, ay = v - fv, bx = 1.0 - ax, by = 1.0 - ay;
+    const double ax = u - fu, ay = v - fv;
+    const RowWeights w{ax, ay, 1.0 - ax, 1.0 - ay};
     const long cu = static_cast<long>(fu), cv = static_cast<long>(fv);
+    // The shifts whose sample column x = cu + ix * step lies in [0, pw - 1): ix in [lo, hi].
+    const long step = step_cells;
+    const long lo = std::max<long>(-half, ceil_div(-cu, step));
+    const long hi = std::min<long>(half, floor_div(pw - 2 - cu, step));
     for (int iy = -half; iy <= half; ++iy) {
       double* row_scores = &scores[static_cast<std::size_t>((iy + half) * side)];
       const long y = cv + static_cast<long>(iy) * step_cells;
-      if (y < 0 || y >= t.height - 1) {
+      if (y < 0 || y >= t.height - 1 || lo > hi) {
         for (int k = 0; k < side; ++k) row_scores[k] += t.outside;
         continue;
       }
-      // The shifts whose sample column x = cu + ix * step lies in [0, pw - 1).
+      for (long ix = -half; ix < lo; ++ix) row_scores[ix + half] += t.outside;
       const float* top = &t.values[static_cast<std::size_t>(y * pw)];
-      const float* bottom = top + pw;
-      for (int ix = -half; ix <= half; ++ix) {
-        const long x = cu + static_cast<long>(ix) * step_cells;
-        double term = t.outside;
-        if (x >= 0 && x < pw - 1) {
-          term = by * (bx * top[x] + ax * top[x + 1]) + ay * (bx * bottom[x] + ax * bottom[x + 1]);
-        }
-        row_scores[ix + half] += term;
-      }
+      row_terms(top, top + pw, cu + lo * step, step, w, row_scores + (lo + half), hi - lo + 1);
+      for (long ix = hi + 1; ix <= half; ++ix) row_scores[ix + half] += t.outside;
     }
   }
 }

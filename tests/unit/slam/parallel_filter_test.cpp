@@ -107,7 +107,8 @@ TEST(LikelihoodField, ShiftedSumsEqualTheSumAtEachShiftedPose) {
       std::vector<Point2> endpoints = scan_endpoints(map, {0.3, -0.2, 0.4}, 91 + trial % 3);
       if (trial % 5 == 0) endpoints.push_back({std::nan(""), 0.5});
       if (trial % 7 == 0) endpoints.push_back({-1e6, 1e6});
-      const int half = 1 + trial % 4, step = 1 + trial % 3;
+      // Windows of 3-9 shifts a side, and 23 (the vector kernel's full lanes and masked tails).
+      const int half = trial % 8 == 7 ? 11 : 1 + trial % 4, step = 1 + trial % 3;
       std::vector<double> scores;
       field.sum_log_likelihood_shifts(endpoints, centre, half, step, scores);
       ASSERT_EQ(scores.size(), static_cast<std::size_t>((2 * half + 1) * (2 * half + 1)));
