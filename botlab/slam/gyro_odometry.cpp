@@ -6,7 +6,8 @@
 namespace botlab::slam {
 
 void GyroOdometryOptions::check() const {
-  for (double v : {switch_threshold_rad, standstill_speed_mps, standstill_turn_radps, max_gyro_wait_s}) {
+  for (double v :
+       {switch_threshold_rad, standstill_speed_mps, standstill_turn_radps, max_gyro_wait_s, max_gyro_gap_s}) {
     if (!(v >= 0.0) || !std::isfinite(v)) throw std::invalid_argument("gyro odometry: limits must be finite and >= 0");
   }
   if (!(bias_time_constant_s > 0.0) || !std::isfinite(bias_time_constant_s)) {
@@ -64,6 +65,16 @@ std::optional<double> GyroOdometry::gyro_turn_rad(TimestampUs from, TimestampUs 
   return turn - bias_radps_ * us_to_seconds(to - from);
 }
 
+bool GyroOdometry::gyro_gap(TimestampUs from, TimestampUs to) const {
+  const TimestampUs max_gap_us = seconds_to_us(options_.max_gyro_gap_s);
+  for (std::size_t i = 1; i < gyro_.size(); ++i) {
+    if (gyro_[i].utime <= from) continue;  // the pair ends before the interval
+    if (gyro_[i].utime - gyro_[i - 1].utime > max_gap_us) return true;
+    if (gyro_[i].utime >= to) break;
+  }
+  return false;
+}
+
 std::vector<StampedPose2> GyroOdometry::finish() { return release(true); }
 
 std::vector<StampedPose2> GyroOdometry::release(bool at_end) {
@@ -88,6 +99,8 @@ std::vector<StampedPose2> GyroOdometry::release(bool at_end) {
     double turn = step.theta;
     if (!gyro_turn) {
       ++counters_.intervals_no_gyro;
+    } else if (gyro_gap(from, odo.utime)) {
+      ++counters_.intervals_gyro_gap;
     } else if (still) {
       // The gyro's mean rate while still is its bias (before this interval's correction).
       const double rate = *gyro_turn / dt_s + bias_radps_;

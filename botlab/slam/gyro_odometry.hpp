@@ -10,7 +10,10 @@
 // updates the bias estimate (exponential average with time constant bias_time_constant_s).
 // Poses are released once the gyro covers their time; when the gyro is more than
 // max_gyro_wait_s behind, or before any gyro sample has come, the odometry's own heading change
-// is used (and counted), so a robot without a gyro loses nothing but the gyro.
+// is used (and counted), so a robot without a gyro loses nothing but the gyro. An interval over
+// which consecutive gyro samples lie more than max_gyro_gap_s apart (lost IMU messages, a stalled
+// serial link) keeps the odometry's heading change too (and is counted): the trapezoid rule would
+// otherwise invent a rate for the whole gap from the samples at its two ends.
 #include <cstdint>
 #include <deque>
 #include <optional>
@@ -26,6 +29,7 @@ struct GyroOdometryOptions {
   double standstill_turn_radps = 0.02;
   double bias_time_constant_s = 5.0;
   double max_gyro_wait_s = 0.5;
+  double max_gyro_gap_s = 0.25;  // the MBot IMU reports at 100 Hz or more: 0.25 s is many lost samples
 
   void check() const;  // throws std::invalid_argument
 };
@@ -35,6 +39,7 @@ struct GyroOdometryCounters {
   uint64_t intervals_gyro = 0;      // heading change from the gyro
   uint64_t intervals_odometry = 0;  // from the odometry (still, below the threshold)
   uint64_t intervals_no_gyro = 0;   // from the odometry: the gyro did not cover them in time
+  uint64_t intervals_gyro_gap = 0;  // from the odometry: the gyro samples over them have a gap
   uint64_t dropped = 0;             // odometry or gyro samples not later than the previous
 };
 
@@ -55,6 +60,9 @@ class GyroOdometry {
   std::vector<StampedPose2> release(bool at_end = false);
   // The integral of the bias-corrected rate over [from, to]; nullopt unless the gyro covers it.
   std::optional<double> gyro_turn_rad(TimestampUs from, TimestampUs to) const;
+  // Whether two consecutive gyro samples among those spanning [from, to] (the last at or before
+  // from through the first at or after to) lie more than max_gyro_gap_s apart.
+  bool gyro_gap(TimestampUs from, TimestampUs to) const;
 
   struct GyroSample {
     TimestampUs utime;

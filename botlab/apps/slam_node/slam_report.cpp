@@ -121,6 +121,7 @@ void add_counts(nlohmann::json& r, const OfflineReport& report) {
                              {"intervals_gyro", g->counters.intervals_gyro},
                              {"intervals_odometry", g->counters.intervals_odometry},
                              {"intervals_no_gyro", g->counters.intervals_no_gyro},
+                             {"intervals_gyro_gap", g->counters.intervals_gyro_gap},
                              {"bias_radps", g->bias_radps}};
   }
   if (report.reference_poses) {

@@ -69,10 +69,34 @@ TEST(GyroOdometry, AGyroThatStopsIsWaitedForThenOdometryPasses) {
   EXPECT_EQ(fusion.counters().intervals_no_gyro, 18u);
 }
 
+TEST(GyroOdometry, AGapInTheGyroKeepsTheOdometryHeadingOverIt) {
+  // The gyro (1 rad/s, every 10 ms) falls silent from 0.2 s to 1.0 s; the odometry turns 0.5 rad/s.
+  GyroOdometry fusion;
+  for (int k = 0; k <= 140; ++k) {
+    if (k <= 20 || k >= 100) fusion.add_gyro(k * 10000, 1.0);
+  }
+  std::vector<StampedPose2> fused;
+  for (int k = 0; k <= 35; ++k) {
+    for (const StampedPose2& p : fusion.add_odometry({k * 40000, {0.01 * k, 0.0, 0.02 * k}})) fused.push_back(p);
+  }
+  ASSERT_EQ(fused.size(), 36u);
+  // 5 gyro intervals before the gap, 20 that span it (odometry's 0.02 rad each), 10 after:
+  // 0.2 + 0.4 + 0.4 rad, where the trapezoid across the gap would have made it 1.4 rad.
+  EXPECT_NEAR(fused[5].pose.theta, 0.2, 1e-9);
+  EXPECT_NEAR(fused[25].pose.theta, 0.6, 1e-9);
+  EXPECT_NEAR(fused.back().pose.theta, 1.0, 1e-9);
+  EXPECT_EQ(fusion.counters().intervals_gyro, 15u);
+  EXPECT_EQ(fusion.counters().intervals_gyro_gap, 20u);
+  EXPECT_EQ(fusion.counters().intervals_no_gyro, 0u);
+}
+
 TEST(GyroOdometry, BadOptionsAreRefused) {
   GyroOdometryOptions o;
   o.bias_time_constant_s = 0.0;
   EXPECT_THROW(GyroOdometry{o}, std::invalid_argument);
+  GyroOdometryOptions gap;
+  gap.max_gyro_gap_s = std::nan("");
+  EXPECT_THROW(GyroOdometry{gap}, std::invalid_argument);
 }
 
 }  // namespace
