@@ -51,7 +51,10 @@ namespace botlab::slam {
 // batch step a full SLAM system ends with (Cartographer's final optimisation, Hess et al. 2016,
 // section V; the scan-to-map constraints of every node of Konolige et al. 2010's SPA graphs).
 struct FinalOptimizationOptions {
-  int passes = 2;                        // 0: off (the graph stays as the last online closure left it)
+  // 0: off (the graph stays as the last online closure left it). One pass: a second one, from the
+  // first one's graph, gave the same accuracy on every shared log (aces seeds 1-8, csail 1-4,
+  // freiburg-079 seed 1, slam README) for 40 % more of the final optimisation's time.
+  int passes = 1;
   double search_radius_m = 3.0;          // stretches with a node within this distance of the node
   double min_path_gap_m = 4.0;           // between the node and the nearest end of a submap's stretch
   std::size_t max_submaps_per_node = 3;  // the nearest stretches are tried
