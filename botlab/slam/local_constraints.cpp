@@ -49,15 +49,7 @@ std::vector<PoseGraphEdge> LocalConstraintBuilder::add_node(const PoseGraph& gra
   const Pose2& pose = graph.pose(node);
   for (Submap& s : submaps_) {
     if (s.nodes < options_.min_submap_nodes || !s.drawn) continue;
-    if (s.field.empty() || !s.pending_flips.empty()) {
-      if (s.field.empty()) {
-        s.field.rebuild(s.map);
-        ++counters_.field_rebuilds;
-      } else {
-        counters_.field_rebuilds += s.field.update(s.map, s.pending_flips) == LikelihoodField::Update::kRebuilt;
-      }
-      s.pending_flips.clear();
-    }
+    refresh_field(s);
     ++counters_.matches;
     // The node's pose in the submap's (anchor's) frame, as the graph has it now.
     const Pose2 guess = graph.pose(s.anchor).between(pose);
@@ -101,6 +93,25 @@ std::vector<PoseGraphEdge> LocalConstraintBuilder::add_node(const PoseGraph& gra
     insert(s, graph.pose(s.anchor), pose, robot_rays);
   }
   return edges;
+}
+
+void LocalConstraintBuilder::refresh_field(Submap& s) {
+  if (!s.field.empty() && s.pending_flips.empty()) return;
+  if (s.field.empty()) {
+    s.field.rebuild(s.map);
+    ++counters_.field_rebuilds;
+  } else {
+    counters_.field_rebuilds += s.field.update(s.map, s.pending_flips) == LikelihoodField::Update::kRebuilt;
+  }
+  s.pending_flips.clear();
+}
+
+std::optional<LocalConstraintBuilder::TrackingSubmap> LocalConstraintBuilder::tracking_submap(std::size_t min_nodes) {
+  if (!options_.enabled || submaps_.empty()) return std::nullopt;
+  Submap& s = submaps_.front();  // oldest first: the most path
+  if (!s.drawn || s.nodes < std::max<std::size_t>(min_nodes, 1)) return std::nullopt;
+  refresh_field(s);
+  return TrackingSubmap{&s.map, &s.field, s.anchor};
 }
 
 void LocalConstraintBuilder::add_scan(const PoseGraph& graph, const Pose2& pose, const ProjectedScan& robot_rays) {

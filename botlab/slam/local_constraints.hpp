@@ -88,6 +88,17 @@ class LocalConstraintBuilder {
   // with node_scans_only).
   void add_scan(const PoseGraph& graph, const Pose2& pose, const ProjectedScan& robot_rays);
 
+  // The submap a front end can track the robot in (Cartographer's local SLAM, scan-to-submap
+  // matching: Hess et al. 2016, section IV): the active one with the most path behind it, once it
+  // holds at least `min_nodes` nodes, with its likelihood field brought up to date; nullopt when
+  // there is none. The pointers hold until the next add_node or add_scan.
+  struct TrackingSubmap {
+    const OccupancyGrid* map = nullptr;  // in the anchor's frame
+    const LikelihoodField* field = nullptr;
+    std::size_t anchor = 0;  // the node whose frame the submap is in
+  };
+  std::optional<TrackingSubmap> tracking_submap(std::size_t min_nodes);
+
   const LocalConstraintCounters& counters() const { return counters_; }
   const LocalConstraintOptions& options() const { return options_; }
   std::size_t active_submaps() const { return submaps_.size(); }
@@ -104,6 +115,7 @@ class LocalConstraintBuilder {
     bool drawn = false;                    // holds at least one scan
   };
   void insert(Submap& submap, const Pose2& anchor_pose, const Pose2& pose, const ProjectedScan& robot_rays);
+  void refresh_field(Submap& submap);  // the field follows the submap's pending state flips
 
   LocalConstraintOptions options_;
   OccupancyMapperOptions mapper_options_;

@@ -194,6 +194,10 @@ class LoopClosingBackend {
   void redraw(OccupancyGrid& map, int max_cells_per_side) const;
 
   const PoseGraph& graph() const { return graph_; }
+  // The local submap the front end may track in (LocalConstraintBuilder::tracking_submap).
+  std::optional<LocalConstraintBuilder::TrackingSubmap> tracking_submap(std::size_t min_nodes) {
+    return local_.tracking_submap(min_nodes);
+  }
   const LoopClosureCounters& counters() const { return counters_; }
   const LocalConstraintCounters& local_counters() const { return local_.counters(); }
   const LoopClosureOptions& options() const { return options_; }

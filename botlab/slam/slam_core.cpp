@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <stdexcept>
 
@@ -64,6 +65,9 @@ void ScanMatchingOptions::check() const {
   matcher.check();
   if (mapped_territory_radius_cells < -1 || mapped_territory_radius_cells > 100) {
     throw std::invalid_argument("slam: matching mapped_territory_radius_cells must be in [-1, 100]");
+  }
+  if (track_in_local_submap_nodes < 0 || track_in_local_submap_nodes > 1000) {
+    throw std::invalid_argument("slam: matching track_in_local_submap_nodes must be in [0, 1000]");
   }
   if (!(window_sigmas > 0.0) || !std::isfinite(window_sigmas)) {
     throw std::invalid_argument("slam: matching window_sigmas must be positive");
@@ -174,8 +178,34 @@ void use_global_localization(SlamOptions& options) {
   options.filter.kld.max_particles = std::max(options.filter.kld.max_particles, options.global.initial_particles);
 }
 
-std::optional<ScanMatchedProposal> SlamCore::propose(const std::vector<Point2>& endpoints, const OdometryMotion& motion,
-                                                     ScanOutcome& outcome) {
+SlamCore::MatchFrame SlamCore::match_frame() {
+  MatchFrame frame{&map_, &field_, Pose2{}, Pose2{}};
+  const int min_nodes = options_.matching.track_in_local_submap_nodes;
+  if (min_nodes <= 0 || !backend_ || !sparse_scans_ || options_.mode != SlamMode::kFullSlam) return frame;
+  const auto local = backend_->tracking_submap(static_cast<std::size_t>(min_nodes));
+  if (!local || local->field->empty()) return frame;
+  frame.map = local->map;
+  frame.field = local->field;
+  frame.from_frame = backend_->graph().pose(local->anchor);
+  frame.to_frame = frame.from_frame.inverse();
+  return frame;
+}
+
+namespace {
+
+// A covariance of (x, y, theta) given in a frame rotated by theta from the map, in the map's axes.
+Eigen::Matrix3d rotated_covariance(const Eigen::Matrix3d& covariance, double theta) {
+  Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
+  r(0, 0) = std::cos(theta);
+  r(0, 1) = -std::sin(theta);
+  r(1, 0) = std::sin(theta);
+  r(1, 1) = std::cos(theta);
+  return r * covariance * r.transpose();
+}
+
+}  // namespace
+
+std::optional<PoseGaussian> SlamCore::motion_prior(const OdometryMotion& motion, bool have_endpoints) {
   const ScanMatchingOptions& o = options_.matching;
   if (options_.mode != SlamMode::kFullSlam || !o.enabled) return std::nullopt;
   if (!sparse_scans_ && std::abs(motion.trans_m) >= o.sparse_scan_trans_m) {
@@ -184,20 +214,35 @@ std::optional<ScanMatchedProposal> SlamCore::propose(const std::vector<Point2>& 
   }
   const bool still = std::abs(motion.trans_m) < o.min_motion_trans_m &&
                      std::abs(motion.rot1_rad) + std::abs(motion.rot2_rad) < o.min_motion_rot_rad;
-  if (!sparse_scans_ || still || endpoints.empty() || field_.empty()) return std::nullopt;
+  if (!sparse_scans_ || still || !have_endpoints || field_.empty()) return std::nullopt;
   PoseGaussian prior = particle_moments(filter_.particles(), o.prior_min_xy_std_m, o.prior_min_theta_std_rad);
   const double trans = std::abs(motion.trans_m), turn = std::abs(motion.rot1_rad) + std::abs(motion.rot2_rad);
   prior.covariance(0, 0) += std::pow(o.prior_xy_std_per_m * trans, 2);
   prior.covariance(1, 1) += std::pow(o.prior_xy_std_per_m * trans, 2);
   prior.covariance(2, 2) += std::pow(o.prior_theta_std_per_m * trans + o.prior_theta_std_per_rad * turn, 2);
-  const ScanMatchWindow window{o.window_sigmas * std::sqrt(std::max(prior.covariance(0, 0), prior.covariance(1, 1))),
-                               o.window_sigmas * std::sqrt(prior.covariance(2, 2))};
-  outcome.match = matcher_.match(field_, endpoints, prior.mean, window);
+  return prior;
+}
+
+ScanMatchResult SlamCore::match_in(const MatchFrame& frame, const std::vector<Point2>& endpoints,
+                                   const PoseGaussian& prior) {
+  const double sigmas = options_.matching.window_sigmas;
+  const ScanMatchWindow window{sigmas * std::sqrt(std::max(prior.covariance(0, 0), prior.covariance(1, 1))),
+                               sigmas * std::sqrt(prior.covariance(2, 2))};
+  ScanMatchResult m = matcher_.match(*frame.field, endpoints, frame.to_frame.compose(prior.mean), window);
   ++counters_.scan_matches;
-  if (!outcome.match->usable) return std::nullopt;
-  counters_.scan_matches_degenerate += outcome.match->degenerate;
-  ScanMatchedProposal proposal(prior, outcome.match->pose, outcome.match->covariance);
-  if (proposal.match_mahalanobis2() > o.max_mahalanobis2) {
+  if (frame.field != &field_) {  // back from the submap's frame into the map's
+    m.pose = frame.from_frame.compose(m.pose).wrapped();
+    m.search_pose = frame.from_frame.compose(m.search_pose).wrapped();
+    m.covariance = rotated_covariance(m.covariance, frame.from_frame.theta);
+  }
+  return m;
+}
+
+std::optional<ScanMatchedProposal> SlamCore::propose(const PoseGaussian& prior, const ScanMatchResult& match) {
+  if (!match.usable) return std::nullopt;
+  counters_.scan_matches_degenerate += match.degenerate;
+  ScanMatchedProposal proposal(prior, match.pose, match.covariance);
+  if (proposal.match_mahalanobis2() > options_.matching.max_mahalanobis2) {
     ++counters_.scan_matches_rejected;
     return std::nullopt;
   }
@@ -399,16 +444,30 @@ void SlamCore::localize(const ProjectedScan& robot_rays, const Pose2& source_pos
     filter_.predict(motion, action_model_);
   }
   const bool has_field = options_.mode != SlamMode::kActionOnly && counters_.field_rebuilds > 0;
-  std::vector<Point2> endpoints = has_field ? sensor_model_.select_endpoints(robot_rays) : std::vector<Point2>{};
-  if (sparse_scans_ && options_.mode == SlamMode::kFullSlam && options_.matching.mapped_territory_radius_cells >= 0) {
-    endpoints = endpoints_on_observed_cells(map_, endpoints, filter_.estimate(),
-                                            options_.matching.mapped_territory_radius_cells,
-                                            options_.matching.matcher.min_endpoints);
+  const std::vector<Point2> all_endpoints =
+      has_field ? sensor_model_.select_endpoints(robot_rays) : std::vector<Point2>{};
+  auto endpoints_in = [&](const MatchFrame& frame) {
+    if (!sparse_scans_ || options_.mode != SlamMode::kFullSlam || options_.matching.mapped_territory_radius_cells < 0) {
+      return all_endpoints;
+    }
+    return endpoints_on_observed_cells(*frame.map, all_endpoints, frame.to_frame.compose(filter_.estimate()),
+                                       options_.matching.mapped_territory_radius_cells,
+                                       options_.matching.matcher.min_endpoints);
+  };
+  MatchFrame frame{&map_, &field_, Pose2{}, Pose2{}};
+  std::vector<Point2> endpoints = endpoints_in(frame);
+  const std::optional<PoseGaussian> prior = motion_prior(motion, !endpoints.empty());
+  std::optional<ScanMatchedProposal> proposal;
+  if (prior) {
+    const MatchFrame local = match_frame();  // the global map unless tracking in a local submap
+    if (local.field != &field_) {
+      frame = local;
+      endpoints = endpoints_in(frame);
+    }
+    outcome.match = match_in(frame, endpoints, *prior);
+    proposal = propose(*prior, *outcome.match);
   }
-  ScanOutcome proposal_outcome;
-  const std::optional<ScanMatchedProposal> proposal = propose(endpoints, motion, proposal_outcome);
-  outcome.match = proposal_outcome.match;
-  if (!endpoints.empty()) weigh_particles(endpoints, proposal);
+  if (!endpoints.empty()) weigh_particles(endpoints, proposal, frame);
   outcome.pose = filter_.estimate();
   std::size_t fitting = 0;             // endpoints within the confidence test's fit distance
   for (const Point2& p : endpoints) {  // the scan-to-map residual, before this scan's update
@@ -422,8 +481,8 @@ void SlamCore::localize(const ProjectedScan& robot_rays, const Pose2& source_pos
   }
 }
 
-void SlamCore::weigh_particles(const std::vector<Point2>& endpoints,
-                               const std::optional<ScanMatchedProposal>& proposal) {
+void SlamCore::weigh_particles(const std::vector<Point2>& endpoints, const std::optional<ScanMatchedProposal>& proposal,
+                               const MatchFrame& frame) {
   const double normalizer = options_.sensor.log_likelihood_scale * static_cast<double>(endpoints.size());
   FilterUpdateControl control;  // global localization, until the filter is confident
   if (options_.initialize_over_free_space && !confidence_.status().confident) {
@@ -435,7 +494,8 @@ void SlamCore::weigh_particles(const std::vector<Point2>& endpoints,
   const ParticleFilter::UpdateResult r = filter_.update(
       [&](const Pose2& pose) {
         const double correction = proposal ? proposal->log_weight_correction(pose) : 0.0;
-        return sensor_model_.log_weight(field_, endpoints, pose) + correction;
+        const Pose2 in_frame = frame.field == &field_ ? pose : frame.to_frame.compose(pose);
+        return sensor_model_.log_weight(*frame.field, endpoints, in_frame) + correction;
       },
       normalizer, injector_ ? &*injector_ : nullptr, control);
   ++counters_.filter_updates;

@@ -102,6 +102,13 @@ struct ScanMatchingOptions {
   // match entering new territory is biased backwards, toward the known map. Measured on the aces
   // import: 0.3-0.5 m per scan against 1 m steps without it (ATE 0.66 m), none with it (0.16 m).
   int mapped_territory_radius_cells = 1;
+  // 0: scans are matched and weighed in the global map. N >= 1: once the back end runs and its
+  // oldest active local submap (local_constraints.hpp) holds N nodes, each scan is matched and
+  // weighed in that submap instead (Cartographer's local SLAM, Hess et al. 2016, section IV): the
+  // front end then follows its own last metres, and only the back end's closures tie it to the
+  // old parts of the map (a corridor entered toward a stretch mapped long before no longer pulls
+  // the front end onto that stretch's old error).
+  int track_in_local_submap_nodes = 0;
 
   void check() const;  // throws std::invalid_argument naming the field
 };
@@ -281,8 +288,22 @@ class SlamCore {
   // Global localization after a lost confidence or a mismatch: a fresh spread joins the set.
   void respread();
   // Full SLAM: matches the scan and moves the predicted particles into the scan-matched proposal.
-  std::optional<ScanMatchedProposal> propose(const std::vector<Point2>& endpoints, const OdometryMotion& motion,
-                                             ScanOutcome& outcome);
+  // Where a scan is matched and weighed: the global map, or a local submap in its anchor's frame
+  // (ScanMatchingOptions::track_in_local_submap_nodes); `to_frame` takes map poses into it.
+  struct MatchFrame {
+    const OccupancyGrid* map = nullptr;
+    const LikelihoodField* field = nullptr;
+    Pose2 to_frame;    // map -> frame
+    Pose2 from_frame;  // frame -> map
+  };
+  MatchFrame match_frame();
+  // Full SLAM: the motion prior of a scan to be matched (nullopt: no match for this scan).
+  std::optional<PoseGaussian> motion_prior(const OdometryMotion& motion, bool have_endpoints);
+  // The scan matched in `frame` around the prior, the result in the map's frame.
+  ScanMatchResult match_in(const MatchFrame& frame, const std::vector<Point2>& endpoints, const PoseGaussian& prior);
+  // Moves the predicted particles into the scan-matched proposal, unless the match is unusable
+  // or an outlier.
+  std::optional<ScanMatchedProposal> propose(const PoseGaussian& prior, const ScanMatchResult& match);
   // Grows the map when the scan (world frame) leaves it; true when it grew.
   bool grow_map(const ProjectedScan& world_scan);
   // process's steps, in order. localize: predict, propose, weigh the particles (every mode but
@@ -290,7 +311,8 @@ class SlamCore {
   // and .look_alikes.
   void localize(const ProjectedScan& robot_rays, const Pose2& source_pose, ScanOutcome& outcome);
   // The filter's measurement update with the scan's endpoints (and the proposal's correction).
-  void weigh_particles(const std::vector<Point2>& endpoints, const std::optional<ScanMatchedProposal>& proposal);
+  void weigh_particles(const std::vector<Point2>& endpoints, const std::optional<ScanMatchedProposal>& proposal,
+                       const MatchFrame& frame);
   // Localization only: the modes, the confidence test and the look-alike search (issue 17).
   void track_global_localization(const Pose2& source_pose, const std::vector<Point2>& endpoints,
                                  std::size_t fitting_endpoints, ScanOutcome& outcome);

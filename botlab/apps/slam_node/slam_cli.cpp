@@ -325,6 +325,9 @@ void add_lidar_and_matching_options(CLI::App& app, SlamProgramOptions& o) {
                  "Match only endpoints within this many cells of observed map cells (-1: all)")
       ->capture_default_str()
       ->group("Scan matching");
+  app.add_option("--track-in-local-submap", s.matching.track_in_local_submap_nodes,
+                 "Once the back end's oldest local submap holds this many nodes, match and weigh each scan in it "
+                 "instead of the global map (0: the global map)");
 }
 
 // The back end's final optimisation (loop_closure.hpp, FinalOptimizationOptions).

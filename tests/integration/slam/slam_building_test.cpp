@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "botlab/logtools/carmen/carmen_import.hpp"
 #include "tests/integration/slam/slam_test_support.hpp"
@@ -64,14 +65,16 @@ double check_clock(const std::string& name, const nlohmann::json& report, const 
   return ate_m;
 }
 
-void map_building(const std::string& name, const Bounds& bounds) {
+void map_building(const std::string& name, const Bounds& bounds, const std::vector<std::string>& flags = {}) {
   const std::filesystem::path carmen = shared_data_dir() / "radish" / (name + "-corrected.log.gz");
   if (!std::filesystem::exists(carmen)) {
     GTEST_SKIP() << "Radish data not found at " << carmen << " (set BOTLAB_SHARED_DATA to the folder holding radish/)";
   }
   const std::string log = (scratch_dir("slam_building") / (name + ".log")).string();
   carmen::import_carmen_log(carmen.string(), log, carmen::CarmenImportOptions{});
-  const nlohmann::json r = run_slam({"--log", log});
+  std::vector<std::string> args{"--log", log};
+  args.insert(args.end(), flags.begin(), flags.end());
+  const nlohmann::json r = run_slam(args);
   EXPECT_EQ(r.at("scans").at("processed"), r.at("scans").at("received"));
   const double log_time_ate_m = check_clock(name, r, "log-time", bounds.log_time);
   const double scan_time_ate_m = check_clock(name, r, "lidar-offset", bounds.scan_time);
@@ -91,6 +94,14 @@ void map_building(const std::string& name, const Bounds& bounds) {
 // final optimisation: ATE 0.094 m, 0.963; without both: 0.123 m, ATE 0.134 m, 0.960).
 TEST(SlamBuilding, Aces) {
   map_building("aces", {{0.031, 0.30, 0.13, 0.70, 0.125}, {0.031, 0.30, 0.13, 0.70, 0.125}, 0.95, 5});
+}
+
+// The front end tracking in the local submap (`--track-in-local-submap 1`, not the default: csail
+// is worse with it). Measured (seed 1): 0.024 m / 0.22 deg, 0.088 m / 0.43 deg, ATE 0.078 m (seeds
+// 1-8 0.077-0.088 m, every one under the default's).
+TEST(SlamBuilding, AcesTrackingInTheLocalSubmap) {
+  map_building("aces", {{0.028, 0.28, 0.10, 0.55, 0.095}, {0.028, 0.28, 0.10, 0.55, 0.095}, 0.95, 5},
+               {"--track-in-local-submap", "1"});
 }
 
 // Measured (seed 1), both clocks, with the local constraints and the final optimisation

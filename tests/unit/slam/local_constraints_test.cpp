@@ -130,6 +130,50 @@ TEST(LocalConstraints, SubmapsOverlapAndRetire) {
   EXPECT_GE(builder.counters().constraints, 2 * (truth.size() - 5));
 }
 
+// The front end's tracking submap (SlamCore's track_in_local_submap_nodes): the oldest active
+// one, once it holds enough nodes, in its anchor's frame, where the newest scan fits at its true
+// relative pose and not 0.2 m along the corridor.
+TEST(LocalConstraints, TheTrackingSubmapIsTheOldestActiveOneInItsAnchorsFrame) {
+  const std::vector<Segment> walls = corridor();
+  const std::vector<Pose2> truth = corridor_path(0.5, 12.0);
+  SensorModelOptions sensor;
+  SensorModel model(sensor);
+  LocalConstraintOptions options;
+  options.submap_path_m = 4.0;
+  LocalConstraintBuilder builder(options, OccupancyMapperOptions{}, sensor);
+  EXPECT_FALSE(builder.tracking_submap(1).has_value());  // nothing drawn yet
+  PoseGraph graph;
+  std::size_t expected_anchor = 0;
+  for (std::size_t k = 0; k < truth.size(); ++k) {
+    const double path_m = 0.5 * static_cast<double>(k);
+    if (k > 0) {
+      const auto tracking = builder.tracking_submap(3);
+      // Submaps start every 2 m (4 nodes) and retire after 4 m: the oldest holds 4-8 nodes, the
+      // first one fewer than 3 until node 3.
+      ASSERT_EQ(tracking.has_value(), k >= 3) << "node " << k;
+      if (tracking) {
+        // After node k - 1 (path p): the submaps started at path 0, 2, 4, ... within 4 m of p.
+        const double p = path_m - 0.5;
+        if (p >= 4.0) expected_anchor = 4 * (static_cast<std::size_t>(std::floor((p - 4.0) / 2.0)) + 1);
+        EXPECT_EQ(tracking->anchor, expected_anchor) << "node " << k;
+        const ProjectedScan scan = scan_at(walls, truth[k]);
+        const std::vector<Point2> endpoints = model.select_endpoints(scan);
+        const Pose2 relative = truth[tracking->anchor].between(truth[k]);
+        const double at_truth = tracking->field->sum_log_likelihood(endpoints, relative);
+        const double shifted = tracking->field->sum_log_likelihood(endpoints, relative.compose({0.2, 0.0, 0.0}));
+        EXPECT_GT(at_truth, shifted) << "node " << k;
+      }
+    }
+    const std::size_t node = graph.add_node(truth[k]);
+    const ProjectedScan scan = scan_at(walls, truth[k]);
+    builder.add_node(graph, node, path_m, scan, model.select_endpoints(scan));
+  }
+  LocalConstraintOptions off = options;
+  off.enabled = false;
+  LocalConstraintBuilder disabled(off, OccupancyMapperOptions{}, sensor);
+  EXPECT_FALSE(disabled.tracking_submap(1).has_value());
+}
+
 // The chain's largest error of the relative pose between nodes `span` apart, against the truth
 // (position [m], plus the heading's error times 1 m).
 double worst_relative_error(const std::vector<Pose2>& estimate, const std::vector<Pose2>& truth, std::size_t span) {

@@ -287,6 +287,17 @@ TEST(SlamCore, AutoMaxRangeReadsTheFirstScansWithoutWaiting) {
   EXPECT_THROW(SlamCore{bad}, std::invalid_argument);
 }
 
+TEST(SlamCore, LocalSubmapTrackingNeedsACountOfNodes) {
+  for (const int nodes : {-1, 1001}) {
+    SlamOptions o;
+    o.matching.track_in_local_submap_nodes = nodes;
+    EXPECT_THROW(SlamCore{o}, std::invalid_argument) << nodes;
+  }
+  SlamOptions o;
+  o.matching.track_in_local_submap_nodes = 1;
+  EXPECT_NO_THROW(SlamCore{o});
+}
+
 TEST(SlamCore, AugmentedMclOutsideLocalizationIsRefused) {
   SlamOptions o;
   o.filter.augmented.enabled = true;
