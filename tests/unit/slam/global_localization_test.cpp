@@ -11,27 +11,13 @@
 #include "botlab/slam/localization_confidence.hpp"
 #include "botlab/slam/particle_filter.hpp"
 #include "botlab/slam/sensor_model.hpp"
+#include "tests/support/particle_clouds.hpp"
 
 namespace botlab::slam {
 namespace {
 
-// n equally weighted particles around `mean` with Gaussian spread.
-std::vector<Particle> cloud(const Pose2& mean, double xy_std, double theta_std, int n, uint64_t seed,
-                            double weight = 1.0) {
-  Rng rng(seed);
-  std::vector<Particle> out(static_cast<std::size_t>(n));
-  for (Particle& p : out) {
-    p.pose = {mean.x + rng.gaussian(xy_std), mean.y + rng.gaussian(xy_std),
-              wrap_angle(mean.theta + rng.gaussian(theta_std))};
-    p.weight = weight;
-  }
-  return out;
-}
-
-std::vector<Particle> joined(std::vector<Particle> a, const std::vector<Particle>& b) {
-  a.insert(a.end(), b.begin(), b.end());
-  return a;
-}
+using test::cloud;
+using test::joined;
 
 TEST(MeasureCloud, TightCloudHasSmallSpreadAndAllItsWeightNear) {
   const Pose2 c{1.0, 2.0, 0.5};

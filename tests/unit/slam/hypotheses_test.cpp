@@ -13,26 +13,13 @@
 #include "botlab/slam/look_alikes.hpp"
 #include "botlab/slam/pose_hypotheses.hpp"
 #include "botlab/slam/sensor_model.hpp"
+#include "tests/support/particle_clouds.hpp"
 
 namespace botlab::slam {
 namespace {
 
-std::vector<Particle> cloud(const Pose2& mean, double xy_std, double theta_std, int n, uint64_t seed,
-                            double weight = 1.0) {
-  Rng rng(seed);
-  std::vector<Particle> out(static_cast<std::size_t>(n));
-  for (Particle& p : out) {
-    p.pose = {mean.x + rng.gaussian(xy_std), mean.y + rng.gaussian(xy_std),
-              wrap_angle(mean.theta + rng.gaussian(theta_std))};
-    p.weight = weight;
-  }
-  return out;
-}
-
-std::vector<Particle> joined(std::vector<Particle> a, const std::vector<Particle>& b) {
-  a.insert(a.end(), b.begin(), b.end());
-  return a;
-}
+using test::cloud;
+using test::joined;
 
 TEST(PoseHypotheses, TwoPlacesAreTwoModesWithTheirWeights) {
   const std::vector<Particle> set =
