@@ -11,5 +11,12 @@ if(BOTLAB_SANITIZE)
   if(BOTLAB_SANITIZE MATCHES "undefined")
     add_compile_options("$<$<COMPILE_LANGUAGE:CXX>:-fno-sanitize=vptr>")
   endif()
+  # GCC's -Wmaybe-uninitialized is unreliable under sanitizer instrumentation (GCC's manual says
+  # sanitizers raise its false positives and advises against -Werror with them): at the sanitizer
+  # preset's -O1, GCC 12 reports libstdc++'s own <regex> states as maybe uninitialized. The
+  # release build keeps the warning, with -Werror in CI.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
   add_link_options(-fsanitize=${BOTLAB_SANITIZE})
 endif()

@@ -14,17 +14,6 @@
 #include "botlab/slam/sensor_model.hpp"
 #include "tests/support/segment_world.hpp"
 
-// Under a sanitizer (the Debug + ASan tier) one ring run costs minutes: the final optimisation's
-// memory use is checked there by one test, the thread-count and closing-alone tests run in the
-// release tier only.
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-#define BOTLAB_TEST_UNDER_SANITIZER 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
-#define BOTLAB_TEST_UNDER_SANITIZER 1
-#endif
-#endif
-
 namespace botlab::slam {
 namespace {
 
@@ -209,22 +198,16 @@ TEST(LoopClosure, TheFinalOptimisationTiesEveryRevisitedNodeAndKeepsTheClosedRin
   const double after = rms_position_error(run.optimised, run.truth);
   EXPECT_LT(after, 0.10);
   EXPECT_LT(after, before + 0.005) << "before the final optimisation " << before;
-  // Off, finish() leaves the graph as the online closures left it (a second ring run: release
-  // tier only).
-#ifndef BOTLAB_TEST_UNDER_SANITIZER
+  // Off, finish() leaves the graph as the online closures left it.
   LoopClosureOptions off;
   off.final_optimization.passes = 0;
   const LoopRun kept = run_ring(8.0, off, true);  // 8 m past the start: revisited, and cheaper
   EXPECT_EQ(kept.final_result.matches, 0u);
   EXPECT_LT(rms_position_error(kept.optimised, kept.before_finish), 1e-12);
-#endif
 }
 
 // The final passes run their matches on the matcher's threads: the same graph for any count.
 TEST(LoopClosure, TheFinalOptimisationIsTheSameOnOneAndTwoThreads) {
-#ifdef BOTLAB_TEST_UNDER_SANITIZER
-  GTEST_SKIP() << "two ring runs take minutes under the sanitizer; this test runs in the release tier";
-#endif
   LoopClosureOptions one, two;
   one.matcher.num_threads = 1;
   two.matcher.num_threads = 2;
@@ -242,10 +225,6 @@ TEST(LoopClosure, TheFinalOptimisationIsTheSameOnOneAndTwoThreads) {
 // With no closure searched online, the final optimisation alone (with a window as wide as the
 // online search's) closes the ring.
 TEST(LoopClosure, TheFinalOptimisationAloneClosesARingTheOnlineSearchNeverTried) {
-#ifdef BOTLAB_TEST_UNDER_SANITIZER
-  GTEST_SKIP() << "a ring run with three wide final passes takes minutes under the sanitizer; this test runs in "
-                  "the release tier";
-#endif
   LoopClosureOptions options;
   options.search_every_m = 1e3;
   options.final_optimization.window_xy_m = 1.5;
