@@ -76,16 +76,6 @@ Eigen::Matrix3d motion_covariance(const LoopClosureOptions& o, const Pose2& moti
   return Eigen::Vector3d(xy * xy, xy * xy, theta * theta).asDiagonal();
 }
 
-// A covariance given in the map frame, re-expressed in the frame of a node with heading theta.
-Eigen::Matrix3d in_frame(const Eigen::Matrix3d& covariance, double theta) {
-  Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
-  r(0, 0) = std::cos(theta);
-  r(0, 1) = std::sin(theta);
-  r(1, 0) = -std::sin(theta);
-  r(1, 1) = std::cos(theta);
-  return r * covariance * r.transpose();
-}
-
 }  // namespace
 
 LoopClosingBackend::LoopClosingBackend(LoopClosureOptions options, OccupancyMapperOptions mapper,
@@ -137,8 +127,9 @@ LoopClosingBackend::Result LoopClosingBackend::add_scan(const Pose2& pose, const
   sequential.measurement = graph_.pose(node - 1).between(pose);
   // The front end's match fixes the new pose against the map to within its covariance; the
   // relative motion's uncertainty is taken as that, in the previous node's frame.
-  const Eigen::Matrix3d covariance = match_covariance ? in_frame(*match_covariance, graph_.pose(node - 1).theta)
-                                                      : motion_covariance(options_, sequential.measurement);
+  const Eigen::Matrix3d covariance = match_covariance
+                                         ? rotated_covariance(*match_covariance, -graph_.pose(node - 1).theta)
+                                         : motion_covariance(options_, sequential.measurement);
   sequential.information = information_of(covariance);
   graph_.add_edge(sequential);
   for (const PoseGraphEdge& e : local_.add_node(graph_, node, path_m_.back(), robot_rays, endpoints)) {

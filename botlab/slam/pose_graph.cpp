@@ -57,6 +57,15 @@ struct RelativePoseError {
 
 PoseGraph::PoseGraph(PoseGraphOptions options) : options_(checked(options)) {}
 
+Eigen::Matrix3d rotated_covariance(const Eigen::Matrix3d& covariance, double theta) {
+  Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
+  r(0, 0) = std::cos(theta);
+  r(0, 1) = -std::sin(theta);
+  r(1, 0) = std::sin(theta);
+  r(1, 1) = std::cos(theta);
+  return r * covariance * r.transpose();
+}
+
 Eigen::Matrix3d information_of(const Eigen::Matrix3d& covariance) {
   const Eigen::Matrix3d info = covariance.inverse();
   return 0.5 * (info + info.transpose());

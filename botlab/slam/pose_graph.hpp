@@ -29,6 +29,9 @@ struct PoseGraphEdge {
 
 // An edge's information matrix from its measurement covariance: the inverse, symmetrised.
 Eigen::Matrix3d information_of(const Eigen::Matrix3d& covariance);
+// A covariance of (x, y, theta) given in axes turned by theta from the map's, in the map's axes
+// (R cov R^T with R the rotation by theta in the x-y block); theta -> -theta goes back.
+Eigen::Matrix3d rotated_covariance(const Eigen::Matrix3d& covariance, double theta);
 
 struct PoseGraphOptions {
   int max_iterations = 50;

@@ -340,6 +340,12 @@ namespace {
 // outside value), the two samples of a table row come from one 8-byte load, and the terms are
 // added to `sum` one at a time in endpoint order, as the plain loop adds them. No FMA: a fused
 // multiply-add rounds once where the plain loop rounds twice.
+// Whether this CPU runs the AVX2 kernels (asked once).
+bool cpu_has_avx2() {
+  static const bool has_avx2 = __builtin_cpu_supports("avx2");
+  return has_avx2;
+}
+
 struct KernelTable {
   const float* values;
   int width;  // padded
@@ -539,8 +545,7 @@ using RowShiftTerms = void (*)(const float*, const float*, long, long, const Row
 
 RowShiftTerms pick_row_shift_terms() {
 #if BOTLAB_SLAM_X86_KERNELS
-  static const bool has_avx2 = __builtin_cpu_supports("avx2");
-  if (has_avx2) return add_row_shift_terms_avx2;
+  if (cpu_has_avx2()) return add_row_shift_terms_avx2;
 #endif
   return add_row_shift_terms_plain;
 }
@@ -561,8 +566,7 @@ double LikelihoodField::sum_log_likelihood(const std::vector<Point2>& endpoints,
 #if BOTLAB_SLAM_X86_KERNELS
   if (options_.bilinear && log_lik_.values.size() < (std::size_t{1} << 31)) {  // int32 indices
     const KernelTable t{log_lik_.values.data(), log_lik_.width, log_lik_.height, log_lik_.outside};
-    static const bool has_avx2 = __builtin_cpu_supports("avx2");
-    if (has_avx2) sum = sum_avx2(t, endpoints.data(), i, endpoints.size(), u0, v0, c, s, sum);
+    if (cpu_has_avx2()) sum = sum_avx2(t, endpoints.data(), i, endpoints.size(), u0, v0, c, s, sum);
     sum = sum_sse2(t, endpoints.data(), i, endpoints.size(), u0, v0, c, s, sum);
   }
 #endif

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <limits>
 #include <stdexcept>
 
@@ -190,20 +189,6 @@ SlamCore::MatchFrame SlamCore::match_frame() {
   frame.to_frame = frame.from_frame.inverse();
   return frame;
 }
-
-namespace {
-
-// A covariance of (x, y, theta) given in a frame rotated by theta from the map, in the map's axes.
-Eigen::Matrix3d rotated_covariance(const Eigen::Matrix3d& covariance, double theta) {
-  Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
-  r(0, 0) = std::cos(theta);
-  r(0, 1) = -std::sin(theta);
-  r(1, 0) = std::sin(theta);
-  r(1, 1) = std::cos(theta);
-  return r * covariance * r.transpose();
-}
-
-}  // namespace
 
 std::optional<PoseGaussian> SlamCore::motion_prior(const OdometryMotion& motion, bool have_endpoints) {
   const ScanMatchingOptions& o = options_.matching;
