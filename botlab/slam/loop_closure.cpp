@@ -34,6 +34,8 @@ void LoopClosureOptions::check() const {
   require(non_negative(node_distance_m) && non_negative(node_angle_rad),
           "node_distance_m and node_angle_rad must be >= 0");
   require(positive(search_every_m), "search_every_m must be positive");
+  require(closure_covariance_inflation >= 1.0 && std::isfinite(closure_covariance_inflation),
+          "closure_covariance_inflation must be >= 1");
   require(positive(min_loop_path_m) && positive(search_radius_m) && positive(submap_path_m),
           "min_loop_path_m, search_radius_m and submap_path_m must be positive");
   require(positive(submap_stride_m) && submap_stride_m <= submap_path_m,
@@ -196,6 +198,7 @@ std::optional<PoseGraphEdge> LoopClosingBackend::find_closure(std::size_t newest
     best_score = c->score;
     best = c->edge;
   }
+  if (best) best->information /= options_.closure_covariance_inflation;
   return best;
 }
 

@@ -400,6 +400,10 @@ void add_loop_closure_options(CLI::App& app, SlamProgramOptions& o) {
   app.add_option("--loop-window", s.loop.window_xy_m, "Loop search window half-width [m]")
       ->capture_default_str()
       ->group("Scan matching");
+  app.add_option("--loop-inflation", s.loop.closure_covariance_inflation,
+                 "Online loop closures: the closure match's covariance times this (>= 1)")
+      ->capture_default_str()
+      ->group("Scan matching");
   app.add_option("--loop-max-rms", s.loop.max_rms_distance_m,
                  "A closure's endpoints fit its local map within this RMS [m]")
       ->capture_default_str()
@@ -420,7 +424,11 @@ void add_loop_closure_options(CLI::App& app, SlamProgramOptions& o) {
                  "Closures' local maps from the graph nodes' scans only (true/false)")
       ->capture_default_str()
       ->group("Scan matching");
-  // Intra-submap edges (local_constraints.hpp).
+}
+
+// Intra-submap edges of the back end (local_constraints.hpp).
+void add_local_constraint_options(CLI::App& app, SlamProgramOptions& o) {
+  slam::SlamOptions& s = o.slam;
   app.add_option("--local-constraints", s.loop.local.enabled,
                  "Edges from each graph node to the submaps of its recent path (true/false)")
       ->capture_default_str()
@@ -486,6 +494,7 @@ void add_slam_options(CLI::App& app, SlamProgramOptions& o) {
   add_mapping_options(app, o);
   add_lidar_and_matching_options(app, o);
   add_loop_closure_options(app, o);
+  add_local_constraint_options(app, o);
   add_final_optimization_options(app, o);
   add_growth_and_odometry_options(app, o);
 }

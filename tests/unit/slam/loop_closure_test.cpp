@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -92,6 +93,7 @@ struct LoopRun {
   LoopClosureCounters counters;
   FinalOptimizationResult final_result;
   std::size_t closures_signalled = 0;
+  std::vector<PoseGraphEdge> online_closures;  // the graph's closure edges before the final optimisation
 };
 
 // The front end's poses are corrected as the back end says after each closure, as SlamCore does;
@@ -113,6 +115,9 @@ LoopRun run_ring(double extra_m, LoopClosureOptions options = {}, bool finish = 
     if (r.correction) correction = r.correction->compose(correction);
   }
   run.before_finish = backend.scan_poses();
+  for (const PoseGraphEdge& e : backend.graph().edges()) {
+    if (e.loop_closure) run.online_closures.push_back(e);
+  }
   if (finish) run.final_result = backend.finish();
   run.optimised = backend.scan_poses();
   run.counters = backend.counters();
@@ -153,6 +158,30 @@ TEST(LoopClosure, SubmapsAreDrawnOnceAndReusedWhileTheGraphKeepsTheirShape) {
   const LoopRun uncached = run_ring(20.0, no_cache);
   EXPECT_EQ(uncached.counters.closures, run.counters.closures);
   EXPECT_LT(rms_position_error(uncached.optimised, run.optimised), 1e-6);
+}
+
+// An online closure's edge carries the closure match's covariance times the inflation: the first
+// closure (everything before it the same) has exactly a tenth of the information at 10x as at 1x,
+// and the softer closures still close the ring.
+TEST(LoopClosure, AClosureEdgeCarriesTheMatchCovarianceTimesTheInflation) {
+  LoopClosureOptions options;
+  options.closure_covariance_inflation = 1.0;  // the match's own covariance
+  const LoopRun stiff = run_ring(8.0, options);
+  options.closure_covariance_inflation = 10.0;
+  const LoopRun soft = run_ring(8.0, options);
+  ASSERT_FALSE(stiff.online_closures.empty());
+  ASSERT_FALSE(soft.online_closures.empty());
+  const PoseGraphEdge& a = stiff.online_closures.front();
+  const PoseGraphEdge& b = soft.online_closures.front();
+  EXPECT_EQ(a.from, b.from);
+  EXPECT_EQ(a.to, b.to);
+  EXPECT_LT(((a.information / 10.0) - b.information).norm(), 1e-9 * a.information.norm());
+  EXPECT_LT(rms_position_error(soft.optimised, soft.truth), 0.10);
+  LoopClosureOptions bad;
+  bad.closure_covariance_inflation = 0.5;
+  EXPECT_THROW(bad.check(), std::invalid_argument);
+  bad.closure_covariance_inflation = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(bad.check(), std::invalid_argument);
 }
 
 // The nodes of a closure's local map: those near its centre, and with submap_excludes_recent_path
