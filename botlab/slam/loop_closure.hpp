@@ -18,8 +18,9 @@
 // scan is matched in it (scan_matcher.hpp: correlative search over a window of +-window_xy_m,
 // +-window_theta_rad, then refinement). A match is a closure only when it fits well
 // (inlier fraction, RMS distance), is not degenerate, and its covariance is small; it becomes an
-// edge with a robust loss and the match's covariance times closure_covariance_inflation. This is the scan-to-local-map closure of Karto / slam_toolbox and of
-// Hess et al. 2016 (matching against old submaps), with Olson's correlative search.
+// edge with a robust loss and the match's covariance times closure_covariance_inflation. This is
+// the scan-to-local-map closure of Karto / slam_toolbox and of Hess et al. 2016 (matching against
+// old submaps), with Olson's correlative search.
 // Submaps: the local maps are drawn around fixed centres along the path (every
 // submap_stride_m; a candidate takes the nearest centre's), in the frame of the node nearest the
 // centre (the anchor), and kept with their likelihood fields (least recently used first out,
@@ -106,7 +107,9 @@ struct LoopClosureOptions {
   // 10x (neighbouring rays are correlated) leaves a closure 15 times stiffer than the sequential
   // edges (the front end's match at 150x), so the graph bends its recent, well-measured shape
   // to a single closure's error. Measured (slam README, "Session 12"), ATE means aces seeds 1-8 /
-  // csail 1-4: 1x 0.101 / 0.106 m, 10x 0.096 / 0.108, 30x 0.096 / 0.098, 100x 0.098 / 0.104.
+  // csail 1-4: 1x 0.101 / 0.106 m, 10x 0.096 / 0.108, 30x 0.096 / 0.098, 100x 0.098 / 0.104; on
+  // more seeds (aces 1-12 / csail 1-8), 1x 0.113 / 0.104 m and 30x 0.109 / 0.109 m, RPE better on
+  // both logs at 30x.
   double closure_covariance_inflation = 30.0;
   // The newest scan is matched with the endpoints within this many cells of the local map's
   // observed cells at the guess pose (scan_matcher.hpp endpoints_on_observed_cells; -1: all).
