@@ -192,19 +192,19 @@ std::optional<PoseGraphEdge> LoopClosingBackend::find_closure(std::size_t newest
     tried_centres.push_back(centre_index);
     ++counters_.candidates_tried;
     const Submap& submap = submap_at(centre_index, max_path_m);
-    const std::optional<ClosureMatch> c = match_in_submap(
-        submap, newest, endpoints, {options_.window_xy_m, options_.window_theta_rad}, options_.observed_radius_cells);
+    const std::optional<ClosureMatch> c =
+        match_in_submap(submap, newest, endpoints, {options_.window_xy_m, options_.window_theta_rad},
+                        options_.observed_radius_cells, options_.closure_covariance_inflation);
     if (!c || c->score <= best_score) continue;
     best_score = c->score;
     best = c->edge;
   }
-  if (best) best->information /= options_.closure_covariance_inflation;
   return best;
 }
 
 std::optional<LoopClosingBackend::ClosureMatch> LoopClosingBackend::match_in_submap(
     const Submap& submap, std::size_t node, const std::vector<Point2>& endpoints, const ScanMatchWindow& window,
-    int observed_radius_cells) const {
+    int observed_radius_cells, double covariance_inflation) const {
   // The node's pose in the submap's (anchor's) frame.
   const Pose2 guess = graph_.pose(submap.anchor).between(graph_.pose(node));
   // Only the endpoints that fall on the local map's observed part (near the guess: within the
@@ -222,7 +222,7 @@ std::optional<LoopClosingBackend::ClosureMatch> LoopClosingBackend::match_in_sub
   c.edge.from = submap.anchor;
   c.edge.to = node;
   c.edge.measurement = m.pose;  // in the anchor's frame, as is the match's covariance
-  c.edge.information = information_of(m.covariance);
+  c.edge.information = information_of(m.covariance) / covariance_inflation;
   c.edge.loop_closure = true;
   c.score = m.search_log_likelihood;
   return c;
@@ -291,7 +291,7 @@ std::size_t LoopClosingBackend::final_pass(std::size_t online_edges, FinalOptimi
       for (std::size_t k = first + begin; k < first + end; ++k) {
         Job& job = jobs[order[k]];
         job.match = match_in_submap(submap, job.node, node_endpoints_[job.node], {f.window_xy_m, f.window_theta_rad},
-                                    f.observed_radius_cells);
+                                    f.observed_radius_cells, f.covariance_inflation);
       }
     });
     first = last;
@@ -300,9 +300,7 @@ std::size_t LoopClosingBackend::final_pass(std::size_t online_edges, FinalOptimi
   std::size_t closures = 0;
   for (const Job& job : jobs) {
     if (!job.match) continue;
-    PoseGraphEdge e = job.match->edge;
-    e.information /= f.covariance_inflation;
-    graph_.add_edge(e);
+    graph_.add_edge(job.match->edge);
     ++closures;
   }
   const std::vector<Pose2> before = graph_.poses();

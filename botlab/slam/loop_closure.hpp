@@ -241,10 +241,11 @@ class LoopClosingBackend {
   };
   // The match of `node`'s scan in `submap` around the graph's pose within the window (with the
   // endpoints near the submap's observed cells, or all for a radius of -1), as a closure edge
-  // anchor -> node when it passes the closure tests.
+  // anchor -> node with the match's covariance times `covariance_inflation` when it passes the
+  // closure tests.
   std::optional<ClosureMatch> match_in_submap(const Submap& submap, std::size_t node,
                                               const std::vector<Point2>& endpoints, const ScanMatchWindow& window,
-                                              int observed_radius_cells) const;
+                                              int observed_radius_cells, double covariance_inflation) const;
   // The final pass's submap centres for `node`: the nearest max_submaps_per_node stretches.
   std::vector<std::size_t> final_centres(std::size_t node) const;
   // One final pass: closures for every node, then the optimisation; the edges it added.

@@ -333,6 +333,12 @@ double LikelihoodField::distance_at(Point2 world) const {
 #if BOTLAB_SLAM_X86_KERNELS
 namespace {
 
+// Whether this CPU runs the AVX2 kernels (asked once).
+bool cpu_has_avx2() {
+  static const bool has_avx2 = __builtin_cpu_supports("avx2");
+  return has_avx2;
+}
+
 // The vector kernels of LikelihoodField::sum_log_likelihood: several endpoints per step in the
 // lanes of SSE2 (2) or AVX2 (4) doubles, each lane doing the same IEEE operations in the same
 // order as LikelihoodField::lookup (bilinear) does for one endpoint, so each term has the same
@@ -340,12 +346,6 @@ namespace {
 // outside value), the two samples of a table row come from one 8-byte load, and the terms are
 // added to `sum` one at a time in endpoint order, as the plain loop adds them. No FMA: a fused
 // multiply-add rounds once where the plain loop rounds twice.
-// Whether this CPU runs the AVX2 kernels (asked once).
-bool cpu_has_avx2() {
-  static const bool has_avx2 = __builtin_cpu_supports("avx2");
-  return has_avx2;
-}
-
 struct KernelTable {
   const float* values;
   int width;  // padded
