@@ -54,6 +54,7 @@ void LoopClosureOptions::check() const {
   require(non_negative(motion_xy_std_per_m) && non_negative(motion_theta_std_per_m) &&
               non_negative(motion_theta_std_per_rad),
           "motion_*_std_per_* must be >= 0");
+  require(non_negative(front_end_jump_mahalanobis2), "front_end_jump_mahalanobis2 must be >= 0 (0: off)");
   graph.check();
   local.check();
   final_optimization.check();
@@ -78,6 +79,26 @@ Eigen::Matrix3d motion_covariance(const LoopClosureOptions& o, const Pose2& moti
   return Eigen::Vector3d(xy * xy, xy * xy, theta * theta).asDiagonal();
 }
 
+// The sequential edge of a front-end step that jumped (LoopClosureOptions::
+// front_end_jump_mahalanobis2): the odometry's translation with the motion covariance, the front
+// end's heading change with its own variance. Nullopt when the step is within the bound.
+std::optional<PoseGraphEdge> jump_edge(const LoopClosureOptions& o, const PoseGraphEdge& front_end,
+                                       const Eigen::Matrix3d& front_end_covariance, const Pose2& odometry_motion) {
+  if (o.front_end_jump_mahalanobis2 <= 0.0) return std::nullopt;
+  const Eigen::Matrix3d motion = motion_covariance(o, odometry_motion);
+  const Eigen::Vector2d difference(front_end.measurement.x - odometry_motion.x,
+                                   front_end.measurement.y - odometry_motion.y);
+  const Eigen::Matrix2d xy = motion.topLeftCorner<2, 2>();
+  if (difference.dot(xy.inverse() * difference) <= o.front_end_jump_mahalanobis2) return std::nullopt;
+  PoseGraphEdge edge = front_end;
+  edge.measurement = Pose2{odometry_motion.x, odometry_motion.y, front_end.measurement.theta};
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  covariance.topLeftCorner<2, 2>() = xy;
+  covariance(2, 2) = front_end_covariance(2, 2);
+  edge.information = information_of(covariance);
+  return edge;
+}
+
 }  // namespace
 
 LoopClosingBackend::LoopClosingBackend(LoopClosureOptions options, OccupancyMapperOptions mapper,
@@ -92,7 +113,8 @@ LoopClosingBackend::LoopClosingBackend(LoopClosureOptions options, OccupancyMapp
 
 LoopClosingBackend::Result LoopClosingBackend::add_scan(const Pose2& pose, const ProjectedScan& robot_rays,
                                                         const std::vector<Point2>& endpoints,
-                                                        const std::optional<Eigen::Matrix3d>& match_covariance) {
+                                                        const std::optional<Eigen::Matrix3d>& match_covariance,
+                                                        const std::optional<Pose2>& odometry_pose) {
   Result result;
   const std::size_t last = graph_.size();
   // The front end's pose, in the graph's (possibly corrected) frame: the front end already
@@ -114,6 +136,7 @@ LoopClosingBackend::Result LoopClosingBackend::add_scan(const Pose2& pose, const
   first_scan_.push_back(scans_.size());
   scans_.push_back({node, Pose2{}, robot_rays});
   node_endpoints_.push_back(endpoints);
+  odometry_pose_.push_back(odometry_pose);
   if (node == 0) {
     path_m_.push_back(0.0);
     front_end_pose_.push_back(pose);
@@ -133,6 +156,13 @@ LoopClosingBackend::Result LoopClosingBackend::add_scan(const Pose2& pose, const
                                          ? rotated_covariance(*match_covariance, -graph_.pose(node - 1).theta)
                                          : motion_covariance(options_, sequential.measurement);
   sequential.information = information_of(covariance);
+  const std::optional<Pose2>& odometry_before = odometry_pose_[node - 1];
+  if (odometry_pose && odometry_before) {
+    if (const auto jumped = jump_edge(options_, sequential, covariance, odometry_before->between(*odometry_pose))) {
+      sequential = *jumped;
+      ++counters_.front_end_jumps;
+    }
+  }
   graph_.add_edge(sequential);
   for (const PoseGraphEdge& e : local_.add_node(graph_, node, path_m_.back(), robot_rays, endpoints)) {
     graph_.add_edge(e);

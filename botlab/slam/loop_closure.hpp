@@ -9,7 +9,9 @@
 // node_angle_rad since the last node; other scans ride on the last node (their pose relative to
 // it is kept, so the redrawn map has every scan). Consecutive nodes are joined by the motion
 // between their front-end poses, with the scan match's covariance (or a motion-proportional one
-// when there was no usable match).
+// when there was no usable match); a step the front end took far from the odometry's (it snapped
+// onto an old stretch of the map) takes the odometry's translation instead
+// (front_end_jump_mahalanobis2).
 // Loop closure (after each new node, every search_every_m of travel): candidates are older nodes
 // at least min_loop_path_m back along the path and within search_radius_m of the newest node's
 // pose; for the nearest few, the scans of the nodes within submap_path_m of the candidate along
@@ -139,6 +141,15 @@ struct LoopClosureOptions {
   double motion_xy_std_per_m = 0.05;
   double motion_theta_std_per_m = 0.05;
   double motion_theta_std_per_rad = 0.05;
+  // A front-end step whose translation differs from the odometry's by more than this squared
+  // Mahalanobis distance under the motion covariance above (chi-square, 2 dof: 9.21 = 99 %) is
+  // the front end snapping onto a stretch of map drawn long before (a loop it closed by itself,
+  // in one step), not motion. Its sequential edge takes the odometry's translation (and the
+  // front end's heading) with the motion covariance, so that the loop's error is weighed by the
+  // closures and spread over the loop by the optimiser instead of being written into one edge as
+  // motion the robot never made. 0: off (every edge from the front end). Measured (slam README,
+  // "Session 13"): aces seeds 1-12 ATE 0.109 -> 0.103 m, csail 1-8 0.109 -> 0.103 m.
+  double front_end_jump_mahalanobis2 = 9.21;
   PoseGraphOptions graph;
   // Intra-submap edges from each node to the anchors of the submaps of its recent path
   // (local_constraints.hpp): the graph's local stiffness.
@@ -162,6 +173,7 @@ struct LoopClosureCounters {
   std::size_t local_constraints = 0;  // intra-submap edges added (local_constraints.hpp)
   std::size_t final_matches = 0;      // the final optimisation's node-to-submap matches
   std::size_t final_closures = 0;     // and its closure edges (last pass)
+  std::size_t front_end_jumps = 0;    // sequential edges given the odometry's translation instead
 };
 
 // The nodes of a closure's local map: those within submap_path_m of path of the centre
@@ -190,9 +202,10 @@ class LoopClosingBackend {
     double max_node_shift_m = 0.0;  // the largest move of any node in the optimisation
   };
   // Adds a processed scan: its front-end pose, its rays in the robot frame, its scored endpoints
-  // (robot frame) and the front end's scan match covariance, if it had one.
+  // (robot frame), the front end's scan match covariance, if it had one, and the scan's odometry
+  // pose (any frame; nullopt: none, and no step is tested for a jump).
   Result add_scan(const Pose2& pose, const ProjectedScan& robot_rays, const std::vector<Point2>& endpoints,
-                  const std::optional<Eigen::Matrix3d>& match_covariance);
+                  const std::optional<Eigen::Matrix3d>& match_covariance, const std::optional<Pose2>& odometry_pose);
 
   // End of input: the final optimisation (FinalOptimizationOptions; nothing when loop closure or
   // the final passes are off, or the graph has fewer than two nodes).
@@ -270,6 +283,7 @@ class LoopClosingBackend {
   std::vector<double> path_m_;                       // per node: path length from the first node
   std::vector<std::size_t> first_scan_;              // per node: index of its first scan in scans_
   std::vector<Pose2> front_end_pose_;                // per node: the front end's pose when it was added
+  std::vector<std::optional<Pose2>> odometry_pose_;  // per node: its scan's odometry pose, if given
   std::vector<std::vector<Point2>> node_endpoints_;  // per node: its scan's scored endpoints (robot frame)
   std::vector<StoredScan> scans_;
   double path_at_last_search_m_ = 0.0;

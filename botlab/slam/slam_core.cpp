@@ -520,7 +520,8 @@ bool SlamCore::add_to_pose_graph(TimestampUs utime, const ProjectedScan& robot_r
   const std::optional<ScanMatchResult>& match = outcome.match;
   const std::optional<Eigen::Matrix3d> covariance =
       match && match->usable ? std::optional<Eigen::Matrix3d>(match->covariance) : std::nullopt;
-  const LoopClosingBackend::Result r = backend_->add_scan(outcome.pose, robot_rays, backend_endpoints, covariance);
+  const LoopClosingBackend::Result r =
+      backend_->add_scan(outcome.pose, robot_rays, backend_endpoints, covariance, last_source_pose_);
   backend_scan_utimes_.push_back(utime);
   if (!r.correction) return false;
   // The frame moved: the particles follow it, the map is redrawn from the optimised graph

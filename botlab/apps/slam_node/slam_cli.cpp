@@ -404,6 +404,11 @@ void add_loop_closure_options(CLI::App& app, SlamProgramOptions& o) {
                  "Online loop closures: the closure match's covariance times this (>= 1)")
       ->capture_default_str()
       ->group("Scan matching");
+  app.add_option("--loop-jump-mahalanobis2", s.loop.front_end_jump_mahalanobis2,
+                 "A front-end step this far (squared Mahalanobis) from the odometry's translation gets the "
+                 "odometry's in the pose graph (0: off)")
+      ->capture_default_str()
+      ->group("Scan matching");
   app.add_option("--loop-max-rms", s.loop.max_rms_distance_m,
                  "A closure's endpoints fit its local map within this RMS [m]")
       ->capture_default_str()

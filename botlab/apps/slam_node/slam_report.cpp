@@ -153,6 +153,7 @@ void add_counts(nlohmann::json& r, const OfflineReport& report) {
                          {"local_constraints", l.local_constraints},
                          {"final_matches", l.final_matches},
                          {"final_closures", l.final_closures},
+                         {"front_end_jumps", l.front_end_jumps},
                          {"final_optimization_s", loop->final_optimization_s}};
   }
   r["map_growth"] = {{"growths", c.map_growths},

@@ -568,15 +568,16 @@ LoopScene make_loop_scene(const slam::LoopClosureOptions& options) {
   }
   s.lap_end = static_cast<std::size_t>(56.0 / 0.5);
   for (std::size_t k = 0; k < s.lap_end; ++k) {
-    const auto r =
-        s.after_lap.add_scan(s.correction_after_lap.compose(s.front_end[k]), s.scans[k], s.endpoints[k], std::nullopt);
+    const auto r = s.after_lap.add_scan(s.correction_after_lap.compose(s.front_end[k]), s.scans[k], s.endpoints[k],
+                                        std::nullopt, std::nullopt);
     if (r.correction) s.correction_after_lap = r.correction->compose(s.correction_after_lap);
   }
   slam::LoopClosingBackend backend = s.after_lap;
   Pose2 correction = s.correction_after_lap;
   for (std::size_t k = s.lap_end; k < s.scans.size(); ++k) {
     const slam::LoopClosureCounters before = backend.counters();
-    const auto r = backend.add_scan(correction.compose(s.front_end[k]), s.scans[k], s.endpoints[k], std::nullopt);
+    const auto r =
+        backend.add_scan(correction.compose(s.front_end[k]), s.scans[k], s.endpoints[k], std::nullopt, std::nullopt);
     if (r.correction) correction = r.correction->compose(correction);
     s.kinds.push_back(kind_of(r, before, backend.counters()));
   }
@@ -614,8 +615,8 @@ void BM_LoopClosure(benchmark::State& state) {
       const CallKind expected = scene.kinds[k - scene.lap_end];
       const slam::LoopClosureCounters before = backend.counters();
       if (expected == timed) state.ResumeTiming();
-      const auto r =
-          backend.add_scan(correction.compose(scene.front_end[k]), scene.scans[k], scene.endpoints[k], std::nullopt);
+      const auto r = backend.add_scan(correction.compose(scene.front_end[k]), scene.scans[k], scene.endpoints[k],
+                                      std::nullopt, std::nullopt);
       if (expected == timed) state.PauseTiming();
       if (r.correction) correction = r.correction->compose(correction);
       const slam::LoopClosureCounters& after = backend.counters();

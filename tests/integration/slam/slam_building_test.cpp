@@ -90,32 +90,37 @@ void map_building(const std::string& name, const Bounds& bounds, const std::vect
 }
 
 // Measured (seed 1), both clocks, defaults (the local constraints, the final optimisation, the
-// online closures at 30x): 0.026 m / 0.23 deg, 0.093 m / 0.50 deg, ATE 0.081 m; agreement 0.966
-// (closures at the match's own covariance: 0.027 m, 0.099 m, ATE 0.088 m, 0.964; without the final
-// optimisation: ATE 0.094 m, 0.963; without both: 0.123 m, ATE 0.134 m, 0.960).
+// online closures at 30x, the front end's jumps given the odometry's step): 0.025 m / 0.23 deg,
+// 0.091 m / 0.50 deg, ATE 0.077 m; agreement 0.968 (without the jump test, `--loop-jump-mahalanobis2
+// 0`: 0.026 m, 0.093 m, ATE 0.081 m, 0.966; closures at the match's own covariance too: 0.027 m,
+// 0.099 m, ATE 0.088 m, 0.964; without the final optimisation as well: ATE 0.094 m, 0.963; without
+// the local constraints too: 0.123 m, ATE 0.134 m, 0.960).
 TEST(SlamBuilding, Aces) {
-  map_building("aces", {{0.029, 0.28, 0.11, 0.60, 0.10}, {0.029, 0.28, 0.11, 0.60, 0.10}, 0.955, 5});
+  map_building("aces", {{0.028, 0.28, 0.105, 0.60, 0.095}, {0.028, 0.28, 0.105, 0.60, 0.095}, 0.96, 5});
 }
 
 // The front end tracking in the local submap (`--track-in-local-submap 1`, not the default: csail
-// is worse with it). Measured (seed 1): 0.025 m / 0.22 deg, 0.088 m / 0.44 deg, ATE 0.076 m, agreement
-// 0.968 (closures at the match's own covariance: 0.024 m, 0.088 m, ATE 0.078 m).
+// is worse with it). Measured (seed 1): 0.025 m / 0.21 deg, 0.088 m / 0.45 deg, ATE 0.079 m, agreement
+// 0.968 (without the jump test: 0.025 m, 0.088 m, ATE 0.076 m; closures at the match's own covariance
+// too: 0.024 m, 0.088 m, ATE 0.078 m).
 TEST(SlamBuilding, AcesTrackingInTheLocalSubmap) {
   map_building("aces", {{0.028, 0.28, 0.10, 0.55, 0.095}, {0.028, 0.28, 0.10, 0.55, 0.095}, 0.95, 5},
                {"--track-in-local-submap", "1"});
 }
 
-// Measured (seed 1), both clocks, defaults: 0.022 m / 0.51 deg, 0.091 m / 0.76 deg, ATE 0.084 m;
-// agreement 0.955 (closures at the match's own covariance: 0.023 m / 0.53 deg, 0.106 m, ATE 0.113 m,
-// 0.949; without the final optimisation: 0.109 m, ATE 0.122 m, 0.947; without both: 0.139 m / 1.00
-// deg, 0.184 m, 0.939).
+// Measured (seed 1), both clocks, defaults: 0.022 m / 0.51 deg, 0.093 m / 0.76 deg, ATE 0.083 m;
+// agreement 0.956 (without the jump test: 0.022 m / 0.51 deg, 0.091 m, ATE 0.084 m, 0.955; closures
+// at the match's own covariance too: 0.023 m / 0.53 deg, 0.106 m, ATE 0.113 m, 0.949; without the
+// final optimisation as well: 0.109 m, ATE 0.122 m, 0.947; without the local constraints too:
+// 0.139 m / 1.00 deg, 0.184 m, 0.939).
 TEST(SlamBuilding, Csail) {
-  map_building("csail", {{0.026, 0.60, 0.11, 0.95, 0.11}, {0.026, 0.60, 0.11, 0.95, 0.11}, 0.95, 15});
+  map_building("csail", {{0.026, 0.60, 0.11, 0.95, 0.10}, {0.026, 0.60, 0.11, 0.95, 0.10}, 0.95, 15});
 }
 
 // Measured (seed 1), both clocks, defaults (the local constraints, the closures' local maps from
-// the nodes' scans, the final optimisation, the online closures at 30x): 0.008 m / 0.40 deg, 0.032 m
-// / 0.67 deg, ATE 0.062 m; agreement 0.951 (closures at the match's own covariance: 0.033 m, ATE
+// the nodes' scans, the final optimisation, the online closures at 30x, the jump test): 0.008 m /
+// 0.40 deg, 0.033 m / 0.67 deg, ATE 0.061 m (without the jump test: 0.032 m, ATE 0.062 m); agreement
+// 0.952 (0.951 without the jump test; closures at the match's own covariance: 0.033 m, ATE
 // 0.059 m, 0.951; 0.952 without the final optimisation; without the local constraints: 0.007 m /
 // 0.39 deg, ATE 0.064 m).
 TEST(SlamBuilding, Freiburg079) {

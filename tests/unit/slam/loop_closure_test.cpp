@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -93,24 +94,28 @@ struct LoopRun {
   LoopClosureCounters counters;
   FinalOptimizationResult final_result;
   std::size_t closures_signalled = 0;
-  std::vector<PoseGraphEdge> online_closures;  // the graph's closure edges before the final optimisation
+  std::vector<PoseGraphEdge> online_closures;   // the graph's closure edges before the final optimisation
+  std::vector<PoseGraphEdge> sequential_edges;  // per node k > 0 (a node per scan here): the edge k-1 -> k
 };
 
 // The front end's poses are corrected as the back end says after each closure, as SlamCore does;
-// with `finish`, the final optimisation runs at the end, as SlamCore::finish does.
-LoopRun run_ring(double extra_m, LoopClosureOptions options = {}, bool finish = false) {
+// with `finish`, the final optimisation runs at the end, as SlamCore::finish does. `odometry`:
+// each scan's odometry pose (empty: none given).
+LoopRun run_front_end(std::vector<Pose2> truth, std::vector<Pose2> front_end, const std::vector<Pose2>& odometry,
+                      LoopClosureOptions options = {}, bool finish = false) {
   LoopRun run;
   const std::vector<Segment> walls = ring_world();
-  run.truth = ring_path(0.5, extra_m);
-  run.front_end = drifted(run.truth);
+  run.truth = std::move(truth);
+  run.front_end = std::move(front_end);
   SensorModelOptions sensor;
   SensorModel model(sensor);
   LoopClosingBackend backend(options, OccupancyMapperOptions{}, sensor);
   Pose2 correction;
   for (std::size_t k = 0; k < run.truth.size(); ++k) {
     const ProjectedScan scan = scan_at(walls, run.truth[k]);
-    const LoopClosingBackend::Result r =
-        backend.add_scan(correction.compose(run.front_end[k]), scan, model.select_endpoints(scan), std::nullopt);
+    const std::optional<Pose2> odometry_pose = odometry.empty() ? std::nullopt : std::optional<Pose2>(odometry[k]);
+    const LoopClosingBackend::Result r = backend.add_scan(correction.compose(run.front_end[k]), scan,
+                                                          model.select_endpoints(scan), std::nullopt, odometry_pose);
     if (r.closed_loop) ++run.closures_signalled;
     if (r.correction) correction = r.correction->compose(correction);
   }
@@ -118,10 +123,20 @@ LoopRun run_ring(double extra_m, LoopClosureOptions options = {}, bool finish = 
   for (const PoseGraphEdge& e : backend.graph().edges()) {
     if (e.loop_closure) run.online_closures.push_back(e);
   }
+  run.sequential_edges.assign(run.truth.size(), PoseGraphEdge{});
+  for (const PoseGraphEdge& e : backend.graph().edges()) {
+    if (!e.loop_closure && e.to == e.from + 1 && e.to < run.truth.size()) run.sequential_edges[e.to] = e;
+  }
   if (finish) run.final_result = backend.finish();
   run.optimised = backend.scan_poses();
   run.counters = backend.counters();
   return run;
+}
+
+LoopRun run_ring(double extra_m, LoopClosureOptions options = {}, bool finish = false) {
+  std::vector<Pose2> truth = ring_path(0.5, extra_m);
+  std::vector<Pose2> front_end = drifted(truth);
+  return run_front_end(std::move(truth), std::move(front_end), {}, options, finish);
 }
 
 TEST(LoopClosure, ARingClosesAndTheOptimisedTrajectoryFollowsTheTruth) {
@@ -181,6 +196,51 @@ TEST(LoopClosure, AClosureEdgeCarriesTheMatchCovarianceTimesTheInflation) {
   bad.closure_covariance_inflation = 0.5;
   EXPECT_THROW(bad.check(), std::invalid_argument);
   bad.closure_covariance_inflation = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(bad.check(), std::invalid_argument);
+}
+
+// A front end that drifts with its odometry for a lap and then, back at the start, snaps onto the
+// map it drew there (as a front end matching in the global map does): that step is not motion.
+// Its sequential edge takes the odometry's translation, so the closures at the start spread the
+// lap's error over the lap; with the test off the edge keeps the snap and the lap stays drifted.
+// A front end that only drifts from its odometry by a few per cent never trips the test.
+TEST(LoopClosure, AFrontEndThatSnapsOntoTheOldMapGetsTheOdometrysStepInTheGraph) {
+  const std::vector<Pose2> truth = ring_path(0.5, 8.0);
+  const std::vector<Pose2> odometry = drifted(truth);
+  const std::size_t snap = 112;  // 56 m of path: the lap's end, back at the start
+  ASSERT_GT(truth.size(), snap + 8);
+  std::vector<Pose2> front_end = odometry;
+  for (std::size_t k = snap; k < truth.size(); ++k) front_end[k] = truth[k];
+  ASSERT_GT(std::hypot(odometry[snap].x - truth[snap].x, odometry[snap].y - truth[snap].y), 0.3);
+
+  LoopClosureOptions options;
+  options.node_distance_m = 0.0;  // a node per scan
+  const LoopRun handled = run_front_end(truth, front_end, odometry, options);
+  EXPECT_EQ(handled.counters.front_end_jumps, 1u);
+  const Pose2 odometry_step = odometry[snap - 1].between(odometry[snap]);
+  const PoseGraphEdge& edge = handled.sequential_edges[snap];
+  EXPECT_EQ(edge.from + 1, snap);
+  EXPECT_NEAR(edge.measurement.x, odometry_step.x, 1e-9);
+  EXPECT_NEAR(edge.measurement.y, odometry_step.y, 1e-9);
+
+  LoopClosureOptions off = options;
+  off.front_end_jump_mahalanobis2 = 0.0;
+  const LoopRun kept = run_front_end(truth, front_end, odometry, off);
+  EXPECT_EQ(kept.counters.front_end_jumps, 0u);
+  const Pose2& kept_step = kept.sequential_edges[snap].measurement;  // the snap, in the graph's frame
+  EXPECT_GT(std::hypot(kept_step.x - odometry_step.x, kept_step.y - odometry_step.y), 0.3);
+
+  const double with_test = rms_position_error(handled.optimised, truth);
+  const double without = rms_position_error(kept.optimised, truth);
+  EXPECT_LT(with_test, 0.7 * without) << "with the jump test " << with_test << " m, without " << without << " m";
+
+  // The ring's front end (1 % scale, 0.03 deg a step off its odometry, the truth): no jump.
+  const LoopRun smooth = run_front_end(truth, drifted(truth), truth, options);
+  EXPECT_EQ(smooth.counters.front_end_jumps, 0u);
+  EXPECT_GE(smooth.counters.closures, 1u);
+
+  LoopClosureOptions bad;
+  bad.front_end_jump_mahalanobis2 = -1.0;
   EXPECT_THROW(bad.check(), std::invalid_argument);
 }
 
