@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include <Eigen/LU>
 
@@ -136,7 +137,7 @@ LoopClosingBackend::Result LoopClosingBackend::add_scan(const Pose2& pose, const
   first_scan_.push_back(scans_.size());
   scans_.push_back({node, Pose2{}, robot_rays});
   node_endpoints_.push_back(endpoints);
-  odometry_pose_.push_back(odometry_pose);
+  const std::optional<Pose2> odometry_before = std::exchange(last_node_odometry_, odometry_pose);
   if (node == 0) {
     path_m_.push_back(0.0);
     front_end_pose_.push_back(pose);
@@ -156,7 +157,6 @@ LoopClosingBackend::Result LoopClosingBackend::add_scan(const Pose2& pose, const
                                          ? rotated_covariance(*match_covariance, -graph_.pose(node - 1).theta)
                                          : motion_covariance(options_, sequential.measurement);
   sequential.information = information_of(covariance);
-  const std::optional<Pose2>& odometry_before = odometry_pose_[node - 1];
   if (odometry_pose && odometry_before) {
     if (const auto jumped = jump_edge(options_, sequential, covariance, odometry_before->between(*odometry_pose))) {
       sequential = *jumped;

@@ -283,7 +283,7 @@ class LoopClosingBackend {
   std::vector<double> path_m_;                       // per node: path length from the first node
   std::vector<std::size_t> first_scan_;              // per node: index of its first scan in scans_
   std::vector<Pose2> front_end_pose_;                // per node: the front end's pose when it was added
-  std::vector<std::optional<Pose2>> odometry_pose_;  // per node: its scan's odometry pose, if given
+  std::optional<Pose2> last_node_odometry_;          // the newest node's scan's odometry pose, if given
   std::vector<std::vector<Point2>> node_endpoints_;  // per node: its scan's scored endpoints (robot frame)
   std::vector<StoredScan> scans_;
   double path_at_last_search_m_ = 0.0;
